@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.10)
+project(vision_pick_place)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim)
+catkin_package()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim kdl_parser)
+  find_package(Eigen3 REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(URDFDOM REQUIRED urdfdom)
+  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+  include_directories(${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR})
+  set(VPP_DEFS VPP_URDF="${PROJECT_SOURCE_DIR}/urdf/iiwa14_2f85.urdf"
+               VPP_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+
+  # The robot description and the scene: URDF facts, FK agreement (KDL, MuJoCo, the
+  # seed's DH table), the compiled scene, the camera at q_ob, the renderer.
+  catkin_add_gtest(test_robot_model test/test_urdf.cpp test/test_fk_agreement.cpp test/seed_dh.cpp)
+  target_link_libraries(test_robot_model ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES})
+  target_compile_definitions(test_robot_model PRIVATE ${VPP_DEFS})
+
+  catkin_add_gtest(test_scene test/test_scene.cpp test/test_render.cpp)
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  target_link_libraries(test_scene ${catkin_LIBRARIES} ${OpenCV_LIBS})
+  target_compile_definitions(test_scene PRIVATE ${VPP_DEFS})
+endif()

@@ -1,0 +1,81 @@
+# The world around the robot, in the world frame (= iiwa_link_0, REP-103: x forward,
+# y left, z up; metres, radians). Read by the MuJoCo scene builder (vpp_sim) and by the
+# motion planner's collision model: no obstacle is typed anywhere else.
+#
+# Obstacle types: box (size = full extents x y z), cylinder (radius, length along its z),
+# bowl (radius = inner radius, height, wall = wall thickness, segments = wall pieces;
+# expanded into a cylinder bottom and a ring of boxes).
+obstacles:
+  - name: table
+    type: box
+    pos: [0.60, 0.0, 0.075]
+    rpy: [0, 0, 0]
+    size: [0.50, 0.70, 0.15]
+    rgba: [0.62, 0.50, 0.36, 1]
+  - name: shelf_board_low
+    type: box
+    pos: [0.30, 0.62, 0.15]
+    rpy: [0, 0, 0]
+    size: [0.30, 0.40, 0.02]
+    rgba: [0.85, 0.85, 0.80, 1]
+  - name: shelf_board_top
+    type: box
+    pos: [0.30, 0.62, 0.33]
+    rpy: [0, 0, 0]
+    size: [0.30, 0.40, 0.02]
+    rgba: [0.85, 0.85, 0.80, 1]
+  - name: shelf_side_left
+    type: box
+    pos: [0.30, 0.83, 0.17]
+    rpy: [0, 0, 0]
+    size: [0.30, 0.02, 0.34]
+    rgba: [0.70, 0.70, 0.66, 1]
+  - name: shelf_side_right
+    type: box
+    pos: [0.30, 0.41, 0.17]
+    rpy: [0, 0, 0]
+    size: [0.30, 0.02, 0.34]
+    rgba: [0.70, 0.70, 0.66, 1]
+  - name: bowl
+    type: bowl
+    pos: [0.42, -0.52, 0.0]
+    rpy: [0, 0, 0]
+    radius: 0.09
+    height: 0.06
+    wall: 0.008
+    segments: 16
+    rgba: [0.20, 0.60, 0.30, 1]
+
+# Where cubes are put down: the pose of the cube's centre when placed (yaw is chosen by
+# the goal). z is the height of the cube's centre resting on that surface.
+places:
+  table_spot: {pos: [0.50, 0.18, 0.175]}
+  shelf: {pos: [0.30, 0.62, 0.365]}
+  bowl: {pos: [0.42, -0.52, 0.033]}
+
+# Named regions cubes are spawned in, uniform over x, y and yaw; z is the resting height
+# of the cube's centre.
+spawn_regions:
+  table: {x: [0.40, 0.70], y: [-0.17, 0.17], z: 0.175}
+
+# The cube pool: MuJoCo cannot add bodies at run time, so the scene holds `pool` cubes;
+# those not in use are parked in a row behind the robot, out of every camera's view.
+cubes:
+  pool: 6
+  parking_origin: [-0.8, -0.5, 0.025]
+  parking_step: [0.0, 0.2, 0.0]
+  # The default scene: cube centres and yaw (rad) on the table.
+  initial:
+    - {pos: [0.55, 0.05, 0.175], yaw: 0.4}
+    - {pos: [0.48, -0.10, 0.175], yaw: -0.9}
+    - {pos: [0.64, -0.02, 0.175], yaw: 1.7}
+
+# A fixed camera for pictures of the whole cell (not used by the robot).
+overview_camera:
+  pos: [1.65, -1.35, 1.25]
+  lookat: [0.35, 0.0, 0.25]
+  fovy_deg: 45.0
+  width: 1280
+  height: 960
+
+floor_rgba: [0.45, 0.47, 0.50, 1]

@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>vision_pick_place</name>
+  <version>0.1.0</version>
+  <description>The vision pick-and-place system: the robot description (urdf/), the cell's
+    configuration (config/), system launch files (launch/) and system-level tests (test/).</description>
+  <maintainer email="vpp@example.invalid">vision_pick_place developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>vpp_world</depend>
+  <depend>vpp_sim</depend>
+  <test_depend>kdl_parser</test_depend>
+  <test_depend>rosunit</test_depend>
+</package>

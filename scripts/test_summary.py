@@ -1,0 +1,46 @@
+#!/usr/bin/python3
+"""Sums catkin's test result XML (gtest and rostest) into one closing line.
+
+Usage: test_summary.py RESULTS_DIR
+Prints every failing test case, then exactly one line 'N passed, N failed' and exits
+non-zero on any failure or error, or when no test ran at all.
+"""
+import glob
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+
+def main():
+    root = sys.argv[1] if len(sys.argv) > 1 else "catkin_ws/build/test_results"
+    passed = failed = skipped = 0
+    files = sorted(glob.glob(os.path.join(root, "**", "*.xml"), recursive=True))
+    for path in files:
+        try:
+            tree = ET.parse(path)
+        except ET.ParseError as e:
+            print("unreadable result file %s: %s" % (path, e))
+            failed += 1
+            continue
+        for case in tree.iter("testcase"):
+            name = "%s.%s" % (case.get("classname", "?"), case.get("name", "?"))
+            if case.find("failure") is not None or case.find("error") is not None:
+                failed += 1
+                print("FAILED %s (%s)" % (name, os.path.relpath(path, root)))
+            elif case.find("skipped") is not None or case.get("status") == "notrun":
+                skipped += 1
+                print("SKIPPED %s" % name)
+            else:
+                passed += 1
+    line = "%d passed, %d failed" % (passed, failed)
+    if skipped:
+        line += ", %d skipped" % skipped
+    print(line)
+    if passed + failed == 0:
+        print("no test ran (no results under %s)" % root, file=sys.stderr)
+        return 1
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.10)
+project(vpp_sim)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS vpp_world)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED urdfdom)
+pkg_check_modules(OSMESA REQUIRED osmesa)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES vpp_sim_core
+  CATKIN_DEPENDS vpp_world
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR}
+  ${URDFDOM_INCLUDE_DIRS})
+
+# ROS-free core: scene building, model loading, offscreen rendering.
+add_library(vpp_sim_core
+  src/sim_options.cpp
+  src/mjcf_builder.cpp
+  src/mujoco_model.cpp
+  src/offscreen_renderer.cpp)
+target_link_libraries(vpp_sim_core ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} ${OSMESA_LIBRARIES}
+  ${MUJOCO_LIBRARY})
+
+add_executable(render_scene src/render_scene_main.cpp)
+target_link_libraries(render_scene vpp_sim_core ${OpenCV_LIBS})
+
+if(CATKIN_ENABLE_TESTING)
+  # The repository's own config/, two levels up from this package (through the workspace link).
+  get_filename_component(VPP_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." REALPATH)
+  catkin_add_gtest(test_sim_options test/test_sim_options.cpp)
+  target_link_libraries(test_sim_options vpp_sim_core)
+  target_compile_definitions(test_sim_options PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
+endif()

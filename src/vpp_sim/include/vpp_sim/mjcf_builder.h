@@ -1,0 +1,46 @@
+// Builds the MuJoCo 2.2 scene (MJCF text) from the URDF and the project's configs, so
+// the robot is described once (the URDF) and the world once (config/*.yaml).
+//
+// Naming in the built model: every URDF link is a body and every URDF joint a joint of
+// the same name; the wrist camera is "wrist_camera" (on body camera_optical), the
+// overview camera "overview"; pool cube i is body "cube_<i>" with free joint
+// "cube_<i>_joint" and collision geom "cube_<i>_box"; obstacle primitives keep their
+// scene names. Visual geoms are in group 1 and never collide; URDF collision geoms are in
+// group 3 (hidden in pictures); obstacles and cubes are in group 0.
+#pragma once
+
+#include <string>
+
+#include "vpp_sim/sim_options.h"
+#include "vpp_world/camera_model.h"
+#include "vpp_world/cube_model.h"
+#include "vpp_world/scene_spec.h"
+
+namespace vpp_sim {
+
+struct SceneInputs {
+  std::string urdf_path;
+  vpp_world::CubeSpec cube;
+  vpp_world::SceneSpec scene;
+  vpp_world::CameraSpec camera;
+  SimOptions sim;
+};
+
+// Reads the URDF and {cube,scene,camera,sim}.yaml from `config_dir`; throws
+// vpp_world::ConfigError naming the file and key at fault.
+SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& config_dir);
+
+// The MJCF text of the whole scene; throws std::runtime_error if the URDF cannot be
+// parsed or lacks what the scene needs (the 7 arm joints, the fingers, camera_optical).
+std::string buildSceneMjcf(const SceneInputs& in);
+
+// Names shared by the builder and the code that drives the model.
+constexpr const char* kWristCamera = "wrist_camera";
+constexpr const char* kOverviewCamera = "overview";
+constexpr const char* kFingerJoint = "gripper_finger_left_joint";
+constexpr const char* kFingerMimicJoint = "gripper_finger_right_joint";
+std::string cubeBodyName(int i);
+std::string cubeJointName(int i);
+std::string armJointName(int i);  // i = 0..6 -> "iiwa_joint_1".."iiwa_joint_7"
+
+}  // namespace vpp_sim

@@ -1,0 +1,43 @@
+// Offscreen rendering of a MuJoCo model's cameras without a display: an OSMesa context
+// (CPU, llvmpipe) owned by the renderer, MuJoCo's offscreen framebuffer inside it.
+// One renderer per thread; it makes its context current before each frame.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vpp_sim {
+
+// An 8-bit RGB image, rows from the top, 3 bytes per pixel.
+struct RgbImage {
+  int width = 0;
+  int height = 0;
+  std::vector<uint8_t> data;
+  const uint8_t* pixel(int u, int v) const { return &data[3 * (static_cast<size_t>(v) * width + u)]; }
+};
+
+class OffscreenRenderer {
+ public:
+  // The model's <visual><global offwidth/offheight> bound the largest frame. Throws
+  // std::runtime_error if no OSMesa context can be made.
+  explicit OffscreenRenderer(const mjModel* model);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // Renders MuJoCo camera `camera_id` at width x height (at most offwidth x offheight)
+  // from the state in `data` (positions must be current: mj_kinematics or mj_forward).
+  void render(const mjModel* model, mjData* data, int camera_id, int width, int height, RgbImage* out);
+
+  const char* backend() const { return "osmesa"; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vpp_sim

@@ -1,0 +1,23 @@
+// MuJoCo-specific options of the simulated robot (config/sim.yaml). Joint limits,
+// efforts and geometry are not here: they come from the URDF.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace vpp_sim {
+
+struct SimOptions {
+  double timestep = 0.001;           // s
+  std::string integrator = "implicit";
+  std::array<double, 7> arm_kp{};    // N m / rad
+  std::array<double, 7> arm_kv{};    // N m s / rad
+  std::array<double, 7> arm_armature{};  // kg m^2
+  double gripper_kp = 2000;          // N / m
+  double gripper_force = 100;        // N, grip force limit
+};
+
+// Reads and validates config/sim.yaml; throws vpp_world::ConfigError.
+SimOptions loadSimOptions(const std::string& yaml_path);
+
+}  // namespace vpp_sim

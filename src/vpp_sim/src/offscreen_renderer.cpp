@@ -1,0 +1,90 @@
+#include "vpp_sim/offscreen_renderer.h"
+
+#include <GL/osmesa.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace vpp_sim {
+
+struct OffscreenRenderer::Impl {
+  OSMesaContext gl = nullptr;
+  std::vector<uint8_t> gl_buffer;  // OSMesa's default framebuffer (unused: MuJoCo draws to its FBO)
+  int buffer_w = 0, buffer_h = 0;
+  mjvScene scene;
+  mjrContext context;
+  mjvOption option;
+  mjvPerturb perturb;
+  std::vector<uint8_t> flipped;
+
+  void makeCurrent() {
+    if (!OSMesaMakeCurrent(gl, gl_buffer.data(), GL_UNSIGNED_BYTE, buffer_w, buffer_h)) {
+      throw std::runtime_error("OSMesaMakeCurrent failed");
+    }
+  }
+};
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(new Impl) {
+  Impl& s = *impl_;
+  s.gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (!s.gl) throw std::runtime_error("OSMesa could not create a GL context (is libosmesa6 installed?)");
+  s.buffer_w = model->vis.global.offwidth;
+  s.buffer_h = model->vis.global.offheight;
+  s.gl_buffer.resize(static_cast<size_t>(4) * s.buffer_w * s.buffer_h);
+  s.makeCurrent();
+  mjv_defaultScene(&s.scene);
+  mjv_makeScene(model, &s.scene, 4000);
+  mjr_defaultContext(&s.context);
+  mjr_makeContext(model, &s.context, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &s.context);
+  if (s.context.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&s.context);
+    mjv_freeScene(&s.scene);
+    OSMesaDestroyContext(s.gl);
+    throw std::runtime_error("MuJoCo's offscreen framebuffer is not available in the OSMesa context");
+  }
+  mjv_defaultOption(&s.option);
+  mjv_defaultPerturb(&s.perturb);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  Impl& s = *impl_;
+  OSMesaMakeCurrent(s.gl, s.gl_buffer.data(), GL_UNSIGNED_BYTE, s.buffer_w, s.buffer_h);
+  mjr_freeContext(&s.context);
+  mjv_freeScene(&s.scene);
+  OSMesaDestroyContext(s.gl);
+}
+
+void OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id, int width, int height,
+                               RgbImage* out) {
+  Impl& s = *impl_;
+  if (camera_id < 0 || camera_id >= model->ncam) {
+    throw std::invalid_argument("render: camera id " + std::to_string(camera_id) + " is not in the model");
+  }
+  if (width <= 0 || height <= 0 || width > s.context.offWidth || height > s.context.offHeight) {
+    throw std::invalid_argument("render: " + std::to_string(width) + "x" + std::to_string(height) +
+                                " exceeds the offscreen buffer " + std::to_string(s.context.offWidth) + "x" +
+                                std::to_string(s.context.offHeight));
+  }
+  s.makeCurrent();
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  cam.type = mjCAMERA_FIXED;
+  cam.fixedcamid = camera_id;
+  mjv_updateScene(model, data, &s.option, &s.perturb, &cam, mjCAT_ALL, &s.scene);
+  const mjrRect viewport = {0, 0, width, height};
+  mjr_render(viewport, &s.scene, &s.context);
+  s.flipped.resize(static_cast<size_t>(3) * width * height);
+  mjr_readPixels(s.flipped.data(), nullptr, viewport, &s.context);
+  // OpenGL rows run bottom-up; images run top-down.
+  out->width = width;
+  out->height = height;
+  out->data.resize(s.flipped.size());
+  const size_t row = static_cast<size_t>(3) * width;
+  for (int v = 0; v < height; ++v) {
+    std::memcpy(&out->data[v * row], &s.flipped[(height - 1 - v) * row], row);
+  }
+}
+
+}  // namespace vpp_sim

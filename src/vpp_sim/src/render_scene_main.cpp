@@ -1,0 +1,66 @@
+// render_scene: builds the scene from the URDF and config/, puts the arm at the observe
+// configuration and writes what the wrist camera and the overview camera see.
+//   render_scene --urdf URDF --config DIR --out DIR
+// Writes <out>/wrist_observe.png, <out>/overview.png and <out>/scene.xml.
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/mujoco_model.h"
+#include "vpp_sim/offscreen_renderer.h"
+#include "vpp_world/yaml_reader.h"
+
+namespace {
+
+void writePng(const std::string& path, const vpp_sim::RgbImage& img) {
+  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.data.data()));
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  if (!cv::imwrite(path, bgr)) throw std::runtime_error("cannot write " + path);
+  std::printf("wrote %s (%dx%d)\n", path.c_str(), img.width, img.height);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> args;
+  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
+  if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
+    std::fprintf(stderr, "usage: render_scene --urdf URDF --config CONFIG_DIR --out OUT_DIR\n");
+    return 2;
+  }
+  try {
+    const std::string config = args["--config"], out = args["--out"];
+    const vpp_sim::SceneInputs in = vpp_sim::loadSceneInputs(args["--urdf"], config);
+    const std::string xml = vpp_sim::buildSceneMjcf(in);
+    std::ofstream(out + "/scene.xml") << xml;
+    vpp_sim::ModelPtr model = vpp_sim::loadModelFromXml(xml);
+    vpp_sim::DataPtr data = vpp_sim::makeData(model.get());
+
+    const vpp_world::YamlReader task(config + "/task.yaml");
+    vpp_sim::setArmPositions(model.get(), data.get(), task.numbers("q_observe", 7));
+    mj_forward(model.get(), data.get());
+
+    vpp_sim::OffscreenRenderer renderer(model.get());
+    vpp_sim::RgbImage img;
+    const auto t0 = std::chrono::steady_clock::now();
+    renderer.render(model.get(), data.get(), vpp_sim::cameraId(model.get(), vpp_sim::kWristCamera),
+                    in.camera.width, in.camera.height, &img);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    writePng(out + "/wrist_observe.png", img);
+    renderer.render(model.get(), data.get(), vpp_sim::cameraId(model.get(), vpp_sim::kOverviewCamera),
+                    in.scene.overview.width, in.scene.overview.height, &img);
+    writePng(out + "/overview.png", img);
+    std::printf("renderer %s, first wrist frame %.1f ms\n", renderer.backend(), ms);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "render_scene: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,32 @@
+#include "vpp_sim/sim_options.h"
+
+#include "vpp_world/yaml_reader.h"
+
+namespace vpp_sim {
+
+SimOptions loadSimOptions(const std::string& yaml_path) {
+  const vpp_world::YamlReader y(yaml_path);
+  SimOptions o;
+  o.timestep = y.positive("timestep");
+  if (o.timestep > 0.01) y.fail("timestep", "must be at most 0.01 s for stable contacts");
+  o.integrator = y.text("integrator");
+  if (o.integrator != "euler" && o.integrator != "rk4" && o.integrator != "implicit") {
+    y.fail("integrator", "must be euler, rk4 or implicit (got '" + o.integrator + "')");
+  }
+  o.arm_kp = y.fixed<7>("arm_kp");
+  o.arm_kv = y.fixed<7>("arm_kv");
+  o.arm_armature = y.fixed<7>("arm_armature");
+  for (int i = 0; i < 7; ++i) {
+    if (o.arm_kp[i] <= 0) y.fail("arm_kp", "must be positive");
+    if (o.arm_kv[i] < 0) y.fail("arm_kv", "must not be negative");
+    if (o.arm_armature[i] < 0) y.fail("arm_armature", "must not be negative");
+  }
+  o.gripper_kp = y.positive("gripper_kp");
+  o.gripper_force = y.positive("gripper_force");
+  if (o.gripper_force < 20 || o.gripper_force > 235) {
+    y.fail("gripper_force", "must be within the 2F-85's 20 to 235 N");
+  }
+  return o;
+}
+
+}  // namespace vpp_sim

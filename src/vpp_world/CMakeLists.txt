@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.10)
+project(vpp_world)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
+  LIBRARIES vpp_world
+)
+
+include_directories(include ${EIGEN3_INCLUDE_DIR} ${YAML_CPP_INCLUDE_DIR})
+
+add_library(vpp_world src/yaml_reader.cpp src/cube_model.cpp src/scene_spec.cpp src/camera_model.cpp)
+target_link_libraries(vpp_world ${YAML_CPP_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  # The repository's own config/, two levels up from this package (through the workspace link).
+  get_filename_component(VPP_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." REALPATH)
+  catkin_add_gtest(test_vpp_world test/test_cube_model.cpp test/test_scene_spec.cpp test/test_camera_model.cpp)
+  target_link_libraries(test_vpp_world vpp_world)
+  target_compile_definitions(test_vpp_world PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
+endif()

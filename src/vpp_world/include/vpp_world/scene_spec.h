@@ -1,0 +1,63 @@
+// The world around the robot (config/scene.yaml): obstacles, place targets, spawn
+// regions, the cube pool and the overview camera. Read by the MuJoCo scene builder and
+// by the planner's collision model, so no obstacle is typed twice.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace vpp_world {
+
+// A solid primitive in the world frame. Composite obstacles (a bowl) are expanded into
+// primitives named "<obstacle>/<part>" when the scene is loaded.
+struct Primitive {
+  enum class Type { kBox, kCylinder };
+  std::string name;
+  Type type = Type::kBox;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  // full extents, box only
+  double radius = 0.0;                                 // cylinder only
+  double length = 0.0;                                 // cylinder only, along its z
+  std::array<double, 4> rgba{{0.5, 0.5, 0.5, 1.0}};
+};
+
+struct SpawnRegion {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;
+  double z = 0;  // resting height of a cube's centre
+};
+
+struct CubePlacement {
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+  double yaw = 0.0;
+};
+
+struct OverviewCamera {
+  Eigen::Vector3d pos = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lookat = Eigen::Vector3d::Zero();
+  double fovy_deg = 45.0;
+  int width = 1280;
+  int height = 960;
+};
+
+struct SceneSpec {
+  std::vector<Primitive> obstacles;
+  std::map<std::string, Eigen::Vector3d> places;
+  std::map<std::string, SpawnRegion> spawn_regions;
+  int cube_pool = 0;
+  Eigen::Vector3d parking_origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d parking_step = Eigen::Vector3d::Zero();
+  std::vector<CubePlacement> initial_cubes;
+  OverviewCamera overview;
+  std::array<double, 4> floor_rgba{{0.5, 0.5, 0.5, 1.0}};
+
+  // Where pool cube i waits while unused.
+  Eigen::Vector3d parkingPosition(int i) const { return parking_origin + i * parking_step; }
+};
+
+// Reads and validates config/scene.yaml; throws ConfigError naming the key at fault.
+SceneSpec loadSceneSpec(const std::string& yaml_path);
+
+}  // namespace vpp_world

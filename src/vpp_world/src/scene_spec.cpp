@@ -1,0 +1,128 @@
+#include "vpp_world/scene_spec.h"
+
+#include <cmath>
+
+#include "vpp_world/yaml_reader.h"
+
+namespace vpp_world {
+namespace {
+
+Eigen::Vector3d vec3(const YamlReader& y, const std::string& key) {
+  const std::vector<double> v = y.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+Eigen::Isometry3d poseOf(const YamlReader& y) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = vec3(y, "pos");
+  if (y.has("rpy")) {
+    const Eigen::Vector3d rpy = vec3(y, "rpy");
+    t.linear() = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                  Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                  Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                     .toRotationMatrix();
+  }
+  return t;
+}
+
+// A bowl: a cylinder bottom `wall` thick and a ring of `segments` boxes, all resting on
+// the bowl's pose (its bottom centre). The boxes overlap a little so the ring is closed.
+void expandBowl(const YamlReader& y, const std::string& name, const Eigen::Isometry3d& base,
+                const std::array<double, 4>& rgba, std::vector<Primitive>* out) {
+  const double r = y.positive("radius");
+  const double h = y.positive("height");
+  const double wall = y.positive("wall");
+  const int n = y.integer("segments", 6, 64);
+  if (wall >= h) y.fail("wall", "must be thinner than the bowl is high");
+  Primitive bottom;
+  bottom.name = name + "/bottom";
+  bottom.type = Primitive::Type::kCylinder;
+  bottom.radius = r + wall;
+  bottom.length = wall;
+  bottom.pose = base * Eigen::Translation3d(0, 0, wall / 2);
+  bottom.rgba = rgba;
+  out->push_back(bottom);
+  const double mid = r + wall / 2;
+  const double chord = 2 * (r + wall) * std::tan(M_PI / n);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    Primitive seg;
+    seg.name = name + "/wall_" + std::to_string(i);
+    seg.type = Primitive::Type::kBox;
+    seg.box_size = Eigen::Vector3d(wall, chord, h - wall);
+    seg.pose = base * Eigen::Translation3d(mid * std::cos(a), mid * std::sin(a), wall + (h - wall) / 2) *
+               Eigen::AngleAxisd(a, Eigen::Vector3d::UnitZ());
+    seg.rgba = rgba;
+    out->push_back(seg);
+  }
+}
+
+}  // namespace
+
+SceneSpec loadSceneSpec(const std::string& yaml_path) {
+  const YamlReader y(yaml_path);
+  SceneSpec s;
+  for (const YamlReader& o : y.sequence("obstacles")) {
+    const std::string name = o.text("name");
+    const std::string type = o.text("type");
+    const Eigen::Isometry3d pose = poseOf(o);
+    const std::array<double, 4> rgba = o.rgba("rgba");
+    if (type == "bowl") {
+      expandBowl(o, name, pose, rgba, &s.obstacles);
+      continue;
+    }
+    Primitive p;
+    p.name = name;
+    p.pose = pose;
+    p.rgba = rgba;
+    if (type == "box") {
+      p.type = Primitive::Type::kBox;
+      p.box_size = vec3(o, "size");
+      if ((p.box_size.array() <= 0).any()) o.fail("size", "must be positive in x, y and z");
+    } else if (type == "cylinder") {
+      p.type = Primitive::Type::kCylinder;
+      p.radius = o.positive("radius");
+      p.length = o.positive("length");
+    } else {
+      o.fail("type", "must be box, cylinder or bowl (got '" + type + "')");
+    }
+    s.obstacles.push_back(p);
+  }
+
+  const YamlReader places = y.child("places");
+  for (const std::string& name : places.keys()) s.places[name] = vec3(places.child(name), "pos");
+
+  const YamlReader regions = y.child("spawn_regions");
+  for (const std::string& name : regions.keys()) {
+    const YamlReader r = regions.child(name);
+    const std::vector<double> x = r.numbers("x", 2);
+    const std::vector<double> yy = r.numbers("y", 2);
+    if (!(x[0] < x[1])) r.fail("x", "must be [min, max] with min < max");
+    if (!(yy[0] < yy[1])) r.fail("y", "must be [min, max] with min < max");
+    s.spawn_regions[name] = SpawnRegion{x[0], x[1], yy[0], yy[1], r.number("z")};
+  }
+
+  const YamlReader cubes = y.child("cubes");
+  s.cube_pool = cubes.integer("pool", 1, 64);
+  s.parking_origin = vec3(cubes, "parking_origin");
+  s.parking_step = vec3(cubes, "parking_step");
+  for (const YamlReader& c : cubes.sequence("initial")) {
+    s.initial_cubes.push_back(CubePlacement{vec3(c, "pos"), c.number("yaw")});
+  }
+  if (static_cast<int>(s.initial_cubes.size()) > s.cube_pool) {
+    cubes.fail("initial", "holds more cubes than the pool");
+  }
+
+  const YamlReader cam = y.child("overview_camera");
+  s.overview.pos = vec3(cam, "pos");
+  s.overview.lookat = vec3(cam, "lookat");
+  s.overview.fovy_deg = cam.positive("fovy_deg");
+  s.overview.width = cam.integer("width", 16, 4096);
+  s.overview.height = cam.integer("height", 16, 4096);
+  if ((s.overview.pos - s.overview.lookat).norm() < 1e-6) cam.fail("lookat", "must differ from pos");
+
+  s.floor_rgba = y.rgba("floor_rgba");
+  return s;
+}
+
+}  // namespace vpp_world

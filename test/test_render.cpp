@@ -1,0 +1,77 @@
+// The offscreen renderer against the camera model: a cube's blue face appears where the
+// pinhole model of the compiled camera projects it.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/mujoco_model.h"
+#include "vpp_sim/offscreen_renderer.h"
+#include "vpp_world/camera_model.h"
+#include "vpp_world/yaml_reader.h"
+
+namespace {
+
+// Centroid of the largest blue region with its holes (the dot) filled, as seed 2.2 does.
+bool blueFaceCentroid(const vpp_sim::RgbImage& img, Eigen::Vector2d* centroid) {
+  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.data.data()));
+  std::vector<cv::Mat> ch;
+  cv::split(rgb, ch);
+  cv::Mat red_or_green;
+  cv::max(ch[0], ch[1], red_or_green);
+  cv::Mat diff;
+  cv::subtract(ch[2], red_or_green, diff, cv::noArray(), CV_16S);
+  const cv::Mat mask = (ch[2] > 100) & (diff > 60);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  if (contours.empty()) return false;
+  size_t best = 0;
+  for (size_t i = 1; i < contours.size(); ++i) {
+    if (cv::contourArea(contours[i]) > cv::contourArea(contours[best])) best = i;
+  }
+  cv::Mat filled = cv::Mat::zeros(mask.size(), CV_8U);
+  cv::drawContours(filled, contours, static_cast<int>(best), 255, cv::FILLED);
+  const cv::Moments mo = cv::moments(filled, true);
+  if (mo.m00 < 100) return false;
+  *centroid = Eigen::Vector2d(mo.m10 / mo.m00, mo.m01 / mo.m00);
+  return true;
+}
+
+}  // namespace
+
+TEST(Render, BlueFaceAppearsWhereTheCameraModelProjectsTheCube) {
+  const auto in = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR);
+  vpp_sim::ModelPtr model = vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(in));
+  const mjModel* m = model.get();
+  vpp_sim::DataPtr data = vpp_sim::makeData(m);
+  const vpp_world::YamlReader task(VPP_CONFIG_DIR "/task.yaml");
+  vpp_sim::setArmPositions(m, data.get(), task.numbers("q_observe", 7));
+  for (int i = 0; i < in.scene.cube_pool; ++i) {
+    vpp_sim::setCubePose(m, data.get(), i, in.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
+  }
+  const int cam = vpp_sim::cameraId(m, vpp_sim::kWristCamera);
+  const vpp_world::PinholeIntrinsics k =
+      vpp_world::intrinsicsFromFovy(m->cam_fovy[cam], in.camera.width, in.camera.height);
+  vpp_sim::OffscreenRenderer renderer(m);
+
+  const double top_z = in.scene.spawn_regions.at("table").z + in.cube.edge / 2;
+  const struct {
+    double x, y, yaw;
+  } spots[] = {{0.545, 0.0, 0.0}, {0.47, 0.09, 0.5}, {0.62, -0.11, -1.2}, {0.60, 0.12, 2.6}};
+  for (const auto& s : spots) {
+    vpp_sim::setCubePose(m, data.get(), 0, {s.x, s.y, top_z - in.cube.edge / 2},
+                         Eigen::Quaterniond(Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ())));
+    mj_forward(m, data.get());
+    vpp_sim::RgbImage img;
+    renderer.render(m, data.get(), cam, in.camera.width, in.camera.height, &img);
+    ASSERT_EQ(img.width, 1024);
+    ASSERT_EQ(img.height, 1024);
+    const Eigen::Isometry3d world_to_optical =
+        vpp_sim::cameraOpticalPose(m, data.get(), cam).inverse();
+    const Eigen::Vector2d expected = vpp_world::project(k, world_to_optical * Eigen::Vector3d(s.x, s.y, top_z));
+    Eigen::Vector2d seen;
+    ASSERT_TRUE(blueFaceCentroid(img, &seen)) << "no blue face at " << s.x << ", " << s.y;
+    EXPECT_LT((seen - expected).norm(), 2.0)
+        << "seen " << seen.transpose() << " expected " << expected.transpose();
+  }
+}

@@ -1,0 +1,117 @@
+// The compiled MuJoCo 2.2 scene against the URDF and config/: cube size, mass and
+// colours, the pool, actuator limits, and where the wrist camera looks at q_ob.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/mujoco_model.h"
+#include "vpp_world/yaml_reader.h"
+
+namespace {
+
+class Scene : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    in_ = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR);
+    model_ = vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(in_));
+    data_ = vpp_sim::makeData(model_.get());
+  }
+  const mjModel* m() const { return model_.get(); }
+  vpp_sim::SceneInputs in_;
+  vpp_sim::ModelPtr model_;
+  vpp_sim::DataPtr data_;
+};
+
+}  // namespace
+
+TEST_F(Scene, CompilesWithMujoco222) {
+  EXPECT_EQ(mj_version(), 222);
+  EXPECT_DOUBLE_EQ(m()->opt.timestep, in_.sim.timestep);
+  EXPECT_EQ(m()->opt.integrator, mjINT_IMPLICIT);
+  // 7 arm joints + 2 fingers + one free joint per pool cube.
+  EXPECT_EQ(m()->njnt, 9 + in_.scene.cube_pool);
+}
+
+TEST_F(Scene, CubesMatchTheCubeConfig) {
+  for (int i = 0; i < in_.scene.cube_pool; ++i) {
+    const int body = vpp_sim::bodyId(m(), vpp_sim::cubeBodyName(i));
+    EXPECT_NEAR(m()->body_mass[body], in_.cube.mass, 1e-12);
+    const int geom = mj_name2id(m(), mjOBJ_GEOM, (vpp_sim::cubeBodyName(i) + "_box").c_str());
+    ASSERT_GE(geom, 0);
+    EXPECT_EQ(m()->geom_type[geom], mjGEOM_BOX);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m()->geom_size[3 * geom + k], in_.cube.edge / 2, 1e-12);
+    const int mat = m()->geom_matid[geom];
+    ASSERT_GE(mat, 0);
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * mat + k], in_.cube.face_rgba[k], 1e-6);
+    // Marks: 4 border strips and one dot per face, red, visual only, within the border.
+    int marks = 0;
+    for (int g = 0; g < m()->ngeom; ++g) {
+      if (m()->geom_bodyid[g] != body || g == geom) continue;
+      ++marks;
+      EXPECT_EQ(m()->geom_contype[g], 0);
+      EXPECT_EQ(m()->geom_conaffinity[g], 0);
+      const int gm = m()->geom_matid[g];
+      ASSERT_GE(gm, 0);
+      for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * gm + k], in_.cube.mark_rgba[k], 1e-6);
+    }
+    EXPECT_EQ(marks, 6 * 5);
+  }
+}
+
+TEST_F(Scene, CubesStartWhereTheSceneConfigPutsThem) {
+  mj_forward(m(), data_.get());
+  for (size_t i = 0; i < in_.scene.initial_cubes.size(); ++i) {
+    const int body = vpp_sim::bodyId(m(), vpp_sim::cubeBodyName(static_cast<int>(i)));
+    const Eigen::Vector3d p = vpp_sim::bodyPose(m(), data_.get(), body).translation();
+    EXPECT_NEAR((p - in_.scene.initial_cubes[i].pos).norm(), 0, 1e-12);
+  }
+}
+
+TEST_F(Scene, ActuatorsStayWithinTheRobotsLimits) {
+  for (int i = 0; i < 7; ++i) {
+    const int a = mj_name2id(m(), mjOBJ_ACTUATOR, (vpp_sim::armJointName(i) + "_servo").c_str());
+    ASSERT_GE(a, 0);
+    const int j = vpp_sim::jointId(m(), vpp_sim::armJointName(i));
+    EXPECT_EQ(m()->actuator_trnid[2 * a], j);
+    EXPECT_DOUBLE_EQ(m()->actuator_ctrlrange[2 * a], m()->jnt_range[2 * j]);
+    EXPECT_DOUBLE_EQ(m()->actuator_ctrlrange[2 * a + 1], m()->jnt_range[2 * j + 1]);
+    const double effort[7] = {320, 320, 176, 176, 110, 40, 40};
+    EXPECT_DOUBLE_EQ(m()->actuator_forcerange[2 * a + 1], effort[i]);
+    EXPECT_TRUE(m()->actuator_forcelimited[a]);
+  }
+  const int g = mj_name2id(m(), mjOBJ_ACTUATOR, "gripper_servo");
+  ASSERT_GE(g, 0);
+  EXPECT_GE(m()->actuator_forcerange[2 * g + 1], 20.0);
+  EXPECT_LE(m()->actuator_forcerange[2 * g + 1], 235.0);
+}
+
+TEST_F(Scene, ObstaclesOfTheSceneConfigAreInTheModel) {
+  for (const auto& p : in_.scene.obstacles) {
+    const int g = mj_name2id(m(), mjOBJ_GEOM, p.name.c_str());
+    ASSERT_GE(g, 0) << p.name;
+    EXPECT_EQ(m()->geom_contype[g], 1) << p.name << " must collide";
+  }
+}
+
+TEST_F(Scene, AtTheObservePoseTheWristCameraLooksStraightDownAtTheTable) {
+  const vpp_world::YamlReader task(VPP_CONFIG_DIR "/task.yaml");
+  vpp_sim::setArmPositions(m(), data_.get(), task.numbers("q_observe", 7));
+  mj_kinematics(m(), data_.get());
+  const Eigen::Isometry3d cam =
+      vpp_sim::cameraOpticalPose(m(), data_.get(), vpp_sim::cameraId(m(), vpp_sim::kWristCamera));
+  // The README's statement: optical axis straight down (world -z) from (0.545, 0, 0.523),
+  // image right = world -y, image down = world -x (toward the robot).
+  EXPECT_NEAR((cam.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 0, 1e-9);
+  EXPECT_NEAR((cam.linear().col(0) - Eigen::Vector3d(0, -1, 0)).norm(), 0, 1e-9);
+  EXPECT_NEAR((cam.linear().col(1) - Eigen::Vector3d(-1, 0, 0)).norm(), 0, 1e-9);
+  EXPECT_NEAR(cam.translation().x(), 0.545, 1e-3);
+  EXPECT_NEAR(cam.translation().y(), 0.0, 1e-9);
+  EXPECT_NEAR(cam.translation().z(), 0.523, 1e-3);
+  // The axis meets the table inside its top.
+  const vpp_world::Primitive& table = in_.scene.obstacles.at(0);
+  const Eigen::Vector3d half = table.box_size / 2;
+  const Eigen::Vector3d hit(cam.translation().x(), cam.translation().y(), table.pose.translation().z() + half.z());
+  EXPECT_LT(std::abs(hit.x() - table.pose.translation().x()), half.x());
+  EXPECT_LT(std::abs(hit.y() - table.pose.translation().y()), half.y());
+}
