@@ -24,11 +24,11 @@ if(CATKIN_ENABLE_TESTING)
   # The robot description and the scene: URDF facts, FK agreement (KDL, MuJoCo, the
   # seed's DH table), the compiled scene, the camera at q_ob, the renderer.
   catkin_add_gtest(test_robot_model test/test_urdf.cpp test/test_fk_agreement.cpp test/seed_dh.cpp)
-  target_link_libraries(test_robot_model ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES})
+  target_link_libraries(test_robot_model ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} gtest_main)
   target_compile_definitions(test_robot_model PRIVATE ${VPP_DEFS})
 
   catkin_add_gtest(test_scene test/test_scene.cpp test/test_render.cpp)
   find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-  target_link_libraries(test_scene ${catkin_LIBRARIES} ${OpenCV_LIBS})
+  target_link_libraries(test_scene ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
   target_compile_definitions(test_scene PRIVATE ${VPP_DEFS})
 endif()

@@ -20,10 +20,15 @@ deps:
 build: deps
 	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
 
-# Every gtest and rostest through catkin's run_tests, then one closing line.
+# Every gtest and rostest through catkin's run_tests, then one closing line. Test
+# binaries are built first so a compile error fails loudly; run_tests' own output goes to
+# catkin_ws/run_tests.log and the summary reads the result XML.
 test: build
 	@rm -rf $(WS)/build/test_results
-	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) run_tests 2>&1 | tee $(WS)/run_tests.log | grep -E '^\[ *(RUN|  *OK|  FAILED) |^\[==|tests? (passed|failed)|Error|error:' || true
+	@set -o pipefail; cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) tests 2>&1 | tail -n 40 > $(WS)/build_tests.log \
+	  || { cat $(WS)/build_tests.log; echo "make test: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
+	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j1 run_tests > $(WS)/run_tests.log 2>&1 \
+	  || echo "make test: run_tests reported failures (details in catkin_ws/run_tests.log)"
 	@scripts/test_summary.py $(WS)/build/test_results
 
 # The main job: the scene rendered offscreen from the observe pose and the overview camera.

@@ -52,6 +52,7 @@ class FkAgreement : public ::testing::Test {
   void mujocoFk(const std::array<double, 7>& q) {
     vpp_sim::setArmPositions(model_.get(), data_.get(), std::vector<double>(q.begin(), q.end()));
     mj_kinematics(model_.get(), data_.get());
+    mj_camlight(model_.get(), data_.get());  // camera poses are not part of mj_kinematics
   }
 
   Eigen::Isometry3d mujocoBody(const char* name) {
@@ -62,6 +63,8 @@ class FkAgreement : public ::testing::Test {
   vpp_sim::ModelPtr model_;
   vpp_sim::DataPtr data_;
 };
+
+}  // namespace
 
 TEST_F(FkAgreement, KdlMujocoAndSeedDhAgreeOn1000RandomConfigurations) {
   const double limit[7] = {2.96706, 2.09440, 2.96706, 2.09440, 2.96706, 2.09440, 3.05433};
@@ -84,10 +87,17 @@ TEST_F(FkAgreement, KdlMujocoAndSeedDhAgreeOn1000RandomConfigurations) {
     const std::pair<Eigen::Isometry3d, Eigen::Isometry3d> pairs[] = {
         {kdl_flange, mj_flange}, {kdl_flange, dh_flange},      {kdl_camera, mj_camera},
         {kdl_camera, dh_camera}, {kdl_camera, mj_render_camera}};
-    for (const auto& p : pairs) {
-      worst_pos = std::max(worst_pos, (p.first.translation() - p.second.translation()).norm());
-      worst_rot = std::max(worst_rot, rotationError(p.first, p.second));
+    const char* kPairNames[] = {"KDL/MuJoCo flange", "KDL/DH flange", "KDL/MuJoCo camera body",
+                                "KDL/DH camera", "KDL/MuJoCo rendering camera"};
+    for (int k = 0; k < 5; ++k) {
+      const auto& p = pairs[k];
+      const double dp = (p.first.translation() - p.second.translation()).norm();
+      const double dr = rotationError(p.first, p.second);
+      worst_pos = std::max(worst_pos, dp);
+      worst_rot = std::max(worst_rot, dr);
+      if (dp > 1e-6 || dr > 1e-6) ADD_FAILURE() << kPairNames[k] << " differ by " << dp << " m, " << dr << " rad";
     }
+    if (HasFailure()) break;
   }
   EXPECT_LT(worst_pos, 1e-6) << "metres";
   EXPECT_LT(worst_rot, 1e-6) << "radians";

@@ -98,6 +98,7 @@ TEST_F(Scene, AtTheObservePoseTheWristCameraLooksStraightDownAtTheTable) {
   const vpp_world::YamlReader task(VPP_CONFIG_DIR "/task.yaml");
   vpp_sim::setArmPositions(m(), data_.get(), task.numbers("q_observe", 7));
   mj_kinematics(m(), data_.get());
+  mj_camlight(m(), data_.get());
   const Eigen::Isometry3d cam =
       vpp_sim::cameraOpticalPose(m(), data_.get(), vpp_sim::cameraId(m(), vpp_sim::kWristCamera));
   // The README's statement: optical axis straight down (world -z) from (0.545, 0, 0.523),

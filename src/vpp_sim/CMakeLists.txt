@@ -40,8 +40,9 @@ target_link_libraries(render_scene vpp_sim_core ${OpenCV_LIBS})
 
 if(CATKIN_ENABLE_TESTING)
   # The repository's own config/, two levels up from this package (through the workspace link).
-  get_filename_component(VPP_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." REALPATH)
+  get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   catkin_add_gtest(test_sim_options test/test_sim_options.cpp)
-  target_link_libraries(test_sim_options vpp_sim_core)
+  target_link_libraries(test_sim_options vpp_sim_core gtest_main)
   target_compile_definitions(test_sim_options PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
 endif()

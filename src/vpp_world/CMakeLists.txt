@@ -24,8 +24,9 @@ target_link_libraries(vpp_world ${YAML_CPP_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   # The repository's own config/, two levels up from this package (through the workspace link).
-  get_filename_component(VPP_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." REALPATH)
+  get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   catkin_add_gtest(test_vpp_world test/test_cube_model.cpp test/test_scene_spec.cpp test/test_camera_model.cpp)
-  target_link_libraries(test_vpp_world vpp_world)
+  target_link_libraries(test_vpp_world vpp_world gtest_main)
   target_compile_definitions(test_vpp_world PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
 endif()
