@@ -27,8 +27,15 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_robot_model ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} gtest_main)
   target_compile_definitions(test_robot_model PRIVATE ${VPP_DEFS})
 
-  catkin_add_gtest(test_scene test/test_scene.cpp test/test_render.cpp)
-  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
-  target_link_libraries(test_scene ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
+  catkin_add_gtest(test_scene test/test_scene.cpp)
+  target_link_libraries(test_scene ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_scene PRIVATE ${VPP_DEFS})
+
+  # The renderer once per GL backend (a process can use only one).
+  find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  foreach(backend egl osmesa)
+    catkin_add_gtest(test_render_${backend} test/test_render.cpp)
+    target_link_libraries(test_render_${backend} ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
+    target_compile_definitions(test_render_${backend} PRIVATE ${VPP_DEFS} VPP_TEST_GL_BACKEND="${backend}")
+  endforeach()
 endif()

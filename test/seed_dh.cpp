@@ -28,15 +28,16 @@ std::array<DhRow, 7> correctedSeedDhTable() {
 
 Eigen::Isometry3d dhFlange(const std::array<DhRow, 7>& table, const std::array<double, 7>& q) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 7; ++i) t = t * dh(table[i].a, table[i].alpha, table[i].d, q[i] + table[i].theta_offset);
+  for (int i = 0; i < 7; ++i)
+    t = t * dh(table[i].a, table[i].alpha, table[i].d, q[i] + table[i].theta_offset);
   return t;
 }
 
 Eigen::Isometry3d seedDhAsPrintedFlange(const std::array<double, 7>& q) {
   const double p = M_PI / 2;
   return dh(0, 0, 0.1575, 0) * dh(0, -p, 0.2025, q[0] + M_PI) * dh(0, -p, 0, q[1] - M_PI) *
-         dh(0, p, 0.42, q[2]) * dh(0, p, 0, q[3] - M_PI) * dh(0, -p, 0.40, q[4]) *
-         dh(0, p, 0, q[5] + M_PI) * dh(0, 0, 0.126, q[6]);
+         dh(0, p, 0.42, q[2]) * dh(0, p, 0, q[3] - M_PI) * dh(0, -p, 0.40, q[4]) * dh(0, p, 0, q[5] + M_PI) *
+         dh(0, 0, 0.126, q[6]);
 }
 
 }  // namespace vpp_test

@@ -1,9 +1,9 @@
 // Forward kinematics from three independent sources agree: KDL on the URDF, MuJoCo on
 // the compiled scene, and the seed's DH table (corrected, see test/README.md).
 #include <gtest/gtest.h>
+
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl_parser/kdl_parser.hpp>
-
 #include <random>
 
 #include "seed_dh.h"
@@ -84,9 +84,11 @@ TEST_F(FkAgreement, KdlMujocoAndSeedDhAgreeOn1000RandomConfigurations) {
     const Eigen::Isometry3d mj_render_camera = vpp_sim::cameraOpticalPose(model_.get(), data_.get(), wrist);
     const Eigen::Isometry3d dh_flange = vpp_test::dhFlange(table, q);
     const Eigen::Isometry3d dh_camera = dh_flange * flange_to_camera;
-    const std::pair<Eigen::Isometry3d, Eigen::Isometry3d> pairs[] = {
-        {kdl_flange, mj_flange}, {kdl_flange, dh_flange},      {kdl_camera, mj_camera},
-        {kdl_camera, dh_camera}, {kdl_camera, mj_render_camera}};
+    const std::pair<Eigen::Isometry3d, Eigen::Isometry3d> pairs[] = {{kdl_flange, mj_flange},
+                                                                     {kdl_flange, dh_flange},
+                                                                     {kdl_camera, mj_camera},
+                                                                     {kdl_camera, dh_camera},
+                                                                     {kdl_camera, mj_render_camera}};
     const char* kPairNames[] = {"KDL/MuJoCo flange", "KDL/DH flange", "KDL/MuJoCo camera body",
                                 "KDL/DH camera", "KDL/MuJoCo rendering camera"};
     for (int k = 0; k < 5; ++k) {
@@ -95,7 +97,8 @@ TEST_F(FkAgreement, KdlMujocoAndSeedDhAgreeOn1000RandomConfigurations) {
       const double dr = rotationError(p.first, p.second);
       worst_pos = std::max(worst_pos, dp);
       worst_rot = std::max(worst_rot, dr);
-      if (dp > 1e-6 || dr > 1e-6) ADD_FAILURE() << kPairNames[k] << " differ by " << dp << " m, " << dr << " rad";
+      if (dp > 1e-6 || dr > 1e-6)
+        ADD_FAILURE() << kPairNames[k] << " differ by " << dp << " m, " << dr << " rad";
     }
     if (HasFailure()) break;
   }

@@ -52,7 +52,10 @@ TEST(Render, BlueFaceAppearsWhereTheCameraModelProjectsTheCube) {
   const int cam = vpp_sim::cameraId(m, vpp_sim::kWristCamera);
   const vpp_world::PinholeIntrinsics k =
       vpp_world::intrinsicsFromFovy(m->cam_fovy[cam], in.camera.width, in.camera.height);
-  vpp_sim::OffscreenRenderer renderer(m);
+  // One GL backend per process: each test binary is built for one (VPP_TEST_GL_BACKEND).
+  vpp_sim::OffscreenRenderer renderer(m, vpp_sim::parseGlBackend(VPP_TEST_GL_BACKEND));
+  std::printf("renderer: %s\n", renderer.backend().c_str());
+  EXPECT_EQ(renderer.backend().rfind(VPP_TEST_GL_BACKEND, 0), 0u) << renderer.backend();
 
   const double top_z = in.scene.spawn_regions.at("table").z + in.cube.edge / 2;
   const struct {
@@ -66,12 +69,28 @@ TEST(Render, BlueFaceAppearsWhereTheCameraModelProjectsTheCube) {
     renderer.render(m, data.get(), cam, in.camera.width, in.camera.height, &img);
     ASSERT_EQ(img.width, 1024);
     ASSERT_EQ(img.height, 1024);
-    const Eigen::Isometry3d world_to_optical =
-        vpp_sim::cameraOpticalPose(m, data.get(), cam).inverse();
-    const Eigen::Vector2d expected = vpp_world::project(k, world_to_optical * Eigen::Vector3d(s.x, s.y, top_z));
+    const Eigen::Isometry3d world_to_optical = vpp_sim::cameraOpticalPose(m, data.get(), cam).inverse();
+    const Eigen::Vector2d expected =
+        vpp_world::project(k, world_to_optical * Eigen::Vector3d(s.x, s.y, top_z));
     Eigen::Vector2d seen;
     ASSERT_TRUE(blueFaceCentroid(img, &seen)) << "no blue face at " << s.x << ", " << s.y;
     EXPECT_LT((seen - expected).norm(), 2.0)
         << "seen " << seen.transpose() << " expected " << expected.transpose();
   }
+}
+
+TEST(Render, UnknownBackendAndOversizedFramesAreRefused) {
+  EXPECT_THROW(vpp_sim::parseGlBackend("vulkan"), std::invalid_argument);
+  const auto in = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR);
+  vpp_sim::ModelPtr model = vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(in));
+  vpp_sim::DataPtr data = vpp_sim::makeData(model.get());
+  mj_forward(model.get(), data.get());
+  vpp_sim::OffscreenRenderer renderer(model.get(), vpp_sim::parseGlBackend(VPP_TEST_GL_BACKEND));
+  vpp_sim::RgbImage img;
+  const int cam = vpp_sim::cameraId(model.get(), vpp_sim::kWristCamera);
+  EXPECT_THROW(renderer.render(model.get(), data.get(), cam, 5000, 5000, &img), std::invalid_argument);
+  EXPECT_THROW(renderer.render(model.get(), data.get(), 99, 64, 64, &img), std::invalid_argument);
+  // The renderer still works after refusing.
+  renderer.render(model.get(), data.get(), cam, 64, 64, &img);
+  EXPECT_EQ(img.width, 64);
 }

@@ -112,7 +112,8 @@ TEST_F(Scene, AtTheObservePoseTheWristCameraLooksStraightDownAtTheTable) {
   // The axis meets the table inside its top.
   const vpp_world::Primitive& table = in_.scene.obstacles.at(0);
   const Eigen::Vector3d half = table.box_size / 2;
-  const Eigen::Vector3d hit(cam.translation().x(), cam.translation().y(), table.pose.translation().z() + half.z());
+  const Eigen::Vector3d hit(cam.translation().x(), cam.translation().y(),
+                            table.pose.translation().z() + half.z());
   EXPECT_LT(std::abs(hit.x() - table.pose.translation().x()), half.x());
   EXPECT_LT(std::abs(hit.y() - table.pose.translation().y()), half.y());
 }

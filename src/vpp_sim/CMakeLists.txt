@@ -13,7 +13,9 @@ find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)
+# EGL and OSMesa are opened at run time (gl_context.cpp); only their headers are needed.
 pkg_check_modules(OSMESA REQUIRED osmesa)
+pkg_check_modules(EGL REQUIRED egl)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 
@@ -31,8 +33,9 @@ add_library(vpp_sim_core
   src/sim_options.cpp
   src/mjcf_builder.cpp
   src/mujoco_model.cpp
+  src/gl_context.cpp
   src/offscreen_renderer.cpp)
-target_link_libraries(vpp_sim_core ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} ${OSMESA_LIBRARIES}
+target_link_libraries(vpp_sim_core ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}
   ${MUJOCO_LIBRARY})
 
 add_executable(render_scene src/render_scene_main.cpp)

@@ -37,8 +37,7 @@ std::string poseAttrs(const urdf::Pose& p) {
 }
 
 std::string poseAttrs(const Eigen::Isometry3d& t) {
-  return "pos=\"" + vec(t.translation()) + "\" quat=\"" + quat(Eigen::Quaterniond(t.linear())) +
-         "\"";
+  return "pos=\"" + vec(t.translation()) + "\" quat=\"" + quat(Eigen::Quaterniond(t.linear())) + "\"";
 }
 
 std::string geometryAttrs(const urdf::Geometry& g, const std::string& where) {
@@ -106,7 +105,9 @@ class Writer {
        << " and config/*.yaml: edit those, not this. -->\n"
        << "  <compiler angle=\"radian\" autolimits=\"true\"/>\n"
        << "  <option timestep=\"" << num(in_.sim.timestep) << "\" integrator=\""
-       << (in_.sim.integrator == "euler" ? "Euler" : in_.sim.integrator == "rk4" ? "RK4" : "implicit")
+       << (in_.sim.integrator == "euler" ? "Euler"
+           : in_.sim.integrator == "rk4" ? "RK4"
+                                         : "implicit")
        << "\" cone=\"elliptic\" impratio=\"10\"/>\n"
        << "  <visual>\n"
        << "    <global offwidth=\"" << std::max(cam.width, ov.width) << "\" offheight=\""
@@ -116,10 +117,10 @@ class Writer {
        << "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.35 0.35 0.35\" specular=\"0 0 0\"/>\n"
        << "  </visual>\n"
        << "  <asset>\n"
-       << "    <texture name=\"floor_grid\" type=\"2d\" builtin=\"checker\" width=\"512\" height=\"512\" rgb1=\""
+       << "    <texture name=\"floor_grid\" type=\"2d\" builtin=\"checker\" width=\"512\" height=\"512\" "
+          "rgb1=\""
        << nums(in_.scene.floor_rgba[0], in_.scene.floor_rgba[1], in_.scene.floor_rgba[2]) << "\" rgb2=\""
-       << nums(in_.scene.floor_rgba[0] * 0.85, in_.scene.floor_rgba[1] * 0.85,
-               in_.scene.floor_rgba[2] * 0.85)
+       << nums(in_.scene.floor_rgba[0] * 0.85, in_.scene.floor_rgba[1] * 0.85, in_.scene.floor_rgba[2] * 0.85)
        << "\"/>\n"
        << "    <material name=\"floor\" texture=\"floor_grid\" texrepeat=\"6 6\" specular=\"0\"/>\n"
        << "    <material name=\"cube_face\" rgba=\"" << rgba(in_.cube.face_rgba)
@@ -129,8 +130,10 @@ class Writer {
        << "  </asset>\n"
        << "  <default>\n"
        << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\"/>\n"
-       << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" group=\"1\" mass=\"0\"/></default>\n"
-       << "    <default class=\"collision\"><geom group=\"3\" rgba=\"0.6 0.2 0.9 0.4\" mass=\"0\"/></default>\n"
+       << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" group=\"1\" "
+          "mass=\"0\"/></default>\n"
+       << "    <default class=\"collision\"><geom group=\"3\" rgba=\"0.6 0.2 0.9 0.4\" "
+          "mass=\"0\"/></default>\n"
        << "  </default>\n";
   }
 
@@ -142,7 +145,8 @@ class Writer {
           "diffuse=\"0.2 0.2 0.2\" specular=\"0 0 0\" castshadow=\"false\"/>\n"
        << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.05\" material=\"floor\"/>\n";
     for (const auto& p : in_.scene.obstacles) {
-      o_ << "    <geom name=\"" << p.name << "\" " << poseAttrs(p.pose) << " rgba=\"" << rgba(p.rgba) << "\" ";
+      o_ << "    <geom name=\"" << p.name << "\" " << poseAttrs(p.pose) << " rgba=\"" << rgba(p.rgba)
+         << "\" ";
       if (p.type == vpp_world::Primitive::Type::kBox) {
         o_ << "type=\"box\" size=\"" << vec(p.box_size / 2) << "\"/>\n";
       } else {
@@ -155,8 +159,8 @@ class Writer {
     if (r.norm() < 1e-6) r = Eigen::Vector3d::UnitX();
     r.normalize();
     const Eigen::Vector3d u = r.cross(f);
-    o_ << "    <camera name=\"" << kOverviewCamera << "\" pos=\"" << vec(ov.pos) << "\" xyaxes=\""
-       << vec(r) << " " << vec(u) << "\" fovy=\"" << num(ov.fovy_deg) << "\"/>\n";
+    o_ << "    <camera name=\"" << kOverviewCamera << "\" pos=\"" << vec(ov.pos) << "\" xyaxes=\"" << vec(r)
+       << " " << vec(u) << "\" fovy=\"" << num(ov.fovy_deg) << "\"/>\n";
   }
 
   void link(const urdf::LinkConstSharedPtr& l, int depth) {

@@ -8,6 +8,10 @@
 namespace vpp_sim {
 namespace {
 
+// MuJoCo's default error handler prints and waits for Enter, which would hang a headless
+// node; raise an exception instead.
+void throwMujocoError(const char* msg) { throw std::runtime_error(std::string("MuJoCo error: ") + msg); }
+
 int idOf(const mjModel* m, int type, const std::string& name, const char* what) {
   const int id = mj_name2id(m, type, name.c_str());
   if (id < 0) throw std::runtime_error(std::string("the MuJoCo model has no ") + what + " '" + name + "'");
@@ -16,7 +20,10 @@ int idOf(const mjModel* m, int type, const std::string& name, const char* what) 
 
 }  // namespace
 
+void installMujocoErrorHandler() { mju_user_error = throwMujocoError; }
+
 ModelPtr loadModelFromXml(const std::string& xml) {
+  installMujocoErrorHandler();
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* kName = "scene.xml";
@@ -52,7 +59,8 @@ Eigen::Isometry3d bodyPose(const mjModel*, const mjData* d, int body) {
 Eigen::Isometry3d cameraOpticalPose(const mjModel*, const mjData* d, int camera) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   t.translation() = Eigen::Map<const Eigen::Vector3d>(d->cam_xpos + 3 * camera);
-  const Eigen::Matrix3d r = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->cam_xmat + 9 * camera);
+  const Eigen::Matrix3d r =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->cam_xmat + 9 * camera);
   // Optical x = camera x, optical y = -camera y, optical z = -camera z.
   t.linear() << r.col(0), -r.col(1), -r.col(2);
   return t;

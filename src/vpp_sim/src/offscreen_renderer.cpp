@@ -1,7 +1,5 @@
 #include "vpp_sim/offscreen_renderer.h"
 
-#include <GL/osmesa.h>
-
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -9,30 +7,17 @@
 namespace vpp_sim {
 
 struct OffscreenRenderer::Impl {
-  OSMesaContext gl = nullptr;
-  std::vector<uint8_t> gl_buffer;  // OSMesa's default framebuffer (unused: MuJoCo draws to its FBO)
-  int buffer_w = 0, buffer_h = 0;
+  std::unique_ptr<GlContext> gl;
   mjvScene scene;
   mjrContext context;
   mjvOption option;
   mjvPerturb perturb;
   std::vector<uint8_t> flipped;
-
-  void makeCurrent() {
-    if (!OSMesaMakeCurrent(gl, gl_buffer.data(), GL_UNSIGNED_BYTE, buffer_w, buffer_h)) {
-      throw std::runtime_error("OSMesaMakeCurrent failed");
-    }
-  }
 };
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(new Impl) {
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, GlBackend backend) : impl_(new Impl) {
   Impl& s = *impl_;
-  s.gl = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
-  if (!s.gl) throw std::runtime_error("OSMesa could not create a GL context (is libosmesa6 installed?)");
-  s.buffer_w = model->vis.global.offwidth;
-  s.buffer_h = model->vis.global.offheight;
-  s.gl_buffer.resize(static_cast<size_t>(4) * s.buffer_w * s.buffer_h);
-  s.makeCurrent();
+  s.gl = makeGlContext(backend, model->vis.global.offwidth, model->vis.global.offheight);
   mjv_defaultScene(&s.scene);
   mjv_makeScene(model, &s.scene, 4000);
   mjr_defaultContext(&s.context);
@@ -41,8 +26,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(new Impl) {
   if (s.context.currentBuffer != mjFB_OFFSCREEN) {
     mjr_freeContext(&s.context);
     mjv_freeScene(&s.scene);
-    OSMesaDestroyContext(s.gl);
-    throw std::runtime_error("MuJoCo's offscreen framebuffer is not available in the OSMesa context");
+    throw std::runtime_error("MuJoCo's offscreen framebuffer is not available in " + s.gl->description());
   }
   mjv_defaultOption(&s.option);
   mjv_defaultPerturb(&s.perturb);
@@ -50,11 +34,12 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model) : impl_(new Impl) {
 
 OffscreenRenderer::~OffscreenRenderer() {
   Impl& s = *impl_;
-  OSMesaMakeCurrent(s.gl, s.gl_buffer.data(), GL_UNSIGNED_BYTE, s.buffer_w, s.buffer_h);
+  s.gl->makeCurrent();
   mjr_freeContext(&s.context);
   mjv_freeScene(&s.scene);
-  OSMesaDestroyContext(s.gl);
 }
+
+std::string OffscreenRenderer::backend() const { return impl_->gl->description(); }
 
 void OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id, int width, int height,
                                RgbImage* out) {
@@ -67,7 +52,7 @@ void OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id
                                 " exceeds the offscreen buffer " + std::to_string(s.context.offWidth) + "x" +
                                 std::to_string(s.context.offHeight));
   }
-  s.makeCurrent();
+  s.gl->makeCurrent();
   mjvCamera cam;
   mjv_defaultCamera(&cam);
   cam.type = mjCAMERA_FIXED;

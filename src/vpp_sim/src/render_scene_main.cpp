@@ -1,14 +1,13 @@
 // render_scene: builds the scene from the URDF and config/, puts the arm at the observe
 // configuration and writes what the wrist camera and the overview camera see.
-//   render_scene --urdf URDF --config DIR --out DIR
+//   render_scene --urdf URDF --config DIR --out DIR [--gl auto|egl|osmesa]
 // Writes <out>/wrist_observe.png, <out>/overview.png and <out>/scene.xml.
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <string>
 
 #include "vpp_sim/mjcf_builder.h"
@@ -32,7 +31,8 @@ int main(int argc, char** argv) {
   std::map<std::string, std::string> args;
   for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
   if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
-    std::fprintf(stderr, "usage: render_scene --urdf URDF --config CONFIG_DIR --out OUT_DIR\n");
+    std::fprintf(
+        stderr, "usage: render_scene --urdf URDF --config CONFIG_DIR --out OUT_DIR [--gl auto|egl|osmesa]\n");
     return 2;
   }
   try {
@@ -47,17 +47,30 @@ int main(int argc, char** argv) {
     vpp_sim::setArmPositions(model.get(), data.get(), task.numbers("q_observe", 7));
     mj_forward(model.get(), data.get());
 
-    vpp_sim::OffscreenRenderer renderer(model.get());
+    vpp_sim::OffscreenRenderer renderer(model.get(),
+                                        vpp_sim::parseGlBackend(args.count("--gl") ? args["--gl"] : "auto"));
     vpp_sim::RgbImage img;
     const auto t0 = std::chrono::steady_clock::now();
     renderer.render(model.get(), data.get(), vpp_sim::cameraId(model.get(), vpp_sim::kWristCamera),
                     in.camera.width, in.camera.height, &img);
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     writePng(out + "/wrist_observe.png", img);
     renderer.render(model.get(), data.get(), vpp_sim::cameraId(model.get(), vpp_sim::kOverviewCamera),
                     in.scene.overview.width, in.scene.overview.height, &img);
     writePng(out + "/overview.png", img);
-    std::printf("renderer %s, first wrist frame %.1f ms\n", renderer.backend(), ms);
+    std::printf("renderer %s, first wrist frame %.1f ms\n", renderer.backend().c_str(), ms);
+    // Steady-state frame time.
+    const int kFrames = 10;
+    const auto t1 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kFrames; ++i) {
+      renderer.render(model.get(), data.get(), vpp_sim::cameraId(model.get(), vpp_sim::kWristCamera),
+                      in.camera.width, in.camera.height, &img);
+    }
+    std::printf(
+        "wrist frame %dx%d: %.1f ms (mean of %d)\n", img.width, img.height,
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count() / kFrames,
+        kFrames);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "render_scene: %s\n", e.what());
     return 1;

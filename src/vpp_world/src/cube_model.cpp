@@ -38,18 +38,41 @@ FaceGeometry faceGeometry(const CubeSpec& cube, CubeFace face) {
   using V = Eigen::Vector3d;
   FaceGeometry g;
   switch (face) {
-    case CubeFace::kPosX: g.normal = V::UnitX(); g.u = V::UnitY(); g.v = V::UnitZ(); break;
-    case CubeFace::kNegX: g.normal = -V::UnitX(); g.u = V::UnitZ(); g.v = V::UnitY(); break;
-    case CubeFace::kPosY: g.normal = V::UnitY(); g.u = V::UnitZ(); g.v = V::UnitX(); break;
-    case CubeFace::kNegY: g.normal = -V::UnitY(); g.u = V::UnitX(); g.v = V::UnitZ(); break;
-    case CubeFace::kPosZ: g.normal = V::UnitZ(); g.u = V::UnitX(); g.v = V::UnitY(); break;
-    case CubeFace::kNegZ: g.normal = -V::UnitZ(); g.u = V::UnitY(); g.v = V::UnitX(); break;
+    case CubeFace::kPosX:
+      g.normal = V::UnitX();
+      g.u = V::UnitY();
+      g.v = V::UnitZ();
+      break;
+    case CubeFace::kNegX:
+      g.normal = -V::UnitX();
+      g.u = V::UnitZ();
+      g.v = V::UnitY();
+      break;
+    case CubeFace::kPosY:
+      g.normal = V::UnitY();
+      g.u = V::UnitZ();
+      g.v = V::UnitX();
+      break;
+    case CubeFace::kNegY:
+      g.normal = -V::UnitY();
+      g.u = V::UnitX();
+      g.v = V::UnitZ();
+      break;
+    case CubeFace::kPosZ:
+      g.normal = V::UnitZ();
+      g.u = V::UnitX();
+      g.v = V::UnitY();
+      break;
+    case CubeFace::kNegZ:
+      g.normal = -V::UnitZ();
+      g.u = V::UnitY();
+      g.v = V::UnitX();
+      break;
   }
   const double h = cube.edge / 2;
   const V c = h * g.normal;
   // Clockwise seen from outside (normal toward the viewer, u right, v up).
-  g.corners = {c + h * (-g.u - g.v), c + h * (-g.u + g.v), c + h * (g.u + g.v),
-               c + h * (g.u - g.v)};
+  g.corners = {c + h * (-g.u - g.v), c + h * (-g.u + g.v), c + h * (g.u + g.v), c + h * (g.u - g.v)};
   return g;
 }
 

@@ -16,8 +16,7 @@ YamlReader::YamlReader(const std::string& path) : path_(path) {
   if (!node_.IsMap()) throw ConfigError(path + ": expected a map at the top level");
 }
 
-YamlReader::YamlReader(const std::string& path, const YAML::Node& node,
-                       const std::string& prefix)
+YamlReader::YamlReader(const std::string& path, const YAML::Node& node, const std::string& prefix)
     : path_(path), node_(node), prefix_(prefix) {}
 
 void YamlReader::fail(const std::string& key, const std::string& why) const {
@@ -87,8 +86,8 @@ int YamlReader::integer(const std::string& key, int min_value, int max_value) co
     fail(key, "must be a whole number");
   }
   if (v < min_value || v > max_value) {
-    fail(key, "must be in " + std::to_string(min_value) + ".." + std::to_string(max_value) +
-                  " (got " + std::to_string(v) + ")");
+    fail(key, "must be in " + std::to_string(min_value) + ".." + std::to_string(max_value) + " (got " +
+                  std::to_string(v) + ")");
   }
   return v;
 }
@@ -119,8 +118,7 @@ std::vector<double> YamlReader::numbers(const std::string& key) const {
 std::vector<double> YamlReader::numbers(const std::string& key, size_t n) const {
   std::vector<double> out = numbers(key);
   if (out.size() != n) {
-    fail(key, "must have " + std::to_string(n) + " numbers (got " + std::to_string(out.size()) +
-                  ")");
+    fail(key, "must have " + std::to_string(n) + " numbers (got " + std::to_string(out.size()) + ")");
   }
   return out;
 }

@@ -19,6 +19,10 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
+// Makes MuJoCo's fatal errors throw std::runtime_error instead of waiting for a key
+// press; loadModelFromXml() installs it, call it first in code that does not use that.
+void installMujocoErrorHandler();
+
 // Compiles MJCF text held in memory (through MuJoCo's virtual file system); throws
 // std::runtime_error with MuJoCo's own message when it does not compile.
 ModelPtr loadModelFromXml(const std::string& xml);
@@ -38,7 +42,6 @@ Eigen::Isometry3d cameraOpticalPose(const mjModel* m, const mjData* d, int camer
 void setArmPositions(const mjModel* m, mjData* d, const std::vector<double>& q);
 
 // Puts pool cube `i` at a world position and orientation, at rest.
-void setCubePose(const mjModel* m, mjData* d, int i, const Eigen::Vector3d& pos,
-                 const Eigen::Quaterniond& q);
+void setCubePose(const mjModel* m, mjData* d, int i, const Eigen::Vector3d& pos, const Eigen::Quaterniond& q);
 
 }  // namespace vpp_sim

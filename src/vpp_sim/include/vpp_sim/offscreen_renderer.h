@@ -1,6 +1,7 @@
-// Offscreen rendering of a MuJoCo model's cameras without a display: an OSMesa context
-// (CPU, llvmpipe) owned by the renderer, MuJoCo's offscreen framebuffer inside it.
-// One renderer per thread; it makes its context current before each frame.
+// Offscreen rendering of a MuJoCo model's cameras without a display: a headless GL
+// context (EGL or OSMesa, see gl_context.h) owned by the renderer, MuJoCo's offscreen
+// framebuffer inside it. One renderer per thread; it makes its context current before
+// each frame.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -9,6 +10,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "vpp_sim/gl_context.h"
 
 namespace vpp_sim {
 
@@ -23,8 +26,8 @@ struct RgbImage {
 class OffscreenRenderer {
  public:
   // The model's <visual><global offwidth/offheight> bound the largest frame. Throws
-  // std::runtime_error if no OSMesa context can be made.
-  explicit OffscreenRenderer(const mjModel* model);
+  // std::runtime_error if no GL context can be made with `backend`.
+  explicit OffscreenRenderer(const mjModel* model, GlBackend backend = GlBackend::kAuto);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
@@ -33,7 +36,8 @@ class OffscreenRenderer {
   // from the state in `data` (positions must be current: mj_kinematics or mj_forward).
   void render(const mjModel* model, mjData* data, int camera_id, int width, int height, RgbImage* out);
 
-  const char* backend() const { return "osmesa"; }
+  // Which context it got, e.g. "egl (surfaceless) (llvmpipe ...)".
+  std::string backend() const;
 
  private:
   struct Impl;

@@ -8,13 +8,13 @@
 namespace vpp_sim {
 
 struct SimOptions {
-  double timestep = 0.001;           // s
+  double timestep = 0.001;  // s
   std::string integrator = "implicit";
-  std::array<double, 7> arm_kp{};    // N m / rad
-  std::array<double, 7> arm_kv{};    // N m s / rad
+  std::array<double, 7> arm_kp{};        // N m / rad
+  std::array<double, 7> arm_kv{};        // N m s / rad
   std::array<double, 7> arm_armature{};  // kg m^2
-  double gripper_kp = 2000;          // N / m
-  double gripper_force = 100;        // N, grip force limit
+  double gripper_kp = 2000;              // N / m
+  double gripper_force = 100;            // N, grip force limit
 };
 
 // Reads and validates config/sim.yaml; throws vpp_world::ConfigError.

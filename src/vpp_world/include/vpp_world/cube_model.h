@@ -15,11 +15,11 @@ constexpr int kNumFaces = 6;
 const char* faceName(CubeFace face);  // "px", "nx", ...
 
 struct CubeSpec {
-  double edge = 0.05;          // m
-  double mass = 0.125;         // kg
-  double border_width = 0.002; // m
-  double dot_radius = 0.004;   // m
-  double dot_inset = 0.009;    // m, dot centre from both edges at its corner
+  double edge = 0.05;           // m
+  double mass = 0.125;          // kg
+  double border_width = 0.002;  // m
+  double dot_radius = 0.004;    // m
+  double dot_inset = 0.009;     // m, dot centre from both edges at its corner
   std::array<double, 4> face_rgba{};
   std::array<double, 4> mark_rgba{};
   std::array<double, 3> friction{};
@@ -34,9 +34,9 @@ CubeSpec loadCubeSpec(const std::string& yaml_path);
 // (u, v) with u x v = outward normal: px (y,z), nx (z,y), py (z,x), ny (x,z), pz (x,y),
 // nz (y,x).
 struct FaceGeometry {
-  Eigen::Vector3d normal;                 // outward unit normal
-  Eigen::Vector3d u, v;                   // in-plane axes, u x v = normal
-  std::array<Eigen::Vector3d, 4> corners; // clockwise from outside, corner 0 first
+  Eigen::Vector3d normal;                  // outward unit normal
+  Eigen::Vector3d u, v;                    // in-plane axes, u x v = normal
+  std::array<Eigen::Vector3d, 4> corners;  // clockwise from outside, corner 0 first
 };
 FaceGeometry faceGeometry(const CubeSpec& cube, CubeFace face);
 
