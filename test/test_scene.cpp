@@ -28,7 +28,13 @@ class Scene : public ::testing::Test {
 TEST_F(Scene, CompilesWithMujoco222) {
   EXPECT_EQ(mj_version(), 222);
   EXPECT_DOUBLE_EQ(m()->opt.timestep, in_.sim.timestep);
-  EXPECT_EQ(m()->opt.integrator, mjINT_IMPLICIT);
+  const int integrator[] = {mjINT_EULER, mjINT_RK4, mjINT_IMPLICIT};
+  const char* names[] = {"euler", "rk4", "implicit"};
+  for (int k = 0; k < 3; ++k) {
+    if (in_.sim.integrator == names[k]) {
+      EXPECT_EQ(m()->opt.integrator, integrator[k]);
+    }
+  }
   // 7 arm joints + 2 fingers + one free joint per pool cube.
   EXPECT_EQ(m()->njnt, 9 + in_.scene.cube_pool);
 }
@@ -69,21 +75,23 @@ TEST_F(Scene, CubesStartWhereTheSceneConfigPutsThem) {
 }
 
 TEST_F(Scene, ActuatorsStayWithinTheRobotsLimits) {
+  const double effort[7] = {320, 320, 176, 176, 110, 40, 40};
   for (int i = 0; i < 7; ++i) {
-    const int a = mj_name2id(m(), mjOBJ_ACTUATOR, (vpp_sim::armJointName(i) + "_servo").c_str());
+    const int a = mj_name2id(m(), mjOBJ_ACTUATOR, (vpp_sim::armJointName(i) + "_motor").c_str());
     ASSERT_GE(a, 0);
-    const int j = vpp_sim::jointId(m(), vpp_sim::armJointName(i));
-    EXPECT_EQ(m()->actuator_trnid[2 * a], j);
-    EXPECT_DOUBLE_EQ(m()->actuator_ctrlrange[2 * a], m()->jnt_range[2 * j]);
-    EXPECT_DOUBLE_EQ(m()->actuator_ctrlrange[2 * a + 1], m()->jnt_range[2 * j + 1]);
-    const double effort[7] = {320, 320, 176, 176, 110, 40, 40};
+    EXPECT_EQ(m()->actuator_trnid[2 * a], vpp_sim::jointId(m(), vpp_sim::armJointName(i)));
+    EXPECT_DOUBLE_EQ(m()->actuator_ctrlrange[2 * a], -effort[i]);
+    EXPECT_DOUBLE_EQ(m()->actuator_ctrlrange[2 * a + 1], effort[i]);
     EXPECT_DOUBLE_EQ(m()->actuator_forcerange[2 * a + 1], effort[i]);
     EXPECT_TRUE(m()->actuator_forcelimited[a]);
+    EXPECT_TRUE(m()->actuator_ctrllimited[a]);
   }
-  const int g = mj_name2id(m(), mjOBJ_ACTUATOR, "gripper_servo");
-  ASSERT_GE(g, 0);
-  EXPECT_GE(m()->actuator_forcerange[2 * g + 1], 20.0);
-  EXPECT_LE(m()->actuator_forcerange[2 * g + 1], 235.0);
+  for (const char* name : {"gripper_finger_left_joint_servo", "gripper_finger_right_joint_servo"}) {
+    const int g = mj_name2id(m(), mjOBJ_ACTUATOR, name);
+    ASSERT_GE(g, 0) << name;
+    EXPECT_GE(m()->actuator_forcerange[2 * g + 1], 20.0);
+    EXPECT_LE(m()->actuator_forcerange[2 * g + 1], 235.0);
+  }
 }
 
 TEST_F(Scene, ObstaclesOfTheSceneConfigAreInTheModel) {

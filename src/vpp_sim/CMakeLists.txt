@@ -33,6 +33,8 @@ add_library(vpp_sim_core
   src/sim_options.cpp
   src/mjcf_builder.cpp
   src/mujoco_model.cpp
+  src/trajectory.cpp
+  src/simulator.cpp
   src/gl_context.cpp
   src/offscreen_renderer.cpp)
 target_link_libraries(vpp_sim_core ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}
@@ -48,4 +50,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim_options test/test_sim_options.cpp)
   target_link_libraries(test_sim_options vpp_sim_core gtest_main)
   target_compile_definitions(test_sim_options PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
+  catkin_add_gtest(test_trajectory test/test_trajectory.cpp)
+  target_link_libraries(test_trajectory vpp_sim_core gtest_main)
+  catkin_add_gtest(test_simulator test/test_simulator.cpp)
+  target_link_libraries(test_simulator vpp_sim_core gtest_main)
+  target_compile_definitions(test_simulator PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
+    VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
 endif()

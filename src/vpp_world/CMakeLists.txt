@@ -11,16 +11,19 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(URDFDOM REQUIRED urdfdom)
 
 catkin_package(
   INCLUDE_DIRS include ${EIGEN3_INCLUDE_DIR}
   LIBRARIES vpp_world
 )
 
-include_directories(include ${EIGEN3_INCLUDE_DIR} ${YAML_CPP_INCLUDE_DIR})
+include_directories(include ${EIGEN3_INCLUDE_DIR} ${YAML_CPP_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIRS})
 
-add_library(vpp_world src/yaml_reader.cpp src/cube_model.cpp src/scene_spec.cpp src/camera_model.cpp)
-target_link_libraries(vpp_world ${YAML_CPP_LIBRARIES})
+add_library(vpp_world src/yaml_reader.cpp src/cube_model.cpp src/scene_spec.cpp src/camera_model.cpp
+  src/robot_limits.cpp)
+target_link_libraries(vpp_world ${YAML_CPP_LIBRARIES} ${URDFDOM_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   # The repository's own config/, two levels up from this package (through the workspace link).

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vpp_world/robot_limits.h"
+
 namespace vpp_sim {
 namespace {
 
@@ -108,7 +110,7 @@ class Writer {
        << (in_.sim.integrator == "euler" ? "Euler"
            : in_.sim.integrator == "rk4" ? "RK4"
                                          : "implicit")
-       << "\" cone=\"elliptic\" impratio=\"10\"/>\n"
+       << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"" << in_.sim.noslip_iterations << "\"/>\n"
        << "  <visual>\n"
        << "    <global offwidth=\"" << std::max(cam.width, ov.width) << "\" offheight=\""
        << std::max(cam.height, ov.height) << "\"/>\n"
@@ -198,7 +200,9 @@ class Writer {
       o_ << ind << "  <geom class=\"collision\" name=\"" << l->name << "_collision_" << k++ << "\" "
          << poseAttrs(c->origin) << " " << geometryAttrs(*c->geometry, where);
       if (l->name.rfind("gripper_finger", 0) == 0) {
-        o_ << " condim=\"4\" friction=\"" << nums(1.2, 0.01, 0.0001) << "\"";
+        // Stiff, hard pads: MuJoCo's soft friction otherwise lets a held cube creep.
+        o_ << " condim=\"4\" friction=\"" << nums(1.2, 0.01, 0.0001)
+           << "\" solref=\"0.002 1\" solimp=\"0.99 0.9999 0.0005\" priority=\"1\"";
       }
       o_ << "/>\n";
     }
@@ -275,32 +279,36 @@ class Writer {
   }
 
   void equalityAndActuators() {
+    // The fingers are coupled as the 2F-85's linkage couples them; both are driven too, so
+    // the (stiff) equality only carries the difference between them.
     o_ << "  <equality>\n"
        << "    <joint name=\"finger_mimic\" joint1=\"" << kFingerMimicJoint << "\" joint2=\"" << kFingerJoint
-       << "\" polycoef=\"0 1 0 0 0\"/>\n"
+       << "\" polycoef=\"0 1 0 0 0\" solref=\"0.002 1\" solimp=\"0.99 0.999 0.0001\"/>\n"
        << "  </equality>\n"
        << "  <contact>\n"
        << "    <exclude body1=\"gripper_finger_left\" body2=\"gripper_finger_right\"/>\n"
        << "  </contact>\n"
        << "  <actuator>\n";
-    // Arm: position servos (PD) within the URDF's position and effort limits.
+    // Arm: torque motors within the URDF's efforts; the simulator's joint controller
+    // (PD, gravity compensation, velocity feed-forward) computes their commands.
     for (int i = 0; i < 7; ++i) {
       const auto j = urdf_->getJoint(armJointName(i));
-      const double kp = in_.sim.arm_kp[i], kv = in_.sim.arm_kv[i];
-      o_ << "    <general name=\"" << j->name << "_servo\" joint=\"" << j->name << "\" ctrlrange=\""
-         << nums(j->limits->lower, j->limits->upper) << "\" forcerange=\""
-         << nums(-j->limits->effort, j->limits->effort) << "\" gainprm=\"" << num(kp)
-         << "\" biastype=\"affine\" biasprm=\"" << nums(0, -kp, -kv) << "\"/>\n";
+      o_ << "    <motor name=\"" << j->name << "_motor\" joint=\"" << j->name << "\" ctrlrange=\""
+         << nums(-j->limits->effort, j->limits->effort) << "\" forcerange=\""
+         << nums(-j->limits->effort, j->limits->effort) << "\"/>\n";
     }
-    // Gripper: a position servo on the finger opening whose force saturates at the grip
-    // force (the 2F-85's force setting, 20 to 235 N).
+    // Gripper: one position servo per finger whose force saturates at the grip force (the
+    // 2F-85's force setting, 20 to 235 N). An equality alone is too soft on 50 g fingers
+    // to transmit the grip force, so both fingers are driven alike.
     const auto f = urdf_->getJoint(kFingerJoint);
     const double kp = in_.sim.gripper_kp;
-    o_ << "    <general name=\"gripper_servo\" joint=\"" << kFingerJoint << "\" ctrlrange=\""
-       << nums(f->limits->lower, f->limits->upper) << "\" forcerange=\""
-       << nums(-in_.sim.gripper_force, in_.sim.gripper_force) << "\" gainprm=\"" << num(kp)
-       << "\" biastype=\"affine\" biasprm=\"" << nums(0, -kp, -0.05 * kp) << "\"/>\n"
-       << "  </actuator>\n";
+    for (const char* joint : {kFingerJoint, kFingerMimicJoint}) {
+      o_ << "    <general name=\"" << joint << "_servo\" joint=\"" << joint << "\" ctrlrange=\""
+         << nums(f->limits->lower, f->limits->upper) << "\" forcerange=\""
+         << nums(-in_.sim.gripper_force, in_.sim.gripper_force) << "\" gainprm=\"" << num(kp)
+         << "\" biastype=\"affine\" biasprm=\"" << nums(0, -kp, -in_.sim.gripper_kv) << "\"/>\n";
+    }
+    o_ << "  </actuator>\n";
   }
 
   const SceneInputs& in_;
@@ -312,7 +320,7 @@ class Writer {
 
 std::string cubeBodyName(int i) { return "cube_" + std::to_string(i); }
 std::string cubeJointName(int i) { return "cube_" + std::to_string(i) + "_joint"; }
-std::string armJointName(int i) { return "iiwa_joint_" + std::to_string(i + 1); }
+std::string armJointName(int i) { return vpp_world::armJointNames().at(i); }
 
 SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& config_dir) {
   SceneInputs in;

@@ -13,6 +13,7 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
   if (o.integrator != "euler" && o.integrator != "rk4" && o.integrator != "implicit") {
     y.fail("integrator", "must be euler, rk4 or implicit (got '" + o.integrator + "')");
   }
+  o.noslip_iterations = y.integer("noslip_iterations", 0, 100);
   o.arm_kp = y.fixed<7>("arm_kp");
   o.arm_kv = y.fixed<7>("arm_kv");
   o.arm_armature = y.fixed<7>("arm_armature");
@@ -22,6 +23,7 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
     if (o.arm_armature[i] < 0) y.fail("arm_armature", "must not be negative");
   }
   o.gripper_kp = y.positive("gripper_kp");
+  o.gripper_kv = y.positive("gripper_kv");
   o.gripper_force = y.positive("gripper_force");
   if (o.gripper_force < 20 || o.gripper_force > 235) {
     y.fail("gripper_force", "must be within the 2F-85's 20 to 235 N");

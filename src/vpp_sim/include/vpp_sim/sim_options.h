@@ -9,11 +9,13 @@ namespace vpp_sim {
 
 struct SimOptions {
   double timestep = 0.001;  // s
-  std::string integrator = "implicit";
+  std::string integrator = "euler";
+  int noslip_iterations = 0;             // MuJoCo's no-slip solver passes (holds grasps without creep)
   std::array<double, 7> arm_kp{};        // N m / rad
   std::array<double, 7> arm_kv{};        // N m s / rad
   std::array<double, 7> arm_armature{};  // kg m^2
-  double gripper_kp = 2000;              // N / m
+  double gripper_kp = 10000;             // N / m
+  double gripper_kv = 40;                // N s / m (explicit: keep kv * dt / finger mass below 1)
   double gripper_force = 100;            // N, grip force limit
 };
 

@@ -1,0 +1,156 @@
+// The simulated cell, ROS-free: MuJoCo physics at a fixed step, the arm's joint
+// controller (PD with gravity compensation, velocity feed-forward, effort limits), the
+// gripper, cube spawning, reset, ground truth and the wrist camera.
+//
+// Time is counted in whole steps, so the same commands at the same step numbers after a
+// reset give bit-identical states.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "vpp_sim/gl_context.h"
+#include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/mujoco_model.h"
+#include "vpp_sim/offscreen_renderer.h"
+#include "vpp_sim/trajectory.h"
+#include "vpp_world/camera_model.h"
+
+namespace vpp_sim {
+
+struct SimulatorOptions {
+  ArmVector initial_arm{};               // rad
+  double initial_gripper_width = 0.085;  // m
+  double velocity_timeout = 0.1;         // s without a velocity command: hold
+  double path_tolerance = 0.1;           // rad of tracking error that aborts a trajectory
+  double goal_tolerance = 0.002;         // rad at the end of a trajectory
+  double goal_time = 1.0;                // s after the last point to reach goal_tolerance
+  double gripper_speed = 0.1;            // m/s of opening change (2F-85: 0.02 to 0.15)
+  ValidationOptions validation;
+  GlBackend gl_backend = GlBackend::kAuto;
+};
+
+// Reads the `controller` part of config/sim.yaml.
+SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml);
+
+struct TrajectoryStatus {
+  enum class State { kNone, kActive, kSucceeded, kAborted, kPreempted };
+  uint64_t id = 0;
+  State state = State::kNone;
+  TrajectoryError code = TrajectoryError::kOk;
+  std::string message;
+};
+
+struct GripperStatus {
+  double width = 0;         // m
+  double target_width = 0;  // m
+  double max_effort = 0;    // N
+  double effort = 0;        // N
+  bool moving = false;
+  bool settled = false;  // fingers still, at the target or blocked
+  bool holding = false;  // closing and blocked short of the target: an object is held
+};
+
+struct ArmState {
+  ArmVector q{}, qd{}, effort{};
+  ArmVector q_desired{}, qd_desired{};
+};
+
+struct CubePose {
+  std::string name;
+  Eigen::Vector3d position;
+  Eigen::Quaterniond orientation;
+};
+
+class Simulator {
+ public:
+  Simulator(const SceneInputs& scene, const SimulatorOptions& options);
+  ~Simulator();
+
+  void step();
+  int64_t steps() const { return steps_; }             // since construction, never rewound
+  double time() const { return steps_ * timestep(); }  // s, monotonic
+  double timestep() const { return model_->opt.timestep; }
+
+  ArmState arm() const;
+  GripperStatus gripper() const;
+  const std::vector<vpp_world::JointLimit>& armLimits() const { return limits_; }
+  double fingerPosition() const;  // one finger's joint value (m) = width / 2
+
+  // Replaces any running trajectory (which ends kPreempted). A refused trajectory
+  // leaves the arm as it was.
+  Verdict followTrajectory(const JointTrajectory& trajectory, uint64_t* id);
+  const TrajectoryStatus& trajectoryStatus() const { return status_; }
+  void cancelTrajectory(const std::string& why);
+
+  // Joint velocity command (rad/s, arm order) for servoing; held for velocity_timeout.
+  Verdict commandJointVelocities(const ArmVector& qd);
+
+  // Opening (m, 0..0.085) and force limit (N, 20..235; 0 = the configured default).
+  Verdict commandGripper(double width, double max_effort);
+
+  // Back to the initial state (arm, gripper, cubes); the clock keeps running.
+  void reset();
+
+  // Cubes at given centre poses (world), the rest parked.
+  Verdict spawnCubes(const std::vector<CubePose>& poses);
+  // `count` random cubes in a spawn region, drawn from `seed`.
+  Verdict spawnRandomCubes(const std::string& region, int count, uint32_t seed, bool random_face,
+                           double min_separation, std::vector<CubePose>* placed);
+  // Ground truth: the cubes in the scene (not parked). For evaluation and tests only.
+  std::vector<CubePose> cubePoses() const;
+
+  // The wrist camera: intrinsics from the compiled model, its REP-103 optical pose in the
+  // world, and a rendered frame of the current state.
+  vpp_world::PinholeIntrinsics wristIntrinsics() const;
+  Eigen::Isometry3d wristCameraPose();
+  void renderWrist(RgbImage* out);
+  std::string rendererName();
+
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const SceneInputs& scene() const { return scene_; }
+
+ private:
+  void setInitialState();
+  void updateArmCommand();
+  void applyArmTorques();
+  void updateGripper();
+  void checkTrajectory();
+  void finishTrajectory(TrajectoryStatus::State state, TrajectoryError code, const std::string& message);
+  void holdHere();
+  void setGripperForceLimit(double newtons);
+  void updatePositions();
+
+  SceneInputs scene_;
+  SimulatorOptions options_;
+  ModelPtr model_;
+  DataPtr data_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  std::vector<vpp_world::JointLimit> limits_;
+  vpp_world::JointLimit finger_limit_;
+  int arm_qpos_[vpp_world::kArmJoints], arm_dof_[vpp_world::kArmJoints], arm_actuator_[vpp_world::kArmJoints];
+  int finger_qpos_, finger_dof_, mimic_qpos_, mimic_dof_, wrist_camera_;
+  int gripper_actuator_[2];
+  std::vector<int> cube_qpos_;
+  std::vector<bool> cube_active_;
+
+  int64_t steps_ = 0;
+  enum class Mode { kHold, kTrajectory, kVelocity } mode_ = Mode::kHold;
+  ArmVector q_des_{}, qd_des_{};
+  ArmTrajectory trajectory_;
+  int64_t trajectory_start_ = 0;
+  TrajectoryStatus status_;
+  uint64_t next_trajectory_id_ = 1;
+  ArmVector velocity_command_{};
+  int64_t velocity_command_step_ = 0;
+
+  double gripper_target_ = 0, gripper_setpoint_ = 0, gripper_effort_ = 0;
+  int64_t gripper_still_steps_ = 0;
+};
+
+}  // namespace vpp_sim

@@ -1,0 +1,431 @@
+#include "vpp_sim/simulator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "vpp_world/config_error.h"
+#include "vpp_world/yaml_reader.h"
+
+namespace vpp_sim {
+namespace {
+
+constexpr int kN = vpp_world::kArmJoints;
+constexpr double kMaxOpening = 0.085;                // m, the 2F-85's stroke
+constexpr double kMinEffort = 20, kMaxEffort = 235;  // N
+constexpr double kStallMargin = 0.002;               // m short of the target that counts as holding
+constexpr double kStillSpeed = 0.001;                // m/s of opening change that counts as still
+constexpr double kStillTime = 0.03;                  // s still before the fingers count as stopped
+
+Verdict refuse(TrajectoryError code, const std::string& m) { return Verdict{code, m}; }
+
+}  // namespace
+
+SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml) {
+  const vpp_world::YamlReader y = vpp_world::YamlReader(sim_yaml).child("controller");
+  SimulatorOptions o;
+  o.initial_arm = y.fixed<kN>("initial_arm");
+  o.initial_gripper_width = y.number("initial_gripper_width");
+  if (o.initial_gripper_width < 0 || o.initial_gripper_width > kMaxOpening) {
+    y.fail("initial_gripper_width", "must be within 0..0.085 m");
+  }
+  o.velocity_timeout = y.positive("velocity_timeout");
+  o.path_tolerance = y.positive("path_tolerance");
+  o.goal_tolerance = y.positive("goal_tolerance");
+  o.goal_time = y.positive("goal_time");
+  o.gripper_speed = y.positive("gripper_speed");
+  if (o.gripper_speed < 0.02 || o.gripper_speed > 0.15)
+    y.fail("gripper_speed", "must be within the 2F-85's 0.02..0.15 m/s");
+  o.validation.start_tolerance = y.positive("start_tolerance");
+  return o;
+}
+
+Simulator::Simulator(const SceneInputs& scene, const SimulatorOptions& options)
+    : scene_(scene), options_(options) {
+  model_ = loadModelFromXml(buildSceneMjcf(scene_));
+  data_ = makeData(model_.get());
+  const mjModel* m = model_.get();
+  limits_ = vpp_world::loadJointLimits(scene_.urdf_path, vpp_world::armJointNames());
+  finger_limit_ = vpp_world::loadJointLimits(scene_.urdf_path, {kFingerJoint})[0];
+  for (int i = 0; i < kN; ++i) {
+    const int j = jointId(m, armJointName(i));
+    arm_qpos_[i] = m->jnt_qposadr[j];
+    arm_dof_[i] = m->jnt_dofadr[j];
+    arm_actuator_[i] = mj_name2id(m, mjOBJ_ACTUATOR, (armJointName(i) + "_motor").c_str());
+    if (arm_actuator_[i] < 0) throw std::runtime_error("the scene has no motor for " + armJointName(i));
+    const double q0 = options_.initial_arm[i];
+    if (q0 < limits_[i].lower || q0 > limits_[i].upper) {
+      throw vpp_world::ConfigError("controller.initial_arm: " + armJointName(i) + " is outside its limits");
+    }
+  }
+  const int finger = jointId(m, kFingerJoint);
+  finger_qpos_ = m->jnt_qposadr[finger];
+  finger_dof_ = m->jnt_dofadr[finger];
+  mimic_qpos_ = m->jnt_qposadr[jointId(m, kFingerMimicJoint)];
+  for (int k = 0; k < 2; ++k) {
+    const std::string name = std::string(k == 0 ? kFingerJoint : kFingerMimicJoint) + "_servo";
+    gripper_actuator_[k] = mj_name2id(m, mjOBJ_ACTUATOR, name.c_str());
+    if (gripper_actuator_[k] < 0) throw std::runtime_error("the scene has no " + name + " actuator");
+  }
+  mimic_dof_ = m->jnt_dofadr[jointId(m, kFingerMimicJoint)];
+  wrist_camera_ = cameraId(m, kWristCamera);
+  for (int i = 0; i < scene_.scene.cube_pool; ++i)
+    cube_qpos_.push_back(m->jnt_qposadr[jointId(m, cubeJointName(i))]);
+  setInitialState();
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::setInitialState() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mj_resetData(m, d);
+  // The constraint solver's warm start survives mj_resetData in MuJoCo 2.2; clear it so
+  // a reset state is bit-identical to a fresh one.
+  mju_zero(d->qacc_warmstart, m->nv);
+  for (int i = 0; i < kN; ++i) d->qpos[arm_qpos_[i]] = options_.initial_arm[i];
+  d->qpos[finger_qpos_] = d->qpos[mimic_qpos_] = options_.initial_gripper_width / 2;
+  cube_active_.assign(scene_.scene.cube_pool, false);
+  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+    const bool initial = i < static_cast<int>(scene_.scene.initial_cubes.size());
+    const Eigen::Vector3d p = initial ? scene_.scene.initial_cubes[i].pos : scene_.scene.parkingPosition(i);
+    const double yaw = initial ? scene_.scene.initial_cubes[i].yaw : 0.0;
+    setCubePose(m, d, i, p, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
+    cube_active_[i] = initial;
+  }
+  q_des_ = options_.initial_arm;
+  qd_des_ = ArmVector{};
+  mode_ = Mode::kHold;
+  gripper_target_ = gripper_setpoint_ = options_.initial_gripper_width;
+  gripper_effort_ = scene_.sim.gripper_force;
+  gripper_still_steps_ = 0;
+  setGripperForceLimit(gripper_effort_);
+  mj_forward(m, d);
+}
+
+void Simulator::reset() {
+  if (status_.state == TrajectoryStatus::State::kActive) {
+    finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted,
+                     "the simulator was reset");
+  }
+  setInitialState();
+}
+
+void Simulator::step() {
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  mj_step1(m, d);  // positions and velocities known, bias forces computed
+  updateArmCommand();
+  applyArmTorques();
+  updateGripper();
+  mj_step2(m, d);
+  ++steps_;
+  if (mode_ == Mode::kTrajectory) checkTrajectory();
+}
+
+void Simulator::updateArmCommand() {
+  switch (mode_) {
+    case Mode::kHold:
+      qd_des_ = ArmVector{};
+      break;
+    case Mode::kTrajectory:
+      trajectory_.sample((steps_ - trajectory_start_) * timestep(), &q_des_, &qd_des_);
+      break;
+    case Mode::kVelocity: {
+      if ((steps_ - velocity_command_step_) * timestep() > options_.velocity_timeout) {
+        mode_ = Mode::kHold;  // watchdog: the servo stopped talking
+        qd_des_ = ArmVector{};
+        break;
+      }
+      for (int i = 0; i < kN; ++i) {
+        double q = q_des_[i] + velocity_command_[i] * timestep();
+        double qd = velocity_command_[i];
+        if (q < limits_[i].lower || q > limits_[i].upper) {
+          q = std::clamp(q, limits_[i].lower, limits_[i].upper);
+          qd = 0;
+        }
+        q_des_[i] = q;
+        qd_des_[i] = qd;
+      }
+      break;
+    }
+  }
+}
+
+void Simulator::applyArmTorques() {
+  const mjData* d = data_.get();
+  for (int i = 0; i < kN; ++i) {
+    const double e = q_des_[i] - d->qpos[arm_qpos_[i]];
+    const double ed = qd_des_[i] - d->qvel[arm_dof_[i]];
+    // Gravity and Coriolis from the model (qfrc_bias), the joint's own damping fed forward.
+    const double damping = model_->dof_damping[arm_dof_[i]] * qd_des_[i];
+    const double tau =
+        scene_.sim.arm_kp[i] * e + scene_.sim.arm_kv[i] * ed + d->qfrc_bias[arm_dof_[i]] + damping;
+    data_->ctrl[arm_actuator_[i]] = std::clamp(tau, -limits_[i].effort, limits_[i].effort);
+  }
+}
+
+void Simulator::updateGripper() {
+  // The setpoint moves toward the target at the gripper's speed; the servo's force
+  // saturates at the force limit once the fingers are blocked by an object.
+  const double step = options_.gripper_speed * timestep();
+  const double delta = gripper_target_ - gripper_setpoint_;
+  gripper_setpoint_ += std::clamp(delta, -step, step);
+  for (int a : gripper_actuator_) data_->ctrl[a] = gripper_setpoint_ / 2;
+  const bool still = std::abs(data_->qvel[finger_dof_]) + std::abs(data_->qvel[mimic_dof_]) <= kStillSpeed;
+  gripper_still_steps_ = still ? gripper_still_steps_ + 1 : 0;
+}
+
+void Simulator::checkTrajectory() {
+  const mjData* d = data_.get();
+  const double t = (steps_ - trajectory_start_) * timestep();
+  double worst = 0;
+  for (int i = 0; i < kN; ++i) worst = std::max(worst, std::abs(q_des_[i] - d->qpos[arm_qpos_[i]]));
+  if (t < trajectory_.duration()) {
+    if (worst > options_.path_tolerance) {
+      holdHere();
+      finishTrajectory(TrajectoryStatus::State::kAborted, TrajectoryError::kPathTolerance,
+                       "tracking error " + std::to_string(worst) + " rad exceeds the path tolerance");
+    }
+    return;
+  }
+  if (worst <= options_.goal_tolerance) {
+    finishTrajectory(TrajectoryStatus::State::kSucceeded, TrajectoryError::kOk, "");
+  } else if (t > trajectory_.duration() + options_.goal_time) {
+    finishTrajectory(TrajectoryStatus::State::kAborted, TrajectoryError::kGoalTolerance,
+                     "final error " + std::to_string(worst) + " rad exceeds the goal tolerance");
+  }
+}
+
+void Simulator::finishTrajectory(TrajectoryStatus::State state, TrajectoryError code,
+                                 const std::string& message) {
+  status_.state = state;
+  status_.code = code;
+  status_.message = message;
+  if (mode_ == Mode::kTrajectory) {
+    mode_ = Mode::kHold;
+    qd_des_ = ArmVector{};
+    if (state == TrajectoryStatus::State::kSucceeded) q_des_ = trajectory_.finalPositions();
+  }
+}
+
+void Simulator::holdHere() {
+  for (int i = 0; i < kN; ++i) q_des_[i] = data_->qpos[arm_qpos_[i]];
+  qd_des_ = ArmVector{};
+  mode_ = Mode::kHold;
+}
+
+void Simulator::cancelTrajectory(const std::string& why) {
+  if (status_.state != TrajectoryStatus::State::kActive) return;
+  holdHere();
+  finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted, why);
+}
+
+Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, uint64_t* id) {
+  ArmTrajectory candidate;
+  const ArmState now = arm();
+  const Verdict v =
+      validateTrajectory(trajectory, limits_, now.q, q_des_, qd_des_, options_.validation, &candidate);
+  if (!v.ok()) return v;
+  if (status_.state == TrajectoryStatus::State::kActive) {
+    finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted,
+                     "replaced by a new trajectory");
+  }
+  trajectory_ = candidate;
+  trajectory_start_ = steps_;
+  mode_ = Mode::kTrajectory;
+  status_ =
+      TrajectoryStatus{next_trajectory_id_++, TrajectoryStatus::State::kActive, TrajectoryError::kOk, ""};
+  if (id) *id = status_.id;
+  return v;
+}
+
+Verdict Simulator::commandJointVelocities(const ArmVector& qd) {
+  for (int i = 0; i < kN; ++i) {
+    if (!std::isfinite(qd[i]))
+      return refuse(TrajectoryError::kInvalidGoal, "velocity command holds NaN or infinity");
+    if (std::abs(qd[i]) > limits_[i].velocity) {
+      return refuse(TrajectoryError::kLimitViolation, armJointName(i) + " velocity " + std::to_string(qd[i]) +
+                                                          " exceeds " + std::to_string(limits_[i].velocity) +
+                                                          " rad/s");
+    }
+  }
+  if (status_.state == TrajectoryStatus::State::kActive) {
+    finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted,
+                     "replaced by a joint velocity command");
+  }
+  if (mode_ != Mode::kVelocity) {
+    // Start integrating from where the arm is commanded to be now.
+    mode_ = Mode::kVelocity;
+  }
+  velocity_command_ = qd;
+  velocity_command_step_ = steps_;
+  return Verdict{};
+}
+
+Verdict Simulator::commandGripper(double width, double max_effort) {
+  if (!std::isfinite(width) || !std::isfinite(max_effort)) {
+    return refuse(TrajectoryError::kInvalidGoal, "gripper command holds NaN or infinity");
+  }
+  if (width < 0 || width > kMaxOpening) {
+    return refuse(TrajectoryError::kLimitViolation,
+                  "gripper opening " + std::to_string(width) + " m is outside 0..0.085 m");
+  }
+  if (max_effort == 0) max_effort = scene_.sim.gripper_force;
+  if (max_effort < kMinEffort || max_effort > kMaxEffort) {
+    return refuse(TrajectoryError::kLimitViolation,
+                  "gripper force " + std::to_string(max_effort) + " N is outside the 2F-85's 20..235 N");
+  }
+  gripper_target_ = width;
+  gripper_effort_ = max_effort;
+  setGripperForceLimit(max_effort);
+  return Verdict{};
+}
+
+void Simulator::setGripperForceLimit(double newtons) {
+  for (int a : gripper_actuator_) {
+    model_->actuator_forcerange[2 * a] = -newtons;
+    model_->actuator_forcerange[2 * a + 1] = newtons;
+  }
+}
+
+ArmState Simulator::arm() const {
+  ArmState s;
+  for (int i = 0; i < kN; ++i) {
+    s.q[i] = data_->qpos[arm_qpos_[i]];
+    s.qd[i] = data_->qvel[arm_dof_[i]];
+    s.effort[i] = data_->ctrl[arm_actuator_[i]];
+  }
+  s.q_desired = q_des_;
+  s.qd_desired = qd_des_;
+  return s;
+}
+
+double Simulator::fingerPosition() const { return data_->qpos[finger_qpos_]; }
+
+GripperStatus Simulator::gripper() const {
+  GripperStatus g;
+  g.width = data_->qpos[finger_qpos_] + data_->qpos[mimic_qpos_];
+  g.target_width = gripper_target_;
+  g.max_effort = gripper_effort_;
+  g.effort = 0.5 * (std::abs(data_->actuator_force[gripper_actuator_[0]]) +
+                    std::abs(data_->actuator_force[gripper_actuator_[1]]));
+  // Like the 2F-85's object detection: the fingers stopped (30 ms still) short of where
+  // they are driven while closing means something is between them.
+  const bool still = gripper_still_steps_ * timestep() >= kStillTime;
+  g.moving = !still;
+  const bool blocked =
+      still && gripper_setpoint_ < g.width - kStallMargin && g.target_width < g.width - kStallMargin;
+  g.holding = blocked;
+  g.settled = still && (gripper_setpoint_ == gripper_target_ || blocked);
+  return g;
+}
+
+Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses) {
+  const int pool = scene_.scene.cube_pool;
+  if (static_cast<int>(poses.size()) > pool) {
+    return refuse(TrajectoryError::kInvalidGoal,
+                  std::to_string(poses.size()) + " cubes asked for, the pool holds " + std::to_string(pool));
+  }
+  for (const CubePose& p : poses) {
+    const Eigen::Vector4d q = p.orientation.coeffs();
+    if (!p.position.allFinite() || !q.allFinite())
+      return refuse(TrajectoryError::kInvalidGoal, "cube pose holds NaN");
+    if (q.norm() < 1e-6)
+      return refuse(TrajectoryError::kInvalidGoal, "cube orientation is a zero quaternion");
+  }
+  const mjModel* m = model_.get();
+  mjData* d = data_.get();
+  for (int i = 0; i < pool; ++i) {
+    cube_active_[i] = i < static_cast<int>(poses.size());
+    if (cube_active_[i]) {
+      setCubePose(m, d, i, poses[i].position, poses[i].orientation.normalized());
+    } else {
+      setCubePose(m, d, i, scene_.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
+    }
+  }
+  mj_forward(m, d);
+  return Verdict{};
+}
+
+Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, uint32_t seed,
+                                    bool random_face, double min_separation, std::vector<CubePose>* placed) {
+  const auto it = scene_.scene.spawn_regions.find(region_name);
+  if (it == scene_.scene.spawn_regions.end()) {
+    return refuse(TrajectoryError::kInvalidGoal, "no spawn region '" + region_name + "' in the scene config");
+  }
+  if (count < 0 || count > scene_.scene.cube_pool) {
+    return refuse(TrajectoryError::kInvalidGoal,
+                  "count must be within 0.." + std::to_string(scene_.scene.cube_pool));
+  }
+  if (!(min_separation >= 0) || !std::isfinite(min_separation)) {
+    return refuse(TrajectoryError::kInvalidGoal, "min_separation must be a non-negative number");
+  }
+  if (min_separation == 0) min_separation = 0.08;
+  const vpp_world::SpawnRegion& r = it->second;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(r.x_min, r.x_max), uy(r.y_min, r.y_max), uyaw(-M_PI, M_PI);
+  std::uniform_int_distribution<int> uface(0, vpp_world::kNumFaces - 1);
+  std::vector<CubePose> out;
+  for (int attempt = 0; attempt < 10000 && static_cast<int>(out.size()) < count; ++attempt) {
+    const Eigen::Vector3d p(ux(rng), uy(rng), r.z);
+    const double yaw = uyaw(rng);
+    const int face = random_face ? uface(rng) : static_cast<int>(vpp_world::CubeFace::kPosZ);
+    bool clear = true;
+    for (const CubePose& o : out) clear = clear && (o.position - p).head<2>().norm() >= min_separation;
+    if (!clear) continue;
+    const Eigen::Vector3d up =
+        vpp_world::faceGeometry(scene_.cube, static_cast<vpp_world::CubeFace>(face)).normal;
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitZ());
+    out.push_back(CubePose{cubeBodyName(static_cast<int>(out.size())), p, q});
+  }
+  if (static_cast<int>(out.size()) < count) {
+    return refuse(TrajectoryError::kInvalidGoal, "could not fit " + std::to_string(count) + " cubes " +
+                                                     std::to_string(min_separation) + " m apart in '" +
+                                                     region_name + "'");
+  }
+  const Verdict v = spawnCubes(out);
+  if (v.ok() && placed) *placed = out;
+  return v;
+}
+
+std::vector<CubePose> Simulator::cubePoses() const {
+  std::vector<CubePose> out;
+  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+    if (!cube_active_[i]) continue;
+    const double* q = data_->qpos + cube_qpos_[i];
+    out.push_back(CubePose{cubeBodyName(i), Eigen::Vector3d(q[0], q[1], q[2]),
+                           Eigen::Quaterniond(q[3], q[4], q[5], q[6])});
+  }
+  return out;
+}
+
+void Simulator::updatePositions() {
+  // After mj_step2 the derived positions describe the state before integration.
+  mj_kinematics(model_.get(), data_.get());
+  mj_camlight(model_.get(), data_.get());
+}
+
+vpp_world::PinholeIntrinsics Simulator::wristIntrinsics() const {
+  return vpp_world::intrinsicsFromFovy(model_->cam_fovy[wrist_camera_], scene_.camera.width,
+                                       scene_.camera.height);
+}
+
+Eigen::Isometry3d Simulator::wristCameraPose() {
+  updatePositions();
+  return cameraOpticalPose(model_.get(), data_.get(), wrist_camera_);
+}
+
+void Simulator::renderWrist(RgbImage* out) {
+  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.gl_backend);
+  updatePositions();
+  renderer_->render(model_.get(), data_.get(), wrist_camera_, scene_.camera.width, scene_.camera.height, out);
+}
+
+std::string Simulator::rendererName() {
+  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.gl_backend);
+  return renderer_->backend();
+}
+
+}  // namespace vpp_sim

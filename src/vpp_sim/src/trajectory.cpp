@@ -1,0 +1,174 @@
+#include "vpp_sim/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+namespace vpp_sim {
+namespace {
+
+constexpr int kN = vpp_world::kArmJoints;
+constexpr double kLimitSlack = 1e-9;
+
+Verdict reject(TrajectoryError code, const std::string& message) { return Verdict{code, message}; }
+
+std::string fmt(const char* f, double a, double b = 0, double c = 0) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), f, a, b, c);
+  return buf;
+}
+
+}  // namespace
+
+void ArmTrajectory::start(const ArmVector& q, const ArmVector& qd) {
+  knots_.clear();
+  knots_.push_back(Knot{0.0, q, qd});
+  hermite_ = true;
+}
+
+void ArmTrajectory::addPoint(double t, const ArmVector& q, const ArmVector* qd) {
+  if (!qd) hermite_ = false;
+  knots_.push_back(Knot{t, q, qd ? *qd : ArmVector{}});
+}
+
+void ArmTrajectory::sample(double t, ArmVector* q, ArmVector* qd) const {
+  if (t >= duration()) {
+    *q = knots_.back().q;
+    *qd = hermite_ ? knots_.back().qd : ArmVector{};
+    return;
+  }
+  t = std::max(t, 0.0);
+  size_t i = 1;
+  while (knots_[i].t <= t) ++i;
+  const Knot& a = knots_[i - 1];
+  const Knot& b = knots_[i];
+  const double h = b.t - a.t;
+  const double s = (t - a.t) / h;
+  for (int j = 0; j < kN; ++j) {
+    if (!hermite_) {
+      (*q)[j] = a.q[j] + s * (b.q[j] - a.q[j]);
+      (*qd)[j] = (b.q[j] - a.q[j]) / h;
+      continue;
+    }
+    const double s2 = s * s, s3 = s2 * s;
+    const double h00 = 2 * s3 - 3 * s2 + 1, h10 = s3 - 2 * s2 + s, h01 = -2 * s3 + 3 * s2, h11 = s3 - s2;
+    (*q)[j] = h00 * a.q[j] + h10 * h * a.qd[j] + h01 * b.q[j] + h11 * h * b.qd[j];
+    const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
+    (*qd)[j] = (d00 * a.q[j] + d01 * b.q[j]) / h + d10 * a.qd[j] + d11 * b.qd[j];
+  }
+}
+
+Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
+                           const ArmVector& current_q, const ArmVector& start_q, const ArmVector& start_qd,
+                           const ValidationOptions& options, ArmTrajectory* out) {
+  if (limits.size() != static_cast<size_t>(kN))
+    return reject(TrajectoryError::kInvalidGoal, "limits for 7 joints needed");
+  if (in.points.empty()) return reject(TrajectoryError::kInvalidGoal, "the trajectory has no points");
+  // Joint names: exactly the arm's joints, each once, in any order.
+  std::map<std::string, int> index;
+  for (int j = 0; j < kN; ++j) index[limits[j].name] = j;
+  std::vector<int> column_of(kN, -1);
+  for (size_t c = 0; c < in.joint_names.size(); ++c) {
+    const auto it = index.find(in.joint_names[c]);
+    if (it == index.end()) {
+      return reject(TrajectoryError::kInvalidJoints, "unknown joint '" + in.joint_names[c] + "'");
+    }
+    if (column_of[it->second] >= 0) {
+      return reject(TrajectoryError::kInvalidJoints, "joint '" + in.joint_names[c] + "' appears twice");
+    }
+    column_of[it->second] = static_cast<int>(c);
+  }
+  for (int j = 0; j < kN; ++j) {
+    if (column_of[j] < 0)
+      return reject(TrajectoryError::kInvalidJoints, "joint '" + limits[j].name + "' is missing");
+  }
+  const size_t n = in.joint_names.size();
+  // Shapes and finiteness.
+  for (size_t p = 0; p < in.points.size(); ++p) {
+    const TrajectoryPoint& pt = in.points[p];
+    if (pt.positions.size() != n) {
+      return reject(TrajectoryError::kInvalidGoal,
+                    fmt("point %.0f has %.0f positions for %.0f joints", p, pt.positions.size(), n));
+    }
+    if (!pt.velocities.empty() && pt.velocities.size() != n) {
+      return reject(TrajectoryError::kInvalidGoal,
+                    fmt("point %.0f has %.0f velocities for %.0f joints", p, pt.velocities.size(), n));
+    }
+    if (!pt.velocities.empty() != !in.points[0].velocities.empty()) {
+      return reject(TrajectoryError::kInvalidGoal, "either every point or none carries velocities");
+    }
+    bool finite = std::isfinite(pt.time_from_start);
+    for (double v : pt.positions) finite = finite && std::isfinite(v);
+    for (double v : pt.velocities) finite = finite && std::isfinite(v);
+    if (!finite) return reject(TrajectoryError::kInvalidGoal, fmt("point %.0f holds NaN or infinity", p));
+  }
+  // Times.
+  double previous = 0;
+  for (size_t p = 0; p < in.points.size(); ++p) {
+    const double t = in.points[p].time_from_start;
+    if (t < 0 || (p > 0 && t <= previous)) {
+      return reject(
+          TrajectoryError::kNonIncreasingTimes,
+          fmt("time_from_start must increase strictly: point %.0f at %.6f s after %.6f s", p, t, previous));
+    }
+    previous = t;
+  }
+  // Limits, and the speed each segment needs.
+  ArmVector last = current_q;
+  double last_t = 0;
+  for (size_t p = 0; p < in.points.size(); ++p) {
+    const TrajectoryPoint& pt = in.points[p];
+    for (int j = 0; j < kN; ++j) {
+      const double q = pt.positions[column_of[j]];
+      const auto& l = limits[j];
+      if (q < l.lower - kLimitSlack || q > l.upper + kLimitSlack) {
+        return reject(TrajectoryError::kLimitViolation,
+                      l.name + fmt(" position %.6f at point %.0f is outside [%.6f, ", q, p, l.lower) +
+                          fmt("%.6f]", l.upper));
+      }
+      if (!pt.velocities.empty() && std::abs(pt.velocities[column_of[j]]) > l.velocity + kLimitSlack) {
+        return reject(TrajectoryError::kLimitViolation,
+                      l.name + fmt(" velocity %.6f at point %.0f exceeds %.6f rad/s",
+                                   pt.velocities[column_of[j]], p, l.velocity));
+      }
+      const double dt = pt.time_from_start - last_t;
+      const double dq = std::abs(q - last[j]);
+      if (p == 0 && dt <= 0) {
+        if (dq > options.start_tolerance) {
+          return reject(TrajectoryError::kStartTooFar,
+                        l.name + fmt(" starts %.6f rad from its current position (tolerance %.6f) at time 0",
+                                     dq, options.start_tolerance));
+        }
+      } else if (dq > l.velocity * dt * (1 + 1e-6) + kLimitSlack) {
+        const TrajectoryError code =
+            p == 0 ? TrajectoryError::kStartTooFar : TrajectoryError::kLimitViolation;
+        return reject(code, l.name +
+                                fmt(" must move %.6f rad in %.6f s, beyond %.6f rad/s", dq, dt, l.velocity) +
+                                (p == 0 ? " from the current state" : fmt(" before point %.0f", p)));
+      }
+    }
+    for (int j = 0; j < kN; ++j) last[j] = pt.positions[column_of[j]];
+    last_t = pt.time_from_start;
+  }
+  // Build.
+  out->start(start_q, start_qd);
+  for (const TrajectoryPoint& pt : in.points) {
+    ArmVector q, qd;
+    for (int j = 0; j < kN; ++j) {
+      q[j] = pt.positions[column_of[j]];
+      qd[j] = pt.velocities.empty() ? 0 : pt.velocities[column_of[j]];
+    }
+    if (pt.time_from_start <= 0) continue;  // a point at time 0 is the start itself
+    out->addPoint(pt.time_from_start, q, pt.velocities.empty() ? nullptr : &qd);
+  }
+  if (out->duration() <= 0) {
+    // A single point at time 0: hold it.
+    ArmVector q;
+    for (int j = 0; j < kN; ++j) q[j] = in.points[0].positions[column_of[j]];
+    out->addPoint(1e-3, q, nullptr);
+  }
+  return Verdict{};
+}
+
+}  // namespace vpp_sim

@@ -1,0 +1,243 @@
+// The simulator core against the simulator issue's figures: tracking, refusals, the
+// velocity watchdog, grasping by friction, determinism, and the camera model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "sim_test_util.h"
+
+using namespace vpp_sim;
+using namespace vpp_sim_test;
+
+namespace {
+
+const ArmVector kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+
+double maxAbsError(const ArmVector& a, const ArmVector& b) {
+  double e = 0;
+  for (int i = 0; i < 7; ++i) e = std::max(e, std::abs(a[i] - b[i]));
+  return e;
+}
+
+std::vector<double> physicalState(const Simulator& sim) {
+  const mjModel* m = sim.model();
+  const mjData* d = sim.data();
+  std::vector<double> s(d->qpos, d->qpos + m->nq);
+  s.insert(s.end(), d->qvel, d->qvel + m->nv);
+  s.insert(s.end(), d->qacc_warmstart, d->qacc_warmstart + m->nv);
+  return s;
+}
+
+// Empty when bit-identical, else where the first difference is.
+std::string firstDifference(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return "sizes differ";
+  for (size_t i = 0; i < a.size(); ++i) {
+    if (std::memcmp(&a[i], &b[i], sizeof(double)) != 0) {
+      return "element " + std::to_string(i) + ": " + std::to_string(a[i]) + " vs " + std::to_string(b[i]);
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Simulator, FollowsATrajectoryToTheObservePoseAndHoldsWithin1mrad) {
+  Simulator sim(projectScene(), projectOptions());
+  uint64_t id = 0;
+  ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 3.0), &id).ok());
+  EXPECT_EQ(runTrajectory(&sim, 6.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  runFor(&sim, 0.5);
+  const double err = maxAbsError(sim.arm().q, kObserve);
+  RecordProperty("rest_error_mrad", std::to_string(err * 1e3));
+  EXPECT_LT(err, 1e-3) << "rest tracking error " << err << " rad";
+}
+
+TEST(Simulator, RefusedTrajectoriesLeaveTheArmAsItWas) {
+  Simulator sim(projectScene(), projectOptions());
+  runFor(&sim, 0.2);
+  const ArmVector before = sim.arm().q;
+  JointTrajectory far = moveTo(kObserve, 0.0);
+  EXPECT_EQ(sim.followTrajectory(far, nullptr).code, TrajectoryError::kStartTooFar);
+  JointTrajectory nan = moveTo(kObserve, 2.0);
+  nan.points[0].positions[1] = std::nan("");
+  EXPECT_EQ(sim.followTrajectory(nan, nullptr).code, TrajectoryError::kInvalidGoal);
+  EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kNone);
+  runFor(&sim, 0.5);
+  EXPECT_LT(maxAbsError(sim.arm().q, before), 1e-3);
+}
+
+TEST(Simulator, VelocityCommandsMoveTheArmAndTheWatchdogHoldsIt) {
+  Simulator sim(projectScene(), projectOptions());
+  ArmVector qd{};
+  qd[0] = 0.5;
+  EXPECT_FALSE(sim.commandJointVelocities(ArmVector{{5.0}}).ok()) << "beyond the A1 limit";
+  for (int i = 0; i < 500; ++i) {  // 0.5 s of commands every 10 ms
+    if (i % 10 == 0) {
+      ASSERT_TRUE(sim.commandJointVelocities(qd).ok());
+    }
+    sim.step();
+  }
+  const double moved = sim.arm().q[0];
+  EXPECT_NEAR(moved, 0.25, 0.01);
+  runFor(&sim, 1.0);  // no more commands: the watchdog holds after 100 ms
+  EXPECT_NEAR(sim.arm().q[0], moved + 0.05, 0.01);
+  EXPECT_EQ(sim.arm().qd_desired[0], 0.0);
+}
+
+TEST(Simulator, GrippingNothingClosesAndReportsNoObject) {
+  Simulator sim(projectScene(), projectOptions());
+  EXPECT_FALSE(sim.commandGripper(0.0, 300).ok()) << "300 N is beyond the 2F-85";
+  EXPECT_FALSE(sim.commandGripper(0.2, 100).ok()) << "0.2 m is beyond the stroke";
+  ASSERT_TRUE(sim.commandGripper(0.0, 50).ok());
+  runFor(&sim, 1.5);
+  const GripperStatus g = sim.gripper();
+  EXPECT_LT(g.width, 0.002);
+  EXPECT_TRUE(g.settled);
+  EXPECT_FALSE(g.holding);
+}
+
+TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
+  Simulator sim(projectScene(), projectOptions());
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  const Eigen::Vector3d cube(0.55, 0.0, z);
+  ASSERT_TRUE(sim.spawnCubes({CubePose{"", cube, Eigen::Quaterniond::Identity()}}).ok());
+  const ArmVector pre =
+      toolDownIk(sim.model(), cube + Eigen::Vector3d(0, 0, 0.15), Eigen::Vector3d::UnitX(), kObserve);
+  // The pads reach 20 mm below the tool point and the gripper body 20 mm above it: grasp
+  // 10 mm above the cube's centre so the body clears the cube's top.
+  const ArmVector grasp =
+      toolDownIk(sim.model(), cube + Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d::UnitX(), pre);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 3.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  ASSERT_TRUE(sim.followTrajectory(moveTo(grasp, 1.5), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  ASSERT_TRUE(sim.commandGripper(0.0, 100).ok());
+  runFor(&sim, 1.0);
+  const GripperStatus g = sim.gripper();
+  EXPECT_TRUE(g.holding);
+  EXPECT_NEAR(g.width, 0.05, 0.002);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 1.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+
+  // Full speed on A1 and A4: accelerate in 0.2 s to the velocity limit, cruise 0.6 s,
+  // stop in 0.2 s.
+  JointTrajectory fast;
+  fast.joint_names = vpp_world::armJointNames();
+  const double v1 = sim.armLimits()[0].velocity, v4 = sim.armLimits()[3].velocity;
+  const double fractions[] = {0.1, 0.7, 0.8};
+  const double times[] = {0.2, 0.8, 1.0};
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> q(pre.begin(), pre.end()), qd(7, 0.0);
+    q[0] += fractions[k] * v1;
+    q[3] += fractions[k] * v4;
+    if (k < 2) {
+      qd[0] = v1;
+      qd[3] = v4;
+    }
+    fast.points.push_back(TrajectoryPoint{q, qd, times[k]});
+  }
+  const int tool = bodyId(sim.model(), "tool");
+  const int cube_body = bodyId(sim.model(), cubeBodyName(0));
+  auto cubeInTool = [&]() {
+    return Eigen::Vector3d(bodyPose(sim.model(), sim.data(), tool).inverse() *
+                           bodyPose(sim.model(), sim.data(), cube_body).translation());
+  };
+  const Eigen::Vector3d start = cubeInTool();
+  ASSERT_TRUE(sim.followTrajectory(fast, nullptr).ok());
+  double worst = 0, peak_speed = 0;
+  for (int i = 0; i < 1500; ++i) {
+    sim.step();
+    worst = std::max(worst, (cubeInTool() - start).norm());
+    peak_speed = std::max(peak_speed, std::abs(sim.arm().qd[0]));
+  }
+  EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kSucceeded)
+      << sim.trajectoryStatus().message;
+  EXPECT_GT(peak_speed, 0.95 * v1) << "the move reached full speed";
+  RecordProperty("cube_slip_mm", std::to_string(worst * 1e3));
+  EXPECT_LT(worst, 0.002) << "the cube moved " << worst * 1e3 << " mm relative to the fingers";
+  EXPECT_TRUE(sim.gripper().holding);
+}
+
+TEST(Simulator, ResetAndARepeatedSeedReproduceStatesBitForBit) {
+  Simulator sim(projectScene(), projectOptions());
+  const std::vector<double> initial = physicalState(sim);
+  auto run = [&]() {
+    std::vector<CubePose> placed;
+    EXPECT_TRUE(sim.spawnRandomCubes("table", 3, 7, true, 0, &placed).ok());
+    EXPECT_EQ(placed.size(), 3u);
+    EXPECT_TRUE(sim.followTrajectory(moveTo(kObserve, 1.0), nullptr).ok());
+    EXPECT_TRUE(sim.commandGripper(0.03, 80).ok());
+    runFor(&sim, 1.5);
+    return physicalState(sim);
+  };
+  const std::vector<double> first = run();
+  sim.reset();
+  EXPECT_EQ(firstDifference(physicalState(sim), initial), "") << "reset returns to the initial state exactly";
+  const std::vector<double> second = run();
+  EXPECT_EQ(firstDifference(first, second), "") << "the same seed and commands give the same states";
+  EXPECT_GT(sim.time(), 2.9) << "the clock is not rewound by reset";
+}
+
+TEST(Simulator, RandomSpawnsStayInTheirRegionApartAndRefuseNonsense) {
+  Simulator sim(projectScene(), projectOptions());
+  std::vector<CubePose> placed;
+  ASSERT_TRUE(sim.spawnRandomCubes("table", 5, 3, true, 0.1, &placed).ok());
+  const auto& r = sim.scene().scene.spawn_regions.at("table");
+  for (size_t i = 0; i < placed.size(); ++i) {
+    EXPECT_GE(placed[i].position.x(), r.x_min);
+    EXPECT_LE(placed[i].position.x(), r.x_max);
+    EXPECT_GE(placed[i].position.y(), r.y_min);
+    EXPECT_LE(placed[i].position.y(), r.y_max);
+    for (size_t j = 0; j < i; ++j) EXPECT_GE((placed[i].position - placed[j].position).norm(), 0.1);
+  }
+  EXPECT_EQ(sim.cubePoses().size(), 5u);
+  EXPECT_FALSE(sim.spawnRandomCubes("moon", 1, 1, false, 0, nullptr).ok());
+  EXPECT_FALSE(sim.spawnRandomCubes("table", 99, 1, false, 0, nullptr).ok());
+  EXPECT_FALSE(sim.spawnRandomCubes("table", 6, 1, false, 0.5, nullptr).ok()) << "cannot fit";
+  EXPECT_FALSE(
+      sim.spawnCubes({CubePose{"", Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Quaterniond::Identity()}})
+          .ok());
+  EXPECT_EQ(sim.cubePoses().size(), 5u) << "a refused spawn changes nothing";
+}
+
+// The pixel-centre convention of vpp_world/camera_model.h (and so of CameraInfo): the red
+// dot on a cube's top face is found where the model projects its centre.
+TEST(Simulator, TheCameraModelProjectsAKnownPointWithinHalfAPixel) {
+  SimulatorOptions options = projectOptions();
+  options.initial_arm = kObserve;
+  Simulator sim(projectScene(), options);
+  const vpp_world::PinholeIntrinsics k = sim.wristIntrinsics();
+  EXPECT_NEAR(k.fx, 886.8100134752651, 1e-6);
+  EXPECT_DOUBLE_EQ(k.cx, 511.5);
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  const struct { double x, y, yaw; } spots[] = {{0.545, 0.0, 0.3}, {0.48, 0.1, -0.7}, {0.63, -0.12, 2.0}};
+  for (const auto& s : spots) {
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
+    ASSERT_TRUE(sim.spawnCubes({CubePose{"", Eigen::Vector3d(s.x, s.y, z), q}}).ok());
+    runFor(&sim, 0.05);
+    const CubePose cube = sim.cubePoses().at(0);
+    const Eigen::Vector3d dot =
+        cube.position + cube.orientation * vpp_world::dotCentre(sim.scene().cube, vpp_world::CubeFace::kPosZ);
+    const Eigen::Vector2d expected = vpp_world::project(k, sim.wristCameraPose().inverse() * dot);
+    RgbImage img;
+    sim.renderWrist(&img);
+    // Redness-weighted centroid in a disc that holds the dot (12 px) but not the border (20 px).
+    double sw = 0, su = 0, sv = 0;
+    const int r = 16;
+    for (int v = static_cast<int>(expected.y()) - r; v <= static_cast<int>(expected.y()) + r; ++v) {
+      for (int u = static_cast<int>(expected.x()) - r; u <= static_cast<int>(expected.x()) + r; ++u) {
+        if (std::hypot(u - expected.x(), v - expected.y()) > r) continue;
+        const uint8_t* p = img.pixel(u, v);
+        const double w = std::max(0.0, (p[0] - static_cast<double>(p[2])) / 255.0);
+        sw += w;
+        su += w * u;
+        sv += w * v;
+      }
+    }
+    ASSERT_GT(sw, 50) << "no red dot near " << expected.transpose();
+    const Eigen::Vector2d seen(su / sw, sv / sw);
+    EXPECT_LT((seen - expected).norm(), 0.5)
+        << "seen " << seen.transpose() << " expected " << expected.transpose();
+  }
+}

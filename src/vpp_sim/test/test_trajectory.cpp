@@ -1,0 +1,111 @@
+// Trajectory validation codes and sampling.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vpp_sim/trajectory.h"
+
+using namespace vpp_sim;
+
+namespace {
+
+std::vector<vpp_world::JointLimit> limits() {
+  std::vector<vpp_world::JointLimit> l;
+  for (const auto& n : vpp_world::armJointNames()) l.push_back({n, -2.0, 2.0, 1.5, 100});
+  return l;
+}
+
+JointTrajectory simple(double t = 2.0, double q = 0.5) {
+  JointTrajectory tr;
+  tr.joint_names = vpp_world::armJointNames();
+  tr.points.push_back(TrajectoryPoint{std::vector<double>(7, q), {}, t});
+  return tr;
+}
+
+TrajectoryError check(const JointTrajectory& tr, const ArmVector& current = {}) {
+  ArmTrajectory out;
+  return validateTrajectory(tr, limits(), current, current, {}, ValidationOptions{}, &out).code;
+}
+
+}  // namespace
+
+TEST(Trajectory, AcceptsAValidTrajectoryInAnyJointOrder) {
+  JointTrajectory tr = simple();
+  std::swap(tr.joint_names[0], tr.joint_names[6]);
+  tr.points[0].positions[0] = 0.1;  // now iiwa_joint_7
+  ArmTrajectory out;
+  const Verdict v = validateTrajectory(tr, limits(), {}, {}, {}, ValidationOptions{}, &out);
+  ASSERT_TRUE(v.ok()) << v.message;
+  EXPECT_DOUBLE_EQ(out.finalPositions()[6], 0.1);
+  EXPECT_DOUBLE_EQ(out.finalPositions()[0], 0.5);
+  EXPECT_DOUBLE_EQ(out.duration(), 2.0);
+}
+
+TEST(Trajectory, EachMalformedTrajectoryHasItsCode) {
+  JointTrajectory unknown = simple();
+  unknown.joint_names[3] = "elbow";
+  EXPECT_EQ(check(unknown), TrajectoryError::kInvalidJoints);
+  JointTrajectory twice = simple();
+  twice.joint_names[3] = twice.joint_names[2];
+  EXPECT_EQ(check(twice), TrajectoryError::kInvalidJoints);
+  JointTrajectory missing = simple();
+  missing.joint_names.pop_back();
+  missing.points[0].positions.pop_back();
+  EXPECT_EQ(check(missing), TrajectoryError::kInvalidJoints);
+  JointTrajectory empty = simple();
+  empty.points.clear();
+  EXPECT_EQ(check(empty), TrajectoryError::kInvalidGoal);
+  JointTrajectory short_point = simple();
+  short_point.points[0].positions.pop_back();
+  EXPECT_EQ(check(short_point), TrajectoryError::kInvalidGoal);
+  JointTrajectory nan = simple();
+  nan.points[0].positions[2] = std::nan("");
+  EXPECT_EQ(check(nan), TrajectoryError::kInvalidGoal);
+  JointTrajectory huge = simple();
+  huge.points[0].positions[2] = 1e30;
+  EXPECT_EQ(check(huge), TrajectoryError::kLimitViolation);
+  JointTrajectory times = simple();
+  times.points.push_back(times.points[0]);  // same time twice
+  EXPECT_EQ(check(times), TrajectoryError::kNonIncreasingTimes);
+  JointTrajectory negative = simple(-1.0);
+  EXPECT_EQ(check(negative), TrajectoryError::kNonIncreasingTimes);
+  JointTrajectory beyond = simple(2.0, 2.5);
+  EXPECT_EQ(check(beyond), TrajectoryError::kLimitViolation);
+  JointTrajectory fast_v = simple();
+  fast_v.points[0].velocities = std::vector<double>(7, 3.0);
+  EXPECT_EQ(check(fast_v), TrajectoryError::kLimitViolation);
+  JointTrajectory far_now = simple(0.0, 0.5);  // at time 0, 0.5 rad away
+  EXPECT_EQ(check(far_now), TrajectoryError::kStartTooFar);
+  JointTrajectory too_quick = simple(0.1, 0.5);  // 5 rad/s needed from the start
+  EXPECT_EQ(check(too_quick), TrajectoryError::kStartTooFar);
+  JointTrajectory jump = simple(1.0, 0.5);
+  jump.points.push_back(TrajectoryPoint{std::vector<double>(7, -1.5), {}, 1.5});  // 4 rad/s
+  EXPECT_EQ(check(jump), TrajectoryError::kLimitViolation);
+}
+
+TEST(Trajectory, HermiteSamplingPassesThroughItsKnots) {
+  ArmTrajectory t;
+  t.start(ArmVector{}, ArmVector{});
+  ArmVector q1, v1, q2, v2;
+  q1.fill(0.4);
+  v1.fill(0.3);
+  q2.fill(1.0);
+  v2.fill(0.0);
+  t.addPoint(1.0, q1, &v1);
+  t.addPoint(3.0, q2, &v2);
+  ArmVector q, qd;
+  t.sample(1.0, &q, &qd);
+  EXPECT_NEAR(q[0], 0.4, 1e-12);
+  EXPECT_NEAR(qd[0], 0.3, 1e-12);
+  t.sample(0.0, &q, &qd);
+  EXPECT_NEAR(q[0], 0.0, 1e-12);
+  t.sample(10.0, &q, &qd);
+  EXPECT_NEAR(q[0], 1.0, 1e-12);
+  EXPECT_NEAR(qd[0], 0.0, 1e-12);
+  // Velocity is the derivative of position.
+  ArmVector qa, qb;
+  t.sample(2.0 - 1e-6, &qa, &qd);
+  t.sample(2.0 + 1e-6, &qb, &qd);
+  t.sample(2.0, &q, &qd);
+  EXPECT_NEAR((qb[0] - qa[0]) / 2e-6, qd[0], 1e-6);
+}
