@@ -12,7 +12,8 @@ find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim)
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim kdl_parser)
+  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_msgs kdl_parser rostest roscpp actionlib tf2_ros
+    tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
   find_package(Eigen3 REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(URDFDOM REQUIRED urdfdom)
@@ -31,11 +32,18 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_scene ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_scene PRIVATE ${VPP_DEFS})
 
-  # The renderer once per GL backend (a process can use only one).
   find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  # The renderer once per GL backend (a process can use only one).
   foreach(backend egl osmesa)
     catkin_add_gtest(test_render_${backend} test/test_render.cpp)
     target_link_libraries(test_render_${backend} ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
     target_compile_definitions(test_render_${backend} PRIVATE ${VPP_DEFS} VPP_TEST_GL_BACKEND="${backend}")
   endforeach()
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # rostest integrations: the nodes through their ROS interfaces on a real master.
+  add_rostest_gtest(test_sim_interface test/sim.test test/test_sim_interface.cpp)
+  add_dependencies(test_sim_interface ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(test_sim_interface ${catkin_LIBRARIES} ${OpenCV_LIBS})
 endif()

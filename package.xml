@@ -9,6 +9,12 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>vpp_world</depend>
   <depend>vpp_sim</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>kdl_parser</test_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>actionlib</test_depend>
+  <test_depend>tf2_ros</test_depend>
+  <test_depend>tf2_eigen</test_depend>
+  <depend>vpp_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

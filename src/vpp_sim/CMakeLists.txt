@@ -8,7 +8,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world)
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_msgs roscpp actionlib image_transport sensor_msgs
+  std_srvs rosgraph_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PkgConfig REQUIRED)
@@ -22,7 +23,7 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_sim_core
-  CATKIN_DEPENDS vpp_world
+  CATKIN_DEPENDS vpp_world vpp_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR}
@@ -37,8 +38,13 @@ add_library(vpp_sim_core
   src/simulator.cpp
   src/gl_context.cpp
   src/offscreen_renderer.cpp)
-target_link_libraries(vpp_sim_core ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}
+target_link_libraries(vpp_sim_core ${vpp_world_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}
   ${MUJOCO_LIBRARY})
+
+# The node: a thin ROS adapter over the core.
+add_executable(sim_node src/sim_node.cpp)
+add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
+target_link_libraries(sim_node vpp_sim_core ${catkin_LIBRARIES})
 
 add_executable(render_scene src/render_scene_main.cpp)
 target_link_libraries(render_scene vpp_sim_core ${OpenCV_LIBS})

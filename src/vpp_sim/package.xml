@@ -8,6 +8,14 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>vpp_world</depend>
+  <depend>vpp_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>image_transport</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>rosgraph_msgs</depend>
+  <exec_depend>robot_state_publisher</exec_depend>
   <build_depend>liburdfdom-dev</build_depend>
   <test_depend>rosunit</test_depend>
 </package>

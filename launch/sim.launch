@@ -1,0 +1,27 @@
+<!-- The simulated cell: vpp_sim (MuJoCo 2.2) and robot_state_publisher on the URDF.
+     Headless by default; rviz:=true opens rviz. All nodes run on the simulator's /clock. -->
+<launch>
+  <arg name="rviz" default="false" doc="open rviz on the cell"/>
+  <arg name="realtime_factor" default="0" doc="0: as fast as possible; 1: lockstep with wall time"/>
+  <arg name="gl_backend" default="auto" doc="headless GL for the wrist camera: auto, egl or osmesa"/>
+  <arg name="camera_rate" default="30" doc="wrist camera frames per second of simulated time"/>
+  <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
+  <arg name="config_dir" default="$(find vision_pick_place)/config"/>
+
+  <param name="/use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(arg urdf)"/>
+
+  <node pkg="vpp_sim" type="sim_node" name="vpp_sim" output="screen" required="true">
+    <param name="urdf" value="$(arg urdf)"/>
+    <param name="config_dir" value="$(arg config_dir)"/>
+    <param name="realtime_factor" value="$(arg realtime_factor)"/>
+    <param name="gl_backend" value="$(arg gl_backend)"/>
+    <param name="camera_rate" value="$(arg camera_rate)"/>
+  </node>
+
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="100"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find vision_pick_place)/config/vpp.rviz"/>
+</launch>

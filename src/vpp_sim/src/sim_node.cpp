@@ -1,0 +1,470 @@
+// vpp_sim node: the MuJoCo cell on ROS. A thin adapter over vpp_sim::Simulator; the
+// interface (topics, actions, services, parameters) is documented in vpp_sim/README.md.
+#include <actionlib/server/action_server.h>
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/Trigger.h>
+#include <vpp_msgs/FollowJointTrajectoryAction.h>
+#include <vpp_msgs/GripperCommandAction.h>
+#include <vpp_msgs/GripperState.h>
+#include <vpp_msgs/ObjectPoses.h>
+#include <vpp_msgs/SpawnCubes.h>
+
+#include <chrono>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "vpp_sim/simulator.h"
+
+namespace {
+
+using TrajectoryServer = actionlib::ActionServer<vpp_msgs::FollowJointTrajectoryAction>;
+using GripperServer = actionlib::ActionServer<vpp_msgs::GripperCommandAction>;
+using vpp_sim::TrajectoryStatus;
+
+double positiveParam(ros::NodeHandle& pnh, const std::string& name, double fallback) {
+  double v = fallback;
+  pnh.param(name, v, fallback);
+  if (!(v > 0) || !std::isfinite(v)) {
+    ROS_ERROR("~%s must be a positive number (got %g); using %g", name.c_str(), v, fallback);
+    v = fallback;
+  }
+  return v;
+}
+
+// Fixed-rate publishing on simulated time.
+struct Ticker {
+  double period = 0, next = 0;
+  bool due(double t) {
+    if (t + 1e-9 < next) return false;
+    next = std::max(next + period, t);
+    return true;
+  }
+};
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, vpp_sim::Simulator* sim)
+      : nh_(nh),
+        sim_(*sim),
+        it_(nh),
+        trajectory_server_(nh, "arm_controller/follow_joint_trajectory", false),
+        gripper_server_(nh, "gripper_controller/gripper_cmd", false) {
+    pnh.param("realtime_factor", realtime_factor_, 0.0);
+    if (!(realtime_factor_ >= 0) || !std::isfinite(realtime_factor_)) {
+      ROS_ERROR("~realtime_factor must be >= 0 (0: as fast as possible); got %g, using 0", realtime_factor_);
+      realtime_factor_ = 0;
+    }
+    clock_.period = 1.0 / positiveParam(pnh, "clock_rate", 1000.0);
+    joints_.period = 1.0 / positiveParam(pnh, "joint_state_rate", 100.0);
+    gripper_tick_.period = 1.0 / positiveParam(pnh, "gripper_state_rate", 50.0);
+    truth_.period = 1.0 / positiveParam(pnh, "ground_truth_rate", 30.0);
+    camera_.period = 1.0 / positiveParam(pnh, "camera_rate", sim_.scene().camera.rate_hz);
+    feedback_.period = 0.05;
+
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
+    gripper_pub_ = nh.advertise<vpp_msgs::GripperState>("gripper/state", 10);
+    truth_pub_ = nh.advertise<vpp_msgs::ObjectPoses>("ground_truth/cubes", 10);
+    camera_pub_ = it_.advertiseCamera("camera/image_raw", 2);
+    velocity_sub_ = nh.subscribe("joint_velocity_command", 10, &SimNode::onVelocity, this);
+    reset_srv_ = nh.advertiseService("sim/reset", &SimNode::onReset, this);
+    spawn_srv_ = nh.advertiseService("sim/spawn_cubes", &SimNode::onSpawn, this);
+    trajectory_server_.registerGoalCallback([this](TrajectoryServer::GoalHandle gh) { onTrajectoryGoal(gh); });
+    trajectory_server_.registerCancelCallback([this](TrajectoryServer::GoalHandle gh) { onTrajectoryCancel(gh); });
+    gripper_server_.registerGoalCallback([this](GripperServer::GoalHandle gh) { onGripperGoal(gh); });
+    gripper_server_.registerCancelCallback([this](GripperServer::GoalHandle gh) { onGripperCancel(gh); });
+    trajectory_server_.start();
+    gripper_server_.start();
+
+    for (const auto& n : vpp_world::armJointNames()) joint_names_.push_back(n);
+    joint_names_.push_back(vpp_sim::kFingerJoint);
+    joint_names_.push_back(vpp_sim::kFingerMimicJoint);
+    intrinsics_ = sim_.wristIntrinsics();
+    ROS_INFO("vpp_sim: %d pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (rendered only while subscribed)",
+             sim_.scene().scene.cube_pool, sim_.timestep(),
+             realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
+                                  : "as fast as possible",
+             intrinsics_.width, intrinsics_.height, 1.0 / camera_.period);
+  }
+
+  void run() {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const double sim_start = sim_.time();
+    publishClock(sim_.time());
+    while (ros::ok()) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        sim_.step();
+        const double t = sim_.time();
+        if (clock_.due(t)) publishClock(t);
+        if (joints_.due(t)) publishJoints(t);
+        if (gripper_tick_.due(t)) publishGripper(t);
+        if (truth_.due(t)) publishTruth(t);
+        if (camera_.due(t) && camera_pub_.getNumSubscribers() > 0) publishImage(t);
+        updateTrajectoryGoal(t);
+        updateGripperGoal();
+      }
+      if (realtime_factor_ > 0) {
+        const double wall = (sim_.time() - sim_start) / realtime_factor_;
+        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(wall));
+      }
+    }
+  }
+
+ private:
+  static ros::Time stamp(double t) { return ros::Time(t); }
+
+  void publishClock(double t) {
+    rosgraph_msgs::Clock c;
+    c.clock = stamp(t);
+    clock_pub_.publish(c);
+  }
+
+  void publishJoints(double t) {
+    const vpp_sim::ArmState a = sim_.arm();
+    sensor_msgs::JointState js;
+    js.header.stamp = stamp(t);
+    js.name = joint_names_;
+    js.position.assign(a.q.begin(), a.q.end());
+    js.velocity.assign(a.qd.begin(), a.qd.end());
+    js.effort.assign(a.effort.begin(), a.effort.end());
+    const vpp_sim::GripperStatus g = sim_.gripper();
+    for (int k = 0; k < 2; ++k) {
+      js.position.push_back(g.width / 2);
+      js.velocity.push_back(0);
+      js.effort.push_back(g.effort);
+    }
+    joint_pub_.publish(js);
+  }
+
+  void publishGripper(double t) {
+    const vpp_sim::GripperStatus g = sim_.gripper();
+    vpp_msgs::GripperState s;
+    s.header.stamp = stamp(t);
+    s.width = g.width;
+    s.target_width = g.target_width;
+    s.max_effort = g.max_effort;
+    s.effort = g.effort;
+    s.moving = g.moving;
+    s.holding = g.holding;
+    gripper_pub_.publish(s);
+  }
+
+  void publishTruth(double t) {
+    vpp_msgs::ObjectPoses msg;
+    msg.header.stamp = stamp(t);
+    msg.header.frame_id = "world";
+    for (const vpp_sim::CubePose& c : sim_.cubePoses()) {
+      msg.names.push_back(c.name);
+      geometry_msgs::Pose p;
+      p.position.x = c.position.x();
+      p.position.y = c.position.y();
+      p.position.z = c.position.z();
+      p.orientation.w = c.orientation.w();
+      p.orientation.x = c.orientation.x();
+      p.orientation.y = c.orientation.y();
+      p.orientation.z = c.orientation.z();
+      msg.poses.push_back(p);
+    }
+    truth_pub_.publish(msg);
+  }
+
+  void publishImage(double t) {
+    try {
+      sim_.renderWrist(&frame_);
+    } catch (const std::exception& e) {
+      ROS_ERROR_THROTTLE(5, "vpp_sim: cannot render the wrist camera: %s", e.what());
+      return;
+    }
+    sensor_msgs::Image img;
+    img.header.stamp = stamp(t);
+    img.header.frame_id = "camera_optical";
+    img.width = frame_.width;
+    img.height = frame_.height;
+    img.encoding = "rgb8";
+    img.step = 3 * frame_.width;
+    img.data = frame_.data;
+    sensor_msgs::CameraInfo info;
+    info.header = img.header;
+    info.width = intrinsics_.width;
+    info.height = intrinsics_.height;
+    info.distortion_model = "plumb_bob";
+    info.D.assign(5, 0.0);
+    info.K = {intrinsics_.fx, 0, intrinsics_.cx, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 1};
+    info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info.P = {intrinsics_.fx, 0, intrinsics_.cx, 0, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 0, 1, 0};
+    camera_pub_.publish(img, info);
+  }
+
+  // --- trajectory action ---
+  void onTrajectoryGoal(TrajectoryServer::GoalHandle gh) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto goal = gh.getGoal();
+    vpp_msgs::FollowJointTrajectoryResult result;
+    const ros::Time start = goal->trajectory.header.stamp;
+    const double now = sim_.time();
+    if (!start.isZero() && start.toSec() > now + 1e-6) {
+      result.error_code = vpp_msgs::FollowJointTrajectoryResult::INVALID_GOAL;
+      result.error_string = "delayed starts (header.stamp in the future) are not supported";
+    } else if (!start.isZero() && !goal->trajectory.points.empty() &&
+               start.toSec() + goal->trajectory.points.back().time_from_start.toSec() < now) {
+      result.error_code = vpp_msgs::FollowJointTrajectoryResult::OLD_HEADER_TIMESTAMP;
+      result.error_string = "the whole trajectory lies in the past";
+    } else {
+      vpp_sim::JointTrajectory tr;
+      tr.joint_names = goal->trajectory.joint_names;
+      for (const auto& p : goal->trajectory.points) {
+        tr.points.push_back(vpp_sim::TrajectoryPoint{p.positions, p.velocities, p.time_from_start.toSec()});
+      }
+      uint64_t id = 0;
+      const vpp_sim::Verdict v = sim_.followTrajectory(tr, &id);
+      if (v.ok()) {
+        if (active_trajectory_) {
+          vpp_msgs::FollowJointTrajectoryResult old;
+          old.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
+          old.error_string = "replaced by a new trajectory";
+          active_trajectory_->setAborted(old, old.error_string);
+        }
+        gh.setAccepted();
+        active_trajectory_ = gh;
+        active_trajectory_id_ = id;
+        ROS_INFO("vpp_sim: following a trajectory of %zu points", tr.points.size());
+        return;
+      }
+      result.error_code = static_cast<int>(v.code);
+      result.error_string = v.message;
+    }
+    ROS_WARN("vpp_sim: trajectory rejected (%d): %s", result.error_code, result.error_string.c_str());
+    gh.setRejected(result, result.error_string);
+  }
+
+  void onTrajectoryCancel(TrajectoryServer::GoalHandle gh) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (active_trajectory_ && *active_trajectory_ == gh) {
+      sim_.cancelTrajectory("canceled by the client");
+      vpp_msgs::FollowJointTrajectoryResult r;
+      r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
+      r.error_string = "canceled";
+      gh.setCanceled(r, r.error_string);
+      active_trajectory_.reset();
+    }
+  }
+
+  void updateTrajectoryGoal(double t) {
+    if (!active_trajectory_) return;
+    const TrajectoryStatus& s = sim_.trajectoryStatus();
+    if (s.id != active_trajectory_id_) return;
+    if (s.state == TrajectoryStatus::State::kActive) {
+      if (feedback_.due(t)) {
+        vpp_msgs::FollowJointTrajectoryFeedback fb;
+        fb.header.stamp = stamp(t);
+        fb.joint_names = vpp_world::armJointNames();
+        const vpp_sim::ArmState a = sim_.arm();
+        fb.desired.positions.assign(a.q_desired.begin(), a.q_desired.end());
+        fb.desired.velocities.assign(a.qd_desired.begin(), a.qd_desired.end());
+        fb.actual.positions.assign(a.q.begin(), a.q.end());
+        fb.actual.velocities.assign(a.qd.begin(), a.qd.end());
+        for (int i = 0; i < vpp_world::kArmJoints; ++i) fb.error.positions.push_back(a.q_desired[i] - a.q[i]);
+        active_trajectory_->publishFeedback(fb);
+      }
+      return;
+    }
+    vpp_msgs::FollowJointTrajectoryResult r;
+    r.error_code = static_cast<int>(s.code);
+    r.error_string = s.message;
+    if (s.state == TrajectoryStatus::State::kSucceeded) {
+      active_trajectory_->setSucceeded(r);
+    } else {
+      ROS_WARN("vpp_sim: trajectory ended (%d): %s", r.error_code, r.error_string.c_str());
+      active_trajectory_->setAborted(r, r.error_string);
+    }
+    active_trajectory_.reset();
+  }
+
+  // --- gripper action ---
+  void onGripperGoal(GripperServer::GoalHandle gh) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto goal = gh.getGoal();
+    const vpp_sim::Verdict v = sim_.commandGripper(goal->position, goal->max_effort);
+    if (!v.ok()) {
+      vpp_msgs::GripperCommandResult r;
+      r.message = v.message;
+      ROS_WARN("vpp_sim: gripper command rejected: %s", v.message.c_str());
+      gh.setRejected(r, v.message);
+      return;
+    }
+    if (active_gripper_) {
+      vpp_msgs::GripperCommandResult old;
+      old.message = "replaced by a new gripper command";
+      active_gripper_->setAborted(old, old.message);
+    }
+    gh.setAccepted();
+    active_gripper_ = gh;
+    gripper_goal_start_ = sim_.steps();
+  }
+
+  void onGripperCancel(GripperServer::GoalHandle gh) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (active_gripper_ && *active_gripper_ == gh) {
+      const vpp_sim::GripperStatus g = sim_.gripper();
+      sim_.commandGripper(g.width, g.max_effort);  // stop where it is
+      gh.setCanceled(vpp_msgs::GripperCommandResult(), "canceled");
+      active_gripper_.reset();
+    }
+  }
+
+  void updateGripperGoal() {
+    if (!active_gripper_ || sim_.steps() - gripper_goal_start_ < 2) return;
+    const vpp_sim::GripperStatus g = sim_.gripper();
+    if (!g.settled) return;
+    vpp_msgs::GripperCommandResult r;
+    r.position = g.width;
+    r.effort = g.effort;
+    r.reached_goal = std::abs(g.width - g.target_width) < 0.002;
+    r.stalled = !r.reached_goal;
+    r.holding = g.holding;
+    r.message = g.holding ? "holding an object" : (r.reached_goal ? "reached" : "stopped short");
+    active_gripper_->setSucceeded(r, r.message);
+    active_gripper_.reset();
+  }
+
+  // --- velocity commands and services ---
+  void onVelocity(const sensor_msgs::JointState::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto& names = vpp_world::armJointNames();
+    if (msg->name.size() != names.size() || msg->velocity.size() != names.size()) {
+      ROS_WARN_THROTTLE(1, "vpp_sim: joint_velocity_command needs name and velocity for the 7 arm joints; ignored");
+      return;
+    }
+    vpp_sim::ArmVector qd{};
+    std::vector<bool> seen(names.size(), false);
+    for (size_t k = 0; k < msg->name.size(); ++k) {
+      const auto it = std::find(names.begin(), names.end(), msg->name[k]);
+      if (it == names.end() || seen[it - names.begin()]) {
+        ROS_WARN_THROTTLE(1, "vpp_sim: joint_velocity_command: unknown or repeated joint '%s'; ignored",
+                          msg->name[k].c_str());
+        return;
+      }
+      seen[it - names.begin()] = true;
+      qd[it - names.begin()] = msg->velocity[k];
+    }
+    const vpp_sim::Verdict v = sim_.commandJointVelocities(qd);
+    if (!v.ok()) {
+      ROS_WARN_THROTTLE(1, "vpp_sim: joint_velocity_command refused: %s", v.message.c_str());
+      return;
+    }
+    if (active_trajectory_) {
+      vpp_msgs::FollowJointTrajectoryResult r;
+      r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
+      r.error_string = "replaced by a joint velocity command";
+      active_trajectory_->setAborted(r, r.error_string);
+      active_trajectory_.reset();
+    }
+  }
+
+  bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    sim_.reset();
+    if (active_trajectory_) {
+      vpp_msgs::FollowJointTrajectoryResult r;
+      r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
+      r.error_string = "the simulator was reset";
+      active_trajectory_->setAborted(r, r.error_string);
+      active_trajectory_.reset();
+    }
+    if (active_gripper_) {
+      active_gripper_->setAborted(vpp_msgs::GripperCommandResult(), "the simulator was reset");
+      active_gripper_.reset();
+    }
+    res.success = true;
+    res.message = "reset to the initial state";
+    ROS_INFO("vpp_sim: reset");
+    return true;
+  }
+
+  bool onSpawn(vpp_msgs::SpawnCubes::Request& req, vpp_msgs::SpawnCubes::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    vpp_sim::Verdict v;
+    if (!req.poses.empty()) {
+      std::vector<vpp_sim::CubePose> poses;
+      for (const auto& p : req.poses) {
+        poses.push_back(vpp_sim::CubePose{"", Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
+                                          Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y,
+                                                             p.orientation.z)});
+      }
+      v = sim_.spawnCubes(poses);
+    } else {
+      v = sim_.spawnRandomCubes(req.region, req.count, req.seed, req.random_face, req.min_separation, nullptr);
+    }
+    res.success = v.ok();
+    res.message = v.ok() ? "spawned" : v.message;
+    if (!v.ok()) ROS_WARN("vpp_sim: spawn_cubes refused: %s", v.message.c_str());
+    for (const vpp_sim::CubePose& c : sim_.cubePoses()) {
+      res.names.push_back(c.name);
+      geometry_msgs::Pose p;
+      p.position.x = c.position.x();
+      p.position.y = c.position.y();
+      p.position.z = c.position.z();
+      p.orientation.w = c.orientation.w();
+      p.orientation.x = c.orientation.x();
+      p.orientation.y = c.orientation.y();
+      p.orientation.z = c.orientation.z();
+      res.poses.push_back(p);
+    }
+    return true;
+  }
+
+  ros::NodeHandle nh_;
+  vpp_sim::Simulator& sim_;
+  std::mutex mutex_;
+  image_transport::ImageTransport it_;
+  TrajectoryServer trajectory_server_;
+  GripperServer gripper_server_;
+  ros::Publisher clock_pub_, joint_pub_, gripper_pub_, truth_pub_;
+  image_transport::CameraPublisher camera_pub_;
+  ros::Subscriber velocity_sub_;
+  ros::ServiceServer reset_srv_, spawn_srv_;
+  std::optional<TrajectoryServer::GoalHandle> active_trajectory_;
+  uint64_t active_trajectory_id_ = 0;
+  std::optional<GripperServer::GoalHandle> active_gripper_;
+  int64_t gripper_goal_start_ = 0;
+  double realtime_factor_ = 0;
+  Ticker clock_, joints_, gripper_tick_, truth_, camera_, feedback_;
+  std::vector<std::string> joint_names_;
+  vpp_world::PinholeIntrinsics intrinsics_;
+  vpp_sim::RgbImage frame_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vpp_sim");
+  ros::NodeHandle nh, pnh("~");
+  std::string urdf, config_dir, gl;
+  if (!pnh.getParam("urdf", urdf) || !pnh.getParam("config_dir", config_dir)) {
+    ROS_FATAL("vpp_sim: set ~urdf (the robot's URDF file) and ~config_dir (the project's config/)");
+    return 1;
+  }
+  pnh.param<std::string>("gl_backend", gl, "auto");
+  std::unique_ptr<vpp_sim::Simulator> sim;
+  try {
+    const vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);
+    vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config_dir + "/sim.yaml");
+    options.gl_backend = vpp_sim::parseGlBackend(gl);
+    sim = std::make_unique<vpp_sim::Simulator>(scene, options);
+  } catch (const std::exception& e) {
+    ROS_FATAL("vpp_sim: cannot start: %s", e.what());
+    return 1;
+  }
+  SimNode node(nh, pnh, sim.get());
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  node.run();
+  return 0;
+}

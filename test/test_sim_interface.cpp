@@ -1,0 +1,255 @@
+// rostest of the vpp_sim node through its real ROS interface (sim.test): rates, the
+// camera against its CameraInfo and tf, trajectory following and refusals, the gripper,
+// bad input. Ground truth is read here, as evaluation code may.
+#include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/CameraInfo.h>
+#include <sensor_msgs/Image.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_listener.h>
+#include <vpp_msgs/FollowJointTrajectoryAction.h>
+#include <vpp_msgs/GripperCommandAction.h>
+#include <vpp_msgs/GripperState.h>
+#include <vpp_msgs/ObjectPoses.h>
+#include <vpp_msgs/SpawnCubes.h>
+
+#include <Eigen/Geometry>
+#include <atomic>
+#include <mutex>
+#include <opencv2/imgproc.hpp>
+
+namespace {
+
+using TrajectoryClient = actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction>;
+using GripperClient = actionlib::SimpleActionClient<vpp_msgs::GripperCommandAction>;
+const std::vector<double> kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const std::vector<std::string> kJoints = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4",
+                                          "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
+
+class SimInterface : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    nh_ = new ros::NodeHandle;
+    spinner_ = new ros::AsyncSpinner(2);
+    spinner_->start();
+    tf_buffer_ = new tf2_ros::Buffer;
+    tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
+  }
+
+  void SetUp() override {
+    ASSERT_TRUE(ros::service::waitForService("sim/reset", ros::Duration(30)));
+    std_srvs::Trigger reset;
+    ASSERT_TRUE(ros::service::call("sim/reset", reset));
+    joints_sub_ = nh_->subscribe<sensor_msgs::JointState>("joint_states", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      last_joints_ = *m;
+    });
+    trajectory_ = std::make_unique<TrajectoryClient>("arm_controller/follow_joint_trajectory", true);
+    ASSERT_TRUE(trajectory_->waitForServer(ros::Duration(30)));
+  }
+
+  static vpp_msgs::FollowJointTrajectoryGoal goalTo(const std::vector<double>& q, double seconds) {
+    vpp_msgs::FollowJointTrajectoryGoal g;
+    g.trajectory.joint_names = kJoints;
+    trajectory_msgs::JointTrajectoryPoint p;
+    p.positions = q;
+    p.time_from_start = ros::Duration(seconds);
+    g.trajectory.points.push_back(p);
+    return g;
+  }
+
+  std::vector<double> armPositions() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return std::vector<double>(last_joints_.position.begin(), last_joints_.position.begin() + 7);
+  }
+
+  void moveToObserve() {
+    trajectory_->sendGoal(goalTo(kObserve, 3.0));
+    ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
+    ASSERT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+        << trajectory_->getResult()->error_string;
+  }
+
+  static ros::NodeHandle* nh_;
+  static ros::AsyncSpinner* spinner_;
+  static tf2_ros::Buffer* tf_buffer_;
+  static tf2_ros::TransformListener* tf_listener_;
+  std::mutex mutex_;
+  sensor_msgs::JointState last_joints_;
+  ros::Subscriber joints_sub_;
+  std::unique_ptr<TrajectoryClient> trajectory_;
+};
+ros::NodeHandle* SimInterface::nh_ = nullptr;
+ros::AsyncSpinner* SimInterface::spinner_ = nullptr;
+tf2_ros::Buffer* SimInterface::tf_buffer_ = nullptr;
+tf2_ros::TransformListener* SimInterface::tf_listener_ = nullptr;
+
+}  // namespace
+
+TEST_F(SimInterface, PublishesEverythingAtTheExpectedRatesOnSimulatedTime) {
+  std::atomic<int> clock{0}, joints{0}, images{0}, infos{0}, gripper{0}, truth{0};
+  auto s1 = nh_->subscribe<rosgraph_msgs::Clock>("/clock", 1000, [&](const auto&) { ++clock; });
+  auto s2 = nh_->subscribe<sensor_msgs::JointState>("joint_states", 100, [&](const auto&) { ++joints; });
+  auto s3 = nh_->subscribe<sensor_msgs::Image>("camera/image_raw", 10, [&](const auto&) { ++images; });
+  auto s4 = nh_->subscribe<sensor_msgs::CameraInfo>("camera/camera_info", 10, [&](const auto&) { ++infos; });
+  auto s5 = nh_->subscribe<vpp_msgs::GripperState>("gripper/state", 100, [&](const auto&) { ++gripper; });
+  auto s6 = nh_->subscribe<vpp_msgs::ObjectPoses>("ground_truth/cubes", 100, [&](const auto&) { ++truth; });
+  ros::Duration(1.0).sleep();  // subscriptions settle (simulated time)
+  clock = joints = images = infos = gripper = truth = 0;
+  const double seconds = 3.0;
+  ros::Duration(seconds).sleep();
+  EXPECT_NEAR(joints / seconds, 100, 15);
+  EXPECT_NEAR(images / seconds, 30, 5);
+  EXPECT_NEAR(infos / seconds, 30, 5);
+  EXPECT_NEAR(gripper / seconds, 50, 10);
+  EXPECT_NEAR(truth / seconds, 30, 5);
+  EXPECT_GT(clock / seconds, 500) << "clock messages per simulated second";
+}
+
+TEST_F(SimInterface, CameraInfoIsDerivedFromTheCameraModel) {
+  const auto info = ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
+  ASSERT_TRUE(info);
+  EXPECT_EQ(info->width, 1024u);
+  EXPECT_EQ(info->height, 1024u);
+  EXPECT_NEAR(info->K[0], 512.0 / std::tan(M_PI / 6), 1e-6);
+  EXPECT_NEAR(info->K[4], 512.0 / std::tan(M_PI / 6), 1e-6);
+  EXPECT_DOUBLE_EQ(info->K[2], 511.5);
+  EXPECT_DOUBLE_EQ(info->K[5], 511.5);
+  EXPECT_EQ(info->header.frame_id, "camera_optical");
+}
+
+TEST_F(SimInterface, FollowsATrajectoryToTheObservePoseWithin1mrad) {
+  moveToObserve();
+  ros::Duration(0.5).sleep();
+  const std::vector<double> q = armPositions();
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(q[i], kObserve[i], 1e-3) << kJoints[i];
+}
+
+TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
+  moveToObserve();
+  vpp_msgs::SpawnCubes spawn;
+  geometry_msgs::Pose pose;
+  pose.position.x = 0.50;
+  pose.position.y = 0.06;
+  pose.position.z = 0.175;
+  pose.orientation.w = std::cos(0.2);
+  pose.orientation.z = std::sin(0.2);
+  spawn.request.poses.push_back(pose);
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ros::Duration(0.3).sleep();
+  const auto info = ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
+  const auto image = ros::topic::waitForMessage<sensor_msgs::Image>("camera/image_raw", ros::Duration(30));
+  ASSERT_TRUE(info && image);
+  ASSERT_EQ(image->encoding, "rgb8");
+  const geometry_msgs::TransformStamped t =
+      tf_buffer_->lookupTransform("camera_optical", "world", image->header.stamp, ros::Duration(5));
+  const Eigen::Isometry3d world_to_camera = tf2::transformToEigen(t);
+  const Eigen::Vector3d top = world_to_camera * Eigen::Vector3d(0.50, 0.06, 0.2);
+  const Eigen::Vector2d expected(info->K[0] * top.x() / top.z() + info->K[2], info->K[4] * top.y() / top.z() + info->K[5]);
+  // Largest blue region, holes filled: its centroid is the top face's centre.
+  cv::Mat rgb(image->height, image->width, CV_8UC3, const_cast<uint8_t*>(image->data.data()), image->step);
+  std::vector<cv::Mat> ch;
+  cv::split(rgb, ch);
+  cv::Mat other, diff;
+  cv::max(ch[0], ch[1], other);
+  cv::subtract(ch[2], other, diff, cv::noArray(), CV_16S);
+  const cv::Mat mask = (ch[2] > 100) & (diff > 60);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  ASSERT_FALSE(contours.empty());
+  size_t best = 0;
+  for (size_t i = 1; i < contours.size(); ++i) {
+    if (cv::contourArea(contours[i]) > cv::contourArea(contours[best])) best = i;
+  }
+  cv::Mat filled = cv::Mat::zeros(mask.size(), CV_8U);
+  cv::drawContours(filled, contours, static_cast<int>(best), 255, cv::FILLED);
+  const cv::Moments mo = cv::moments(filled, true);
+  const Eigen::Vector2d seen(mo.m10 / mo.m00, mo.m01 / mo.m00);
+  EXPECT_LT((seen - expected).norm(), 2.0) << "seen " << seen.transpose() << " expected " << expected.transpose();
+  // Ground truth agrees with what was spawned.
+  const auto truth = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+  ASSERT_TRUE(truth);
+  ASSERT_EQ(truth->poses.size(), 1u);
+  EXPECT_NEAR(truth->poses[0].position.x, 0.50, 1e-3);
+}
+
+TEST_F(SimInterface, EachMalformedTrajectoryIsRejectedWithItsCodeAndTheNodeKeepsRunning) {
+  using R = vpp_msgs::FollowJointTrajectoryResult;
+  struct Case {
+    const char* what;
+    vpp_msgs::FollowJointTrajectoryGoal goal;
+    int code;
+  };
+  std::vector<Case> cases;
+  auto unknown = goalTo(kObserve, 3);
+  unknown.trajectory.joint_names[2] = "wrist";
+  cases.push_back({"unknown joint", unknown, R::INVALID_JOINTS});
+  auto times = goalTo(kObserve, 3);
+  times.trajectory.points.push_back(times.trajectory.points[0]);
+  cases.push_back({"non-increasing times", times, R::NON_INCREASING_TIMES});
+  auto beyond = goalTo({0, 2.5, 0, 0, 0, 0, 0}, 5);
+  cases.push_back({"position beyond the limit", beyond, R::LIMIT_VIOLATION});
+  auto fast = goalTo(kObserve, 3);
+  fast.trajectory.points[0].velocities.assign(7, 10.0);
+  cases.push_back({"velocity beyond the limit", fast, R::LIMIT_VIOLATION});
+  auto far = goalTo(kObserve, 0.05);
+  cases.push_back({"start far from the current state", far, R::START_TOO_FAR});
+  auto nan = goalTo(kObserve, 3);
+  nan.trajectory.points[0].positions[0] = std::nan("");
+  cases.push_back({"NaN position", nan, R::INVALID_GOAL});
+  auto huge = goalTo(kObserve, 3);
+  huge.trajectory.points[0].positions[0] = 1e300;
+  cases.push_back({"huge position", huge, R::LIMIT_VIOLATION});
+  auto empty = goalTo(kObserve, 3);
+  empty.trajectory.points.clear();
+  cases.push_back({"no points", empty, R::INVALID_GOAL});
+  for (const Case& c : cases) {
+    trajectory_->sendGoal(c.goal);
+    ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(30))) << c.what;
+    EXPECT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::REJECTED) << c.what;
+    EXPECT_EQ(trajectory_->getResult()->error_code, c.code) << c.what << ": " << trajectory_->getResult()->error_string;
+    EXPECT_FALSE(trajectory_->getResult()->error_string.empty()) << c.what;
+  }
+  // Bad velocity commands are ignored too.
+  ros::Publisher vel = nh_->advertise<sensor_msgs::JointState>("joint_velocity_command", 1, true);
+  sensor_msgs::JointState bad;
+  bad.name = kJoints;
+  bad.velocity.assign(7, std::nan(""));
+  ros::Duration(0.2).sleep();
+  vel.publish(bad);
+  ros::Duration(0.3).sleep();
+  const std::vector<double> q = armPositions();
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(q[i], 0.0, 1e-3) << "the arm did not move";
+  moveToObserve();  // and the node still follows a valid trajectory
+}
+
+TEST_F(SimInterface, TheGripperClosesOnNothingAndRefusesBadCommands) {
+  GripperClient gripper("gripper_controller/gripper_cmd", true);
+  ASSERT_TRUE(gripper.waitForServer(ros::Duration(30)));
+  vpp_msgs::GripperCommandGoal bad;
+  bad.position = 0.0;
+  bad.max_effort = 500;
+  gripper.sendGoal(bad);
+  ASSERT_TRUE(gripper.waitForResult(ros::Duration(10)));
+  EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::REJECTED);
+  vpp_msgs::GripperCommandGoal close;
+  close.position = 0.0;
+  close.max_effort = 60;
+  gripper.sendGoal(close);
+  ASSERT_TRUE(gripper.waitForResult(ros::Duration(30)));
+  EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_TRUE(gripper.getResult()->reached_goal);
+  EXPECT_FALSE(gripper.getResult()->holding);
+  EXPECT_LT(gripper.getResult()->position, 0.002);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_sim_interface");
+  return RUN_ALL_TESTS();
+}
