@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo format clean
+.PHONY: all deps build test demo bench-sim format clean
 
 all: build
 
@@ -36,6 +36,13 @@ demo: build
 	@mkdir -p $(RESULTS)/demo
 	@$(DEVEL) && $(WS)/devel/lib/vpp_sim/render_scene --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/demo
+
+# Simulator benchmark: real-time factor with and without the camera, frame time, memory.
+SIM_SECONDS ?= 20
+bench-sim: build
+	@mkdir -p $(RESULTS)/bench/sim
+	@$(DEVEL) && $(WS)/devel/lib/vpp_sim/bench_sim --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/bench/sim --seconds $(SIM_SECONDS)
 
 format:
 	@find src test -name '*.cpp' -o -name '*.h' | xargs clang-format -i

@@ -59,9 +59,10 @@ spawn_regions:
   table: {x: [0.40, 0.70], y: [-0.17, 0.17], z: 0.175}
 
 # The cube pool: MuJoCo cannot add bodies at run time, so the scene holds `pool` cubes;
-# those not in use are parked in a row behind the robot, out of every camera's view.
+# those not in use are parked in a row behind the robot, out of the wrist camera's view,
+# where they neither collide nor move.
 cubes:
-  pool: 6
+  pool: 4
   parking_origin: [-0.8, -0.5, 0.025]
   parking_step: [0.0, 0.2, 0.0]
   # The default scene: cube centres and yaw (rad) on the table.

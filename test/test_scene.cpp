@@ -49,19 +49,29 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(m()->geom_size[3 * geom + k], in_.cube.edge / 2, 1e-12);
     const int mat = m()->geom_matid[geom];
     ASSERT_GE(mat, 0);
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * mat + k], in_.cube.face_rgba[k], 1e-6);
-    // Marks: 4 border strips and one dot per face, red, visual only, within the border.
-    int marks = 0;
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * mat + k], in_.cube.mark_rgba[k], 1e-6);
+    // Marks: per face a blue plate inside the red border and a red dot, visual only.
+    int plates = 0, dots = 0;
     for (int g = 0; g < m()->ngeom; ++g) {
       if (m()->geom_bodyid[g] != body || g == geom) continue;
-      ++marks;
       EXPECT_EQ(m()->geom_contype[g], 0);
       EXPECT_EQ(m()->geom_conaffinity[g], 0);
       const int gm = m()->geom_matid[g];
       ASSERT_GE(gm, 0);
-      for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * gm + k], in_.cube.mark_rgba[k], 1e-6);
+      const bool plate = m()->geom_type[g] == mjGEOM_BOX;
+      plates += plate;
+      dots += !plate;
+      const auto& rgba = plate ? in_.cube.face_rgba : in_.cube.mark_rgba;
+      for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * gm + k], rgba[k], 1e-6);
+      if (plate) {
+        const double half = in_.cube.edge / 2 - in_.cube.border_width;
+        EXPECT_NEAR(std::max(m()->geom_size[3 * g], m()->geom_size[3 * g + 1]), half, 1e-12) << "2 mm border";
+      } else {
+        EXPECT_NEAR(m()->geom_size[3 * g], in_.cube.dot_radius, 1e-12);
+      }
     }
-    EXPECT_EQ(marks, 6 * 5);
+    EXPECT_EQ(plates, 6);
+    EXPECT_EQ(dots, 6);
   }
 }
 

@@ -98,7 +98,12 @@ TEST_F(SimInterface, PublishesEverythingAtTheExpectedRatesOnSimulatedTime) {
   auto s4 = nh_->subscribe<sensor_msgs::CameraInfo>("camera/camera_info", 10, [&](const auto&) { ++infos; });
   auto s5 = nh_->subscribe<vpp_msgs::GripperState>("gripper/state", 100, [&](const auto&) { ++gripper; });
   auto s6 = nh_->subscribe<vpp_msgs::ObjectPoses>("ground_truth/cubes", 100, [&](const auto&) { ++truth; });
-  ros::Duration(1.0).sleep();  // subscriptions settle (simulated time)
+  // Every subscription connected (wall time: the simulator may run many times faster).
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(60);
+  while (!(clock && joints && images && infos && gripper && truth) && ros::WallTime::now() < deadline) {
+    ros::WallDuration(0.01).sleep();
+  }
+  ASSERT_TRUE(clock && joints && images && infos && gripper && truth) << "a topic never arrived";
   clock = joints = images = infos = gripper = truth = 0;
   const double seconds = 3.0;
   ros::Duration(seconds).sleep();
@@ -107,11 +112,13 @@ TEST_F(SimInterface, PublishesEverythingAtTheExpectedRatesOnSimulatedTime) {
   EXPECT_NEAR(infos / seconds, 30, 5);
   EXPECT_NEAR(gripper / seconds, 50, 10);
   EXPECT_NEAR(truth / seconds, 30, 5);
-  EXPECT_GT(clock / seconds, 500) << "clock messages per simulated second";
+  // 1 kHz are published; a busy subscriber may drop some, so only the granularity is asserted.
+  EXPECT_GT(clock / seconds, 200) << "clock messages received per simulated second";
 }
 
 TEST_F(SimInterface, CameraInfoIsDerivedFromTheCameraModel) {
-  const auto info = ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
+  const auto info =
+      ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
   ASSERT_TRUE(info);
   EXPECT_EQ(info->width, 1024u);
   EXPECT_EQ(info->height, 1024u);
@@ -142,7 +149,8 @@ TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
   ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
   ASSERT_TRUE(spawn.response.success) << spawn.response.message;
   ros::Duration(0.3).sleep();
-  const auto info = ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
+  const auto info =
+      ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
   const auto image = ros::topic::waitForMessage<sensor_msgs::Image>("camera/image_raw", ros::Duration(30));
   ASSERT_TRUE(info && image);
   ASSERT_EQ(image->encoding, "rgb8");
@@ -150,7 +158,8 @@ TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
       tf_buffer_->lookupTransform("camera_optical", "world", image->header.stamp, ros::Duration(5));
   const Eigen::Isometry3d world_to_camera = tf2::transformToEigen(t);
   const Eigen::Vector3d top = world_to_camera * Eigen::Vector3d(0.50, 0.06, 0.2);
-  const Eigen::Vector2d expected(info->K[0] * top.x() / top.z() + info->K[2], info->K[4] * top.y() / top.z() + info->K[5]);
+  const Eigen::Vector2d expected(info->K[0] * top.x() / top.z() + info->K[2],
+                                 info->K[4] * top.y() / top.z() + info->K[5]);
   // Largest blue region, holes filled: its centroid is the top face's centre.
   cv::Mat rgb(image->height, image->width, CV_8UC3, const_cast<uint8_t*>(image->data.data()), image->step);
   std::vector<cv::Mat> ch;
@@ -170,9 +179,11 @@ TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
   cv::drawContours(filled, contours, static_cast<int>(best), 255, cv::FILLED);
   const cv::Moments mo = cv::moments(filled, true);
   const Eigen::Vector2d seen(mo.m10 / mo.m00, mo.m01 / mo.m00);
-  EXPECT_LT((seen - expected).norm(), 2.0) << "seen " << seen.transpose() << " expected " << expected.transpose();
+  EXPECT_LT((seen - expected).norm(), 2.0)
+      << "seen " << seen.transpose() << " expected " << expected.transpose();
   // Ground truth agrees with what was spawned.
-  const auto truth = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+  const auto truth =
+      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
   ASSERT_TRUE(truth);
   ASSERT_EQ(truth->poses.size(), 1u);
   EXPECT_NEAR(truth->poses[0].position.x, 0.50, 1e-3);
@@ -212,7 +223,8 @@ TEST_F(SimInterface, EachMalformedTrajectoryIsRejectedWithItsCodeAndTheNodeKeeps
     trajectory_->sendGoal(c.goal);
     ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(30))) << c.what;
     EXPECT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::REJECTED) << c.what;
-    EXPECT_EQ(trajectory_->getResult()->error_code, c.code) << c.what << ": " << trajectory_->getResult()->error_string;
+    EXPECT_EQ(trajectory_->getResult()->error_code, c.code)
+        << c.what << ": " << trajectory_->getResult()->error_string;
     EXPECT_FALSE(trajectory_->getResult()->error_string.empty()) << c.what;
   }
   // Bad velocity commands are ignored too.

@@ -46,6 +46,9 @@ add_executable(sim_node src/sim_node.cpp)
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(sim_node vpp_sim_core ${catkin_LIBRARIES})
 
+add_executable(bench_sim src/bench_sim_main.cpp)
+target_link_libraries(bench_sim vpp_sim_core)
+
 add_executable(render_scene src/render_scene_main.cpp)
 target_link_libraries(render_scene vpp_sim_core ${OpenCV_LIBS})
 

@@ -2,6 +2,7 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -110,7 +111,8 @@ class Writer {
        << (in_.sim.integrator == "euler" ? "Euler"
            : in_.sim.integrator == "rk4" ? "RK4"
                                          : "implicit")
-       << "\" cone=\"elliptic\" impratio=\"10\" noslip_iterations=\"" << in_.sim.noslip_iterations << "\"/>\n"
+       << "\" jacobian=\"sparse\" cone=\"elliptic\" impratio=\"" << num(in_.sim.impratio)
+       << "\" noslip_iterations=\"" << in_.sim.noslip_iterations << "\"/>\n"
        << "  <visual>\n"
        << "    <global offwidth=\"" << std::max(cam.width, ov.width) << "\" offheight=\""
        << std::max(cam.height, ov.height) << "\"/>\n"
@@ -183,28 +185,41 @@ class Writer {
       o_ << ind << "  <inertial pos=\"" << nums(p.x, p.y, p.z) << "\" mass=\"" << num(in.mass)
          << "\" fullinertia=\"" << nums(i(0, 0), i(1, 1), i(2, 2), i(0, 1), i(0, 2), i(1, 2)) << "\"/>\n";
     }
+    // A visual geom identical to a collision geom is not written twice: the collision geom
+    // is shown instead (group 0, the visual's colour). Fewer geoms keep the physics fast.
+    std::vector<std::string> collision_shapes;
+    for (const auto& c : l->collision_array) {
+      collision_shapes.push_back(poseAttrs(c->origin) + " " + geometryAttrs(*c->geometry, l->name));
+    }
+    std::vector<std::string> shown_rgba(collision_shapes.size());
     int k = 0;
     for (const auto& v : l->visual_array) {
       const std::string where = l->name + " visual " + std::to_string(k++);
-      o_ << ind << "  <geom class=\"visual\" " << poseAttrs(v->origin) << " "
-         << geometryAttrs(*v->geometry, where);
+      const std::string shape = poseAttrs(v->origin) + " " + geometryAttrs(*v->geometry, where);
+      std::string colour;
       if (v->material) {
         const auto& c = v->material->color;
-        o_ << " rgba=\"" << nums(c.r, c.g, c.b, c.a) << "\"";
+        colour = " rgba=\"" + nums(c.r, c.g, c.b, c.a) + "\"";
       }
-      o_ << "/>\n";
+      const auto same = std::find(collision_shapes.begin(), collision_shapes.end(), shape);
+      if (same != collision_shapes.end() && shown_rgba[same - collision_shapes.begin()].empty()) {
+        shown_rgba[same - collision_shapes.begin()] = colour.empty() ? " " : colour;
+        continue;
+      }
+      o_ << ind << "  <geom class=\"visual\" " << shape << colour << "/>\n";
     }
     k = 0;
     for (const auto& c : l->collision_array) {
-      const std::string where = l->name + " collision " + std::to_string(k);
-      o_ << ind << "  <geom class=\"collision\" name=\"" << l->name << "_collision_" << k++ << "\" "
-         << poseAttrs(c->origin) << " " << geometryAttrs(*c->geometry, where);
+      o_ << ind << "  <geom class=\"collision\" name=\"" << l->name << "_collision_" << k << "\" "
+         << collision_shapes[k];
+      if (!shown_rgba[k].empty()) o_ << " group=\"0\"" << shown_rgba[k];
       if (l->name.rfind("gripper_finger", 0) == 0) {
         // Stiff, hard pads: MuJoCo's soft friction otherwise lets a held cube creep.
         o_ << " condim=\"4\" friction=\"" << nums(1.2, 0.01, 0.0001)
            << "\" solref=\"0.002 1\" solimp=\"0.99 0.9999 0.0005\" priority=\"1\"";
       }
       o_ << "/>\n";
+      ++k;
     }
     if (l->name == "camera_optical") {
       // REP-103 optical frame (z forward, y down) to MuJoCo's camera (looks along -z,
@@ -233,12 +248,13 @@ class Writer {
        << "\" damping=\"" << num(damping) << "\" armature=\"" << num(armature) << "\"/>\n";
   }
 
-  // Pool cubes: a free body each, a blue collision box, and visual-only red borders and
-  // dot standing 0.05 mm proud of the faces so they render without depth fighting.
+  // Pool cubes: a free body each whose collision box is red; a blue plate inside the
+  // border on each face and a red dot on the plate, visual only and standing 0.05 mm
+  // proud so they render without depth fighting (13 geoms a cube keeps the physics fast).
   void cubes() {
     const auto& c = in_.cube;
     const double h = c.edge / 2;
-    const double t = 0.00005;  // half thickness of the marks
+    const double t = 0.000025;  // half thickness of plates and dots
     const double inertia = c.mass * c.edge * c.edge / 6;
     for (int i = 0; i < in_.scene.cube_pool; ++i) {
       Eigen::Vector3d pos = in_.scene.parkingPosition(i);
@@ -253,24 +269,19 @@ class Writer {
          << "      <inertial pos=\"0 0 0\" mass=\"" << num(c.mass) << "\" diaginertia=\""
          << nums(inertia, inertia, inertia) << "\"/>\n"
          << "      <geom name=\"" << cubeBodyName(i) << "_box\" type=\"box\" size=\"" << nums(h, h, h)
-         << "\" material=\"cube_face\" condim=\"4\" friction=\""
+         << "\" material=\"cube_mark\" condim=\"4\" friction=\""
          << nums(c.friction[0], c.friction[1], c.friction[2]) << "\"/>\n";
+      const double plate = h - c.border_width;
       for (int f = 0; f < vpp_world::kNumFaces; ++f) {
         const auto face = static_cast<CubeFace>(f);
         const vpp_world::FaceGeometry g = vpp_world::faceGeometry(c, face);
         Eigen::Matrix3d r;
         r << g.u, g.v, g.normal;
         const Eigen::Quaterniond q(r);
-        const Eigen::Vector3d centre = (h + t) * g.normal;
-        const double b = c.border_width / 2;
-        // Four strips along the face's edges: two along u, two along v.
-        const Eigen::Vector3d offsets[4] = {(h - b) * g.v, -(h - b) * g.v, (h - b) * g.u, -(h - b) * g.u};
-        for (int s = 0; s < 4; ++s) {
-          const std::string size = s < 2 ? nums(h, b, t) : nums(b, h, t);
-          o_ << "      <geom class=\"visual\" type=\"box\" material=\"cube_mark\" pos=\""
-             << vec(centre + offsets[s]) << "\" quat=\"" << quat(q) << "\" size=\"" << size << "\"/>\n";
-        }
-        const Eigen::Vector3d dot = vpp_world::dotCentre(c, face) + t * g.normal;
+        o_ << "      <geom class=\"visual\" type=\"box\" material=\"cube_face\" pos=\""
+           << vec((h + t) * g.normal) << "\" quat=\"" << quat(q) << "\" size=\"" << nums(plate, plate, t)
+           << "\"/>\n";
+        const Eigen::Vector3d dot = vpp_world::dotCentre(c, face) + 3 * t * g.normal;
         o_ << "      <geom class=\"visual\" type=\"cylinder\" material=\"cube_mark\" pos=\"" << vec(dot)
            << "\" quat=\"" << quat(q) << "\" size=\"" << nums(c.dot_radius, t) << "\"/>\n";
       }

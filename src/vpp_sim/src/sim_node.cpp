@@ -67,7 +67,7 @@ class SimNode {
     camera_.period = 1.0 / positiveParam(pnh, "camera_rate", sim_.scene().camera.rate_hz);
     feedback_.period = 0.05;
 
-    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
     joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     gripper_pub_ = nh.advertise<vpp_msgs::GripperState>("gripper/state", 10);
     truth_pub_ = nh.advertise<vpp_msgs::ObjectPoses>("ground_truth/cubes", 10);
@@ -75,8 +75,10 @@ class SimNode {
     velocity_sub_ = nh.subscribe("joint_velocity_command", 10, &SimNode::onVelocity, this);
     reset_srv_ = nh.advertiseService("sim/reset", &SimNode::onReset, this);
     spawn_srv_ = nh.advertiseService("sim/spawn_cubes", &SimNode::onSpawn, this);
-    trajectory_server_.registerGoalCallback([this](TrajectoryServer::GoalHandle gh) { onTrajectoryGoal(gh); });
-    trajectory_server_.registerCancelCallback([this](TrajectoryServer::GoalHandle gh) { onTrajectoryCancel(gh); });
+    trajectory_server_.registerGoalCallback(
+        [this](TrajectoryServer::GoalHandle gh) { onTrajectoryGoal(gh); });
+    trajectory_server_.registerCancelCallback(
+        [this](TrajectoryServer::GoalHandle gh) { onTrajectoryCancel(gh); });
     gripper_server_.registerGoalCallback([this](GripperServer::GoalHandle gh) { onGripperGoal(gh); });
     gripper_server_.registerCancelCallback([this](GripperServer::GoalHandle gh) { onGripperCancel(gh); });
     trajectory_server_.start();
@@ -86,11 +88,12 @@ class SimNode {
     joint_names_.push_back(vpp_sim::kFingerJoint);
     joint_names_.push_back(vpp_sim::kFingerMimicJoint);
     intrinsics_ = sim_.wristIntrinsics();
-    ROS_INFO("vpp_sim: %d pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (rendered only while subscribed)",
-             sim_.scene().scene.cube_pool, sim_.timestep(),
-             realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
-                                  : "as fast as possible",
-             intrinsics_.width, intrinsics_.height, 1.0 / camera_.period);
+    ROS_INFO(
+        "vpp_sim: %d pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (rendered only while subscribed)",
+        sim_.scene().scene.cube_pool, sim_.timestep(),
+        realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
+                             : "as fast as possible",
+        intrinsics_.width, intrinsics_.height, 1.0 / camera_.period);
   }
 
   void run() {
@@ -339,7 +342,8 @@ class SimNode {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto& names = vpp_world::armJointNames();
     if (msg->name.size() != names.size() || msg->velocity.size() != names.size()) {
-      ROS_WARN_THROTTLE(1, "vpp_sim: joint_velocity_command needs name and velocity for the 7 arm joints; ignored");
+      ROS_WARN_THROTTLE(
+          1, "vpp_sim: joint_velocity_command needs name and velocity for the 7 arm joints; ignored");
       return;
     }
     vpp_sim::ArmVector qd{};
@@ -394,13 +398,14 @@ class SimNode {
     if (!req.poses.empty()) {
       std::vector<vpp_sim::CubePose> poses;
       for (const auto& p : req.poses) {
-        poses.push_back(vpp_sim::CubePose{"", Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
-                                          Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y,
-                                                             p.orientation.z)});
+        poses.push_back(vpp_sim::CubePose{
+            "", Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
+            Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)});
       }
       v = sim_.spawnCubes(poses);
     } else {
-      v = sim_.spawnRandomCubes(req.region, req.count, req.seed, req.random_face, req.min_separation, nullptr);
+      v = sim_.spawnRandomCubes(req.region, req.count, req.seed, req.random_face, req.min_separation,
+                                nullptr);
     }
     res.success = v.ok();
     res.message = v.ok() ? "spawned" : v.message;

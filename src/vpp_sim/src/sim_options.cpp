@@ -13,6 +13,7 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
   if (o.integrator != "euler" && o.integrator != "rk4" && o.integrator != "implicit") {
     y.fail("integrator", "must be euler, rk4 or implicit (got '" + o.integrator + "')");
   }
+  o.impratio = y.positive("impratio");
   o.noslip_iterations = y.integer("noslip_iterations", 0, 100);
   o.arm_kp = y.fixed<7>("arm_kp");
   o.arm_kv = y.fixed<7>("arm_kv");

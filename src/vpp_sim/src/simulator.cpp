@@ -69,8 +69,11 @@ Simulator::Simulator(const SceneInputs& scene, const SimulatorOptions& options)
   }
   mimic_dof_ = m->jnt_dofadr[jointId(m, kFingerMimicJoint)];
   wrist_camera_ = cameraId(m, kWristCamera);
-  for (int i = 0; i < scene_.scene.cube_pool; ++i)
+  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
     cube_qpos_.push_back(m->jnt_qposadr[jointId(m, cubeJointName(i))]);
+    cube_dof_.push_back(m->jnt_dofadr[jointId(m, cubeJointName(i))]);
+    cube_geom_.push_back(mj_name2id(m, mjOBJ_GEOM, (cubeBodyName(i) + "_box").c_str()));
+  }
   setInitialState();
 }
 
@@ -91,7 +94,7 @@ void Simulator::setInitialState() {
     const Eigen::Vector3d p = initial ? scene_.scene.initial_cubes[i].pos : scene_.scene.parkingPosition(i);
     const double yaw = initial ? scene_.scene.initial_cubes[i].yaw : 0.0;
     setCubePose(m, d, i, p, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
-    cube_active_[i] = initial;
+    setCubeActive(i, initial);
   }
   q_des_ = options_.initial_arm;
   qd_des_ = ArmVector{};
@@ -119,8 +122,31 @@ void Simulator::step() {
   applyArmTorques();
   updateGripper();
   mj_step2(m, d);
+  holdParkedCubes();
   ++steps_;
   if (mode_ == Mode::kTrajectory) checkTrajectory();
+}
+
+// Parked cubes take no part in the physics: they do not collide and are held at their
+// parking spot (otherwise their contacts cost as much as the rest of the scene).
+void Simulator::setCubeActive(int i, bool active) {
+  cube_active_[i] = active;
+  model_->geom_contype[cube_geom_[i]] = active ? 1 : 0;
+  model_->geom_conaffinity[cube_geom_[i]] = active ? 1 : 0;
+}
+
+void Simulator::holdParkedCubes() {
+  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+    if (cube_active_[i]) continue;
+    const Eigen::Vector3d p = scene_.scene.parkingPosition(i);
+    double* q = data_->qpos + cube_qpos_[i];
+    q[0] = p.x();
+    q[1] = p.y();
+    q[2] = p.z();
+    q[3] = 1;
+    q[4] = q[5] = q[6] = 0;
+    for (int k = 0; k < 6; ++k) data_->qvel[cube_dof_[i] + k] = 0;
+  }
 }
 
 void Simulator::updateArmCommand() {
@@ -337,7 +363,7 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses) {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   for (int i = 0; i < pool; ++i) {
-    cube_active_[i] = i < static_cast<int>(poses.size());
+    setCubeActive(i, i < static_cast<int>(poses.size()));
     if (cube_active_[i]) {
       setCubePose(m, d, i, poses[i].position, poses[i].orientation.normalized());
     } else {

@@ -182,7 +182,8 @@ TEST(Simulator, ResetAndARepeatedSeedReproduceStatesBitForBit) {
 TEST(Simulator, RandomSpawnsStayInTheirRegionApartAndRefuseNonsense) {
   Simulator sim(projectScene(), projectOptions());
   std::vector<CubePose> placed;
-  ASSERT_TRUE(sim.spawnRandomCubes("table", 5, 3, true, 0.1, &placed).ok());
+  const int pool = sim.scene().scene.cube_pool;
+  ASSERT_TRUE(sim.spawnRandomCubes("table", pool, 3, true, 0.1, &placed).ok());
   const auto& r = sim.scene().scene.spawn_regions.at("table");
   for (size_t i = 0; i < placed.size(); ++i) {
     EXPECT_GE(placed[i].position.x(), r.x_min);
@@ -191,14 +192,14 @@ TEST(Simulator, RandomSpawnsStayInTheirRegionApartAndRefuseNonsense) {
     EXPECT_LE(placed[i].position.y(), r.y_max);
     for (size_t j = 0; j < i; ++j) EXPECT_GE((placed[i].position - placed[j].position).norm(), 0.1);
   }
-  EXPECT_EQ(sim.cubePoses().size(), 5u);
+  EXPECT_EQ(static_cast<int>(sim.cubePoses().size()), pool);
   EXPECT_FALSE(sim.spawnRandomCubes("moon", 1, 1, false, 0, nullptr).ok());
   EXPECT_FALSE(sim.spawnRandomCubes("table", 99, 1, false, 0, nullptr).ok());
-  EXPECT_FALSE(sim.spawnRandomCubes("table", 6, 1, false, 0.5, nullptr).ok()) << "cannot fit";
+  EXPECT_FALSE(sim.spawnRandomCubes("table", pool, 1, false, 0.5, nullptr).ok()) << "cannot fit";
   EXPECT_FALSE(
       sim.spawnCubes({CubePose{"", Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Quaterniond::Identity()}})
           .ok());
-  EXPECT_EQ(sim.cubePoses().size(), 5u) << "a refused spawn changes nothing";
+  EXPECT_EQ(static_cast<int>(sim.cubePoses().size()), pool) << "a refused spawn changes nothing";
 }
 
 // The pixel-centre convention of vpp_world/camera_model.h (and so of CameraInfo): the red

@@ -10,6 +10,7 @@ namespace vpp_sim {
 struct SimOptions {
   double timestep = 0.001;  // s
   std::string integrator = "euler";
+  double impratio = 1;                   // MuJoCo's frictional-to-normal impedance ratio
   int noslip_iterations = 0;             // MuJoCo's no-slip solver passes (holds grasps without creep)
   std::array<double, 7> arm_kp{};        // N m / rad
   std::array<double, 7> arm_kv{};        // N m s / rad

@@ -123,6 +123,8 @@ class Simulator {
   void checkTrajectory();
   void finishTrajectory(TrajectoryStatus::State state, TrajectoryError code, const std::string& message);
   void holdHere();
+  void setCubeActive(int i, bool active);
+  void holdParkedCubes();
   void setGripperForceLimit(double newtons);
   void updatePositions();
 
@@ -136,7 +138,7 @@ class Simulator {
   int arm_qpos_[vpp_world::kArmJoints], arm_dof_[vpp_world::kArmJoints], arm_actuator_[vpp_world::kArmJoints];
   int finger_qpos_, finger_dof_, mimic_qpos_, mimic_dof_, wrist_camera_;
   int gripper_actuator_[2];
-  std::vector<int> cube_qpos_;
+  std::vector<int> cube_qpos_, cube_dof_, cube_geom_;
   std::vector<bool> cube_active_;
 
   int64_t steps_ = 0;

@@ -1,0 +1,134 @@
+// bench_sim: real-time factor of the physics alone and with the wrist camera streaming,
+// milliseconds per frame, memory. ROS-free: the same Simulator the node runs.
+//   bench_sim --urdf URDF --config DIR --out DIR [--seconds S] [--gl auto|egl|osmesa]
+// Writes <out>/sim.csv, <out>/frames.csv and <out>/summary.json; prints a table.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "vpp_sim/simulator.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double rssMb() {
+  std::ifstream f("/proc/self/status");
+  std::string key;
+  while (f >> key) {
+    if (key == "VmRSS:") {
+      double kb = 0;
+      f >> kb;
+      return kb / 1024.0;
+    }
+    std::getline(f, key);
+  }
+  return -1;
+}
+
+// The arm swinging between two configurations, so the physics has work to do.
+void keepMoving(vpp_sim::Simulator* sim, bool* toward_observe) {
+  if (sim->trajectoryStatus().state == vpp_sim::TrajectoryStatus::State::kActive) return;
+  const vpp_sim::ArmVector a = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+  const vpp_sim::ArmVector b = {0.8, 0.4, 0.2, -1.2, 0.3, 1.2, 0.5};
+  const vpp_sim::ArmVector& q = *toward_observe ? a : b;
+  vpp_sim::JointTrajectory t;
+  t.joint_names = vpp_world::armJointNames();
+  t.points.push_back(vpp_sim::TrajectoryPoint{std::vector<double>(q.begin(), q.end()), {}, 2.0});
+  sim->followTrajectory(t, nullptr);
+  *toward_observe = !*toward_observe;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> args;
+  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
+  if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
+    std::fprintf(
+        stderr, "usage: bench_sim --urdf URDF --config DIR --out DIR [--seconds S] [--gl auto|egl|osmesa]\n");
+    return 2;
+  }
+  try {
+    const double seconds = args.count("--seconds") ? std::stod(args["--seconds"]) : 20.0;
+    if (!(seconds > 0)) throw std::invalid_argument("--seconds must be positive");
+    const std::string config = args["--config"], out = args["--out"];
+    vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
+    options.gl_backend = vpp_sim::parseGlBackend(args.count("--gl") ? args["--gl"] : "auto");
+    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args["--urdf"], config), options);
+    bool toward = true;
+
+    // Physics alone (one thread), the arm moving and three cubes on the table.
+    const int64_t n = static_cast<int64_t>(seconds / sim.timestep());
+    auto t0 = Clock::now();
+    for (int64_t i = 0; i < n; ++i) {
+      keepMoving(&sim, &toward);
+      sim.step();
+    }
+    const double physics_wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double rtf_physics = seconds / physics_wall;
+
+    // With the camera at its rate (1024 x 1024, rendered every 1/rate s of simulated time).
+    const double camera_seconds = std::max(2.0, seconds / 4);
+    const double period = 1.0 / sim.scene().camera.rate_hz;
+    vpp_sim::RgbImage frame;
+    sim.renderWrist(&frame);  // GL warm-up, not timed
+    std::vector<double> frame_ms;
+    double next = sim.time();
+    const int64_t m = static_cast<int64_t>(camera_seconds / sim.timestep());
+    t0 = Clock::now();
+    for (int64_t i = 0; i < m; ++i) {
+      keepMoving(&sim, &toward);
+      sim.step();
+      if (sim.time() + 1e-9 >= next) {
+        const auto f0 = Clock::now();
+        sim.renderWrist(&frame);
+        frame_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - f0).count());
+        next += period;
+      }
+    }
+    const double camera_wall = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double rtf_camera = camera_seconds / camera_wall;
+    std::vector<double> sorted = frame_ms;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    const double p95 = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
+    const double rss = rssMb();
+    const std::string renderer = sim.rendererName();
+
+    std::printf("\nvpp_sim benchmark (%s)\n", renderer.c_str());
+    std::printf("| metric | value | unit |\n|---|---|---|\n");
+    std::printf("| rtf_physics (%.0f s simulated, 1 thread) | %.1f | x real time |\n", seconds, rtf_physics);
+    std::printf("| rtf_camera (%.0f s, camera at %.0f Hz) | %.2f | x real time |\n", camera_seconds,
+                1 / period, rtf_camera);
+    std::printf("| frame_ms median (%zu frames, 1024x1024) | %.1f | ms |\n", frame_ms.size(), median);
+    std::printf("| frame_ms p95 | %.1f | ms |\n", p95);
+    std::printf("| step_us (physics) | %.1f | us |\n", physics_wall / n * 1e6);
+    std::printf("| rss_mb | %.0f | MiB |\n", rss);
+
+    std::ofstream csv(out + "/sim.csv");
+    csv << "metric,value,unit\n"
+        << "rtf_physics," << rtf_physics << ",x\n"
+        << "rtf_camera," << rtf_camera << ",x\n"
+        << "frame_ms_median," << median << ",ms\n"
+        << "frame_ms_p95," << p95 << ",ms\n"
+        << "step_us," << physics_wall / n * 1e6 << ",us\n"
+        << "rss_mb," << rss << ",MiB\n";
+    std::ofstream frames(out + "/frames.csv");
+    frames << "frame,ms\n";
+    for (size_t i = 0; i < frame_ms.size(); ++i) frames << i << "," << frame_ms[i] << "\n";
+    std::ofstream json(out + "/summary.json");
+    json << "{\n  \"rtf_physics\": " << rtf_physics << ",\n  \"rtf_camera\": " << rtf_camera
+         << ",\n  \"frame_ms\": " << median << ",\n  \"frame_ms_p95\": " << p95 << ",\n  \"rss_mb\": " << rss
+         << ",\n  \"simulated_s\": " << seconds << ",\n  \"renderer\": \"" << renderer << "\"\n}\n";
+    std::printf("wrote %s/{sim.csv,frames.csv,summary.json}\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_sim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
