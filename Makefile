@@ -31,11 +31,17 @@ test: build
 	  || echo "make test: run_tests reported failures (details in catkin_ws/run_tests.log)"
 	@scripts/test_summary.py $(WS)/build/test_results
 
-# The main job: the scene rendered offscreen from the observe pose and the overview camera.
+# The main job, headless: the scene rendered from the observe pose and the overview
+# camera, then the simulator node with the arm driven to q_observe and its first wrist
+# frame overlaid with the ground-truth cube edges. Its own ROS master, on loopback.
+DEMO_PORT ?= 11411
 demo: build
 	@mkdir -p $(RESULTS)/demo
 	@$(DEVEL) && $(WS)/devel/lib/vpp_sim/render_scene --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/demo
+	@$(DEVEL) && export ROS_MASTER_URI=http://127.0.0.1:$(DEMO_PORT) ROS_IP=127.0.0.1 && \
+	  roslaunch -p $(DEMO_PORT) vision_pick_place demo.launch out_dir:=$(RESULTS)/demo
+	@cat $(RESULTS)/demo/observe_summary.json
 
 # Simulator benchmark: real-time factor with and without the camera, frame time, memory.
 SIM_SECONDS ?= 20

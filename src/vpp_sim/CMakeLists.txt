@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS vpp_world vpp_msgs roscpp actionlib image_transport sensor_msgs
-  std_srvs rosgraph_msgs)
+  std_srvs rosgraph_msgs tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(PkgConfig REQUIRED)
@@ -45,6 +45,10 @@ target_link_libraries(vpp_sim_core ${vpp_world_LIBRARIES} ${URDFDOM_LIBRARIES} $
 add_executable(sim_node src/sim_node.cpp)
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(sim_node vpp_sim_core ${catkin_LIBRARIES})
+
+add_executable(observe_demo src/observe_demo_node.cpp)
+add_dependencies(observe_demo ${catkin_EXPORTED_TARGETS})
+target_link_libraries(observe_demo ${catkin_LIBRARIES} ${OpenCV_LIBS})
 
 add_executable(bench_sim src/bench_sim_main.cpp)
 target_link_libraries(bench_sim vpp_sim_core)

@@ -15,6 +15,8 @@
   <depend>sensor_msgs</depend>
   <depend>std_srvs</depend>
   <depend>rosgraph_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <build_depend>liburdfdom-dev</build_depend>
   <test_depend>rosunit</test_depend>
