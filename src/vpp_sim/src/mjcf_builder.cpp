@@ -208,8 +208,7 @@ class Writer {
       }
       o_ << ind << "  <geom class=\"visual\" " << shape << colour << "/>\n";
     }
-    k = 0;
-    for (const auto& c : l->collision_array) {
+    for (k = 0; k < static_cast<int>(collision_shapes.size()); ++k) {
       o_ << ind << "  <geom class=\"collision\" name=\"" << l->name << "_collision_" << k << "\" "
          << collision_shapes[k];
       if (!shown_rgba[k].empty()) o_ << " group=\"0\"" << shown_rgba[k];
@@ -219,7 +218,6 @@ class Writer {
            << "\" solref=\"0.002 1\" solimp=\"0.99 0.9999 0.0005\" priority=\"1\"";
       }
       o_ << "/>\n";
-      ++k;
     }
     if (l->name == "camera_optical") {
       // REP-103 optical frame (z forward, y down) to MuJoCo's camera (looks along -z,
