@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.10)
+project(vpp_perception)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+# vpp_sim is used by the benchmarks only (rendering and ground truth), never by the core.
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim)
+find_package(Eigen3 REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(VISP REQUIRED COMPONENTS visp_core visp_vision)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES vpp_perception_core
+  CATKIN_DEPENDS vpp_world
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
+
+# ROS-free core: ViSP only inside pose.cpp.
+add_library(vpp_perception_core src/segmentation.cpp src/corners.cpp src/ordering.cpp src/posit.cpp src/pose.cpp
+  src/detector.cpp)
+target_include_directories(vpp_perception_core PRIVATE ${VISP_INCLUDE_DIRS})
+target_link_libraries(vpp_perception_core ${vpp_world_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
+  catkin_add_gtest(test_perception_core test/test_pose.cpp test/test_ordering.cpp test/test_detector.cpp)
+  target_link_libraries(test_perception_core vpp_perception_core gtest_main)
+  target_compile_definitions(test_perception_core PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
+endif()

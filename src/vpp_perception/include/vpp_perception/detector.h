@@ -1,0 +1,44 @@
+// The perception pipeline, ROS-free: blue faces -> corners -> M1..M4 from the dot -> pose
+// of each face in the camera optical frame, with a status for every candidate.
+#pragma once
+
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "vpp_perception/corners.h"
+#include "vpp_perception/ordering.h"
+#include "vpp_perception/pose.h"
+#include "vpp_perception/segmentation.h"
+#include "vpp_world/cube_model.h"
+
+namespace vpp_perception {
+
+struct DetectorOptions {
+  SegmentationOptions segmentation;
+  CornerOptions corners;
+  OrderingOptions ordering;
+  PoseMethod pose_method = PoseMethod::kVisp;
+  double max_reprojection_px = 2.0;  // a pose fitting worse is refused (kPoseFailed)
+};
+
+struct FaceDetection {
+  FaceStatus status = FaceStatus::kOk;
+  Quad corners{};  // M1..M4 when ordered, else as found
+  Point2 dot{0, 0};
+  double area_px = 0;
+  Eigen::Isometry3d camera_T_face = Eigen::Isometry3d::Identity();  // seed 1.2 object frame
+  Eigen::Isometry3d camera_T_cube = Eigen::Isometry3d::Identity();  // cube centre, face axes
+  double reprojection_rms_px = 0;
+};
+
+struct Detections {
+  std::vector<FaceDetection> faces;  // every candidate, largest first
+  int chosen = -1;                   // the face to grasp (largest valid), -1 if none
+  int valid() const;
+};
+
+// `rgb` must be CV_8UC3 with the size in `k`; throws std::invalid_argument otherwise.
+Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world::CubeSpec& cube,
+                       const DetectorOptions& o);
+
+}  // namespace vpp_perception

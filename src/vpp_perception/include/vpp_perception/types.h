@@ -1,0 +1,35 @@
+// Plain types of the perception core: image points, intrinsics, poses, statuses.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <array>
+#include <string>
+
+namespace vpp_perception {
+
+using Point2 = Eigen::Vector2d;      // pixel (u right, v down), centres at integers
+using Quad = std::array<Point2, 4>;  // four corners
+
+struct Intrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  int width = 0, height = 0;
+  // Normalised image coordinates of a pixel, and back.
+  Eigen::Vector2d normalise(const Point2& p) const { return {(p.x() - cx) / fx, (p.y() - cy) / fy}; }
+  Point2 project(const Eigen::Vector3d& c) const {
+    return {fx * c.x() / c.z() + cx, fy * c.y() / c.z() + cy};
+  }
+};
+
+// Why a face candidate did or did not give a pose.
+enum class FaceStatus {
+  kOk = 0,
+  kCutByBorder,   // the face touches the image border
+  kNoDot,         // no red dot (hole) inside the face: corners cannot be ordered
+  kAmbiguousDot,  // the dot is not clearly nearest one corner, or off the diagonal
+  kNotQuad,       // the outline is not a quadrilateral
+  kEdgeOn,        // seen nearly edge-on: too thin to trust
+  kPoseFailed,    // the pose method gave no valid pose (behind the camera, no convergence)
+};
+const char* statusName(FaceStatus s);
+
+}  // namespace vpp_perception

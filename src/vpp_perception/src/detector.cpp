@@ -1,0 +1,78 @@
+#include "vpp_perception/detector.h"
+
+#include <stdexcept>
+
+namespace vpp_perception {
+
+const char* statusName(FaceStatus s) {
+  switch (s) {
+    case FaceStatus::kOk:
+      return "ok";
+    case FaceStatus::kCutByBorder:
+      return "cut_by_border";
+    case FaceStatus::kNoDot:
+      return "no_dot";
+    case FaceStatus::kAmbiguousDot:
+      return "ambiguous_dot";
+    case FaceStatus::kNotQuad:
+      return "not_quad";
+    case FaceStatus::kEdgeOn:
+      return "edge_on";
+    case FaceStatus::kPoseFailed:
+      return "pose_failed";
+  }
+  return "?";
+}
+
+int Detections::valid() const {
+  int n = 0;
+  for (const auto& f : faces) n += f.status == FaceStatus::kOk;
+  return n;
+}
+
+Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world::CubeSpec& cube,
+                       const DetectorOptions& o) {
+  if (rgb.empty() || rgb.type() != CV_8UC3) throw std::invalid_argument("image must be 8-bit RGB");
+  if (rgb.cols != k.width || rgb.rows != k.height) {
+    throw std::invalid_argument("image is " + std::to_string(rgb.cols) + "x" + std::to_string(rgb.rows) +
+                                ", the camera model " + std::to_string(k.width) + "x" +
+                                std::to_string(k.height));
+  }
+  const cv::Mat score = blueness(rgb, o.segmentation);
+  const double threshold = o.segmentation.method == SegmentationOptions::Method::kBlueChannel
+                               ? o.segmentation.blue_threshold
+                               : o.segmentation.chroma_threshold;
+  const std::array<Eigen::Vector3d, 4> model = vpp_world::blueCornersInFaceFrame(cube);
+  const Eigen::Vector3d centre = vpp_world::cubeCentreInFaceFrame(cube);
+  Detections out;
+  for (const FaceRegion& region : segmentBlueFaces(rgb, o.segmentation)) {
+    FaceDetection f;
+    f.area_px = region.area;
+    f.dot = region.dot;
+    Quad found;
+    if (region.touches_border) {
+      f.status = FaceStatus::kCutByBorder;
+    } else if (!findCorners(region, score, threshold, o.corners, &found, &f.status)) {
+      // status set by findCorners
+    } else if (!region.has_dot) {
+      f.corners = found;
+      f.status = FaceStatus::kNoDot;
+    } else if (!orderCorners(found, region.dot, o.ordering, &f.corners, &f.status)) {
+      f.corners = found;
+    } else {
+      const PoseResult p = estimatePose(o.pose_method, model, f.corners, k);
+      if (!p.ok || p.reprojection_rms_px > o.max_reprojection_px) {
+        f.status = FaceStatus::kPoseFailed;
+      } else {
+        f.camera_T_face = p.camera_T_face;
+        f.camera_T_cube = p.camera_T_face * Eigen::Translation3d(centre);
+        f.reprojection_rms_px = p.reprojection_rms_px;
+      }
+    }
+    if (f.status == FaceStatus::kOk && out.chosen < 0) out.chosen = static_cast<int>(out.faces.size());
+    out.faces.push_back(f);
+  }
+  return out;
+}
+
+}  // namespace vpp_perception
