@@ -34,4 +34,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_perception_core test/test_pose.cpp test/test_ordering.cpp test/test_detector.cpp)
   target_link_libraries(test_perception_core vpp_perception_core gtest_main)
   target_compile_definitions(test_perception_core PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
+  # Against the product's renderer and ground truth (vpp_sim, test only).
+  catkin_add_gtest(test_perception_rendered test/test_rendered.cpp)
+  target_link_libraries(test_perception_rendered vpp_perception_core ${vpp_sim_LIBRARIES} gtest_main)
+  target_compile_definitions(test_perception_rendered PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
+    VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
 endif()

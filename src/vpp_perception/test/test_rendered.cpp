@@ -1,0 +1,90 @@
+// The detector on frames from the product's own renderer (vpp_sim), against ground truth:
+// the camera at q_observe looking straight down, cubes on the table.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "vpp_perception/detector.h"
+#include "vpp_sim/simulator.h"
+
+using namespace vpp_perception;
+
+namespace {
+
+struct Rendered {
+  cv::Mat rgb;
+  Eigen::Isometry3d camera_T_face;  // truth
+};
+
+class RenderedFrames : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    vpp_sim::SimulatorOptions o = vpp_sim::loadSimulatorOptions(VPP_CONFIG_DIR "/sim.yaml");
+    o.initial_arm = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+    o.gl_backend = vpp_sim::GlBackend::kOsmesa;
+    sim_ = new vpp_sim::Simulator(vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR), o);
+  }
+  static void TearDownTestSuite() { delete sim_; }
+
+  static Intrinsics intrinsics() {
+    const vpp_world::PinholeIntrinsics p = sim_->wristIntrinsics();
+    Intrinsics k;
+    k.fx = p.fx;
+    k.fy = p.fy;
+    k.cx = p.cx;
+    k.cy = p.cy;
+    k.width = p.width;
+    k.height = p.height;
+    return k;
+  }
+
+  static Rendered render(double x, double y, double yaw) {
+    const double z = sim_->scene().scene.spawn_regions.at("table").z;
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    EXPECT_TRUE(sim_->spawnCubes({vpp_sim::CubePose{"", Eigen::Vector3d(x, y, z), q}}).ok());
+    for (int i = 0; i < 30; ++i) sim_->step();
+    const vpp_sim::CubePose cube = sim_->cubePoses().at(0);
+    const Eigen::Isometry3d world_T_cube = Eigen::Translation3d(cube.position) * cube.orientation;
+    Rendered r;
+    r.camera_T_face = sim_->wristCameraPose().inverse() * world_T_cube *
+                      vpp_world::faceFrame(sim_->scene().cube, vpp_world::CubeFace::kPosZ);
+    vpp_sim::RgbImage img;
+    sim_->renderWrist(&img);
+    r.rgb = cv::Mat(img.height, img.width, CV_8UC3, img.data.data()).clone();
+    return r;
+  }
+
+  static vpp_sim::Simulator* sim_;
+};
+vpp_sim::Simulator* RenderedFrames::sim_ = nullptr;
+
+}  // namespace
+
+TEST_F(RenderedFrames, EveryPoseMethodIsWithin1mmAndHalfADegreeLookingStraightDown) {
+  const struct {
+    double x, y, yaw;
+  } spots[] = {{0.545, 0.0, 0.3}, {0.46, 0.11, -1.1}, {0.63, -0.12, 2.4}, {0.60, 0.13, -2.9}};
+  for (const auto& s : spots) {
+    const Rendered r = render(s.x, s.y, s.yaw);
+    for (PoseMethod m : {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositSeed, PoseMethod::kIppe}) {
+      DetectorOptions o;
+      o.pose_method = m;
+      const Detections d = detectCubes(r.rgb, intrinsics(), sim_->scene().cube, o);
+      ASSERT_GE(d.chosen, 0) << poseMethodName(m) << " at " << s.x << ", " << s.y;
+      const FaceDetection& f = d.faces[d.chosen];
+      const double pos_mm = 1e3 * (f.camera_T_face.translation() - r.camera_T_face.translation()).norm();
+      const double rot_deg =
+          Eigen::AngleAxisd(f.camera_T_face.linear().transpose() * r.camera_T_face.linear()).angle() * 180 /
+          M_PI;
+      std::printf("%-10s at (%.3f, %.3f): %.3f mm, %.3f deg\n", poseMethodName(m), s.x, s.y, pos_mm, rot_deg);
+      // The seed's variant assumes the face square to the optical axis, which holds only
+      // at the image centre (seed 4.1): it gets looser bounds.
+      const bool seed = m == PoseMethod::kPositSeed;
+      EXPECT_LT(pos_mm, seed ? 3.0 : 1.0) << poseMethodName(m) << " at " << s.x << ", " << s.y;
+      EXPECT_LT(rot_deg, seed ? 2.0 : 0.5) << poseMethodName(m) << " at " << s.x << ", " << s.y;
+      // The cube's centre sits 25 mm behind the face's centre.
+      const Eigen::Vector3d face_centre = f.camera_T_face * Eigen::Vector3d(0.025, 0.025, 0);
+      EXPECT_NEAR((f.camera_T_cube.translation() - face_centre).norm(), 0.025, 1e-9);
+    }
+  }
+}
