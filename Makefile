@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo bench-sim format clean
+.PHONY: all deps build test demo bench-sim bench-pose bench-perception format clean
 
 all: build
 
@@ -49,6 +49,20 @@ bench-sim: build
 	@mkdir -p $(RESULTS)/bench/sim
 	@$(DEVEL) && $(WS)/devel/lib/vpp_sim/bench_sim --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/sim --seconds $(SIM_SECONDS)
+
+# Pose benchmark (seed 3.2 and the tilted general case) and perception timing.
+TRIALS ?= 1000
+SEED ?= 1
+bench-pose: build
+	@mkdir -p $(RESULTS)/bench/pose
+	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/bench/pose --trials $(TRIALS) --seed $(SEED)
+	@/usr/bin/python3 scripts/plot_pose.py $(RESULTS)/bench/pose
+
+bench-perception: build
+	@mkdir -p $(RESULTS)/bench/perception
+	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/bench/perception --trials 200 --seed $(SEED) --mode timing
 
 format:
 	@find src test -name '*.cpp' -o -name '*.h' | xargs clang-format -i

@@ -28,6 +28,10 @@ add_library(vpp_perception_core src/segmentation.cpp src/corners.cpp src/orderin
 target_include_directories(vpp_perception_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_perception_core ${vpp_world_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES})
 
+# Benchmarks: rendering and ground truth from the simulator (evaluation code).
+add_executable(bench_pose src/bench_pose_main.cpp)
+target_link_libraries(bench_pose vpp_perception_core ${vpp_sim_LIBRARIES})
+
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)

@@ -36,6 +36,7 @@ add_library(vpp_sim_core
   src/mujoco_model.cpp
   src/trajectory.cpp
   src/simulator.cpp
+  src/harness_ik.cpp
   src/gl_context.cpp
   src/offscreen_renderer.cpp)
 target_link_libraries(vpp_sim_core ${vpp_world_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}

@@ -8,16 +8,6 @@
 namespace vpp_perception {
 namespace {
 
-float sample(const cv::Mat& img, double u, double v) {
-  const int x = static_cast<int>(std::floor(u)), y = static_cast<int>(std::floor(v));
-  if (x < 0 || y < 0 || x + 1 >= img.cols || y + 1 >= img.rows) return -1;
-  const double a = u - x, b = v - y;
-  const float* r0 = img.ptr<float>(y);
-  const float* r1 = img.ptr<float>(y + 1);
-  return static_cast<float>((1 - a) * (1 - b) * r0[x] + a * (1 - b) * r0[x + 1] + (1 - a) * b * r1[x] +
-                            a * b * r1[x + 1]);
-}
-
 // A line n . p = d fitted to points (total least squares).
 struct Line {
   Eigen::Vector2d n;
@@ -64,7 +54,8 @@ bool roughCorners(const std::vector<cv::Point>& contour, Quad* q) {
 
 // Refines each side: along its normal, where the blueness crosses the level halfway
 // between inside and outside; a line through those points; corners where lines meet.
-bool refineSubpixel(const cv::Mat& score, double threshold, const Quad& rough, Quad* out) {
+bool refineSubpixel(const cv::Mat& rgb, const SegmentationOptions& seg, const Quad& rough, Quad* out) {
+  const double threshold = bluenessThreshold(seg);
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (const auto& c : rough) centre += c / 4;
   Line lines[4];
@@ -83,7 +74,7 @@ bool refineSubpixel(const cv::Mat& score, double threshold, const Quad& rough, Q
       bool ok = true;
       for (int k = 0; k < kSteps; ++k) {
         const Eigen::Vector2d q = p + n * (-4.0 + 0.25 * k);
-        prof[k] = sample(score, q.x(), q.y());
+        prof[k] = bluenessAt(rgb, q.x(), q.y(), seg);
         ok = ok && prof[k] >= 0;
       }
       if (!ok) continue;
@@ -109,10 +100,16 @@ bool refineSubpixel(const cv::Mat& score, double threshold, const Quad& rough, Q
 }
 
 bool harrisCorners(const FaceRegion& region, Quad* out) {
+  // The region filled (holes closed, as the seed's flood fill), in a window around it.
+  const cv::Rect box(region.bbox.x - 8, region.bbox.y - 8, region.bbox.width + 16, region.bbox.height + 16);
+  cv::Mat filled = cv::Mat::zeros(box.size(), CV_8U);
+  std::vector<std::vector<cv::Point>> contour = {region.contour};
+  cv::drawContours(filled, contour, 0, 255, cv::FILLED, cv::LINE_8, cv::noArray(), 0, -box.tl());
   std::vector<cv::Point2f> pts;
   const double min_distance = 0.3 * std::sqrt(region.area);
-  cv::goodFeaturesToTrack(region.filled, pts, 4, 0.01, min_distance, cv::noArray(), 5, true, 0.04);
+  cv::goodFeaturesToTrack(filled, pts, 4, 0.01, min_distance, cv::noArray(), 5, true, 0.04);
   if (pts.size() != 4) return false;
+  for (auto& p : pts) p += cv::Point2f(static_cast<float>(box.x), static_cast<float>(box.y));
   // Order them around their centroid so they run along the outline.
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& p : pts) c += Eigen::Vector2d(p.x, p.y) / 4;
@@ -125,7 +122,7 @@ bool harrisCorners(const FaceRegion& region, Quad* out) {
 
 }  // namespace
 
-bool findCorners(const FaceRegion& region, const cv::Mat& blueness_image, double threshold,
+bool findCorners(const FaceRegion& region, const cv::Mat& rgb, const SegmentationOptions& segmentation,
                  const CornerOptions& o, Quad* corners, FaceStatus* why) {
   Quad rough;
   if (!roughCorners(region.contour, &rough)) {
@@ -144,7 +141,7 @@ bool findCorners(const FaceRegion& region, const cv::Mat& blueness_image, double
   }
   const bool ok = o.method == CornerOptions::Method::kHarris
                       ? harrisCorners(region, corners)
-                      : refineSubpixel(blueness_image, threshold, rough, corners);
+                      : refineSubpixel(rgb, segmentation, rough, corners);
   if (!ok) *why = FaceStatus::kNotQuad;
   return ok;
 }

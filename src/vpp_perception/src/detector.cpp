@@ -38,10 +38,6 @@ Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world:
                                 ", the camera model " + std::to_string(k.width) + "x" +
                                 std::to_string(k.height));
   }
-  const cv::Mat score = blueness(rgb, o.segmentation);
-  const double threshold = o.segmentation.method == SegmentationOptions::Method::kBlueChannel
-                               ? o.segmentation.blue_threshold
-                               : o.segmentation.chroma_threshold;
   const std::array<Eigen::Vector3d, 4> model = vpp_world::blueCornersInFaceFrame(cube);
   const Eigen::Vector3d centre = vpp_world::cubeCentreInFaceFrame(cube);
   Detections out;
@@ -52,7 +48,7 @@ Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world:
     Quad found;
     if (region.touches_border) {
       f.status = FaceStatus::kCutByBorder;
-    } else if (!findCorners(region, score, threshold, o.corners, &found, &f.status)) {
+    } else if (!findCorners(region, rgb, o.segmentation, o.corners, &found, &f.status)) {
       // status set by findCorners
     } else if (!region.has_dot) {
       f.corners = found;

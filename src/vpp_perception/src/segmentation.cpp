@@ -1,33 +1,46 @@
 #include "vpp_perception/segmentation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 namespace vpp_perception {
 
-cv::Mat blueness(const cv::Mat& rgb, const SegmentationOptions& o) {
+double bluenessThreshold(const SegmentationOptions& o) {
+  return o.method == SegmentationOptions::Method::kBlueChannel ? o.blue_threshold : o.chroma_threshold;
+}
+
+float bluenessAt(const cv::Mat& rgb, double u, double v, const SegmentationOptions& o) {
+  const int x = static_cast<int>(std::floor(u)), y = static_cast<int>(std::floor(v));
+  if (x < 0 || y < 0 || x + 1 >= rgb.cols || y + 1 >= rgb.rows) return -1;
+  const float a = static_cast<float>(u - x), b = static_cast<float>(v - y);
+  const uint8_t* r0 = rgb.ptr<uint8_t>(y) + 3 * x;
+  const uint8_t* r1 = rgb.ptr<uint8_t>(y + 1) + 3 * x;
+  return (1 - a) * (1 - b) * bluenessOf(r0, o) + a * (1 - b) * bluenessOf(r0 + 3, o) +
+         (1 - a) * b * bluenessOf(r1, o) + a * b * bluenessOf(r1 + 3, o);
+}
+
+cv::Mat blueMask(const cv::Mat& rgb, const SegmentationOptions& o) {
   CV_Assert(rgb.type() == CV_8UC3);
-  cv::Mat f;
-  rgb.convertTo(f, CV_32FC3, 1.0 / 255.0);
-  std::vector<cv::Mat> ch;
-  cv::split(f, ch);
-  cv::Mat score;
-  if (o.method == SegmentationOptions::Method::kBlueChannel) {
-    score = ch[2];
-  } else {
-    cv::Mat sum = ch[0] + ch[1] + ch[2] + 1e-6;
-    cv::divide(ch[2], sum, score);
-    // Pixels too dark to have a reliable colour score zero.
-    score.setTo(0, ch[2] < o.min_blue / 255.0);
+  cv::Mat mask(rgb.size(), CV_8U);
+  const bool seed = o.method == SegmentationOptions::Method::kBlueChannel;
+  const int blue_min = static_cast<int>(std::ceil(o.blue_threshold * 255));
+  // b / (r + g + b) > t  <=>  b (1 - t) > t (r + g), in integers scaled by 1024.
+  const int t = static_cast<int>(std::lround(o.chroma_threshold * 1024));
+  for (int v = 0; v < rgb.rows; ++v) {
+    const uint8_t* p = rgb.ptr<uint8_t>(v);
+    uint8_t* m = mask.ptr<uint8_t>(v);
+    for (int u = 0; u < rgb.cols; ++u, p += 3) {
+      const int r = p[0], g = p[1], b = p[2];
+      const bool blue = seed ? b > blue_min : (b >= o.min_blue && b * (1024 - t) > t * (r + g));
+      m[u] = blue ? 255 : 0;
+    }
   }
-  return score;
+  return mask;
 }
 
 std::vector<FaceRegion> segmentBlueFaces(const cv::Mat& rgb, const SegmentationOptions& o) {
-  const cv::Mat score = blueness(rgb, o);
-  const double threshold =
-      o.method == SegmentationOptions::Method::kBlueChannel ? o.blue_threshold : o.chroma_threshold;
-  const cv::Mat mask = score > threshold;
+  const cv::Mat mask = blueMask(rgb, o);
   std::vector<std::vector<cv::Point>> contours;
   std::vector<cv::Vec4i> hierarchy;
   cv::findContours(mask, contours, hierarchy, cv::RETR_CCOMP, cv::CHAIN_APPROX_NONE);
@@ -42,8 +55,6 @@ std::vector<FaceRegion> segmentBlueFaces(const cv::Mat& rgb, const SegmentationO
     r.bbox = cv::boundingRect(contours[i]);
     r.touches_border = r.bbox.x <= 1 || r.bbox.y <= 1 || r.bbox.x + r.bbox.width >= rgb.cols - 1 ||
                        r.bbox.y + r.bbox.height >= rgb.rows - 1;
-    r.filled = cv::Mat::zeros(rgb.size(), CV_8U);
-    cv::drawContours(r.filled, contours, static_cast<int>(i), 255, cv::FILLED);
     // The dot: the largest hole of this region.
     for (int h = hierarchy[i][2]; h >= 0; h = hierarchy[h][0]) {
       const cv::Moments m = cv::moments(contours[h]);

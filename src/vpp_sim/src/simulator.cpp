@@ -266,6 +266,27 @@ Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, uint64_t*
   return v;
 }
 
+Verdict Simulator::teleportArm(const ArmVector& q) {
+  for (int i = 0; i < kN; ++i) {
+    if (!std::isfinite(q[i]) || q[i] < limits_[i].lower || q[i] > limits_[i].upper) {
+      return refuse(TrajectoryError::kLimitViolation, armJointName(i) + " is outside its limits");
+    }
+  }
+  if (status_.state == TrajectoryStatus::State::kActive) {
+    finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted,
+                     "the arm was teleported");
+  }
+  for (int i = 0; i < kN; ++i) {
+    data_->qpos[arm_qpos_[i]] = q[i];
+    data_->qvel[arm_dof_[i]] = 0;
+  }
+  q_des_ = q;
+  qd_des_ = ArmVector{};
+  mode_ = Mode::kHold;
+  mj_forward(model_.get(), data_.get());
+  return Verdict{};
+}
+
 Verdict Simulator::commandJointVelocities(const ArmVector& qd) {
   for (int i = 0; i < kN; ++i) {
     if (!std::isfinite(qd[i]))

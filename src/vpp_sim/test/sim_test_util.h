@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include "vpp_sim/harness_ik.h"
 #include "vpp_sim/simulator.h"
 
 namespace vpp_sim_test {
@@ -18,42 +19,15 @@ inline vpp_sim::SimulatorOptions projectOptions() {
 }
 
 // Joint positions putting body `tool` at `target` with its z axis straight down and
-// its x axis along `x_axis`, starting from `seed`; uses a scratch mjData.
+// its x axis along `x_axis`, starting from `seed`.
 inline vpp_sim::ArmVector toolDownIk(const mjModel* m, const Eigen::Vector3d& target,
                                      const Eigen::Vector3d& x_axis, vpp_sim::ArmVector seed) {
-  mjData* d = mj_makeData(m);
-  const int tool = mj_name2id(m, mjOBJ_BODY, "tool");
-  Eigen::Matrix3d want;
-  want.col(0) = x_axis.normalized();
-  want.col(2) = -Eigen::Vector3d::UnitZ();
-  want.col(1) = want.col(2).cross(want.col(0));
-  std::vector<double> jacp(3 * m->nv), jacr(3 * m->nv);
-  for (int it = 0; it < 200; ++it) {
-    vpp_sim::setArmPositions(m, d, std::vector<double>(seed.begin(), seed.end()));
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
-    const Eigen::Isometry3d t = vpp_sim::bodyPose(m, d, tool);
-    Eigen::Matrix<double, 6, 1> err;
-    err.head<3>() = target - t.translation();
-    const Eigen::AngleAxisd aa(want * t.linear().transpose());
-    err.tail<3>() = aa.angle() * aa.axis();
-    if (err.norm() < 1e-10) break;
-    mj_jacBody(m, d, jacp.data(), jacr.data(), tool);
-    Eigen::Matrix<double, 6, 7> j;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 7; ++c) {
-        const int dof = m->jnt_dofadr[vpp_sim::jointId(m, vpp_sim::armJointName(c))];
-        j(r, c) = jacp[r * m->nv + dof];
-        j(r + 3, c) = jacr[r * m->nv + dof];
-      }
-    }
-    const Eigen::Matrix<double, 7, 1> dq =
-        j.transpose() *
-        (j * j.transpose() + 1e-6 * Eigen::Matrix<double, 6, 6>::Identity()).ldlt().solve(err);
-    for (int c = 0; c < 7; ++c) seed[c] += dq[c];
-  }
-  mj_deleteData(d);
-  return seed;
+  Eigen::Isometry3d want = Eigen::Isometry3d::Identity();
+  want.linear().col(0) = x_axis.normalized();
+  want.linear().col(2) = -Eigen::Vector3d::UnitZ();
+  want.linear().col(1) = want.linear().col(2).cross(want.linear().col(0));
+  want.translation() = target;
+  return vpp_sim::harnessIk(m, "tool", want, seed);
 }
 
 // A trajectory to `q` over `seconds`, one point, no velocities.

@@ -20,7 +20,7 @@ struct CornerOptions {
 
 // Corners in the order they run around the outline (either direction); false if the
 // outline is not a usable quadrilateral (`why` says which status).
-bool findCorners(const FaceRegion& region, const cv::Mat& blueness_image, double threshold,
+bool findCorners(const FaceRegion& region, const cv::Mat& rgb, const SegmentationOptions& segmentation,
                  const CornerOptions& o, Quad* corners, FaceStatus* why);
 
 }  // namespace vpp_perception

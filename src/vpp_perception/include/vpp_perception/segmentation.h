@@ -1,5 +1,5 @@
-// Blue-face segmentation (seed 2.2): a blue mask, its connected regions with the red
-// dot's hole filled, and the hole's centroid p_f.
+// Blue-face segmentation (seed 2.2): a blue mask, its connected regions, and the red
+// dot's hole centroid p_f.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -22,7 +22,6 @@ struct SegmentationOptions {
 };
 
 struct FaceRegion {
-  cv::Mat filled;  // CV_8U mask of the region with its holes filled (full image size)
   std::vector<cv::Point> contour;
   double area = 0;  // px, filled
   cv::Rect bbox;
@@ -32,9 +31,22 @@ struct FaceRegion {
   bool touches_border = false;
 };
 
-// Per-pixel blueness in 0..1 (CV_32F) by the chosen method: the continuous score the
-// sub-pixel corner finder reads across edges.
-cv::Mat blueness(const cv::Mat& rgb, const SegmentationOptions& o);
+// The threshold on blueness for the chosen method.
+double bluenessThreshold(const SegmentationOptions& o);
+
+// Blueness in 0..1 of one pixel (r, g, b bytes) by the chosen method: the continuous
+// score the sub-pixel corner finder reads across edges.
+inline float bluenessOf(const uint8_t* p, const SegmentationOptions& o) {
+  if (o.method == SegmentationOptions::Method::kBlueChannel) return p[2] / 255.0f;
+  if (p[2] < o.min_blue) return 0;
+  return p[2] / static_cast<float>(p[0] + p[1] + p[2]);
+}
+
+// Bilinear blueness at a sub-pixel position; -1 outside the image.
+float bluenessAt(const cv::Mat& rgb, double u, double v, const SegmentationOptions& o);
+
+// Pixels above the threshold (CV_8U, 255 = blue), in one pass over the image.
+cv::Mat blueMask(const cv::Mat& rgb, const SegmentationOptions& o);
 
 // The blue regions of an 8-bit RGB image, largest first.
 std::vector<FaceRegion> segmentBlueFaces(const cv::Mat& rgb, const SegmentationOptions& o);

@@ -96,6 +96,11 @@ class Simulator {
   // Back to the initial state (arm, gripper, cubes); the clock keeps running.
   void reset();
 
+  // Puts the arm at `q` at rest and holds it there, without moving through the space in
+  // between: for benchmark and test harnesses that need a camera pose, never for the
+  // product (which moves the arm through trajectories). Refuses positions beyond limits.
+  Verdict teleportArm(const ArmVector& q);
+
   // Cubes at given centre poses (world), the rest parked.
   Verdict spawnCubes(const std::vector<CubePose>& poses);
   // `count` random cubes in a spawn region, drawn from `seed`.

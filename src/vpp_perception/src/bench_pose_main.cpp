@@ -1,0 +1,262 @@
+// bench_pose: the seed's section 3.2 redone, then the general case it never tried.
+//   bench_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] [--mode pose|timing]
+// pose:   camera fixed at q_observe, N cubes at random positions over the visible table and
+//         random yaw; then N cubes on random faces with the camera tilted up to 30 deg.
+//         Every pose method on every frame: <out>/pose.csv, <out>/summary.json.
+// timing: the default pipeline (segmentation + corners + ViSP pose) per 1024 x 1024 frame,
+//         one thread: <out>/timing.csv, <out>/summary.json.
+// Ground truth comes from the simulator: this is evaluation code.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "vpp_perception/detector.h"
+#include "vpp_sim/harness_ik.h"
+#include "vpp_sim/simulator.h"
+
+namespace {
+
+using vpp_perception::PoseMethod;
+const vpp_sim::ArmVector kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const PoseMethod kMethods[] = {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositSeed,
+                               PoseMethod::kIppe};
+
+struct Row {
+  std::string method, scenario;
+  int trial = 0;
+  bool detected = false;
+  double pos_mm = 0, xy_mm = 0, yaw_deg = 0, rot_deg = 0;
+  Eigen::Vector3d true_t{0, 0, 0}, est_t{0, 0, 0};
+};
+
+vpp_perception::Intrinsics intrinsics(const vpp_sim::Simulator& sim) {
+  const vpp_world::PinholeIntrinsics p = sim.wristIntrinsics();
+  vpp_perception::Intrinsics k;
+  k.fx = p.fx;
+  k.fy = p.fy;
+  k.cx = p.cx;
+  k.cy = p.cy;
+  k.width = p.width;
+  k.height = p.height;
+  return k;
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
+}
+
+cv::Mat frame(vpp_sim::Simulator* sim) {
+  vpp_sim::RgbImage img;
+  sim->renderWrist(&img);
+  return cv::Mat(img.height, img.width, CV_8UC3, img.data.data()).clone();
+}
+
+// Compares a detection with the cube face whose normal it matches best.
+Row evaluate(const vpp_perception::FaceDetection& f, const vpp_sim::CubePose& cube,
+             const Eigen::Isometry3d& world_T_cam, const vpp_world::CubeSpec& spec) {
+  Row r;
+  r.detected = true;
+  const Eigen::Isometry3d cam_T_cube =
+      world_T_cam.inverse() * Eigen::Translation3d(cube.position) * cube.orientation;
+  double best = -2;
+  Eigen::Isometry3d truth;
+  for (int face = 0; face < vpp_world::kNumFaces; ++face) {
+    const Eigen::Isometry3d t =
+        cam_T_cube * vpp_world::faceFrame(spec, static_cast<vpp_world::CubeFace>(face));
+    const double align = t.linear().col(2).dot(f.camera_T_face.linear().col(2));
+    if (align > best) {
+      best = align;
+      truth = t;
+    }
+  }
+  const Eigen::Vector3d d = f.camera_T_face.translation() - truth.translation();
+  r.pos_mm = 1e3 * d.norm();
+  r.xy_mm = 1e3 * d.head<2>().norm();
+  const Eigen::Matrix3d rel = truth.linear().transpose() * f.camera_T_face.linear();
+  r.rot_deg = Eigen::AngleAxisd(rel).angle() * 180 / M_PI;
+  r.yaw_deg = std::abs(std::atan2(rel(1, 0), rel(0, 0))) * 180 / M_PI;
+  r.true_t = truth.translation();
+  r.est_t = f.camera_T_face.translation();
+  return r;
+}
+
+// A camera pose looking at `target` from `distance`, tilted `tilt` from straight down
+// toward azimuth `azimuth`, keeping the image axes near those of q_observe.
+Eigen::Isometry3d tiltedCamera(const Eigen::Vector3d& target, double distance, double tilt, double azimuth,
+                               const Eigen::Isometry3d& observe_camera) {
+  const Eigen::Vector3d dir(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
+                            std::cos(tilt));
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = target + distance * dir;
+  const Eigen::Vector3d z = -dir;
+  const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(observe_camera.linear().col(2), z);
+  t.linear() = turn.toRotationMatrix() * observe_camera.linear();
+  return t;
+}
+
+void summarise(const std::vector<Row>& rows, const std::string& scenario, std::ostream& json, bool first) {
+  json << (first ? "" : ",\n") << "  \"" << scenario << "\": {";
+  bool first_method = true;
+  std::printf(
+      "\n%s\n| method | detected | max pos mm | median pos mm | p95 pos mm | max xy mm | max yaw deg | "
+      "median yaw deg |\n"
+      "|---|---|---|---|---|---|---|---|\n",
+      scenario.c_str());
+  for (PoseMethod m : kMethods) {
+    std::vector<double> pos, xy, yaw;
+    int n = 0;
+    for (const Row& r : rows) {
+      if (r.scenario != scenario || r.method != vpp_perception::poseMethodName(m)) continue;
+      ++n;
+      if (!r.detected) continue;
+      pos.push_back(r.pos_mm);
+      xy.push_back(r.xy_mm);
+      yaw.push_back(r.yaw_deg);
+    }
+    const double rate = n ? static_cast<double>(pos.size()) / n : 0;
+    std::printf("| %s | %.1f%% | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
+                vpp_perception::poseMethodName(m), 100 * rate, percentile(pos, 1), percentile(pos, 0.5),
+                percentile(pos, 0.95), percentile(xy, 1), percentile(yaw, 1), percentile(yaw, 0.5));
+    json << (first_method ? "" : ",") << "\n    \"" << vpp_perception::poseMethodName(m)
+         << "\": {\"trials\": " << n << ", \"detection_rate\": " << rate
+         << ", \"max_pos_mm\": " << percentile(pos, 1) << ", \"median_pos_mm\": " << percentile(pos, 0.5)
+         << ", \"p95_pos_mm\": " << percentile(pos, 0.95) << ", \"max_xy_mm\": " << percentile(xy, 1)
+         << ", \"max_yaw_deg\": " << percentile(yaw, 1) << ", \"median_yaw_deg\": " << percentile(yaw, 0.5)
+         << "}";
+    first_method = false;
+  }
+  json << "\n  }";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::map<std::string, std::string> args;
+  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
+  if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
+    std::fprintf(
+        stderr,
+        "usage: bench_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] [--mode pose|timing]\n");
+    return 2;
+  }
+  try {
+    const int trials = args.count("--trials") ? std::stoi(args["--trials"]) : 1000;
+    const unsigned seed = args.count("--seed") ? static_cast<unsigned>(std::stoul(args["--seed"])) : 1;
+    const std::string mode = args.count("--mode") ? args["--mode"] : "pose";
+    if (trials <= 0) throw std::invalid_argument("--trials must be positive");
+    if (mode != "pose" && mode != "timing") throw std::invalid_argument("--mode must be pose or timing");
+    const std::string config = args["--config"], out = args["--out"];
+    vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
+    options.initial_arm = kObserve;
+    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args["--urdf"], config), options);
+    const vpp_perception::Intrinsics k = intrinsics(sim);
+    const vpp_world::CubeSpec& cube = sim.scene().cube;
+    const double z = sim.scene().scene.spawn_regions.at("table").z;
+    const Eigen::Isometry3d observe_camera = sim.wristCameraPose();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(-1, 1), yaw(-M_PI, M_PI), tilt(0, M_PI / 6);
+    std::uniform_int_distribution<int> face(0, vpp_world::kNumFaces - 1);
+    // The visible part of the table from q_observe with the whole cube in view: the camera
+    // sees +-0.186 m at the cube's top face; 0.15 m keeps the cube's far corner inside.
+    const double cx = observe_camera.translation().x(), cy = observe_camera.translation().y(), half = 0.15;
+
+    if (mode == "timing") {
+      std::vector<double> ms;
+      for (int t = 0; t < trials; ++t) {
+        const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()));
+        sim.spawnCubes(
+            {vpp_sim::CubePose{"", Eigen::Vector3d(cx + half * unit(rng), cy + half * unit(rng), z), q}});
+        const cv::Mat img = frame(&sim);
+        const auto t0 = std::chrono::steady_clock::now();
+        const auto d = vpp_perception::detectCubes(img, k, cube, vpp_perception::DetectorOptions{});
+        ms.push_back(
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+        (void)d;
+      }
+      std::ofstream csv(out + "/timing.csv");
+      csv << "frame,ms\n";
+      for (size_t i = 0; i < ms.size(); ++i) csv << i << "," << ms[i] << "\n";
+      std::printf(
+          "\nperception, default pipeline (chromaticity, sub-pixel corners, ViSP), 1024x1024, 1 thread\n"
+          "| frames | median ms | p99 ms | max ms |\n|---|---|---|---|\n| %d | %.2f | %.2f | %.2f |\n",
+          trials, percentile(ms, 0.5), percentile(ms, 0.99), percentile(ms, 1));
+      std::ofstream(out + "/summary.json")
+          << "{\"frames\": " << trials << ", \"median_ms\": " << percentile(ms, 0.5)
+          << ", \"p99_ms\": " << percentile(ms, 0.99) << ", \"max_ms\": " << percentile(ms, 1) << "}\n";
+      return 0;
+    }
+
+    std::vector<Row> rows;
+    for (const std::string scenario : {"observe", "tilted"}) {
+      const bool tilted = scenario == "tilted";
+      int skipped = 0;
+      for (int t = 0; t < trials; ++t) {
+        const Eigen::Vector3d p(cx + half * unit(rng), cy + half * unit(rng), z);
+        const int f = tilted ? face(rng) : static_cast<int>(vpp_world::CubeFace::kPosZ);
+        const Eigen::Vector3d up = vpp_world::faceGeometry(cube, static_cast<vpp_world::CubeFace>(f)).normal;
+        const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw(rng), Eigen::Vector3d::UnitZ()) *
+                                     Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitZ());
+        sim.spawnCubes({vpp_sim::CubePose{"", p, q}});
+        if (tilted) {
+          // The camera 0.3 m from the cube's top, tilted up to 30 deg, reached by IK.
+          const Eigen::Isometry3d want = tiltedCamera(p + Eigen::Vector3d(0, 0, cube.edge / 2), 0.3,
+                                                      tilt(rng), yaw(rng), observe_camera);
+          bool ok = false;
+          const vpp_sim::ArmVector q_arm =
+              vpp_sim::harnessIk(sim.model(), "camera_optical", want, kObserve, &ok);
+          if (!ok || !sim.teleportArm(q_arm).ok()) {
+            ++skipped;
+            --t;
+            if (skipped > 10 * trials) throw std::runtime_error("cannot reach tilted camera poses");
+            continue;
+          }
+        } else {
+          sim.teleportArm(kObserve);
+        }
+        const cv::Mat img = frame(&sim);
+        const Eigen::Isometry3d world_T_cam = sim.wristCameraPose();
+        const vpp_sim::CubePose truth = sim.cubePoses().at(0);
+        for (PoseMethod m : kMethods) {
+          vpp_perception::DetectorOptions o;
+          o.pose_method = m;
+          const auto d = vpp_perception::detectCubes(img, k, cube, o);
+          Row r;
+          if (d.chosen >= 0) r = evaluate(d.faces[d.chosen], truth, world_T_cam, cube);
+          r.method = vpp_perception::poseMethodName(m);
+          r.scenario = scenario;
+          r.trial = t;
+          rows.push_back(r);
+        }
+      }
+      if (skipped) std::printf("%s: %d camera poses not reachable, redrawn\n", scenario.c_str(), skipped);
+    }
+    std::ofstream csv(out + "/pose.csv");
+    csv << "scenario,method,trial,detected,err_pos_mm,err_xy_mm,err_yaw_deg,err_rot_deg,true_x,true_y,true_z,"
+           "est_x,est_y,est_z\n";
+    for (const Row& r : rows) {
+      csv << r.scenario << "," << r.method << "," << r.trial << "," << r.detected << "," << r.pos_mm << ","
+          << r.xy_mm << "," << r.yaw_deg << "," << r.rot_deg << "," << r.true_t.x() << "," << r.true_t.y()
+          << "," << r.true_t.z() << "," << r.est_t.x() << "," << r.est_t.y() << "," << r.est_t.z() << "\n";
+    }
+    // summary.json: keyed by method for the observe case, the same under "tilted".
+    std::ostringstream observe, tilted;
+    summarise(rows, "observe", observe, true);
+    summarise(rows, "tilted", tilted, true);
+    std::string o = observe.str(), tl = tilted.str();
+    o = o.substr(o.find('{') + 1, o.rfind('}') - o.find('{') - 1);
+    tl = tl.substr(tl.find('{'));
+    std::ofstream(out + "/summary.json") << "{\"trials\": " << trials << ", \"seed\": " << seed << "," << o
+                                         << ",\n  \"tilted\": " << tl << "\n}\n";
+    std::printf("wrote %s/{pose.csv,summary.json}\n", out.c_str());
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_pose: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
