@@ -9,7 +9,8 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # vpp_sim is used by the benchmarks only (rendering and ground truth), never by the core.
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim)
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros
+  tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_vision)
@@ -17,7 +18,7 @@ find_package(VISP REQUIRED COMPONENTS visp_core visp_vision)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_perception_core
-  CATKIN_DEPENDS vpp_world
+  CATKIN_DEPENDS vpp_world vpp_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
@@ -27,6 +28,11 @@ add_library(vpp_perception_core src/segmentation.cpp src/corners.cpp src/orderin
   src/detector.cpp)
 target_include_directories(vpp_perception_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_perception_core ${vpp_world_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES})
+
+# The node: a thin ROS adapter over the core.
+add_executable(perception_node src/perception_node.cpp)
+add_dependencies(perception_node ${catkin_EXPORTED_TARGETS})
+target_link_libraries(perception_node vpp_perception_core ${catkin_LIBRARIES})
 
 # Benchmarks: rendering and ground truth from the simulator (evaluation code).
 add_executable(bench_pose src/bench_pose_main.cpp)

@@ -1,0 +1,272 @@
+// vpp_perception node: a thin adapter over vpp_perception::detectCubes. Subscribes the
+// wrist camera (image + CameraInfo: no intrinsics in code or config), publishes
+// detections, tf of the chosen cube, a debug image, and answers `perception/detect`.
+// It never subscribes to anything under /ground_truth. Interface: vpp_perception/README.md.
+#include <image_transport/image_transport.h>
+#include <ros/ros.h>
+#include <sensor_msgs/image_encodings.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_broadcaster.h>
+#include <vpp_msgs/CubeDetections.h>
+#include <vpp_msgs/DetectCubes.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <opencv2/imgproc.hpp>
+
+#include "vpp_perception/detector.h"
+
+namespace {
+
+namespace enc = sensor_msgs::image_encodings;
+using vpp_perception::FaceStatus;
+
+geometry_msgs::Pose toPose(const Eigen::Isometry3d& t) { return tf2::toMsg(t); }
+
+class PerceptionNode {
+ public:
+  PerceptionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const vpp_world::CubeSpec& cube,
+                 const vpp_perception::DetectorOptions& options)
+      : cube_(cube), options_(options), it_(nh) {
+    pnh.param<std::string>("camera_frame", camera_frame_override_, "");
+    pnh.param("publish_debug_image", publish_debug_, true);
+    detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>("perception/detections", 5);
+    debug_pub_ = it_.advertise("perception/debug_image", 1);
+    camera_sub_ = it_.subscribeCamera("camera/image_raw", 2, &PerceptionNode::onFrame, this);
+    detect_srv_ = nh.advertiseService("perception/detect", &PerceptionNode::onDetect, this);
+    ROS_INFO("vpp_perception: pose method %s, listening on %s",
+             vpp_perception::poseMethodName(options_.pose_method), camera_sub_.getTopic().c_str());
+  }
+
+ private:
+  void onFrame(const sensor_msgs::ImageConstPtr& img, const sensor_msgs::CameraInfoConstPtr& info) {
+    vpp_msgs::CubeDetections out;
+    out.header = img->header;
+    out.pose_method = vpp_perception::poseMethodName(options_.pose_method);
+    out.chosen = -1;
+    cv::Mat rgb;
+    std::string why;
+    if (!toRgb(*img, *info, &rgb, &why)) {
+      out.status = "bad_image";
+      out.message = why;
+      ROS_WARN_THROTTLE(2, "vpp_perception: frame refused: %s", why.c_str());
+      deliver(out);
+      return;
+    }
+    vpp_perception::Intrinsics k;
+    k.fx = info->K[0];
+    k.fy = info->K[4];
+    k.cx = info->K[2];
+    k.cy = info->K[5];
+    k.width = static_cast<int>(info->width);
+    k.height = static_cast<int>(info->height);
+    vpp_perception::Detections d;
+    try {
+      d = vpp_perception::detectCubes(rgb, k, cube_, options_);
+    } catch (const std::exception& e) {
+      out.status = "bad_image";
+      out.message = e.what();
+      deliver(out);
+      return;
+    }
+    out.chosen = d.chosen;
+    out.status = d.chosen >= 0 ? "ok" : "no_cube";
+    if (d.chosen < 0) {
+      out.message = d.faces.empty()
+                        ? "no blue face in view"
+                        : "no usable face: the largest is " + std::string(statusName(d.faces[0].status));
+    }
+    for (const auto& f : d.faces) {
+      vpp_msgs::CubeFace m;
+      m.status = statusName(f.status);
+      if (f.status == FaceStatus::kOk) {
+        m.face_pose = toPose(f.camera_T_face);
+        m.cube_pose = toPose(f.camera_T_cube);
+      } else {
+        m.face_pose.orientation.w = m.cube_pose.orientation.w = 1;
+      }
+      for (int i = 0; i < 4; ++i) {
+        m.corners[2 * i] = f.corners[i].x();
+        m.corners[2 * i + 1] = f.corners[i].y();
+      }
+      m.reprojection_rms_px = f.reprojection_rms_px;
+      m.area_px = f.area_px;
+      out.faces.push_back(m);
+    }
+    if (d.chosen >= 0) broadcast(out.header, d.faces[d.chosen]);
+    if (publish_debug_ && debug_pub_.getNumSubscribers() > 0) publishDebug(*img, rgb, d);
+    deliver(out);
+  }
+
+  // rgb8 or bgr8 of the size CameraInfo states, with a usable K; anything else refused.
+  static bool toRgb(const sensor_msgs::Image& img, const sensor_msgs::CameraInfo& info, cv::Mat* rgb,
+                    std::string* why) {
+    if (img.width == 0 || img.height == 0 || img.data.empty()) {
+      *why = "empty image";
+      return false;
+    }
+    if (img.encoding != enc::RGB8 && img.encoding != enc::BGR8) {
+      *why = "encoding " + img.encoding + " is not supported (rgb8 or bgr8)";
+      return false;
+    }
+    if (img.width != info.width || img.height != info.height) {
+      *why = "image is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+             " but camera_info says " + std::to_string(info.width) + "x" + std::to_string(info.height);
+      return false;
+    }
+    if (img.step < 3 * img.width || img.data.size() < static_cast<size_t>(img.step) * img.height) {
+      *why = "image data is shorter than step x height";
+      return false;
+    }
+    if (!(info.K[0] > 0) || !(info.K[4] > 0)) {
+      *why = "camera_info has no focal length";
+      return false;
+    }
+    for (double dk : info.D) {
+      if (dk != 0) {
+        *why = "camera_info has distortion; undistortion is not implemented yet";
+        return false;
+      }
+    }
+    const cv::Mat view(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.data.data()), img.step);
+    if (img.encoding == enc::BGR8) {
+      cv::cvtColor(view, *rgb, cv::COLOR_BGR2RGB);
+    } else {
+      *rgb = view;  // no copy: the message outlives this callback
+    }
+    return true;
+  }
+
+  void broadcast(const std_msgs::Header& header, const vpp_perception::FaceDetection& f) {
+    geometry_msgs::TransformStamped cube = tf2::eigenToTransform(f.camera_T_cube);
+    cube.header = header;
+    if (!camera_frame_override_.empty()) cube.header.frame_id = camera_frame_override_;
+    cube.child_frame_id = "cube_detected";
+    geometry_msgs::TransformStamped face = tf2::eigenToTransform(f.camera_T_face);
+    face.header = cube.header;
+    face.child_frame_id = "cube_detected_face";
+    tf_.sendTransform({cube, face});
+  }
+
+  void publishDebug(const sensor_msgs::Image& img, const cv::Mat& rgb, const vpp_perception::Detections& d) {
+    cv::Mat canvas = rgb.clone();
+    for (size_t n = 0; n < d.faces.size(); ++n) {
+      const auto& f = d.faces[n];
+      const bool ok = f.status == FaceStatus::kOk;
+      const cv::Scalar colour = ok ? cv::Scalar(0, 255, 0) : cv::Scalar(255, 255, 0);
+      for (int i = 0; i < 4; ++i) {
+        const cv::Point a(static_cast<int>(f.corners[i].x()), static_cast<int>(f.corners[i].y()));
+        const cv::Point b(static_cast<int>(f.corners[(i + 1) % 4].x()),
+                          static_cast<int>(f.corners[(i + 1) % 4].y()));
+        cv::line(canvas, a, b, colour, 2, cv::LINE_AA);
+        if (ok)
+          cv::putText(canvas, "M" + std::to_string(i + 1), a + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX,
+                      0.6, colour, 2);
+      }
+      if (!ok) {
+        cv::putText(canvas, statusName(f.status),
+                    cv::Point(static_cast<int>(f.corners[0].x()), static_cast<int>(f.corners[0].y())),
+                    cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
+      }
+    }
+    sensor_msgs::Image out;
+    out.header = img.header;
+    out.encoding = enc::RGB8;
+    out.width = canvas.cols;
+    out.height = canvas.rows;
+    out.step = 3 * canvas.cols;
+    out.data.assign(canvas.data, canvas.data + canvas.total() * 3);
+    debug_pub_.publish(out);
+  }
+
+  void deliver(const vpp_msgs::CubeDetections& out) {
+    detections_pub_.publish(out);
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_ = out;
+    ++frames_;
+    cv_.notify_all();
+  }
+
+  bool onDetect(vpp_msgs::DetectCubes::Request& req, vpp_msgs::DetectCubes::Response& res) {
+    const double timeout = req.timeout > 0 && std::isfinite(req.timeout) ? req.timeout : 2.0;
+    std::unique_lock<std::mutex> lock(mutex_);
+    const uint64_t start = frames_;
+    // Wall-clock wait: frames arrive at the simulator's pace.
+    if (!cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] { return frames_ > start; })) {
+      res.success = false;
+      res.message = "no camera frame within " + std::to_string(timeout) + " s";
+      return true;
+    }
+    res.detections = last_;
+    res.success = last_.status == "ok";
+    res.message = last_.status == "ok" ? "ok" : last_.status + ": " + last_.message;
+    return true;
+  }
+
+  vpp_world::CubeSpec cube_;
+  vpp_perception::DetectorOptions options_;
+  image_transport::ImageTransport it_;
+  image_transport::CameraSubscriber camera_sub_;
+  image_transport::Publisher debug_pub_;
+  ros::Publisher detections_pub_;
+  ros::ServiceServer detect_srv_;
+  tf2_ros::TransformBroadcaster tf_;
+  std::string camera_frame_override_;
+  bool publish_debug_ = true;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  vpp_msgs::CubeDetections last_;
+  uint64_t frames_ = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vpp_perception");
+  ros::NodeHandle nh, pnh("~");
+  std::string cube_config, method, segmentation, corners;
+  if (!pnh.getParam("cube_config", cube_config)) {
+    ROS_FATAL("vpp_perception: set ~cube_config (config/cube.yaml)");
+    return 1;
+  }
+  vpp_world::CubeSpec cube;
+  try {
+    cube = vpp_world::loadCubeSpec(cube_config);
+  } catch (const std::exception& e) {
+    ROS_FATAL("vpp_perception: %s", e.what());
+    return 1;
+  }
+  vpp_perception::DetectorOptions o;
+  pnh.param<std::string>("pose_method", method, "visp");
+  if (!vpp_perception::parsePoseMethod(method, &o.pose_method)) {
+    ROS_ERROR("vpp_perception: ~pose_method '%s' is not visp, posit, posit_seed or ippe; using visp",
+              method.c_str());
+    o.pose_method = vpp_perception::PoseMethod::kVisp;
+  }
+  pnh.param<std::string>("segmentation", segmentation, "chromaticity");
+  if (segmentation == "blue_channel") {
+    o.segmentation.method = vpp_perception::SegmentationOptions::Method::kBlueChannel;
+  } else if (segmentation != "chromaticity") {
+    ROS_ERROR("vpp_perception: ~segmentation '%s' is not chromaticity or blue_channel; using chromaticity",
+              segmentation.c_str());
+  }
+  pnh.param<std::string>("corners", corners, "subpixel");
+  if (corners == "harris") {
+    o.corners.method = vpp_perception::CornerOptions::Method::kHarris;
+  } else if (corners != "subpixel") {
+    ROS_ERROR("vpp_perception: ~corners '%s' is not subpixel or harris; using subpixel", corners.c_str());
+  }
+  double threshold = o.segmentation.chroma_threshold;
+  pnh.param("chroma_threshold", threshold, threshold);
+  if (threshold > 0.34 && threshold < 1) {
+    o.segmentation.chroma_threshold = threshold;
+  } else {
+    ROS_ERROR("vpp_perception: ~chroma_threshold must be in (0.34, 1); keeping %.2f",
+              o.segmentation.chroma_threshold);
+  }
+  PerceptionNode node(nh, pnh, cube, o);
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::waitForShutdown();
+  return 0;
+}
