@@ -1,7 +1,9 @@
 // bench_pose: the seed's section 3.2 redone, then the general case it never tried.
 //   bench_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] [--mode pose|timing]
 // pose:   camera fixed at q_observe, N cubes at random positions over the visible table and
-//         random yaw; then N cubes on random faces with the camera tilted up to 30 deg.
+//         random yaw; then N cubes on random faces with the camera tilted up to 30 deg; then
+//         max(50, N/5) at q_observe for each robustness level (pixel noise sigma 2, 5, 10;
+//         light x0.3, x0.6, x1.5; radial distortion k1 = +-0.05 in the intrinsics).
 //         Every pose method on every frame: <out>/pose.csv, <out>/summary.json.
 // timing: the default pipeline (segmentation + corners + ViSP pose) per 1024 x 1024 frame,
 //         one thread: <out>/timing.csv, <out>/summary.json.
@@ -11,6 +13,8 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <sstream>
 
@@ -192,11 +196,55 @@ int main(int argc, char** argv) {
       return 0;
     }
 
+    // The seed's own listed limitations (seed 4.1), each a row at q_observe: pixel noise,
+    // illumination, radial distortion carried in the intrinsics and undone by perception.
+    struct Scenario {
+      std::string name;
+      bool tilted = false;
+      double noise = 0, light = 1, k1 = 0;
+      int trials = 0;
+    };
+    const int robust_trials = std::max(50, trials / 5);
+    std::vector<Scenario> scenarios = {{"observe", false, 0, 1, 0, trials},
+                                       {"tilted", true, 0, 1, 0, trials}};
+    for (double sigma : {2.0, 5.0, 10.0})
+      scenarios.push_back({"noise_" + std::to_string(int(sigma)), false, sigma, 1, 0, robust_trials});
+    for (double light : {0.3, 0.6, 1.5}) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "light_%.1f", light);
+      scenarios.push_back({name, false, 0, light, 0, robust_trials});
+    }
+    for (double k1 : {0.05, -0.05}) {
+      char name[32];
+      std::snprintf(name, sizeof(name), "k1_%+.2f", k1);
+      scenarios.push_back({name, false, 0, 1, k1, robust_trials});
+    }
     std::vector<Row> rows;
-    for (const std::string scenario : {"observe", "tilted"}) {
-      const bool tilted = scenario == "tilted";
+    for (const Scenario& sc : scenarios) {
+      const std::string scenario = sc.name;
+      const bool tilted = sc.tilted;
+      vpp_perception::Intrinsics kd = k;
+      kd.distortion[0] = sc.k1;
+      cv::Mat map_u, map_v;  // distorted pixel -> ideal pixel, to make the distorted image
+      if (sc.k1 != 0) {
+        std::vector<cv::Point2f> grid, ideal;
+        for (int v = 0; v < k.height; ++v) {
+          for (int u = 0; u < k.width; ++u) grid.emplace_back(static_cast<float>(u), static_cast<float>(v));
+        }
+        const cv::Matx33d kmat(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+        cv::undistortPoints(grid, ideal, kmat, std::vector<double>{sc.k1, 0, 0, 0, 0}, cv::noArray(), kmat);
+        map_u.create(k.height, k.width, CV_32F);
+        map_v.create(k.height, k.width, CV_32F);
+        for (int v = 0; v < k.height; ++v) {
+          for (int u = 0; u < k.width; ++u) {
+            map_u.at<float>(v, u) = ideal[v * k.width + u].x;
+            map_v.at<float>(v, u) = ideal[v * k.width + u].y;
+          }
+        }
+      }
+      std::mt19937 noise_rng(seed + 17);
       int skipped = 0;
-      for (int t = 0; t < trials; ++t) {
+      for (int t = 0; t < sc.trials; ++t) {
         const Eigen::Vector3d p(cx + half * unit(rng), cy + half * unit(rng), z);
         const int f = tilted ? face(rng) : static_cast<int>(vpp_world::CubeFace::kPosZ);
         const Eigen::Vector3d up = vpp_world::faceGeometry(cube, static_cast<vpp_world::CubeFace>(f)).normal;
@@ -213,19 +261,33 @@ int main(int argc, char** argv) {
           if (!ok || !sim.teleportArm(q_arm).ok()) {
             ++skipped;
             --t;
-            if (skipped > 10 * trials) throw std::runtime_error("cannot reach tilted camera poses");
+            if (skipped > 10 * sc.trials) throw std::runtime_error("cannot reach tilted camera poses");
             continue;
           }
         } else {
           sim.teleportArm(kObserve);
         }
-        const cv::Mat img = frame(&sim);
+        cv::Mat img = frame(&sim);
+        if (sc.light != 1) img.convertTo(img, CV_8UC3, sc.light);
+        if (sc.noise > 0) {
+          cv::Mat n(img.size(), CV_16SC3);
+          cv::randn(n, 0, sc.noise);
+          cv::Mat wide;
+          img.convertTo(wide, CV_16SC3);
+          wide += n;
+          wide.convertTo(img, CV_8UC3);
+        }
+        if (sc.k1 != 0) {
+          cv::Mat distorted;
+          cv::remap(img, distorted, map_u, map_v, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+          img = distorted;
+        }
         const Eigen::Isometry3d world_T_cam = sim.wristCameraPose();
         const vpp_sim::CubePose truth = sim.cubePoses().at(0);
         for (PoseMethod m : kMethods) {
           vpp_perception::DetectorOptions o;
           o.pose_method = m;
-          const auto d = vpp_perception::detectCubes(img, k, cube, o);
+          const auto d = vpp_perception::detectCubes(img, kd, cube, o);
           Row r;
           if (d.chosen >= 0) r = evaluate(d.faces[d.chosen], truth, world_T_cam, cube);
           r.method = vpp_perception::poseMethodName(m);
@@ -244,15 +306,18 @@ int main(int argc, char** argv) {
           << r.xy_mm << "," << r.yaw_deg << "," << r.rot_deg << "," << r.true_t.x() << "," << r.true_t.y()
           << "," << r.true_t.z() << "," << r.est_t.x() << "," << r.est_t.y() << "," << r.est_t.z() << "\n";
     }
-    // summary.json: keyed by method for the observe case, the same under "tilted".
-    std::ostringstream observe, tilted;
+    // summary.json: keyed by method for the observe case, the same under "tilted", and
+    // each robustness level under "robustness".
+    std::ostringstream observe, tilted, robust;
     summarise(rows, "observe", observe, true);
     summarise(rows, "tilted", tilted, true);
+    for (size_t i = 2; i < scenarios.size(); ++i) summarise(rows, scenarios[i].name, robust, i == 2);
     std::string o = observe.str(), tl = tilted.str();
     o = o.substr(o.find('{') + 1, o.rfind('}') - o.find('{') - 1);
     tl = tl.substr(tl.find('{'));
     std::ofstream(out + "/summary.json") << "{\"trials\": " << trials << ", \"seed\": " << seed << "," << o
-                                         << ",\n  \"tilted\": " << tl << "\n}\n";
+                                         << ",\n  \"tilted\": " << tl << ",\n  \"robustness\": {\n"
+                                         << robust.str() << "\n  }\n}\n";
     std::printf("wrote %s/{pose.csv,summary.json}\n", out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_pose: %s\n", e.what());

@@ -1,5 +1,6 @@
 #include "vpp_perception/detector.h"
 
+#include <opencv2/calib3d.hpp>
 #include <stdexcept>
 
 namespace vpp_perception {
@@ -23,6 +24,23 @@ const char* statusName(FaceStatus s) {
   }
   return "?";
 }
+
+namespace {
+
+// Corners found in a distorted image, moved to where an ideal camera with the same K
+// would have seen them (the pose methods assume an ideal pinhole).
+Quad undistort(const Quad& q, const Intrinsics& k) {
+  std::vector<cv::Point2d> in, out;
+  for (const auto& p : q) in.emplace_back(p.x(), p.y());
+  const cv::Matx33d kmat(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+  cv::undistortPoints(in, out, kmat, std::vector<double>(k.distortion.begin(), k.distortion.end()),
+                      cv::noArray(), kmat);
+  Quad r;
+  for (int i = 0; i < 4; ++i) r[i] = Point2(out[i].x, out[i].y);
+  return r;
+}
+
+}  // namespace
 
 int Detections::valid() const {
   int n = 0;
@@ -56,6 +74,7 @@ Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world:
     } else if (!orderCorners(found, region.dot, o.ordering, &f.corners, &f.status)) {
       f.corners = found;
     } else {
+      if (k.distorted()) f.corners = undistort(f.corners, k);
       const PoseResult p = estimatePose(o.pose_method, model, f.corners, k);
       if (!p.ok || p.reprojection_rms_px > o.max_reprojection_px) {
         f.status = FaceStatus::kPoseFailed;

@@ -60,6 +60,7 @@ class PerceptionNode {
     k.cy = info->K[5];
     k.width = static_cast<int>(info->width);
     k.height = static_cast<int>(info->height);
+    for (size_t i = 0; i < info->D.size() && i < 5; ++i) k.distortion[i] = info->D[i];
     vpp_perception::Detections d;
     try {
       d = vpp_perception::detectCubes(rgb, k, cube_, options_);
@@ -122,11 +123,13 @@ class PerceptionNode {
       *why = "camera_info has no focal length";
       return false;
     }
-    for (double dk : info.D) {
-      if (dk != 0) {
-        *why = "camera_info has distortion; undistortion is not implemented yet";
-        return false;
-      }
+    if (!info.D.empty() && info.distortion_model != "plumb_bob") {
+      *why = "distortion model " + info.distortion_model + " is not supported (plumb_bob)";
+      return false;
+    }
+    if (info.D.size() > 5) {
+      *why = "camera_info D has more than 5 coefficients";
+      return false;
     }
     const cv::Mat view(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.data.data()), img.step);
     if (img.encoding == enc::BGR8) {

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "vpp_perception/detector.h"
 #include "vpp_sim/simulator.h"
@@ -85,6 +87,41 @@ TEST_F(RenderedFrames, EveryPoseMethodIsWithin1mmAndHalfADegreeLookingStraightDo
       // The cube's centre sits 25 mm behind the face's centre.
       const Eigen::Vector3d face_centre = f.camera_T_face * Eigen::Vector3d(0.025, 0.025, 0);
       EXPECT_NEAR((f.camera_T_cube.translation() - face_centre).norm(), 0.025, 1e-9);
+    }
+  }
+}
+
+// Radial distortion carried in the intrinsics is undone by the detector: a frame warped
+// with k1 = +-0.05 gives the same pose as the ideal one.
+TEST_F(RenderedFrames, RadialDistortionInTheIntrinsicsIsUndone) {
+  const Rendered r = render(0.62, 0.11, 0.8);
+  const Intrinsics ideal = intrinsics();
+  for (double k1 : {0.05, -0.05}) {
+    Intrinsics k = ideal;
+    k.distortion[0] = k1;
+    std::vector<cv::Point2f> grid, undistorted;
+    for (int v = 0; v < k.height; ++v) {
+      for (int u = 0; u < k.width; ++u) grid.emplace_back(static_cast<float>(u), static_cast<float>(v));
+    }
+    const cv::Matx33d kmat(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
+    cv::undistortPoints(grid, undistorted, kmat, std::vector<double>{k1, 0, 0, 0, 0}, cv::noArray(), kmat);
+    cv::Mat map_u(k.height, k.width, CV_32F), map_v(k.height, k.width, CV_32F);
+    for (int i = 0; i < k.width * k.height; ++i) {
+      map_u.at<float>(i / k.width, i % k.width) = undistorted[i].x;
+      map_v.at<float>(i / k.width, i % k.width) = undistorted[i].y;
+    }
+    cv::Mat warped;
+    cv::remap(r.rgb, warped, map_u, map_v, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
+    const Detections with = detectCubes(warped, k, sim_->scene().cube, DetectorOptions{});
+    const Detections without = detectCubes(warped, ideal, sim_->scene().cube, DetectorOptions{});
+    ASSERT_GE(with.chosen, 0);
+    const double err =
+        (with.faces[with.chosen].camera_T_face.translation() - r.camera_T_face.translation()).norm();
+    EXPECT_LT(err, 0.001) << "k1 " << k1;
+    if (without.chosen >= 0) {
+      const double ignored =
+          (without.faces[without.chosen].camera_T_face.translation() - r.camera_T_face.translation()).norm();
+      EXPECT_GT(ignored, 2 * err) << "ignoring the distortion must cost accuracy (k1 " << k1 << ")";
     }
   }
 }

@@ -13,6 +13,14 @@ using Quad = std::array<Point2, 4>;  // four corners
 struct Intrinsics {
   double fx = 0, fy = 0, cx = 0, cy = 0;
   int width = 0, height = 0;
+  // plumb_bob (k1, k2, p1, p2, k3) as in CameraInfo.D; all zero: an ideal camera.
+  std::array<double, 5> distortion{};
+  bool distorted() const {
+    for (double d : distortion) {
+      if (d != 0) return true;
+    }
+    return false;
+  }
   // Normalised image coordinates of a pixel, and back.
   Eigen::Vector2d normalise(const Point2& p) const { return {(p.x() - cx) / fx, (p.y() - cy) / fy}; }
   Point2 project(const Eigen::Vector3d& c) const {
