@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo bench-sim bench-pose bench-perception format clean
+.PHONY: all deps build test demo bench-sim bench-pose bench-perception calibrate format clean
 
 all: build
 
@@ -63,6 +63,12 @@ bench-perception: build
 	@mkdir -p $(RESULTS)/bench/perception
 	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/perception --trials 200 --seed $(SEED) --mode timing
+
+# Calibrate the wrist camera from simulated checkerboard views (replaces the seed's MATLAB step).
+calibrate: build
+	@mkdir -p $(RESULTS)/calibration
+	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/calibrate_camera --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/calibration
 
 format:
 	@find src test -name '*.cpp' -o -name '*.h' | xargs clang-format -i

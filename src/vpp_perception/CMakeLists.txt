@@ -25,7 +25,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenC
 
 # ROS-free core: ViSP only inside pose.cpp.
 add_library(vpp_perception_core src/segmentation.cpp src/corners.cpp src/ordering.cpp src/posit.cpp src/pose.cpp
-  src/detector.cpp)
+  src/detector.cpp src/calibration.cpp)
 target_include_directories(vpp_perception_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_perception_core ${vpp_world_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES})
 
@@ -38,6 +38,9 @@ target_link_libraries(perception_node vpp_perception_core ${catkin_LIBRARIES})
 add_executable(bench_pose src/bench_pose_main.cpp)
 target_link_libraries(bench_pose vpp_perception_core ${vpp_sim_LIBRARIES})
 
+add_executable(calibrate_camera src/calibrate_camera_main.cpp)
+target_link_libraries(calibrate_camera vpp_perception_core ${vpp_sim_LIBRARIES})
+
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
@@ -47,6 +50,7 @@ if(CATKIN_ENABLE_TESTING)
   # Against the product's renderer and ground truth (vpp_sim, test only).
   catkin_add_gtest(test_perception_rendered test/test_rendered.cpp)
   target_link_libraries(test_perception_rendered vpp_perception_core ${vpp_sim_LIBRARIES} gtest_main)
+  target_include_directories(test_perception_rendered PRIVATE src)
   target_compile_definitions(test_perception_rendered PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
     VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
 endif()

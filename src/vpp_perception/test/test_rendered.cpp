@@ -6,6 +6,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "calibration_views.h"
 #include "vpp_perception/detector.h"
 #include "vpp_sim/simulator.h"
 
@@ -124,4 +125,23 @@ TEST_F(RenderedFrames, RadialDistortionInTheIntrinsicsIsUndone) {
       EXPECT_GT(ignored, 2 * err) << "ignoring the distortion must cost accuracy (k1 " << k1 << ")";
     }
   }
+}
+
+// The calibration tool's core on simulated checkerboard views recovers the compiled
+// camera model within 0.1 % (issue 4: replaces the seed's MATLAB calibration).
+TEST(Calibration, RecoversTheWristCameraWithinATenthOfAPercent) {
+  const Checkerboard board;
+  vpp_world::PinholeIntrinsics truth;
+  const std::vector<cv::Mat> views =
+      checkerboardViews(VPP_URDF, VPP_CONFIG_DIR, board, vpp_sim::GlBackend::kOsmesa, &truth);
+  const CalibrationResult r = calibrateFromViews(views, board, true);
+  ASSERT_TRUE(r.ok) << r.message;
+  EXPECT_GE(r.views_used, 10);
+  EXPECT_LT(std::abs(r.intrinsics.fx - truth.fx) / truth.fx, 1e-3) << r.intrinsics.fx;
+  EXPECT_LT(std::abs(r.intrinsics.fy - truth.fy) / truth.fy, 1e-3) << r.intrinsics.fy;
+  EXPECT_LT(std::abs(r.intrinsics.cx - truth.cx) / truth.cx, 1e-3) << r.intrinsics.cx;
+  EXPECT_LT(std::abs(r.intrinsics.cy - truth.cy) / truth.cy, 1e-3) << r.intrinsics.cy;
+  // Too few views is refused, not guessed.
+  EXPECT_FALSE(calibrateFromViews(std::vector<cv::Mat>(views.begin(), views.begin() + 2), board, true).ok);
+  EXPECT_FALSE(calibrateFromViews({}, board, true).ok);
 }

@@ -74,6 +74,7 @@ class Writer {
     const urdf::LinkConstSharedPtr root = urdf_->getRoot();
     for (const auto& child : root->child_links) link(child, 2);
     cubes();
+    o_ << in_.extra_worldbody;
     o_ << "  </worldbody>\n";
     equalityAndActuators();
     o_ << "</mujoco>\n";

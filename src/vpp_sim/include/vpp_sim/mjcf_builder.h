@@ -24,6 +24,9 @@ struct SceneInputs {
   vpp_world::SceneSpec scene;
   vpp_world::CameraSpec camera;
   SimOptions sim;
+  // MJCF written into <worldbody> as it is: fixtures of harnesses (a calibration board),
+  // never part of the product's scene.
+  std::string extra_worldbody;
 };
 
 // Reads the URDF and {cube,scene,camera,sim}.yaml from `config_dir`; throws
