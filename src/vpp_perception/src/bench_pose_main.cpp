@@ -37,18 +37,6 @@ struct Row {
   Eigen::Vector3d true_t{0, 0, 0}, est_t{0, 0, 0};
 };
 
-vpp_perception::Intrinsics intrinsics(const vpp_sim::Simulator& sim) {
-  const vpp_world::PinholeIntrinsics p = sim.wristIntrinsics();
-  vpp_perception::Intrinsics k;
-  k.fx = p.fx;
-  k.fy = p.fy;
-  k.cx = p.cx;
-  k.cy = p.cy;
-  k.width = p.width;
-  k.height = p.height;
-  return k;
-}
-
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -159,7 +147,7 @@ int main(int argc, char** argv) {
     vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
     options.initial_arm = kObserve;
     vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args["--urdf"], config), options);
-    const vpp_perception::Intrinsics k = intrinsics(sim);
+    const vpp_perception::Intrinsics k = vpp_perception::fromPinhole(sim.wristIntrinsics());
     const vpp_world::CubeSpec& cube = sim.scene().cube;
     const double z = sim.scene().scene.spawn_regions.at("table").z;
     const Eigen::Isometry3d observe_camera = sim.wristCameraPose();

@@ -29,17 +29,7 @@ class RenderedFrames : public ::testing::Test {
   }
   static void TearDownTestSuite() { delete sim_; }
 
-  static Intrinsics intrinsics() {
-    const vpp_world::PinholeIntrinsics p = sim_->wristIntrinsics();
-    Intrinsics k;
-    k.fx = p.fx;
-    k.fy = p.fy;
-    k.cx = p.cx;
-    k.cy = p.cy;
-    k.width = p.width;
-    k.height = p.height;
-    return k;
-  }
+  static Intrinsics intrinsics() { return fromPinhole(sim_->wristIntrinsics()); }
 
   static Rendered render(double x, double y, double yaw) {
     const double z = sim_->scene().scene.spawn_regions.at("table").z;

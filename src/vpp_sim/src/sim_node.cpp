@@ -37,6 +37,18 @@ double positiveParam(ros::NodeHandle& pnh, const std::string& name, double fallb
   return v;
 }
 
+geometry_msgs::Pose toPose(const vpp_sim::CubePose& c) {
+  geometry_msgs::Pose p;
+  p.position.x = c.position.x();
+  p.position.y = c.position.y();
+  p.position.z = c.position.z();
+  p.orientation.w = c.orientation.w();
+  p.orientation.x = c.orientation.x();
+  p.orientation.y = c.orientation.y();
+  p.orientation.z = c.orientation.z();
+  return p;
+}
+
 // Fixed-rate publishing on simulated time.
 struct Ticker {
   double period = 0, next = 0;
@@ -165,15 +177,7 @@ class SimNode {
     msg.header.frame_id = "world";
     for (const vpp_sim::CubePose& c : sim_.cubePoses()) {
       msg.names.push_back(c.name);
-      geometry_msgs::Pose p;
-      p.position.x = c.position.x();
-      p.position.y = c.position.y();
-      p.position.z = c.position.z();
-      p.orientation.w = c.orientation.w();
-      p.orientation.x = c.orientation.x();
-      p.orientation.y = c.orientation.y();
-      p.orientation.z = c.orientation.z();
-      msg.poses.push_back(p);
+      msg.poses.push_back(toPose(c));
     }
     truth_pub_.publish(msg);
   }
@@ -412,15 +416,7 @@ class SimNode {
     if (!v.ok()) ROS_WARN("vpp_sim: spawn_cubes refused: %s", v.message.c_str());
     for (const vpp_sim::CubePose& c : sim_.cubePoses()) {
       res.names.push_back(c.name);
-      geometry_msgs::Pose p;
-      p.position.x = c.position.x();
-      p.position.y = c.position.y();
-      p.position.z = c.position.z();
-      p.orientation.w = c.orientation.w();
-      p.orientation.x = c.orientation.x();
-      p.orientation.y = c.orientation.y();
-      p.orientation.z = c.orientation.z();
-      res.poses.push_back(p);
+      res.poses.push_back(toPose(c));
     }
     return true;
   }

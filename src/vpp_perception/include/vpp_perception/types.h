@@ -5,6 +5,8 @@
 #include <array>
 #include <string>
 
+#include "vpp_world/camera_model.h"
+
 namespace vpp_perception {
 
 using Point2 = Eigen::Vector2d;      // pixel (u right, v down), centres at integers
@@ -27,6 +29,18 @@ struct Intrinsics {
     return {fx * c.x() / c.z() + cx, fy * c.y() / c.z() + cy};
   }
 };
+
+// The ideal camera of a vpp_world model (no distortion).
+inline Intrinsics fromPinhole(const vpp_world::PinholeIntrinsics& p) {
+  Intrinsics k;
+  k.fx = p.fx;
+  k.fy = p.fy;
+  k.cx = p.cx;
+  k.cy = p.cy;
+  k.width = p.width;
+  k.height = p.height;
+  return k;
+}
 
 // Why a face candidate did or did not give a pose.
 enum class FaceStatus {
