@@ -232,12 +232,7 @@ class SimNode {
       uint64_t id = 0;
       const vpp_sim::Verdict v = sim_.followTrajectory(tr, &id);
       if (v.ok()) {
-        if (active_trajectory_) {
-          vpp_msgs::FollowJointTrajectoryResult old;
-          old.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
-          old.error_string = "replaced by a new trajectory";
-          active_trajectory_->setAborted(old, old.error_string);
-        }
+        abortActiveTrajectory("replaced by a new trajectory");
         gh.setAccepted();
         active_trajectory_ = gh;
         active_trajectory_id_ = id;
@@ -249,6 +244,16 @@ class SimNode {
     }
     ROS_WARN("vpp_sim: trajectory rejected (%d): %s", result.error_code, result.error_string.c_str());
     gh.setRejected(result, result.error_string);
+  }
+
+  // The running goal (if any) ends PREEMPTED, saying why; the simulator already stopped it.
+  void abortActiveTrajectory(const std::string& why) {
+    if (!active_trajectory_) return;
+    vpp_msgs::FollowJointTrajectoryResult r;
+    r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
+    r.error_string = why;
+    active_trajectory_->setAborted(r, why);
+    active_trajectory_.reset();
   }
 
   void onTrajectoryCancel(TrajectoryServer::GoalHandle gh) {
@@ -367,25 +372,13 @@ class SimNode {
       ROS_WARN_THROTTLE(1, "vpp_sim: joint_velocity_command refused: %s", v.message.c_str());
       return;
     }
-    if (active_trajectory_) {
-      vpp_msgs::FollowJointTrajectoryResult r;
-      r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
-      r.error_string = "replaced by a joint velocity command";
-      active_trajectory_->setAborted(r, r.error_string);
-      active_trajectory_.reset();
-    }
+    abortActiveTrajectory("replaced by a joint velocity command");
   }
 
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     sim_.reset();
-    if (active_trajectory_) {
-      vpp_msgs::FollowJointTrajectoryResult r;
-      r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
-      r.error_string = "the simulator was reset";
-      active_trajectory_->setAborted(r, r.error_string);
-      active_trajectory_.reset();
-    }
+    abortActiveTrajectory("the simulator was reset");
     if (active_gripper_) {
       active_gripper_->setAborted(vpp_msgs::GripperCommandResult(), "the simulator was reset");
       active_gripper_.reset();
