@@ -66,7 +66,7 @@ bool refineSubpixel(const cv::Mat& rgb, const SegmentationOptions& seg, const Qu
     Eigen::Vector2d n(-t.y(), t.x());
     if (n.dot(a - centre) < 0) n = -n;  // outward
     std::vector<Eigen::Vector2d> edge;
-    for (double l = 0.15 * len; l <= 0.85 * len; l += 1.0) {
+    for (double l = 0.1 * len; l <= 0.9 * len; l += 0.5) {
       const Eigen::Vector2d p = a + l * t;
       // Profile from 4 px inside to 4 px outside.
       const int kSteps = 33;
