@@ -3,21 +3,14 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "test_camera.h"
 #include "vpp_perception/detector.h"
 
 using namespace vpp_perception;
+using vpp_perception_test::camera;
+using vpp_perception_test::cube;
 
 namespace {
-
-Intrinsics camera() {
-  Intrinsics k;
-  k.fx = k.fy = 512.0 / std::tan(M_PI / 6);
-  k.cx = k.cy = 511.5;
-  k.width = k.height = 1024;
-  return k;
-}
-
-vpp_world::CubeSpec cube() { return vpp_world::loadCubeSpec(VPP_CONFIG_DIR "/cube.yaml"); }
 
 // Draws a face (border, blue region, dot) at `pose` with 16x sub-pixel precision.
 void drawFace(cv::Mat* img, const Eigen::Isometry3d& pose, const Intrinsics& k, double light = 1.0) {

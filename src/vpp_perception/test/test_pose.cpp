@@ -3,24 +3,17 @@
 
 #include <random>
 
+#include "test_camera.h"
 #include "vpp_perception/pose.h"
 #include "vpp_world/cube_model.h"
 
 using namespace vpp_perception;
+using vpp_perception_test::camera;
+using vpp_perception_test::cube;
 
 namespace {
 
-Intrinsics camera() {
-  Intrinsics k;
-  k.fx = k.fy = 512.0 / std::tan(M_PI / 6);
-  k.cx = k.cy = 511.5;
-  k.width = k.height = 1024;
-  return k;
-}
-
-std::array<Eigen::Vector3d, 4> model() {
-  return vpp_world::blueCornersInFaceFrame(vpp_world::loadCubeSpec(VPP_CONFIG_DIR "/cube.yaml"));
-}
+std::array<Eigen::Vector3d, 4> model() { return vpp_world::blueCornersInFaceFrame(cube()); }
 
 // A face pose `distance` in front of the camera, tilted by `tilt` about a random axis
 // in the image plane and turned by `yaw` about the optical axis, offset sideways.
