@@ -3,7 +3,8 @@
 // and draws the ground-truth cube edges projected with CameraInfo and tf over it. It
 // reads ground truth, as evaluation code may; perception never does.
 //   params: ~out_dir (where to write), ~task_config (config/task.yaml)
-// Writes wrist_first_frame.png, wrist_overlay.png and observe_summary.json; exits 0 on
+// Writes wrist_first_frame.png, wrist_overlay.png, perception_debug.png and
+// observe_summary.json; exits 0 on
 // success, 1 with the reason otherwise.
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
@@ -13,6 +14,7 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
+#include <vpp_msgs/DetectCubes.h>
 #include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/ObjectPoses.h>
 
@@ -20,6 +22,7 @@
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <sstream>
 
 #include "vpp_world/robot_limits.h"
 #include "vpp_world/yaml_reader.h"
@@ -131,6 +134,50 @@ int main(int argc, char** argv) {
     }
     ++drawn;
   }
+  // Perception, when it runs (demo.launch starts it): its detections against ground truth
+  // and its debug image.
+  std::ostringstream perception;
+  perception << "null";
+  if (ros::service::waitForService("perception/detect", ros::Duration(10))) {
+    vpp_msgs::DetectCubes detect;
+    detect.request.timeout = 30;
+    if (ros::service::call("perception/detect", detect) && detect.response.success) {
+      const auto& d = detect.response.detections;
+      const Eigen::Isometry3d world_T_camera = tf2::transformToEigen(
+          tf_buffer.lookupTransform("world", d.header.frame_id, d.header.stamp, ros::Duration(5)));
+      double worst_mm = 0;
+      int ok = 0;
+      for (const auto& f : d.faces) {
+        if (f.status != "ok") continue;
+        ++ok;
+        Eigen::Isometry3d camera_T_cube;
+        tf2::fromMsg(f.cube_pose, camera_T_cube);
+        const Eigen::Vector3d seen = (world_T_camera * camera_T_cube).translation();
+        double nearest = 1e9;
+        for (const auto& t : truth->poses) {
+          nearest =
+              std::min(nearest, (seen - Eigen::Vector3d(t.position.x, t.position.y, t.position.z)).norm());
+        }
+        worst_mm = std::max(worst_mm, 1e3 * nearest);
+      }
+      perception.str("");
+      perception << "{\"faces_ok\": " << ok << ", \"pose_method\": \"" << d.pose_method
+                 << "\", \"worst_cube_centre_error_mm\": " << worst_mm << "}";
+      ROS_INFO("observe_demo: perception found %d cubes, worst centre error %.2f mm against ground truth", ok,
+               worst_mm);
+      const auto dbg =
+          ros::topic::waitForMessage<sensor_msgs::Image>("perception/debug_image", ros::Duration(10));
+      if (dbg && dbg->encoding == "rgb8") {
+        cv::Mat d_rgb(dbg->height, dbg->width, CV_8UC3, const_cast<uint8_t*>(dbg->data.data()), dbg->step),
+            d_bgr;
+        cv::cvtColor(d_rgb, d_bgr, cv::COLOR_RGB2BGR);
+        cv::imwrite(out_dir + "/perception_debug.png", d_bgr);
+      }
+    } else {
+      perception.str("");
+      perception << "{\"error\": \"" << detect.response.message << "\"}";
+    }
+  }
   const std::string raw_path = out_dir + "/wrist_first_frame.png",
                     overlay_path = out_dir + "/wrist_overlay.png";
   if (!cv::imwrite(raw_path, bgr) || !cv::imwrite(overlay_path, overlay))
@@ -139,8 +186,8 @@ int main(int argc, char** argv) {
   json << "{\n  \"move_to_observe_sim_s\": " << move_s
        << ",\n  \"move_to_observe_wall_s\": " << (ros::WallTime::now() - wall0).toSec()
        << ",\n  \"joint_error_rad\": " << joint_error << ",\n  \"cubes_in_scene\": " << truth->poses.size()
-       << ",\n  \"cubes_drawn\": " << drawn << ",\n  \"image\": \"" << raw_path << "\",\n  \"overlay\": \""
-       << overlay_path << "\"\n}\n";
+       << ",\n  \"cubes_drawn\": " << drawn << ",\n  \"perception\": " << perception.str()
+       << ",\n  \"image\": \"" << raw_path << "\",\n  \"overlay\": \"" << overlay_path << "\"\n}\n";
   ROS_INFO(
       "observe_demo: at q_observe (max joint error %.2e rad) after %.2f s simulated; %d of %zu cubes drawn; "
       "wrote %s",
