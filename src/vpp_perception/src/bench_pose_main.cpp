@@ -21,6 +21,7 @@
 #include "vpp_perception/detector.h"
 #include "vpp_sim/harness_ik.h"
 #include "vpp_sim/simulator.h"
+#include "vpp_world/tool_args.h"
 
 namespace {
 
@@ -129,24 +130,21 @@ void summarise(const std::vector<Row>& rows, const std::string& scenario, std::o
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> args;
-  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
-  if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
-    std::fprintf(
-        stderr,
-        "usage: bench_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] [--mode pose|timing]\n");
+  const vpp_world::ToolArgs args(argc, argv);
+  if (!args.require(
+          {"--urdf", "--config", "--out"},
+          "bench_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] [--mode pose|timing]"))
     return 2;
-  }
   try {
-    const int trials = args.count("--trials") ? std::stoi(args["--trials"]) : 1000;
-    const unsigned seed = args.count("--seed") ? static_cast<unsigned>(std::stoul(args["--seed"])) : 1;
-    const std::string mode = args.count("--mode") ? args["--mode"] : "pose";
+    const int trials = std::stoi(args.get("--trials", "1000"));
+    const unsigned seed = static_cast<unsigned>(std::stoul(args.get("--seed", "1")));
+    const std::string mode = args.get("--mode", "pose");
     if (trials <= 0) throw std::invalid_argument("--trials must be positive");
     if (mode != "pose" && mode != "timing") throw std::invalid_argument("--mode must be pose or timing");
-    const std::string config = args["--config"], out = args["--out"];
+    const std::string config = args.get("--config"), out = args.get("--out");
     vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
     options.initial_arm = kObserve;
-    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args["--urdf"], config), options);
+    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args.get("--urdf"), config), options);
     const vpp_perception::Intrinsics k = vpp_perception::fromPinhole(sim.wristIntrinsics());
     const vpp_world::CubeSpec& cube = sim.scene().cube;
     const double z = sim.scene().scene.spawn_regions.at("table").z;

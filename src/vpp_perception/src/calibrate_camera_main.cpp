@@ -9,24 +9,23 @@
 #include <opencv2/imgproc.hpp>
 
 #include "calibration_views.h"
+#include "vpp_world/tool_args.h"
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> args;
-  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
-  if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
-    std::fprintf(stderr, "usage: calibrate_camera --urdf U --config DIR --out DIR [--gl auto|egl|osmesa]\n");
+  const vpp_world::ToolArgs args(argc, argv);
+  if (!args.require({"--urdf", "--config", "--out"},
+                    "calibrate_camera --urdf U --config DIR --out DIR [--gl auto|egl|osmesa]"))
     return 2;
-  }
   try {
     const vpp_perception::Checkerboard board;
     vpp_world::PinholeIntrinsics truth;
-    const std::vector<cv::Mat> views = vpp_perception::checkerboardViews(
-        args["--urdf"], args["--config"], board,
-        vpp_sim::parseGlBackend(args.count("--gl") ? args["--gl"] : "auto"), &truth);
+    const std::vector<cv::Mat> views =
+        vpp_perception::checkerboardViews(args.get("--urdf"), args.get("--config"), board,
+                                          vpp_sim::parseGlBackend(args.get("--gl", "auto")), &truth);
     if (!views.empty()) {
       cv::Mat bgr;
       cv::cvtColor(views[0], bgr, cv::COLOR_RGB2BGR);
-      cv::imwrite(args["--out"] + "/view_0.png", bgr);
+      cv::imwrite(args.get("--out") + "/view_0.png", bgr);
     }
     const vpp_perception::CalibrationResult r = vpp_perception::calibrateFromViews(views, board, true);
     if (!r.ok) throw std::runtime_error(r.message);
@@ -40,7 +39,7 @@ int main(int argc, char** argv) {
     std::printf("| cx | %.3f | %.3f | %+.4f |\n| cy | %.3f | %.3f | %+.4f |\n", truth.cx, k.cx,
                 rel(k.cx, truth.cx), truth.cy, k.cy, rel(k.cy, truth.cy));
     std::printf("reprojection RMS %.3f px\n", r.rms_px);
-    std::ofstream(args["--out"] + "/calibration.json")
+    std::ofstream(args.get("--out") + "/calibration.json")
         << "{\"views\": " << r.views_used << ", \"rms_px\": " << r.rms_px
         << ",\n \"model\": {\"fx\": " << truth.fx << ", \"fy\": " << truth.fy << ", \"cx\": " << truth.cx
         << ", \"cy\": " << truth.cy << "},\n \"calibrated\": {\"fx\": " << k.fx << ", \"fy\": " << k.fy

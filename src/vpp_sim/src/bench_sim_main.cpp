@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "vpp_sim/simulator.h"
+#include "vpp_world/tool_args.h"
 
 namespace {
 
@@ -46,20 +47,17 @@ void keepMoving(vpp_sim::Simulator* sim, bool* toward_observe) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> args;
-  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
-  if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
-    std::fprintf(
-        stderr, "usage: bench_sim --urdf URDF --config DIR --out DIR [--seconds S] [--gl auto|egl|osmesa]\n");
+  const vpp_world::ToolArgs args(argc, argv);
+  if (!args.require({"--urdf", "--config", "--out"},
+                    "bench_sim --urdf URDF --config DIR --out DIR [--seconds S] [--gl auto|egl|osmesa]"))
     return 2;
-  }
   try {
-    const double seconds = args.count("--seconds") ? std::stod(args["--seconds"]) : 20.0;
+    const double seconds = std::stod(args.get("--seconds", "20.0"));
     if (!(seconds > 0)) throw std::invalid_argument("--seconds must be positive");
-    const std::string config = args["--config"], out = args["--out"];
+    const std::string config = args.get("--config"), out = args.get("--out");
     vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
-    options.gl_backend = vpp_sim::parseGlBackend(args.count("--gl") ? args["--gl"] : "auto");
-    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args["--urdf"], config), options);
+    options.gl_backend = vpp_sim::parseGlBackend(args.get("--gl", "auto"));
+    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args.get("--urdf"), config), options);
     bool toward = true;
 
     // Physics alone (one thread), the arm moving and three cubes on the table.

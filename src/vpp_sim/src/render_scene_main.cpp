@@ -13,6 +13,7 @@
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
 #include "vpp_sim/offscreen_renderer.h"
+#include "vpp_world/tool_args.h"
 #include "vpp_world/yaml_reader.h"
 
 namespace {
@@ -28,16 +29,13 @@ void writePng(const std::string& path, const vpp_sim::RgbImage& img) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> args;
-  for (int i = 1; i + 1 < argc; i += 2) args[argv[i]] = argv[i + 1];
-  if (!args.count("--urdf") || !args.count("--config") || !args.count("--out")) {
-    std::fprintf(
-        stderr, "usage: render_scene --urdf URDF --config CONFIG_DIR --out OUT_DIR [--gl auto|egl|osmesa]\n");
+  const vpp_world::ToolArgs args(argc, argv);
+  if (!args.require({"--urdf", "--config", "--out"},
+                    "render_scene --urdf URDF --config CONFIG_DIR --out OUT_DIR [--gl auto|egl|osmesa]"))
     return 2;
-  }
   try {
-    const std::string config = args["--config"], out = args["--out"];
-    const vpp_sim::SceneInputs in = vpp_sim::loadSceneInputs(args["--urdf"], config);
+    const std::string config = args.get("--config"), out = args.get("--out");
+    const vpp_sim::SceneInputs in = vpp_sim::loadSceneInputs(args.get("--urdf"), config);
     const std::string xml = vpp_sim::buildSceneMjcf(in);
     std::ofstream(out + "/scene.xml") << xml;
     vpp_sim::ModelPtr model = vpp_sim::loadModelFromXml(xml);
@@ -47,8 +45,7 @@ int main(int argc, char** argv) {
     vpp_sim::setArmPositions(model.get(), data.get(), task.numbers("q_observe", 7));
     mj_forward(model.get(), data.get());
 
-    vpp_sim::OffscreenRenderer renderer(model.get(),
-                                        vpp_sim::parseGlBackend(args.count("--gl") ? args["--gl"] : "auto"));
+    vpp_sim::OffscreenRenderer renderer(model.get(), vpp_sim::parseGlBackend(args.get("--gl", "auto")));
     vpp_sim::RgbImage img;
     const auto t0 = std::chrono::steady_clock::now();
     renderer.render(model.get(), data.get(), vpp_sim::cameraId(model.get(), vpp_sim::kWristCamera),
