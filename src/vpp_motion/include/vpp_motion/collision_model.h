@@ -1,0 +1,81 @@
+// The planner's collision model: every robot link as capsules enclosing the URDF's
+// collision geometry, the held cube as a sphere, the scene's obstacles (scene.yaml) and
+// the floor; signed distances between them, with self-collision between links that are
+// not rigidly attached or adjacent.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "vpp_motion/geometry.h"
+#include "vpp_motion/kinematics.h"
+#include "vpp_world/scene_spec.h"
+
+namespace vpp_motion {
+
+struct LinkCapsule {
+  int link = -1;  // Kinematics link index
+  int body = -1;  // the moving body it is rigidly attached to (collision groups)
+  Eigen::Vector3d a, b;
+  double radius = 0;
+  std::string name;  // "<link>/<n>"
+};
+
+struct ClosestPair {
+  double distance = 0;
+  std::string first, second;  // capsule and obstacle (or capsule) names
+};
+
+class CollisionModel {
+ public:
+  // Reads the links' <collision> geometry from the URDF and the obstacles from the scene.
+  CollisionModel(const Kinematics& kinematics, const std::string& urdf_path,
+                 const vpp_world::SceneSpec& scene);
+
+  // Planning conditions: the finger opening (m, pad to pad; default fully open) and a
+  // held cube of this edge (0: none), a sphere around its centre at the tool frame.
+  void setFingerOpening(double opening) { finger_opening_ = opening; }
+  void setHeldCube(double edge);
+  double heldCubeEdge() const { return held_cube_edge_; }
+
+  // Smallest signed distance over all checked pairs, capped at `cap` (pairs further than
+  // that are not computed). `worst`, when given, names the closest pair.
+  double clearance(const ArmVector& q, double cap = 0.5, ClosestPair* worst = nullptr) const;
+  // clearance(q) >= margin, stopping at the first pair closer than that.
+  bool isFree(const ArmVector& q, double margin) const;
+
+  // An upper bound of how far any point of the robot (and held cube) moves along the
+  // straight joint-space segment q -> q + dq: sum_i r_i |dq_i|, with r_i the largest
+  // distance from joint i's axis any distal point can have.
+  double displacementBound(const ArmVector& dq) const;
+  const std::vector<double>& jointReach() const { return reach_; }
+
+  const std::vector<LinkCapsule>& capsules() const { return capsules_; }
+  const std::vector<Solid>& obstacles() const { return obstacles_; }
+  const std::vector<std::string>& obstacleNames() const { return obstacle_names_; }
+  // Self pairs left out because they are within 3 cm at q = 0 (by design, as in an SRDF).
+  const std::vector<std::pair<std::string, std::string>>& excludedPairs() const { return excluded_names_; }
+  std::vector<Capsule> worldCapsules(const ArmVector& q) const;
+
+ private:
+  void computeWorld(const ArmVector& q, std::vector<Capsule>* out) const;
+  double evaluate(const ArmVector& q, double cap, double stop_below, ClosestPair* worst) const;
+  void updateReach();
+  // A link's body: the nearest link at or above it whose joint is an arm joint (or the root).
+  int bodyOf(int link) const;
+
+  const Kinematics& kin_;
+  std::vector<LinkCapsule> capsules_;  // the held cube, when any, is the last
+  std::vector<Solid> obstacles_;
+  std::vector<std::string> obstacle_names_;
+  std::vector<std::pair<int, int>> self_pairs_;
+  std::vector<std::pair<std::string, std::string>> excluded_names_;
+  std::vector<bool> static_capsule_;  // fixed to the world: never checked against obstacles
+  std::vector<double> reach_;
+  double finger_opening_ = 0.085;
+  double held_cube_edge_ = 0;
+  int tool_link_ = -1, held_body_ = -1;
+  size_t robot_capsules_ = 0;
+};
+
+}  // namespace vpp_motion

@@ -1,0 +1,42 @@
+// Distances between the primitives of the collision model: capsules (a segment swept by a
+// ball; a sphere is a capsule of zero length), boxes, cylinders and the floor plane.
+// Signed: negative when the shapes overlap (then |d| is a penetration estimate).
+#pragma once
+
+#include <Eigen/Geometry>
+
+namespace vpp_motion {
+
+struct Capsule {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  // segment ends
+  double radius = 0;
+};
+
+// A box (full extents `size`) or a z-aligned cylinder in its own frame `pose`.
+struct Solid {
+  enum class Type { kBox, kCylinder, kHalfSpaceBelowZ0 } type = Type::kBox;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d inverse = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d half = Eigen::Vector3d::Zero();  // box half extents; cylinder (r, r, half length)
+  Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(), aabb_max = Eigen::Vector3d::Zero();
+};
+
+Solid makeBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& size);
+Solid makeCylinder(const Eigen::Isometry3d& pose, double radius, double length);
+Solid makeFloor();  // the half space z < 0
+
+// Signed distance of a point to a solid (exact for boxes, cylinders and the floor).
+double pointSolidDistance(const Eigen::Vector3d& p, const Solid& s);
+
+// Signed distance between a capsule and a solid. The solid's signed distance is convex
+// along the segment, so a golden-section search finds its minimum to 1e-4 of the length.
+double capsuleSolidDistance(const Capsule& c, const Solid& s);
+
+// Distance between two segments' closest points (Ericson, Real-Time Collision Detection
+// 5.1.9), minus both radii.
+double capsuleCapsuleDistance(const Capsule& c1, const Capsule& c2);
+
+// Lower bound of capsuleSolidDistance from axis-aligned boxes: cheap rejection.
+double capsuleSolidAabbGap(const Capsule& c, const Solid& s);
+
+}  // namespace vpp_motion

@@ -1,0 +1,91 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "vpp_motion/collision_model.h"
+
+namespace {
+
+struct Fixture : ::testing::Test {
+  vpp_motion::Kinematics kin{VPP_URDF};
+  vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  vpp_motion::CollisionModel model{kin, VPP_URDF, scene};
+  const vpp_motion::ArmVector q_ob{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+};
+
+}  // namespace
+
+TEST_F(Fixture, ObserveConfigurationIsFreeWithTheDefaultMargin) {
+  vpp_motion::ClosestPair worst;
+  const double c = model.clearance(q_ob, 0.5, &worst);
+  std::printf("q_ob clearance %.4f m (%s vs %s)\n", c, worst.first.c_str(), worst.second.c_str());
+  EXPECT_GT(c, 0.02);
+  EXPECT_TRUE(model.isFree(q_ob, 0.02));
+  EXPECT_TRUE(model.isFree({}, 0.02));
+}
+
+TEST_F(Fixture, ArmThroughTheTableIsFound) {
+  // Reaching down at the table centre until the gripper is inside the table top.
+  auto q = q_ob;
+  q[1] = 1.2;
+  vpp_motion::ClosestPair worst;
+  const double c = model.clearance(q, 0.5, &worst);
+  EXPECT_LT(c, 0);
+  EXPECT_EQ(worst.second, "table");
+  EXPECT_FALSE(model.isFree(q, 0.02));
+}
+
+TEST_F(Fixture, GripperInsideTheShelfIsFound) {
+  // The tool at the shelf's middle, between its boards.
+  std::mt19937 rng(1);
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = Eigen::Vector3d(0.30, 0.62, 0.24);
+  target.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix();  // z along +x
+  const auto ik = kin.solveIk(target, q_ob, {}, &rng);
+  ASSERT_TRUE(ik.ok);
+  vpp_motion::ClosestPair worst;
+  model.clearance(ik.q, 0.5, &worst);
+  EXPECT_LT(worst.distance, 0.02);
+  EXPECT_NE(worst.second.find("shelf"), std::string::npos) << worst.second;
+}
+
+TEST_F(Fixture, SelfCollisionIsFound) {
+  // Shoulder back, elbow folded: the forearm comes down onto the base.
+  vpp_motion::ArmVector q{0, -2.03, 0, 2.02, 0, 0, 0};
+  vpp_motion::ClosestPair worst;
+  model.clearance(q, 0.5, &worst);
+  std::printf("folded: %.4f (%s vs %s)\n", worst.distance, worst.first.c_str(), worst.second.c_str());
+  EXPECT_LT(worst.distance, 0.0);
+  EXPECT_NE(worst.first.find("iiwa_link_0"), std::string::npos);
+  for (const auto& p : model.excludedPairs())
+    std::printf("excluded: %s - %s\n", p.first.c_str(), p.second.c_str());
+}
+
+TEST_F(Fixture, HeldCubeAddsItsSphere) {
+  vpp_motion::ArmVector q = q_ob;
+  const double without = model.clearance(q);
+  model.setHeldCube(0.05);
+  EXPECT_EQ(model.capsules().back().name, "held_cube");
+  EXPECT_LE(model.clearance(q), without);
+  model.setHeldCube(0);
+  EXPECT_NE(model.capsules().back().name, "held_cube");
+  EXPECT_DOUBLE_EQ(model.clearance(q), without);
+}
+
+TEST_F(Fixture, DisplacementBoundHoldsForEveryCapsuleEnd) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  model.setHeldCube(0.05);
+  for (int n = 0; n < 300; ++n) {
+    vpp_motion::ArmVector q, dq;
+    for (int i = 0; i < 7; ++i) q[i] = 2 * u(rng), dq[i] = 0.05 * u(rng);
+    auto q2 = q;
+    for (int i = 0; i < 7; ++i) q2[i] += dq[i];
+    const auto c1 = model.worldCapsules(q), c2 = model.worldCapsules(q2);
+    const double bound = model.displacementBound(dq);
+    for (size_t k = 0; k < c1.size(); ++k) {
+      EXPECT_LE((c1[k].a - c2[k].a).norm(), bound + 1e-12);
+      EXPECT_LE((c1[k].b - c2[k].b).norm(), bound + 1e-12);
+    }
+  }
+}
