@@ -1,0 +1,153 @@
+#include "vpp_motion/time_parameterization.h"
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace vpp_motion {
+
+namespace {
+
+constexpr int kJoints = vpp_world::kArmJoints;
+
+// Peak |v| / vmax and |a| / amax of one Hermite segment, all joints.
+void segmentRatios(const TimedPoint& p0, const TimedPoint& p1, const TimingLimits& lim, double* vr,
+                   double* ar) {
+  const double T = p1.t - p0.t;
+  *vr = *ar = 0;
+  for (int i = 0; i < kJoints; ++i) {
+    const double dq = p1.q[i] - p0.q[i], v0 = p0.qd[i], v1 = p1.qd[i];
+    // Acceleration is linear in t: its extremes are at the ends.
+    const double a0 = (6 * dq - 4 * v0 * T - 2 * v1 * T) / (T * T);
+    const double a1 = (-6 * dq + 2 * v0 * T + 4 * v1 * T) / (T * T);
+    double vmax = std::max(std::abs(v0), std::abs(v1));
+    const double jerk = (a1 - a0) / T;
+    if (std::abs(jerk) > 1e-12) {
+      const double ts = -a0 / jerk;
+      if (ts > 0 && ts < T) vmax = std::max(vmax, std::abs(v0 + a0 * ts + 0.5 * jerk * ts * ts));
+    }
+    *vr = std::max(*vr, vmax / lim.velocity[i]);
+    *ar = std::max(*ar, std::max(std::abs(a0), std::abs(a1)) / lim.acceleration[i]);
+  }
+}
+
+// A first timing from a path-speed profile: the path parameter s (joint-space arc length)
+// accelerates and brakes as fast as the tightest joint allows, limited at each knot by the
+// joint velocities and by the turn of the path there; forward and backward passes.
+std::vector<double> pathSpeedDurations(std::vector<TimedPoint>* pts_io, const TimingLimits& lim) {
+  std::vector<TimedPoint>& pts = *pts_io;
+  const size_t n = pts.size();
+  std::vector<Eigen::Matrix<double, kJoints, 1>> dir(n - 1);
+  std::vector<double> ds(n - 1);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    for (int i = 0; i < kJoints; ++i) dir[k][i] = pts[k + 1].q[i] - pts[k].q[i];
+    ds[k] = dir[k].norm();
+    dir[k] /= ds[k];
+  }
+  auto segmentAccel = [&](size_t k) {  // path acceleration limit along segment k
+    double a = 1e9;
+    for (int i = 0; i < kJoints; ++i)
+      a = std::min(a, lim.acceleration[i] / std::max(std::abs(dir[k][i]), 1e-9));
+    return a;
+  };
+  std::vector<double> vmax(n, 0.0);
+  for (size_t k = 1; k + 1 < n; ++k) {
+    double v = 1e9;
+    for (int i = 0; i < kJoints; ++i) {
+      const double d = std::max(std::abs(dir[k - 1][i]), std::abs(dir[k][i]));
+      v = std::min(v, lim.velocity[i] / std::max(d, 1e-9));
+      // Turning at the knot: the joint's velocity changes by |delta dir| sdot over about
+      // ds / sdot of time.
+      const double turn = std::abs(dir[k][i] - dir[k - 1][i]);
+      if (turn > 1e-9) v = std::min(v, std::sqrt(lim.acceleration[i] * 0.5 * (ds[k - 1] + ds[k]) / turn));
+    }
+    vmax[k] = v;
+  }
+  std::vector<double> sdot = vmax;
+  for (size_t k = 0; k + 1 < n; ++k)
+    sdot[k + 1] = std::min(sdot[k + 1], std::sqrt(sdot[k] * sdot[k] + 2 * segmentAccel(k) * ds[k]));
+  for (size_t k = n - 1; k > 0; --k)
+    sdot[k - 1] = std::min(sdot[k - 1], std::sqrt(sdot[k] * sdot[k] + 2 * segmentAccel(k - 1) * ds[k - 1]));
+  std::vector<double> dur(n - 1);
+  for (size_t k = 0; k + 1 < n; ++k)
+    dur[k] = std::max(2 * ds[k] / std::max(sdot[k] + sdot[k + 1], 1e-9), 1e-4);
+  // Knot velocities along the mean of the neighbouring directions (exact on straight
+  // stretches, where the Hermite segments then accelerate uniformly as planned).
+  pts.front().t = 0;
+  for (size_t k = 0; k < n; ++k) {
+    if (k > 0) pts[k].t = pts[k - 1].t + dur[k - 1];
+    const bool end = k == 0 || k + 1 == n;
+    for (int i = 0; i < kJoints; ++i) pts[k].qd[i] = end ? 0.0 : 0.5 * sdot[k] * (dir[k - 1][i] + dir[k][i]);
+  }
+  return dur;
+}
+
+}  // namespace
+
+TimingLimits timingLimits(const Kinematics& kin, double acceleration, double velocity_scale) {
+  TimingLimits l;
+  for (int i = 0; i < kJoints; ++i) {
+    l.velocity[i] = kin.limits()[i].velocity * velocity_scale;
+    l.acceleration[i] = acceleration;
+  }
+  return l;
+}
+
+std::vector<TimedPoint> timeParameterize(const std::vector<ArmVector>& path, const TimingLimits& lim,
+                                         double max_step) {
+  std::vector<TimedPoint> pts;
+  if (path.empty()) return pts;
+  pts.push_back({path.front(), {}, 0});
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const int pieces =
+        std::max(1, static_cast<int>(std::ceil(linfDistance(path[k], path[k + 1]) / max_step)));
+    for (int s = 1; s <= pieces; ++s) {
+      TimedPoint p;
+      for (int i = 0; i < kJoints; ++i) p.q[i] = path[k][i] + (path[k + 1][i] - path[k][i]) * s / pieces;
+      if (linfDistance(p.q, pts.back().q) > 1e-9) pts.push_back(p);
+    }
+  }
+  if (pts.size() == 1) return pts;
+  pathSpeedDurations(&pts, lim);
+  // What the profile could not foresee (turns inside the Hermite segments) is absorbed by
+  // a uniform slow-down: scaling time by r divides velocities by r, accelerations by r^2.
+  const TimingCheck c = checkTiming(pts, lim);
+  const double r = std::max(c.velocity_ratio, std::sqrt(c.acceleration_ratio));
+  if (r > 1) {
+    for (auto& p : pts) {
+      p.t *= r * (1 + 1e-9);
+      for (double& v : p.qd) v /= r * (1 + 1e-9);
+    }
+  }
+  return pts;
+}
+
+TimingCheck checkTiming(const std::vector<TimedPoint>& traj, const TimingLimits& lim) {
+  TimingCheck c;
+  for (size_t k = 0; k + 1 < traj.size(); ++k) {
+    double vr, ar;
+    segmentRatios(traj[k], traj[k + 1], lim, &vr, &ar);
+    c.velocity_ratio = std::max(c.velocity_ratio, vr);
+    c.acceleration_ratio = std::max(c.acceleration_ratio, ar);
+  }
+  return c;
+}
+
+ArmVector sampleTrajectory(const std::vector<TimedPoint>& traj, double t) {
+  if (traj.empty()) return {};
+  if (t <= traj.front().t) return traj.front().q;
+  if (t >= traj.back().t) return traj.back().q;
+  const auto it =
+      std::upper_bound(traj.begin(), traj.end(), t, [](double v, const TimedPoint& p) { return v < p.t; });
+  const TimedPoint& p1 = *it;
+  const TimedPoint& p0 = *(it - 1);
+  const double T = p1.t - p0.t, s = (t - p0.t) / T;
+  const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
+  const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
+  ArmVector q;
+  for (int i = 0; i < kJoints; ++i)
+    q[i] = h00 * p0.q[i] + h10 * T * p0.qd[i] + h01 * p1.q[i] + h11 * T * p1.qd[i];
+  return q;
+}
+
+}  // namespace vpp_motion

@@ -1,0 +1,177 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "vpp_motion/cartesian.h"
+#include "vpp_motion/path_check.h"
+#include "vpp_motion/planner.h"
+#include "vpp_motion/time_parameterization.h"
+
+namespace {
+
+const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+
+// The tool pointing down (flange z along -z world) at a point.
+Eigen::Isometry3d toolDown(const Eigen::Vector3d& p, double yaw) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = p;
+  t.linear() =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  return t;
+}
+
+struct Planning : ::testing::Test {
+  vpp_motion::Kinematics kin{VPP_URDF};
+  vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  vpp_motion::CollisionModel model{kin, VPP_URDF, scene};
+  vpp_motion::SeedPrmParams seed_params = [] {
+    vpp_motion::SeedPrmParams p;
+    p.nodes = 300;
+    p.neighbours = 10;
+    return p;
+  }();
+  vpp_motion::MotionPlanner planner{kin, model, seed_params};
+};
+
+}  // namespace
+
+TEST_F(Planning, SegmentCheckIsGaplessAgainstDenseSampling) {
+  // Segments the check accepts are free (at half the required clearance) at every one of
+  // 2000 samples; segments through the table are refused.
+  std::mt19937 rng(11);
+  int accepted = 0, refused = 0;
+  for (int n = 0; n < 200; ++n) {
+    vpp_motion::ArmVector a = kObserve, b = kObserve;
+    for (int i = 0; i < 7; ++i) {
+      a[i] += std::uniform_real_distribution<double>(-0.8, 0.8)(rng);
+      b[i] += std::uniform_real_distribution<double>(-0.8, 0.8)(rng);
+    }
+    a = kin.clampToLimits(a);
+    b = kin.clampToLimits(b);
+    const auto c = vpp_motion::checkSegment(model, a, b, 0.01);
+    if (!c.free) {
+      ++refused;
+      continue;
+    }
+    ++accepted;
+    for (int k = 0; k <= 2000; ++k) {
+      vpp_motion::ArmVector q;
+      for (int i = 0; i < 7; ++i) q[i] = a[i] + (b[i] - a[i]) * k / 2000.0;
+      ASSERT_GE(model.clearance(q), 0.01 - 1e-9);
+    }
+  }
+  EXPECT_GT(accepted, 20);
+  EXPECT_GT(refused, 20);
+}
+
+TEST_F(Planning, RrtConnectPlansAroundTheTableAndTheResultIsFree) {
+  const Eigen::Isometry3d pick = toolDown({0.55, 0.05, 0.40}, 0.4);
+  vpp_motion::PlanOptions o;
+  const auto r = planner.planToPose(kObserve, pick, o);
+  ASSERT_EQ(r.code, vpp_motion::MotionError::kOk) << r.message;
+  EXPECT_TRUE(vpp_motion::pathIsFree(model, r.path, 0.01));
+  const auto e = vpp_motion::poseError(pick, kin.tipPose(r.path.back()));
+  EXPECT_LT(e.head<3>().norm(), 1e-5);
+  EXPECT_LE(vpp_motion::pathJointMotion(r.path), vpp_motion::pathJointMotion(r.raw) + 1e-9);
+}
+
+TEST_F(Planning, EveryPlannerSolvesAQueryToTheShelf) {
+  model.setHeldCube(0.05);
+  const Eigen::Isometry3d place = toolDown({0.30, 0.62, 0.47}, 0.0);
+  const auto goal = kin.solveIk(place, kObserve, {}, &planner.rng());
+  ASSERT_TRUE(goal.ok);
+  for (const auto& name : vpp_motion::plannerNames()) {
+    vpp_motion::PlanOptions o;
+    o.planner = name;
+    o.timeout_s = vpp_motion::isOptimizingPlanner(name) ? 0.3 : 5.0;
+    const auto r = planner.planToJoints(kObserve, goal.q, o);
+    ASSERT_EQ(r.code, vpp_motion::MotionError::kOk) << name << ": " << r.message;
+    EXPECT_TRUE(vpp_motion::pathIsFree(model, r.path, 0.01)) << name;
+    EXPECT_LT(vpp_motion::linfDistance(r.path.front(), kObserve), 1e-9);
+    EXPECT_LT(vpp_motion::linfDistance(r.path.back(), goal.q), 1e-9);
+  }
+}
+
+TEST_F(Planning, BadRequestsGetTheirOwnCodes) {
+  vpp_motion::PlanOptions o;
+  auto nan_goal = kObserve;
+  nan_goal[2] = std::nan("");
+  EXPECT_EQ(planner.planToJoints(kObserve, nan_goal, o).code, vpp_motion::MotionError::kInvalidRequest);
+  auto beyond = kObserve;
+  beyond[1] = 2.5;
+  EXPECT_EQ(planner.planToJoints(kObserve, beyond, o).code, vpp_motion::MotionError::kInvalidRequest);
+  o.planner = "astar";
+  EXPECT_EQ(planner.planToJoints(kObserve, kObserve, o).code, vpp_motion::MotionError::kInvalidRequest);
+  o.planner = "rrtconnect";
+  auto in_table = kObserve;
+  in_table[1] = 1.2;
+  EXPECT_EQ(planner.planToJoints(kObserve, in_table, o).code, vpp_motion::MotionError::kGoalInCollision);
+  EXPECT_EQ(planner.planToJoints(in_table, kObserve, o).code, vpp_motion::MotionError::kStartInCollision);
+  EXPECT_EQ(planner.planToPose(kObserve, toolDown({1.5, 0, 0.5}, 0), o).code,
+            vpp_motion::MotionError::kUnreachable);
+  EXPECT_EQ(planner.planToPose(kObserve, toolDown({0.6, 0.0, 0.10}, 0), o).code,
+            vpp_motion::MotionError::kGoalInCollision);
+}
+
+TEST_F(Planning, SeedRoadmapIsReloadedFromItsCache) {
+  vpp_motion::SeedPrmParams p = seed_params;
+  p.cache_dir = ::testing::TempDir();
+  p.scene_key = "test-" + std::to_string(::getpid());
+  const auto built = vpp_motion::buildSeedRoadmap(model, kin, p);
+  EXPECT_FALSE(built.from_cache);
+  EXPECT_EQ(built.nodes.size(), 300u);
+  EXPECT_GT(built.edgeCount(), 300u);
+  const auto loaded = vpp_motion::buildSeedRoadmap(model, kin, p);
+  EXPECT_TRUE(loaded.from_cache);
+  ASSERT_EQ(loaded.nodes.size(), built.nodes.size());
+  EXPECT_EQ(loaded.nodes[17], built.nodes[17]);
+  EXPECT_EQ(loaded.edgeCount(), built.edgeCount());
+  p.scene_key += "-changed";
+  EXPECT_FALSE(vpp_motion::buildSeedRoadmap(model, kin, p).from_cache);
+}
+
+TEST_F(Planning, TimeParameterizationRespectsTheLimitsAndPassesThroughThePath) {
+  const Eigen::Isometry3d pick = toolDown({0.45, -0.12, 0.40}, -0.9);
+  const auto r = planner.planToPose(kObserve, pick, {});
+  ASSERT_EQ(r.code, vpp_motion::MotionError::kOk) << r.message;
+  const auto limits = vpp_motion::timingLimits(kin, 2.0);
+  const auto traj = vpp_motion::timeParameterize(r.path, limits);
+  ASSERT_GE(traj.size(), 2u);
+  const auto check = vpp_motion::checkTiming(traj, limits);
+  EXPECT_LE(check.velocity_ratio, 1 + 1e-6);
+  EXPECT_LE(check.acceleration_ratio, 1 + 1e-6);
+  std::printf(
+      "path %zu pts, motion %.3f rad, linf %.3f, duration %.3f s, vr %.3f ar %.3f, raw-duration-floor %.3f\n",
+      r.path.size(), vpp_motion::pathJointMotion(r.path), vpp_motion::pathLinfLength(r.path), traj.back().t,
+      check.velocity_ratio, check.acceleration_ratio,
+      2 * std::sqrt(vpp_motion::linfDistance(r.path.front(), r.path.back()) / 2.0));
+  EXPECT_GT(check.velocity_ratio, 0.3);  // not needlessly slow
+  for (double v : traj.front().qd) EXPECT_EQ(v, 0);
+  for (double v : traj.back().qd) EXPECT_EQ(v, 0);
+  EXPECT_LT(vpp_motion::linfDistance(traj.back().q, r.path.back()), 1e-12);
+  // The spline between the knots stays free.
+  for (double t = 0; t < traj.back().t; t += 0.002)
+    ASSERT_GE(model.clearance(vpp_motion::sampleTrajectory(traj, t)), 0.005) << t;
+}
+
+TEST_F(Planning, CartesianApproachFollowsTheLineAndStopsAtTheTable) {
+  const Eigen::Isometry3d above = toolDown({0.55, 0.05, 0.40}, 0.4);
+  const auto q_above = kin.solveIk(above, kObserve, {}, &planner.rng());
+  ASSERT_TRUE(q_above.ok);
+  vpp_motion::CartesianOptions o;
+  o.margin = 0.0;
+  const auto down = vpp_motion::planCartesian(kin, model, q_above.q, toolDown({0.55, 0.05, 0.25}, 0.4), o);
+  ASSERT_EQ(down.code, vpp_motion::MotionError::kOk) << down.message;
+  EXPECT_GE(down.path.size(), 30u);
+  for (const auto& q : down.path) {
+    const Eigen::Vector3d p = kin.tipPose(q).translation();
+    EXPECT_NEAR(p.x(), 0.55, 1e-5);
+    EXPECT_NEAR(p.y(), 0.05, 1e-5);
+  }
+  // Through the table top (0.15 m): refused part-way, with the fraction reached.
+  const auto through = vpp_motion::planCartesian(kin, model, q_above.q, toolDown({0.55, 0.05, 0.05}, 0.4), o);
+  EXPECT_EQ(through.code, vpp_motion::MotionError::kCartesianBroken);
+  EXPECT_GT(through.fraction, 0.3);
+  EXPECT_LT(through.fraction, 1.0);
+}
