@@ -39,6 +39,13 @@ find_package(Threads REQUIRED)
 target_link_libraries(vpp_motion_core Threads::Threads ${vpp_world_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES}
   ${OMPL_LIBRARIES} ${URDFDOM_LIBRARIES})
 
+# The planning benchmark checks every path again with MuJoCo (vpp_sim's scene).
+find_package(catkin REQUIRED COMPONENTS vpp_sim)
+find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+add_executable(bench_plan src/bench_plan_main.cpp)
+target_include_directories(bench_plan PRIVATE ${vpp_sim_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})
+target_link_libraries(bench_plan vpp_motion_core ${vpp_sim_LIBRARIES})
+
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)

@@ -19,6 +19,6 @@
   <build_depend>liburdfdom-dev</build_depend>
   <build_depend>libompl-dev</build_depend>
   <build_depend>liborocos-kdl-dev</build_depend>
+  <build_depend>vpp_sim</build_depend>
   <test_depend>rosunit</test_depend>
-  <test_depend>vpp_sim</test_depend>
 </package>

@@ -97,6 +97,14 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
   }
   obstacles_.push_back(makeFloor());
   obstacle_names_.push_back("floor");
+  for (size_t o = 0; o < obstacles_.size(); ++o) {
+    const std::string group = obstacle_names_[o].substr(0, obstacle_names_[o].find('/'));
+    const bool same = o > 0 && group == obstacle_names_[o - 1].substr(0, obstacle_names_[o - 1].find('/'));
+    if (!same) groups_.push_back({obstacles_[o].aabb_min, obstacles_[o].aabb_max, {}});
+    groups_.back().min = groups_.back().min.cwiseMin(obstacles_[o].aabb_min);
+    groups_.back().max = groups_.back().max.cwiseMax(obstacles_[o].aabb_max);
+    groups_.back().members.push_back(static_cast<int>(o));
+  }
   // Self pairs: different bodies, not parent and child, not touching at q = 0.
   std::vector<Capsule> world;
   computeWorld(ArmVector{}, &world);
@@ -155,9 +163,12 @@ void CollisionModel::updateReach() {
   std::vector<Capsule> world;
   computeWorld(ArmVector{}, &world);
   reach_.assign(vpp_world::kArmJoints, 0.0);
+  capsule_reach_.assign(capsules_.size(), ArmVector{});
+  capsule_joint_.assign(capsules_.size(), -1);
   for (size_t c = 0; c < capsules_.size(); ++c) {
     const int body = capsules_[c].body;
     const int k = kin_.armJointOfLink(body);  // the last arm joint before the capsule
+    capsule_joint_[c] = k;
     if (k < 0) continue;
     // The body's frame origin lies on joint k's axis.
     const Eigen::Vector3d origin = poses[body].translation();
@@ -166,6 +177,7 @@ void CollisionModel::updateReach() {
     double along = 0;
     for (int i = k; i >= 0; --i) {
       reach_[i] = std::max(reach_[i], along + extent);
+      capsule_reach_[c][i] = along + extent;
       if (i > 0) along += spacing[i - 1];
     }
   }
@@ -195,18 +207,32 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
   double best = cap;
   int bi = -1, bj = -1;
   bool self = false;
+  thread_local std::vector<Eigen::Vector3d> lo, hi;
+  lo.resize(world.size());
+  hi.resize(world.size());
+  for (size_t i = 0; i < world.size(); ++i) {
+    lo[i] = world[i].a.cwiseMin(world[i].b).array() - world[i].radius;
+    hi[i] = world[i].a.cwiseMax(world[i].b).array() + world[i].radius;
+  }
+  // A pair whose boxes are `gap` apart cannot beat `best` (boxes that touch always might:
+  // best may be negative).
+  auto prune = [&](double gap) { return gap >= std::max(best, 1e-12); };
   for (size_t i = 0; i < world.size(); ++i) {
     if (static_capsule_[i]) continue;
-    for (size_t o = 0; o < obstacles_.size(); ++o) {
-      if (capsuleSolidAabbGap(world[i], obstacles_[o]) >= best) continue;
-      const double d = capsuleSolidDistance(world[i], obstacles_[o]);
-      if (d < best) {
-        best = d, bi = static_cast<int>(i), bj = static_cast<int>(o), self = false;
-        if (best < stop_below) goto done;
+    for (const auto& g : groups_) {
+      if (prune(aabbGap(lo[i], hi[i], g.min, g.max))) continue;
+      for (int o : g.members) {
+        if (prune(aabbGap(lo[i], hi[i], obstacles_[o].aabb_min, obstacles_[o].aabb_max))) continue;
+        const double d = capsuleSolidDistance(world[i], obstacles_[o]);
+        if (d < best) {
+          best = d, bi = static_cast<int>(i), bj = o, self = false;
+          if (best < stop_below) goto done;
+        }
       }
     }
   }
   for (const auto& [i, j] : self_pairs_) {
+    if (prune(aabbGap(lo[i], hi[i], lo[j], hi[j]))) continue;
     const double d = capsuleCapsuleDistance(world[i], world[j]);
     if (d < best) {
       best = d, bi = i, bj = j, self = true;
@@ -228,6 +254,54 @@ double CollisionModel::clearance(const ArmVector& q, double cap, ClosestPair* wo
 
 bool CollisionModel::isFree(const ArmVector& q, double margin) const {
   return evaluate(q, margin + 1e-9, margin, nullptr) >= margin;
+}
+
+double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double required, double min_progress,
+                                double enough) const {
+  thread_local std::vector<Capsule> world;
+  thread_local std::vector<double> travel;
+  thread_local std::vector<Eigen::Vector3d> lo, hi;
+  computeWorld(q, &world);
+  travel.resize(world.size());
+  lo.resize(world.size());
+  hi.resize(world.size());
+  for (size_t i = 0; i < world.size(); ++i) {
+    double t = 0;
+    for (int j = 0; j < vpp_world::kArmJoints; ++j) t += capsule_reach_[i][j] * std::abs(dq[j]);
+    travel[i] = t;
+    lo[i] = world[i].a.cwiseMin(world[i].b).array() - world[i].radius;
+    hi[i] = world[i].a.cwiseMax(world[i].b).array() + world[i].radius;
+  }
+  double step = enough;
+  // A pair at distance d whose ends travel (Ta + Tb) per unit t allows t = (d - required) / (Ta + Tb).
+  auto consider = [&](double d, double t) {
+    if (d - required < min_progress) return false;
+    if (t > 0) step = std::min(step, (d - required) / t);
+    return true;
+  };
+  for (size_t i = 0; i < world.size(); ++i) {
+    if (static_capsule_[i]) continue;
+    for (const auto& g : groups_) {
+      if (aabbGap(lo[i], hi[i], g.min, g.max) >= required + step * travel[i] + min_progress) continue;
+      for (int o : g.members) {
+        if (aabbGap(lo[i], hi[i], obstacles_[o].aabb_min, obstacles_[o].aabb_max) >=
+            required + step * travel[i] + min_progress)
+          continue;
+        if (!consider(capsuleSolidDistance(world[i], obstacles_[o]), travel[i])) return -1;
+      }
+    }
+  }
+  for (const auto& [i, j] : self_pairs_) {
+    // Relative to the proximal capsule only the joints between the two move the other.
+    const bool i_distal = capsule_joint_[i] > capsule_joint_[j];
+    const int near = i_distal ? j : i, far = i_distal ? i : j;
+    double t = 0;
+    for (int m = capsule_joint_[near] + 1; m <= capsule_joint_[far]; ++m)
+      t += capsule_reach_[far][m] * std::abs(dq[m]);
+    if (aabbGap(lo[i], hi[i], lo[j], hi[j]) >= required + step * t + min_progress) continue;
+    if (!consider(capsuleCapsuleDistance(world[i], world[j]), t)) return -1;
+  }
+  return step;
 }
 
 double CollisionModel::displacementBound(const ArmVector& dq) const {

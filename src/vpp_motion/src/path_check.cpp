@@ -16,20 +16,16 @@ SegmentCheck checkSegment(const CollisionModel& model, const ArmVector& a, const
   SegmentCheck out;
   ArmVector d;
   for (size_t i = 0; i < a.size(); ++i) d[i] = b[i] - a[i];
-  const double travel = model.displacementBound(d);  // metres per unit of t
   double t = 0;
   while (true) {
     ArmVector q;
     for (size_t i = 0; i < a.size(); ++i) q[i] = a[i] + t * d[i];
-    // Distances beyond what finishes the segment in one step need not be computed.
-    const double cap = required + travel * (1 - t) + kMinProgress;
-    const double c = model.clearance(q, cap);
+    const double step = model.safeStep(q, d, required, kMinProgress, 1 - t);
     ++out.checks;
     out.fraction = t;
-    if (c - required < kMinProgress) return out;
-    if (travel <= 0) break;
-    t += (c - required) / travel;
-    if (t >= 1) break;
+    if (step < 0) return out;
+    if (step >= 1 - t) break;
+    t += step;
   }
   out.free = true;
   out.fraction = 1;

@@ -50,13 +50,15 @@ TEST_F(Fixture, GripperInsideTheShelfIsFound) {
 }
 
 TEST_F(Fixture, SelfCollisionIsFound) {
-  // Shoulder back, elbow folded: the forearm comes down onto the base.
-  vpp_motion::ArmVector q{0, -2.03, 0, 2.02, 0, 0, 0};
+  // Elbow folded, wrist turned back: a finger in the robot's base, everything else above
+  // the floor. An empty scene keeps obstacles out of the verdict.
+  const vpp_motion::CollisionModel bare(kin, VPP_URDF, vpp_world::SceneSpec{});
+  const vpp_motion::ArmVector q{-2.89, 1.52, 0.70, -2.09, -0.56, 1.53, 1.28};
   vpp_motion::ClosestPair worst;
-  model.clearance(q, 0.5, &worst);
-  std::printf("folded: %.4f (%s vs %s)\n", worst.distance, worst.first.c_str(), worst.second.c_str());
-  EXPECT_LT(worst.distance, 0.0);
-  EXPECT_NE(worst.first.find("iiwa_link_0"), std::string::npos);
+  EXPECT_LT(bare.clearance(q, 0.5, &worst), -0.02);
+  EXPECT_EQ(worst.first, "iiwa_link_0/0");
+  EXPECT_NE(worst.second.find("gripper_finger"), std::string::npos) << worst.second;
+  EXPECT_TRUE(bare.isFree(q_ob, 0.02));
   for (const auto& p : model.excludedPairs())
     std::printf("excluded: %s - %s\n", p.first.c_str(), p.second.c_str());
 }

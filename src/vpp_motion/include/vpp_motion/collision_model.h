@@ -50,6 +50,14 @@ class CollisionModel {
   double displacementBound(const ArmVector& dq) const;
   const std::vector<double>& jointReach() const { return reach_; }
 
+  // Conservative advancement, pair by pair: along q + t dq, how far t may grow before any
+  // checked pair could come closer than `required`, given each capsule's own bound of
+  // travel (capsules near the base travel little). Returns a value >= `enough` as soon
+  // as that is certain, and a negative one when some pair is already within
+  // required + min_progress.
+  double safeStep(const ArmVector& q, const ArmVector& dq, double required, double min_progress,
+                  double enough) const;
+
   const std::vector<LinkCapsule>& capsules() const { return capsules_; }
   const std::vector<Solid>& obstacles() const { return obstacles_; }
   const std::vector<std::string>& obstacleNames() const { return obstacle_names_; }
@@ -68,10 +76,18 @@ class CollisionModel {
   std::vector<LinkCapsule> capsules_;  // the held cube, when any, is the last
   std::vector<Solid> obstacles_;
   std::vector<std::string> obstacle_names_;
+  // Obstacles of one scene entry (a bowl's parts) share a bounding box: tested first.
+  struct ObstacleGroup {
+    Eigen::Vector3d min, max;
+    std::vector<int> members;
+  };
+  std::vector<ObstacleGroup> groups_;
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<std::pair<std::string, std::string>> excluded_names_;
   std::vector<bool> static_capsule_;  // fixed to the world: never checked against obstacles
   std::vector<double> reach_;
+  std::vector<ArmVector> capsule_reach_;  // per capsule: r_i of the joints it follows
+  std::vector<int> capsule_joint_;        // per capsule: the last arm joint before it (-1: base)
   double finger_opening_ = 0.085;
   double held_cube_edge_ = 0;
   int tool_link_ = -1, held_body_ = -1;

@@ -39,4 +39,10 @@ double capsuleCapsuleDistance(const Capsule& c1, const Capsule& c2);
 // Lower bound of capsuleSolidDistance from axis-aligned boxes: cheap rejection.
 double capsuleSolidAabbGap(const Capsule& c, const Solid& s);
 
+// Distance between two axis-aligned boxes (0 when they overlap).
+inline double aabbGap(const Eigen::Vector3d& min1, const Eigen::Vector3d& max1, const Eigen::Vector3d& min2,
+                      const Eigen::Vector3d& max2) {
+  return (min2 - max1).cwiseMax(min1 - max2).cwiseMax(0.0).norm();
+}
+
 }  // namespace vpp_motion

@@ -1,8 +1,9 @@
 // Checking motions without gaps: conservative advancement along straight joint-space
-// segments. At a configuration with clearance c, no robot point can travel further than
-// c - required before the bound of CollisionModel::displacementBound() is used up, so the
-// next check is placed exactly there. An accepted segment keeps at least `required`
-// clearance at EVERY configuration on it, not only at the checked ones.
+// segments. At a configuration where a pair of shapes is d apart, neither can travel
+// further than its bound (sum_i r_i |dq_i| over the joints it follows) before d - required
+// is used up, so the next check is placed exactly where the first pair could get there
+// (CollisionModel::safeStep). An accepted segment keeps at least `required` clearance at
+// EVERY configuration on it, not only at the checked ones.
 #pragma once
 
 #include <vector>

@@ -1,0 +1,369 @@
+// bench_plan: IK accuracy and speed, the seed's PRM table (seed Table 3) and every planner
+// on seeded pick / place / home queries, each result re-checked densely by MuJoCo's own
+// collision detection on the exact URDF primitives (independent of the capsule model).
+//   bench_plan --urdf URDF --config DIR --out DIR [--queries N] [--seed S] [--budget S]
+//              [--timeout S] [--acceleration A] [--ik-poses N]
+// Writes <out>/plan.csv, ik.csv, seed_table.csv, summary.json and OMPL benchmark logs
+// (<out>/ompl/*.log, readable by ompl_benchmark_statistics.py / plannerarena).
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bench_queries.h"
+#include "vpp_motion/path_check.h"
+#include "vpp_motion/planner.h"
+#include "vpp_motion/time_parameterization.h"
+#include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/mujoco_model.h"
+#include "vpp_world/cube_model.h"
+#include "vpp_world/tool_args.h"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+
+double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// MuJoCo's contacts of the robot (and a held cube) with anything but the cubes on the
+// table, the fingers open: the independent check.
+class MujocoCheck {
+ public:
+  // `excluded`: link pairs the planner's model leaves out by design (CollisionModel::
+  // excludedPairs); their URDF primitives may touch without the real links doing so.
+  MujocoCheck(const std::string& urdf, const std::string& config,
+              const std::vector<std::pair<std::string, std::string>>& excluded)
+      : m_(vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(vpp_sim::loadSceneInputs(urdf, config)))),
+        d_(vpp_sim::makeData(m_.get())) {
+    for (int g = 0; g < m_->ngeom; ++g) {
+      const char* body = mj_id2name(m_.get(), mjOBJ_BODY, m_->geom_bodyid[g]);
+      const std::string name = body ? body : "";
+      cube_geom_.push_back(name.rfind("cube_", 0) == 0 ? (name == "cube_0" ? 2 : 1) : 0);
+    }
+    auto link = [](const std::string& capsule) { return capsule.substr(0, capsule.find('/')); };
+    for (const auto& [a, b] : excluded) {
+      const int ba = mj_name2id(m_.get(), mjOBJ_BODY, link(a).c_str());
+      const int bb = mj_name2id(m_.get(), mjOBJ_BODY, link(b).c_str());
+      if (ba >= 0 && bb >= 0) excluded_.emplace(std::min(ba, bb), std::max(ba, bb));
+    }
+    for (const char* j : {"gripper_finger_left_joint", "gripper_finger_right_joint"})
+      d_->qpos[m_->jnt_qposadr[vpp_sim::jointId(m_.get(), j)]] = 0.0425;
+  }
+  // Contacts at q; `held` puts cube 0 at the tool pose.
+  int contacts(const vpp_motion::ArmVector& q, const Eigen::Isometry3d* held) {
+    vpp_sim::setArmPositions(m_.get(), d_.get(), std::vector<double>(q.begin(), q.end()));
+    if (held) {
+      vpp_sim::setCubePose(m_.get(), d_.get(), 0, held->translation(), Eigen::Quaterniond(held->linear()));
+    } else {
+      vpp_sim::setCubePose(m_.get(), d_.get(), 0, Eigen::Vector3d(-0.8, -0.5, 0.025),
+                           Eigen::Quaterniond::Identity());
+    }
+    mj_fwdPosition(m_.get(), d_.get());
+    int n = 0;
+    for (int c = 0; c < d_->ncon; ++c) {
+      const int a = cube_geom_[d_->contact[c].geom1], b = cube_geom_[d_->contact[c].geom2];
+      if (a == 1 || b == 1) continue;  // the table's cubes are not obstacles of this benchmark
+      if (d_->contact[c].dist >= 0) continue;
+      const int b1 = m_->geom_bodyid[d_->contact[c].geom1], b2 = m_->geom_bodyid[d_->contact[c].geom2];
+      if (excluded_.count({std::min(b1, b2), std::max(b1, b2)})) continue;
+      const bool robot_a = m_->geom_bodyid[d_->contact[c].geom1] != 0 && a == 0;
+      const bool robot_b = m_->geom_bodyid[d_->contact[c].geom2] != 0 && b == 0;
+      if (a == 2 || b == 2) {
+        if (robot_a || robot_b) continue;  // the held cube touching the fingers is holding
+      }
+      ++n;
+      if (std::getenv("VPP_BENCH_DEBUG")) {
+        const char* g1 = mj_id2name(m_.get(), mjOBJ_GEOM, d_->contact[c].geom1);
+        const char* g2 = mj_id2name(m_.get(), mjOBJ_GEOM, d_->contact[c].geom2);
+        std::fprintf(stderr, "contact %s %s dist %.4f\n", g1 ? g1 : "?", g2 ? g2 : "?", d_->contact[c].dist);
+      }
+    }
+    return n;
+  }
+
+ private:
+  vpp_sim::ModelPtr m_;
+  vpp_sim::DataPtr d_;
+  std::vector<int> cube_geom_;  // 0 not a cube, 1 a table cube, 2 the held cube
+  std::set<std::pair<int, int>> excluded_;
+};
+
+struct Row {
+  std::string planner, kind;
+  int query = 0;
+  bool solved = false, valid = false;
+  double time_ms = 0, smooth_ms = 0, raw_rad = 0, path_rad = 0, linf_rad = 0, duration_s = 0,
+         min_clear_mm = 0;
+  int contacts = 0;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* usage =
+      "bench_plan --urdf URDF --config DIR --out DIR [--queries N] [--seed S] [--budget S] [--timeout S] "
+      "[--acceleration A] [--ik-poses N]";
+  const vpp_world::ToolArgs args(argc, argv);
+  if (!args.require({"--urdf", "--config", "--out"}, usage)) return 2;
+  try {
+    const std::string urdf = args.get("--urdf"), config = args.get("--config"), out = args.get("--out");
+    const int queries = std::stoi(args.get("--queries", "100"));
+    const unsigned seed = std::stoul(args.get("--seed", "1"));
+    const double budget = std::stod(args.get("--budget", "0.5"));
+    const double timeout = std::stod(args.get("--timeout", "5.0"));
+    const double accel = std::stod(args.get("--acceleration", "2.0"));
+    const int ik_poses = std::stoi(args.get("--ik-poses", "10000"));
+    const double margin = 0.02;
+    if (queries < 1 || !(budget > 0) || !(timeout > 0) || !(accel > 0) || ik_poses < 1)
+      throw std::invalid_argument("counts and times must be positive");
+    std::filesystem::create_directories(out + "/ompl");
+    std::filesystem::create_directories(out + "/roadmaps");
+    const vpp_motion::Kinematics kin(urdf);
+    const vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(config + "/scene.yaml");
+    const double cube_edge = vpp_world::loadCubeSpec(config + "/cube.yaml").edge;
+    vpp_motion::CollisionModel model(kin, urdf, scene);
+    MujocoCheck mujoco(urdf, config, model.excludedPairs());
+    std::map<std::string, std::string> summary;  // key -> JSON value
+
+    // --- IK on random reachable poses, seeded from q_ob.
+    {
+      std::mt19937 rng(seed), ik_rng(seed + 1);
+      std::ofstream csv(out + "/ik.csv");
+      csv << "pose,ok,attempts,iterations,us,position_err_m,orientation_err_rad\n";
+      std::vector<double> us;
+      int ok = 0;
+      double max_p = 0, max_r = 0;
+      for (int n = 0; n < ik_poses; ++n) {
+        vpp_motion::ArmVector q;
+        for (int i = 0; i < 7; ++i)
+          q[i] = std::uniform_real_distribution<double>(kin.limits()[i].lower, kin.limits()[i].upper)(rng);
+        const Eigen::Isometry3d target = kin.tipPose(q);
+        const auto t0 = Clock::now();
+        const auto r = kin.solveIk(target, kObserve, {}, &ik_rng);
+        const double t = seconds(t0) * 1e6;
+        us.push_back(t);
+        const auto e = vpp_motion::poseError(target, kin.tipPose(r.q));
+        if (r.ok) {
+          ++ok;
+          max_p = std::max(max_p, e.head<3>().norm());
+          max_r = std::max(max_r, e.tail<3>().norm());
+        }
+        csv << n << ',' << r.ok << ',' << r.attempts << ',' << r.iterations << ',' << t << ','
+            << e.head<3>().norm() << ',' << e.tail<3>().norm() << '\n';
+      }
+      std::printf(
+          "IK, %d random reachable poses from q_ob: success %.2f %%, max error %.2e m / %.2e deg, "
+          "median %.1f us, p95 %.1f us\n",
+          ik_poses, 100.0 * ok / ik_poses, max_p, max_r * 180 / M_PI, percentile(us, 0.5),
+          percentile(us, 0.95));
+      std::ostringstream j;
+      j << "{\"poses\": " << ik_poses << ", \"success_rate\": " << static_cast<double>(ok) / ik_poses
+        << ", \"max_position_err_m\": " << max_p << ", \"max_orientation_err_deg\": " << max_r * 180 / M_PI
+        << ", \"median_us\": " << percentile(us, 0.5) << ", \"p95_us\": " << percentile(us, 0.95) << "}";
+      summary["ik"] = j.str();
+    }
+
+    // --- The seed's Table 3: build time and joint motion on q_ob -> IK(shelf place).
+    std::mt19937 query_rng(seed);
+    vpp_motion::ArmVector seed_goal;
+    if (!vpp_motion::freeToolDown(kin, model, scene.places.at("shelf") + Eigen::Vector3d(0, 0, 0.10), 0.0,
+                                  kObserve, margin, &query_rng, &seed_goal))
+      throw std::runtime_error("no free IK for the seed query's target");
+    {
+      std::ofstream csv(out + "/seed_table.csv");
+      csv << "N,K,build_s,edges,path_rad,solved,contacts,seed_build_s,seed_path_rad\n";
+      const double seed_build[] = {2475.74, 652.85, 161.00, 30.36},
+                   seed_path[] = {15.22, 25.37, 27.40, 15.73};
+      const std::pair<int, int> nk[] = {{2000, 50}, {500, 50}, {500, 10}, {100, 10}};
+      std::ostringstream j;
+      j << "[";
+      std::printf("\nSeed Table 3 replica (q_ob -> IK of the shelf place)\n%6s %4s %9s %8s %9s %10s %11s\n",
+                  "N", "K", "build_s", "edges", "path_rad", "seed_build", "seed_path");
+      for (int t = 0; t < 4; ++t) {
+        vpp_motion::SeedPrmParams p;
+        p.nodes = nk[t].first;
+        p.neighbours = nk[t].second;
+        p.seed = seed;
+        p.margin = margin;
+        const auto map = vpp_motion::buildSeedRoadmap(model, kin, p);
+        const auto path = vpp_motion::querySeedRoadmap(map, model, kObserve, seed_goal, p);
+        int contacts = 0;
+        for (size_t k = 0; k + 1 < path.size(); ++k)
+          for (int s = 0; s < 200; ++s) {
+            vpp_motion::ArmVector q;
+            for (int i = 0; i < 7; ++i) q[i] = path[k][i] + (path[k + 1][i] - path[k][i]) * s / 200.0;
+            contacts += mujoco.contacts(q, nullptr);
+          }
+        const double rad = vpp_motion::pathJointMotion(path);
+        std::printf("%6d %4d %9.2f %8zu %9.2f %10.2f %11.2f%s\n", p.nodes, p.neighbours, map.build_s,
+                    map.edgeCount(), rad, seed_build[t], seed_path[t], path.empty() ? "  (no path)" : "");
+        csv << p.nodes << ',' << p.neighbours << ',' << map.build_s << ',' << map.edgeCount() << ',' << rad
+            << ',' << !path.empty() << ',' << contacts << ',' << seed_build[t] << ',' << seed_path[t] << '\n';
+        j << (t ? ", " : "") << "{\"N\": " << p.nodes << ", \"K\": " << p.neighbours
+          << ", \"build_s\": " << map.build_s << ", \"edges\": " << map.edgeCount()
+          << ", \"path_rad\": " << rad << ", \"solved\": " << (path.empty() ? "false" : "true")
+          << ", \"contacts\": " << contacts << ", \"seed_build_s\": " << seed_build[t]
+          << ", \"seed_path_rad\": " << seed_path[t] << "}";
+      }
+      summary["seed_table"] = j.str() + "]";
+    }
+
+    // --- Every planner on the seeded queries, through OMPL's Benchmark.
+    vpp_motion::SeedPrmParams sp;
+    sp.seed = seed;
+    sp.margin = margin;
+    sp.cache_dir = out + "/roadmaps";
+    sp.scene_key = fileText(urdf) + fileText(config + "/scene.yaml");
+    vpp_motion::MotionPlanner planner(kin, model, sp, seed);
+    const auto qs =
+        vpp_motion::makePlanQueries(kin, model, scene, kObserve, queries, seed + 7, margin, cube_edge);
+    const auto limits = vpp_motion::timingLimits(kin, accel);
+    std::map<std::string, std::string> ompl_names;  // OMPL's planner name -> ours
+    for (const auto& n : vpp_motion::plannerNames()) ompl_names[planner.makePlanner(n)->getName()] = n;
+    std::vector<Row> rows;
+    const auto t_all = Clock::now();
+    for (size_t qi = 0; qi < qs.size(); ++qi) {
+      const auto& query = qs[qi];
+      model.setHeldCube(query.holding ? cube_edge : 0);
+      for (const bool optimizing : {false, true}) {
+        auto setup = planner.simpleSetup(margin);
+        const auto si = setup->getSpaceInformation();
+        setup->clear();
+        ompl::base::ScopedState<> a(si), b(si);
+        vpp_motion::fromArm(query.start, a.get());
+        vpp_motion::fromArm(query.goal, b.get());
+        setup->setStartAndGoalStates(a, b);
+        auto objective = std::make_shared<ompl::base::PathLengthOptimizationObjective>(si);
+        objective->setCostThreshold(optimizing ? ompl::base::Cost(0.0)
+                                               : ompl::base::Cost(std::numeric_limits<double>::infinity()));
+        setup->setOptimizationObjective(objective);
+        char name[64];
+        std::snprintf(name, sizeof name, "query_%03zu_%s_%s", qi, query.kind.c_str(),
+                      optimizing ? "optimizing" : "feasible");
+        ompl::tools::Benchmark bench(*setup, name);
+        for (const auto& pname : vpp_motion::plannerNames())
+          if (vpp_motion::isOptimizingPlanner(pname) == optimizing)
+            bench.addPlanner(planner.makePlanner(pname));
+        bench.setPostRunEvent(
+            [&](const ompl::base::PlannerPtr& p, ompl::tools::Benchmark::RunProperties& run) {
+              Row row;
+              row.query = static_cast<int>(qi);
+              row.kind = query.kind;
+              row.planner = ompl_names.at(p->getName());
+              const auto pdef = p->getProblemDefinition();
+              row.solved = pdef->hasExactSolution();
+              row.time_ms = std::stod(run["time REAL"]) * 1e3;
+              if (row.solved) {
+                const auto raw =
+                    vpp_motion::toPath(*pdef->getSolutionPath()->as<ompl::geometric::PathGeometric>());
+                const auto t0 = Clock::now();
+                const auto path = planner.smooth(raw, margin);
+                row.smooth_ms = seconds(t0) * 1e3;
+                row.raw_rad = vpp_motion::pathJointMotion(raw);
+                row.path_rad = vpp_motion::pathJointMotion(path);
+                row.linf_rad = vpp_motion::pathLinfLength(path);
+                const auto traj = vpp_motion::timeParameterize(path, limits);
+                row.duration_s = traj.back().t;
+                double clear = 1e9;
+                for (double t = 0; t <= traj.back().t + 1e-9; t += 0.002) {
+                  const auto q = vpp_motion::sampleTrajectory(traj, t);
+                  const Eigen::Isometry3d tool = kin.tipPose(q);
+                  row.contacts += mujoco.contacts(q, query.holding ? &tool : nullptr);
+                  clear = std::min(clear, model.clearance(q));
+                }
+                row.min_clear_mm = clear * 1e3;
+                row.valid = row.contacts == 0 && clear > 0;
+              }
+              run["smoothing time REAL"] = std::to_string(row.smooth_ms / 1e3);
+              run["smoothed joint motion REAL"] = std::to_string(row.path_rad);
+              run["trajectory duration REAL"] = std::to_string(row.duration_s);
+              run["dense check valid BOOLEAN"] = row.valid ? "1" : "0";
+              rows.push_back(row);
+            });
+        ompl::tools::Benchmark::Request req(optimizing ? budget : timeout, 4096.0, 1, 0.05, false, false,
+                                            false);
+        bench.benchmark(req);
+        bench.saveResultsToFile((out + "/ompl/" + name + ".log").c_str());
+      }
+    }
+    model.setHeldCube(0);
+    const double wall = seconds(t_all);
+
+    // --- Results.
+    {
+      std::ofstream csv(out + "/plan.csv");
+      csv << "planner,query,kind,solved,valid,time_ms,smooth_ms,raw_path_rad,path_rad,linf_rad,duration_s,"
+             "min_clearance_mm,mujoco_contacts\n";
+      for (const auto& r : rows)
+        csv << r.planner << ',' << r.query << ',' << r.kind << ',' << r.solved << ',' << r.valid << ','
+            << r.time_ms << ',' << r.smooth_ms << ',' << r.raw_rad << ',' << r.path_rad << ',' << r.linf_rad
+            << ',' << r.duration_s << ',' << r.min_clear_mm << ',' << r.contacts << '\n';
+    }
+    std::printf(
+        "\n%zu queries (pick / place shelf / place bowl / home), margin %.0f mm, budget of optimising "
+        "planners %.2f s, others %.1f s\n",
+        qs.size(), margin * 1e3, budget, timeout);
+    std::printf("%-12s %8s %8s %9s %9s %10s %9s %10s %10s\n", "planner", "success", "valid", "median_ms",
+                "p95_ms", "smooth_ms", "path_rad", "linf_rad", "duration_s");
+    std::ostringstream pj;
+    for (const auto& name : vpp_motion::plannerNames()) {
+      std::vector<double> t, sm, len, linf, dur;
+      int solved = 0, valid = 0, n = 0;
+      for (const auto& r : rows) {
+        if (r.planner != name) continue;
+        ++n;
+        t.push_back(r.time_ms);
+        if (!r.solved) continue;
+        ++solved;
+        valid += r.valid;
+        sm.push_back(r.smooth_ms);
+        len.push_back(r.path_rad);
+        linf.push_back(r.linf_rad);
+        dur.push_back(r.duration_s);
+      }
+      const double sr = n ? static_cast<double>(solved) / n : 0, vr = n ? static_cast<double>(valid) / n : 0;
+      std::printf("%-12s %7.1f%% %7.1f%% %9.2f %9.2f %10.2f %9.2f %10.2f %10.2f\n", name.c_str(), 100 * sr,
+                  100 * vr, percentile(t, 0.5), percentile(t, 0.95), percentile(sm, 0.5),
+                  percentile(len, 0.5), percentile(linf, 0.5), percentile(dur, 0.5));
+      pj << "\"" << name << "\": {\"runs\": " << n << ", \"success_rate\": " << sr
+         << ", \"valid_rate\": " << vr << ", \"median_ms\": " << percentile(t, 0.5)
+         << ", \"p95_ms\": " << percentile(t, 0.95) << ", \"median_smooth_ms\": " << percentile(sm, 0.5)
+         << ", \"median_path_rad\": " << percentile(len, 0.5)
+         << ", \"median_linf_rad\": " << percentile(linf, 0.5)
+         << ", \"median_duration_s\": " << percentile(dur, 0.5) << "},\n  ";
+    }
+    std::ofstream json(out + "/summary.json");
+    json << "{\n  " << pj.str() << "\"seed_table\": " << summary["seed_table"]
+         << ",\n  \"ik\": " << summary["ik"] << ",\n  \"queries\": " << qs.size() << ", \"seed\": " << seed
+         << ", \"margin_m\": " << margin << ", \"budget_s\": " << budget << ", \"timeout_s\": " << timeout
+         << ", \"acceleration\": " << accel << ", \"wall_s\": " << wall << "\n}\n";
+    std::printf("\nwrote %s/{plan.csv, ik.csv, seed_table.csv, summary.json, ompl/*.log} (%.0f s)\n",
+                out.c_str(), wall);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_plan: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
