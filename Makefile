@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo bench-sim bench-pose bench-perception calibrate format clean
+.PHONY: all deps build test demo bench-sim bench-pose bench-perception bench-plan calibrate format clean
 
 all: build
 
@@ -49,6 +49,15 @@ bench-sim: build
 	@mkdir -p $(RESULTS)/bench/sim
 	@$(DEVEL) && $(WS)/devel/lib/vpp_sim/bench_sim --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/sim --seconds $(SIM_SECONDS)
+
+# Planning benchmark: IK, the seed's PRM table (Table 3) and every planner on seeded
+# pick / place / home queries, re-checked by MuJoCo; OMPL benchmark logs under ompl/.
+QUERIES ?= 100
+bench-plan: build
+	@mkdir -p $(RESULTS)/bench/plan
+	@$(DEVEL) && $(WS)/devel/lib/vpp_motion/bench_plan --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/bench/plan --queries $(QUERIES) --seed $(SEED)
+	@/usr/bin/python3 scripts/plot_plan.py $(RESULTS)/bench/plan
 
 # Pose benchmark (seed 3.2 and the tilted general case) and perception timing.
 TRIALS ?= 1000

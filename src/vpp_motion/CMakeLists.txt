@@ -39,8 +39,13 @@ find_package(Threads REQUIRED)
 target_link_libraries(vpp_motion_core Threads::Threads ${vpp_world_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES}
   ${OMPL_LIBRARIES} ${URDFDOM_LIBRARIES})
 
+# The node: services over the core.
+add_executable(motion_node src/motion_node.cpp)
+add_dependencies(motion_node ${catkin_EXPORTED_TARGETS})
+target_link_libraries(motion_node vpp_motion_core ${catkin_LIBRARIES})
+
 # The planning benchmark checks every path again with MuJoCo (vpp_sim's scene).
-find_package(catkin REQUIRED COMPONENTS vpp_sim)
+find_package(vpp_sim REQUIRED)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 add_executable(bench_plan src/bench_plan_main.cpp)
 target_include_directories(bench_plan PRIVATE ${vpp_sim_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})

@@ -356,9 +356,10 @@ int main(int argc, char** argv) {
     }
     std::ofstream json(out + "/summary.json");
     json << "{\n  " << pj.str() << "\"seed_table\": " << summary["seed_table"]
-         << ",\n  \"ik\": " << summary["ik"] << ",\n  \"queries\": " << qs.size() << ", \"seed\": " << seed
-         << ", \"margin_m\": " << margin << ", \"budget_s\": " << budget << ", \"timeout_s\": " << timeout
-         << ", \"acceleration\": " << accel << ", \"wall_s\": " << wall << "\n}\n";
+         << ",\n  \"seed_query_path_rad\": " << summary["seed_query"] << ",\n  \"ik\": " << summary["ik"]
+         << ",\n  \"queries\": " << qs.size() << ", \"seed\": " << seed << ", \"margin_m\": " << margin
+         << ", \"budget_s\": " << budget << ", \"timeout_s\": " << timeout << ", \"acceleration\": " << accel
+         << ", \"wall_s\": " << wall << "\n}\n";
     std::printf("\nwrote %s/{plan.csv, ik.csv, seed_table.csv, summary.json, ompl/*.log} (%.0f s)\n",
                 out.c_str(), wall);
   } catch (const std::exception& e) {

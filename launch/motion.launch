@@ -1,0 +1,21 @@
+<!-- vpp_motion's motion_node: planning services over KDL, the capsule collision model and
+     OMPL. Reads the arm's state from /joint_states (the simulator's, or a real driver's). -->
+<launch>
+  <arg name="planner" default="rrtconnect" doc="seed_prm, prm, prmstar, lazyprmstar, rrtconnect or bitstar"/>
+  <arg name="timeout" default="1.0" doc="s: planning time limit (budget of the optimising planners)"/>
+  <arg name="margin" default="0.02" doc="m: clearance of every planned configuration"/>
+  <arg name="acceleration" default="2.0" doc="rad/s^2: joint acceleration limit of the timed trajectories"/>
+  <arg name="roadmap_dir" default="$(env HOME)/.ros/vpp_roadmaps" doc="where the seed PRM's roadmap is cached"/>
+  <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
+  <arg name="config_dir" default="$(find vision_pick_place)/config"/>
+
+  <node pkg="vpp_motion" type="motion_node" name="vpp_motion" output="screen">
+    <param name="urdf" value="$(arg urdf)"/>
+    <param name="config_dir" value="$(arg config_dir)"/>
+    <param name="planner" value="$(arg planner)"/>
+    <param name="timeout" value="$(arg timeout)"/>
+    <param name="margin" value="$(arg margin)"/>
+    <param name="acceleration" value="$(arg acceleration)"/>
+    <param name="roadmap_dir" value="$(arg roadmap_dir)"/>
+  </node>
+</launch>

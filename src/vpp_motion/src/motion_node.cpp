@@ -1,0 +1,335 @@
+// motion_node: vpp_motion's planning as ROS services (a thin adapter over the core). Its
+// interface (services, topics, parameters, bad input) is documented in vpp_motion/README.md.
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <vpp_msgs/PlanCartesian.h>
+#include <vpp_msgs/PlanToJoints.h>
+#include <vpp_msgs/PlanToPose.h>
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+#include "vpp_motion/cartesian.h"
+#include "vpp_motion/path_check.h"
+#include "vpp_motion/planner.h"
+#include "vpp_motion/time_parameterization.h"
+
+namespace {
+
+using vpp_motion::ArmVector;
+using vpp_motion::MotionError;
+
+std::string fileText(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+class MotionNode {
+ public:
+  MotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& urdf,
+             const std::string& config_dir)
+      : kin_(urdf), scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")), model_(kin_, urdf, scene_) {
+    pnh.param<std::string>("planner", default_planner_, "rrtconnect");
+    pnh.param("timeout", default_timeout_, 1.0);
+    pnh.param("margin", default_margin_, 0.02);
+    pnh.param("acceleration", acceleration_, 2.0);
+    int nodes = 2000, neighbours = 50;
+    pnh.param("seed_prm_nodes", nodes, 2000);
+    pnh.param("seed_prm_neighbours", neighbours, 50);
+    std::string roadmap_dir;
+    pnh.param<std::string>("roadmap_dir", roadmap_dir, "");
+    if (!vpp_motion::isKnownPlanner(default_planner_))
+      throw std::invalid_argument("~planner '" + default_planner_ +
+                                  "' is not one of seed_prm, prm, prmstar, "
+                                  "lazyprmstar, rrtconnect, bitstar");
+    if (!(default_timeout_ > 0) || !(default_margin_ >= 0) || !(acceleration_ > 0) || nodes < 10 ||
+        neighbours < 1 || !std::isfinite(default_timeout_ + default_margin_ + acceleration_))
+      throw std::invalid_argument(
+          "~timeout and ~acceleration must be > 0, ~margin >= 0, ~seed_prm_nodes >= 10, "
+          "~seed_prm_neighbours >= 1");
+    vpp_motion::SeedPrmParams sp;
+    sp.nodes = nodes;
+    sp.neighbours = neighbours;
+    sp.margin = default_margin_;
+    sp.cache_dir = roadmap_dir;
+    sp.scene_key = fileText(urdf) + fileText(config_dir + "/scene.yaml");
+    planner_ = std::make_unique<vpp_motion::MotionPlanner>(kin_, model_, sp);
+    joints_sub_ = nh.subscribe("joint_states", 10, &MotionNode::onJoints, this);
+    path_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("planned_path", 1, true);
+    joints_srv_ = pnh.advertiseService("plan_to_joints", &MotionNode::onPlanToJoints, this);
+    pose_srv_ = pnh.advertiseService("plan_to_pose", &MotionNode::onPlanToPose, this);
+    cartesian_srv_ = pnh.advertiseService("plan_cartesian", &MotionNode::onPlanCartesian, this);
+    ROS_INFO("motion_node: ready (planner %s, timeout %.2f s, margin %.3f m, acceleration %.2f rad/s^2)",
+             default_planner_.c_str(), default_timeout_, default_margin_, acceleration_);
+  }
+
+ private:
+  void onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
+    const auto& names = vpp_world::armJointNames();
+    if (msg->name.size() != msg->position.size()) return;  // malformed: ignored
+    ArmVector q;
+    int found = 0;
+    for (size_t k = 0; k < names.size(); ++k) {
+      for (size_t i = 0; i < msg->name.size(); ++i) {
+        if (msg->name[i] == names[k]) {
+          q[k] = msg->position[i];
+          ++found;
+        }
+      }
+    }
+    if (found != vpp_world::kArmJoints) return;  // another publisher's joints
+    std::lock_guard<std::mutex> lock(mutex_);
+    current_ = q;
+    have_current_ = true;
+  }
+
+  // The request's start, or the current joints; false with a message otherwise.
+  bool startOf(const std::vector<double>& given, ArmVector* q, std::string* why) {
+    if (given.empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (!have_current_) {
+        *why = "no start given and no /joint_states with the arm's joints received yet";
+        return false;
+      }
+      *q = current_;
+      return true;
+    }
+    return toArm(given, q, "start", why);
+  }
+
+  static bool toArm(const std::vector<double>& v, ArmVector* q, const char* what, std::string* why) {
+    if (v.size() != static_cast<size_t>(vpp_world::kArmJoints)) {
+      *why = std::string(what) + " must have 7 values (iiwa_joint_1..7), got " + std::to_string(v.size());
+      return false;
+    }
+    for (int i = 0; i < vpp_world::kArmJoints; ++i) {
+      if (!std::isfinite(v[i])) {
+        *why = std::string(what) + " has a NaN or infinite value";
+        return false;
+      }
+      (*q)[i] = v[i];
+    }
+    return true;
+  }
+
+  static bool toPose(const geometry_msgs::PoseStamped& in, Eigen::Isometry3d* out, std::string* why) {
+    if (!in.header.frame_id.empty() && in.header.frame_id != "world" && in.header.frame_id != "/world") {
+      *why = "goal must be in frame 'world', got '" + in.header.frame_id + "'";
+      return false;
+    }
+    const auto& p = in.pose.position;
+    const auto& o = in.pose.orientation;
+    const Eigen::Quaterniond quat(o.w, o.x, o.y, o.z);
+    if (!std::isfinite(p.x + p.y + p.z + o.w + o.x + o.y + o.z) || std::abs(quat.norm() - 1) > 1e-3) {
+      *why = "goal pose has NaN values or a quaternion that is not unit length";
+      return false;
+    }
+    *out = Eigen::Isometry3d::Identity();
+    out->translation() = Eigen::Vector3d(p.x, p.y, p.z);
+    out->linear() = quat.normalized().toRotationMatrix();
+    return true;
+  }
+
+  // Options with the node's defaults filled in; false with a message when nonsense.
+  bool optionsOf(const vpp_msgs::PlanOptions& in, vpp_motion::PlanOptions* o, double* velocity_scale,
+                 std::string* why) {
+    o->planner = in.planner.empty() ? default_planner_ : in.planner;
+    o->timeout_s = in.timeout == 0 ? default_timeout_ : in.timeout;
+    o->margin = in.margin < 0 ? default_margin_ : in.margin;
+    *velocity_scale = in.velocity_scale == 0 ? 1.0 : in.velocity_scale;
+    if (!vpp_motion::isKnownPlanner(o->planner)) {
+      *why = "unknown planner '" + o->planner + "'";
+      return false;
+    }
+    if (!(o->timeout_s > 0) || !std::isfinite(o->timeout_s) || !std::isfinite(o->margin) ||
+        !(*velocity_scale > 0 && *velocity_scale <= 1) ||
+        !(in.held_cube_edge >= 0 && in.held_cube_edge < 0.3)) {
+      *why =
+          "options out of range: timeout > 0, margin finite, velocity_scale in (0, 1], held_cube_edge in [0, "
+          "0.3)";
+      return false;
+    }
+    model_.setHeldCube(in.held_cube_edge);
+    return true;
+  }
+
+  // Times the path, checks the result and fills the answer.
+  void answer(const std::vector<ArmVector>& path, double velocity_scale, double margin,
+              vpp_msgs::MotionPlan* out) {
+    const auto limits = vpp_motion::timingLimits(kin_, acceleration_, velocity_scale);
+    const auto traj = vpp_motion::timeParameterize(path, limits);
+    // The spline between the knots bends a little off the checked path: sampled again.
+    for (double t = 0; t <= traj.back().t; t += 0.005) {
+      if (!model_.isFree(vpp_motion::sampleTrajectory(traj, t), 0.25 * margin - 1e-9)) {
+        out->error_code = static_cast<int>(MotionError::kNoPath);
+        out->message = "the timed trajectory leaves the checked path by more than margin / 4";
+        return;
+      }
+    }
+    out->trajectory.joint_names = vpp_world::armJointNames();
+    for (const auto& p : traj) {
+      trajectory_msgs::JointTrajectoryPoint pt;
+      pt.positions.assign(p.q.begin(), p.q.end());
+      pt.velocities.assign(p.qd.begin(), p.qd.end());
+      pt.time_from_start = ros::Duration(p.t);
+      out->trajectory.points.push_back(pt);
+    }
+    out->path_length = vpp_motion::pathJointMotion(path);
+    out->duration = traj.back().t;
+    out->error_code = 0;
+    publishPath(traj);
+  }
+
+  void publishPath(const std::vector<vpp_motion::TimedPoint>& traj) {
+    visualization_msgs::MarkerArray arr;
+    visualization_msgs::Marker line;
+    line.header.frame_id = "world";
+    line.header.stamp = ros::Time::now();
+    line.ns = "planned_tool_path";
+    line.type = visualization_msgs::Marker::LINE_STRIP;
+    line.scale.x = 0.005;
+    line.color.r = 0.1f, line.color.g = 0.8f, line.color.b = 0.2f, line.color.a = 1.0f;
+    line.pose.orientation.w = 1;
+    for (const auto& p : traj) {
+      const Eigen::Vector3d x = kin_.tipPose(p.q).translation();
+      geometry_msgs::Point pt;
+      pt.x = x.x(), pt.y = x.y(), pt.z = x.z();
+      line.points.push_back(pt);
+    }
+    arr.markers.push_back(line);
+    path_pub_.publish(arr);
+  }
+
+  void finish(const char* service, const vpp_msgs::MotionPlan& plan) {
+    if (plan.error_code == 0) {
+      ROS_INFO("%s: planned in %.1f ms, %.2f rad, %.2f s trajectory", service, plan.planning_time * 1e3,
+               plan.path_length, plan.duration);
+    } else {
+      ROS_WARN("%s: refused (%s): %s", service,
+               vpp_motion::motionErrorName(static_cast<MotionError>(plan.error_code)), plan.message.c_str());
+    }
+  }
+
+  static void refuse(const std::string& why, vpp_msgs::MotionPlan* plan) {
+    plan->error_code = static_cast<int>(MotionError::kInvalidRequest);
+    plan->message = why;
+  }
+
+  void fill(const vpp_motion::PlanOutcome& r, double velocity_scale, double margin,
+            vpp_msgs::MotionPlan* plan) {
+    plan->planning_time = r.plan_s + r.smooth_s;
+    if (r.code != MotionError::kOk) {
+      plan->error_code = static_cast<int>(r.code);
+      plan->message = r.message;
+      return;
+    }
+    answer(r.path, velocity_scale, margin, plan);
+  }
+
+  bool onPlanToJoints(vpp_msgs::PlanToJoints::Request& req, vpp_msgs::PlanToJoints::Response& res) {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    ArmVector start, goal;
+    vpp_motion::PlanOptions o;
+    double scale = 1;
+    std::string why;
+    if (!startOf(req.start, &start, &why) || !toArm(req.goal, &goal, "goal", &why) ||
+        !optionsOf(req.options, &o, &scale, &why)) {
+      refuse(why, &res.plan);
+    } else {
+      fill(planner_->planToJoints(start, goal, o), scale, o.margin, &res.plan);
+    }
+    finish("plan_to_joints", res.plan);
+    return true;
+  }
+
+  bool onPlanToPose(vpp_msgs::PlanToPose::Request& req, vpp_msgs::PlanToPose::Response& res) {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    ArmVector start;
+    Eigen::Isometry3d goal;
+    vpp_motion::PlanOptions o;
+    double scale = 1;
+    std::string why;
+    if (!startOf(req.start, &start, &why) || !toPose(req.goal, &goal, &why) ||
+        !optionsOf(req.options, &o, &scale, &why)) {
+      refuse(why, &res.plan);
+    } else {
+      fill(planner_->planToPose(start, goal, o), scale, o.margin, &res.plan);
+    }
+    finish("plan_to_pose", res.plan);
+    return true;
+  }
+
+  bool onPlanCartesian(vpp_msgs::PlanCartesian::Request& req, vpp_msgs::PlanCartesian::Response& res) {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    ArmVector start;
+    Eigen::Isometry3d goal;
+    vpp_motion::PlanOptions o;
+    double scale = 1;
+    std::string why;
+    if (!startOf(req.start, &start, &why) || !toPose(req.goal, &goal, &why) ||
+        !optionsOf(req.options, &o, &scale, &why) || !(req.step >= 0 && req.step < 0.1)) {
+      refuse(why.empty() ? "step must be in [0, 0.1) m" : why, &res.plan);
+    } else {
+      vpp_motion::CartesianOptions co;
+      co.margin = o.margin;
+      if (req.step > 0) co.step = req.step;
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = vpp_motion::planCartesian(kin_, model_, start, goal, co);
+      res.plan.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      res.plan.fraction = r.fraction;
+      if (r.code != MotionError::kOk) {
+        res.plan.error_code = static_cast<int>(r.code);
+        res.plan.message = r.message;
+      } else {
+        answer(r.path, scale, o.margin, &res.plan);
+      }
+    }
+    finish("plan_cartesian", res.plan);
+    return true;
+  }
+
+  vpp_motion::Kinematics kin_;
+  vpp_world::SceneSpec scene_;
+  vpp_motion::CollisionModel model_;
+  std::unique_ptr<vpp_motion::MotionPlanner> planner_;
+  std::string default_planner_;
+  double default_timeout_ = 1, default_margin_ = 0.02, acceleration_ = 2;
+  ros::Subscriber joints_sub_;
+  ros::Publisher path_pub_;
+  ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_;
+  std::mutex mutex_, plan_mutex_;
+  ArmVector current_{};
+  bool have_current_ = false;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vpp_motion");
+  ros::NodeHandle nh, pnh("~");
+  std::string urdf, config_dir;
+  if (!pnh.getParam("urdf", urdf) || !pnh.getParam("config_dir", config_dir)) {
+    ROS_FATAL("motion_node: set ~urdf (the robot's URDF file) and ~config_dir (the project's config/)");
+    return 1;
+  }
+  std::unique_ptr<MotionNode> node;
+  try {
+    node = std::make_unique<MotionNode>(nh, pnh, urdf, config_dir);
+  } catch (const std::exception& e) {
+    ROS_FATAL("motion_node: cannot start: %s", e.what());
+    return 1;
+  }
+  // Planning holds one service at a time; joint states keep arriving meanwhile.
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  ros::waitForShutdown();
+  return 0;
+}

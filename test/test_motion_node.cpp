@@ -1,0 +1,274 @@
+// rostest of vpp_motion's motion_node (motion.test): plans through the services, checked
+// densely here against an independent copy of the collision model and the URDF's limits,
+// then run by the simulator; every kind of bad request gets its code and the node stays up.
+#include <actionlib/client/simple_action_client.h>
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_listener.h>
+#include <vpp_msgs/FollowJointTrajectoryAction.h>
+#include <vpp_msgs/PlanCartesian.h>
+#include <vpp_msgs/PlanToJoints.h>
+#include <vpp_msgs/PlanToPose.h>
+
+#include <mutex>
+
+#include "vpp_motion/collision_model.h"
+#include "vpp_motion/time_parameterization.h"
+
+namespace {
+
+using TrajectoryClient = actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction>;
+const std::vector<double> kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+
+geometry_msgs::PoseStamped toolDown(double x, double y, double z, double yaw) {
+  geometry_msgs::PoseStamped p;
+  p.header.frame_id = "world";
+  p.pose.position.x = x, p.pose.position.y = y, p.pose.position.z = z;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  p.pose.orientation.w = q.w(), p.pose.orientation.x = q.x(), p.pose.orientation.y = q.y(),
+  p.pose.orientation.z = q.z();
+  return p;
+}
+
+class MotionNode : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    nh_ = new ros::NodeHandle;
+    spinner_ = new ros::AsyncSpinner(2);
+    spinner_->start();
+    tf_buffer_ = new tf2_ros::Buffer;
+    tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
+    kin_ = new vpp_motion::Kinematics(VPP_URDF);
+    scene_ = new vpp_world::SceneSpec(vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml"));
+    model_ = new vpp_motion::CollisionModel(*kin_, VPP_URDF, *scene_);
+  }
+
+  void SetUp() override {
+    ASSERT_TRUE(ros::service::waitForService("sim/reset", ros::Duration(30)));
+    ASSERT_TRUE(ros::service::waitForService("vpp_motion/plan_to_pose", ros::Duration(30)));
+    joints_sub_ = nh_->subscribe<sensor_msgs::JointState>("joint_states", 10, [this](const auto& m) {
+      std::lock_guard<std::mutex> l(mutex_);
+      last_joints_ = *m;
+    });
+    trajectory_ = std::make_unique<TrajectoryClient>("arm_controller/follow_joint_trajectory", true);
+    ASSERT_TRUE(trajectory_->waitForServer(ros::Duration(30)));
+  }
+
+  std::vector<double> currentArm() {
+    for (int i = 0; i < 200; ++i) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (last_joints_.position.size() >= 7) {
+          std::vector<double> q(7);
+          for (size_t k = 0; k < last_joints_.name.size(); ++k)
+            for (int j = 0; j < 7; ++j)
+              if (last_joints_.name[k] == vpp_world::armJointNames()[j]) q[j] = last_joints_.position[k];
+          return q;
+        }
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+    ADD_FAILURE() << "no joint states";
+    return {};
+  }
+
+  // The subscriber's callback writes members: stop it before they are destroyed.
+  void TearDown() override {
+    joints_sub_.shutdown();
+    trajectory_.reset();
+  }
+
+  Eigen::Vector3d toolOfSimulatedArm() {
+    ros::WallDuration(0.1).sleep();  // a joint state from after the motion
+    const auto q = currentArm();
+    vpp_motion::ArmVector a;
+    for (int i = 0; i < 7; ++i) a[i] = q[i];
+    return kin_->tipPose(a).translation();
+  }
+
+  // Runs a planned trajectory on the simulator; true when it succeeds.
+  bool execute(const trajectory_msgs::JointTrajectory& t) {
+    vpp_msgs::FollowJointTrajectoryGoal g;
+    g.trajectory = t;
+    trajectory_->sendGoal(g);
+    if (!trajectory_->waitForResult(ros::Duration(120))) return false;
+    return trajectory_->getResult()->error_code == 0;
+  }
+
+  // Dense check of a returned trajectory: limits, collision between the knots, ends.
+  void checkTrajectory(const vpp_msgs::MotionPlan& plan, const std::vector<double>& start) {
+    const auto& t = plan.trajectory;
+    ASSERT_EQ(t.joint_names, vpp_world::armJointNames());
+    ASSERT_GE(t.points.size(), 2u);
+    std::vector<vpp_motion::TimedPoint> traj;
+    for (const auto& p : t.points) {
+      ASSERT_EQ(p.positions.size(), 7u);
+      ASSERT_EQ(p.velocities.size(), 7u);
+      vpp_motion::TimedPoint tp;
+      for (int i = 0; i < 7; ++i) tp.q[i] = p.positions[i], tp.qd[i] = p.velocities[i];
+      tp.t = p.time_from_start.toSec();
+      if (!traj.empty()) {
+        ASSERT_GT(tp.t, traj.back().t);
+      }
+      traj.push_back(tp);
+    }
+    EXPECT_EQ(traj.front().t, 0.0);
+    for (int i = 0; i < 7; ++i) {
+      EXPECT_NEAR(traj.front().q[i], start[i], 1e-9);
+      EXPECT_EQ(traj.front().qd[i], 0.0);
+      EXPECT_EQ(traj.back().qd[i], 0.0);
+    }
+    const auto& lim = kin_->limits();
+    const auto timing = vpp_motion::timingLimits(*kin_, 2.0);
+    const auto c = vpp_motion::checkTiming(traj, timing);
+    // Times travel as ros::Duration (whole nanoseconds): limits hold to 1e-4.
+    EXPECT_LE(c.velocity_ratio, 1 + 1e-4);
+    EXPECT_LE(c.acceleration_ratio, 1 + 1e-4);
+    double worst = 1e9;
+    for (double s = 0; s <= traj.back().t; s += 0.002) {
+      const auto q = vpp_motion::sampleTrajectory(traj, s);
+      for (int i = 0; i < 7; ++i) {
+        ASSERT_GE(q[i], lim[i].lower);
+        ASSERT_LE(q[i], lim[i].upper);
+      }
+      worst = std::min(worst, model_->clearance(q));
+    }
+    EXPECT_GT(worst, 0.004) << "closest approach along the trajectory";
+    EXPECT_NEAR(plan.duration, traj.back().t, 1e-6);
+  }
+
+  static ros::NodeHandle* nh_;
+  static ros::AsyncSpinner* spinner_;
+  static tf2_ros::Buffer* tf_buffer_;
+  static tf2_ros::TransformListener* tf_listener_;
+  static vpp_motion::Kinematics* kin_;
+  static vpp_world::SceneSpec* scene_;
+  static vpp_motion::CollisionModel* model_;
+  ros::Subscriber joints_sub_;
+  std::unique_ptr<TrajectoryClient> trajectory_;
+  std::mutex mutex_;
+  sensor_msgs::JointState last_joints_;
+};
+
+ros::NodeHandle* MotionNode::nh_ = nullptr;
+ros::AsyncSpinner* MotionNode::spinner_ = nullptr;
+tf2_ros::Buffer* MotionNode::tf_buffer_ = nullptr;
+tf2_ros::TransformListener* MotionNode::tf_listener_ = nullptr;
+vpp_motion::Kinematics* MotionNode::kin_ = nullptr;
+vpp_world::SceneSpec* MotionNode::scene_ = nullptr;
+vpp_motion::CollisionModel* MotionNode::model_ = nullptr;
+
+}  // namespace
+
+TEST_F(MotionNode, PlansToQobThenToAPoseAndDownAndTheSimulatorRunsThem) {
+  std_srvs::Trigger reset;
+  ASSERT_TRUE(ros::service::call("sim/reset", reset));
+  ros::WallDuration(0.3).sleep();
+  // From wherever the arm is (start empty: the node's /joint_states) to q_ob.
+  vpp_msgs::PlanToJoints home;
+  home.request.goal = kObserve;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", home));
+  ASSERT_EQ(home.response.plan.error_code, 0) << home.response.plan.message;
+  checkTrajectory(home.response.plan, home.response.plan.trajectory.points.front().positions);
+  ASSERT_TRUE(execute(home.response.plan.trajectory));
+  const auto at_ob = currentArm();
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(at_ob[i], kObserve[i], 2e-3);
+
+  // A pre-grasp 20 cm above a cube on the table.
+  vpp_msgs::PlanToPose pose;
+  pose.request.start = at_ob;
+  pose.request.goal = toolDown(0.55, 0.05, 0.40, 0.4);
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_pose", pose));
+  ASSERT_EQ(pose.response.plan.error_code, 0) << pose.response.plan.message;
+  checkTrajectory(pose.response.plan, at_ob);
+  vpp_motion::ArmVector last;
+  for (int i = 0; i < 7; ++i) last[i] = pose.response.plan.trajectory.points.back().positions[i];
+  EXPECT_LT((kin_->tipPose(last).translation() - Eigen::Vector3d(0.55, 0.05, 0.40)).norm(), 1e-5);
+  ASSERT_TRUE(execute(pose.response.plan.trajectory));
+  // Where the simulated tool is: FK of the simulator's joint states after the motion.
+  EXPECT_LT((toolOfSimulatedArm() - Eigen::Vector3d(0.55, 0.05, 0.40)).norm(), 0.002);
+
+  // Straight down 15 cm (no margin: the approach ends near the cube), executed too.
+  vpp_msgs::PlanCartesian down;
+  down.request.goal = toolDown(0.55, 0.05, 0.25, 0.4);
+  down.request.options.margin = 0.0;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", down));
+  ASSERT_EQ(down.response.plan.error_code, 0) << down.response.plan.message;
+  EXPECT_DOUBLE_EQ(down.response.plan.fraction, 1.0);
+  ASSERT_TRUE(execute(down.response.plan.trajectory));
+  EXPECT_LT((toolOfSimulatedArm() - Eigen::Vector3d(0.55, 0.05, 0.25)).norm(), 0.002);
+}
+
+TEST_F(MotionNode, EveryBadRequestGetsItsCodeAndTheNodeKeepsPlanning) {
+  auto joints = [](std::vector<double> start, std::vector<double> goal, const std::string& planner = "",
+                   double timeout = 0) {
+    vpp_msgs::PlanToJoints s;
+    s.request.start = start;
+    s.request.goal = goal;
+    s.request.options.planner = planner;
+    s.request.options.timeout = timeout;
+    s.request.options.margin = -1;
+    EXPECT_TRUE(ros::service::call("vpp_motion/plan_to_joints", s));
+    EXPECT_FALSE(s.response.plan.message.empty() && s.response.plan.error_code != 0);
+    return s.response.plan.error_code;
+  };
+  auto nan_goal = kObserve;
+  nan_goal[3] = std::nan("");
+  EXPECT_EQ(joints(kObserve, nan_goal), vpp_msgs::MotionPlan::INVALID_REQUEST);
+  EXPECT_EQ(joints(kObserve, {0, 0, 0}), vpp_msgs::MotionPlan::INVALID_REQUEST);
+  auto beyond = kObserve;
+  beyond[0] = 3.5;
+  EXPECT_EQ(joints(kObserve, beyond), vpp_msgs::MotionPlan::INVALID_REQUEST);
+  EXPECT_EQ(joints(kObserve, kObserve, "dijkstra"), vpp_msgs::MotionPlan::INVALID_REQUEST);
+  auto in_table = kObserve;
+  in_table[1] = 1.2;
+  EXPECT_EQ(joints(kObserve, in_table), vpp_msgs::MotionPlan::GOAL_IN_COLLISION);
+  EXPECT_EQ(joints(in_table, kObserve), vpp_msgs::MotionPlan::START_IN_COLLISION);
+  // A far goal with no time to plan: the planner gives up.
+  const std::vector<double> other_side = {2.5, 0.3, 0.0, -1.2, 0.0, 1.0, 0.0};
+  EXPECT_EQ(joints(kObserve, other_side, "rrtconnect", 1e-7), vpp_msgs::MotionPlan::NO_PATH);
+
+  auto pose = [](geometry_msgs::PoseStamped goal) {
+    vpp_msgs::PlanToPose s;
+    s.request.start = kObserve;
+    s.request.goal = goal;
+    s.request.options.margin = -1;
+    EXPECT_TRUE(ros::service::call("vpp_motion/plan_to_pose", s));
+    return s.response.plan.error_code;
+  };
+  EXPECT_EQ(pose(toolDown(1.6, 0.0, 0.5, 0)), vpp_msgs::MotionPlan::UNREACHABLE);
+  EXPECT_EQ(pose(toolDown(0.6, 0.0, 0.10, 0)), vpp_msgs::MotionPlan::GOAL_IN_COLLISION);
+  auto wrong_frame = toolDown(0.5, 0, 0.4, 0);
+  wrong_frame.header.frame_id = "camera_optical";
+  EXPECT_EQ(pose(wrong_frame), vpp_msgs::MotionPlan::INVALID_REQUEST);
+  auto bad_quat = toolDown(0.5, 0, 0.4, 0);
+  bad_quat.pose.orientation.w = 3;
+  EXPECT_EQ(pose(bad_quat), vpp_msgs::MotionPlan::INVALID_REQUEST);
+
+  vpp_msgs::PlanCartesian through;
+  through.request.start = kObserve;
+  through.request.goal = toolDown(0.61, 0.0, 0.05, 0);  // down through the table top
+  through.request.options.margin = 0.0;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", through));
+  EXPECT_EQ(through.response.plan.error_code, vpp_msgs::MotionPlan::CARTESIAN_BROKEN);
+  EXPECT_GT(through.response.plan.fraction, 0.0);
+  EXPECT_LT(through.response.plan.fraction, 1.0);
+
+  // Still planning.
+  vpp_msgs::PlanToPose ok;
+  ok.request.start = kObserve;
+  ok.request.goal = toolDown(0.45, -0.10, 0.40, -0.9);
+  ok.request.options.margin = -1;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_pose", ok));
+  EXPECT_EQ(ok.response.plan.error_code, 0) << ok.response.plan.message;
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_motion_node");
+  return RUN_ALL_TESTS();
+}
