@@ -237,6 +237,24 @@ int main(int argc, char** argv) {
     sp.cache_dir = out + "/roadmaps";
     sp.scene_key = fileText(urdf) + fileText(config + "/scene.yaml");
     vpp_motion::MotionPlanner planner(kin, model, sp, seed);
+    // Every planner on the seed's query: is the best path shorter than the replica's?
+    {
+      std::ostringstream j;
+      j << "{";
+      std::printf("\nEvery planner on the seed's query (smoothed, except the replica's raw path)\n");
+      for (const auto& name : vpp_motion::plannerNames()) {
+        vpp_motion::PlanOptions o;
+        o.planner = name;
+        o.timeout_s = vpp_motion::isOptimizingPlanner(name) ? budget : timeout;
+        o.smooth = name != "seed_prm";
+        const auto r = planner.planToJoints(kObserve, seed_goal, o);
+        const double rad = r.code == vpp_motion::MotionError::kOk ? vpp_motion::pathJointMotion(r.path) : -1;
+        std::printf("  %-12s %s path %.2f rad, %.1f ms\n", name.c_str(), vpp_motion::motionErrorName(r.code),
+                    rad, r.plan_s * 1e3);
+        j << (name == "seed_prm" ? "" : ", ") << "\"" << name << "\": " << rad;
+      }
+      summary["seed_query"] = j.str() + "}";
+    }
     const auto qs =
         vpp_motion::makePlanQueries(kin, model, scene, kObserve, queries, seed + 7, margin, cube_edge);
     const auto limits = vpp_motion::timingLimits(kin, accel);
