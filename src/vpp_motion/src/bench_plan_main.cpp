@@ -7,6 +7,7 @@
 // (<out>/ompl/*.log, readable by ompl_benchmark_statistics.py / plannerarena).
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <chrono>
@@ -237,6 +238,8 @@ int main(int argc, char** argv) {
     sp.cache_dir = out + "/roadmaps";
     sp.scene_key = fileText(urdf) + fileText(config + "/scene.yaml");
     vpp_motion::MotionPlanner planner(kin, model, sp, seed);
+    // Benchmark reads every planner parameter, and BIT* warns about its retired ones.
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     // Every planner on the seed's query: is the best path shorter than the replica's?
     {
       std::ostringstream j;

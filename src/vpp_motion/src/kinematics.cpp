@@ -26,7 +26,9 @@ Eigen::Vector3d toEigen(const KDL::Vector& v) { return Eigen::Vector3d(v.x(), v.
 }  // namespace
 
 // The URDF's tree flattened parents-first. A link's value: an arm joint angle, half the
-// finger opening for the prismatic fingers, or nothing.
+// finger opening for the prismatic fingers, or nothing. The KDL segments are copied into
+// plain constants: KDL::Joint::pose caches its last result in mutable members, so calling
+// it from several threads (the roadmap's edge checks) would race.
 struct Kinematics::Impl {
   struct Link {
     std::string name;
@@ -34,6 +36,22 @@ struct Kinematics::Impl {
     KDL::Segment segment;  // joint to this link from the parent
     int arm_joint = -1;
     bool finger = false;
+    enum class Motion { kFixed, kRotation, kTranslation } motion = Motion::kFixed;
+    Eigen::Vector3d axis = Eigen::Vector3d::UnitZ(), origin = Eigen::Vector3d::Zero();  // in the parent
+    Eigen::Isometry3d tip = Eigen::Isometry3d::Identity();                              // joint to link
+
+    // KDL's Segment::pose: the joint's motion about (along) its axis through its origin,
+    // then the fixed transform to the link.
+    Eigen::Isometry3d pose(double value) const {
+      Eigen::Isometry3d j = Eigen::Isometry3d::Identity();
+      if (motion == Motion::kRotation) {
+        j.linear() = Eigen::AngleAxisd(value, axis).toRotationMatrix();
+        j.translation() = origin - j.linear() * origin;
+      } else if (motion == Motion::kTranslation) {
+        j.translation() = axis * value;
+      }
+      return j * tip;
+    }
   };
   std::vector<Link> links;
   std::vector<std::string> names;
@@ -61,6 +79,21 @@ Kinematics::Kinematics(const std::string& urdf_path, const std::string& tip) : i
     if (a != arm.end() && link.segment.getJoint().getType() != KDL::Joint::None)
       link.arm_joint = static_cast<int>(a - arm.begin());
     link.finger = link.arm_joint < 0 && link.segment.getJoint().getType() != KDL::Joint::None;
+    const KDL::Joint& kdl_joint = link.segment.getJoint();
+    if (kdl_joint.getType() == KDL::Joint::RotAxis) {
+      link.motion = Impl::Link::Motion::kRotation;
+    } else if (kdl_joint.getType() == KDL::Joint::TransAxis) {
+      link.motion = Impl::Link::Motion::kTranslation;
+    } else if (kdl_joint.getType() != KDL::Joint::None) {
+      throw vpp_world::ConfigError(urdf_path + ": joint '" + joint +
+                                   "' is neither fixed, revolute about an axis nor prismatic");
+    }
+    if (link.motion != Impl::Link::Motion::kFixed) {
+      link.axis = toEigen(kdl_joint.JointAxis());
+      link.origin = toEigen(kdl_joint.JointOrigin());
+    }
+    // What the segment adds beyond the joint's motion: pose(0) with the joint at zero.
+    link.tip = toEigen(link.segment.pose(0.0));
     impl_->index[link.name] = static_cast<int>(impl_->links.size());
     impl_->names.push_back(link.name);
     impl_->links.push_back(link);
@@ -82,7 +115,7 @@ Kinematics::Kinematics(const std::string& urdf_path, const std::string& tip) : i
     const auto& link = impl_->links[l];
     if (link.arm_joint >= 0) {
       const Eigen::Isometry3d parent = poses[link.parent];
-      origins.push_back(parent * toEigen(link.segment.getJoint().JointOrigin()));
+      origins.push_back(parent * link.origin);
     }
   }
   origins.push_back(poses[tip_it->second].translation());
@@ -123,33 +156,33 @@ void Kinematics::linkPoses(const ArmVector& q, double finger_opening,
   for (size_t i = 0; i < impl_->links.size(); ++i) {
     const auto& link = impl_->links[i];
     const double value = link.arm_joint >= 0 ? q[link.arm_joint] : (link.finger ? 0.5 * finger_opening : 0.0);
-    const Eigen::Isometry3d local = toEigen(link.segment.pose(value));
+    const Eigen::Isometry3d local = link.pose(value);
     (*poses)[i] = link.parent < 0 ? local : (*poses)[link.parent] * local;
   }
 }
 
 Eigen::Isometry3d Kinematics::tipPose(const ArmVector& q) const {
-  KDL::Frame f = KDL::Frame::Identity();
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
   for (int l : impl_->tip_path) {
     const auto& link = impl_->links[l];
-    f = f * link.segment.pose(link.arm_joint >= 0 ? q[link.arm_joint] : 0.0);
+    f = f * link.pose(link.arm_joint >= 0 ? q[link.arm_joint] : 0.0);
   }
-  return toEigen(f);
+  return f;
 }
 
 void Kinematics::tipPoseAndJacobian(const ArmVector& q, Eigen::Isometry3d* pose, Jacobian* jac) const {
-  KDL::Frame f = KDL::Frame::Identity();
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axes[vpp_world::kArmJoints], points[vpp_world::kArmJoints];
   for (int l : impl_->tip_path) {
     const auto& link = impl_->links[l];
     if (link.arm_joint >= 0) {
       // The joint's axis and a point on it, in world, before the joint turns.
-      axes[link.arm_joint] = toEigen(f.M * link.segment.getJoint().JointAxis());
-      points[link.arm_joint] = toEigen(f * link.segment.getJoint().JointOrigin());
+      axes[link.arm_joint] = f.linear() * link.axis;
+      points[link.arm_joint] = f * link.origin;
     }
-    f = f * link.segment.pose(link.arm_joint >= 0 ? q[link.arm_joint] : 0.0);
+    f = f * link.pose(link.arm_joint >= 0 ? q[link.arm_joint] : 0.0);
   }
-  *pose = toEigen(f);
+  *pose = f;
   const Eigen::Vector3d tip = pose->translation();
   for (int i = 0; i < vpp_world::kArmJoints; ++i) {
     jac->block<3, 1>(0, i) = axes[i].cross(tip - points[i]);

@@ -131,6 +131,17 @@ TEST_F(Planning, SeedRoadmapIsReloadedFromItsCache) {
   EXPECT_FALSE(vpp_motion::buildSeedRoadmap(model, kin, p).from_cache);
 }
 
+TEST_F(Planning, SeedRoadmapIsTheSameOnOneThreadAndOnFour) {
+  // Edge checks run in parallel over one shared model: the result must not depend on it.
+  vpp_motion::SeedPrmParams p = seed_params;
+  p.threads = 1;
+  const auto one = vpp_motion::buildSeedRoadmap(model, kin, p);
+  p.threads = 4;
+  const auto four = vpp_motion::buildSeedRoadmap(model, kin, p);
+  ASSERT_EQ(one.edges.size(), four.edges.size());
+  for (size_t i = 0; i < one.edges.size(); ++i) ASSERT_EQ(one.edges[i], four.edges[i]) << "node " << i;
+}
+
 TEST_F(Planning, TimeParameterizationRespectsTheLimitsAndPassesThroughThePath) {
   const Eigen::Isometry3d pick = toolDown({0.45, -0.12, 0.40}, -0.9);
   const auto r = planner.planToPose(kObserve, pick, {});
