@@ -343,14 +343,15 @@ int main(int argc, char** argv) {
             << ',' << r.duration_s << ',' << r.min_clear_mm << ',' << r.contacts << '\n';
     }
     std::printf(
-        "\n%zu queries (pick / place shelf / place bowl / home), margin %.0f mm, budget of optimising "
+        "\n%zu queries (pick / place shelf / place bowl / home / random), margin %.0f mm, budget of "
+        "optimising "
         "planners %.2f s, others %.1f s\n",
         qs.size(), margin * 1e3, budget, timeout);
-    std::printf("%-12s %8s %8s %9s %9s %10s %9s %10s %10s\n", "planner", "success", "valid", "median_ms",
-                "p95_ms", "smooth_ms", "path_rad", "linf_rad", "duration_s");
+    std::printf("%-12s %8s %8s %9s %9s %10s %8s %9s %10s %10s\n", "planner", "success", "valid", "median_ms",
+                "p95_ms", "smooth_ms", "raw_rad", "path_rad", "linf_rad", "duration_s");
     std::ostringstream pj;
     for (const auto& name : vpp_motion::plannerNames()) {
-      std::vector<double> t, sm, len, linf, dur;
+      std::vector<double> t, sm, len, linf, dur, raw;
       int solved = 0, valid = 0, n = 0;
       for (const auto& r : rows) {
         if (r.planner != name) continue;
@@ -361,16 +362,18 @@ int main(int argc, char** argv) {
         valid += r.valid;
         sm.push_back(r.smooth_ms);
         len.push_back(r.path_rad);
+        raw.push_back(r.raw_rad);
         linf.push_back(r.linf_rad);
         dur.push_back(r.duration_s);
       }
       const double sr = n ? static_cast<double>(solved) / n : 0, vr = n ? static_cast<double>(valid) / n : 0;
-      std::printf("%-12s %7.1f%% %7.1f%% %9.2f %9.2f %10.2f %9.2f %10.2f %10.2f\n", name.c_str(), 100 * sr,
-                  100 * vr, percentile(t, 0.5), percentile(t, 0.95), percentile(sm, 0.5),
-                  percentile(len, 0.5), percentile(linf, 0.5), percentile(dur, 0.5));
+      std::printf("%-12s %7.1f%% %7.1f%% %9.2f %9.2f %10.2f %8.2f %9.2f %10.2f %10.2f\n", name.c_str(),
+                  100 * sr, 100 * vr, percentile(t, 0.5), percentile(t, 0.95), percentile(sm, 0.5),
+                  percentile(raw, 0.5), percentile(len, 0.5), percentile(linf, 0.5), percentile(dur, 0.5));
       pj << "\"" << name << "\": {\"runs\": " << n << ", \"success_rate\": " << sr
          << ", \"valid_rate\": " << vr << ", \"median_ms\": " << percentile(t, 0.5)
          << ", \"p95_ms\": " << percentile(t, 0.95) << ", \"median_smooth_ms\": " << percentile(sm, 0.5)
+         << ", \"median_raw_path_rad\": " << percentile(raw, 0.5)
          << ", \"median_path_rad\": " << percentile(len, 0.5)
          << ", \"median_linf_rad\": " << percentile(linf, 0.5)
          << ", \"median_duration_s\": " << percentile(dur, 0.5) << "},\n  ";

@@ -1,7 +1,9 @@
 // The planning benchmark's queries (bench_plan, tests): seeded pick, place and home
 // motions in the default scene. Pick: q_ob to a pre-grasp 20 cm above a cube's top face
 // anywhere on the table's spawn region; place: a pre-grasp to 10 cm above the shelf or
-// bowl place, holding a cube; home: from a place back to q_ob.
+// bowl place, holding a cube; home: from a place back to q_ob; random: between two
+// collision-free configurations drawn uniformly within the joint limits (the standard
+// planning benchmark; here the straight joint-space line is often blocked).
 #pragma once
 
 #include <random>
@@ -13,7 +15,7 @@
 namespace vpp_motion {
 
 struct PlanQuery {
-  std::string kind;  // pick, place_shelf, place_bowl, home
+  std::string kind;  // pick, place_shelf, place_bowl, home, random
   ArmVector start{}, goal{};
   bool holding = false;
 };
@@ -65,7 +67,7 @@ inline std::vector<PlanQuery> makePlanQueries(const Kinematics& kin, CollisionMo
   };
   std::vector<PlanQuery> out;
   while (static_cast<int>(out.size()) < count) {
-    const int k = static_cast<int>(out.size()) % 4;
+    const int k = static_cast<int>(out.size()) % 5;
     PlanQuery query;
     bool ok = false;
     if (k == 0) {
@@ -81,6 +83,18 @@ inline std::vector<PlanQuery> makePlanQueries(const Kinematics& kin, CollisionMo
       model.setHeldCube(cube_edge);
       ok = ok && model.isFree(query.start, margin) &&
            preplace(k == 1 ? "shelf" : "bowl", query.start, &query.goal);
+    } else if (k == 4) {
+      query.kind = "random";
+      model.setHeldCube(0);
+      auto draw = [&](ArmVector* q) {
+        for (int tries = 0; tries < 1000; ++tries) {
+          for (int i = 0; i < vpp_world::kArmJoints; ++i)
+            (*q)[i] = kin.limits()[i].lower + u(rng) * (kin.limits()[i].upper - kin.limits()[i].lower);
+          if (model.isFree(*q, margin)) return true;
+        }
+        return false;
+      };
+      ok = draw(&query.start) && draw(&query.goal);
     } else {
       query.kind = "home";
       query.goal = q_ob;
