@@ -73,7 +73,7 @@ double capsuleSolidDistance(const Capsule& c, const Solid& s) {
   double lo = 0, hi = 1;
   double x1 = hi - kInvPhi * (hi - lo), x2 = lo + kInvPhi * (hi - lo);
   double f1 = f(x1), f2 = f(x2);
-  while (hi - lo > 1e-4) {
+  while (hi - lo > 1e-3) {
     if (f1 < f2) {
       hi = x2;
       x2 = x1;
@@ -88,8 +88,10 @@ double capsuleSolidDistance(const Capsule& c, const Solid& s) {
       f2 = f(x2);
     }
   }
+  // The minimum lies in [lo, hi] and f changes by at most |d| per unit of t there, so
+  // subtracting (hi - lo) |d| keeps the answer a lower bound (conservative).
   const double best = std::min({f1, f2, f(0.0), f(1.0)});
-  return best - c.radius;
+  return best - c.radius - (hi - lo) * std::sqrt(d.squaredNorm());
 }
 
 double capsuleCapsuleDistance(const Capsule& c1, const Capsule& c2) {

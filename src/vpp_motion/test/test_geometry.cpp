@@ -35,7 +35,9 @@ TEST(Geometry, CapsuleSolidMatchesDenseSampling) {
     double brute = 1e9;
     for (int i = 0; i <= 20000; ++i)
       brute = std::min(brute, vpp_motion::pointSolidDistance(c.a + (c.b - c.a) * (i / 20000.0), box));
-    EXPECT_NEAR(vpp_motion::capsuleSolidDistance(c, box), brute - 0.05, 2e-4);
+    const double d = vpp_motion::capsuleSolidDistance(c, box);
+    EXPECT_LE(d, brute - 0.05 + 1e-9);  // never more than the truth
+    EXPECT_GE(d, brute - 0.05 - 1e-3 * (c.b - c.a).norm() - 1e-9);
     EXPECT_LE(vpp_motion::capsuleSolidAabbGap(c, box), std::max(brute - 0.05, 0.0) + 1e-12);
   }
 }

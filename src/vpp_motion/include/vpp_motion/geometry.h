@@ -29,7 +29,8 @@ Solid makeFloor();  // the half space z < 0
 double pointSolidDistance(const Eigen::Vector3d& p, const Solid& s);
 
 // Signed distance between a capsule and a solid. The solid's signed distance is convex
-// along the segment, so a golden-section search finds its minimum to 1e-4 of the length.
+// along the segment, so a golden-section search brackets its minimum to 1e-3 of the
+// length; the result is a lower bound, at most 1e-3 of the segment's length below the truth.
 double capsuleSolidDistance(const Capsule& c, const Solid& s);
 
 // Distance between two segments' closest points (Ericson, Real-Time Collision Detection
