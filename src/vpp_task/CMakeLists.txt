@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.10)
+project(vpp_task)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_motion)
+find_package(Eigen3 REQUIRED)
+find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES vpp_task_core
+  CATKIN_DEPENDS vpp_world vpp_motion
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+
+# ROS-free core: the servo law (ViSP stays out of the headers).
+add_library(vpp_task_core src/ibvs.cpp)
+target_include_directories(vpp_task_core PRIVATE ${VISP_INCLUDE_DIRS})
+target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
+  get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
+  catkin_add_gtest(test_vpp_task test/test_ibvs.cpp)
+  target_link_libraries(test_vpp_task vpp_task_core gtest_main)
+  target_compile_definitions(test_vpp_task PRIVATE VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf"
+    VPP_CONFIG_DIR="${VPP_ROOT}/config")
+endif()

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "vpp_task/ibvs.h"
+#include "vpp_world/cube_model.h"
+
+namespace {
+
+const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+
+// A closed loop of pure geometry: the camera where FK puts it, the face's corners
+// projected by the pinhole model, the controller's twist turned into joint velocities and
+// integrated. What the simulator adds (rendering, detection, tracking) is left out.
+struct Loop : ::testing::Test {
+  vpp_motion::Kinematics camera_kin{VPP_URDF, "camera_optical"};
+  vpp_motion::Kinematics tool_kin{VPP_URDF, "tool"};
+  vpp_world::CubeSpec cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  vpp_world::PinholeIntrinsics camera = vpp_world::intrinsicsFromFovy(60, 1024, 1024);
+  std::array<Eigen::Vector3d, 4> points = vpp_world::blueCornersInFaceFrame(cube);
+
+  // The face frame in world: the top face of a cube on the table at (x, y), turned by yaw.
+  Eigen::Isometry3d topFace(double x, double y, double yaw) const {
+    Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+    body.translation() = Eigen::Vector3d(x, y, 0.175);
+    body.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return body * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+  }
+
+  vpp_task::Corners project(const Eigen::Isometry3d& camera_to_face) const {
+    vpp_task::Corners c;
+    for (int i = 0; i < 4; ++i) c[i] = vpp_world::project(camera, camera_to_face * points[i]);
+    return c;
+  }
+};
+
+}  // namespace
+
+TEST_F(Loop, ServoFromThreeCentimetresAndTenDegreesOffConvergesBelowHalfAPixel) {
+  const Eigen::Isometry3d face = topFace(0.55, 0.05, 0.4);
+  // The second-look pose: the camera 20 cm from the face along its normal, looking at
+  // the face's centre, axes aligned with the face's.
+  Eigen::Isometry3d desired = Eigen::Isometry3d::Identity();  // face in the camera frame
+  desired.translation() = Eigen::Vector3d(-0.025, -0.025, 0.20);
+  std::mt19937 rng(1);
+  const Eigen::Isometry3d camera_goal = face * desired.inverse();
+  // Start: the goal moved 3 cm sideways and turned 10 deg about an oblique axis.
+  Eigen::Isometry3d start = camera_goal;
+  start.translation() += Eigen::Vector3d(0.02, -0.02, 0.01);
+  start.linear() =
+      start.linear() *
+      Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
+  const auto ik = camera_kin.solveIk(start, kObserve, {}, &rng);
+  ASSERT_TRUE(ik.ok);
+  vpp_task::IbvsController servo(camera, points, desired);
+  vpp_task::JointGuard guard;
+  vpp_motion::ArmVector q = ik.q;
+  const double dt = 0.01;
+  double rms = 1e9, first_rms = -1;
+  int steps = 0;
+  for (; steps < 3000 && rms > 0.5; ++steps) {
+    const Eigen::Isometry3d cam = camera_kin.tipPose(q);
+    const Eigen::Isometry3d camera_to_face = cam.inverse() * face;
+    const auto st = servo.step(project(camera_to_face), camera_to_face);
+    rms = st.rms_px;
+    if (first_rms < 0) first_rms = rms;
+    const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin, q, st.twist, guard);
+    for (int i = 0; i < 7; ++i) q[i] += qd[i] * dt;
+  }
+  std::printf("IBVS: %.1f px -> %.3f px in %d steps (%.2f s)\n", first_rms, rms, steps, steps * dt);
+  EXPECT_GT(first_rms, 30.0);  // it really started far off
+  EXPECT_LE(rms, 0.5);
+  const Eigen::Isometry3d reached = camera_kin.tipPose(q);
+  EXPECT_LT((reached.translation() - camera_goal.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(reached.linear().transpose() * camera_goal.linear()).angle(), 0.2 * M_PI / 180);
+  EXPECT_TRUE(tool_kin.withinLimits(q));
+}
+
+TEST_F(Loop, TwistsStayWithinTheSpeedLimitsAndJointsStopAtTheirLimits) {
+  vpp_task::IbvsParams p;
+  p.max_linear = 0.05;
+  p.max_angular = 0.2;
+  Eigen::Isometry3d desired = Eigen::Isometry3d::Identity();
+  desired.translation() = Eigen::Vector3d(-0.025, -0.025, 0.20);
+  vpp_task::IbvsController servo(camera, points, desired, p);
+  Eigen::Isometry3d far = desired;
+  far.translation() += Eigen::Vector3d(0.08, 0.05, 0.15);
+  const auto st = servo.step(project(far), far);
+  EXPECT_LE(st.twist.head<3>().norm(), 0.05 + 1e-12);
+  EXPECT_LE(st.twist.tail<3>().norm(), 0.2 + 1e-12);
+  EXPECT_GT(st.twist.norm(), 0.01);
+  // A joint at its upper limit is not driven further up.
+  vpp_motion::ArmVector q = kObserve;
+  q[5] = camera_kin.limits()[5].upper;
+  vpp_task::Twist t = vpp_task::Twist::Zero();
+  for (int k = 0; k < 6; ++k) {
+    t.setZero();
+    t[k] = 0.05;
+    for (double sign : {1.0, -1.0}) {
+      const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin, q, sign * t, {});
+      EXPECT_LE(qd[5], 1e-12);
+      for (int i = 0; i < 7; ++i) EXPECT_LE(std::abs(qd[i]), 0.5 * camera_kin.limits()[i].velocity + 1e-12);
+    }
+  }
+}
