@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+
+#include "vpp_task/grasp.h"
+
+namespace {
+
+// A cube's top face (the seed's object frame) for a cube resting on its bottom at yaw.
+Eigen::Isometry3d topFace(const Eigen::Vector3d& centre, double yaw, double e) {
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  f.linear() =
+      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
+  f.translation() = centre - f.linear() * Eigen::Vector3d(e / 2, e / 2, e / 2);
+  return f;
+}
+
+}  // namespace
+
+TEST(Grasp, ToolAtTheCubesCentrePointingIntoTheFaceWristTurnedLeast) {
+  const double e = 0.05;
+  const Eigen::Isometry3d face = topFace({0.55, 0.05, 0.175}, 0.4, e);
+  const Eigen::Isometry3d g = vpp_task::graspToolPose(face, e, Eigen::Vector3d(1, 0, 0));
+  EXPECT_LT((g.translation() - Eigen::Vector3d(0.55, 0.05, 0.175)).norm(), 1e-12);
+  EXPECT_LT((g.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+  EXPECT_GT(g.linear().col(0).x(), std::cos(M_PI / 4));  // within 45 deg of the preferred x
+  const Eigen::Isometry3d pre = vpp_task::backOff(g, 0.2);
+  EXPECT_NEAR(pre.translation().z(), 0.375, 1e-12);
+}
+
+TEST(Grasp, PlacingPutsTheCubeWhereAskedWithTheYawAsked) {
+  const double e = 0.05;
+  for (double yaw_from : {-2.0, 0.4, 1.7}) {
+    const Eigen::Isometry3d face = topFace({0.5, -0.1, 0.175}, yaw_from, e);
+    const Eigen::Isometry3d g = vpp_task::graspToolPose(face, e, Eigen::Vector3d(1, 0, 0));
+    const Eigen::Isometry3d tool_to_face = g.inverse() * face;
+    for (double yaw_to : {-1.0, 0.0, 2.5}) {
+      const Eigen::Vector3d target(0.30, 0.62, 0.365);
+      const Eigen::Isometry3d place = vpp_task::placeToolPose(tool_to_face, e, target, yaw_to);
+      const Eigen::Isometry3d placed_face = place * tool_to_face;  // the cube moves with the tool
+      EXPECT_LT((vpp_task::cubeCentre(placed_face, e) - target).norm(), 1e-12);
+      EXPECT_NEAR(std::remainder(vpp_task::faceYaw(placed_face) - yaw_to, 2 * M_PI), 0, 1e-12);
+      EXPECT_LT((placed_face.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);  // grasped face up
+      EXPECT_LT((place.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);        // tool down
+    }
+  }
+}
