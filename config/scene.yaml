@@ -6,12 +6,20 @@
 # bowl (radius = inner radius, height, wall = wall thickness, segments = wall pieces;
 # expanded into a cylinder bottom and a ring of boxes).
 obstacles:
+  # The table is a 2 cm top on a narrower base: against one 0.15 m box, MuJoCo 2.2's
+  # box-box collision sometimes gave a turned cube a deep spurious contact and threw it.
   - name: table
     type: box
-    pos: [0.60, 0.0, 0.075]
+    pos: [0.60, 0.0, 0.14]
     rpy: [0, 0, 0]
-    size: [0.50, 0.70, 0.15]
+    size: [0.50, 0.70, 0.02]
     rgba: [0.62, 0.50, 0.36, 1]
+  - name: table_base
+    type: box
+    pos: [0.60, 0.0, 0.065]
+    rpy: [0, 0, 0]
+    size: [0.44, 0.64, 0.13]
+    rgba: [0.50, 0.40, 0.29, 1]
   - name: shelf_board_low
     type: box
     pos: [0.30, 0.62, 0.15]

@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_motion)
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_motion vpp_msgs roscpp actionlib tf2_ros tf2_eigen sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
 
@@ -24,6 +24,10 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp)
 target_include_directories(vpp_task_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
+
+add_executable(task_node src/task_node.cpp)
+add_dependencies(task_node ${catkin_EXPORTED_TARGETS})
+target_link_libraries(task_node vpp_task_core ${catkin_LIBRARIES})
 
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)

@@ -10,6 +10,12 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>vpp_world</depend>
   <depend>vpp_motion</depend>
+  <depend>vpp_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>sensor_msgs</depend>
   <build_depend>libvisp-dev</build_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -391,9 +391,16 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses) {
       setCubePose(m, d, i, scene_.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
     }
   }
+  // The solver's warm start holds the accelerations of the old contacts: from it, the
+  // first step after a teleport threw a spawned cube off the table.
+  mju_zero(d->qacc_warmstart, m->nv);
   mj_forward(m, d);
   return Verdict{};
 }
+
+namespace {
+constexpr double kSpawnDrop = 0.0005;  // m
+}  // namespace
 
 Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, uint32_t seed,
                                     bool random_face, double min_separation, std::vector<CubePose>* placed) {
@@ -415,7 +422,11 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
   std::uniform_int_distribution<int> uface(0, vpp_world::kNumFaces - 1);
   std::vector<CubePose> out;
   for (int attempt = 0; attempt < 10000 && static_cast<int>(out.size()) < count; ++attempt) {
-    const Eigen::Vector3d p(ux(rng), uy(rng), r.z);
+    // 0.5 mm above the surface: MuJoCo 2.2's box-box test between a turned cube and the
+    // table can return a deep spurious contact that throws the cube (24 of 300 random
+    // spawns on a 0.15 m thick table box). With the table's thin top (scene.yaml) and this
+    // drop: 0 of 3000.
+    const Eigen::Vector3d p(ux(rng), uy(rng), r.z + kSpawnDrop);
     const double yaw = uyaw(rng);
     const int face = random_face ? uface(rng) : static_cast<int>(vpp_world::CubeFace::kPosZ);
     bool clear = true;

@@ -1,0 +1,29 @@
+<!-- The whole system: simulator + robot_state_publisher, perception, motion and the task
+     (its pick_place action). Headless by default. -->
+<launch>
+  <arg name="rviz" default="false" doc="open rviz on the cell"/>
+  <arg name="headless" default="true" doc="no windows (rviz:=true opens one anyway)"/>
+  <arg name="realtime_factor" default="0" doc="0: as fast as possible; 1: lockstep with wall time"/>
+  <arg name="planner" default="rrtconnect"/>
+  <arg name="pose_method" default="visp"/>
+  <arg name="record" default="false" doc="record a bag of the run"/>
+  <arg name="bag" default="$(env HOME)/.ros/pick_place.bag" doc="where record:=true writes"/>
+  <arg name="record_images" default="false" doc="also record the perception debug image (large)"/>
+
+  <include file="$(find vision_pick_place)/launch/perception.launch">
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="realtime_factor" value="$(arg realtime_factor)"/>
+    <arg name="pose_method" value="$(arg pose_method)"/>
+  </include>
+  <include file="$(find vision_pick_place)/launch/motion.launch">
+    <arg name="planner" value="$(arg planner)"/>
+  </include>
+  <node pkg="vpp_task" type="task_node" name="vpp_task" output="screen">
+    <param name="urdf" value="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
+    <param name="config_dir" value="$(find vision_pick_place)/config"/>
+  </node>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag)
+        /clock /tf /tf_static /joint_states /gripper/state /perception/detections /ground_truth/cubes
+        /vpp_motion/planned_path /pick_place/feedback /pick_place/result /pick_place/goal
+        $(eval '/perception/debug_image' if arg('record_images') else '')"/>
+</launch>

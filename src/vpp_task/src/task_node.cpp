@@ -1,0 +1,392 @@
+// task_node: the pick-and-place of seed 2.5 with an IBVS second look, as an action over
+// the simulator's (or a robot's) interfaces, perception and motion. It never reads ground
+// truth. Interface: vpp_task/README.md.
+#include <actionlib/client/simple_action_client.h>
+#include <actionlib/server/simple_action_server.h>
+#include <ros/ros.h>
+#include <sensor_msgs/JointState.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <tf2_ros/transform_listener.h>
+#include <vpp_msgs/CubeDetections.h>
+#include <vpp_msgs/DetectCubes.h>
+#include <vpp_msgs/FollowJointTrajectoryAction.h>
+#include <vpp_msgs/GripperCommandAction.h>
+#include <vpp_msgs/PickPlaceAction.h>
+#include <vpp_msgs/PlanCartesian.h>
+#include <vpp_msgs/PlanToJoints.h>
+#include <vpp_msgs/PlanToPose.h>
+
+#include <mutex>
+
+#include "vpp_task/grasp.h"
+#include "vpp_task/ibvs.h"
+#include "vpp_world/cube_model.h"
+#include "vpp_world/scene_spec.h"
+#include "vpp_world/yaml_reader.h"
+
+namespace {
+
+using TrajectoryClient = actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction>;
+using GripperClient = actionlib::SimpleActionClient<vpp_msgs::GripperCommandAction>;
+using Server = actionlib::SimpleActionServer<vpp_msgs::PickPlaceAction>;
+
+Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
+  Eigen::Isometry3d t;
+  tf2::fromMsg(p, t);
+  return t;
+}
+
+// Why a step failed, for the action's result.
+struct Failure : std::runtime_error {
+  explicit Failure(const std::string& what) : std::runtime_error(what) {}
+};
+
+// Simulated-time stopwatch adding into one of the phases.
+enum Phase { kPerception = 0, kPlanning, kExecution, kManipulation, kServoing, kPhases };
+
+class TaskNode {
+ public:
+  TaskNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& urdf, const std::string& config_dir)
+      : camera_kin_(urdf, "camera_optical"),
+        tool_kin_(urdf, "tool"),
+        cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
+        scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
+        tf_listener_(tf_buffer_),
+        arm_(nh, "arm_controller/follow_joint_trajectory", true),
+        gripper_(nh, "gripper_controller/gripper_cmd", true),
+        server_(
+            nh, "pick_place", [this](const vpp_msgs::PickPlaceGoalConstPtr& g) { execute(g); }, false) {
+    const auto q = vpp_world::YamlReader(config_dir + "/task.yaml").numbers("q_observe", 7);
+    for (int i = 0; i < 7; ++i) q_observe_[i] = q[i];
+    pnh.param("pregrasp_distance", pregrasp_distance_, 0.20);
+    pnh.param("grasp_height_offset", grasp_offset_, 0.01);
+    pnh.param("servo_rms_px", servo_rms_px_, 0.5);
+    pnh.param("servo_timeout", servo_timeout_, 15.0);
+    pnh.param("grip_force", grip_force_, 100.0);
+    pnh.param("lift", lift_, 0.10);
+    pnh.param("above_place", above_place_, 0.10);
+    if (!(pregrasp_distance_ > 0.05 && pregrasp_distance_ < 0.5) || !(servo_rms_px_ > 0) ||
+        !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(lift_ > 0) ||
+        !(above_place_ > 0))
+      throw std::invalid_argument(
+          "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place > 0, "
+          "~grip_force "
+          "in [20, 235] N");
+    // The camera's pose in the tool frame (both fixed on the gripper).
+    std::vector<Eigen::Isometry3d> links;
+    tool_kin_.linkPoses({}, 0.085, &links);
+    tool_to_camera_ =
+        links[tool_kin_.linkIndex("tool")].inverse() * links[tool_kin_.linkIndex("camera_optical")];
+    intrinsics_ =
+        vpp_world::intrinsicsFromFovy(vpp_world::loadCameraSpec(config_dir + "/camera.yaml").fovy_deg,
+                                      vpp_world::loadCameraSpec(config_dir + "/camera.yaml").width,
+                                      vpp_world::loadCameraSpec(config_dir + "/camera.yaml").height);
+    joints_sub_ = nh.subscribe("joint_states", 10, &TaskNode::onJoints, this);
+    detections_sub_ = nh.subscribe("perception/detections", 2, &TaskNode::onDetections, this);
+    velocity_pub_ = nh.advertise<sensor_msgs::JointState>("joint_velocity_command", 1);
+    server_.start();
+    ROS_INFO("task_node: ready (pick_place action)");
+  }
+
+ private:
+  void onJoints(const sensor_msgs::JointState::ConstPtr& m) {
+    if (m->name.size() != m->position.size()) return;
+    vpp_motion::ArmVector q;
+    int found = 0;
+    for (size_t k = 0; k < m->name.size(); ++k)
+      for (int j = 0; j < 7; ++j)
+        if (m->name[k] == vpp_world::armJointNames()[j]) q[j] = m->position[k], ++found;
+    if (found != 7) return;
+    std::lock_guard<std::mutex> l(mutex_);
+    joints_ = q;
+    have_joints_ = true;
+  }
+
+  void onDetections(const vpp_msgs::CubeDetections::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mutex_);
+    detections_ = m;
+  }
+
+  vpp_motion::ArmVector joints() {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (!have_joints_) throw Failure("no joint states");
+    return joints_;
+  }
+
+  void feedback(const std::string& state, const std::string& msg) {
+    vpp_msgs::PickPlaceFeedback f;
+    f.state = state;
+    f.message = msg;
+    server_.publishFeedback(f);
+    ROS_INFO("task: %s: %s", state.c_str(), msg.c_str());
+  }
+
+  double now() const { return ros::Time::now().toSec(); }
+
+  void run(const trajectory_msgs::JointTrajectory& t, const char* what) {
+    const double t0 = now();
+    vpp_msgs::FollowJointTrajectoryGoal g;
+    g.trajectory = t;
+    arm_.sendGoal(g);
+    if (!arm_.waitForResult(ros::Duration(120)))
+      throw Failure(std::string(what) + ": the arm did not finish");
+    const auto r = arm_.getResult();
+    if (r->error_code != 0)
+      throw Failure(std::string(what) + ": the arm refused or failed: " + r->error_string);
+    phase_[current_phase_] += now() - t0;
+  }
+
+  void checkPlan(const vpp_msgs::MotionPlan& p, const char* what, double t0) {
+    phase_[kPlanning] += now() - t0;
+    if (p.error_code != 0)
+      throw Failure(std::string(what) + ": planning failed (" + std::to_string(p.error_code) +
+                    "): " + p.message);
+  }
+
+  void moveJoints(const vpp_motion::ArmVector& goal, const char* what) {
+    vpp_msgs::PlanToJoints s;
+    s.request.goal.assign(goal.begin(), goal.end());
+    s.request.options.margin = -1;
+    const double t0 = now();
+    if (!ros::service::call("vpp_motion/plan_to_joints", s))
+      throw Failure(std::string(what) + ": motion node not reachable");
+    checkPlan(s.response.plan, what, t0);
+    current_phase_ = kExecution;
+    run(s.response.plan.trajectory, what);
+  }
+
+  void moveTool(const Eigen::Isometry3d& pose, double held_edge, const char* what) {
+    vpp_msgs::PlanToPose s;
+    s.request.goal.header.frame_id = "world";
+    s.request.goal.pose = tf2::toMsg(pose);
+    s.request.options.margin = -1;
+    s.request.options.held_cube_edge = held_edge;
+    const double t0 = now();
+    if (!ros::service::call("vpp_motion/plan_to_pose", s))
+      throw Failure(std::string(what) + ": motion node not reachable");
+    checkPlan(s.response.plan, what, t0);
+    current_phase_ = kExecution;
+    run(s.response.plan.trajectory, what);
+  }
+
+  void moveLine(const Eigen::Isometry3d& pose, double held_edge, const char* what) {
+    vpp_msgs::PlanCartesian s;
+    s.request.goal.header.frame_id = "world";
+    s.request.goal.pose = tf2::toMsg(pose);
+    s.request.options.margin = 0.0;  // approach, grasp and release happen near surfaces
+    s.request.options.held_cube_edge = held_edge;
+    s.request.options.velocity_scale = 0.5;
+    const double t0 = now();
+    if (!ros::service::call("vpp_motion/plan_cartesian", s))
+      throw Failure(std::string(what) + ": motion node not reachable");
+    checkPlan(s.response.plan, what, t0);
+    current_phase_ = kManipulation;
+    run(s.response.plan.trajectory, what);
+  }
+
+  bool grip(double opening, const char* what) {
+    const double t0 = now();
+    vpp_msgs::GripperCommandGoal g;
+    g.position = opening;
+    g.max_effort = grip_force_;
+    gripper_.sendGoal(g);
+    if (!gripper_.waitForResult(ros::Duration(30)))
+      throw Failure(std::string(what) + ": the gripper did not finish");
+    phase_[kManipulation] += now() - t0;
+    return gripper_.getResult()->holding;
+  }
+
+  // The chosen face in world from a fresh frame; throws when none is seen.
+  Eigen::Isometry3d detectFace(vpp_msgs::CubeFace* face_out, const char* what) {
+    const double t0 = now();
+    vpp_msgs::DetectCubes s;
+    s.request.timeout = 5.0;
+    if (!ros::service::call("perception/detect", s))
+      throw Failure(std::string(what) + ": perception not reachable");
+    phase_[kPerception] += now() - t0;
+    const auto& d = s.response.detections;
+    if (!s.response.success || d.chosen < 0)
+      throw Failure(std::string(what) + ": no cube seen (" + d.status +
+                    (d.message.empty() ? "" : ": " + d.message) + ")");
+    *face_out = d.faces[d.chosen];
+    return cameraInWorld(d.header) * toEigen(face_out->face_pose);
+  }
+
+  Eigen::Isometry3d cameraInWorld(const std_msgs::Header& h) {
+    try {
+      return tf2::transformToEigen(
+          tf_buffer_.lookupTransform("world", h.frame_id, h.stamp, ros::Duration(1.0)));
+    } catch (const tf2::TransformException& e) {
+      throw Failure(std::string("no transform world <- ") + h.frame_id + ": " + e.what());
+    }
+  }
+
+  void stopArm() {
+    sensor_msgs::JointState cmd;
+    cmd.name = vpp_world::armJointNames();
+    cmd.velocity.assign(7, 0.0);
+    velocity_pub_.publish(cmd);
+  }
+
+  // IBVS from the pre-grasp: the chosen face's corners to where they appear from the
+  // pre-grasp pose. Returns the final RMS error (px).
+  double servo(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations) {
+    const double t0 = now();
+    const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world;
+    vpp_task::IbvsController ibvs(intrinsics_, vpp_world::blueCornersInFaceFrame(cube_), desired);
+    ros::Time last_stamp;
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      if (detections_) last_stamp = detections_->header.stamp;
+    }
+    double rms = 1e9;
+    int lost = 0;
+    *iterations = 0;
+    while (ros::ok() && now() - t0 < servo_timeout_) {
+      vpp_msgs::CubeDetections::ConstPtr d;
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        d = detections_;
+      }
+      if (!d || d->header.stamp <= last_stamp) {
+        ros::WallDuration(0.002).sleep();
+        continue;
+      }
+      last_stamp = d->header.stamp;
+      if (d->chosen < 0) {
+        stopArm();
+        if (++lost > 10) throw Failure("servo: the cube was lost from view");
+        continue;
+      }
+      lost = 0;
+      const auto& f = d->faces[d->chosen];
+      vpp_task::Corners c;
+      for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
+      const auto st = ibvs.step(c, toEigen(f.face_pose));
+      rms = st.rms_px;
+      ++*iterations;
+      if (rms < servo_rms_px_) break;
+      const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin_, joints(), st.twist, {});
+      sensor_msgs::JointState cmd;
+      cmd.name = vpp_world::armJointNames();
+      cmd.velocity.assign(qd.begin(), qd.end());
+      velocity_pub_.publish(cmd);
+    }
+    stopArm();
+    phase_[kServoing] += now() - t0;
+    return rms;
+  }
+
+  void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
+    vpp_msgs::PickPlaceResult result;
+    phase_.fill(0);
+    const double start = now();
+    const std::string region = goal->region.empty() ? "bowl" : goal->region;
+    try {
+      const auto place_it = scene_.places.find(region);
+      if (place_it == scene_.places.end()) throw Failure("unknown target region '" + region + "'");
+      if (!std::isfinite(goal->yaw)) throw Failure("the target yaw is not a number");
+      const double e = cube_.edge;
+      if (!arm_.waitForServer(ros::Duration(10)) || !gripper_.waitForServer(ros::Duration(10)))
+        throw Failure("the arm's or the gripper's action server is not up");
+      feedback("observe", "to q_ob");
+      grip(0.085, "open");
+      moveJoints(q_observe_, "observe");
+      feedback("detect", "first look");
+      vpp_msgs::CubeFace face;
+      Eigen::Isometry3d face_world = detectFace(&face, "first look");
+      const Eigen::Vector3d tool_x = tool_kin_.tipPose(joints()).linear().col(0);
+      Eigen::Isometry3d grasp = vpp_task::graspToolPose(face_world, e, tool_x);
+      Eigen::Isometry3d pregrasp = vpp_task::backOff(grasp, pregrasp_distance_);
+      // Refuse an unreachable place before touching the cube.
+      const Eigen::Isometry3d place_probe =
+          vpp_task::placeToolPose(grasp.inverse() * face_world, e, place_it->second, goal->yaw);
+      std::mt19937 rng(1);
+      if (!tool_kin_.solveIk(vpp_task::backOff(place_probe, above_place_), q_observe_, {}, &rng).ok)
+        throw Failure("the place target is out of reach");
+      feedback("plan_pregrasp", "to 20 cm above the face");
+      moveTool(pregrasp, 0, "pre-grasp");
+      feedback("servo", "IBVS second look");
+      result.ibvs_final_rms_px = servo(face_world, pregrasp, &result.ibvs_iterations);
+      face_world = detectFace(&face, "second look");
+      grasp = vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0));
+      const Eigen::Isometry3d tool_to_face = grasp.inverse() * face_world;
+      Eigen::Isometry3d grasp_at = vpp_task::backOff(grasp, grasp_offset_);
+      feedback("grasp", "approach and close");
+      moveLine(grasp_at, 0, "approach");
+      if (!grip(0.0, "close")) throw Failure("grasp: the gripper closed on nothing");
+      feedback("lift", "up");
+      // Straight up off the table: planned without the cube, whose enclosing sphere starts
+      // inside the table top.
+      moveLine(vpp_task::backOff(grasp_at, lift_), 0, "lift");
+      feedback("place", region);
+      const Eigen::Isometry3d place = vpp_task::backOff(
+          vpp_task::placeToolPose(tool_to_face, e, place_it->second, goal->yaw), grasp_offset_ + 0.002);
+      moveTool(vpp_task::backOff(place, above_place_), e, "pre-place");
+      // The last centimetres set the cube onto the surface: planned without it.
+      moveLine(place, 0, "put down");
+      feedback("release", "open");
+      grip(0.085, "release");
+      moveLine(vpp_task::backOff(place, above_place_), 0, "retreat");
+      feedback("home", "to q_ob");
+      moveJoints(q_observe_, "home");
+      result.success = true;
+      result.message = "placed in " + region;
+    } catch (const std::exception& ex) {
+      stopArm();
+      result.success = false;
+      result.message = ex.what();
+      ROS_WARN("task: failed: %s", ex.what());
+    }
+    result.total_time = now() - start;
+    result.phase_time.assign(phase_.begin(), phase_.end());
+    if (result.success) {
+      server_.setSucceeded(result);
+    } else {
+      server_.setAborted(result, result.message);
+    }
+  }
+
+  vpp_motion::Kinematics camera_kin_, tool_kin_;
+  vpp_world::CubeSpec cube_;
+  vpp_world::SceneSpec scene_;
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_;
+  TrajectoryClient arm_;
+  GripperClient gripper_;
+  Server server_;
+  ros::Subscriber joints_sub_, detections_sub_;
+  ros::Publisher velocity_pub_;
+  std::mutex mutex_;
+  vpp_motion::ArmVector joints_{}, q_observe_{};
+  bool have_joints_ = false;
+  vpp_msgs::CubeDetections::ConstPtr detections_;
+  Eigen::Isometry3d tool_to_camera_;
+  vpp_world::PinholeIntrinsics intrinsics_;
+  double pregrasp_distance_, grasp_offset_, servo_rms_px_, servo_timeout_, grip_force_, lift_, above_place_;
+  std::array<double, kPhases> phase_{};
+  Phase current_phase_ = kExecution;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "vpp_task");
+  ros::NodeHandle nh, pnh("~");
+  std::string urdf, config_dir;
+  if (!pnh.getParam("urdf", urdf) || !pnh.getParam("config_dir", config_dir)) {
+    ROS_FATAL("task_node: set ~urdf and ~config_dir");
+    return 1;
+  }
+  ros::AsyncSpinner spinner(3);
+  spinner.start();
+  std::unique_ptr<TaskNode> node;
+  try {
+    node = std::make_unique<TaskNode>(nh, pnh, urdf, config_dir);
+  } catch (const std::exception& e) {
+    ROS_FATAL("task_node: cannot start: %s", e.what());
+    return 1;
+  }
+  ros::waitForShutdown();
+  return 0;
+}
