@@ -177,6 +177,13 @@ TEST_F(MotionNode, PlansToQobThenToAPoseAndDownAndTheSimulatorRunsThem) {
   ASSERT_TRUE(execute(home.response.plan.trajectory));
   const auto at_ob = currentArm();
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(at_ob[i], kObserve[i], 2e-3);
+  // Already there: a trajectory that holds still, which the simulator also finishes.
+  vpp_msgs::PlanToJoints again;
+  again.request.goal = kObserve;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", again));
+  ASSERT_EQ(again.response.plan.error_code, 0) << again.response.plan.message;
+  EXPECT_GE(again.response.plan.trajectory.points.size(), 2u);
+  ASSERT_TRUE(execute(again.response.plan.trajectory));
 
   // A pre-grasp 20 cm above a cube on the table.
   vpp_msgs::PlanToPose pose;

@@ -10,6 +10,7 @@
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
@@ -32,36 +33,67 @@ std::vector<Eigen::Isometry3d> truth() {
 
 }  // namespace
 
-TEST(Task, OneCubeAtARandomPoseIsPlacedInTheBowlWithin1cm) {
-  ros::NodeHandle nh;
+// Spawns one cube at a random pose, asks for it at `region` with `yaw`, and checks with
+// ground truth that it is there within 1 cm and 5 deg (the grasped face is the top one, so
+// the placed cube's yaw is that of its top face's x axis).
+void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
   vpp_msgs::SpawnCubes spawn;
   spawn.request.count = 1;
   spawn.request.region = "table";
-  spawn.request.seed = 3;
+  spawn.request.seed = seed;
   ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
   ASSERT_TRUE(spawn.response.success) << spawn.response.message;
   PickPlaceClient client("pick_place", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
   vpp_msgs::PickPlaceGoal goal;
-  goal.region = "table_spot";
-  goal.yaw = 0.3;
+  goal.region = region;
+  goal.yaw = yaw;
   client.sendGoal(goal);
   ASSERT_TRUE(client.waitForResult(ros::Duration(600)));
   const auto r = client.getResult();
-  std::printf("result: %s, %s, total %.1f s, IBVS %d iterations, %.2f px\n",
-              r->success ? "success" : "failure", r->message.c_str(), r->total_time, r->ibvs_iterations,
-              r->ibvs_final_rms_px);
   ASSERT_TRUE(r->success) << r->message;
   const auto scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
-  const Eigen::Vector3d target = scene.places.at("table_spot");
-  double best = 1e9;
-  for (const auto& c : truth()) best = std::min(best, (c.translation() - target).norm());
-  EXPECT_LT(best, 0.01);
+  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  const Eigen::Vector3d target = scene.places.at(region);
+  const auto cubes = truth();
+  ASSERT_EQ(cubes.size(), 1u);
+  const double err = (cubes[0].translation() - target).norm();
+  const Eigen::Vector3d x =
+      (cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ)).linear().col(0);
+  const double yaw_err = std::abs(std::remainder(std::atan2(x.y(), x.x()) - yaw, 2 * M_PI));
+  std::printf(
+      "%s: placed %.1f mm and %.2f deg from the target; cycle %.1f s simulated (perception %.2f, planning "
+      "%.2f, execution %.2f, manipulation %.2f, servoing %.2f); IBVS %d iterations to %.2f px\n",
+      region.c_str(), err * 1e3, yaw_err * 180 / M_PI, r->total_time, r->phase_time[0], r->phase_time[1],
+      r->phase_time[2], r->phase_time[3], r->phase_time[4], r->ibvs_iterations, r->ibvs_final_rms_px);
+  EXPECT_LT(err, 0.01);
+  EXPECT_LT(yaw_err, 5 * M_PI / 180);
+  EXPECT_LT(r->ibvs_final_rms_px, 0.5);
+}
+
+TEST(Task, ACubeAtARandomPoseIsPlacedOnTheTableSpot) { pickAndPlace(3, "table_spot", 0.3); }
+
+TEST(Task, ACubeAtARandomPoseIsPlacedInTheBowl) { pickAndPlace(5, "bowl", -0.5); }
+
+TEST(Task, ACubeAtARandomPoseIsPlacedOnTheShelf) { pickAndPlace(8, "shelf", 1.2); }
+
+TEST(Task, AnUnknownTargetIsRefusedBeforeTheArmMoves) {
+  PickPlaceClient client("pick_place", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "garage";
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(60)));
+  EXPECT_FALSE(client.getResult()->success);
+  EXPECT_NE(client.getResult()->message.find("garage"), std::string::npos) << client.getResult()->message;
 }
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_task_node");
+  ros::NodeHandle nh;  // keeps the node up between tests (it shuts down with its last handle)
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
   return RUN_ALL_TESTS();
 }

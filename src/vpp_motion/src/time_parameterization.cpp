@@ -9,6 +9,7 @@ namespace vpp_motion {
 namespace {
 
 constexpr int kJoints = vpp_world::kArmJoints;
+constexpr double kHoldDuration = 0.05;  // s: the trajectory of a path that does not move
 
 // Peak |v| / vmax and |a| / amax of one Hermite segment, all joints.
 void segmentRatios(const TimedPoint& p0, const TimedPoint& p1, const TimingLimits& lim, double* vr,
@@ -69,8 +70,12 @@ std::vector<double> pathSpeedDurations(std::vector<TimedPoint>* pts_io, const Ti
   for (size_t k = n - 1; k > 0; --k)
     sdot[k - 1] = std::min(sdot[k - 1], std::sqrt(sdot[k] * sdot[k] + 2 * segmentAccel(k - 1) * ds[k - 1]));
   std::vector<double> dur(n - 1);
-  for (size_t k = 0; k + 1 < n; ++k)
-    dur[k] = std::max(2 * ds[k] / std::max(sdot[k] + sdot[k + 1], 1e-9), 1e-4);
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const double v = sdot[k] + sdot[k + 1];
+    // From rest to rest within one segment (no knot between): accelerate, then brake.
+    dur[k] = v > 1e-9 ? 2 * ds[k] / v : 2 * std::sqrt(ds[k] / segmentAccel(k));
+    dur[k] = std::max(dur[k], 1e-4);
+  }
   // Knot velocities along the mean of the neighbouring directions (exact on straight
   // stretches, where the Hermite segments then accelerate uniformly as planned).
   pts.front().t = 0;
@@ -99,15 +104,22 @@ std::vector<TimedPoint> timeParameterize(const std::vector<ArmVector>& path, con
   if (path.empty()) return pts;
   pts.push_back({path.front(), {}, 0});
   for (size_t k = 0; k + 1 < path.size(); ++k) {
+    // At least two pieces per segment, so every segment has a knot to pass at speed.
     const int pieces =
-        std::max(1, static_cast<int>(std::ceil(linfDistance(path[k], path[k + 1]) / max_step)));
+        std::max(2, static_cast<int>(std::ceil(linfDistance(path[k], path[k + 1]) / max_step)));
     for (int s = 1; s <= pieces; ++s) {
       TimedPoint p;
       for (int i = 0; i < kJoints; ++i) p.q[i] = path[k][i] + (path[k + 1][i] - path[k][i]) * s / pieces;
       if (linfDistance(p.q, pts.back().q) > 1e-9) pts.push_back(p);
     }
   }
-  if (pts.size() == 1) return pts;
+  if (pts.size() == 1) {
+    // Already there: a trajectory still needs an end, so it holds the start for a moment.
+    TimedPoint hold = pts.front();
+    hold.t = kHoldDuration;
+    pts.push_back(hold);
+    return pts;
+  }
   pathSpeedDurations(&pts, lim);
   // What the profile could not foresee (turns inside the Hermite segments) is absorbed by
   // a uniform slow-down: scaling time by r divides velocities by r, accelerations by r^2.

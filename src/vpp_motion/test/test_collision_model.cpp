@@ -31,7 +31,7 @@ TEST_F(Fixture, ArmThroughTheTableIsFound) {
   vpp_motion::ClosestPair worst;
   const double c = model.clearance(q, 0.5, &worst);
   EXPECT_LT(c, 0);
-  EXPECT_EQ(worst.second, "table");
+  EXPECT_EQ(worst.second.rfind("table", 0), 0u) << worst.second;  // its top or its base
   EXPECT_FALSE(model.isFree(q, 0.02));
 }
 

@@ -166,6 +166,19 @@ TEST_F(Planning, TimeParameterizationRespectsTheLimitsAndPassesThroughThePath) {
     ASSERT_GE(model.clearance(vpp_motion::sampleTrajectory(traj, t)), 0.005) << t;
 }
 
+TEST_F(Planning, TinyAndZeroMotionsGetShortTrajectories) {
+  // A 1e-5 rad move once took 20000 s: both ends at rest and no knot between.
+  const auto limits = vpp_motion::timingLimits(kin, 2.0);
+  auto q2 = kObserve;
+  q2[0] += 1e-5;
+  const auto tiny = vpp_motion::timeParameterize({kObserve, q2}, limits);
+  EXPECT_LT(tiny.back().t, 0.02);
+  EXPECT_LE(vpp_motion::checkTiming(tiny, limits).acceleration_ratio, 1 + 1e-6);
+  const auto none = vpp_motion::timeParameterize({kObserve, kObserve}, limits);
+  ASSERT_EQ(none.size(), 2u);
+  EXPECT_NEAR(none.back().t, 0.05, 1e-12);
+}
+
 TEST_F(Planning, CartesianApproachFollowsTheLineAndStopsAtTheTable) {
   const Eigen::Isometry3d above = toolDown({0.55, 0.05, 0.40}, 0.4);
   const auto q_above = kin.solveIk(above, kObserve, {}, &planner.rng());

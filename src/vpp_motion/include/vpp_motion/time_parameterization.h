@@ -23,7 +23,8 @@ struct TimedPoint {
   double t = 0;  // s from the start
 };
 
-// Starts and ends at rest. `max_step`: largest joint motion (rad) between samples.
+// Starts and ends at rest. `max_step`: largest joint motion (rad) between samples. A path
+// that does not move gives two points 0.05 s apart, so the trajectory still has an end.
 std::vector<TimedPoint> timeParameterize(const std::vector<ArmVector>& path, const TimingLimits& limits,
                                          double max_step = 0.05);
 
