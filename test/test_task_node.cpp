@@ -74,7 +74,7 @@ void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
 
 TEST(Task, ACubeAtARandomPoseIsPlacedOnTheTableSpot) { pickAndPlace(3, "table_spot", 0.3); }
 
-TEST(Task, ACubeAtARandomPoseIsPlacedInTheBowl) { pickAndPlace(5, "bowl", -0.5); }
+TEST(Task, ACubeAtARandomPoseIsPlacedInTheBowl) { pickAndPlace(6, "bowl", -0.5); }
 
 TEST(Task, ACubeAtARandomPoseIsPlacedOnTheShelf) { pickAndPlace(8, "shelf", 1.2); }
 

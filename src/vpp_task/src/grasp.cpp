@@ -39,6 +39,27 @@ Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, double ed
   return face * tool_to_face.inverse();
 }
 
+Eigen::Isometry3d topFace(const Eigen::Isometry3d& any_face, double edge) {
+  const Eigen::Matrix3d axes = any_face.linear();
+  int up = 0;
+  double best = -2;
+  Eigen::Vector3d n_up = Eigen::Vector3d::UnitZ();
+  for (int k = 0; k < 3; ++k) {
+    for (double sign : {1.0, -1.0}) {
+      const Eigen::Vector3d a = sign * axes.col(k);
+      if (a.z() > best) best = a.z(), up = k, n_up = a;
+    }
+  }
+  const Eigen::Vector3d x = axes.col((up + 1) % 3);
+  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
+  f.linear().col(0) = x;
+  f.linear().col(2) = -n_up;
+  f.linear().col(1) = f.linear().col(2).cross(x);
+  const Eigen::Vector3d c = cubeCentre(any_face, edge);
+  f.translation() = c - 0.5 * edge * (f.linear().col(0) + f.linear().col(1)) + 0.5 * edge * n_up;
+  return f;
+}
+
 double faceYaw(const Eigen::Isometry3d& face) {
   const Eigen::Vector3d x = face.linear().col(0);
   return std::atan2(x.y(), x.x());

@@ -196,20 +196,31 @@ class TaskNode {
     return gripper_.getResult()->holding;
   }
 
-  // The chosen face in world from a fresh frame; throws when none is seen.
+  // The chosen face in world from a fresh frame (rendered after the call: an image
+  // already on its way may predate the last change); up to three frames before giving up.
   Eigen::Isometry3d detectFace(vpp_msgs::CubeFace* face_out, const char* what) {
-    const double t0 = now();
-    vpp_msgs::DetectCubes s;
-    s.request.timeout = 5.0;
-    if (!ros::service::call("perception/detect", s))
-      throw Failure(std::string(what) + ": perception not reachable");
-    phase_[kPerception] += now() - t0;
-    const auto& d = s.response.detections;
-    if (!s.response.success || d.chosen < 0)
-      throw Failure(std::string(what) + ": no cube seen (" + d.status +
-                    (d.message.empty() ? "" : ": " + d.message) + ")");
-    *face_out = d.faces[d.chosen];
-    return cameraInWorld(d.header) * toEigen(face_out->face_pose);
+    const ros::Time asked = ros::Time::now();
+    std::string why;
+    for (int attempt = 0; attempt < 3; ++attempt) {
+      const double t0 = now();
+      vpp_msgs::DetectCubes s;
+      s.request.timeout = 5.0;
+      if (!ros::service::call("perception/detect", s))
+        throw Failure(std::string(what) + ": perception not reachable");
+      phase_[kPerception] += now() - t0;
+      const auto& d = s.response.detections;
+      if (d.header.stamp < asked) {
+        why = "only frames from before the request";
+        continue;
+      }
+      if (!s.response.success || d.chosen < 0) {
+        why = d.status + (d.message.empty() ? "" : ": " + d.message);
+        continue;
+      }
+      *face_out = d.faces[d.chosen];
+      return cameraInWorld(d.header) * toEigen(face_out->face_pose);
+    }
+    throw Failure(std::string(what) + ": no cube seen in three frames (" + why + ")");
   }
 
   Eigen::Isometry3d cameraInWorld(const std_msgs::Header& h) {
@@ -255,7 +266,8 @@ class TaskNode {
       last_stamp = d->header.stamp;
       if (d->chosen < 0) {
         stopArm();
-        if (++lost > 10) throw Failure("servo: the cube was lost from view");
+        if (++lost > 10)
+          throw Failure("servo: the cube was lost from view (" + d->status + ": " + d->message + ")");
         continue;
       }
       lost = 0;
@@ -273,6 +285,9 @@ class TaskNode {
       velocity_pub_.publish(cmd);
     }
     stopArm();
+    // A velocity command preempts a trajectory: let the last one arrive (and the
+    // simulator's 0.1 s watchdog take over) before the next trajectory is sent.
+    ros::Duration(0.2).sleep();
     phase_[kServoing] += now() - t0;
     return rms;
   }
@@ -295,6 +310,17 @@ class TaskNode {
       feedback("detect", "first look");
       vpp_msgs::CubeFace face;
       Eigen::Isometry3d face_world = detectFace(&face, "first look");
+      {
+        const Eigen::Vector3d c = vpp_task::cubeCentre(face_world, cube_.edge),
+                              n = -face_world.linear().col(2);
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "cube at (%.3f, %.3f, %.3f), face normal (%.2f, %.2f, %.2f), yaw %.2f",
+                      c.x(), c.y(), c.z(), n.x(), n.y(), n.z(), vpp_task::faceYaw(face_world));
+        feedback("detect", buf);
+      }
+      // The gripper comes from above: the first look only needs the cube's centre and edges,
+      // so a side face perception chose serves through the top face it implies.
+      face_world = vpp_task::topFace(face_world, e);
       const Eigen::Vector3d tool_x = tool_kin_.tipPose(joints()).linear().col(0);
       Eigen::Isometry3d grasp = vpp_task::graspToolPose(face_world, e, tool_x);
       Eigen::Isometry3d pregrasp = vpp_task::backOff(grasp, pregrasp_distance_);
@@ -306,6 +332,13 @@ class TaskNode {
         throw Failure("the place target is out of reach");
       feedback("plan_pregrasp", "to 20 cm above the face");
       moveTool(pregrasp, 0, "pre-grasp");
+      // From above, the top face with its dot: the servo's target is built on it.
+      face_world = detectFace(&face, "look from the pre-grasp");
+      if (-face_world.linear().col(2).z() < 0.9)
+        throw Failure("from the pre-grasp, the face seen is not the top one");
+      pregrasp = vpp_task::backOff(
+          vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0)),
+          pregrasp_distance_);
       feedback("servo", "IBVS second look");
       result.ibvs_final_rms_px = servo(face_world, pregrasp, &result.ibvs_iterations);
       face_world = detectFace(&face, "second look");

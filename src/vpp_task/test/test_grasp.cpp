@@ -44,3 +44,21 @@ TEST(Grasp, PlacingPutsTheCubeWhereAskedWithTheYawAsked) {
     }
   }
 }
+
+TEST(Grasp, TheTopFaceFromASideFace) {
+  const double e = 0.05;
+  const Eigen::Isometry3d top = topFace({0.5, -0.1, 0.175}, 0.7, e);
+  // A side face of the same cube: the top face turned about the cube's x axis by 90 deg.
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+  body.translation() = vpp_task::cubeCentre(top, e);
+  body.linear() = top.linear();
+  Eigen::Isometry3d side = body * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()) *
+                           Eigen::Translation3d(-e / 2, -e / 2, -e / 2);
+  ASSERT_LT((vpp_task::cubeCentre(side, e) - body.translation()).norm(), 1e-12);
+  const Eigen::Isometry3d found = vpp_task::topFace(side, e);
+  EXPECT_LT((vpp_task::cubeCentre(found, e) - body.translation()).norm(), 1e-12);
+  EXPECT_LT((found.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+  // Its edges are the cube's: the yaw equals the true top face's up to quarter turns.
+  const double d = std::remainder(vpp_task::faceYaw(found) - 0.7, M_PI / 2);
+  EXPECT_NEAR(d, 0, 1e-9);
+}

@@ -30,4 +30,10 @@ double faceYaw(const Eigen::Isometry3d& face);
 // The cube's centre from a face frame.
 Eigen::Vector3d cubeCentre(const Eigen::Isometry3d& face, double edge);
 
+// A face frame (seed convention) on the cube's upward face, from any face frame of the
+// same cube: the cube axis nearest world +z is the top normal, an edge of the given face
+// the x axis. Which corner is M1 is not known from another face (the dot is on the top
+// face): the second look, from above, finds it.
+Eigen::Isometry3d topFace(const Eigen::Isometry3d& any_face, double edge);
+
 }  // namespace vpp_task
