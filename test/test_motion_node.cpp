@@ -175,6 +175,7 @@ TEST_F(MotionNode, PlansToQobThenToAPoseAndDownAndTheSimulatorRunsThem) {
   ASSERT_EQ(home.response.plan.error_code, 0) << home.response.plan.message;
   checkTrajectory(home.response.plan, home.response.plan.trajectory.points.front().positions);
   ASSERT_TRUE(execute(home.response.plan.trajectory));
+  ros::WallDuration(0.2).sleep();  // joint states from after the end (they lag under load)
   const auto at_ob = currentArm();
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(at_ob[i], kObserve[i], 2e-3);
   // Already there: a trajectory that holds still, which the simulator also finishes.
