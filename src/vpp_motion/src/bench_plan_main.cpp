@@ -157,9 +157,7 @@ int main(int argc, char** argv) {
       int ok = 0;
       double max_p = 0, max_r = 0;
       for (int n = 0; n < ik_poses; ++n) {
-        vpp_motion::ArmVector q;
-        for (int i = 0; i < 7; ++i)
-          q[i] = std::uniform_real_distribution<double>(kin.limits()[i].lower, kin.limits()[i].upper)(rng);
+        const vpp_motion::ArmVector q = kin.randomConfiguration(&rng);
         const Eigen::Isometry3d target = kin.tipPose(q);
         const auto t0 = Clock::now();
         const auto r = kin.solveIk(target, kObserve, {}, &ik_rng);

@@ -143,6 +143,13 @@ bool Kinematics::withinLimits(const ArmVector& q, double slack) const {
   return true;
 }
 
+ArmVector Kinematics::randomConfiguration(std::mt19937* rng) const {
+  ArmVector q;
+  for (int i = 0; i < vpp_world::kArmJoints; ++i)
+    q[i] = std::uniform_real_distribution<double>(limits_[i].lower, limits_[i].upper)(*rng);
+  return q;
+}
+
 ArmVector Kinematics::clampToLimits(const ArmVector& q) const {
   ArmVector out;
   for (int i = 0; i < vpp_world::kArmJoints; ++i)
@@ -258,8 +265,7 @@ IkResult Kinematics::solveIk(const Eigen::Isometry3d& target, const ArmVector& s
     if (a == 0) {
       q = clampToLimits(seed);
     } else {
-      for (int i = 0; i < vpp_world::kArmJoints; ++i)
-        q[i] = std::uniform_real_distribution<double>(limits_[i].lower, limits_[i].upper)(*rng);
+      q = randomConfiguration(rng);
     }
     r.attempts = a + 1;
     if (attempt(target, &q, options, &r)) {
@@ -280,8 +286,7 @@ std::vector<ArmVector> Kinematics::solveIkMany(const Eigen::Isometry3d& target, 
     if (a == 0) {
       q = clampToLimits(seed);
     } else {
-      for (int i = 0; i < vpp_world::kArmJoints; ++i)
-        q[i] = std::uniform_real_distribution<double>(limits_[i].lower, limits_[i].upper)(*rng);
+      q = randomConfiguration(rng);
     }
     IkResult r;
     if (!attempt(target, &q, options, &r)) continue;

@@ -234,65 +234,77 @@ class MotionNode {
     answer(r.path, velocity_scale, margin, plan);
   }
 
+  // What every request carries: the start and the options.
+  struct Common {
+    ArmVector start{};
+    vpp_motion::PlanOptions options;
+    double scale = 1;
+  };
+  bool common(const std::vector<double>& start, const vpp_msgs::PlanOptions& options, Common* c,
+              std::string* why) {
+    return startOf(start, &c->start, why) && optionsOf(options, &c->options, &c->scale, why);
+  }
+
+  // Plans when the request parsed, refuses it otherwise; logs the outcome.
+  template <class Plan>
+  void serve(const char* service, bool parsed, const std::string& why, vpp_msgs::MotionPlan* out, Plan plan) {
+    if (parsed) {
+      plan();
+    } else {
+      refuse(why, out);
+    }
+    finish(service, *out);
+  }
+
   bool onPlanToJoints(vpp_msgs::PlanToJoints::Request& req, vpp_msgs::PlanToJoints::Response& res) {
     std::lock_guard<std::mutex> lock(plan_mutex_);
-    ArmVector start, goal;
-    vpp_motion::PlanOptions o;
-    double scale = 1;
+    Common c;
+    ArmVector goal;
     std::string why;
-    if (!startOf(req.start, &start, &why) || !toArm(req.goal, &goal, "goal", &why) ||
-        !optionsOf(req.options, &o, &scale, &why)) {
-      refuse(why, &res.plan);
-    } else {
-      fill(planner_->planToJoints(start, goal, o), scale, o.margin, &res.plan);
-    }
-    finish("plan_to_joints", res.plan);
+    const bool ok = common(req.start, req.options, &c, &why) && toArm(req.goal, &goal, "goal", &why);
+    serve("plan_to_joints", ok, why, &res.plan, [&] {
+      fill(planner_->planToJoints(c.start, goal, c.options), c.scale, c.options.margin, &res.plan);
+    });
     return true;
   }
 
   bool onPlanToPose(vpp_msgs::PlanToPose::Request& req, vpp_msgs::PlanToPose::Response& res) {
     std::lock_guard<std::mutex> lock(plan_mutex_);
-    ArmVector start;
+    Common c;
     Eigen::Isometry3d goal;
-    vpp_motion::PlanOptions o;
-    double scale = 1;
     std::string why;
-    if (!startOf(req.start, &start, &why) || !toPose(req.goal, &goal, &why) ||
-        !optionsOf(req.options, &o, &scale, &why)) {
-      refuse(why, &res.plan);
-    } else {
-      fill(planner_->planToPose(start, goal, o), scale, o.margin, &res.plan);
-    }
-    finish("plan_to_pose", res.plan);
+    const bool ok = common(req.start, req.options, &c, &why) && toPose(req.goal, &goal, &why);
+    serve("plan_to_pose", ok, why, &res.plan, [&] {
+      fill(planner_->planToPose(c.start, goal, c.options), c.scale, c.options.margin, &res.plan);
+    });
     return true;
   }
 
   bool onPlanCartesian(vpp_msgs::PlanCartesian::Request& req, vpp_msgs::PlanCartesian::Response& res) {
     std::lock_guard<std::mutex> lock(plan_mutex_);
-    ArmVector start;
+    Common c;
     Eigen::Isometry3d goal;
-    vpp_motion::PlanOptions o;
-    double scale = 1;
     std::string why;
-    if (!startOf(req.start, &start, &why) || !toPose(req.goal, &goal, &why) ||
-        !optionsOf(req.options, &o, &scale, &why) || !(req.step >= 0 && req.step < 0.1)) {
-      refuse(why.empty() ? "step must be in [0, 0.1) m" : why, &res.plan);
-    } else {
+    bool ok = common(req.start, req.options, &c, &why) && toPose(req.goal, &goal, &why);
+    if (ok && !(req.step >= 0 && req.step < 0.1)) {
+      ok = false;
+      why = "step must be in [0, 0.1) m";
+    }
+    serve("plan_cartesian", ok, why, &res.plan, [&] {
       vpp_motion::CartesianOptions co;
-      co.margin = o.margin;
+      co.margin = c.options.margin;
       if (req.step > 0) co.step = req.step;
       const auto t0 = std::chrono::steady_clock::now();
-      const auto r = vpp_motion::planCartesian(kin_, model_, start, goal, co);
+      const auto r = vpp_motion::planCartesian(kin_, model_, c.start, goal, co);
       res.plan.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       res.plan.fraction = r.fraction;
       if (r.code != MotionError::kOk) {
         res.plan.error_code = static_cast<int>(r.code);
         res.plan.message = r.message;
       } else {
-        answer(r.path, scale, o.margin, &res.plan);
+        answer(r.path, c.scale, c.options.margin, &res.plan);
       }
-    }
-    finish("plan_cartesian", res.plan);
+    });
     return true;
   }
 

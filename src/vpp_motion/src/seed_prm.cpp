@@ -120,11 +120,8 @@ SeedRoadmap buildSeedRoadmap(const CollisionModel& model, const Kinematics& kin,
   if (!file.empty() && loadRoadmap(file, &map)) return map;
   const auto t0 = std::chrono::steady_clock::now();
   std::mt19937 rng(p.seed);
-  const auto& lim = kin.limits();
   while (static_cast<int>(map.nodes.size()) < p.nodes) {
-    ArmVector q;
-    for (size_t i = 0; i < q.size(); ++i)
-      q[i] = std::uniform_real_distribution<double>(lim[i].lower, lim[i].upper)(rng);
+    const ArmVector q = kin.randomConfiguration(&rng);
     if (model.isFree(q, p.margin)) map.nodes.push_back(q);
   }
   // Candidate edges (each pair once), then their checks spread over threads.

@@ -9,10 +9,7 @@
 namespace {
 
 vpp_motion::ArmVector randomQ(const vpp_motion::Kinematics& k, std::mt19937* rng) {
-  vpp_motion::ArmVector q;
-  for (int i = 0; i < 7; ++i)
-    q[i] = std::uniform_real_distribution<double>(k.limits()[i].lower, k.limits()[i].upper)(*rng);
-  return q;
+  return k.randomConfiguration(rng);
 }
 
 }  // namespace

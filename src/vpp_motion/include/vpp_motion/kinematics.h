@@ -39,6 +39,8 @@ class Kinematics {
 
   const std::vector<vpp_world::JointLimit>& limits() const { return limits_; }
   bool withinLimits(const ArmVector& q, double slack = 0) const;
+  // Uniform within the joint limits.
+  ArmVector randomConfiguration(std::mt19937* rng) const;
   ArmVector clampToLimits(const ArmVector& q) const;
 
   // The tip frame in `world`.
