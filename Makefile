@@ -33,7 +33,10 @@ test: build
 
 # The main job, headless: the scene rendered from the observe pose and the overview
 # camera, then the simulator node with the arm driven to q_observe and its first wrist
-# frame overlaid with the ground-truth cube edges. Its own ROS master, on loopback.
+# frame overlaid with the ground-truth cube edges; then the whole system picks the default
+# scene's three cubes and places them in the bowl, on the shelf and on the table spot,
+# recorded (pick_place.bag) and judged from ground truth (summary.json). Its own ROS
+# master, on loopback.
 DEMO_PORT ?= 11411
 demo: build
 	@mkdir -p $(RESULTS)/demo
@@ -42,6 +45,9 @@ demo: build
 	@$(DEVEL) && export ROS_MASTER_URI=http://127.0.0.1:$(DEMO_PORT) ROS_IP=127.0.0.1 && \
 	  roslaunch -p $(DEMO_PORT) vision_pick_place demo.launch out_dir:=$(RESULTS)/demo
 	@cat $(RESULTS)/demo/observe_summary.json
+	@$(DEVEL) && export ROS_MASTER_URI=http://127.0.0.1:$(DEMO_PORT) ROS_IP=127.0.0.1 && \
+	  roslaunch -p $(DEMO_PORT) vision_pick_place demo_pick_place.launch out_dir:=$(RESULTS)/demo
+	@cat $(RESULTS)/demo/summary.json
 
 # Simulator benchmark: real-time factor with and without the camera, frame time, memory.
 SIM_SECONDS ?= 20

@@ -22,8 +22,10 @@
     <param name="urdf" value="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
   </node>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" args="-O $(arg bag)
-        /clock /tf /tf_static /joint_states /gripper/state /perception/detections /ground_truth/cubes
-        /vpp_motion/planned_path /pick_place/feedback /pick_place/result /pick_place/goal
-        $(eval '/perception/debug_image' if arg('record_images') else '')"/>
+  <arg name="topics" value="/clock /tf /tf_static /joint_states /gripper/state /perception/detections
+        /ground_truth/cubes /vpp_motion/planned_path /pick_place/feedback /pick_place/result /pick_place/goal"/>
+  <node if="$(eval arg('record') and not arg('record_images'))" pkg="rosbag" type="record" name="record"
+        args="-O $(arg bag) $(arg topics)"/>
+  <node if="$(eval arg('record') and arg('record_images'))" pkg="rosbag" type="record" name="record"
+        args="-O $(arg bag) $(arg topics) /perception/debug_image"/>
 </launch>

@@ -29,6 +29,11 @@ add_executable(task_node src/task_node.cpp)
 add_dependencies(task_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(task_node vpp_task_core ${catkin_LIBRARIES})
 
+# make demo's driver and judge (evaluation code: it reads ground truth).
+add_executable(pick_place_demo src/pick_place_demo.cpp)
+add_dependencies(pick_place_demo ${catkin_EXPORTED_TARGETS})
+target_link_libraries(pick_place_demo ${catkin_LIBRARIES})
+
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
