@@ -58,5 +58,6 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_vpp_motion test/test_geometry.cpp test/test_kinematics.cpp test/test_collision_model.cpp
     test/test_planner.cpp)
   target_link_libraries(test_vpp_motion vpp_motion_core gtest_main)
+  target_include_directories(test_vpp_motion PRIVATE src)  # bench_queries.h
   target_compile_definitions(test_vpp_motion PRIVATE ${VPP_DEFS})
 endif()

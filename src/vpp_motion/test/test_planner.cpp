@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "bench_queries.h"
 #include "vpp_motion/cartesian.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/planner.h"
@@ -11,15 +12,8 @@ namespace {
 
 const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
 
-// The tool pointing down (flange z along -z world) at a point.
-Eigen::Isometry3d toolDown(const Eigen::Vector3d& p, double yaw) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = p;
-  t.linear() =
-      (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
-          .toRotationMatrix();
-  return t;
-}
+// The tool pointing down at a point: the benchmark's own helper.
+const auto& toolDown = vpp_motion::toolDownPose;
 
 struct Planning : ::testing::Test {
   vpp_motion::Kinematics kin{VPP_URDF};

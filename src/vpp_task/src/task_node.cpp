@@ -77,10 +77,8 @@ class TaskNode {
     tool_kin_.linkPoses({}, 0.085, &links);
     tool_to_camera_ =
         links[tool_kin_.linkIndex("tool")].inverse() * links[tool_kin_.linkIndex("camera_optical")];
-    intrinsics_ =
-        vpp_world::intrinsicsFromFovy(vpp_world::loadCameraSpec(config_dir + "/camera.yaml").fovy_deg,
-                                      vpp_world::loadCameraSpec(config_dir + "/camera.yaml").width,
-                                      vpp_world::loadCameraSpec(config_dir + "/camera.yaml").height);
+    const vpp_world::CameraSpec camera = vpp_world::loadCameraSpec(config_dir + "/camera.yaml");
+    intrinsics_ = vpp_world::intrinsicsFromFovy(camera.fovy_deg, camera.width, camera.height);
     joints_sub_ = nh.subscribe("joint_states", 10, &TaskNode::onJoints, this);
     detections_sub_ = nh.subscribe("perception/detections", 2, &TaskNode::onDetections, this);
     velocity_pub_ = nh.advertise<sensor_msgs::JointState>("joint_velocity_command", 1);
