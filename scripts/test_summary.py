@@ -27,6 +27,10 @@ def main():
             if case.find("failure") is not None or case.find("error") is not None:
                 failed += 1
                 print("FAILED %s (%s)" % (name, os.path.relpath(path, root)))
+                for node in list(case.iter("failure")) + list(case.iter("error")):
+                    text = (node.get("message") or "") + "\n" + (node.text or "")
+                    for line in [l for l in text.splitlines() if l.strip()][:15]:
+                        print("    " + line[:300])
             elif case.find("skipped") is not None or case.get("status") == "notrun":
                 skipped += 1
                 print("SKIPPED %s" % name)

@@ -65,11 +65,13 @@ class TaskNode {
     pnh.param("grip_force", grip_force_, 100.0);
     pnh.param("lift", lift_, 0.10);
     pnh.param("above_place", above_place_, 0.10);
+    pnh.param("dependency_timeout", dependency_timeout_, 60.0);
     if (!(pregrasp_distance_ > 0.05 && pregrasp_distance_ < 0.5) || !(servo_rms_px_ > 0) ||
         !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(lift_ > 0) ||
-        !(above_place_ > 0))
+        !(above_place_ > 0) || !(dependency_timeout_ > 0))
       throw std::invalid_argument(
-          "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place > 0, "
+          "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place, "
+          "~dependency_timeout > 0, "
           "~grip_force "
           "in [20, 235] N");
     // The camera's pose in the tool frame (both fixed on the gripper).
@@ -302,6 +304,13 @@ class TaskNode {
       const double e = cube_.edge;
       if (!arm_.waitForServer(ros::Duration(10)) || !gripper_.waitForServer(ros::Duration(10)))
         throw Failure("the arm's or the gripper's action server is not up");
+      // A goal may arrive while the rest of the system is still starting (a loaded machine
+      // starts nodes seconds apart): wait for each service rather than fail at first use.
+      for (const char* service : {"perception/detect", "vpp_motion/plan_to_joints", "vpp_motion/plan_to_pose",
+                                  "vpp_motion/plan_cartesian"})
+        if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
+          throw Failure(std::string("service ") + service + " is not up after " +
+                        std::to_string(dependency_timeout_) + " s");
       feedback("observe", "to q_ob");
       grip(0.085, "open");
       moveJoints(q_observe_, "observe");
@@ -394,7 +403,8 @@ class TaskNode {
   vpp_msgs::CubeDetections::ConstPtr detections_;
   Eigen::Isometry3d tool_to_camera_;
   vpp_world::PinholeIntrinsics intrinsics_;
-  double pregrasp_distance_, grasp_offset_, servo_rms_px_, servo_timeout_, grip_force_, lift_, above_place_;
+  double pregrasp_distance_, grasp_offset_, servo_rms_px_, servo_timeout_, grip_force_, lift_, above_place_,
+      dependency_timeout_;
   std::array<double, kPhases> phase_{};
   Phase current_phase_ = kExecution;
 };
