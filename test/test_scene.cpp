@@ -51,9 +51,18 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     ASSERT_GE(mat, 0);
     for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * mat + k], in_.cube.mark_rgba[k], 1e-6);
     // Marks: per face a blue plate inside the red border and a red dot, visual only.
-    int plates = 0, dots = 0;
+    int plates = 0, dots = 0, corners = 0;
     for (int g = 0; g < m()->ngeom; ++g) {
       if (m()->geom_bodyid[g] != body || g == geom) continue;
+      if (m()->geom_type[g] == mjGEOM_SPHERE) {
+        // Corner spheres (mjcf_builder.h): inside the box, tangent to its three faces.
+        ++corners;
+        const double r = m()->geom_size[3 * g];
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(std::abs(m()->geom_pos[3 * g + k]) + r, in_.cube.edge / 2, 1e-12);
+        EXPECT_EQ(m()->geom_contype[g], vpp_sim::kCornerContype);
+        continue;
+      }
       EXPECT_EQ(m()->geom_contype[g], 0);
       EXPECT_EQ(m()->geom_conaffinity[g], 0);
       const int gm = m()->geom_matid[g];
@@ -72,6 +81,12 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     }
     EXPECT_EQ(plates, 6);
     EXPECT_EQ(dots, 6);
+    EXPECT_EQ(corners, 8);
+    // The box touches the robot, not the world (MuJoCo 2.2's box-box contact threw cubes).
+    const int table = mj_name2id(m(), mjOBJ_GEOM, "table");
+    ASSERT_GE(table, 0);
+    EXPECT_FALSE((m()->geom_contype[geom] & m()->geom_conaffinity[table]) ||
+                 (m()->geom_contype[table] & m()->geom_conaffinity[geom]));
   }
 }
 

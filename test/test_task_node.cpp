@@ -38,26 +38,20 @@ std::vector<Eigen::Isometry3d> truth() {
 // the placed cube's yaw is that of its top face's x axis).
 void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
-  // MuJoCo 2.2 sometimes throws a freshly spawned cube off the table (a spurious box-box
-  // contact, issue notes): the cube must still rest where spawned after 1.5 s, else the
-  // next seed is tried. This checks the simulator, not the task under test.
-  bool resting = false;
-  for (int attempt = 0; attempt < 5 && !resting; ++attempt, seed += 100) {
-    vpp_msgs::SpawnCubes spawn;
-    spawn.request.count = 1;
-    spawn.request.region = "table";
-    spawn.request.seed = seed;
-    ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
-    ASSERT_TRUE(spawn.response.success) << spawn.response.message;
-    ros::Duration(1.5).sleep();
-    const auto now = truth();
-    resting = now.size() == 1 && spawn.response.poses.size() == 1 &&
-              std::abs(now[0].translation().x() - spawn.response.poses[0].position.x) < 0.002 &&
-              std::abs(now[0].translation().y() - spawn.response.poses[0].position.y) < 0.002 &&
-              std::abs(now[0].translation().z() - spawn.response.poses[0].position.z) < 0.002;
-    if (!resting) std::printf("seed %u: the simulator moved the spawned cube; next seed\n", seed);
-  }
-  ASSERT_TRUE(resting) << "the simulator threw every spawned cube";
+  vpp_msgs::SpawnCubes spawn;
+  spawn.request.count = 1;
+  spawn.request.region = "table";
+  spawn.request.seed = seed;
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ASSERT_EQ(spawn.response.poses.size(), 1u);
+  ros::Duration(1.0).sleep();
+  const auto now = truth();
+  ASSERT_EQ(now.size(), 1u);
+  Eigen::Vector3d spawned;
+  tf2::fromMsg(spawn.response.poses[0].position, spawned);
+  ASSERT_LT((now[0].translation() - spawned).norm(), 0.002)
+      << "the spawned cube did not stay where it was put";
   PickPlaceClient client("pick_place", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
   vpp_msgs::PickPlaceGoal goal;

@@ -62,6 +62,9 @@ class MujocoCheck {
       const char* body = mj_id2name(m_.get(), mjOBJ_BODY, m_->geom_bodyid[g]);
       const std::string name = body ? body : "";
       cube_geom_.push_back(name.rfind("cube_", 0) == 0 ? (name == "cube_0" ? 2 : 1) : 0);
+      // The held cube's box, not only its corner spheres, against the world.
+      if (name == "cube_0" && m_->geom_contype[g] == vpp_sim::kCubeBoxContype)
+        m_->geom_conaffinity[g] |= vpp_sim::kContactWorld;
     }
     auto link = [](const std::string& capsule) { return capsule.substr(0, capsule.find('/')); };
     for (const auto& [a, b] : excluded) {

@@ -30,6 +30,13 @@ std::string nums(T... v) {
   return s;
 }
 
+constexpr double kCornerRadius = 0.001;  // m: the cube's corner spheres (mjcf_builder.h)
+
+std::string worldContact() {
+  return "contype=\"" + std::to_string(kWorldContype) + "\" conaffinity=\"" +
+         std::to_string(kWorldConaffinity) + "\"";
+}
+
 std::string vec(const Eigen::Vector3d& v) { return nums(v.x(), v.y(), v.z()); }
 std::string quat(const Eigen::Quaterniond& q) { return nums(q.w(), q.x(), q.y(), q.z()); }
 std::string rgba(const std::array<double, 4>& c) { return nums(c[0], c[1], c[2], c[3]); }
@@ -134,7 +141,8 @@ class Writer {
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
        << "  </asset>\n"
        << "  <default>\n"
-       << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\"/>\n"
+       << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\" contype=\"" << kRobotContype
+       << "\" conaffinity=\"" << kRobotConaffinity << "\"/>\n"
        << "    <default class=\"visual\"><geom contype=\"0\" conaffinity=\"0\" group=\"1\" "
           "mass=\"0\"/></default>\n"
        << "    <default class=\"collision\"><geom group=\"3\" rgba=\"0.6 0.2 0.9 0.4\" "
@@ -148,10 +156,11 @@ class Writer {
           "diffuse=\"0.5 0.5 0.5\" specular=\"0.1 0.1 0.1\" castshadow=\"false\"/>\n"
        << "    <light name=\"fill\" directional=\"true\" pos=\"2 -2 2\" dir=\"-1 1 -1\" "
           "diffuse=\"0.2 0.2 0.2\" specular=\"0 0 0\" castshadow=\"false\"/>\n"
-       << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.05\" material=\"floor\"/>\n";
+       << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.05\" material=\"floor\" " << worldContact()
+       << "/>\n";
     for (const auto& p : in_.scene.obstacles) {
-      o_ << "    <geom name=\"" << p.name << "\" " << poseAttrs(p.pose) << " rgba=\"" << rgba(p.rgba)
-         << "\" ";
+      o_ << "    <geom name=\"" << p.name << "\" " << poseAttrs(p.pose) << " rgba=\"" << rgba(p.rgba) << "\" "
+         << worldContact() << " ";
       if (p.type == vpp_world::Primitive::Type::kBox) {
         o_ << "type=\"box\" size=\"" << vec(p.box_size / 2) << "\"/>\n";
       } else {
@@ -269,7 +278,16 @@ class Writer {
          << nums(inertia, inertia, inertia) << "\"/>\n"
          << "      <geom name=\"" << cubeBodyName(i) << "_box\" type=\"box\" size=\"" << nums(h, h, h)
          << "\" material=\"cube_mark\" condim=\"4\" friction=\""
-         << nums(c.friction[0], c.friction[1], c.friction[2]) << "\"/>\n";
+         << nums(c.friction[0], c.friction[1], c.friction[2]) << "\" contype=\"" << kCubeBoxContype
+         << "\" conaffinity=\"" << kCubeBoxConaffinity << "\"/>\n";
+      for (int k = 0; k < 8; ++k) {
+        const double r = kCornerRadius, a = h - r;
+        o_ << "      <geom name=\"" << cubeBodyName(i) << "_corner_" << k
+           << "\" class=\"collision\" type=\"sphere\" "
+           << "size=\"" << num(r) << "\" pos=\"" << nums(k & 1 ? a : -a, k & 2 ? a : -a, k & 4 ? a : -a)
+           << "\" condim=\"4\" friction=\"" << nums(c.friction[0], c.friction[1], c.friction[2])
+           << "\" contype=\"" << kCornerContype << "\" conaffinity=\"" << kCornerConaffinity << "\"/>\n";
+      }
       const double plate = h - c.border_width;
       for (int f = 0; f < vpp_world::kNumFaces; ++f) {
         const auto face = static_cast<CubeFace>(f);

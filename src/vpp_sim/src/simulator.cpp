@@ -72,7 +72,13 @@ Simulator::Simulator(const SceneInputs& scene, const SimulatorOptions& options)
   for (int i = 0; i < scene_.scene.cube_pool; ++i) {
     cube_qpos_.push_back(m->jnt_qposadr[jointId(m, cubeJointName(i))]);
     cube_dof_.push_back(m->jnt_dofadr[jointId(m, cubeJointName(i))]);
-    cube_geom_.push_back(mj_name2id(m, mjOBJ_GEOM, (cubeBodyName(i) + "_box").c_str()));
+    // Every colliding geom of the cube (its box and corner spheres) with its contact bits.
+    const int body = mj_name2id(m, mjOBJ_BODY, cubeBodyName(i).c_str());
+    std::vector<CubeGeom> geoms;
+    for (int g = 0; g < m->ngeom; ++g)
+      if (m->geom_bodyid[g] == body && (m->geom_contype[g] || m->geom_conaffinity[g]))
+        geoms.push_back(CubeGeom{g, m->geom_contype[g], m->geom_conaffinity[g]});
+    cube_geoms_.push_back(geoms);
   }
   setInitialState();
 }
@@ -131,8 +137,10 @@ void Simulator::step() {
 // parking spot (otherwise their contacts cost as much as the rest of the scene).
 void Simulator::setCubeActive(int i, bool active) {
   cube_active_[i] = active;
-  model_->geom_contype[cube_geom_[i]] = active ? 1 : 0;
-  model_->geom_conaffinity[cube_geom_[i]] = active ? 1 : 0;
+  for (const CubeGeom& g : cube_geoms_[i]) {
+    model_->geom_contype[g.id] = active ? g.contype : 0;
+    model_->geom_conaffinity[g.id] = active ? g.conaffinity : 0;
+  }
 }
 
 void Simulator::holdParkedCubes() {
@@ -422,10 +430,8 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
   std::uniform_int_distribution<int> uface(0, vpp_world::kNumFaces - 1);
   std::vector<CubePose> out;
   for (int attempt = 0; attempt < 10000 && static_cast<int>(out.size()) < count; ++attempt) {
-    // 0.5 mm above the surface: MuJoCo 2.2's box-box test between a turned cube and the
-    // table can return a deep spurious contact that throws the cube (24 of 300 random
-    // spawns on a 0.15 m thick table box). With the table's thin top (scene.yaml) and this
-    // drop: 0 of 3000.
+    // 0.5 mm above the surface, so no contact starts in penetration (0 of 300 seeds
+    // moved, test_simulator; the cube's world contacts are its corner spheres).
     const Eigen::Vector3d p(ux(rng), uy(rng), r.z + kSpawnDrop);
     const double yaw = uyaw(rng);
     const int face = random_face ? uface(rng) : static_cast<int>(vpp_world::CubeFace::kPosZ);

@@ -242,3 +242,26 @@ TEST(Simulator, TheCameraModelProjectsAKnownPointWithinHalfAPixel) {
         << "seen " << seen.transpose() << " expected " << expected.transpose();
   }
 }
+
+// MuJoCo 2.2's box-box collision returned deep spurious contacts that threw 19 of 100
+// spawned cubes off the table (mjcf_builder.h): every spawned cube must rest where put.
+TEST(Simulator, RandomlySpawnedCubesRestWhereTheyWerePut) {
+  Simulator sim(projectScene(), projectOptions());
+  const int trials = 60;
+  int moved = 0;
+  for (int seed = 0; seed < trials; ++seed) {
+    std::vector<CubePose> placed;
+    ASSERT_TRUE(sim.spawnRandomCubes("table", 1, seed, seed % 2 == 1, 0, &placed).ok());
+    runFor(&sim, 1.0);
+    const CubePose now = sim.cubePoses().at(0);
+    const double d = (now.position - placed[0].position).norm();
+    const double a = now.orientation.angularDistance(placed[0].orientation);
+    if (d > 0.002 || a > 0.02) {
+      ++moved;
+      std::printf("seed %d (face %s): moved %.1f mm, %.1f deg\n", seed, seed % 2 ? "random" : "top", d * 1e3,
+                  a * 180 / M_PI);
+    }
+  }
+  RecordProperty("moved", moved);
+  EXPECT_EQ(moved, 0) << moved << " of " << trials << " spawned cubes did not stay";
+}

@@ -7,6 +7,12 @@
 // "cube_<i>_joint" and collision geom "cube_<i>_box"; obstacle primitives keep their
 // scene names. Visual geoms are in group 1 and never collide; URDF collision geoms are in
 // group 3 (hidden in pictures); obstacles and cubes are in group 0.
+//
+// Contact filtering (kContact* bits): MuJoCo 2.2's box-box test sometimes returns a deep
+// spurious contact for a cube resting flat on a box (about one random spawn in five was
+// thrown off the table). So a cube's box touches only the robot; eight corner spheres
+// ("cube_<i>_corner_<k>", inside the box, tangent to its faces) carry its contacts with
+// the world and with other cubes (sphere-box and sphere-plane tests are exact).
 #pragma once
 
 #include <string>
@@ -42,6 +48,15 @@ constexpr const char* kWristCamera = "wrist_camera";
 constexpr const char* kOverviewCamera = "overview";
 constexpr const char* kFingerJoint = "gripper_finger_left_joint";
 constexpr const char* kFingerMimicJoint = "gripper_finger_right_joint";
+// contype / conaffinity: two geoms touch when one's contype shares a bit with the
+// other's conaffinity.
+constexpr int kContactWorld = 1;    // obstacles and floor
+constexpr int kContactCubeBox = 2;  // a cube's box: the robot only
+constexpr int kContactCorner = 4;   // a cube's corner spheres: world, other cubes
+constexpr int kRobotContype = kContactWorld | kContactCubeBox, kRobotConaffinity = kRobotContype;
+constexpr int kWorldContype = kContactWorld, kWorldConaffinity = kContactWorld | kContactCorner;
+constexpr int kCubeBoxContype = kContactCubeBox, kCubeBoxConaffinity = kContactCorner;
+constexpr int kCornerContype = kContactCorner, kCornerConaffinity = kContactCorner;
 std::string cubeBodyName(int i);
 std::string cubeJointName(int i);
 std::string armJointName(int i);  // i = 0..6 -> "iiwa_joint_1".."iiwa_joint_7"

@@ -143,7 +143,11 @@ class Simulator {
   int arm_qpos_[vpp_world::kArmJoints], arm_dof_[vpp_world::kArmJoints], arm_actuator_[vpp_world::kArmJoints];
   int finger_qpos_, finger_dof_, mimic_qpos_, mimic_dof_, wrist_camera_;
   int gripper_actuator_[2];
-  std::vector<int> cube_qpos_, cube_dof_, cube_geom_;
+  std::vector<int> cube_qpos_, cube_dof_;
+  struct CubeGeom {
+    int id, contype, conaffinity;
+  };
+  std::vector<std::vector<CubeGeom>> cube_geoms_;
   std::vector<bool> cube_active_;
 
   int64_t steps_ = 0;
