@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo bench-sim bench-pose bench-perception bench-plan calibrate format clean
+.PHONY: all deps build test demo bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
 
 all: build
 
@@ -78,6 +78,16 @@ bench-perception: build
 	@mkdir -p $(RESULTS)/bench/perception
 	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/perception --trials 200 --seed $(SEED) --mode timing
+
+# Task benchmark: randomised trials (cube pose and resting face, target region and yaw)
+# on JOBS (default 2) independent stacks, each its own ROS master on loopback; ground
+# truth judges.
+# TRIALS defaults to 50 here (bench-pose's default is 1000).
+TRIALS_TASK = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),50)
+bench-task: build
+	@mkdir -p $(RESULTS)/bench/task
+	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
+	  --jobs $(JOBS) --out $(RESULTS)/bench/task
 
 # Calibrate the wrist camera from simulated checkerboard views (replaces the seed's MATLAB step).
 calibrate: build

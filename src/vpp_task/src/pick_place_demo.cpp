@@ -14,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "placement_judge.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
 
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
     ROS_FATAL("pick_place_demo: no pick_place action server");
     return 1;
   }
-  const std::vector<std::pair<std::string, double>> goals = {{"bowl", 0.5}, {"shelf", 0.0}, {"table_spot", 0.3}};
+  const std::vector<std::pair<std::string, double>> goals = {
+      {"bowl", 0.5}, {"shelf", 0.0}, {"table_spot", 0.3}};
   std::vector<vpp_msgs::PickPlaceResult> results;
   const double start = ros::Time::now().toSec();
   for (const auto& [region, yaw] : goals) {
@@ -47,47 +49,38 @@ int main(int argc, char** argv) {
       continue;
     }
     results.push_back(*task.getResult());
-    ROS_INFO("pick_place_demo: %s: %s (%s), %.1f s", region.c_str(), results.back().success ? "placed" : "failed",
-             results.back().message.c_str(), results.back().total_time);
+    ROS_INFO("pick_place_demo: %s: %s (%s), %.1f s", region.c_str(),
+             results.back().success ? "placed" : "failed", results.back().message.c_str(),
+             results.back().total_time);
   }
   const double total = ros::Time::now().toSec() - start;
-  const auto truth = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+  const auto truth =
+      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
   std::ostringstream j;
   j << "{\n  \"goals\": [\n";
   int placed = 0;
   for (size_t k = 0; k < goals.size(); ++k) {
     const auto& r = results[k];
     const Eigen::Vector3d target = scene.places.at(goals[k].first);
-    double err = -1, yaw_err = -1;
-    if (truth) {
+    std::vector<Eigen::Isometry3d> cubes;
+    if (truth)
       for (const auto& p : truth->poses) {
         Eigen::Isometry3d t;
         tf2::fromMsg(p, t);
-        const double e = (t.translation() - target).norm();
-        if (err < 0 || e < err) {
-          err = e;
-          // The yaw of the face now on top (the grasped one, if the cube was not turned).
-          double best_up = -2;
-          for (int f = 0; f < vpp_world::kNumFaces; ++f) {
-            const Eigen::Isometry3d face = t * vpp_world::faceFrame(cube, static_cast<vpp_world::CubeFace>(f));
-            const double up = -face.linear().col(2).z();
-            if (up > best_up) {
-              best_up = up;
-              const Eigen::Vector3d x = face.linear().col(0);
-              yaw_err = std::abs(std::remainder(std::atan2(x.y(), x.x()) - goals[k].second, 2 * M_PI));
-            }
-          }
-        }
+        cubes.push_back(t);
       }
-    }
+    const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, goals[k].second);
+    const double err = judged.err_m, yaw_err = judged.yaw_err;
     placed += r.success && err >= 0 && err < 0.01;
-    j << "    {\"region\": \"" << goals[k].first << "\", \"yaw\": " << goals[k].second << ", \"task_success\": "
-      << (r.success ? "true" : "false") << ", \"message\": \"" << r.message << "\", \"place_err_mm\": " << err * 1e3
-      << ", \"yaw_err_deg\": " << yaw_err * 180 / M_PI << ", \"total_s\": " << r.total_time;
+    j << "    {\"region\": \"" << goals[k].first << "\", \"yaw\": " << goals[k].second
+      << ", \"task_success\": " << (r.success ? "true" : "false") << ", \"message\": \"" << r.message
+      << "\", \"place_err_mm\": " << err * 1e3 << ", \"yaw_err_deg\": " << yaw_err * 180 / M_PI
+      << ", \"total_s\": " << r.total_time;
     const char* names[] = {"perception_s", "planning_s", "execution_s", "manipulation_s", "servoing_s"};
-    for (size_t p = 0; p < r.phase_time.size() && p < 5; ++p) j << ", \"" << names[p] << "\": " << r.phase_time[p];
-    j << ", \"ibvs_iterations\": " << r.ibvs_iterations << ", \"ibvs_final_rms_px\": " << r.ibvs_final_rms_px << "}"
-      << (k + 1 < goals.size() ? "," : "") << "\n";
+    for (size_t p = 0; p < r.phase_time.size() && p < 5; ++p)
+      j << ", \"" << names[p] << "\": " << r.phase_time[p];
+    j << ", \"ibvs_iterations\": " << r.ibvs_iterations << ", \"ibvs_final_rms_px\": " << r.ibvs_final_rms_px
+      << "}" << (k + 1 < goals.size() ? "," : "") << "\n";
   }
   j << "  ],\n  \"placed_within_1cm\": " << placed << ", \"goals_sent\": " << goals.size()
     << ", \"simulated_s\": " << total << "\n}\n";

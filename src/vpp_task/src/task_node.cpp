@@ -295,7 +295,7 @@ class TaskNode {
   void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
     vpp_msgs::PickPlaceResult result;
     phase_.fill(0);
-    const double start = now();
+    double start = now();
     const std::string region = goal->region.empty() ? "bowl" : goal->region;
     try {
       const auto place_it = scene_.places.find(region);
@@ -311,6 +311,8 @@ class TaskNode {
         if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
           throw Failure(std::string("service ") + service + " is not up after " +
                         std::to_string(dependency_timeout_) + " s");
+      phase_.fill(0);  // the cycle starts once everything it needs is up
+      start = now();
       feedback("observe", "to q_ob");
       grip(0.085, "open");
       moveJoints(q_observe_, "observe");

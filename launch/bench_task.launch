@@ -1,0 +1,21 @@
+<!-- make bench-task, one stack: the whole system headless and bench_task, which runs
+     trials first, first + stride, ... (count of them) and writes out_csv. Ends when
+     bench_task does. scripts/bench_task.py starts several on their own masters. -->
+<launch>
+  <arg name="out_csv" doc="CSV this stack writes (a row per trial)"/>
+  <arg name="seed" default="1"/>
+  <arg name="first" default="0"/>
+  <arg name="stride" default="1"/>
+  <arg name="count" default="50"/>
+  <arg name="regions" default="table_spot,bowl,shelf"/>
+  <include file="$(find vision_pick_place)/launch/pick_place.launch"/>
+  <node pkg="vpp_task" type="bench_task" name="bench_task" output="screen" required="true">
+    <param name="config_dir" value="$(find vision_pick_place)/config"/>
+    <param name="out_csv" value="$(arg out_csv)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="first" value="$(arg first)"/>
+    <param name="stride" value="$(arg stride)"/>
+    <param name="count" value="$(arg count)"/>
+    <param name="regions" value="$(arg regions)"/>
+  </node>
+</launch>

@@ -1,0 +1,181 @@
+#!/usr/bin/python3
+"""make bench-task: randomised pick-and-place trials on K independent stacks.
+
+Usage: bench_task.py --trials N --seed S --jobs K --out DIR
+Each stack is launch/bench_task.launch on its own ROS master (loopback, ports 11611+k)
+running trials k, k+K, ...; their CSVs are merged into DIR/trials.csv, summarised into
+DIR/summary.json (trials, successes, median_cycle_s, median_place_err_mm,
+median_yaw_err_deg, phase_s, wall_s, ...) and plotted (cycle_time.png, phases.png,
+errors.png). Prints a table. Exits non-zero if a stack failed to run.
+"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+PHASES = ["perception_s", "planning_s", "execution_s", "manipulation_s", "servoing_s"]
+BASE_PORT = 11611
+
+
+def run_stacks(args):
+    procs = []
+    for k in range(args.jobs):
+        count = len(range(k, args.trials, args.jobs))
+        if count == 0:
+            continue
+        port = BASE_PORT + k
+        env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
+        env.pop("ROS_HOSTNAME", None)
+        log = open(os.path.join(args.out, "stack%d.log" % k), "w")
+        cmd = ["roslaunch", "-p", str(port), "vision_pick_place", "bench_task.launch",
+               "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
+               "first:=%d" % k, "stride:=%d" % args.jobs, "count:=%d" % count]
+        procs.append((k, subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT), log))
+    ok = True
+    for k, p, log in procs:
+        rc = p.wait()
+        log.close()
+        if rc != 0:
+            print("stack %d exited with %d (see %s/stack%d.log)" % (k, rc, args.out, k), file=sys.stderr)
+            ok = False
+    return ok, [k for k, _, _ in procs]
+
+
+def median(xs):
+    return statistics.median(xs) if xs else None
+
+
+def summarise(rows, wall_s, args):
+    ok = [r for r in rows if r["success"] == "1"]
+    failures = {}
+    for r in rows:
+        if r["success"] != "1":
+            cause = r["message"] or "placed off target"
+            if r["task_success"] == "1":
+                cause = "task reported success, ground truth disagrees"
+            failures[cause] = failures.get(cause, 0) + 1
+    f = lambda key, rs: [float(r[key]) for r in rs]
+    return {
+        "trials": len(rows),
+        "trials_asked": args.trials,
+        "successes": len(ok),
+        "success_rate": len(ok) / len(rows) if rows else 0.0,
+        "false_successes": sum(r["false_success"] == "1" for r in rows),
+        "median_cycle_s": median(f("cycle_s", ok)),
+        "p95_cycle_s": sorted(f("cycle_s", ok))[int(0.95 * (len(ok) - 1))] if ok else None,
+        "median_place_err_mm": median(f("place_err_mm", ok)),
+        "max_place_err_mm": max(f("place_err_mm", ok)) if ok else None,
+        "median_yaw_err_deg": median(f("yaw_err_deg", ok)),
+        "max_yaw_err_deg": max(f("yaw_err_deg", ok)) if ok else None,
+        "phase_s": {p[:-2]: median(f(p, ok)) for p in PHASES},
+        "median_ibvs_iterations": median(f("ibvs_iterations", ok)),
+        "median_ibvs_final_rms_px": median(f("ibvs_final_rms_px", ok)),
+        "median_trial_wall_s": median(f("wall_s", rows)),
+        "wall_s": wall_s,
+        "jobs": args.jobs,
+        "seed": args.seed,
+        "failures": failures,
+        "by_region": {reg: {"trials": sum(r["region"] == reg for r in rows),
+                            "successes": sum(r["region"] == reg for r in ok),
+                            "median_cycle_s": median(f("cycle_s", [r for r in ok if r["region"] == reg]))}
+                      for reg in sorted({r["region"] for r in rows})},
+    }
+
+
+def plot(rows, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    ok = [r for r in rows if r["success"] == "1"]
+    if not ok:
+        return
+    regions = sorted({r["region"] for r in ok})
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.hist([[float(r["cycle_s"]) for r in ok if r["region"] == g] for g in regions], bins=20, stacked=True,
+            label=regions)
+    ax.axvline(10, color="k", ls="--", label="goal 10 s")
+    ax.axvline(23.75, color="r", ls=":", label="seed 23.75 s")
+    ax.set_xlabel("cycle time (s, simulated)")
+    ax.set_ylabel("trials")
+    ax.legend()
+    ax.set_title("Cycle time, %d placed cubes" % len(ok))
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "cycle_time.png"), dpi=120)
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    bottom = [0.0] * len(regions)
+    for p in PHASES:
+        vals = [median([float(r[p]) for r in ok if r["region"] == g]) for g in regions]
+        ax.bar(regions, vals, bottom=bottom, label=p[:-2])
+        bottom = [b + v for b, v in zip(bottom, vals)]
+    ax.set_ylabel("median time (s, simulated)")
+    ax.set_title("Cycle phases by target (seed Table 4's phases)")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "phases.png"), dpi=120)
+
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.scatter([float(r["place_err_mm"]) for r in ok], [float(r["yaw_err_deg"]) for r in ok], s=12)
+    ax.set_xlabel("placement error (mm, ground truth)")
+    ax.set_ylabel("yaw error (deg)")
+    ax.set_title("Placement accuracy")
+    ax.grid(True, alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "errors.png"), dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--trials", type=int, default=50)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+    if args.trials < 1 or args.jobs < 1:
+        print("bench_task: --trials and --jobs must be at least 1", file=sys.stderr)
+        return 2
+    os.makedirs(args.out, exist_ok=True)
+    t0 = time.time()
+    ran, stacks = run_stacks(args)
+    wall = time.time() - t0
+    rows = []
+    for k in stacks:
+        path = os.path.join(args.out, "stack%d.csv" % k)
+        if os.path.exists(path):
+            rows += list(csv.DictReader(open(path)))
+    rows.sort(key=lambda r: int(r["trial"]))
+    if rows:
+        with open(os.path.join(args.out, "trials.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            w.writeheader()
+            w.writerows(rows)
+    s = summarise(rows, wall, args)
+    json.dump(s, open(os.path.join(args.out, "summary.json"), "w"), indent=2)
+    plot(rows, args.out)
+    fmt = lambda v, spec: ("%" + spec) % v if v is not None else "-"
+    print("%-22s %s" % ("trials run / asked", "%d / %d" % (s["trials"], args.trials)))
+    print("%-22s %s" % ("placed (1 cm, 5 deg)", "%d (%.1f %%)" % (s["successes"], 100 * s["success_rate"])))
+    print("%-22s %d" % ("false successes", s["false_successes"]))
+    print("%-22s %s s (p95 %s s; goal 10, seed 23.75)" % ("median cycle", fmt(s["median_cycle_s"], ".2f"),
+                                                         fmt(s["p95_cycle_s"], ".2f")))
+    print("%-22s %s mm (max %s)" % ("median place error", fmt(s["median_place_err_mm"], ".2f"),
+                                    fmt(s["max_place_err_mm"], ".2f")))
+    print("%-22s %s deg (max %s)" % ("median yaw error", fmt(s["median_yaw_err_deg"], ".2f"),
+                                     fmt(s["max_yaw_err_deg"], ".2f")))
+    for p, v in s["phase_s"].items():
+        print("%-22s %s s" % ("  " + p, fmt(v, ".2f")))
+    for reg, v in s["by_region"].items():
+        print("%-22s %d / %d placed, median %s s" % ("  " + reg, v["successes"], v["trials"],
+                                                    fmt(v["median_cycle_s"], ".2f")))
+    for cause, n in sorted(s["failures"].items(), key=lambda kv: -kv[1]):
+        print("  failure x%d: %s" % (n, cause))
+    print("%-22s %.0f s on %d stacks" % ("wall", wall, args.jobs))
+    return 0 if ran and s["trials"] == args.trials else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,137 @@
+// bench_task: one stack's share of `make bench-task` (evaluation code: it reads ground
+// truth, the task never does). For each of its trials it spawns one cube at a seeded
+// random pose (position over the table's spawn region, yaw, resting face), asks the task
+// to place it at a seeded random target (region and yaw), judges the result from ground
+// truth and appends a CSV row. scripts/bench_task.py runs several stacks and merges.
+//   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (trials first,
+//   first + stride, ...), ~regions (comma separated; default table_spot,bowl,shelf)
+#include <actionlib/client/simple_action_client.h>
+#include <ros/ros.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <vpp_msgs/ObjectPoses.h>
+#include <vpp_msgs/PickPlaceAction.h>
+#include <vpp_msgs/SpawnCubes.h>
+
+#include <chrono>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "placement_judge.h"
+#include "vpp_world/scene_spec.h"
+
+namespace {
+
+std::vector<Eigen::Isometry3d> groundTruth() {
+  std::vector<Eigen::Isometry3d> out;
+  const auto m = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+  if (!m) return out;
+  for (const auto& p : m->poses) {
+    Eigen::Isometry3d t;
+    tf2::fromMsg(p, t);
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::string csvQuoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+std::vector<std::string> splitCommas(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "bench_task");
+  ros::NodeHandle nh, pnh("~");
+  std::string config_dir, out_csv, regions_param;
+  int seed = 1, first = 0, stride = 1, count = 0;
+  pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
+  if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
+      !pnh.getParam("seed", seed) || !pnh.getParam("first", first) || !pnh.getParam("stride", stride) ||
+      !pnh.getParam("count", count) || stride < 1 || count < 0 || first < 0) {
+    ROS_FATAL("bench_task: set ~config_dir, ~out_csv, ~seed, ~first >= 0, ~stride >= 1, ~count >= 0");
+    return 1;
+  }
+  const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
+  const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
+  const std::vector<std::string> regions = splitCommas(regions_param);
+  for (const auto& r : regions)
+    if (!scene.places.count(r)) {
+      ROS_FATAL("bench_task: no place '%s' in scene.yaml", r.c_str());
+      return 1;
+    }
+  if (regions.empty()) {
+    ROS_FATAL("bench_task: ~regions is empty");
+    return 1;
+  }
+  actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", true);
+  if (!ros::service::waitForService("sim/spawn_cubes", ros::Duration(120)) ||
+      !task.waitForServer(ros::Duration(120))) {
+    ROS_FATAL("bench_task: the simulator or the task is not up");
+    return 1;
+  }
+  std::ofstream csv(out_csv);
+  csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
+         "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
+         "ibvs_iterations,ibvs_final_rms_px,wall_s,message\n";
+  for (int j = 0; j < count && ros::ok(); ++j) {
+    const int trial = first + j * stride;
+    std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
+    std::mt19937 rng(seq);
+    const std::string region = regions[std::uniform_int_distribution<size_t>(0, regions.size() - 1)(rng)];
+    const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    vpp_msgs::SpawnCubes spawn;
+    spawn.request.count = 1;
+    spawn.request.region = "table";
+    spawn.request.seed = rng();
+    spawn.request.random_face = true;
+    const auto wall0 = std::chrono::steady_clock::now();
+    if (!ros::service::call("sim/spawn_cubes", spawn) || !spawn.response.success ||
+        spawn.response.poses.size() != 1) {
+      ROS_ERROR("bench_task: trial %d: spawn failed: %s", trial, spawn.response.message.c_str());
+      continue;
+    }
+    ros::Duration(0.5).sleep();  // let it settle (it rests where put: test_simulator)
+    Eigen::Isometry3d spawned;
+    tf2::fromMsg(spawn.response.poses[0], spawned);
+    const int top = vpp_task_eval::judgePlacement({spawned}, cube, spawned.translation(), 0).top_face;
+    const Eigen::Vector3d sx = spawned.linear().col(0);
+    vpp_msgs::PickPlaceGoal goal;
+    goal.region = region;
+    goal.yaw = yaw;
+    task.sendGoal(goal);
+    vpp_msgs::PickPlaceResult r;
+    if (task.waitForResult(ros::Duration(300))) {
+      r = *task.getResult();
+    } else {
+      task.cancelGoal();
+      r.message = "no result in 300 s";
+    }
+    const auto judged = vpp_task_eval::judgePlacement(groundTruth(), cube, scene.places.at(region), yaw);
+    const bool placed = judged.err_m >= 0 && judged.err_m < 0.01 && judged.yaw_err < 5 * M_PI / 180;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    csv << trial << ',' << spawn.request.seed << ',' << region << ',' << yaw << ','
+        << spawned.translation().x() << ',' << spawned.translation().y() << ',' << std::atan2(sx.y(), sx.x())
+        << ',' << vpp_world::faceName(static_cast<vpp_world::CubeFace>(top)) << ',' << int(r.success) << ','
+        << int(r.success && placed) << ',' << int(r.success && !placed) << ',' << judged.err_m * 1e3 << ','
+        << judged.yaw_err * 180 / M_PI << ',' << r.total_time;
+    for (size_t p = 0; p < 5; ++p) csv << ',' << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
+    csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << wall << ','
+        << csvQuoted(r.message) << '\n';
+    csv.flush();
+    ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
+             yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,
+             r.total_time, r.message.c_str());
+  }
+  return 0;
+}

@@ -1,0 +1,46 @@
+// Evaluation only (make demo, make bench-task, rostests): where a cube ended up relative
+// to a place target, from the simulator's ground truth. The task never uses this.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <vector>
+
+#include "vpp_world/cube_model.h"
+
+namespace vpp_task_eval {
+
+struct Placement {
+  int cube = -1;         // index of the cube nearest the target, -1 if none
+  double err_m = -1;     // its centre's distance from the target
+  double yaw_err = -1;   // rad, |yaw of its top face's x axis - asked yaw|, wrapped to [0, pi]
+  bool upright = false;  // a face within 10 deg of straight up (the cube rests flat)
+  int top_face = -1;     // vpp_world::CubeFace now on top
+};
+
+// The yaw of the face now on top: the grasped one, since the gripper comes from above.
+inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, const vpp_world::CubeSpec& spec,
+                                const Eigen::Vector3d& target, double yaw) {
+  Placement p;
+  for (size_t i = 0; i < cubes.size(); ++i) {
+    const double e = (cubes[i].translation() - target).norm();
+    if (p.cube >= 0 && e >= p.err_m) continue;
+    p.cube = static_cast<int>(i);
+    p.err_m = e;
+    double best_up = -2;
+    for (int f = 0; f < vpp_world::kNumFaces; ++f) {
+      const Eigen::Isometry3d face =
+          cubes[i] * vpp_world::faceFrame(spec, static_cast<vpp_world::CubeFace>(f));
+      const double up = -face.linear().col(2).z();  // face frames' z points into the cube
+      if (up <= best_up) continue;
+      best_up = up;
+      p.top_face = f;
+      const Eigen::Vector3d x = face.linear().col(0);
+      p.yaw_err = std::abs(std::remainder(std::atan2(x.y(), x.x()) - yaw, 2 * M_PI));
+    }
+    p.upright = best_up > std::cos(10 * M_PI / 180);
+  }
+  return p;
+}
+
+}  // namespace vpp_task_eval
