@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
@@ -97,6 +98,27 @@ TEST_F(Scene, CubesStartWhereTheSceneConfigPutsThem) {
     const Eigen::Vector3d p = vpp_sim::bodyPose(m(), data_.get(), body).translation();
     EXPECT_NEAR((p - in_.scene.initial_cubes[i].pos).norm(), 0, 1e-12);
   }
+}
+
+// Links 5 and 7 cannot touch, but their URDF collision cylinders overlap at large A6
+// bends: the physics must not see that phantom contact (it stalled moves near the shelf).
+TEST_F(Scene, LinksFiveAndSevenNeverTouchInThePhysics) {
+  const int b5 = vpp_sim::bodyId(m(), "iiwa_link_5"), b7 = vpp_sim::bodyId(m(), "iiwa_link_7");
+  std::mt19937 rng(3);
+  int contacts = 0;
+  for (int t = 0; t < 2000; ++t) {
+    for (int j = 0; j < 7; ++j) {
+      const int jid = vpp_sim::jointId(m(), vpp_sim::armJointName(j));
+      std::uniform_real_distribution<double> u(m()->jnt_range[2 * jid], m()->jnt_range[2 * jid + 1]);
+      data_->qpos[m()->jnt_qposadr[jid]] = u(rng);
+    }
+    mj_fwdPosition(m(), data_.get());
+    for (int c = 0; c < data_->ncon; ++c) {
+      const int a = m()->geom_bodyid[data_->contact[c].geom1], b = m()->geom_bodyid[data_->contact[c].geom2];
+      contacts += (a == b5 && b == b7) || (a == b7 && b == b5);
+    }
+  }
+  EXPECT_EQ(contacts, 0);
 }
 
 TEST_F(Scene, ActuatorsStayWithinTheRobotsLimits) {

@@ -315,6 +315,11 @@ class Writer {
        << "  </equality>\n"
        << "  <contact>\n"
        << "    <exclude body1=\"gripper_finger_left\" body2=\"gripper_finger_right\"/>\n"
+       // The URDF's collision cylinders of links 5 and 7 overlap at large A6 bends (12 % of
+       // random configurations) though the real links cannot touch; the planner leaves
+       // the pair out too (CollisionModel::excludedPairs). The phantom contact stalled arm
+       // moves above the shelf.
+       << "    <exclude body1=\"iiwa_link_5\" body2=\"iiwa_link_7\"/>\n"
        << "  </contact>\n"
        << "  <actuator>\n";
     // Arm: torque motors within the URDF's efforts; the simulator's joint controller

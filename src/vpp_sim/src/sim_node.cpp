@@ -7,6 +7,7 @@
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/JointState.h>
+#include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/GripperCommandAction.h>
@@ -87,6 +88,7 @@ class SimNode {
     velocity_sub_ = nh.subscribe("joint_velocity_command", 10, &SimNode::onVelocity, this);
     reset_srv_ = nh.advertiseService("sim/reset", &SimNode::onReset, this);
     spawn_srv_ = nh.advertiseService("sim/spawn_cubes", &SimNode::onSpawn, this);
+    cover_srv_ = nh.advertiseService("sim/cover_camera", &SimNode::onCoverCamera, this);
     trajectory_server_.registerGoalCallback(
         [this](TrajectoryServer::GoalHandle gh) { onTrajectoryGoal(gh); });
     trajectory_server_.registerCancelCallback(
@@ -185,6 +187,8 @@ class SimNode {
   void publishImage(double t) {
     try {
       sim_.renderWrist(&frame_);
+      // Fault injection (sim/cover_camera): a covered lens sees black.
+      if (camera_covered_) std::fill(frame_.data.begin(), frame_.data.end(), 0);
     } catch (const std::exception& e) {
       ROS_ERROR_THROTTLE(5, "vpp_sim: cannot render the wrist camera: %s", e.what());
       return;
@@ -233,6 +237,7 @@ class SimNode {
       const vpp_sim::Verdict v = sim_.followTrajectory(tr, &id);
       if (v.ok()) {
         abortActiveTrajectory("replaced by a new trajectory");
+        trajectory_accepted_at_ = ros::Time::now();
         gh.setAccepted();
         active_trajectory_ = gh;
         active_trajectory_id_ = id;
@@ -355,6 +360,12 @@ class SimNode {
           1, "vpp_sim: joint_velocity_command needs name and velocity for the 7 arm joints; ignored");
       return;
     }
+    // A command stamped before the running trajectory was accepted was sent before it
+    // (a servo loop's last word, delivered late): it must not cut the trajectory short.
+    if (!msg->header.stamp.isZero() && msg->header.stamp < trajectory_accepted_at_) {
+      ROS_INFO_THROTTLE(1, "vpp_sim: joint_velocity_command stamped before the current trajectory; ignored");
+      return;
+    }
     vpp_sim::ArmVector qd{};
     std::vector<bool> seen(names.size(), false);
     for (size_t k = 0; k < msg->name.size(); ++k) {
@@ -373,6 +384,15 @@ class SimNode {
       return;
     }
     abortActiveTrajectory("replaced by a joint velocity command");
+  }
+
+  bool onCoverCamera(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    camera_covered_ = req.data;
+    res.success = true;
+    res.message = req.data ? "wrist camera covered: frames are black" : "wrist camera uncovered";
+    ROS_WARN("vpp_sim: %s", res.message.c_str());
+    return true;
   }
 
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -423,6 +443,9 @@ class SimNode {
   ros::Publisher clock_pub_, joint_pub_, gripper_pub_, truth_pub_;
   image_transport::CameraPublisher camera_pub_;
   ros::Subscriber velocity_sub_;
+  ros::Time trajectory_accepted_at_;
+  ros::ServiceServer cover_srv_;
+  bool camera_covered_ = false;
   ros::ServiceServer reset_srv_, spawn_srv_;
   std::optional<TrajectoryServer::GoalHandle> active_trajectory_;
   uint64_t active_trajectory_id_ = 0;

@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   std::ofstream csv(out_csv);
   csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
          "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
-         "ibvs_iterations,ibvs_final_rms_px,wall_s,message\n";
+         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,message\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -126,8 +126,9 @@ int main(int argc, char** argv) {
         << int(r.success && placed) << ',' << int(r.success && !placed) << ',' << judged.err_m * 1e3 << ','
         << judged.yaw_err * 180 / M_PI << ',' << r.total_time;
     for (size_t p = 0; p < 5; ++p) csv << ',' << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
-    csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << wall << ','
-        << csvQuoted(r.message) << '\n';
+    csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << r.pick_attempts << ','
+        << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ',' << csvQuoted(r.message)
+        << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,

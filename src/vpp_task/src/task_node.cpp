@@ -11,6 +11,7 @@
 #include <vpp_msgs/DetectCubes.h>
 #include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/GripperCommandAction.h>
+#include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/PickPlaceAction.h>
 #include <vpp_msgs/PlanCartesian.h>
 #include <vpp_msgs/PlanToJoints.h>
@@ -66,12 +67,15 @@ class TaskNode {
     pnh.param("lift", lift_, 0.10);
     pnh.param("above_place", above_place_, 0.10);
     pnh.param("dependency_timeout", dependency_timeout_, 60.0);
+    pnh.param("max_pick_attempts", max_pick_attempts_, 3);
+    pnh.param("verify_tolerance", verify_tolerance_, 0.01);
     if (!(pregrasp_distance_ > 0.05 && pregrasp_distance_ < 0.5) || !(servo_rms_px_ > 0) ||
         !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(lift_ > 0) ||
-        !(above_place_ > 0) || !(dependency_timeout_ > 0))
+        !(above_place_ > 0) || !(dependency_timeout_ > 0) || max_pick_attempts_ < 1 ||
+        max_pick_attempts_ > 10 || !(verify_tolerance_ > 0 && verify_tolerance_ < 0.1))
       throw std::invalid_argument(
           "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place, "
-          "~dependency_timeout > 0, "
+          "~dependency_timeout > 0, ~max_pick_attempts in [1, 10], ~verify_tolerance in (0, 0.1) m, "
           "~grip_force "
           "in [20, 235] N");
     // The camera's pose in the tool frame (both fixed on the gripper).
@@ -83,6 +87,7 @@ class TaskNode {
     intrinsics_ = vpp_world::intrinsicsFromFovy(camera.fovy_deg, camera.width, camera.height);
     joints_sub_ = nh.subscribe("joint_states", 10, &TaskNode::onJoints, this);
     detections_sub_ = nh.subscribe("perception/detections", 2, &TaskNode::onDetections, this);
+    gripper_sub_ = nh.subscribe("gripper/state", 2, &TaskNode::onGripper, this);
     velocity_pub_ = nh.advertise<sensor_msgs::JointState>("joint_velocity_command", 1);
     server_.start();
     ROS_INFO("task_node: ready (pick_place action)");
@@ -100,6 +105,19 @@ class TaskNode {
     std::lock_guard<std::mutex> l(mutex_);
     joints_ = q;
     have_joints_ = true;
+  }
+
+  void onGripper(const vpp_msgs::GripperState::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mutex_);
+    gripper_state_ = m;
+  }
+
+  // Whether the fingers still hold something, from a gripper state at most 0.5 s old.
+  bool gripperHolding() {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (!gripper_state_ || (ros::Time::now() - gripper_state_->header.stamp).toSec() > 0.5)
+      throw Failure("no recent gripper state");
+    return gripper_state_->holding;
   }
 
   void onDetections(const vpp_msgs::CubeDetections::ConstPtr& m) {
@@ -147,9 +165,19 @@ class TaskNode {
     vpp_msgs::PlanToJoints s;
     s.request.goal.assign(goal.begin(), goal.end());
     s.request.options.margin = -1;
-    const double t0 = now();
+    double t0 = now();
     if (!ros::service::call("vpp_motion/plan_to_joints", s))
       throw Failure(std::string(what) + ": motion node not reachable");
+    if (s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
+      // Left closer than the margin to something (an aborted step near the shelf, say):
+      // straight back along the tool axis first, then plan as usual.
+      phase_[kPlanning] += now() - t0;
+      feedback("recover", std::string(what) + ": " + s.response.plan.message + "; backing off 5 cm");
+      moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), 0.05), 0, "back off");
+      t0 = now();
+      if (!ros::service::call("vpp_motion/plan_to_joints", s))
+        throw Failure(std::string(what) + ": motion node not reachable");
+    }
     checkPlan(s.response.plan, what, t0);
     current_phase_ = kExecution;
     run(s.response.plan.trajectory, what);
@@ -234,6 +262,7 @@ class TaskNode {
 
   void stopArm() {
     sensor_msgs::JointState cmd;
+    cmd.header.stamp = ros::Time::now();
     cmd.name = vpp_world::armJointNames();
     cmd.velocity.assign(7, 0.0);
     velocity_pub_.publish(cmd);
@@ -280,6 +309,7 @@ class TaskNode {
       if (rms < servo_rms_px_) break;
       const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin_, joints(), st.twist, {});
       sensor_msgs::JointState cmd;
+      cmd.header.stamp = ros::Time::now();
       cmd.name = vpp_world::armJointNames();
       cmd.velocity.assign(qd.begin(), qd.end());
       velocity_pub_.publish(cmd);
@@ -292,14 +322,76 @@ class TaskNode {
     return rms;
   }
 
+  // A failure the task can retry from the pre-grasp (a missed grasp, the cube lost from
+  // view while servoing, a face not seen from above).
+  struct Retryable : Failure {
+    explicit Retryable(const std::string& what) : Failure(what) {}
+  };
+
+  // One grasp attempt from the cube's top face seen last: pre-grasp, look from above,
+  // IBVS, look again, straight approach, close. Returns the tool-to-face transform of the
+  // grasp; throws Retryable when trying again may help.
+  Eigen::Isometry3d pickOnce(Eigen::Isometry3d face_world, vpp_msgs::PickPlaceResult* result) {
+    const double e = cube_.edge;
+    vpp_msgs::CubeFace face;
+    Eigen::Isometry3d pregrasp =
+        vpp_task::backOff(vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0)),
+                          pregrasp_distance_);
+    feedback("plan_pregrasp", "to 20 cm above the face");
+    moveTool(pregrasp, 0, "pre-grasp");
+    // From above, the top face with its dot: the servo's target is built on it.
+    face_world = detectFace(&face, "look from the pre-grasp");
+    if (-face_world.linear().col(2).z() < 0.9)
+      throw Retryable("from the pre-grasp, the face seen is not the top one");
+    pregrasp =
+        vpp_task::backOff(vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0)),
+                          pregrasp_distance_);
+    feedback("servo", "IBVS second look");
+    result->ibvs_final_rms_px = servo(face_world, pregrasp, &result->ibvs_iterations);
+    face_world = detectFace(&face, "second look");
+    const Eigen::Isometry3d grasp =
+        vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0));
+    feedback("grasp", "approach and close");
+    moveLine(vpp_task::backOff(grasp, grasp_offset_), 0, "approach");
+    if (!grip(0.0, "close")) throw Retryable("grasp: the gripper closed on nothing");
+    return grasp.inverse() * face_world;
+  }
+
+  // After a failed attempt: open, straight back up, and look for the cube from there.
+  Eigen::Isometry3d recover(const std::string& why, int attempt) {
+    feedback("recover", "attempt " + std::to_string(attempt) + " failed (" + why + "); backing off");
+    grip(0.085, "open");
+    const Eigen::Isometry3d tool = tool_kin_.tipPose(joints());
+    try {
+      moveLine(vpp_task::backOff(tool, std::max(0.0, pregrasp_distance_ - 0.02)), 0, "back off");
+    } catch (const Failure&) {
+      moveJoints(q_observe_, "back off to q_ob");
+    }
+    vpp_msgs::CubeFace face;
+    try {
+      return vpp_task::topFace(detectFace(&face, "look after backing off"), cube_.edge);
+    } catch (const Failure&) {
+      moveJoints(q_observe_, "back to q_ob");
+      return vpp_task::topFace(detectFace(&face, "look again from q_ob"), cube_.edge);
+    }
+  }
+
   void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
     vpp_msgs::PickPlaceResult result;
+    result.verified_err = -1;
     phase_.fill(0);
     double start = now();
-    const std::string region = goal->region.empty() ? "bowl" : goal->region;
+    const std::string region = goal->use_target ? "the target" : goal->region.empty() ? "bowl" : goal->region;
     try {
-      const auto place_it = scene_.places.find(region);
-      if (place_it == scene_.places.end()) throw Failure("unknown target region '" + region + "'");
+      Eigen::Vector3d target;
+      if (goal->use_target) {
+        tf2::fromMsg(goal->target, target);
+        if (!target.allFinite()) throw Failure("the target holds NaN or infinity");
+      } else {
+        const auto place_it = scene_.places.find(region);
+        if (place_it == scene_.places.end()) throw Failure("unknown target region '" + region + "'");
+        target = place_it->second;
+      }
       if (!std::isfinite(goal->yaw)) throw Failure("the target yaw is not a number");
       const double e = cube_.edge;
       if (!arm_.waitForServer(ros::Duration(10)) || !gripper_.waitForServer(ros::Duration(10)))
@@ -330,50 +422,71 @@ class TaskNode {
       // The gripper comes from above: the first look only needs the cube's centre and edges,
       // so a side face perception chose serves through the top face it implies.
       face_world = vpp_task::topFace(face_world, e);
-      const Eigen::Vector3d tool_x = tool_kin_.tipPose(joints()).linear().col(0);
-      Eigen::Isometry3d grasp = vpp_task::graspToolPose(face_world, e, tool_x);
-      Eigen::Isometry3d pregrasp = vpp_task::backOff(grasp, pregrasp_distance_);
-      // Refuse an unreachable place before touching the cube.
-      const Eigen::Isometry3d place_probe =
-          vpp_task::placeToolPose(grasp.inverse() * face_world, e, place_it->second, goal->yaw);
-      std::mt19937 rng(1);
-      if (!tool_kin_.solveIk(vpp_task::backOff(place_probe, above_place_), q_observe_, {}, &rng).ok)
-        throw Failure("the place target is out of reach");
-      feedback("plan_pregrasp", "to 20 cm above the face");
-      moveTool(pregrasp, 0, "pre-grasp");
-      // From above, the top face with its dot: the servo's target is built on it.
-      face_world = detectFace(&face, "look from the pre-grasp");
-      if (-face_world.linear().col(2).z() < 0.9)
-        throw Failure("from the pre-grasp, the face seen is not the top one");
-      pregrasp = vpp_task::backOff(
-          vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0)),
-          pregrasp_distance_);
-      feedback("servo", "IBVS second look");
-      result.ibvs_final_rms_px = servo(face_world, pregrasp, &result.ibvs_iterations);
-      face_world = detectFace(&face, "second look");
-      grasp = vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0));
-      const Eigen::Isometry3d tool_to_face = grasp.inverse() * face_world;
-      Eigen::Isometry3d grasp_at = vpp_task::backOff(grasp, grasp_offset_);
-      feedback("grasp", "approach and close");
-      moveLine(grasp_at, 0, "approach");
-      if (!grip(0.0, "close")) throw Failure("grasp: the gripper closed on nothing");
+      // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
+      {
+        const Eigen::Isometry3d grasp =
+            vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0));
+        const Eigen::Isometry3d probe =
+            vpp_task::placeToolPose(grasp.inverse() * face_world, e, target, goal->yaw);
+        std::mt19937 rng(1);
+        if (!tool_kin_.solveIk(vpp_task::backOff(probe, above_place_), q_observe_, {}, &rng).ok ||
+            !tool_kin_.solveIk(vpp_task::backOff(probe, grasp_offset_), q_observe_, {}, &rng).ok)
+          throw Failure("the place target is out of reach");
+      }
+      Eigen::Isometry3d tool_to_face;
+      for (int attempt = 1;; ++attempt) {
+        result.pick_attempts = attempt;
+        try {
+          tool_to_face = pickOnce(face_world, &result);
+          break;
+        } catch (const Retryable& r) {
+          if (attempt >= max_pick_attempts_)
+            throw Failure(std::string(r.what()) + " (after " + std::to_string(attempt) + " attempts)");
+          face_world = recover(r.what(), attempt);
+        }
+      }
       feedback("lift", "up");
       // Straight up off the table: planned without the cube, whose enclosing sphere starts
       // inside the table top.
-      moveLine(vpp_task::backOff(grasp_at, lift_), 0, "lift");
+      moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), lift_), 0, "lift");
+      if (!gripperHolding()) throw Failure("lift: the cube slipped out of the gripper");
       feedback("place", region);
       const Eigen::Isometry3d place = vpp_task::backOff(
-          vpp_task::placeToolPose(tool_to_face, e, place_it->second, goal->yaw), grasp_offset_ + 0.002);
+          vpp_task::placeToolPose(tool_to_face, e, target, goal->yaw), grasp_offset_ + 0.002);
       moveTool(vpp_task::backOff(place, above_place_), e, "pre-place");
+      if (!gripperHolding()) throw Failure("pre-place: the cube slipped out of the gripper in transit");
       // The last centimetres set the cube onto the surface: planned without it.
       moveLine(place, 0, "put down");
       feedback("release", "open");
       grip(0.085, "release");
+      // The final look, from as high above the target as the pre-grasp was above the cube
+      // where the arm reaches that (else from the retreat).
+      feedback("verify", "looking at the target");
       moveLine(vpp_task::backOff(place, above_place_), 0, "retreat");
+      // Highest first (the whole cube in view); 2 cm lower each time the arm cannot reach.
+      for (double h = pregrasp_distance_; h > above_place_ + 0.005; h -= 0.02) {
+        try {
+          moveTool(vpp_task::backOff(place, h), 0, "to the final look");
+          break;
+        } catch (const Failure& f) {
+          feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
+        }
+      }
+      const Eigen::Vector3d seen = vpp_task::cubeCentre(detectFace(&face, "final look"), e);
+      result.verified_err = (seen - target).norm();
+      if (result.verified_err > verify_tolerance_) {
+        char buf[120];
+        std::snprintf(buf, sizeof buf, "final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
+                      result.verified_err * 1e3, verify_tolerance_ * 1e3);
+        throw Failure(buf);
+      }
       feedback("home", "to q_ob");
       moveJoints(q_observe_, "home");
       result.success = true;
-      result.message = "placed in " + region;
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "placed in %s (seen %.1f mm from the target)", region.c_str(),
+                    result.verified_err * 1e3);
+      result.message = buf;
     } catch (const std::exception& ex) {
       stopArm();
       result.success = false;
@@ -397,7 +510,10 @@ class TaskNode {
   TrajectoryClient arm_;
   GripperClient gripper_;
   Server server_;
-  ros::Subscriber joints_sub_, detections_sub_;
+  ros::Subscriber joints_sub_, detections_sub_, gripper_sub_;
+  vpp_msgs::GripperState::ConstPtr gripper_state_;
+  int max_pick_attempts_;
+  double verify_tolerance_;
   ros::Publisher velocity_pub_;
   std::mutex mutex_;
   vpp_motion::ArmVector joints_{}, q_observe_{};
