@@ -18,5 +18,5 @@ controller:
   path_tolerance: 0.1                 # rad of tracking error that aborts a trajectory
   goal_tolerance: 0.002               # rad: a trajectory succeeds within this of its end
   goal_time: 1.0                      # s after the last point to get within goal_tolerance
-  gripper_speed: 0.1                  # m/s of opening change (2F-85: 0.02 to 0.15)
+  gripper_speed: 0.15                 # m/s of opening change (2F-85: 0.02 to 0.15)
   start_tolerance: 0.02               # rad: a first point at time 0 must be this close

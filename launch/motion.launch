@@ -4,7 +4,7 @@
   <arg name="planner" default="rrtconnect" doc="seed_prm, prm, prmstar, lazyprmstar, rrtconnect or bitstar"/>
   <arg name="timeout" default="1.0" doc="s: planning time limit (budget of the optimising planners)"/>
   <arg name="margin" default="0.02" doc="m: clearance of every planned configuration"/>
-  <arg name="acceleration" default="2.0" doc="rad/s^2: joint acceleration limit of the timed trajectories"/>
+  <arg name="acceleration" default="4.0" doc="rad/s^2: joint acceleration limit of the timed trajectories"/>
   <arg name="roadmap_dir" default="$(env HOME)/.ros/vpp_roadmaps" doc="where the seed PRM's roadmap is cached"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>

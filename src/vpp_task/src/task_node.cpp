@@ -68,14 +68,17 @@ class TaskNode {
     pnh.param("above_place", above_place_, 0.10);
     pnh.param("dependency_timeout", dependency_timeout_, 60.0);
     pnh.param("max_pick_attempts", max_pick_attempts_, 3);
+    pnh.param("line_speed_scale", line_speed_scale_, 1.0);
     pnh.param("verify_tolerance", verify_tolerance_, 0.01);
     if (!(pregrasp_distance_ > 0.05 && pregrasp_distance_ < 0.5) || !(servo_rms_px_ > 0) ||
         !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(lift_ > 0) ||
         !(above_place_ > 0) || !(dependency_timeout_ > 0) || max_pick_attempts_ < 1 ||
-        max_pick_attempts_ > 10 || !(verify_tolerance_ > 0 && verify_tolerance_ < 0.1))
+        max_pick_attempts_ > 10 || !(line_speed_scale_ > 0 && line_speed_scale_ <= 1) ||
+        !(verify_tolerance_ > 0 && verify_tolerance_ < 0.1))
       throw std::invalid_argument(
           "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place, "
           "~dependency_timeout > 0, ~max_pick_attempts in [1, 10], ~verify_tolerance in (0, 0.1) m, "
+          "~line_speed_scale in (0, 1], "
           "~grip_force "
           "in [20, 235] N");
     // The camera's pose in the tool frame (both fixed on the gripper).
@@ -203,7 +206,7 @@ class TaskNode {
     s.request.goal.pose = tf2::toMsg(pose);
     s.request.options.margin = 0.0;  // approach, grasp and release happen near surfaces
     s.request.options.held_cube_edge = held_edge;
-    s.request.options.velocity_scale = 0.5;
+    s.request.options.velocity_scale = line_speed_scale_;
     const double t0 = now();
     if (!ros::service::call("vpp_motion/plan_cartesian", s))
       throw Failure(std::string(what) + ": motion node not reachable");
@@ -513,7 +516,7 @@ class TaskNode {
   ros::Subscriber joints_sub_, detections_sub_, gripper_sub_;
   vpp_msgs::GripperState::ConstPtr gripper_state_;
   int max_pick_attempts_;
-  double verify_tolerance_;
+  double verify_tolerance_, line_speed_scale_;
   ros::Publisher velocity_pub_;
   std::mutex mutex_;
   vpp_motion::ArmVector joints_{}, q_observe_{};
