@@ -123,7 +123,9 @@ class MotionNode : public ::testing::Test {
       EXPECT_EQ(traj.back().qd[i], 0.0);
     }
     const auto& lim = kin_->limits();
-    const auto timing = vpp_motion::timingLimits(*kin_, 2.0);
+    double acceleration = 0;  // the node's own limit (motion.launch)
+    EXPECT_TRUE(ros::param::get("vpp_motion/acceleration", acceleration));
+    const auto timing = vpp_motion::timingLimits(*kin_, acceleration);
     const auto c = vpp_motion::checkTiming(traj, timing);
     // Times travel as ros::Duration (whole nanoseconds): limits hold to 1e-4.
     EXPECT_LE(c.velocity_ratio, 1 + 1e-4);
