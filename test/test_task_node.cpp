@@ -23,8 +23,10 @@ namespace {
 
 using PickPlaceClient = actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction>;
 
+// Timeouts here are simulated seconds (ros::Time): the idle simulator runs about 13x real
+// time, so 10 s was under a second of wall time on a loaded machine (a CI failure).
 std::vector<Eigen::Isometry3d> truth() {
-  const auto m = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+  const auto m = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
   std::vector<Eigen::Isometry3d> out;
   if (!m) return out;
   for (const auto& p : m->poses) {
@@ -94,7 +96,7 @@ TEST(Task, ACubeAtARandomPoseIsPlacedOnTheShelf) { pickAndPlace(8, "shelf", 1.2)
 
 // The arm's joint positions, from the simulator's joint states.
 std::vector<double> armJoints() {
-  const auto m = ros::topic::waitForMessage<sensor_msgs::JointState>("joint_states", ros::Duration(10));
+  const auto m = ros::topic::waitForMessage<sensor_msgs::JointState>("joint_states", ros::Duration(300));
   std::vector<double> q;
   if (!m) return q;
   for (const auto& name : vpp_world::armJointNames())
@@ -190,7 +192,7 @@ TEST(Task, WithTheCameraCoveredTheTaskSeesNoCubeAndDoesNotMoveBlindly) {
   EXPECT_LT((after[0].translation() - before[0].translation()).norm(), 0.002) << "the cube was not touched";
 }
 
-TEST(Task, AnUnknownTargetIsRefusedBeforeTheArmMoves) {
+TEST(Task, AnUnknownRegionANaNTargetAndANaNYawAreRefusedBeforeTheArmMoves) {
   PickPlaceClient client("pick_place", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
   vpp_msgs::PickPlaceGoal goal;
@@ -199,6 +201,24 @@ TEST(Task, AnUnknownTargetIsRefusedBeforeTheArmMoves) {
   ASSERT_TRUE(client.waitForResult(ros::Duration(60)));
   EXPECT_FALSE(client.getResult()->success);
   EXPECT_NE(client.getResult()->message.find("garage"), std::string::npos) << client.getResult()->message;
+  const auto before = armJoints();
+  vpp_msgs::PickPlaceGoal nan_target;
+  nan_target.use_target = true;
+  nan_target.target.x = std::nan("");
+  const auto r = sendAndWait(nan_target);
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->success);
+  EXPECT_NE(r->message.find("NaN"), std::string::npos) << r->message;
+  vpp_msgs::PickPlaceGoal nan_yaw;
+  nan_yaw.region = "bowl";
+  nan_yaw.yaw = std::nan("");
+  const auto r2 = sendAndWait(nan_yaw);
+  ASSERT_TRUE(r2);
+  EXPECT_FALSE(r2->success);
+  EXPECT_NE(r2->message.find("yaw"), std::string::npos) << r2->message;
+  const auto after = armJoints();
+  ASSERT_EQ(before.size(), after.size());
+  for (size_t i = 0; i < before.size(); ++i) EXPECT_NEAR(before[i], after[i], 1e-3) << "the arm did not move";
 }
 
 int main(int argc, char** argv) {

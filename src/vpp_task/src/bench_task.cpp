@@ -24,7 +24,7 @@ namespace {
 
 std::vector<Eigen::Isometry3d> groundTruth() {
   std::vector<Eigen::Isometry3d> out;
-  const auto m = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+  const auto m = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
   if (!m) return out;
   for (const auto& p : m->poses) {
     Eigen::Isometry3d t;

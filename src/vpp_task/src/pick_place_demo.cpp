@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   }
   const double total = ros::Time::now().toSec() - start;
   const auto truth =
-      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
   std::ostringstream j;
   j << "{\n  \"goals\": [\n";
   int placed = 0;
