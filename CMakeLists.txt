@@ -12,7 +12,7 @@ find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim)
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_motion vpp_msgs kdl_parser rostest roscpp actionlib
+  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs kdl_parser rostest roscpp actionlib
     tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
   find_package(Eigen3 REQUIRED)
   find_package(PkgConfig REQUIRED)

@@ -12,6 +12,7 @@
   <exec_depend>vpp_perception</exec_depend>
   <depend>vpp_motion</depend>
   <exec_depend>vpp_task</exec_depend>
+  <test_depend>vpp_task</test_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>kdl_parser</test_depend>

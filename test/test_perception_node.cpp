@@ -90,7 +90,7 @@ TEST_F(PerceptionNode, DetectsASpawnedCubeWithin2mmOfGroundTruth) {
     tf2::fromMsg(d.faces[d.chosen].cube_pose, camera_T_cube);
     const Eigen::Vector3d seen = (world_T_camera * camera_T_cube).translation();
     const auto truth =
-        ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+        ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
     ASSERT_TRUE(truth && truth->poses.size() == 1);
     const Eigen::Vector3d t(truth->poses[0].position.x, truth->poses[0].position.y,
                             truth->poses[0].position.z);

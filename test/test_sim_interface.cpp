@@ -183,7 +183,7 @@ TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
       << "seen " << seen.transpose() << " expected " << expected.transpose();
   // Ground truth agrees with what was spawned.
   const auto truth =
-      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(10));
+      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
   ASSERT_TRUE(truth);
   ASSERT_EQ(truth->poses.size(), 1u);
   EXPECT_NEAR(truth->poses[0].position.x, 0.50, 1e-3);

@@ -14,6 +14,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "vpp_task/ground_truth.h"
+#include "vpp_task/placement_judge.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
 #include "vpp_world/scene_spec.h"
@@ -23,19 +25,7 @@ namespace {
 
 using PickPlaceClient = actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction>;
 
-// Timeouts here are simulated seconds (ros::Time): the idle simulator runs about 13x real
-// time, so 10 s was under a second of wall time on a loaded machine (a CI failure).
-std::vector<Eigen::Isometry3d> truth() {
-  const auto m = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
-  std::vector<Eigen::Isometry3d> out;
-  if (!m) return out;
-  for (const auto& p : m->poses) {
-    Eigen::Isometry3d t;
-    tf2::fromMsg(p, t);
-    out.push_back(t);
-  }
-  return out;
-}
+std::vector<Eigen::Isometry3d> truth() { return vpp_task_eval::groundTruthCubes(); }
 
 }  // namespace
 
@@ -72,10 +62,10 @@ void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   const Eigen::Vector3d target = scene.places.at(region);
   const auto cubes = truth();
   ASSERT_EQ(cubes.size(), 1u);
-  const double err = (cubes[0].translation() - target).norm();
-  const Eigen::Vector3d x =
-      (cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ)).linear().col(0);
-  const double yaw_err = std::abs(std::remainder(std::atan2(x.y(), x.x()) - yaw, 2 * M_PI));
+  // The top face's yaw: the grasped face stays on top.
+  const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, yaw);
+  const double err = judged.err_m, yaw_err = judged.yaw_err;
+  EXPECT_TRUE(judged.upright);
   std::printf(
       "%s: placed %.1f mm and %.2f deg from the target; cycle %.1f s simulated (perception %.2f, planning "
       "%.2f, execution %.2f, manipulation %.2f, servoing %.2f); IBVS %d iterations to %.2f px\n",

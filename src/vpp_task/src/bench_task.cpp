@@ -17,22 +17,11 @@
 #include <random>
 #include <sstream>
 
-#include "placement_judge.h"
+#include "vpp_task/ground_truth.h"
+#include "vpp_task/placement_judge.h"
 #include "vpp_world/scene_spec.h"
 
 namespace {
-
-std::vector<Eigen::Isometry3d> groundTruth() {
-  std::vector<Eigen::Isometry3d> out;
-  const auto m = ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
-  if (!m) return out;
-  for (const auto& p : m->poses) {
-    Eigen::Isometry3d t;
-    tf2::fromMsg(p, t);
-    out.push_back(t);
-  }
-  return out;
-}
 
 std::string csvQuoted(const std::string& s) {
   std::string out = "\"";
@@ -117,7 +106,8 @@ int main(int argc, char** argv) {
       task.cancelGoal();
       r.message = "no result in 300 s";
     }
-    const auto judged = vpp_task_eval::judgePlacement(groundTruth(), cube, scene.places.at(region), yaw);
+    const auto judged =
+        vpp_task_eval::judgePlacement(vpp_task_eval::groundTruthCubes(), cube, scene.places.at(region), yaw);
     const bool placed = judged.err_m >= 0 && judged.err_m < 0.01 && judged.yaw_err < 5 * M_PI / 180;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << trial << ',' << spawn.request.seed << ',' << region << ',' << yaw << ','

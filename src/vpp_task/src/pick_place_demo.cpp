@@ -14,7 +14,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "placement_judge.h"
+#include "vpp_task/ground_truth.h"
+#include "vpp_task/placement_judge.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
 
@@ -54,21 +55,13 @@ int main(int argc, char** argv) {
              results.back().total_time);
   }
   const double total = ros::Time::now().toSec() - start;
-  const auto truth =
-      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(300));
+  const std::vector<Eigen::Isometry3d> cubes = vpp_task_eval::groundTruthCubes();
   std::ostringstream j;
   j << "{\n  \"goals\": [\n";
   int placed = 0;
   for (size_t k = 0; k < goals.size(); ++k) {
     const auto& r = results[k];
     const Eigen::Vector3d target = scene.places.at(goals[k].first);
-    std::vector<Eigen::Isometry3d> cubes;
-    if (truth)
-      for (const auto& p : truth->poses) {
-        Eigen::Isometry3d t;
-        tf2::fromMsg(p, t);
-        cubes.push_back(t);
-      }
     const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, goals[k].second);
     const double err = judged.err_m, yaw_err = judged.yaw_err;
     placed += r.success && err >= 0 && err < 0.01;

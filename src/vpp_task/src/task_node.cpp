@@ -164,26 +164,30 @@ class TaskNode {
                     "): " + p.message);
   }
 
-  void moveJoints(const vpp_motion::ArmVector& goal, const char* what) {
-    vpp_msgs::PlanToJoints s;
-    s.request.goal.assign(goal.begin(), goal.end());
-    s.request.options.margin = -1;
+  // Asks `service` for a plan and runs it. A joint-space plan refused because the arm was
+  // left closer than the margin to something (an aborted step near the shelf, say) is
+  // asked again after 5 cm straight back along the tool axis.
+  template <class PlanService>
+  void planAndRun(const char* service, PlanService& s, Phase phase, const char* what) {
     double t0 = now();
-    if (!ros::service::call("vpp_motion/plan_to_joints", s))
-      throw Failure(std::string(what) + ": motion node not reachable");
-    if (s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
-      // Left closer than the margin to something (an aborted step near the shelf, say):
-      // straight back along the tool axis first, then plan as usual.
+    if (!ros::service::call(service, s)) throw Failure(std::string(what) + ": motion node not reachable");
+    if (phase == kExecution && s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
       phase_[kPlanning] += now() - t0;
       feedback("recover", std::string(what) + ": " + s.response.plan.message + "; backing off 5 cm");
       moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), 0.05), 0, "back off");
       t0 = now();
-      if (!ros::service::call("vpp_motion/plan_to_joints", s))
-        throw Failure(std::string(what) + ": motion node not reachable");
+      if (!ros::service::call(service, s)) throw Failure(std::string(what) + ": motion node not reachable");
     }
     checkPlan(s.response.plan, what, t0);
-    current_phase_ = kExecution;
+    current_phase_ = phase;
     run(s.response.plan.trajectory, what);
+  }
+
+  void moveJoints(const vpp_motion::ArmVector& goal, const char* what) {
+    vpp_msgs::PlanToJoints s;
+    s.request.goal.assign(goal.begin(), goal.end());
+    s.request.options.margin = -1;
+    planAndRun("vpp_motion/plan_to_joints", s, kExecution, what);
   }
 
   void moveTool(const Eigen::Isometry3d& pose, double held_edge, const char* what) {
@@ -192,27 +196,18 @@ class TaskNode {
     s.request.goal.pose = tf2::toMsg(pose);
     s.request.options.margin = -1;
     s.request.options.held_cube_edge = held_edge;
-    const double t0 = now();
-    if (!ros::service::call("vpp_motion/plan_to_pose", s))
-      throw Failure(std::string(what) + ": motion node not reachable");
-    checkPlan(s.response.plan, what, t0);
-    current_phase_ = kExecution;
-    run(s.response.plan.trajectory, what);
+    planAndRun("vpp_motion/plan_to_pose", s, kExecution, what);
   }
 
+  // Straight lines: approach, grasp and release happen near surfaces (margin 0).
   void moveLine(const Eigen::Isometry3d& pose, double held_edge, const char* what) {
     vpp_msgs::PlanCartesian s;
     s.request.goal.header.frame_id = "world";
     s.request.goal.pose = tf2::toMsg(pose);
-    s.request.options.margin = 0.0;  // approach, grasp and release happen near surfaces
+    s.request.options.margin = 0.0;
     s.request.options.held_cube_edge = held_edge;
     s.request.options.velocity_scale = line_speed_scale_;
-    const double t0 = now();
-    if (!ros::service::call("vpp_motion/plan_cartesian", s))
-      throw Failure(std::string(what) + ": motion node not reachable");
-    checkPlan(s.response.plan, what, t0);
-    current_phase_ = kManipulation;
-    run(s.response.plan.trajectory, what);
+    planAndRun("vpp_motion/plan_cartesian", s, kManipulation, what);
   }
 
   bool grip(double opening, const char* what) {
