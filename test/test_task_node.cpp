@@ -7,13 +7,18 @@
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
+#include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/PickPlaceAction.h>
+#include <vpp_msgs/PlanToPose.h>
+#include <vpp_msgs/ServoToCube.h>
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "vpp_motion/kinematics.h"
+#include "vpp_task/grasp.h"
 #include "vpp_task/ground_truth.h"
 #include "vpp_task/placement_judge.h"
 #include "vpp_world/cube_model.h"
@@ -141,6 +146,69 @@ TEST(Task, ThreeCubesAreAllPlaced) {
       nearest = std::min(nearest, (c.translation() - scene.places.at(region)).norm());
     EXPECT_LT(nearest, 0.01) << region;
   }
+}
+
+// The second look on the whole system: the camera started 3 cm and 10 deg (about an
+// oblique axis) off its pre-grasp pose above a cube; the task's IBVS brings the corners
+// below 0.5 px and the camera to that pose (the goal pose from ground truth).
+TEST(Task, TheSecondLookServoesFromThreeCentimetresAndTenDegreesOffToBelowHalfAPixel) {
+  spawnRandom(1, 51);
+  const auto cubes = truth();
+  ASSERT_EQ(cubes.size(), 1u);
+  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  const Eigen::Isometry3d face = cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+  ASSERT_GT(-face.linear().col(2).z(), 0.99) << "the cube rests on its bottom face";
+  const vpp_motion::Kinematics tool_kin(VPP_URDF, "tool"), camera_kin(VPP_URDF, "camera_optical");
+  const auto q = vpp_world::YamlReader(std::string(VPP_CONFIG_DIR) + "/task.yaml").numbers("q_observe", 7);
+  vpp_motion::ArmVector q_ob;
+  std::copy(q.begin(), q.end(), q_ob.begin());
+  const Eigen::Isometry3d tool_to_camera = tool_kin.tipPose(q_ob).inverse() * camera_kin.tipPose(q_ob);
+  double pregrasp_distance = 0.20;
+  ros::param::get("vpp_task/pregrasp_distance", pregrasp_distance);
+  const Eigen::Isometry3d pregrasp = vpp_task::backOff(
+      vpp_task::graspToolPose(face, cube.edge, tool_kin.tipPose(q_ob).linear().col(0)), pregrasp_distance);
+  const Eigen::Isometry3d camera_goal = pregrasp * tool_to_camera;
+  Eigen::Isometry3d camera_start = camera_goal;
+  camera_start.translation() += Eigen::Vector3d(0.02, -0.02, 0.01);
+  camera_start.linear() =
+      camera_start.linear() *
+      Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
+
+  vpp_msgs::PlanToPose plan;
+  plan.request.goal.header.frame_id = "world";
+  plan.request.goal.pose = tf2::toMsg(Eigen::Isometry3d(camera_start * tool_to_camera.inverse()));
+  plan.request.options.margin = -1;
+  ASSERT_TRUE(ros::service::waitForService("vpp_motion/plan_to_pose", ros::Duration(60)));
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_pose", plan));
+  ASSERT_EQ(plan.response.plan.error_code, 0) << plan.response.plan.message;
+  actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction> arm(
+      "arm_controller/follow_joint_trajectory", true);
+  ASSERT_TRUE(arm.waitForServer(ros::Duration(60)));
+  vpp_msgs::FollowJointTrajectoryGoal move;
+  move.trajectory = plan.response.plan.trajectory;
+  arm.sendGoal(move);
+  ASSERT_TRUE(arm.waitForResult(ros::Duration(120)));
+  ASSERT_EQ(arm.getResult()->error_code, 0) << arm.getResult()->error_string;
+
+  vpp_msgs::ServoToCube servo;
+  ASSERT_TRUE(ros::service::waitForService("vpp_task/servo_to_cube", ros::Duration(60)));
+  ASSERT_TRUE(ros::service::call("vpp_task/servo_to_cube", servo));
+  std::printf("servo from 3 cm / 10 deg off: %s\n", servo.response.message.c_str());
+  EXPECT_TRUE(servo.response.success) << servo.response.message;
+  EXPECT_GT(servo.response.initial_rms_px, 30.0) << "it really started far off";
+  EXPECT_LT(servo.response.final_rms_px, 0.5);
+  ros::Duration(0.3).sleep();  // the arm at rest after the last command
+  const auto joints = armJoints();
+  ASSERT_EQ(joints.size(), 7u);
+  vpp_motion::ArmVector q_end;
+  std::copy(joints.begin(), joints.end(), q_end.begin());
+  const Eigen::Isometry3d camera_end = camera_kin.tipPose(q_end);
+  const double pos_err = (camera_end.translation() - camera_goal.translation()).norm();
+  const double rot_err = Eigen::AngleAxisd(camera_end.linear().transpose() * camera_goal.linear()).angle();
+  std::printf("camera %.2f mm and %.3f deg from its pre-grasp pose (ground truth)\n", pos_err * 1e3,
+              rot_err * 180 / M_PI);
+  EXPECT_LT(pos_err, 0.003);
+  EXPECT_LT(rot_err, 1.0 * M_PI / 180);
 }
 
 TEST(Task, ATargetOutOfReachIsRefusedAndTheArmWaitsAtTheObservePose) {

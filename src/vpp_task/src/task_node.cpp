@@ -16,6 +16,7 @@
 #include <vpp_msgs/PlanCartesian.h>
 #include <vpp_msgs/PlanToJoints.h>
 #include <vpp_msgs/PlanToPose.h>
+#include <vpp_msgs/ServoToCube.h>
 
 #include <mutex>
 
@@ -40,6 +41,12 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
 // Why a step failed, for the action's result.
 struct Failure : std::runtime_error {
   explicit Failure(const std::string& what) : std::runtime_error(what) {}
+};
+
+// A failure the task can retry from the pre-grasp (a missed grasp, the cube lost from
+// view while servoing, a face not seen from above).
+struct Retryable : Failure {
+  explicit Retryable(const std::string& what) : Failure(what) {}
 };
 
 // Simulated-time stopwatch adding into one of the phases.
@@ -92,6 +99,7 @@ class TaskNode {
     detections_sub_ = nh.subscribe("perception/detections", 2, &TaskNode::onDetections, this);
     gripper_sub_ = nh.subscribe("gripper/state", 2, &TaskNode::onGripper, this);
     velocity_pub_ = nh.advertise<sensor_msgs::JointState>("joint_velocity_command", 1);
+    servo_srv_ = nh.advertiseService("vpp_task/servo_to_cube", &TaskNode::onServo, this);
     server_.start();
     ROS_INFO("task_node: ready (pick_place action)");
   }
@@ -268,7 +276,8 @@ class TaskNode {
 
   // IBVS from the pre-grasp: the chosen face's corners to where they appear from the
   // pre-grasp pose. Returns the final RMS error (px).
-  double servo(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations) {
+  double servo(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
+               double* first_rms = nullptr) {
     const double t0 = now();
     const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world;
     vpp_task::IbvsController ibvs(intrinsics_, vpp_world::blueCornersInFaceFrame(cube_), desired);
@@ -294,7 +303,7 @@ class TaskNode {
       if (d->chosen < 0) {
         stopArm();
         if (++lost > 10)
-          throw Failure("servo: the cube was lost from view (" + d->status + ": " + d->message + ")");
+          throw Retryable("servo: the cube was lost from view (" + d->status + ": " + d->message + ")");
         continue;
       }
       lost = 0;
@@ -303,6 +312,7 @@ class TaskNode {
       for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
       const auto st = ibvs.step(c, toEigen(f.face_pose));
       rms = st.rms_px;
+      if (first_rms && *iterations == 0) *first_rms = rms;
       ++*iterations;
       if (rms < servo_rms_px_) break;
       const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin_, joints(), st.twist, {});
@@ -319,12 +329,6 @@ class TaskNode {
     phase_[kServoing] += now() - t0;
     return rms;
   }
-
-  // A failure the task can retry from the pre-grasp (a missed grasp, the cube lost from
-  // view while servoing, a face not seen from above).
-  struct Retryable : Failure {
-    explicit Retryable(const std::string& what) : Failure(what) {}
-  };
 
   // One grasp attempt from the cube's top face seen last: pre-grasp, look from above,
   // IBVS, look again, straight approach, close. Returns the tool-to-face transform of the
@@ -374,7 +378,38 @@ class TaskNode {
     }
   }
 
+  // The second look alone (vpp_msgs/ServoToCube), from wherever the arm is.
+  bool onServo(vpp_msgs::ServoToCube::Request&, vpp_msgs::ServoToCube::Response& res) {
+    std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
+    if (!busy.owns_lock()) {
+      res.message = "refused: a pick_place goal or another servo request is running";
+      return true;
+    }
+    try {
+      vpp_msgs::CubeFace face;
+      const Eigen::Isometry3d face_world = detectFace(&face, "servo: look");
+      if (-face_world.linear().col(2).z() < 0.9) throw Failure("servo: the face seen is not the top one");
+      const Eigen::Isometry3d pregrasp = vpp_task::backOff(
+          vpp_task::graspToolPose(face_world, cube_.edge, tool_kin_.tipPose(joints()).linear().col(0)),
+          pregrasp_distance_);
+      res.final_rms_px = servo(face_world, pregrasp, &res.iterations, &res.initial_rms_px);
+      res.success = res.final_rms_px < servo_rms_px_;
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "%s: %.2f px to %.2f px in %d iterations",
+                    res.success ? "converged" : "timed out", res.initial_rms_px, res.final_rms_px,
+                    res.iterations);
+      res.message = buf;
+    } catch (const std::exception& e) {
+      stopArm();
+      res.success = false;
+      res.message = e.what();
+    }
+    ROS_INFO("task: servo_to_cube: %s", res.message.c_str());
+    return true;
+  }
+
   void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
+    std::lock_guard<std::mutex> busy(busy_);
     vpp_msgs::PickPlaceResult result;
     result.verified_err = -1;
     phase_.fill(0);
@@ -509,6 +544,8 @@ class TaskNode {
   GripperClient gripper_;
   Server server_;
   ros::Subscriber joints_sub_, detections_sub_, gripper_sub_;
+  ros::ServiceServer servo_srv_;
+  std::mutex busy_;  // one goal or servo request at a time
   vpp_msgs::GripperState::ConstPtr gripper_state_;
   int max_pick_attempts_;
   double verify_tolerance_, line_speed_scale_;
