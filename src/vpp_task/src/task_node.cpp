@@ -20,6 +20,7 @@
 
 #include <mutex>
 
+#include "vpp_task/face_tracking.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/ibvs.h"
 #include "vpp_world/cube_model.h"
@@ -286,6 +287,10 @@ class TaskNode {
       std::lock_guard<std::mutex> l(mutex_);
       if (detections_) last_stamp = detections_->header.stamp;
     }
+    // The cube servoed on, tracked by its centre (camera frame): with several cubes in
+    // view, perception's chosen face may belong to another one.
+    Eigen::Vector3d tracked =
+        camera_kin_.tipPose(joints()).inverse() * vpp_task::cubeCentre(face_world, cube_.edge);
     double rms = 1e9;
     int lost = 0;
     *iterations = 0;
@@ -300,14 +305,24 @@ class TaskNode {
         continue;
       }
       last_stamp = d->header.stamp;
-      if (d->chosen < 0) {
+      std::vector<vpp_task::FaceSighting> sightings;
+      for (const auto& f : d->faces) {
+        vpp_task::FaceSighting s;
+        s.ok = f.status == "ok";
+        tf2::fromMsg(f.cube_pose.position, s.cube_centre);
+        s.face_z = toEigen(f.face_pose).linear().col(2);
+        sightings.push_back(s);
+      }
+      const int k = vpp_task::trackFace(sightings, tracked, 0.03);
+      if (k < 0) {
         stopArm();
         if (++lost > 10)
           throw Retryable("servo: the cube was lost from view (" + d->status + ": " + d->message + ")");
         continue;
       }
       lost = 0;
-      const auto& f = d->faces[d->chosen];
+      const auto& f = d->faces[k];
+      tracked = sightings[k].cube_centre;
       vpp_task::Corners c;
       for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
       const auto st = ibvs.step(c, toEigen(f.face_pose));
