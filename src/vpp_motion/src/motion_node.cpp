@@ -91,6 +91,8 @@ class MotionNode {
     have_current_ = true;
   }
 
+  static constexpr double kMeasuredLimitSlack = 0.01;  // rad (the simulator accepts a first point 0.02 off)
+
   // The request's start, or the current joints; false with a message otherwise.
   bool startOf(const std::vector<double>& given, ArmVector* q, std::string* why) {
     if (given.empty()) {
@@ -99,7 +101,15 @@ class MotionNode {
         *why = "no start given and no /joint_states with the arm's joints received yet";
         return false;
       }
-      *q = current_;
+      // A position-controlled arm holding at a joint limit reads a hair beyond it (the
+      // bench saw 2 of 100 requests refused for it): within kMeasuredLimitSlack the
+      // measured start is taken as at the limit; a given start stays strict.
+      if (!kin_.withinLimits(current_, kMeasuredLimitSlack)) {
+        *why = "the arm's measured joints are NaN or more than " + std::to_string(kMeasuredLimitSlack) +
+               " rad beyond their limits";
+        return false;
+      }
+      *q = kin_.clampToLimits(current_);
       return true;
     }
     return toArm(given, q, "start", why);
