@@ -22,6 +22,7 @@
 
 #include "vpp_task/face_tracking.h"
 #include "vpp_task/grasp.h"
+#include "vpp_task/grasp_choice.h"
 #include "vpp_task/ibvs.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
@@ -50,8 +51,17 @@ struct Retryable : Failure {
   explicit Retryable(const std::string& what) : Failure(what) {}
 };
 
+// The arm's trajectory controller refused or failed a trajectory (its error code).
+struct ArmFailure : Failure {
+  ArmFailure(const std::string& what, int code) : Failure(what), code(code) {}
+  int code;
+};
+
 // Simulated-time stopwatch adding into one of the phases.
 enum Phase { kPerception = 0, kPlanning, kExecution, kManipulation, kServoing, kPhases };
+
+// m: the put-down ends this far above where the cube would touch its target surface.
+constexpr double kPutDownClearance = 0.002;
 
 class TaskNode {
  public:
@@ -162,7 +172,7 @@ class TaskNode {
       throw Failure(std::string(what) + ": the arm did not finish");
     const auto r = arm_.getResult();
     if (r->error_code != 0)
-      throw Failure(std::string(what) + ": the arm refused or failed: " + r->error_string);
+      throw ArmFailure(std::string(what) + ": the arm refused or failed: " + r->error_string, r->error_code);
     phase_[current_phase_] += now() - t0;
   }
 
@@ -192,10 +202,11 @@ class TaskNode {
     run(s.response.plan.trajectory, what);
   }
 
-  void moveJoints(const vpp_motion::ArmVector& goal, const char* what) {
+  void moveJoints(const vpp_motion::ArmVector& goal, const char* what, double held_edge = 0) {
     vpp_msgs::PlanToJoints s;
     s.request.goal.assign(goal.begin(), goal.end());
     s.request.options.margin = -1;
+    s.request.options.held_cube_edge = held_edge;
     planAndRun("vpp_motion/plan_to_joints", s, kExecution, what);
   }
 
@@ -348,21 +359,26 @@ class TaskNode {
   // One grasp attempt from the cube's top face seen last: pre-grasp, look from above,
   // IBVS, look again, straight approach, close. Returns the tool-to-face transform of the
   // grasp; throws Retryable when trying again may help.
-  Eigen::Isometry3d pickOnce(Eigen::Isometry3d face_world, vpp_msgs::PickPlaceResult* result) {
+  Eigen::Isometry3d pickOnce(Eigen::Isometry3d face_world, const vpp_task::PlaceGeometry& place,
+                             vpp_msgs::PickPlaceResult* result) {
     const double e = cube_.edge;
     vpp_msgs::CubeFace face;
-    Eigen::Isometry3d pregrasp =
-        vpp_task::backOff(vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0)),
-                          pregrasp_distance_);
+    Eigen::Isometry3d pregrasp = vpp_task::backOff(chooseGrasp(face_world, place), pregrasp_distance_);
     feedback("plan_pregrasp", "to 20 cm above the face");
     moveTool(pregrasp, 0, "pre-grasp");
     // From above, the top face with its dot: the servo's target is built on it.
     face_world = detectFace(&face, "look from the pre-grasp");
     if (-face_world.linear().col(2).z() < 0.9)
       throw Retryable("from the pre-grasp, the face seen is not the top one");
-    pregrasp =
-        vpp_task::backOff(vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0)),
-                          pregrasp_distance_);
+    // The dot fixes the face's x axis, and with it which grasp suits the place: when that
+    // is another quarter turn of the wrist, turn by a planned move (IBVS is for small
+    // corrections; a large turn about the optical axis makes it retreat).
+    pregrasp = vpp_task::backOff(chooseGrasp(face_world, place), pregrasp_distance_);
+    const Eigen::Isometry3d tool_now = tool_kin_.tipPose(joints());
+    if (Eigen::AngleAxisd(tool_now.linear().transpose() * pregrasp.linear()).angle() > 20 * M_PI / 180) {
+      feedback("plan_pregrasp", "turning the wrist to the grasp that suits the place");
+      moveTool(pregrasp, 0, "pre-grasp turn");
+    }
     feedback("servo", "IBVS second look");
     result->ibvs_final_rms_px = servo(face_world, pregrasp, &result->ibvs_iterations);
     face_world = detectFace(&face, "second look");
@@ -372,6 +388,14 @@ class TaskNode {
     moveLine(vpp_task::backOff(grasp, grasp_offset_), 0, "approach");
     if (!grip(0.0, "close")) throw Retryable("grasp: the gripper closed on nothing");
     return grasp.inverse() * face_world;
+  }
+
+  // The grasp of `face_world` (world) for the place, or a Failure when none reaches both.
+  Eigen::Isometry3d chooseGrasp(const Eigen::Isometry3d& face_world, const vpp_task::PlaceGeometry& place) {
+    const auto c = vpp_task::chooseGrasp(tool_kin_, face_world, cube_.edge, grasp_offset_, place,
+                                         tool_kin_.tipPose(joints()).linear().col(0), q_observe_);
+    if (!c.ok) throw Failure("the place target is out of reach (no grasp of the cube reaches it)");
+    return c.grasp;
   }
 
   // After a failed attempt: open, straight back up, and look for the cube from there.
@@ -470,22 +494,18 @@ class TaskNode {
       // The gripper comes from above: the first look only needs the cube's centre and edges,
       // so a side face perception chose serves through the top face it implies.
       face_world = vpp_task::topFace(face_world, e);
+      vpp_task::PlaceGeometry place_geometry;
+      place_geometry.target = target;
+      place_geometry.yaw = goal->yaw;
+      place_geometry.tool_offset = grasp_offset_ + kPutDownClearance;
+      place_geometry.above = above_place_;
       // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
-      {
-        const Eigen::Isometry3d grasp =
-            vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0));
-        const Eigen::Isometry3d probe =
-            vpp_task::placeToolPose(grasp.inverse() * face_world, e, target, goal->yaw);
-        std::mt19937 rng(1);
-        if (!tool_kin_.solveIk(vpp_task::backOff(probe, above_place_), q_observe_, {}, &rng).ok ||
-            !tool_kin_.solveIk(vpp_task::backOff(probe, grasp_offset_), q_observe_, {}, &rng).ok)
-          throw Failure("the place target is out of reach");
-      }
+      chooseGrasp(face_world, place_geometry);
       Eigen::Isometry3d tool_to_face;
       for (int attempt = 1;; ++attempt) {
         result.pick_attempts = attempt;
         try {
-          tool_to_face = pickOnce(face_world, &result);
+          tool_to_face = pickOnce(face_world, place_geometry, &result);
           break;
         } catch (const Retryable& r) {
           if (attempt >= max_pick_attempts_)
@@ -500,11 +520,22 @@ class TaskNode {
       if (!gripperHolding()) throw Failure("lift: the cube slipped out of the gripper");
       feedback("place", region);
       const Eigen::Isometry3d place = vpp_task::backOff(
-          vpp_task::placeToolPose(tool_to_face, e, target, goal->yaw), grasp_offset_ + 0.002);
-      moveTool(vpp_task::backOff(place, above_place_), e, "pre-place");
+          vpp_task::placeToolPose(tool_to_face, e, target, goal->yaw), place_geometry.tool_offset);
+      // The pre-place as joints on the IK branch whose straight line down reaches the place.
+      const auto put_down =
+          vpp_task::straightLineConfigs(tool_kin_, vpp_task::backOff(place, above_place_), place, q_observe_);
+      if (!put_down.ok) throw Failure("pre-place: no straight put-down reaches the place with this grasp");
+      moveJoints(put_down.from, "pre-place", e);
       if (!gripperHolding()) throw Failure("pre-place: the cube slipped out of the gripper in transit");
-      // The last centimetres set the cube onto the surface: planned without it.
-      moveLine(place, 0, "put down");
+      // The last centimetres set the cube onto the surface: planned without it. A cube that
+      // slipped a little in the fingers meets the surface first and stops the arm short:
+      // then it is down.
+      try {
+        moveLine(place, 0, "put down");
+      } catch (const ArmFailure& f) {
+        if (f.code != vpp_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED) throw;
+        feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
+      }
       feedback("release", "open");
       grip(0.085, "release");
       // The final look, from as high above the target as the pre-grasp was above the cube

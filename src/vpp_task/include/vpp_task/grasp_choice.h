@@ -1,0 +1,54 @@
+// Which of a face's four grasps to use, chosen for the place as much as for the pick: the
+// cube looks the same under quarter turns about the grasped face's normal, but the wrist
+// does not, and a grasp that leaves A7 near its limit at the place can break the straight
+// put-down (seen in bench-task: "no IK within the limits at 95% of the line").
+#pragma once
+
+#include <Eigen/Geometry>
+
+#include "vpp_motion/kinematics.h"
+
+namespace vpp_task {
+
+// Where the task puts the cube down: the tool over the target, and `above` higher.
+struct PlaceGeometry {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // the cube's centre, world (m)
+  double yaw = 0;                                    // of the grasped face's x axis (rad)
+  double tool_offset = 0;  // m the tool stays back from the grasp pose (grasp depth + clearance)
+  double above = 0.10;     // m: the straight put-down's length
+};
+
+// Joint configurations joined by a straight tool line that stays on one IK branch, as the
+// motion node's Cartesian planner follows it from `from`.
+struct LineConfigs {
+  bool ok = false;
+  vpp_motion::ArmVector from{}, to{};
+  double limit_margin = 0;  // rad: the least distance of any joint to its limits on the line
+};
+
+// IK at `to_pose` (seeded from `seed`), then at `from_pose` from there, then the line
+// between them in 1 cm steps each seeded from the last (no restarts, no jumps > 0.2 rad).
+LineConfigs straightLineConfigs(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& from_pose,
+                                const Eigen::Isometry3d& to_pose, const vpp_motion::ArmVector& seed);
+
+struct GraspChoice {
+  bool ok = false;                                          // some grasp reaches both the pick and the place
+  Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();  // tool pose at the pick (world)
+  LineConfigs place;                                        // the put-down with that grasp
+  double pick_margin = 0;                                   // rad: least joint-limit distance at the pick
+  double score = 0;  // pick and put-down margins, each capped at 0.3 rad, summed
+};
+
+// Of the four grasps of `face` (a face frame in world, seed convention), the one whose
+// pick (the tool `grasp_offset` back from the grasp pose) and put-down keep farthest from
+// the joint limits: the margins at both, each capped at 0.3 rad (farther counts as equal),
+// summed; on a tie, the wrist turning least from `preferred_x` at the pick. `seed` seeds
+// every IK (q_ob, say).
+GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& face, double edge,
+                        double grasp_offset, const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
+                        const vpp_motion::ArmVector& seed);
+
+// The least distance of any joint of `q` to its limits (rad).
+double jointLimitMargin(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& q);
+
+}  // namespace vpp_task

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "vpp_task/grasp.h"
+#include "vpp_task/grasp_choice.h"
+#include "vpp_world/cube_model.h"
+#include "vpp_world/scene_spec.h"
+
+namespace {
+
+const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+constexpr double kGraspOffset = 0.01, kClearance = 0.002, kAbove = 0.10;
+
+struct GraspChoiceTest : ::testing::Test {
+  vpp_motion::Kinematics tool{VPP_URDF, "tool"};
+  vpp_world::CubeSpec cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+
+  Eigen::Isometry3d topFace(double x, double y, double yaw) const {
+    Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+    body.translation() = Eigen::Vector3d(x, y, scene.spawn_regions.at("table").z);
+    body.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return body * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+  }
+
+  // The put-down pose of the tool for a grasp, as the task computes it.
+  Eigen::Isometry3d putDown(const Eigen::Isometry3d& grasp, const Eigen::Isometry3d& face,
+                            const vpp_task::PlaceGeometry& g) const {
+    return vpp_task::backOff(vpp_task::placeToolPose(grasp.inverse() * face, cube.edge, g.target, g.yaw),
+                             g.tool_offset);
+  }
+
+  // The score chooseGrasp would give one grasp (-1: it does not reach).
+  double scoreOf(const Eigen::Isometry3d& grasp, const Eigen::Isometry3d& face,
+                 const vpp_task::PlaceGeometry& g) const {
+    std::mt19937 rng(1);
+    const auto pick = tool.solveIk(vpp_task::backOff(grasp, kGraspOffset), kObserve, {}, &rng);
+    const Eigen::Isometry3d put = putDown(grasp, face, g);
+    const auto line = vpp_task::straightLineConfigs(tool, vpp_task::backOff(put, g.above), put, kObserve);
+    if (!pick.ok || !line.ok) return -1;
+    return std::min(vpp_task::jointLimitMargin(tool, pick.q), 0.3) + std::min(line.limit_margin, 0.3);
+  }
+};
+
+}  // namespace
+
+TEST_F(GraspChoiceTest, TheLineConfigsSitAtBothEndsAndAnUnreachableLineIsRefused) {
+  const Eigen::Isometry3d start = tool.tipPose(kObserve);
+  const Eigen::Isometry3d end = vpp_task::backOff(start, -0.10);  // 10 cm further down
+  const auto line = vpp_task::straightLineConfigs(tool, start, end, kObserve);
+  ASSERT_TRUE(line.ok);
+  EXPECT_LT((tool.tipPose(line.from).translation() - start.translation()).norm(), 1e-5);
+  EXPECT_LT((tool.tipPose(line.to).translation() - end.translation()).norm(), 1e-5);
+  EXPECT_GT(line.limit_margin, 0);
+  EXPECT_LE(line.limit_margin, vpp_task::jointLimitMargin(tool, line.from) + 1e-12);
+  EXPECT_LE(line.limit_margin, vpp_task::jointLimitMargin(tool, line.to) + 1e-12);
+  Eigen::Isometry3d far = start;
+  far.translation() = Eigen::Vector3d(1.5, 0, 0.3);
+  EXPECT_FALSE(vpp_task::straightLineConfigs(tool, start, far, kObserve).ok);
+}
+
+// Random cubes over the table's spawn region, random targets in every place: a grasp
+// is always found, it grasps the face (tool into the face at the cube's centre), its
+// put-down ends where the task puts the cube, and it is never nearer the limits than the
+// grasp that only turns the wrist least would be.
+TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheLimits) {
+  std::mt19937 rng(7);
+  const auto& region = scene.spawn_regions.at("table");
+  std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max),
+      uyaw(-M_PI, M_PI);
+  const std::vector<std::string> regions = {"table_spot", "shelf", "bowl"};
+  int near_limit_before = 0, trials = 300;
+  double least_margin = 1e9;
+  for (int t = 0; t < trials; ++t) {
+    const Eigen::Isometry3d face = topFace(ux(rng), uy(rng), uyaw(rng));
+    vpp_task::PlaceGeometry g;
+    g.target = scene.places.at(regions[t % 3]);
+    g.yaw = uyaw(rng);
+    g.tool_offset = kGraspOffset + kClearance;
+    g.above = kAbove;
+    const Eigen::Vector3d preferred_x = tool.tipPose(kObserve).linear().col(0);
+    const auto choice = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, preferred_x, kObserve);
+    ASSERT_TRUE(choice.ok) << "trial " << t << " cube at "
+                           << vpp_task::cubeCentre(face, cube.edge).transpose();
+    EXPECT_LT((choice.grasp.translation() - vpp_task::cubeCentre(face, cube.edge)).norm(), 1e-12);
+    EXPECT_GT(choice.grasp.linear().col(2).dot(face.linear().col(2)), 1 - 1e-12);  // into the face
+    const Eigen::Isometry3d put = putDown(choice.grasp, face, g);
+    EXPECT_LT((tool.tipPose(choice.place.to).translation() - put.translation()).norm(), 1e-5);
+    EXPECT_LT(
+        (tool.tipPose(choice.place.from).translation() - vpp_task::backOff(put, kAbove).translation()).norm(),
+        1e-5);
+    const auto least_turn = vpp_task::graspToolPose(face, cube.edge, preferred_x);
+    const double naive = scoreOf(least_turn, face, g);
+    EXPECT_GE(choice.score, naive - 1e-9) << "trial " << t;
+    EXPECT_NEAR(choice.score, scoreOf(choice.grasp, face, g), 1e-9);
+    // How near the limits the put-down came with the least-turn grasp, and with the choice.
+    const Eigen::Isometry3d put_naive = putDown(least_turn, face, g);
+    const auto line_naive =
+        vpp_task::straightLineConfigs(tool, vpp_task::backOff(put_naive, kAbove), put_naive, kObserve);
+    near_limit_before += !line_naive.ok || line_naive.limit_margin < 0.1;
+    least_margin = std::min(least_margin, choice.place.limit_margin);
+  }
+  std::printf(
+      "grasp choice: least put-down joint-limit margin %.3f rad; with the least-turn grasp < 0.1 rad "
+      "(or none) in %d of %d\n",
+      least_margin, near_limit_before, trials);
+  EXPECT_GT(least_margin, 0.2);
+}
