@@ -97,3 +97,24 @@ TEST(Kinematics, IkPrefersTheSeedsNeighbourhoodAndRefusesTheUnreachable) {
   few.max_attempts = 5;
   EXPECT_FALSE(kin.solveIk(far, seed, few, &rng).ok);
 }
+
+// The motion node's rule for a measured start (an arm holding at a limit reads a hair
+// beyond it): within the slack it passes and is clamped onto the limit; NaN never passes.
+TEST(Kinematics, LimitSlackAdmitsAHairBeyondAndClampsOntoTheLimit) {
+  const vpp_motion::Kinematics kin(VPP_URDF);
+  vpp_motion::ArmVector q{};
+  q[5] = kin.limits()[5].upper + 0.005;
+  q[6] = kin.limits()[6].lower - 0.004;
+  EXPECT_FALSE(kin.withinLimits(q));
+  EXPECT_TRUE(kin.withinLimits(q, 0.01));
+  const auto clamped = kin.clampToLimits(q);
+  EXPECT_EQ(clamped[5], kin.limits()[5].upper);
+  EXPECT_EQ(clamped[6], kin.limits()[6].lower);
+  EXPECT_EQ(clamped[0], 0.0);
+  EXPECT_TRUE(kin.withinLimits(clamped));
+  q[5] = kin.limits()[5].upper + 0.02;
+  EXPECT_FALSE(kin.withinLimits(q, 0.01));
+  q[5] = std::nan("");
+  EXPECT_FALSE(kin.withinLimits(q, 0.01));
+  EXPECT_FALSE(kin.withinLimits(q, 1e9));
+}
