@@ -148,6 +148,35 @@ TEST(Task, ThreeCubesAreAllPlaced) {
   }
 }
 
+// all_cubes: every cube in view, one after another onto the shelf in a row, until the
+// observe pose sees none; then success with the count (the task's own verdict, checked
+// here against ground truth: each slot holds a cube, upright, turned as asked).
+TEST(Task, EveryCubeInViewIsPlacedInARowUntilNoneIsLeft) {
+  spawnRandom(3, 33);
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "shelf";
+  goal.yaw = 0.5;
+  goal.all_cubes = true;
+  goal.row_step.y = -0.07;
+  const auto r = sendAndWait(goal);
+  ASSERT_TRUE(r);
+  ASSERT_TRUE(r->success) << r->message;
+  EXPECT_EQ(r->cubes_placed, 3);
+  EXPECT_EQ(r->cube_messages.size(), 3u);
+  const auto scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  const auto cubes = truth();
+  ASSERT_EQ(cubes.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d slot = scene.places.at("shelf") + Eigen::Vector3d(0, -0.07 * k, 0);
+    const auto judged = vpp_task_eval::judgePlacement(cubes, cube, slot, goal.yaw);
+    EXPECT_LT(judged.err_m, 0.01) << "slot " << k;
+    EXPECT_LT(judged.yaw_err, 5 * M_PI / 180) << "slot " << k;
+    EXPECT_TRUE(judged.upright) << "slot " << k;
+  }
+  std::printf("all_cubes: %s in %.1f s simulated\n", r->message.c_str(), r->total_time);
+}
+
 // The second look on the whole system: the camera started 3 cm and 10 deg (about an
 // oblique axis) off its pre-grasp pose above a cube; the task's IBVS brings the corners
 // below 0.5 px and the camera to that pose (the goal pose from ground truth).
@@ -250,7 +279,7 @@ TEST(Task, WithTheCameraCoveredTheTaskSeesNoCubeAndDoesNotMoveBlindly) {
   EXPECT_LT((after[0].translation() - before[0].translation()).norm(), 0.002) << "the cube was not touched";
 }
 
-TEST(Task, AnUnknownRegionANaNTargetAndANaNYawAreRefusedBeforeTheArmMoves) {
+TEST(Task, AnUnknownRegionANaNTargetANaNYawAndAPileAreRefusedBeforeTheArmMoves) {
   PickPlaceClient client("pick_place", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
   vpp_msgs::PickPlaceGoal goal;
@@ -274,6 +303,13 @@ TEST(Task, AnUnknownRegionANaNTargetAndANaNYawAreRefusedBeforeTheArmMoves) {
   ASSERT_TRUE(r2);
   EXPECT_FALSE(r2->success);
   EXPECT_NE(r2->message.find("yaw"), std::string::npos) << r2->message;
+  vpp_msgs::PickPlaceGoal piled;  // every cube onto one spot
+  piled.region = "shelf";
+  piled.all_cubes = true;
+  const auto r3 = sendAndWait(piled);
+  ASSERT_TRUE(r3);
+  EXPECT_FALSE(r3->success);
+  EXPECT_NE(r3->message.find("row_step"), std::string::npos) << r3->message;
   const auto after = armJoints();
   ASSERT_EQ(before.size(), after.size());
   for (size_t i = 0; i < before.size(); ++i) EXPECT_NEAR(before[i], after[i], 1e-3) << "the arm did not move";

@@ -21,4 +21,16 @@ int trackFace(const std::vector<FaceSighting>& sightings, const Eigen::Vector3d&
   return best;
 }
 
+int firstFaceAwayFrom(const std::vector<FaceSighting>& sightings, const Eigen::Isometry3d& camera_in_world,
+                      const std::vector<Eigen::Vector3d>& placed, double radius) {
+  for (size_t i = 0; i < sightings.size(); ++i) {
+    if (!sightings[i].ok) continue;
+    const Eigen::Vector3d c = camera_in_world * sightings[i].cube_centre;
+    bool away = true;
+    for (const auto& p : placed) away = away && (c - p).norm() > radius;
+    if (away) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 }  // namespace vpp_task

@@ -51,6 +51,11 @@ struct Retryable : Failure {
   explicit Retryable(const std::string& what) : Failure(what) {}
 };
 
+// Perception answered, and no cube (none not yet placed) was in view.
+struct NoCubeSeen : Failure {
+  explicit NoCubeSeen(const std::string& what) : Failure(what) {}
+};
+
 // The arm's trajectory controller refused or failed a trajectory (its error code).
 struct ArmFailure : Failure {
   ArmFailure(const std::string& what, int code) : Failure(what), code(code) {}
@@ -88,15 +93,16 @@ class TaskNode {
     pnh.param("max_pick_attempts", max_pick_attempts_, 3);
     pnh.param("line_speed_scale", line_speed_scale_, 1.0);
     pnh.param("verify_tolerance", verify_tolerance_, 0.01);
+    pnh.param("max_cubes", max_cubes_, 10);
     if (!(pregrasp_distance_ > 0.05 && pregrasp_distance_ < 0.5) || !(servo_rms_px_ > 0) ||
         !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(lift_ > 0) ||
         !(above_place_ > 0) || !(dependency_timeout_ > 0) || max_pick_attempts_ < 1 ||
         max_pick_attempts_ > 10 || !(line_speed_scale_ > 0 && line_speed_scale_ <= 1) ||
-        !(verify_tolerance_ > 0 && verify_tolerance_ < 0.1))
+        !(verify_tolerance_ > 0 && verify_tolerance_ < 0.1) || max_cubes_ < 1 || max_cubes_ > 100)
       throw std::invalid_argument(
           "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place, "
           "~dependency_timeout > 0, ~max_pick_attempts in [1, 10], ~verify_tolerance in (0, 0.1) m, "
-          "~line_speed_scale in (0, 1], "
+          "~line_speed_scale in (0, 1], ~max_cubes in [1, 100], "
           "~grip_force "
           "in [20, 235] N");
     // The camera's pose in the tool frame (both fixed on the gripper).
@@ -244,9 +250,15 @@ class TaskNode {
 
   // The chosen face in world from a fresh frame (rendered after the call: an image
   // already on its way may predate the last change); up to three frames before giving up.
-  Eigen::Isometry3d detectFace(vpp_msgs::CubeFace* face_out, const char* what) {
+  // Cubes within 3 cm of a point of `placed` are passed over (perception's choice is the
+  // largest face, which may be a cube already put down in view); with `near`, the face
+  // seen from the front nearest that point (world) is taken instead.
+  Eigen::Isometry3d detectFace(vpp_msgs::CubeFace* face_out, const char* what,
+                               const std::vector<Eigen::Vector3d>& placed = {},
+                               const Eigen::Vector3d* near = nullptr) {
     const ros::Time asked = ros::Time::now();
     std::string why;
+    bool answered = false;
     for (int attempt = 0; attempt < 3; ++attempt) {
       const double t0 = now();
       vpp_msgs::DetectCubes s;
@@ -261,12 +273,23 @@ class TaskNode {
       }
       if (!s.response.success || d.chosen < 0) {
         why = d.status + (d.message.empty() ? "" : ": " + d.message);
+        answered = true;
         continue;
       }
-      *face_out = d.faces[d.chosen];
-      return cameraInWorld(d.header) * toEigen(face_out->face_pose);
+      const Eigen::Isometry3d camera = cameraInWorld(d.header);
+      const int k = near ? vpp_task::trackFace(sightings(d), camera.inverse() * *near, 1.0)
+                         : vpp_task::firstFaceAwayFrom(sightings(d), camera, placed, 0.03);
+      if (k < 0) {
+        why = near ? "no face seen from the front" : "only cubes already placed";
+        answered = true;
+        continue;
+      }
+      *face_out = d.faces[k];
+      return camera * toEigen(face_out->face_pose);
     }
-    throw Failure(std::string(what) + ": no cube seen in three frames (" + why + ")");
+    const std::string message = std::string(what) + ": no cube seen in three frames (" + why + ")";
+    if (answered) throw NoCubeSeen(message);
+    throw Failure(message);
   }
 
   Eigen::Isometry3d cameraInWorld(const std_msgs::Header& h) {
@@ -276,6 +299,18 @@ class TaskNode {
     } catch (const tf2::TransformException& e) {
       throw Failure(std::string("no transform world <- ") + h.frame_id + ": " + e.what());
     }
+  }
+
+  static std::vector<vpp_task::FaceSighting> sightings(const vpp_msgs::CubeDetections& d) {
+    std::vector<vpp_task::FaceSighting> out;
+    for (const auto& f : d.faces) {
+      vpp_task::FaceSighting s;
+      s.ok = f.status == "ok";
+      tf2::fromMsg(f.cube_pose.position, s.cube_centre);
+      s.face_z = toEigen(f.face_pose).linear().col(2);
+      out.push_back(s);
+    }
+    return out;
   }
 
   void stopArm() {
@@ -316,15 +351,8 @@ class TaskNode {
         continue;
       }
       last_stamp = d->header.stamp;
-      std::vector<vpp_task::FaceSighting> sightings;
-      for (const auto& f : d->faces) {
-        vpp_task::FaceSighting s;
-        s.ok = f.status == "ok";
-        tf2::fromMsg(f.cube_pose.position, s.cube_centre);
-        s.face_z = toEigen(f.face_pose).linear().col(2);
-        sightings.push_back(s);
-      }
-      const int k = vpp_task::trackFace(sightings, tracked, 0.03);
+      const std::vector<vpp_task::FaceSighting> seen = sightings(*d);
+      const int k = vpp_task::trackFace(seen, tracked, 0.03);
       if (k < 0) {
         stopArm();
         if (++lost > 10)
@@ -333,7 +361,7 @@ class TaskNode {
       }
       lost = 0;
       const auto& f = d->faces[k];
-      tracked = sightings[k].cube_centre;
+      tracked = seen[k].cube_centre;
       vpp_task::Corners c;
       for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
       const auto st = ibvs.step(c, toEigen(f.face_pose));
@@ -447,6 +475,92 @@ class TaskNode {
     return true;
   }
 
+  // One cube, from the first look at q_ob to home: picked, put at `target` turned to
+  // `yaw`, verified by a final look. Throws Failure with the step and cause.
+  void pickAndPlace(Eigen::Isometry3d face_world, const Eigen::Vector3d& target, double yaw,
+                    vpp_msgs::PickPlaceResult* result) {
+    const double e = cube_.edge;
+    {
+      const Eigen::Vector3d c = vpp_task::cubeCentre(face_world, e), n = -face_world.linear().col(2);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "cube at (%.3f, %.3f, %.3f), face normal (%.2f, %.2f, %.2f), yaw %.2f",
+                    c.x(), c.y(), c.z(), n.x(), n.y(), n.z(), vpp_task::faceYaw(face_world));
+      feedback("detect", buf);
+    }
+    // The gripper comes from above: the first look only needs the cube's centre and edges,
+    // so a side face perception chose serves through the top face it implies.
+    face_world = vpp_task::topFace(face_world, e);
+    vpp_task::PlaceGeometry place_geometry;
+    place_geometry.target = target;
+    place_geometry.yaw = yaw;
+    place_geometry.tool_offset = grasp_offset_ + kPutDownClearance;
+    place_geometry.above = above_place_;
+    // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
+    chooseGrasp(face_world, place_geometry);
+    Eigen::Isometry3d tool_to_face;
+    for (int attempt = 1;; ++attempt) {
+      result->pick_attempts = attempt;
+      try {
+        tool_to_face = pickOnce(face_world, place_geometry, result);
+        break;
+      } catch (const Retryable& r) {
+        if (attempt >= max_pick_attempts_)
+          throw Failure(std::string(r.what()) + " (after " + std::to_string(attempt) + " attempts)");
+        face_world = recover(r.what(), attempt);
+      }
+    }
+    feedback("lift", "up");
+    // Straight up off the table: planned without the cube, whose enclosing sphere starts
+    // inside the table top.
+    moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), lift_), 0, "lift");
+    if (!gripperHolding()) throw Failure("lift: the cube slipped out of the gripper");
+    feedback("place", "to the target");
+    const Eigen::Isometry3d place =
+        vpp_task::backOff(vpp_task::placeToolPose(tool_to_face, e, target, yaw), place_geometry.tool_offset);
+    // The pre-place as joints on the IK branch whose straight line down reaches the place.
+    const auto put_down =
+        vpp_task::straightLineConfigs(tool_kin_, vpp_task::backOff(place, above_place_), place, q_observe_);
+    if (!put_down.ok) throw Failure("pre-place: no straight put-down reaches the place with this grasp");
+    moveJoints(put_down.from, "pre-place", e);
+    if (!gripperHolding()) throw Failure("pre-place: the cube slipped out of the gripper in transit");
+    // The last centimetres set the cube onto the surface: planned without it. A cube that
+    // slipped a little in the fingers meets the surface first and stops the arm short:
+    // then it is down.
+    try {
+      moveLine(place, 0, "put down");
+    } catch (const ArmFailure& f) {
+      if (f.code != vpp_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED) throw;
+      feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
+    }
+    feedback("release", "open");
+    grip(0.085, "release");
+    // The final look, from as high above the target as the pre-grasp was above the cube
+    // where the arm reaches that (else from the retreat).
+    feedback("verify", "looking at the target");
+    moveLine(vpp_task::backOff(place, above_place_), 0, "retreat");
+    // Highest first (the whole cube in view); 2 cm lower each time the arm cannot reach.
+    for (double h = pregrasp_distance_; h > above_place_ + 0.005; h -= 0.02) {
+      try {
+        moveTool(vpp_task::backOff(place, h), 0, "to the final look");
+        break;
+      } catch (const Failure& f) {
+        feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
+      }
+    }
+    vpp_msgs::CubeFace face;
+    // The cube nearest the target: others put down before it may be in view too.
+    const Eigen::Vector3d seen = vpp_task::cubeCentre(detectFace(&face, "final look", {}, &target), e);
+    result->verified_err = (seen - target).norm();
+    if (result->verified_err > verify_tolerance_) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
+                    result->verified_err * 1e3, verify_tolerance_ * 1e3);
+      throw Failure(buf);
+    }
+    feedback("home", "to q_ob");
+    moveJoints(q_observe_, "home");
+  }
+
   void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
     std::lock_guard<std::mutex> busy(busy_);
     vpp_msgs::PickPlaceResult result;
@@ -454,8 +568,9 @@ class TaskNode {
     phase_.fill(0);
     double start = now();
     const std::string region = goal->use_target ? "the target" : goal->region.empty() ? "bowl" : goal->region;
+    std::string cube_message;  // the cube in hand's story, for cube_messages
     try {
-      Eigen::Vector3d target;
+      Eigen::Vector3d target, row_step;
       if (goal->use_target) {
         tf2::fromMsg(goal->target, target);
         if (!target.allFinite()) throw Failure("the target holds NaN or infinity");
@@ -465,7 +580,10 @@ class TaskNode {
         target = place_it->second;
       }
       if (!std::isfinite(goal->yaw)) throw Failure("the target yaw is not a number");
-      const double e = cube_.edge;
+      tf2::fromMsg(goal->row_step, row_step);
+      if (goal->all_cubes && !(row_step.allFinite() && row_step.norm() >= 1.2 * cube_.edge))
+        throw Failure(
+            "all_cubes needs a row_step of at least 1.2 cube edges: the cubes would land on each other");
       if (!arm_.waitForServer(ros::Duration(10)) || !gripper_.waitForServer(ros::Duration(10)))
         throw Failure("the arm's or the gripper's action server is not up");
       // A goal may arrive while the rest of the system is still starting (a loaded machine
@@ -477,99 +595,43 @@ class TaskNode {
                         std::to_string(dependency_timeout_) + " s");
       phase_.fill(0);  // the cycle starts once everything it needs is up
       start = now();
-      feedback("observe", "to q_ob");
-      grip(0.085, "open");
-      moveJoints(q_observe_, "observe");
-      feedback("detect", "first look");
-      vpp_msgs::CubeFace face;
-      Eigen::Isometry3d face_world = detectFace(&face, "first look");
-      {
-        const Eigen::Vector3d c = vpp_task::cubeCentre(face_world, cube_.edge),
-                              n = -face_world.linear().col(2);
-        char buf[160];
-        std::snprintf(buf, sizeof buf, "cube at (%.3f, %.3f, %.3f), face normal (%.2f, %.2f, %.2f), yaw %.2f",
-                      c.x(), c.y(), c.z(), n.x(), n.y(), n.z(), vpp_task::faceYaw(face_world));
-        feedback("detect", buf);
-      }
-      // The gripper comes from above: the first look only needs the cube's centre and edges,
-      // so a side face perception chose serves through the top face it implies.
-      face_world = vpp_task::topFace(face_world, e);
-      vpp_task::PlaceGeometry place_geometry;
-      place_geometry.target = target;
-      place_geometry.yaw = goal->yaw;
-      place_geometry.tool_offset = grasp_offset_ + kPutDownClearance;
-      place_geometry.above = above_place_;
-      // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
-      chooseGrasp(face_world, place_geometry);
-      Eigen::Isometry3d tool_to_face;
-      for (int attempt = 1;; ++attempt) {
-        result.pick_attempts = attempt;
+      // Cubes put down here (not to be picked again when still in view).
+      std::vector<Eigen::Vector3d> placed;
+      const int cubes = goal->all_cubes ? max_cubes_ : 1;
+      for (int k = 0; k < cubes; ++k) {
+        const Eigen::Vector3d target_k = target + k * row_step;
+        feedback("observe", "to q_ob");
+        grip(0.085, "open");
+        moveJoints(q_observe_, "observe");
+        feedback("detect", "first look");
+        vpp_msgs::CubeFace face;
+        Eigen::Isometry3d face_world;
         try {
-          tool_to_face = pickOnce(face_world, place_geometry, &result);
+          face_world = detectFace(&face, "first look", placed);
+        } catch (const NoCubeSeen&) {
+          if (k == 0) throw;
+          feedback("detect", "no cube left in view");
           break;
-        } catch (const Retryable& r) {
-          if (attempt >= max_pick_attempts_)
-            throw Failure(std::string(r.what()) + " (after " + std::to_string(attempt) + " attempts)");
-          face_world = recover(r.what(), attempt);
         }
-      }
-      feedback("lift", "up");
-      // Straight up off the table: planned without the cube, whose enclosing sphere starts
-      // inside the table top.
-      moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), lift_), 0, "lift");
-      if (!gripperHolding()) throw Failure("lift: the cube slipped out of the gripper");
-      feedback("place", region);
-      const Eigen::Isometry3d place = vpp_task::backOff(
-          vpp_task::placeToolPose(tool_to_face, e, target, goal->yaw), place_geometry.tool_offset);
-      // The pre-place as joints on the IK branch whose straight line down reaches the place.
-      const auto put_down =
-          vpp_task::straightLineConfigs(tool_kin_, vpp_task::backOff(place, above_place_), place, q_observe_);
-      if (!put_down.ok) throw Failure("pre-place: no straight put-down reaches the place with this grasp");
-      moveJoints(put_down.from, "pre-place", e);
-      if (!gripperHolding()) throw Failure("pre-place: the cube slipped out of the gripper in transit");
-      // The last centimetres set the cube onto the surface: planned without it. A cube that
-      // slipped a little in the fingers meets the surface first and stops the arm short:
-      // then it is down.
-      try {
-        moveLine(place, 0, "put down");
-      } catch (const ArmFailure& f) {
-        if (f.code != vpp_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED) throw;
-        feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
-      }
-      feedback("release", "open");
-      grip(0.085, "release");
-      // The final look, from as high above the target as the pre-grasp was above the cube
-      // where the arm reaches that (else from the retreat).
-      feedback("verify", "looking at the target");
-      moveLine(vpp_task::backOff(place, above_place_), 0, "retreat");
-      // Highest first (the whole cube in view); 2 cm lower each time the arm cannot reach.
-      for (double h = pregrasp_distance_; h > above_place_ + 0.005; h -= 0.02) {
-        try {
-          moveTool(vpp_task::backOff(place, h), 0, "to the final look");
-          break;
-        } catch (const Failure& f) {
-          feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
-        }
-      }
-      const Eigen::Vector3d seen = vpp_task::cubeCentre(detectFace(&face, "final look"), e);
-      result.verified_err = (seen - target).norm();
-      if (result.verified_err > verify_tolerance_) {
+        cube_message = "cube " + std::to_string(k + 1);
+        pickAndPlace(face_world, target_k, goal->yaw, &result);
+        placed.push_back(target_k);
+        ++result.cubes_placed;
         char buf[120];
-        std::snprintf(buf, sizeof buf, "final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
-                      result.verified_err * 1e3, verify_tolerance_ * 1e3);
-        throw Failure(buf);
+        std::snprintf(buf, sizeof buf, "placed in %s (seen %.1f mm from the target)", region.c_str(),
+                      result.verified_err * 1e3);
+        result.cube_messages.push_back(cube_message + ": " + buf);
+        cube_message.clear();
+        result.message = buf;
       }
-      feedback("home", "to q_ob");
-      moveJoints(q_observe_, "home");
+      if (goal->all_cubes)
+        result.message = std::to_string(result.cubes_placed) + " cubes placed in " + region;
       result.success = true;
-      char buf[120];
-      std::snprintf(buf, sizeof buf, "placed in %s (seen %.1f mm from the target)", region.c_str(),
-                    result.verified_err * 1e3);
-      result.message = buf;
     } catch (const std::exception& ex) {
       stopArm();
       result.success = false;
       result.message = ex.what();
+      if (!cube_message.empty()) result.cube_messages.push_back(cube_message + ": " + ex.what());
       ROS_WARN("task: failed: %s", ex.what());
     }
     result.total_time = now() - start;
@@ -593,7 +655,7 @@ class TaskNode {
   ros::ServiceServer servo_srv_;
   std::mutex busy_;  // one goal or servo request at a time
   vpp_msgs::GripperState::ConstPtr gripper_state_;
-  int max_pick_attempts_;
+  int max_pick_attempts_, max_cubes_;
   double verify_tolerance_, line_speed_scale_;
   ros::Publisher velocity_pub_;
   std::mutex mutex_;

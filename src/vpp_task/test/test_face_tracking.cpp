@@ -34,3 +34,20 @@ TEST(FaceTracking, RefusesJumpsSideFacesAndFacesWithoutAPose) {
   EXPECT_EQ(trackFace({seen(true, 0, 0, 0.2, Eigen::Vector3d(std::sin(0.7), 0, std::cos(0.7)))}, here, 0.03),
             0);
 }
+
+TEST(FaceTracking, ThePickSkipsCubesAlreadyPlacedAndFacesWithoutAPose) {
+  Eigen::Isometry3d camera = Eigen::Isometry3d::Identity();
+  camera.translation() = Eigen::Vector3d(0.6, 0, 0.6);
+  camera.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();  // looking down
+  // Largest first: a face without a pose, a cube at world (0.5, 0.18, 0.175), another at (0.6, 0.05, 0.175).
+  const std::vector<FaceSighting> s = {seen(false, 0, 0, 0.4), seen(true, -0.1, -0.18, 0.425),
+                                       seen(true, 0.0, -0.05, 0.425)};
+  EXPECT_EQ(vpp_task::firstFaceAwayFrom(s, camera, {}, 0.03), 1) << "nothing placed: perception's choice";
+  EXPECT_EQ(vpp_task::firstFaceAwayFrom(s, camera, {Eigen::Vector3d(0.5, 0.18, 0.175)}, 0.03), 2);
+  EXPECT_EQ(vpp_task::firstFaceAwayFrom(s, camera, {Eigen::Vector3d(0.51, 0.18, 0.175)}, 0.03), 2)
+      << "1 cm off the target still counts as the placed cube";
+  EXPECT_EQ(vpp_task::firstFaceAwayFrom(
+                s, camera, {Eigen::Vector3d(0.5, 0.18, 0.175), Eigen::Vector3d(0.6, 0.05, 0.175)}, 0.03),
+            -1);
+  EXPECT_EQ(vpp_task::firstFaceAwayFrom({}, camera, {}, 0.03), -1);
+}
