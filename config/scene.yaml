@@ -62,10 +62,12 @@ places:
   bowl: {pos: [0.42, -0.52, 0.033]}
 
 # Named regions cubes are spawned in, uniform over x, y and yaw; z is the resting height
-# of the cube's centre. The table's starts at x = 0.42: nearer, a cube within 5 cm of
-# y = 0 is beyond the top-down grasp (A4 folds to its limit; test_grasp_choice).
+# of the cube's centre. The table's is where the task works from q_ob (test_grasp_choice
+# checks both): every cube in it is wholly in the wrist camera's view there (|y| <= 0.145,
+# x <= 0.69: perception refuses a face cut by the image border), and within the top-down
+# grasp (x >= 0.42: nearer, a cube within 5 cm of y = 0 needs A4 beyond its limit).
 spawn_regions:
-  table: {x: [0.42, 0.70], y: [-0.17, 0.17], z: 0.175}
+  table: {x: [0.42, 0.69], y: [-0.145, 0.145], z: 0.175}
 
 # The cube pool: MuJoCo cannot add bodies at run time, so the scene holds `pool` cubes;
 # those not in use are parked in a row behind the robot, out of the wrist camera's view,

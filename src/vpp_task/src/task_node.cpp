@@ -22,8 +22,8 @@
 
 #include "vpp_task/face_tracking.h"
 #include "vpp_task/grasp.h"
-#include "vpp_task/grasp_choice.h"
 #include "vpp_task/ibvs.h"
+#include "vpp_task/sequence.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
 #include "vpp_world/yaml_reader.h"
@@ -40,35 +40,18 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
   return t;
 }
 
-// Why a step failed, for the action's result.
-struct Failure : std::runtime_error {
-  explicit Failure(const std::string& what) : std::runtime_error(what) {}
-};
-
-// A failure the task can retry from the pre-grasp (a missed grasp, the cube lost from
-// view while servoing, a face not seen from above).
-struct Retryable : Failure {
-  explicit Retryable(const std::string& what) : Failure(what) {}
-};
-
-// Perception answered, and no cube (none not yet placed) was in view.
-struct NoCubeSeen : Failure {
-  explicit NoCubeSeen(const std::string& what) : Failure(what) {}
-};
-
-// The arm's trajectory controller refused or failed a trajectory (its error code).
-struct ArmFailure : Failure {
-  ArmFailure(const std::string& what, int code) : Failure(what), code(code) {}
-  int code;
-};
+using vpp_task::ArmFailure;
+static_assert(ArmFailure::kGoalToleranceViolated ==
+                  vpp_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED,
+              "the core's code mirrors the action's");
+using vpp_task::NoCubeSeen;
+using Failure = vpp_task::TaskFailure;
+using Retryable = vpp_task::RetryableFailure;
 
 // Simulated-time stopwatch adding into one of the phases.
 enum Phase { kPerception = 0, kPlanning, kExecution, kManipulation, kServoing, kPhases };
 
-// m: the put-down ends this far above where the cube would touch its target surface.
-constexpr double kPutDownClearance = 0.002;
-
-class TaskNode {
+class TaskNode : public vpp_task::TaskPorts {
  public:
   TaskNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& urdf, const std::string& config_dir)
       : camera_kin_(urdf, "camera_optical"),
@@ -82,23 +65,27 @@ class TaskNode {
             nh, "pick_place", [this](const vpp_msgs::PickPlaceGoalConstPtr& g) { execute(g); }, false) {
     const auto q = vpp_world::YamlReader(config_dir + "/task.yaml").numbers("q_observe", 7);
     for (int i = 0; i < 7; ++i) q_observe_[i] = q[i];
+    vpp_task::SequenceConfig& sc = sequence_config_;
+    sc.q_observe = q_observe_;
+    sc.edge = cube_.edge;
     pnh.param("pregrasp_distance", pregrasp_distance_, 0.20);
-    pnh.param("grasp_height_offset", grasp_offset_, 0.01);
+    sc.pregrasp_distance = pregrasp_distance_;
+    pnh.param("grasp_height_offset", sc.grasp_offset, 0.01);
     pnh.param("servo_rms_px", servo_rms_px_, 0.5);
     pnh.param("servo_timeout", servo_timeout_, 15.0);
     pnh.param("grip_force", grip_force_, 100.0);
-    pnh.param("lift", lift_, 0.10);
-    pnh.param("above_place", above_place_, 0.10);
+    pnh.param("lift", sc.lift, 0.10);
+    pnh.param("above_place", sc.above_place, 0.10);
     pnh.param("dependency_timeout", dependency_timeout_, 60.0);
-    pnh.param("max_pick_attempts", max_pick_attempts_, 3);
+    pnh.param("max_pick_attempts", sc.max_pick_attempts, 3);
     pnh.param("line_speed_scale", line_speed_scale_, 1.0);
-    pnh.param("verify_tolerance", verify_tolerance_, 0.01);
-    pnh.param("max_cubes", max_cubes_, 10);
+    pnh.param("verify_tolerance", sc.verify_tolerance, 0.01);
+    pnh.param("max_cubes", sc.max_cubes, 10);
     if (!(pregrasp_distance_ > 0.05 && pregrasp_distance_ < 0.5) || !(servo_rms_px_ > 0) ||
-        !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(lift_ > 0) ||
-        !(above_place_ > 0) || !(dependency_timeout_ > 0) || max_pick_attempts_ < 1 ||
-        max_pick_attempts_ > 10 || !(line_speed_scale_ > 0 && line_speed_scale_ <= 1) ||
-        !(verify_tolerance_ > 0 && verify_tolerance_ < 0.1) || max_cubes_ < 1 || max_cubes_ > 100)
+        !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(sc.lift > 0) ||
+        !(sc.above_place > 0) || !(dependency_timeout_ > 0) || sc.max_pick_attempts < 1 ||
+        sc.max_pick_attempts > 10 || !(line_speed_scale_ > 0 && line_speed_scale_ <= 1) ||
+        !(sc.verify_tolerance > 0 && sc.verify_tolerance < 0.1) || sc.max_cubes < 1 || sc.max_cubes > 100)
       throw std::invalid_argument(
           "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place, "
           "~dependency_timeout > 0, ~max_pick_attempts in [1, 10], ~verify_tolerance in (0, 0.1) m, "
@@ -141,7 +128,7 @@ class TaskNode {
   }
 
   // Whether the fingers still hold something, from a gripper state at most 0.5 s old.
-  bool gripperHolding() {
+  bool holding() override {
     std::lock_guard<std::mutex> l(mutex_);
     if (!gripper_state_ || (ros::Time::now() - gripper_state_->header.stamp).toSec() > 0.5)
       throw Failure("no recent gripper state");
@@ -153,13 +140,13 @@ class TaskNode {
     detections_ = m;
   }
 
-  vpp_motion::ArmVector joints() {
+  vpp_motion::ArmVector joints() override {
     std::lock_guard<std::mutex> l(mutex_);
     if (!have_joints_) throw Failure("no joint states");
     return joints_;
   }
 
-  void feedback(const std::string& state, const std::string& msg) {
+  void feedback(const std::string& state, const std::string& msg) override {
     vpp_msgs::PickPlaceFeedback f;
     f.state = state;
     f.message = msg;
@@ -169,46 +156,44 @@ class TaskNode {
 
   double now() const { return ros::Time::now().toSec(); }
 
-  void run(const trajectory_msgs::JointTrajectory& t, const char* what) {
+  void run(const trajectory_msgs::JointTrajectory& t, const std::string& what) {
     const double t0 = now();
     vpp_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
-    if (!arm_.waitForResult(ros::Duration(120)))
-      throw Failure(std::string(what) + ": the arm did not finish");
+    if (!arm_.waitForResult(ros::Duration(120))) throw Failure(what + ": the arm did not finish");
     const auto r = arm_.getResult();
     if (r->error_code != 0)
-      throw ArmFailure(std::string(what) + ": the arm refused or failed: " + r->error_string, r->error_code);
+      throw ArmFailure(what + ": the arm refused or failed: " + r->error_string, r->error_code);
     phase_[current_phase_] += now() - t0;
   }
 
-  void checkPlan(const vpp_msgs::MotionPlan& p, const char* what, double t0) {
+  void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
     phase_[kPlanning] += now() - t0;
     if (p.error_code != 0)
-      throw Failure(std::string(what) + ": planning failed (" + std::to_string(p.error_code) +
-                    "): " + p.message);
+      throw Failure(what + ": planning failed (" + std::to_string(p.error_code) + "): " + p.message);
   }
 
   // Asks `service` for a plan and runs it. A joint-space plan refused because the arm was
   // left closer than the margin to something (an aborted step near the shelf, say) is
   // asked again after 5 cm straight back along the tool axis.
   template <class PlanService>
-  void planAndRun(const char* service, PlanService& s, Phase phase, const char* what) {
+  void planAndRun(const char* service, PlanService& s, Phase phase, const std::string& what) {
     double t0 = now();
-    if (!ros::service::call(service, s)) throw Failure(std::string(what) + ": motion node not reachable");
+    if (!ros::service::call(service, s)) throw Failure(what + ": motion node not reachable");
     if (phase == kExecution && s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
       phase_[kPlanning] += now() - t0;
-      feedback("recover", std::string(what) + ": " + s.response.plan.message + "; backing off 5 cm");
-      moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), 0.05), 0, "back off");
+      feedback("recover", what + ": " + s.response.plan.message + "; backing off 5 cm");
+      moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), 0.05), "back off");
       t0 = now();
-      if (!ros::service::call(service, s)) throw Failure(std::string(what) + ": motion node not reachable");
+      if (!ros::service::call(service, s)) throw Failure(what + ": motion node not reachable");
     }
     checkPlan(s.response.plan, what, t0);
     current_phase_ = phase;
     run(s.response.plan.trajectory, what);
   }
 
-  void moveJoints(const vpp_motion::ArmVector& goal, const char* what, double held_edge = 0) {
+  void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) override {
     vpp_msgs::PlanToJoints s;
     s.request.goal.assign(goal.begin(), goal.end());
     s.request.options.margin = -1;
@@ -216,7 +201,7 @@ class TaskNode {
     planAndRun("vpp_motion/plan_to_joints", s, kExecution, what);
   }
 
-  void moveTool(const Eigen::Isometry3d& pose, double held_edge, const char* what) {
+  void moveTool(const Eigen::Isometry3d& pose, double held_edge, const std::string& what) override {
     vpp_msgs::PlanToPose s;
     s.request.goal.header.frame_id = "world";
     s.request.goal.pose = tf2::toMsg(pose);
@@ -226,24 +211,22 @@ class TaskNode {
   }
 
   // Straight lines: approach, grasp and release happen near surfaces (margin 0).
-  void moveLine(const Eigen::Isometry3d& pose, double held_edge, const char* what) {
+  void moveLine(const Eigen::Isometry3d& pose, const std::string& what) override {
     vpp_msgs::PlanCartesian s;
     s.request.goal.header.frame_id = "world";
     s.request.goal.pose = tf2::toMsg(pose);
     s.request.options.margin = 0.0;
-    s.request.options.held_cube_edge = held_edge;
     s.request.options.velocity_scale = line_speed_scale_;
     planAndRun("vpp_motion/plan_cartesian", s, kManipulation, what);
   }
 
-  bool grip(double opening, const char* what) {
+  bool grip(double opening, const std::string& what) override {
     const double t0 = now();
     vpp_msgs::GripperCommandGoal g;
     g.position = opening;
     g.max_effort = grip_force_;
     gripper_.sendGoal(g);
-    if (!gripper_.waitForResult(ros::Duration(30)))
-      throw Failure(std::string(what) + ": the gripper did not finish");
+    if (!gripper_.waitForResult(ros::Duration(30))) throw Failure(what + ": the gripper did not finish");
     phase_[kManipulation] += now() - t0;
     return gripper_.getResult()->holding;
   }
@@ -253,9 +236,8 @@ class TaskNode {
   // Cubes within 3 cm of a point of `placed` are passed over (perception's choice is the
   // largest face, which may be a cube already put down in view); with `near`, the face
   // seen from the front nearest that point (world) is taken instead.
-  Eigen::Isometry3d detectFace(vpp_msgs::CubeFace* face_out, const char* what,
-                               const std::vector<Eigen::Vector3d>& placed = {},
-                               const Eigen::Vector3d* near = nullptr) {
+  Eigen::Isometry3d detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                           const Eigen::Vector3d* near) override {
     const ros::Time asked = ros::Time::now();
     std::string why;
     bool answered = false;
@@ -263,8 +245,7 @@ class TaskNode {
       const double t0 = now();
       vpp_msgs::DetectCubes s;
       s.request.timeout = 5.0;
-      if (!ros::service::call("perception/detect", s))
-        throw Failure(std::string(what) + ": perception not reachable");
+      if (!ros::service::call("perception/detect", s)) throw Failure(what + ": perception not reachable");
       phase_[kPerception] += now() - t0;
       const auto& d = s.response.detections;
       if (d.header.stamp < asked) {
@@ -284,10 +265,9 @@ class TaskNode {
         answered = true;
         continue;
       }
-      *face_out = d.faces[k];
-      return camera * toEigen(face_out->face_pose);
+      return camera * toEigen(d.faces[k].face_pose);
     }
-    const std::string message = std::string(what) + ": no cube seen in three frames (" + why + ")";
+    const std::string message = what + ": no cube seen in three frames (" + why + ")";
     if (answered) throw NoCubeSeen(message);
     throw Failure(message);
   }
@@ -313,7 +293,7 @@ class TaskNode {
     return out;
   }
 
-  void stopArm() {
+  void stop() override {
     sensor_msgs::JointState cmd;
     cmd.header.stamp = ros::Time::now();
     cmd.name = vpp_world::armJointNames();
@@ -323,8 +303,14 @@ class TaskNode {
 
   // IBVS from the pre-grasp: the chosen face's corners to where they appear from the
   // pre-grasp pose. Returns the final RMS error (px).
-  double servo(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
-               double* first_rms = nullptr) {
+  vpp_task::ServoOutcome servo(const Eigen::Isometry3d& face, const Eigen::Isometry3d& pregrasp) override {
+    vpp_task::ServoOutcome out;
+    out.final_rms_px = servoLoop(face, pregrasp, &out.iterations);
+    return out;
+  }
+
+  double servoLoop(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
+                   double* first_rms = nullptr) {
     const double t0 = now();
     const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world;
     vpp_task::IbvsController ibvs(intrinsics_, vpp_world::blueCornersInFaceFrame(cube_), desired);
@@ -354,7 +340,7 @@ class TaskNode {
       const std::vector<vpp_task::FaceSighting> seen = sightings(*d);
       const int k = vpp_task::trackFace(seen, tracked, 0.03);
       if (k < 0) {
-        stopArm();
+        stop();
         if (++lost > 10)
           throw Retryable("servo: the cube was lost from view (" + d->status + ": " + d->message + ")");
         continue;
@@ -376,73 +362,12 @@ class TaskNode {
       cmd.velocity.assign(qd.begin(), qd.end());
       velocity_pub_.publish(cmd);
     }
-    stopArm();
+    stop();
     // A velocity command preempts a trajectory: let the last one arrive (and the
     // simulator's 0.1 s watchdog take over) before the next trajectory is sent.
     ros::Duration(0.2).sleep();
     phase_[kServoing] += now() - t0;
     return rms;
-  }
-
-  // One grasp attempt from the cube's top face seen last: pre-grasp, look from above,
-  // IBVS, look again, straight approach, close. Returns the tool-to-face transform of the
-  // grasp; throws Retryable when trying again may help.
-  Eigen::Isometry3d pickOnce(Eigen::Isometry3d face_world, const vpp_task::PlaceGeometry& place,
-                             vpp_msgs::PickPlaceResult* result) {
-    const double e = cube_.edge;
-    vpp_msgs::CubeFace face;
-    Eigen::Isometry3d pregrasp = vpp_task::backOff(chooseGrasp(face_world, place), pregrasp_distance_);
-    feedback("plan_pregrasp", "to 20 cm above the face");
-    moveTool(pregrasp, 0, "pre-grasp");
-    // From above, the top face with its dot: the servo's target is built on it.
-    face_world = detectFace(&face, "look from the pre-grasp");
-    if (-face_world.linear().col(2).z() < 0.9)
-      throw Retryable("from the pre-grasp, the face seen is not the top one");
-    // The dot fixes the face's x axis, and with it which grasp suits the place: when that
-    // is another quarter turn of the wrist, turn by a planned move (IBVS is for small
-    // corrections; a large turn about the optical axis makes it retreat).
-    pregrasp = vpp_task::backOff(chooseGrasp(face_world, place), pregrasp_distance_);
-    const Eigen::Isometry3d tool_now = tool_kin_.tipPose(joints());
-    if (Eigen::AngleAxisd(tool_now.linear().transpose() * pregrasp.linear()).angle() > 20 * M_PI / 180) {
-      feedback("plan_pregrasp", "turning the wrist to the grasp that suits the place");
-      moveTool(pregrasp, 0, "pre-grasp turn");
-    }
-    feedback("servo", "IBVS second look");
-    result->ibvs_final_rms_px = servo(face_world, pregrasp, &result->ibvs_iterations);
-    face_world = detectFace(&face, "second look");
-    const Eigen::Isometry3d grasp =
-        vpp_task::graspToolPose(face_world, e, tool_kin_.tipPose(joints()).linear().col(0));
-    feedback("grasp", "approach and close");
-    moveLine(vpp_task::backOff(grasp, grasp_offset_), 0, "approach");
-    if (!grip(0.0, "close")) throw Retryable("grasp: the gripper closed on nothing");
-    return grasp.inverse() * face_world;
-  }
-
-  // The grasp of `face_world` (world) for the place, or a Failure when none reaches both.
-  Eigen::Isometry3d chooseGrasp(const Eigen::Isometry3d& face_world, const vpp_task::PlaceGeometry& place) {
-    const auto c = vpp_task::chooseGrasp(tool_kin_, face_world, cube_.edge, grasp_offset_, place,
-                                         tool_kin_.tipPose(joints()).linear().col(0), q_observe_);
-    if (!c.ok) throw Failure("the place target is out of reach (no grasp of the cube reaches it)");
-    return c.grasp;
-  }
-
-  // After a failed attempt: open, straight back up, and look for the cube from there.
-  Eigen::Isometry3d recover(const std::string& why, int attempt) {
-    feedback("recover", "attempt " + std::to_string(attempt) + " failed (" + why + "); backing off");
-    grip(0.085, "open");
-    const Eigen::Isometry3d tool = tool_kin_.tipPose(joints());
-    try {
-      moveLine(vpp_task::backOff(tool, std::max(0.0, pregrasp_distance_ - 0.02)), 0, "back off");
-    } catch (const Failure&) {
-      moveJoints(q_observe_, "back off to q_ob");
-    }
-    vpp_msgs::CubeFace face;
-    try {
-      return vpp_task::topFace(detectFace(&face, "look after backing off"), cube_.edge);
-    } catch (const Failure&) {
-      moveJoints(q_observe_, "back to q_ob");
-      return vpp_task::topFace(detectFace(&face, "look again from q_ob"), cube_.edge);
-    }
   }
 
   // The second look alone (vpp_msgs/ServoToCube), from wherever the arm is.
@@ -453,13 +378,12 @@ class TaskNode {
       return true;
     }
     try {
-      vpp_msgs::CubeFace face;
-      const Eigen::Isometry3d face_world = detectFace(&face, "servo: look");
+      const Eigen::Isometry3d face_world = detect("servo: look", {}, nullptr);
       if (-face_world.linear().col(2).z() < 0.9) throw Failure("servo: the face seen is not the top one");
       const Eigen::Isometry3d pregrasp = vpp_task::backOff(
           vpp_task::graspToolPose(face_world, cube_.edge, tool_kin_.tipPose(joints()).linear().col(0)),
           pregrasp_distance_);
-      res.final_rms_px = servo(face_world, pregrasp, &res.iterations, &res.initial_rms_px);
+      res.final_rms_px = servoLoop(face_world, pregrasp, &res.iterations, &res.initial_rms_px);
       res.success = res.final_rms_px < servo_rms_px_;
       char buf[120];
       std::snprintf(buf, sizeof buf, "%s: %.2f px to %.2f px in %d iterations",
@@ -467,98 +391,12 @@ class TaskNode {
                     res.iterations);
       res.message = buf;
     } catch (const std::exception& e) {
-      stopArm();
+      stop();
       res.success = false;
       res.message = e.what();
     }
     ROS_INFO("task: servo_to_cube: %s", res.message.c_str());
     return true;
-  }
-
-  // One cube, from the first look at q_ob to home: picked, put at `target` turned to
-  // `yaw`, verified by a final look. Throws Failure with the step and cause.
-  void pickAndPlace(Eigen::Isometry3d face_world, const Eigen::Vector3d& target, double yaw,
-                    vpp_msgs::PickPlaceResult* result) {
-    const double e = cube_.edge;
-    {
-      const Eigen::Vector3d c = vpp_task::cubeCentre(face_world, e), n = -face_world.linear().col(2);
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "cube at (%.3f, %.3f, %.3f), face normal (%.2f, %.2f, %.2f), yaw %.2f",
-                    c.x(), c.y(), c.z(), n.x(), n.y(), n.z(), vpp_task::faceYaw(face_world));
-      feedback("detect", buf);
-    }
-    // The gripper comes from above: the first look only needs the cube's centre and edges,
-    // so a side face perception chose serves through the top face it implies.
-    face_world = vpp_task::topFace(face_world, e);
-    vpp_task::PlaceGeometry place_geometry;
-    place_geometry.target = target;
-    place_geometry.yaw = yaw;
-    place_geometry.tool_offset = grasp_offset_ + kPutDownClearance;
-    place_geometry.above = above_place_;
-    // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
-    chooseGrasp(face_world, place_geometry);
-    Eigen::Isometry3d tool_to_face;
-    for (int attempt = 1;; ++attempt) {
-      result->pick_attempts = attempt;
-      try {
-        tool_to_face = pickOnce(face_world, place_geometry, result);
-        break;
-      } catch (const Retryable& r) {
-        if (attempt >= max_pick_attempts_)
-          throw Failure(std::string(r.what()) + " (after " + std::to_string(attempt) + " attempts)");
-        face_world = recover(r.what(), attempt);
-      }
-    }
-    feedback("lift", "up");
-    // Straight up off the table: planned without the cube, whose enclosing sphere starts
-    // inside the table top.
-    moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), lift_), 0, "lift");
-    if (!gripperHolding()) throw Failure("lift: the cube slipped out of the gripper");
-    feedback("place", "to the target");
-    const Eigen::Isometry3d place =
-        vpp_task::backOff(vpp_task::placeToolPose(tool_to_face, e, target, yaw), place_geometry.tool_offset);
-    // The pre-place as joints on the IK branch whose straight line down reaches the place.
-    const auto put_down =
-        vpp_task::straightLineConfigs(tool_kin_, vpp_task::backOff(place, above_place_), place, q_observe_);
-    if (!put_down.ok) throw Failure("pre-place: no straight put-down reaches the place with this grasp");
-    moveJoints(put_down.from, "pre-place", e);
-    if (!gripperHolding()) throw Failure("pre-place: the cube slipped out of the gripper in transit");
-    // The last centimetres set the cube onto the surface: planned without it. A cube that
-    // slipped a little in the fingers meets the surface first and stops the arm short:
-    // then it is down.
-    try {
-      moveLine(place, 0, "put down");
-    } catch (const ArmFailure& f) {
-      if (f.code != vpp_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED) throw;
-      feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
-    }
-    feedback("release", "open");
-    grip(0.085, "release");
-    // The final look, from as high above the target as the pre-grasp was above the cube
-    // where the arm reaches that (else from the retreat).
-    feedback("verify", "looking at the target");
-    moveLine(vpp_task::backOff(place, above_place_), 0, "retreat");
-    // Highest first (the whole cube in view); 2 cm lower each time the arm cannot reach.
-    for (double h = pregrasp_distance_; h > above_place_ + 0.005; h -= 0.02) {
-      try {
-        moveTool(vpp_task::backOff(place, h), 0, "to the final look");
-        break;
-      } catch (const Failure& f) {
-        feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
-      }
-    }
-    vpp_msgs::CubeFace face;
-    // The cube nearest the target: others put down before it may be in view too.
-    const Eigen::Vector3d seen = vpp_task::cubeCentre(detectFace(&face, "final look", {}, &target), e);
-    result->verified_err = (seen - target).norm();
-    if (result->verified_err > verify_tolerance_) {
-      char buf[120];
-      std::snprintf(buf, sizeof buf, "final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
-                    result->verified_err * 1e3, verify_tolerance_ * 1e3);
-      throw Failure(buf);
-    }
-    feedback("home", "to q_ob");
-    moveJoints(q_observe_, "home");
   }
 
   void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
@@ -568,22 +406,19 @@ class TaskNode {
     phase_.fill(0);
     double start = now();
     const std::string region = goal->use_target ? "the target" : goal->region.empty() ? "bowl" : goal->region;
-    std::string cube_message;  // the cube in hand's story, for cube_messages
+    vpp_task::SequenceGoal g;
+    g.yaw = goal->yaw;
+    g.all_cubes = goal->all_cubes;
+    tf2::fromMsg(goal->row_step, g.row_step);
+    vpp_task::SequenceResult r;
     try {
-      Eigen::Vector3d target, row_step;
       if (goal->use_target) {
-        tf2::fromMsg(goal->target, target);
-        if (!target.allFinite()) throw Failure("the target holds NaN or infinity");
+        tf2::fromMsg(goal->target, g.target);
       } else {
         const auto place_it = scene_.places.find(region);
         if (place_it == scene_.places.end()) throw Failure("unknown target region '" + region + "'");
-        target = place_it->second;
+        g.target = place_it->second;
       }
-      if (!std::isfinite(goal->yaw)) throw Failure("the target yaw is not a number");
-      tf2::fromMsg(goal->row_step, row_step);
-      if (goal->all_cubes && !(row_step.allFinite() && row_step.norm() >= 1.2 * cube_.edge))
-        throw Failure(
-            "all_cubes needs a row_step of at least 1.2 cube edges: the cubes would land on each other");
       if (!arm_.waitForServer(ros::Duration(10)) || !gripper_.waitForServer(ros::Duration(10)))
         throw Failure("the arm's or the gripper's action server is not up");
       // A goal may arrive while the rest of the system is still starting (a loaded machine
@@ -595,45 +430,22 @@ class TaskNode {
                         std::to_string(dependency_timeout_) + " s");
       phase_.fill(0);  // the cycle starts once everything it needs is up
       start = now();
-      // Cubes put down here (not to be picked again when still in view).
-      std::vector<Eigen::Vector3d> placed;
-      const int cubes = goal->all_cubes ? max_cubes_ : 1;
-      for (int k = 0; k < cubes; ++k) {
-        const Eigen::Vector3d target_k = target + k * row_step;
-        feedback("observe", "to q_ob");
-        grip(0.085, "open");
-        moveJoints(q_observe_, "observe");
-        feedback("detect", "first look");
-        vpp_msgs::CubeFace face;
-        Eigen::Isometry3d face_world;
-        try {
-          face_world = detectFace(&face, "first look", placed);
-        } catch (const NoCubeSeen&) {
-          if (k == 0) throw;
-          feedback("detect", "no cube left in view");
-          break;
-        }
-        cube_message = "cube " + std::to_string(k + 1);
-        pickAndPlace(face_world, target_k, goal->yaw, &result);
-        placed.push_back(target_k);
-        ++result.cubes_placed;
-        char buf[120];
-        std::snprintf(buf, sizeof buf, "placed in %s (seen %.1f mm from the target)", region.c_str(),
-                      result.verified_err * 1e3);
-        result.cube_messages.push_back(cube_message + ": " + buf);
-        cube_message.clear();
-        result.message = buf;
-      }
-      if (goal->all_cubes)
-        result.message = std::to_string(result.cubes_placed) + " cubes placed in " + region;
-      result.success = true;
+      r = vpp_task::PickPlaceSequence(tool_kin_, sequence_config_, *this).run(g);
+      if (r.success) r.message += " in " + region;
     } catch (const std::exception& ex) {
-      stopArm();
-      result.success = false;
-      result.message = ex.what();
-      if (!cube_message.empty()) result.cube_messages.push_back(cube_message + ": " + ex.what());
-      ROS_WARN("task: failed: %s", ex.what());
+      stop();
+      r.success = false;
+      r.message = ex.what();
     }
+    if (!r.success) ROS_WARN("task: failed: %s", r.message.c_str());
+    result.success = r.success;
+    result.message = r.message;
+    result.cubes_placed = r.cubes_placed;
+    result.cube_messages = r.cube_messages;
+    result.pick_attempts = r.pick_attempts;
+    result.ibvs_iterations = r.ibvs_iterations;
+    result.ibvs_final_rms_px = r.ibvs_final_rms_px;
+    result.verified_err = r.verified_err;
     result.total_time = now() - start;
     result.phase_time.assign(phase_.begin(), phase_.end());
     if (result.success) {
@@ -655,8 +467,8 @@ class TaskNode {
   ros::ServiceServer servo_srv_;
   std::mutex busy_;  // one goal or servo request at a time
   vpp_msgs::GripperState::ConstPtr gripper_state_;
-  int max_pick_attempts_, max_cubes_;
-  double verify_tolerance_, line_speed_scale_;
+  vpp_task::SequenceConfig sequence_config_;
+  double line_speed_scale_;
   ros::Publisher velocity_pub_;
   std::mutex mutex_;
   vpp_motion::ArmVector joints_{}, q_observe_{};
@@ -664,8 +476,7 @@ class TaskNode {
   vpp_msgs::CubeDetections::ConstPtr detections_;
   Eigen::Isometry3d tool_to_camera_;
   vpp_world::PinholeIntrinsics intrinsics_;
-  double pregrasp_distance_, grasp_offset_, servo_rms_px_, servo_timeout_, grip_force_, lift_, above_place_,
-      dependency_timeout_;
+  double pregrasp_distance_, servo_rms_px_, servo_timeout_, grip_force_, dependency_timeout_;
   std::array<double, kPhases> phase_{};
   Phase current_phase_ = kExecution;
 };

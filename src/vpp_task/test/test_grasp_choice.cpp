@@ -4,6 +4,7 @@
 
 #include "vpp_task/grasp.h"
 #include "vpp_task/grasp_choice.h"
+#include "vpp_world/camera_model.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
 
@@ -106,4 +107,32 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
       "(or none) in %d of %d\n",
       least_margin, near_limit_before, trials);
   EXPECT_GT(least_margin, 0.2);
+}
+
+// The table's spawn region is where the task can work from q_ob: a cube anywhere in it, at
+// any yaw and on any face, is wholly inside the wrist camera's image (5 px clear of the
+// border: perception refuses a face cut by it), the first look needing no search.
+TEST_F(GraspChoiceTest, EveryCubeInTheSpawnRegionIsWhollyInViewFromTheObservePose) {
+  const vpp_motion::Kinematics camera_kin(VPP_URDF, "camera_optical");
+  const auto spec = vpp_world::loadCameraSpec(std::string(VPP_CONFIG_DIR) + "/camera.yaml");
+  const auto k = vpp_world::intrinsicsFromFovy(spec.fovy_deg, spec.width, spec.height);
+  const Eigen::Isometry3d camera = camera_kin.tipPose(kObserve);
+  const auto& r = scene.spawn_regions.at("table");
+  double least_clearance = 1e9;
+  for (double x : {r.x_min, r.x_max})
+    for (double y : {r.y_min, r.y_max})
+      for (double yaw = 0; yaw < M_PI / 2; yaw += M_PI / 36)
+        for (double dx : {-1.0, 1.0})
+          for (double dy : {-1.0, 1.0})
+            for (double dz : {-1.0, 1.0}) {
+              // Every face down gives the same corners (a cube): only yaw matters.
+              const Eigen::Vector3d corner =
+                  Eigen::Vector3d(x, y, r.z) + Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                                   (0.5 * cube.edge * Eigen::Vector3d(dx, dy, dz));
+              const Eigen::Vector2d px = vpp_world::project(k, camera.inverse() * corner);
+              least_clearance =
+                  std::min({least_clearance, px.x(), px.y(), spec.width - px.x(), spec.height - px.y()});
+            }
+  std::printf("spawn region: the nearest cube corner is %.1f px inside the image border\n", least_clearance);
+  EXPECT_GT(least_clearance, 5.0);
 }

@@ -1,0 +1,118 @@
+// The pick-and-place sequence of seed 2.5 with an IBVS second look, as a ROS-free state
+// machine over `TaskPorts`: what it drives (motion, gripper, perception, the servo loop)
+// and whom it tells. task_node implements the ports over ROS; test_sequence over a
+// kinematic world. Steps and their failures: vpp_task/README.md.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "vpp_motion/kinematics.h"
+#include "vpp_task/grasp_choice.h"
+
+namespace vpp_task {
+
+// Why a step failed; the message names the step and its cause.
+struct TaskFailure : std::runtime_error {
+  explicit TaskFailure(const std::string& what) : std::runtime_error(what) {}
+};
+
+// A failure worth another grasp attempt from above the cube (a missed grasp, the cube
+// lost from view while servoing, a face from the pre-grasp that is not the top one).
+struct RetryableFailure : TaskFailure {
+  explicit RetryableFailure(const std::string& what) : TaskFailure(what) {}
+};
+
+// Perception answered and saw no cube (none not yet placed).
+struct NoCubeSeen : TaskFailure {
+  explicit NoCubeSeen(const std::string& what) : TaskFailure(what) {}
+};
+
+// The arm's controller failed a trajectory; code as vpp_msgs/FollowJointTrajectory's.
+struct ArmFailure : TaskFailure {
+  static constexpr int kGoalToleranceViolated = -5;
+  ArmFailure(const std::string& what, int code) : TaskFailure(what), code(code) {}
+  int code;
+};
+
+struct ServoOutcome {
+  double final_rms_px = 0;
+  int iterations = 0;
+};
+
+// What the sequence drives. Every call blocks until done and throws a TaskFailure (with
+// the step `what` in its message) when it cannot be.
+class TaskPorts {
+ public:
+  virtual ~TaskPorts() = default;
+  virtual vpp_motion::ArmVector joints() = 0;
+  // Planned moves (collision-free at the planner's margin), holding a cube of `held_edge`.
+  virtual void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) = 0;
+  virtual void moveTool(const Eigen::Isometry3d& tool_pose, double held_edge, const std::string& what) = 0;
+  // A straight tool line near surfaces (margin 0, planned without a held cube).
+  virtual void moveLine(const Eigen::Isometry3d& tool_pose, const std::string& what) = 0;
+  // Fingers to `opening` (m); whether they hold something after.
+  virtual bool grip(double opening, const std::string& what) = 0;
+  virtual bool holding() = 0;
+  // A face of a cube in world from a fresh frame: the largest not within 3 cm of `placed`,
+  // or with `near` the one nearest that point. Throws NoCubeSeen when there is none.
+  virtual Eigen::Isometry3d detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                                   const Eigen::Vector3d* near) = 0;
+  // IBVS on `face` (world) until the camera sees it as from the tool at `pregrasp`.
+  virtual ServoOutcome servo(const Eigen::Isometry3d& face, const Eigen::Isometry3d& pregrasp) = 0;
+  virtual void stop() = 0;  // the arm still, now
+  virtual void feedback(const std::string& state, const std::string& message) = 0;
+};
+
+struct SequenceConfig {
+  vpp_motion::ArmVector q_observe{};
+  double edge = 0.05;                      // m, the cube's
+  double pregrasp_distance = 0.20;         // m above the face
+  double grasp_offset = 0.01;              // m the tool stops above the grasp pose (cube centre)
+  double put_down_clearance = 0.002;       // m above the surface the put-down ends
+  double lift = 0.10, above_place = 0.10;  // m
+  int max_pick_attempts = 3;
+  double verify_tolerance = 0.01;  // m: the final look's distance of the cube from its target
+  int max_cubes = 10;              // with all_cubes
+  double open = 0.085;             // m, the fingers open
+};
+
+struct SequenceGoal {
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // the cube's centre, world (m)
+  double yaw = 0;                                    // of its top face's x axis (rad)
+  bool all_cubes = false;                            // cube k to target + k * row_step until none is seen
+  Eigen::Vector3d row_step = Eigen::Vector3d::Zero();
+};
+
+struct SequenceResult {
+  bool success = false;
+  std::string message;
+  int cubes_placed = 0;
+  std::vector<std::string> cube_messages;  // a line per cube tried
+  int pick_attempts = 0, ibvs_iterations = 0;
+  double ibvs_final_rms_px = 0;
+  double verified_err = -1;  // m, the last final look's; -1 if none
+};
+
+class PickPlaceSequence {
+ public:
+  // `tool` is the kinematics of the URDF's `tool` frame (grasp choice, pre-place IK).
+  PickPlaceSequence(const vpp_motion::Kinematics& tool, const SequenceConfig& config, TaskPorts& ports);
+  // Runs a goal to its end; never throws. On failure the arm is stopped.
+  SequenceResult run(const SequenceGoal& goal);
+
+ private:
+  void pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
+  Eigen::Isometry3d pickOnce(Eigen::Isometry3d face, const PlaceGeometry& place, SequenceResult* r);
+  Eigen::Isometry3d recover(const std::string& why, int attempt);
+  Eigen::Isometry3d chooseGrasp(const Eigen::Isometry3d& face, const PlaceGeometry& place);
+  void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, SequenceResult* r);
+
+  const vpp_motion::Kinematics& tool_;
+  SequenceConfig config_;
+  TaskPorts& ports_;
+};
+
+}  // namespace vpp_task

@@ -1,0 +1,213 @@
+#include "vpp_task/sequence.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "vpp_task/grasp.h"
+
+namespace vpp_task {
+
+namespace {
+
+std::string format(const char* fmt, double a, double b = 0) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf, fmt, a, b);
+  return buf;
+}
+
+}  // namespace
+
+PickPlaceSequence::PickPlaceSequence(const vpp_motion::Kinematics& tool, const SequenceConfig& config,
+                                     TaskPorts& ports)
+    : tool_(tool), config_(config), ports_(ports) {}
+
+SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
+  SequenceResult r;
+  std::string cube_label;  // the cube in hand, for cube_messages
+  try {
+    if (!goal.target.allFinite()) throw TaskFailure("the target holds NaN or infinity");
+    if (!std::isfinite(goal.yaw)) throw TaskFailure("the target yaw is not a number");
+    if (goal.all_cubes && !(goal.row_step.allFinite() && goal.row_step.norm() >= 1.2 * config_.edge))
+      throw TaskFailure(
+          "all_cubes needs a row_step of at least 1.2 cube edges: the cubes would land on each other");
+    std::vector<Eigen::Vector3d> placed;  // not to be picked again when still in view
+    const int cubes = goal.all_cubes ? config_.max_cubes : 1;
+    for (int k = 0; k < cubes; ++k) {
+      const Eigen::Vector3d target = goal.target + k * goal.row_step;
+      ports_.feedback("observe", "to q_ob");
+      ports_.grip(config_.open, "open");
+      ports_.moveJoints(config_.q_observe, 0, "observe");
+      ports_.feedback("detect", "first look");
+      Eigen::Isometry3d face;
+      try {
+        face = ports_.detect("first look", placed, nullptr);
+      } catch (const NoCubeSeen&) {
+        if (k == 0) throw;
+        ports_.feedback("detect", "no cube left in view");
+        break;
+      }
+      cube_label = "cube " + std::to_string(k + 1);
+      pickAndPlace(face, target, goal.yaw, &r);
+      placed.push_back(target);
+      ++r.cubes_placed;
+      r.message = format("placed (seen %.1f mm from the target)", r.verified_err * 1e3);
+      r.cube_messages.push_back(cube_label + ": " + r.message);
+      cube_label.clear();
+    }
+    if (goal.all_cubes) r.message = std::to_string(r.cubes_placed) + " cubes placed";
+    r.success = true;
+  } catch (const std::exception& e) {
+    ports_.stop();
+    r.success = false;
+    r.message = e.what();
+    if (!cube_label.empty()) r.cube_messages.push_back(cube_label + ": " + e.what());
+  }
+  return r;
+}
+
+void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector3d& target, double yaw,
+                                     SequenceResult* r) {
+  const double e = config_.edge;
+  {
+    const Eigen::Vector3d c = cubeCentre(face, e), n = -face.linear().col(2);
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "cube at (%.3f, %.3f, %.3f), face normal (%.2f, %.2f, %.2f), yaw %.2f",
+                  c.x(), c.y(), c.z(), n.x(), n.y(), n.z(), faceYaw(face));
+    ports_.feedback("detect", buf);
+  }
+  // The gripper comes from above: the first look only needs the cube's centre and edges,
+  // so a side face perception chose serves through the top face it implies.
+  face = topFace(face, e);
+  PlaceGeometry place_geometry;
+  place_geometry.target = target;
+  place_geometry.yaw = yaw;
+  place_geometry.tool_offset = config_.grasp_offset + config_.put_down_clearance;
+  place_geometry.above = config_.above_place;
+  // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
+  chooseGrasp(face, place_geometry);
+  Eigen::Isometry3d tool_to_face;
+  for (int attempt = 1;; ++attempt) {
+    r->pick_attempts = attempt;
+    try {
+      tool_to_face = pickOnce(face, place_geometry, r);
+      break;
+    } catch (const RetryableFailure& f) {
+      if (attempt >= config_.max_pick_attempts)
+        throw TaskFailure(std::string(f.what()) + " (after " + std::to_string(attempt) + " attempts)");
+      face = recover(f.what(), attempt);
+    }
+  }
+  ports_.feedback("lift", "up");
+  // Straight up off the table: planned without the cube, whose enclosing sphere starts
+  // inside the table top.
+  ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
+  if (!ports_.holding()) throw TaskFailure("lift: the cube slipped out of the gripper");
+  ports_.feedback("place", "to the target");
+  const Eigen::Isometry3d place =
+      backOff(placeToolPose(tool_to_face, e, target, yaw), place_geometry.tool_offset);
+  // The pre-place as joints on the IK branch whose straight line down reaches the place.
+  const auto put_down =
+      straightLineConfigs(tool_, backOff(place, config_.above_place), place, config_.q_observe);
+  if (!put_down.ok) throw TaskFailure("pre-place: no straight put-down reaches the place with this grasp");
+  ports_.moveJoints(put_down.from, e, "pre-place");
+  if (!ports_.holding()) throw TaskFailure("pre-place: the cube slipped out of the gripper in transit");
+  // The last centimetres set the cube onto the surface: planned without it. A cube that
+  // slipped a little in the fingers meets the surface first and stops the arm short: then
+  // it is down.
+  try {
+    ports_.moveLine(place, "put down");
+  } catch (const ArmFailure& f) {
+    if (f.code != ArmFailure::kGoalToleranceViolated) throw;
+    ports_.feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
+  }
+  ports_.feedback("release", "open");
+  ports_.grip(config_.open, "release");
+  verify(place, target, r);
+  ports_.feedback("home", "to q_ob");
+  ports_.moveJoints(config_.q_observe, 0, "home");
+}
+
+// The final look, from as high above the target as the pre-grasp was above the cube where
+// the arm reaches that (2 cm lower each time it cannot), else from the retreat.
+void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target,
+                               SequenceResult* r) {
+  ports_.feedback("verify", "looking at the target");
+  ports_.moveLine(backOff(place, config_.above_place), "retreat");
+  for (double h = config_.pregrasp_distance; h > config_.above_place + 0.005; h -= 0.02) {
+    try {
+      ports_.moveTool(backOff(place, h), 0, "to the final look");
+      break;
+    } catch (const TaskFailure& f) {
+      ports_.feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
+    }
+  }
+  // The cube nearest the target: others put down before it may be in view too.
+  const Eigen::Vector3d seen = cubeCentre(ports_.detect("final look", {}, &target), config_.edge);
+  r->verified_err = (seen - target).norm();
+  if (r->verified_err > config_.verify_tolerance)
+    throw TaskFailure(format("final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
+                             r->verified_err * 1e3, config_.verify_tolerance * 1e3));
+}
+
+// One grasp attempt from the cube's top face seen last: pre-grasp, look from above, IBVS,
+// look again, straight approach, close. Returns the tool-to-face transform of the grasp.
+Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const PlaceGeometry& place,
+                                              SequenceResult* r) {
+  const double e = config_.edge;
+  Eigen::Isometry3d pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
+  ports_.feedback("plan_pregrasp", "to 20 cm above the face");
+  ports_.moveTool(pregrasp, 0, "pre-grasp");
+  // From above, the top face with its dot: the servo's target is built on it.
+  face = ports_.detect("look from the pre-grasp", {}, nullptr);
+  if (-face.linear().col(2).z() < 0.9)
+    throw RetryableFailure("from the pre-grasp, the face seen is not the top one");
+  // The dot fixes the face's x axis, and with it which grasp suits the place: when that is
+  // another quarter turn of the wrist, turn by a planned move (IBVS is for small
+  // corrections; a large turn about the optical axis makes it retreat).
+  pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
+  const Eigen::Isometry3d tool_now = tool_.tipPose(ports_.joints());
+  if (Eigen::AngleAxisd(tool_now.linear().transpose() * pregrasp.linear()).angle() > 20 * M_PI / 180) {
+    ports_.feedback("plan_pregrasp", "turning the wrist to the grasp that suits the place");
+    ports_.moveTool(pregrasp, 0, "pre-grasp turn");
+  }
+  ports_.feedback("servo", "IBVS second look");
+  const ServoOutcome servoed = ports_.servo(face, pregrasp);
+  r->ibvs_final_rms_px = servoed.final_rms_px;
+  r->ibvs_iterations = servoed.iterations;
+  face = ports_.detect("second look", {}, nullptr);
+  const Eigen::Isometry3d grasp = graspToolPose(face, e, tool_.tipPose(ports_.joints()).linear().col(0));
+  ports_.feedback("grasp", "approach and close");
+  ports_.moveLine(backOff(grasp, config_.grasp_offset), "approach");
+  if (!ports_.grip(0.0, "close")) throw RetryableFailure("grasp: the gripper closed on nothing");
+  return grasp.inverse() * face;
+}
+
+// The grasp of `face` for the place, or a failure when none reaches both.
+Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const Eigen::Isometry3d& face, const PlaceGeometry& place) {
+  const auto c = vpp_task::chooseGrasp(tool_, face, config_.edge, config_.grasp_offset, place,
+                                       tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe);
+  if (!c.ok) throw TaskFailure("the place target is out of reach (no grasp of the cube reaches it)");
+  return c.grasp;
+}
+
+// After a failed attempt: open, straight back up, and look for the cube from there (from
+// q_ob when it is not in view).
+Eigen::Isometry3d PickPlaceSequence::recover(const std::string& why, int attempt) {
+  ports_.feedback("recover", "attempt " + std::to_string(attempt) + " failed (" + why + "); backing off");
+  ports_.grip(config_.open, "open");
+  const Eigen::Isometry3d tool = tool_.tipPose(ports_.joints());
+  try {
+    ports_.moveLine(backOff(tool, std::max(0.0, config_.pregrasp_distance - 0.02)), "back off");
+  } catch (const TaskFailure&) {
+    ports_.moveJoints(config_.q_observe, 0, "back off to q_ob");
+  }
+  try {
+    return topFace(ports_.detect("look after backing off", {}, nullptr), config_.edge);
+  } catch (const TaskFailure&) {
+    ports_.moveJoints(config_.q_observe, 0, "back to q_ob");
+    return topFace(ports_.detect("look again from q_ob", {}, nullptr), config_.edge);
+  }
+}
+
+}  // namespace vpp_task

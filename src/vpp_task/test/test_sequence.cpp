@@ -1,0 +1,315 @@
+// The task's state machine on a kinematic world: the arm goes where IK puts it, the camera
+// sees the cubes inside its view cone, the fingers hold a cube whose centre is where a
+// grasp puts it, a released cube drops onto the surface below it. Faults are injected to
+// drive every recovery and failure path; the whole system is tested by rostest (task.test).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "vpp_task/grasp.h"
+#include "vpp_task/sequence.h"
+#include "vpp_world/cube_model.h"
+#include "vpp_world/scene_spec.h"
+
+namespace {
+
+const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+
+class KinematicWorld : public vpp_task::TaskPorts {
+ public:
+  // Faults: grasps that close on nothing, servo runs that lose the cube, a cube slipping
+  // out after the pre-place move, a put-down stopped short by the surface, a cube landing
+  // off its spot.
+  int misses = 0, losses = 0;
+  bool slip_in_transit = false, stall_put_down = false;
+  Eigen::Vector3d nudge_on_release = Eigen::Vector3d::Zero();
+
+  std::vector<Eigen::Isometry3d> cubes;  // centre poses, world
+  std::vector<std::string> moves, states;
+  int stops = 0;
+  vpp_motion::ArmVector q = kObserve;
+
+  KinematicWorld() {
+    for (const auto& [name, p] : scene.places) surfaces.push_back(p.z());
+    surfaces.push_back(scene.spawn_regions.at("table").z);
+  }
+
+  vpp_motion::ArmVector joints() override { return q; }
+  void moveJoints(const vpp_motion::ArmVector& goal, double, const std::string& what) override {
+    q = goal;
+    moved(what);
+  }
+  void moveTool(const Eigen::Isometry3d& pose, double, const std::string& what) override {
+    reach(pose, what);
+  }
+  void moveLine(const Eigen::Isometry3d& pose, const std::string& what) override {
+    if (stall_put_down && what == "put down") {
+      reach(vpp_task::backOff(pose, 0.001), what);
+      throw vpp_task::ArmFailure(what + ": final error exceeds the goal tolerance",
+                                 vpp_task::ArmFailure::kGoalToleranceViolated);
+    }
+    reach(pose, what);
+  }
+  bool grip(double opening, const std::string&) override {
+    const Eigen::Isometry3d t = tool.tipPose(q);
+    if (opening > 0.05) {
+      if (held >= 0) {
+        Eigen::Isometry3d& c = cubes[held];
+        c.translation() += nudge_on_release;
+        double rest = -1e9;  // the highest surface under it
+        for (double z : surfaces)
+          if (z <= c.translation().z() + 1e-6) rest = std::max(rest, z);
+        c.translation().z() = rest;
+      }
+      held = -1;
+      return false;
+    }
+    if (misses > 0) return --misses, false;
+    for (size_t i = 0; i < cubes.size(); ++i) {
+      const Eigen::Vector3d p = t.inverse() * cubes[i].translation();  // the cube in the tool frame
+      if (std::hypot(p.x(), p.y()) < 0.003 && std::abs(p.z() - 0.01) < 0.003) {
+        held = static_cast<int>(i);
+        held_in_tool = t.inverse() * cubes[i];
+        return true;
+      }
+    }
+    return false;
+  }
+  bool holding() override { return held >= 0; }
+  Eigen::Isometry3d detect(const std::string&, const std::vector<Eigen::Vector3d>& placed,
+                           const Eigen::Vector3d* near) override {
+    const Eigen::Isometry3d cam = camera.tipPose(q);
+    int best = -1;
+    double best_d = 1e9;
+    for (size_t i = 0; i < cubes.size(); ++i) {
+      if (static_cast<int>(i) == held) continue;
+      const Eigen::Vector3d c = cubes[i].translation(), in_cam = cam.inverse() * c;
+      if (in_cam.z() < 0.05 || std::atan2(in_cam.head<2>().norm(), in_cam.z()) > 30 * M_PI / 180) continue;
+      bool was_placed = false;
+      for (const auto& p : placed) was_placed = was_placed || (p - c).norm() < 0.03;
+      if (was_placed) continue;
+      const double d = near ? (c - *near).norm() : in_cam.norm();  // the nearest looks largest
+      if (d < best_d) best_d = d, best = static_cast<int>(i);
+    }
+    if (best < 0) throw vpp_task::NoCubeSeen("no cube seen in three frames (no_cube)");
+    return cubes[best] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+  }
+  vpp_task::ServoOutcome servo(const Eigen::Isometry3d&, const Eigen::Isometry3d& pregrasp) override {
+    if (losses > 0) {
+      --losses;
+      throw vpp_task::RetryableFailure("servo: the cube was lost from view");
+    }
+    reach(pregrasp, "servo");  // an ideal servo
+    return {0.3, 40};
+  }
+  void stop() override { ++stops; }
+  void feedback(const std::string& state, const std::string& message) override {
+    states.push_back(state + ": " + message);
+  }
+
+  bool said(const std::string& text) const {
+    for (const auto& s : states)
+      if (s.find(text) != std::string::npos) return true;
+    return false;
+  }
+
+  vpp_motion::Kinematics tool{VPP_URDF, "tool"}, camera{VPP_URDF, "camera_optical"};
+  vpp_world::CubeSpec cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+
+ private:
+  void reach(const Eigen::Isometry3d& pose, const std::string& what) {
+    std::mt19937 rng(1);
+    const auto r = tool.solveIk(pose, q, {}, &rng);
+    if (!r.ok) throw vpp_task::TaskFailure(what + ": planning failed (-4): no IK solution");
+    q = r.q;
+    moved(what);
+  }
+  void moved(const std::string& what) {
+    moves.push_back(what);
+    if (held >= 0) cubes[held] = tool.tipPose(q) * held_in_tool;
+    if (slip_in_transit && what == "pre-place") held = -1;
+  }
+
+  std::vector<double> surfaces;  // heights a cube's centre rests at
+  int held = -1;
+  Eigen::Isometry3d held_in_tool = Eigen::Isometry3d::Identity();
+};
+
+struct Sequence : ::testing::Test {
+  KinematicWorld world;
+  vpp_task::SequenceConfig config;
+
+  Sequence() {
+    config.q_observe = kObserve;
+    config.edge = world.cube.edge;
+  }
+
+  void addCube(double x, double y, double yaw) {
+    Eigen::Isometry3d c = Eigen::Isometry3d::Identity();
+    c.translation() = Eigen::Vector3d(x, y, world.scene.spawn_regions.at("table").z);
+    c.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    world.cubes.push_back(c);
+  }
+
+  vpp_task::SequenceResult run(const vpp_task::SequenceGoal& goal) {
+    return vpp_task::PickPlaceSequence(world.tool, config, world).run(goal);
+  }
+
+  vpp_task::SequenceGoal goalAt(const std::string& region, double yaw) const {
+    vpp_task::SequenceGoal g;
+    g.target = world.scene.places.at(region);
+    g.yaw = yaw;
+    return g;
+  }
+
+  // The top face's yaw error of cube i against `yaw` (rad, modulo nothing: the dot fixes x).
+  double yawError(int i, double yaw) const {
+    const Eigen::Isometry3d face =
+        world.cubes[i] * vpp_world::faceFrame(world.cube, vpp_world::CubeFace::kPosZ);
+    return std::abs(std::remainder(vpp_task::faceYaw(face) - yaw, 2 * M_PI));
+  }
+
+  double fromObserve() const {
+    double d = 0;
+    for (int j = 0; j < 7; ++j) d = std::max(d, std::abs(world.q[j] - kObserve[j]));
+    return d;
+  }
+};
+
+}  // namespace
+
+TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(0.45, 0.65), uy(-0.12, 0.12), uyaw(-M_PI, M_PI);
+  for (const std::string region : {"table_spot", "shelf", "bowl"}) {
+    world.cubes.clear();
+    addCube(ux(rng), uy(rng), uyaw(rng));
+    const double yaw = uyaw(rng);
+    const auto r = run(goalAt(region, yaw));
+    ASSERT_TRUE(r.success) << region << ": " << r.message;
+    EXPECT_EQ(r.cubes_placed, 1);
+    EXPECT_EQ(r.pick_attempts, 1);
+    EXPECT_LT((world.cubes[0].translation() - world.scene.places.at(region)).norm(), 1e-5) << region;
+    EXPECT_LT(yawError(0, yaw), 1e-5) << region;
+    EXPECT_LT(r.verified_err, 1e-5);
+    EXPECT_LT(fromObserve(), 1e-9);
+    EXPECT_EQ(world.stops, 0);
+  }
+}
+
+TEST_F(Sequence, AMissedGraspIsRetried) {
+  addCube(0.55, 0.05, 0.3);
+  world.misses = 1;
+  const auto r = run(goalAt("bowl", 0));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.pick_attempts, 2);
+  EXPECT_TRUE(world.said("attempt 1 failed (grasp: the gripper closed on nothing)"));
+}
+
+TEST_F(Sequence, TheThirdMissedGraspEndsTheGoalWithTheCubeLeftWhereItWas) {
+  addCube(0.55, 0.05, 0.3);
+  world.misses = 5;
+  const auto r = run(goalAt("bowl", 0));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.message, "grasp: the gripper closed on nothing (after 3 attempts)");
+  EXPECT_EQ(r.cube_messages.size(), 1u);
+  EXPECT_EQ(world.stops, 1);
+  EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0.05, 0.175)).norm(), 1e-9) << "not moved";
+}
+
+TEST_F(Sequence, ACubeLostWhileServoingIsLookedForAgainAndPicked) {
+  addCube(0.60, -0.10, -1.0);
+  world.losses = 1;
+  const auto r = run(goalAt("shelf", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.pick_attempts, 2);
+  EXPECT_TRUE(world.said("lost from view"));
+}
+
+TEST_F(Sequence, NoCubeInViewEndsTheGoalAtTheObservePoseWithoutAMove) {
+  const auto r = run(goalAt("bowl", 0));
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("no cube seen"), std::string::npos) << r.message;
+  EXPECT_EQ(world.moves, std::vector<std::string>{"observe"});
+  EXPECT_EQ(world.stops, 1);
+}
+
+TEST_F(Sequence, ACubeSlippingOutInTransitIsNeverASuccess) {
+  addCube(0.50, 0.0, 0.0);
+  world.slip_in_transit = true;
+  const auto r = run(goalAt("shelf", 0));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.message, "pre-place: the cube slipped out of the gripper in transit");
+  EXPECT_EQ(r.cubes_placed, 0);
+}
+
+TEST_F(Sequence, APutDownStoppedShortByTheSurfaceReleasesThere) {
+  addCube(0.58, 0.08, 2.0);
+  world.stall_put_down = true;
+  const auto r = run(goalAt("table_spot", -0.4));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("the cube met the surface; releasing there"));
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("table_spot")).norm(), 1e-5);
+}
+
+TEST_F(Sequence, ACubeLandingOffItsSpotFailsTheFinalLook) {
+  addCube(0.52, -0.05, 0.7);
+  world.nudge_on_release = Eigen::Vector3d(0.02, 0, 0);
+  const auto r = run(goalAt("table_spot", 0));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.message, "final look: the cube is 20.0 mm from the target (tolerance 10.0 mm)");
+  EXPECT_NEAR(r.verified_err, 0.02, 1e-5);
+}
+
+// The cubes go to the table spot in a row, inside the observe view: the ones put down are
+// seen again and must be passed over, and the goal ends when no other cube is left.
+TEST_F(Sequence, AllCubesGoInARowUntilNoneIsLeftPassingOverThosePutDown) {
+  addCube(0.50, -0.10, 0.2);
+  addCube(0.62, 0.02, -2.0);
+  addCube(0.56, -0.15, 1.1);
+  vpp_task::SequenceGoal g = goalAt("table_spot", 0.0);
+  g.all_cubes = true;
+  g.row_step = Eigen::Vector3d(0.07, 0, 0);
+  {
+    // The first slot is in view from q_ob (30 deg: half the 60 deg field of view), so
+    // passing over placed cubes is exercised.
+    const Eigen::Vector3d in_cam = world.camera.tipPose(kObserve).inverse() * g.target;
+    ASSERT_LT(std::atan2(in_cam.head<2>().norm(), in_cam.z()), 30 * M_PI / 180);
+  }
+  const auto r = run(g);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.cubes_placed, 3);
+  EXPECT_EQ(r.message, "3 cubes placed");
+  ASSERT_EQ(r.cube_messages.size(), 3u);
+  EXPECT_EQ(r.cube_messages[2].rfind("cube 3: placed", 0), 0u) << r.cube_messages[2];
+  EXPECT_TRUE(world.said("no cube left in view"));
+  for (int k = 0; k < 3; ++k) {
+    double nearest = 1e9;
+    for (const auto& c : world.cubes)
+      nearest = std::min(nearest, (c.translation() - (g.target + k * g.row_step)).norm());
+    EXPECT_LT(nearest, 1e-5) << "slot " << k;
+  }
+}
+
+TEST_F(Sequence, BadGoalsAndAnUnreachableTargetAreRefusedBeforeTheCubeIsTouched) {
+  addCube(0.55, 0.0, 0.0);
+  vpp_task::SequenceGoal nan_target = goalAt("bowl", 0);
+  nan_target.target.x() = std::nan("");
+  EXPECT_EQ(run(nan_target).message, "the target holds NaN or infinity");
+  vpp_task::SequenceGoal nan_yaw = goalAt("bowl", std::nan(""));
+  EXPECT_EQ(run(nan_yaw).message, "the target yaw is not a number");
+  vpp_task::SequenceGoal pile = goalAt("bowl", 0);
+  pile.all_cubes = true;
+  pile.row_step = Eigen::Vector3d(0.05, 0, 0);  // one edge: cubes would touch
+  EXPECT_NE(run(pile).message.find("row_step"), std::string::npos);
+  EXPECT_TRUE(world.moves.empty());
+  vpp_task::SequenceGoal far = goalAt("bowl", 0);
+  far.target = Eigen::Vector3d(1.6, 0, 0.175);
+  const auto r = run(far);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
+  EXPECT_EQ(world.moves, std::vector<std::string>{"observe"});
+  EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0, 0.175)).norm(), 1e-9);
+}
