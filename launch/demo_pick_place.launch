@@ -6,6 +6,7 @@
   <include file="$(find vision_pick_place)/launch/pick_place.launch">
     <arg name="record" value="true"/>
     <arg name="bag" value="$(arg out_dir)/pick_place.bag"/>
+    <arg name="record_images" value="true"/>
   </include>
   <node pkg="vpp_task" type="pick_place_demo" name="pick_place_demo" output="screen" required="true">
     <param name="out_dir" value="$(arg out_dir)"/>

@@ -5,6 +5,8 @@
   <arg name="corners" default="subpixel" doc="subpixel, or harris (the seed's)"/>
   <arg name="rviz" default="false"/>
   <arg name="realtime_factor" default="0"/>
+  <arg name="debug_image_rate" default="0" doc="Hz of simulated time the overlay is published at (0: every frame)"/>
+  <arg name="debug_image_scale" default="1" doc="size of the overlay, of the camera's (0.05, 1]"/>
   <include file="$(find vision_pick_place)/launch/sim.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
@@ -14,5 +16,7 @@
     <param name="pose_method" value="$(arg pose_method)"/>
     <param name="segmentation" value="$(arg segmentation)"/>
     <param name="corners" value="$(arg corners)"/>
+    <param name="debug_image_rate" value="$(arg debug_image_rate)"/>
+    <param name="debug_image_scale" value="$(arg debug_image_scale)"/>
   </node>
 </launch>

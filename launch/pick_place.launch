@@ -8,12 +8,16 @@
   <arg name="pose_method" default="visp"/>
   <arg name="record" default="false" doc="record a bag of the run"/>
   <arg name="bag" default="$(env HOME)/.ros/pick_place.bag" doc="where record:=true writes"/>
-  <arg name="record_images" default="false" doc="also record the perception debug image (large)"/>
+  <arg name="record_images" default="false" doc="also record the perception debug image, throttled"/>
+  <arg name="image_rate" default="2" doc="with record_images: overlay frames per simulated second"/>
+  <arg name="image_scale" default="0.5" doc="with record_images: overlay size, of the camera's"/>
 
   <include file="$(find vision_pick_place)/launch/perception.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
     <arg name="pose_method" value="$(arg pose_method)"/>
+    <arg name="debug_image_rate" value="$(eval arg('image_rate') if arg('record_images') else 0)"/>
+    <arg name="debug_image_scale" value="$(eval arg('image_scale') if arg('record_images') else 1)"/>
   </include>
   <include file="$(find vision_pick_place)/launch/motion.launch">
     <arg name="planner" value="$(arg planner)"/>
@@ -23,7 +27,7 @@
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
   </node>
   <arg name="topics" value="/clock /tf /tf_static /joint_states /gripper/state /perception/detections
-        /ground_truth/cubes /vpp_motion/planned_path /pick_place/feedback /pick_place/result /pick_place/goal"/>
+        /ground_truth/cubes /vpp_motion/planned_path /vpp_task/servo_status /pick_place/feedback /pick_place/result /pick_place/goal"/>
   <node if="$(eval arg('record') and not arg('record_images'))" pkg="rosbag" type="record" name="record"
         args="-O $(arg bag) $(arg topics)"/>
   <node if="$(eval arg('record') and arg('record_images'))" pkg="rosbag" type="record" name="record"

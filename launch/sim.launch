@@ -24,4 +24,7 @@
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find vision_pick_place)/config/vpp.rviz"/>
+  <node if="$(arg rviz)" pkg="vision_pick_place" type="viz_markers.py" name="vpp_viz">
+    <param name="config_dir" value="$(arg config_dir)"/>
+  </node>
 </launch>

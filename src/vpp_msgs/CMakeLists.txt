@@ -5,7 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
   actionlib_msgs)
 
 add_message_files(FILES GripperState.msg ObjectPoses.msg CubeFace.msg CubeDetections.msg PlanOptions.msg
-  MotionPlan.msg)
+  MotionPlan.msg ServoStatus.msg)
 add_service_files(FILES SpawnCubes.srv DetectCubes.srv PlanToJoints.srv PlanToPose.srv PlanCartesian.srv
   ServoToCube.srv)
 add_action_files(FILES FollowJointTrajectory.action GripperCommand.action PickPlace.action)

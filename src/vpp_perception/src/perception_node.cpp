@@ -30,6 +30,13 @@ class PerceptionNode {
       : cube_(cube), options_(options), it_(nh) {
     pnh.param<std::string>("camera_frame", camera_frame_override_, "");
     pnh.param("publish_debug_image", publish_debug_, true);
+    // Recording the overlay at the camera's 30 Hz and full size fills a bag fast.
+    pnh.param("debug_image_rate", debug_rate_, 0.0);
+    pnh.param("debug_image_scale", debug_scale_, 1.0);
+    if (!(debug_rate_ >= 0) || !(debug_scale_ > 0.05 && debug_scale_ <= 1)) {
+      ROS_WARN("vpp_perception: ~debug_image_rate must be >= 0 and ~debug_image_scale in (0.05, 1]; using 0 and 1");
+      debug_rate_ = 0, debug_scale_ = 1;
+    }
     detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>("perception/detections", 5);
     debug_pub_ = it_.advertise("perception/debug_image", 1);
     camera_sub_ = it_.subscribeCamera("camera/image_raw", 2, &PerceptionNode::onFrame, this);
@@ -95,7 +102,12 @@ class PerceptionNode {
       out.faces.push_back(m);
     }
     if (d.chosen >= 0) broadcast(out.header, d.faces[d.chosen]);
-    if (publish_debug_ && debug_pub_.getNumSubscribers() > 0) publishDebug(*img, rgb, d);
+    if (publish_debug_ && debug_pub_.getNumSubscribers() > 0 &&
+        (debug_rate_ <= 0 || (img->header.stamp - last_debug_).toSec() >= 1.0 / debug_rate_ ||
+         img->header.stamp < last_debug_)) {
+      last_debug_ = img->header.stamp;
+      publishDebug(*img, rgb, d);
+    }
     deliver(out);
   }
 
@@ -172,6 +184,7 @@ class PerceptionNode {
                     cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
       }
     }
+    if (debug_scale_ < 1) cv::resize(canvas, canvas, cv::Size(), debug_scale_, debug_scale_, cv::INTER_AREA);
     sensor_msgs::Image out;
     out.header = img.header;
     out.encoding = enc::RGB8;
@@ -216,6 +229,8 @@ class PerceptionNode {
   tf2_ros::TransformBroadcaster tf_;
   std::string camera_frame_override_;
   bool publish_debug_ = true;
+  double debug_rate_ = 0, debug_scale_ = 1;  // Hz of image time (0: every frame); size factor
+  ros::Time last_debug_;
   std::mutex mutex_;
   std::condition_variable cv_;
   vpp_msgs::CubeDetections last_;

@@ -16,6 +16,7 @@
 #include <vpp_msgs/PlanCartesian.h>
 #include <vpp_msgs/PlanToJoints.h>
 #include <vpp_msgs/PlanToPose.h>
+#include <vpp_msgs/ServoStatus.h>
 #include <vpp_msgs/ServoToCube.h>
 
 #include <mutex>
@@ -103,6 +104,7 @@ class TaskNode : public vpp_task::TaskPorts {
     detections_sub_ = nh.subscribe("perception/detections", 2, &TaskNode::onDetections, this);
     gripper_sub_ = nh.subscribe("gripper/state", 2, &TaskNode::onGripper, this);
     velocity_pub_ = nh.advertise<sensor_msgs::JointState>("joint_velocity_command", 1);
+    servo_status_pub_ = nh.advertise<vpp_msgs::ServoStatus>("vpp_task/servo_status", 20);
     servo_srv_ = nh.advertiseService("vpp_task/servo_to_cube", &TaskNode::onServo, this);
     server_.start();
     ROS_INFO("task_node: ready (pick_place action)");
@@ -353,8 +355,22 @@ class TaskNode : public vpp_task::TaskPorts {
       const auto st = ibvs.step(c, toEigen(f.face_pose));
       rms = st.rms_px;
       if (first_rms && *iterations == 0) *first_rms = rms;
+      const bool converged = rms < servo_rms_px_;
+      {
+        vpp_msgs::ServoStatus status;
+        status.header = d->header;
+        status.iteration = *iterations;
+        status.rms_px = rms;
+        if (!converged) {
+          status.camera_twist.linear.x = st.twist[0], status.camera_twist.linear.y = st.twist[1],
+          status.camera_twist.linear.z = st.twist[2];
+          status.camera_twist.angular.x = st.twist[3], status.camera_twist.angular.y = st.twist[4],
+          status.camera_twist.angular.z = st.twist[5];
+        }
+        servo_status_pub_.publish(status);
+      }
       ++*iterations;
-      if (rms < servo_rms_px_) break;
+      if (converged) break;
       const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin_, joints(), st.twist, {});
       sensor_msgs::JointState cmd;
       cmd.header.stamp = ros::Time::now();
@@ -469,7 +485,7 @@ class TaskNode : public vpp_task::TaskPorts {
   vpp_msgs::GripperState::ConstPtr gripper_state_;
   vpp_task::SequenceConfig sequence_config_;
   double line_speed_scale_;
-  ros::Publisher velocity_pub_;
+  ros::Publisher velocity_pub_, servo_status_pub_;
   std::mutex mutex_;
   vpp_motion::ArmVector joints_{}, q_observe_{};
   bool have_joints_ = false;
