@@ -57,4 +57,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_task_node ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_task_node ${catkin_LIBRARIES})
   target_compile_definitions(test_task_node PRIVATE ${VPP_DEFS})
+  # make viz: a bag recorded by the test itself, rendered offscreen (python test node).
+  add_rostest(test/viz.test)
 endif()

@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
+.PHONY: all deps build test demo viz bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
 
 all: build
 
@@ -48,6 +48,14 @@ demo: build
 	@$(DEVEL) && export ROS_MASTER_URI=http://127.0.0.1:$(DEMO_PORT) ROS_IP=127.0.0.1 && \
 	  roslaunch -p $(DEMO_PORT) vision_pick_place demo_pick_place.launch out_dir:=$(RESULTS)/demo
 	@cat $(RESULTS)/demo/summary.json
+	@$(MAKE) --no-print-directory viz BAG=$(RESULTS)/demo/pick_place.bag
+
+# A recorded run rendered offscreen: rviz under Xvfb plays the bag (use_sim_time), an MP4 of
+# it and PNG keyframes at each task phase, and the plots of the bag, into <bag>_viz/.
+BAG ?= $(RESULTS)/demo/pick_place.bag
+VIZ_RATE ?= 1.0
+viz: build
+	@$(DEVEL) && /usr/bin/python3 scripts/viz_bag.py --bag $(BAG) --rate $(VIZ_RATE)
 
 # Simulator benchmark: real-time factor with and without the camera, frame time, memory.
 SIM_SECONDS ?= 20

@@ -134,13 +134,19 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--summarise-only", action="store_true",
+                    help="no new trials: merge and summarise the stack CSVs already in --out (an interrupted run; "
+                         "wall time then estimated as the trials' wall time / jobs)")
     args = ap.parse_args()
     if args.trials < 1 or args.jobs < 1:
         print("bench_task: --trials and --jobs must be at least 1", file=sys.stderr)
         return 2
     os.makedirs(args.out, exist_ok=True)
     t0 = time.time()
-    ran, stacks = run_stacks(args)
+    if args.summarise_only:
+        ran, stacks = True, list(range(args.jobs))
+    else:
+        ran, stacks = run_stacks(args)
     wall = time.time() - t0
     rows = []
     for k in stacks:
@@ -148,6 +154,8 @@ def main():
         if os.path.exists(path):
             rows += list(csv.DictReader(open(path)))
     rows.sort(key=lambda r: int(r["trial"]))
+    if args.summarise_only:
+        wall = sum(float(r["wall_s"]) for r in rows) / args.jobs
     if rows:
         with open(os.path.join(args.out, "trials.csv"), "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
@@ -174,7 +182,7 @@ def main():
     for cause, n in sorted(s["failures"].items(), key=lambda kv: -kv[1]):
         print("  failure x%d: %s" % (n, cause))
     print("%-22s %.0f s on %d stacks" % ("wall", wall, args.jobs))
-    return 0 if ran and s["trials"] == args.trials else 1
+    return 0 if ran and (args.summarise_only or s["trials"] == args.trials) else 1
 
 
 if __name__ == "__main__":

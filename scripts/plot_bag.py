@@ -18,7 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 ARM = ["iiwa_joint_%d" % i for i in range(1, 8)]
 STATE_COLOURS = {"observe": "#4c72b0", "detect": "#55a868", "plan_pregrasp": "#8172b2", "servo": "#c44e52",
                  "grasp": "#dd8452", "lift": "#937860", "place": "#da8bc3", "release": "#8c8c8c",

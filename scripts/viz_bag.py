@@ -3,7 +3,7 @@
 software GL, records the screen as an MP4 (ffmpeg x11grab) and writes PNG keyframes, one
 at each task phase found in the bag's /pick_place/feedback (observe, servo, grasp, place,
 home: the middle of the phase's first occurrence), or at the start, middle and end of a
-bag without task feedback. Then the plots of plot_bag.py.
+bag without task feedback (a quarter in, the middle, the end). Then the plots of plot_bag.py.
 
 Usage: viz_bag.py --bag BAG [--out DIR] [--rate R] [--fps N] [--empty]
   --out    where the MP4 and PNGs go (default: next to the bag, <bag>_viz/)
@@ -21,7 +21,7 @@ import subprocess
 import sys
 import time
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 PHASES = ["observe", "servo", "grasp", "place", "home"]
 WIDTH, HEIGHT = 1280, 720
 
@@ -74,7 +74,8 @@ def read_bag(path):
 def keyframe_times(start, end, states):
     """{name: bag time} of the keyframes."""
     if not states:
-        return {"start": start + 0.05 * (end - start), "middle": 0.5 * (start + end), "end": end - 0.05 * (end - start)}
+        # "start" a quarter in: rviz needs a moment of played tf before it draws the robot.
+        return {"start": start + 0.25 * (end - start), "middle": 0.5 * (start + end), "end": end - 0.05 * (end - start)}
     out = {}
     for i, (t, s) in enumerate(states):
         if s in PHASES and s not in out:
@@ -128,10 +129,22 @@ class Session:
             master.setParam("/robot_description", f.read())
         self.start([sys.executable, os.path.join(ROOT, "scripts", "viz_markers.py"),
                     "_config_dir:=" + os.path.join(ROOT, "config")])
-        self.start(["rviz", "-d", os.path.join(ROOT, "config", "vpp.rviz")])
-        time.sleep(8)  # rviz loads the robot's model and lays out its window
-        if self.procs[-1].poll() is not None:
-            fail("rviz exited at start (see %s)" % self.log.name)
+        rviz = self.start(["rviz", "-d", os.path.join(ROOT, "config", "vpp.rviz")])
+        # rviz subscribes to its displays' topics once its window and displays are up (a
+        # loaded machine takes tens of seconds); then a moment to draw.
+        deadline = time.time() + 120
+        while not self.rviz_subscribed(master):
+            if rviz.poll() is not None:
+                fail("rviz exited at start (see %s)" % self.log.name)
+            if time.time() > deadline:
+                fail("rviz did not come up in 120 s (see %s)" % self.log.name)
+            time.sleep(0.5)
+        time.sleep(3)
+
+    @staticmethod
+    def rviz_subscribed(master):
+        _, subscribers, _ = master.getSystemState()
+        return any(topic == "/vpp_viz/markers" and any("rviz" in n for n in nodes) for topic, nodes in subscribers)
 
     def start(self, cmd, **kw):
         p = subprocess.Popen(cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT, start_new_session=True, **kw)
@@ -195,7 +208,8 @@ def main():
         duration = (end - start) / a.rate + 1.0
         ffmpeg = s.start(["ffmpeg", "-y", "-loglevel", "error", "-f", "x11grab", "-framerate", str(a.fps),
                           "-video_size", "%dx%d" % (WIDTH, HEIGHT), "-i", ":%d" % s.display, "-t", "%.2f" % duration,
-                          "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", video])
+                          "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-r", str(a.fps),
+                          "-fps_mode", "cfr", video])
         play_topics = [t for t in topics if t != "/clock"]  # rosbag play publishes its own
         player = s.start(["rosbag", "play", "--clock", "-q", "-r", str(a.rate), bag, "--topics"] + play_topics)
         # Keyframes: a screenshot when the played clock passes each one's time.
