@@ -34,7 +34,9 @@ class PerceptionNode {
     pnh.param("debug_image_rate", debug_rate_, 0.0);
     pnh.param("debug_image_scale", debug_scale_, 1.0);
     if (!(debug_rate_ >= 0) || !(debug_scale_ > 0.05 && debug_scale_ <= 1)) {
-      ROS_WARN("vpp_perception: ~debug_image_rate must be >= 0 and ~debug_image_scale in (0.05, 1]; using 0 and 1");
+      ROS_WARN(
+          "vpp_perception: ~debug_image_rate must be >= 0 and ~debug_image_scale in (0.05, 1]; using 0 and "
+          "1");
       debug_rate_ = 0, debug_scale_ = 1;
     }
     detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>("perception/detections", 5);
@@ -168,6 +170,13 @@ class PerceptionNode {
     for (size_t n = 0; n < d.faces.size(); ++n) {
       const auto& f = d.faces[n];
       const bool ok = f.status == FaceStatus::kOk;
+      // A candidate that failed early may carry unset (NaN) or wild corners: OpenCV's
+      // drawing on such points ends in a division by zero (the demo saw SIGFPE).
+      bool drawable = true;
+      for (const auto& c : f.corners)
+        drawable = drawable && c.allFinite() && std::abs(c.x()) < 4.0 * canvas.cols &&
+                   std::abs(c.y()) < 4.0 * canvas.rows;
+      if (!drawable) continue;
       const cv::Scalar colour = ok ? cv::Scalar(0, 255, 0) : cv::Scalar(255, 255, 0);
       for (int i = 0; i < 4; ++i) {
         const cv::Point a(static_cast<int>(f.corners[i].x()), static_cast<int>(f.corners[i].y()));
