@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo viz bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
+.PHONY: all deps build test demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
 
 all: build
 
@@ -56,6 +56,12 @@ BAG ?= $(RESULTS)/demo/pick_place.bag
 VIZ_RATE ?= 1.0
 viz: build
 	@$(DEVEL) && /usr/bin/python3 scripts/viz_bag.py --bag $(BAG) --rate $(VIZ_RATE)
+
+# The README's pictures, from the last `make demo` (results/ is not committed; docs/ is).
+readme-figures:
+	@test -d $(RESULTS)/demo/pick_place_viz || { echo "readme-figures: run make demo first"; exit 1; }
+	@mkdir -p docs && cp $(addprefix $(RESULTS)/demo/pick_place_viz/,key_servo.png timeline.png ibvs.png) docs/
+	@echo "readme-figures: docs/key_servo.png docs/timeline.png docs/ibvs.png"
 
 # Simulator benchmark: real-time factor with and without the camera, frame time, memory.
 SIM_SECONDS ?= 20

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Plots of a recorded run, as PNG (what people read a run from):
-  ibvs.png      the IBVS feature error (RMS px, log) and the commanded camera twist against
-                time, from /vpp_task/servo_status
+  ibvs.png      per servo run, the IBVS feature error (RMS px, log) and the commanded camera
+                twist's size against the time since the run began, from /vpp_task/servo_status
   joints.png    each arm joint's position and velocity against its URDF limits, from
                 /joint_states
   timeline.png  the task's phases per goal against time, from /pick_place/feedback
@@ -36,24 +36,32 @@ def urdf_limits():
 
 
 def plot_ibvs(msgs, t0, out):
-    t = [m.header.stamp.to_sec() - t0 for m in msgs]
-    fig, (a, b) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
-    a.semilogy(t, [max(m.rms_px, 1e-3) for m in msgs], ".", ms=3)
+    """One curve per servo run (iteration 0 starts one), against the time since its start."""
+    runs = []
+    for m in msgs:
+        if m.iteration == 0 or not runs:
+            runs.append([])
+        runs[-1].append(m)
+    fig, (a, b) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True)
+    for k, run in enumerate(runs):
+        t_start = run[0].header.stamp.to_sec()
+        t = [m.header.stamp.to_sec() - t_start for m in run]
+        label = "run %d at %.1f s: %d steps, %.2f px" % (k + 1, t_start - t0, len(run), run[-1].rms_px)
+        line, = a.semilogy(t, [max(m.rms_px, 1e-3) for m in run], ".-", ms=4, lw=0.8, label=label)
+        lin = [(m.camera_twist.linear.x ** 2 + m.camera_twist.linear.y ** 2 + m.camera_twist.linear.z ** 2) ** 0.5
+               for m in run]
+        ang = [(m.camera_twist.angular.x ** 2 + m.camera_twist.angular.y ** 2 + m.camera_twist.angular.z ** 2) ** 0.5
+               for m in run]
+        b.plot(t, lin, ".-", ms=3, lw=0.8, color=line.get_color())
+        b.plot(t, ang, "x--", ms=3, lw=0.6, color=line.get_color())
     a.axhline(0.5, color="k", ls="--", lw=0.8, label="goal 0.5 px")
     a.set_ylabel("feature error, RMS (px)")
-    a.legend()
+    a.legend(fontsize=7)
     a.grid(True, which="both", alpha=0.3)
-    for name, get in [("vx", lambda m: m.camera_twist.linear.x), ("vy", lambda m: m.camera_twist.linear.y),
-                      ("vz", lambda m: m.camera_twist.linear.z)]:
-        b.plot(t, [get(m) for m in msgs], ".", ms=2, label=name + " (m/s)")
-    for name, get in [("wx", lambda m: m.camera_twist.angular.x), ("wy", lambda m: m.camera_twist.angular.y),
-                      ("wz", lambda m: m.camera_twist.angular.z)]:
-        b.plot(t, [get(m) for m in msgs], "x", ms=2, label=name + " (rad/s)")
-    b.set_ylabel("camera twist (camera frame)")
-    b.set_xlabel("simulated time from the bag's start (s)")
-    b.legend(ncol=6, fontsize=7)
+    b.set_ylabel("|camera twist|: m/s (dots), rad/s (crosses)")
+    b.set_xlabel("simulated time since the servo run started (s)")
     b.grid(True, alpha=0.3)
-    a.set_title("IBVS second look: %d steps" % len(msgs))
+    a.set_title("IBVS second look: %d runs, %d steps" % (len(runs), len(msgs)))
     fig.tight_layout()
     fig.savefig(os.path.join(out, "ibvs.png"), dpi=110)
     plt.close(fig)

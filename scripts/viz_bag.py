@@ -63,6 +63,11 @@ def read_bag(path):
         if "/tf" not in topics:
             fail("%s has no /tf: the robot cannot be shown" % path)
         start, end = bag.get_start_time(), bag.get_end_time()
+        # The run ends 2 s after the task's last result: a recorder outlives the run while
+        # the launch shuts down (the idle simulator's clock runs on, ~13x real time).
+        if "/pick_place/result" in topics:
+            last = max(t.to_sec() for _, _, t in bag.read_messages(topics=["/pick_place/result"]))
+            end = min(end, last + 2.0)
         states = []  # (t, state) at every change
         if "/pick_place/feedback" in topics:
             for _, m, t in bag.read_messages(topics=["/pick_place/feedback"]):
@@ -211,7 +216,8 @@ def main():
                           "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-r", str(a.fps),
                           "-fps_mode", "cfr", video])
         play_topics = [t for t in topics if t != "/clock"]  # rosbag play publishes its own
-        player = s.start(["rosbag", "play", "--clock", "-q", "-r", str(a.rate), bag, "--topics"] + play_topics)
+        player = s.start(["rosbag", "play", "--clock", "-q", "-r", str(a.rate), "-u", "%.3f" % (end - start), bag,
+                          "--topics"] + play_topics)
         # Keyframes: a screenshot when the played clock passes each one's time.
         pending = sorted((t, name) for name, t in keys.items())
         clock = ClockWatcher(s.env["ROS_MASTER_URI"])
