@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
+.PHONY: all deps build test fuzz demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
 
 all: build
 
@@ -29,7 +29,14 @@ test: build
 	  || { cat $(WS)/build_tests.log; echo "make test: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
 	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j1 run_tests > $(WS)/run_tests.log 2>&1 \
 	  || echo "make test: run_tests reported failures (details in catkin_ws/run_tests.log)"
+	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --jobs $(JOBS) || echo "make test: fuzzing failed (details above)"
 	@scripts/test_summary.py $(WS)/build/test_results
+
+# libFuzzer targets (test/fuzz, built with clang): the perception core on random images,
+# the trajectory validator on random trajectories; FUZZ_SECONDS each. make test runs them.
+FUZZ_SECONDS ?= 30
+fuzz: deps
+	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --jobs $(JOBS)
 
 # The main job, headless: the scene rendered from the observe pose and the overview
 # camera, then the simulator node with the arm driven to q_observe and its first wrist

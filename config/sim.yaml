@@ -20,3 +20,10 @@ controller:
   goal_time: 1.0                      # s after the last point to get within goal_tolerance
   gripper_speed: 0.15                 # m/s of opening change (2F-85: 0.02 to 0.15)
   start_tolerance: 0.02               # rad: a first point at time 0 must be this close
+
+# Enforced by the simulator before any arm command reaches the physics, with the URDF's
+# position and velocity limits (vpp_sim/README.md, "Safety limits").
+safety:
+  max_acceleration: 10.0              # rad/s^2, every arm joint (the URDF has no acceleration limits)
+  workspace_min: [-0.5, -1.0, 0.01]   # m, world: the flange and the tool point stay inside this box
+  workspace_max: [1.1, 1.0, 1.5]

@@ -118,6 +118,10 @@ class SimNode {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         sim_.step();
+        if (sim_.safetyStops() != safety_stops_seen_) {
+          safety_stops_seen_ = sim_.safetyStops();
+          ROS_WARN("vpp_sim: %s; the arm holds there", sim_.lastSafetyStop().c_str());
+        }
         const double t = sim_.time();
         if (clock_.due(t)) publishClock(t);
         if (joints_.due(t)) publishJoints(t);
@@ -437,6 +441,7 @@ class SimNode {
   ros::NodeHandle nh_;
   vpp_sim::Simulator& sim_;
   std::mutex mutex_;
+  int64_t safety_stops_seen_ = 0;
   image_transport::ImageTransport it_;
   TrajectoryServer trajectory_server_;
   GripperServer gripper_server_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "vpp_world/config_error.h"
@@ -37,6 +38,14 @@ SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml) {
   if (o.gripper_speed < 0.02 || o.gripper_speed > 0.15)
     y.fail("gripper_speed", "must be within the 2F-85's 0.02..0.15 m/s");
   o.validation.start_tolerance = y.positive("start_tolerance");
+  const vpp_world::YamlReader safety = vpp_world::YamlReader(sim_yaml).child("safety");
+  o.max_acceleration = safety.positive("max_acceleration");
+  o.validation.max_acceleration = o.max_acceleration;
+  const auto lo = safety.fixed<3>("workspace_min"), hi = safety.fixed<3>("workspace_max");
+  o.workspace_min = Eigen::Vector3d(lo[0], lo[1], lo[2]);
+  o.workspace_max = Eigen::Vector3d(hi[0], hi[1], hi[2]);
+  if (!(o.workspace_min.array() < o.workspace_max.array()).all())
+    safety.fail("workspace_min", "must be below workspace_max on every axis");
   return o;
 }
 
@@ -69,6 +78,11 @@ Simulator::Simulator(const SceneInputs& scene, const SimulatorOptions& options)
   }
   mimic_dof_ = m->jnt_dofadr[jointId(m, kFingerMimicJoint)];
   wrist_camera_ = cameraId(m, kWristCamera);
+  fk_data_ = makeData(m);
+  flange_body_ = mj_name2id(m, mjOBJ_BODY, "iiwa_link_ee");
+  tool_body_ = mj_name2id(m, mjOBJ_BODY, "tool");
+  if (flange_body_ < 0 || tool_body_ < 0)
+    throw std::runtime_error("the scene has no iiwa_link_ee or tool body");
   for (int i = 0; i < scene_.scene.cube_pool; ++i) {
     cube_qpos_.push_back(m->jnt_qposadr[jointId(m, cubeJointName(i))]);
     cube_dof_.push_back(m->jnt_dofadr[jointId(m, cubeJointName(i))]);
@@ -104,6 +118,7 @@ void Simulator::setInitialState() {
   }
   q_des_ = options_.initial_arm;
   qd_des_ = ArmVector{};
+  velocity_slewed_ = ArmVector{};
   mode_ = Mode::kHold;
   gripper_target_ = gripper_setpoint_ = options_.initial_gripper_width;
   gripper_effort_ = scene_.sim.gripper_force;
@@ -125,6 +140,7 @@ void Simulator::step() {
   mjData* d = data_.get();
   mj_step1(m, d);  // positions and velocities known, bias forces computed
   updateArmCommand();
+  guardSetpoint();
   applyArmTorques();
   updateGripper();
   mj_step2(m, d);
@@ -165,24 +181,92 @@ void Simulator::updateArmCommand() {
     case Mode::kTrajectory:
       trajectory_.sample((steps_ - trajectory_start_) * timestep(), &q_des_, &qd_des_);
       break;
-    case Mode::kVelocity: {
-      if ((steps_ - velocity_command_step_) * timestep() > options_.velocity_timeout) {
-        mode_ = Mode::kHold;  // watchdog: the servo stopped talking
-        qd_des_ = ArmVector{};
-        break;
-      }
-      for (int i = 0; i < kN; ++i) {
-        double q = q_des_[i] + velocity_command_[i] * timestep();
-        double qd = velocity_command_[i];
-        if (q < limits_[i].lower || q > limits_[i].upper) {
-          q = std::clamp(q, limits_[i].lower, limits_[i].upper);
-          qd = 0;
-        }
-        q_des_[i] = q;
-        qd_des_[i] = qd;
-      }
+    case Mode::kVelocity:
+      updateVelocityCommand();
       break;
+  }
+}
+
+// Servoing: the command slewed at max_acceleration (a stale one ramps down to rest, the
+// watchdog), integrated into the position target, held at the joint limits and stopped
+// at the workspace's walls.
+void Simulator::updateVelocityCommand() {
+  const bool stale = (steps_ - velocity_command_step_) * timestep() > options_.velocity_timeout;
+  const double dv = options_.max_acceleration * timestep();
+  ArmVector q = q_des_;
+  bool at_rest = true;
+  for (int i = 0; i < kN; ++i) {
+    const double wanted = stale ? 0.0 : velocity_command_[i];
+    velocity_slewed_[i] += std::clamp(wanted - velocity_slewed_[i], -dv, dv);
+    q[i] = q_des_[i] + velocity_slewed_[i] * timestep();
+    if (q[i] < limits_[i].lower || q[i] > limits_[i].upper) {
+      q[i] = std::clamp(q[i], limits_[i].lower, limits_[i].upper);
+      velocity_slewed_[i] = 0;
     }
+    at_rest = at_rest && velocity_slewed_[i] == 0;
+  }
+  std::string why;
+  if (!at_rest && !insideWorkspace(q, &why)) {
+    ++safety_stops_;
+    last_safety_stop_ = "velocity command stopped: " + why;
+    velocity_slewed_ = ArmVector{};
+    qd_des_ = ArmVector{};
+    mode_ = Mode::kHold;  // q_des_ stays where it was, inside
+    return;
+  }
+  q_des_ = q;
+  qd_des_ = velocity_slewed_;
+  if (stale && at_rest) mode_ = Mode::kHold;
+}
+
+// The last check before the physics: whatever the mode, the setpoint is within the
+// URDF's position and velocity limits (a spline may overshoot between its knots).
+void Simulator::guardSetpoint() {
+  for (int i = 0; i < kN; ++i) {
+    if (q_des_[i] < limits_[i].lower || q_des_[i] > limits_[i].upper) {
+      q_des_[i] = std::clamp(q_des_[i], limits_[i].lower, limits_[i].upper);
+      qd_des_[i] = 0;
+    }
+    qd_des_[i] = std::clamp(qd_des_[i], -limits_[i].velocity, limits_[i].velocity);
+  }
+}
+
+bool Simulator::insideWorkspace(const ArmVector& q, std::string* why) {
+  const mjModel* m = model_.get();
+  mjData* d = fk_data_.get();
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = data_->qpos[i];
+  for (int i = 0; i < kN; ++i) d->qpos[arm_qpos_[i]] = q[i];
+  mj_kinematics(m, d);
+  for (const int body : {flange_body_, tool_body_}) {
+    const Eigen::Vector3d p(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+    if ((p.array() >= options_.workspace_min.array()).all() &&
+        (p.array() <= options_.workspace_max.array()).all())
+      continue;
+    if (why) {
+      char buf[200];
+      std::snprintf(buf, sizeof(buf), "the %s would be at (%.3f, %.3f, %.3f) m, outside the workspace box",
+                    body == tool_body_ ? "tool point" : "flange", p.x(), p.y(), p.z());
+      *why = buf;
+    }
+    return false;
+  }
+  return true;
+}
+
+// Every 5 ms of the trajectory and its end.
+Verdict Simulator::checkWorkspace(const ArmTrajectory& trajectory) {
+  const double dt = 0.005;
+  for (double t = 0;; t += dt) {
+    const double ts = std::min(t, trajectory.duration());
+    ArmVector q, qd;
+    trajectory.sample(ts, &q, &qd);
+    std::string why;
+    if (!insideWorkspace(q, &why)) {
+      char at[48];
+      std::snprintf(at, sizeof(at), " at %.3f s", ts);
+      return refuse(TrajectoryError::kLimitViolation, why + at);
+    }
+    if (ts >= trajectory.duration()) return Verdict{};
   }
 }
 
@@ -261,6 +345,8 @@ Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, uint64_t*
   const Verdict v =
       validateTrajectory(trajectory, limits_, now.q, q_des_, qd_des_, options_.validation, &candidate);
   if (!v.ok()) return v;
+  const Verdict w = checkWorkspace(candidate);
+  if (!w.ok()) return w;
   if (status_.state == TrajectoryStatus::State::kActive) {
     finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted,
                      "replaced by a new trajectory");
@@ -309,9 +395,17 @@ Verdict Simulator::commandJointVelocities(const ArmVector& qd) {
     finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted,
                      "replaced by a joint velocity command");
   }
+  // Refused when it heads out of the box (where 50 ms of it would take the arm).
+  ArmVector ahead = q_des_;
+  for (int i = 0; i < kN; ++i)
+    ahead[i] = std::clamp(q_des_[i] + 0.05 * qd[i], limits_[i].lower, limits_[i].upper);
+  std::string why;
+  if (!insideWorkspace(ahead, &why))
+    return refuse(TrajectoryError::kLimitViolation, "velocity command: " + why);
   if (mode_ != Mode::kVelocity) {
-    // Start integrating from where the arm is commanded to be now.
+    // Start integrating from where the arm is commanded to be now, from rest.
     mode_ = Mode::kVelocity;
+    velocity_slewed_ = ArmVector{};
   }
   velocity_command_ = qd;
   velocity_command_step_ = steps_;

@@ -59,6 +59,24 @@ void ArmTrajectory::sample(double t, ArmVector* q, ArmVector* qd) const {
   }
 }
 
+ArmVector ArmTrajectory::peakAccelerations() const {
+  ArmVector peak{};
+  if (!hermite_) return peak;
+  for (size_t i = 1; i < knots_.size(); ++i) {
+    const Knot& a = knots_[i - 1];
+    const Knot& b = knots_[i];
+    const double h = b.t - a.t;
+    for (int j = 0; j < kN; ++j) {
+      // q'' at s = 0 and s = 1 of the cubic Hermite segment.
+      const double dq = (b.q[j] - a.q[j]) / (h * h);
+      const double at0 = 6 * dq - (4 * a.qd[j] + 2 * b.qd[j]) / h;
+      const double at1 = -6 * dq + (2 * a.qd[j] + 4 * b.qd[j]) / h;
+      peak[j] = std::max(peak[j], std::max(std::abs(at0), std::abs(at1)));
+    }
+  }
+  return peak;
+}
+
 Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
                            const ArmVector& current_q, const ArmVector& start_q, const ArmVector& start_qd,
                            const ValidationOptions& options, ArmTrajectory* out) {
@@ -140,7 +158,9 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
                         l.name + fmt(" starts %.6f rad from its current position (tolerance %.6f) at time 0",
                                      dq, options.start_tolerance));
         }
-      } else if (dq > l.velocity * dt * (1 + 1e-6) + kLimitSlack) {
+      } else if (dq > l.velocity * dt * (1 + 1e-6)) {
+        // Relative slack only: an absolute one lets a segment far shorter than a step move
+        // at any speed (found by test/fuzz/fuzz_trajectory: 1e-9 rad in 1e-12 s).
         const TrajectoryError code =
             p == 0 ? TrajectoryError::kStartTooFar : TrajectoryError::kLimitViolation;
         return reject(code, l.name +
@@ -163,10 +183,26 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
     out->addPoint(pt.time_from_start, q, pt.velocities.empty() ? nullptr : &qd);
   }
   if (out->duration() <= 0) {
-    // A single point at time 0: hold it.
+    // A single point at time 0: go to it (it is within start_tolerance) within the
+    // velocity limits, then hold it. (A fixed 1 ms, as before, asked up to 20 rad/s:
+    // found by test/fuzz/fuzz_trajectory.)
     ArmVector q;
-    for (int j = 0; j < kN; ++j) q[j] = in.points[0].positions[column_of[j]];
-    out->addPoint(1e-3, q, nullptr);
+    double t = 1e-3;
+    for (int j = 0; j < kN; ++j) {
+      q[j] = in.points[0].positions[column_of[j]];
+      t = std::max(t, std::abs(q[j] - start_q[j]) / limits[j].velocity);
+    }
+    out->addPoint(t, q, nullptr);
+  }
+  if (options.max_acceleration > 0) {
+    const ArmVector peak = out->peakAccelerations();
+    for (int j = 0; j < kN; ++j) {
+      if (peak[j] > options.max_acceleration * (1 + 1e-6)) {
+        return reject(TrajectoryError::kLimitViolation,
+                      limits[j].name + fmt(" would accelerate at %.3f rad/s^2, beyond the %.3f allowed",
+                                           peak[j], options.max_acceleration));
+      }
+    }
   }
   return Verdict{};
 }

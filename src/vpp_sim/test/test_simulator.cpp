@@ -78,10 +78,11 @@ TEST(Simulator, VelocityCommandsMoveTheArmAndTheWatchdogHoldsIt) {
     }
     sim.step();
   }
+  // 0.5 s at 0.5 rad/s less the 50 ms ramp up at 10 rad/s^2 (config/sim.yaml safety).
   const double moved = sim.arm().q[0];
-  EXPECT_NEAR(moved, 0.25, 0.01);
-  runFor(&sim, 1.0);  // no more commands: the watchdog holds after 100 ms
-  EXPECT_NEAR(sim.arm().q[0], moved + 0.05, 0.01);
+  EXPECT_NEAR(moved, 0.25 - 0.0125, 0.01);
+  runFor(&sim, 1.0);  // no more commands: after 100 ms the watchdog ramps down (50 ms) and holds
+  EXPECT_NEAR(sim.arm().q[0], moved + 0.0455 + 0.0125, 0.01);
   EXPECT_EQ(sim.arm().qd_desired[0], 0.0);
 }
 
@@ -264,4 +265,58 @@ TEST(Simulator, RandomlySpawnedCubesRestWhereTheyWerePut) {
   }
   RecordProperty("moved", moved);
   EXPECT_EQ(moved, 0) << moved << " of " << trials << " spawned cubes did not stay";
+}
+
+// Safety limits in the command path (config/sim.yaml safety), before the physics.
+TEST(Simulator, VelocityCommandsAreSlewedAtTheAccelerationLimit) {
+  SimulatorOptions o = projectOptions();
+  o.velocity_timeout = 1.0;  // one command, no watchdog within the test
+  Simulator sim(projectScene(), o);
+  ArmVector qd{};
+  qd[6] = 1.0;
+  ASSERT_TRUE(sim.commandJointVelocities(qd).ok());
+  runFor(&sim, 0.02);
+  EXPECT_NEAR(sim.arm().qd_desired[6], 10.0 * 0.02, 1e-9) << "20 ms at 10 rad/s^2";
+  runFor(&sim, 0.1);
+  EXPECT_DOUBLE_EQ(sim.arm().qd_desired[6], 1.0) << "at the command after 100 ms";
+}
+
+TEST(Simulator, ATrajectoryAcceleratingBeyondTheLimitIsRefused) {
+  Simulator sim(projectScene(), projectOptions());
+  JointTrajectory fast = moveTo(ArmVector{{0.04}}, 0.1);
+  fast.points[0].velocities.assign(7, 0.0);  // a rest-to-rest cubic: 24 rad/s^2 at its ends
+  const Verdict v = sim.followTrajectory(fast, nullptr);
+  EXPECT_EQ(v.code, TrajectoryError::kLimitViolation);
+  EXPECT_NE(v.message.find("accelerate"), std::string::npos) << v.message;
+  JointTrajectory slow = moveTo(ArmVector{{0.04}}, 0.2);  // 6 rad/s^2
+  slow.points[0].velocities.assign(7, 0.0);
+  EXPECT_TRUE(sim.followTrajectory(slow, nullptr).ok());
+}
+
+TEST(Simulator, TheWorkspaceBoxRefusesTrajectoriesAndStopsVelocityCommandsAtItsWalls) {
+  {
+    Simulator sim(projectScene(), projectOptions());
+    // Leaning A2 to 2 rad puts the tool about 8 cm below the floor.
+    const Verdict v = sim.followTrajectory(moveTo(ArmVector{{0, 2.0}}, 5.0), nullptr);
+    EXPECT_EQ(v.code, TrajectoryError::kLimitViolation);
+    EXPECT_NE(v.message.find("outside the workspace box"), std::string::npos) << v.message;
+    EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kNone);
+  }
+  SimulatorOptions o = projectOptions();
+  o.workspace_max.x() = 0.05;  // a wall 5 cm in front of the upright arm
+  o.velocity_timeout = 10;     // one command keeps driving: only the wall stops it
+  Simulator sim(projectScene(), o);
+  ArmVector lean{};
+  lean[1] = 0.5;  // A2 forward: the tool's x grows about 1.07 m per rad
+  ASSERT_TRUE(sim.commandJointVelocities(lean).ok());
+  runFor(&sim, 1.0);
+  EXPECT_EQ(sim.safetyStops(), 1);
+  EXPECT_NE(sim.lastSafetyStop().find("outside the workspace box"), std::string::npos)
+      << sim.lastSafetyStop();
+  EXPECT_LT(sim.arm().q[1], 0.06) << "stopped near 0.047 rad, not driven on to 0.5";
+  EXPECT_TRUE(sim.insideWorkspace(sim.arm().q_desired));
+  const Verdict on = sim.commandJointVelocities(lean);
+  EXPECT_EQ(on.code, TrajectoryError::kLimitViolation) << "a command heading further out is refused";
+  lean[1] = -0.5;
+  EXPECT_TRUE(sim.commandJointVelocities(lean).ok()) << "and one heading back accepted";
 }

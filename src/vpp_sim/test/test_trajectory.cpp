@@ -109,3 +109,25 @@ TEST(Trajectory, HermiteSamplingPassesThroughItsKnots) {
   t.sample(2.0, &q, &qd);
   EXPECT_NEAR((qb[0] - qa[0]) / 2e-6, qd[0], 1e-6);
 }
+
+// Two cases test/fuzz/fuzz_trajectory found: both asked the controller for far more than
+// the velocity limit (1.5 rad/s here) while the validator accepted them.
+TEST(Trajectory, ASegmentFarShorterThanAStepMayNotOutrunTheVelocityLimit) {
+  JointTrajectory tr = simple(1e-12, 1e-9);  // 1e-9 rad in 1e-12 s: 1000 rad/s
+  EXPECT_EQ(check(tr), TrajectoryError::kStartTooFar);
+  tr.points[0] = TrajectoryPoint{std::vector<double>(7, 0.0), {}, 1.0};
+  tr.points.push_back(TrajectoryPoint{std::vector<double>(7, 1e-9), {}, 1.0 + 1e-12});
+  EXPECT_EQ(check(tr), TrajectoryError::kLimitViolation);
+}
+
+TEST(Trajectory, ASinglePointAtTimeZeroIsReachedWithinTheVelocityLimit) {
+  JointTrajectory tr = simple(0.0, 0.015);  // within start_tolerance (0.02 rad) of the arm
+  ArmTrajectory out;
+  const Verdict v = validateTrajectory(tr, limits(), {}, {}, {}, ValidationOptions{}, &out);
+  ASSERT_TRUE(v.ok()) << v.message;
+  EXPECT_NEAR(out.duration(), 0.015 / 1.5, 1e-12);
+  ArmVector q, qd;
+  out.sample(0.5 * out.duration(), &q, &qd);
+  EXPECT_LE(std::abs(qd[0]), 1.5 + 1e-9);
+  EXPECT_DOUBLE_EQ(out.finalPositions()[0], 0.015);
+}

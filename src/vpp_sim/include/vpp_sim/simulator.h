@@ -32,9 +32,16 @@ struct SimulatorOptions {
   double gripper_speed = 0.1;            // m/s of opening change (2F-85: 0.02 to 0.15)
   ValidationOptions validation;
   GlBackend gl_backend = GlBackend::kAuto;
+  // Safety limits, enforced before any arm command reaches the physics (with the URDF's
+  // position and velocity limits): trajectories accelerating faster or taking the flange
+  // or the tool point out of the box are refused; velocity commands are slewed at
+  // max_acceleration and stopped at the box's walls.
+  double max_acceleration = 10;                     // rad/s^2, every arm joint
+  Eigen::Vector3d workspace_min{-0.5, -1.0, 0.01};  // m, world
+  Eigen::Vector3d workspace_max{1.1, 1.0, 1.5};     // m, world
 };
 
-// Reads the `controller` part of config/sim.yaml.
+// Reads the `controller` and `safety` parts of config/sim.yaml.
 SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml);
 
 struct TrajectoryStatus {
@@ -85,6 +92,12 @@ class Simulator {
   // leaves the arm as it was.
   Verdict followTrajectory(const JointTrajectory& trajectory, uint64_t* id);
   const TrajectoryStatus& trajectoryStatus() const { return status_; }
+  // Times a velocity command was stopped at the workspace's walls, and why the last was.
+  int64_t safetyStops() const { return safety_stops_; }
+  const std::string& lastSafetyStop() const { return last_safety_stop_; }
+  // Whether the flange and the tool point are inside the workspace box at `q`; if not,
+  // `why` names the point and where it would be.
+  bool insideWorkspace(const ArmVector& q, std::string* why = nullptr);
   void cancelTrajectory(const std::string& why);
 
   // Joint velocity command (rad/s, arm order) for servoing; held for velocity_timeout.
@@ -123,6 +136,9 @@ class Simulator {
  private:
   void setInitialState();
   void updateArmCommand();
+  void updateVelocityCommand();
+  void guardSetpoint();
+  Verdict checkWorkspace(const ArmTrajectory& trajectory);
   void applyArmTorques();
   void updateGripper();
   void checkTrajectory();
@@ -158,7 +174,12 @@ class Simulator {
   TrajectoryStatus status_;
   uint64_t next_trajectory_id_ = 1;
   ArmVector velocity_command_{};
+  ArmVector velocity_slewed_{};  // the command after the acceleration limit
   int64_t velocity_command_step_ = 0;
+  DataPtr fk_data_;  // scratch state for the workspace check
+  int flange_body_ = -1, tool_body_ = -1;
+  int64_t safety_stops_ = 0;
+  std::string last_safety_stop_;
 
   double gripper_target_ = 0, gripper_setpoint_ = 0, gripper_effort_ = 0;
   int64_t gripper_still_steps_ = 0;

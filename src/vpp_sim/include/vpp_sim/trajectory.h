@@ -41,6 +41,10 @@ struct JointTrajectory {
 struct ValidationOptions {
   // A first point at time 0 must be this close to the current positions (rad).
   double start_tolerance = 0.02;
+  // rad/s^2, every joint: a trajectory with velocities whose spline accelerates faster
+  // anywhere is refused (0: unchecked). Position-only trajectories are linear, with
+  // velocity steps at their knots, and are checked for velocity only.
+  double max_acceleration = 0;
 };
 
 struct Verdict {
@@ -59,6 +63,10 @@ class ArmTrajectory {
   double duration() const { return knots_.empty() ? 0 : knots_.back().t; }
   void sample(double t, ArmVector* q, ArmVector* qd) const;
   const ArmVector& finalPositions() const { return knots_.back().q; }
+  bool hermite() const { return hermite_; }
+  // The largest |acceleration| of each joint over the whole spline (a cubic's is linear
+  // in time, so the largest is at a segment's end); zeros for a linear trajectory.
+  ArmVector peakAccelerations() const;
 
  private:
   struct Knot {
@@ -75,7 +83,8 @@ class ArmTrajectory {
 // joints -> kInvalidJoints; times not strictly increasing -> kNonIncreasingTimes;
 // positions or velocities beyond the limits -> kLimitViolation; a first point that
 // cannot be reached from the current positions within the velocity limits (or at
-// time 0 further than start_tolerance) -> kStartTooFar.
+// time 0 further than start_tolerance) -> kStartTooFar; a spline accelerating beyond
+// max_acceleration -> kLimitViolation.
 Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
                            const ArmVector& current_q, const ArmVector& start_q, const ArmVector& start_qd,
                            const ValidationOptions& options, ArmTrajectory* out);
