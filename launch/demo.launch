@@ -2,6 +2,8 @@
      q_observe, first wrist frame with the ground-truth cube edges drawn over it, the cubes
      perception finds against ground truth). Ends when the demo does. -->
 <launch>
+  <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="out_dir" doc="where the pictures and the summary go"/>
   <arg name="gl_backend" default="auto"/>
   <include file="$(find vision_pick_place)/launch/sim.launch">

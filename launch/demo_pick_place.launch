@@ -2,6 +2,8 @@
      asks for the default scene's three cubes in the bowl, on the shelf and on the table
      spot and judges the result from ground truth. Ends when the driver does. -->
 <launch>
+  <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="out_dir" doc="where the bag and summary.json go"/>
   <include file="$(find vision_pick_place)/launch/pick_place.launch">
     <arg name="record" value="true"/>

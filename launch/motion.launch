@@ -1,6 +1,8 @@
 <!-- vpp_motion's motion_node: planning services over KDL, the capsule collision model and
      OMPL. Reads the arm's state from /joint_states (the simulator's, or a real driver's). -->
 <launch>
+  <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="planner" default="rrtconnect" doc="seed_prm, prm, prmstar, lazyprmstar, rrtconnect or bitstar"/>
   <arg name="timeout" default="1.0" doc="s: planning time limit (budget of the optimising planners)"/>
   <arg name="margin" default="0.02" doc="m: clearance of every planned configuration"/>

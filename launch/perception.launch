@@ -1,5 +1,7 @@
 <!-- The simulated cell and the perception node on the wrist camera. -->
 <launch>
+  <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="pose_method" default="visp" doc="visp, posit, posit_seed or ippe"/>
   <arg name="segmentation" default="chromaticity" doc="chromaticity, or blue_channel (the seed's)"/>
   <arg name="corners" default="subpixel" doc="subpixel, or harris (the seed's)"/>

@@ -1,6 +1,8 @@
 <!-- The whole system: simulator + robot_state_publisher, perception, motion and the task
      (its pick_place action). Headless by default. -->
 <launch>
+  <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="rviz" default="false" doc="open rviz on the cell"/>
   <arg name="headless" default="true" doc="no windows (rviz:=true opens one anyway)"/>
   <arg name="realtime_factor" default="0" doc="0: as fast as possible; 1: lockstep with wall time"/>

@@ -1,6 +1,8 @@
 <!-- The simulated cell: vpp_sim (MuJoCo 2.2) and robot_state_publisher on the URDF.
      Headless by default; rviz:=true opens rviz. All nodes run on the simulator's /clock. -->
 <launch>
+  <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
+  <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="rviz" default="false" doc="open rviz on the cell"/>
   <arg name="realtime_factor" default="0" doc="0: as fast as possible; 1: lockstep with wall time"/>
   <arg name="gl_backend" default="auto" doc="headless GL for the wrist camera: auto, egl or osmesa"/>

@@ -168,7 +168,22 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
   }
   if (options.max_acceleration > 0) {
-    const ArmVector peak = out.peakAccelerations();
+    // The client's spline: from its point at time 0 when it has one (trajectory.h).
+    ArmTrajectory given = out;
+    const TrajectoryPoint& first = tr.points[0];
+    if (first.time_from_start <= 0 && !first.velocities.empty() && tr.points.size() > 1) {
+      auto arm = [&](const std::vector<double>& v) {
+        ArmVector a;
+        for (int c = 0; c < n; ++c) a[joint_of[c]] = v[c];
+        return a;
+      };
+      given.start(arm(first.positions), arm(first.velocities));
+      for (size_t p = 1; p < tr.points.size(); ++p) {
+        const ArmVector qd = arm(tr.points[p].velocities);
+        given.addPoint(tr.points[p].time_from_start, arm(tr.points[p].positions), &qd);
+      }
+    }
+    const ArmVector peak = given.peakAccelerations();
     for (int j = 0; j < n; ++j) {
       if (!(peak[j] <= options.max_acceleration * (1 + 1e-6)))
         fail("accepted beyond the acceleration limit", j, peak[j]);

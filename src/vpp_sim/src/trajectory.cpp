@@ -195,7 +195,28 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
     out->addPoint(t, q, nullptr);
   }
   if (options.max_acceleration > 0) {
-    const ArmVector peak = out->peakAccelerations();
+    // The spline the client gave: from its point at time 0 when it has one (the joint
+    // between the arm's state and that point is within start_tolerance, and a planner's
+    // start is the measured state, a tracking error away from the setpoint), else from
+    // the arm's state, which its first segment then leaves.
+    ArmTrajectory given = *out;
+    const TrajectoryPoint& first = in.points[0];
+    if (first.time_from_start <= 0 && !first.velocities.empty() && in.points.size() > 1) {
+      ArmVector q, qd;
+      for (int j = 0; j < kN; ++j) {
+        q[j] = first.positions[column_of[j]];
+        qd[j] = first.velocities[column_of[j]];
+      }
+      given.start(q, qd);
+      for (size_t p = 1; p < in.points.size(); ++p) {
+        for (int j = 0; j < kN; ++j) {
+          q[j] = in.points[p].positions[column_of[j]];
+          qd[j] = in.points[p].velocities[column_of[j]];
+        }
+        given.addPoint(in.points[p].time_from_start, q, &qd);
+      }
+    }
+    const ArmVector peak = given.peakAccelerations();
     for (int j = 0; j < kN; ++j) {
       if (peak[j] > options.max_acceleration * (1 + 1e-6)) {
         return reject(TrajectoryError::kLimitViolation,

@@ -131,3 +131,23 @@ TEST(Trajectory, ASinglePointAtTimeZeroIsReachedWithinTheVelocityLimit) {
   EXPECT_LE(std::abs(qd[0]), 1.5 + 1e-9);
   EXPECT_DOUBLE_EQ(out.finalPositions()[0], 0.015);
 }
+
+TEST(Trajectory, TheAccelerationLimitAppliesToTheClientsSplineFromItsPointAtTimeZero) {
+  ValidationOptions o;
+  o.max_acceleration = 10;
+  auto trajectory = [](double start, double end, double seconds) {
+    JointTrajectory tr;
+    tr.joint_names = vpp_world::armJointNames();
+    tr.points.push_back(TrajectoryPoint{std::vector<double>(7, start), std::vector<double>(7, 0.0), 0.0});
+    tr.points.push_back(TrajectoryPoint{std::vector<double>(7, end), std::vector<double>(7, 0.0), seconds});
+    return tr;
+  };
+  ArmTrajectory out;
+  // Planned from the measured state, 0.015 rad from the setpoint: its own spline moves 0.01
+  // rad in 0.1 s at 6 rad/s^2 (the step from the setpoint would need 15 more).
+  Verdict v = validateTrajectory(trajectory(0.015, 0.025, 0.1), limits(), {}, {}, {}, o, &out);
+  EXPECT_TRUE(v.ok()) << v.message;
+  v = validateTrajectory(trajectory(0.015, 0.035, 0.1), limits(), {}, {}, {}, o, &out);  // 12 rad/s^2
+  EXPECT_EQ(v.code, TrajectoryError::kLimitViolation);
+  EXPECT_NE(v.message.find("accelerate"), std::string::npos) << v.message;
+}

@@ -122,7 +122,9 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
     ports_.feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
   }
   ports_.feedback("release", "open");
-  ports_.grip(config_.open, "release");
+  // Only 10 mm clear of the cube each side: fully open (85 mm) fingers knocked the
+  // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).
+  ports_.grip(std::min(config_.open, config_.edge + 0.02), "release");
   verify(place, target, r);
   ports_.feedback("home", "to q_ob");
   ports_.moveJoints(config_.q_observe, 0, "home");

@@ -158,6 +158,16 @@ class TaskNode : public vpp_task::TaskPorts {
 
   double now() const { return ros::Time::now().toSec(); }
 
+  // A service call that fails (the server restarting, a dropped connection: the 200-trial
+  // bench saw one on a machine loaded far beyond its cores) is asked once more after the
+  // service is back, within 5 s; the requests are stateless, so asking twice is safe.
+  template <class Service>
+  static bool callService(const std::string& name, Service& s) {
+    if (ros::service::call(name, s)) return true;
+    ROS_WARN("task: the call to %s failed; waiting up to 5 s for it and asking once more", name.c_str());
+    return ros::service::waitForService(name, ros::Duration(5.0)) && ros::service::call(name, s);
+  }
+
   void run(const trajectory_msgs::JointTrajectory& t, const std::string& what) {
     const double t0 = now();
     vpp_msgs::FollowJointTrajectoryGoal g;
@@ -182,13 +192,13 @@ class TaskNode : public vpp_task::TaskPorts {
   template <class PlanService>
   void planAndRun(const char* service, PlanService& s, Phase phase, const std::string& what) {
     double t0 = now();
-    if (!ros::service::call(service, s)) throw Failure(what + ": motion node not reachable");
+    if (!callService(service, s)) throw Failure(what + ": motion node not reachable");
     if (phase == kExecution && s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
       phase_[kPlanning] += now() - t0;
       feedback("recover", what + ": " + s.response.plan.message + "; backing off 5 cm");
       moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), 0.05), "back off");
       t0 = now();
-      if (!ros::service::call(service, s)) throw Failure(what + ": motion node not reachable");
+      if (!callService(service, s)) throw Failure(what + ": motion node not reachable");
     }
     checkPlan(s.response.plan, what, t0);
     current_phase_ = phase;
@@ -247,7 +257,7 @@ class TaskNode : public vpp_task::TaskPorts {
       const double t0 = now();
       vpp_msgs::DetectCubes s;
       s.request.timeout = 5.0;
-      if (!ros::service::call("perception/detect", s)) throw Failure(what + ": perception not reachable");
+      if (!callService("perception/detect", s)) throw Failure(what + ": perception not reachable");
       phase_[kPerception] += now() - t0;
       const auto& d = s.response.detections;
       if (d.header.stamp < asked) {

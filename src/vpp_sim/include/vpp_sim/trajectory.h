@@ -42,7 +42,9 @@ struct ValidationOptions {
   // A first point at time 0 must be this close to the current positions (rad).
   double start_tolerance = 0.02;
   // rad/s^2, every joint: a trajectory with velocities whose spline accelerates faster
-  // anywhere is refused (0: unchecked). Position-only trajectories are linear, with
+  // anywhere is refused (0: unchecked); the spline is the client's, from its point at
+  // time 0 when it has one (the step from the arm's setpoint to that point is within
+  // start_tolerance and not checked). Position-only trajectories are linear, with
   // velocity steps at their knots, and are checked for velocity only.
   double max_acceleration = 0;
 };
