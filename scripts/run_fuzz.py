@@ -7,6 +7,7 @@ Usage: run_fuzz.py [--seconds S] [--build DIR] [--results DIR] [--jobs K]
   --build    build directory (default catkin_ws/build_fuzz); each target's corpus grows in
              DIR/corpus/<target> and is reused by the next run on this machine
   --results  where fuzz.xml goes (default catkin_ws/build/test_results/fuzz)
+Inputs that once failed live in test/fuzz/seeds/<target>/ and are run first every time.
 A target fails on a crash, a sanitizer report, a broken invariant (the targets abort), a
 timeout of one input (10 s) or when it ran no input; the crashing input is kept in
 DIR/artifacts/ and named in the failure with the first lines of the report.
@@ -37,7 +38,10 @@ def run_target(name, build_dir, seconds):
     artifacts = os.path.join(build_dir, "artifacts") + os.sep
     os.makedirs(corpus, exist_ok=True)
     os.makedirs(artifacts, exist_ok=True)
-    cmd = [os.path.join(build_dir, name), corpus, "-max_total_time=%d" % seconds, "-timeout=10",
+    # test/fuzz/seeds/<target>: the inputs that once failed, read first every run.
+    seeds = os.path.join(ROOT, "test", "fuzz", "seeds", name)
+    cmd = [os.path.join(build_dir, name), corpus] + ([seeds] if os.path.isdir(seeds) else []) + [
+           "-max_total_time=%d" % seconds, "-timeout=10",
            "-rss_limit_mb=2048", "-print_final_stats=1", "-artifact_prefix=" + artifacts]
     start = time.time()
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)

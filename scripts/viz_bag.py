@@ -165,7 +165,8 @@ class Session:
         fail("the ROS master on port %d did not come up" % self.port)
 
     def grab(self, png):
-        subprocess.run(["import", "-display", ":%d" % self.display, "-window", "root", png], env=self.env,
+        # PNG24: always RGB (ImageMagick writes a grey frame, say the empty scene, as greyscale).
+        subprocess.run(["import", "-display", ":%d" % self.display, "-window", "root", "PNG24:" + png], env=self.env,
                        check=True, stdout=self.log, stderr=subprocess.STDOUT)
 
     def close(self):

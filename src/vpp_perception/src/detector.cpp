@@ -27,6 +27,14 @@ const char* statusName(FaceStatus s) {
 
 namespace {
 
+// Pixel centres are at integer coordinates, so the image spans [-0.5, size - 0.5].
+bool insideImage(const Quad& q, int cols, int rows) {
+  for (const Point2& c : q) {
+    if (!(c.x() >= -0.5 && c.y() >= -0.5 && c.x() <= cols - 0.5 && c.y() <= rows - 0.5)) return false;
+  }
+  return true;
+}
+
 // Corners found in a distorted image, moved to where an ideal camera with the same K
 // would have seen them (the pose methods assume an ideal pinhole).
 Quad undistort(const Quad& q, const Intrinsics& k) {
@@ -68,6 +76,11 @@ Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world:
       f.status = FaceStatus::kCutByBorder;
     } else if (!findCorners(region, rgb, o.segmentation, o.corners, &found, &f.status)) {
       // status set by findCorners
+    } else if (!insideImage(found, rgb.cols, rgb.rows)) {
+      // The outline clears the border but a corner fitted from its edges lies beyond it: the
+      // corner is out of view (found by test/fuzz/fuzz_perception).
+      f.corners = found;
+      f.status = FaceStatus::kCutByBorder;
     } else if (!region.has_dot) {
       f.corners = found;
       f.status = FaceStatus::kNoDot;
