@@ -171,6 +171,21 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
     for (int j = 0; j < kN; ++j) last[j] = pt.positions[column_of[j]];
     last_t = pt.time_from_start;
   }
+  // The spline leaves the arm's setpoint, not a point at time 0 (within start_tolerance of
+  // it): its first segment must be within the velocity limits from there too (found by
+  // test/fuzz/fuzz_trajectory: 0.004 rad in 0.1 ms).
+  if (in.points[0].time_from_start <= 0 && in.points.size() > 1) {
+    const TrajectoryPoint& pt = in.points[1];
+    for (int j = 0; j < kN; ++j) {
+      const double dq = std::abs(pt.positions[column_of[j]] - start_q[j]);
+      if (dq > limits[j].velocity * pt.time_from_start * (1 + 1e-6)) {
+        return reject(
+            TrajectoryError::kStartTooFar,
+            limits[j].name + fmt(" must move %.6f rad from the arm's setpoint in %.6f s, beyond %.6f rad/s",
+                                 dq, pt.time_from_start, limits[j].velocity));
+      }
+    }
+  }
   // Build.
   out->start(start_q, start_qd);
   for (const TrajectoryPoint& pt : in.points) {

@@ -151,3 +151,16 @@ TEST(Trajectory, TheAccelerationLimitAppliesToTheClientsSplineFromItsPointAtTime
   EXPECT_EQ(v.code, TrajectoryError::kLimitViolation);
   EXPECT_NE(v.message.find("accelerate"), std::string::npos) << v.message;
 }
+
+// Found by the fuzz target: the spline leaves the arm's setpoint, not the client's point at
+// time 0, so a first segment fine from that point may be far too fast from the setpoint.
+TEST(Trajectory, TheFirstSegmentIsWithinTheVelocityLimitFromTheArmsSetpoint) {
+  JointTrajectory tr = simple(0.0, 0.0);                                         // at the measured position
+  tr.points.push_back(TrajectoryPoint{std::vector<double>(7, 1e-4), {}, 1e-4});  // 1 rad/s from it
+  ArmVector setpoint;
+  setpoint.fill(0.004);  // 4 mrad of tracking error: 39 rad/s from here
+  ArmTrajectory out;
+  EXPECT_EQ(validateTrajectory(tr, limits(), {}, setpoint, {}, ValidationOptions{}, &out).code,
+            TrajectoryError::kStartTooFar);
+  EXPECT_TRUE(validateTrajectory(tr, limits(), {}, {}, {}, ValidationOptions{}, &out).ok());
+}
