@@ -29,14 +29,15 @@ test: build
 	  || { cat $(WS)/build_tests.log; echo "make test: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
 	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j1 run_tests > $(WS)/run_tests.log 2>&1 \
 	  || echo "make test: run_tests reported failures (details in catkin_ws/run_tests.log)"
-	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --jobs $(JOBS) || echo "make test: fuzzing failed (details above)"
+	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED) --jobs $(JOBS) || echo "make test: fuzzing failed (details above)"
 	@scripts/test_summary.py $(WS)/build/test_results
 
 # libFuzzer targets (test/fuzz, built with clang): the perception core on random images,
 # the trajectory validator on random trajectories; FUZZ_SECONDS each. make test runs them.
 FUZZ_SECONDS ?= 30
+FUZZ_SEED ?= 1
 fuzz: deps
-	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --jobs $(JOBS)
+	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED) --jobs $(JOBS)
 
 # The main job, headless: the scene rendered from the observe pose and the overview
 # camera, then the simulator node with the arm driven to q_observe and its first wrist

@@ -7,6 +7,9 @@ Usage: run_fuzz.py [--seconds S] [--build DIR] [--results DIR] [--jobs K]
   --build    build directory (default catkin_ws/build_fuzz); each target's corpus grows in
              DIR/corpus/<target> and is reused by the next run on this machine
   --results  where fuzz.xml goes (default catkin_ws/build/test_results/fuzz)
+  --seed     libFuzzer's random seed (default 1: on a fresh corpus, as in CI, a run tries
+             the same inputs in the same order, as far as its time takes it; 0 = a new seed
+             each run, for exploring: make fuzz FUZZ_SEED=0 FUZZ_SECONDS=600)
 Inputs that once failed live in test/fuzz/seeds/<target>/ and are run first every time.
 A target fails on a crash, a sanitizer report, a broken invariant (the targets abort), a
 timeout of one input (10 s) or when it ran no input; the crashing input is kept in
@@ -33,7 +36,7 @@ def build(build_dir, jobs):
     return None
 
 
-def run_target(name, build_dir, seconds):
+def run_target(name, build_dir, seconds, seed):
     corpus = os.path.join(build_dir, "corpus", name)
     artifacts = os.path.join(build_dir, "artifacts") + os.sep
     os.makedirs(corpus, exist_ok=True)
@@ -41,7 +44,7 @@ def run_target(name, build_dir, seconds):
     # test/fuzz/seeds/<target>: the inputs that once failed, read first every run.
     seeds = os.path.join(ROOT, "test", "fuzz", "seeds", name)
     cmd = [os.path.join(build_dir, name), corpus] + ([seeds] if os.path.isdir(seeds) else []) + [
-           "-max_total_time=%d" % seconds, "-timeout=10",
+           "-max_total_time=%d" % seconds, "-seed=%d" % seed, "-timeout=10",
            "-rss_limit_mb=2048", "-print_final_stats=1", "-artifact_prefix=" + artifacts]
     start = time.time()
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
@@ -84,6 +87,7 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "catkin_ws", "build_fuzz"))
     ap.add_argument("--results", default=os.path.join(ROOT, "catkin_ws", "build", "test_results", "fuzz"))
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--seed", type=int, default=1)
     a = ap.parse_args()
     if a.seconds < 1:
         print("run_fuzz: --seconds must be at least 1", file=sys.stderr)
@@ -97,7 +101,7 @@ def main():
         return 1
     cases = []
     for t in TARGETS:
-        stats, failure, wall, out = run_target(t, a.build, a.seconds)
+        stats, failure, wall, out = run_target(t, a.build, a.seconds, a.seed)
         print("run_fuzz: %s: %s%s" % (t, stats, "; FAILED: " + failure if failure else ""))
         if failure:
             print("\n".join(out.splitlines()[-30:]))
