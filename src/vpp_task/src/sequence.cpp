@@ -180,7 +180,15 @@ Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const Plac
   face = ports_.detect("second look", {}, nullptr);
   const Eigen::Isometry3d grasp = graspToolPose(face, e, tool_.tipPose(ports_.joints()).linear().col(0));
   ports_.feedback("grasp", "approach and close");
-  ports_.moveLine(backOff(grasp, config_.grasp_offset), "approach");
+  try {
+    ports_.moveLine(backOff(grasp, config_.grasp_offset), "approach");
+  } catch (const ArmFailure&) {
+    throw;
+  } catch (const TaskFailure& f) {
+    // A refused plan (the line out of IK from where the servo left the arm, seen in the
+    // all_cubes rostest): from above the cube again, the pre-grasp is planned afresh.
+    throw RetryableFailure(f.what());
+  }
   if (!ports_.grip(0.0, "close")) throw RetryableFailure("grasp: the gripper closed on nothing");
   return grasp.inverse() * face;
 }

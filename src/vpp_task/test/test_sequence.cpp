@@ -21,7 +21,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   // Faults: grasps that close on nothing, servo runs that lose the cube, a cube slipping
   // out after the pre-place move, a put-down stopped short by the surface, a cube landing
   // off its spot.
-  int misses = 0, losses = 0;
+  int misses = 0, losses = 0, refused_approaches = 0;
   bool slip_in_transit = false, stall_put_down = false;
   Eigen::Vector3d nudge_on_release = Eigen::Vector3d::Zero();
 
@@ -44,6 +44,11 @@ class KinematicWorld : public vpp_task::TaskPorts {
     reach(pose, what);
   }
   void moveLine(const Eigen::Isometry3d& pose, const std::string& what) override {
+    if (what == "approach" && refused_approaches > 0) {
+      --refused_approaches;
+      throw vpp_task::TaskFailure(what +
+                                  ": planning failed (-6): no IK within the limits at 55% of the line");
+    }
     if (stall_put_down && what == "put down") {
       reach(vpp_task::backOff(pose, 0.001), what);
       throw vpp_task::ArmFailure(what + ": final error exceeds the goal tolerance",
@@ -206,6 +211,15 @@ TEST_F(Sequence, AMissedGraspIsRetried) {
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.pick_attempts, 2);
   EXPECT_TRUE(world.said("attempt 1 failed (grasp: the gripper closed on nothing)"));
+}
+
+TEST_F(Sequence, ARefusedApproachIsTriedAgainFromAbove) {
+  addCube(0.55, 0.05, 0.3);
+  world.refused_approaches = 1;
+  const auto r = run(goalAt("shelf", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.pick_attempts, 2);
+  EXPECT_TRUE(world.said("attempt 1 failed (approach: planning failed (-6)")) << "the cause is reported";
 }
 
 TEST_F(Sequence, TheThirdMissedGraspEndsTheGoalWithTheCubeLeftWhereItWas) {
