@@ -11,7 +11,7 @@
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
 
-  <node pkg="vpp_motion" type="motion_node" name="vpp_motion" output="screen">
+  <node pkg="vpp_motion" type="motion_node" name="vpp_motion" output="screen" respawn="true" respawn_delay="1">
     <param name="urdf" value="$(arg urdf)"/>
     <param name="config_dir" value="$(arg config_dir)"/>
     <param name="planner" value="$(arg planner)"/>

@@ -13,7 +13,9 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
   </include>
-  <node pkg="vpp_perception" type="perception_node" name="vpp_perception" output="screen">
+  <!-- Respawned when it dies (the task asks a failed call again once the service is back). -->
+  <node pkg="vpp_perception" type="perception_node" name="vpp_perception" output="screen"
+        respawn="true" respawn_delay="1">
     <param name="cube_config" value="$(find vision_pick_place)/config/cube.yaml"/>
     <param name="pose_method" value="$(arg pose_method)"/>
     <param name="segmentation" value="$(arg segmentation)"/>

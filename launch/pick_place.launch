@@ -24,7 +24,7 @@
   <include file="$(find vision_pick_place)/launch/motion.launch">
     <arg name="planner" value="$(arg planner)"/>
   </include>
-  <node pkg="vpp_task" type="task_node" name="vpp_task" output="screen">
+  <node pkg="vpp_task" type="task_node" name="vpp_task" output="screen" respawn="true" respawn_delay="1">
     <param name="urdf" value="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
   </node>

@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_msgs kdl_parser roscpp trajectory_msgs geometry_msgs
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs kdl_parser roscpp trajectory_msgs geometry_msgs
   visualization_msgs sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)

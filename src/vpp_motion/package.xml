@@ -9,6 +9,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>vpp_world</depend>
+  <depend>vpp_ros</depend>
   <depend>vpp_msgs</depend>
   <depend>kdl_parser</depend>
   <depend>roscpp</depend>

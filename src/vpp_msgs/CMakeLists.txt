@@ -7,7 +7,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
 add_message_files(FILES GripperState.msg ObjectPoses.msg CubeFace.msg CubeDetections.msg PlanOptions.msg
   MotionPlan.msg ServoStatus.msg)
 add_service_files(FILES SpawnCubes.srv DetectCubes.srv PlanToJoints.srv PlanToPose.srv PlanCartesian.srv
-  ServoToCube.srv)
+  ServoToCube.srv SetCameraFaults.srv)
 add_action_files(FILES FollowJointTrajectory.action GripperCommand.action PickPlace.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs trajectory_msgs actionlib_msgs)
 

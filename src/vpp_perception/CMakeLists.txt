@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # vpp_sim is used by the benchmarks only (rendering and ground truth), never by the core.
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros
   tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)

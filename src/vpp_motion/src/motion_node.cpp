@@ -19,6 +19,7 @@
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/planner.h"
 #include "vpp_motion/time_parameterization.h"
+#include "vpp_ros/param_reader.h"
 
 namespace {
 
@@ -37,24 +38,16 @@ class MotionNode {
   MotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& urdf,
              const std::string& config_dir)
       : kin_(urdf), scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")), model_(kin_, urdf, scene_) {
-    pnh.param<std::string>("planner", default_planner_, "rrtconnect");
-    pnh.param("timeout", default_timeout_, 1.0);
-    pnh.param("margin", default_margin_, 0.02);
-    pnh.param("acceleration", acceleration_, 2.0);
-    int nodes = 2000, neighbours = 50;
-    pnh.param("seed_prm_nodes", nodes, 2000);
-    pnh.param("seed_prm_neighbours", neighbours, 50);
-    std::string roadmap_dir;
-    pnh.param<std::string>("roadmap_dir", roadmap_dir, "");
-    if (!vpp_motion::isKnownPlanner(default_planner_))
-      throw std::invalid_argument("~planner '" + default_planner_ +
-                                  "' is not one of seed_prm, prm, prmstar, "
-                                  "lazyprmstar, rrtconnect, bitstar");
-    if (!(default_timeout_ > 0) || !(default_margin_ >= 0) || !(acceleration_ > 0) || nodes < 10 ||
-        neighbours < 1 || !std::isfinite(default_timeout_ + default_margin_ + acceleration_))
-      throw std::invalid_argument(
-          "~timeout and ~acceleration must be > 0, ~margin >= 0, ~seed_prm_nodes >= 10, "
-          "~seed_prm_neighbours >= 1");
+    vpp_ros::ParamReader params(pnh, "vpp_motion");
+    params.declare("urdf"), params.declare("config_dir");
+    default_planner_ = params.choice("planner", "rrtconnect", vpp_motion::plannerNames());
+    default_timeout_ = params.number("timeout", 1.0, 0.001, 60);   // s, per plan
+    default_margin_ = params.number("margin", 0.02, 0, 0.2);       // m from every obstacle
+    acceleration_ = params.number("acceleration", 2.0, 0.01, 10);  // rad/s^2 (config/sim.yaml: 10)
+    const int nodes = params.integer("seed_prm_nodes", 2000, 10, 100000);
+    const int neighbours = params.integer("seed_prm_neighbours", 50, 1, 1000);
+    const std::string roadmap_dir = params.text("roadmap_dir", "");
+    params.warnUnknown();
     vpp_motion::SeedPrmParams sp;
     sp.nodes = nodes;
     sp.neighbours = neighbours;

@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vpp_perception/detector.h"
+#include "vpp_ros/param_reader.h"
 
 namespace {
 
@@ -25,20 +26,14 @@ geometry_msgs::Pose toPose(const Eigen::Isometry3d& t) { return tf2::toMsg(t); }
 
 class PerceptionNode {
  public:
-  PerceptionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const vpp_world::CubeSpec& cube,
+  PerceptionNode(ros::NodeHandle& nh, vpp_ros::ParamReader& params, const vpp_world::CubeSpec& cube,
                  const vpp_perception::DetectorOptions& options)
       : cube_(cube), options_(options), it_(nh) {
-    pnh.param<std::string>("camera_frame", camera_frame_override_, "");
-    pnh.param("publish_debug_image", publish_debug_, true);
+    camera_frame_override_ = params.text("camera_frame", "");
+    publish_debug_ = params.flag("publish_debug_image", true);
     // Recording the overlay at the camera's 30 Hz and full size fills a bag fast.
-    pnh.param("debug_image_rate", debug_rate_, 0.0);
-    pnh.param("debug_image_scale", debug_scale_, 1.0);
-    if (!(debug_rate_ >= 0) || !(debug_scale_ > 0.05 && debug_scale_ <= 1)) {
-      ROS_WARN(
-          "vpp_perception: ~debug_image_rate must be >= 0 and ~debug_image_scale in (0.05, 1]; using 0 and "
-          "1");
-      debug_rate_ = 0, debug_scale_ = 1;
-    }
+    debug_rate_ = params.number("debug_image_rate", 0.0, 0, 1000);  // 0: every frame
+    debug_scale_ = params.number("debug_image_scale", 1.0, 0.05, 1);
     detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>("perception/detections", 5);
     debug_pub_ = it_.advertise("perception/debug_image", 1);
     camera_sub_ = it_.subscribeCamera("camera/image_raw", 2, &PerceptionNode::onFrame, this);
@@ -251,7 +246,7 @@ class PerceptionNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "vpp_perception");
   ros::NodeHandle nh, pnh("~");
-  std::string cube_config, method, segmentation, corners;
+  std::string cube_config;
   if (!pnh.getParam("cube_config", cube_config)) {
     ROS_FATAL("vpp_perception: set ~cube_config (config/cube.yaml)");
     return 1;
@@ -264,34 +259,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   vpp_perception::DetectorOptions o;
-  pnh.param<std::string>("pose_method", method, "visp");
-  if (!vpp_perception::parsePoseMethod(method, &o.pose_method)) {
-    ROS_ERROR("vpp_perception: ~pose_method '%s' is not visp, posit, posit_seed or ippe; using visp",
-              method.c_str());
-    o.pose_method = vpp_perception::PoseMethod::kVisp;
-  }
-  pnh.param<std::string>("segmentation", segmentation, "chromaticity");
-  if (segmentation == "blue_channel") {
+  vpp_ros::ParamReader params(pnh, "vpp_perception");
+  params.declare("cube_config");
+  vpp_perception::parsePoseMethod(
+      params.choice("pose_method", "visp", {"visp", "posit", "posit_seed", "ippe"}), &o.pose_method);
+  if (params.choice("segmentation", "chromaticity", {"chromaticity", "blue_channel"}) == "blue_channel")
     o.segmentation.method = vpp_perception::SegmentationOptions::Method::kBlueChannel;
-  } else if (segmentation != "chromaticity") {
-    ROS_ERROR("vpp_perception: ~segmentation '%s' is not chromaticity or blue_channel; using chromaticity",
-              segmentation.c_str());
-  }
-  pnh.param<std::string>("corners", corners, "subpixel");
-  if (corners == "harris") {
+  if (params.choice("corners", "subpixel", {"subpixel", "harris"}) == "harris")
     o.corners.method = vpp_perception::CornerOptions::Method::kHarris;
-  } else if (corners != "subpixel") {
-    ROS_ERROR("vpp_perception: ~corners '%s' is not subpixel or harris; using subpixel", corners.c_str());
-  }
-  double threshold = o.segmentation.chroma_threshold;
-  pnh.param("chroma_threshold", threshold, threshold);
-  if (threshold > 0.34 && threshold < 1) {
-    o.segmentation.chroma_threshold = threshold;
-  } else {
-    ROS_ERROR("vpp_perception: ~chroma_threshold must be in (0.34, 1); keeping %.2f",
-              o.segmentation.chroma_threshold);
-  }
-  PerceptionNode node(nh, pnh, cube, o);
+  // Above 1/3 (grey's share of each channel) and below 1 (pure blue).
+  o.segmentation.chroma_threshold =
+      params.number("chroma_threshold", o.segmentation.chroma_threshold, 0.34, 0.99);
+  PerceptionNode node(nh, params, cube, o);
+  params.warnUnknown();
   ros::AsyncSpinner spinner(2);
   spinner.start();
   ros::waitForShutdown();

@@ -13,13 +13,17 @@
 #include <vpp_msgs/GripperCommandAction.h>
 #include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/ObjectPoses.h>
+#include <vpp_msgs/SetCameraFaults.h>
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <chrono>
+#include <deque>
 #include <mutex>
 #include <optional>
+#include <random>
 #include <thread>
 
+#include "vpp_ros/param_reader.h"
 #include "vpp_sim/simulator.h"
 
 namespace {
@@ -27,16 +31,6 @@ namespace {
 using TrajectoryServer = actionlib::ActionServer<vpp_msgs::FollowJointTrajectoryAction>;
 using GripperServer = actionlib::ActionServer<vpp_msgs::GripperCommandAction>;
 using vpp_sim::TrajectoryStatus;
-
-double positiveParam(ros::NodeHandle& pnh, const std::string& name, double fallback) {
-  double v = fallback;
-  pnh.param(name, v, fallback);
-  if (!(v > 0) || !std::isfinite(v)) {
-    ROS_ERROR("~%s must be a positive number (got %g); using %g", name.c_str(), v, fallback);
-    v = fallback;
-  }
-  return v;
-}
 
 geometry_msgs::Pose toPose(const vpp_sim::CubePose& c) {
   geometry_msgs::Pose p;
@@ -68,16 +62,16 @@ class SimNode {
         it_(nh),
         trajectory_server_(nh, "arm_controller/follow_joint_trajectory", false),
         gripper_server_(nh, "gripper_controller/gripper_cmd", false) {
-    pnh.param("realtime_factor", realtime_factor_, 0.0);
-    if (!(realtime_factor_ >= 0) || !std::isfinite(realtime_factor_)) {
-      ROS_ERROR("~realtime_factor must be >= 0 (0: as fast as possible); got %g, using 0", realtime_factor_);
-      realtime_factor_ = 0;
-    }
-    clock_.period = 1.0 / positiveParam(pnh, "clock_rate", 1000.0);
-    joints_.period = 1.0 / positiveParam(pnh, "joint_state_rate", 100.0);
-    gripper_tick_.period = 1.0 / positiveParam(pnh, "gripper_state_rate", 50.0);
-    truth_.period = 1.0 / positiveParam(pnh, "ground_truth_rate", 30.0);
-    camera_.period = 1.0 / positiveParam(pnh, "camera_rate", sim_.scene().camera.rate_hz);
+    // Rates in Hz of simulated time; the step (1 ms) bounds them from above.
+    vpp_ros::ParamReader params(pnh, "vpp_sim");
+    params.declare("urdf"), params.declare("config_dir"), params.declare("gl_backend");
+    realtime_factor_ = params.number("realtime_factor", 0.0, 0, 100);
+    clock_.period = 1.0 / params.number("clock_rate", 1000.0, 1, 1000);
+    joints_.period = 1.0 / params.number("joint_state_rate", 100.0, 1, 1000);
+    gripper_tick_.period = 1.0 / params.number("gripper_state_rate", 50.0, 1, 1000);
+    truth_.period = 1.0 / params.number("ground_truth_rate", 30.0, 1, 1000);
+    camera_.period = 1.0 / params.number("camera_rate", sim_.scene().camera.rate_hz, 0.1, 120);
+    params.warnUnknown();
     feedback_.period = 0.05;
 
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
@@ -89,6 +83,8 @@ class SimNode {
     reset_srv_ = nh.advertiseService("sim/reset", &SimNode::onReset, this);
     spawn_srv_ = nh.advertiseService("sim/spawn_cubes", &SimNode::onSpawn, this);
     cover_srv_ = nh.advertiseService("sim/cover_camera", &SimNode::onCoverCamera, this);
+    camera_faults_srv_ = nh.advertiseService("sim/set_camera_faults", &SimNode::onCameraFaults, this);
+    drop_srv_ = nh.advertiseService("sim/drop_held_cube", &SimNode::onDropHeldCube, this);
     trajectory_server_.registerGoalCallback(
         [this](TrajectoryServer::GoalHandle gh) { onTrajectoryGoal(gh); });
     trajectory_server_.registerCancelCallback(
@@ -127,7 +123,8 @@ class SimNode {
         if (joints_.due(t)) publishJoints(t);
         if (gripper_tick_.due(t)) publishGripper(t);
         if (truth_.due(t)) publishTruth(t);
-        if (camera_.due(t) && camera_pub_.getNumSubscribers() > 0) publishImage(t);
+        if (camera_.due(t) && camera_pub_.getNumSubscribers() > 0) renderImage(t);
+        publishDueImages(t);
         updateTrajectoryGoal(t);
         updateGripperGoal();
       }
@@ -188,7 +185,9 @@ class SimNode {
     truth_pub_.publish(msg);
   }
 
-  void publishImage(double t) {
+  // Renders a frame showing time t and queues it; sim/set_camera_faults may drop it or
+  // hold it back (the stamp stays t).
+  void renderImage(double t) {
     try {
       sim_.renderWrist(&frame_);
       // Fault injection (sim/cover_camera): a covered lens sees black.
@@ -197,24 +196,36 @@ class SimNode {
       ROS_ERROR_THROTTLE(5, "vpp_sim: cannot render the wrist camera: %s", e.what());
       return;
     }
-    sensor_msgs::Image img;
-    img.header.stamp = stamp(t);
-    img.header.frame_id = "camera_optical";
-    img.width = frame_.width;
-    img.height = frame_.height;
-    img.encoding = "rgb8";
-    img.step = 3 * frame_.width;
-    img.data = frame_.data;
-    sensor_msgs::CameraInfo info;
-    info.header = img.header;
-    info.width = intrinsics_.width;
-    info.height = intrinsics_.height;
-    info.distortion_model = "plumb_bob";
-    info.D.assign(5, 0.0);
-    info.K = {intrinsics_.fx, 0, intrinsics_.cx, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 1};
-    info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    info.P = {intrinsics_.fx, 0, intrinsics_.cx, 0, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 0, 1, 0};
-    camera_pub_.publish(img, info);
+    if (frame_drop_fraction_ > 0 &&
+        std::uniform_real_distribution<double>(0, 1)(fault_rng_) < frame_drop_fraction_)
+      return;
+    sensor_msgs::ImagePtr img(new sensor_msgs::Image);
+    img->header.stamp = stamp(t);
+    img->header.frame_id = "camera_optical";
+    img->width = frame_.width;
+    img->height = frame_.height;
+    img->encoding = "rgb8";
+    img->step = 3 * frame_.width;
+    img->data = frame_.data;
+    pending_frames_.push_back(img);
+  }
+
+  void publishDueImages(double t) {
+    while (!pending_frames_.empty() &&
+           pending_frames_.front()->header.stamp.toSec() + frame_delay_ <= t + 1e-9) {
+      const sensor_msgs::ImagePtr img = pending_frames_.front();
+      pending_frames_.pop_front();
+      sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
+      info->header = img->header;
+      info->width = intrinsics_.width;
+      info->height = intrinsics_.height;
+      info->distortion_model = "plumb_bob";
+      info->D.assign(5, 0.0);
+      info->K = {intrinsics_.fx, 0, intrinsics_.cx, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 1};
+      info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+      info->P = {intrinsics_.fx, 0, intrinsics_.cx, 0, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 0, 1, 0};
+      camera_pub_.publish(img, info);
+    }
   }
 
   // --- trajectory action ---
@@ -399,6 +410,36 @@ class SimNode {
     return true;
   }
 
+  bool onCameraFaults(vpp_msgs::SetCameraFaults::Request& req, vpp_msgs::SetCameraFaults::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!(req.drop_fraction >= 0 && req.drop_fraction <= 1) || !(req.delay >= 0 && req.delay <= 2)) {
+      res.success = false;
+      res.message = "refused: drop_fraction must be in [0, 1] and delay in [0, 2] s";
+      ROS_ERROR("vpp_sim: sim/set_camera_faults %s (got %g, %g)", res.message.c_str(), req.drop_fraction,
+                req.delay);
+      return true;
+    }
+    frame_drop_fraction_ = req.drop_fraction;
+    frame_delay_ = req.delay;
+    fault_rng_.seed(req.seed);
+    res.success = true;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "wrist camera faults: %.0f%% of frames dropped, the rest %.3f s late",
+                  100 * frame_drop_fraction_, frame_delay_);
+    res.message = buf;
+    ROS_WARN("vpp_sim: %s", buf);
+    return true;
+  }
+
+  bool onDropHeldCube(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const vpp_sim::Verdict v = sim_.dropHeldCube();
+    res.success = v.ok();
+    res.message = v.ok() ? "the held cube slipped out of the fingers" : "refused: " + v.message;
+    ROS_WARN("vpp_sim: sim/drop_held_cube: %s", res.message.c_str());
+    return true;
+  }
+
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     sim_.reset();
@@ -449,8 +490,11 @@ class SimNode {
   image_transport::CameraPublisher camera_pub_;
   ros::Subscriber velocity_sub_;
   ros::Time trajectory_accepted_at_;
-  ros::ServiceServer cover_srv_;
+  ros::ServiceServer cover_srv_, camera_faults_srv_, drop_srv_;
   bool camera_covered_ = false;
+  double frame_drop_fraction_ = 0, frame_delay_ = 0;  // sim/set_camera_faults
+  std::mt19937 fault_rng_;
+  std::deque<sensor_msgs::ImagePtr> pending_frames_;  // rendered, not yet published
   ros::ServiceServer reset_srv_, spawn_srv_;
   std::optional<TrajectoryServer::GoalHandle> active_trajectory_;
   uint64_t active_trajectory_id_ = 0;
@@ -473,7 +517,7 @@ int main(int argc, char** argv) {
     ROS_FATAL("vpp_sim: set ~urdf (the robot's URDF file) and ~config_dir (the project's config/)");
     return 1;
   }
-  pnh.param<std::string>("gl_backend", gl, "auto");
+  gl = vpp_ros::ParamReader(pnh, "vpp_sim").choice("gl_backend", "auto", {"auto", "egl", "osmesa"});
   std::unique_ptr<vpp_sim::Simulator> sim;
   try {
     const vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);

@@ -548,6 +548,22 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
   return v;
 }
 
+Verdict Simulator::dropHeldCube() {
+  updatePositions();
+  const Eigen::Vector3d tool(data_->xpos + 3 * tool_body_);
+  const double edge = scene_.cube.edge;
+  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+    if (!cube_active_[i]) continue;
+    double* q = data_->qpos + cube_qpos_[i];
+    if ((Eigen::Vector3d(q[0], q[1], q[2]) - tool).norm() > edge) continue;
+    q[2] -= edge + 0.01;  // clear of the pads, which reach 20 mm below the tool point
+    for (int k = 0; k < 6; ++k) data_->qvel[cube_dof_[i] + k] = 0;
+    updatePositions();
+    return Verdict{};
+  }
+  return refuse(TrajectoryError::kInvalidGoal, "no cube is between the fingers");
+}
+
 std::vector<CubePose> Simulator::cubePoses() const {
   std::vector<CubePose> out;
   for (int i = 0; i < scene_.scene.cube_pool; ++i) {

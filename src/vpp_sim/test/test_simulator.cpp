@@ -98,28 +98,39 @@ TEST(Simulator, GrippingNothingClosesAndReportsNoObject) {
   EXPECT_FALSE(g.holding);
 }
 
-TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
-  Simulator sim(projectScene(), projectOptions());
-  const double z = sim.scene().scene.spawn_regions.at("table").z;
-  const Eigen::Vector3d cube(0.55, 0.0, z);
-  ASSERT_TRUE(sim.spawnCubes({CubePose{"", cube, Eigen::Quaterniond::Identity()}}).ok());
+namespace {
+
+// Spawns a cube on the table, grasps it from above and lifts it back to 15 cm above
+// where it was; returns that pose (the arm's).
+ArmVector graspAndLift(Simulator* sim, const Eigen::Vector3d& cube) {
+  EXPECT_TRUE(sim->spawnCubes({CubePose{"", cube, Eigen::Quaterniond::Identity()}}).ok());
   const ArmVector pre =
-      toolDownIk(sim.model(), cube + Eigen::Vector3d(0, 0, 0.15), Eigen::Vector3d::UnitX(), kObserve);
+      toolDownIk(sim->model(), cube + Eigen::Vector3d(0, 0, 0.15), Eigen::Vector3d::UnitX(), kObserve);
   // The pads reach 20 mm below the tool point and the gripper body 20 mm above it: grasp
   // 10 mm above the cube's centre so the body clears the cube's top.
   const ArmVector grasp =
-      toolDownIk(sim.model(), cube + Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d::UnitX(), pre);
-  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 3.0), nullptr).ok());
-  ASSERT_EQ(runTrajectory(&sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
-  ASSERT_TRUE(sim.followTrajectory(moveTo(grasp, 1.5), nullptr).ok());
-  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
-  ASSERT_TRUE(sim.commandGripper(0.0, 100).ok());
-  runFor(&sim, 1.0);
-  const GripperStatus g = sim.gripper();
+      toolDownIk(sim->model(), cube + Eigen::Vector3d(0, 0, 0.01), Eigen::Vector3d::UnitX(), pre);
+  EXPECT_TRUE(sim->followTrajectory(moveTo(pre, 3.0), nullptr).ok());
+  EXPECT_EQ(runTrajectory(sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim->trajectoryStatus().message;
+  EXPECT_TRUE(sim->followTrajectory(moveTo(grasp, 1.5), nullptr).ok());
+  EXPECT_EQ(runTrajectory(sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim->trajectoryStatus().message;
+  EXPECT_TRUE(sim->commandGripper(0.0, 100).ok());
+  runFor(sim, 1.0);
+  const GripperStatus g = sim->gripper();
   EXPECT_TRUE(g.holding);
   EXPECT_NEAR(g.width, 0.05, 0.002);
-  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 1.0), nullptr).ok());
-  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  EXPECT_TRUE(sim->followTrajectory(moveTo(pre, 1.0), nullptr).ok());
+  EXPECT_EQ(runTrajectory(sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim->trajectoryStatus().message;
+  return pre;
+}
+
+}  // namespace
+
+TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
+  Simulator sim(projectScene(), projectOptions());
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  const ArmVector pre = graspAndLift(&sim, Eigen::Vector3d(0.55, 0.0, z));
+  ASSERT_FALSE(HasFailure());
 
   // Full speed on A1 and A4: accelerate in 0.2 s to the velocity limit, cruise 0.6 s,
   // stop in 0.2 s.
@@ -319,4 +330,22 @@ TEST(Simulator, TheWorkspaceBoxRefusesTrajectoriesAndStopsVelocityCommandsAtItsW
   EXPECT_EQ(on.code, TrajectoryError::kLimitViolation) << "a command heading further out is refused";
   lean[1] = -0.5;
   EXPECT_TRUE(sim.commandJointVelocities(lean).ok()) << "and one heading back accepted";
+}
+
+TEST(Simulator, AHeldCubeToldToSlipFallsToTheTableAndTheFingersCloseOnNothing) {
+  Simulator sim(projectScene(), projectOptions());
+  EXPECT_FALSE(sim.dropHeldCube().ok()) << "nothing between the open fingers";
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  const Eigen::Vector3d cube(0.55, 0.05, z);
+  graspAndLift(&sim, cube);
+  ASSERT_FALSE(HasFailure());
+  ASSERT_TRUE(sim.dropHeldCube().ok());
+  runFor(&sim, 1.5);
+  EXPECT_FALSE(sim.gripper().holding) << "the fingers closed on nothing";
+  EXPECT_LT(sim.gripper().width, 0.005);
+  const auto cubes = sim.cubePoses();
+  ASSERT_EQ(cubes.size(), 1u);
+  EXPECT_NEAR(cubes[0].position.z(), z, 0.003) << "the cube fell back onto the table";
+  EXPECT_LT((cubes[0].position - cube).head<2>().norm(), 0.03);
+  EXPECT_FALSE(sim.dropHeldCube().ok()) << "nothing left to drop";
 }

@@ -34,24 +34,13 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     std::vector<Eigen::Vector3d> placed;  // not to be picked again when still in view
     const int cubes = goal.all_cubes ? config_.max_cubes : 1;
     for (int k = 0; k < cubes; ++k) {
-      const Eigen::Vector3d target = goal.target + k * goal.row_step;
-      ports_.feedback("observe", "to q_ob");
-      ports_.grip(config_.open, "open");
-      ports_.moveJoints(config_.q_observe, 0, "observe");
-      ports_.feedback("detect", "first look");
-      Eigen::Isometry3d face;
-      try {
-        face = ports_.detect("first look", placed, nullptr);
-      } catch (const NoCubeSeen&) {
-        if (k == 0) throw;
-        ports_.feedback("detect", "no cube left in view");
+      cube_label = "cube " + std::to_string(k + 1);
+      bool none_left = false;
+      placeOne(k, goal.target + k * goal.row_step, goal.yaw, &placed, &r, &none_left);
+      if (none_left) {
+        cube_label.clear();
         break;
       }
-      cube_label = "cube " + std::to_string(k + 1);
-      pickAndPlace(face, target, goal.yaw, &r);
-      placed.push_back(target);
-      ++r.cubes_placed;
-      r.message = format("placed (seen %.1f mm from the target)", r.verified_err * 1e3);
       r.cube_messages.push_back(cube_label + ": " + r.message);
       cube_label.clear();
     }
@@ -64,6 +53,43 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     if (!cube_label.empty()) r.cube_messages.push_back(cube_label + ": " + e.what());
   }
   return r;
+}
+
+// Cube k from the first look at q_ob to its target. A cube that slips out in transit is
+// looked for again from q_ob and picked anew, once; *none_left when, in a later round of
+// all_cubes, no cube is left in view.
+void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double yaw,
+                                 std::vector<Eigen::Vector3d>* placed, SequenceResult* r, bool* none_left) {
+  std::string dropped;  // why the cube was lost in transit, once it was
+  for (;;) {
+    ports_.feedback("observe", "to q_ob");
+    ports_.grip(config_.open, "open");
+    ports_.moveJoints(config_.q_observe, 0, "observe");
+    ports_.feedback("detect", dropped.empty() ? "first look" : "looking for the cube that slipped out");
+    Eigen::Isometry3d face;
+    try {
+      face = ports_.detect("first look", *placed, nullptr);
+    } catch (const NoCubeSeen& e) {
+      if (!dropped.empty()) throw TaskFailure(dropped + "; not seen again from q_ob");
+      if (k == 0) throw;
+      ports_.feedback("detect", "no cube left in view");
+      *none_left = true;
+      return;
+    }
+    try {
+      pickAndPlace(face, target, yaw, r);
+      break;
+    } catch (const CubeDropped& e) {
+      if (!dropped.empty()) throw;
+      dropped = e.what();
+      ++r->drops;
+      ports_.stop();
+      ports_.feedback("recover", dropped + "; looking for it again from q_ob");
+    }
+  }
+  placed->push_back(target);
+  ++r->cubes_placed;
+  r->message = format("placed (seen %.1f mm from the target)", r->verified_err * 1e3);
 }
 
 void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector3d& target, double yaw,
@@ -102,7 +128,7 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
   // Straight up off the table: planned without the cube, whose enclosing sphere starts
   // inside the table top.
   ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
-  if (!ports_.holding()) throw TaskFailure("lift: the cube slipped out of the gripper");
+  if (!ports_.holding()) throw CubeDropped("lift: the cube slipped out of the gripper");
   ports_.feedback("place", "to the target");
   const Eigen::Isometry3d place =
       backOff(placeToolPose(tool_to_face, e, target, yaw), place_geometry.tool_offset);
@@ -111,7 +137,7 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
       straightLineConfigs(tool_, backOff(place, config_.above_place), place, config_.q_observe);
   if (!put_down.ok) throw TaskFailure("pre-place: no straight put-down reaches the place with this grasp");
   ports_.moveJoints(put_down.from, e, "pre-place");
-  if (!ports_.holding()) throw TaskFailure("pre-place: the cube slipped out of the gripper in transit");
+  if (!ports_.holding()) throw CubeDropped("pre-place: the cube slipped out of the gripper in transit");
   // The last centimetres set the cube onto the surface: planned without it. A cube that
   // slipped a little in the fingers meets the surface first and stops the arm short: then
   // it is down.

@@ -19,8 +19,13 @@
 #include <vpp_msgs/ServoStatus.h>
 #include <vpp_msgs/ServoToCube.h>
 
+#include <chrono>
+#include <future>
+#include <memory>
 #include <mutex>
+#include <thread>
 
+#include "vpp_ros/param_reader.h"
 #include "vpp_task/face_tracking.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/ibvs.h"
@@ -69,30 +74,23 @@ class TaskNode : public vpp_task::TaskPorts {
     vpp_task::SequenceConfig& sc = sequence_config_;
     sc.q_observe = q_observe_;
     sc.edge = cube_.edge;
-    pnh.param("pregrasp_distance", pregrasp_distance_, 0.20);
+    vpp_ros::ParamReader params(pnh, "vpp_task");
+    params.declare("urdf"), params.declare("config_dir");
+    pregrasp_distance_ = params.number("pregrasp_distance", 0.20, 0.05, 0.5);  // m above the face
     sc.pregrasp_distance = pregrasp_distance_;
-    pnh.param("grasp_height_offset", sc.grasp_offset, 0.01);
-    pnh.param("servo_rms_px", servo_rms_px_, 0.5);
-    pnh.param("servo_timeout", servo_timeout_, 15.0);
-    pnh.param("grip_force", grip_force_, 100.0);
-    pnh.param("lift", sc.lift, 0.10);
-    pnh.param("above_place", sc.above_place, 0.10);
-    pnh.param("dependency_timeout", dependency_timeout_, 60.0);
-    pnh.param("max_pick_attempts", sc.max_pick_attempts, 3);
-    pnh.param("line_speed_scale", line_speed_scale_, 1.0);
-    pnh.param("verify_tolerance", sc.verify_tolerance, 0.01);
-    pnh.param("max_cubes", sc.max_cubes, 10);
-    if (!(pregrasp_distance_ > 0.05 && pregrasp_distance_ < 0.5) || !(servo_rms_px_ > 0) ||
-        !(servo_timeout_ > 0) || !(grip_force_ >= 20 && grip_force_ <= 235) || !(sc.lift > 0) ||
-        !(sc.above_place > 0) || !(dependency_timeout_ > 0) || sc.max_pick_attempts < 1 ||
-        sc.max_pick_attempts > 10 || !(line_speed_scale_ > 0 && line_speed_scale_ <= 1) ||
-        !(sc.verify_tolerance > 0 && sc.verify_tolerance < 0.1) || sc.max_cubes < 1 || sc.max_cubes > 100)
-      throw std::invalid_argument(
-          "~pregrasp_distance in (0.05, 0.5) m, ~servo_rms_px, ~servo_timeout, ~lift, ~above_place, "
-          "~dependency_timeout > 0, ~max_pick_attempts in [1, 10], ~verify_tolerance in (0, 0.1) m, "
-          "~line_speed_scale in (0, 1], ~max_cubes in [1, 100], "
-          "~grip_force "
-          "in [20, 235] N");
+    sc.grasp_offset = params.number("grasp_height_offset", 0.01, -0.02, 0.02);  // m above the centre
+    servo_rms_px_ = params.number("servo_rms_px", 0.5, 0.05, 20);
+    servo_timeout_ = params.number("servo_timeout", 15.0, 0.5, 300);             // s, simulated
+    grip_force_ = params.number("grip_force", 100.0, 20, 235);                   // N, the 2F-85's range
+    sc.lift = params.number("lift", 0.10, 0.02, 0.3);                            // m
+    sc.above_place = params.number("above_place", 0.10, 0.02, 0.3);              // m
+    dependency_timeout_ = params.number("dependency_timeout", 60.0, 0.1, 3600);  // s
+    service_timeout_ = params.number("service_timeout", 10.0, 0.5, 600);         // s, wall
+    sc.max_pick_attempts = params.integer("max_pick_attempts", 3, 1, 10);
+    line_speed_scale_ = params.number("line_speed_scale", 1.0, 0.05, 1);
+    sc.verify_tolerance = params.number("verify_tolerance", 0.01, 0.001, 0.1);  // m
+    sc.max_cubes = params.integer("max_cubes", 10, 1, 100);
+    params.warnUnknown();
     // The camera's pose in the tool frame (both fixed on the gripper).
     std::vector<Eigen::Isometry3d> links;
     tool_kin_.linkPoses({}, 0.085, &links);
@@ -158,26 +156,70 @@ class TaskNode : public vpp_task::TaskPorts {
 
   double now() const { return ros::Time::now().toSec(); }
 
-  // A service call that fails (the server restarting, a dropped connection: the 200-trial
-  // bench saw one on a machine loaded far beyond its cores) is asked once more after the
-  // service is back, within 5 s; the requests are stateless, so asking twice is safe.
+  // A service call that fails or does not answer within ~service_timeout (wall time; the
+  // server restarting, a dropped connection, a hung planner) is asked once more, after the
+  // service is back (within 5 s); the requests are stateless, so asking twice is safe.
+  // Throws a Failure naming `what` when neither answers.
   template <class Service>
-  static bool callService(const std::string& name, Service& s) {
-    if (ros::service::call(name, s)) return true;
-    ROS_WARN("task: the call to %s failed; waiting up to 5 s for it and asking once more", name.c_str());
-    return ros::service::waitForService(name, ros::Duration(5.0)) && ros::service::call(name, s);
+  void callService(const std::string& name, Service& s, const std::string& what) {
+    if (callOnce(name, s)) return;
+    ROS_WARN("task: %s: the call to %s failed or timed out; waiting up to 5 s for it and asking once more",
+             what.c_str(), name.c_str());
+    if (ros::service::waitForService(name, ros::Duration(5.0)) && callOnce(name, s)) return;
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.0f", service_timeout_);
+    throw Failure(what + ": the call to " + name + " failed twice (no answer, or none within " + buf + " s)");
   }
 
-  void run(const trajectory_msgs::JointTrajectory& t, const std::string& what) {
+  // One call on its own thread, so that a server that never answers cannot hold the task:
+  // after the timeout the thread is left to finish on its own copy of the request.
+  template <class Service>
+  bool callOnce(const std::string& name, Service& s) {
+    auto call = std::make_shared<Service>(s);
+    auto answered = std::make_shared<std::promise<bool>>();
+    std::future<bool> done = answered->get_future();
+    std::thread([name, call, answered] { answered->set_value(ros::service::call(name, *call)); }).detach();
+    if (done.wait_for(std::chrono::duration<double>(service_timeout_)) != std::future_status::ready) {
+      ROS_ERROR("task: %s did not answer within %.1f s", name.c_str(), service_timeout_);
+      return false;
+    }
+    if (!done.get()) return false;
+    s.response = call->response;
+    return true;
+  }
+
+  // Runs a trajectory to its end. Holding a cube, the fingers are watched on the way: when
+  // they lose it the trajectory is canceled (the arm holds where it is) and CubeDropped
+  // thrown.
+  void run(const trajectory_msgs::JointTrajectory& t, const std::string& what, bool holding_cube) {
     const double t0 = now();
     vpp_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
-    if (!arm_.waitForResult(ros::Duration(120))) throw Failure(what + ": the arm did not finish");
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(120);
+    while (!arm_.waitForResult(ros::Duration(0.02))) {
+      if (holding_cube && lostHold()) {
+        arm_.cancelGoal();
+        stop();
+        throw vpp_task::CubeDropped(what +
+                                    ": the cube slipped out of the gripper in transit; the arm was stopped");
+      }
+      if (ros::WallTime::now() > deadline || !ros::ok()) {
+        arm_.cancelGoal();
+        throw Failure(what + ": the arm did not finish");
+      }
+    }
     const auto r = arm_.getResult();
     if (r->error_code != 0)
       throw ArmFailure(what + ": the arm refused or failed: " + r->error_string, r->error_code);
     phase_[current_phase_] += now() - t0;
+  }
+
+  // A recent gripper state that says the fingers hold nothing.
+  bool lostHold() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return gripper_state_ && (ros::Time::now() - gripper_state_->header.stamp).toSec() < 0.5 &&
+           !gripper_state_->holding;
   }
 
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
@@ -192,17 +234,17 @@ class TaskNode : public vpp_task::TaskPorts {
   template <class PlanService>
   void planAndRun(const char* service, PlanService& s, Phase phase, const std::string& what) {
     double t0 = now();
-    if (!callService(service, s)) throw Failure(what + ": motion node not reachable");
+    callService(service, s, what);
     if (phase == kExecution && s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
       phase_[kPlanning] += now() - t0;
       feedback("recover", what + ": " + s.response.plan.message + "; backing off 5 cm");
       moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), 0.05), "back off");
       t0 = now();
-      if (!callService(service, s)) throw Failure(what + ": motion node not reachable");
+      callService(service, s, what);
     }
     checkPlan(s.response.plan, what, t0);
     current_phase_ = phase;
-    run(s.response.plan.trajectory, what);
+    run(s.response.plan.trajectory, what, s.request.options.held_cube_edge > 0);
   }
 
   void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) override {
@@ -256,8 +298,8 @@ class TaskNode : public vpp_task::TaskPorts {
     for (int attempt = 0; attempt < 3; ++attempt) {
       const double t0 = now();
       vpp_msgs::DetectCubes s;
-      s.request.timeout = 5.0;
-      if (!callService("perception/detect", s)) throw Failure(what + ": perception not reachable");
+      s.request.timeout = std::min(5.0, 0.5 * service_timeout_);  // s, wall, within the call's
+      callService("perception/detect", s, what);
       phase_[kPerception] += now() - t0;
       const auto& d = s.response.detections;
       if (d.header.stamp < asked) {
@@ -502,7 +544,8 @@ class TaskNode : public vpp_task::TaskPorts {
   vpp_msgs::CubeDetections::ConstPtr detections_;
   Eigen::Isometry3d tool_to_camera_;
   vpp_world::PinholeIntrinsics intrinsics_;
-  double pregrasp_distance_, servo_rms_px_, servo_timeout_, grip_force_, dependency_timeout_;
+  double pregrasp_distance_, servo_rms_px_, servo_timeout_, grip_force_, dependency_timeout_,
+      service_timeout_;
   std::array<double, kPhases> phase_{};
   Phase current_phase_ = kExecution;
 };

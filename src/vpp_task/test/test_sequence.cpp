@@ -22,7 +22,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
   // out after the pre-place move, a put-down stopped short by the surface, a cube landing
   // off its spot.
   int misses = 0, losses = 0, refused_approaches = 0;
-  bool slip_in_transit = false, stall_put_down = false;
+  int slips_in_transit = 0;  // the cube lands on the surface below it, or at slip_lands_at
+  Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
+  bool stall_put_down = false;
   Eigen::Vector3d nudge_on_release = Eigen::Vector3d::Zero();
 
   std::vector<Eigen::Isometry3d> cubes;  // centre poses, world
@@ -60,12 +62,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
     const Eigen::Isometry3d t = tool.tipPose(q);
     if (opening > 0.05) {
       if (held >= 0) {
-        Eigen::Isometry3d& c = cubes[held];
-        c.translation() += nudge_on_release;
-        double rest = -1e9;  // the highest surface under it
-        for (double z : surfaces)
-          if (z <= c.translation().z() + 1e-6) rest = std::max(rest, z);
-        c.translation().z() = rest;
+        cubes[held].translation() += nudge_on_release;
+        land(&cubes[held]);
       }
       held = -1;
       return false;
@@ -134,7 +132,18 @@ class KinematicWorld : public vpp_task::TaskPorts {
   void moved(const std::string& what) {
     moves.push_back(what);
     if (held >= 0) cubes[held] = tool.tipPose(q) * held_in_tool;
-    if (slip_in_transit && what == "pre-place") held = -1;
+    if (slips_in_transit > 0 && what == "pre-place" && held >= 0) {
+      --slips_in_transit;
+      if (slip_lands_at.allFinite()) cubes[held].translation() = slip_lands_at;
+      land(&cubes[held]);
+      held = -1;
+    }
+  }
+  void land(Eigen::Isometry3d* c) const {
+    double rest = -1e9;  // the highest surface under it
+    for (double z : surfaces)
+      if (z <= c->translation().z() + 1e-6) rest = std::max(rest, z);
+    c->translation().z() = rest;
   }
 
   std::vector<double> surfaces;  // heights a cube's centre rests at
@@ -250,13 +259,34 @@ TEST_F(Sequence, NoCubeInViewEndsTheGoalAtTheObservePoseWithoutAMove) {
   EXPECT_EQ(world.stops, 1);
 }
 
-TEST_F(Sequence, ACubeSlippingOutInTransitIsNeverASuccess) {
+TEST_F(Sequence, ACubeSlippingOutOfViewInTransitIsNeverASuccess) {
   addCube(0.50, 0.0, 0.0);
-  world.slip_in_transit = true;
+  world.slips_in_transit = 1;  // over the shelf: it lands there, out of view from q_ob
   const auto r = run(goalAt("shelf", 0));
   EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.message, "pre-place: the cube slipped out of the gripper in transit");
+  EXPECT_EQ(r.message, "pre-place: the cube slipped out of the gripper in transit; not seen again from q_ob");
   EXPECT_EQ(r.cubes_placed, 0);
+  EXPECT_EQ(r.drops, 1);
+  ASSERT_EQ(r.cube_messages.size(), 1u);
+  EXPECT_EQ(r.cube_messages[0], "cube 1: " + r.message);
+}
+
+TEST_F(Sequence, ACubeSlippingBackOntoTheTableIsPickedAgainAndPlacedButOnlyOnce) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.56, 0.05, 0.3);
+  const auto r = run(goalAt("table_spot", 0.2));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_TRUE(world.said("slipped out of the gripper in transit; looking for it again from q_ob"));
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("table_spot")).norm(), 1e-5);
+
+  world.slips_in_transit = 2;  // slips twice: reported, not tried a third time
+  world.cubes[0].translation() = Eigen::Vector3d(0.50, 0.0, world.scene.spawn_regions.at("table").z);
+  const auto twice = run(goalAt("table_spot", 0.2));
+  EXPECT_FALSE(twice.success);
+  EXPECT_EQ(twice.message, "pre-place: the cube slipped out of the gripper in transit");
+  EXPECT_EQ(twice.drops, 1);
 }
 
 TEST_F(Sequence, APutDownStoppedShortByTheSurfaceReleasesThere) {

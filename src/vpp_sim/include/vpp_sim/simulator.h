@@ -109,6 +109,11 @@ class Simulator {
   // Back to the initial state (arm, gripper, cubes); the clock keeps running.
   void reset();
 
+  // Fault injection: the cube between the fingers (centre within one edge of the tool
+  // point) slips out, moved one edge and 1 cm down along the world's z, at rest, from
+  // where it falls. Refused when no cube is there.
+  Verdict dropHeldCube();
+
   // Puts the arm at `q` at rest and holds it there, without moving through the space in
   // between: for benchmark and test harnesses that need a camera pose, never for the
   // product (which moves the arm through trajectories). Refuses positions beyond limits.

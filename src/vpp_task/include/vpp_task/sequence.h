@@ -30,6 +30,12 @@ struct NoCubeSeen : TaskFailure {
   explicit NoCubeSeen(const std::string& what) : TaskFailure(what) {}
 };
 
+// The cube slipped out of the fingers after the grasp (the arm stopped where it noticed):
+// it is looked for again from q_ob, once.
+struct CubeDropped : TaskFailure {
+  explicit CubeDropped(const std::string& what) : TaskFailure(what) {}
+};
+
 // The arm's controller failed a trajectory; code as vpp_msgs/FollowJointTrajectory's.
 struct ArmFailure : TaskFailure {
   static constexpr int kGoalToleranceViolated = -5;
@@ -48,7 +54,8 @@ class TaskPorts {
  public:
   virtual ~TaskPorts() = default;
   virtual vpp_motion::ArmVector joints() = 0;
-  // Planned moves (collision-free at the planner's margin), holding a cube of `held_edge`.
+  // Planned moves (collision-free at the planner's margin), holding a cube of `held_edge`;
+  // holding one, a move stops and throws CubeDropped when the fingers lose it.
   virtual void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) = 0;
   virtual void moveTool(const Eigen::Isometry3d& tool_pose, double held_edge, const std::string& what) = 0;
   // A straight tool line near surfaces (margin 0, planned without a held cube).
@@ -92,6 +99,7 @@ struct SequenceResult {
   int cubes_placed = 0;
   std::vector<std::string> cube_messages;  // a line per cube tried
   int pick_attempts = 0, ibvs_iterations = 0;
+  int drops = 0;  // cubes that slipped out in transit and were looked for again
   double ibvs_final_rms_px = 0;
   double verified_err = -1;  // m, the last final look's; -1 if none
 };
@@ -104,6 +112,8 @@ class PickPlaceSequence {
   SequenceResult run(const SequenceGoal& goal);
 
  private:
+  void placeOne(int k, const Eigen::Vector3d& target, double yaw, std::vector<Eigen::Vector3d>* placed,
+                SequenceResult* r, bool* none_left);
   void pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
   Eigen::Isometry3d pickOnce(Eigen::Isometry3d face, const PlaceGeometry& place, SequenceResult* r);
   Eigen::Isometry3d recover(const std::string& why, int attempt);

@@ -1,0 +1,21 @@
+cmake_minimum_required(VERSION 3.10)
+project(vpp_ros)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES vpp_ros
+  CATKIN_DEPENDS roscpp
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+add_library(vpp_ros src/param_reader.cpp)
+target_link_libraries(vpp_ros ${catkin_LIBRARIES})
