@@ -57,6 +57,12 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_task_node ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_task_node ${catkin_LIBRARIES})
   target_compile_definitions(test_task_node PRIVATE ${VPP_DEFS})
+  add_rostest_gtest(test_faults test/faults.test test/test_faults.cpp)
+  add_dependencies(test_faults ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(test_faults ${catkin_LIBRARIES})
+  target_compile_definitions(test_faults PRIVATE ${VPP_DEFS})
+  # Every node started with bad and unknown parameters (python test node).
+  add_rostest(test/params.test)
   # make viz: a bag recorded by the test itself, rendered offscreen (python test node).
   add_rostest(test/viz.test)
 endif()

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "task_test_util.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/ground_truth.h"
@@ -26,13 +27,12 @@
 #include "vpp_world/scene_spec.h"
 #include "vpp_world/yaml_reader.h"
 
-namespace {
-
-using PickPlaceClient = actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction>;
-
-std::vector<Eigen::Isometry3d> truth() { return vpp_task_eval::groundTruthCubes(); }
-
-}  // namespace
+using vpp_test::armJoints;
+using vpp_test::maxDistanceFromObserve;
+using vpp_test::PickPlaceClient;
+using vpp_test::sendAndWait;
+using vpp_test::spawnRandom;
+using vpp_test::truth;
 
 // Spawns one cube at a random pose, asks for it at `region` with `yaw`, and checks with
 // ground truth that it is there within 1 cm and 5 deg (the grasped face is the top one, so
@@ -88,43 +88,6 @@ TEST(Task, ACubeAtARandomPoseIsPlacedOnTheTableSpot) { pickAndPlace(3, "table_sp
 TEST(Task, ACubeAtARandomPoseIsPlacedInTheBowl) { pickAndPlace(6, "bowl", -0.5); }
 
 TEST(Task, ACubeAtARandomPoseIsPlacedOnTheShelf) { pickAndPlace(8, "shelf", 1.2); }
-
-// The arm's joint positions, from the simulator's joint states.
-std::vector<double> armJoints() {
-  const auto m = ros::topic::waitForMessage<sensor_msgs::JointState>("joint_states", ros::Duration(300));
-  std::vector<double> q;
-  if (!m) return q;
-  for (const auto& name : vpp_world::armJointNames())
-    for (size_t k = 0; k < m->name.size(); ++k)
-      if (m->name[k] == name) q.push_back(m->position[k]);
-  return q;
-}
-
-double maxDistanceFromObserve(const std::vector<double>& q) {
-  const auto q_ob = vpp_world::YamlReader(std::string(VPP_CONFIG_DIR) + "/task.yaml").numbers("q_observe", 7);
-  double d = 0;
-  for (size_t i = 0; i < q.size() && i < q_ob.size(); ++i) d = std::max(d, std::abs(q[i] - q_ob[i]));
-  return q.size() == 7 ? d : 1e9;
-}
-
-vpp_msgs::PickPlaceResultConstPtr sendAndWait(const vpp_msgs::PickPlaceGoal& goal) {
-  PickPlaceClient client("pick_place", true);
-  EXPECT_TRUE(client.waitForServer(ros::Duration(60)));
-  client.sendGoal(goal);
-  EXPECT_TRUE(client.waitForResult(ros::Duration(600)));
-  return client.getResult();
-}
-
-void spawnRandom(int count, unsigned seed) {
-  ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
-  vpp_msgs::SpawnCubes spawn;
-  spawn.request.count = count;
-  spawn.request.region = "table";
-  spawn.request.seed = seed;
-  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
-  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
-  ros::Duration(0.5).sleep();
-}
 
 TEST(Task, ThreeCubesAreAllPlaced) {
   spawnRandom(3, 21);

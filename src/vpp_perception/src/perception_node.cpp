@@ -212,9 +212,12 @@ class PerceptionNode {
     std::unique_lock<std::mutex> lock(mutex_);
     const uint64_t start = frames_;
     // Wall-clock wait: frames arrive at the simulator's pace.
-    if (!cv_.wait_for(lock, std::chrono::duration<double>(timeout), [&] { return frames_ > start; })) {
+    const ros::Time not_before = req.not_before;
+    if (!cv_.wait_for(lock, std::chrono::duration<double>(timeout),
+                      [&] { return frames_ > start && last_.header.stamp >= not_before; })) {
       res.success = false;
-      res.message = "no camera frame within " + std::to_string(timeout) + " s";
+      res.message = "no camera frame within " + std::to_string(timeout) + " s" +
+                    (not_before.isZero() ? "" : " stamped after the time asked");
       return true;
     }
     res.detections = last_;

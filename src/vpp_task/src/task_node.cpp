@@ -188,17 +188,17 @@ class TaskNode : public vpp_task::TaskPorts {
     return true;
   }
 
-  // Runs a trajectory to its end. Holding a cube, the fingers are watched on the way: when
-  // they lose it the trajectory is canceled (the arm holds where it is) and CubeDropped
-  // thrown.
-  void run(const trajectory_msgs::JointTrajectory& t, const std::string& what, bool holding_cube) {
+  // Runs a trajectory to its end. Holding a cube (held_edge > 0), the fingers are watched on
+  // the way: when they lose it the trajectory is canceled (the arm holds where it is) and
+  // CubeDropped thrown.
+  void run(const trajectory_msgs::JointTrajectory& t, const std::string& what, double held_edge) {
     const double t0 = now();
     vpp_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(120);
     while (!arm_.waitForResult(ros::Duration(0.02))) {
-      if (holding_cube && lostHold()) {
+      if (held_edge > 0 && lostHold(held_edge)) {
         arm_.cancelGoal();
         stop();
         throw vpp_task::CubeDropped(what +
@@ -215,11 +215,12 @@ class TaskNode : public vpp_task::TaskPorts {
     phase_[current_phase_] += now() - t0;
   }
 
-  // A recent gripper state that says the fingers hold nothing.
-  bool lostHold() {
+  // A recent gripper state with the fingers closed 5 mm past the held cube's edge: it is
+  // gone. (`holding` alone flickers off while the fingers shake in a fast move.)
+  bool lostHold(double held_edge) {
     std::lock_guard<std::mutex> l(mutex_);
     return gripper_state_ && (ros::Time::now() - gripper_state_->header.stamp).toSec() < 0.5 &&
-           !gripper_state_->holding;
+           !gripper_state_->holding && gripper_state_->width < held_edge - 0.005;
   }
 
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
@@ -244,7 +245,7 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     checkPlan(s.response.plan, what, t0);
     current_phase_ = phase;
-    run(s.response.plan.trajectory, what, s.request.options.held_cube_edge > 0);
+    run(s.response.plan.trajectory, what, s.request.options.held_cube_edge);
   }
 
   void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) override {
@@ -298,7 +299,8 @@ class TaskNode : public vpp_task::TaskPorts {
     for (int attempt = 0; attempt < 3; ++attempt) {
       const double t0 = now();
       vpp_msgs::DetectCubes s;
-      s.request.timeout = std::min(5.0, 0.5 * service_timeout_);  // s, wall, within the call's
+      s.request.timeout = std::min(5.0, 0.5 * service_timeout_);
+      s.request.not_before = asked;  // s, wall, within the call's
       callService("perception/detect", s, what);
       phase_[kPerception] += now() - t0;
       const auto& d = s.response.detections;

@@ -1,0 +1,195 @@
+// rostest (faults.test): the whole system picking and placing while faults are injected.
+// For each: the task notices, the arm stops or waits, and the goal either succeeds with the
+// cube where ground truth says it is, or fails naming the cause; never a false success.
+#include <gtest/gtest.h>
+#include <ros/network.h>
+#include <ros/ros.h>
+#include <signal.h>
+#include <std_srvs/Trigger.h>
+#include <vpp_msgs/SetCameraFaults.h>
+#include <xmlrpcpp/XmlRpcClient.h>
+
+#include <atomic>
+#include <thread>
+
+#include "task_test_util.h"
+#include "vpp_task/placement_judge.h"
+#include "vpp_world/cube_model.h"
+#include "vpp_world/scene_spec.h"
+
+using namespace vpp_test;
+
+namespace {
+
+const vpp_world::SceneSpec& scene() {
+  static const auto s = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  return s;
+}
+
+// The process id of a node, asked through its XML-RPC API (getPid); -1 when not up.
+int nodePid(const std::string& node) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = node;
+  if (!ros::master::execute("lookupNode", args, result, payload, false)) return -1;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
+  XmlRpc::XmlRpcClient client(host.c_str(), port, "/");
+  XmlRpc::XmlRpcValue request, response;
+  request[0] = ros::this_node::getName();
+  if (!client.execute("getPid", request, response) || response.size() < 3) return -1;
+  return static_cast<int>(response[2]);
+}
+
+// The goal's verdict against ground truth: a success has the cube at `target` (1 cm);
+// a failure names its cause. Returns whether the cube is there.
+bool judge(const vpp_msgs::PickPlaceResultConstPtr& r, const Eigen::Vector3d& target, double yaw) {
+  EXPECT_TRUE(r);
+  if (!r) return false;
+  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  const auto placed = vpp_task_eval::judgePlacement(truth(), cube, target, yaw);
+  const bool there = placed.err_m < 0.01 && placed.upright;
+  std::printf("result: %s: %s; the nearest cube is %.1f mm from the target\n",
+              r->success ? "success" : "failure", r->message.c_str(), placed.err_m * 1e3);
+  if (r->success) {
+    EXPECT_TRUE(there) << "a false success: " << r->message << "; the nearest cube is " << placed.err_m * 1e3
+                       << " mm from the target";
+  } else {
+    EXPECT_FALSE(r->message.empty()) << "a failure names its cause";
+  }
+  return there;
+}
+
+void setCameraFaults(double drop_fraction, double delay) {
+  vpp_msgs::SetCameraFaults f;
+  f.request.drop_fraction = drop_fraction;
+  f.request.delay = delay;
+  f.request.seed = 7;
+  ASSERT_TRUE(ros::service::call("sim/set_camera_faults", f));
+  ASSERT_TRUE(f.response.success) << f.response.message;
+}
+
+vpp_msgs::PickPlaceGoal goalAt(const std::string& region, double yaw) {
+  vpp_msgs::PickPlaceGoal g;
+  g.region = region;
+  g.yaw = yaw;
+  return g;
+}
+
+// The arm's joint speeds (rad/s, largest) from one joint state.
+double armSpeed() {
+  const auto m = ros::topic::waitForMessage<sensor_msgs::JointState>("joint_states", ros::Duration(30));
+  double v = 0;
+  for (size_t k = 0; m && k < 7 && k < m->velocity.size(); ++k) v = std::max(v, std::abs(m->velocity[k]));
+  return m ? v : 1e9;
+}
+
+}  // namespace
+
+// Killed twice with SIGKILL: while the task servoes on its detections (the topic goes
+// quiet; the arm holds on the simulator's watchdog) and while it looks at the placed cube
+// (a service call in flight). roslaunch respawns it; the task carries on.
+TEST(Faults, ThePerceptionNodeKilledMidTaskIsRespawnedAndTheCubeStillPlaced) {
+  spawnRandom(1, 51);
+  ASSERT_TRUE(ros::service::waitForService("perception/detect", ros::Duration(60)));
+  const int first = nodePid("/vpp_perception");
+  ASSERT_GT(first, 0);
+  std::atomic<int> kills{0};
+  const auto r = sendAndWait(goalAt("table_spot", 0.3), [&](const vpp_msgs::PickPlaceFeedback& f) {
+    if ((f.state == "servo" && kills == 0) || (f.state == "verify" && kills == 1)) {
+      const int pid = nodePid("/vpp_perception");
+      if (pid > 0 && kill(pid, SIGKILL) == 0) {
+        std::printf("killed vpp_perception (pid %d) at %s\n", pid, f.state.c_str());
+        ++kills;
+      }
+    }
+  });
+  EXPECT_EQ(kills, 2);
+  EXPECT_TRUE(judge(r, scene().places.at("table_spot"), 0.3));
+  EXPECT_TRUE(r && r->success) << (r ? r->message : "");
+  ASSERT_TRUE(ros::service::waitForService("perception/detect", ros::Duration(30)));
+  const int now = nodePid("/vpp_perception");
+  EXPECT_GT(now, 0);
+  EXPECT_NE(now, first) << "respawned";
+}
+
+TEST(Faults, WithHalfTheFramesDroppedTheCubeIsStillPlaced) {
+  spawnRandom(1, 52);
+  setCameraFaults(0.5, 0.0);
+  const auto r = sendAndWait(goalAt("bowl", -0.4));
+  setCameraFaults(0, 0);
+  EXPECT_TRUE(judge(r, scene().places.at("bowl"), -0.4));
+  EXPECT_TRUE(r && r->success) << (r ? r->message : "");
+}
+
+TEST(Faults, WithFramesDelayed200msTheCubeIsStillPlaced) {
+  spawnRandom(1, 53);
+  setCameraFaults(0.0, 0.2);
+  const auto r = sendAndWait(goalAt("shelf", 0.8));
+  setCameraFaults(0, 0);
+  EXPECT_TRUE(judge(r, scene().places.at("shelf"), 0.8));
+  EXPECT_TRUE(r && r->success) << (r ? r->message : "");
+}
+
+// The planner answers 20 s late from the pre-grasp on (the task gives it 4 s here, twice):
+// the task fails naming the call, the arm waits where it was, the cube untouched; with the
+// planner prompt again the next goal places the cube.
+TEST(Faults, AMotionNodeAnsweringLateFailsTheGoalWithTheCauseAndTheNextGoalSucceeds) {
+  spawnRandom(1, 54);
+  const auto before = truth();
+  ros::param::set("/delayed_motion/delay", 0.0);
+  const auto r = sendAndWait(goalAt("table_spot", 0.0), [](const vpp_msgs::PickPlaceFeedback& f) {
+    if (f.state == "plan_pregrasp") ros::param::set("/delayed_motion/delay", 20.0);
+  });
+  ros::param::set("/delayed_motion/delay", 0.0);
+  judge(r, scene().places.at("table_spot"), 0.0);
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->success);
+  EXPECT_NE(r->message.find("pre-grasp: the call to"), std::string::npos) << r->message;
+  EXPECT_NE(r->message.find("failed twice"), std::string::npos) << r->message;
+  EXPECT_LT(maxDistanceFromObserve(armJoints()), 0.01) << "the arm waited at q_ob";
+  EXPECT_LT(armSpeed(), 1e-3) << "and is still";
+  const auto after = truth();
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_LT((after[0].translation() - before[0].translation()).norm(), 0.002) << "the cube was not touched";
+  // The late answers to the calls given up on arrive meanwhile and are dropped.
+  const auto again = sendAndWait(goalAt("table_spot", 0.0));
+  EXPECT_TRUE(judge(again, scene().places.at("table_spot"), 0.0));
+  EXPECT_TRUE(again && again->success) << (again ? again->message : "");
+}
+
+// The cube slips out of the fingers on the way to the place (sim/drop_held_cube, 0.3 s
+// into the move): the task stops the arm, finds the cube where it fell and places it.
+TEST(Faults, ACubeSlippingOutInTransitIsStoppedForFoundAgainAndPlaced) {
+  spawnRandom(1, 55);
+  std::atomic<bool> dropped{false};
+  std::vector<std::string> said;
+  std::thread dropper;
+  const auto r = sendAndWait(goalAt("table_spot", -0.6), [&](const vpp_msgs::PickPlaceFeedback& f) {
+    said.push_back(f.state + ": " + f.message);
+    if (f.state == "place" && !dropped.exchange(true)) {
+      dropper = std::thread([] {
+        ros::Duration(0.3).sleep();
+        std_srvs::Trigger t;
+        EXPECT_TRUE(ros::service::call("sim/drop_held_cube", t) && t.response.success) << t.response.message;
+      });
+    }
+  });
+  if (dropper.joinable()) dropper.join();
+  ASSERT_TRUE(dropped);
+  bool noticed = false;
+  for (const auto& s : said) noticed = noticed || s.find("slipped out of the gripper") != std::string::npos;
+  EXPECT_TRUE(noticed) << "the task said the cube slipped";
+  EXPECT_TRUE(judge(r, scene().places.at("table_spot"), -0.6));
+  EXPECT_TRUE(r && r->success) << (r ? r->message : "");
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_faults");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
