@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test fuzz demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task calibrate format clean
+.PHONY: all deps build test fuzz demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task bench-soak calibrate format clean
 
 all: build
 
@@ -110,6 +110,13 @@ bench-task: build
 	@mkdir -p $(RESULTS)/bench/task
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
 	  --jobs $(JOBS) --out $(RESULTS)/bench/task
+
+# Soak: one stack places SOAK_CUBES cubes in succession (a fresh one spawned each time)
+# while every node's memory is sampled; results/bench/soak/summary.json.
+SOAK_CUBES ?= 100
+bench-soak: build
+	@mkdir -p $(RESULTS)/bench/soak
+	@$(DEVEL) && /usr/bin/python3 scripts/bench_soak.py --cubes $(SOAK_CUBES) --seed $(SEED) --out $(RESULTS)/bench/soak
 
 # Calibrate the wrist camera from simulated checkerboard views (replaces the seed's MATLAB step).
 calibrate: build

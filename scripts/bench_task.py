@@ -27,7 +27,7 @@ def run_stacks(args):
         count = len(range(k, args.trials, args.jobs))
         if count == 0:
             continue
-        port = BASE_PORT + k
+        port = getattr(args, "base_port", BASE_PORT) + k
         env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
         env.pop("ROS_HOSTNAME", None)
         log = open(os.path.join(args.out, "stack%d.log" % k), "w")
