@@ -239,7 +239,7 @@ TEST_F(MotionNode, EveryBadRequestGetsItsCodeAndTheNodeKeepsPlanning) {
   EXPECT_EQ(joints(kObserve, in_table), vpp_msgs::MotionPlan::GOAL_IN_COLLISION);
   EXPECT_EQ(joints(in_table, kObserve), vpp_msgs::MotionPlan::START_IN_COLLISION);
   // A far goal with no time to plan: the planner gives up.
-  const std::vector<double> other_side = {2.5, 0.3, 0.0, -1.2, 0.0, 1.0, 0.0};
+  const std::vector<double> other_side = {-1.6, 0.3, 0.0, -1.2, 0.0, 1.0, 0.0};
   EXPECT_EQ(joints(kObserve, other_side, "rrtconnect", 1e-7), vpp_msgs::MotionPlan::NO_PATH);
 
   auto pose = [](geometry_msgs::PoseStamped goal) {

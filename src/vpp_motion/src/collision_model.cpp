@@ -60,7 +60,7 @@ int CollisionModel::bodyOf(int link) const {
 }
 
 CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& urdf_path,
-                               const vpp_world::SceneSpec& scene)
+                               const vpp_world::SceneSpec& scene, const vpp_world::WorkspaceBox* workspace)
     : kin_(kinematics) {
   const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
   if (!model) throw vpp_world::ConfigError(urdf_path + ": cannot parse the URDF");
@@ -97,6 +97,19 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
   }
   obstacles_.push_back(makeFloor());
   obstacle_names_.push_back("floor");
+  if (workspace) {
+    // Slabs 1 m thick outside each face, 10 m wide; the floor stands for the bottom.
+    const Eigen::Vector3d lo = workspace->min, hi = workspace->max, centre = 0.5 * (lo + hi);
+    const char* names[] = {"x_min", "x_max", "y_min", "y_max", "z_max"};
+    for (int k = 0; k < 5; ++k) {
+      const int axis = k / 2;
+      Eigen::Vector3d size = Eigen::Vector3d::Constant(10.0), at = centre;
+      size[axis] = 1.0;
+      at[axis] = k % 2 == 0 && k < 4 ? lo[axis] - 0.5 : hi[axis] + 0.5;
+      obstacles_.push_back(makeBox(Eigen::Isometry3d(Eigen::Translation3d(at)), size));
+      obstacle_names_.push_back(std::string("workspace/") + names[k]);
+    }
+  }
   for (size_t o = 0; o < obstacles_.size(); ++o) {
     const std::string group = obstacle_names_[o].substr(0, obstacle_names_[o].find('/'));
     const bool same = o > 0 && group == obstacle_names_[o - 1].substr(0, obstacle_names_[o - 1].find('/'));

@@ -37,7 +37,10 @@ class MotionNode {
  public:
   MotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& urdf,
              const std::string& config_dir)
-      : kin_(urdf), scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")), model_(kin_, urdf, scene_) {
+      : kin_(urdf),
+        scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
+        workspace_(vpp_world::loadWorkspaceBox(config_dir + "/sim.yaml")),
+        model_(kin_, urdf, scene_, &workspace_) {
     vpp_ros::ParamReader params(pnh, "vpp_motion");
     params.declare("urdf"), params.declare("config_dir");
     default_planner_ = params.choice("planner", "rrtconnect", vpp_motion::plannerNames());
@@ -53,7 +56,7 @@ class MotionNode {
     sp.neighbours = neighbours;
     sp.margin = default_margin_;
     sp.cache_dir = roadmap_dir;
-    sp.scene_key = fileText(urdf) + fileText(config_dir + "/scene.yaml");
+    sp.scene_key = fileText(urdf) + fileText(config_dir + "/scene.yaml") + fileText(config_dir + "/sim.yaml");
     planner_ = std::make_unique<vpp_motion::MotionPlanner>(kin_, model_, sp);
     joints_sub_ = nh.subscribe("joint_states", 10, &MotionNode::onJoints, this);
     path_pub_ = pnh.advertise<visualization_msgs::MarkerArray>("planned_path", 1, true);
@@ -313,6 +316,7 @@ class MotionNode {
 
   vpp_motion::Kinematics kin_;
   vpp_world::SceneSpec scene_;
+  vpp_world::WorkspaceBox workspace_;  // its walls are obstacles: the simulator refuses leaving it
   vpp_motion::CollisionModel model_;
   std::unique_ptr<vpp_motion::MotionPlanner> planner_;
   std::string default_planner_;

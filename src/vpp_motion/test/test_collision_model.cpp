@@ -91,3 +91,25 @@ TEST_F(Fixture, DisplacementBoundHoldsForEveryCapsuleEnd) {
     }
   }
 }
+
+// The simulator's workspace box (config/sim.yaml): with it, the arm reaching behind the
+// base past x = -0.5 m is in collision with the box's wall; without it, that is free.
+TEST_F(Fixture, TheWorkspaceBoxWallsAreObstaclesWhenGiven) {
+  const auto box = vpp_world::loadWorkspaceBox(std::string(VPP_CONFIG_DIR) + "/sim.yaml");
+  vpp_motion::CollisionModel boxed(kin, VPP_URDF, scene, &box);
+  EXPECT_TRUE(boxed.isFree(q_ob, 0.02)) << "the observe pose is well inside";
+  auto behind = q_ob;
+  behind[0] = M_PI * 0.95;  // the flange about 0.6 m behind the base
+  EXPECT_TRUE(model.isFree(behind, 0.02));
+  vpp_motion::ClosestPair worst;
+  EXPECT_LT(boxed.clearance(behind, 0.5, &worst), 0);
+  EXPECT_EQ(worst.second, "workspace/x_min");
+  EXPECT_FALSE(boxed.isFree(behind, 0.02));
+  auto up = q_ob;
+  up[1] = up[3] = up[5] = 0;  // standing straight up: the fingertips near the ceiling, 1.5 m
+  vpp_motion::ClosestPair top;
+  const double c = boxed.clearance(up, 0.5, &top);
+  std::printf("straight up: %.3f m to %s\n", c, top.second.c_str());
+  EXPECT_LT(c, model.clearance(up));
+  EXPECT_EQ(top.second, "workspace/z_max");
+}

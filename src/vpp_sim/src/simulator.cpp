@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "vpp_world/config_error.h"
+#include "vpp_world/workspace_box.h"
 #include "vpp_world/yaml_reader.h"
 
 namespace vpp_sim {
@@ -41,11 +42,9 @@ SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml) {
   const vpp_world::YamlReader safety = vpp_world::YamlReader(sim_yaml).child("safety");
   o.max_acceleration = safety.positive("max_acceleration");
   o.validation.max_acceleration = o.max_acceleration;
-  const auto lo = safety.fixed<3>("workspace_min"), hi = safety.fixed<3>("workspace_max");
-  o.workspace_min = Eigen::Vector3d(lo[0], lo[1], lo[2]);
-  o.workspace_max = Eigen::Vector3d(hi[0], hi[1], hi[2]);
-  if (!(o.workspace_min.array() < o.workspace_max.array()).all())
-    safety.fail("workspace_min", "must be below workspace_max on every axis");
+  const vpp_world::WorkspaceBox box = vpp_world::loadWorkspaceBox(sim_yaml);
+  o.workspace_min = box.min;
+  o.workspace_max = box.max;
   return o;
 }
 

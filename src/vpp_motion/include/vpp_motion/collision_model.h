@@ -10,6 +10,7 @@
 #include "vpp_motion/geometry.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/workspace_box.h"
 
 namespace vpp_motion {
 
@@ -29,8 +30,11 @@ struct ClosestPair {
 class CollisionModel {
  public:
   // Reads the links' <collision> geometry from the URDF and the obstacles from the scene.
+  // With `workspace`, the box's walls (but its floor) are obstacles too ("workspace/x_min"
+  // ...): the simulator refuses motions taking the flange or tool out of the box, and the
+  // whole robot kept inside it at the margin is stricter than that.
   CollisionModel(const Kinematics& kinematics, const std::string& urdf_path,
-                 const vpp_world::SceneSpec& scene);
+                 const vpp_world::SceneSpec& scene, const vpp_world::WorkspaceBox* workspace = nullptr);
 
   // Planning conditions: the finger opening (m, pad to pad; default fully open) and a
   // held cube of this edge (0: none), a sphere around its centre at the tool frame.
