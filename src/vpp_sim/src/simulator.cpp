@@ -17,6 +17,7 @@ constexpr double kMaxOpening = 0.085;                // m, the 2F-85's stroke
 constexpr double kMinEffort = 20, kMaxEffort = 235;  // N
 constexpr double kStallMargin = 0.002;               // m short of the target that counts as holding
 constexpr double kStillSpeed = 0.001;                // m/s of opening change that counts as still
+constexpr int kWorkspaceCheckSteps = 10;             // steps between workspace checks of velocity commands
 constexpr double kStillTime = 0.03;                  // s still before the fingers count as stopped
 
 Verdict refuse(TrajectoryError code, const std::string& m) { return Verdict{code, m}; }
@@ -118,6 +119,7 @@ void Simulator::setInitialState() {
   q_des_ = options_.initial_arm;
   qd_des_ = ArmVector{};
   velocity_slewed_ = ArmVector{};
+  next_workspace_check_ = 0;
   mode_ = Mode::kHold;
   gripper_target_ = gripper_setpoint_ = options_.initial_gripper_width;
   gripper_effort_ = scene_.sim.gripper_force;
@@ -204,8 +206,11 @@ void Simulator::updateVelocityCommand() {
     }
     at_rest = at_rest && velocity_slewed_[i] == 0;
   }
+  // The box is checked every kWorkspaceCheckSteps steps where the setpoint will be twice
+  // that many steps on at this speed (forward kinematics every step cost a quarter of one
+  // while servoing): a stop comes a little early, never late.
   std::string why;
-  if (!at_rest && !insideWorkspace(q, &why)) {
+  if (!at_rest && steps_ >= next_workspace_check_ && !insideWorkspace(lookahead(q), &why)) {
     ++safety_stops_;
     last_safety_stop_ = "velocity command stopped: " + why;
     velocity_slewed_ = ArmVector{};
@@ -213,9 +218,18 @@ void Simulator::updateVelocityCommand() {
     mode_ = Mode::kHold;  // q_des_ stays where it was, inside
     return;
   }
+  if (steps_ >= next_workspace_check_) next_workspace_check_ = steps_ + kWorkspaceCheckSteps;
   q_des_ = q;
   qd_des_ = velocity_slewed_;
   if (stale && at_rest) mode_ = Mode::kHold;
+}
+
+ArmVector Simulator::lookahead(const ArmVector& q) const {
+  ArmVector ahead;
+  for (int i = 0; i < kN; ++i)
+    ahead[i] = std::clamp(q[i] + velocity_slewed_[i] * 2 * kWorkspaceCheckSteps * timestep(),
+                          limits_[i].lower, limits_[i].upper);
+  return ahead;
 }
 
 // The last check before the physics: whatever the mode, the setpoint is within the

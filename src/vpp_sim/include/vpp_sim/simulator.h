@@ -142,6 +142,7 @@ class Simulator {
   void setInitialState();
   void updateArmCommand();
   void updateVelocityCommand();
+  ArmVector lookahead(const ArmVector& q) const;  // q on at the slewed velocity, 2 checks' steps
   void guardSetpoint();
   Verdict checkWorkspace(const ArmTrajectory& trajectory);
   void applyArmTorques();
@@ -179,7 +180,8 @@ class Simulator {
   TrajectoryStatus status_;
   uint64_t next_trajectory_id_ = 1;
   ArmVector velocity_command_{};
-  ArmVector velocity_slewed_{};  // the command after the acceleration limit
+  ArmVector velocity_slewed_{};       // the command after the acceleration limit
+  int64_t next_workspace_check_ = 0;  // step of the next workspace check of velocity commands
   int64_t velocity_command_step_ = 0;
   DataPtr fk_data_;  // scratch state for the workspace check
   int flange_body_ = -1, tool_body_ = -1;
