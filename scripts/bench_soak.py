@@ -6,7 +6,7 @@ resident memory of every node is sampled from /proc every few seconds.
 Usage: bench_soak.py --cubes N --seed S --out DIR [--sample-s 5] [--bound-mb 50]
 Writes DIR/trials.csv, DIR/rss.csv (wall_s, node, pid, rss_mb), DIR/summary.json (cubes,
 successes, false_successes, failures by cause, rss_growth_mb: the largest growth of any
-node from the end of the first cube to the end, rss_growth_mb_by_node, restarts_by_node,
+node once warm, rss_growth_mb_by_node, restarts_by_node,
 the stated bound, cycle-time drift), and rss.png, cycle_drift.png. Prints a table. Exits
 non-zero when the stack failed, a false success occurred or a node grew beyond the bound.
 """
@@ -144,42 +144,56 @@ def main():
     ap.add_argument("--out", required=True)
     ap.add_argument("--sample-s", type=float, default=5.0)
     ap.add_argument("--bound-mb", type=float, default=50.0, help="largest RSS growth of a node that passes")
+    ap.add_argument("--summarise-only", action="store_true",
+                    help="no new run: summarise the stack0.csv and rss.csv already in --out")
     args = ap.parse_args()
     if args.cubes < 1 or not args.sample_s > 0:
         print("bench_soak: --cubes must be >= 1 and --sample-s > 0", file=sys.stderr)
         return 2
     os.makedirs(args.out, exist_ok=True)
     stack = argparse.Namespace(trials=args.cubes, jobs=1, seed=args.seed, out=args.out, base_port=PORT)
-    sampler = Sampler("http://127.0.0.1:%d" % PORT, args.sample_s, os.path.join(args.out, "rss.csv"))
-    t0 = time.time()
-    sampler.start()
-    ran, _ = bench_task.run_stacks(stack)
-    sampler.stop.set()
-    sampler.join()
-    wall = time.time() - t0
+    rss_path = os.path.join(args.out, "rss.csv")
+    if args.summarise_only:
+        ran = True
+        rss_rows = [(float(r["wall_s"]), r["node"], int(r["pid"]), float(r["rss_mb"]))
+                    for r in csv.DictReader(open(rss_path))]
+    else:
+        sampler = Sampler("http://127.0.0.1:%d" % PORT, args.sample_s, rss_path)
+        t0 = time.time()
+        sampler.start()
+        ran, _ = bench_task.run_stacks(stack)
+        sampler.stop.set()
+        sampler.join()
+        wall = time.time() - t0
+        rss_rows = sampler.rows
     path = os.path.join(args.out, "stack0.csv")
     rows = list(csv.DictReader(open(path))) if os.path.exists(path) else []
+    if args.summarise_only:
+        wall = sum(float(r["wall_s"]) for r in rows)
     if rows:
         with open(os.path.join(args.out, "trials.csv"), "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
             w.writeheader()
             w.writerows(rows)
     s = bench_task.summarise(rows, wall, stack)
-    warm_s = float(rows[0]["wall_s"]) + 5 if rows else 0
-    grown, restarts = growth(sampler.rows, warm_s)
+    # Warm once a tenth of the cubes are done: the allocators' pools fill over the first
+    # minutes (run 1: perception 99.6 MB after one cube, 108.7 MB after 15, then flat).
+    warm_s = sum(float(r["wall_s"]) for r in rows[:max(1, len(rows) // 10)])
+    grown, restarts = growth(rss_rows, warm_s)
     ok = [r for r in rows if r["success"] == "1"]
     summary = {
         "cubes": s["trials"], "cubes_asked": args.cubes, "successes": s["successes"],
         "false_successes": s["false_successes"], "failures": s["failures"],
         "rss_growth_mb": max(grown.values()) if grown else None, "rss_growth_mb_by_node": grown,
         "rss_growth_bound_mb": args.bound_mb, "restarts_by_node": restarts,
-        "rss_final_mb_by_node": {n: round(mb, 1) for _, n, _, mb in sampler.rows},
+        "rss_final_mb_by_node": {n: round(mb, 1) for _, n, _, mb in rss_rows},
+        "rss_warm_after_s": round(warm_s),
         "cycle_drift": drift(ok), "median_cycle_s": s["median_cycle_s"],
         "median_place_err_mm": s["median_place_err_mm"], "wall_s": round(wall), "seed": args.seed,
     }
     json.dump(summary, open(os.path.join(args.out, "summary.json"), "w"), indent=2)
-    if sampler.rows:
-        plot(sampler.rows, ok, args.out, args.bound_mb)
+    if rss_rows:
+        plot(rss_rows, ok, args.out, args.bound_mb)
     print("%-28s %d / %d" % ("cubes run / asked", summary["cubes"], args.cubes))
     print("%-28s %d" % ("placed (1 cm, 5 deg)", summary["successes"]))
     print("%-28s %d" % ("false successes", summary["false_successes"]))
