@@ -17,8 +17,13 @@ all: build
 deps:
 	@scripts/install-deps.sh
 
+# catkin snapshots the environment for run_tests (build/catkin_generated/setup_cached.sh)
+# when cmake first runs, before devel/lib/python3/dist-packages exists: without a second
+# configure the python test nodes of a fresh clone cannot import vpp_msgs.
 build: deps
 	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS)
+	@cd $(WS) && grep -q dist-packages build/catkin_generated/setup_cached.sh || \
+	  catkin_make $(CATKIN_ARGS) --force-cmake -j$(JOBS) > build/reconfigure.log 2>&1
 
 # Every gtest and rostest through catkin's run_tests, then one closing line. Test
 # binaries are built first so a compile error fails loudly; run_tests' own output goes to
