@@ -132,15 +132,16 @@ TEST(Faults, WithFramesDelayed200msTheCubeIsStillPlaced) {
   EXPECT_TRUE(r && r->success) << (r ? r->message : "");
 }
 
-// The planner answers 20 s late from the pre-grasp on (the task gives it 4 s here, twice):
-// the task fails naming the call, the arm waits where it was, the cube untouched; with the
-// planner prompt again the next goal places the cube.
+// The planner answers 30 s late from the first look on (the task gives it 8 s here, twice):
+// the pre-grasp fails naming the call, the arm waits at q_ob, the cube untouched; with the
+// planner prompt again the next goal places the cube. (Set at the first look, well before
+// the pre-grasp's call: set on its own feedback, the call raced the parameter in CI.)
 TEST(Faults, AMotionNodeAnsweringLateFailsTheGoalWithTheCauseAndTheNextGoalSucceeds) {
   spawnRandom(1, 54);
   const auto before = truth();
   ros::param::set("/delayed_motion/delay", 0.0);
   const auto r = sendAndWait(goalAt("table_spot", 0.0), [](const vpp_msgs::PickPlaceFeedback& f) {
-    if (f.state == "plan_pregrasp") ros::param::set("/delayed_motion/delay", 20.0);
+    if (f.state == "detect" && f.message == "first look") ros::param::set("/delayed_motion/delay", 30.0);
   });
   ros::param::set("/delayed_motion/delay", 0.0);
   judge(r, scene().places.at("table_spot"), 0.0);

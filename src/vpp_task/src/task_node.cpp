@@ -158,14 +158,17 @@ class TaskNode : public vpp_task::TaskPorts {
 
   // A service call that fails or does not answer within ~service_timeout (wall time; the
   // server restarting, a dropped connection, a hung planner) is asked once more, after the
-  // service is back (within 5 s); the requests are stateless, so asking twice is safe.
+  // service is back (within ~service_timeout, at least 5 s); the requests are stateless, so
+  // asking twice is safe.
   // Throws a Failure naming `what` when neither answers.
   template <class Service>
   void callService(const std::string& name, Service& s, const std::string& what) {
     if (callOnce(name, s)) return;
-    ROS_WARN("task: %s: the call to %s failed or timed out; waiting up to 5 s for it and asking once more",
-             what.c_str(), name.c_str());
-    if (ros::service::waitForService(name, ros::Duration(5.0)) && callOnce(name, s)) return;
+    // A respawned node takes seconds to serve again (perception: 5.3 s in CI after SIGKILL).
+    const double wait = std::max(5.0, service_timeout_);
+    ROS_WARN("task: %s: the call to %s failed or timed out; waiting up to %.0f s for it and asking once more",
+             what.c_str(), name.c_str(), wait);
+    if (ros::service::waitForService(name, ros::Duration(wait)) && callOnce(name, s)) return;
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.0f", service_timeout_);
     throw Failure(what + ": the call to " + name + " failed twice (no answer, or none within " + buf + " s)");
