@@ -158,9 +158,11 @@ TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
   const Eigen::Vector3d start = cubeInTool();
   ASSERT_TRUE(sim.followTrajectory(fast, nullptr).ok());
   double worst = 0, peak_speed = 0;
+  int not_holding = 0;
   for (int i = 0; i < 1500; ++i) {
     sim.step();
     worst = std::max(worst, (cubeInTool() - start).norm());
+    if (!sim.gripper().holding) ++not_holding;
     peak_speed = std::max(peak_speed, std::abs(sim.arm().qd[0]));
   }
   EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kSucceeded)
@@ -168,6 +170,7 @@ TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
   EXPECT_GT(peak_speed, 0.95 * v1) << "the move reached full speed";
   RecordProperty("cube_slip_mm", std::to_string(worst * 1e3));
   EXPECT_LT(worst, 0.002) << "the cube moved " << worst * 1e3 << " mm relative to the fingers";
+  EXPECT_EQ(not_holding, 0) << "the gripper said it held nothing in " << not_holding << " steps of the move";
   EXPECT_TRUE(sim.gripper().holding);
 }
 

@@ -219,7 +219,8 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
   // A recent gripper state with the fingers closed 5 mm past the held cube's edge: it is
-  // gone. (`holding` alone flickers off while the fingers shake in a fast move.)
+  // gone. (Not `holding` alone: in the first faults run a move was stopped on it for a slip
+  // no fault had caused, cause not established; the width says what is between the fingers.)
   bool lostHold(double held_edge) {
     std::lock_guard<std::mutex> l(mutex_);
     return gripper_state_ && (ros::Time::now() - gripper_state_->header.stamp).toSec() < 0.5 &&
