@@ -12,7 +12,7 @@ find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim)
 catkin_package()
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs kdl_parser rostest roscpp actionlib
+  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs control_msgs kdl_parser rostest roscpp actionlib
     tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
   find_package(Eigen3 REQUIRED)
   find_package(PkgConfig REQUIRED)
@@ -27,6 +27,11 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_robot_model test/test_urdf.cpp test/test_fk_agreement.cpp test/seed_dh.cpp)
   target_link_libraries(test_robot_model ${catkin_LIBRARIES} ${URDFDOM_LIBRARIES} gtest_main)
   target_compile_definitions(test_robot_model PRIVATE ${VPP_DEFS})
+
+  # control_msgs as a real ROS system has them (md5sums).
+  catkin_add_gtest(test_control_msgs test/test_control_msgs_md5.cpp)
+  add_dependencies(test_control_msgs ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(test_control_msgs ${catkin_LIBRARIES} gtest_main)
 
   catkin_add_gtest(test_scene test/test_scene.cpp)
   target_link_libraries(test_scene ${catkin_LIBRARIES} gtest_main)
@@ -57,6 +62,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_task_node ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_task_node ${catkin_LIBRARIES})
   target_compile_definitions(test_task_node PRIVATE ${VPP_DEFS})
+  # The stack with robot:=hardware on the simulator alone under a real robot's names.
+  add_rostest_gtest(test_hardware_names test/hardware.test test/test_hardware_names.cpp)
+  add_dependencies(test_hardware_names ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(test_hardware_names ${catkin_LIBRARIES})
+  target_compile_definitions(test_hardware_names PRIVATE ${VPP_DEFS})
   add_rostest_gtest(test_faults test/faults.test test/test_faults.cpp)
   add_dependencies(test_faults ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_faults ${catkin_LIBRARIES})

@@ -21,5 +21,6 @@
   <test_depend>tf2_ros</test_depend>
   <test_depend>tf2_eigen</test_depend>
   <depend>vpp_msgs</depend>
+  <depend>control_msgs</depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -10,8 +10,10 @@
   <arg name="roadmap_dir" default="$(env HOME)/.ros/vpp_roadmaps" doc="where the seed PRM's roadmap is cached"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
+  <arg name="joint_states" default="joint_states" doc="the arm's joint states"/>
 
   <node pkg="vpp_motion" type="motion_node" name="vpp_motion" output="screen" respawn="true" respawn_delay="1">
+    <remap from="joint_states" to="$(arg joint_states)"/>
     <param name="urdf" value="$(arg urdf)"/>
     <param name="config_dir" value="$(arg config_dir)"/>
     <param name="planner" value="$(arg planner)"/>

@@ -1,4 +1,5 @@
-<!-- The simulated cell and the perception node on the wrist camera. -->
+<!-- The perception node on the wrist camera, with the simulated cell unless sim:=false.
+     camera: the namespace of the camera driver's image_raw and camera_info. -->
 <launch>
   <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
@@ -6,16 +7,19 @@
   <arg name="segmentation" default="chromaticity" doc="chromaticity, or blue_channel (the seed's)"/>
   <arg name="corners" default="subpixel" doc="subpixel, or harris (the seed's)"/>
   <arg name="rviz" default="false"/>
+  <arg name="sim" default="true" doc="start the simulated cell too"/>
+  <arg name="camera" default="camera" doc="namespace of the camera's image_raw and camera_info"/>
   <arg name="realtime_factor" default="0"/>
   <arg name="debug_image_rate" default="0" doc="Hz of simulated time the overlay is published at (0: every frame)"/>
   <arg name="debug_image_scale" default="1" doc="size of the overlay, of the camera's (0.05, 1]"/>
-  <include file="$(find vision_pick_place)/launch/sim.launch">
+  <include if="$(arg sim)" file="$(find vision_pick_place)/launch/sim.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
   </include>
   <!-- Respawned when it dies (the task asks a failed call again once the service is back). -->
   <node pkg="vpp_perception" type="perception_node" name="vpp_perception" output="screen"
         respawn="true" respawn_delay="1">
+    <remap from="camera/image_raw" to="$(arg camera)/image_raw"/>
     <param name="cube_config" value="$(find vision_pick_place)/config/cube.yaml"/>
     <param name="pose_method" value="$(arg pose_method)"/>
     <param name="segmentation" value="$(arg segmentation)"/>

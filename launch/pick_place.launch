@@ -1,11 +1,20 @@
-<!-- The whole system: simulator + robot_state_publisher, perception, motion and the task
-     (its pick_place action). Headless by default. -->
+<!-- The whole system: perception, motion and the task (its pick_place action) on the
+     robot's standard interfaces. robot:=sim (default) starts the MuJoCo cell with
+     robot_state_publisher; robot:=hardware starts no simulator and talks to the drivers
+     named by the arguments below (README, "On the real robot"). Headless by default. -->
 <launch>
   <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
+  <arg name="robot" default="sim" doc="sim: the MuJoCo cell; hardware: the drivers named below"/>
+  <arg name="use_sim_time" default="$(eval arg('robot') == 'sim')" doc="nodes on /clock (the simulator's)"/>
+  <arg name="arm_action" default="arm_controller/follow_joint_trajectory"
+       doc="control_msgs/FollowJointTrajectory of the arm (iiwa_stack: /iiwa/PositionJointInterface_trajectory_controller/follow_joint_trajectory)"/>
+  <arg name="gripper_action" default="gripper_controller/gripper_cmd"
+       doc="control_msgs/GripperCommand of the gripper (the Robotiq action server's action_server_name)"/>
+  <arg name="joint_states" default="joint_states" doc="sensor_msgs/JointState of the arm and the finger (iiwa_stack: /iiwa/joint_states)"/>
+  <arg name="camera" default="camera" doc="namespace of the wrist camera's image_raw and camera_info"/>
   <arg name="rviz" default="false" doc="open rviz on the cell"/>
-  <arg name="headless" default="true" doc="no windows (rviz:=true opens one anyway)"/>
-  <arg name="realtime_factor" default="0" doc="0: as fast as possible; 1: lockstep with wall time"/>
+  <arg name="realtime_factor" default="0" doc="robot:=sim: 0 as fast as possible, 1 lockstep with wall time"/>
   <arg name="planner" default="rrtconnect"/>
   <arg name="pose_method" default="visp"/>
   <arg name="record" default="false" doc="record a bag of the run"/>
@@ -13,22 +22,44 @@
   <arg name="record_images" default="false" doc="also record the perception debug image, throttled"/>
   <arg name="image_rate" default="2" doc="with record_images: overlay frames per simulated second"/>
   <arg name="image_scale" default="0.5" doc="with record_images: overlay size, of the camera's"/>
+  <!-- Any other value stops the launch with "name 'robot_must_be_sim_or_hardware' is not defined". -->
+  <arg name="robot_checked" value="$(eval 'ok' if arg('robot') in ('sim', 'hardware') else robot_must_be_sim_or_hardware)"/>
+  <arg name="sim" value="$(eval arg('robot') == 'sim')"/>
+  <arg name="urdf" value="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
 
-  <include file="$(find vision_pick_place)/launch/perception.launch">
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+  <include if="$(arg sim)" file="$(find vision_pick_place)/launch/sim.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
+  </include>
+  <group unless="$(arg sim)">
+    <param name="robot_description" textfile="$(arg urdf)"/>
+    <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+      <param name="publish_frequency" value="100"/>
+      <remap from="joint_states" to="$(arg joint_states)"/>
+    </node>
+  </group>
+
+  <include file="$(find vision_pick_place)/launch/perception.launch">
+    <arg name="sim" value="false"/>
+    <arg name="camera" value="$(arg camera)"/>
     <arg name="pose_method" value="$(arg pose_method)"/>
     <arg name="debug_image_rate" value="$(eval arg('image_rate') if arg('record_images') else 0)"/>
     <arg name="debug_image_scale" value="$(eval arg('image_scale') if arg('record_images') else 1)"/>
   </include>
   <include file="$(find vision_pick_place)/launch/motion.launch">
     <arg name="planner" value="$(arg planner)"/>
+    <arg name="joint_states" value="$(arg joint_states)"/>
   </include>
   <node pkg="vpp_task" type="task_node" name="vpp_task" output="screen" respawn="true" respawn_delay="1">
-    <param name="urdf" value="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
+    <param name="urdf" value="$(arg urdf)"/>
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
+    <param name="arm_action" value="$(arg arm_action)"/>
+    <param name="gripper_action" value="$(arg gripper_action)"/>
+    <remap from="joint_states" to="$(arg joint_states)"/>
+    <remap from="camera/camera_info" to="$(arg camera)/camera_info"/>
   </node>
-  <arg name="topics" value="/clock /tf /tf_static /joint_states /gripper/state /perception/detections
+  <arg name="topics" value="/clock /tf /tf_static $(arg joint_states) /gripper/state /perception/detections
         /ground_truth/cubes /vpp_motion/planned_path /vpp_task/servo_status /pick_place/feedback /pick_place/result /pick_place/goal"/>
   <node if="$(eval arg('record') and not arg('record_images'))" pkg="rosbag" type="record" name="record"
         args="-O $(arg bag) $(arg topics)"/>

@@ -6,18 +6,23 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/PickPlaceAction.h>
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "vpp_task/ground_truth.h"
+#include "vpp_task/placement_judge.h"
+#include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
+#include "vpp_world/scene_spec.h"
 #include "vpp_world/yaml_reader.h"
 
 namespace vpp_test {
@@ -67,6 +72,55 @@ inline void spawnRandom(int count, unsigned seed) {
   ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
   ASSERT_TRUE(spawn.response.success) << spawn.response.message;
   ros::Duration(0.5).sleep();
+}
+
+// Spawns one cube at a random pose, asks for it at `region` with `yaw`, and checks with
+// ground truth that it is there within 1 cm and 5 deg (the grasped face is the top one, so
+// the placed cube's yaw is that of its top face's x axis).
+inline void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
+  ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
+  vpp_msgs::SpawnCubes spawn;
+  spawn.request.count = 1;
+  spawn.request.region = "table";
+  spawn.request.seed = seed;
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ASSERT_EQ(spawn.response.poses.size(), 1u);
+  ros::Duration(1.0).sleep();
+  const auto now = truth();
+  ASSERT_EQ(now.size(), 1u);
+  Eigen::Vector3d spawned;
+  tf2::fromMsg(spawn.response.poses[0].position, spawned);
+  ASSERT_LT((now[0].translation() - spawned).norm(), 0.002)
+      << "the spawned cube did not stay where it was put";
+  PickPlaceClient client("pick_place", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = region;
+  goal.yaw = yaw;
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(600)));
+  const auto r = client.getResult();
+  ASSERT_TRUE(r->success) << r->message;
+  const auto scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  const Eigen::Vector3d target = scene.places.at(region);
+  const auto cubes = truth();
+  ASSERT_EQ(cubes.size(), 1u);
+  // The top face's yaw: the grasped face stays on top.
+  const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, yaw);
+  const double err = judged.err_m, yaw_err = judged.yaw_err;
+  EXPECT_TRUE(judged.upright);
+  std::printf(
+      "%s: placed %.1f mm and %.2f deg from the target; cycle %.1f s simulated (perception %.2f, planning "
+      "%.2f, execution %.2f, manipulation %.2f, servoing %.2f); IBVS %d iterations to %.2f px\n",
+      region.c_str(), err * 1e3, yaw_err * 180 / M_PI, r->total_time, r->phase_time[0], r->phase_time[1],
+      r->phase_time[2], r->phase_time[3], r->phase_time[4], r->ibvs_iterations, r->ibvs_final_rms_px);
+  EXPECT_LT(err, 0.01);
+  EXPECT_LT(yaw_err, 5 * M_PI / 180);
+  EXPECT_LT(r->ibvs_final_rms_px, 0.5);
+  EXPECT_GE(r->verified_err, 0) << "the task looked at the target";
+  EXPECT_LT(r->verified_err, 0.01);
 }
 
 }  // namespace vpp_test

@@ -2,13 +2,13 @@
 // densely here against an independent copy of the collision model and the URDF's limits,
 // then run by the simulator; every kind of bad request gets its code and the node stays up.
 #include <actionlib/client/simple_action_client.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
-#include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/PlanCartesian.h>
 #include <vpp_msgs/PlanToJoints.h>
 #include <vpp_msgs/PlanToPose.h>
@@ -20,7 +20,7 @@
 
 namespace {
 
-using TrajectoryClient = actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction>;
+using TrajectoryClient = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
 const std::vector<double> kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
 
 geometry_msgs::PoseStamped toolDown(double x, double y, double z, double yaw) {
@@ -92,7 +92,7 @@ class MotionNode : public ::testing::Test {
 
   // Runs a planned trajectory on the simulator; true when it succeeds.
   bool execute(const trajectory_msgs::JointTrajectory& t) {
-    vpp_msgs::FollowJointTrajectoryGoal g;
+    control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     trajectory_->sendGoal(g);
     if (!trajectory_->waitForResult(ros::Duration(120))) return false;

@@ -1,6 +1,7 @@
 // rostest of the perception node (perception.test): accuracy on simulator frames against
 // ground truth through tf, no ground-truth subscription, and bad input on a probe instance.
 #include <actionlib/client/simple_action_client.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
@@ -10,7 +11,6 @@
 #include <tf2_ros/transform_listener.h>
 #include <vpp_msgs/CubeDetections.h>
 #include <vpp_msgs/DetectCubes.h>
-#include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/SpawnCubes.h>
 #include <xmlrpcpp/XmlRpcValue.h>
@@ -42,10 +42,10 @@ tf2_ros::Buffer* PerceptionNode::tf_buffer_ = nullptr;
 tf2_ros::TransformListener* PerceptionNode::tf_listener_ = nullptr;
 
 void moveToObserve() {
-  actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction> arm(
+  actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction> arm(
       "arm_controller/follow_joint_trajectory", true);
   ASSERT_TRUE(arm.waitForServer(ros::Duration(60)));
-  vpp_msgs::FollowJointTrajectoryGoal g;
+  control_msgs::FollowJointTrajectoryGoal g;
   g.trajectory.joint_names = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4",
                               "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
   trajectory_msgs::JointTrajectoryPoint p;

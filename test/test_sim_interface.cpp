@@ -2,6 +2,8 @@
 // camera against its CameraInfo and tf, trajectory following and refusals, the gripper,
 // bad input. Ground truth is read here, as evaluation code may.
 #include <actionlib/client/simple_action_client.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
+#include <control_msgs/GripperCommandAction.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -11,8 +13,6 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
-#include <vpp_msgs/FollowJointTrajectoryAction.h>
-#include <vpp_msgs/GripperCommandAction.h>
 #include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/SpawnCubes.h>
@@ -24,8 +24,8 @@
 
 namespace {
 
-using TrajectoryClient = actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction>;
-using GripperClient = actionlib::SimpleActionClient<vpp_msgs::GripperCommandAction>;
+using TrajectoryClient = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
+using GripperClient = actionlib::SimpleActionClient<control_msgs::GripperCommandAction>;
 const std::vector<double> kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
 const std::vector<std::string> kJoints = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4",
                                           "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
@@ -52,8 +52,8 @@ class SimInterface : public ::testing::Test {
     ASSERT_TRUE(trajectory_->waitForServer(ros::Duration(30)));
   }
 
-  static vpp_msgs::FollowJointTrajectoryGoal goalTo(const std::vector<double>& q, double seconds) {
-    vpp_msgs::FollowJointTrajectoryGoal g;
+  static control_msgs::FollowJointTrajectoryGoal goalTo(const std::vector<double>& q, double seconds) {
+    control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory.joint_names = kJoints;
     trajectory_msgs::JointTrajectoryPoint p;
     p.positions = q;
@@ -190,42 +190,55 @@ TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
 }
 
 TEST_F(SimInterface, EachMalformedTrajectoryIsRejectedWithItsCodeAndTheNodeKeepsRunning) {
-  using R = vpp_msgs::FollowJointTrajectoryResult;
+  using R = control_msgs::FollowJointTrajectoryResult;
   struct Case {
     const char* what;
-    vpp_msgs::FollowJointTrajectoryGoal goal;
+    control_msgs::FollowJointTrajectoryGoal goal;
     int code;
+    const char* reason;  // what error_string starts with
   };
   std::vector<Case> cases;
   auto unknown = goalTo(kObserve, 3);
   unknown.trajectory.joint_names[2] = "wrist";
-  cases.push_back({"unknown joint", unknown, R::INVALID_JOINTS});
+  cases.push_back({"unknown joint", unknown, R::INVALID_JOINTS, "unknown joint"});
   auto times = goalTo(kObserve, 3);
   times.trajectory.points.push_back(times.trajectory.points[0]);
-  cases.push_back({"non-increasing times", times, R::NON_INCREASING_TIMES});
+  cases.push_back({"non-increasing times", times, R::INVALID_GOAL, "times not increasing"});
   auto beyond = goalTo({0, 2.5, 0, 0, 0, 0, 0}, 5);
-  cases.push_back({"position beyond the limit", beyond, R::LIMIT_VIOLATION});
+  cases.push_back({"position beyond the limit", beyond, R::INVALID_GOAL, "limit violation"});
   auto fast = goalTo(kObserve, 3);
   fast.trajectory.points[0].velocities.assign(7, 10.0);
-  cases.push_back({"velocity beyond the limit", fast, R::LIMIT_VIOLATION});
+  cases.push_back({"velocity beyond the limit", fast, R::INVALID_GOAL, "limit violation"});
   auto far = goalTo(kObserve, 0.05);
-  cases.push_back({"start far from the current state", far, R::START_TOO_FAR});
+  cases.push_back({"start far from the current state", far, R::INVALID_GOAL, "start too far"});
   auto nan = goalTo(kObserve, 3);
   nan.trajectory.points[0].positions[0] = std::nan("");
-  cases.push_back({"NaN position", nan, R::INVALID_GOAL});
+  cases.push_back({"NaN position", nan, R::INVALID_GOAL, "point 0 holds NaN"});
   auto huge = goalTo(kObserve, 3);
   huge.trajectory.points[0].positions[0] = 1e300;
-  cases.push_back({"huge position", huge, R::LIMIT_VIOLATION});
+  cases.push_back({"huge position", huge, R::INVALID_GOAL, "limit violation"});
   auto empty = goalTo(kObserve, 3);
   empty.trajectory.points.clear();
-  cases.push_back({"no points", empty, R::INVALID_GOAL});
+  cases.push_back({"no points", empty, R::INVALID_GOAL, "the trajectory has no points"});
+  while (ros::Time::now().toSec() < 2.0) ros::Duration(0.1).sleep();
+  auto old = goalTo(kObserve, 0.5);
+  old.trajectory.header.stamp = ros::Time::now() - ros::Duration(1.0);
+  cases.push_back({"stamped long ago", old, R::OLD_HEADER_TIMESTAMP, "the trajectory ended"});
+  auto tolerance = goalTo(kObserve, 3);
+  control_msgs::JointTolerance typo;
+  typo.name = "iiwa_joint_8";
+  typo.position = 0.1;
+  tolerance.path_tolerance.push_back(typo);
+  cases.push_back(
+      {"tolerance of an unknown joint", tolerance, R::INVALID_JOINTS, "path_tolerance for unknown"});
   for (const Case& c : cases) {
     trajectory_->sendGoal(c.goal);
     ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(30))) << c.what;
     EXPECT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::REJECTED) << c.what;
     EXPECT_EQ(trajectory_->getResult()->error_code, c.code)
         << c.what << ": " << trajectory_->getResult()->error_string;
-    EXPECT_FALSE(trajectory_->getResult()->error_string.empty()) << c.what;
+    EXPECT_EQ(trajectory_->getResult()->error_string.rfind(c.reason, 0), 0u)
+        << c.what << ": " << trajectory_->getResult()->error_string;
   }
   // Bad velocity commands are ignored too.
   ros::Publisher vel = nh_->advertise<sensor_msgs::JointState>("joint_velocity_command", 1, true);
@@ -243,21 +256,79 @@ TEST_F(SimInterface, EachMalformedTrajectoryIsRejectedWithItsCodeAndTheNodeKeeps
 TEST_F(SimInterface, TheGripperClosesOnNothingAndRefusesBadCommands) {
   GripperClient gripper("gripper_controller/gripper_cmd", true);
   ASSERT_TRUE(gripper.waitForServer(ros::Duration(30)));
-  vpp_msgs::GripperCommandGoal bad;
-  bad.position = 0.0;
-  bad.max_effort = 500;
+  control_msgs::GripperCommandGoal bad;
+  bad.command.position = 0.0;
+  bad.command.max_effort = 500;
   gripper.sendGoal(bad);
   ASSERT_TRUE(gripper.waitForResult(ros::Duration(10)));
   EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::REJECTED);
-  vpp_msgs::GripperCommandGoal close;
-  close.position = 0.0;
-  close.max_effort = 60;
+  control_msgs::GripperCommandGoal close;
+  close.command.position = 0.0;
+  close.command.max_effort = 60;
   gripper.sendGoal(close);
   ASSERT_TRUE(gripper.waitForResult(ros::Duration(30)));
   EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_TRUE(gripper.getResult()->reached_goal);
-  EXPECT_FALSE(gripper.getResult()->holding);
+  EXPECT_FALSE(gripper.getResult()->stalled);
   EXPECT_LT(gripper.getResult()->position, 0.002);
+}
+
+TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
+  auto g = goalTo(kObserve, 3.0);
+  const ros::Time start = ros::Time::now() + ros::Duration(1.0);
+  g.trajectory.header.stamp = start;
+  trajectory_->sendGoal(g);
+  ros::Duration(0.8).sleep();
+  for (double q : armPositions()) EXPECT_NEAR(q, 0.0, 1e-3) << "moved before its start";
+  ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
+  ASSERT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+      << trajectory_->getResult()->error_string;
+  EXPECT_GE((ros::Time::now() - start).toSec(), 3.0);
+  const std::vector<double> q = armPositions();
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(q[i], kObserve[i], 0.003);
+}
+
+TEST_F(SimInterface, ATightPathToleranceAbortsAndAnUncheckedOneDoesNot) {
+  using R = control_msgs::FollowJointTrajectoryResult;
+  // Tracking a fast move takes more than 0.1 mrad on the shoulder: aborted on the way.
+  auto tight = goalTo(kObserve, 2.0);
+  control_msgs::JointTolerance t;
+  t.name = "iiwa_joint_2";
+  t.position = 1e-4;
+  tight.path_tolerance.push_back(t);
+  trajectory_->sendGoal(tight);
+  ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
+  EXPECT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::ABORTED);
+  EXPECT_EQ(trajectory_->getResult()->error_code, R::PATH_TOLERANCE_VIOLATED)
+      << trajectory_->getResult()->error_string;
+  EXPECT_NE(trajectory_->getResult()->error_string.find("iiwa_joint_2"), std::string::npos)
+      << trajectory_->getResult()->error_string;
+  // -1: unchecked, and a goal tolerance of 0.05 rad with 0.5 s to meet it.
+  auto loose = goalTo(kObserve, 2.0);
+  t.position = -1;
+  loose.path_tolerance.push_back(t);
+  control_msgs::JointTolerance g;
+  g.name = "iiwa_joint_2";
+  g.position = 0.05;
+  loose.goal_tolerance.push_back(g);
+  loose.goal_time_tolerance = ros::Duration(0.5);
+  trajectory_->sendGoal(loose);
+  ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
+  EXPECT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+      << trajectory_->getResult()->error_string;
+}
+
+TEST_F(SimInterface, ANewGoalPreemptsTheRunningOne) {
+  TrajectoryClient second("arm_controller/follow_joint_trajectory", true);
+  ASSERT_TRUE(second.waitForServer(ros::Duration(30)));
+  trajectory_->sendGoal(goalTo(kObserve, 4.0));
+  ros::Duration(0.5).sleep();
+  second.sendGoal(goalTo(std::vector<double>(7, 0.0), 2.0));
+  ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(30)));
+  EXPECT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::PREEMPTED);
+  ASSERT_TRUE(second.waitForResult(ros::Duration(60)));
+  EXPECT_EQ(second.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
+      << second.getResult()->error_string;
 }
 
 int main(int argc, char** argv) {

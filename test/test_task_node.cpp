@@ -1,13 +1,13 @@
 // rostest of the whole system (task.test): the task picks the cube perception chooses
 // and places it; the test alone reads the simulator's ground truth to judge where it went.
 #include <actionlib/client/simple_action_client.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
-#include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/PickPlaceAction.h>
 #include <vpp_msgs/PlanToPose.h>
@@ -29,59 +29,11 @@
 
 using vpp_test::armJoints;
 using vpp_test::maxDistanceFromObserve;
+using vpp_test::pickAndPlace;
 using vpp_test::PickPlaceClient;
 using vpp_test::sendAndWait;
 using vpp_test::spawnRandom;
 using vpp_test::truth;
-
-// Spawns one cube at a random pose, asks for it at `region` with `yaw`, and checks with
-// ground truth that it is there within 1 cm and 5 deg (the grasped face is the top one, so
-// the placed cube's yaw is that of its top face's x axis).
-void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
-  ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
-  vpp_msgs::SpawnCubes spawn;
-  spawn.request.count = 1;
-  spawn.request.region = "table";
-  spawn.request.seed = seed;
-  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
-  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
-  ASSERT_EQ(spawn.response.poses.size(), 1u);
-  ros::Duration(1.0).sleep();
-  const auto now = truth();
-  ASSERT_EQ(now.size(), 1u);
-  Eigen::Vector3d spawned;
-  tf2::fromMsg(spawn.response.poses[0].position, spawned);
-  ASSERT_LT((now[0].translation() - spawned).norm(), 0.002)
-      << "the spawned cube did not stay where it was put";
-  PickPlaceClient client("pick_place", true);
-  ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
-  vpp_msgs::PickPlaceGoal goal;
-  goal.region = region;
-  goal.yaw = yaw;
-  client.sendGoal(goal);
-  ASSERT_TRUE(client.waitForResult(ros::Duration(600)));
-  const auto r = client.getResult();
-  ASSERT_TRUE(r->success) << r->message;
-  const auto scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
-  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
-  const Eigen::Vector3d target = scene.places.at(region);
-  const auto cubes = truth();
-  ASSERT_EQ(cubes.size(), 1u);
-  // The top face's yaw: the grasped face stays on top.
-  const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, yaw);
-  const double err = judged.err_m, yaw_err = judged.yaw_err;
-  EXPECT_TRUE(judged.upright);
-  std::printf(
-      "%s: placed %.1f mm and %.2f deg from the target; cycle %.1f s simulated (perception %.2f, planning "
-      "%.2f, execution %.2f, manipulation %.2f, servoing %.2f); IBVS %d iterations to %.2f px\n",
-      region.c_str(), err * 1e3, yaw_err * 180 / M_PI, r->total_time, r->phase_time[0], r->phase_time[1],
-      r->phase_time[2], r->phase_time[3], r->phase_time[4], r->ibvs_iterations, r->ibvs_final_rms_px);
-  EXPECT_LT(err, 0.01);
-  EXPECT_LT(yaw_err, 5 * M_PI / 180);
-  EXPECT_LT(r->ibvs_final_rms_px, 0.5);
-  EXPECT_GE(r->verified_err, 0) << "the task looked at the target";
-  EXPECT_LT(r->verified_err, 0.01);
-}
 
 TEST(Task, ACubeAtARandomPoseIsPlacedOnTheTableSpot) { pickAndPlace(3, "table_spot", 0.3); }
 
@@ -177,10 +129,10 @@ TEST(Task, TheSecondLookServoesFromThreeCentimetresAndTenDegreesOffToBelowHalfAP
   ASSERT_TRUE(ros::service::waitForService("vpp_motion/plan_to_pose", ros::Duration(60)));
   ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_pose", plan));
   ASSERT_EQ(plan.response.plan.error_code, 0) << plan.response.plan.message;
-  actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction> arm(
+  actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction> arm(
       "arm_controller/follow_joint_trajectory", true);
   ASSERT_TRUE(arm.waitForServer(ros::Duration(60)));
-  vpp_msgs::FollowJointTrajectoryGoal move;
+  control_msgs::FollowJointTrajectoryGoal move;
   move.trajectory = plan.response.plan.trajectory;
   arm.sendGoal(move);
   ASSERT_TRUE(arm.waitForResult(ros::Duration(120)));

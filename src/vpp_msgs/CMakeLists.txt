@@ -8,7 +8,7 @@ add_message_files(FILES GripperState.msg ObjectPoses.msg CubeFace.msg CubeDetect
   MotionPlan.msg ServoStatus.msg)
 add_service_files(FILES SpawnCubes.srv DetectCubes.srv PlanToJoints.srv PlanToPose.srv PlanCartesian.srv
   ServoToCube.srv SetCameraFaults.srv)
-add_action_files(FILES FollowJointTrajectory.action GripperCommand.action PickPlace.action)
+add_action_files(FILES PickPlace.action)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs trajectory_msgs actionlib_msgs)
 
 catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs trajectory_msgs actionlib_msgs)

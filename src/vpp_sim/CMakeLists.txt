@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs roscpp actionlib image_transport sensor_msgs
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs control_msgs roscpp actionlib image_transport sensor_msgs
   std_srvs rosgraph_msgs tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

@@ -10,6 +10,7 @@
   <depend>vpp_world</depend>
   <depend>vpp_ros</depend>
   <depend>vpp_msgs</depend>
+  <depend>control_msgs</depend>
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>image_transport</depend>

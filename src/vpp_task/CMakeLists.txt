@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_motion vpp_msgs roscpp actionlib tf2_ros tf2_eigen sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_motion vpp_msgs control_msgs trajectory_msgs roscpp actionlib tf2_ros tf2_eigen sensor_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
 

@@ -12,6 +12,8 @@
   <depend>vpp_ros</depend>
   <depend>vpp_motion</depend>
   <depend>vpp_msgs</depend>
+  <depend>control_msgs</depend>
+  <depend>trajectory_msgs</depend>
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>tf2_ros</depend>

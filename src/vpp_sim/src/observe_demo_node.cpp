@@ -7,6 +7,7 @@
 // observe_summary.json; exits 0 on
 // success, 1 with the reason otherwise.
 #include <actionlib/client/simple_action_client.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
 #include <ros/ros.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/Image.h>
@@ -15,7 +16,6 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
 #include <vpp_msgs/DetectCubes.h>
-#include <vpp_msgs/FollowJointTrajectoryAction.h>
 #include <vpp_msgs/ObjectPoses.h>
 
 #include <Eigen/Geometry>
@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   }
   tf2_ros::Buffer tf_buffer;
   tf2_ros::TransformListener tf_listener(tf_buffer);
-  actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction> arm(
+  actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction> arm(
       "arm_controller/follow_joint_trajectory", true);
   if (!ros::service::waitForService("sim/reset", ros::Duration(60)) ||
       !arm.waitForServer(ros::Duration(60))) {
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
 
   const ros::WallTime wall0 = ros::WallTime::now();
   const ros::Time t0 = ros::Time::now();
-  vpp_msgs::FollowJointTrajectoryGoal goal;
+  control_msgs::FollowJointTrajectoryGoal goal;
   goal.trajectory.joint_names = vpp_world::armJointNames();
   trajectory_msgs::JointTrajectoryPoint p;
   p.positions = q_observe;

@@ -1,6 +1,8 @@
 // vpp_sim node: the MuJoCo cell on ROS. A thin adapter over vpp_sim::Simulator; the
 // interface (topics, actions, services, parameters) is documented in vpp_sim/README.md.
 #include <actionlib/server/action_server.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
+#include <control_msgs/GripperCommandAction.h>
 #include <image_transport/image_transport.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -9,8 +11,6 @@
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
-#include <vpp_msgs/FollowJointTrajectoryAction.h>
-#include <vpp_msgs/GripperCommandAction.h>
 #include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/SetCameraFaults.h>
@@ -28,9 +28,27 @@
 
 namespace {
 
-using TrajectoryServer = actionlib::ActionServer<vpp_msgs::FollowJointTrajectoryAction>;
-using GripperServer = actionlib::ActionServer<vpp_msgs::GripperCommandAction>;
+using TrajectoryServer = actionlib::ActionServer<control_msgs::FollowJointTrajectoryAction>;
+using GripperServer = actionlib::ActionServer<control_msgs::GripperCommandAction>;
+using TrajectoryResult = control_msgs::FollowJointTrajectoryResult;
+using vpp_sim::TrajectoryError;
 using vpp_sim::TrajectoryStatus;
+
+// A result in control_msgs' terms: the standard code, the finer reason first in the text.
+TrajectoryResult trajectoryResult(TrajectoryError code, const std::string& message) {
+  TrajectoryResult r;
+  r.error_code = vpp_sim::controlMsgsErrorCode(code);
+  const std::string reason = vpp_sim::finerReason(code);
+  r.error_string = reason.empty() ? message : reason + ": " + message;
+  return r;
+}
+
+std::vector<vpp_sim::JointToleranceSpec> toSpecs(const std::vector<control_msgs::JointTolerance>& in) {
+  std::vector<vpp_sim::JointToleranceSpec> out;
+  for (const auto& t : in)
+    out.push_back(vpp_sim::JointToleranceSpec{t.name, t.position, t.velocity, t.acceleration});
+  return out;
+}
 
 geometry_msgs::Pose toPose(const vpp_sim::CubePose& c) {
   geometry_msgs::Pose p;
@@ -56,14 +74,18 @@ struct Ticker {
 
 class SimNode {
  public:
+  // Action names are parameters (an action's namespace cannot be remapped): the defaults
+  // are ros_control's, ~arm_action and ~gripper_action give a real driver's.
   SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, vpp_sim::Simulator* sim)
       : nh_(nh),
         sim_(*sim),
         it_(nh),
-        trajectory_server_(nh, "arm_controller/follow_joint_trajectory", false),
-        gripper_server_(nh, "gripper_controller/gripper_cmd", false) {
+        trajectory_server_(nh, actionName(pnh, "arm_action", "arm_controller/follow_joint_trajectory"),
+                           false),
+        gripper_server_(nh, actionName(pnh, "gripper_action", "gripper_controller/gripper_cmd"), false) {
     // Rates in Hz of simulated time; the step (1 ms) bounds them from above.
     vpp_ros::ParamReader params(pnh, "vpp_sim");
+    params.declare("arm_action"), params.declare("gripper_action");
     params.declare("urdf"), params.declare("config_dir"), params.declare("gl_backend");
     realtime_factor_ = params.number("realtime_factor", 0.0, 0, 100);
     clock_.period = 1.0 / params.number("clock_rate", 1000.0, 1, 1000);
@@ -104,6 +126,11 @@ class SimNode {
         realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
                              : "as fast as possible",
         intrinsics_.width, intrinsics_.height, 1.0 / camera_.period);
+  }
+
+  static std::string actionName(const ros::NodeHandle& pnh, const std::string& param,
+                                const std::string& fallback) {
+    return vpp_ros::ParamReader(pnh, "vpp_sim").text(param, fallback);
   }
 
   void run() {
@@ -228,51 +255,48 @@ class SimNode {
     }
   }
 
-  // --- trajectory action ---
+  // --- trajectory action: joint_trajectory_controller's semantics ---
   void onTrajectoryGoal(TrajectoryServer::GoalHandle gh) {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto goal = gh.getGoal();
-    vpp_msgs::FollowJointTrajectoryResult result;
-    const ros::Time start = goal->trajectory.header.stamp;
-    const double now = sim_.time();
-    if (!start.isZero() && start.toSec() > now + 1e-6) {
-      result.error_code = vpp_msgs::FollowJointTrajectoryResult::INVALID_GOAL;
-      result.error_string = "delayed starts (header.stamp in the future) are not supported";
-    } else if (!start.isZero() && !goal->trajectory.points.empty() &&
-               start.toSec() + goal->trajectory.points.back().time_from_start.toSec() < now) {
-      result.error_code = vpp_msgs::FollowJointTrajectoryResult::OLD_HEADER_TIMESTAMP;
-      result.error_string = "the whole trajectory lies in the past";
-    } else {
-      vpp_sim::JointTrajectory tr;
-      tr.joint_names = goal->trajectory.joint_names;
-      for (const auto& p : goal->trajectory.points) {
-        tr.points.push_back(vpp_sim::TrajectoryPoint{p.positions, p.velocities, p.time_from_start.toSec()});
-      }
-      uint64_t id = 0;
-      const vpp_sim::Verdict v = sim_.followTrajectory(tr, &id);
-      if (v.ok()) {
-        abortActiveTrajectory("replaced by a new trajectory");
-        trajectory_accepted_at_ = ros::Time::now();
-        gh.setAccepted();
-        active_trajectory_ = gh;
-        active_trajectory_id_ = id;
-        ROS_INFO("vpp_sim: following a trajectory of %zu points", tr.points.size());
-        return;
-      }
-      result.error_code = static_cast<int>(v.code);
-      result.error_string = v.message;
+    vpp_sim::JointTrajectory tr;
+    tr.joint_names = goal->trajectory.joint_names;
+    for (const auto& p : goal->trajectory.points) {
+      tr.points.push_back(vpp_sim::TrajectoryPoint{p.positions, p.velocities, p.time_from_start.toSec()});
     }
+    vpp_sim::TrackingTolerances tolerances;
+    double delay = 0;
+    vpp_sim::Verdict v = vpp_sim::resolveTolerances(
+        toSpecs(goal->path_tolerance), toSpecs(goal->goal_tolerance), goal->goal_time_tolerance.toSec(),
+        sim_.armLimits(), sim_.defaultTolerances(), &tolerances);
+    if (v.ok())
+      v = vpp_sim::scheduleTrajectory(goal->trajectory.header.stamp.toSec(), sim_.time(), &tr, &delay);
+    uint64_t id = 0;
+    if (v.ok()) v = sim_.followTrajectory(tr, tolerances, delay, &id);
+    if (v.ok()) {
+      cancelActiveTrajectory("replaced by a new trajectory");
+      trajectory_accepted_at_ = ros::Time::now();
+      gh.setAccepted();
+      active_trajectory_ = gh;
+      active_trajectory_id_ = id;
+      if (delay > 0) {
+        ROS_INFO("vpp_sim: following a trajectory of %zu points from %.3f s on", tr.points.size(),
+                 sim_.time() + delay);
+      } else {
+        ROS_DEBUG("vpp_sim: following a trajectory of %zu points", tr.points.size());
+      }
+      return;
+    }
+    const TrajectoryResult result = trajectoryResult(v.code, v.message);
     ROS_WARN("vpp_sim: trajectory rejected (%d): %s", result.error_code, result.error_string.c_str());
     gh.setRejected(result, result.error_string);
   }
 
-  // The running goal (if any) ends PREEMPTED, saying why; the simulator already stopped it.
-  void abortActiveTrajectory(const std::string& why) {
+  // The running goal (if any) ends canceled, saying why (joint_trajectory_controller's
+  // preemption); the simulator already stopped it.
+  void cancelActiveTrajectory(const std::string& why) {
     if (!active_trajectory_) return;
-    vpp_msgs::FollowJointTrajectoryResult r;
-    r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
-    r.error_string = why;
-    active_trajectory_->setAborted(r, why);
+    active_trajectory_->setCanceled(trajectoryResult(TrajectoryError::kPreempted, why), why);
     active_trajectory_.reset();
   }
 
@@ -280,11 +304,7 @@ class SimNode {
     std::lock_guard<std::mutex> lock(mutex_);
     if (active_trajectory_ && *active_trajectory_ == gh) {
       sim_.cancelTrajectory("canceled by the client");
-      vpp_msgs::FollowJointTrajectoryResult r;
-      r.error_code = vpp_msgs::FollowJointTrajectoryResult::PREEMPTED;
-      r.error_string = "canceled";
-      gh.setCanceled(r, r.error_string);
-      active_trajectory_.reset();
+      cancelActiveTrajectory("canceled by the client; the arm holds where it is");
     }
   }
 
@@ -294,7 +314,7 @@ class SimNode {
     if (s.id != active_trajectory_id_) return;
     if (s.state == TrajectoryStatus::State::kActive) {
       if (feedback_.due(t)) {
-        vpp_msgs::FollowJointTrajectoryFeedback fb;
+        control_msgs::FollowJointTrajectoryFeedback fb;
         fb.header.stamp = stamp(t);
         fb.joint_names = vpp_world::armJointNames();
         const vpp_sim::ArmState a = sim_.arm();
@@ -302,16 +322,20 @@ class SimNode {
         fb.desired.velocities.assign(a.qd_desired.begin(), a.qd_desired.end());
         fb.actual.positions.assign(a.q.begin(), a.q.end());
         fb.actual.velocities.assign(a.qd.begin(), a.qd.end());
-        for (int i = 0; i < vpp_world::kArmJoints; ++i) fb.error.positions.push_back(a.q_desired[i] - a.q[i]);
+        for (int i = 0; i < vpp_world::kArmJoints; ++i) {
+          fb.error.positions.push_back(a.q_desired[i] - a.q[i]);
+          fb.error.velocities.push_back(a.qd_desired[i] - a.qd[i]);
+        }
         active_trajectory_->publishFeedback(fb);
       }
       return;
     }
-    vpp_msgs::FollowJointTrajectoryResult r;
-    r.error_code = static_cast<int>(s.code);
-    r.error_string = s.message;
+    const TrajectoryResult r = trajectoryResult(s.code, s.message);
     if (s.state == TrajectoryStatus::State::kSucceeded) {
       active_trajectory_->setSucceeded(r);
+    } else if (s.state == TrajectoryStatus::State::kPreempted) {
+      ROS_DEBUG("vpp_sim: trajectory preempted: %s", r.error_string.c_str());
+      active_trajectory_->setCanceled(r, r.error_string);
     } else {
       ROS_WARN("vpp_sim: trajectory ended (%d): %s", r.error_code, r.error_string.c_str());
       active_trajectory_->setAborted(r, r.error_string);
@@ -319,26 +343,30 @@ class SimNode {
     active_trajectory_.reset();
   }
 
-  // --- gripper action ---
+  // --- gripper action: the Robotiq 2F-85 action server's meaning ---
   void onGripperGoal(GripperServer::GoalHandle gh) {
     std::lock_guard<std::mutex> lock(mutex_);
     const auto goal = gh.getGoal();
-    const vpp_sim::Verdict v = sim_.commandGripper(goal->position, goal->max_effort);
+    const vpp_sim::Verdict v = sim_.commandGripper(goal->command.position, goal->command.max_effort);
     if (!v.ok()) {
-      vpp_msgs::GripperCommandResult r;
-      r.message = v.message;
       ROS_WARN("vpp_sim: gripper command rejected: %s", v.message.c_str());
-      gh.setRejected(r, v.message);
+      gh.setRejected(gripperResult(), v.message);
       return;
     }
-    if (active_gripper_) {
-      vpp_msgs::GripperCommandResult old;
-      old.message = "replaced by a new gripper command";
-      active_gripper_->setAborted(old, old.message);
-    }
+    if (active_gripper_) active_gripper_->setCanceled(gripperResult(), "replaced by a new gripper command");
     gh.setAccepted();
     active_gripper_ = gh;
     gripper_goal_start_ = sim_.steps();
+  }
+
+  control_msgs::GripperCommandResult gripperResult() const {
+    const vpp_sim::GripperStatus g = sim_.gripper();
+    control_msgs::GripperCommandResult r;
+    r.position = g.width;
+    r.effort = g.effort;
+    r.reached_goal = std::abs(g.width - g.target_width) < 0.002;
+    r.stalled = !r.reached_goal;
+    return r;
   }
 
   void onGripperCancel(GripperServer::GoalHandle gh) {
@@ -346,23 +374,18 @@ class SimNode {
     if (active_gripper_ && *active_gripper_ == gh) {
       const vpp_sim::GripperStatus g = sim_.gripper();
       sim_.commandGripper(g.width, g.max_effort);  // stop where it is
-      gh.setCanceled(vpp_msgs::GripperCommandResult(), "canceled");
+      gh.setCanceled(gripperResult(), "canceled");
       active_gripper_.reset();
     }
   }
 
+  // The goal ends when the fingers stop: at the gap (reached_goal) or blocked short of it
+  // (stalled: an object between them when closing).
   void updateGripperGoal() {
     if (!active_gripper_ || sim_.steps() - gripper_goal_start_ < 2) return;
-    const vpp_sim::GripperStatus g = sim_.gripper();
-    if (!g.settled) return;
-    vpp_msgs::GripperCommandResult r;
-    r.position = g.width;
-    r.effort = g.effort;
-    r.reached_goal = std::abs(g.width - g.target_width) < 0.002;
-    r.stalled = !r.reached_goal;
-    r.holding = g.holding;
-    r.message = g.holding ? "holding an object" : (r.reached_goal ? "reached" : "stopped short");
-    active_gripper_->setSucceeded(r, r.message);
+    if (!sim_.gripper().settled) return;
+    const control_msgs::GripperCommandResult r = gripperResult();
+    active_gripper_->setSucceeded(r, r.reached_goal ? "reached" : "stalled: an object stopped the fingers");
     active_gripper_.reset();
   }
 
@@ -398,7 +421,7 @@ class SimNode {
       ROS_WARN_THROTTLE(1, "vpp_sim: joint_velocity_command refused: %s", v.message.c_str());
       return;
     }
-    abortActiveTrajectory("replaced by a joint velocity command");
+    cancelActiveTrajectory("replaced by a joint velocity command");
   }
 
   bool onCoverCamera(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
@@ -443,9 +466,9 @@ class SimNode {
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     sim_.reset();
-    abortActiveTrajectory("the simulator was reset");
+    cancelActiveTrajectory("the simulator was reset");
     if (active_gripper_) {
-      active_gripper_->setAborted(vpp_msgs::GripperCommandResult(), "the simulator was reset");
+      active_gripper_->setAborted(gripperResult(), "the simulator was reset");
       active_gripper_.reset();
     }
     res.success = true;

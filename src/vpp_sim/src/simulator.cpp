@@ -180,7 +180,11 @@ void Simulator::updateArmCommand() {
       qd_des_ = ArmVector{};
       break;
     case Mode::kTrajectory:
-      trajectory_.sample((steps_ - trajectory_start_) * timestep(), &q_des_, &qd_des_);
+      if (steps_ < trajectory_start_) {
+        qd_des_ = ArmVector{};  // a scheduled start: hold the setpoint until then
+      } else {
+        trajectory_.sample((steps_ - trajectory_start_) * timestep(), &q_des_, &qd_des_);
+      }
       break;
     case Mode::kVelocity:
       updateVelocityCommand();
@@ -310,21 +314,39 @@ void Simulator::updateGripper() {
 void Simulator::checkTrajectory() {
   const mjData* d = data_.get();
   const double t = (steps_ - trajectory_start_) * timestep();
-  double worst = 0;
-  for (int i = 0; i < kN; ++i) worst = std::max(worst, std::abs(q_des_[i] - d->qpos[arm_qpos_[i]]));
-  if (t < trajectory_.duration()) {
-    if (worst > options_.path_tolerance) {
+  if (t < 0) return;  // a scheduled start: not yet running
+  const bool running = t < trajectory_.duration();
+  const ArmVector& position_tolerance = running ? tolerances_.path_position : tolerances_.goal_position;
+  const ArmVector& velocity_tolerance = running ? tolerances_.path_velocity : tolerances_.goal_velocity;
+  // The first joint outside its tolerance, if any.
+  std::string violation;
+  for (int i = 0; i < kN && violation.empty(); ++i) {
+    const double dq = std::abs(q_des_[i] - d->qpos[arm_qpos_[i]]);
+    const double dv = std::abs((running ? qd_des_[i] : 0.0) - d->qvel[arm_dof_[i]]);
+    char buf[160];
+    if (dq > position_tolerance[i]) {
+      std::snprintf(buf, sizeof buf, "%s position error %.4f rad exceeds %.4f", armJointName(i).c_str(), dq,
+                    position_tolerance[i]);
+      violation = buf;
+    } else if (dv > velocity_tolerance[i]) {
+      std::snprintf(buf, sizeof buf, "%s velocity error %.4f rad/s exceeds %.4f", armJointName(i).c_str(), dv,
+                    velocity_tolerance[i]);
+      violation = buf;
+    }
+  }
+  if (running) {
+    if (!violation.empty()) {
       holdHere();
       finishTrajectory(TrajectoryStatus::State::kAborted, TrajectoryError::kPathTolerance,
-                       "tracking error " + std::to_string(worst) + " rad exceeds the path tolerance");
+                       "path tolerance: " + violation);
     }
     return;
   }
-  if (worst <= options_.goal_tolerance) {
+  if (violation.empty()) {
     finishTrajectory(TrajectoryStatus::State::kSucceeded, TrajectoryError::kOk, "");
-  } else if (t > trajectory_.duration() + options_.goal_time) {
+  } else if (t > trajectory_.duration() + tolerances_.goal_time) {
     finishTrajectory(TrajectoryStatus::State::kAborted, TrajectoryError::kGoalTolerance,
-                     "final error " + std::to_string(worst) + " rad exceeds the goal tolerance");
+                     "goal tolerance: " + violation + " after the goal time");
   }
 }
 
@@ -352,11 +374,24 @@ void Simulator::cancelTrajectory(const std::string& why) {
   finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted, why);
 }
 
+TrackingTolerances Simulator::defaultTolerances() const {
+  return TrackingTolerances::uniform(options_.path_tolerance, options_.goal_tolerance, options_.goal_time);
+}
+
 Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, uint64_t* id) {
+  return followTrajectory(trajectory, defaultTolerances(), 0.0, id);
+}
+
+Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, const TrackingTolerances& tolerances,
+                                    double delay, uint64_t* id) {
+  if (!std::isfinite(delay) || delay < 0)
+    return refuse(TrajectoryError::kInvalidGoal, "the start delay must be zero or positive");
   ArmTrajectory candidate;
   const ArmState now = arm();
+  // A scheduled trajectory starts from the setpoint at rest: the arm holds there meanwhile.
+  const ArmVector start_qd = delay > 0 ? ArmVector{} : qd_des_;
   const Verdict v =
-      validateTrajectory(trajectory, limits_, now.q, q_des_, qd_des_, options_.validation, &candidate);
+      validateTrajectory(trajectory, limits_, now.q, q_des_, start_qd, options_.validation, &candidate);
   if (!v.ok()) return v;
   const Verdict w = checkWorkspace(candidate);
   if (!w.ok()) return w;
@@ -365,7 +400,9 @@ Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, uint64_t*
                      "replaced by a new trajectory");
   }
   trajectory_ = candidate;
-  trajectory_start_ = steps_;
+  tolerances_ = tolerances;
+  if (delay > 0) qd_des_ = ArmVector{};
+  trajectory_start_ = steps_ + static_cast<int64_t>(std::llround(delay / timestep()));
   mode_ = Mode::kTrajectory;
   status_ =
       TrajectoryStatus{next_trajectory_id_++, TrajectoryStatus::State::kActive, TrajectoryError::kOk, ""};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 
 namespace vpp_sim {
@@ -20,6 +21,111 @@ std::string fmt(const char* f, double a, double b = 0, double c = 0) {
 }
 
 }  // namespace
+
+int controlMsgsErrorCode(TrajectoryError e) {
+  switch (e) {
+    case TrajectoryError::kNonIncreasingTimes:
+    case TrajectoryError::kLimitViolation:
+    case TrajectoryError::kStartTooFar:
+      return static_cast<int>(TrajectoryError::kInvalidGoal);
+    case TrajectoryError::kPreempted:
+      return static_cast<int>(TrajectoryError::kOk);
+    default:
+      return static_cast<int>(e);
+  }
+}
+
+std::string finerReason(TrajectoryError e) {
+  switch (e) {
+    case TrajectoryError::kNonIncreasingTimes:
+      return "times not increasing";
+    case TrajectoryError::kLimitViolation:
+      return "limit violation";
+    case TrajectoryError::kStartTooFar:
+      return "start too far";
+    case TrajectoryError::kPreempted:
+      return "preempted";
+    default:
+      return "";
+  }
+}
+
+TrackingTolerances TrackingTolerances::uniform(double path_position, double goal_position, double goal_time) {
+  TrackingTolerances t;
+  const double unchecked = std::numeric_limits<double>::infinity();
+  t.path_position.fill(path_position);
+  t.path_velocity.fill(unchecked);
+  t.goal_position.fill(goal_position);
+  t.goal_velocity.fill(unchecked);
+  t.goal_time = goal_time;
+  return t;
+}
+
+namespace {
+
+// Applies one list of JointTolerance over `position` and `velocity` (arm order).
+Verdict applyTolerances(const std::vector<JointToleranceSpec>& specs, const char* which,
+                        const std::vector<vpp_world::JointLimit>& limits, ArmVector* position,
+                        ArmVector* velocity) {
+  const double unchecked = std::numeric_limits<double>::infinity();
+  std::vector<bool> seen(limits.size(), false);
+  for (const JointToleranceSpec& s : specs) {
+    size_t j = 0;
+    while (j < limits.size() && limits[j].name != s.name) ++j;
+    if (j == limits.size())
+      return reject(TrajectoryError::kInvalidJoints,
+                    std::string(which) + " for unknown joint '" + s.name + "'");
+    if (seen[j])
+      return reject(TrajectoryError::kInvalidJoints,
+                    std::string(which) + " for joint '" + s.name + "' twice");
+    seen[j] = true;
+    if (!std::isfinite(s.position) || !std::isfinite(s.velocity) || !std::isfinite(s.acceleration))
+      return reject(TrajectoryError::kInvalidGoal,
+                    std::string(which) + " of '" + s.name + "' holds NaN or infinity");
+    if (s.position != 0) (*position)[j] = s.position < 0 ? unchecked : s.position;
+    if (s.velocity != 0) (*velocity)[j] = s.velocity < 0 ? unchecked : s.velocity;
+  }
+  return Verdict{};
+}
+
+}  // namespace
+
+Verdict resolveTolerances(const std::vector<JointToleranceSpec>& path,
+                          const std::vector<JointToleranceSpec>& goal, double goal_time,
+                          const std::vector<vpp_world::JointLimit>& limits,
+                          const TrackingTolerances& defaults, TrackingTolerances* out) {
+  *out = defaults;
+  if (!std::isfinite(goal_time) || goal_time < 0)
+    return reject(TrajectoryError::kInvalidGoal,
+                  fmt("goal_time_tolerance %.3f s must be zero or positive", goal_time));
+  if (goal_time > 0) out->goal_time = goal_time;
+  const Verdict p = applyTolerances(path, "path_tolerance", limits, &out->path_position, &out->path_velocity);
+  if (!p.ok()) return p;
+  return applyTolerances(goal, "goal_tolerance", limits, &out->goal_position, &out->goal_velocity);
+}
+
+Verdict scheduleTrajectory(double stamp, double now, JointTrajectory* trajectory, double* delay) {
+  *delay = 0;
+  if (!std::isfinite(stamp) || stamp <= 0) return Verdict{};
+  if (stamp > now) {
+    *delay = stamp - now;
+    return Verdict{};
+  }
+  const double late = now - stamp;
+  std::vector<TrajectoryPoint> ahead;
+  for (TrajectoryPoint p : trajectory->points) {
+    if (p.time_from_start <= late) continue;
+    p.time_from_start -= late;
+    ahead.push_back(std::move(p));
+  }
+  if (ahead.empty() && !trajectory->points.empty()) {
+    return reject(TrajectoryError::kOldHeaderTimestamp,
+                  fmt("the trajectory ended %.3f s ago (stamped %.3f s, received at %.3f s)",
+                      late - trajectory->points.back().time_from_start, stamp, now));
+  }
+  trajectory->points = std::move(ahead);
+  return Verdict{};
+}
 
 void ArmTrajectory::start(const ArmVector& q, const ArmVector& qd) {
   knots_.clear();

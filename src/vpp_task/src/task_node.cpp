@@ -3,15 +3,15 @@
 // truth. Interface: vpp_task/README.md.
 #include <actionlib/client/simple_action_client.h>
 #include <actionlib/server/simple_action_server.h>
+#include <control_msgs/FollowJointTrajectoryAction.h>
+#include <control_msgs/GripperCommandAction.h>
 #include <ros/ros.h>
+#include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
 #include <vpp_msgs/CubeDetections.h>
 #include <vpp_msgs/DetectCubes.h>
-#include <vpp_msgs/FollowJointTrajectoryAction.h>
-#include <vpp_msgs/GripperCommandAction.h>
-#include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/PickPlaceAction.h>
 #include <vpp_msgs/PlanCartesian.h>
 #include <vpp_msgs/PlanToJoints.h>
@@ -19,7 +19,9 @@
 #include <vpp_msgs/ServoStatus.h>
 #include <vpp_msgs/ServoToCube.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -36,8 +38,8 @@
 
 namespace {
 
-using TrajectoryClient = actionlib::SimpleActionClient<vpp_msgs::FollowJointTrajectoryAction>;
-using GripperClient = actionlib::SimpleActionClient<vpp_msgs::GripperCommandAction>;
+using TrajectoryClient = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
+using GripperClient = actionlib::SimpleActionClient<control_msgs::GripperCommandAction>;
 using Server = actionlib::SimpleActionServer<vpp_msgs::PickPlaceAction>;
 
 Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
@@ -48,7 +50,7 @@ Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
 
 using vpp_task::ArmFailure;
 static_assert(ArmFailure::kGoalToleranceViolated ==
-                  vpp_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED,
+                  control_msgs::FollowJointTrajectoryResult::GOAL_TOLERANCE_VIOLATED,
               "the core's code mirrors the action's");
 using vpp_task::NoCubeSeen;
 using Failure = vpp_task::TaskFailure;
@@ -65,8 +67,14 @@ class TaskNode : public vpp_task::TaskPorts {
         cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         tf_listener_(tf_buffer_),
-        arm_(nh, "arm_controller/follow_joint_trajectory", true),
-        gripper_(nh, "gripper_controller/gripper_cmd", true),
+        arm_(nh,
+             vpp_ros::ParamReader(pnh, "vpp_task")
+                 .text("arm_action", "arm_controller/follow_joint_trajectory"),
+             true),
+        gripper_(
+            nh,
+            vpp_ros::ParamReader(pnh, "vpp_task").text("gripper_action", "gripper_controller/gripper_cmd"),
+            true),
         server_(
             nh, "pick_place", [this](const vpp_msgs::PickPlaceGoalConstPtr& g) { execute(g); }, false) {
     const auto q = vpp_world::YamlReader(config_dir + "/task.yaml").numbers("q_observe", 7);
@@ -76,6 +84,7 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.edge = cube_.edge;
     vpp_ros::ParamReader params(pnh, "vpp_task");
     params.declare("urdf"), params.declare("config_dir");
+    params.declare("arm_action"), params.declare("gripper_action");
     pregrasp_distance_ = params.number("pregrasp_distance", 0.20, 0.05, 0.5);  // m above the face
     sc.pregrasp_distance = pregrasp_distance_;
     sc.grasp_offset = params.number("grasp_height_offset", 0.01, -0.02, 0.02);  // m above the centre
@@ -90,18 +99,18 @@ class TaskNode : public vpp_task::TaskPorts {
     line_speed_scale_ = params.number("line_speed_scale", 1.0, 0.05, 1);
     sc.verify_tolerance = params.number("verify_tolerance", 0.01, 0.001, 0.1);  // m
     sc.max_cubes = params.integer("max_cubes", 10, 1, 100);
+    finger_joint_ = params.text("finger_joint", "gripper_finger_left_joint");
+    servo_horizon_ = params.number("servo_horizon", 0.1, 0.02, 1.0);          // s
+    servo_acceleration_ = params.number("servo_acceleration", 4.0, 0.1, 20);  // rad/s^2
     params.warnUnknown();
     // The camera's pose in the tool frame (both fixed on the gripper).
     std::vector<Eigen::Isometry3d> links;
     tool_kin_.linkPoses({}, 0.085, &links);
     tool_to_camera_ =
         links[tool_kin_.linkIndex("tool")].inverse() * links[tool_kin_.linkIndex("camera_optical")];
-    const vpp_world::CameraSpec camera = vpp_world::loadCameraSpec(config_dir + "/camera.yaml");
-    intrinsics_ = vpp_world::intrinsicsFromFovy(camera.fovy_deg, camera.width, camera.height);
+    camera_info_sub_ = nh.subscribe("camera/camera_info", 1, &TaskNode::onCameraInfo, this);
     joints_sub_ = nh.subscribe("joint_states", 10, &TaskNode::onJoints, this);
     detections_sub_ = nh.subscribe("perception/detections", 2, &TaskNode::onDetections, this);
-    gripper_sub_ = nh.subscribe("gripper/state", 2, &TaskNode::onGripper, this);
-    velocity_pub_ = nh.advertise<sensor_msgs::JointState>("joint_velocity_command", 1);
     servo_status_pub_ = nh.advertise<vpp_msgs::ServoStatus>("vpp_task/servo_status", 20);
     servo_srv_ = nh.advertiseService("vpp_task/servo_to_cube", &TaskNode::onServo, this);
     server_.start();
@@ -109,31 +118,37 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
  private:
+  // The arm's joints and the finger gap (the URDF's finger joint is half the gap); joint
+  // states may come in parts (an arm driver and a gripper driver each publish their own).
   void onJoints(const sensor_msgs::JointState::ConstPtr& m) {
     if (m->name.size() != m->position.size()) return;
     vpp_motion::ArmVector q;
     int found = 0;
-    for (size_t k = 0; k < m->name.size(); ++k)
+    std::lock_guard<std::mutex> l(mutex_);
+    for (size_t k = 0; k < m->name.size(); ++k) {
       for (int j = 0; j < 7; ++j)
         if (m->name[k] == vpp_world::armJointNames()[j]) q[j] = m->position[k], ++found;
+      if (m->name[k] == finger_joint_ && std::isfinite(m->position[k])) {
+        finger_gap_ = 2 * m->position[k];
+        finger_stamp_ = m->header.stamp;
+      }
+    }
     if (found != 7) return;
-    std::lock_guard<std::mutex> l(mutex_);
     joints_ = q;
     have_joints_ = true;
   }
 
-  void onGripper(const vpp_msgs::GripperState::ConstPtr& m) {
+  // The finger gap (m) from a joint state at most 0.5 s old.
+  double fingerGap() {
     std::lock_guard<std::mutex> l(mutex_);
-    gripper_state_ = m;
+    if (finger_stamp_.isZero() || (ros::Time::now() - finger_stamp_).toSec() > 0.5)
+      throw Failure("no recent joint state of the finger joint '" + finger_joint_ + "'");
+    return finger_gap_;
   }
 
-  // Whether the fingers still hold something, from a gripper state at most 0.5 s old.
-  bool holding() override {
-    std::lock_guard<std::mutex> l(mutex_);
-    if (!gripper_state_ || (ros::Time::now() - gripper_state_->header.stamp).toSec() > 0.5)
-      throw Failure("no recent gripper state");
-    return gripper_state_->holding;
-  }
+  // Holding: the last close stalled on something and the fingers have not closed 5 mm
+  // past the cube's edge since.
+  bool holding() override { return last_close_stalled_ && fingerGap() >= cube_.edge - 0.005; }
 
   void onDetections(const vpp_msgs::CubeDetections::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -196,7 +211,7 @@ class TaskNode : public vpp_task::TaskPorts {
   // CubeDropped thrown.
   void run(const trajectory_msgs::JointTrajectory& t, const std::string& what, double held_edge) {
     const double t0 = now();
-    vpp_msgs::FollowJointTrajectoryGoal g;
+    control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
     const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(120);
@@ -213,18 +228,20 @@ class TaskNode : public vpp_task::TaskPorts {
       }
     }
     const auto r = arm_.getResult();
-    if (r->error_code != 0)
-      throw ArmFailure(what + ": the arm refused or failed: " + r->error_string, r->error_code);
+    const actionlib::SimpleClientGoalState state = arm_.getState();
+    if (state != actionlib::SimpleClientGoalState::SUCCEEDED || r->error_code != 0) {
+      const std::string why = r->error_string.empty() ? state.getText() : r->error_string;
+      throw ArmFailure(what + ": the arm refused or failed (" + state.toString() + "): " + why,
+                       r->error_code);
+    }
     phase_[current_phase_] += now() - t0;
   }
 
-  // A recent gripper state with the fingers closed 5 mm past the held cube's edge: it is
-  // gone. (Not `holding` alone: in the first faults run a move was stopped on it for a slip
-  // no fault had caused, cause not established; the width says what is between the fingers.)
+  // Fingers (in a recent joint state) closed 5 mm past the held cube's edge: it is gone.
   bool lostHold(double held_edge) {
     std::lock_guard<std::mutex> l(mutex_);
-    return gripper_state_ && (ros::Time::now() - gripper_state_->header.stamp).toSec() < 0.5 &&
-           !gripper_state_->holding && gripper_state_->width < held_edge - 0.005;
+    return !finger_stamp_.isZero() && (ros::Time::now() - finger_stamp_).toSec() < 0.5 &&
+           finger_gap_ < held_edge - 0.005;
   }
 
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
@@ -281,13 +298,17 @@ class TaskNode : public vpp_task::TaskPorts {
 
   bool grip(double opening, const std::string& what) override {
     const double t0 = now();
-    vpp_msgs::GripperCommandGoal g;
-    g.position = opening;
-    g.max_effort = grip_force_;
+    control_msgs::GripperCommandGoal g;
+    g.command.position = opening;
+    g.command.max_effort = grip_force_;
     gripper_.sendGoal(g);
     if (!gripper_.waitForResult(ros::Duration(30))) throw Failure(what + ": the gripper did not finish");
+    if (gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
+      throw Failure(what + ": the gripper refused or failed: " + gripper_.getState().getText());
     phase_[kManipulation] += now() - t0;
-    return gripper_.getResult()->holding;
+    // Stalled short of the commanded gap while closing: something is between the fingers.
+    last_close_stalled_ = gripper_.getResult()->stalled && opening < cube_.edge;
+    return last_close_stalled_;
   }
 
   // The chosen face in world from a fresh frame (rendered after the call: an image
@@ -353,12 +374,79 @@ class TaskNode : public vpp_task::TaskPorts {
     return out;
   }
 
+  // The camera's intrinsics, from whatever CameraInfo the camera driver publishes.
+  void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& m) {
+    if (m->K[0] <= 0 || m->K[4] <= 0 || m->width == 0 || m->height == 0) {
+      ROS_WARN_THROTTLE(10, "task: camera_info without a focal length or size; ignored");
+      return;
+    }
+    std::lock_guard<std::mutex> l(mutex_);
+    intrinsics_.fx = m->K[0], intrinsics_.fy = m->K[4], intrinsics_.cx = m->K[2], intrinsics_.cy = m->K[5];
+    intrinsics_.width = static_cast<int>(m->width), intrinsics_.height = static_cast<int>(m->height);
+  }
+
+  vpp_world::PinholeIntrinsics intrinsics() {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (intrinsics_.fx <= 0) throw Failure("no camera_info has arrived");
+    return intrinsics_;
+  }
+
+  // Servoing streams short trajectories on the arm's FollowJointTrajectory action, as a
+  // joint_trajectory_controller takes them: each replaces the last at the current setpoint,
+  // moves at the commanded velocity for servo_horizon, then comes to rest at
+  // servo_acceleration, so a stream that stops ends with the arm still. The command's
+  // change per step is limited so that the spline from the last one stays within
+  // servo_acceleration too (a cubic that changes velocity by dv over h peaks at 4 dv / h).
+  void commandVelocity(const vpp_motion::ArmVector& wanted) {
+    if (arm_.getState() == actionlib::SimpleClientGoalState::REJECTED)
+      ROS_WARN_THROTTLE(1, "task: a servo step was refused: %s", arm_.getState().getText().c_str());
+    const vpp_motion::ArmVector q = joints();
+    const double h = servo_horizon_, dv = servo_acceleration_ * h / 4;
+    double fastest = 0;
+    for (int j = 0; j < 7; ++j) {
+      servo_velocity_[j] = std::clamp(wanted[j], servo_velocity_[j] - dv, servo_velocity_[j] + dv);
+      fastest = std::max(fastest, std::abs(servo_velocity_[j]));
+    }
+    const double braking = std::max(h, 1.5 * fastest / servo_acceleration_);  // s to rest
+    control_msgs::FollowJointTrajectoryGoal g;
+    g.trajectory.joint_names = vpp_world::armJointNames();
+    trajectory_msgs::JointTrajectoryPoint moving, rest;
+    for (int j = 0; j < 7; ++j) {
+      moving.positions.push_back(q[j] + servo_velocity_[j] * h);
+      moving.velocities.push_back(servo_velocity_[j]);
+      rest.positions.push_back(q[j] + servo_velocity_[j] * (h + braking / 2));
+      rest.velocities.push_back(0);
+    }
+    moving.time_from_start = ros::Duration(h);
+    rest.time_from_start = ros::Duration(h + braking);
+    g.trajectory.points = {moving, rest};
+    arm_.sendGoal(g);
+  }
+
+  // Brings the arm to rest near where it is (from a servo's velocity, at servo_acceleration).
   void stop() override {
-    sensor_msgs::JointState cmd;
-    cmd.header.stamp = ros::Time::now();
-    cmd.name = vpp_world::armJointNames();
-    cmd.velocity.assign(7, 0.0);
-    velocity_pub_.publish(cmd);
+    vpp_motion::ArmVector q;
+    try {
+      q = joints();
+    } catch (const Failure&) {
+      arm_.cancelGoal();  // no joint state to stop from: the controller holds where it is
+      return;
+    }
+    double fastest = 0;
+    for (double v : servo_velocity_) fastest = std::max(fastest, std::abs(v));
+    const double braking = std::max(servo_horizon_, 1.5 * fastest / servo_acceleration_);  // s
+    control_msgs::FollowJointTrajectoryGoal g;
+    g.trajectory.joint_names = vpp_world::armJointNames();
+    trajectory_msgs::JointTrajectoryPoint rest;
+    for (int j = 0; j < 7; ++j) {
+      rest.positions.push_back(q[j] + servo_velocity_[j] * braking / 2);
+      rest.velocities.push_back(0);
+    }
+    rest.time_from_start = ros::Duration(braking);
+    g.trajectory.points = {rest};
+    servo_velocity_ = vpp_motion::ArmVector{};
+    arm_.sendGoal(g);
+    arm_.waitForResult(ros::Duration(braking + 0.5));
   }
 
   // IBVS from the pre-grasp: the chosen face's corners to where they appear from the
@@ -373,7 +461,7 @@ class TaskNode : public vpp_task::TaskPorts {
                    double* first_rms = nullptr) {
     const double t0 = now();
     const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world;
-    vpp_task::IbvsController ibvs(intrinsics_, vpp_world::blueCornersInFaceFrame(cube_), desired);
+    vpp_task::IbvsController ibvs(intrinsics(), vpp_world::blueCornersInFaceFrame(cube_), desired);
     ros::Time last_stamp;
     {
       std::lock_guard<std::mutex> l(mutex_);
@@ -429,17 +517,9 @@ class TaskNode : public vpp_task::TaskPorts {
       }
       ++*iterations;
       if (converged) break;
-      const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin_, joints(), st.twist, {});
-      sensor_msgs::JointState cmd;
-      cmd.header.stamp = ros::Time::now();
-      cmd.name = vpp_world::armJointNames();
-      cmd.velocity.assign(qd.begin(), qd.end());
-      velocity_pub_.publish(cmd);
+      commandVelocity(vpp_task::cameraTwistToJointVelocities(camera_kin_, joints(), st.twist, {}));
     }
     stop();
-    // A velocity command preempts a trajectory: let the last one arrive (and the
-    // simulator's 0.1 s watchdog take over) before the next trajectory is sent.
-    ros::Duration(0.2).sleep();
     phase_[kServoing] += now() - t0;
     return rms;
   }
@@ -537,13 +617,19 @@ class TaskNode : public vpp_task::TaskPorts {
   TrajectoryClient arm_;
   GripperClient gripper_;
   Server server_;
-  ros::Subscriber joints_sub_, detections_sub_, gripper_sub_;
+  ros::Subscriber joints_sub_, detections_sub_;
   ros::ServiceServer servo_srv_;
-  std::mutex busy_;  // one goal or servo request at a time
-  vpp_msgs::GripperState::ConstPtr gripper_state_;
+  std::mutex busy_;           // one goal or servo request at a time
+  std::string finger_joint_;  // the URDF's finger joint in joint_states: half the gap (m)
+  double finger_gap_ = 0;
+  ros::Time finger_stamp_;
+  bool last_close_stalled_ = false;
+  double servo_horizon_ = 0.1, servo_acceleration_ = 4.0;
   vpp_task::SequenceConfig sequence_config_;
   double line_speed_scale_;
-  ros::Publisher velocity_pub_, servo_status_pub_;
+  ros::Publisher servo_status_pub_;
+  ros::Subscriber camera_info_sub_;
+  vpp_motion::ArmVector servo_velocity_{};  // rad/s, the last servo command
   std::mutex mutex_;
   vpp_motion::ArmVector joints_{}, q_observe_{};
   bool have_joints_ = false;

@@ -89,8 +89,13 @@ class Simulator {
   double fingerPosition() const;  // one finger's joint value (m) = width / 2
 
   // Replaces any running trajectory (which ends kPreempted). A refused trajectory
-  // leaves the arm as it was.
+  // leaves the arm as it was. With a `delay` (s, a scheduled start) the arm holds its
+  // setpoint, at rest, until the trajectory starts; tolerances are checked from then.
+  Verdict followTrajectory(const JointTrajectory& trajectory, const TrackingTolerances& tolerances,
+                           double delay, uint64_t* id);
+  // With the default tolerances (config/sim.yaml), starting now.
   Verdict followTrajectory(const JointTrajectory& trajectory, uint64_t* id);
+  TrackingTolerances defaultTolerances() const;
   const TrajectoryStatus& trajectoryStatus() const { return status_; }
   // Times a velocity command was stopped at the workspace's walls, and why the last was.
   int64_t safetyStops() const { return safety_stops_; }
@@ -176,6 +181,7 @@ class Simulator {
   enum class Mode { kHold, kTrajectory, kVelocity } mode_ = Mode::kHold;
   ArmVector q_des_{}, qd_des_{};
   ArmTrajectory trajectory_;
+  TrackingTolerances tolerances_;
   int64_t trajectory_start_ = 0;
   TrajectoryStatus status_;
   uint64_t next_trajectory_id_ = 1;

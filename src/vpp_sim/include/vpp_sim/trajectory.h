@@ -1,5 +1,5 @@
-// Joint trajectories for the arm: validation against the URDF's limits (with the error
-// codes of vpp_msgs/FollowJointTrajectory) and sampling in time.
+// Joint trajectories for the arm: validation against the URDF's limits, tolerances and
+// scheduled starts with joint_trajectory_controller's semantics, and sampling in time.
 #pragma once
 
 #include <array>
@@ -12,7 +12,9 @@ namespace vpp_sim {
 
 using ArmVector = std::array<double, vpp_world::kArmJoints>;
 
-// Values are those of vpp_msgs/FollowJointTrajectoryResult.
+// Why a command was refused or a trajectory ended. The first six are
+// control_msgs/FollowJointTrajectoryResult's codes; the rest are finer reasons, reported
+// on the action as INVALID_GOAL (see controlMsgsErrorCode) with the reason in the text.
 enum class TrajectoryError {
   kOk = 0,
   kInvalidGoal = -1,
@@ -26,6 +28,19 @@ enum class TrajectoryError {
   kPreempted = -13,
 };
 
+struct Verdict {
+  TrajectoryError code = TrajectoryError::kOk;
+  std::string message;
+  bool ok() const { return code == TrajectoryError::kOk; }
+};
+
+// The error code a control_msgs client sees: kNonIncreasingTimes, kLimitViolation and
+// kStartTooFar are INVALID_GOAL; kPreempted is SUCCESSFUL (the goal's state, canceled,
+// says what happened, as in joint_trajectory_controller).
+int controlMsgsErrorCode(TrajectoryError e);
+// A short name of the finer reason ("limit violation", ...), empty for the standard codes.
+std::string finerReason(TrajectoryError e);
+
 struct TrajectoryPoint {
   std::vector<double> positions;
   std::vector<double> velocities;  // empty, or one per joint
@@ -38,6 +53,35 @@ struct JointTrajectory {
   std::vector<TrajectoryPoint> points;
 };
 
+// Limits of the tracking error, per arm joint (arm order); +infinity: unchecked.
+struct TrackingTolerances {
+  ArmVector path_position{}, path_velocity{};  // rad, rad/s while the trajectory runs
+  ArmVector goal_position{}, goal_velocity{};  // rad, rad/s at its end
+  double goal_time = 0;                        // s after the last point to meet the goal's
+  // The same tolerance for every joint (+infinity for a velocity means unchecked).
+  static TrackingTolerances uniform(double path_position, double goal_position, double goal_time);
+};
+
+// One joint's tolerance as control_msgs/JointTolerance gives it: 0 keeps the default,
+// a negative value turns the check off. Accelerations are not checked.
+struct JointToleranceSpec {
+  std::string name;
+  double position = 0, velocity = 0, acceleration = 0;
+};
+
+// A goal's tolerances over `defaults`: goal_time 0 keeps the default. Unknown or repeated
+// joint names -> kInvalidJoints; NaN or a negative goal_time -> kInvalidGoal.
+Verdict resolveTolerances(const std::vector<JointToleranceSpec>& path,
+                          const std::vector<JointToleranceSpec>& goal, double goal_time,
+                          const std::vector<vpp_world::JointLimit>& limits,
+                          const TrackingTolerances& defaults, TrackingTolerances* out);
+
+// A trajectory stamped `stamp` (s; 0: start on receipt) received at `now`, as
+// joint_trajectory_controller takes it: a start in the future waits (`delay` > 0); points
+// already past are dropped and the rest timed from now. Nothing left in the future ->
+// kOldHeaderTimestamp.
+Verdict scheduleTrajectory(double stamp, double now, JointTrajectory* trajectory, double* delay);
+
 struct ValidationOptions {
   // A first point at time 0 must be this close to the current positions (rad).
   double start_tolerance = 0.02;
@@ -47,12 +91,6 @@ struct ValidationOptions {
   // start_tolerance and not checked). Position-only trajectories are linear, with
   // velocity steps at their knots, and are checked for velocity only.
   double max_acceleration = 0;
-};
-
-struct Verdict {
-  TrajectoryError code = TrajectoryError::kOk;
-  std::string message;
-  bool ok() const { return code == TrajectoryError::kOk; }
 };
 
 // A validated trajectory in arm joint order, times from its start. Between points it is
