@@ -8,12 +8,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim)
-catkin_package()
+# The system's package: launch files, config, the URDF and the system-level tests.
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs control_msgs kdl_parser roscpp
+  actionlib tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
+catkin_package(CATKIN_DEPENDS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs control_msgs kdl_parser roscpp actionlib
+  tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
+
+# Install space: everything `roslaunch vision_pick_place pick_place.launch` needs.
+install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/viz_markers.py scripts/viz_bag.py scripts/plot_bag.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs control_msgs kdl_parser rostest roscpp actionlib
-    tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
+  find_package(rostest REQUIRED)
   find_package(Eigen3 REQUIRED)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(URDFDOM REQUIRED urdfdom)

@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build test fuzz demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task bench-soak calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task bench-soak calibrate format clean
 
 all: build
 
@@ -34,8 +34,19 @@ test: build
 	  || { cat $(WS)/build_tests.log; echo "make test: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
 	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j1 run_tests > $(WS)/run_tests.log 2>&1 \
 	  || echo "make test: run_tests reported failures (details in catkin_ws/run_tests.log)"
+	@$(MAKE) --no-print-directory install > $(WS)/install.log 2>&1 || echo "make test: catkin_make install failed (catkin_ws/install.log)"
+	@scripts/check_install.py || echo "make test: the workspace checks failed (above)"
 	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED) --jobs $(JOBS) || echo "make test: fuzzing failed (details above)"
 	@scripts/test_summary.py $(WS)/build/test_results
+
+# The install space (catkin_ws/install): source catkin_ws/install/setup.bash and roslaunch
+# from there, or copy it to the robot's PC.
+install: build
+	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) install
+
+# Debian's catkin_lint on the workspace (make test runs it too).
+lint: deps
+	@catkin_lint -W1 $(WS)/src
 
 # libFuzzer targets (test/fuzz, built with clang): the perception core on random images,
 # the trajectory validator on random trajectories; FUZZ_SECONDS each. make test runs them.

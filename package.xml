@@ -11,16 +11,19 @@
   <depend>vpp_sim</depend>
   <exec_depend>vpp_perception</exec_depend>
   <depend>vpp_motion</depend>
-  <exec_depend>vpp_task</exec_depend>
-  <test_depend>vpp_task</test_depend>
-  <exec_depend>rosbag</exec_depend>
-  <exec_depend>robot_state_publisher</exec_depend>
-  <test_depend>kdl_parser</test_depend>
-  <test_depend>rostest</test_depend>
-  <test_depend>actionlib</test_depend>
-  <test_depend>tf2_ros</test_depend>
-  <test_depend>tf2_eigen</test_depend>
+  <depend>vpp_task</depend>
   <depend>vpp_msgs</depend>
   <depend>control_msgs</depend>
+  <depend>kdl_parser</depend>
+  <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_eigen</depend>
+  <depend>sensor_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>rosgraph_msgs</depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+  <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

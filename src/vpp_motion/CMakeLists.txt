@@ -19,7 +19,8 @@ pkg_check_modules(URDFDOM REQUIRED urdfdom)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_motion_core
-  CATKIN_DEPENDS vpp_world vpp_msgs kdl_parser
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_msgs kdl_parser roscpp trajectory_msgs geometry_msgs visualization_msgs
+    sensor_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS}
@@ -50,6 +51,13 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 add_executable(bench_plan src/bench_plan_main.cpp)
 target_include_directories(bench_plan PRIVATE ${vpp_sim_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})
 target_link_libraries(bench_plan vpp_motion_core ${vpp_sim_LIBRARIES})
+
+# Install space: the library, its headers and the nodes (catkin_make install).
+install(TARGETS vpp_motion_core motion_node bench_plan
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)

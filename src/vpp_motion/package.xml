@@ -18,7 +18,7 @@
   <depend>visualization_msgs</depend>
   <depend>sensor_msgs</depend>
   <build_depend>liburdfdom-dev</build_depend>
-  <build_depend>libompl-dev</build_depend>
+  <build_depend>ompl</build_depend>
   <build_depend>liborocos-kdl-dev</build_depend>
   <build_depend>vpp_sim</build_depend>
   <test_depend>rosunit</test_depend>

@@ -18,7 +18,7 @@ find_package(VISP REQUIRED COMPONENTS visp_core visp_vision)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_perception_core
-  CATKIN_DEPENDS vpp_world vpp_msgs
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros tf2_eigen
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
@@ -40,6 +40,13 @@ target_link_libraries(bench_pose vpp_perception_core ${vpp_sim_LIBRARIES})
 
 add_executable(calibrate_camera src/calibrate_camera_main.cpp)
 target_link_libraries(calibrate_camera vpp_perception_core ${vpp_sim_LIBRARIES})
+
+# Install space: the library, its headers and the nodes (catkin_make install).
+install(TARGETS vpp_perception_core perception_node bench_pose calibrate_camera
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)

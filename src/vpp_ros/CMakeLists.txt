@@ -19,3 +19,10 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(vpp_ros src/param_reader.cpp)
 target_link_libraries(vpp_ros ${catkin_LIBRARIES})
+
+# Install space: the library, its headers and the nodes (catkin_make install).
+install(TARGETS vpp_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -23,7 +23,8 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_sim_core
-  CATKIN_DEPENDS vpp_world vpp_msgs
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_msgs control_msgs roscpp actionlib image_transport sensor_msgs std_srvs
+    rosgraph_msgs tf2_ros tf2_eigen
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${MUJOCO_INCLUDE_DIR}
@@ -56,6 +57,13 @@ target_link_libraries(bench_sim vpp_sim_core)
 
 add_executable(render_scene src/render_scene_main.cpp)
 target_link_libraries(render_scene vpp_sim_core ${OpenCV_LIBS})
+
+# Install space: the library, its headers and the nodes (catkin_make install).
+install(TARGETS vpp_sim_core sim_node observe_demo bench_sim render_scene
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   # The repository's own config/, two levels up from this package (through the workspace link).

@@ -15,7 +15,8 @@ find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_task_core
-  CATKIN_DEPENDS vpp_world vpp_motion
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_motion vpp_msgs control_msgs trajectory_msgs roscpp actionlib tf2_ros tf2_eigen
+    sensor_msgs
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
@@ -37,6 +38,13 @@ target_link_libraries(pick_place_demo ${catkin_LIBRARIES})
 add_executable(bench_task src/bench_task.cpp)
 add_dependencies(bench_task ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_task ${catkin_LIBRARIES})
+
+# Install space: the library, its headers and the nodes (catkin_make install).
+install(TARGETS vpp_task_core task_node pick_place_demo bench_task
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)

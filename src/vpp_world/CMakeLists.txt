@@ -25,6 +25,13 @@ add_library(vpp_world src/yaml_reader.cpp src/cube_model.cpp src/scene_spec.cpp 
   src/robot_limits.cpp src/workspace_box.cpp)
 target_link_libraries(vpp_world ${YAML_CPP_LIBRARIES} ${URDFDOM_LIBRARIES})
 
+# Install space: the library, its headers and the nodes (catkin_make install).
+install(TARGETS vpp_world
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   # The repository's own config/, two levels up from this package (through the workspace link).
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)

@@ -53,6 +53,29 @@ TEST(Simulator, FollowsATrajectoryToTheObservePoseAndHoldsWithin1mrad) {
   EXPECT_LT(err, 1e-3) << "rest tracking error " << err << " rad";
 }
 
+TEST(Simulator, AScheduledTrajectoryHoldsTheArmUntilItsStart) {
+  Simulator sim(projectScene(), projectOptions());
+  const ArmVector before = sim.arm().q;
+  ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 3.0), sim.defaultTolerances(), 1.0, nullptr).ok());
+  runFor(&sim, 0.9);
+  EXPECT_LT(maxAbsError(sim.arm().q, before), 1e-3) << "moved before the start";
+  EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kActive);
+  EXPECT_EQ(runTrajectory(&sim, 6.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  EXPECT_GE(sim.time(), 4.0);
+  EXPECT_LT(maxAbsError(sim.arm().q, kObserve), 3e-3);
+}
+
+TEST(Simulator, APerJointPathToleranceAbortsNamingTheJoint) {
+  Simulator sim(projectScene(), projectOptions());
+  TrackingTolerances tight = sim.defaultTolerances();
+  tight.path_position[1] = 1e-5;  // the shoulder lags more than this on any fast move
+  ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 1.5), tight, 0.0, nullptr).ok());
+  EXPECT_EQ(runTrajectory(&sim, 4.0), TrajectoryStatus::State::kAborted);
+  EXPECT_EQ(sim.trajectoryStatus().code, TrajectoryError::kPathTolerance);
+  EXPECT_NE(sim.trajectoryStatus().message.find("iiwa_joint_2"), std::string::npos)
+      << sim.trajectoryStatus().message;
+}
+
 TEST(Simulator, RefusedTrajectoriesLeaveTheArmAsItWas) {
   Simulator sim(projectScene(), projectOptions());
   runFor(&sim, 0.2);

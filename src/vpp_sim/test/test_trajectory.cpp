@@ -164,3 +164,65 @@ TEST(Trajectory, TheFirstSegmentIsWithinTheVelocityLimitFromTheArmsSetpoint) {
             TrajectoryError::kStartTooFar);
   EXPECT_TRUE(validateTrajectory(tr, limits(), {}, {}, {}, ValidationOptions{}, &out).ok());
 }
+
+TEST(Trajectory, FinerReasonsReachAClientAsInvalidGoal) {
+  EXPECT_EQ(controlMsgsErrorCode(TrajectoryError::kOk), 0);
+  EXPECT_EQ(controlMsgsErrorCode(TrajectoryError::kInvalidJoints), -2);
+  EXPECT_EQ(controlMsgsErrorCode(TrajectoryError::kOldHeaderTimestamp), -3);
+  EXPECT_EQ(controlMsgsErrorCode(TrajectoryError::kPathTolerance), -4);
+  EXPECT_EQ(controlMsgsErrorCode(TrajectoryError::kGoalTolerance), -5);
+  for (TrajectoryError e : {TrajectoryError::kNonIncreasingTimes, TrajectoryError::kLimitViolation,
+                            TrajectoryError::kStartTooFar}) {
+    EXPECT_EQ(controlMsgsErrorCode(e), -1);
+    EXPECT_FALSE(finerReason(e).empty());
+  }
+  EXPECT_TRUE(finerReason(TrajectoryError::kInvalidGoal).empty());
+}
+
+TEST(Trajectory, JointTolerancesOverrideTheDefaultsByNameZeroKeepsNegativeDisables) {
+  const TrackingTolerances defaults = TrackingTolerances::uniform(0.1, 0.002, 1.0);
+  TrackingTolerances t;
+  std::vector<JointToleranceSpec> path = {{"iiwa_joint_3", 0.05, 0.2, 0}, {"iiwa_joint_5", -1, 0, 0}};
+  std::vector<JointToleranceSpec> goal = {{"iiwa_joint_1", 0, -1, 0}, {"iiwa_joint_7", 0.01, 0, 0}};
+  ASSERT_TRUE(resolveTolerances(path, goal, 0.5, limits(), defaults, &t).ok());
+  EXPECT_DOUBLE_EQ(t.path_position[2], 0.05);
+  EXPECT_DOUBLE_EQ(t.path_velocity[2], 0.2);
+  EXPECT_TRUE(std::isinf(t.path_position[4]));
+  EXPECT_DOUBLE_EQ(t.path_position[0], 0.1);  // not named: the default
+  EXPECT_DOUBLE_EQ(t.goal_position[0], 0.002);
+  EXPECT_TRUE(std::isinf(t.goal_velocity[0]));
+  EXPECT_DOUBLE_EQ(t.goal_position[6], 0.01);
+  EXPECT_DOUBLE_EQ(t.goal_time, 0.5);
+  ASSERT_TRUE(resolveTolerances({}, {}, 0.0, limits(), defaults, &t).ok());
+  EXPECT_DOUBLE_EQ(t.goal_time, 1.0);  // 0: the default
+  EXPECT_EQ(resolveTolerances({{"elbow", 0.1, 0, 0}}, {}, 0, limits(), defaults, &t).code,
+            TrajectoryError::kInvalidJoints);
+  EXPECT_EQ(resolveTolerances({}, {{"iiwa_joint_1", 0.1, 0, 0}, {"iiwa_joint_1", 0.2, 0, 0}}, 0, limits(),
+                              defaults, &t)
+                .code,
+            TrajectoryError::kInvalidJoints);
+  EXPECT_EQ(resolveTolerances({{"iiwa_joint_1", std::nan(""), 0, 0}}, {}, 0, limits(), defaults, &t).code,
+            TrajectoryError::kInvalidGoal);
+  EXPECT_EQ(resolveTolerances({}, {}, -1.0, limits(), defaults, &t).code, TrajectoryError::kInvalidGoal);
+}
+
+TEST(Trajectory, AStampSchedulesTheStartOrDropsThePointsAlreadyPast) {
+  JointTrajectory tr = simple(2.0);
+  tr.points.insert(tr.points.begin(), TrajectoryPoint{std::vector<double>(7, 0.2), {}, 1.0});
+  double delay = -1;
+  JointTrajectory now = tr;
+  ASSERT_TRUE(scheduleTrajectory(0.0, 10.0, &now, &delay).ok());  // zero stamp: now
+  EXPECT_EQ(delay, 0.0);
+  EXPECT_EQ(now.points.size(), 2u);
+  JointTrajectory later = tr;
+  ASSERT_TRUE(scheduleTrajectory(12.5, 10.0, &later, &delay).ok());
+  EXPECT_DOUBLE_EQ(delay, 2.5);
+  EXPECT_EQ(later.points.size(), 2u);
+  JointTrajectory late = tr;  // started 1.5 s ago: the first point is past
+  ASSERT_TRUE(scheduleTrajectory(8.5, 10.0, &late, &delay).ok());
+  EXPECT_EQ(delay, 0.0);
+  ASSERT_EQ(late.points.size(), 1u);
+  EXPECT_DOUBLE_EQ(late.points[0].time_from_start, 0.5);
+  JointTrajectory old = tr;
+  EXPECT_EQ(scheduleTrajectory(5.0, 10.0, &old, &delay).code, TrajectoryError::kOldHeaderTimestamp);
+}
