@@ -7,6 +7,7 @@
   <arg name="realtime_factor" default="0" doc="0: as fast as possible; 1: lockstep with wall time"/>
   <arg name="gl_backend" default="auto" doc="headless GL for the wrist camera: auto, egl or osmesa"/>
   <arg name="camera_rate" default="30" doc="wrist camera frames per second of simulated time"/>
+  <arg name="camera_info_url" default="" doc="CameraInfo from a ROS calibration file (make calibrate writes one) instead of the model's"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
 
@@ -19,6 +20,7 @@
     <param name="realtime_factor" value="$(arg realtime_factor)"/>
     <param name="gl_backend" value="$(arg gl_backend)"/>
     <param name="camera_rate" value="$(arg camera_rate)"/>
+    <param name="camera_info_url" value="$(arg camera_info_url)"/>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

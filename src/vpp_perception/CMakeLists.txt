@@ -10,7 +10,7 @@ add_compile_options(-Wall -Wextra)
 
 # vpp_sim is used by the benchmarks only (rendering and ground truth), never by the core.
 find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros
-  tf2_eigen)
+  tf2_eigen camera_calibration_parsers)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_vision)
@@ -19,6 +19,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_perception_core
   CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros tf2_eigen
+    camera_calibration_parsers
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
@@ -39,7 +40,7 @@ add_executable(bench_pose src/bench_pose_main.cpp)
 target_link_libraries(bench_pose vpp_perception_core ${vpp_sim_LIBRARIES})
 
 add_executable(calibrate_camera src/calibrate_camera_main.cpp)
-target_link_libraries(calibrate_camera vpp_perception_core ${vpp_sim_LIBRARIES})
+target_link_libraries(calibrate_camera vpp_perception_core ${vpp_sim_LIBRARIES} ${catkin_LIBRARIES})
 
 # Install space: the library, its headers and the nodes (catkin_make install).
 install(TARGETS vpp_perception_core perception_node bench_pose calibrate_camera

@@ -17,6 +17,7 @@
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_eigen</depend>
+  <depend>camera_calibration_parsers</depend>
   <build_depend>libvisp-dev</build_depend>
   <test_depend>rosunit</test_depend>
 </package>

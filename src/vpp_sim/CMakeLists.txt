@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs control_msgs roscpp actionlib image_transport sensor_msgs
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs control_msgs camera_calibration_parsers roscpp actionlib image_transport sensor_msgs
   std_srvs rosgraph_msgs tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -23,7 +23,7 @@ find_library(MUJOCO_LIBRARY mujoco REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_sim_core
-  CATKIN_DEPENDS vpp_world vpp_ros vpp_msgs control_msgs roscpp actionlib image_transport sensor_msgs std_srvs
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_msgs control_msgs camera_calibration_parsers roscpp actionlib image_transport sensor_msgs std_srvs
     rosgraph_msgs tf2_ros tf2_eigen
 )
 

@@ -11,6 +11,7 @@
   <depend>vpp_ros</depend>
   <depend>vpp_msgs</depend>
   <depend>control_msgs</depend>
+  <depend>camera_calibration_parsers</depend>
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>image_transport</depend>

@@ -1,7 +1,12 @@
 // calibrate_camera: calibrates the wrist camera from simulated views of a checkerboard and
 // compares with the camera model the simulator compiled.
 //   calibrate_camera --urdf U --config DIR --out DIR [--gl auto|egl|osmesa]
-// Writes <out>/calibration.json and <out>/view_0.png; prints a table.
+// Writes <out>/calibration.json, <out>/wrist_camera.yaml (ROS's calibration format, as
+// camera_calibration writes it and camera_info_manager reads it) and <out>/view_0.png;
+// prints a table.
+#include <camera_calibration_parsers/parse.h>
+#include <sensor_msgs/CameraInfo.h>
+
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -39,6 +44,18 @@ int main(int argc, char** argv) {
     std::printf("| cx | %.3f | %.3f | %+.4f |\n| cy | %.3f | %.3f | %+.4f |\n", truth.cx, k.cx,
                 rel(k.cx, truth.cx), truth.cy, k.cy, rel(k.cy, truth.cy));
     std::printf("reprojection RMS %.3f px\n", r.rms_px);
+    sensor_msgs::CameraInfo info;
+    info.width = static_cast<uint32_t>(k.width);
+    info.height = static_cast<uint32_t>(k.height);
+    info.distortion_model = "plumb_bob";
+    info.D.assign(k.distortion.begin(), k.distortion.end());
+    info.K = {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
+    info.R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info.P = {k.fx, 0, k.cx, 0, 0, k.fy, k.cy, 0, 0, 0, 1, 0};
+    const std::string yaml = args.get("--out") + "/wrist_camera.yaml";
+    if (!camera_calibration_parsers::writeCalibration(yaml, "wrist_camera", info))
+      throw std::runtime_error("cannot write " + yaml);
+    std::printf("ROS calibration file: %s\n", yaml.c_str());
     std::ofstream(args.get("--out") + "/calibration.json")
         << "{\"views\": " << r.views_used << ", \"rms_px\": " << r.rms_px
         << ",\n \"model\": {\"fx\": " << truth.fx << ", \"fy\": " << truth.fy << ", \"cx\": " << truth.cx

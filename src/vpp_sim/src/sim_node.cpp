@@ -1,6 +1,7 @@
 // vpp_sim node: the MuJoCo cell on ROS. A thin adapter over vpp_sim::Simulator; the
 // interface (topics, actions, services, parameters) is documented in vpp_sim/README.md.
 #include <actionlib/server/action_server.h>
+#include <camera_calibration_parsers/parse.h>
 #include <control_msgs/FollowJointTrajectoryAction.h>
 #include <control_msgs/GripperCommandAction.h>
 #include <image_transport/image_transport.h>
@@ -16,6 +17,7 @@
 #include <vpp_msgs/SetCameraFaults.h>
 #include <vpp_msgs/SpawnCubes.h>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <mutex>
@@ -86,6 +88,7 @@ class SimNode {
     // Rates in Hz of simulated time; the step (1 ms) bounds them from above.
     vpp_ros::ParamReader params(pnh, "vpp_sim");
     params.declare("arm_action"), params.declare("gripper_action");
+    const std::string camera_info_url = params.text("camera_info_url", "");
     params.declare("urdf"), params.declare("config_dir"), params.declare("gl_backend");
     realtime_factor_ = params.number("realtime_factor", 0.0, 0, 100);
     clock_.period = 1.0 / params.number("clock_rate", 1000.0, 1, 1000);
@@ -120,6 +123,7 @@ class SimNode {
     joint_names_.push_back(vpp_sim::kFingerJoint);
     joint_names_.push_back(vpp_sim::kFingerMimicJoint);
     intrinsics_ = sim_.wristIntrinsics();
+    if (!camera_info_url.empty()) loadCameraInfo(camera_info_url);
     ROS_INFO(
         "vpp_sim: %d pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (rendered only while subscribed)",
         sim_.scene().scene.cube_pool, sim_.timestep(),
@@ -131,6 +135,35 @@ class SimNode {
   static std::string actionName(const ros::NodeHandle& pnh, const std::string& param,
                                 const std::string& fallback) {
     return vpp_ros::ParamReader(pnh, "vpp_sim").text(param, fallback);
+  }
+
+  // CameraInfo from a calibration file in ROS's format (file:// URL or path), as
+  // camera_info_manager would publish it. Refused (the model's is kept) when its size is
+  // not the render's or it has distortion: frames are rendered through an ideal pinhole.
+  void loadCameraInfo(const std::string& url) {
+    const std::string path = url.rfind("file://", 0) == 0 ? url.substr(7) : url;
+    std::string name;
+    sensor_msgs::CameraInfo info;
+    if (!camera_calibration_parsers::readCalibration(path, name, info)) {
+      ROS_ERROR("vpp_sim: ~camera_info_url: cannot read a calibration from %s; using the model's",
+                path.c_str());
+      return;
+    }
+    const bool distorted = std::any_of(info.D.begin(), info.D.end(), [](double d) { return d != 0; });
+    if (static_cast<int>(info.width) != intrinsics_.width ||
+        static_cast<int>(info.height) != intrinsics_.height || distorted || info.K[0] <= 0 ||
+        info.K[4] <= 0) {
+      ROS_ERROR(
+          "vpp_sim: ~camera_info_url: %s is %ux%u%s; the camera renders %dx%d without distortion; using the "
+          "model's",
+          path.c_str(), info.width, info.height, distorted ? " with distortion" : "", intrinsics_.width,
+          intrinsics_.height);
+      return;
+    }
+    intrinsics_.fx = info.K[0], intrinsics_.fy = info.K[4], intrinsics_.cx = info.K[2],
+    intrinsics_.cy = info.K[5];
+    ROS_INFO("vpp_sim: camera_info from %s (%s): fx %.3f fy %.3f cx %.3f cy %.3f", path.c_str(), name.c_str(),
+             intrinsics_.fx, intrinsics_.fy, intrinsics_.cx, intrinsics_.cy);
   }
 
   void run() {
