@@ -15,16 +15,17 @@ catkin_package(CATKIN_DEPENDS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs con
   tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
 
 # Install space: everything `roslaunch vision_pick_place pick_place.launch` needs.
-# The workspace links to the repository's folders: install the files they point to.
-get_filename_component(VPP_PACKAGE_XML "${CMAKE_CURRENT_SOURCE_DIR}/package.xml" REALPATH)
-get_filename_component(VPP_REAL_ROOT "${VPP_PACKAGE_XML}" DIRECTORY)
-install(DIRECTORY ${VPP_REAL_ROOT}/config/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
-install(DIRECTORY ${VPP_REAL_ROOT}/launch/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
-install(DIRECTORY ${VPP_REAL_ROOT}/urdf/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/urdf)
-install(CODE "file(REMOVE \"\$ENV{DESTDIR}${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/package.xml\")")
-install(FILES ${VPP_PACKAGE_XML} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-catkin_install_python(PROGRAMS ${VPP_REAL_ROOT}/scripts/viz_markers.py ${VPP_REAL_ROOT}/scripts/viz_bag.py
-  ${VPP_REAL_ROOT}/scripts/plot_bag.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The workspace links to the repository's folders: install the files there (the relative
+# links would dangle in an install space), through the repository's root.
+set(VPP_REPO_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../../..")
+#catkin_lint: ignore_once external_directory
+install(DIRECTORY ${VPP_REPO_ROOT}/config ${VPP_REPO_ROOT}/launch ${VPP_REPO_ROOT}/urdf
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(CODE "file(REMOVE ${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}/package.xml)")
+#catkin_lint: ignore_once external_file
+install(FILES ${VPP_REPO_ROOT}/package.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+catkin_install_python(PROGRAMS scripts/viz_markers.py scripts/viz_bag.py scripts/plot_bag.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
