@@ -284,6 +284,7 @@ TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
   ASSERT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
       << trajectory_->getResult()->error_string;
   EXPECT_GE((ros::Time::now() - start).toSec(), 3.0);
+  ros::Duration(0.5).sleep();  // joint_states lags the result by up to a message
   const std::vector<double> q = armPositions();
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(q[i], kObserve[i], 0.003);
 }
