@@ -69,6 +69,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_perception_node test/perception.test test/test_perception_node.cpp)
   add_dependencies(test_perception_node ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_perception_node ${catkin_LIBRARIES})
+  # The same detection case on a camera with lens distortion (its CameraInfo from a file).
+  add_rostest(test/perception_distorted.test DEPENDENCIES test_perception_node)
   add_rostest_gtest(test_motion_node test/motion.test test/test_motion_node.cpp)
   add_dependencies(test_motion_node ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_motion_node ${catkin_LIBRARIES})
@@ -90,4 +92,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/params.test)
   # make viz: a bag recorded by the test itself, rendered offscreen (python test node).
   add_rostest(test/viz.test)
+  # image_proc and camera_calibration's check on the distorted stream (python test node).
+  add_rostest(test/camera_tools.test)
 endif()

@@ -26,4 +26,6 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>image_proc</test_depend>
+  <test_depend>camera_calibration</test_depend>
 </package>

@@ -8,6 +8,8 @@
   <arg name="gl_backend" default="auto" doc="headless GL for the wrist camera: auto, egl or osmesa"/>
   <arg name="camera_rate" default="30" doc="wrist camera frames per second of simulated time"/>
   <arg name="camera_info_url" default="" doc="CameraInfo from a ROS calibration file (make calibrate writes one) instead of the model's"/>
+  <arg name="checkerboard" default="false" doc="a calibration board (8 x 6 inner corners) on the table, for camera_calibration's tools"/>
+  <arg name="checkerboard_square" default="0.02" doc="the board's squares, m"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
 
@@ -21,6 +23,8 @@
     <param name="gl_backend" value="$(arg gl_backend)"/>
     <param name="camera_rate" value="$(arg camera_rate)"/>
     <param name="camera_info_url" value="$(arg camera_info_url)"/>
+    <param name="checkerboard" value="$(arg checkerboard)"/>
+    <param name="checkerboard_square" value="$(arg checkerboard_square)"/>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

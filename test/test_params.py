@@ -61,13 +61,18 @@ class BadParameters(unittest.TestCase):
         return node
 
     def test_the_simulator_refuses_bad_rates_and_keeps_running(self):
-        self.started("vpp_sim", "sim_node", "sim_bad",
+        node = self.started("vpp_sim", "sim_node", "sim_bad",
                      {"urdf": URDF, "config_dir": CONFIG, "realtime_factor": "-2", "camera_rate": ".nan",
-                      "clock_rate": "fast", "gl_backend": "vulkan", "joint_state_rat": "100"},
-                     "/bad/sim/reset", ["realtime_factor", "camera_rate", "clock_rate", "gl_backend"],
+                      "clock_rate": "fast", "gl_backend": "vulkan", "joint_state_rat": "100",
+                      "checkerboard": "true", "checkerboard_square": "2",
+                      "camera_info_url": "file:///nonexistent/wrist_camera.yaml"},
+                     "/bad/sim/reset",
+                     ["realtime_factor", "camera_rate", "clock_rate", "gl_backend", "checkerboard_square"],
                      ["joint_state_rat"])
         reply = rospy.ServiceProxy("/bad/sim/reset", Trigger)()
         self.assertTrue(reply.success, reply.message)
+        self.assertIn("~camera_info_url: cannot read a calibration from /nonexistent/wrist_camera.yaml; using "
+                      "the model's", node.text())
 
     def test_perception_refuses_unknown_methods_and_keeps_running(self):
         self.started("vpp_perception", "perception_node", "perception_bad",

@@ -64,7 +64,9 @@ TEST_F(PerceptionNode, DetectsASpawnedCubeWithin2mmOfGroundTruth) {
   std_srvs::Trigger reset;
   ASSERT_TRUE(ros::service::call("sim/reset", reset));
   moveToObserve();
-  const double spots[][3] = {{0.55, 0.02, 0.4}, {0.47, -0.09, -1.3}, {0.62, 0.10, 2.2}};
+  // The last two near the view's corners, where a lens bends most.
+  const double spots[][3] = {
+      {0.55, 0.02, 0.4}, {0.47, -0.09, -1.3}, {0.62, 0.10, 2.2}, {0.67, -0.13, 0.8}, {0.44, 0.13, -0.3}};
   for (const auto& s : spots) {
     vpp_msgs::SpawnCubes spawn;
     geometry_msgs::Pose pose;

@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs control_msgs camera_calibration_parsers roscpp actionlib image_transport sensor_msgs
   std_srvs rosgraph_msgs tf2_ros tf2_eigen)
 find_package(Eigen3 REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)
 # EGL and OSMesa are opened at run time (gl_context.cpp); only their headers are needed.
@@ -43,10 +43,15 @@ add_library(vpp_sim_core
 target_link_libraries(vpp_sim_core ${vpp_world_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}
   ${MUJOCO_LIBRARY})
 
+# A calibration's lens distortion put into rendered frames (apart: the core needs no OpenCV).
+add_library(vpp_sim_lens src/lens_distortion.cpp)
+target_include_directories(vpp_sim_lens SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(vpp_sim_lens ${OpenCV_LIBS})
+
 # The node: a thin ROS adapter over the core.
 add_executable(sim_node src/sim_node.cpp)
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
-target_link_libraries(sim_node vpp_sim_core ${catkin_LIBRARIES})
+target_link_libraries(sim_node vpp_sim_core vpp_sim_lens ${catkin_LIBRARIES})
 
 add_executable(observe_demo src/observe_demo_node.cpp)
 add_dependencies(observe_demo ${catkin_EXPORTED_TARGETS})
@@ -59,7 +64,7 @@ add_executable(render_scene src/render_scene_main.cpp)
 target_link_libraries(render_scene vpp_sim_core ${OpenCV_LIBS})
 
 # Install space: the library, its headers and the nodes (catkin_make install).
-install(TARGETS vpp_sim_core sim_node observe_demo bench_sim render_scene
+install(TARGETS vpp_sim_core vpp_sim_lens sim_node observe_demo bench_sim render_scene
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -74,6 +79,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_sim_options PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
   catkin_add_gtest(test_trajectory test/test_trajectory.cpp)
   target_link_libraries(test_trajectory vpp_sim_core gtest_main)
+  catkin_add_gtest(test_lens_distortion test/test_lens_distortion.cpp)
+  target_link_libraries(test_lens_distortion vpp_sim_lens ${OpenCV_LIBS} gtest_main)
   catkin_add_gtest(test_simulator test/test_simulator.cpp)
   target_link_libraries(test_simulator vpp_sim_core gtest_main)
   target_compile_definitions(test_simulator PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"

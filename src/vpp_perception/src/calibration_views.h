@@ -4,37 +4,14 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
 #include <vector>
 
 #include "vpp_perception/calibration.h"
 #include "vpp_sim/harness_ik.h"
+#include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/simulator.h"
 
 namespace vpp_perception {
-
-// MJCF of a board of (inner_cols + 1) x (inner_rows + 1) squares with a white margin, its
-// frame's origin at the grid's corner, lying at `origin` on the table.
-inline std::string checkerboardMjcf(const Checkerboard& b, const Eigen::Vector3d& origin) {
-  std::ostringstream o;
-  const int nx = b.inner_cols + 1, ny = b.inner_rows + 1;
-  const double s = b.square, margin = s;
-  o << "    <body name=\"calibration_board\" pos=\"" << origin.x() << " " << origin.y() << " " << origin.z()
-    << "\">\n"
-    << "      <geom type=\"box\" contype=\"0\" conaffinity=\"0\" rgba=\"0.95 0.95 0.95 1\" pos=\""
-    << nx * s / 2 << " " << ny * s / 2 << " 0.0005\" size=\"" << nx * s / 2 + margin << " "
-    << ny * s / 2 + margin << " 0.0005\"/>\n";
-  for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) {
-      if ((x + y) % 2) continue;
-      o << "      <geom type=\"box\" contype=\"0\" conaffinity=\"0\" rgba=\"0.05 0.05 0.05 1\" pos=\""
-        << (x + 0.5) * s << " " << (y + 0.5) * s << " 0.00105\" size=\"" << s / 2 << " " << s / 2
-        << " 0.00005\"/>\n";
-    }
-  }
-  o << "    </body>\n";
-  return o.str();
-}
 
 // Views of the board from distances 0.3 to 0.45 m, tilted 0 to 45 deg all around (tilted
 // views separate the focal length from the distance).
@@ -43,7 +20,7 @@ inline std::vector<cv::Mat> checkerboardViews(const std::string& urdf, const std
                                               vpp_world::PinholeIntrinsics* truth) {
   vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config);
   const Eigen::Vector3d origin(0.48, -0.08, 0.15);
-  scene.extra_worldbody = checkerboardMjcf(board, origin);
+  scene.extra_worldbody = vpp_sim::checkerboardMjcf(board, origin.x(), origin.y(), origin.z());
   vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
   const vpp_sim::ArmVector observe = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
   options.initial_arm = observe;

@@ -367,4 +367,24 @@ SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& con
 
 std::string buildSceneMjcf(const SceneInputs& in) { return Writer(in).build(); }
 
+std::string checkerboardMjcf(const vpp_world::Checkerboard& b, double x, double y, double z) {
+  std::ostringstream o;
+  const int nx = b.inner_cols + 1, ny = b.inner_rows + 1;
+  const double s = b.square, margin = s;
+  o << "    <body name=\"calibration_board\" pos=\"" << x << " " << y << " " << z << "\">\n"
+    << "      <geom type=\"box\" contype=\"0\" conaffinity=\"0\" rgba=\"0.95 0.95 0.95 1\" pos=\""
+    << nx * s / 2 << " " << ny * s / 2 << " 0.0005\" size=\"" << nx * s / 2 + margin << " "
+    << ny * s / 2 + margin << " 0.0005\"/>\n";
+  for (int j = 0; j < ny; ++j) {
+    for (int i = 0; i < nx; ++i) {
+      if ((i + j) % 2) continue;
+      o << "      <geom type=\"box\" contype=\"0\" conaffinity=\"0\" rgba=\"0.05 0.05 0.05 1\" pos=\""
+        << (i + 0.5) * s << " " << (j + 0.5) * s << " 0.00105\" size=\"" << s / 2 << " " << s / 2
+        << " 0.00005\"/>\n";
+    }
+  }
+  o << "    </body>\n";
+  return o.str();
+}
+
 }  // namespace vpp_sim

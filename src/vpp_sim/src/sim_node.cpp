@@ -18,6 +18,7 @@
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <deque>
 #include <mutex>
@@ -26,6 +27,8 @@
 #include <thread>
 
 #include "vpp_ros/param_reader.h"
+#include "vpp_sim/lens_distortion.h"
+#include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/simulator.h"
 
 namespace {
@@ -90,6 +93,7 @@ class SimNode {
     params.declare("arm_action"), params.declare("gripper_action");
     const std::string camera_info_url = params.text("camera_info_url", "");
     params.declare("urdf"), params.declare("config_dir"), params.declare("gl_backend");
+    params.declare("checkerboard"), params.declare("checkerboard_square");
     realtime_factor_ = params.number("realtime_factor", 0.0, 0, 100);
     clock_.period = 1.0 / params.number("clock_rate", 1000.0, 1, 1000);
     joints_.period = 1.0 / params.number("joint_state_rate", 100.0, 1, 1000);
@@ -138,8 +142,9 @@ class SimNode {
   }
 
   // CameraInfo from a calibration file in ROS's format (file:// URL or path), as
-  // camera_info_manager would publish it. Refused (the model's is kept) when its size is
-  // not the render's or it has distortion: frames are rendered through an ideal pinhole.
+  // camera_info_manager would publish it. Its distortion (plumb_bob) is put into the
+  // frames, so the stream is what a camera with that calibration would send. Refused (the
+  // model's is kept) when its size is not the render's or its model is another.
   void loadCameraInfo(const std::string& url) {
     const std::string path = url.rfind("file://", 0) == 0 ? url.substr(7) : url;
     std::string name;
@@ -150,20 +155,30 @@ class SimNode {
       return;
     }
     const bool distorted = std::any_of(info.D.begin(), info.D.end(), [](double d) { return d != 0; });
+    std::string why;
     if (static_cast<int>(info.width) != intrinsics_.width ||
-        static_cast<int>(info.height) != intrinsics_.height || distorted || info.K[0] <= 0 ||
-        info.K[4] <= 0) {
-      ROS_ERROR(
-          "vpp_sim: ~camera_info_url: %s is %ux%u%s; the camera renders %dx%d without distortion; using the "
-          "model's",
-          path.c_str(), info.width, info.height, distorted ? " with distortion" : "", intrinsics_.width,
-          intrinsics_.height);
+        static_cast<int>(info.height) != intrinsics_.height)
+      why = "its size " + std::to_string(info.width) + "x" + std::to_string(info.height) +
+            " is not the render's " + std::to_string(intrinsics_.width) + "x" +
+            std::to_string(intrinsics_.height);
+    else if (!(info.K[0] > 0 && info.K[4] > 0))
+      why = "its focal lengths are not above 0";
+    else if (distorted && (info.distortion_model != "plumb_bob" || info.D.size() > 5))
+      why = "its distortion model is " + info.distortion_model + " with " + std::to_string(info.D.size()) +
+            " coefficients (plumb_bob, at most 5, is supported)";
+    if (!why.empty()) {
+      ROS_ERROR("vpp_sim: ~camera_info_url: %s: %s; using the model's", path.c_str(), why.c_str());
       return;
     }
-    intrinsics_.fx = info.K[0], intrinsics_.fy = info.K[4], intrinsics_.cx = info.K[2],
-    intrinsics_.cy = info.K[5];
-    ROS_INFO("vpp_sim: camera_info from %s (%s): fx %.3f fy %.3f cx %.3f cy %.3f", path.c_str(), name.c_str(),
-             intrinsics_.fx, intrinsics_.fy, intrinsics_.cx, intrinsics_.cy);
+    vpp_world::PinholeIntrinsics lens = intrinsics_;
+    lens.fx = info.K[0], lens.fy = info.K[4], lens.cx = info.K[2], lens.cy = info.K[5];
+    std::array<double, 5> d{};
+    std::copy(info.D.begin(), info.D.end(), d.begin());
+    if (distorted) lens_.emplace(intrinsics_, lens, d);
+    intrinsics_ = lens;
+    distortion_ = d;
+    ROS_INFO("vpp_sim: camera_info from %s (%s): fx %.3f fy %.3f cx %.3f cy %.3f, D [%g %g %g %g %g]",
+             path.c_str(), name.c_str(), lens.fx, lens.fy, lens.cx, lens.cy, d[0], d[1], d[2], d[3], d[4]);
   }
 
   void run() {
@@ -249,7 +264,8 @@ class SimNode {
   // hold it back (the stamp stays t).
   void renderImage(double t) {
     try {
-      sim_.renderWrist(&frame_);
+      sim_.renderWrist(lens_ ? &ideal_frame_ : &frame_);
+      if (lens_) lens_->apply(ideal_frame_, &frame_);
       // Fault injection (sim/cover_camera): a covered lens sees black.
       if (camera_covered_) std::fill(frame_.data.begin(), frame_.data.end(), 0);
     } catch (const std::exception& e) {
@@ -280,7 +296,7 @@ class SimNode {
       info->width = intrinsics_.width;
       info->height = intrinsics_.height;
       info->distortion_model = "plumb_bob";
-      info->D.assign(5, 0.0);
+      info->D.assign(distortion_.begin(), distortion_.end());
       info->K = {intrinsics_.fx, 0, intrinsics_.cx, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 1};
       info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
       info->P = {intrinsics_.fx, 0, intrinsics_.cx, 0, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 0, 1, 0};
@@ -560,7 +576,9 @@ class SimNode {
   Ticker clock_, joints_, gripper_tick_, truth_, camera_, feedback_;
   std::vector<std::string> joint_names_;
   vpp_world::PinholeIntrinsics intrinsics_;
-  vpp_sim::RgbImage frame_;
+  std::array<double, 5> distortion_{};           // published in CameraInfo.D
+  std::optional<vpp_sim::LensDistortion> lens_;  // set when that distortion is not zero
+  vpp_sim::RgbImage frame_, ideal_frame_;
 };
 
 }  // namespace
@@ -576,7 +594,18 @@ int main(int argc, char** argv) {
   gl = vpp_ros::ParamReader(pnh, "vpp_sim").choice("gl_backend", "auto", {"auto", "egl", "osmesa"});
   std::unique_ptr<vpp_sim::Simulator> sim;
   try {
-    const vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);
+    vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);
+    // ~checkerboard: a calibration board on the table, centred in the spawn region (for
+    // camera_calibration's tools; it has no collision); ~checkerboard_square: its squares, m.
+    vpp_ros::ParamReader board_params(pnh, "vpp_sim");
+    if (board_params.flag("checkerboard", false)) {
+      vpp_world::Checkerboard b;
+      b.square = board_params.number("checkerboard_square", b.square, 0.005, 0.05);
+      const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
+      scene.extra_worldbody = vpp_sim::checkerboardMjcf(
+          b, (r.x_min + r.x_max - (b.inner_cols + 1) * b.square) / 2,
+          (r.y_min + r.y_max - (b.inner_rows + 1) * b.square) / 2, r.z - scene.cube.edge / 2);
+    }
     vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config_dir + "/sim.yaml");
     options.gl_backend = vpp_sim::parseGlBackend(gl);
     sim = std::make_unique<vpp_sim::Simulator>(scene, options);

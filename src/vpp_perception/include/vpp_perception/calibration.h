@@ -7,14 +7,11 @@
 #include <vector>
 
 #include "vpp_perception/types.h"
+#include "vpp_world/checkerboard.h"
 
 namespace vpp_perception {
 
-struct Checkerboard {
-  int inner_cols = 8;    // inner corners along the board's x
-  int inner_rows = 6;    // and y
-  double square = 0.02;  // m
-};
+using Checkerboard = vpp_world::Checkerboard;
 
 struct CalibrationResult {
   bool ok = false;

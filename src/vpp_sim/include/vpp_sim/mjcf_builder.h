@@ -19,6 +19,7 @@
 
 #include "vpp_sim/sim_options.h"
 #include "vpp_world/camera_model.h"
+#include "vpp_world/checkerboard.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
 
@@ -42,6 +43,11 @@ SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& con
 // The MJCF text of the whole scene; throws std::runtime_error if the URDF cannot be
 // parsed or lacks what the scene needs (the 7 arm joints, the fingers, camera_optical).
 std::string buildSceneMjcf(const SceneInputs& in);
+
+// MJCF (for SceneInputs::extra_worldbody) of a board of (inner_cols + 1) x (inner_rows + 1)
+// squares with a white margin of one square, lying on a surface at `origin` (the grid's
+// corner, board x and y along the world's), visual only.
+std::string checkerboardMjcf(const vpp_world::Checkerboard& board, double x, double y, double z);
 
 // Names shared by the builder and the code that drives the model.
 constexpr const char* kWristCamera = "wrist_camera";
