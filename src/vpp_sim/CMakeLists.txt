@@ -45,7 +45,7 @@ target_link_libraries(vpp_sim_core ${vpp_world_LIBRARIES} ${URDFDOM_LIBRARIES} $
 
 # A calibration's lens distortion put into rendered frames (apart: the core needs no OpenCV).
 add_library(vpp_sim_lens src/lens_distortion.cpp)
-target_include_directories(vpp_sim_lens SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_include_directories(vpp_sim_lens SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(vpp_sim_lens ${OpenCV_LIBS})
 
 # The node: a thin ROS adapter over the core.
