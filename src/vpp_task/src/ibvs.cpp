@@ -115,4 +115,26 @@ vpp_motion::ArmVector cameraTwistToJointVelocities(const vpp_motion::Kinematics&
   return out;
 }
 
+std::vector<ServoWaypoint> servoStepTrajectory(const vpp_motion::ArmVector& q,
+                                               const vpp_motion::ArmVector& velocity, double hold,
+                                               double min_braking, double acceleration) {
+  double fastest = 0;
+  for (double v : velocity) fastest = std::max(fastest, std::abs(v));
+  // To rest over v * T / 2 the spline decelerates evenly at v / T: T = 1.5 v / a is two
+  // thirds of the limit, the rest a margin for the step's spline from the last command.
+  const double braking = std::max(min_braking, 1.5 * fastest / acceleration);
+  std::vector<ServoWaypoint> out;
+  ServoWaypoint moving, rest;
+  for (int j = 0; j < 7; ++j) {
+    moving.position[j] = q[j] + velocity[j] * hold;
+    moving.velocity[j] = velocity[j];
+    rest.position[j] = moving.position[j] + velocity[j] * braking / 2;
+  }
+  moving.time = hold;
+  rest.time = hold + braking;
+  if (hold > 0) out.push_back(moving);
+  out.push_back(rest);
+  return out;
+}
+
 }  // namespace vpp_task

@@ -401,25 +401,23 @@ class TaskNode : public vpp_task::TaskPorts {
     if (arm_.getState() == actionlib::SimpleClientGoalState::REJECTED)
       ROS_WARN_THROTTLE(1, "task: a servo step was refused: %s", arm_.getState().getText().c_str());
     const vpp_motion::ArmVector q = joints();
-    const double h = servo_horizon_, dv = servo_acceleration_ * h / 4;
-    double fastest = 0;
-    for (int j = 0; j < 7; ++j) {
+    const double dv = servo_acceleration_ * servo_horizon_ / 4;
+    for (int j = 0; j < 7; ++j)
       servo_velocity_[j] = std::clamp(wanted[j], servo_velocity_[j] - dv, servo_velocity_[j] + dv);
-      fastest = std::max(fastest, std::abs(servo_velocity_[j]));
-    }
-    const double braking = std::max(h, 1.5 * fastest / servo_acceleration_);  // s to rest
+    sendServoTrajectory(vpp_task::servoStepTrajectory(q, servo_velocity_, servo_horizon_, servo_horizon_,
+                                                      servo_acceleration_));
+  }
+
+  void sendServoTrajectory(const std::vector<vpp_task::ServoWaypoint>& points) {
     control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory.joint_names = vpp_world::armJointNames();
-    trajectory_msgs::JointTrajectoryPoint moving, rest;
-    for (int j = 0; j < 7; ++j) {
-      moving.positions.push_back(q[j] + servo_velocity_[j] * h);
-      moving.velocities.push_back(servo_velocity_[j]);
-      rest.positions.push_back(q[j] + servo_velocity_[j] * (h + braking / 2));
-      rest.velocities.push_back(0);
+    for (const vpp_task::ServoWaypoint& w : points) {
+      trajectory_msgs::JointTrajectoryPoint p;
+      p.positions.assign(w.position.begin(), w.position.end());
+      p.velocities.assign(w.velocity.begin(), w.velocity.end());
+      p.time_from_start = ros::Duration(w.time);
+      g.trajectory.points.push_back(p);
     }
-    moving.time_from_start = ros::Duration(h);
-    rest.time_from_start = ros::Duration(h + braking);
-    g.trajectory.points = {moving, rest};
     arm_.sendGoal(g);
   }
 
@@ -432,21 +430,11 @@ class TaskNode : public vpp_task::TaskPorts {
       arm_.cancelGoal();  // no joint state to stop from: the controller holds where it is
       return;
     }
-    double fastest = 0;
-    for (double v : servo_velocity_) fastest = std::max(fastest, std::abs(v));
-    const double braking = std::max(servo_horizon_, 1.5 * fastest / servo_acceleration_);  // s
-    control_msgs::FollowJointTrajectoryGoal g;
-    g.trajectory.joint_names = vpp_world::armJointNames();
-    trajectory_msgs::JointTrajectoryPoint rest;
-    for (int j = 0; j < 7; ++j) {
-      rest.positions.push_back(q[j] + servo_velocity_[j] * braking / 2);
-      rest.velocities.push_back(0);
-    }
-    rest.time_from_start = ros::Duration(braking);
-    g.trajectory.points = {rest};
+    const auto points =
+        vpp_task::servoStepTrajectory(q, servo_velocity_, 0, servo_horizon_, servo_acceleration_);
     servo_velocity_ = vpp_motion::ArmVector{};
-    arm_.sendGoal(g);
-    arm_.waitForResult(ros::Duration(braking + 0.5));
+    sendServoTrajectory(points);
+    arm_.waitForResult(ros::Duration(points.back().time + 0.5));
   }
 
   // IBVS from the pre-grasp: the chosen face's corners to where they appear from the

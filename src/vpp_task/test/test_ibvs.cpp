@@ -34,6 +34,36 @@ struct Loop : ::testing::Test {
   }
 };
 
+// A servo step's trajectory: velocity held, then to rest within the acceleration; a stop has
+// only the braking. Checked on the cubic Hermite spline a controller draws through it.
+TEST(ServoStep, HoldsTheVelocityThenComesToRestWithinTheAcceleration) {
+  const vpp_motion::ArmVector q = {0.1, 0.5, 0, -1.0, 0, 1.5, 0.2};
+  const vpp_motion::ArmVector v = {0.3, -0.8, 0, 0.1, 0, 0, 0.05};
+  const double accel = 4.0, h = 0.1;
+  const auto step = vpp_task::servoStepTrajectory(q, v, h, h, accel);
+  ASSERT_EQ(step.size(), 2u);
+  EXPECT_DOUBLE_EQ(step[0].time, h);
+  EXPECT_NEAR(step[0].position[1], q[1] + v[1] * h, 1e-12);
+  EXPECT_EQ(step[0].velocity, v);
+  const double braking = step[1].time - step[0].time;
+  EXPECT_GE(braking, h);
+  for (int j = 0; j < 7; ++j) {
+    EXPECT_EQ(step[1].velocity[j], 0.0);
+    // Hermite from (p0, v0) to (p1, 0) over T: acceleration is linear, extremes at the ends.
+    const double dp = step[1].position[j] - step[0].position[j], v0 = v[j], T = braking;
+    const double a0 = (6 * dp - 4 * v0 * T) / (T * T), a1 = (-6 * dp + 2 * v0 * T) / (T * T);
+    EXPECT_LE(std::abs(a0), accel + 1e-9) << j;
+    EXPECT_LE(std::abs(a1), accel + 1e-9) << j;
+  }
+  const auto stop = vpp_task::servoStepTrajectory(q, v, 0, h, accel);
+  ASSERT_EQ(stop.size(), 1u);
+  EXPECT_DOUBLE_EQ(stop[0].time, braking);
+  EXPECT_NEAR(stop[0].position[1], q[1] + v[1] * braking / 2, 1e-12);
+  const auto still = vpp_task::servoStepTrajectory(q, vpp_motion::ArmVector{}, 0, h, accel);
+  EXPECT_DOUBLE_EQ(still[0].time, h);
+  EXPECT_EQ(still[0].position, q);
+}
+
 }  // namespace
 
 TEST_F(Loop, ServoFromThreeCentimetresAndTenDegreesOffConvergesBelowHalfAPixel) {

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <memory>
+#include <vector>
 
 #include "vpp_motion/kinematics.h"
 #include "vpp_world/camera_model.h"
@@ -69,5 +70,16 @@ struct JointGuard {
 vpp_motion::ArmVector cameraTwistToJointVelocities(const vpp_motion::Kinematics& camera_kin,
                                                    const vpp_motion::ArmVector& q, const Twist& twist_camera,
                                                    const JointGuard& guard);
+
+// A servo command as the short trajectory a joint_trajectory_controller takes: from q, the
+// joint velocities held for `hold` s, then to rest at `acceleration` (rad/s^2) over at
+// least `min_braking` s. hold = 0 is a stop. Times are from the trajectory's start.
+struct ServoWaypoint {
+  vpp_motion::ArmVector position{}, velocity{};
+  double time = 0;
+};
+std::vector<ServoWaypoint> servoStepTrajectory(const vpp_motion::ArmVector& q,
+                                               const vpp_motion::ArmVector& velocity, double hold,
+                                               double min_braking, double acceleration);
 
 }  // namespace vpp_task
