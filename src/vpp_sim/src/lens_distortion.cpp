@@ -26,6 +26,13 @@ LensDistortion::LensDistortion(const vpp_world::PinholeIntrinsics& render,
   map_u_.resize(sources.size());
   map_v_.resize(sources.size());
   for (size_t i = 0; i < sources.size(); ++i) map_u_[i] = sources[i].x, map_v_[i] = sources[i].y;
+  fixed_xy_.resize(2 * sources.size());
+  fixed_frac_.resize(sources.size());
+  cv::Mat xy(height_, width_, CV_16SC2, fixed_xy_.data()),
+      frac(height_, width_, CV_16UC1, fixed_frac_.data());
+  cv::convertMaps(cv::Mat(height_, width_, CV_32F, map_u_.data()),
+                  cv::Mat(height_, width_, CV_32F, map_v_.data()), xy, frac, CV_16SC2);
+  CV_Assert(xy.data == reinterpret_cast<uchar*>(fixed_xy_.data()));  // written in place
 }
 
 std::array<float, 2> LensDistortion::source(int u, int v) const {
@@ -40,9 +47,9 @@ void LensDistortion::apply(const RgbImage& ideal, RgbImage* out) const {
   out->data.resize(ideal.data.size());
   const cv::Mat src(height_, width_, CV_8UC3, const_cast<uint8_t*>(ideal.data.data()));
   cv::Mat dst(height_, width_, CV_8UC3, out->data.data());
-  const cv::Mat mu(height_, width_, CV_32F, const_cast<float*>(map_u_.data()));
-  const cv::Mat mv(height_, width_, CV_32F, const_cast<float*>(map_v_.data()));
-  cv::remap(src, dst, mu, mv, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
+  const cv::Mat xy(height_, width_, CV_16SC2, const_cast<int16_t*>(fixed_xy_.data()));
+  const cv::Mat frac(height_, width_, CV_16UC1, const_cast<uint16_t*>(fixed_frac_.data()));
+  cv::remap(src, dst, xy, frac, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
 }
 
 }  // namespace vpp_sim

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "vpp_sim/offscreen_renderer.h"
@@ -28,6 +29,9 @@ class LensDistortion {
  private:
   int width_ = 0, height_ = 0;
   std::vector<float> map_u_, map_v_;  // per distorted pixel: its render pixel
+  // The same in OpenCV's fixed-point form (CV_16SC2 + CV_16UC1), which remaps twice as fast.
+  std::vector<int16_t> fixed_xy_;
+  std::vector<uint16_t> fixed_frac_;
 };
 
 }  // namespace vpp_sim
