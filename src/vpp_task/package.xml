@@ -2,9 +2,9 @@
 <package format="2">
   <name>vpp_task</name>
   <version>0.1.0</version>
-  <description>The pick-and-place task: the ROS-free second-look servo law (ViSP IBVS on the face's
-    four corners, mapped to joint velocities through vpp_motion's Jacobian) and, to come, the task's
-    state machine and node.</description>
+  <description>The pick-and-place task: the ROS-free sequence (observe, pick, servo, place, verify)
+    over ports, the second-look servo law (ViSP IBVS on the face's four corners, mapped to joint
+    velocities through vpp_motion's Jacobian), and task_node, its PickPlace action server.</description>
   <maintainer email="vpp@example.invalid">vision_pick_place developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>

@@ -56,8 +56,8 @@ class Kinematics {
   // that parent, -1 when the joint is fixed or a finger.
   int parentLink(int link) const;
   int armJointOfLink(int link) const;
-  // Distance between consecutive arm joint origins, fixed by the URDF: lengths()[i] from
-  // joint i to joint i+1 (i = 0..5), lengths()[6] from joint 7 to the tip.
+  // Distance between consecutive arm joint origins, fixed by the URDF: jointSpacing()[i] from
+  // joint i to joint i+1 (i = 0..5), jointSpacing()[6] from joint 7 to the tip.
   const std::vector<double>& jointSpacing() const { return joint_spacing_; }
 
   // IK for the tip: the attempt from `seed` first, then random restarts drawn with `rng`.
