@@ -75,8 +75,8 @@ inline void spawnRandom(int count, unsigned seed) {
 }
 
 // Spawns one cube at a random pose, asks for it at `region` with `yaw`, and checks with
-// ground truth that it is there within 1 cm and 5 deg (the grasped face is the top one, so
-// the placed cube's yaw is that of its top face's x axis).
+// ground truth that it is placed (vpp_task_eval::placed; the grasped face is the top one,
+// so the placed cube's yaw is that of its top face's x axis).
 inline void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
   vpp_msgs::SpawnCubes spawn;
@@ -110,14 +110,13 @@ inline void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   // The top face's yaw: the grasped face stays on top.
   const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, yaw);
   const double err = judged.err_m, yaw_err = judged.yaw_err;
-  EXPECT_TRUE(judged.upright);
   std::printf(
       "%s: placed %.1f mm and %.2f deg from the target; cycle %.1f s simulated (perception %.2f, planning "
       "%.2f, execution %.2f, manipulation %.2f, servoing %.2f); IBVS %d iterations to %.2f px\n",
       region.c_str(), err * 1e3, yaw_err * 180 / M_PI, r->total_time, r->phase_time[0], r->phase_time[1],
       r->phase_time[2], r->phase_time[3], r->phase_time[4], r->ibvs_iterations, r->ibvs_final_rms_px);
-  EXPECT_LT(err, 0.01);
-  EXPECT_LT(yaw_err, 5 * M_PI / 180);
+  EXPECT_TRUE(vpp_task_eval::placed(judged))
+      << err * 1e3 << " mm, " << yaw_err * 180 / M_PI << " deg" << (judged.upright ? "" : ", not flat");
   EXPECT_LT(r->ibvs_final_rms_px, 0.5);
   EXPECT_GE(r->verified_err, 0) << "the task looked at the target";
   EXPECT_LT(r->verified_err, 0.01);

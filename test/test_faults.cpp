@@ -42,14 +42,14 @@ int nodePid(const std::string& node) {
   return static_cast<int>(response[2]);
 }
 
-// The goal's verdict against ground truth: a success has the cube at `target` (1 cm);
+// The goal's verdict against ground truth: a success has the cube placed at `target`;
 // a failure names its cause. Returns whether the cube is there.
 bool judge(const vpp_msgs::PickPlaceResultConstPtr& r, const Eigen::Vector3d& target, double yaw) {
   EXPECT_TRUE(r);
   if (!r) return false;
   const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
   const auto placed = vpp_task_eval::judgePlacement(truth(), cube, target, yaw);
-  const bool there = placed.err_m < 0.01 && placed.upright;
+  const bool there = vpp_task_eval::placed(placed);
   std::printf("result: %s: %s; the nearest cube is %.1f mm from the target\n",
               r->success ? "success" : "failure", r->message.c_str(), placed.err_m * 1e3);
   if (r->success) {

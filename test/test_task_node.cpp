@@ -89,9 +89,8 @@ TEST(Task, EveryCubeInViewIsPlacedInARowUntilNoneIsLeft) {
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d slot = scene.places.at("shelf") + Eigen::Vector3d(0, -0.07 * k, 0);
     const auto judged = vpp_task_eval::judgePlacement(cubes, cube, slot, goal.yaw);
-    EXPECT_LT(judged.err_m, 0.01) << "slot " << k;
-    EXPECT_LT(judged.yaw_err, 5 * M_PI / 180) << "slot " << k;
-    EXPECT_TRUE(judged.upright) << "slot " << k;
+    EXPECT_TRUE(vpp_task_eval::placed(judged))
+        << "slot " << k << ": " << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
   }
   std::printf("all_cubes: %s in %.1f s simulated\n", r->message.c_str(), r->total_time);
 }

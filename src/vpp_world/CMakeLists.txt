@@ -36,7 +36,8 @@ if(CATKIN_ENABLE_TESTING)
   # The repository's own config/, two levels up from this package (through the workspace link).
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
-  catkin_add_gtest(test_vpp_world test/test_cube_model.cpp test/test_scene_spec.cpp test/test_camera_model.cpp)
+  catkin_add_gtest(test_vpp_world test/test_cube_model.cpp test/test_scene_spec.cpp test/test_camera_model.cpp
+    test/test_json.cpp)
   target_link_libraries(test_vpp_world vpp_world gtest_main)
   target_compile_definitions(test_vpp_world PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
 endif()

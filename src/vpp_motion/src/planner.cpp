@@ -230,15 +230,21 @@ PlanOutcome MotionPlanner::planToJoints(const ArmVector& start, const ArmVector&
     return fail(MotionError::kInvalidRequest, "goal is NaN or outside the joint limits");
   const ArmVector s = kin_.clampToLimits(start), g = kin_.clampToLimits(goal);
   ClosestPair worst;
-  if (model_.clearance(s, o.margin + 1e-3, &worst) < o.margin)
+  // Tracking can leave the arm a hair inside the margin where its last plan ended: a start
+  // down to half the margin (as planCartesian allows) is planned out of, the whole path
+  // keeping at least the clearance the start has.
+  double margin = o.margin;
+  const double start_clearance = model_.clearance(s, o.margin + 1e-3, &worst);
+  if (start_clearance < 0.5 * o.margin)
     return fail(MotionError::kStartInCollision, "start is " + std::to_string(worst.distance) +
                                                     " m from collision (" + worst.first + " vs " +
-                                                    worst.second + ")");
+                                                    worst.second + "), below half the margin");
+  if (start_clearance < o.margin) margin = start_clearance - 1e-4;
   if (model_.clearance(g, o.margin + 1e-3, &worst) < o.margin)
     return fail(MotionError::kGoalInCollision, "goal is " + std::to_string(worst.distance) +
                                                    " m from collision (" + worst.first + " vs " +
                                                    worst.second + ")");
-  auto setup = simpleSetup(o.margin);
+  auto setup = simpleSetup(margin);
   const ob::SpaceInformationPtr si = setup->getSpaceInformation();
   ob::ScopedState<> a(si), b(si);
   fromArm(s, a.get());
@@ -259,7 +265,7 @@ PlanOutcome MotionPlanner::planToJoints(const ArmVector& start, const ArmVector&
                                           std::to_string(o.timeout_s) + " s (" + status.asString() + ")");
   r.raw = toPath(setup->getSolutionPath());
   const auto t1 = std::chrono::steady_clock::now();
-  r.path = o.smooth ? smooth(r.raw, o.margin) : r.raw;
+  r.path = o.smooth ? smooth(r.raw, margin) : r.raw;
   r.smooth_s = since(t1);
   return r;
 }

@@ -193,3 +193,26 @@ TEST_F(Planning, CartesianApproachFollowsTheLineAndStopsAtTheTable) {
   EXPECT_GT(through.fraction, 0.3);
   EXPECT_LT(through.fraction, 1.0);
 }
+
+TEST_F(Planning, AStartJustInsideTheMarginIsPlannedOutOfAndOneDeepInsideIsRefused) {
+  // Starts found by bisection between q_ob (free) and a shoulder into the table.
+  vpp_motion::PlanOptions o;
+  auto at_clearance = [&](double want) {
+    double lo = M_PI / 6, hi = 1.2;  // joint 2: free at lo, in the table at hi
+    vpp_motion::ArmVector q = kObserve;
+    for (int k = 0; k < 60; ++k) {
+      q[1] = (lo + hi) / 2;
+      (model.clearance(q, 0.5) > want ? lo : hi) = q[1];
+    }
+    return q;
+  };
+  const vpp_motion::ArmVector hair = at_clearance(o.margin - 1e-4);
+  ASSERT_LT(model.clearance(hair, 0.5), o.margin);
+  const auto out = planner.planToJoints(hair, kObserve, o);
+  ASSERT_EQ(out.code, vpp_motion::MotionError::kOk) << out.message;
+  for (const auto& q : out.path) EXPECT_GE(model.clearance(q, 0.5), model.clearance(hair, 0.5) - 2e-4);
+  const vpp_motion::ArmVector deep = at_clearance(0.4 * o.margin);
+  const auto refused = planner.planToJoints(deep, kObserve, o);
+  EXPECT_EQ(refused.code, vpp_motion::MotionError::kStartInCollision);
+  EXPECT_NE(refused.message.find("below half the margin"), std::string::npos) << refused.message;
+}

@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
     }
     const auto judged =
         vpp_task_eval::judgePlacement(vpp_task_eval::groundTruthCubes(), cube, scene.places.at(region), yaw);
-    const bool placed = judged.err_m >= 0 && judged.err_m < 0.01 && judged.yaw_err < 5 * M_PI / 180;
+    const bool placed = vpp_task_eval::placed(judged);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << trial << ',' << spawn.request.seed << ',' << region << ',' << yaw << ','
         << spawned.translation().x() << ',' << spawned.translation().y() << ',' << std::atan2(sx.y(), sx.x())

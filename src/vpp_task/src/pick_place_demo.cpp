@@ -2,7 +2,7 @@
 // of the default scene into the bowl, onto the shelf and onto the table spot), then reads
 // the simulator's ground truth, as evaluation code may (the task never does), and writes
 // <out_dir>/summary.json: per goal the task's own verdict and phase times, and the
-// placement error measured from ground truth.
+// placement error measured from ground truth, judged as the benchmark judges it.
 //   params: ~out_dir, ~config_dir
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
@@ -17,7 +17,11 @@
 #include "vpp_task/ground_truth.h"
 #include "vpp_task/placement_judge.h"
 #include "vpp_world/cube_model.h"
+#include "vpp_world/json.h"
 #include "vpp_world/scene_spec.h"
+
+using vpp_world::jsonNumber;
+using vpp_world::jsonString;
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "pick_place_demo");
@@ -63,22 +67,25 @@ int main(int argc, char** argv) {
     const auto& r = results[k];
     const Eigen::Vector3d target = scene.places.at(goals[k].first);
     const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, goals[k].second);
-    const double err = judged.err_m, yaw_err = judged.yaw_err;
-    placed += r.success && err >= 0 && err < 0.01;
-    j << "    {\"region\": \"" << goals[k].first << "\", \"yaw\": " << goals[k].second
-      << ", \"task_success\": " << (r.success ? "true" : "false") << ", \"message\": \"" << r.message
-      << "\", \"place_err_mm\": " << err * 1e3 << ", \"yaw_err_deg\": " << yaw_err * 180 / M_PI
-      << ", \"total_s\": " << r.total_time;
+    placed += r.success && vpp_task_eval::placed(judged);
+    j << "    {\"region\": " << jsonString(goals[k].first) << ", \"yaw\": " << jsonNumber(goals[k].second)
+      << ", \"task_success\": " << (r.success ? "true" : "false")
+      << ", \"placed\": " << (vpp_task_eval::placed(judged) ? "true" : "false")
+      << ", \"message\": " << jsonString(r.message)
+      << ", \"place_err_mm\": " << jsonNumber(judged.err_m * 1e3)
+      << ", \"yaw_err_deg\": " << jsonNumber(judged.yaw_err * 180 / M_PI)
+      << ", \"total_s\": " << jsonNumber(r.total_time);
     const char* names[] = {"perception_s", "planning_s", "execution_s", "manipulation_s", "servoing_s"};
     for (size_t p = 0; p < r.phase_time.size() && p < 5; ++p)
-      j << ", \"" << names[p] << "\": " << r.phase_time[p];
-    j << ", \"ibvs_iterations\": " << r.ibvs_iterations << ", \"ibvs_final_rms_px\": " << r.ibvs_final_rms_px
-      << "}" << (k + 1 < goals.size() ? "," : "") << "\n";
+      j << ", \"" << names[p] << "\": " << jsonNumber(r.phase_time[p]);
+    j << ", \"ibvs_iterations\": " << r.ibvs_iterations
+      << ", \"ibvs_final_rms_px\": " << jsonNumber(r.ibvs_final_rms_px) << "}"
+      << (k + 1 < goals.size() ? "," : "") << "\n";
   }
-  j << "  ],\n  \"placed_within_1cm\": " << placed << ", \"goals_sent\": " << goals.size()
-    << ", \"simulated_s\": " << total << "\n}\n";
+  j << "  ],\n  \"placed\": " << placed << ", \"goals_sent\": " << goals.size()
+    << ", \"simulated_s\": " << jsonNumber(total) << "\n}\n";
   std::ofstream(out_dir + "/summary.json") << j.str();
-  ROS_INFO("pick_place_demo: %d of %zu cubes placed within 1 cm; %s/summary.json", placed, goals.size(),
-           out_dir.c_str());
+  ROS_INFO("pick_place_demo: %d of %zu cubes placed (1 cm, 5 deg, flat); %s/summary.json", placed,
+           goals.size(), out_dir.c_str());
   return placed == static_cast<int>(goals.size()) ? 0 : 1;
 }

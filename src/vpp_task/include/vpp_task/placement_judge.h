@@ -43,4 +43,12 @@ inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, con
   return p;
 }
 
+// The one verdict the demo, the benchmark and the tests give a placement: the cube rests
+// flat, its centre within 1 cm of the target and its top face within 5 deg of the asked yaw.
+constexpr double kPlacedWithinM = 0.01;
+constexpr double kPlacedYawWithinRad = 5 * M_PI / 180;
+inline bool placed(const Placement& p) {
+  return p.cube >= 0 && p.upright && p.err_m < kPlacedWithinM && p.yaw_err < kPlacedYawWithinRad;
+}
+
 }  // namespace vpp_task_eval
