@@ -19,7 +19,7 @@ namespace vpp_motion {
 enum class MotionError {
   kOk = 0,
   kInvalidRequest = -1,    // NaN, wrong sizes, outside the joint limits, unknown planner
-  kStartInCollision = -2,  // the start is closer than the margin to something
+  kStartInCollision = -2,  // the start is closer than margin / 2 to something
   kGoalInCollision = -3,   // every goal configuration is
   kUnreachable = -4,       // no IK solution for the pose
   kNoPath = -5,            // the planner found nothing in its time
