@@ -45,15 +45,8 @@ add_executable(motion_node src/motion_node.cpp)
 add_dependencies(motion_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(motion_node vpp_motion_core ${catkin_LIBRARIES})
 
-# The planning benchmark checks every path again with MuJoCo (vpp_sim's scene).
-find_package(vpp_sim REQUIRED)
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-add_executable(bench_plan src/bench_plan_main.cpp)
-target_include_directories(bench_plan PRIVATE ${vpp_sim_INCLUDE_DIRS} ${MUJOCO_INCLUDE_DIR})
-target_link_libraries(bench_plan vpp_motion_core ${vpp_sim_LIBRARIES})
-
 # Install space: the library, its headers and the nodes (catkin_make install).
-install(TARGETS vpp_motion_core motion_node bench_plan
+install(TARGETS vpp_motion_core motion_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -66,6 +59,5 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_vpp_motion test/test_geometry.cpp test/test_kinematics.cpp test/test_collision_model.cpp
     test/test_planner.cpp)
   target_link_libraries(test_vpp_motion vpp_motion_core gtest_main)
-  target_include_directories(test_vpp_motion PRIVATE src)  # bench_queries.h
   target_compile_definitions(test_vpp_motion PRIVATE ${VPP_DEFS})
 endif()

@@ -20,6 +20,5 @@
   <build_depend>liburdfdom-dev</build_depend>
   <build_depend>ompl</build_depend>
   <build_depend>liborocos-kdl-dev</build_depend>
-  <build_depend>vpp_sim</build_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -8,8 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-# vpp_sim is used by the benchmarks only (rendering and ground truth), never by the core.
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs roscpp image_transport sensor_msgs tf2_ros
   tf2_eigen camera_calibration_parsers)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -18,7 +17,7 @@ find_package(VISP REQUIRED COMPONENTS visp_core visp_vision)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_perception_core
-  CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_msgs roscpp image_transport sensor_msgs tf2_ros tf2_eigen
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_msgs roscpp image_transport sensor_msgs tf2_ros tf2_eigen
     camera_calibration_parsers
 )
 
@@ -35,15 +34,8 @@ add_executable(perception_node src/perception_node.cpp)
 add_dependencies(perception_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(perception_node vpp_perception_core ${catkin_LIBRARIES})
 
-# Benchmarks: rendering and ground truth from the simulator (evaluation code).
-add_executable(bench_pose src/bench_pose_main.cpp)
-target_link_libraries(bench_pose vpp_perception_core ${vpp_sim_LIBRARIES})
-
-add_executable(calibrate_camera src/calibrate_camera_main.cpp)
-target_link_libraries(calibrate_camera vpp_perception_core ${vpp_sim_LIBRARIES} ${catkin_LIBRARIES})
-
 # Install space: the library, its headers and the nodes (catkin_make install).
-install(TARGETS vpp_perception_core perception_node bench_pose calibrate_camera
+install(TARGETS vpp_perception_core perception_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -55,10 +47,4 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_perception_core test/test_pose.cpp test/test_ordering.cpp test/test_detector.cpp)
   target_link_libraries(test_perception_core vpp_perception_core gtest_main)
   target_compile_definitions(test_perception_core PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
-  # Against the product's renderer and ground truth (vpp_sim, test only).
-  catkin_add_gtest(test_perception_rendered test/test_rendered.cpp)
-  target_link_libraries(test_perception_rendered vpp_perception_core ${vpp_sim_LIBRARIES} gtest_main)
-  target_include_directories(test_perception_rendered PRIVATE src)
-  target_compile_definitions(test_perception_rendered PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
-    VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
 endif()

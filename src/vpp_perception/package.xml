@@ -4,13 +4,12 @@
   <version>0.1.0</version>
   <description>Cube perception: blue faces, sub-pixel corners ordered by the red dot, and the
     face's 6-DoF pose by ViSP, by coplanar POSIT (in full and as the seed's variant) and by
-    OpenCV's IPPE; ROS-free core and benchmarks.</description>
+    OpenCV's IPPE; a ROS-free core and perception_node over it.</description>
   <maintainer email="vpp@example.invalid">vision_pick_place developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>vpp_world</depend>
   <depend>vpp_ros</depend>
-  <depend>vpp_sim</depend>
   <depend>vpp_msgs</depend>
   <depend>roscpp</depend>
   <depend>image_transport</depend>

@@ -53,18 +53,8 @@ add_executable(sim_node src/sim_node.cpp)
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(sim_node vpp_sim_core vpp_sim_lens ${catkin_LIBRARIES})
 
-add_executable(observe_demo src/observe_demo_node.cpp)
-add_dependencies(observe_demo ${catkin_EXPORTED_TARGETS})
-target_link_libraries(observe_demo ${catkin_LIBRARIES} ${OpenCV_LIBS})
-
-add_executable(bench_sim src/bench_sim_main.cpp)
-target_link_libraries(bench_sim vpp_sim_core)
-
-add_executable(render_scene src/render_scene_main.cpp)
-target_link_libraries(render_scene vpp_sim_core ${OpenCV_LIBS})
-
 # Install space: the library, its headers and the nodes (catkin_make install).
-install(TARGETS vpp_sim_core vpp_sim_lens sim_node observe_demo bench_sim render_scene
+install(TARGETS vpp_sim_core vpp_sim_lens sim_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -31,16 +31,8 @@ add_executable(task_node src/task_node.cpp)
 add_dependencies(task_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(task_node vpp_task_core ${catkin_LIBRARIES})
 
-# make demo's driver and judge (evaluation code: it reads ground truth).
-add_executable(pick_place_demo src/pick_place_demo.cpp)
-add_dependencies(pick_place_demo ${catkin_EXPORTED_TARGETS})
-target_link_libraries(pick_place_demo ${catkin_LIBRARIES})
-add_executable(bench_task src/bench_task.cpp)
-add_dependencies(bench_task ${catkin_EXPORTED_TARGETS})
-target_link_libraries(bench_task ${catkin_LIBRARIES})
-
 # Install space: the library, its headers and the nodes (catkin_make install).
-install(TARGETS vpp_task_core task_node pick_place_demo bench_task
+install(TARGETS vpp_task_core task_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "bench_queries.h"
+#include "vpp_motion/plan_queries.h"
 #include "vpp_motion/cartesian.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/planner.h"

@@ -47,7 +47,7 @@ Eigen::Isometry3d pose(double x, double y, double z, double yaw, double tilt = 0
 }  // namespace
 
 // OpenCV's polygon fill covers both end pixels, so a drawn face is about one pixel larger
-// than its polygon: accuracy is tested on MuJoCo's renderer (test_rendered.cpp); here
+// than its polygon: accuracy is tested on MuJoCo's renderer (vpp_eval test_perception_rendered.cpp); here
 // only that each corner method finds the face and a pose close to it.
 TEST(Detector, FindsTheFaceAndItsPoseOnADrawnImage) {
   const Intrinsics k = camera();

@@ -17,8 +17,8 @@
 #include <random>
 #include <sstream>
 
-#include "vpp_task/ground_truth.h"
-#include "vpp_task/placement_judge.h"
+#include "vpp_eval/ground_truth.h"
+#include "vpp_eval/placement_judge.h"
 #include "vpp_world/scene_spec.h"
 
 namespace {
@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
     ros::Duration(0.5).sleep();  // let it settle (it rests where put: test_simulator)
     Eigen::Isometry3d spawned;
     tf2::fromMsg(spawn.response.poses[0], spawned);
-    const int top = vpp_task_eval::judgePlacement({spawned}, cube, spawned.translation(), 0).top_face;
+    const int top = vpp_eval::judgePlacement({spawned}, cube, spawned.translation(), 0).top_face;
     const Eigen::Vector3d sx = spawned.linear().col(0);
     vpp_msgs::PickPlaceGoal goal;
     goal.region = region;
@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
       r.message = "no result in 300 s";
     }
     const auto judged =
-        vpp_task_eval::judgePlacement(vpp_task_eval::groundTruthCubes(), cube, scene.places.at(region), yaw);
-    const bool placed = vpp_task_eval::placed(judged);
+        vpp_eval::judgePlacement(vpp_eval::groundTruthCubes(), cube, scene.places.at(region), yaw);
+    const bool placed = vpp_eval::placed(judged);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << trial << ',' << spawn.request.seed << ',' << region << ',' << yaw << ','
         << spawned.translation().x() << ',' << spawned.translation().y() << ',' << std::atan2(sx.y(), sx.x())

@@ -9,7 +9,7 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-namespace vpp_task_eval {
+namespace vpp_eval {
 
 // The active cubes' poses in world from the next ground_truth/cubes message; empty when
 // none arrives. The timeout is in simulated seconds (ros::Time): the idle simulator runs
@@ -27,4 +27,4 @@ inline std::vector<Eigen::Isometry3d> groundTruthCubes(double timeout = 300) {
   return out;
 }
 
-}  // namespace vpp_task_eval
+}  // namespace vpp_eval

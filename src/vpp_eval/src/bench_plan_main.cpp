@@ -19,7 +19,7 @@
 #include <set>
 #include <sstream>
 
-#include "bench_queries.h"
+#include "vpp_motion/plan_queries.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/planner.h"
 #include "vpp_motion/time_parameterization.h"

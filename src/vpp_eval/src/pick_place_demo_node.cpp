@@ -14,8 +14,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "vpp_task/ground_truth.h"
-#include "vpp_task/placement_judge.h"
+#include "vpp_eval/ground_truth.h"
+#include "vpp_eval/placement_judge.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/json.h"
 #include "vpp_world/scene_spec.h"
@@ -59,18 +59,18 @@ int main(int argc, char** argv) {
              results.back().total_time);
   }
   const double total = ros::Time::now().toSec() - start;
-  const std::vector<Eigen::Isometry3d> cubes = vpp_task_eval::groundTruthCubes();
+  const std::vector<Eigen::Isometry3d> cubes = vpp_eval::groundTruthCubes();
   std::ostringstream j;
   j << "{\n  \"goals\": [\n";
   int placed = 0;
   for (size_t k = 0; k < goals.size(); ++k) {
     const auto& r = results[k];
     const Eigen::Vector3d target = scene.places.at(goals[k].first);
-    const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, goals[k].second);
-    placed += r.success && vpp_task_eval::placed(judged);
+    const auto judged = vpp_eval::judgePlacement(cubes, cube, target, goals[k].second);
+    placed += r.success && vpp_eval::placed(judged);
     j << "    {\"region\": " << jsonString(goals[k].first) << ", \"yaw\": " << jsonNumber(goals[k].second)
       << ", \"task_success\": " << (r.success ? "true" : "false")
-      << ", \"placed\": " << (vpp_task_eval::placed(judged) ? "true" : "false")
+      << ", \"placed\": " << (vpp_eval::placed(judged) ? "true" : "false")
       << ", \"message\": " << jsonString(r.message)
       << ", \"place_err_mm\": " << jsonNumber(judged.err_m * 1e3)
       << ", \"yaw_err_deg\": " << jsonNumber(judged.yaw_err * 180 / M_PI)

@@ -8,7 +8,7 @@
 
 #include "vpp_world/cube_model.h"
 
-namespace vpp_task_eval {
+namespace vpp_eval {
 
 struct Placement {
   int cube = -1;         // index of the cube nearest the target, -1 if none
@@ -51,4 +51,4 @@ inline bool placed(const Placement& p) {
   return p.cube >= 0 && p.upright && p.err_m < kPlacedWithinM && p.yaw_err < kPlacedYawWithinRad;
 }
 
-}  // namespace vpp_task_eval
+}  // namespace vpp_eval
