@@ -9,9 +9,9 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # The system's package: launch files, config, the URDF and the system-level tests.
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs control_msgs kdl_parser roscpp
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_task vpp_eval vpp_msgs control_msgs kdl_parser roscpp
   actionlib tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
-catkin_package(CATKIN_DEPENDS vpp_world vpp_sim vpp_motion vpp_task vpp_msgs control_msgs kdl_parser roscpp actionlib
+catkin_package(CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_task vpp_eval vpp_msgs control_msgs kdl_parser roscpp actionlib
   tf2_ros tf2_eigen sensor_msgs std_srvs rosgraph_msgs)
 
 # Install space: everything `roslaunch vision_pick_place pick_place.launch` needs.
@@ -53,6 +53,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_scene PRIVATE ${VPP_DEFS})
 
   find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+  # Each node's README parameter table against its declarations (make param-docs rewrites them).
+  get_filename_component(VPP_PACKAGE_XML "${PROJECT_SOURCE_DIR}/package.xml" REALPATH)
+  get_filename_component(VPP_REPO_ROOT "${VPP_PACKAGE_XML}" DIRECTORY)
+  catkin_add_gtest(test_param_docs test/test_param_docs.cpp)
+  target_link_libraries(test_param_docs ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
+  target_include_directories(test_param_docs SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+  target_compile_definitions(test_param_docs PRIVATE VPP_REPO_ROOT="${VPP_REPO_ROOT}")
+
   # The renderer once per GL backend (a process can use only one).
   foreach(backend egl osmesa)
     catkin_add_gtest(test_render_${backend} test/test_render.cpp)
@@ -66,9 +74,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_sim_interface test/sim.test test/test_sim_interface.cpp)
   add_dependencies(test_sim_interface ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_sim_interface ${catkin_LIBRARIES} ${OpenCV_LIBS})
+  target_compile_definitions(test_sim_interface PRIVATE ${VPP_DEFS})
   add_rostest_gtest(test_perception_node test/perception.test test/test_perception_node.cpp)
   add_dependencies(test_perception_node ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_perception_node ${catkin_LIBRARIES})
+  target_compile_definitions(test_perception_node PRIVATE ${VPP_DEFS})
   # The same detection case on a camera with lens distortion (its CameraInfo from a file).
   add_rostest(test/perception_distorted.test DEPENDENCIES test_perception_node)
   add_rostest_gtest(test_motion_node test/motion.test test/test_motion_node.cpp)

@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures bench-sim bench-pose bench-perception bench-plan bench-task bench-soak calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-soak calibrate format clean
 
 all: build
 
@@ -64,7 +64,7 @@ fuzz: deps
 DEMO_PORT ?= 11411
 demo: build
 	@mkdir -p $(RESULTS)/demo
-	@$(DEVEL) && $(WS)/devel/lib/vpp_sim/render_scene --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/render_scene --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/demo
 	@$(DEVEL) && export ROS_MASTER_URI=http://127.0.0.1:$(DEMO_PORT) ROS_IP=127.0.0.1 && \
 	  roslaunch -p $(DEMO_PORT) vision_pick_place demo.launch out_dir:=$(RESULTS)/demo
@@ -91,7 +91,7 @@ readme-figures:
 SIM_SECONDS ?= 20
 bench-sim: build
 	@mkdir -p $(RESULTS)/bench/sim
-	@$(DEVEL) && $(WS)/devel/lib/vpp_sim/bench_sim --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_sim --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/sim --seconds $(SIM_SECONDS)
 
 # Planning benchmark: IK, the seed's PRM table (Table 3) and every planner on seeded
@@ -99,7 +99,7 @@ bench-sim: build
 QUERIES ?= 100
 bench-plan: build
 	@mkdir -p $(RESULTS)/bench/plan
-	@$(DEVEL) && $(WS)/devel/lib/vpp_motion/bench_plan --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_plan --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/plan --queries $(QUERIES) --seed $(SEED)
 	@/usr/bin/python3 scripts/plot_plan.py $(RESULTS)/bench/plan
 
@@ -108,13 +108,13 @@ TRIALS ?= 1000
 SEED ?= 1
 bench-pose: build
 	@mkdir -p $(RESULTS)/bench/pose
-	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/pose --trials $(TRIALS) --seed $(SEED)
 	@/usr/bin/python3 scripts/plot_pose.py $(RESULTS)/bench/pose
 
 bench-perception: build
 	@mkdir -p $(RESULTS)/bench/perception
-	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/perception --trials 200 --seed $(SEED) --mode timing
 
 # Task benchmark: randomised trials (cube pose and resting face, target region and yaw)
@@ -137,8 +137,14 @@ bench-soak: build
 # Calibrate the wrist camera from simulated checkerboard views (replaces the seed's MATLAB step).
 calibrate: build
 	@mkdir -p $(RESULTS)/calibration
-	@$(DEVEL) && $(WS)/devel/lib/vpp_perception/calibrate_camera --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/calibrate_camera --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/calibration
+
+# The package READMEs' parameter tables, rewritten from the nodes' *_node_params.h
+# (test_param_docs fails when they differ).
+param-docs: build
+	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) test_param_docs > /dev/null
+	@VPP_WRITE_PARAM_DOCS=1 $(WS)/devel/lib/vision_pick_place/test_param_docs --gtest_filter='*ReadmeTable*'
 
 format:
 	@find src test -name '*.cpp' -o -name '*.h' | xargs clang-format -i

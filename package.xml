@@ -9,9 +9,11 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>vpp_world</depend>
   <depend>vpp_sim</depend>
-  <exec_depend>vpp_perception</exec_depend>
+  <depend>vpp_perception</depend>
+  <depend>vpp_ros</depend>
   <depend>vpp_motion</depend>
   <depend>vpp_task</depend>
+  <depend>vpp_eval</depend>
   <depend>vpp_msgs</depend>
   <depend>control_msgs</depend>
   <depend>kdl_parser</depend>

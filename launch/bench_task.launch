@@ -11,7 +11,7 @@
   <arg name="count" default="50"/>
   <arg name="regions" default="table_spot,bowl,shelf"/>
   <include file="$(find vision_pick_place)/launch/pick_place.launch"/>
-  <node pkg="vpp_task" type="bench_task" name="bench_task" output="screen" required="true">
+  <node pkg="vpp_eval" type="bench_task" name="bench_task" output="screen" required="true">
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
     <param name="out_csv" value="$(arg out_csv)"/>
     <param name="seed" value="$(arg seed)"/>

@@ -12,7 +12,7 @@
   <node pkg="vpp_perception" type="perception_node" name="vpp_perception" output="screen">
     <param name="cube_config" value="$(find vision_pick_place)/config/cube.yaml"/>
   </node>
-  <node pkg="vpp_sim" type="observe_demo" name="observe_demo" output="screen" required="true">
+  <node pkg="vpp_eval" type="observe_demo" name="observe_demo" output="screen" required="true">
     <param name="out_dir" value="$(arg out_dir)"/>
     <param name="task_config" value="$(find vision_pick_place)/config/task.yaml"/>
   </node>

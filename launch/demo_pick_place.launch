@@ -10,7 +10,7 @@
     <arg name="bag" value="$(arg out_dir)/pick_place.bag"/>
     <arg name="record_images" value="true"/>
   </include>
-  <node pkg="vpp_task" type="pick_place_demo" name="pick_place_demo" output="screen" required="true">
+  <node pkg="vpp_eval" type="pick_place_demo" name="pick_place_demo" output="screen" required="true">
     <param name="out_dir" value="$(arg out_dir)"/>
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
   </node>

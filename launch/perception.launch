@@ -3,15 +3,15 @@
 <launch>
   <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
-  <arg name="pose_method" default="visp" doc="visp, posit, posit_seed or ippe"/>
-  <arg name="segmentation" default="chromaticity" doc="chromaticity, or blue_channel (the seed's)"/>
-  <arg name="corners" default="subpixel" doc="subpixel, or harris (the seed's)"/>
+  <arg name="pose_method" default="" doc="visp, posit, posit_baseline or ippe (empty: the node's default)"/>
+  <arg name="segmentation" default="" doc="chromaticity, or blue_channel (the seed's) (empty: the node's default)"/>
+  <arg name="corners" default="" doc="subpixel, or harris (the seed's) (empty: the node's default)"/>
   <arg name="rviz" default="false"/>
   <arg name="sim" default="true" doc="start the simulated cell too"/>
   <arg name="camera" default="camera" doc="namespace of the camera's image_raw and camera_info"/>
-  <arg name="realtime_factor" default="0"/>
-  <arg name="debug_image_rate" default="0" doc="Hz of simulated time the overlay is published at (0: every frame)"/>
-  <arg name="debug_image_scale" default="1" doc="size of the overlay, of the camera's (0.05, 1]"/>
+  <arg name="realtime_factor" default=""/>
+  <arg name="debug_image_rate" default="" doc="Hz of simulated time the overlay is published at (0: every frame) (empty: the node's default)"/>
+  <arg name="debug_image_scale" default="" doc="size of the overlay, of the camera's (0.05, 1] (empty: the node's default)"/>
   <include if="$(arg sim)" file="$(find vision_pick_place)/launch/sim.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
@@ -21,10 +21,10 @@
         respawn="true" respawn_delay="1">
     <remap from="camera/image_raw" to="$(arg camera)/image_raw"/>
     <param name="cube_config" value="$(find vision_pick_place)/config/cube.yaml"/>
-    <param name="pose_method" value="$(arg pose_method)"/>
-    <param name="segmentation" value="$(arg segmentation)"/>
-    <param name="corners" value="$(arg corners)"/>
-    <param name="debug_image_rate" value="$(arg debug_image_rate)"/>
-    <param name="debug_image_scale" value="$(arg debug_image_scale)"/>
+    <param if="$(eval arg('pose_method') != '')" name="pose_method" value="$(arg pose_method)"/>
+    <param if="$(eval arg('segmentation') != '')" name="segmentation" value="$(arg segmentation)"/>
+    <param if="$(eval arg('corners') != '')" name="corners" value="$(arg corners)"/>
+    <param if="$(eval arg('debug_image_rate') != '')" name="debug_image_rate" value="$(arg debug_image_rate)"/>
+    <param if="$(eval arg('debug_image_scale') != '')" name="debug_image_scale" value="$(arg debug_image_scale)"/>
   </node>
 </launch>

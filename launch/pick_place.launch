@@ -14,9 +14,9 @@
   <arg name="joint_states" default="joint_states" doc="sensor_msgs/JointState of the arm and the finger (iiwa_stack: /iiwa/joint_states)"/>
   <arg name="camera" default="camera" doc="namespace of the wrist camera's image_raw and camera_info"/>
   <arg name="rviz" default="false" doc="open rviz on the cell"/>
-  <arg name="realtime_factor" default="0" doc="robot:=sim: 0 as fast as possible, 1 lockstep with wall time"/>
-  <arg name="planner" default="rrtconnect"/>
-  <arg name="pose_method" default="visp"/>
+  <arg name="realtime_factor" default="" doc="robot:=sim: 0 as fast as possible (the simulator's default), 1 lockstep with wall time"/>
+  <arg name="planner" default="" doc="(empty: motion's default, rrtconnect)"/>
+  <arg name="pose_method" default="" doc="visp, posit, posit_baseline or ippe (empty: perception's default)"/>
   <arg name="record" default="false" doc="record a bag of the run"/>
   <arg name="bag" default="$(env HOME)/.ros/pick_place.bag" doc="where record:=true writes"/>
   <arg name="record_images" default="false" doc="also record the perception debug image, throttled"/>
@@ -44,8 +44,8 @@
     <arg name="sim" value="false"/>
     <arg name="camera" value="$(arg camera)"/>
     <arg name="pose_method" value="$(arg pose_method)"/>
-    <arg name="debug_image_rate" value="$(eval arg('image_rate') if arg('record_images') else 0)"/>
-    <arg name="debug_image_scale" value="$(eval arg('image_scale') if arg('record_images') else 1)"/>
+    <arg name="debug_image_rate" value="$(eval arg('image_rate') if arg('record_images') else '')"/>
+    <arg name="debug_image_scale" value="$(eval arg('image_scale') if arg('record_images') else '')"/>
   </include>
   <include file="$(find vision_pick_place)/launch/motion.launch">
     <arg name="planner" value="$(arg planner)"/>

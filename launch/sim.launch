@@ -1,15 +1,16 @@
 <!-- The simulated cell: vpp_sim (MuJoCo 2.2) and robot_state_publisher on the URDF.
+     Arguments left empty pass nothing: the node's defaults (src/vpp_sim/README.md) hold.
      Headless by default; rviz:=true opens rviz. All nodes run on the simulator's /clock. -->
 <launch>
   <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="rviz" default="false" doc="open rviz on the cell"/>
-  <arg name="realtime_factor" default="0" doc="0: as fast as possible; 1: lockstep with wall time"/>
-  <arg name="gl_backend" default="auto" doc="headless GL for the wrist camera: auto, egl or osmesa"/>
-  <arg name="camera_rate" default="30" doc="wrist camera frames per second of simulated time"/>
-  <arg name="camera_info_url" default="" doc="CameraInfo from a ROS calibration file (make calibrate writes one) instead of the model's"/>
-  <arg name="checkerboard" default="false" doc="a calibration board (8 x 6 inner corners) on the table, for camera_calibration's tools"/>
-  <arg name="checkerboard_square" default="0.02" doc="the board's squares, m"/>
+  <arg name="realtime_factor" default="" doc="0: as fast as possible; 1: lockstep with wall time (empty: the node's default)"/>
+  <arg name="gl_backend" default="" doc="headless GL for the wrist camera: auto, egl or osmesa (empty: the node's default)"/>
+  <arg name="camera_rate" default="" doc="wrist camera frames per second of simulated time (empty: the node's default)"/>
+  <arg name="camera_info_url" default="" doc="CameraInfo from a ROS calibration file (make calibrate writes one) instead of the model's (empty: the node's default)"/>
+  <arg name="checkerboard" default="" doc="a calibration board (8 x 6 inner corners) on the table, for camera_calibration's tools (empty: the node's default)"/>
+  <arg name="checkerboard_square" default="" doc="the board's squares, m (empty: the node's default)"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
 
@@ -19,12 +20,12 @@
   <node pkg="vpp_sim" type="sim_node" name="vpp_sim" output="screen" required="true">
     <param name="urdf" value="$(arg urdf)"/>
     <param name="config_dir" value="$(arg config_dir)"/>
-    <param name="realtime_factor" value="$(arg realtime_factor)"/>
-    <param name="gl_backend" value="$(arg gl_backend)"/>
-    <param name="camera_rate" value="$(arg camera_rate)"/>
-    <param name="camera_info_url" value="$(arg camera_info_url)"/>
-    <param name="checkerboard" value="$(arg checkerboard)"/>
-    <param name="checkerboard_square" value="$(arg checkerboard_square)"/>
+    <param if="$(eval arg('realtime_factor') != '')" name="realtime_factor" value="$(arg realtime_factor)"/>
+    <param if="$(eval arg('gl_backend') != '')" name="gl_backend" value="$(arg gl_backend)"/>
+    <param if="$(eval arg('camera_rate') != '')" name="camera_rate" value="$(arg camera_rate)"/>
+    <param if="$(eval arg('camera_info_url') != '')" name="camera_info_url" value="$(arg camera_info_url)"/>
+    <param if="$(eval arg('checkerboard') != '')" name="checkerboard" value="$(arg checkerboard)"/>
+    <param if="$(eval arg('checkerboard_square') != '')" name="checkerboard_square" value="$(arg checkerboard_square)"/>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-PLANNERS = ["seed_prm", "prm", "prmstar", "lazyprmstar", "rrtconnect", "bitstar"]
+PLANNERS = ["baseline_prm", "prm", "prmstar", "lazyprmstar", "rrtconnect", "bitstar"]
 
 
 def main():

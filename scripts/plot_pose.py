@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 def main():
     out = sys.argv[1]
     rows = list(csv.DictReader(open(os.path.join(out, "pose.csv"))))
-    methods = ["visp", "posit", "posit_seed", "ippe"]
+    methods = ["visp", "posit", "posit_baseline", "ippe"]
 
     # Seed Fig. 9: arrows from true to estimated position, camera at q_ob (visp), scaled.
     obs = [r for r in rows if r["scenario"] == "observe" and r["method"] == "visp" and r["detected"] == "1"]

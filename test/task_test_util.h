@@ -18,19 +18,19 @@
 #include <string>
 #include <vector>
 
-#include "vpp_task/ground_truth.h"
-#include "vpp_task/placement_judge.h"
+#include "vpp_eval/ground_truth.h"
+#include "vpp_eval/placement_judge.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
 #include "vpp_world/scene_spec.h"
-#include "vpp_world/yaml_reader.h"
+#include "vpp_world/task_config.h"
 
 namespace vpp_test {
 
 using PickPlaceClient = actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction>;
 using FeedbackCallback = std::function<void(const vpp_msgs::PickPlaceFeedback&)>;
 
-inline std::vector<Eigen::Isometry3d> truth() { return vpp_task_eval::groundTruthCubes(); }
+inline std::vector<Eigen::Isometry3d> truth() { return vpp_eval::groundTruthCubes(); }
 
 // The arm's joint positions, from the simulator's joint states.
 inline std::vector<double> armJoints() {
@@ -44,7 +44,7 @@ inline std::vector<double> armJoints() {
 }
 
 inline double maxDistanceFromObserve(const std::vector<double>& q) {
-  const auto q_ob = vpp_world::YamlReader(std::string(VPP_CONFIG_DIR) + "/task.yaml").numbers("q_observe", 7);
+  const auto q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
   double d = 0;
   for (size_t i = 0; i < q.size() && i < q_ob.size(); ++i) d = std::max(d, std::abs(q[i] - q_ob[i]));
   return q.size() == 7 ? d : 1e9;
@@ -75,7 +75,7 @@ inline void spawnRandom(int count, unsigned seed) {
 }
 
 // Spawns one cube at a random pose, asks for it at `region` with `yaw`, and checks with
-// ground truth that it is placed (vpp_task_eval::placed; the grasped face is the top one,
+// ground truth that it is placed (vpp_eval::placed; the grasped face is the top one,
 // so the placed cube's yaw is that of its top face's x axis).
 inline void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
@@ -108,14 +108,14 @@ inline void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   const auto cubes = truth();
   ASSERT_EQ(cubes.size(), 1u);
   // The top face's yaw: the grasped face stays on top.
-  const auto judged = vpp_task_eval::judgePlacement(cubes, cube, target, yaw);
+  const auto judged = vpp_eval::judgePlacement(cubes, cube, target, yaw);
   const double err = judged.err_m, yaw_err = judged.yaw_err;
   std::printf(
       "%s: placed %.1f mm and %.2f deg from the target; cycle %.1f s simulated (perception %.2f, planning "
       "%.2f, execution %.2f, manipulation %.2f, servoing %.2f); IBVS %d iterations to %.2f px\n",
       region.c_str(), err * 1e3, yaw_err * 180 / M_PI, r->total_time, r->phase_time[0], r->phase_time[1],
       r->phase_time[2], r->phase_time[3], r->phase_time[4], r->ibvs_iterations, r->ibvs_final_rms_px);
-  EXPECT_TRUE(vpp_task_eval::placed(judged))
+  EXPECT_TRUE(vpp_eval::placed(judged))
       << err * 1e3 << " mm, " << yaw_err * 180 / M_PI << " deg" << (judged.upright ? "" : ", not flat");
   EXPECT_LT(r->ibvs_final_rms_px, 0.5);
   EXPECT_GE(r->verified_err, 0) << "the task looked at the target";

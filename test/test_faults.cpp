@@ -13,7 +13,7 @@
 #include <thread>
 
 #include "task_test_util.h"
-#include "vpp_task/placement_judge.h"
+#include "vpp_eval/placement_judge.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
 
@@ -48,8 +48,8 @@ bool judge(const vpp_msgs::PickPlaceResultConstPtr& r, const Eigen::Vector3d& ta
   EXPECT_TRUE(r);
   if (!r) return false;
   const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
-  const auto placed = vpp_task_eval::judgePlacement(truth(), cube, target, yaw);
-  const bool there = vpp_task_eval::placed(placed);
+  const auto placed = vpp_eval::judgePlacement(truth(), cube, target, yaw);
+  const bool there = vpp_eval::placed(placed);
   std::printf("result: %s: %s; the nearest cube is %.1f mm from the target\n",
               r->success ? "success" : "failure", r->message.c_str(), placed.err_m * 1e3);
   if (r->success) {

@@ -9,6 +9,7 @@
 #include "seed_dh.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
@@ -109,7 +110,7 @@ TEST_F(FkAgreement, KdlMujocoAndSeedDhAgreeOn1000RandomConfigurations) {
 TEST_F(FkAgreement, FlangeIsWhereFactsSayAtZeroAndAtTheObservePose) {
   const Eigen::Isometry3d zero = kdlFk(flange_chain_, {});
   EXPECT_NEAR((zero.translation() - Eigen::Vector3d(0, 0, 1.306)).norm(), 0, 1e-9);
-  const std::array<double, 7> q_ob = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+  const std::array<double, 7> q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
   const Eigen::Isometry3d ob = kdlFk(flange_chain_, q_ob);
   EXPECT_NEAR(ob.translation().x(), 0.610, 5e-4);
   EXPECT_NEAR(ob.translation().y(), 0.0, 1e-9);

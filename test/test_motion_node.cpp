@@ -15,13 +15,15 @@
 
 #include <mutex>
 
+#include "ros_fixture.h"
 #include "vpp_motion/collision_model.h"
+#include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/time_parameterization.h"
 
 namespace {
 
 using TrajectoryClient = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
-const std::vector<double> kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const std::vector<double> kObserve = vpp_test::observeJoints();
 
 geometry_msgs::PoseStamped toolDown(double x, double y, double z, double yaw) {
   geometry_msgs::PoseStamped p;
@@ -34,14 +36,10 @@ geometry_msgs::PoseStamped toolDown(double x, double y, double z, double yaw) {
   return p;
 }
 
-class MotionNode : public ::testing::Test {
+class MotionNode : public vpp_test::RosSuite {
  protected:
   static void SetUpTestSuite() {
-    nh_ = new ros::NodeHandle;
-    spinner_ = new ros::AsyncSpinner(2);
-    spinner_->start();
-    tf_buffer_ = new tf2_ros::Buffer;
-    tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
+    RosSuite::SetUpTestSuite();
     kin_ = new vpp_motion::Kinematics(VPP_URDF);
     scene_ = new vpp_world::SceneSpec(vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml"));
     model_ = new vpp_motion::CollisionModel(*kin_, VPP_URDF, *scene_);
@@ -123,8 +121,9 @@ class MotionNode : public ::testing::Test {
       EXPECT_EQ(traj.back().qd[i], 0.0);
     }
     const auto& lim = kin_->limits();
-    double acceleration = 0;  // the node's own limit (motion.launch)
-    EXPECT_TRUE(ros::param::get("vpp_motion/acceleration", acceleration));
+    // The node's own limit: its parameter, else its declared default.
+    double acceleration = vpp_ros::findSpec(vpp_motion::motionNodeParams(), "acceleration").number_default;
+    ros::param::get("vpp_motion/acceleration", acceleration);
     const auto timing = vpp_motion::timingLimits(*kin_, acceleration);
     const auto c = vpp_motion::checkTiming(traj, timing);
     // Times travel as ros::Duration (whole nanoseconds): limits hold to 1e-4.
@@ -143,10 +142,6 @@ class MotionNode : public ::testing::Test {
     EXPECT_NEAR(plan.duration, traj.back().t, 1e-6);
   }
 
-  static ros::NodeHandle* nh_;
-  static ros::AsyncSpinner* spinner_;
-  static tf2_ros::Buffer* tf_buffer_;
-  static tf2_ros::TransformListener* tf_listener_;
   static vpp_motion::Kinematics* kin_;
   static vpp_world::SceneSpec* scene_;
   static vpp_motion::CollisionModel* model_;
@@ -156,10 +151,6 @@ class MotionNode : public ::testing::Test {
   sensor_msgs::JointState last_joints_;
 };
 
-ros::NodeHandle* MotionNode::nh_ = nullptr;
-ros::AsyncSpinner* MotionNode::spinner_ = nullptr;
-tf2_ros::Buffer* MotionNode::tf_buffer_ = nullptr;
-tf2_ros::TransformListener* MotionNode::tf_listener_ = nullptr;
 vpp_motion::Kinematics* MotionNode::kin_ = nullptr;
 vpp_world::SceneSpec* MotionNode::scene_ = nullptr;
 vpp_motion::CollisionModel* MotionNode::model_ = nullptr;

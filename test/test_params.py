@@ -88,9 +88,9 @@ class BadParameters(unittest.TestCase):
     def test_motion_refuses_bad_planner_settings_and_keeps_planning(self):
         self.started("vpp_motion", "motion_node", "motion_bad",
                      {"urdf": URDF, "config_dir": CONFIG, "planner": "astar", "timeout": "-1", "margin": ".inf",
-                      "seed_prm_nodes": "3", "acceleration": "[1, 2]", "time_out": "2"},
+                      "baseline_prm_nodes": "3", "acceleration": "[1, 2]", "time_out": "2"},
                      "/bad/motion_bad/plan_to_joints",
-                     ["planner", "timeout", "margin", "seed_prm_nodes", "acceleration"], ["time_out"])
+                     ["planner", "timeout", "margin", "baseline_prm_nodes", "acceleration"], ["time_out"])
         reply = rospy.ServiceProxy("/bad/motion_bad/plan_to_joints", PlanToJoints)(start=[0.0] * 7, goal=[0.0] * 3)
         self.assertNotEqual(reply.plan.error_code, 0)
         self.assertIn("goal", reply.plan.message)

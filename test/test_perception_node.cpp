@@ -18,28 +18,13 @@
 #include <Eigen/Geometry>
 #include <mutex>
 
+#include "ros_fixture.h"
+
 namespace {
 
-const std::vector<double> kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const std::vector<double> kObserve = vpp_test::observeJoints();
 
-class PerceptionNode : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    nh_ = new ros::NodeHandle;
-    spinner_ = new ros::AsyncSpinner(2);
-    spinner_->start();
-    tf_buffer_ = new tf2_ros::Buffer;
-    tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
-  }
-  static ros::NodeHandle* nh_;
-  static ros::AsyncSpinner* spinner_;
-  static tf2_ros::Buffer* tf_buffer_;
-  static tf2_ros::TransformListener* tf_listener_;
-};
-ros::NodeHandle* PerceptionNode::nh_ = nullptr;
-ros::AsyncSpinner* PerceptionNode::spinner_ = nullptr;
-tf2_ros::Buffer* PerceptionNode::tf_buffer_ = nullptr;
-tf2_ros::TransformListener* PerceptionNode::tf_listener_ = nullptr;
+class PerceptionNode : public vpp_test::RosSuite {};
 
 void moveToObserve() {
   actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction> arm(

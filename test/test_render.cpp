@@ -8,7 +8,7 @@
 #include "vpp_sim/mujoco_model.h"
 #include "vpp_sim/offscreen_renderer.h"
 #include "vpp_world/camera_model.h"
-#include "vpp_world/yaml_reader.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
@@ -44,8 +44,8 @@ TEST(Render, BlueFaceAppearsWhereTheCameraModelProjectsTheCube) {
   vpp_sim::ModelPtr model = vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(in));
   const mjModel* m = model.get();
   vpp_sim::DataPtr data = vpp_sim::makeData(m);
-  const vpp_world::YamlReader task(VPP_CONFIG_DIR "/task.yaml");
-  vpp_sim::setArmPositions(m, data.get(), task.numbers("q_observe", 7));
+  const auto q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
+  vpp_sim::setArmPositions(m, data.get(), std::vector<double>(q_ob.begin(), q_ob.end()));
   for (int i = 0; i < in.scene.cube_pool; ++i) {
     vpp_sim::setCubePose(m, data.get(), i, in.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
   }

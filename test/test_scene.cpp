@@ -7,7 +7,7 @@
 
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
-#include "vpp_world/yaml_reader.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
@@ -150,8 +150,8 @@ TEST_F(Scene, ObstaclesOfTheSceneConfigAreInTheModel) {
 }
 
 TEST_F(Scene, AtTheObservePoseTheWristCameraLooksStraightDownAtTheTable) {
-  const vpp_world::YamlReader task(VPP_CONFIG_DIR "/task.yaml");
-  vpp_sim::setArmPositions(m(), data_.get(), task.numbers("q_observe", 7));
+  const auto q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
+  vpp_sim::setArmPositions(m(), data_.get(), std::vector<double>(q_ob.begin(), q_ob.end()));
   mj_kinematics(m(), data_.get());
   mj_camlight(m(), data_.get());
   const Eigen::Isometry3d cam =

@@ -22,24 +22,18 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
+#include "ros_fixture.h"
+
 namespace {
 
 using TrajectoryClient = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
 using GripperClient = actionlib::SimpleActionClient<control_msgs::GripperCommandAction>;
-const std::vector<double> kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const std::vector<double> kObserve = vpp_test::observeJoints();
 const std::vector<std::string> kJoints = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4",
                                           "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
 
-class SimInterface : public ::testing::Test {
+class SimInterface : public vpp_test::RosSuite {
  protected:
-  static void SetUpTestSuite() {
-    nh_ = new ros::NodeHandle;
-    spinner_ = new ros::AsyncSpinner(2);
-    spinner_->start();
-    tf_buffer_ = new tf2_ros::Buffer;
-    tf_listener_ = new tf2_ros::TransformListener(*tf_buffer_);
-  }
-
   void SetUp() override {
     ASSERT_TRUE(ros::service::waitForService("sim/reset", ros::Duration(30)));
     std_srvs::Trigger reset;
@@ -74,19 +68,11 @@ class SimInterface : public ::testing::Test {
         << trajectory_->getResult()->error_string;
   }
 
-  static ros::NodeHandle* nh_;
-  static ros::AsyncSpinner* spinner_;
-  static tf2_ros::Buffer* tf_buffer_;
-  static tf2_ros::TransformListener* tf_listener_;
   std::mutex mutex_;
   sensor_msgs::JointState last_joints_;
   ros::Subscriber joints_sub_;
   std::unique_ptr<TrajectoryClient> trajectory_;
 };
-ros::NodeHandle* SimInterface::nh_ = nullptr;
-ros::AsyncSpinner* SimInterface::spinner_ = nullptr;
-tf2_ros::Buffer* SimInterface::tf_buffer_ = nullptr;
-tf2_ros::TransformListener* SimInterface::tf_listener_ = nullptr;
 
 }  // namespace
 

@@ -18,14 +18,15 @@
 #include <cmath>
 
 #include "task_test_util.h"
+#include "vpp_eval/ground_truth.h"
+#include "vpp_eval/placement_judge.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp.h"
-#include "vpp_task/ground_truth.h"
-#include "vpp_task/placement_judge.h"
+#include "vpp_task/task_node_params.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
 #include "vpp_world/scene_spec.h"
-#include "vpp_world/yaml_reader.h"
+#include "vpp_world/task_config.h"
 
 using vpp_test::armJoints;
 using vpp_test::maxDistanceFromObserve;
@@ -88,8 +89,8 @@ TEST(Task, EveryCubeInViewIsPlacedInARowUntilNoneIsLeft) {
   ASSERT_EQ(cubes.size(), 3u);
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d slot = scene.places.at("shelf") + Eigen::Vector3d(0, -0.07 * k, 0);
-    const auto judged = vpp_task_eval::judgePlacement(cubes, cube, slot, goal.yaw);
-    EXPECT_TRUE(vpp_task_eval::placed(judged))
+    const auto judged = vpp_eval::judgePlacement(cubes, cube, slot, goal.yaw);
+    EXPECT_TRUE(vpp_eval::placed(judged))
         << "slot " << k << ": " << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
   }
   std::printf("all_cubes: %s in %.1f s simulated\n", r->message.c_str(), r->total_time);
@@ -106,11 +107,10 @@ TEST(Task, TheSecondLookServoesFromThreeCentimetresAndTenDegreesOffToBelowHalfAP
   const Eigen::Isometry3d face = cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
   ASSERT_GT(-face.linear().col(2).z(), 0.99) << "the cube rests on its bottom face";
   const vpp_motion::Kinematics tool_kin(VPP_URDF, "tool"), camera_kin(VPP_URDF, "camera_optical");
-  const auto q = vpp_world::YamlReader(std::string(VPP_CONFIG_DIR) + "/task.yaml").numbers("q_observe", 7);
-  vpp_motion::ArmVector q_ob;
-  std::copy(q.begin(), q.end(), q_ob.begin());
+  const vpp_motion::ArmVector q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
   const Eigen::Isometry3d tool_to_camera = tool_kin.tipPose(q_ob).inverse() * camera_kin.tipPose(q_ob);
-  double pregrasp_distance = 0.20;
+  double pregrasp_distance =
+      vpp_ros::findSpec(vpp_task::taskNodeParams(), "pregrasp_distance").number_default;
   ros::param::get("vpp_task/pregrasp_distance", pregrasp_distance);
   const Eigen::Isometry3d pregrasp = vpp_task::backOff(
       vpp_task::graspToolPose(face, cube.edge, tool_kin.tipPose(q_ob).linear().col(0)), pregrasp_distance);

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "vpp_world/gripper_rating.h"
+
 namespace {
 
 urdf::ModelInterfaceSharedPtr loadUrdf() {
@@ -55,11 +57,11 @@ TEST(Urdf, HasA2F85GripperWithAn85mmStroke) {
   ASSERT_TRUE(left && right);
   ASSERT_EQ(left->type, urdf::Joint::PRISMATIC);
   ASSERT_EQ(right->type, urdf::Joint::PRISMATIC);
-  EXPECT_NEAR(2 * (left->limits->upper - left->limits->lower), 0.085, 1e-9);
+  EXPECT_NEAR(2 * (left->limits->upper - left->limits->lower), vpp_world::kGripperStroke, 1e-9);
   ASSERT_TRUE(right->mimic);
   EXPECT_EQ(right->mimic->joint_name, "gripper_finger_left_joint");
-  // Grip force within the 2F-85's 20 to 235 N.
-  EXPECT_LE(left->limits->effort, 235);
+  // The finger's effort limit is the 2F-85's rated maximum grip force.
+  EXPECT_EQ(left->limits->effort, vpp_world::kGripperMaxForce);
   double gripper_mass = 0;
   for (const char* name : {"gripper_base", "gripper_finger_left", "gripper_finger_right"}) {
     gripper_mass += m->getLink(name)->inertial->mass;

@@ -32,7 +32,7 @@ add_library(vpp_motion_core
   src/kinematics.cpp
   src/collision_model.cpp
   src/path_check.cpp
-  src/seed_prm.cpp
+  src/baseline_prm.cpp
   src/planner.cpp
   src/time_parameterization.cpp
   src/cartesian.cpp)

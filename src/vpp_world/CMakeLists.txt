@@ -22,7 +22,7 @@ catkin_package(
 include_directories(include ${EIGEN3_INCLUDE_DIR} ${YAML_CPP_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIRS})
 
 add_library(vpp_world src/yaml_reader.cpp src/cube_model.cpp src/scene_spec.cpp src/camera_model.cpp
-  src/robot_limits.cpp src/workspace_box.cpp)
+  src/robot_limits.cpp src/workspace_box.cpp src/task_config.cpp)
 target_link_libraries(vpp_world ${YAML_CPP_LIBRARIES} ${URDFDOM_LIBRARIES})
 
 # Install space: the library, its headers and the nodes (catkin_make install).
@@ -36,7 +36,7 @@ if(CATKIN_ENABLE_TESTING)
   # The repository's own config/, two levels up from this package (through the workspace link).
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
-  catkin_add_gtest(test_vpp_world test/test_cube_model.cpp test/test_scene_spec.cpp test/test_camera_model.cpp
+  catkin_add_gtest(test_vpp_world test/test_cube_model.cpp test/test_scene_spec.cpp test/test_camera_model.cpp test/test_task_config.cpp
     test/test_json.cpp)
   target_link_libraries(test_vpp_world vpp_world gtest_main)
   target_compile_definitions(test_vpp_world PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")

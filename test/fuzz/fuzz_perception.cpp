@@ -85,7 +85,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   k.cy = (height - 1) / 2.0 + in.range(-10, 10);
 
   DetectorOptions o;
-  o.pose_method = static_cast<PoseMethod>(in.byte() % 4);  // visp, posit, posit_seed, ippe
+  o.pose_method = static_cast<PoseMethod>(in.byte() % 4);  // visp, posit, posit_baseline, ippe
   o.segmentation.min_area_px = in.range(20, 400);
 
   const uint8_t shape = in.byte();

@@ -19,19 +19,19 @@
 #include <set>
 #include <sstream>
 
-#include "vpp_motion/plan_queries.h"
 #include "vpp_motion/path_check.h"
+#include "vpp_motion/plan_queries.h"
 #include "vpp_motion/planner.h"
 #include "vpp_motion/time_parameterization.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
 #include "vpp_world/cube_model.h"
+#include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
 
 namespace {
 
 using Clock = std::chrono::steady_clock;
-const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -146,6 +146,7 @@ int main(int argc, char** argv) {
     std::filesystem::create_directories(out + "/roadmaps");
     const vpp_motion::Kinematics kin(urdf);
     const vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(config + "/scene.yaml");
+    const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
     const double cube_edge = vpp_world::loadCubeSpec(config + "/cube.yaml").edge;
     vpp_motion::CollisionModel model(kin, urdf, scene);
     MujocoCheck mujoco(urdf, config, model.excludedPairs());
@@ -204,13 +205,14 @@ int main(int argc, char** argv) {
       std::printf("\nSeed Table 3 replica (q_ob -> IK of the shelf place)\n%6s %4s %9s %8s %9s %10s %11s\n",
                   "N", "K", "build_s", "edges", "path_rad", "seed_build", "seed_path");
       for (int t = 0; t < 4; ++t) {
-        vpp_motion::SeedPrmParams p;
+        vpp_motion::BaselinePrmParams p;
         p.nodes = nk[t].first;
         p.neighbours = nk[t].second;
         p.seed = seed;
         p.margin = margin;
-        const auto map = vpp_motion::buildSeedRoadmap(model, kin, p);
-        const auto path = vpp_motion::querySeedRoadmap(map, model, kObserve, seed_goal, p);
+        const auto map = vpp_motion::buildBaselineRoadmap(model, kin, p);
+        std::vector<vpp_motion::ArmVector> path;
+        vpp_motion::queryBaselineRoadmap(map, model, kObserve, seed_goal, p, &path);
         int contacts = 0;
         for (size_t k = 0; k + 1 < path.size(); ++k)
           for (int s = 0; s < 200; ++s) {
@@ -233,7 +235,7 @@ int main(int argc, char** argv) {
     }
 
     // --- Every planner on the seeded queries, through OMPL's Benchmark.
-    vpp_motion::SeedPrmParams sp;
+    vpp_motion::BaselinePrmParams sp;
     sp.seed = seed;
     sp.margin = margin;
     sp.cache_dir = out + "/roadmaps";
@@ -250,12 +252,12 @@ int main(int argc, char** argv) {
         vpp_motion::PlanOptions o;
         o.planner = name;
         o.timeout_s = vpp_motion::isOptimizingPlanner(name) ? budget : timeout;
-        o.smooth = name != "seed_prm";
+        o.smooth = name != "baseline_prm";
         const auto r = planner.planToJoints(kObserve, seed_goal, o);
         const double rad = r.code == vpp_motion::MotionError::kOk ? vpp_motion::pathJointMotion(r.path) : -1;
         std::printf("  %-12s %s path %.2f rad, %.1f ms\n", name.c_str(), vpp_motion::motionErrorName(r.code),
                     rad, r.plan_s * 1e3);
-        j << (name == "seed_prm" ? "" : ", ") << "\"" << name << "\": " << rad;
+        j << (name == "baseline_prm" ? "" : ", ") << "\"" << name << "\": " << rad;
       }
       summary["seed_query"] = j.str() + "}";
     }

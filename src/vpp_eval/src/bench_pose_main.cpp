@@ -21,13 +21,13 @@
 #include "vpp_perception/detector.h"
 #include "vpp_sim/harness_ik.h"
 #include "vpp_sim/simulator.h"
+#include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
 
 namespace {
 
 using vpp_perception::PoseMethod;
-const vpp_sim::ArmVector kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
-const PoseMethod kMethods[] = {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositSeed,
+const PoseMethod kMethods[] = {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositBaseline,
                                PoseMethod::kIppe};
 
 struct Row {
@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
     if (mode != "pose" && mode != "timing") throw std::invalid_argument("--mode must be pose or timing");
     const std::string config = args.get("--config"), out = args.get("--out");
     vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
+    const vpp_sim::ArmVector kObserve = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
     options.initial_arm = kObserve;
     vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args.get("--urdf"), config), options);
     const vpp_perception::Intrinsics k = vpp_perception::fromPinhole(sim.wristIntrinsics());

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "vpp_sim/simulator.h"
+#include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
 
 namespace {
@@ -32,9 +33,8 @@ double rssMb() {
 }
 
 // The arm swinging between two configurations, so the physics has work to do.
-void keepMoving(vpp_sim::Simulator* sim, bool* toward_observe) {
+void keepMoving(vpp_sim::Simulator* sim, const vpp_sim::ArmVector& a, bool* toward_observe) {
   if (sim->trajectoryStatus().state == vpp_sim::TrajectoryStatus::State::kActive) return;
-  const vpp_sim::ArmVector a = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
   const vpp_sim::ArmVector b = {0.8, 0.4, 0.2, -1.2, 0.3, 1.2, 0.5};
   const vpp_sim::ArmVector& q = *toward_observe ? a : b;
   vpp_sim::JointTrajectory t;
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     if (!(seconds > 0)) throw std::invalid_argument("--seconds must be positive");
     const std::string config = args.get("--config"), out = args.get("--out");
     vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
+    const vpp_sim::ArmVector observe = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
     options.gl_backend = vpp_sim::parseGlBackend(args.get("--gl", "auto"));
     vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args.get("--urdf"), config), options);
     bool toward = true;
@@ -64,7 +65,7 @@ int main(int argc, char** argv) {
     const int64_t n = static_cast<int64_t>(seconds / sim.timestep());
     auto t0 = Clock::now();
     for (int64_t i = 0; i < n; ++i) {
-      keepMoving(&sim, &toward);
+      keepMoving(&sim, observe, &toward);
       sim.step();
     }
     const double physics_wall = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
     const int64_t m = static_cast<int64_t>(camera_seconds / sim.timestep());
     t0 = Clock::now();
     for (int64_t i = 0; i < m; ++i) {
-      keepMoving(&sim, &toward);
+      keepMoving(&sim, observe, &toward);
       sim.step();
       if (sim.time() + 1e-9 >= next) {
         const auto f0 = Clock::now();

@@ -10,6 +10,7 @@
 #include "vpp_sim/harness_ik.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/simulator.h"
+#include "vpp_world/task_config.h"
 
 namespace vpp_perception {
 
@@ -22,7 +23,7 @@ inline std::vector<cv::Mat> checkerboardViews(const std::string& urdf, const std
   const Eigen::Vector3d origin(0.48, -0.08, 0.15);
   scene.extra_worldbody = vpp_sim::checkerboardMjcf(board, origin.x(), origin.y(), origin.z());
   vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
-  const vpp_sim::ArmVector observe = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+  const vpp_sim::ArmVector observe = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
   options.initial_arm = observe;
   options.gl_backend = gl;
   vpp_sim::Simulator sim(scene, options);

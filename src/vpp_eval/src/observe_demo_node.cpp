@@ -24,8 +24,9 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
-#include "vpp_world/yaml_reader.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
@@ -48,9 +49,9 @@ int main(int argc, char** argv) {
   std::vector<double> q_observe;
   double cube_edge = 0.05;
   try {
-    q_observe = vpp_world::YamlReader(task_config).numbers("q_observe", 7);
-    std::string cube_yaml = task_config.substr(0, task_config.rfind('/')) + "/cube.yaml";
-    cube_edge = vpp_world::YamlReader(cube_yaml).positive("edge");
+    const auto q = vpp_world::loadTaskConfig(task_config).q_observe;
+    q_observe.assign(q.begin(), q.end());
+    cube_edge = vpp_world::loadCubeSpec(task_config.substr(0, task_config.rfind('/')) + "/cube.yaml").edge;
   } catch (const std::exception& e) {
     return fail(e.what());
   }

@@ -13,8 +13,8 @@
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
 #include "vpp_sim/offscreen_renderer.h"
+#include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
-#include "vpp_world/yaml_reader.h"
 
 namespace {
 
@@ -41,8 +41,8 @@ int main(int argc, char** argv) {
     vpp_sim::ModelPtr model = vpp_sim::loadModelFromXml(xml);
     vpp_sim::DataPtr data = vpp_sim::makeData(model.get());
 
-    const vpp_world::YamlReader task(config + "/task.yaml");
-    vpp_sim::setArmPositions(model.get(), data.get(), task.numbers("q_observe", 7));
+    const auto q_ob = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
+    vpp_sim::setArmPositions(model.get(), data.get(), std::vector<double>(q_ob.begin(), q_ob.end()));
     mj_forward(model.get(), data.get());
 
     vpp_sim::OffscreenRenderer renderer(model.get(), vpp_sim::parseGlBackend(args.get("--gl", "auto")));

@@ -9,6 +9,7 @@
 #include "calibration_views.h"
 #include "vpp_perception/detector.h"
 #include "vpp_sim/simulator.h"
+#include "vpp_world/task_config.h"
 
 using namespace vpp_perception;
 
@@ -23,7 +24,7 @@ class RenderedFrames : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     vpp_sim::SimulatorOptions o = vpp_sim::loadSimulatorOptions(VPP_CONFIG_DIR "/sim.yaml");
-    o.initial_arm = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+    o.initial_arm = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
     o.gl_backend = vpp_sim::GlBackend::kOsmesa;
     sim_ = new vpp_sim::Simulator(vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR), o);
   }
@@ -59,7 +60,8 @@ TEST_F(RenderedFrames, EveryPoseMethodIsWithin1mmAndHalfADegreeLookingStraightDo
   } spots[] = {{0.545, 0.0, 0.3}, {0.46, 0.11, -1.1}, {0.63, -0.12, 2.4}, {0.60, 0.13, -2.9}};
   for (const auto& s : spots) {
     const Rendered r = render(s.x, s.y, s.yaw);
-    for (PoseMethod m : {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositSeed, PoseMethod::kIppe}) {
+    for (PoseMethod m :
+         {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositBaseline, PoseMethod::kIppe}) {
       DetectorOptions o;
       o.pose_method = m;
       const Detections d = detectCubes(r.rgb, intrinsics(), sim_->scene().cube, o);
@@ -72,7 +74,7 @@ TEST_F(RenderedFrames, EveryPoseMethodIsWithin1mmAndHalfADegreeLookingStraightDo
       std::printf("%-10s at (%.3f, %.3f): %.3f mm, %.3f deg\n", poseMethodName(m), s.x, s.y, pos_mm, rot_deg);
       // The seed's variant assumes the face square to the optical axis, which holds only
       // at the image centre (seed 4.1): it gets looser bounds.
-      const bool seed = m == PoseMethod::kPositSeed;
+      const bool seed = m == PoseMethod::kPositBaseline;
       EXPECT_LT(pos_mm, seed ? 3.0 : 1.0) << poseMethodName(m) << " at " << s.x << ", " << s.y;
       EXPECT_LT(rot_deg, seed ? 2.0 : 0.5) << poseMethodName(m) << " at " << s.x << ", " << s.y;
       // The cube's centre sits 25 mm behind the face's centre.

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "vpp_motion/cartesian.h"
+#include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/planner.h"
 #include "vpp_motion/time_parameterization.h"
@@ -41,17 +42,16 @@ class MotionNode {
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         workspace_(vpp_world::loadWorkspaceBox(config_dir + "/sim.yaml")),
         model_(kin_, urdf, scene_, &workspace_) {
-    vpp_ros::ParamReader params(pnh, "vpp_motion");
-    params.declare("urdf"), params.declare("config_dir");
-    default_planner_ = params.choice("planner", "rrtconnect", vpp_motion::plannerNames());
-    default_timeout_ = params.number("timeout", 1.0, 0.001, 60);   // s, per plan
-    default_margin_ = params.number("margin", 0.02, 0, 0.2);       // m from every obstacle
-    acceleration_ = params.number("acceleration", 2.0, 0.01, 10);  // rad/s^2 (config/sim.yaml: 10)
-    const int nodes = params.integer("seed_prm_nodes", 2000, 10, 100000);
-    const int neighbours = params.integer("seed_prm_neighbours", 50, 1, 1000);
-    const std::string roadmap_dir = params.text("roadmap_dir", "");
+    vpp_ros::ParamReader params(pnh, "vpp_motion", vpp_motion::motionNodeParams());
+    default_planner_ = params.choice("planner");
+    default_timeout_ = params.number("timeout");
+    default_margin_ = params.number("margin");
+    acceleration_ = params.number("acceleration");
+    const int nodes = params.integer("baseline_prm_nodes");
+    const int neighbours = params.integer("baseline_prm_neighbours");
+    const std::string roadmap_dir = params.text("roadmap_dir");
     params.warnUnknown();
-    vpp_motion::SeedPrmParams sp;
+    vpp_motion::BaselinePrmParams sp;
     sp.nodes = nodes;
     sp.neighbours = neighbours;
     sp.margin = default_margin_;
@@ -335,10 +335,8 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "vpp_motion");
   ros::NodeHandle nh, pnh("~");
   std::string urdf, config_dir;
-  if (!pnh.getParam("urdf", urdf) || !pnh.getParam("config_dir", config_dir)) {
-    ROS_FATAL("motion_node: set ~urdf (the robot's URDF file) and ~config_dir (the project's config/)");
-    return 1;
-  }
+  vpp_ros::ParamReader params(pnh, "vpp_motion", vpp_motion::motionNodeParams());
+  if (!params.required("urdf", &urdf) || !params.required("config_dir", &config_dir)) return 1;
   std::unique_ptr<MotionNode> node;
   try {
     node = std::make_unique<MotionNode>(nh, pnh, urdf, config_dir);

@@ -103,8 +103,8 @@ const char* motionErrorName(MotionError e) {
 }
 
 const std::vector<std::string>& plannerNames() {
-  static const std::vector<std::string> names = {"seed_prm",    "prm",        "prmstar",
-                                                 "lazyprmstar", "rrtconnect", "bitstar"};
+  static const std::vector<std::string> names = {"baseline_prm", "prm",        "prmstar",
+                                                 "lazyprmstar",  "rrtconnect", "bitstar"};
   return names;
 }
 
@@ -135,11 +135,11 @@ std::vector<ArmVector> toPath(const og::PathGeometric& path) {
   return out;
 }
 
-MotionPlanner::MotionPlanner(const Kinematics& kin, CollisionModel& model, const SeedPrmParams& seed_prm,
-                             unsigned rng_seed)
+MotionPlanner::MotionPlanner(const Kinematics& kin, CollisionModel& model,
+                             const BaselinePrmParams& baseline_prm, unsigned rng_seed)
     : kin_(kin),
       model_(model),
-      seed_params_(seed_prm),
+      seed_params_(baseline_prm),
       margin_(std::make_shared<double>(0.02)),
       rng_(rng_seed) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -166,21 +166,21 @@ ompl::geometric::SimpleSetupPtr MotionPlanner::simpleSetup(double margin) {
   return setup_;
 }
 
-const SeedRoadmap& MotionPlanner::seedRoadmap() {
-  if (!seed_planner_) makePlanner("seed_prm");
-  return seed_planner_->roadmap();
+const BaselineRoadmap& MotionPlanner::seedRoadmap() {
+  if (!baseline_planner_) makePlanner("baseline_prm");
+  return baseline_planner_->roadmap();
 }
 
 ob::PlannerPtr MotionPlanner::makePlanner(const std::string& name) {
   const ob::SpaceInformationPtr si = setup_->getSpaceInformation();
-  if (name == "seed_prm") {
-    if (!seed_planner_) {
-      SeedPrmParams p = seed_params_;
+  if (name == "baseline_prm") {
+    if (!baseline_planner_) {
+      BaselinePrmParams p = seed_params_;
       p.margin = *margin_;
-      seed_planner_ = std::make_shared<SeedPrmPlanner>(si, model_, kin_, p);
-      seed_planner_->setup();
+      baseline_planner_ = std::make_shared<BaselinePrmPlanner>(si, model_, kin_, p);
+      baseline_planner_->setup();
     }
-    return seed_planner_;
+    return baseline_planner_;
   }
   if (name == "prm") return std::make_shared<og::PRM>(si);
   if (name == "prmstar") return std::make_shared<og::PRMstar>(si);

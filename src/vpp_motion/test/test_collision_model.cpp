@@ -3,6 +3,7 @@
 #include <random>
 
 #include "vpp_motion/collision_model.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
@@ -10,7 +11,7 @@ struct Fixture : ::testing::Test {
   vpp_motion::Kinematics kin{VPP_URDF};
   vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
   vpp_motion::CollisionModel model{kin, VPP_URDF, scene};
-  const vpp_motion::ArmVector q_ob{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+  const vpp_motion::ArmVector q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "vpp_motion/kinematics.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
@@ -62,7 +63,7 @@ TEST(Kinematics, JacobianMatchesFiniteDifferences) {
 TEST(Kinematics, IkRoundTripsWithinLimits) {
   const vpp_motion::Kinematics kin(VPP_URDF);
   std::mt19937 rng(4), ik_rng(5);
-  const vpp_motion::ArmVector q_ob{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+  const vpp_motion::ArmVector q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
   int solved = 0;
   const int n = 300;
   for (int k = 0; k < n; ++k) {

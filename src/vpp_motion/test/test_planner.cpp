@@ -1,16 +1,22 @@
 #include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
 
 #include <random>
 
-#include "vpp_motion/plan_queries.h"
+#include "vpp_motion/baseline_prm.h"
 #include "vpp_motion/cartesian.h"
 #include "vpp_motion/path_check.h"
+#include "vpp_motion/plan_queries.h"
 #include "vpp_motion/planner.h"
 #include "vpp_motion/time_parameterization.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
-const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 
 // The tool pointing down at a point: the benchmark's own helper.
 const auto& toolDown = vpp_motion::toolDownPose;
@@ -19,13 +25,13 @@ struct Planning : ::testing::Test {
   vpp_motion::Kinematics kin{VPP_URDF};
   vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
   vpp_motion::CollisionModel model{kin, VPP_URDF, scene};
-  vpp_motion::SeedPrmParams seed_params = [] {
-    vpp_motion::SeedPrmParams p;
+  vpp_motion::BaselinePrmParams prm_params = [] {
+    vpp_motion::BaselinePrmParams p;
     p.nodes = 300;
     p.neighbours = 10;
     return p;
   }();
-  vpp_motion::MotionPlanner planner{kin, model, seed_params};
+  vpp_motion::MotionPlanner planner{kin, model, prm_params};
 };
 
 }  // namespace
@@ -108,30 +114,30 @@ TEST_F(Planning, BadRequestsGetTheirOwnCodes) {
             vpp_motion::MotionError::kGoalInCollision);
 }
 
-TEST_F(Planning, SeedRoadmapIsReloadedFromItsCache) {
-  vpp_motion::SeedPrmParams p = seed_params;
+TEST_F(Planning, BaselineRoadmapIsReloadedFromItsCache) {
+  vpp_motion::BaselinePrmParams p = prm_params;
   p.cache_dir = ::testing::TempDir();
   p.scene_key = "test-" + std::to_string(::getpid());
-  const auto built = vpp_motion::buildSeedRoadmap(model, kin, p);
+  const auto built = vpp_motion::buildBaselineRoadmap(model, kin, p);
   EXPECT_FALSE(built.from_cache);
   EXPECT_EQ(built.nodes.size(), 300u);
   EXPECT_GT(built.edgeCount(), 300u);
-  const auto loaded = vpp_motion::buildSeedRoadmap(model, kin, p);
+  const auto loaded = vpp_motion::buildBaselineRoadmap(model, kin, p);
   EXPECT_TRUE(loaded.from_cache);
   ASSERT_EQ(loaded.nodes.size(), built.nodes.size());
   EXPECT_EQ(loaded.nodes[17], built.nodes[17]);
   EXPECT_EQ(loaded.edgeCount(), built.edgeCount());
   p.scene_key += "-changed";
-  EXPECT_FALSE(vpp_motion::buildSeedRoadmap(model, kin, p).from_cache);
+  EXPECT_FALSE(vpp_motion::buildBaselineRoadmap(model, kin, p).from_cache);
 }
 
-TEST_F(Planning, SeedRoadmapIsTheSameOnOneThreadAndOnFour) {
+TEST_F(Planning, BaselineRoadmapIsTheSameOnOneThreadAndOnFour) {
   // Edge checks run in parallel over one shared model: the result must not depend on it.
-  vpp_motion::SeedPrmParams p = seed_params;
+  vpp_motion::BaselinePrmParams p = prm_params;
   p.threads = 1;
-  const auto one = vpp_motion::buildSeedRoadmap(model, kin, p);
+  const auto one = vpp_motion::buildBaselineRoadmap(model, kin, p);
   p.threads = 4;
-  const auto four = vpp_motion::buildSeedRoadmap(model, kin, p);
+  const auto four = vpp_motion::buildBaselineRoadmap(model, kin, p);
   ASSERT_EQ(one.edges.size(), four.edges.size());
   for (size_t i = 0; i < one.edges.size(); ++i) ASSERT_EQ(one.edges[i], four.edges[i]) << "node " << i;
 }
@@ -215,4 +221,37 @@ TEST_F(Planning, AStartJustInsideTheMarginIsPlannedOutOfAndOneDeepInsideIsRefuse
   const auto refused = planner.planToJoints(deep, kObserve, o);
   EXPECT_EQ(refused.code, vpp_motion::MotionError::kStartInCollision);
   EXPECT_NE(refused.message.find("below half the margin"), std::string::npos) << refused.message;
+}
+
+TEST_F(Planning, TheBaselinePrmHonoursOmplsTerminationStatusCodesAndPlannerData) {
+  namespace ob = ompl::base;
+  const ob::SpaceInformationPtr si = planner.simpleSetup(prm_params.margin)->getSpaceInformation();
+  auto prm = std::make_shared<vpp_motion::BaselinePrmPlanner>(si, model, kin, prm_params);
+  auto problem = [&](const vpp_motion::ArmVector& goal) {
+    ob::ScopedState<> s(si->getStateSpace()), g(si->getStateSpace());
+    for (int i = 0; i < 7; ++i) s[i] = kObserve[i], g[i] = goal[i];
+    auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+    pdef->setStartAndGoalStates(s, g);
+    prm->clear();
+    prm->setProblemDefinition(pdef);
+    prm->setup();
+  };
+  vpp_motion::ArmVector turned = kObserve;
+  turned[0] += 0.8;
+  ASSERT_TRUE(model.isFree(turned, prm_params.margin));
+  problem(turned);
+  EXPECT_EQ(prm->solve(ob::plannerAlwaysTerminatingCondition()), ob::PlannerStatus::TIMEOUT);
+  problem(turned);
+  EXPECT_EQ(prm->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::EXACT_SOLUTION);
+  // A goal inside the table joins no roadmap node: the goal is reported, not a timeout.
+  vpp_motion::ArmVector in_table = kObserve;
+  in_table[1] = 1.2;
+  ASSERT_FALSE(model.isFree(in_table, 0));
+  problem(in_table);
+  EXPECT_EQ(prm->solve(ob::plannerNonTerminatingCondition()), ob::PlannerStatus::INVALID_GOAL);
+  // The roadmap as OMPL's tools read it: every node, every edge both ways.
+  ob::PlannerData data(si);
+  prm->getPlannerData(data);
+  EXPECT_GE(data.numVertices(), prm->roadmap().nodes.size());
+  EXPECT_EQ(data.numEdges(), 2 * prm->roadmap().edgeCount());
 }

@@ -1,6 +1,6 @@
 # Options of a planning request to vpp_motion's motion_node. Zero / empty fields take the
 # node's parameters (~planner, ~timeout, ~margin).
-string planner          # seed_prm, prm, prmstar, lazyprmstar, rrtconnect, bitstar
+string planner          # baseline_prm, prm, prmstar, lazyprmstar, rrtconnect, bitstar
 float64 timeout         # s: first solution (whole budget for prmstar, lazyprmstar, bitstar)
 float64 margin          # m: clearance of every configuration; negative: ~margin (0 is allowed)
 float64 held_cube_edge  # m: plan with a cube of this edge held at the tool frame; 0: none

@@ -15,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vpp_perception/detector.h"
+#include "vpp_perception/perception_node_params.h"
 #include "vpp_ros/param_reader.h"
 
 namespace {
@@ -29,11 +30,11 @@ class PerceptionNode {
   PerceptionNode(ros::NodeHandle& nh, vpp_ros::ParamReader& params, const vpp_world::CubeSpec& cube,
                  const vpp_perception::DetectorOptions& options)
       : cube_(cube), options_(options), it_(nh) {
-    camera_frame_override_ = params.text("camera_frame", "");
-    publish_debug_ = params.flag("publish_debug_image", true);
+    camera_frame_override_ = params.text("camera_frame");
+    publish_debug_ = params.flag("publish_debug_image");
     // Recording the overlay at the camera's 30 Hz and full size fills a bag fast.
-    debug_rate_ = params.number("debug_image_rate", 0.0, 0, 1000);  // 0: every frame
-    debug_scale_ = params.number("debug_image_scale", 1.0, 0.05, 1);
+    debug_rate_ = params.number("debug_image_rate");
+    debug_scale_ = params.number("debug_image_scale");
     detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>("perception/detections", 5);
     debug_pub_ = it_.advertise("perception/debug_image", 1);
     camera_sub_ = it_.subscribeCamera("camera/image_raw", 2, &PerceptionNode::onFrame, this);
@@ -250,10 +251,8 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "vpp_perception");
   ros::NodeHandle nh, pnh("~");
   std::string cube_config;
-  if (!pnh.getParam("cube_config", cube_config)) {
-    ROS_FATAL("vpp_perception: set ~cube_config (config/cube.yaml)");
-    return 1;
-  }
+  vpp_ros::ParamReader params(pnh, "vpp_perception", vpp_perception::perceptionNodeParams());
+  if (!params.required("cube_config", &cube_config)) return 1;
   vpp_world::CubeSpec cube;
   try {
     cube = vpp_world::loadCubeSpec(cube_config);
@@ -262,17 +261,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   vpp_perception::DetectorOptions o;
-  vpp_ros::ParamReader params(pnh, "vpp_perception");
-  params.declare("cube_config");
-  vpp_perception::parsePoseMethod(
-      params.choice("pose_method", "visp", {"visp", "posit", "posit_seed", "ippe"}), &o.pose_method);
-  if (params.choice("segmentation", "chromaticity", {"chromaticity", "blue_channel"}) == "blue_channel")
+  vpp_perception::parsePoseMethod(params.choice("pose_method"), &o.pose_method);
+  if (params.choice("segmentation") == "blue_channel")
     o.segmentation.method = vpp_perception::SegmentationOptions::Method::kBlueChannel;
-  if (params.choice("corners", "subpixel", {"subpixel", "harris"}) == "harris")
-    o.corners.method = vpp_perception::CornerOptions::Method::kHarris;
-  // Above 1/3 (grey's share of each channel) and below 1 (pure blue).
-  o.segmentation.chroma_threshold =
-      params.number("chroma_threshold", o.segmentation.chroma_threshold, 0.34, 0.99);
+  if (params.choice("corners") == "harris") o.corners.method = vpp_perception::CornerOptions::Method::kHarris;
+  o.segmentation.chroma_threshold = params.number("chroma_threshold");
   PerceptionNode node(nh, params, cube, o);
   params.warnUnknown();
   ros::AsyncSpinner spinner(2);

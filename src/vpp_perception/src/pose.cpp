@@ -17,8 +17,8 @@ const char* poseMethodName(PoseMethod m) {
       return "visp";
     case PoseMethod::kPosit:
       return "posit";
-    case PoseMethod::kPositSeed:
-      return "posit_seed";
+    case PoseMethod::kPositBaseline:
+      return "posit_baseline";
     case PoseMethod::kIppe:
       return "ippe";
   }
@@ -26,7 +26,8 @@ const char* poseMethodName(PoseMethod m) {
 }
 
 bool parsePoseMethod(const std::string& name, PoseMethod* m) {
-  for (PoseMethod c : {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositSeed, PoseMethod::kIppe}) {
+  for (PoseMethod c :
+       {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositBaseline, PoseMethod::kIppe}) {
     if (name == poseMethodName(c)) {
       *m = c;
       return true;
@@ -146,7 +147,7 @@ PoseResult estimatePose(PoseMethod method, const std::array<Eigen::Vector3d, 4>&
     case PoseMethod::kPosit:
       r = posit(model, image, k, false);
       break;
-    case PoseMethod::kPositSeed:
+    case PoseMethod::kPositBaseline:
       r = posit(model, image, k, true);
       break;
     case PoseMethod::kIppe:

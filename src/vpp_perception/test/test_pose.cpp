@@ -71,7 +71,7 @@ TEST(Pose, TheSeedVariantIsRightOnlyWhenLookingStraightAtTheFace) {
   std::mt19937 rng(5);
   for (int n = 0; n < 50; ++n) {
     const Eigen::Isometry3d truth = facePose(rng, 0.0);  // optical axis along the face normal
-    const PoseResult r = estimatePose(PoseMethod::kPositSeed, model(), projectModel(truth, k), k);
+    const PoseResult r = estimatePose(PoseMethod::kPositBaseline, model(), projectModel(truth, k), k);
     ASSERT_TRUE(r.ok);
     EXPECT_LT((r.camera_T_face.translation() - truth.translation()).norm(), 1e-7);
     EXPECT_LT(rotationError(r.camera_T_face, truth), 1e-7);
@@ -80,7 +80,7 @@ TEST(Pose, TheSeedVariantIsRightOnlyWhenLookingStraightAtTheFace) {
   Eigen::Isometry3d tilted = Eigen::Isometry3d::Identity();
   tilted.translation() = Eigen::Vector3d(0, 0, 0.3);
   tilted.linear() = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const PoseResult seed = estimatePose(PoseMethod::kPositSeed, model(), projectModel(tilted, k), k);
+  const PoseResult seed = estimatePose(PoseMethod::kPositBaseline, model(), projectModel(tilted, k), k);
   const PoseResult full = estimatePose(PoseMethod::kPosit, model(), projectModel(tilted, k), k);
   ASSERT_TRUE(full.ok);
   EXPECT_LT(rotationError(full.camera_T_face, tilted), 1e-9);
@@ -88,7 +88,8 @@ TEST(Pose, TheSeedVariantIsRightOnlyWhenLookingStraightAtTheFace) {
 }
 
 TEST(Pose, MethodNamesRoundTrip) {
-  for (PoseMethod m : {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositSeed, PoseMethod::kIppe}) {
+  for (PoseMethod m :
+       {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositBaseline, PoseMethod::kIppe}) {
     PoseMethod back;
     ASSERT_TRUE(parsePoseMethod(poseMethodName(m), &back));
     EXPECT_EQ(back, m);

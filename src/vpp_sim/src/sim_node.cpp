@@ -29,6 +29,7 @@
 #include "vpp_ros/param_reader.h"
 #include "vpp_sim/lens_distortion.h"
 #include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/sim_node_params.h"
 #include "vpp_sim/simulator.h"
 
 namespace {
@@ -85,21 +86,18 @@ class SimNode {
       : nh_(nh),
         sim_(*sim),
         it_(nh),
-        trajectory_server_(nh, actionName(pnh, "arm_action", "arm_controller/follow_joint_trajectory"),
-                           false),
-        gripper_server_(nh, actionName(pnh, "gripper_action", "gripper_controller/gripper_cmd"), false) {
+        trajectory_server_(nh, params(pnh).text("arm_action"), false),
+        gripper_server_(nh, params(pnh).text("gripper_action"), false) {
     // Rates in Hz of simulated time; the step (1 ms) bounds them from above.
-    vpp_ros::ParamReader params(pnh, "vpp_sim");
-    params.declare("arm_action"), params.declare("gripper_action");
-    const std::string camera_info_url = params.text("camera_info_url", "");
-    params.declare("urdf"), params.declare("config_dir"), params.declare("gl_backend");
-    params.declare("checkerboard"), params.declare("checkerboard_square");
-    realtime_factor_ = params.number("realtime_factor", 0.0, 0, 100);
-    clock_.period = 1.0 / params.number("clock_rate", 1000.0, 1, 1000);
-    joints_.period = 1.0 / params.number("joint_state_rate", 100.0, 1, 1000);
-    gripper_tick_.period = 1.0 / params.number("gripper_state_rate", 50.0, 1, 1000);
-    truth_.period = 1.0 / params.number("ground_truth_rate", 30.0, 1, 1000);
-    camera_.period = 1.0 / params.number("camera_rate", sim_.scene().camera.rate_hz, 0.1, 120);
+    vpp_ros::ParamReader params = SimNode::params(pnh);
+    const std::string camera_info_url = params.text("camera_info_url");
+    realtime_factor_ = params.number("realtime_factor");
+    clock_.period = 1.0 / params.number("clock_rate");
+    joints_.period = 1.0 / params.number("joint_state_rate");
+    gripper_tick_.period = 1.0 / params.number("gripper_state_rate");
+    truth_.period = 1.0 / params.number("ground_truth_rate");
+    const double camera_rate = params.number("camera_rate");
+    camera_.period = 1.0 / (camera_rate > 0 ? camera_rate : sim_.scene().camera.rate_hz);
     params.warnUnknown();
     feedback_.period = 0.05;
 
@@ -136,9 +134,8 @@ class SimNode {
         intrinsics_.width, intrinsics_.height, 1.0 / camera_.period);
   }
 
-  static std::string actionName(const ros::NodeHandle& pnh, const std::string& param,
-                                const std::string& fallback) {
-    return vpp_ros::ParamReader(pnh, "vpp_sim").text(param, fallback);
+  static vpp_ros::ParamReader params(const ros::NodeHandle& pnh) {
+    return vpp_ros::ParamReader(pnh, "vpp_sim", vpp_sim::simNodeParams());
   }
 
   // CameraInfo from a calibration file in ROS's format (file:// URL or path), as
@@ -586,21 +583,18 @@ class SimNode {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "vpp_sim");
   ros::NodeHandle nh, pnh("~");
-  std::string urdf, config_dir, gl;
-  if (!pnh.getParam("urdf", urdf) || !pnh.getParam("config_dir", config_dir)) {
-    ROS_FATAL("vpp_sim: set ~urdf (the robot's URDF file) and ~config_dir (the project's config/)");
-    return 1;
-  }
-  gl = vpp_ros::ParamReader(pnh, "vpp_sim").choice("gl_backend", "auto", {"auto", "egl", "osmesa"});
+  std::string urdf, config_dir;
+  vpp_ros::ParamReader params(pnh, "vpp_sim", vpp_sim::simNodeParams());
+  if (!params.required("urdf", &urdf) || !params.required("config_dir", &config_dir)) return 1;
+  const std::string gl = params.choice("gl_backend");
   std::unique_ptr<vpp_sim::Simulator> sim;
   try {
     vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);
     // ~checkerboard: a calibration board on the table, centred in the spawn region (for
     // camera_calibration's tools; it has no collision); ~checkerboard_square: its squares, m.
-    vpp_ros::ParamReader board_params(pnh, "vpp_sim");
-    if (board_params.flag("checkerboard", false)) {
+    if (params.flag("checkerboard")) {
       vpp_world::Checkerboard b;
-      b.square = board_params.number("checkerboard_square", b.square, 0.005, 0.05);
+      b.square = params.number("checkerboard_square");
       const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
       scene.extra_worldbody = vpp_sim::checkerboardMjcf(
           b, (r.x_min + r.x_max - (b.inner_cols + 1) * b.square) / 2,

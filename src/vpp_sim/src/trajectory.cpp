@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <map>
 
@@ -183,32 +184,35 @@ ArmVector ArmTrajectory::peakAccelerations() const {
   return peak;
 }
 
-Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
-                           const ArmVector& current_q, const ArmVector& start_q, const ArmVector& start_qd,
-                           const ValidationOptions& options, ArmTrajectory* out) {
-  if (limits.size() != static_cast<size_t>(kN))
-    return reject(TrajectoryError::kInvalidGoal, "limits for 7 joints needed");
-  if (in.points.empty()) return reject(TrajectoryError::kInvalidGoal, "the trajectory has no points");
-  // Joint names: exactly the arm's joints, each once, in any order.
+namespace {
+
+// Column of each arm joint (arm order) in the trajectory: exactly the arm's joints, each
+// once, in any order.
+Verdict mapJointColumns(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
+                        std::vector<int>* column_of) {
   std::map<std::string, int> index;
   for (int j = 0; j < kN; ++j) index[limits[j].name] = j;
-  std::vector<int> column_of(kN, -1);
+  column_of->assign(kN, -1);
   for (size_t c = 0; c < in.joint_names.size(); ++c) {
     const auto it = index.find(in.joint_names[c]);
     if (it == index.end()) {
       return reject(TrajectoryError::kInvalidJoints, "unknown joint '" + in.joint_names[c] + "'");
     }
-    if (column_of[it->second] >= 0) {
+    if ((*column_of)[it->second] >= 0) {
       return reject(TrajectoryError::kInvalidJoints, "joint '" + in.joint_names[c] + "' appears twice");
     }
-    column_of[it->second] = static_cast<int>(c);
+    (*column_of)[it->second] = static_cast<int>(c);
   }
   for (int j = 0; j < kN; ++j) {
-    if (column_of[j] < 0)
+    if ((*column_of)[j] < 0)
       return reject(TrajectoryError::kInvalidJoints, "joint '" + limits[j].name + "' is missing");
   }
+  return Verdict{};
+}
+
+// Every point has one position (and none or one velocity) per joint, all finite.
+Verdict checkShapes(const JointTrajectory& in) {
   const size_t n = in.joint_names.size();
-  // Shapes and finiteness.
   for (size_t p = 0; p < in.points.size(); ++p) {
     const TrajectoryPoint& pt = in.points[p];
     if (pt.positions.size() != n) {
@@ -227,7 +231,10 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
     for (double v : pt.velocities) finite = finite && std::isfinite(v);
     if (!finite) return reject(TrajectoryError::kInvalidGoal, fmt("point %.0f holds NaN or infinity", p));
   }
-  // Times.
+  return Verdict{};
+}
+
+Verdict checkTimesIncrease(const JointTrajectory& in) {
   double previous = 0;
   for (size_t p = 0; p < in.points.size(); ++p) {
     const double t = in.points[p].time_from_start;
@@ -238,7 +245,16 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
     }
     previous = t;
   }
-  // Limits, and the speed each segment needs.
+  return Verdict{};
+}
+
+// Positions and velocities within the limits, and the speed each segment needs (from the
+// current positions to the first point) within the velocity limits. The slack on speed is
+// relative only: an absolute one would let a segment far shorter than a step move at any
+// speed.
+Verdict checkLimitsAndSpeeds(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
+                             const std::vector<int>& column_of, const ArmVector& current_q,
+                             double start_tolerance) {
   ArmVector last = current_q;
   double last_t = 0;
   for (size_t p = 0; p < in.points.size(); ++p) {
@@ -259,14 +275,12 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
       const double dt = pt.time_from_start - last_t;
       const double dq = std::abs(q - last[j]);
       if (p == 0 && dt <= 0) {
-        if (dq > options.start_tolerance) {
+        if (dq > start_tolerance) {
           return reject(TrajectoryError::kStartTooFar,
                         l.name + fmt(" starts %.6f rad from its current position (tolerance %.6f) at time 0",
-                                     dq, options.start_tolerance));
+                                     dq, start_tolerance));
         }
       } else if (dq > l.velocity * dt * (1 + 1e-6)) {
-        // Relative slack only: an absolute one lets a segment far shorter than a step move
-        // at any speed (found by test/fuzz/fuzz_trajectory: 1e-9 rad in 1e-12 s).
         const TrajectoryError code =
             p == 0 ? TrajectoryError::kStartTooFar : TrajectoryError::kLimitViolation;
         return reject(code, l.name +
@@ -277,22 +291,33 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
     for (int j = 0; j < kN; ++j) last[j] = pt.positions[column_of[j]];
     last_t = pt.time_from_start;
   }
-  // The spline leaves the arm's setpoint, not a point at time 0 (within start_tolerance of
-  // it): its first segment must be within the velocity limits from there too (found by
-  // test/fuzz/fuzz_trajectory: 0.004 rad in 0.1 ms).
-  if (in.points[0].time_from_start <= 0 && in.points.size() > 1) {
-    const TrajectoryPoint& pt = in.points[1];
-    for (int j = 0; j < kN; ++j) {
-      const double dq = std::abs(pt.positions[column_of[j]] - start_q[j]);
-      if (dq > limits[j].velocity * pt.time_from_start * (1 + 1e-6)) {
-        return reject(
-            TrajectoryError::kStartTooFar,
-            limits[j].name + fmt(" must move %.6f rad from the arm's setpoint in %.6f s, beyond %.6f rad/s",
-                                 dq, pt.time_from_start, limits[j].velocity));
-      }
+  return Verdict{};
+}
+
+// The spline leaves the arm's setpoint, not a point at time 0 (within start_tolerance of
+// it): its first segment must be within the velocity limits from there too.
+Verdict checkFirstSegmentFromSetpoint(const JointTrajectory& in,
+                                      const std::vector<vpp_world::JointLimit>& limits,
+                                      const std::vector<int>& column_of, const ArmVector& start_q) {
+  if (in.points[0].time_from_start > 0 || in.points.size() < 2) return Verdict{};
+  const TrajectoryPoint& pt = in.points[1];
+  for (int j = 0; j < kN; ++j) {
+    const double dq = std::abs(pt.positions[column_of[j]] - start_q[j]);
+    if (dq > limits[j].velocity * pt.time_from_start * (1 + 1e-6)) {
+      return reject(
+          TrajectoryError::kStartTooFar,
+          limits[j].name + fmt(" must move %.6f rad from the arm's setpoint in %.6f s, beyond %.6f rad/s", dq,
+                               pt.time_from_start, limits[j].velocity));
     }
   }
-  // Build.
+  return Verdict{};
+}
+
+// The spline from (start_q, start_qd) through the points after time 0. A single point at
+// time 0 (within start_tolerance) is gone to within the velocity limits, then held.
+void buildSpline(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
+                 const std::vector<int>& column_of, const ArmVector& start_q, const ArmVector& start_qd,
+                 ArmTrajectory* out) {
   out->start(start_q, start_qd);
   for (const TrajectoryPoint& pt : in.points) {
     ArmVector q, qd;
@@ -303,50 +328,71 @@ Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_worl
     if (pt.time_from_start <= 0) continue;  // a point at time 0 is the start itself
     out->addPoint(pt.time_from_start, q, pt.velocities.empty() ? nullptr : &qd);
   }
-  if (out->duration() <= 0) {
-    // A single point at time 0: go to it (it is within start_tolerance) within the
-    // velocity limits, then hold it. (A fixed 1 ms, as before, asked up to 20 rad/s:
-    // found by test/fuzz/fuzz_trajectory.)
-    ArmVector q;
-    double t = 1e-3;
-    for (int j = 0; j < kN; ++j) {
-      q[j] = in.points[0].positions[column_of[j]];
-      t = std::max(t, std::abs(q[j] - start_q[j]) / limits[j].velocity);
-    }
-    out->addPoint(t, q, nullptr);
+  if (out->duration() > 0) return;
+  ArmVector q;
+  double t = 1e-3;
+  for (int j = 0; j < kN; ++j) {
+    q[j] = in.points[0].positions[column_of[j]];
+    t = std::max(t, std::abs(q[j] - start_q[j]) / limits[j].velocity);
   }
-  if (options.max_acceleration > 0) {
-    // The spline the client gave: from its point at time 0 when it has one (the joint
-    // between the arm's state and that point is within start_tolerance, and a planner's
-    // start is the measured state, a tracking error away from the setpoint), else from
-    // the arm's state, which its first segment then leaves.
-    ArmTrajectory given = *out;
-    const TrajectoryPoint& first = in.points[0];
-    if (first.time_from_start <= 0 && !first.velocities.empty() && in.points.size() > 1) {
-      ArmVector q, qd;
-      for (int j = 0; j < kN; ++j) {
-        q[j] = first.positions[column_of[j]];
-        qd[j] = first.velocities[column_of[j]];
-      }
-      given.start(q, qd);
-      for (size_t p = 1; p < in.points.size(); ++p) {
-        for (int j = 0; j < kN; ++j) {
-          q[j] = in.points[p].positions[column_of[j]];
-          qd[j] = in.points[p].velocities[column_of[j]];
-        }
-        given.addPoint(in.points[p].time_from_start, q, &qd);
-      }
-    }
-    const ArmVector peak = given.peakAccelerations();
+  out->addPoint(t, q, nullptr);
+}
+
+// The spline the client gave, within max_acceleration: from its point at time 0 when it
+// has one (the joint between the arm's state and that point is within start_tolerance, and
+// a planner's start is the measured state, a tracking error away from the setpoint), else
+// from the arm's state, which its first segment then leaves.
+Verdict checkAcceleration(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
+                          const std::vector<int>& column_of, double max_acceleration,
+                          const ArmTrajectory& built) {
+  if (max_acceleration <= 0) return Verdict{};
+  ArmTrajectory given = built;
+  const TrajectoryPoint& first = in.points[0];
+  if (first.time_from_start <= 0 && !first.velocities.empty() && in.points.size() > 1) {
+    ArmVector q, qd;
     for (int j = 0; j < kN; ++j) {
-      if (peak[j] > options.max_acceleration * (1 + 1e-6)) {
-        return reject(TrajectoryError::kLimitViolation,
-                      limits[j].name + fmt(" would accelerate at %.3f rad/s^2, beyond the %.3f allowed",
-                                           peak[j], options.max_acceleration));
+      q[j] = first.positions[column_of[j]];
+      qd[j] = first.velocities[column_of[j]];
+    }
+    given.start(q, qd);
+    for (size_t p = 1; p < in.points.size(); ++p) {
+      for (int j = 0; j < kN; ++j) {
+        q[j] = in.points[p].positions[column_of[j]];
+        qd[j] = in.points[p].velocities[column_of[j]];
       }
+      given.addPoint(in.points[p].time_from_start, q, &qd);
+    }
+  }
+  const ArmVector peak = given.peakAccelerations();
+  for (int j = 0; j < kN; ++j) {
+    if (peak[j] > max_acceleration * (1 + 1e-6)) {
+      return reject(TrajectoryError::kLimitViolation,
+                    limits[j].name + fmt(" would accelerate at %.3f rad/s^2, beyond the %.3f allowed",
+                                         peak[j], max_acceleration));
     }
   }
   return Verdict{};
+}
+
+}  // namespace
+
+Verdict validateTrajectory(const JointTrajectory& in, const std::vector<vpp_world::JointLimit>& limits,
+                           const ArmVector& current_q, const ArmVector& start_q, const ArmVector& start_qd,
+                           const ValidationOptions& options, ArmTrajectory* out) {
+  if (limits.size() != static_cast<size_t>(kN))
+    return reject(TrajectoryError::kInvalidGoal, "limits for 7 joints needed");
+  if (in.points.empty()) return reject(TrajectoryError::kInvalidGoal, "the trajectory has no points");
+  std::vector<int> column_of;
+  for (const auto& check : std::initializer_list<std::function<Verdict()>>{
+           [&] { return mapJointColumns(in, limits, &column_of); }, [&] { return checkShapes(in); },
+           [&] { return checkTimesIncrease(in); },
+           [&] { return checkLimitsAndSpeeds(in, limits, column_of, current_q, options.start_tolerance); },
+           [&] { return checkFirstSegmentFromSetpoint(in, limits, column_of, start_q); }}) {
+    const Verdict v = check();
+    if (!v.ok()) return v;
+  }
+  buildSpline(in, limits, column_of, start_q, start_qd, out);
+  return checkAcceleration(in, limits, column_of, options.max_acceleration, *out);
 }
 
 }  // namespace vpp_sim

@@ -6,13 +6,14 @@
 #include <cstring>
 
 #include "sim_test_util.h"
+#include "vpp_world/task_config.h"
 
 using namespace vpp_sim;
 using namespace vpp_sim_test;
 
 namespace {
 
-const ArmVector kObserve = {0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 
 double maxAbsError(const ArmVector& a, const ArmVector& b) {
   double e = 0;

@@ -32,9 +32,11 @@
 #include "vpp_task/grasp.h"
 #include "vpp_task/ibvs.h"
 #include "vpp_task/sequence.h"
+#include "vpp_task/task_node_params.h"
 #include "vpp_world/cube_model.h"
+#include "vpp_world/gripper_rating.h"
 #include "vpp_world/scene_spec.h"
-#include "vpp_world/yaml_reader.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
@@ -66,46 +68,39 @@ class TaskNode : public vpp_task::TaskPorts {
         tool_kin_(urdf, "tool"),
         cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
+        config_(vpp_world::loadTaskConfig(config_dir + "/task.yaml")),
         tf_listener_(tf_buffer_),
-        arm_(nh,
-             vpp_ros::ParamReader(pnh, "vpp_task")
-                 .text("arm_action", "arm_controller/follow_joint_trajectory"),
-             true),
-        gripper_(
-            nh,
-            vpp_ros::ParamReader(pnh, "vpp_task").text("gripper_action", "gripper_controller/gripper_cmd"),
-            true),
+        arm_(nh, params(pnh).text("arm_action"), true),
+        gripper_(nh, params(pnh).text("gripper_action"), true),
         server_(
             nh, "pick_place", [this](const vpp_msgs::PickPlaceGoalConstPtr& g) { execute(g); }, false) {
-    const auto q = vpp_world::YamlReader(config_dir + "/task.yaml").numbers("q_observe", 7);
-    for (int i = 0; i < 7; ++i) q_observe_[i] = q[i];
+    for (int i = 0; i < 7; ++i) q_observe_[i] = config_.q_observe[i];
     vpp_task::SequenceConfig& sc = sequence_config_;
     sc.q_observe = q_observe_;
     sc.edge = cube_.edge;
-    vpp_ros::ParamReader params(pnh, "vpp_task");
-    params.declare("urdf"), params.declare("config_dir");
-    params.declare("arm_action"), params.declare("gripper_action");
-    pregrasp_distance_ = params.number("pregrasp_distance", 0.20, 0.05, 0.5);  // m above the face
+    sc.open = vpp_world::kGripperStroke;
+    vpp_ros::ParamReader params = TaskNode::params(pnh);
+    pregrasp_distance_ = params.number("pregrasp_distance");
     sc.pregrasp_distance = pregrasp_distance_;
-    sc.grasp_offset = params.number("grasp_height_offset", 0.01, -0.02, 0.02);  // m above the centre
-    servo_rms_px_ = params.number("servo_rms_px", 0.5, 0.05, 20);
-    servo_timeout_ = params.number("servo_timeout", 15.0, 0.5, 300);             // s, simulated
-    grip_force_ = params.number("grip_force", 100.0, 20, 235);                   // N, the 2F-85's range
-    sc.lift = params.number("lift", 0.10, 0.02, 0.3);                            // m
-    sc.above_place = params.number("above_place", 0.10, 0.02, 0.3);              // m
-    dependency_timeout_ = params.number("dependency_timeout", 60.0, 0.1, 3600);  // s
-    service_timeout_ = params.number("service_timeout", 10.0, 0.5, 600);         // s, wall
-    sc.max_pick_attempts = params.integer("max_pick_attempts", 3, 1, 10);
-    line_speed_scale_ = params.number("line_speed_scale", 1.0, 0.05, 1);
-    sc.verify_tolerance = params.number("verify_tolerance", 0.01, 0.001, 0.1);  // m
-    sc.max_cubes = params.integer("max_cubes", 10, 1, 100);
-    finger_joint_ = params.text("finger_joint", "gripper_finger_left_joint");
-    servo_horizon_ = params.number("servo_horizon", 0.1, 0.02, 1.0);          // s
-    servo_acceleration_ = params.number("servo_acceleration", 4.0, 0.1, 20);  // rad/s^2
+    sc.grasp_offset = params.number("grasp_height_offset");
+    servo_rms_px_ = params.number("servo_rms_px");
+    servo_timeout_ = params.number("servo_timeout");
+    grip_force_ = params.number("grip_force");
+    sc.lift = params.number("lift");
+    sc.above_place = params.number("above_place");
+    dependency_timeout_ = params.number("dependency_timeout");
+    service_timeout_ = params.number("service_timeout");
+    sc.max_pick_attempts = params.integer("max_pick_attempts");
+    line_speed_scale_ = params.number("line_speed_scale");
+    sc.verify_tolerance = params.number("verify_tolerance");
+    sc.max_cubes = params.integer("max_cubes");
+    finger_joint_ = params.text("finger_joint");
+    servo_horizon_ = params.number("servo_horizon");
+    servo_acceleration_ = params.number("servo_acceleration");
     params.warnUnknown();
     // The camera's pose in the tool frame (both fixed on the gripper).
     std::vector<Eigen::Isometry3d> links;
-    tool_kin_.linkPoses({}, 0.085, &links);
+    tool_kin_.linkPoses({}, vpp_world::kGripperStroke, &links);
     tool_to_camera_ =
         links[tool_kin_.linkIndex("tool")].inverse() * links[tool_kin_.linkIndex("camera_optical")];
     camera_info_sub_ = nh.subscribe("camera/camera_info", 1, &TaskNode::onCameraInfo, this);
@@ -118,6 +113,10 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
  private:
+  static vpp_ros::ParamReader params(const ros::NodeHandle& pnh) {
+    return vpp_ros::ParamReader(pnh, "vpp_task", vpp_task::taskNodeParams());
+  }
+
   // The arm's joints and the finger gap (the URDF's finger joint is half the gap); joint
   // states may come in parts (an arm driver and a gripper driver each publish their own).
   void onJoints(const sensor_msgs::JointState::ConstPtr& m) {
@@ -138,17 +137,17 @@ class TaskNode : public vpp_task::TaskPorts {
     have_joints_ = true;
   }
 
-  // The finger gap (m) from a joint state at most 0.5 s old.
+  // The finger gap (m) from a recent joint state.
   double fingerGap() {
     std::lock_guard<std::mutex> l(mutex_);
-    if (finger_stamp_.isZero() || (ros::Time::now() - finger_stamp_).toSec() > 0.5)
+    if (finger_stamp_.isZero() || (ros::Time::now() - finger_stamp_).toSec() > config_.joint_state_max_age)
       throw Failure("no recent joint state of the finger joint '" + finger_joint_ + "'");
     return finger_gap_;
   }
 
-  // Holding: the last close stalled on something and the fingers have not closed 5 mm
-  // past the cube's edge since.
-  bool holding() override { return last_close_stalled_ && fingerGap() >= cube_.edge - 0.005; }
+  // Holding: the last close stalled on something and the fingers have not closed past the
+  // cube's edge (by more than hold_slip) since.
+  bool holding() override { return last_close_stalled_ && fingerGap() >= cube_.edge - config_.hold_slip; }
 
   void onDetections(const vpp_msgs::CubeDetections::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -214,7 +213,7 @@ class TaskNode : public vpp_task::TaskPorts {
     control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(120);
+    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.arm_result_timeout);
     while (!arm_.waitForResult(ros::Duration(0.02))) {
       if (held_edge > 0 && lostHold(held_edge)) {
         arm_.cancelGoal();
@@ -240,8 +239,9 @@ class TaskNode : public vpp_task::TaskPorts {
   // Fingers (in a recent joint state) closed 5 mm past the held cube's edge: it is gone.
   bool lostHold(double held_edge) {
     std::lock_guard<std::mutex> l(mutex_);
-    return !finger_stamp_.isZero() && (ros::Time::now() - finger_stamp_).toSec() < 0.5 &&
-           finger_gap_ < held_edge - 0.005;
+    return !finger_stamp_.isZero() &&
+           (ros::Time::now() - finger_stamp_).toSec() < config_.joint_state_max_age &&
+           finger_gap_ < held_edge - config_.hold_slip;
   }
 
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
@@ -259,8 +259,9 @@ class TaskNode : public vpp_task::TaskPorts {
     callService(service, s, what);
     if (phase == kExecution && s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
       phase_[kPlanning] += now() - t0;
-      feedback("recover", what + ": " + s.response.plan.message + "; backing off 5 cm");
-      moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), 0.05), "back off");
+      feedback("recover", what + ": " + s.response.plan.message + "; backing off " +
+                              std::to_string(static_cast<int>(config_.back_off * 1000)) + " mm");
+      moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), config_.back_off), "back off");
       t0 = now();
       callService(service, s, what);
     }
@@ -302,7 +303,8 @@ class TaskNode : public vpp_task::TaskPorts {
     g.command.position = opening;
     g.command.max_effort = grip_force_;
     gripper_.sendGoal(g);
-    if (!gripper_.waitForResult(ros::Duration(30))) throw Failure(what + ": the gripper did not finish");
+    if (!gripper_.waitForResult(ros::Duration(config_.gripper_result_timeout)))
+      throw Failure(what + ": the gripper did not finish");
     if (gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
       throw Failure(what + ": the gripper refused or failed: " + gripper_.getState().getText());
     phase_[kManipulation] += now() - t0;
@@ -321,10 +323,10 @@ class TaskNode : public vpp_task::TaskPorts {
     const ros::Time asked = ros::Time::now();
     std::string why;
     bool answered = false;
-    for (int attempt = 0; attempt < 3; ++attempt) {
+    for (int attempt = 0; attempt < config_.detection_attempts; ++attempt) {
       const double t0 = now();
       vpp_msgs::DetectCubes s;
-      s.request.timeout = std::min(5.0, 0.5 * service_timeout_);
+      s.request.timeout = std::min(config_.detection_timeout, 0.5 * service_timeout_);
       s.request.not_before = asked;  // s, wall, within the call's
       callService("perception/detect", s, what);
       phase_[kPerception] += now() - t0;
@@ -477,7 +479,7 @@ class TaskNode : public vpp_task::TaskPorts {
       const int k = vpp_task::trackFace(seen, tracked, 0.03);
       if (k < 0) {
         stop();
-        if (++lost > 10)
+        if (++lost > config_.servo_lost_frames)
           throw Retryable("servo: the cube was lost from view (" + d->status + ": " + d->message + ")");
         continue;
       }
@@ -521,7 +523,8 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     try {
       const Eigen::Isometry3d face_world = detect("servo: look", {}, nullptr);
-      if (-face_world.linear().col(2).z() < 0.9) throw Failure("servo: the face seen is not the top one");
+      if (-face_world.linear().col(2).z() < config_.top_face_min_cos)
+        throw Failure("servo: the face seen is not the top one");
       const Eigen::Isometry3d pregrasp = vpp_task::backOff(
           vpp_task::graspToolPose(face_world, cube_.edge, tool_kin_.tipPose(joints()).linear().col(0)),
           pregrasp_distance_);
@@ -600,6 +603,7 @@ class TaskNode : public vpp_task::TaskPorts {
   vpp_motion::Kinematics camera_kin_, tool_kin_;
   vpp_world::CubeSpec cube_;
   vpp_world::SceneSpec scene_;
+  vpp_world::TaskConfig config_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   TrajectoryClient arm_;
@@ -636,10 +640,8 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "vpp_task");
   ros::NodeHandle nh, pnh("~");
   std::string urdf, config_dir;
-  if (!pnh.getParam("urdf", urdf) || !pnh.getParam("config_dir", config_dir)) {
-    ROS_FATAL("task_node: set ~urdf and ~config_dir");
-    return 1;
-  }
+  vpp_ros::ParamReader params(pnh, "vpp_task", vpp_task::taskNodeParams());
+  if (!params.required("urdf", &urdf) || !params.required("config_dir", &config_dir)) return 1;
   ros::AsyncSpinner spinner(3);
   spinner.start();
   std::unique_ptr<TaskNode> node;

@@ -7,10 +7,11 @@
 #include "vpp_world/camera_model.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
-const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 constexpr double kGraspOffset = 0.01, kClearance = 0.002, kAbove = 0.10;
 
 struct GraspChoiceTest : ::testing::Test {

@@ -4,10 +4,11 @@
 
 #include "vpp_task/ibvs.h"
 #include "vpp_world/cube_model.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
-const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 
 // A closed loop of pure geometry: the camera where FK puts it, the face's corners
 // projected by the pinhole model, the controller's twist turned into joint velocities and

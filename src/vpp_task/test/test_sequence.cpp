@@ -11,10 +11,11 @@
 #include "vpp_task/sequence.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/task_config.h"
 
 namespace {
 
-const vpp_motion::ArmVector kObserve{0, M_PI / 6, 0, -M_PI / 3, 0, M_PI / 2, 0};
+const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 
 class KinematicWorld : public vpp_task::TaskPorts {
  public:

@@ -10,8 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "vpp_motion/baseline_prm.h"
 #include "vpp_motion/collision_model.h"
-#include "vpp_motion/seed_prm.h"
+#include "vpp_motion/planner_names.h"
 
 namespace vpp_motion {
 
@@ -26,13 +27,6 @@ enum class MotionError {
   kCartesianBroken = -6,   // a straight-line move hit an obstacle, a limit or a jump
 };
 const char* motionErrorName(MotionError e);
-
-// Planners by the names used in parameters and in bench-plan's summary.
-const std::vector<std::string>& plannerNames();  // seed_prm prm prmstar lazyprmstar rrtconnect bitstar
-bool isKnownPlanner(const std::string& name);
-// Asymptotically optimal planners use their whole time budget; the others stop at the
-// first solution.
-bool isOptimizingPlanner(const std::string& name);
 
 struct PlanOptions {
   std::string planner = "rrtconnect";
@@ -51,8 +45,8 @@ struct PlanOutcome {
 
 class MotionPlanner {
  public:
-  // `seed_prm` configures the seed replica (its roadmap is built on first use).
-  MotionPlanner(const Kinematics& kin, CollisionModel& model, const SeedPrmParams& seed_prm,
+  // `baseline_prm` configures the seed replica (its roadmap is built on first use).
+  MotionPlanner(const Kinematics& kin, CollisionModel& model, const BaselinePrmParams& baseline_prm,
                 unsigned rng_seed = 1);
 
   PlanOutcome planToJoints(const ArmVector& start, const ArmVector& goal, const PlanOptions& options);
@@ -66,7 +60,7 @@ class MotionPlanner {
   // For benchmarks: the OMPL set-up with this margin, and a planner by name.
   ompl::geometric::SimpleSetupPtr simpleSetup(double margin);
   ompl::base::PlannerPtr makePlanner(const std::string& name);
-  const SeedRoadmap& seedRoadmap();
+  const BaselineRoadmap& seedRoadmap();
 
   const Kinematics& kinematics() const { return kin_; }
   CollisionModel& collisionModel() { return model_; }
@@ -75,8 +69,8 @@ class MotionPlanner {
  private:
   const Kinematics& kin_;
   CollisionModel& model_;
-  SeedPrmParams seed_params_;
-  std::shared_ptr<SeedPrmPlanner> seed_planner_;
+  BaselinePrmParams seed_params_;
+  std::shared_ptr<BaselinePrmPlanner> baseline_planner_;
   ompl::geometric::SimpleSetupPtr setup_;
   std::shared_ptr<double> margin_;  // read by the validity checkers
   std::mt19937 rng_;

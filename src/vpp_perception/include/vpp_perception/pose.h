@@ -12,13 +12,13 @@
 namespace vpp_perception {
 
 enum class PoseMethod {
-  kVisp,       // ViSP vpPose: Lagrange's linear solution refined by virtual visual servoing
-  kPosit,      // coplanar POSIT, Oberkampf, DeMenthon and Davis 1996: both branches, iterated,
-               // then a few Gauss-Newton steps (the iteration is unstable at fronto-parallel views)
-  kPositSeed,  // the seed's variant (its Eq. 6): valid only when the camera looks straight at the face
-  kIppe,       // OpenCV solvePnP, SOLVEPNP_IPPE_SQUARE (an independent cross-check)
+  kVisp,           // ViSP vpPose: Lagrange's linear solution refined by virtual visual servoing
+  kPosit,          // coplanar POSIT, Oberkampf, DeMenthon and Davis 1996: both branches, iterated,
+                   // then a few Gauss-Newton steps (the iteration is unstable at fronto-parallel views)
+  kPositBaseline,  // the seed's variant (its Eq. 6): valid only when the camera looks straight at the face
+  kIppe,           // OpenCV solvePnP, SOLVEPNP_IPPE_SQUARE (an independent cross-check)
 };
-const char* poseMethodName(PoseMethod m);  // "visp", "posit", "posit_seed", "ippe"
+const char* poseMethodName(PoseMethod m);  // "visp", "posit", "posit_baseline", "ippe"
 bool parsePoseMethod(const std::string& name, PoseMethod* m);
 
 struct PoseResult {

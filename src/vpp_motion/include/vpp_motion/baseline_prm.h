@@ -9,6 +9,7 @@
 
 #include <ompl/base/Planner.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,7 +17,7 @@
 
 namespace vpp_motion {
 
-struct SeedPrmParams {
+struct BaselinePrmParams {
   int nodes = 2000;       // N
   int neighbours = 50;    // K
   unsigned seed = 1;      // sampling
@@ -26,7 +27,7 @@ struct SeedPrmParams {
   std::string scene_key;  // identifies robot + scene (file contents); part of the cache key
 };
 
-struct SeedRoadmap {
+struct BaselineRoadmap {
   std::vector<ArmVector> nodes;
   std::vector<std::vector<std::pair<int, double>>> edges;  // per node: (neighbour, L-inf length)
   double build_s = 0;  // wall time of the build that made it (not of a reload)
@@ -35,27 +36,37 @@ struct SeedRoadmap {
 };
 
 // Builds (or loads) the roadmap; throws std::runtime_error if a cache file is unreadable.
-SeedRoadmap buildSeedRoadmap(const CollisionModel& model, const Kinematics& kin, const SeedPrmParams& p);
+BaselineRoadmap buildBaselineRoadmap(const CollisionModel& model, const Kinematics& kin,
+                                     const BaselinePrmParams& p);
 
-// Path start -> nearest reachable node ... -> goal over the roadmap; empty if none.
-std::vector<ArmVector> querySeedRoadmap(const SeedRoadmap& map, const CollisionModel& model,
-                                        const ArmVector& start, const ArmVector& goal,
-                                        const SeedPrmParams& p);
+enum class RoadmapQuery { kFound, kStartNotJoined, kGoalNotJoined, kNotConnected, kStopped };
 
-class SeedPrmPlanner : public ompl::base::Planner {
+// Path start -> nearest reachable node ... -> goal over the roadmap into `path` (empty
+// unless kFound). `stop` is polled during the search (OMPL's termination condition).
+RoadmapQuery queryBaselineRoadmap(
+    const BaselineRoadmap& map, const CollisionModel& model, const ArmVector& start, const ArmVector& goal,
+    const BaselinePrmParams& p, std::vector<ArmVector>* path,
+    const std::function<bool()>& stop = [] { return false; });
+
+class BaselinePrmPlanner : public ompl::base::Planner {
  public:
-  SeedPrmPlanner(const ompl::base::SpaceInformationPtr& si, const CollisionModel& model,
-                 const Kinematics& kin, const SeedPrmParams& params);
+  BaselinePrmPlanner(const ompl::base::SpaceInformationPtr& si, const CollisionModel& model,
+                     const Kinematics& kin, const BaselinePrmParams& params);
   void setup() override;
+  // EXACT_SOLUTION; TIMEOUT when `ptc` fired first; INVALID_START / INVALID_GOAL when the
+  // start / goal joins no roadmap node in a straight line; ABORT when both join but the
+  // roadmap does not connect them; UNRECOGNIZED_GOAL_TYPE for a goal other than a state.
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   void clear() override;  // the roadmap is kept (multi-query, as in the seed)
-  const SeedRoadmap& roadmap() const { return map_; }
+  // The roadmap's nodes and edges (weights: L-infinity lengths), for OMPL's tools.
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+  const BaselineRoadmap& roadmap() const { return map_; }
 
  private:
   const CollisionModel& model_;
   const Kinematics& kin_;
-  SeedPrmParams params_;
-  SeedRoadmap map_;
+  BaselinePrmParams params_;
+  BaselineRoadmap map_;
   bool built_ = false;
 };
 

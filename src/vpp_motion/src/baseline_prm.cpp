@@ -1,5 +1,6 @@
-#include "vpp_motion/seed_prm.h"
+#include "vpp_motion/baseline_prm.h"
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -26,18 +27,18 @@ namespace {
 
 constexpr uint32_t kMagic = 0x5650524d;  // "VPRM"
 
-std::string cacheFile(const SeedPrmParams& p) {
+std::string cacheFile(const BaselinePrmParams& p) {
   std::ostringstream key;
   key << p.scene_key << '|' << p.nodes << '|' << p.neighbours << '|' << p.seed << '|' << p.margin;
   const std::string s = key.str();
   uint64_t h = 1469598103934665603ull;  // FNV-1a
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
   std::ostringstream name;
-  name << p.cache_dir << "/seed_prm_" << p.nodes << "_" << p.neighbours << "_" << std::hex << h << ".bin";
+  name << p.cache_dir << "/baseline_prm_" << p.nodes << "_" << p.neighbours << "_" << std::hex << h << ".bin";
   return name.str();
 }
 
-bool loadRoadmap(const std::string& path, SeedRoadmap* map) {
+bool loadRoadmap(const std::string& path, BaselineRoadmap* map) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return false;
   uint32_t magic = 0;
@@ -67,7 +68,7 @@ bool loadRoadmap(const std::string& path, SeedRoadmap* map) {
   return true;
 }
 
-void saveRoadmap(const std::string& path, const SeedRoadmap& map) {
+void saveRoadmap(const std::string& path, const BaselineRoadmap& map) {
   const std::string tmp = path + ".tmp";
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
@@ -108,14 +109,15 @@ std::vector<int> nearest(const std::vector<ArmVector>& nodes, const ArmVector& q
 
 }  // namespace
 
-size_t SeedRoadmap::edgeCount() const {
+size_t BaselineRoadmap::edgeCount() const {
   size_t n = 0;
   for (const auto& e : edges) n += e.size();
   return n / 2;
 }
 
-SeedRoadmap buildSeedRoadmap(const CollisionModel& model, const Kinematics& kin, const SeedPrmParams& p) {
-  SeedRoadmap map;
+BaselineRoadmap buildBaselineRoadmap(const CollisionModel& model, const Kinematics& kin,
+                                     const BaselinePrmParams& p) {
+  BaselineRoadmap map;
   const std::string file = p.cache_dir.empty() ? "" : cacheFile(p);
   if (!file.empty() && loadRoadmap(file, &map)) return map;
   const auto t0 = std::chrono::steady_clock::now();
@@ -158,18 +160,22 @@ SeedRoadmap buildSeedRoadmap(const CollisionModel& model, const Kinematics& kin,
   return map;
 }
 
-std::vector<ArmVector> querySeedRoadmap(const SeedRoadmap& map, const CollisionModel& model,
-                                        const ArmVector& start, const ArmVector& goal,
-                                        const SeedPrmParams& p) {
-  if (map.nodes.empty()) return {};
+RoadmapQuery queryBaselineRoadmap(const BaselineRoadmap& map, const CollisionModel& model,
+                                  const ArmVector& start, const ArmVector& goal, const BaselinePrmParams& p,
+                                  std::vector<ArmVector>* path, const std::function<bool()>& stop) {
+  path->clear();
   // The nearest node the configuration reaches in a straight line.
   auto attach = [&](const ArmVector& q) {
     for (int i : nearest(map.nodes, q, p.neighbours))
-      if (checkSegment(model, q, map.nodes[i], 0.5 * p.margin).free) return i;
+      if (stop() || checkSegment(model, q, map.nodes[i], 0.5 * p.margin).free) return i;
     return -1;
   };
-  const int a = attach(start), b = attach(goal);
-  if (a < 0 || b < 0) return {};
+  const int a = attach(start);
+  if (stop()) return RoadmapQuery::kStopped;
+  if (a < 0) return RoadmapQuery::kStartNotJoined;
+  const int b = attach(goal);
+  if (stop()) return RoadmapQuery::kStopped;
+  if (b < 0) return RoadmapQuery::kGoalNotJoined;
   // Dijkstra from a.
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> dist(map.nodes.size(), inf);
@@ -179,6 +185,7 @@ std::vector<ArmVector> querySeedRoadmap(const SeedRoadmap& map, const CollisionM
   dist[a] = 0;
   open.emplace(0, a);
   while (!open.empty()) {
+    if (stop()) return RoadmapQuery::kStopped;
     const auto [d, u] = open.top();
     open.pop();
     if (d > dist[u]) continue;
@@ -191,32 +198,54 @@ std::vector<ArmVector> querySeedRoadmap(const SeedRoadmap& map, const CollisionM
       }
     }
   }
-  if (dist[b] == inf) return {};
-  std::vector<ArmVector> path{goal};
-  for (int v = b; v >= 0; v = prev[v]) path.push_back(map.nodes[v]);
-  path.push_back(start);
-  std::reverse(path.begin(), path.end());
-  return path;
+  if (dist[b] == inf) return RoadmapQuery::kNotConnected;
+  path->push_back(goal);
+  for (int v = b; v >= 0; v = prev[v]) path->push_back(map.nodes[v]);
+  path->push_back(start);
+  std::reverse(path->begin(), path->end());
+  return RoadmapQuery::kFound;
 }
 
-SeedPrmPlanner::SeedPrmPlanner(const ompl::base::SpaceInformationPtr& si, const CollisionModel& model,
-                               const Kinematics& kin, const SeedPrmParams& params)
-    : ompl::base::Planner(si, "SeedPRM"), model_(model), kin_(kin), params_(params) {
+BaselinePrmPlanner::BaselinePrmPlanner(const ompl::base::SpaceInformationPtr& si, const CollisionModel& model,
+                                       const Kinematics& kin, const BaselinePrmParams& params)
+    : ompl::base::Planner(si, "BaselinePRM"), model_(model), kin_(kin), params_(params) {
   specs_.multithreaded = false;
   specs_.approximateSolutions = false;
 }
 
-void SeedPrmPlanner::setup() {
+void BaselinePrmPlanner::setup() {
   ompl::base::Planner::setup();
   if (!built_) {
-    map_ = buildSeedRoadmap(model_, kin_, params_);
+    map_ = buildBaselineRoadmap(model_, kin_, params_);
     built_ = true;
   }
 }
 
-void SeedPrmPlanner::clear() { ompl::base::Planner::clear(); }
+void BaselinePrmPlanner::clear() { ompl::base::Planner::clear(); }
 
-ompl::base::PlannerStatus SeedPrmPlanner::solve(const ompl::base::PlannerTerminationCondition&) {
+void BaselinePrmPlanner::getPlannerData(ompl::base::PlannerData& data) const {
+  ompl::base::Planner::getPlannerData(data);
+  // PlannerData keeps state pointers: the states made here are copied into it by
+  // decoupleFromPlanner, then freed.
+  std::vector<ompl::base::State*> states;
+  std::vector<unsigned> index;
+  for (const auto& q : map_.nodes) {
+    ompl::base::State* s = si_->allocState();
+    auto* v = s->as<ompl::base::RealVectorStateSpace::StateType>();
+    for (size_t i = 0; i < q.size(); ++i) v->values[i] = q[i];
+    states.push_back(s);
+    index.push_back(data.addVertex(ompl::base::PlannerDataVertex(s)));
+  }
+  // Both directions, as OMPL's PRM gives its undirected roadmap.
+  for (size_t i = 0; i < map_.edges.size(); ++i)
+    for (const auto& [j, w] : map_.edges[i])
+      data.addEdge(index[i], index[j], ompl::base::PlannerDataEdge(), ompl::base::Cost(w));
+  data.decoupleFromPlanner();
+  for (ompl::base::State* s : states) si_->freeState(s);
+}
+
+ompl::base::PlannerStatus BaselinePrmPlanner::solve(const ompl::base::PlannerTerminationCondition& ptc) {
+  using Status = ompl::base::PlannerStatus;
   checkValidity();
   auto toArm = [](const ompl::base::State* s) {
     ArmVector q;
@@ -225,10 +254,23 @@ ompl::base::PlannerStatus SeedPrmPlanner::solve(const ompl::base::PlannerTermina
     return q;
   };
   const ompl::base::State* start = pis_.nextStart();
-  const auto* goal = pdef_->getGoal()->as<ompl::base::GoalState>();
-  if (!start || !goal) return ompl::base::PlannerStatus::INVALID_START;
-  const auto path = querySeedRoadmap(map_, model_, toArm(start), toArm(goal->getState()), params_);
-  if (path.empty()) return ompl::base::PlannerStatus::TIMEOUT;
+  if (!start) return Status::INVALID_START;
+  const auto* goal = dynamic_cast<const ompl::base::GoalState*>(pdef_->getGoal().get());
+  if (!goal) return Status::UNRECOGNIZED_GOAL_TYPE;
+  std::vector<ArmVector> path;
+  switch (queryBaselineRoadmap(map_, model_, toArm(start), toArm(goal->getState()), params_, &path,
+                               [&] { return ptc(); })) {
+    case RoadmapQuery::kFound:
+      break;
+    case RoadmapQuery::kStopped:
+      return Status::TIMEOUT;
+    case RoadmapQuery::kStartNotJoined:
+      return Status::INVALID_START;
+    case RoadmapQuery::kGoalNotJoined:
+      return Status::INVALID_GOAL;
+    case RoadmapQuery::kNotConnected:
+      return Status::ABORT;
+  }
   auto geometric = std::make_shared<ompl::geometric::PathGeometric>(si_);
   ompl::base::State* s = si_->allocState();
   for (const auto& q : path) {

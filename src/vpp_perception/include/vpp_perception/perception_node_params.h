@@ -1,0 +1,32 @@
+// perception_node's private parameters, declared once (README table generated from here).
+#pragma once
+
+#include <vector>
+
+#include "vpp_perception/segmentation.h"
+#include "vpp_ros/param_spec.h"
+
+namespace vpp_perception {
+
+inline std::vector<vpp_ros::ParamSpec> perceptionNodeParams() {
+  using namespace vpp_ros::param;
+  return {
+      required("cube_config", "the cube's geometry and markings, config/cube.yaml"),
+      choice("pose_method", "visp", {"visp", "posit", "posit_seed", "ippe"},
+             "face pose from its four corners: ViSP's planar pose, coplanar POSIT, the seed's POSIT, "
+             "OpenCV's IPPE"),
+      choice("segmentation", "chromaticity", {"chromaticity", "blue_channel"},
+             "blue-face mask: chromaticity b/(r+g+b), or the seed's blue-channel threshold"),
+      choice("corners", "subpixel", {"subpixel", "harris"},
+             "corner method: sub-pixel line fits, or the seed's Harris"),
+      number("chroma_threshold", SegmentationOptions{}.chroma_threshold, 0.34, 0.99, "",
+             "chromaticity a blue pixel exceeds (above grey's 1/3, below pure blue)"),
+      text("camera_frame", "", "frame of the detections (empty: the image's frame_id)"),
+      flag("publish_debug_image", true,
+           "publish the overlay on perception/debug_image (only while subscribed)"),
+      number("debug_image_rate", 0, 0, 1000, "Hz", "overlays per second of image time (0: every frame)"),
+      number("debug_image_scale", 1, 0.05, 1, "", "overlay size, of the camera's"),
+  };
+}
+
+}  // namespace vpp_perception

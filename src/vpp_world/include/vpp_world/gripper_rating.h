@@ -1,0 +1,14 @@
+// The Robotiq 2F-85's published ratings (Robotiq 2F-85/2F-140 manual): the one home of the
+// stroke, grip force and speed ranges. The URDF's finger joint repeats stroke and force as
+// joint limits; test_urdf checks they agree.
+#pragma once
+
+namespace vpp_world {
+
+constexpr double kGripperStroke = 0.085;   // m, fully open finger gap
+constexpr double kGripperMinForce = 20;    // N
+constexpr double kGripperMaxForce = 235;   // N
+constexpr double kGripperMinSpeed = 0.02;  // m/s
+constexpr double kGripperMaxSpeed = 0.15;  // m/s
+
+}  // namespace vpp_world
