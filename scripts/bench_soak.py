@@ -127,14 +127,9 @@ def plot(rss_rows, ok, out, bound):
     ax.legend(fontsize=7, loc="upper left", ncol=2)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "rss.png"), dpi=120)
-    fig, ax = plt.subplots(figsize=(8, 4))
-    ax.plot([int(r["trial"]) + 1 for r in ok], [float(r["cycle_s"]) for r in ok], ".")
-    ax.set_xlabel("cube")
-    ax.set_ylabel("cycle time (s, simulated)")
-    ax.set_title("Cycle time over the soak, %d cubes placed" % len(ok))
-    ax.grid(True, alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "cycle_drift.png"), dpi=120)
+    bench_task.point_plot(os.path.join(out, "cycle_drift.png"), [int(r["trial"]) + 1 for r in ok],
+                          [float(r["cycle_s"]) for r in ok], "cube", "cycle time (s, simulated)",
+                          "Cycle time over the soak, %d cubes placed" % len(ok))
 
 
 def main():

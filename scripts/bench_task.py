@@ -118,14 +118,25 @@ def plot(rows, out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "phases.png"), dpi=120)
 
-    fig, ax = plt.subplots(figsize=(6, 4))
-    ax.scatter([float(r["place_err_mm"]) for r in ok], [float(r["yaw_err_deg"]) for r in ok], s=12)
-    ax.set_xlabel("placement error (mm, ground truth)")
-    ax.set_ylabel("yaw error (deg)")
-    ax.set_title("Placement accuracy")
+    point_plot(os.path.join(out, "errors.png"), [float(r["place_err_mm"]) for r in ok],
+               [float(r["yaw_err_deg"]) for r in ok], "placement error (mm, ground truth)", "yaw error (deg)",
+               "Placement accuracy", size=(6, 4))
+
+
+def point_plot(path, xs, ys, xlabel, ylabel, title, size=(8, 4)):
+    """One series of points with a grid, written to `path` (bench_soak uses it too)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=size)
+    ax.plot(xs, ys, ".")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
     ax.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "errors.png"), dpi=120)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
 
 
 def main():

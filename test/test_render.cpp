@@ -4,6 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "blue_face.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
 #include "vpp_sim/offscreen_renderer.h"
@@ -12,29 +13,9 @@
 
 namespace {
 
-// Centroid of the largest blue region with its holes (the dot) filled, as seed 2.2 does.
 bool blueFaceCentroid(const vpp_sim::RgbImage& img, Eigen::Vector2d* centroid) {
-  cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.data.data()));
-  std::vector<cv::Mat> ch;
-  cv::split(rgb, ch);
-  cv::Mat red_or_green;
-  cv::max(ch[0], ch[1], red_or_green);
-  cv::Mat diff;
-  cv::subtract(ch[2], red_or_green, diff, cv::noArray(), CV_16S);
-  const cv::Mat mask = (ch[2] > 100) & (diff > 60);
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  if (contours.empty()) return false;
-  size_t best = 0;
-  for (size_t i = 1; i < contours.size(); ++i) {
-    if (cv::contourArea(contours[i]) > cv::contourArea(contours[best])) best = i;
-  }
-  cv::Mat filled = cv::Mat::zeros(mask.size(), CV_8U);
-  cv::drawContours(filled, contours, static_cast<int>(best), 255, cv::FILLED);
-  const cv::Moments mo = cv::moments(filled, true);
-  if (mo.m00 < 100) return false;
-  *centroid = Eigen::Vector2d(mo.m10 / mo.m00, mo.m01 / mo.m00);
-  return true;
+  const cv::Mat rgb(img.height, img.width, CV_8UC3, const_cast<uint8_t*>(img.data.data()));
+  return vpp_test::blueFaceCentroid(rgb, centroid);
 }
 
 }  // namespace

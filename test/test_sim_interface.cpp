@@ -22,6 +22,7 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
+#include "blue_face.h"
 #include "ros_fixture.h"
 
 namespace {
@@ -147,24 +148,10 @@ TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
   const Eigen::Vector2d expected(info->K[0] * top.x() / top.z() + info->K[2],
                                  info->K[4] * top.y() / top.z() + info->K[5]);
   // Largest blue region, holes filled: its centroid is the top face's centre.
-  cv::Mat rgb(image->height, image->width, CV_8UC3, const_cast<uint8_t*>(image->data.data()), image->step);
-  std::vector<cv::Mat> ch;
-  cv::split(rgb, ch);
-  cv::Mat other, diff;
-  cv::max(ch[0], ch[1], other);
-  cv::subtract(ch[2], other, diff, cv::noArray(), CV_16S);
-  const cv::Mat mask = (ch[2] > 100) & (diff > 60);
-  std::vector<std::vector<cv::Point>> contours;
-  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  ASSERT_FALSE(contours.empty());
-  size_t best = 0;
-  for (size_t i = 1; i < contours.size(); ++i) {
-    if (cv::contourArea(contours[i]) > cv::contourArea(contours[best])) best = i;
-  }
-  cv::Mat filled = cv::Mat::zeros(mask.size(), CV_8U);
-  cv::drawContours(filled, contours, static_cast<int>(best), 255, cv::FILLED);
-  const cv::Moments mo = cv::moments(filled, true);
-  const Eigen::Vector2d seen(mo.m10 / mo.m00, mo.m01 / mo.m00);
+  const cv::Mat rgb(image->height, image->width, CV_8UC3, const_cast<uint8_t*>(image->data.data()),
+                    image->step);
+  Eigen::Vector2d seen;
+  ASSERT_TRUE(vpp_test::blueFaceCentroid(rgb, &seen));
   EXPECT_LT((seen - expected).norm(), 2.0)
       << "seen " << seen.transpose() << " expected " << expected.transpose();
   // Ground truth agrees with what was spawned.
@@ -242,18 +229,16 @@ TEST_F(SimInterface, EachMalformedTrajectoryIsRejectedWithItsCodeAndTheNodeKeeps
 TEST_F(SimInterface, TheGripperClosesOnNothingAndRefusesBadCommands) {
   GripperClient gripper("gripper_controller/gripper_cmd", true);
   ASSERT_TRUE(gripper.waitForServer(ros::Duration(30)));
-  control_msgs::GripperCommandGoal bad;
-  bad.command.position = 0.0;
-  bad.command.max_effort = 500;
-  gripper.sendGoal(bad);
-  ASSERT_TRUE(gripper.waitForResult(ros::Duration(10)));
-  EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::REJECTED);
-  control_msgs::GripperCommandGoal close;
-  close.command.position = 0.0;
-  close.command.max_effort = 60;
-  gripper.sendGoal(close);
-  ASSERT_TRUE(gripper.waitForResult(ros::Duration(30)));
-  EXPECT_EQ(gripper.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  auto command = [&](double position, double max_effort) {
+    control_msgs::GripperCommandGoal g;
+    g.command.position = position;
+    g.command.max_effort = max_effort;
+    gripper.sendGoal(g);
+    EXPECT_TRUE(gripper.waitForResult(ros::Duration(30)));
+    return gripper.getState();
+  };
+  EXPECT_EQ(command(0.0, 500), actionlib::SimpleClientGoalState::REJECTED);  // beyond 235 N
+  ASSERT_EQ(command(0.0, 60), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_TRUE(gripper.getResult()->reached_goal);
   EXPECT_FALSE(gripper.getResult()->stalled);
   EXPECT_LT(gripper.getResult()->position, 0.002);

@@ -120,7 +120,7 @@ TEST_F(RenderedFrames, RadialDistortionInTheIntrinsicsIsUndone) {
 }
 
 // The calibration tool's core on simulated checkerboard views recovers the compiled
-// camera model within 0.1 % (issue 4: replaces the seed's MATLAB calibration).
+// camera model within 0.1 % (in place of the seed's MATLAB calibration).
 TEST(Calibration, RecoversTheWristCameraWithinATenthOfAPercent) {
   const Checkerboard board;
   vpp_world::PinholeIntrinsics truth;

@@ -78,7 +78,7 @@ Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world:
       // status set by findCorners
     } else if (!insideImage(found, rgb.cols, rgb.rows)) {
       // The outline clears the border but a corner fitted from its edges lies beyond it: the
-      // corner is out of view (found by test/fuzz/fuzz_perception).
+      // corner is out of view.
       f.corners = found;
       f.status = FaceStatus::kCutByBorder;
     } else if (!region.has_dot) {

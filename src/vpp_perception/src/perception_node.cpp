@@ -14,6 +14,7 @@
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
+#include "vpp_perception/debug_overlay.h"
 #include "vpp_perception/detector.h"
 #include "vpp_perception/perception_node_params.h"
 #include "vpp_ros/param_reader.h"
@@ -162,33 +163,7 @@ class PerceptionNode {
   }
 
   void publishDebug(const sensor_msgs::Image& img, const cv::Mat& rgb, const vpp_perception::Detections& d) {
-    cv::Mat canvas = rgb.clone();
-    for (size_t n = 0; n < d.faces.size(); ++n) {
-      const auto& f = d.faces[n];
-      const bool ok = f.status == FaceStatus::kOk;
-      // A candidate that failed early may carry unset (NaN) or wild corners: OpenCV's
-      // drawing on such points ends in a division by zero (the demo saw SIGFPE).
-      bool drawable = true;
-      for (const auto& c : f.corners)
-        drawable = drawable && c.allFinite() && std::abs(c.x()) < 4.0 * canvas.cols &&
-                   std::abs(c.y()) < 4.0 * canvas.rows;
-      if (!drawable) continue;
-      const cv::Scalar colour = ok ? cv::Scalar(0, 255, 0) : cv::Scalar(255, 255, 0);
-      for (int i = 0; i < 4; ++i) {
-        const cv::Point a(static_cast<int>(f.corners[i].x()), static_cast<int>(f.corners[i].y()));
-        const cv::Point b(static_cast<int>(f.corners[(i + 1) % 4].x()),
-                          static_cast<int>(f.corners[(i + 1) % 4].y()));
-        cv::line(canvas, a, b, colour, 2, cv::LINE_AA);
-        if (ok)
-          cv::putText(canvas, "M" + std::to_string(i + 1), a + cv::Point(4, -4), cv::FONT_HERSHEY_SIMPLEX,
-                      0.6, colour, 2);
-      }
-      if (!ok) {
-        cv::putText(canvas, statusName(f.status),
-                    cv::Point(static_cast<int>(f.corners[0].x()), static_cast<int>(f.corners[0].y())),
-                    cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2);
-      }
-    }
+    cv::Mat canvas = vpp_perception::drawDetections(rgb, d);
     if (debug_scale_ < 1) cv::resize(canvas, canvas, cv::Size(), debug_scale_, debug_scale_, cv::INTER_AREA);
     sensor_msgs::Image out;
     out.header = img.header;

@@ -4,6 +4,7 @@
 #include <random>
 
 #include "test_camera.h"
+#include "vpp_perception/perception_node_params.h"
 #include "vpp_perception/pose.h"
 #include "vpp_world/cube_model.h"
 
@@ -96,4 +97,16 @@ TEST(Pose, MethodNamesRoundTrip) {
   }
   PoseMethod unused;
   EXPECT_FALSE(parsePoseMethod("epnp", &unused));
+}
+
+TEST(PoseMethods, EveryDeclaredChoiceOfThePoseMethodParameterIsAMethod) {
+  const auto specs = vpp_perception::perceptionNodeParams();
+  const vpp_ros::ParamSpec& spec = vpp_ros::findSpec(specs, "pose_method");
+  for (const auto& name : spec.choices) {
+    vpp_perception::PoseMethod m;
+    ASSERT_TRUE(vpp_perception::parsePoseMethod(name, &m)) << name;
+    EXPECT_EQ(name, vpp_perception::poseMethodName(m));
+  }
+  vpp_perception::PoseMethod m;
+  EXPECT_FALSE(vpp_perception::parsePoseMethod("posit_seed", &m));  // the old name is gone
 }

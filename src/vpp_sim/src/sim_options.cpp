@@ -1,5 +1,6 @@
 #include "vpp_sim/sim_options.h"
 
+#include "vpp_world/gripper_rating.h"
 #include "vpp_world/yaml_reader.h"
 
 namespace vpp_sim {
@@ -26,8 +27,9 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
   o.gripper_kp = y.positive("gripper_kp");
   o.gripper_kv = y.positive("gripper_kv");
   o.gripper_force = y.positive("gripper_force");
-  if (o.gripper_force < 20 || o.gripper_force > 235) {
-    y.fail("gripper_force", "must be within the 2F-85's 20 to 235 N");
+  if (o.gripper_force < vpp_world::kGripperMinForce || o.gripper_force > vpp_world::kGripperMaxForce) {
+    y.fail("gripper_force", "must be within the 2F-85's " + std::to_string(int(vpp_world::kGripperMinForce)) +
+                                " to " + std::to_string(int(vpp_world::kGripperMaxForce)) + " N");
   }
   return o;
 }

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 
 #include "vpp_world/config_error.h"
+#include "vpp_world/gripper_rating.h"
 #include "vpp_world/workspace_box.h"
 #include "vpp_world/yaml_reader.h"
 
@@ -13,12 +15,19 @@ namespace vpp_sim {
 namespace {
 
 constexpr int kN = vpp_world::kArmJoints;
-constexpr double kMaxOpening = 0.085;                // m, the 2F-85's stroke
-constexpr double kMinEffort = 20, kMaxEffort = 235;  // N
-constexpr double kStallMargin = 0.002;               // m short of the target that counts as holding
-constexpr double kStillSpeed = 0.001;                // m/s of opening change that counts as still
-constexpr int kWorkspaceCheckSteps = 10;             // steps between workspace checks of velocity commands
-constexpr double kStillTime = 0.03;                  // s still before the fingers count as stopped
+constexpr double kMaxOpening = vpp_world::kGripperStroke;
+constexpr double kMinEffort = vpp_world::kGripperMinForce, kMaxEffort = vpp_world::kGripperMaxForce;
+
+// A rating as the refusals print it ("0.085", "235").
+std::string rating(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+constexpr double kStallMargin = 0.002;    // m short of the target that counts as holding
+constexpr double kStillSpeed = 0.001;     // m/s of opening change that counts as still
+constexpr int kWorkspaceCheckSteps = 10;  // steps between workspace checks of velocity commands
+constexpr double kStillTime = 0.03;       // s still before the fingers count as stopped
 
 Verdict refuse(TrajectoryError code, const std::string& m) { return Verdict{code, m}; }
 
@@ -30,15 +39,16 @@ SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml) {
   o.initial_arm = y.fixed<kN>("initial_arm");
   o.initial_gripper_width = y.number("initial_gripper_width");
   if (o.initial_gripper_width < 0 || o.initial_gripper_width > kMaxOpening) {
-    y.fail("initial_gripper_width", "must be within 0..0.085 m");
+    y.fail("initial_gripper_width", "must be within 0.." + rating(kMaxOpening) + " m");
   }
   o.velocity_timeout = y.positive("velocity_timeout");
   o.path_tolerance = y.positive("path_tolerance");
   o.goal_tolerance = y.positive("goal_tolerance");
   o.goal_time = y.positive("goal_time");
   o.gripper_speed = y.positive("gripper_speed");
-  if (o.gripper_speed < 0.02 || o.gripper_speed > 0.15)
-    y.fail("gripper_speed", "must be within the 2F-85's 0.02..0.15 m/s");
+  if (o.gripper_speed < vpp_world::kGripperMinSpeed || o.gripper_speed > vpp_world::kGripperMaxSpeed)
+    y.fail("gripper_speed", "must be within the 2F-85's " + rating(vpp_world::kGripperMinSpeed) + ".." +
+                                rating(vpp_world::kGripperMaxSpeed) + " m/s");
   o.validation.start_tolerance = y.positive("start_tolerance");
   const vpp_world::YamlReader safety = vpp_world::YamlReader(sim_yaml).child("safety");
   o.max_acceleration = safety.positive("max_acceleration");
@@ -467,13 +477,14 @@ Verdict Simulator::commandGripper(double width, double max_effort) {
     return refuse(TrajectoryError::kInvalidGoal, "gripper command holds NaN or infinity");
   }
   if (width < 0 || width > kMaxOpening) {
-    return refuse(TrajectoryError::kLimitViolation,
-                  "gripper opening " + std::to_string(width) + " m is outside 0..0.085 m");
+    return refuse(TrajectoryError::kLimitViolation, "gripper opening " + std::to_string(width) +
+                                                        " m is outside 0.." + rating(kMaxOpening) + " m");
   }
   if (max_effort == 0) max_effort = scene_.sim.gripper_force;
   if (max_effort < kMinEffort || max_effort > kMaxEffort) {
-    return refuse(TrajectoryError::kLimitViolation,
-                  "gripper force " + std::to_string(max_effort) + " N is outside the 2F-85's 20..235 N");
+    return refuse(TrajectoryError::kLimitViolation, "gripper force " + std::to_string(max_effort) +
+                                                        " N is outside the 2F-85's " + rating(kMinEffort) +
+                                                        ".." + rating(kMaxEffort) + " N");
   }
   gripper_target_ = width;
   gripper_effort_ = max_effort;

@@ -152,7 +152,7 @@ TEST(Trajectory, TheAccelerationLimitAppliesToTheClientsSplineFromItsPointAtTime
   EXPECT_NE(v.message.find("accelerate"), std::string::npos) << v.message;
 }
 
-// Found by the fuzz target: the spline leaves the arm's setpoint, not the client's point at
+// The spline leaves the arm's setpoint, not the client's point at
 // time 0, so a first segment fine from that point may be far too fast from the setpoint.
 TEST(Trajectory, TheFirstSegmentIsWithinTheVelocityLimitFromTheArmsSetpoint) {
   JointTrajectory tr = simple(0.0, 0.0);                                         // at the measured position

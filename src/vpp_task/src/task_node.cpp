@@ -32,6 +32,7 @@
 #include "vpp_task/grasp.h"
 #include "vpp_task/ibvs.h"
 #include "vpp_task/sequence.h"
+#include "vpp_task/servo_loop.h"
 #include "vpp_task/task_node_params.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/gripper_rating.h"
@@ -447,71 +448,76 @@ class TaskNode : public vpp_task::TaskPorts {
     return out;
   }
 
+  // The servo loop's ports over perception's detections and the arm's action.
+  class ServoAdapter : public vpp_task::ServoPorts {
+   public:
+    explicit ServoAdapter(TaskNode& node) : node_(node) {
+      std::lock_guard<std::mutex> l(node_.mutex_);
+      if (node_.detections_) last_.stamp = node_.detections_->header.stamp;
+    }
+    double now() override { return node_.now(); }
+    bool nextFrame(double deadline, vpp_task::ServoFrame* frame) override {
+      while (ros::ok() && now() < deadline) {
+        vpp_msgs::CubeDetections::ConstPtr d;
+        {
+          std::lock_guard<std::mutex> l(node_.mutex_);
+          d = node_.detections_;
+        }
+        if (!d || d->header.stamp <= last_.stamp) {
+          ros::WallDuration(0.002).sleep();
+          continue;
+        }
+        last_ = d->header;
+        frame->faces = sightings(*d);
+        frame->corners.clear();
+        frame->poses.clear();
+        for (const auto& f : d->faces) {
+          vpp_task::Corners c;
+          for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
+          frame->corners.push_back(c);
+          frame->poses.push_back(toEigen(f.face_pose));
+        }
+        frame->status = d->status + ": " + d->message;
+        return true;
+      }
+      return false;
+    }
+    vpp_motion::ArmVector joints() override { return node_.joints(); }
+    void commandVelocity(const vpp_motion::ArmVector& qd) override { node_.commandVelocity(qd); }
+    void stop() override { node_.stop(); }
+    void report(const vpp_task::ServoReport& step) override {
+      vpp_msgs::ServoStatus status;
+      status.header = last_;
+      status.iteration = step.iteration;
+      status.rms_px = step.rms_px;
+      status.camera_twist.linear.x = step.twist[0], status.camera_twist.linear.y = step.twist[1],
+      status.camera_twist.linear.z = step.twist[2];
+      status.camera_twist.angular.x = step.twist[3], status.camera_twist.angular.y = step.twist[4],
+      status.camera_twist.angular.z = step.twist[5];
+      node_.servo_status_pub_.publish(status);
+    }
+
+   private:
+    TaskNode& node_;
+    std_msgs::Header last_;
+  };
+
   double servoLoop(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
                    double* first_rms = nullptr) {
     const double t0 = now();
     const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world;
     vpp_task::IbvsController ibvs(intrinsics(), vpp_world::blueCornersInFaceFrame(cube_), desired);
-    ros::Time last_stamp;
-    {
-      std::lock_guard<std::mutex> l(mutex_);
-      if (detections_) last_stamp = detections_->header.stamp;
-    }
-    // The cube servoed on, tracked by its centre (camera frame): with several cubes in
-    // view, perception's chosen face may belong to another one.
-    Eigen::Vector3d tracked =
-        camera_kin_.tipPose(joints()).inverse() * vpp_task::cubeCentre(face_world, cube_.edge);
-    double rms = 1e9;
-    int lost = 0;
-    *iterations = 0;
-    while (ros::ok() && now() - t0 < servo_timeout_) {
-      vpp_msgs::CubeDetections::ConstPtr d;
-      {
-        std::lock_guard<std::mutex> l(mutex_);
-        d = detections_;
-      }
-      if (!d || d->header.stamp <= last_stamp) {
-        ros::WallDuration(0.002).sleep();
-        continue;
-      }
-      last_stamp = d->header.stamp;
-      const std::vector<vpp_task::FaceSighting> seen = sightings(*d);
-      const int k = vpp_task::trackFace(seen, tracked, 0.03);
-      if (k < 0) {
-        stop();
-        if (++lost > config_.servo_lost_frames)
-          throw Retryable("servo: the cube was lost from view (" + d->status + ": " + d->message + ")");
-        continue;
-      }
-      lost = 0;
-      const auto& f = d->faces[k];
-      tracked = seen[k].cube_centre;
-      vpp_task::Corners c;
-      for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
-      const auto st = ibvs.step(c, toEigen(f.face_pose));
-      rms = st.rms_px;
-      if (first_rms && *iterations == 0) *first_rms = rms;
-      const bool converged = rms < servo_rms_px_;
-      {
-        vpp_msgs::ServoStatus status;
-        status.header = d->header;
-        status.iteration = *iterations;
-        status.rms_px = rms;
-        if (!converged) {
-          status.camera_twist.linear.x = st.twist[0], status.camera_twist.linear.y = st.twist[1],
-          status.camera_twist.linear.z = st.twist[2];
-          status.camera_twist.angular.x = st.twist[3], status.camera_twist.angular.y = st.twist[4],
-          status.camera_twist.angular.z = st.twist[5];
-        }
-        servo_status_pub_.publish(status);
-      }
-      ++*iterations;
-      if (converged) break;
-      commandVelocity(vpp_task::cameraTwistToJointVelocities(camera_kin_, joints(), st.twist, {}));
-    }
-    stop();
+    vpp_task::ServoLoopConfig c;
+    c.rms_goal_px = servo_rms_px_;
+    c.timeout_s = servo_timeout_;
+    c.max_lost_frames = config_.servo_lost_frames;
+    ServoAdapter ports(*this);
+    const vpp_task::ServoLoopResult r =
+        vpp_task::runServoLoop(ports, camera_kin_, ibvs, vpp_task::cubeCentre(face_world, cube_.edge), c);
     phase_[kServoing] += now() - t0;
-    return rms;
+    *iterations = r.iterations;
+    if (first_rms) *first_rms = r.first_rms_px;
+    return r.iterations > 0 ? r.final_rms_px : 1e9;
   }
 
   // The second look alone (vpp_msgs/ServoToCube), from wherever the arm is.

@@ -2,7 +2,10 @@
 
 #include <random>
 
+#include "vpp_task/grasp.h"
 #include "vpp_task/ibvs.h"
+#include "vpp_task/sequence.h"
+#include "vpp_task/servo_loop.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/task_config.h"
 
@@ -67,6 +70,47 @@ TEST(ServoStep, HoldsTheVelocityThenComesToRestWithinTheAcceleration) {
 
 }  // namespace
 
+namespace {
+
+// The loop's ports over pure geometry: each frame the arm has moved for dt at the last
+// commanded velocity; the face is seen where the pinhole model puts it, unless hidden.
+struct KinematicServoWorld : vpp_task::ServoPorts {
+  const Loop& loop;
+  Eigen::Isometry3d face;
+  vpp_motion::ArmVector q{}, qd{};
+  double t = 0, dt = 0.01;
+  bool hidden = false;
+  int frames = 0, stops = 0;
+  KinematicServoWorld(const Loop& l, const Eigen::Isometry3d& f, const vpp_motion::ArmVector& q0)
+      : loop(l), face(f), q(q0) {}
+  double now() override { return t; }
+  bool nextFrame(double deadline, vpp_task::ServoFrame* frame) override {
+    for (int i = 0; i < 7; ++i) q[i] += qd[i] * dt;
+    t += dt;
+    if (t > deadline) return false;
+    ++frames;
+    *frame = vpp_task::ServoFrame{};
+    frame->status = "no_cube: hidden";
+    if (hidden) return true;
+    const Eigen::Isometry3d camera_to_face = loop.camera_kin.tipPose(q).inverse() * face;
+    vpp_task::FaceSighting s;
+    s.ok = true;
+    s.cube_centre = vpp_task::cubeCentre(camera_to_face, loop.cube.edge);
+    s.face_z = camera_to_face.linear().col(2);
+    frame->faces.push_back(s);
+    frame->corners.push_back(loop.project(camera_to_face));
+    frame->poses.push_back(camera_to_face);
+    return true;
+  }
+  vpp_motion::ArmVector joints() override { return q; }
+  void commandVelocity(const vpp_motion::ArmVector& v) override { qd = v; }
+  void stop() override { qd = vpp_motion::ArmVector{}, ++stops; }
+};
+
+}  // namespace
+
+// The task's servo loop (runServoLoop, the code task_node runs) from 3 cm and 10 deg off
+// the second-look pose, on the kinematic world.
 TEST_F(Loop, ServoFromThreeCentimetresAndTenDegreesOffConvergesBelowHalfAPixel) {
   const Eigen::Isometry3d face = topFace(0.55, 0.05, 0.4);
   // The second-look pose: the camera 20 cm from the face along its normal, looking at
@@ -84,27 +128,55 @@ TEST_F(Loop, ServoFromThreeCentimetresAndTenDegreesOffConvergesBelowHalfAPixel) 
   const auto ik = camera_kin.solveIk(start, kObserve, {}, &rng);
   ASSERT_TRUE(ik.ok);
   vpp_task::IbvsController servo(camera, points, desired);
-  vpp_task::JointGuard guard;
-  vpp_motion::ArmVector q = ik.q;
-  const double dt = 0.01;
-  double rms = 1e9, first_rms = -1;
-  int steps = 0;
-  for (; steps < 3000 && rms > 0.5; ++steps) {
-    const Eigen::Isometry3d cam = camera_kin.tipPose(q);
-    const Eigen::Isometry3d camera_to_face = cam.inverse() * face;
-    const auto st = servo.step(project(camera_to_face), camera_to_face);
-    rms = st.rms_px;
-    if (first_rms < 0) first_rms = rms;
-    const auto qd = vpp_task::cameraTwistToJointVelocities(camera_kin, q, st.twist, guard);
-    for (int i = 0; i < 7; ++i) q[i] += qd[i] * dt;
-  }
-  std::printf("IBVS: %.1f px -> %.3f px in %d steps (%.2f s)\n", first_rms, rms, steps, steps * dt);
-  EXPECT_GT(first_rms, 30.0);  // it really started far off
-  EXPECT_LE(rms, 0.5);
-  const Eigen::Isometry3d reached = camera_kin.tipPose(q);
+  KinematicServoWorld world(*this, face, ik.q);
+  vpp_task::ServoLoopConfig config;
+  config.timeout_s = 30;
+  const auto r =
+      vpp_task::runServoLoop(world, camera_kin, servo, vpp_task::cubeCentre(face, cube.edge), config);
+  std::printf("IBVS: %.1f px -> %.3f px in %d steps (%.2f s)\n", r.first_rms_px, r.final_rms_px, r.iterations,
+              world.t);
+  EXPECT_TRUE(r.converged);
+  EXPECT_GT(r.first_rms_px, 30.0);  // it really started far off
+  EXPECT_LE(r.final_rms_px, 0.5);
+  EXPECT_EQ(world.qd, vpp_motion::ArmVector{});  // stopped at the end
+  const Eigen::Isometry3d reached = camera_kin.tipPose(world.q);
   EXPECT_LT((reached.translation() - camera_goal.translation()).norm(), 1e-3);
   EXPECT_LT(Eigen::AngleAxisd(reached.linear().transpose() * camera_goal.linear()).angle(), 0.2 * M_PI / 180);
-  EXPECT_TRUE(tool_kin.withinLimits(q));
+  EXPECT_TRUE(tool_kin.withinLimits(world.q));
+}
+
+TEST_F(Loop, ServoLoopGivesUpOnALostCubeAndStopsAtItsTimeout) {
+  const Eigen::Isometry3d face = topFace(0.55, 0.05, 0.4);
+  Eigen::Isometry3d desired = Eigen::Isometry3d::Identity();
+  desired.translation() = Eigen::Vector3d(-0.025, -0.025, 0.20);
+  std::mt19937 rng(2);
+  Eigen::Isometry3d start = face * desired.inverse();
+  start.translation() += Eigen::Vector3d(0.02, 0.0, 0.0);
+  const auto ik = camera_kin.solveIk(start, kObserve, {}, &rng);
+  ASSERT_TRUE(ik.ok);
+  const Eigen::Vector3d centre = vpp_task::cubeCentre(face, cube.edge);
+  vpp_task::ServoLoopConfig config;
+  {
+    // The face hidden: lost after max_lost_frames + 1 frames, the arm stopped at each.
+    vpp_task::IbvsController servo(camera, points, desired);
+    KinematicServoWorld world(*this, face, ik.q);
+    world.hidden = true;
+    EXPECT_THROW(vpp_task::runServoLoop(world, camera_kin, servo, centre, config),
+                 vpp_task::RetryableFailure);
+    EXPECT_EQ(world.frames, config.max_lost_frames + 1);
+    EXPECT_EQ(world.stops, config.max_lost_frames + 1);
+  }
+  {
+    // Too little time to converge: not converged, still stopped.
+    config.timeout_s = 0.05;
+    vpp_task::IbvsController servo(camera, points, desired);
+    KinematicServoWorld world(*this, face, ik.q);
+    const auto r = vpp_task::runServoLoop(world, camera_kin, servo, centre, config);
+    EXPECT_FALSE(r.converged);
+    EXPECT_GT(r.final_rms_px, config.rms_goal_px);
+    EXPECT_LE(r.iterations, 5);
+    EXPECT_EQ(world.qd, vpp_motion::ArmVector{});
+  }
 }
 
 TEST_F(Loop, TwistsStayWithinTheSpeedLimitsAndJointsStopAtTheirLimits) {

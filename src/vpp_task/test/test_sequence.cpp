@@ -214,23 +214,35 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
   }
 }
 
-TEST_F(Sequence, AMissedGraspIsRetried) {
-  addCube(0.55, 0.05, 0.3);
-  world.misses = 1;
-  const auto r = run(goalAt("bowl", 0));
+// A missed grasp, a refused straight approach, a cube lost while servoing: each is retried
+// once, from above or from q_ob, and its cause reported.
+struct RetryCase {
+  int KinematicWorld::*fault;
+  double x, y, cube_yaw;
+  const char* region;
+  double yaw;
+  const char* said;
+};
+
+struct SequenceRetry : Sequence, ::testing::WithParamInterface<RetryCase> {};
+
+TEST_P(SequenceRetry, TheFaultIsRetriedAndItsCauseReported) {
+  const RetryCase& c = GetParam();
+  addCube(c.x, c.y, c.cube_yaw);
+  world.*c.fault = 1;
+  const auto r = run(goalAt(c.region, c.yaw));
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.pick_attempts, 2);
-  EXPECT_TRUE(world.said("attempt 1 failed (grasp: the gripper closed on nothing)"));
+  EXPECT_TRUE(world.said(c.said)) << c.said;
 }
 
-TEST_F(Sequence, ARefusedApproachIsTriedAgainFromAbove) {
-  addCube(0.55, 0.05, 0.3);
-  world.refused_approaches = 1;
-  const auto r = run(goalAt("shelf", 0.5));
-  ASSERT_TRUE(r.success) << r.message;
-  EXPECT_EQ(r.pick_attempts, 2);
-  EXPECT_TRUE(world.said("attempt 1 failed (approach: planning failed (-6)")) << "the cause is reported";
-}
+INSTANTIATE_TEST_SUITE_P(
+    Faults, SequenceRetry,
+    ::testing::Values(RetryCase{&KinematicWorld::misses, 0.55, 0.05, 0.3, "bowl", 0,
+                                "attempt 1 failed (grasp: the gripper closed on nothing)"},
+                      RetryCase{&KinematicWorld::refused_approaches, 0.55, 0.05, 0.3, "shelf", 0.5,
+                                "attempt 1 failed (approach: planning failed (-6)"},
+                      RetryCase{&KinematicWorld::losses, 0.60, -0.10, -1.0, "shelf", 0.5, "lost from view"}));
 
 TEST_F(Sequence, TheThirdMissedGraspEndsTheGoalWithTheCubeLeftWhereItWas) {
   addCube(0.55, 0.05, 0.3);
@@ -241,15 +253,6 @@ TEST_F(Sequence, TheThirdMissedGraspEndsTheGoalWithTheCubeLeftWhereItWas) {
   EXPECT_EQ(r.cube_messages.size(), 1u);
   EXPECT_EQ(world.stops, 1);
   EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0.05, 0.175)).norm(), 1e-9) << "not moved";
-}
-
-TEST_F(Sequence, ACubeLostWhileServoingIsLookedForAgainAndPicked) {
-  addCube(0.60, -0.10, -1.0);
-  world.losses = 1;
-  const auto r = run(goalAt("shelf", 0.5));
-  ASSERT_TRUE(r.success) << r.message;
-  EXPECT_EQ(r.pick_attempts, 2);
-  EXPECT_TRUE(world.said("lost from view"));
 }
 
 TEST_F(Sequence, NoCubeInViewEndsTheGoalAtTheObservePoseWithoutAMove) {

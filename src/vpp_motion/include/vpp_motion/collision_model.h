@@ -9,6 +9,7 @@
 
 #include "vpp_motion/geometry.h"
 #include "vpp_motion/kinematics.h"
+#include "vpp_world/gripper_rating.h"
 #include "vpp_world/scene_spec.h"
 #include "vpp_world/workspace_box.h"
 
@@ -92,7 +93,7 @@ class CollisionModel {
   std::vector<double> reach_;
   std::vector<ArmVector> capsule_reach_;  // per capsule: r_i of the joints it follows
   std::vector<int> capsule_joint_;        // per capsule: the last arm joint before it (-1: base)
-  double finger_opening_ = 0.085;
+  double finger_opening_ = vpp_world::kGripperStroke;
   double held_cube_edge_ = 0;
   int tool_link_ = -1, held_body_ = -1;
   size_t robot_capsules_ = 0;

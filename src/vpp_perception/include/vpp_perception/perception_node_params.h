@@ -12,7 +12,7 @@ inline std::vector<vpp_ros::ParamSpec> perceptionNodeParams() {
   using namespace vpp_ros::param;
   return {
       required("cube_config", "the cube's geometry and markings, config/cube.yaml"),
-      choice("pose_method", "visp", {"visp", "posit", "posit_seed", "ippe"},
+      choice("pose_method", "visp", {"visp", "posit", "posit_baseline", "ippe"},
              "face pose from its four corners: ViSP's planar pose, coplanar POSIT, the seed's POSIT, "
              "OpenCV's IPPE"),
       choice("segmentation", "chromaticity", {"chromaticity", "blue_channel"},

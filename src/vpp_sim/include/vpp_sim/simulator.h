@@ -19,17 +19,18 @@
 #include "vpp_sim/offscreen_renderer.h"
 #include "vpp_sim/trajectory.h"
 #include "vpp_world/camera_model.h"
+#include "vpp_world/gripper_rating.h"
 
 namespace vpp_sim {
 
 struct SimulatorOptions {
-  ArmVector initial_arm{};               // rad
-  double initial_gripper_width = 0.085;  // m
-  double velocity_timeout = 0.1;         // s without a velocity command: hold
-  double path_tolerance = 0.1;           // rad of tracking error that aborts a trajectory
-  double goal_tolerance = 0.002;         // rad at the end of a trajectory
-  double goal_time = 1.0;                // s after the last point to reach goal_tolerance
-  double gripper_speed = 0.1;            // m/s of opening change (2F-85: 0.02 to 0.15)
+  ArmVector initial_arm{};                                   // rad
+  double initial_gripper_width = vpp_world::kGripperStroke;  // m
+  double velocity_timeout = 0.1;                             // s without a velocity command: hold
+  double path_tolerance = 0.1;                               // rad of tracking error that aborts a trajectory
+  double goal_tolerance = 0.002;                             // rad at the end of a trajectory
+  double goal_time = 1.0;                                    // s after the last point to reach goal_tolerance
+  double gripper_speed = 0.1;                                // m/s of opening change (2F-85: 0.02 to 0.15)
   ValidationOptions validation;
   GlBackend gl_backend = GlBackend::kAuto;
   // Safety limits, enforced before any arm command reaches the physics (with the URDF's
@@ -108,7 +109,8 @@ class Simulator {
   // Joint velocity command (rad/s, arm order) for servoing; held for velocity_timeout.
   Verdict commandJointVelocities(const ArmVector& qd);
 
-  // Opening (m, 0..0.085) and force limit (N, 20..235; 0 = the configured default).
+  // Opening (m, 0..stroke) and force limit (N, the 2F-85's rating, vpp_world/gripper_rating.h;
+  // 0 = the configured default).
   Verdict commandGripper(double width, double max_effort);
 
   // Back to the initial state (arm, gripper, cubes); the clock keeps running.

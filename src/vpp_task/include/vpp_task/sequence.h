@@ -11,6 +11,7 @@
 
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp_choice.h"
+#include "vpp_world/gripper_rating.h"
 
 namespace vpp_task {
 
@@ -81,9 +82,9 @@ struct SequenceConfig {
   double put_down_clearance = 0.002;       // m above the surface the put-down ends
   double lift = 0.10, above_place = 0.10;  // m
   int max_pick_attempts = 3;
-  double verify_tolerance = 0.01;  // m: the final look's distance of the cube from its target
-  int max_cubes = 10;              // with all_cubes
-  double open = 0.085;             // m, the fingers open
+  double verify_tolerance = 0.01;           // m: the final look's distance of the cube from its target
+  int max_cubes = 10;                       // with all_cubes
+  double open = vpp_world::kGripperStroke;  // m, the fingers open
 };
 
 struct SequenceGoal {
