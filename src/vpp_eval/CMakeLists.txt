@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # Evaluation code: it may read the simulator's ground truth; the product never links it.
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_sim vpp_perception vpp_motion vpp_msgs control_msgs roscpp
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_msgs control_msgs roscpp
   actionlib sensor_msgs std_srvs tf2_ros tf2_eigen camera_calibration_parsers)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -18,7 +18,7 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  CATKIN_DEPENDS vpp_world vpp_sim vpp_perception vpp_motion vpp_msgs control_msgs roscpp actionlib sensor_msgs
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_msgs control_msgs roscpp actionlib sensor_msgs
     std_srvs tf2_ros tf2_eigen camera_calibration_parsers
 )
 
@@ -35,7 +35,7 @@ target_link_libraries(bench_pose ${vpp_perception_LIBRARIES} ${vpp_sim_LIBRARIES
 add_executable(calibrate_camera src/calibrate_camera_main.cpp)
 target_link_libraries(calibrate_camera ${catkin_LIBRARIES} ${OpenCV_LIBS})
 add_executable(bench_plan src/bench_plan_main.cpp)
-target_link_libraries(bench_plan ${vpp_motion_LIBRARIES} ${vpp_sim_LIBRARIES} ${OMPL_LIBRARIES})
+target_link_libraries(bench_plan ${vpp_motion_LIBRARIES} ${vpp_sim_LIBRARIES} ${vpp_ros_LIBRARIES} ${OMPL_LIBRARIES})
 
 # Nodes: the demo's drivers and one stack's share of the task benchmark.
 add_executable(observe_demo src/observe_demo_node.cpp)

@@ -10,6 +10,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>vpp_world</depend>
+  <depend>vpp_ros</depend>
   <depend>vpp_sim</depend>
   <depend>vpp_perception</depend>
   <depend>vpp_motion</depend>

@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/plan_queries.h"
 #include "vpp_motion/planner.h"
@@ -137,9 +138,13 @@ int main(int argc, char** argv) {
     const unsigned seed = std::stoul(args.get("--seed", "1"));
     const double budget = std::stod(args.get("--budget", "0.5"));
     const double timeout = std::stod(args.get("--timeout", "5.0"));
-    const double accel = std::stod(args.get("--acceleration", "2.0"));
+    // By default the motion node's own limit, so the trajectories timed are the node's.
+    const double accel = std::stod(
+        args.get("--acceleration",
+                 vpp_ros::formatNumber(
+                     vpp_ros::findSpec(vpp_motion::motionNodeParams(), "acceleration").number_default)));
     const int ik_poses = std::stoi(args.get("--ik-poses", "10000"));
-    const double margin = 0.02;
+    const double margin = vpp_ros::findSpec(vpp_motion::motionNodeParams(), "margin").number_default;
     if (queries < 1 || !(budget > 0) || !(timeout > 0) || !(accel > 0) || ik_poses < 1)
       throw std::invalid_argument("counts and times must be positive");
     std::filesystem::create_directories(out + "/ompl");
