@@ -68,7 +68,7 @@ inline void spawnRandom(int count, unsigned seed) {
   vpp_msgs::SpawnCubes spawn;
   spawn.request.count = count;
   spawn.request.region = "table";
-  spawn.request.seed = seed;
+  spawn.request.rng_seed = seed;
   ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
   ASSERT_TRUE(spawn.response.success) << spawn.response.message;
   ros::Duration(0.5).sleep();
@@ -82,7 +82,7 @@ inline void pickAndPlace(unsigned seed, const std::string& region, double yaw) {
   vpp_msgs::SpawnCubes spawn;
   spawn.request.count = 1;
   spawn.request.region = "table";
-  spawn.request.seed = seed;
+  spawn.request.rng_seed = seed;
   ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
   ASSERT_TRUE(spawn.response.success) << spawn.response.message;
   ASSERT_EQ(spawn.response.poses.size(), 1u);

@@ -65,7 +65,7 @@ void setCameraFaults(double drop_fraction, double delay) {
   vpp_msgs::SetCameraFaults f;
   f.request.drop_fraction = drop_fraction;
   f.request.delay = delay;
-  f.request.seed = 7;
+  f.request.rng_seed = 7;
   ASSERT_TRUE(ros::service::call("sim/set_camera_faults", f));
   ASSERT_TRUE(f.response.success) << f.response.message;
 }

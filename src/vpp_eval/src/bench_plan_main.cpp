@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
         vpp_motion::BaselinePrmParams p;
         p.nodes = nk[t].first;
         p.neighbours = nk[t].second;
-        p.seed = seed;
+        p.rng_seed = seed;
         p.margin = margin;
         const auto map = vpp_motion::buildBaselineRoadmap(model, kin, p);
         std::vector<vpp_motion::ArmVector> path;
@@ -241,7 +241,7 @@ int main(int argc, char** argv) {
 
     // --- Every planner on the seeded queries, through OMPL's Benchmark.
     vpp_motion::BaselinePrmParams sp;
-    sp.seed = seed;
+    sp.rng_seed = seed;
     sp.margin = margin;
     sp.cache_dir = out + "/roadmaps";
     sp.scene_key = fileText(urdf) + fileText(config + "/scene.yaml");

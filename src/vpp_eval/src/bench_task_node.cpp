@@ -82,7 +82,7 @@ int main(int argc, char** argv) {
     vpp_msgs::SpawnCubes spawn;
     spawn.request.count = 1;
     spawn.request.region = "table";
-    spawn.request.seed = rng();
+    spawn.request.rng_seed = rng();
     spawn.request.random_face = true;
     const auto wall0 = std::chrono::steady_clock::now();
     if (!ros::service::call("sim/spawn_cubes", spawn) || !spawn.response.success ||
@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
         vpp_eval::judgePlacement(vpp_eval::groundTruthCubes(), cube, scene.places.at(region), yaw);
     const bool placed = vpp_eval::placed(judged);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    csv << trial << ',' << spawn.request.seed << ',' << region << ',' << yaw << ','
+    csv << trial << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ','
         << spawned.translation().x() << ',' << spawned.translation().y() << ',' << std::atan2(sx.y(), sx.x())
         << ',' << vpp_world::faceName(static_cast<vpp_world::CubeFace>(top)) << ',' << int(r.success) << ','
         << int(r.success && placed) << ',' << int(r.success && !placed) << ',' << judged.err_m * 1e3 << ','

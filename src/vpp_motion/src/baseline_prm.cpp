@@ -29,7 +29,7 @@ constexpr uint32_t kMagic = 0x5650524d;  // "VPRM"
 
 std::string cacheFile(const BaselinePrmParams& p) {
   std::ostringstream key;
-  key << p.scene_key << '|' << p.nodes << '|' << p.neighbours << '|' << p.seed << '|' << p.margin;
+  key << p.scene_key << '|' << p.nodes << '|' << p.neighbours << '|' << p.rng_seed << '|' << p.margin;
   const std::string s = key.str();
   uint64_t h = 1469598103934665603ull;  // FNV-1a
   for (unsigned char c : s) h = (h ^ c) * 1099511628211ull;
@@ -121,7 +121,7 @@ BaselineRoadmap buildBaselineRoadmap(const CollisionModel& model, const Kinemati
   const std::string file = p.cache_dir.empty() ? "" : cacheFile(p);
   if (!file.empty() && loadRoadmap(file, &map)) return map;
   const auto t0 = std::chrono::steady_clock::now();
-  std::mt19937 rng(p.seed);
+  std::mt19937 rng(p.rng_seed);
   while (static_cast<int>(map.nodes.size()) < p.nodes) {
     const ArmVector q = kin.randomConfiguration(&rng);
     if (model.isFree(q, p.margin)) map.nodes.push_back(q);

@@ -256,14 +256,14 @@ bool Kinematics::attempt(const Eigen::Isometry3d& target, ArmVector* q_io, const
   return false;
 }
 
-IkResult Kinematics::solveIk(const Eigen::Isometry3d& target, const ArmVector& seed, const IkOptions& options,
+IkResult Kinematics::solveIk(const Eigen::Isometry3d& target, const ArmVector& initial_guess, const IkOptions& options,
                              std::mt19937* rng) const {
   IkResult r;
   if (!target.matrix().allFinite()) return r;
   for (int a = 0; a < options.max_attempts; ++a) {
     ArmVector q;
     if (a == 0) {
-      q = clampToLimits(seed);
+      q = clampToLimits(initial_guess);
     } else {
       q = randomConfiguration(rng);
     }
@@ -277,14 +277,14 @@ IkResult Kinematics::solveIk(const Eigen::Isometry3d& target, const ArmVector& s
   return r;
 }
 
-std::vector<ArmVector> Kinematics::solveIkMany(const Eigen::Isometry3d& target, const ArmVector& seed,
+std::vector<ArmVector> Kinematics::solveIkMany(const Eigen::Isometry3d& target, const ArmVector& initial_guess,
                                                int count, const IkOptions& options, std::mt19937* rng) const {
   std::vector<ArmVector> found;
   const int tries = std::max(count * 4, options.max_attempts);
   for (int a = 0; a < tries && static_cast<int>(found.size()) < count; ++a) {
     ArmVector q;
     if (a == 0) {
-      q = clampToLimits(seed);
+      q = clampToLimits(initial_guess);
     } else {
       q = randomConfiguration(rng);
     }
@@ -295,7 +295,7 @@ std::vector<ArmVector> Kinematics::solveIkMany(const Eigen::Isometry3d& target, 
     if (distinct) found.push_back(q);
   }
   std::sort(found.begin(), found.end(), [&](const ArmVector& a, const ArmVector& b) {
-    return l2Distance(a, seed) < l2Distance(b, seed);
+    return l2Distance(a, initial_guess) < l2Distance(b, initial_guess);
   });
   return found;
 }

@@ -490,7 +490,7 @@ class SimNode {
     }
     frame_drop_fraction_ = req.drop_fraction;
     frame_delay_ = req.delay;
-    fault_rng_.seed(req.seed);
+    fault_rng_.seed(req.rng_seed);
     res.success = true;
     char buf[160];
     std::snprintf(buf, sizeof buf, "wrist camera faults: %.0f%% of frames dropped, the rest %.3f s late",
@@ -535,7 +535,7 @@ class SimNode {
       }
       v = sim_.spawnCubes(poses);
     } else {
-      v = sim_.spawnRandomCubes(req.region, req.count, req.seed, req.random_face, req.min_separation,
+      v = sim_.spawnRandomCubes(req.region, req.count, req.rng_seed, req.random_face, req.min_separation,
                                 nullptr);
     }
     res.success = v.ok();

@@ -20,7 +20,7 @@ namespace vpp_motion {
 struct BaselinePrmParams {
   int nodes = 2000;       // N
   int neighbours = 50;    // K
-  unsigned seed = 1;      // sampling
+  unsigned rng_seed = 1;  // sampling
   double margin = 0.02;   // node clearance (m); edges keep margin / 2
   int threads = 2;        // edge checks in parallel
   std::string cache_dir;  // empty: never saved

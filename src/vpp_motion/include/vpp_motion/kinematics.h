@@ -20,7 +20,7 @@ struct IkOptions {
   double position_tolerance = 1e-6;     // m
   double orientation_tolerance = 1e-6;  // rad
   int max_iterations = 60;              // per attempt
-  int max_attempts = 40;                // the seed first, then random restarts
+  int max_attempts = 40;                // the initial guess first, then random restarts
   double null_space_gain = 0.05;        // pull towards mid-range, in the Jacobian's null space
 };
 
@@ -60,11 +60,11 @@ class Kinematics {
   // joint i to joint i+1 (i = 0..5), jointSpacing()[6] from joint 7 to the tip.
   const std::vector<double>& jointSpacing() const { return joint_spacing_; }
 
-  // IK for the tip: the attempt from `seed` first, then random restarts drawn with `rng`.
-  IkResult solveIk(const Eigen::Isometry3d& target, const ArmVector& seed, const IkOptions& options,
+  // IK for the tip: the attempt from `initial_guess` first, then random restarts drawn with `rng`.
+  IkResult solveIk(const Eigen::Isometry3d& target, const ArmVector& initial_guess, const IkOptions& options,
                    std::mt19937* rng) const;
-  // Up to `count` distinct solutions (apart by > 0.1 rad), nearest to `seed` first.
-  std::vector<ArmVector> solveIkMany(const Eigen::Isometry3d& target, const ArmVector& seed, int count,
+  // Up to `count` distinct solutions (apart by > 0.1 rad), nearest to `initial_guess` first.
+  std::vector<ArmVector> solveIkMany(const Eigen::Isometry3d& target, const ArmVector& initial_guess, int count,
                                      const IkOptions& options, std::mt19937* rng) const;
 
  private:

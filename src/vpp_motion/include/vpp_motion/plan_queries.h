@@ -29,10 +29,10 @@ inline Eigen::Isometry3d toolDownPose(const Eigen::Vector3d& p, double yaw) {
   return t;
 }
 
-// A free IK solution of a tool-down pose, nearest `seed`; false if none.
+// A free IK solution of a tool-down pose, nearest `initial_guess`; false if none.
 inline bool freeToolDown(const Kinematics& kin, CollisionModel& model, const Eigen::Vector3d& p, double yaw,
-                         const ArmVector& seed, double margin, std::mt19937* rng, ArmVector* q) {
-  for (const auto& s : kin.solveIkMany(toolDownPose(p, yaw), seed, 4, IkOptions{}, rng)) {
+                         const ArmVector& initial_guess, double margin, std::mt19937* rng, ArmVector* q) {
+  for (const auto& s : kin.solveIkMany(toolDownPose(p, yaw), initial_guess, 4, IkOptions{}, rng)) {
     if (model.isFree(s, margin)) {
       *q = s;
       return true;
@@ -43,8 +43,8 @@ inline bool freeToolDown(const Kinematics& kin, CollisionModel& model, const Eig
 
 inline std::vector<PlanQuery> makePlanQueries(const Kinematics& kin, CollisionModel& model,
                                               const vpp_world::SceneSpec& scene, const ArmVector& q_ob,
-                                              int count, unsigned seed, double margin, double cube_edge) {
-  std::mt19937 rng(seed);
+                                              int count, unsigned rng_seed, double margin, double cube_edge) {
+  std::mt19937 rng(rng_seed);
   std::uniform_real_distribution<double> u(0, 1);
   const auto& region = scene.spawn_regions.at("table");
   auto pregrasp = [&](ArmVector* q) {
