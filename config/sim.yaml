@@ -1,8 +1,8 @@
 # MuJoCo model options and the joint controller of the simulated robot (vpp_sim).
 # Joint limits, velocities and efforts are not here: they come from the URDF.
-# Read in two parts: the top-level keys by vpp_sim::loadSimOptions (the MJCF's physics and
-# actuators), `controller` and `safety` by vpp_sim::loadSimulatorOptions (and `safety`'s box
-# by vpp_world::loadWorkspaceBox, for the planner too).
+# Read whole by vpp_sim::loadSimOptions into vpp_sim::SimOptions: the top-level keys are the
+# MJCF's physics and actuators, `controller` and `safety` the simulator's (`safety`'s box is
+# read by vpp_world::loadWorkspaceBox, for the planner too).
 timestep: 0.001          # s: 1 kHz physics (contacts of a 125 g cube stay stable; see vpp_sim/README.md)
 integrator: euler        # MuJoCo 2.2: euler, rk4 or implicit (the controller runs between mj_step1 and mj_step2)
 impratio: 1              # MuJoCo frictional-to-normal impedance ratio (10 cost 40% more time, no better grasp)

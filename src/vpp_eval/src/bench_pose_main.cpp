@@ -142,10 +142,10 @@ int main(int argc, char** argv) {
     if (trials <= 0) throw std::invalid_argument("--trials must be positive");
     if (mode != "pose" && mode != "timing") throw std::invalid_argument("--mode must be pose or timing");
     const std::string config = args.get("--config"), out = args.get("--out");
-    vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
+    vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(args.get("--urdf"), config);
     const vpp_sim::ArmVector kObserve = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
-    options.initial_arm = kObserve;
-    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args.get("--urdf"), config), options);
+    scene.sim.controller.initial_arm = kObserve;
+    vpp_sim::Simulator sim(scene);
     const vpp_perception::Intrinsics k = vpp_perception::fromPinhole(sim.wristIntrinsics());
     const vpp_world::CubeSpec& cube = sim.scene().cube;
     const double z = sim.scene().scene.spawn_regions.at("table").z;

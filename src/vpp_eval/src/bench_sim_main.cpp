@@ -55,10 +55,9 @@ int main(int argc, char** argv) {
     const double seconds = std::stod(args.get("--seconds", "20.0"));
     if (!(seconds > 0)) throw std::invalid_argument("--seconds must be positive");
     const std::string config = args.get("--config"), out = args.get("--out");
-    vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
     const vpp_sim::ArmVector observe = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
-    options.gl_backend = vpp_sim::parseGlBackend(args.get("--gl", "auto"));
-    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args.get("--urdf"), config), options);
+    vpp_sim::Simulator sim(vpp_sim::loadSceneInputs(args.get("--urdf"), config),
+                           vpp_sim::parseGlBackend(args.get("--gl", "auto")));
     bool toward = true;
 
     // Physics alone (one thread), the arm moving and three cubes on the table.

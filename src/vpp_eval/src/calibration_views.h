@@ -22,11 +22,9 @@ inline std::vector<cv::Mat> checkerboardViews(const std::string& urdf, const std
   vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config);
   const Eigen::Vector3d origin(0.48, -0.08, 0.15);
   scene.extra_worldbody = vpp_sim::checkerboardMjcf(board, origin.x(), origin.y(), origin.z());
-  vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config + "/sim.yaml");
   const vpp_sim::ArmVector observe = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
-  options.initial_arm = observe;
-  options.gl_backend = gl;
-  vpp_sim::Simulator sim(scene, options);
+  scene.sim.controller.initial_arm = observe;
+  vpp_sim::Simulator sim(scene, gl);
   sim.spawnCubes({});  // no cubes in the way
   *truth = sim.wristIntrinsics();
   const Eigen::Isometry3d down = sim.wristCameraPose();

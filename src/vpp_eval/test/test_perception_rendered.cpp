@@ -23,10 +23,9 @@ struct Rendered {
 class RenderedFrames : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    vpp_sim::SimulatorOptions o = vpp_sim::loadSimulatorOptions(VPP_CONFIG_DIR "/sim.yaml");
-    o.initial_arm = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
-    o.gl_backend = vpp_sim::GlBackend::kOsmesa;
-    sim_ = new vpp_sim::Simulator(vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR), o);
+    vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR);
+    scene.sim.controller.initial_arm = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
+    sim_ = new vpp_sim::Simulator(scene, vpp_sim::GlBackend::kOsmesa);
   }
   static void TearDownTestSuite() { delete sim_; }
 

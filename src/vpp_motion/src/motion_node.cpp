@@ -20,7 +20,7 @@
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/planner.h"
 #include "vpp_motion/time_parameterization.h"
-#include "vpp_ros/param_reader.h"
+#include "vpp_ros/node_main.h"
 
 namespace {
 
@@ -36,13 +36,12 @@ std::string fileText(const std::string& path) {
 
 class MotionNode {
  public:
-  MotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& urdf,
+  MotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, vpp_ros::ParamReader& params, const std::string& urdf,
              const std::string& config_dir)
       : kin_(urdf),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         workspace_(vpp_world::loadWorkspaceBox(config_dir + "/sim.yaml")),
         model_(kin_, urdf, scene_, &workspace_) {
-    vpp_ros::ParamReader params(pnh, "vpp_motion", vpp_motion::motionNodeParams());
     default_planner_ = params.choice("planner");
     default_timeout_ = params.number("timeout");
     default_margin_ = params.number("margin");
@@ -50,7 +49,6 @@ class MotionNode {
     const int nodes = params.integer("baseline_prm_nodes");
     const int neighbours = params.integer("baseline_prm_neighbours");
     const std::string roadmap_dir = params.text("roadmap_dir");
-    params.warnUnknown();
     vpp_motion::BaselinePrmParams sp;
     sp.nodes = nodes;
     sp.neighbours = neighbours;
@@ -332,21 +330,11 @@ class MotionNode {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "vpp_motion");
-  ros::NodeHandle nh, pnh("~");
-  std::string urdf, config_dir;
-  vpp_ros::ParamReader params(pnh, "vpp_motion", vpp_motion::motionNodeParams());
-  if (!params.required("urdf", &urdf) || !params.required("config_dir", &config_dir)) return 1;
-  std::unique_ptr<MotionNode> node;
-  try {
-    node = std::make_unique<MotionNode>(nh, pnh, urdf, config_dir);
-  } catch (const std::exception& e) {
-    ROS_FATAL("motion_node: cannot start: %s", e.what());
-    return 1;
-  }
   // Planning holds one service at a time; joint states keep arriving meanwhile.
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  ros::waitForShutdown();
-  return 0;
+  return vpp_ros::runNode(
+      argc, argv, {"vpp_motion", vpp_motion::motionNodeParams(), 2},
+      [](ros::NodeHandle& nh, ros::NodeHandle& pnh, vpp_ros::ParamReader& params) {
+        const std::string urdf = params.required("urdf"), config_dir = params.required("config_dir");
+        return vpp_ros::StartedNode{std::make_shared<MotionNode>(nh, pnh, params, urdf, config_dir), {}};
+      });
 }

@@ -17,7 +17,7 @@
 #include "vpp_perception/debug_overlay.h"
 #include "vpp_perception/detector.h"
 #include "vpp_perception/perception_node_params.h"
-#include "vpp_ros/param_reader.h"
+#include "vpp_ros/node_main.h"
 
 namespace {
 
@@ -220,31 +220,26 @@ class PerceptionNode {
   uint64_t frames_ = 0;
 };
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "vpp_perception");
-  ros::NodeHandle nh, pnh("~");
-  std::string cube_config;
-  vpp_ros::ParamReader params(pnh, "vpp_perception", vpp_perception::perceptionNodeParams());
-  if (!params.required("cube_config", &cube_config)) return 1;
-  vpp_world::CubeSpec cube;
-  try {
-    cube = vpp_world::loadCubeSpec(cube_config);
-  } catch (const std::exception& e) {
-    ROS_FATAL("vpp_perception: %s", e.what());
-    return 1;
-  }
+// The detector's options from the declared ~pose_method, ~segmentation, ~corners and
+// ~chroma_threshold.
+vpp_perception::DetectorOptions detectorOptions(vpp_ros::ParamReader& params) {
   vpp_perception::DetectorOptions o;
   vpp_perception::parsePoseMethod(params.choice("pose_method"), &o.pose_method);
   if (params.choice("segmentation") == "blue_channel")
     o.segmentation.method = vpp_perception::SegmentationOptions::Method::kBlueChannel;
   if (params.choice("corners") == "harris") o.corners.method = vpp_perception::CornerOptions::Method::kHarris;
   o.segmentation.chroma_threshold = params.number("chroma_threshold");
-  PerceptionNode node(nh, params, cube, o);
-  params.warnUnknown();
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  ros::waitForShutdown();
-  return 0;
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return vpp_ros::runNode(
+      argc, argv, {"vpp_perception", vpp_perception::perceptionNodeParams(), 2},
+      [](ros::NodeHandle& nh, ros::NodeHandle&, vpp_ros::ParamReader& params) {
+        const vpp_world::CubeSpec cube = vpp_world::loadCubeSpec(params.required("cube_config"));
+        return vpp_ros::StartedNode{
+            std::make_shared<PerceptionNode>(nh, params, cube, detectorOptions(params)), {}};
+      });
 }

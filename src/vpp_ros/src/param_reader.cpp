@@ -89,11 +89,11 @@ std::string ParamReader::text(const std::string& name) {
   return v;
 }
 
-bool ParamReader::required(const std::string& name, std::string* value) {
+std::string ParamReader::required(const std::string& name) {
   const ParamSpec& s = spec(name, ParamType::kText);
-  if (pnh_.getParam(name, *value) && !value->empty()) return true;
-  ROS_FATAL("%s: set ~%s (%s)", node_.c_str(), name.c_str(), s.doc.c_str());
-  return false;
+  std::string value;
+  if (pnh_.getParam(name, value) && !value.empty()) return value;
+  throw std::runtime_error("set ~" + name + " (" + s.doc + ")");
 }
 
 std::vector<std::string> ParamReader::warnUnknown() const {

@@ -48,6 +48,24 @@ ParamSpec required(std::string name, std::string doc) {
   return s;
 }
 
+std::vector<ParamSpec> robotFiles(const std::string& urdf_use, const std::string& config_use) {
+  return {required("urdf", "the robot's URDF file (" + urdf_use + ")"),
+          required("config_dir", "the project's config/ (" + config_use + ")")};
+}
+
+std::vector<ParamSpec> actionNames(const std::string& role) {
+  return {text("arm_action", "arm_controller/follow_joint_trajectory",
+               "the arm's FollowJointTrajectory server (" + role + ")"),
+          text("gripper_action", "gripper_controller/gripper_cmd",
+               "the gripper's GripperCommand server (" + role + ")")};
+}
+
+std::vector<ParamSpec> join(std::initializer_list<std::vector<ParamSpec>> parts) {
+  std::vector<ParamSpec> all;
+  for (const auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  return all;
+}
+
 }  // namespace param
 
 const ParamSpec& findSpec(const std::vector<ParamSpec>& specs, const std::string& name) {

@@ -26,7 +26,7 @@
 #include <random>
 #include <thread>
 
-#include "vpp_ros/param_reader.h"
+#include "vpp_ros/node_main.h"
 #include "vpp_sim/lens_distortion.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/sim_node_params.h"
@@ -82,14 +82,13 @@ class SimNode {
  public:
   // Action names are parameters (an action's namespace cannot be remapped): the defaults
   // are ros_control's, ~arm_action and ~gripper_action give a real driver's.
-  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, vpp_sim::Simulator* sim)
+  SimNode(ros::NodeHandle& nh, vpp_ros::ParamReader& params, vpp_sim::Simulator* sim)
       : nh_(nh),
         sim_(*sim),
         it_(nh),
-        trajectory_server_(nh, params(pnh).text("arm_action"), false),
-        gripper_server_(nh, params(pnh).text("gripper_action"), false) {
+        trajectory_server_(nh, params.text("arm_action"), false),
+        gripper_server_(nh, params.text("gripper_action"), false) {
     // Rates in Hz of simulated time; the step (1 ms) bounds them from above.
-    vpp_ros::ParamReader params = SimNode::params(pnh);
     const std::string camera_info_url = params.text("camera_info_url");
     realtime_factor_ = params.number("realtime_factor");
     clock_.period = 1.0 / params.number("clock_rate");
@@ -98,7 +97,6 @@ class SimNode {
     truth_.period = 1.0 / params.number("ground_truth_rate");
     const double camera_rate = params.number("camera_rate");
     camera_.period = 1.0 / (camera_rate > 0 ? camera_rate : sim_.scene().camera.rate_hz);
-    params.warnUnknown();
     feedback_.period = 0.05;
 
     clock_pub_ = nh.advertise<rosgraph_msgs::Clock>("/clock", 100);
@@ -132,10 +130,6 @@ class SimNode {
         realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
                              : "as fast as possible",
         intrinsics_.width, intrinsics_.height, 1.0 / camera_.period);
-  }
-
-  static vpp_ros::ParamReader params(const ros::NodeHandle& pnh) {
-    return vpp_ros::ParamReader(pnh, "vpp_sim", vpp_sim::simNodeParams());
   }
 
   // CameraInfo from a calibration file in ROS's format (file:// URL or path), as
@@ -578,38 +572,37 @@ class SimNode {
   vpp_sim::RgbImage frame_, ideal_frame_;
 };
 
+// The simulator and its node, the node destroyed first.
+struct SimAndNode {
+  std::unique_ptr<vpp_sim::Simulator> sim;
+  std::unique_ptr<SimNode> node;
+};
+
+std::unique_ptr<vpp_sim::Simulator> makeSimulator(vpp_ros::ParamReader& params) {
+  const std::string urdf = params.required("urdf"), config_dir = params.required("config_dir");
+  vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);
+  // A calibration board on the table, centred in the spawn region (for camera_calibration's
+  // tools; it has no collision).
+  if (params.flag("checkerboard")) {
+    vpp_world::Checkerboard b;
+    b.square = params.number("checkerboard_square");
+    const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
+    scene.extra_worldbody = vpp_sim::checkerboardMjcf(
+        b, (r.x_min + r.x_max - (b.inner_cols + 1) * b.square) / 2,
+        (r.y_min + r.y_max - (b.inner_rows + 1) * b.square) / 2, r.z - scene.cube.edge / 2);
+  }
+  return std::make_unique<vpp_sim::Simulator>(scene, vpp_sim::parseGlBackend(params.choice("gl_backend")));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "vpp_sim");
-  ros::NodeHandle nh, pnh("~");
-  std::string urdf, config_dir;
-  vpp_ros::ParamReader params(pnh, "vpp_sim", vpp_sim::simNodeParams());
-  if (!params.required("urdf", &urdf) || !params.required("config_dir", &config_dir)) return 1;
-  const std::string gl = params.choice("gl_backend");
-  std::unique_ptr<vpp_sim::Simulator> sim;
-  try {
-    vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);
-    // ~checkerboard: a calibration board on the table, centred in the spawn region (for
-    // camera_calibration's tools; it has no collision); ~checkerboard_square: its squares, m.
-    if (params.flag("checkerboard")) {
-      vpp_world::Checkerboard b;
-      b.square = params.number("checkerboard_square");
-      const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
-      scene.extra_worldbody = vpp_sim::checkerboardMjcf(
-          b, (r.x_min + r.x_max - (b.inner_cols + 1) * b.square) / 2,
-          (r.y_min + r.y_max - (b.inner_rows + 1) * b.square) / 2, r.z - scene.cube.edge / 2);
-    }
-    vpp_sim::SimulatorOptions options = vpp_sim::loadSimulatorOptions(config_dir + "/sim.yaml");
-    options.gl_backend = vpp_sim::parseGlBackend(gl);
-    sim = std::make_unique<vpp_sim::Simulator>(scene, options);
-  } catch (const std::exception& e) {
-    ROS_FATAL("vpp_sim: cannot start: %s", e.what());
-    return 1;
-  }
-  SimNode node(nh, pnh, sim.get());
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  node.run();
-  return 0;
+  return vpp_ros::runNode(argc, argv, {"vpp_sim", vpp_sim::simNodeParams(), 2},
+                          [](ros::NodeHandle& nh, ros::NodeHandle&, vpp_ros::ParamReader& params) {
+                            auto both = std::make_shared<SimAndNode>();
+                            both->sim = makeSimulator(params);
+                            both->node = std::make_unique<SimNode>(nh, params, both->sim.get());
+                            SimNode* node = both->node.get();
+                            return vpp_ros::StartedNode{both, [node] { node->run(); }};
+                          });
 }

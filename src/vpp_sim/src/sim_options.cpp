@@ -1,9 +1,34 @@
 #include "vpp_sim/sim_options.h"
 
 #include "vpp_world/gripper_rating.h"
+#include "vpp_world/workspace_box.h"
 #include "vpp_world/yaml_reader.h"
 
 namespace vpp_sim {
+namespace {
+
+ControllerOptions loadController(const vpp_world::YamlReader& y) {
+  ControllerOptions o;
+  o.initial_arm = y.fixed<vpp_world::kArmJoints>("initial_arm");
+  o.initial_gripper_width = y.number("initial_gripper_width");
+  if (o.initial_gripper_width < 0 || o.initial_gripper_width > vpp_world::kGripperStroke) {
+    y.fail("initial_gripper_width",
+           "must be within 0.." + vpp_world::ratingText(vpp_world::kGripperStroke) + " m");
+  }
+  o.velocity_timeout = y.positive("velocity_timeout");
+  o.path_tolerance = y.positive("path_tolerance");
+  o.goal_tolerance = y.positive("goal_tolerance");
+  o.goal_time = y.positive("goal_time");
+  o.gripper_speed = y.positive("gripper_speed");
+  if (o.gripper_speed < vpp_world::kGripperMinSpeed || o.gripper_speed > vpp_world::kGripperMaxSpeed)
+    y.fail("gripper_speed", "must be within the 2F-85's " +
+                                vpp_world::ratingText(vpp_world::kGripperMinSpeed) + ".." +
+                                vpp_world::ratingText(vpp_world::kGripperMaxSpeed) + " m/s");
+  o.start_tolerance = y.positive("start_tolerance");
+  return o;
+}
+
+}  // namespace
 
 SimOptions loadSimOptions(const std::string& yaml_path) {
   const vpp_world::YamlReader y(yaml_path);
@@ -31,6 +56,11 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
     y.fail("gripper_force", "must be within the 2F-85's " + std::to_string(int(vpp_world::kGripperMinForce)) +
                                 " to " + std::to_string(int(vpp_world::kGripperMaxForce)) + " N");
   }
+  o.controller = loadController(y.child("controller"));
+  o.safety.max_acceleration = y.child("safety").positive("max_acceleration");
+  const vpp_world::WorkspaceBox box = vpp_world::loadWorkspaceBox(yaml_path);
+  o.safety.workspace_min = box.min;
+  o.safety.workspace_max = box.max;
   return o;
 }
 

@@ -8,8 +8,6 @@
 
 #include "vpp_world/config_error.h"
 #include "vpp_world/gripper_rating.h"
-#include "vpp_world/workspace_box.h"
-#include "vpp_world/yaml_reader.h"
 
 namespace vpp_sim {
 namespace {
@@ -18,12 +16,6 @@ constexpr int kN = vpp_world::kArmJoints;
 constexpr double kMaxOpening = vpp_world::kGripperStroke;
 constexpr double kMinEffort = vpp_world::kGripperMinForce, kMaxEffort = vpp_world::kGripperMaxForce;
 
-// A rating as the refusals print it ("0.085", "235").
-std::string rating(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
 constexpr double kStallMargin = 0.002;    // m short of the target that counts as holding
 constexpr double kStillSpeed = 0.001;     // m/s of opening change that counts as still
 constexpr int kWorkspaceCheckSteps = 10;  // steps between workspace checks of velocity commands
@@ -33,34 +25,8 @@ Verdict refuse(TrajectoryError code, const std::string& m) { return Verdict{code
 
 }  // namespace
 
-SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml) {
-  const vpp_world::YamlReader y = vpp_world::YamlReader(sim_yaml).child("controller");
-  SimulatorOptions o;
-  o.initial_arm = y.fixed<kN>("initial_arm");
-  o.initial_gripper_width = y.number("initial_gripper_width");
-  if (o.initial_gripper_width < 0 || o.initial_gripper_width > kMaxOpening) {
-    y.fail("initial_gripper_width", "must be within 0.." + rating(kMaxOpening) + " m");
-  }
-  o.velocity_timeout = y.positive("velocity_timeout");
-  o.path_tolerance = y.positive("path_tolerance");
-  o.goal_tolerance = y.positive("goal_tolerance");
-  o.goal_time = y.positive("goal_time");
-  o.gripper_speed = y.positive("gripper_speed");
-  if (o.gripper_speed < vpp_world::kGripperMinSpeed || o.gripper_speed > vpp_world::kGripperMaxSpeed)
-    y.fail("gripper_speed", "must be within the 2F-85's " + rating(vpp_world::kGripperMinSpeed) + ".." +
-                                rating(vpp_world::kGripperMaxSpeed) + " m/s");
-  o.validation.start_tolerance = y.positive("start_tolerance");
-  const vpp_world::YamlReader safety = vpp_world::YamlReader(sim_yaml).child("safety");
-  o.max_acceleration = safety.positive("max_acceleration");
-  o.validation.max_acceleration = o.max_acceleration;
-  const vpp_world::WorkspaceBox box = vpp_world::loadWorkspaceBox(sim_yaml);
-  o.workspace_min = box.min;
-  o.workspace_max = box.max;
-  return o;
-}
-
-Simulator::Simulator(const SceneInputs& scene, const SimulatorOptions& options)
-    : scene_(scene), options_(options) {
+Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
+    : scene_(scene), gl_backend_(gl_backend) {
   model_ = loadModelFromXml(buildSceneMjcf(scene_));
   data_ = makeData(model_.get());
   const mjModel* m = model_.get();
@@ -72,7 +38,7 @@ Simulator::Simulator(const SceneInputs& scene, const SimulatorOptions& options)
     arm_dof_[i] = m->jnt_dofadr[j];
     arm_actuator_[i] = mj_name2id(m, mjOBJ_ACTUATOR, (armJointName(i) + "_motor").c_str());
     if (arm_actuator_[i] < 0) throw std::runtime_error("the scene has no motor for " + armJointName(i));
-    const double q0 = options_.initial_arm[i];
+    const double q0 = scene_.sim.controller.initial_arm[i];
     if (q0 < limits_[i].lower || q0 > limits_[i].upper) {
       throw vpp_world::ConfigError("controller.initial_arm: " + armJointName(i) + " is outside its limits");
     }
@@ -116,8 +82,8 @@ void Simulator::setInitialState() {
   // The constraint solver's warm start survives mj_resetData in MuJoCo 2.2; clear it so
   // a reset state is bit-identical to a fresh one.
   mju_zero(d->qacc_warmstart, m->nv);
-  for (int i = 0; i < kN; ++i) d->qpos[arm_qpos_[i]] = options_.initial_arm[i];
-  d->qpos[finger_qpos_] = d->qpos[mimic_qpos_] = options_.initial_gripper_width / 2;
+  for (int i = 0; i < kN; ++i) d->qpos[arm_qpos_[i]] = scene_.sim.controller.initial_arm[i];
+  d->qpos[finger_qpos_] = d->qpos[mimic_qpos_] = scene_.sim.controller.initial_gripper_width / 2;
   cube_active_.assign(scene_.scene.cube_pool, false);
   for (int i = 0; i < scene_.scene.cube_pool; ++i) {
     const bool initial = i < static_cast<int>(scene_.scene.initial_cubes.size());
@@ -126,12 +92,12 @@ void Simulator::setInitialState() {
     setCubePose(m, d, i, p, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
     setCubeActive(i, initial);
   }
-  q_des_ = options_.initial_arm;
+  q_des_ = scene_.sim.controller.initial_arm;
   qd_des_ = ArmVector{};
   velocity_slewed_ = ArmVector{};
   next_workspace_check_ = 0;
   mode_ = Mode::kHold;
-  gripper_target_ = gripper_setpoint_ = options_.initial_gripper_width;
+  gripper_target_ = gripper_setpoint_ = scene_.sim.controller.initial_gripper_width;
   gripper_effort_ = scene_.sim.gripper_force;
   gripper_still_steps_ = 0;
   setGripperForceLimit(gripper_effort_);
@@ -206,8 +172,8 @@ void Simulator::updateArmCommand() {
 // watchdog), integrated into the position target, held at the joint limits and stopped
 // at the workspace's walls.
 void Simulator::updateVelocityCommand() {
-  const bool stale = (steps_ - velocity_command_step_) * timestep() > options_.velocity_timeout;
-  const double dv = options_.max_acceleration * timestep();
+  const bool stale = (steps_ - velocity_command_step_) * timestep() > scene_.sim.controller.velocity_timeout;
+  const double dv = scene_.sim.safety.max_acceleration * timestep();
   ArmVector q = q_des_;
   bool at_rest = true;
   for (int i = 0; i < kN; ++i) {
@@ -266,8 +232,8 @@ bool Simulator::insideWorkspace(const ArmVector& q, std::string* why) {
   mj_kinematics(m, d);
   for (const int body : {flange_body_, tool_body_}) {
     const Eigen::Vector3d p(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
-    if ((p.array() >= options_.workspace_min.array()).all() &&
-        (p.array() <= options_.workspace_max.array()).all())
+    if ((p.array() >= scene_.sim.safety.workspace_min.array()).all() &&
+        (p.array() <= scene_.sim.safety.workspace_max.array()).all())
       continue;
     if (why) {
       char buf[200];
@@ -313,7 +279,7 @@ void Simulator::applyArmTorques() {
 void Simulator::updateGripper() {
   // The setpoint moves toward the target at the gripper's speed; the servo's force
   // saturates at the force limit once the fingers are blocked by an object.
-  const double step = options_.gripper_speed * timestep();
+  const double step = scene_.sim.controller.gripper_speed * timestep();
   const double delta = gripper_target_ - gripper_setpoint_;
   gripper_setpoint_ += std::clamp(delta, -step, step);
   for (int a : gripper_actuator_) data_->ctrl[a] = gripper_setpoint_ / 2;
@@ -385,7 +351,8 @@ void Simulator::cancelTrajectory(const std::string& why) {
 }
 
 TrackingTolerances Simulator::defaultTolerances() const {
-  return TrackingTolerances::uniform(options_.path_tolerance, options_.goal_tolerance, options_.goal_time);
+  return TrackingTolerances::uniform(scene_.sim.controller.path_tolerance,
+                                     scene_.sim.controller.goal_tolerance, scene_.sim.controller.goal_time);
 }
 
 Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, uint64_t* id) {
@@ -401,7 +368,7 @@ Verdict Simulator::followTrajectory(const JointTrajectory& trajectory, const Tra
   // A scheduled trajectory starts from the setpoint at rest: the arm holds there meanwhile.
   const ArmVector start_qd = delay > 0 ? ArmVector{} : qd_des_;
   const Verdict v =
-      validateTrajectory(trajectory, limits_, now.q, q_des_, start_qd, options_.validation, &candidate);
+      validateTrajectory(trajectory, limits_, now.q, q_des_, start_qd, scene_.sim.validation(), &candidate);
   if (!v.ok()) return v;
   const Verdict w = checkWorkspace(candidate);
   if (!w.ok()) return w;
@@ -478,13 +445,14 @@ Verdict Simulator::commandGripper(double width, double max_effort) {
   }
   if (width < 0 || width > kMaxOpening) {
     return refuse(TrajectoryError::kLimitViolation, "gripper opening " + std::to_string(width) +
-                                                        " m is outside 0.." + rating(kMaxOpening) + " m");
+                                                        " m is outside 0.." +
+                                                        vpp_world::ratingText(kMaxOpening) + " m");
   }
   if (max_effort == 0) max_effort = scene_.sim.gripper_force;
   if (max_effort < kMinEffort || max_effort > kMaxEffort) {
-    return refuse(TrajectoryError::kLimitViolation, "gripper force " + std::to_string(max_effort) +
-                                                        " N is outside the 2F-85's " + rating(kMinEffort) +
-                                                        ".." + rating(kMaxEffort) + " N");
+    return refuse(TrajectoryError::kLimitViolation,
+                  "gripper force " + std::to_string(max_effort) + " N is outside the 2F-85's " +
+                      vpp_world::ratingText(kMinEffort) + ".." + vpp_world::ratingText(kMaxEffort) + " N");
   }
   gripper_target_ = width;
   gripper_effort_ = max_effort;
@@ -653,13 +621,13 @@ Eigen::Isometry3d Simulator::wristCameraPose() {
 }
 
 void Simulator::renderWrist(RgbImage* out) {
-  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.gl_backend);
+  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), gl_backend_);
   updatePositions();
   renderer_->render(model_.get(), data_.get(), wrist_camera_, scene_.camera.width, scene_.camera.height, out);
 }
 
 std::string Simulator::rendererName() {
-  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), options_.gl_backend);
+  if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), gl_backend_);
   return renderer_->backend();
 }
 

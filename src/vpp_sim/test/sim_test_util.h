@@ -12,11 +12,8 @@ namespace vpp_sim_test {
 
 inline vpp_sim::SceneInputs projectScene() { return vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR); }
 
-inline vpp_sim::SimulatorOptions projectOptions() {
-  vpp_sim::SimulatorOptions o = vpp_sim::loadSimulatorOptions(VPP_CONFIG_DIR "/sim.yaml");
-  o.gl_backend = vpp_sim::GlBackend::kOsmesa;
-  return o;
-}
+// The tests render through OSMesa (no EGL device on a CI machine).
+constexpr vpp_sim::GlBackend kTestGl = vpp_sim::GlBackend::kOsmesa;
 
 // Joint positions putting body `tool` at `target` with its z axis straight down and
 // its x axis along `x_axis`, starting from `seed`.

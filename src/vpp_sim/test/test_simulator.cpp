@@ -44,7 +44,7 @@ std::string firstDifference(const std::vector<double>& a, const std::vector<doub
 }  // namespace
 
 TEST(Simulator, FollowsATrajectoryToTheObservePoseAndHoldsWithin1mrad) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   uint64_t id = 0;
   ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 3.0), &id).ok());
   EXPECT_EQ(runTrajectory(&sim, 6.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
@@ -55,7 +55,7 @@ TEST(Simulator, FollowsATrajectoryToTheObservePoseAndHoldsWithin1mrad) {
 }
 
 TEST(Simulator, AScheduledTrajectoryHoldsTheArmUntilItsStart) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   const ArmVector before = sim.arm().q;
   ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 3.0), sim.defaultTolerances(), 1.0, nullptr).ok());
   runFor(&sim, 0.9);
@@ -67,7 +67,7 @@ TEST(Simulator, AScheduledTrajectoryHoldsTheArmUntilItsStart) {
 }
 
 TEST(Simulator, APerJointPathToleranceAbortsNamingTheJoint) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   TrackingTolerances tight = sim.defaultTolerances();
   tight.path_position[1] = 1e-5;  // the shoulder lags more than this on any fast move
   ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 1.5), tight, 0.0, nullptr).ok());
@@ -78,7 +78,7 @@ TEST(Simulator, APerJointPathToleranceAbortsNamingTheJoint) {
 }
 
 TEST(Simulator, RefusedTrajectoriesLeaveTheArmAsItWas) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   runFor(&sim, 0.2);
   const ArmVector before = sim.arm().q;
   JointTrajectory far = moveTo(kObserve, 0.0);
@@ -92,7 +92,7 @@ TEST(Simulator, RefusedTrajectoriesLeaveTheArmAsItWas) {
 }
 
 TEST(Simulator, VelocityCommandsMoveTheArmAndTheWatchdogHoldsIt) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   ArmVector qd{};
   qd[0] = 0.5;
   EXPECT_FALSE(sim.commandJointVelocities(ArmVector{{5.0}}).ok()) << "beyond the A1 limit";
@@ -111,7 +111,7 @@ TEST(Simulator, VelocityCommandsMoveTheArmAndTheWatchdogHoldsIt) {
 }
 
 TEST(Simulator, GrippingNothingClosesAndReportsNoObject) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   EXPECT_FALSE(sim.commandGripper(0.0, 300).ok()) << "300 N is beyond the 2F-85";
   EXPECT_FALSE(sim.commandGripper(0.2, 100).ok()) << "0.2 m is beyond the stroke";
   ASSERT_TRUE(sim.commandGripper(0.0, 50).ok());
@@ -151,7 +151,7 @@ ArmVector graspAndLift(Simulator* sim, const Eigen::Vector3d& cube) {
 }  // namespace
 
 TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   const double z = sim.scene().scene.spawn_regions.at("table").z;
   const ArmVector pre = graspAndLift(&sim, Eigen::Vector3d(0.55, 0.0, z));
   ASSERT_FALSE(HasFailure());
@@ -199,7 +199,7 @@ TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
 }
 
 TEST(Simulator, ResetAndARepeatedSeedReproduceStatesBitForBit) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   const std::vector<double> initial = physicalState(sim);
   auto run = [&]() {
     std::vector<CubePose> placed;
@@ -219,7 +219,7 @@ TEST(Simulator, ResetAndARepeatedSeedReproduceStatesBitForBit) {
 }
 
 TEST(Simulator, RandomSpawnsStayInTheirRegionApartAndRefuseNonsense) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   std::vector<CubePose> placed;
   const int pool = sim.scene().scene.cube_pool;
   ASSERT_TRUE(sim.spawnRandomCubes("table", pool, 3, true, 0.1, &placed).ok());
@@ -244,9 +244,9 @@ TEST(Simulator, RandomSpawnsStayInTheirRegionApartAndRefuseNonsense) {
 // The pixel-centre convention of vpp_world/camera_model.h (and so of CameraInfo): the red
 // dot on a cube's top face is found where the model projects its centre.
 TEST(Simulator, TheCameraModelProjectsAKnownPointWithinHalfAPixel) {
-  SimulatorOptions options = projectOptions();
-  options.initial_arm = kObserve;
-  Simulator sim(projectScene(), options);
+  SceneInputs scene = projectScene();
+  scene.sim.controller.initial_arm = kObserve;
+  Simulator sim(scene, kTestGl);
   const vpp_world::PinholeIntrinsics k = sim.wristIntrinsics();
   EXPECT_NEAR(k.fx, 886.8100134752651, 1e-6);
   EXPECT_DOUBLE_EQ(k.cx, 511.5);
@@ -285,7 +285,7 @@ TEST(Simulator, TheCameraModelProjectsAKnownPointWithinHalfAPixel) {
 // MuJoCo 2.2's box-box collision returned deep spurious contacts that threw 19 of 100
 // spawned cubes off the table (mjcf_builder.h): every spawned cube must rest where put.
 TEST(Simulator, RandomlySpawnedCubesRestWhereTheyWerePut) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   const int trials = 60;
   int moved = 0;
   for (int seed = 0; seed < trials; ++seed) {
@@ -307,9 +307,9 @@ TEST(Simulator, RandomlySpawnedCubesRestWhereTheyWerePut) {
 
 // Safety limits in the command path (config/sim.yaml safety), before the physics.
 TEST(Simulator, VelocityCommandsAreSlewedAtTheAccelerationLimit) {
-  SimulatorOptions o = projectOptions();
-  o.velocity_timeout = 1.0;  // one command, no watchdog within the test
-  Simulator sim(projectScene(), o);
+  SceneInputs scene = projectScene();
+  scene.sim.controller.velocity_timeout = 1.0;  // one command, no watchdog within the test
+  Simulator sim(scene, kTestGl);
   ArmVector qd{};
   qd[6] = 1.0;
   ASSERT_TRUE(sim.commandJointVelocities(qd).ok());
@@ -320,7 +320,7 @@ TEST(Simulator, VelocityCommandsAreSlewedAtTheAccelerationLimit) {
 }
 
 TEST(Simulator, ATrajectoryAcceleratingBeyondTheLimitIsRefused) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   JointTrajectory fast = moveTo(ArmVector{{0.04}}, 0.1);
   fast.points[0].velocities.assign(7, 0.0);  // a rest-to-rest cubic: 24 rad/s^2 at its ends
   const Verdict v = sim.followTrajectory(fast, nullptr);
@@ -333,17 +333,17 @@ TEST(Simulator, ATrajectoryAcceleratingBeyondTheLimitIsRefused) {
 
 TEST(Simulator, TheWorkspaceBoxRefusesTrajectoriesAndStopsVelocityCommandsAtItsWalls) {
   {
-    Simulator sim(projectScene(), projectOptions());
+    Simulator sim(projectScene(), kTestGl);
     // Leaning A2 to 2 rad puts the tool about 8 cm below the floor.
     const Verdict v = sim.followTrajectory(moveTo(ArmVector{{0, 2.0}}, 5.0), nullptr);
     EXPECT_EQ(v.code, TrajectoryError::kLimitViolation);
     EXPECT_NE(v.message.find("outside the workspace box"), std::string::npos) << v.message;
     EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kNone);
   }
-  SimulatorOptions o = projectOptions();
-  o.workspace_max.x() = 0.05;  // a wall 5 cm in front of the upright arm
-  o.velocity_timeout = 10;     // one command keeps driving: only the wall stops it
-  Simulator sim(projectScene(), o);
+  SceneInputs scene = projectScene();
+  scene.sim.safety.workspace_max.x() = 0.05;   // a wall 5 cm in front of the upright arm
+  scene.sim.controller.velocity_timeout = 10;  // one command keeps driving: only the wall stops it
+  Simulator sim(scene, kTestGl);
   ArmVector lean{};
   lean[1] = 0.5;  // A2 forward: the tool's x grows about 1.07 m per rad
   ASSERT_TRUE(sim.commandJointVelocities(lean).ok());
@@ -360,7 +360,7 @@ TEST(Simulator, TheWorkspaceBoxRefusesTrajectoriesAndStopsVelocityCommandsAtItsW
 }
 
 TEST(Simulator, AHeldCubeToldToSlipFallsToTheTableAndTheFingersCloseOnNothing) {
-  Simulator sim(projectScene(), projectOptions());
+  Simulator sim(projectScene(), kTestGl);
   EXPECT_FALSE(sim.dropHeldCube().ok()) << "nothing between the open fingers";
   const double z = sim.scene().scene.spawn_regions.at("table").z;
   const Eigen::Vector3d cube(0.55, 0.05, z);

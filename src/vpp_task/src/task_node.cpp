@@ -27,7 +27,7 @@
 #include <mutex>
 #include <thread>
 
-#include "vpp_ros/param_reader.h"
+#include "vpp_ros/node_main.h"
 #include "vpp_task/face_tracking.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/ibvs.h"
@@ -64,15 +64,16 @@ enum Phase { kPerception = 0, kPlanning, kExecution, kManipulation, kServoing, k
 
 class TaskNode : public vpp_task::TaskPorts {
  public:
-  TaskNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, const std::string& urdf, const std::string& config_dir)
+  TaskNode(ros::NodeHandle& nh, vpp_ros::ParamReader& params, const std::string& urdf,
+           const std::string& config_dir)
       : camera_kin_(urdf, "camera_optical"),
         tool_kin_(urdf, "tool"),
         cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         config_(vpp_world::loadTaskConfig(config_dir + "/task.yaml")),
         tf_listener_(tf_buffer_),
-        arm_(nh, params(pnh).text("arm_action"), true),
-        gripper_(nh, params(pnh).text("gripper_action"), true),
+        arm_(nh, params.text("arm_action"), true),
+        gripper_(nh, params.text("gripper_action"), true),
         server_(
             nh, "pick_place", [this](const vpp_msgs::PickPlaceGoalConstPtr& g) { execute(g); }, false) {
     for (int i = 0; i < 7; ++i) q_observe_[i] = config_.q_observe[i];
@@ -80,7 +81,6 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.q_observe = q_observe_;
     sc.edge = cube_.edge;
     sc.open = vpp_world::kGripperStroke;
-    vpp_ros::ParamReader params = TaskNode::params(pnh);
     pregrasp_distance_ = params.number("pregrasp_distance");
     sc.pregrasp_distance = pregrasp_distance_;
     sc.grasp_offset = params.number("grasp_height_offset");
@@ -98,7 +98,6 @@ class TaskNode : public vpp_task::TaskPorts {
     finger_joint_ = params.text("finger_joint");
     servo_horizon_ = params.number("servo_horizon");
     servo_acceleration_ = params.number("servo_acceleration");
-    params.warnUnknown();
     // The camera's pose in the tool frame (both fixed on the gripper).
     std::vector<Eigen::Isometry3d> links;
     tool_kin_.linkPoses({}, vpp_world::kGripperStroke, &links);
@@ -114,10 +113,6 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
  private:
-  static vpp_ros::ParamReader params(const ros::NodeHandle& pnh) {
-    return vpp_ros::ParamReader(pnh, "vpp_task", vpp_task::taskNodeParams());
-  }
-
   // The arm's joints and the finger gap (the URDF's finger joint is half the gap); joint
   // states may come in parts (an arm driver and a gripper driver each publish their own).
   void onJoints(const sensor_msgs::JointState::ConstPtr& m) {
@@ -643,20 +638,12 @@ class TaskNode : public vpp_task::TaskPorts {
 }  // namespace
 
 int main(int argc, char** argv) {
-  ros::init(argc, argv, "vpp_task");
-  ros::NodeHandle nh, pnh("~");
-  std::string urdf, config_dir;
-  vpp_ros::ParamReader params(pnh, "vpp_task", vpp_task::taskNodeParams());
-  if (!params.required("urdf", &urdf) || !params.required("config_dir", &config_dir)) return 1;
-  ros::AsyncSpinner spinner(3);
-  spinner.start();
-  std::unique_ptr<TaskNode> node;
-  try {
-    node = std::make_unique<TaskNode>(nh, pnh, urdf, config_dir);
-  } catch (const std::exception& e) {
-    ROS_FATAL("task_node: cannot start: %s", e.what());
-    return 1;
-  }
-  ros::waitForShutdown();
-  return 0;
+  // The node waits for the camera's info and the joints while it starts.
+  return vpp_ros::runNode(
+      argc, argv, {"vpp_task", vpp_task::taskNodeParams(), 3, true},
+      [](ros::NodeHandle& nh, ros::NodeHandle&, vpp_ros::ParamReader& params) {
+        const std::string urdf = params.required("urdf");
+        const std::string config_dir = params.required("config_dir");
+        return vpp_ros::StartedNode{std::make_shared<TaskNode>(nh, params, urdf, config_dir), {}};
+      });
 }

@@ -10,19 +10,19 @@ namespace vpp_motion {
 
 inline std::vector<vpp_ros::ParamSpec> motionNodeParams() {
   using namespace vpp_ros::param;
-  return {
-      required("urdf", "the robot's URDF file (joint limits, links, collision capsules)"),
-      required("config_dir", "the project's config/ (scene.yaml, sim.yaml's workspace box)"),
-      choice("planner", "rrtconnect", plannerNames(), "planner of requests that name none"),
-      number("timeout", 1.0, 0.001, 60, "s", "planning time limit of requests that give none"),
-      number("margin", 0.02, 0, 0.2, "m",
-             "clearance of every planned configuration from obstacles and the robot"),
-      number("acceleration", 4.0, 0.01, 10, "rad/s^2",
-             "joint acceleration limit of the timed trajectories (the simulator refuses above 10)"),
-      integer("baseline_prm_nodes", 2000, 10, 100000, "", "roadmap size N of the 2018 PRM replica"),
-      integer("baseline_prm_neighbours", 50, 1, 1000, "", "neighbours K each roadmap node is joined to"),
-      text("roadmap_dir", "", "where the replica's roadmap is cached (empty: not saved)"),
-  };
+  return join(
+      {robotFiles("joint limits, links, collision capsules", "scene.yaml, sim.yaml's workspace box"),
+       {
+           choice("planner", "rrtconnect", plannerNames(), "planner of requests that name none"),
+           number("timeout", 1.0, 0.001, 60, "s", "planning time limit of requests that give none"),
+           number("margin", 0.02, 0, 0.2, "m",
+                  "clearance of every planned configuration from obstacles and the robot"),
+           number("acceleration", 4.0, 0.01, 10, "rad/s^2",
+                  "joint acceleration limit of the timed trajectories (the simulator refuses above 10)"),
+           integer("baseline_prm_nodes", 2000, 10, 100000, "", "roadmap size N of the 2018 PRM replica"),
+           integer("baseline_prm_neighbours", 50, 1, 1000, "", "neighbours K each roadmap node is joined to"),
+           text("roadmap_dir", "", "where the replica's roadmap is cached (empty: not saved)"),
+       }});
 }
 
 }  // namespace vpp_motion

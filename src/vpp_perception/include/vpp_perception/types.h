@@ -12,9 +12,8 @@ namespace vpp_perception {
 using Point2 = Eigen::Vector2d;      // pixel (u right, v down), centres at integers
 using Quad = std::array<Point2, 4>;  // four corners
 
-struct Intrinsics {
-  double fx = 0, fy = 0, cx = 0, cy = 0;
-  int width = 0, height = 0;
+// The pinhole of vpp_world plus the lens distortion a calibration measures.
+struct Intrinsics : vpp_world::PinholeIntrinsics {
   // plumb_bob (k1, k2, p1, p2, k3) as in CameraInfo.D; all zero: an ideal camera.
   std::array<double, 5> distortion{};
   bool distorted() const {
@@ -33,12 +32,7 @@ struct Intrinsics {
 // The ideal camera of a vpp_world model (no distortion).
 inline Intrinsics fromPinhole(const vpp_world::PinholeIntrinsics& p) {
   Intrinsics k;
-  k.fx = p.fx;
-  k.fy = p.fy;
-  k.cx = p.cx;
-  k.cy = p.cy;
-  k.width = p.width;
-  k.height = p.height;
+  static_cast<vpp_world::PinholeIntrinsics&>(k) = p;
   return k;
 }
 

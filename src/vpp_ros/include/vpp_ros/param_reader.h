@@ -24,8 +24,8 @@ class ParamReader {
   bool flag(const std::string& name);
   std::string choice(const std::string& name);
   std::string text(const std::string& name);
-  // A required string: false (and ROS_FATAL naming it) when it is unset or not a string.
-  bool required(const std::string& name, std::string* value);
+  // A required string; unset, empty or not a string: std::runtime_error("set ~name (doc)").
+  std::string required(const std::string& name);
 
   // Logs a warning per private parameter that is set but not declared; returns their names.
   std::vector<std::string> warnUnknown() const;

@@ -4,6 +4,7 @@
 // ROS-free.
 #pragma once
 
+#include <initializer_list>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,15 @@ ParamSpec flag(std::string name, bool fallback, std::string doc);
 ParamSpec choice(std::string name, std::string fallback, std::vector<std::string> choices, std::string doc);
 ParamSpec text(std::string name, std::string fallback, std::string doc);
 ParamSpec required(std::string name, std::string doc);
+// ~urdf and ~config_dir, which the simulator, motion and task nodes all need (each says what
+// it reads from them).
+std::vector<ParamSpec> robotFiles(const std::string& urdf_use, const std::string& config_use);
+// ~arm_action and ~gripper_action: the FollowJointTrajectory and GripperCommand servers'
+// names, with their defaults (the simulator serves them, the task is their client); `role`
+// says which.
+std::vector<ParamSpec> actionNames(const std::string& role);
+// The parts of a node's declarations, in order.
+std::vector<ParamSpec> join(std::initializer_list<std::vector<ParamSpec>> parts);
 }  // namespace param
 
 // The declaration named `name`; throws std::logic_error when there is none.

@@ -10,27 +10,28 @@ namespace vpp_sim {
 
 inline std::vector<vpp_ros::ParamSpec> simNodeParams() {
   using namespace vpp_ros::param;
-  return {
-      required("urdf", "the robot's URDF file: the MJCF is built from it"),
-      required("config_dir", "the project's config/ (sim.yaml, scene.yaml, camera.yaml, cube.yaml)"),
-      text("arm_action", "arm_controller/follow_joint_trajectory",
-           "name of the FollowJointTrajectory server (a real driver's, to stand in for it)"),
-      text("gripper_action", "gripper_controller/gripper_cmd", "name of the GripperCommand server"),
-      text("camera_info_url", "",
-           "calibration file (file:// or a path): its K, D, P are published and its plumb_bob distortion "
-           "put into the frames (empty: the model's pinhole)"),
-      choice("gl_backend", "auto", {"auto", "egl", "osmesa"}, "offscreen OpenGL (auto: EGL, else OSMesa)"),
-      flag("checkerboard", false,
-           "an 8 x 6 inner-corner board on the table, centred in the spawn region, visual only"),
-      number("checkerboard_square", vpp_world::Checkerboard{}.square, 0.005, 0.05, "m", "the board's square"),
-      number("realtime_factor", 0, 0, 100, "", "0: as fast as possible; 1: lockstep with wall time"),
-      number("clock_rate", 1000, 1, 1000, "Hz", "/clock messages per simulated second"),
-      number("joint_state_rate", 100, 1, 1000, "Hz", "joint_states per simulated second"),
-      number("gripper_state_rate", 50, 1, 1000, "Hz", "gripper/state per simulated second"),
-      number("ground_truth_rate", 30, 1, 1000, "Hz", "ground_truth/cubes per simulated second"),
-      number("camera_rate", 0, 0, 120, "Hz",
-             "wrist frames per simulated second (0: config/camera.yaml's rate)"),
-  };
+  return join(
+      {robotFiles("the MJCF is built from it", "sim.yaml, scene.yaml, camera.yaml, cube.yaml"),
+       actionNames("served here; a real driver's name to stand in for it"),
+       {
+           text(
+               "camera_info_url", "",
+               "calibration file (file:// or a path): its K, D, P are published and its plumb_bob distortion "
+               "put into the frames (empty: the model's pinhole)"),
+           choice("gl_backend", "auto", {"auto", "egl", "osmesa"},
+                  "offscreen OpenGL (auto: EGL, else OSMesa)"),
+           flag("checkerboard", false,
+                "an 8 x 6 inner-corner board on the table, centred in the spawn region, visual only"),
+           number("checkerboard_square", vpp_world::Checkerboard{}.square, 0.005, 0.05, "m",
+                  "the board's square"),
+           number("realtime_factor", 0, 0, 100, "", "0: as fast as possible; 1: lockstep with wall time"),
+           number("clock_rate", 1000, 1, 1000, "Hz", "/clock messages per simulated second"),
+           number("joint_state_rate", 100, 1, 1000, "Hz", "joint_states per simulated second"),
+           number("gripper_state_rate", 50, 1, 1000, "Hz", "gripper/state per simulated second"),
+           number("ground_truth_rate", 30, 1, 1000, "Hz", "ground_truth/cubes per simulated second"),
+           number("camera_rate", 0, 0, 120, "Hz",
+                  "wrist frames per simulated second (0: config/camera.yaml's rate)"),
+       }});
 }
 
 }  // namespace vpp_sim

@@ -1,11 +1,37 @@
-// MuJoCo-specific options of the simulated robot (config/sim.yaml). Joint limits,
+// config/sim.yaml, all of it: the MuJoCo model's physics and actuators (its top-level keys),
+// the joint controller (`controller`) and the safety limits (`safety`). Joint limits,
 // efforts and geometry are not here: they come from the URDF.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <string>
 
+#include "vpp_sim/trajectory.h"
+#include "vpp_world/gripper_rating.h"
+
 namespace vpp_sim {
+
+// The simulated arm's and gripper's controller, between the commands and the physics.
+struct ControllerOptions {
+  ArmVector initial_arm{};                                   // rad
+  double initial_gripper_width = vpp_world::kGripperStroke;  // m
+  double velocity_timeout = 0.1;                             // s without a velocity command: hold
+  double path_tolerance = 0.1;                               // rad of tracking error that aborts a trajectory
+  double goal_tolerance = 0.002;                             // rad at the end of a trajectory
+  double goal_time = 1.0;                                    // s after the last point to reach goal_tolerance
+  double gripper_speed = 0.1;                                // m/s of opening change (2F-85: 0.02 to 0.15)
+  double start_tolerance = 0.02;                             // rad: a first point at time 0 this close
+};
+
+// Enforced before any arm command reaches the physics (with the URDF's position and velocity
+// limits): trajectories accelerating faster or taking the flange or the tool point out of the
+// box are refused; velocity commands are slewed at max_acceleration and stopped at the walls.
+struct SafetyOptions {
+  double max_acceleration = 10;                     // rad/s^2, every arm joint
+  Eigen::Vector3d workspace_min{-0.5, -1.0, 0.01};  // m, world
+  Eigen::Vector3d workspace_max{1.1, 1.0, 1.5};     // m, world
+};
 
 struct SimOptions {
   double timestep = 0.001;  // s
@@ -18,9 +44,19 @@ struct SimOptions {
   double gripper_kp = 10000;             // N / m
   double gripper_kv = 40;                // N s / m (explicit: keep kv * dt / finger mass below 1)
   double gripper_force = 100;            // N, grip force limit
+  ControllerOptions controller;
+  SafetyOptions safety;
+
+  // The trajectory checks these options ask for.
+  ValidationOptions validation() const {
+    ValidationOptions v;
+    v.start_tolerance = controller.start_tolerance;
+    v.max_acceleration = safety.max_acceleration;
+    return v;
+  }
 };
 
-// Reads and validates config/sim.yaml; throws vpp_world::ConfigError.
+// Reads and validates config/sim.yaml; throws vpp_world::ConfigError naming the key at fault.
 SimOptions loadSimOptions(const std::string& yaml_path);
 
 }  // namespace vpp_sim

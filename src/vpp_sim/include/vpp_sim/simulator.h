@@ -23,28 +23,6 @@
 
 namespace vpp_sim {
 
-struct SimulatorOptions {
-  ArmVector initial_arm{};                                   // rad
-  double initial_gripper_width = vpp_world::kGripperStroke;  // m
-  double velocity_timeout = 0.1;                             // s without a velocity command: hold
-  double path_tolerance = 0.1;                               // rad of tracking error that aborts a trajectory
-  double goal_tolerance = 0.002;                             // rad at the end of a trajectory
-  double goal_time = 1.0;                                    // s after the last point to reach goal_tolerance
-  double gripper_speed = 0.1;                                // m/s of opening change (2F-85: 0.02 to 0.15)
-  ValidationOptions validation;
-  GlBackend gl_backend = GlBackend::kAuto;
-  // Safety limits, enforced before any arm command reaches the physics (with the URDF's
-  // position and velocity limits): trajectories accelerating faster or taking the flange
-  // or the tool point out of the box are refused; velocity commands are slewed at
-  // max_acceleration and stopped at the box's walls.
-  double max_acceleration = 10;                     // rad/s^2, every arm joint
-  Eigen::Vector3d workspace_min{-0.5, -1.0, 0.01};  // m, world
-  Eigen::Vector3d workspace_max{1.1, 1.0, 1.5};     // m, world
-};
-
-// Reads the `controller` and `safety` parts of config/sim.yaml.
-SimulatorOptions loadSimulatorOptions(const std::string& sim_yaml);
-
 struct TrajectoryStatus {
   enum class State { kNone, kActive, kSucceeded, kAborted, kPreempted };
   uint64_t id = 0;
@@ -76,7 +54,8 @@ struct CubePose {
 
 class Simulator {
  public:
-  Simulator(const SceneInputs& scene, const SimulatorOptions& options);
+  // scene.sim holds the controller's and the safety limits' options.
+  explicit Simulator(const SceneInputs& scene, GlBackend gl_backend = GlBackend::kAuto);
   ~Simulator();
 
   void step();
@@ -163,7 +142,7 @@ class Simulator {
   void updatePositions();
 
   SceneInputs scene_;
-  SimulatorOptions options_;
+  GlBackend gl_backend_;
   ModelPtr model_;
   DataPtr data_;
   std::unique_ptr<OffscreenRenderer> renderer_;

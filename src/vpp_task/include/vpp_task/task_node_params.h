@@ -10,32 +10,33 @@ namespace vpp_task {
 
 inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
   using namespace vpp_ros::param;
-  return {
-      required("urdf", "the robot's URDF file (kinematics of the tool and the camera)"),
-      required("config_dir", "the project's config/ (task.yaml, cube.yaml, scene.yaml)"),
-      text("arm_action", "arm_controller/follow_joint_trajectory", "the arm's FollowJointTrajectory server"),
-      text("gripper_action", "gripper_controller/gripper_cmd", "the gripper's GripperCommand server"),
-      text("finger_joint", "gripper_finger_left_joint", "joint_states name of the finger (half the gap, m)"),
-      number("pregrasp_distance", 0.20, 0.05, 0.5, "m", "height of the pre-grasp pose above the face"),
-      number("grasp_height_offset", 0.01, -0.02, 0.02, "m", "grasp point above the cube's centre"),
-      number("servo_rms_px", 0.5, 0.05, 20, "px", "RMS corner error at which the second look ends"),
-      number("servo_timeout", 15, 0.5, 300, "s", "longest second look (simulated time)"),
-      number("servo_horizon", 0.1, 0.02, 1.0, "s", "each servo step moves this long, then comes to rest"),
-      number("servo_acceleration", 4.0, 0.1, 20, "rad/s^2", "joint acceleration of the servo steps"),
-      number("grip_force", 100, vpp_world::kGripperMinForce, vpp_world::kGripperMaxForce, "N",
-             "GripperCommand max_effort of a close"),
-      number("lift", 0.10, 0.02, 0.3, "m", "straight lift after the grasp"),
-      number("above_place", 0.10, 0.02, 0.3, "m", "height of the pre-place pose above the place"),
-      number("dependency_timeout", 60, 0.1, 3600, "s",
-             "how long a goal waits for the services and actions to come up"),
-      number("service_timeout", 10, 0.5, 600, "s", "longest planning or detection call (wall time)"),
-      integer("max_pick_attempts", 3, 1, 10, "", "grasps tried per cube"),
-      number("line_speed_scale", 1.0, 0.05, 1, "",
-             "of the URDF velocity limits, for the straight-line moves"),
-      number("verify_tolerance", 0.01, 0.001, 0.1, "m",
-             "final look: the cube's distance from the target it accepts"),
-      integer("max_cubes", 10, 1, 100, "", "the most cubes one all_cubes goal places"),
-  };
+  return join(
+      {robotFiles("kinematics of the tool and the camera", "task.yaml, cube.yaml, scene.yaml"),
+       actionNames("its client: the task sends its goals there"),
+       {
+           text("finger_joint", "gripper_finger_left_joint",
+                "joint_states name of the finger (half the gap, m)"),
+           number("pregrasp_distance", 0.20, 0.05, 0.5, "m", "height of the pre-grasp pose above the face"),
+           number("grasp_height_offset", 0.01, -0.02, 0.02, "m", "grasp point above the cube's centre"),
+           number("servo_rms_px", 0.5, 0.05, 20, "px", "RMS corner error at which the second look ends"),
+           number("servo_timeout", 15, 0.5, 300, "s", "longest second look (simulated time)"),
+           number("servo_horizon", 0.1, 0.02, 1.0, "s",
+                  "each servo step moves this long, then comes to rest"),
+           number("servo_acceleration", 4.0, 0.1, 20, "rad/s^2", "joint acceleration of the servo steps"),
+           number("grip_force", 100, vpp_world::kGripperMinForce, vpp_world::kGripperMaxForce, "N",
+                  "GripperCommand max_effort of a close"),
+           number("lift", 0.10, 0.02, 0.3, "m", "straight lift after the grasp"),
+           number("above_place", 0.10, 0.02, 0.3, "m", "height of the pre-place pose above the place"),
+           number("dependency_timeout", 60, 0.1, 3600, "s",
+                  "how long a goal waits for the services and actions to come up"),
+           number("service_timeout", 10, 0.5, 600, "s", "longest planning or detection call (wall time)"),
+           integer("max_pick_attempts", 3, 1, 10, "", "grasps tried per cube"),
+           number("line_speed_scale", 1.0, 0.05, 1, "",
+                  "of the URDF velocity limits, for the straight-line moves"),
+           number("verify_tolerance", 0.01, 0.001, 0.1, "m",
+                  "final look: the cube's distance from the target it accepts"),
+           integer("max_cubes", 10, 1, 100, "", "the most cubes one all_cubes goal places"),
+       }});
 }
 
 }  // namespace vpp_task

@@ -3,6 +3,9 @@
 // joint limits; test_urdf checks they agree.
 #pragma once
 
+#include <sstream>
+#include <string>
+
 namespace vpp_world {
 
 constexpr double kGripperStroke = 0.085;   // m, fully open finger gap
@@ -10,5 +13,12 @@ constexpr double kGripperMinForce = 20;    // N
 constexpr double kGripperMaxForce = 235;   // N
 constexpr double kGripperMinSpeed = 0.02;  // m/s
 constexpr double kGripperMaxSpeed = 0.15;  // m/s
+
+// A rating as refusals print it ("0.085", "235").
+inline std::string ratingText(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 }  // namespace vpp_world
