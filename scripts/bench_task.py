@@ -4,13 +4,14 @@
 Usage: bench_task.py --trials N --seed S --jobs K --out DIR
 Each stack is launch/bench_task.launch on its own ROS master (loopback, ports 11611+k)
 running trials k, k+K, ...; their CSVs are merged into DIR/trials.csv, summarised into
-DIR/summary.json (trials, successes, median_cycle_s, median_place_err_mm,
-median_yaw_err_deg, phase_s, wall_s, ...) and plotted (cycle_time.png, phases.png,
+DIR/summary.json (trials, successes, success_ci95 (Wilson), median_cycle_s,
+median_place_err_mm, median_yaw_err_deg, phase_s, wall_s, trials_per_hour, ...) and plotted (cycle_time.png, phases.png,
 errors.png). Prints a table. Exits non-zero if a stack failed to run.
 """
 import argparse
 import csv
 import json
+import math
 import os
 import statistics
 import subprocess
@@ -49,6 +50,16 @@ def median(xs):
     return statistics.median(xs) if xs else None
 
 
+def wilson_interval(successes, n, z=1.959964):
+    """Wilson score 95 % interval of a success rate (sound near 0 and 1, unlike p +- z se)."""
+    if n == 0:
+        return [0.0, 1.0]
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return [max(0.0, centre - half), min(1.0, centre + half)]
+
+
 def summarise(rows, wall_s, args):
     ok = [r for r in rows if r["success"] == "1"]
     failures = {}
@@ -64,6 +75,7 @@ def summarise(rows, wall_s, args):
         "trials_asked": args.trials,
         "successes": len(ok),
         "success_rate": len(ok) / len(rows) if rows else 0.0,
+        "success_ci95": wilson_interval(len(ok), len(rows)),
         "false_successes": sum(r["false_success"] == "1" for r in rows),
         "median_cycle_s": median(f("cycle_s", ok)),
         "p95_cycle_s": sorted(f("cycle_s", ok))[int(0.95 * (len(ok) - 1))] if ok else None,
@@ -76,6 +88,7 @@ def summarise(rows, wall_s, args):
         "median_ibvs_final_rms_px": median(f("ibvs_final_rms_px", ok)),
         "median_trial_wall_s": median(f("wall_s", rows)),
         "wall_s": wall_s,
+        "trials_per_hour": 3600 * len(rows) / wall_s if wall_s > 0 else None,
         "jobs": args.jobs,
         "seed": args.seed,
         "failures": failures,
@@ -177,7 +190,9 @@ def main():
     plot(rows, args.out)
     fmt = lambda v, spec: ("%" + spec) % v if v is not None else "-"
     print("%-22s %s" % ("trials run / asked", "%d / %d" % (s["trials"], args.trials)))
-    print("%-22s %s" % ("placed (1 cm, 5 deg)", "%d (%.1f %%)" % (s["successes"], 100 * s["success_rate"])))
+    lo, hi = s["success_ci95"]
+    print("%-22s %s" % ("placed (1 cm, 5 deg)", "%d (%.1f %%; Wilson 95 %% interval %.1f to %.1f %%)" % (
+        s["successes"], 100 * s["success_rate"], 100 * lo, 100 * hi)))
     print("%-22s %d" % ("false successes", s["false_successes"]))
     print("%-22s %s s (p95 %s s; goal 10, seed 23.75)" % ("median cycle", fmt(s["median_cycle_s"], ".2f"),
                                                          fmt(s["p95_cycle_s"], ".2f")))
@@ -192,7 +207,8 @@ def main():
                                                     fmt(v["median_cycle_s"], ".2f")))
     for cause, n in sorted(s["failures"].items(), key=lambda kv: -kv[1]):
         print("  failure x%d: %s" % (n, cause))
-    print("%-22s %.0f s on %d stacks" % ("wall", wall, args.jobs))
+    print("%-22s %.0f s on %d stacks (%s trials an hour)" % ("wall", wall, args.jobs,
+                                                              fmt(s["trials_per_hour"], ".0f")))
     return 0 if ran and (args.summarise_only or s["trials"] == args.trials) else 1
 
 

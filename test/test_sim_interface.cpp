@@ -13,6 +13,7 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
+#include <vpp_msgs/FrameDemand.h>
 #include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/SpawnCubes.h>
@@ -245,6 +246,20 @@ TEST_F(SimInterface, TheGripperClosesOnNothingAndRefusesBadCommands) {
 }
 
 TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
+  // When the arm started and stopped moving, by the joint states' stamps (the simulator's
+  // time; this node's clock lags it while physics runs free).
+  std::mutex m;
+  ros::Time first_move, last_move;
+  auto sub = nh_->subscribe<sensor_msgs::JointState>("joint_states", 100,
+                                                     [&](const sensor_msgs::JointStateConstPtr& js) {
+                                                       bool moving = false;
+                                                       for (int i = 0; i < 7; ++i)
+                                                         moving = moving || std::abs(js->velocity[i]) > 1e-3;
+                                                       std::lock_guard<std::mutex> l(m);
+                                                       if (moving && first_move.isZero())
+                                                         first_move = js->header.stamp;
+                                                       if (moving) last_move = js->header.stamp;
+                                                     });
   auto g = goalTo(kObserve, 3.0);
   const ros::Time start = ros::Time::now() + ros::Duration(1.0);
   g.trajectory.header.stamp = start;
@@ -254,7 +269,12 @@ TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
   ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
   ASSERT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
       << trajectory_->getResult()->error_string;
-  EXPECT_GE((ros::Time::now() - start).toSec(), 3.0);
+  {
+    std::lock_guard<std::mutex> l(m);
+    ASSERT_FALSE(first_move.isZero());
+    EXPECT_GE((first_move - start).toSec(), -0.011) << "the arm moved before the stamp";
+    EXPECT_NEAR((last_move - start).toSec(), 3.0, 0.05) << "the motion did not take the trajectory's 3 s";
+  }
   ros::Duration(0.5).sleep();  // joint_states lags the result by up to a message
   const std::vector<double> q = armPositions();
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(q[i], kObserve[i], 0.003);
@@ -301,6 +321,64 @@ TEST_F(SimInterface, ANewGoalPreemptsTheRunningOne) {
   ASSERT_TRUE(second.waitForResult(ros::Duration(60)));
   EXPECT_EQ(second.getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
       << second.getResult()->error_string;
+}
+
+// Physics runs free only while the robot moves: while it holds still, the nodes think and
+// their thinking must take its real time in simulated time (~idle_realtime_factor 1).
+TEST_F(SimInterface, SimulatedTimeRunsNoFasterThanWallTimeWhileTheRobotHoldsStill) {
+  ros::Duration(0.5).sleep();  // the reset's transients are over
+  const ros::Time t0 = ros::Time::now();
+  const ros::WallTime w0 = ros::WallTime::now();
+  ros::WallDuration(1.5).sleep();
+  const double sim = (ros::Time::now() - t0).toSec(), wall = (ros::WallTime::now() - w0).toSec();
+  EXPECT_LT(sim, 1.25 * wall) << sim << " s simulated in " << wall << " s wall";
+  EXPECT_GT(sim, 0.0);
+}
+
+// A consumer that sends camera/frame_demand (as perception does) is served on demand: while
+// its demand is inactive no frame is rendered for it (the camera's info still streams);
+// once active, frames come from its not_before on. The demand stays active at the end, so
+// this node's later subscriptions get every frame. Runs last for that reason.
+TEST_F(SimInterface, AConsumerThatSendsFrameDemandsGetsOnlyTheFramesItAsksFor) {
+  std::atomic<int> images{0}, infos{0};
+  std::mutex m;
+  ros::Time first_stamp;
+  ros::Publisher demand = nh_->advertise<vpp_msgs::FrameDemand>("camera/frame_demand", 1, true);
+  vpp_msgs::FrameDemand d;
+  d.active = false;
+  demand.publish(d);
+  auto si =
+      nh_->subscribe<sensor_msgs::Image>("camera/image_raw", 10, [&](const sensor_msgs::ImageConstPtr& img) {
+        std::lock_guard<std::mutex> l(m);
+        if (first_stamp.isZero()) first_stamp = img->header.stamp;
+        ++images;
+      });
+  auto sc = nh_->subscribe<sensor_msgs::CameraInfo>("camera/camera_info", 10, [&](const auto&) { ++infos; });
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30);
+  while ((demand.getNumSubscribers() == 0 || infos == 0) && ros::WallTime::now() < deadline)
+    ros::WallDuration(0.01).sleep();
+  ASSERT_GT(demand.getNumSubscribers(), 0u) << "the simulator does not take camera/frame_demand";
+  ros::Duration(0.3).sleep();  // frames rendered before the demand arrived are gone
+  images = 0;
+  infos = 0;
+  ros::Duration(1.0).sleep();
+  EXPECT_EQ(images, 0) << "frames rendered while the only consumer demanded none";
+  EXPECT_GT(infos, 15) << "the camera's info stops with the frames";
+  {
+    std::lock_guard<std::mutex> l(m);
+    first_stamp = ros::Time();
+  }
+  const ros::Time from = ros::Time::now() + ros::Duration(0.5);
+  d.active = true;
+  d.not_before = from;
+  demand.publish(d);
+  const ros::WallTime deadline2 = ros::WallTime::now() + ros::WallDuration(30);
+  while (images == 0 && ros::WallTime::now() < deadline2) ros::WallDuration(0.01).sleep();
+  ASSERT_GT(images, 0) << "no frame after an active demand";
+  std::lock_guard<std::mutex> l(m);
+  EXPECT_GE(first_stamp, from) << "a frame from before the demand's not_before";
+  d.not_before = ros::Time();
+  demand.publish(d);
 }
 
 int main(int argc, char** argv) {

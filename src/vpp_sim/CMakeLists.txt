@@ -33,6 +33,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${MUJOC
 # ROS-free core: scene building, model loading, offscreen rendering.
 add_library(vpp_sim_core
   src/sim_options.cpp
+  src/camera_schedule.cpp
   src/mjcf_builder.cpp
   src/mujoco_model.cpp
   src/trajectory.cpp
@@ -67,6 +68,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim_options test/test_sim_options.cpp)
   target_link_libraries(test_sim_options vpp_sim_core gtest_main)
   target_compile_definitions(test_sim_options PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
+  catkin_add_gtest(test_camera_schedule test/test_camera_schedule.cpp)
+  target_link_libraries(test_camera_schedule vpp_sim_core gtest_main)
   catkin_add_gtest(test_trajectory test/test_trajectory.cpp)
   target_link_libraries(test_trajectory vpp_sim_core gtest_main)
   catkin_add_gtest(test_lens_distortion test/test_lens_distortion.cpp)

@@ -9,10 +9,12 @@
 #include <tf2_ros/transform_broadcaster.h>
 #include <vpp_msgs/CubeDetections.h>
 #include <vpp_msgs/DetectCubes.h>
+#include <vpp_msgs/FrameDemand.h>
 
 #include <condition_variable>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
+#include <set>
 
 #include "vpp_perception/debug_overlay.h"
 #include "vpp_perception/detector.h"
@@ -36,9 +38,21 @@ class PerceptionNode {
     // Recording the overlay at the camera's 30 Hz and full size fills a bag fast.
     debug_rate_ = params.number("debug_image_rate");
     debug_scale_ = params.number("debug_image_scale");
-    detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>("perception/detections", 5);
-    debug_pub_ = it_.advertise("perception/debug_image", 1);
+    // Frames are needed while a detect request waits or someone watches the output; the
+    // demand says so to a simulated camera (a real one streams anyway).
     camera_sub_ = it_.subscribeCamera("camera/image_raw", 2, &PerceptionNode::onFrame, this);
+    demand_pub_ = nh.advertise<vpp_msgs::FrameDemand>(
+        ros::names::parentNamespace(camera_sub_.getTopic()) + "/frame_demand", 1, true);
+    detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>(
+        "perception/detections", 5, [this](const ros::SingleSubscriberPublisher&) { updateDemand(); },
+        [this](const ros::SingleSubscriberPublisher&) { updateDemand(); });
+    debug_pub_ = it_.advertise(
+        "perception/debug_image", 1,
+        [this](const image_transport::SingleSubscriberPublisher&) { updateDemand(); },
+        [this](const image_transport::SingleSubscriberPublisher&) { updateDemand(); });
+    demand_timer_ =
+        nh.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { updateDemand(); });
+    updateDemand();
     detect_srv_ = nh.advertiseService("perception/detect", &PerceptionNode::onDetect, this);
     ROS_INFO("vpp_perception: pose method %s, listening on %s",
              vpp_perception::poseMethodName(options_.pose_method), camera_sub_.getTopic().c_str());
@@ -183,22 +197,48 @@ class PerceptionNode {
     cv_.notify_all();
   }
 
+  // Publishes the frames this node needs now, when that changed.
+  void updateDemand() {
+    vpp_msgs::FrameDemand d;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const bool watched =
+          detections_pub_.getNumSubscribers() > 0 || (publish_debug_ && debug_pub_.getNumSubscribers() > 0);
+      d.active = watched || !waiting_.empty();
+      if (!watched && !waiting_.empty()) d.not_before = *waiting_.begin();
+      if (demand_sent_ && d.active == demand_.active && d.not_before == demand_.not_before) return;
+      demand_ = d;
+      demand_sent_ = true;
+    }
+    d.header.stamp = ros::Time::now();
+    demand_pub_.publish(d);
+  }
+
   bool onDetect(vpp_msgs::DetectCubes::Request& req, vpp_msgs::DetectCubes::Response& res) {
     const double timeout = req.timeout > 0 && std::isfinite(req.timeout) ? req.timeout : 2.0;
     std::unique_lock<std::mutex> lock(mutex_);
     const uint64_t start = frames_;
-    // Wall-clock wait: frames arrive at the simulator's pace.
     const ros::Time not_before = req.not_before;
-    if (!cv_.wait_for(lock, std::chrono::duration<double>(timeout),
-                      [&] { return frames_ > start && last_.header.stamp >= not_before; })) {
+    const auto waiting = waiting_.insert(not_before);
+    lock.unlock();
+    updateDemand();
+    lock.lock();
+    // Wall-clock wait: frames arrive at the simulator's pace.
+    const bool seen = cv_.wait_for(lock, std::chrono::duration<double>(timeout),
+                                   [&] { return frames_ > start && last_.header.stamp >= not_before; });
+    waiting_.erase(waiting);
+    const vpp_msgs::CubeDetections last = last_;
+    lock.unlock();
+    updateDemand();
+    if (!seen) {
       res.success = false;
       res.message = "no camera frame within " + std::to_string(timeout) + " s" +
                     (not_before.isZero() ? "" : " stamped after the time asked");
       return true;
     }
-    res.detections = last_;
-    res.success = last_.status == "ok";
-    res.message = last_.status == "ok" ? "ok" : last_.status + ": " + last_.message;
+    res.detections = last;
+    res.success = last.status == "ok";
+    res.message = last.status == "ok" ? "ok" : last.status + ": " + last.message;
     return true;
   }
 
@@ -207,8 +247,12 @@ class PerceptionNode {
   image_transport::ImageTransport it_;
   image_transport::CameraSubscriber camera_sub_;
   image_transport::Publisher debug_pub_;
-  ros::Publisher detections_pub_;
+  ros::Publisher detections_pub_, demand_pub_;
+  ros::WallTimer demand_timer_;
   ros::ServiceServer detect_srv_;
+  std::multiset<ros::Time> waiting_;  // not_before of the detect requests waiting for a frame
+  vpp_msgs::FrameDemand demand_;      // the last one sent
+  bool demand_sent_ = false;
   tf2_ros::TransformBroadcaster tf_;
   std::string camera_frame_override_;
   bool publish_debug_ = true;

@@ -12,6 +12,7 @@
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
+#include <vpp_msgs/FrameDemand.h>
 #include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/SetCameraFaults.h>
@@ -20,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <deque>
 #include <mutex>
 #include <optional>
@@ -27,6 +29,7 @@
 #include <thread>
 
 #include "vpp_ros/node_main.h"
+#include "vpp_sim/camera_schedule.h"
 #include "vpp_sim/lens_distortion.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/sim_node_params.h"
@@ -91,6 +94,8 @@ class SimNode {
     // Rates in Hz of simulated time; the step (1 ms) bounds them from above.
     const std::string camera_info_url = params.text("camera_info_url");
     realtime_factor_ = params.number("realtime_factor");
+    idle_realtime_factor_ = params.number("idle_realtime_factor");
+    camera_on_demand_ = params.flag("camera_on_demand");
     clock_.period = 1.0 / params.number("clock_rate");
     joints_.period = 1.0 / params.number("joint_state_rate");
     gripper_tick_.period = 1.0 / params.number("gripper_state_rate");
@@ -103,7 +108,18 @@ class SimNode {
     joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     gripper_pub_ = nh.advertise<vpp_msgs::GripperState>("gripper/state", 10);
     truth_pub_ = nh.advertise<vpp_msgs::ObjectPoses>("ground_truth/cubes", 10);
-    camera_pub_ = it_.advertiseCamera("camera/image_raw", 2);
+    image_pub_ = it_.advertise(
+        "camera/image_raw", 2,
+        [this](const image_transport::SingleSubscriberPublisher& p) {
+          onImageSubscriber(p.getSubscriberName(), true);
+        },
+        [this](const image_transport::SingleSubscriberPublisher& p) {
+          onImageSubscriber(p.getSubscriberName(), false);
+        });
+    // Beside the images, wherever they are remapped to (as a camera driver's camera_info).
+    const std::string camera_ns = ros::names::parentNamespace(image_pub_.getTopic());
+    info_pub_ = nh.advertise<sensor_msgs::CameraInfo>(camera_ns + "/camera_info", 2);
+    demand_sub_ = nh.subscribe(camera_ns + "/frame_demand", 10, &SimNode::onFrameDemand, this);
     velocity_sub_ = nh.subscribe("joint_velocity_command", 10, &SimNode::onVelocity, this);
     reset_srv_ = nh.advertiseService("sim/reset", &SimNode::onReset, this);
     spawn_srv_ = nh.advertiseService("sim/spawn_cubes", &SimNode::onSpawn, this);
@@ -124,12 +140,13 @@ class SimNode {
     joint_names_.push_back(vpp_sim::kFingerMimicJoint);
     intrinsics_ = sim_.wristIntrinsics();
     if (!camera_info_url.empty()) loadCameraInfo(camera_info_url);
-    ROS_INFO(
-        "vpp_sim: %d pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (rendered only while subscribed)",
-        sim_.scene().scene.cube_pool, sim_.timestep(),
-        realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
-                             : "as fast as possible",
-        intrinsics_.width, intrinsics_.height, 1.0 / camera_.period);
+    ROS_INFO("vpp_sim: %d pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (%s)",
+             sim_.scene().scene.cube_pool, sim_.timestep(),
+             realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
+                                  : "as fast as possible",
+             intrinsics_.width, intrinsics_.height, 1.0 / camera_.period,
+             camera_on_demand_ ? "frames rendered for streaming subscribers and camera/frame_demand"
+                               : "every frame rendered while subscribed");
   }
 
   // CameraInfo from a calibration file in ROS's format (file:// URL or path), as
@@ -173,8 +190,6 @@ class SimNode {
   }
 
   void run() {
-    const auto wall_start = std::chrono::steady_clock::now();
-    const double sim_start = sim_.time();
     publishClock(sim_.time());
     while (ros::ok()) {
       {
@@ -189,15 +204,12 @@ class SimNode {
         if (joints_.due(t)) publishJoints(t);
         if (gripper_tick_.due(t)) publishGripper(t);
         if (truth_.due(t)) publishTruth(t);
-        if (camera_.due(t) && camera_pub_.getNumSubscribers() > 0) renderImage(t);
+        if (camera_.due(t)) cameraTick(t);
         publishDueImages(t);
         updateTrajectoryGoal(t);
         updateGripperGoal();
       }
-      if (realtime_factor_ > 0) {
-        const double wall = (sim_.time() - sim_start) / realtime_factor_;
-        std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(wall));
-      }
+      pace();
     }
   }
 
@@ -277,21 +289,82 @@ class SimNode {
     pending_frames_.push_back(img);
   }
 
+  // At a due frame time: a frame when someone needs it, else only the camera's info (cheap,
+  // and what a driver streams), so that nodes waiting for intrinsics get them.
+  void cameraTick(double t) {
+    const bool render = camera_on_demand_ ? schedule_.wants(t) : image_pub_.getNumSubscribers() > 0;
+    if (render) {
+      renderImage(t);
+    } else if (info_pub_.getNumSubscribers() > 0) {
+      info_pub_.publish(cameraInfo(stamp(t)));
+    }
+  }
+
+  void onImageSubscriber(const std::string& node, bool connected) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (connected) {
+      schedule_.subscriberConnected(node);
+    } else {
+      schedule_.subscriberDisconnected(node);
+    }
+  }
+
+  void onFrameDemand(const ros::MessageEvent<const vpp_msgs::FrameDemand>& e) {
+    const vpp_msgs::FrameDemand& m = *e.getConstMessage();
+    if (!std::isfinite(m.not_before.toSec())) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    schedule_.demand(e.getPublisherName(), m.active, m.not_before.toSec());
+  }
+
+  // Simulated time against the wall: realtime_factor when set; else as fast as possible while
+  // the arm or the fingers move and idle_realtime_factor while they hold still (the nodes
+  // think then, and their thinking must take the simulated time it takes in wall time). A
+  // pace that falls behind by more than kMaxLag is not made up.
+  void pace() {
+    double factor = realtime_factor_;
+    if (factor <= 0) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      factor = sim_.armCommanded() || sim_.gripper().moving ? 0 : idle_realtime_factor_;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    const double t = sim_.time();
+    if (factor != pace_factor_) {
+      pace_factor_ = factor;
+      pace_wall_ = now;
+      pace_sim_ = t;
+    }
+    if (factor <= 0) return;
+    const auto due = pace_wall_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>((t - pace_sim_) / factor));
+    if (now - due > kMaxLag) {
+      pace_wall_ = now;
+      pace_sim_ = t;
+      return;
+    }
+    std::this_thread::sleep_until(due);
+  }
+
+  sensor_msgs::CameraInfoPtr cameraInfo(const ros::Time& stamp) const {
+    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
+    info->header.stamp = stamp;
+    info->header.frame_id = "camera_optical";
+    info->width = intrinsics_.width;
+    info->height = intrinsics_.height;
+    info->distortion_model = "plumb_bob";
+    info->D.assign(distortion_.begin(), distortion_.end());
+    info->K = {intrinsics_.fx, 0, intrinsics_.cx, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 1};
+    info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    info->P = {intrinsics_.fx, 0, intrinsics_.cx, 0, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 0, 1, 0};
+    return info;
+  }
+
   void publishDueImages(double t) {
     while (!pending_frames_.empty() &&
            pending_frames_.front()->header.stamp.toSec() + frame_delay_ <= t + 1e-9) {
       const sensor_msgs::ImagePtr img = pending_frames_.front();
       pending_frames_.pop_front();
-      sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
-      info->header = img->header;
-      info->width = intrinsics_.width;
-      info->height = intrinsics_.height;
-      info->distortion_model = "plumb_bob";
-      info->D.assign(distortion_.begin(), distortion_.end());
-      info->K = {intrinsics_.fx, 0, intrinsics_.cx, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 1};
-      info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-      info->P = {intrinsics_.fx, 0, intrinsics_.cx, 0, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 0, 1, 0};
-      camera_pub_.publish(img, info);
+      image_pub_.publish(img);
+      info_pub_.publish(cameraInfo(img->header.stamp));
     }
   }
 
@@ -550,7 +623,11 @@ class SimNode {
   TrajectoryServer trajectory_server_;
   GripperServer gripper_server_;
   ros::Publisher clock_pub_, joint_pub_, gripper_pub_, truth_pub_;
-  image_transport::CameraPublisher camera_pub_;
+  image_transport::Publisher image_pub_;
+  ros::Publisher info_pub_;
+  ros::Subscriber demand_sub_;
+  vpp_sim::CameraSchedule schedule_;
+  bool camera_on_demand_ = true;
   ros::Subscriber velocity_sub_;
   ros::Time trajectory_accepted_at_;
   ros::ServiceServer cover_srv_, camera_faults_srv_, drop_srv_;
@@ -563,7 +640,10 @@ class SimNode {
   uint64_t active_trajectory_id_ = 0;
   std::optional<GripperServer::GoalHandle> active_gripper_;
   int64_t gripper_goal_start_ = 0;
-  double realtime_factor_ = 0;
+  double realtime_factor_ = 0, idle_realtime_factor_ = 1;
+  static constexpr std::chrono::milliseconds kMaxLag{20};
+  double pace_factor_ = -1, pace_sim_ = 0;  // the pace's anchor: factor, simulated and wall time
+  std::chrono::steady_clock::time_point pace_wall_;
   Ticker clock_, joints_, gripper_tick_, truth_, camera_, feedback_;
   std::vector<std::string> joint_names_;
   vpp_world::PinholeIntrinsics intrinsics_;

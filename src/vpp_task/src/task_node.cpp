@@ -66,7 +66,8 @@ class TaskNode : public vpp_task::TaskPorts {
  public:
   TaskNode(ros::NodeHandle& nh, vpp_ros::ParamReader& params, const std::string& urdf,
            const std::string& config_dir)
-      : camera_kin_(urdf, "camera_optical"),
+      : nh_(nh),
+        camera_kin_(urdf, "camera_optical"),
         tool_kin_(urdf, "tool"),
         cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
@@ -105,7 +106,6 @@ class TaskNode : public vpp_task::TaskPorts {
         links[tool_kin_.linkIndex("tool")].inverse() * links[tool_kin_.linkIndex("camera_optical")];
     camera_info_sub_ = nh.subscribe("camera/camera_info", 1, &TaskNode::onCameraInfo, this);
     joints_sub_ = nh.subscribe("joint_states", 10, &TaskNode::onJoints, this);
-    detections_sub_ = nh.subscribe("perception/detections", 2, &TaskNode::onDetections, this);
     servo_status_pub_ = nh.advertise<vpp_msgs::ServoStatus>("vpp_task/servo_status", 20);
     servo_srv_ = nh.advertiseService("vpp_task/servo_to_cube", &TaskNode::onServo, this);
     server_.start();
@@ -446,10 +446,14 @@ class TaskNode : public vpp_task::TaskPorts {
   // The servo loop's ports over perception's detections and the arm's action.
   class ServoAdapter : public vpp_task::ServoPorts {
    public:
-    explicit ServoAdapter(TaskNode& node) : node_(node) {
+    // Subscribed to the detections only while servoing: a simulated camera renders frames
+    // only for someone who needs them (vpp_msgs/FrameDemand).
+    explicit ServoAdapter(TaskNode& node)
+        : node_(node), sub_(node.nh_.subscribe("perception/detections", 2, &TaskNode::onDetections, &node)) {
       std::lock_guard<std::mutex> l(node_.mutex_);
       if (node_.detections_) last_.stamp = node_.detections_->header.stamp;
     }
+    ~ServoAdapter() override { sub_.shutdown(); }
     double now() override { return node_.now(); }
     bool nextFrame(double deadline, vpp_task::ServoFrame* frame) override {
       while (ros::ok() && now() < deadline) {
@@ -494,6 +498,7 @@ class TaskNode : public vpp_task::TaskPorts {
 
    private:
     TaskNode& node_;
+    ros::Subscriber sub_;
     std_msgs::Header last_;
   };
 
@@ -601,6 +606,7 @@ class TaskNode : public vpp_task::TaskPorts {
     }
   }
 
+  ros::NodeHandle nh_;
   vpp_motion::Kinematics camera_kin_, tool_kin_;
   vpp_world::CubeSpec cube_;
   vpp_world::SceneSpec scene_;
@@ -610,7 +616,7 @@ class TaskNode : public vpp_task::TaskPorts {
   TrajectoryClient arm_;
   GripperClient gripper_;
   Server server_;
-  ros::Subscriber joints_sub_, detections_sub_;
+  ros::Subscriber joints_sub_;
   ros::ServiceServer servo_srv_;
   std::mutex busy_;           // one goal or servo request at a time
   std::string finger_joint_;  // the URDF's finger joint in joint_states: half the gap (m)

@@ -24,11 +24,20 @@ inline std::vector<vpp_ros::ParamSpec> simNodeParams() {
                 "an 8 x 6 inner-corner board on the table, centred in the spawn region, visual only"),
            number("checkerboard_square", vpp_world::Checkerboard{}.square, 0.005, 0.05, "m",
                   "the board's square"),
-           number("realtime_factor", 0, 0, 100, "", "0: as fast as possible; 1: lockstep with wall time"),
+           number("realtime_factor", 0, 0, 100, "",
+                  "0: as fast as possible while the robot moves (idle_realtime_factor while it holds); 1: "
+                  "lockstep with wall time"),
            number("clock_rate", 1000, 1, 1000, "Hz", "/clock messages per simulated second"),
            number("joint_state_rate", 100, 1, 1000, "Hz", "joint_states per simulated second"),
            number("gripper_state_rate", 50, 1, 1000, "Hz", "gripper/state per simulated second"),
            number("ground_truth_rate", 30, 1, 1000, "Hz", "ground_truth/cubes per simulated second"),
+           flag("camera_on_demand", true,
+                "render a wrist frame only for someone: every due frame while a subscriber that sends no "
+                "camera/frame_demand is connected, else the frames a demand asks for (false: every due "
+                "frame while anyone subscribes)"),
+           number("idle_realtime_factor", 1, 0, 100, "",
+                  "with realtime_factor 0: the pace while the arm and the fingers hold still, so that "
+                  "the nodes' thinking takes its real time (0: as fast as possible then too)"),
            number("camera_rate", 0, 0, 120, "Hz",
                   "wrist frames per simulated second (0: config/camera.yaml's rate)"),
        }});

@@ -85,6 +85,10 @@ class Simulator {
   bool insideWorkspace(const ArmVector& q, std::string* why = nullptr);
   void cancelTrajectory(const std::string& why);
 
+  // Whether the arm follows a command (a trajectory, one waiting for its start included, or
+  // velocity commands) rather than holding still.
+  bool armCommanded() const { return mode_ != Mode::kHold; }
+
   // Joint velocity command (rad/s, arm order) for servoing; held for velocity_timeout.
   Verdict commandJointVelocities(const ArmVector& qd);
 
