@@ -104,4 +104,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/viz.test)
   # image_proc and camera_calibration's check on the distorted stream (python test node).
   add_rostest(test/camera_tools.test)
+  # make bench-task BACKEND=slurm through a private single-node Slurm (python test node).
+  add_rostest(test/slurm.test)
 endif()

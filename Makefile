@@ -121,11 +121,14 @@ bench-perception: build
 # on JOBS (default 2) independent stacks, each its own ROS master on loopback; ground
 # truth judges.
 # TRIALS defaults to 50 here (bench-pose's default is 1000).
+# BACKEND=slurm: the trials as a Slurm job array of SHARDS tasks (README, "On a cluster").
+BACKEND ?= local
+SHARDS ?= 4
 TRIALS_TASK = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),50)
 bench-task: build
 	@mkdir -p $(RESULTS)/bench/task
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
-	  --jobs $(JOBS) --out $(RESULTS)/bench/task
+	  --jobs $(JOBS) --backend $(BACKEND) --shards $(SHARDS) --out $(RESULTS)/bench/task
 
 # Soak: one stack places SOAK_CUBES cubes in succession (a fresh one spawned each time)
 # while every node's memory is sampled; results/bench/soak/summary.json.

@@ -2,17 +2,22 @@
 """make bench-task: randomised pick-and-place trials on K independent stacks.
 
 Usage: bench_task.py --trials N --seed S --jobs K --out DIR
-Each stack is launch/bench_task.launch on its own ROS master (loopback, ports 11611+k)
-running trials k, k+K, ...; their CSVs are merged into DIR/trials.csv, summarised into
-DIR/summary.json (trials, successes, success_ci95 (Wilson), median_cycle_s,
-median_place_err_mm, median_yaw_err_deg, phase_s, wall_s, trials_per_hour, ...) and plotted (cycle_time.png, phases.png,
-errors.png). Prints a table. Exits non-zero if a stack failed to run.
+       bench_task.py --backend slurm --shards K --trials N --seed S --out SHARED_DIR
+Each stack is launch/bench_task.launch on its own ROS master (loopback, ports 11611+k
+locally; a free port on its node under Slurm) running trials k, k+K, ...; their CSVs are
+merged into DIR/trials.csv, summarised into DIR/summary.json (trials, successes,
+success_ci95 (Wilson), median_cycle_s, median_place_err_mm, median_yaw_err_deg, phase_s,
+wall_s, trials_per_hour, ...) and plotted (cycle_time.png, phases.png, errors.png). Prints
+a table. Exits non-zero if a stack or shard failed to run.
 """
 import argparse
 import csv
 import json
 import math
 import os
+import shlex
+import shutil
+import socket
 import statistics
 import subprocess
 import sys
@@ -22,20 +27,30 @@ PHASES = ["perception_s", "planning_s", "execution_s", "manipulation_s", "servoi
 BASE_PORT = 11611
 
 
+def stack_command(args, k, stride, port, count):
+    """roslaunch of one stack: trials k, k + stride, ... (count of them) on its own master."""
+    return ["roslaunch", "-p", str(port), "vision_pick_place", "bench_task.launch",
+            "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
+            "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count]
+
+
+def stack_env(port):
+    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
+    env.pop("ROS_HOSTNAME", None)
+    return env
+
+
 def run_stacks(args):
+    """BACKEND=local: K stacks on this machine, ports 11611 + k."""
     procs = []
     for k in range(args.jobs):
         count = len(range(k, args.trials, args.jobs))
         if count == 0:
             continue
         port = getattr(args, "base_port", BASE_PORT) + k
-        env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
-        env.pop("ROS_HOSTNAME", None)
         log = open(os.path.join(args.out, "stack%d.log" % k), "w")
-        cmd = ["roslaunch", "-p", str(port), "vision_pick_place", "bench_task.launch",
-               "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
-               "first:=%d" % k, "stride:=%d" % args.jobs, "count:=%d" % count]
-        procs.append((k, subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT), log))
+        procs.append((k, subprocess.Popen(stack_command(args, k, args.jobs, port, count), env=stack_env(port),
+                                          stdout=log, stderr=subprocess.STDOUT), log))
     ok = True
     for k, p, log in procs:
         rc = p.wait()
@@ -44,6 +59,51 @@ def run_stacks(args):
             print("stack %d exited with %d (see %s/stack%d.log)" % (k, rc, args.out, k), file=sys.stderr)
             ok = False
     return ok, [k for k, _, _ in procs]
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def run_shard(args):
+    """One Slurm array task: shard SLURM_ARRAY_TASK_ID of --shards, on a free loopback port."""
+    k = int(os.environ["SLURM_ARRAY_TASK_ID"])
+    count = len(range(k, args.trials, args.shards))
+    if count == 0:
+        return 0
+    port = free_port()
+    print("shard %d of %d: %d trials on %s, master port %d" % (k, args.shards, count, socket.gethostname(), port),
+          flush=True)
+    with open(os.path.join(args.out, "stack%d.log" % k), "w") as log:
+        return subprocess.call(stack_command(args, k, args.shards, port, count), env=stack_env(port),
+                               stdout=log, stderr=subprocess.STDOUT)
+
+
+def run_slurm(args):
+    """BACKEND=slurm: the trials as a job array of --shards tasks (sbatch --wait); --out must be
+    on a filesystem every node sees. Returns (every shard ran, the shards)."""
+    shards = [k for k in range(args.shards) if len(range(k, args.trials, args.shards)) > 0]
+    cmd = ["sbatch", "--wait", "--parsable", "--job-name=vpp_bench_task", "--array=0-%d" % (len(shards) - 1),
+           "--cpus-per-task=%d" % args.slurm_cpus, "--output=%s" % os.path.join(args.out, "shard%a.slurm.log"),
+           "--wrap", " ".join(shlex.quote(a) for a in [sys.executable, os.path.abspath(__file__), "--run-shard",
+                                                      "--trials", str(args.trials), "--seed", str(args.seed),
+                                                      "--shards", str(args.shards), "--out", args.out])]
+    print("bench_task: submitting %d shards: %s" % (len(shards), " ".join(cmd[:7])), flush=True)
+    rc = subprocess.call(cmd, stdout=subprocess.DEVNULL)
+    ok = rc == 0
+    for k in shards:
+        path = os.path.join(args.out, "stack%d.csv" % k)
+        want = len(range(k, args.trials, args.shards))
+        got = len(list(csv.DictReader(open(path)))) if os.path.isfile(path) else 0
+        if got != want:
+            print("shard %d ran %d of its %d trials (see %s/shard%d.slurm.log and stack%d.log)" %
+                  (k, got, want, args.out, k, k), file=sys.stderr)
+            ok = False
+    if rc != 0:
+        print("sbatch --wait exited with %d: a shard failed" % rc, file=sys.stderr)
+    return ok, shards
 
 
 def median(xs):
@@ -90,6 +150,8 @@ def summarise(rows, wall_s, args):
         "wall_s": wall_s,
         "trials_per_hour": 3600 * len(rows) / wall_s if wall_s > 0 else None,
         "jobs": args.jobs,
+        "backend": args.backend,
+        "shards": args.shards if args.backend == "slurm" else None,
         "seed": args.seed,
         "failures": failures,
         "by_region": {reg: {"trials": sum(r["region"] == reg for r in rows),
@@ -158,24 +220,37 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--backend", choices=["local", "slurm"], default="local",
+                    help="local: --jobs stacks here; slurm: --shards array tasks through sbatch")
+    ap.add_argument("--shards", type=int, default=4, help="slurm: array tasks (each one stack)")
+    ap.add_argument("--slurm-cpus", type=int, default=1, help="slurm: --cpus-per-task of each shard")
+    ap.add_argument("--run-shard", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--summarise-only", action="store_true",
                     help="no new trials: merge and summarise the stack CSVs already in --out (an interrupted run; "
                          "wall time then estimated as the trials' wall time / jobs)")
     args = ap.parse_args()
-    if args.trials < 1 or args.jobs < 1:
-        print("bench_task: --trials and --jobs must be at least 1", file=sys.stderr)
+    if args.trials < 1 or args.jobs < 1 or args.shards < 1 or args.slurm_cpus < 1:
+        print("bench_task: --trials, --jobs, --shards and --slurm-cpus must be at least 1", file=sys.stderr)
         return 2
+    args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
+    if args.run_shard:
+        return run_shard(args)
     t0 = time.time()
     if args.summarise_only:
-        ran, stacks = True, list(range(args.jobs))
+        ran, stacks = True, list(range(args.shards if args.backend == "slurm" else args.jobs))
+    elif args.backend == "slurm":
+        if not shutil.which("sbatch"):
+            print("bench_task: BACKEND=slurm needs sbatch (Debian: slurm-client) and a cluster", file=sys.stderr)
+            return 2
+        ran, stacks = run_slurm(args)
     else:
         ran, stacks = run_stacks(args)
     wall = time.time() - t0
     rows = []
     for k in stacks:
         path = os.path.join(args.out, "stack%d.csv" % k)
-        if os.path.exists(path):
+        if os.path.isfile(path):
             rows += list(csv.DictReader(open(path)))
     rows.sort(key=lambda r: int(r["trial"]))
     if args.summarise_only:
@@ -207,8 +282,8 @@ def main():
                                                     fmt(v["median_cycle_s"], ".2f")))
     for cause, n in sorted(s["failures"].items(), key=lambda kv: -kv[1]):
         print("  failure x%d: %s" % (n, cause))
-    print("%-22s %.0f s on %d stacks (%s trials an hour)" % ("wall", wall, args.jobs,
-                                                              fmt(s["trials_per_hour"], ".0f")))
+    stacks_used = "%d Slurm shards" % args.shards if args.backend == "slurm" else "%d stacks" % args.jobs
+    print("%-22s %.0f s on %s (%s trials an hour)" % ("wall", wall, stacks_used, fmt(s["trials_per_hour"], ".0f")))
     return 0 if ran and (args.summarise_only or s["trials"] == args.trials) else 1
 
 
