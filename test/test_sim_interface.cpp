@@ -105,6 +105,9 @@ TEST_F(SimInterface, PublishesEverythingAtTheExpectedRatesOnSimulatedTime) {
 }
 
 TEST_F(SimInterface, CameraInfoIsDerivedFromTheCameraModel) {
+  // camera_info comes with the frames, and frames are rendered for someone who takes them.
+  auto frames =
+      nh_->subscribe<sensor_msgs::Image>("camera/image_raw", 1, [&](const sensor_msgs::ImageConstPtr&) {});
   const auto info =
       ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
   ASSERT_TRUE(info);
@@ -137,6 +140,8 @@ TEST_F(SimInterface, ASpawnedCubeAppearsWhereItsProjectionSays) {
   ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
   ASSERT_TRUE(spawn.response.success) << spawn.response.message;
   ros::Duration(0.3).sleep();
+  auto frames =
+      nh_->subscribe<sensor_msgs::Image>("camera/image_raw", 1, [&](const sensor_msgs::ImageConstPtr&) {});
   const auto info =
       ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
   const auto image = ros::topic::waitForMessage<sensor_msgs::Image>("camera/image_raw", ros::Duration(30));
@@ -336,7 +341,7 @@ TEST_F(SimInterface, SimulatedTimeRunsNoFasterThanWallTimeWhileTheRobotHoldsStil
 }
 
 // A consumer that sends camera/frame_demand (as perception does) is served on demand: while
-// its demand is inactive no frame is rendered for it (the camera's info still streams);
+// its demand is inactive no frame (nor its camera_info) is published;
 // once active, frames come from its not_before on. The demand stays active at the end, so
 // this node's later subscriptions get every frame. Runs last for that reason.
 TEST_F(SimInterface, AConsumerThatSendsFrameDemandsGetsOnlyTheFramesItAsksFor) {
@@ -355,7 +360,7 @@ TEST_F(SimInterface, AConsumerThatSendsFrameDemandsGetsOnlyTheFramesItAsksFor) {
       });
   auto sc = nh_->subscribe<sensor_msgs::CameraInfo>("camera/camera_info", 10, [&](const auto&) { ++infos; });
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(30);
-  while ((demand.getNumSubscribers() == 0 || infos == 0) && ros::WallTime::now() < deadline)
+  while ((demand.getNumSubscribers() == 0 || si.getNumPublishers() == 0) && ros::WallTime::now() < deadline)
     ros::WallDuration(0.01).sleep();
   ASSERT_GT(demand.getNumSubscribers(), 0u) << "the simulator does not take camera/frame_demand";
   ros::Duration(0.3).sleep();  // frames rendered before the demand arrived are gone
@@ -363,7 +368,7 @@ TEST_F(SimInterface, AConsumerThatSendsFrameDemandsGetsOnlyTheFramesItAsksFor) {
   infos = 0;
   ros::Duration(1.0).sleep();
   EXPECT_EQ(images, 0) << "frames rendered while the only consumer demanded none";
-  EXPECT_GT(infos, 15) << "the camera's info stops with the frames";
+  EXPECT_EQ(infos, 0) << "camera_info without its frame";
   {
     std::lock_guard<std::mutex> l(m);
     first_stamp = ros::Time();

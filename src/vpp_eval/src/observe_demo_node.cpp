@@ -82,6 +82,9 @@ int main(int argc, char** argv) {
   const double move_s = (ros::Time::now() - t0).toSec();
   ros::Duration(0.3).sleep();
   const auto joints = ros::topic::waitForMessage<sensor_msgs::JointState>("joint_states", ros::Duration(10));
+  // camera_info comes with the frames; the simulator renders them for whoever takes them.
+  const ros::Subscriber frames =
+      nh.subscribe<sensor_msgs::Image>("camera/image_raw", 1, [&](const sensor_msgs::ImageConstPtr&) {});
   const auto info =
       ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
   const auto image = ros::topic::waitForMessage<sensor_msgs::Image>("camera/image_raw", ros::Duration(30));

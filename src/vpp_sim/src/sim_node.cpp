@@ -289,15 +289,10 @@ class SimNode {
     pending_frames_.push_back(img);
   }
 
-  // At a due frame time: a frame when someone needs it, else only the camera's info (cheap,
-  // and what a driver streams), so that nodes waiting for intrinsics get them.
+  // At a due frame time: a frame (and its camera_info) when someone needs it.
   void cameraTick(double t) {
     const bool render = camera_on_demand_ ? schedule_.wants(t) : image_pub_.getNumSubscribers() > 0;
-    if (render) {
-      renderImage(t);
-    } else if (info_pub_.getNumSubscribers() > 0) {
-      info_pub_.publish(cameraInfo(stamp(t)));
-    }
+    if (render) renderImage(t);
   }
 
   void onImageSubscriber(const std::string& node, bool connected) {
@@ -317,14 +312,17 @@ class SimNode {
   }
 
   // Simulated time against the wall: realtime_factor when set; else as fast as possible while
-  // the arm or the fingers move and idle_realtime_factor while they hold still (the nodes
-  // think then, and their thinking must take the simulated time it takes in wall time). A
-  // pace that falls behind by more than kMaxLag is not made up.
+  // the arm or the fingers move and nobody needs camera frames, and idle_realtime_factor
+  // otherwise: the nodes think or react to what they see then, and that must take the
+  // simulated time it takes in wall time. A pace that falls behind by more than kMaxLag is
+  // not made up.
   void pace() {
     double factor = realtime_factor_;
     if (factor <= 0) {
       std::lock_guard<std::mutex> lock(mutex_);
-      factor = sim_.armCommanded() || sim_.gripper().moving ? 0 : idle_realtime_factor_;
+      // A camera loop (frames wanted) reacts to what it sees: real time for it too.
+      const bool free = (sim_.armCommanded() || sim_.gripper().moving) && !schedule_.wants(sim_.time());
+      factor = free ? 0 : idle_realtime_factor_;
     }
     const auto now = std::chrono::steady_clock::now();
     const double t = sim_.time();

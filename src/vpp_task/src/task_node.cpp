@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -125,18 +126,40 @@ class TaskNode : public vpp_task::TaskPorts {
         if (m->name[k] == vpp_world::armJointNames()[j]) q[j] = m->position[k], ++found;
       if (m->name[k] == finger_joint_ && std::isfinite(m->position[k])) {
         finger_gap_ = 2 * m->position[k];
-        finger_stamp_ = m->header.stamp;
+        finger_received_ = ros::WallTime::now();
       }
     }
     if (found != 7) return;
     joints_ = q;
     have_joints_ = true;
+    arm_at_rest_ = true;
+    if (m->velocity.size() == m->name.size()) {
+      for (size_t k = 0; k < m->name.size(); ++k) {
+        for (int j = 0; j < 7; ++j)
+          if (m->name[k] == vpp_world::armJointNames()[j] && std::abs(m->velocity[k]) > kRestSpeed)
+            arm_at_rest_ = false;
+      }
+    }
+    ++joint_messages_;
+    joints_cv_.notify_all();
+  }
+
+  // Waits (up to kRestWait of wall time) for a joint state that arrives from now on and
+  // shows the arm at rest (when the driver sends velocities): an action's result may
+  // overtake the motion's last joint states, and the next motion starts from these.
+  void awaitRestingJoints() {
+    std::unique_lock<std::mutex> l(mutex_);
+    const uint64_t seen = joint_messages_;
+    if (!joints_cv_.wait_for(l, kRestWait, [&] { return joint_messages_ > seen && arm_at_rest_; }))
+      ROS_WARN("task: no joint state at rest within %.1f s of the motion's end",
+               std::chrono::duration<double>(kRestWait).count());
   }
 
   // The finger gap (m) from a recent joint state.
   double fingerGap() {
     std::lock_guard<std::mutex> l(mutex_);
-    if (finger_stamp_.isZero() || (ros::Time::now() - finger_stamp_).toSec() > config_.joint_state_max_age)
+    if (finger_received_.isZero() ||
+        (ros::WallTime::now() - finger_received_).toSec() > config_.joint_state_max_age)
       throw Failure("no recent joint state of the finger joint '" + finger_joint_ + "'");
     return finger_gap_;
   }
@@ -229,14 +252,15 @@ class TaskNode : public vpp_task::TaskPorts {
       throw ArmFailure(what + ": the arm refused or failed (" + state.toString() + "): " + why,
                        r->error_code);
     }
+    awaitRestingJoints();
     phase_[current_phase_] += now() - t0;
   }
 
   // Fingers (in a recent joint state) closed 5 mm past the held cube's edge: it is gone.
   bool lostHold(double held_edge) {
     std::lock_guard<std::mutex> l(mutex_);
-    return !finger_stamp_.isZero() &&
-           (ros::Time::now() - finger_stamp_).toSec() < config_.joint_state_max_age &&
+    return !finger_received_.isZero() &&
+           (ros::WallTime::now() - finger_received_).toSec() < config_.joint_state_max_age &&
            finger_gap_ < held_edge - config_.hold_slip;
   }
 
@@ -246,12 +270,15 @@ class TaskNode : public vpp_task::TaskPorts {
       throw Failure(what + ": planning failed (" + std::to_string(p.error_code) + "): " + p.message);
   }
 
-  // Asks `service` for a plan and runs it. A joint-space plan refused because the arm was
-  // left closer than the margin to something (an aborted step near the shelf, say) is
-  // asked again after 5 cm straight back along the tool axis.
+  // Asks `service` for a plan from where the arm is (the task's joint states, fresh after
+  // each motion; the planner's own may lag) and runs it. A joint-space plan refused because
+  // the arm was left closer than the margin to something (an aborted step near the shelf,
+  // say) is asked again after 5 cm straight back along the tool axis.
   template <class PlanService>
   void planAndRun(const char* service, PlanService& s, Phase phase, const std::string& what) {
     double t0 = now();
+    const vpp_motion::ArmVector start = joints();
+    s.request.start.assign(start.begin(), start.end());
     callService(service, s, what);
     if (phase == kExecution && s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
       phase_[kPlanning] += now() - t0;
@@ -259,6 +286,8 @@ class TaskNode : public vpp_task::TaskPorts {
                               std::to_string(static_cast<int>(config_.back_off * 1000)) + " mm");
       moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), config_.back_off), "back off");
       t0 = now();
+      const vpp_motion::ArmVector backed_off = joints();
+      s.request.start.assign(backed_off.begin(), backed_off.end());
       callService(service, s, what);
     }
     checkPlan(s.response.plan, what, t0);
@@ -433,6 +462,7 @@ class TaskNode : public vpp_task::TaskPorts {
     servo_velocity_ = vpp_motion::ArmVector{};
     sendServoTrajectory(points);
     arm_.waitForResult(ros::Duration(points.back().time + 0.5));
+    awaitRestingJoints();
   }
 
   // IBVS from the pre-grasp: the chosen face's corners to where they appear from the
@@ -621,7 +651,12 @@ class TaskNode : public vpp_task::TaskPorts {
   std::mutex busy_;           // one goal or servo request at a time
   std::string finger_joint_;  // the URDF's finger joint in joint_states: half the gap (m)
   double finger_gap_ = 0;
-  ros::Time finger_stamp_;
+  ros::WallTime finger_received_;  // wall time: a simulator may run many times faster
+  std::condition_variable joints_cv_;
+  uint64_t joint_messages_ = 0;
+  bool arm_at_rest_ = false;
+  static constexpr double kRestSpeed = 0.05;  // rad/s: every arm joint slower is at rest
+  static constexpr std::chrono::milliseconds kRestWait{500};
   bool last_close_stalled_ = false;
   double servo_horizon_ = 0.1, servo_acceleration_ = 4.0;
   vpp_task::SequenceConfig sequence_config_;
