@@ -19,11 +19,12 @@ NODES = {  # name: (x, y, colour, what)
 }
 EDGES = [  # from, to, label, bend
     ("vpp_sim", "vpp_perception", "camera/image_raw, camera_info", 0.15),
+    ("vpp_perception", "vpp_sim", "camera/frame_demand", 0.15),
     ("vpp_sim", "robot_state_publisher", "joint_states", 0.0),
     ("vpp_sim", "vpp_motion", "joint_states", -0.1),
     ("vpp_sim", "vpp_task", "joint_states, camera_info", 0.0),
     ("vpp_task", "vpp_sim", "FollowJointTrajectory (arm), GripperCommand (actions)", -0.1),
-    ("vpp_task", "vpp_perception", "perception/detect (srv),\nperception/detections", -0.15),
+    ("vpp_task", "vpp_perception", "perception/detect (srv),\nperception/detections (servoing)", -0.15),
     ("vpp_task", "vpp_motion", "plan_to_joints / plan_to_pose /\nplan_cartesian (srv)", 0.15),
     ("client", "vpp_task", "pick_place (action)", 0.0),
     ("robot_state_publisher", "vpp_perception", "tf", 0.35),
