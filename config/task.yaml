@@ -3,7 +3,7 @@
 # Observe configuration q_ob = [0, pi/6, 0, -pi/3, 0, pi/2, 0] (the seed's section 2.5): the
 # wrist camera looks straight down at the table from 0.52 m above the floor.
 q_observe: [0.0, 0.5235987755982988, 0.0, -1.0471975511965976, 0.0, 1.5707963267948966, 0.0]
-joint_state_max_age: 0.5      # s (wall): a finger reading received longer ago is no reading
+joint_state_max_age: 0.5      # s: a finger reading this old in simulated and in wall time is no reading
 hold_slip: 0.005              # m: fingers this far inside the cube's edge have lost it
 arm_result_timeout: 120       # s, wall: longest wait for one arm goal's result
 gripper_result_timeout: 30    # s, simulated: longest wait for one gripper goal's result

@@ -127,6 +127,7 @@ class TaskNode : public vpp_task::TaskPorts {
       if (m->name[k] == finger_joint_ && std::isfinite(m->position[k])) {
         finger_gap_ = 2 * m->position[k];
         finger_received_ = ros::WallTime::now();
+        finger_stamp_ = m->header.stamp;
       }
     }
     if (found != 7) return;
@@ -155,11 +156,21 @@ class TaskNode : public vpp_task::TaskPorts {
                std::chrono::duration<double>(kRestWait).count());
   }
 
+  // A finger reading is stale when it is older than joint_state_max_age both in simulated
+  // and in wall time: a simulator running many times faster than wall time makes the first
+  // short, one that stalls a moment makes the second; a dead driver makes both. Call with
+  // mutex_ held.
+  bool fingerReadingFresh() const {
+    if (finger_received_.isZero()) return false;
+    const double max_age = config_.joint_state_max_age;
+    return (ros::Time::now() - finger_stamp_).toSec() <= max_age ||
+           (ros::WallTime::now() - finger_received_).toSec() <= max_age;
+  }
+
   // The finger gap (m) from a recent joint state.
   double fingerGap() {
     std::lock_guard<std::mutex> l(mutex_);
-    if (finger_received_.isZero() ||
-        (ros::WallTime::now() - finger_received_).toSec() > config_.joint_state_max_age)
+    if (!fingerReadingFresh())
       throw Failure("no recent joint state of the finger joint '" + finger_joint_ + "'");
     return finger_gap_;
   }
@@ -259,9 +270,7 @@ class TaskNode : public vpp_task::TaskPorts {
   // Fingers (in a recent joint state) closed 5 mm past the held cube's edge: it is gone.
   bool lostHold(double held_edge) {
     std::lock_guard<std::mutex> l(mutex_);
-    return !finger_received_.isZero() &&
-           (ros::WallTime::now() - finger_received_).toSec() < config_.joint_state_max_age &&
-           finger_gap_ < held_edge - config_.hold_slip;
+    return fingerReadingFresh() && finger_gap_ < held_edge - config_.hold_slip;
   }
 
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
@@ -651,7 +660,8 @@ class TaskNode : public vpp_task::TaskPorts {
   std::mutex busy_;           // one goal or servo request at a time
   std::string finger_joint_;  // the URDF's finger joint in joint_states: half the gap (m)
   double finger_gap_ = 0;
-  ros::WallTime finger_received_;  // wall time: a simulator may run many times faster
+  ros::WallTime finger_received_;
+  ros::Time finger_stamp_;
   std::condition_variable joints_cv_;
   uint64_t joint_messages_ = 0;
   bool arm_at_rest_ = false;
