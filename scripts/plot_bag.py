@@ -132,7 +132,8 @@ def main():
     with rosbag.Bag(path) as bag:
         t0, end = bag.get_start_time(), bag.get_end_time()
         servo = [m for _, m, _ in bag.read_messages(topics=["/vpp_task/servo_status"])]
-        joints = [m for _, m, _ in bag.read_messages(topics=["/joint_states"])]
+        # rosbag keeps a relative name as given (pick_place.launch records `joint_states`).
+        joints = [m for _, m, _ in bag.read_messages(topics=["/joint_states", "joint_states"])]
         feedback = [(t.to_sec(), m) for _, m, t in bag.read_messages(topics=["/pick_place/feedback"])]
     for name, msgs, plot in [("ibvs.png", servo, lambda: plot_ibvs(servo, t0, out)),
                              ("joints.png", joints, lambda: plot_joints(joints, t0, out)),
