@@ -19,30 +19,29 @@ TEST(SimOptions, LoadsTheProjectOptions) {
   EXPECT_DOUBLE_EQ(o.validation().start_tolerance, o.controller.start_tolerance);
 }
 
-TEST(SimOptions, RefusesAGripperSpeedOutsideThe2F85Rating) {
-  const std::string path = "/tmp/vpp_sim_options_speed_test.yaml";
+// The refusal of the project's sim.yaml with `key`'s value replaced by `value`, or "" when
+// the file was accepted.
+std::string refusal(const std::string& key, const std::string& value) {
+  const std::string path = "/tmp/vpp_sim_options_" + key + "_test.yaml";
   std::ifstream in(VPP_CONFIG_DIR "/sim.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("gripper_speed: "), 19, "gripper_speed: 0.5 #");
+  const size_t at = text.find(key + ": ");
+  text.replace(at, text.find('\n', at) - at, key + ": " + value);
   std::ofstream(path) << text;
   try {
     vpp_sim::loadSimOptions(path);
-    FAIL() << "a 0.5 m/s gripper speed was accepted";
   } catch (const vpp_world::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("0.02..0.15 m/s"), std::string::npos) << e.what();
+    return e.what();
   }
+  return "";
+}
+
+TEST(SimOptions, RefusesAGripperSpeedOutsideThe2F85Rating) {
+  const std::string why = refusal("gripper_speed", "0.5");
+  EXPECT_NE(why.find("0.02..0.15 m/s"), std::string::npos) << "refusal: '" << why << "'";
 }
 
 TEST(SimOptions, RefusesAGripForceOutsideThe2F85Range) {
-  const std::string path = "/tmp/vpp_sim_options_test.yaml";
-  std::ifstream in(VPP_CONFIG_DIR "/sim.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  text.replace(text.find("gripper_force: "), 17, "gripper_force: 300 #");
-  std::ofstream(path) << text;
-  try {
-    vpp_sim::loadSimOptions(path);
-    FAIL() << "a 300 N grip force was accepted";
-  } catch (const vpp_world::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("20 to 235 N"), std::string::npos) << e.what();
-  }
+  const std::string why = refusal("gripper_force", "300");
+  EXPECT_NE(why.find("20 to 235 N"), std::string::npos) << "refusal: '" << why << "'";
 }
