@@ -233,7 +233,7 @@ class SimNode {
     const vpp_sim::GripperStatus g = sim_.gripper();
     for (int k = 0; k < 2; ++k) {
       js.position.push_back(g.width / 2);
-      js.velocity.push_back(0);
+      js.velocity.push_back(g.speed / 2);
       js.effort.push_back(g.effort);
     }
     joint_pub_.publish(js);

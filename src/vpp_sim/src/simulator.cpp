@@ -484,6 +484,7 @@ double Simulator::fingerPosition() const { return data_->qpos[finger_qpos_]; }
 GripperStatus Simulator::gripper() const {
   GripperStatus g;
   g.width = data_->qpos[finger_qpos_] + data_->qpos[mimic_qpos_];
+  g.speed = data_->qvel[finger_dof_] + data_->qvel[mimic_dof_];
   g.target_width = gripper_target_;
   g.max_effort = gripper_effort_;
   g.effort = 0.5 * (std::abs(data_->actuator_force[gripper_actuator_[0]]) +

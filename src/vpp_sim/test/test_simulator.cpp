@@ -366,8 +366,12 @@ TEST(Simulator, AHeldCubeToldToSlipFallsToTheTableAndTheFingersCloseOnNothing) {
   const Eigen::Vector3d cube(0.55, 0.05, z);
   graspAndLift(&sim, cube);
   ASSERT_FALSE(HasFailure());
+  EXPECT_NEAR(sim.gripper().speed, 0.0, 0.002) << "fingers blocked by the cube are still";
   ASSERT_TRUE(sim.dropHeldCube().ok());
+  runFor(&sim, 0.02);
+  EXPECT_LT(sim.gripper().speed, -0.01) << "the fingers close on after the cube is gone";
   runFor(&sim, 1.5);
+  EXPECT_NEAR(sim.gripper().speed, 0.0, 0.002);
   EXPECT_FALSE(sim.gripper().holding) << "the fingers closed on nothing";
   EXPECT_LT(sim.gripper().width, 0.005);
   const auto cubes = sim.cubePoses();

@@ -128,9 +128,16 @@ class TaskNode : public vpp_task::TaskPorts {
         finger_gap_ = 2 * m->position[k];
         finger_received_ = ros::WallTime::now();
         finger_stamp_ = m->header.stamp;
+        // Without velocities the fingers count as still: the gap alone is judged.
+        fingers_at_rest_ =
+            m->velocity.size() != m->name.size() || !(std::abs(2 * m->velocity[k]) > kFingerRestSpeed);
+        ++finger_messages_;
       }
     }
-    if (found != 7) return;
+    if (found != 7) {  // a gripper driver's own joint state
+      joints_cv_.notify_all();
+      return;
+    }
     joints_ = q;
     have_joints_ = true;
     arm_at_rest_ = true;
@@ -176,8 +183,23 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
   // Holding: the last close stalled on something and the fingers have not closed past the
-  // cube's edge (by more than hold_slip) since.
-  bool holding() override { return last_close_stalled_ && fingerGap() >= cube_.edge - config_.hold_slip; }
+  // cube's edge (by more than hold_slip) since. Judged on fingers at rest: a cube that slipped
+  // out as a motion ended leaves them still closing, short of that edge for a moment.
+  bool holding() override {
+    if (!last_close_stalled_) return false;
+    awaitRestingFingers();
+    return fingerGap() >= cube_.edge - config_.hold_slip;
+  }
+
+  // Waits (up to kRestWait of wall time) for a finger reading that arrives from now on and
+  // shows the fingers still.
+  void awaitRestingFingers() {
+    std::unique_lock<std::mutex> l(mutex_);
+    const uint64_t seen = finger_messages_;
+    if (!joints_cv_.wait_for(l, kRestWait, [&] { return finger_messages_ > seen && fingers_at_rest_; }))
+      ROS_WARN("task: no finger reading at rest within %.1f s",
+               std::chrono::duration<double>(kRestWait).count());
+  }
 
   void onDetections(const vpp_msgs::CubeDetections::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -667,6 +689,9 @@ class TaskNode : public vpp_task::TaskPorts {
   bool arm_at_rest_ = false;
   static constexpr double kRestSpeed = 0.05;  // rad/s: every arm joint slower is at rest
   static constexpr std::chrono::milliseconds kRestWait{500};
+  bool fingers_at_rest_ = false;
+  uint64_t finger_messages_ = 0;
+  static constexpr double kFingerRestSpeed = 0.002;  // m/s of gap change: the fingers are still
   bool last_close_stalled_ = false;
   double servo_horizon_ = 0.1, servo_acceleration_ = 4.0;
   vpp_task::SequenceConfig sequence_config_;

@@ -33,6 +33,7 @@ struct TrajectoryStatus {
 
 struct GripperStatus {
   double width = 0;         // m
+  double speed = 0;         // m/s: the width's rate, negative while closing
   double target_width = 0;  // m
   double max_effort = 0;    // N
   double effort = 0;        // N
