@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-soak calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak calibrate format clean
 
 all: build
 
@@ -129,6 +129,14 @@ bench-task: build
 	@mkdir -p $(RESULTS)/bench/task
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
 	  --jobs $(JOBS) --backend $(BACKEND) --shards $(SHARDS) --out $(RESULTS)/bench/task
+
+# Clutter: SCENES scenes of 3 to 6 cubes (centres >= 6.5 cm apart), each cleared by one
+# all_cubes goal into a row; ground truth judges placements and disturbed neighbours.
+SCENES ?= 10
+bench-clutter: build
+	@mkdir -p $(RESULTS)/bench/clutter
+	@$(DEVEL) && /usr/bin/python3 scripts/bench_clutter.py --scenes $(SCENES) --seed $(SEED) \
+	  --out $(RESULTS)/bench/clutter
 
 # Soak: one stack places SOAK_CUBES cubes in succession (a fresh one spawned each time)
 # while every node's memory is sampled; results/bench/soak/summary.json.

@@ -73,7 +73,7 @@ spawn_regions:
 # those not in use are parked in a row behind the robot, out of the wrist camera's view,
 # where they neither collide nor move.
 cubes:
-  pool: 4
+  pool: 8
   parking_origin: [-0.8, -0.5, 0.025]
   parking_step: [0.0, 0.2, 0.0]
   # The default scene: cube centres and yaw (rad) on the table.

@@ -14,6 +14,7 @@
 #include <vpp_msgs/PlanToPose.h>
 
 #include <mutex>
+#include <random>
 
 #include "ros_fixture.h"
 #include "vpp_motion/collision_model.h"
@@ -202,6 +203,83 @@ TEST_F(MotionNode, PlansToQobThenToAPoseAndDownAndTheSimulatorRunsThem) {
   EXPECT_DOUBLE_EQ(down.response.plan.fraction, 1.0);
   ASSERT_TRUE(execute(down.response.plan.trajectory));
   EXPECT_LT((toolOfSimulatedArm() - Eigen::Vector3d(0.55, 0.05, 0.25)).norm(), 0.002);
+}
+
+// A cube the task saw beside the one it picks, sent as an obstacle of the request.
+vpp_msgs::Box cubeBox(const std::string& name, const Eigen::Vector3d& centre, double edge) {
+  vpp_msgs::Box b;
+  b.name = name;
+  b.pose.position.x = centre.x(), b.pose.position.y = centre.y(), b.pose.position.z = centre.z();
+  b.pose.orientation.w = 1;
+  b.size.x = b.size.y = b.size.z = edge;
+  return b;
+}
+
+Eigen::Isometry3d toEigen(const geometry_msgs::PoseStamped& p) {
+  Eigen::Isometry3d t;
+  tf2::fromMsg(p.pose, t);
+  return t;
+}
+
+TEST_F(MotionNode, APlanGoesAroundACubeOfTheRequestAndAStraightLineThroughOneIsRefused) {
+  std::mt19937 rng(1);
+  vpp_motion::ArmVector q_ob;
+  for (int i = 0; i < 7; ++i) q_ob[i] = kObserve[i];
+  // Straight down from 20 cm above a spot onto a cube standing in the line.
+  const auto above = kin_->solveIk(toEigen(toolDown(0.55, 0.05, 0.40, 0.4)), q_ob, {}, &rng);
+  ASSERT_TRUE(above.ok);
+  vpp_msgs::PlanCartesian down;
+  down.request.start.assign(above.q.begin(), above.q.end());
+  down.request.goal = toolDown(0.55, 0.05, 0.25, 0.4);
+  down.request.options.margin = 0.0;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", down));
+  ASSERT_EQ(down.response.plan.error_code, 0) << "free without the cube: " << down.response.plan.message;
+  down.request.options.obstacles.push_back(cubeBox("cube 7", Eigen::Vector3d(0.55, 0.05, 0.22), 0.045));
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", down));
+  EXPECT_EQ(down.response.plan.error_code, vpp_msgs::MotionPlan::CARTESIAN_BROKEN);
+  EXPECT_NE(down.response.plan.message.find("cube 7"), std::string::npos) << down.response.plan.message;
+
+  // A joint-space move with a box where the straight joint path's tool passes: around it.
+  const auto goal = kin_->solveIk(toEigen(toolDown(0.45, -0.10, 0.40, -0.9)), q_ob, {}, &rng);
+  ASSERT_TRUE(goal.ok);
+  vpp_motion::ArmVector mid;
+  for (int i = 0; i < 7; ++i) mid[i] = 0.5 * (q_ob[i] + goal.q[i]);
+  const Eigen::Vector3d in_the_way = kin_->tipPose(mid).translation();
+  const auto box = cubeBox("cube 8", in_the_way, 0.08);
+  model_->setRequestObstacles({vpp_motion::makeBox(Eigen::Isometry3d(Eigen::Translation3d(in_the_way)),
+                                                   Eigen::Vector3d::Constant(0.08))},
+                              {"cube 8"});
+  ASSERT_LT(model_->clearance(mid), 0.0) << "the straight joint path goes through the box";
+  vpp_msgs::PlanToJoints around;
+  around.request.start = kObserve;
+  around.request.goal.assign(goal.q.begin(), goal.q.end());
+  around.request.options.margin = -1;
+  around.request.options.obstacles.push_back(box);
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", around));
+  ASSERT_EQ(around.response.plan.error_code, 0) << around.response.plan.message;
+  checkTrajectory(around.response.plan, kObserve);  // against the model with the box
+  model_->setRequestObstacles({}, {});
+
+  // Nonsense obstacles and openings are refused; the next request plans without them.
+  auto bad = around;
+  bad.request.options.obstacles[0].pose.orientation.w = std::nan("");
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", bad));
+  EXPECT_EQ(bad.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST);
+  bad = around;
+  bad.request.options.obstacles[0].size.z = 0;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", bad));
+  EXPECT_EQ(bad.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST);
+  bad = around;
+  bad.request.options.planner = "baseline_prm";
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", bad));
+  EXPECT_EQ(bad.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST);
+  bad = around;
+  bad.request.options.finger_opening = 0.2;
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", bad));
+  EXPECT_EQ(bad.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST);
+  down.request.options.obstacles.clear();
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", down));
+  EXPECT_EQ(down.response.plan.error_code, 0) << down.response.plan.message;
 }
 
 TEST_F(MotionNode, EveryBadRequestGetsItsCodeAndTheNodeKeepsPlanning) {

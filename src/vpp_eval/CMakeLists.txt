@@ -47,8 +47,11 @@ target_link_libraries(pick_place_demo ${catkin_LIBRARIES})
 add_executable(bench_task src/bench_task_node.cpp)
 add_dependencies(bench_task ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_task ${catkin_LIBRARIES})
+add_executable(bench_clutter src/bench_clutter_node.cpp)
+add_dependencies(bench_clutter ${catkin_EXPORTED_TARGETS})
+target_link_libraries(bench_clutter ${catkin_LIBRARIES})
 
-install(TARGETS bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task
+install(TARGETS bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 

@@ -51,8 +51,12 @@ CartesianOutcome planCartesian(const Kinematics& kin, const CollisionModel& mode
     for (size_t i = 0; i < mid.size(); ++i) mid[i] = 0.5 * (sol.q[i] + r.path.back()[i]);
     if ((kin.tipPose(mid).translation() - poseAt(s - 0.5 / n).translation()).norm() > o.max_deviation)
       return fail(MotionError::kCartesianBroken, "the tool leaves the line" + where);
-    if (!model.isFree(sol.q, o.margin) || !checkSegment(model, r.path.back(), sol.q, 0.5 * o.margin).free)
-      return fail(MotionError::kCartesianBroken, "collision" + where);
+    if (!model.isFree(sol.q, o.margin) || !checkSegment(model, r.path.back(), sol.q, 0.5 * o.margin).free) {
+      ClosestPair worst;
+      model.clearance(sol.q, 0.5, &worst);
+      return fail(MotionError::kCartesianBroken,
+                  "collision" + where + " (" + worst.first + " vs " + worst.second + ")");
+    }
     r.path.push_back(sol.q);
     r.fraction = s;
   }

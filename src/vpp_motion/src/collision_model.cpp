@@ -118,6 +118,8 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
     groups_.back().max = groups_.back().max.cwiseMax(obstacles_[o].aabb_max);
     groups_.back().members.push_back(static_cast<int>(o));
   }
+  scene_obstacles_ = obstacles_.size();
+  scene_groups_ = groups_.size();
   // Self pairs: different bodies, not parent and child, not touching at q = 0.
   std::vector<Capsule> world;
   computeWorld(ArmVector{}, &world);
@@ -165,6 +167,24 @@ void CollisionModel::setHeldCube(double edge) {
     }
   }
   updateReach();
+}
+
+void CollisionModel::setFingerOpening(double opening) {
+  if (opening == finger_opening_) return;
+  finger_opening_ = opening;
+  updateReach();
+}
+
+void CollisionModel::setRequestObstacles(const std::vector<Solid>& solids,
+                                         const std::vector<std::string>& names) {
+  obstacles_.resize(scene_obstacles_);
+  obstacle_names_.resize(scene_obstacles_);
+  groups_.resize(scene_groups_);
+  for (size_t k = 0; k < solids.size(); ++k) {
+    groups_.push_back({solids[k].aabb_min, solids[k].aabb_max, {static_cast<int>(obstacles_.size())}});
+    obstacles_.push_back(solids[k]);
+    obstacle_names_.push_back(k < names.size() ? names[k] : "request/" + std::to_string(k));
+  }
 }
 
 void CollisionModel::updateReach() {

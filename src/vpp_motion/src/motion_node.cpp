@@ -129,16 +129,49 @@ class MotionNode {
       *why = "goal must be in frame 'world', got '" + in.header.frame_id + "'";
       return false;
     }
-    const auto& p = in.pose.position;
-    const auto& o = in.pose.orientation;
-    const Eigen::Quaterniond quat(o.w, o.x, o.y, o.z);
-    if (!std::isfinite(p.x + p.y + p.z + o.w + o.x + o.y + o.z) || std::abs(quat.norm() - 1) > 1e-3) {
+    if (!poseOf(in.pose, out)) {
       *why = "goal pose has NaN values or a quaternion that is not unit length";
       return false;
     }
+    return true;
+  }
+
+  // False for NaN values or a quaternion that is not unit length.
+  static bool poseOf(const geometry_msgs::Pose& in, Eigen::Isometry3d* out) {
+    const auto& p = in.position;
+    const auto& o = in.orientation;
+    const Eigen::Quaterniond quat(o.w, o.x, o.y, o.z);
+    if (!std::isfinite(p.x + p.y + p.z + o.w + o.x + o.y + o.z) || std::abs(quat.norm() - 1) > 1e-3)
+      return false;
     *out = Eigen::Isometry3d::Identity();
     out->translation() = Eigen::Vector3d(p.x, p.y, p.z);
     out->linear() = quat.normalized().toRotationMatrix();
+    return true;
+  }
+
+  // The request's own obstacles as boxes; false with a message when one is nonsense.
+  static bool obstaclesOf(const std::vector<vpp_msgs::Box>& in, std::vector<vpp_motion::Solid>* solids,
+                          std::vector<std::string>* names, std::string* why) {
+    if (in.size() > kMaxRequestObstacles) {
+      *why = std::to_string(in.size()) + " obstacles in one request, at most " +
+             std::to_string(kMaxRequestObstacles);
+      return false;
+    }
+    for (size_t k = 0; k < in.size(); ++k) {
+      const auto& b = in[k];
+      const Eigen::Vector3d size(b.size.x, b.size.y, b.size.z);
+      Eigen::Isometry3d pose;
+      const std::string name = b.name.empty() ? "obstacle " + std::to_string(k) : b.name;
+      if (!poseOf(b.pose, &pose) || !size.allFinite() || !(size.minCoeff() > 0) ||
+          !(size.maxCoeff() <= 2.0)) {
+        *why = "obstacle '" + name +
+               "': a pose with NaN values or a quaternion that is not unit length, or a " +
+               "size outside (0, 2] m";
+        return false;
+      }
+      solids->push_back(vpp_motion::makeBox(pose, size));
+      names->push_back(name);
+    }
     return true;
   }
 
@@ -161,7 +194,21 @@ class MotionNode {
           "0.3)";
       return false;
     }
+    if (!(in.finger_opening >= 0 && in.finger_opening <= vpp_world::kGripperStroke)) {
+      *why = "finger_opening must be in [0, " + std::to_string(vpp_world::kGripperStroke) +
+             "] m (0: fully open)";
+      return false;
+    }
+    std::vector<vpp_motion::Solid> solids;
+    std::vector<std::string> names;
+    if (!obstaclesOf(in.obstacles, &solids, &names, why)) return false;
+    if (!solids.empty() && o->planner == "baseline_prm") {
+      *why = "baseline_prm plans on its fixed roadmap: obstacles of a request need another planner";
+      return false;
+    }
     model_.setHeldCube(in.held_cube_edge);
+    model_.setFingerOpening(in.finger_opening > 0 ? in.finger_opening : vpp_world::kGripperStroke);
+    model_.setRequestObstacles(solids, names);
     return true;
   }
 
@@ -323,6 +370,7 @@ class MotionNode {
   ros::Publisher path_pub_;
   ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_;
   std::mutex mutex_, plan_mutex_;
+  static constexpr size_t kMaxRequestObstacles = 64;
   ArmVector current_{};
   bool have_current_ = false;
 };

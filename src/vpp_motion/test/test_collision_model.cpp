@@ -75,6 +75,27 @@ TEST_F(Fixture, HeldCubeAddsItsSphere) {
   EXPECT_DOUBLE_EQ(model.clearance(q), without);
 }
 
+TEST_F(Fixture, ARequestsObstacleIsCheckedUntilReplaced) {
+  // A cube under the tool at q_ob, 5 cm below it: found, named, and gone when replaced.
+  const Eigen::Vector3d tool = kin.tipPose(q_ob).translation();
+  const double without = model.clearance(q_ob);
+  const auto cube =
+      vpp_motion::makeBox(Eigen::Isometry3d(Eigen::Translation3d(tool - Eigen::Vector3d(0, 0, 0.05))),
+                          Eigen::Vector3d::Constant(0.045));
+  model.setRequestObstacles({cube}, {"cube 2"});
+  EXPECT_EQ(model.requestObstacles(), 1u);
+  vpp_motion::ClosestPair worst;
+  EXPECT_LT(model.clearance(q_ob, 0.5, &worst), 0.04);
+  EXPECT_EQ(worst.second, "cube 2");
+  EXPECT_FALSE(model.isFree(q_ob, 0.04));
+  EXPECT_LT(model.safeStep(q_ob, vpp_motion::ArmVector{0, 0.1}, 0.0, 1e-3, 1.0), 1.0)
+      << "the step towards it is bounded by it";
+  model.setRequestObstacles({}, {});
+  EXPECT_EQ(model.requestObstacles(), 0u);
+  EXPECT_DOUBLE_EQ(model.clearance(q_ob), without);
+  EXPECT_EQ(model.obstacleNames().back(), "floor") << "the scene's obstacles are kept";
+}
+
 TEST_F(Fixture, DisplacementBoundHoldsForEveryCapsuleEnd) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);

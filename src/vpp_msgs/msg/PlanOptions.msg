@@ -5,3 +5,5 @@ float64 timeout         # s: first solution (whole budget for prmstar, lazyprmst
 float64 margin          # m: clearance of every configuration; negative: ~margin (0 is allowed)
 float64 held_cube_edge  # m: plan with a cube of this edge held at the tool frame; 0: none
 float64 velocity_scale  # (0, 1] of the URDF's velocity limits; 0: 1
+float64 finger_opening  # m, pad to pad, held through the motion; 0: fully open (the safe default)
+vpp_msgs/Box[] obstacles  # for this request only: objects seen (a detected cube not being picked)

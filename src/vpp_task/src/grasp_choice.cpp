@@ -50,9 +50,31 @@ LineConfigs straightLineConfigs(const vpp_motion::Kinematics& tool, const Eigen:
   return out;
 }
 
+namespace {
+
+// The configurations at `pick` and every centimetre up the approach keep the clearance.
+bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
+                  const vpp_motion::ArmVector& at_pick, const FingerCheck& f) {
+  vpp_motion::IkOptions follow;
+  follow.max_attempts = 1;
+  std::mt19937 rng(1);
+  vpp_motion::ArmVector q = at_pick;
+  for (double up = 0; up <= f.approach + 1e-9; up += 0.01) {
+    if (up > 0) {
+      const auto r = tool.solveIk(backOff(pick, up), q, follow, &rng);
+      if (!r.ok) return true;  // the approach is planned and checked by the motion node
+      q = r.q;
+    }
+    if (!f.model->isFree(q, f.clearance)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& face, double edge,
                         double grasp_offset, const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
-                        const vpp_motion::ArmVector& seed) {
+                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers) {
   constexpr double kEnoughMargin = 0.3;  // rad: farther from every limit than this is as good
   GraspChoice best;
   double best_turn = -2;
@@ -67,6 +89,10 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometr
     std::mt19937 rng(1);
     const auto at_pick = tool.solveIk(backOff(grasp, grasp_offset), seed, vpp_motion::IkOptions{}, &rng);
     if (!at_pick.ok) continue;
+    if (fingers.model && !fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers)) {
+      ++best.blocked;
+      continue;
+    }
     const Eigen::Isometry3d put =
         backOff(placeToolPose(grasp.inverse() * face, edge, place.target, place.yaw), place.tool_offset);
     const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, seed);

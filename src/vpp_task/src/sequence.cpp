@@ -19,8 +19,8 @@ std::string format(const char* fmt, double a, double b = 0) {
 }  // namespace
 
 PickPlaceSequence::PickPlaceSequence(const vpp_motion::Kinematics& tool, const SequenceConfig& config,
-                                     TaskPorts& ports)
-    : tool_(tool), config_(config), ports_(ports) {}
+                                     TaskPorts& ports, vpp_motion::CollisionModel* fingers)
+    : tool_(tool), config_(config), ports_(ports), fingers_(fingers), opening_(config.open) {}
 
 SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
   SequenceResult r;
@@ -76,6 +76,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
       *none_left = true;
       return;
     }
+    face = chooseCube(face, *placed, placeGeometry(target, yaw));
     try {
       pickAndPlace(face, target, yaw, r);
       break;
@@ -88,6 +89,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     }
   }
   placed->push_back(target);
+  placed_cubes_.push_back(Eigen::Translation3d(target) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
   ++r->cubes_placed;
   r->message = format("placed (seen %.1f mm from the target)", r->verified_err * 1e3);
 }
@@ -105,13 +107,11 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
   // The gripper comes from above: the first look only needs the cube's centre and edges,
   // so a side face perception chose serves through the top face it implies.
   face = topFace(face, e);
-  PlaceGeometry place_geometry;
-  place_geometry.target = target;
-  place_geometry.yaw = yaw;
-  place_geometry.tool_offset = config_.grasp_offset + config_.put_down_clearance;
-  place_geometry.above = config_.above_place;
+  const PlaceGeometry place_geometry = placeGeometry(target, yaw);
   // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
   chooseGrasp(face, place_geometry);
+  // Beside neighbours the fingers open only as far as the grasp needs.
+  if (opening_ < config_.open - 1e-6) ports_.grip(opening_, "open to the cube's edge and 2 cm");
   Eigen::Isometry3d tool_to_face;
   for (int attempt = 1;; ++attempt) {
     r->pick_attempts = attempt;
@@ -121,7 +121,7 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
     } catch (const RetryableFailure& f) {
       if (attempt >= config_.max_pick_attempts)
         throw TaskFailure(std::string(f.what()) + " (after " + std::to_string(attempt) + " attempts)");
-      face = recover(f.what(), attempt);
+      face = recover(f.what(), attempt, cubeCentre(face, e));
     }
   }
   ports_.feedback("lift", "up");
@@ -151,14 +151,14 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
   // Only 10 mm clear of the cube each side: fully open (85 mm) fingers knocked the
   // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).
   ports_.grip(std::min(config_.open, config_.edge + 0.02), "release");
-  verify(place, target, r);
+  verify(place, target, yaw, r);
   ports_.feedback("home", "to q_ob");
   ports_.moveJoints(config_.q_observe, 0, "home");
 }
 
 // The final look, from as high above the target as the pre-grasp was above the cube where
 // the arm reaches that (2 cm lower each time it cannot), else from the retreat.
-void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target,
+void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw,
                                SequenceResult* r) {
   ports_.feedback("verify", "looking at the target");
   ports_.moveLine(backOff(place, config_.above_place), "retreat");
@@ -171,11 +171,17 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
     }
   }
   // The cube nearest the target: others put down before it may be in view too.
-  const Eigen::Vector3d seen = cubeCentre(ports_.detect("final look", {}, &target), config_.edge);
-  r->verified_err = (seen - target).norm();
+  const Eigen::Isometry3d face = ports_.detect("final look", {}, &target);
+  r->verified_err = (cubeCentre(face, config_.edge) - target).norm();
   if (r->verified_err > config_.verify_tolerance)
     throw TaskFailure(format("final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
                              r->verified_err * 1e3, config_.verify_tolerance * 1e3));
+  // The top face seen from above is the grasped one, its dot fixing its x axis.
+  const double turned = std::abs(std::remainder(faceYaw(face) - yaw, 2 * M_PI));
+  if (turned > config_.verify_yaw_tolerance)
+    throw TaskFailure(
+        format("final look: the cube is turned %.1f deg from the yaw asked (tolerance %.1f deg)",
+               turned * 180 / M_PI, config_.verify_yaw_tolerance * 180 / M_PI));
 }
 
 // One grasp attempt from the cube's top face seen last: pre-grasp, look from above, IBVS,
@@ -186,8 +192,11 @@ Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const Plac
   Eigen::Isometry3d pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
   ports_.feedback("plan_pregrasp", "to 20 cm above the face");
   ports_.moveTool(pregrasp, 0, "pre-grasp");
-  // From above, the top face with its dot: the servo's target is built on it.
-  face = ports_.detect("look from the pre-grasp", {}, nullptr);
+  // From above, the top face with its dot: the servo's target is built on it. Every look of
+  // one pick is of the cube nearest where the last one saw it: with neighbours in view,
+  // perception's largest face may be another cube's.
+  Eigen::Vector3d centre = cubeCentre(face, e);
+  face = ports_.detect("look from the pre-grasp", {}, &centre);
   if (-face.linear().col(2).z() < 0.9)
     throw RetryableFailure("from the pre-grasp, the face seen is not the top one");
   // The dot fixes the face's x axis, and with it which grasp suits the place: when that is
@@ -203,7 +212,8 @@ Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const Plac
   const ServoOutcome servoed = ports_.servo(face, pregrasp);
   r->ibvs_final_rms_px = servoed.final_rms_px;
   r->ibvs_iterations = servoed.iterations;
-  face = ports_.detect("second look", {}, nullptr);
+  centre = cubeCentre(face, e);
+  face = ports_.detect("second look", {}, &centre);
   const Eigen::Isometry3d grasp = graspToolPose(face, e, tool_.tipPose(ports_.joints()).linear().col(0));
   ports_.feedback("grasp", "approach and close");
   try {
@@ -219,19 +229,88 @@ Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const Plac
   return grasp.inverse() * face;
 }
 
-// The grasp of `face` for the place, or a failure when none reaches both.
+PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, double yaw) const {
+  PlaceGeometry p;
+  p.target = target;
+  p.yaw = yaw;
+  p.tool_offset = config_.grasp_offset + config_.put_down_clearance;
+  p.above = config_.above_place;
+  return p;
+}
+
+// The grasp of `face` for the place, or a failure when none reaches both (or none of those
+// that do keeps its fingers off the neighbours).
 Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const Eigen::Isometry3d& face, const PlaceGeometry& place) {
-  const auto c = vpp_task::chooseGrasp(tool_, face, config_.edge, config_.grasp_offset, place,
-                                       tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe);
+  FingerCheck fingers;
+  fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
+  fingers.clearance = config_.finger_clearance;
+  fingers.approach = config_.edge + config_.narrow_open;
+  const auto c =
+      vpp_task::chooseGrasp(tool_, face, config_.edge, config_.grasp_offset, place,
+                            tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe, fingers);
+  if (!c.ok && c.blocked > 0)
+    throw TaskFailure("no grasp of the cube clears its neighbours (" + std::to_string(c.blocked) +
+                      " reach the place, each with a finger against another cube)");
   if (!c.ok) throw TaskFailure("the place target is out of reach (no grasp of the cube reaches it)");
   return c.grasp;
 }
 
+Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
+                                                const std::vector<Eigen::Vector3d>& placed,
+                                                const PlaceGeometry& place) {
+  const double e = config_.edge;
+  // Perception's choice first, then the other cubes not put down, largest first.
+  std::vector<Eigen::Isometry3d> candidates{chosen}, seen = ports_.facesSeen();
+  auto putDown = [&](const Eigen::Vector3d& c) {
+    for (const auto& p : placed)
+      if ((c - p).norm() < 0.03) return true;
+    return false;
+  };
+  for (const auto& f : seen)
+    if ((cubeCentre(f, e) - cubeCentre(chosen, e)).norm() > 0.5 * e && !putDown(cubeCentre(f, e)))
+      candidates.push_back(f);
+  std::string blocked;
+  for (const auto& face : candidates) {
+    const Eigen::Vector3d centre = cubeCentre(face, e);
+    std::vector<Eigen::Isometry3d> others = placed_cubes_;
+    bool crowded = false;
+    for (const auto& f : seen) {
+      const Eigen::Vector3d c = cubeCentre(f, e);
+      if ((c - centre).norm() <= 0.5 * e) continue;
+      Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
+      cube.translation() = c;
+      cube.linear() = f.linear();
+      others.push_back(cube);
+      crowded = crowded || (c - centre).norm() < config_.crowded;
+    }
+    ports_.setObstacles(others);
+    opening_ = crowded ? std::min(config_.open, e + config_.narrow_open) : config_.open;
+    if (fingers_) {
+      std::vector<vpp_motion::Solid> boxes;
+      for (const auto& c : others) boxes.push_back(vpp_motion::makeBox(c, Eigen::Vector3d::Constant(e)));
+      fingers_->setRequestObstacles(boxes, std::vector<std::string>(boxes.size(), "a neighbour"));
+      fingers_->setFingerOpening(opening_);
+    }
+    try {
+      chooseGrasp(topFace(face, e), place);
+      if (!blocked.empty()) ports_.feedback("detect", blocked + "; picking another first");
+      return face;
+    } catch (const TaskFailure& f) {
+      if (std::string(f.what()).rfind("no grasp of the cube clears", 0) != 0) throw;
+      if (blocked.empty())
+        blocked = format("the cube at (%.3f, %.3f) has a neighbour in the way of every grasp", centre.x(),
+                         centre.y());
+    }
+  }
+  throw TaskFailure(blocked + ", and so has every other cube in view");
+}
+
 // After a failed attempt: open, straight back up, and look for the cube from there (from
 // q_ob when it is not in view).
-Eigen::Isometry3d PickPlaceSequence::recover(const std::string& why, int attempt) {
+Eigen::Isometry3d PickPlaceSequence::recover(const std::string& why, int attempt,
+                                             const Eigen::Vector3d& last_centre) {
   ports_.feedback("recover", "attempt " + std::to_string(attempt) + " failed (" + why + "); backing off");
-  ports_.grip(config_.open, "open");
+  ports_.grip(opening_, "open");
   const Eigen::Isometry3d tool = tool_.tipPose(ports_.joints());
   try {
     ports_.moveLine(backOff(tool, std::max(0.0, config_.pregrasp_distance - 0.02)), "back off");
@@ -239,10 +318,10 @@ Eigen::Isometry3d PickPlaceSequence::recover(const std::string& why, int attempt
     ports_.moveJoints(config_.q_observe, 0, "back off to q_ob");
   }
   try {
-    return topFace(ports_.detect("look after backing off", {}, nullptr), config_.edge);
+    return topFace(ports_.detect("look after backing off", {}, &last_centre), config_.edge);
   } catch (const TaskFailure&) {
     ports_.moveJoints(config_.q_observe, 0, "back to q_ob");
-    return topFace(ports_.detect("look again from q_ob", {}, nullptr), config_.edge);
+    return topFace(ports_.detect("look again from q_ob", {}, &last_centre), config_.edge);
   }
 }
 

@@ -70,6 +70,7 @@ class TaskNode : public vpp_task::TaskPorts {
       : nh_(nh),
         camera_kin_(urdf, "camera_optical"),
         tool_kin_(urdf, "tool"),
+        finger_model_(tool_kin_, urdf, vpp_world::SceneSpec{}),
         cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         config_(vpp_world::loadTaskConfig(config_dir + "/task.yaml")),
@@ -96,6 +97,7 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.max_pick_attempts = params.integer("max_pick_attempts");
     line_speed_scale_ = params.number("line_speed_scale");
     sc.verify_tolerance = params.number("verify_tolerance");
+    sc.verify_yaw_tolerance = params.number("verify_yaw_tolerance") * M_PI / 180;
     sc.max_cubes = params.integer("max_cubes");
     finger_joint_ = params.text("finger_joint");
     servo_horizon_ = params.number("servo_horizon");
@@ -295,6 +297,30 @@ class TaskNode : public vpp_task::TaskPorts {
     return fingerReadingFresh() && finger_gap_ < held_edge - config_.hold_slip;
   }
 
+  std::vector<Eigen::Isometry3d> facesSeen() override { return faces_seen_; }
+
+  void setObstacles(const std::vector<Eigen::Isometry3d>& cubes) override {
+    obstacles_.clear();
+    for (const auto& c : cubes) {
+      vpp_msgs::Box b;
+      char name[64];
+      std::snprintf(name, sizeof name, "cube seen at (%.3f, %.3f)", c.translation().x(), c.translation().y());
+      b.name = name;
+      b.pose = tf2::toMsg(c);
+      b.size.x = b.size.y = b.size.z = cube_.edge;
+      obstacles_.push_back(b);
+    }
+  }
+
+  // What every plan request of the task carries: the cubes beside the one picked, and the
+  // fingers' opening now (a fresh reading, a little wider; fully open without one).
+  void fillScene(vpp_msgs::PlanOptions* o) {
+    o->obstacles = obstacles_;
+    std::lock_guard<std::mutex> l(mutex_);
+    o->finger_opening =
+        fingerReadingFresh() ? std::clamp(finger_gap_ + 0.002, 0.001, vpp_world::kGripperStroke) : 0.0;
+  }
+
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
     phase_[kPlanning] += now() - t0;
     if (p.error_code != 0)
@@ -310,6 +336,7 @@ class TaskNode : public vpp_task::TaskPorts {
     double t0 = now();
     const vpp_motion::ArmVector start = joints();
     s.request.start.assign(start.begin(), start.end());
+    fillScene(&s.request.options);
     callService(service, s, what);
     if (phase == kExecution && s.response.plan.error_code == vpp_msgs::MotionPlan::START_IN_COLLISION) {
       phase_[kPlanning] += now() - t0;
@@ -397,6 +424,7 @@ class TaskNode : public vpp_task::TaskPorts {
         continue;
       }
       const Eigen::Isometry3d camera = cameraInWorld(d.header);
+      rememberFaces(d, camera);
       const int k = near ? vpp_task::trackFace(sightings(d), camera.inverse() * *near, 1.0)
                          : vpp_task::firstFaceAwayFrom(sightings(d), camera, placed, 0.03);
       if (k < 0) {
@@ -409,6 +437,23 @@ class TaskNode : public vpp_task::TaskPorts {
     const std::string message = what + ": no cube seen in three frames (" + why + ")";
     if (answered) throw NoCubeSeen(message);
     throw Failure(message);
+  }
+
+  // One face per cube of the frame (world), perception's order (largest first).
+  void rememberFaces(const vpp_msgs::CubeDetections& d, const Eigen::Isometry3d& camera) {
+    faces_seen_.clear();
+    std::vector<Eigen::Vector3d> centres;
+    for (const auto& f : d.faces) {
+      if (f.status != "ok") continue;
+      Eigen::Vector3d c;
+      tf2::fromMsg(f.cube_pose.position, c);
+      c = camera * c;
+      bool again = false;
+      for (const auto& seen : centres) again = again || (seen - c).norm() < 0.5 * cube_.edge;
+      if (again) continue;
+      centres.push_back(c);
+      faces_seen_.push_back(camera * toEigen(f.face_pose));
+    }
   }
 
   Eigen::Isometry3d cameraInWorld(const std_msgs::Header& h) {
@@ -642,7 +687,9 @@ class TaskNode : public vpp_task::TaskPorts {
                         std::to_string(dependency_timeout_) + " s");
       phase_.fill(0);  // the cycle starts once everything it needs is up
       start = now();
-      r = vpp_task::PickPlaceSequence(tool_kin_, sequence_config_, *this).run(g);
+      obstacles_.clear();
+      r = vpp_task::PickPlaceSequence(tool_kin_, sequence_config_, *this, &finger_model_).run(g);
+      obstacles_.clear();
       if (r.success) r.message += " in " + region;
     } catch (const std::exception& ex) {
       stop();
@@ -669,6 +716,9 @@ class TaskNode : public vpp_task::TaskPorts {
 
   ros::NodeHandle nh_;
   vpp_motion::Kinematics camera_kin_, tool_kin_;
+  vpp_motion::CollisionModel finger_model_;    // the robot alone: grasps against neighbours
+  std::vector<Eigen::Isometry3d> faces_seen_;  // world, the last detection's cubes
+  std::vector<vpp_msgs::Box> obstacles_;       // sent with every plan of the current pick
   vpp_world::CubeSpec cube_;
   vpp_world::SceneSpec scene_;
   vpp_world::TaskConfig config_;

@@ -4,6 +4,7 @@
 // drive every recovery and failure path; the whole system is tested by rostest (task.test).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -26,9 +27,15 @@ class KinematicWorld : public vpp_task::TaskPorts {
   int slips_in_transit = 0;  // the cube lands on the surface below it, or at slip_lands_at
   Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
   bool stall_put_down = false;
+  // Perception's largest face is this cube's in every look after the first while it is in
+  // view (a neighbour seen larger than the cube being picked).
+  int largest_in_later_looks = -1;
   Eigen::Vector3d nudge_on_release = Eigen::Vector3d::Zero();
 
-  std::vector<Eigen::Isometry3d> cubes;  // centre poses, world
+  std::vector<Eigen::Isometry3d> cubes;                            // centre poses, world
+  std::vector<Eigen::Isometry3d> obstacles;                        // the last setObstacles
+  Eigen::Isometry3d grasped_with = Eigen::Isometry3d::Identity();  // the tool at the last close
+  std::vector<double> openings;                                    // every grip's, in order
   std::vector<std::string> moves, states;
   int stops = 0;
   vpp_motion::ArmVector q = kObserve;
@@ -61,6 +68,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
   }
   bool grip(double opening, const std::string&) override {
     const Eigen::Isometry3d t = tool.tipPose(q);
+    openings.push_back(opening);
+    if (opening <= 0.05) grasped_with = t;
     if (opening > 0.05) {
       if (held >= 0) {
         cubes[held].translation() += nudge_on_release;
@@ -81,9 +90,23 @@ class KinematicWorld : public vpp_task::TaskPorts {
     return false;
   }
   bool holding() override { return held >= 0; }
+  std::vector<Eigen::Isometry3d> facesSeen() override {
+    std::vector<Eigen::Isometry3d> out;
+    const Eigen::Isometry3d cam = camera.tipPose(q);
+    for (size_t i = 0; i < cubes.size(); ++i) {
+      const Eigen::Vector3d in_cam = cam.inverse() * cubes[i].translation();
+      if (static_cast<int>(i) == held || in_cam.z() < 0.05 ||
+          std::atan2(in_cam.head<2>().norm(), in_cam.z()) > 30 * M_PI / 180)
+        continue;
+      out.push_back(cubes[i] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ));
+    }
+    return out;
+  }
+  void setObstacles(const std::vector<Eigen::Isometry3d>& c) override { obstacles = c; }
   Eigen::Isometry3d detect(const std::string&, const std::vector<Eigen::Vector3d>& placed,
                            const Eigen::Vector3d* near) override {
     const Eigen::Isometry3d cam = camera.tipPose(q);
+    const bool later_look = looks++ > 0;
     int best = -1;
     double best_d = 1e9;
     for (size_t i = 0; i < cubes.size(); ++i) {
@@ -93,7 +116,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
       bool was_placed = false;
       for (const auto& p : placed) was_placed = was_placed || (p - c).norm() < 0.03;
       if (was_placed) continue;
-      const double d = near ? (c - *near).norm() : in_cam.norm();  // the nearest looks largest
+      double d = near ? (c - *near).norm() : in_cam.norm();  // the nearest looks largest
+      if (!near && later_look && static_cast<int>(i) == largest_in_later_looks) d = -1;
       if (d < best_d) best_d = d, best = static_cast<int>(i);
     }
     if (best < 0) throw vpp_task::NoCubeSeen("no cube seen in three frames (no_cube)");
@@ -148,7 +172,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   }
 
   std::vector<double> surfaces;  // heights a cube's centre rests at
-  int held = -1;
+  int held = -1, looks = 0;
   Eigen::Isometry3d held_in_tool = Eigen::Isometry3d::Identity();
 };
 
@@ -212,6 +236,62 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
     EXPECT_LT(fromObserve(), 1e-9);
     EXPECT_EQ(world.stops, 0);
   }
+}
+
+// A neighbour that perception sees larger from above the cube being picked (the seed-33
+// scene of the all_cubes rostest): every look of the pick stays on the cube the first look
+// chose, and the neighbour is not touched.
+TEST_F(Sequence, EveryLookOfOnePickIsOfTheCubeTheFirstLookChose) {
+  addCube(0.55, 0.02, 0.3);
+  addCube(0.55, 0.10, -0.4);  // 8 cm away: in view from the pre-grasp above the first
+  const Eigen::Isometry3d neighbour = world.cubes[1];
+  world.largest_in_later_looks = 1;
+  const auto r = run(goalAt("shelf", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.pick_attempts, 1);
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
+  EXPECT_LT((world.cubes[1].translation() - neighbour.translation()).norm(), 1e-9) << "the neighbour moved";
+}
+
+// Beside a neighbour 62 mm away (17 mm between faces), the fingers open only 2 cm beyond
+// the edge and close across the gap's direction, never into it; the neighbour is an
+// obstacle of every motion of the pick.
+TEST_F(Sequence, TheGraspsFingersStayOutOfTheGapToANeighbour) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  addCube(under.x(), under.y(), 0.0);
+  addCube(under.x(), under.y() + 0.062, 0.0);
+  const Eigen::Isometry3d neighbour = world.cubes[1];
+  vpp_motion::CollisionModel fingers(world.tool, VPP_URDF, vpp_world::SceneSpec{});
+  const auto r = vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goalAt("shelf", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
+  EXPECT_LT((world.cubes[1].translation() - neighbour.translation()).norm(), 1e-9);
+  EXPECT_LT(std::abs(world.grasped_with.linear().col(1).y()), 0.2) << "the fingers close across y";
+  // The last opening before the close is the edge and 2 cm, not the full 85 mm.
+  const auto close = std::find(world.openings.begin(), world.openings.end(), 0.0);
+  ASSERT_TRUE(close != world.openings.begin() && close != world.openings.end());
+  EXPECT_NEAR(*(close - 1), world.cube.edge + 0.02, 1e-9);
+  ASSERT_EQ(world.obstacles.size(), 1u) << "the neighbour";
+  EXPECT_LT((world.obstacles[0].translation() - neighbour.translation()).norm(), 1e-6);
+}
+
+// A cube with neighbours 62 mm off along both of its axes has no grasp that clears them: a
+// neighbour that has one is picked first.
+TEST_F(Sequence, ACubeBlockedOnEveryAxisIsLeftAndAnotherPickedFirst) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  addCube(under.x(), under.y(), 0.0);          // under the camera: perception's choice
+  addCube(under.x(), under.y() + 0.062, 0.0);  // beside it along y
+  addCube(under.x() - 0.062, under.y(), 0.0);  // and along x
+  const Eigen::Isometry3d blocked = world.cubes[0];
+  vpp_motion::CollisionModel fingers(world.tool, VPP_URDF, vpp_world::SceneSpec{});
+  const auto r = vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goalAt("shelf", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("has a neighbour in the way of every grasp; picking another first"));
+  EXPECT_LT((world.cubes[0].translation() - blocked.translation()).norm(), 1e-9) << "left where it was";
+  double nearest = 1e9;
+  for (const auto& c : world.cubes)
+    nearest = std::min(nearest, (c.translation() - world.scene.places.at("shelf")).norm());
+  EXPECT_LT(nearest, 1e-5) << "another cube is on the shelf";
 }
 
 // A missed grasp, a refused straight approach, a cube lost while servoing: each is retried

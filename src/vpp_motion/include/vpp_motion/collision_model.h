@@ -39,9 +39,13 @@ class CollisionModel {
 
   // Planning conditions: the finger opening (m, pad to pad; default fully open) and a
   // held cube of this edge (0: none), a sphere around its centre at the tool frame.
-  void setFingerOpening(double opening) { finger_opening_ = opening; }
+  void setFingerOpening(double opening);
   void setHeldCube(double edge);
   double heldCubeEdge() const { return held_cube_edge_; }
+  // Obstacles of one planning request (objects seen, such as cubes beside the one picked),
+  // checked beside the scene's until the next call replaces them; empty removes them.
+  void setRequestObstacles(const std::vector<Solid>& solids, const std::vector<std::string>& names);
+  size_t requestObstacles() const { return obstacles_.size() - scene_obstacles_; }
 
   // Smallest signed distance over all checked pairs, capped at `cap` (pairs further than
   // that are not computed). `worst`, when given, names the closest pair.
@@ -87,6 +91,7 @@ class CollisionModel {
     std::vector<int> members;
   };
   std::vector<ObstacleGroup> groups_;
+  size_t scene_obstacles_ = 0, scene_groups_ = 0;  // the rest are the request's
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<std::pair<std::string, std::string>> excluded_names_;
   std::vector<bool> static_capsule_;  // fixed to the world: never checked against obstacles

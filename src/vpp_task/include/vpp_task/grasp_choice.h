@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
 
 namespace vpp_task {
@@ -37,6 +38,16 @@ struct GraspChoice {
   LineConfigs place;                                        // the put-down with that grasp
   double pick_margin = 0;                                   // rad: least joint-limit distance at the pick
   double score = 0;  // pick and put-down margins, each capped at 0.3 rad, summed
+  int blocked = 0;   // grasps left out: their open fingers would touch a neighbour
+};
+
+// The fingers against the cubes beside the one picked: `model` is the robot alone with
+// those cubes as its request obstacles and the opening set; a grasp whose configurations at
+// the pick and on the straight approach `approach` above it come closer than `clearance`
+// to anything is left out.
+struct FingerCheck {
+  const vpp_motion::CollisionModel* model = nullptr;
+  double approach = 0.07, clearance = 0.003;  // m
 };
 
 // Of the four grasps of `face` (a face frame in world, seed convention), the one whose
@@ -46,7 +57,7 @@ struct GraspChoice {
 // every IK (q_ob, say).
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& face, double edge,
                         double grasp_offset, const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
-                        const vpp_motion::ArmVector& seed);
+                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers = {});
 
 // The least distance of any joint of `q` to its limits (rad).
 double jointLimitMargin(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& q);

@@ -5,10 +5,12 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp_choice.h"
 #include "vpp_world/gripper_rating.h"
@@ -68,6 +70,11 @@ class TaskPorts {
   // or with `near` the one nearest that point. Throws NoCubeSeen when there is none.
   virtual Eigen::Isometry3d detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
                                    const Eigen::Vector3d* near) = 0;
+  // Every cube of the last detect's frame, one face each (world), the largest first.
+  virtual std::vector<Eigen::Isometry3d> facesSeen() = 0;
+  // Cubes (centre poses in world, axes along their edges) every later planned motion keeps
+  // clear of, until replaced.
+  virtual void setObstacles(const std::vector<Eigen::Isometry3d>& cubes) = 0;
   // IBVS on `face` (world) until the camera sees it as from the tool at `pregrasp`.
   virtual ServoOutcome servo(const Eigen::Isometry3d& face, const Eigen::Isometry3d& pregrasp) = 0;
   virtual void stop() = 0;  // the arm still, now
@@ -82,9 +89,14 @@ struct SequenceConfig {
   double put_down_clearance = 0.002;       // m above the surface the put-down ends
   double lift = 0.10, above_place = 0.10;  // m
   int max_pick_attempts = 3;
-  double verify_tolerance = 0.01;           // m: the final look's distance of the cube from its target
-  int max_cubes = 10;                       // with all_cubes
-  double open = vpp_world::kGripperStroke;  // m, the fingers open
+  double verify_tolerance = 0.01;                // m: the final look's distance of the cube from its target
+  double verify_yaw_tolerance = 5 * M_PI / 180;  // rad: and its top face's turn from the yaw asked
+  int max_cubes = 10;                            // with all_cubes
+  double open = vpp_world::kGripperStroke;       // m, the fingers open
+  // Neighbours: a cube whose centre is within `crowded` of the picked one's has the fingers
+  // open only `narrow_open` beyond the edge; a grasp whose open fingers come closer than
+  // `finger_clearance` to a neighbour on the way down is not chosen.
+  double crowded = 0.12, narrow_open = 0.02, finger_clearance = 0.003;  // m
 };
 
 struct SequenceGoal {
@@ -108,7 +120,10 @@ struct SequenceResult {
 class PickPlaceSequence {
  public:
   // `tool` is the kinematics of the URDF's `tool` frame (grasp choice, pre-place IK).
-  PickPlaceSequence(const vpp_motion::Kinematics& tool, const SequenceConfig& config, TaskPorts& ports);
+  // `fingers`, when given, is a collision model of the robot alone (no scene) on which the
+  // grasps are checked against the cubes seen beside the picked one.
+  PickPlaceSequence(const vpp_motion::Kinematics& tool, const SequenceConfig& config, TaskPorts& ports,
+                    vpp_motion::CollisionModel* fingers = nullptr);
   // Runs a goal to its end; never throws. On failure the arm is stopped.
   SequenceResult run(const SequenceGoal& goal);
 
@@ -117,13 +132,24 @@ class PickPlaceSequence {
                 SequenceResult* r, bool* none_left);
   void pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
   Eigen::Isometry3d pickOnce(Eigen::Isometry3d face, const PlaceGeometry& place, SequenceResult* r);
-  Eigen::Isometry3d recover(const std::string& why, int attempt);
+  // `last_centre`: where the cube was seen last (world); the look afterwards is of the cube
+  // nearest it.
+  Eigen::Isometry3d recover(const std::string& why, int attempt, const Eigen::Vector3d& last_centre);
   Eigen::Isometry3d chooseGrasp(const Eigen::Isometry3d& face, const PlaceGeometry& place);
-  void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, SequenceResult* r);
+  // Of the cubes seen in the first look (`chosen` is perception's choice), the first in
+  // perception's order that some grasp reaches without its fingers touching a neighbour;
+  // the others and the cubes put down become the obstacles of its pick.
+  Eigen::Isometry3d chooseCube(const Eigen::Isometry3d& chosen, const std::vector<Eigen::Vector3d>& placed,
+                               const PlaceGeometry& place);
+  PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw) const;
+  void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
 
   const vpp_motion::Kinematics& tool_;
   SequenceConfig config_;
   TaskPorts& ports_;
+  vpp_motion::CollisionModel* fingers_;
+  std::vector<Eigen::Isometry3d> placed_cubes_;  // centre poses of the cubes this goal put down
+  double opening_ = 0;                           // the fingers' opening for the next approach
 };
 
 }  // namespace vpp_task

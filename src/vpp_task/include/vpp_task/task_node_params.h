@@ -35,6 +35,8 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
                   "of the URDF velocity limits, for the straight-line moves"),
            number("verify_tolerance", 0.01, 0.001, 0.1, "m",
                   "final look: the cube's distance from the target it accepts"),
+           number("verify_yaw_tolerance", 5, 0.1, 180, "deg",
+                  "final look: the cube's turn from the yaw asked it accepts"),
            integer("max_cubes", 10, 1, 100, "", "the most cubes one all_cubes goal places"),
        }});
 }

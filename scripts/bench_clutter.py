@@ -1,0 +1,124 @@
+#!/usr/bin/python3
+"""make bench-clutter: scenes of several cubes, each cleared by one all_cubes goal.
+
+Usage: bench_clutter.py --scenes N --seed S --out DIR [--min-cubes 3 --max-cubes 6 --min-separation 0.065]
+Runs launch/bench_clutter.launch on its own ROS master (a free loopback port) and writes
+DIR/scenes.csv (a row per scene), DIR/summary.json (scenes, cubes, cubes_placed,
+placed_rate, false_successes, neighbours_disturbed, scenes_cleared, median_cycle_per_cube_s,
+failures by cause, towers: 0, no stacking goal yet) and DIR/clutter.png. Prints a table.
+Exits non-zero when the run failed.
+"""
+import argparse
+import csv
+import json
+import os
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import bench_task  # noqa: E402
+
+
+def summarise(rows, wall_s, args):
+    cubes = sum(int(r["cubes"]) for r in rows)
+    placed = sum(int(r["placed"]) for r in rows)
+    failures = {}
+    for r in rows:
+        if int(r["placed"]) < int(r["cubes"]):
+            cause = r["message"] or "placed off target"
+            failures[cause] = failures.get(cause, 0) + 1
+    per_cube = [float(r["cycle_s"]) / int(r["placed"]) for r in rows if int(r["placed"]) > 0]
+    return {
+        "scenes": len(rows),
+        "scenes_asked": args.scenes,
+        "cubes": cubes,
+        "cubes_placed": placed,
+        "placed_rate": placed / cubes if cubes else 0.0,
+        "placed_ci95": bench_task.wilson_interval(placed, cubes),
+        "false_successes": sum(int(r["false_successes"]) for r in rows),
+        "neighbours_disturbed": sum(int(r["disturbed"]) for r in rows),
+        "scenes_cleared": sum(int(r["placed"]) == int(r["cubes"]) for r in rows),
+        "median_cycle_per_cube_s": bench_task.median(per_cube),
+        "towers": 0,
+        "tower_levels_median": None,
+        "min_separation_m": args.min_separation,
+        "cubes_per_scene": [args.min_cubes, args.max_cubes],
+        "seed": args.seed,
+        "wall_s": wall_s,
+        "failures": failures,
+    }
+
+
+def plot(rows, out):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    sizes = sorted({int(r["cubes"]) for r in rows})
+    fig, ax = plt.subplots(figsize=(7, 4))
+    total = [sum(int(r["cubes"]) for r in rows if int(r["cubes"]) == n) for n in sizes]
+    done = [sum(int(r["placed"]) for r in rows if int(r["cubes"]) == n) for n in sizes]
+    moved = [sum(int(r["disturbed"]) for r in rows if int(r["cubes"]) == n) for n in sizes]
+    x = range(len(sizes))
+    ax.bar([i - 0.25 for i in x], total, width=0.25, label="cubes")
+    ax.bar(list(x), done, width=0.25, label="placed (ground truth)")
+    ax.bar([i + 0.25 for i in x], moved, width=0.25, label="neighbours disturbed")
+    ax.set_xticks(list(x))
+    ax.set_xticklabels(["%d cubes" % n for n in sizes])
+    ax.set_ylabel("count over the scenes")
+    ax.set_title("Clutter: %d scenes, centres at least %.1f cm apart" % (len(rows), 100 * rows[0]["sep"]))
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "clutter.png"), dpi=120)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--scenes", type=int, default=10)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--min-cubes", type=int, default=3)
+    ap.add_argument("--max-cubes", type=int, default=6)
+    ap.add_argument("--min-separation", type=float, default=0.065)
+    ap.add_argument("--out", required=True)
+    args = ap.parse_args()
+    if args.scenes < 1 or not 1 <= args.min_cubes <= args.max_cubes or args.min_separation <= 0:
+        ap.error("need --scenes >= 1, 1 <= --min-cubes <= --max-cubes, --min-separation > 0")
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.out, "scenes.csv")
+    port = bench_task.free_port()
+    cmd = ["roslaunch", "-p", str(port), "vision_pick_place", "bench_clutter.launch", "out_csv:=%s" % path,
+           "seed:=%d" % args.seed, "scenes:=%d" % args.scenes, "min_cubes:=%d" % args.min_cubes,
+           "max_cubes:=%d" % args.max_cubes, "min_separation:=%g" % args.min_separation]
+    t0 = time.time()
+    with open(os.path.join(args.out, "stack.log"), "w") as log:
+        rc = subprocess.call(cmd, env=bench_task.stack_env(port), stdout=log, stderr=subprocess.STDOUT)
+    wall = time.time() - t0
+    rows = list(csv.DictReader(open(path))) if os.path.isfile(path) else []
+    if rc != 0 or not rows:
+        print("bench_clutter: the run failed (exit %d, %d scenes; see %s/stack.log)" % (rc, len(rows), args.out),
+              file=sys.stderr)
+        return 1
+    s = summarise(rows, wall, args)
+    with open(os.path.join(args.out, "summary.json"), "w") as f:
+        json.dump(s, f, indent=2)
+    for r in rows:
+        r["sep"] = args.min_separation
+    try:
+        plot(rows, args.out)
+    except ImportError as e:
+        print("bench_clutter: no plot (%s)" % e, file=sys.stderr)
+    print("| scene | cubes | to | placed | task said | false successes | disturbed | cycle (s) | message |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        print("| %s | %s | %s | %s | %s | %s | %s | %.1f | %s |" % (
+            r["scene"], r["cubes"], r["region"], r["placed"], r["claimed"], r["false_successes"], r["disturbed"],
+            float(r["cycle_s"]), r["message"][:70]))
+    print("\n%d of %d cubes placed (Wilson 95 %%: %.1f-%.1f %%), %d false successes, %d neighbours disturbed, "
+          "%d of %d scenes cleared, %.0f s wall" % (
+              s["cubes_placed"], s["cubes"], 100 * s["placed_ci95"][0], 100 * s["placed_ci95"][1],
+              s["false_successes"], s["neighbours_disturbed"], s["scenes_cleared"], s["scenes"], wall))
+    return 0 if len(rows) == args.scenes else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

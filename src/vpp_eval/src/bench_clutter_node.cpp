@@ -1,0 +1,186 @@
+// bench_clutter: the scenes of `make bench-clutter` (evaluation code: it reads ground truth,
+// the task never does). Each scene spawns 3 to 6 cubes at seeded random poses at least
+// ~min_separation apart and sends one all_cubes goal: a row on the shelf (up to 4 cubes) or
+// on the table's left edge. Between the task's rounds (its "observe" feedback) and at the
+// end, ground truth tells which cube moved: the one carried moves most, any other that moved
+// more than 5 mm or 3 deg was disturbed. One CSV row per scene; scripts/bench_clutter.py
+// summarises.
+//   params: ~config_dir, ~out_csv, ~seed, ~scenes, ~min_cubes (3), ~max_cubes (6),
+//   ~min_separation (0.065 m)
+#include <actionlib/client/simple_action_client.h>
+#include <ros/ros.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <vpp_msgs/ObjectPoses.h>
+#include <vpp_msgs/PickPlaceAction.h>
+#include <vpp_msgs/SpawnCubes.h>
+
+#include <chrono>
+#include <fstream>
+#include <mutex>
+#include <random>
+
+#include "vpp_eval/placement_judge.h"
+#include "vpp_world/scene_spec.h"
+
+namespace {
+
+constexpr double kMovedM = 0.005, kTurnedRad = 3 * M_PI / 180;
+
+std::vector<Eigen::Isometry3d> posesOf(const vpp_msgs::ObjectPoses& m) {
+  std::vector<Eigen::Isometry3d> out;
+  for (const auto& p : m.poses) {
+    Eigen::Isometry3d t;
+    tf2::fromMsg(p, t);
+    out.push_back(t);
+  }
+  return out;
+}
+
+// Cubes other than the one that moved most, moved by more than 5 mm or 3 deg.
+int disturbed(const std::vector<Eigen::Isometry3d>& before, const std::vector<Eigen::Isometry3d>& after) {
+  if (before.size() != after.size() || before.empty()) return 0;
+  std::vector<bool> moved(before.size());
+  double most = -1;
+  size_t carried = 0;
+  for (size_t i = 0; i < before.size(); ++i) {
+    const double d = (after[i].translation() - before[i].translation()).norm();
+    const double turn = Eigen::AngleAxisd(before[i].linear().transpose() * after[i].linear()).angle();
+    moved[i] = d > kMovedM || turn > kTurnedRad;
+    if (d > most) most = d, carried = i;
+  }
+  int n = 0;
+  for (size_t i = 0; i < before.size(); ++i) n += i != carried && moved[i];
+  return n;
+}
+
+std::string csvQuoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "bench_clutter");
+  ros::NodeHandle nh, pnh("~");
+  std::string config_dir, out_csv;
+  int seed = 1, scenes = 0, min_cubes = 3, max_cubes = 6;
+  double min_separation = 0.065;
+  pnh.param("min_cubes", min_cubes, 3);
+  pnh.param("max_cubes", max_cubes, 6);
+  pnh.param("min_separation", min_separation, 0.065);
+  if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
+      !pnh.getParam("seed", seed) || !pnh.getParam("scenes", scenes) || scenes < 0 || min_cubes < 1 ||
+      max_cubes < min_cubes || !(min_separation > 0)) {
+    ROS_FATAL(
+        "bench_clutter: set ~config_dir, ~out_csv, ~seed, ~scenes >= 0, 1 <= ~min_cubes <= ~max_cubes, "
+        "~min_separation > 0");
+    return 1;
+  }
+  const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
+  const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
+  if (max_cubes > scene.cube_pool) {
+    ROS_FATAL("bench_clutter: ~max_cubes %d is more than the pool's %d cubes", max_cubes, scene.cube_pool);
+    return 1;
+  }
+  std::mutex mutex;
+  vpp_msgs::ObjectPoses::ConstPtr truth;
+  std::vector<std::vector<Eigen::Isometry3d>> rounds;  // ground truth at each "observe"
+  auto truth_sub = nh.subscribe<vpp_msgs::ObjectPoses>("ground_truth/cubes", 5, [&](const auto& m) {
+    std::lock_guard<std::mutex> l(mutex);
+    truth = m;
+  });
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", false);
+  if (!ros::service::waitForService("sim/spawn_cubes", ros::Duration(120)) ||
+      !task.waitForServer(ros::Duration(120))) {
+    ROS_FATAL("bench_clutter: the simulator or the task is not up");
+    return 1;
+  }
+  auto latestTruth = [&]() {
+    std::lock_guard<std::mutex> l(mutex);
+    return truth ? posesOf(*truth) : std::vector<Eigen::Isometry3d>{};
+  };
+  std::ofstream csv(out_csv);
+  csv << "scene,seed,cubes,region,task_success,claimed,placed,false_successes,disturbed,cycle_s,wall_s,"
+         "message\n";
+  for (int s = 0; s < scenes && ros::ok(); ++s) {
+    std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(s)};
+    std::mt19937 rng(seq);
+    const int n = std::uniform_int_distribution<int>(min_cubes, max_cubes)(rng);
+    const bool shelf = n <= 4 && std::bernoulli_distribution(0.5)(rng);
+    vpp_msgs::PickPlaceGoal goal;
+    goal.all_cubes = true;
+    goal.use_target = true;
+    goal.yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    // The shelf's top board takes four in a row along y; the table's left edge six along x.
+    const Eigen::Vector3d first = shelf ? Eigen::Vector3d(0.30, 0.72, scene.places.at("shelf").z())
+                                        : Eigen::Vector3d(0.42, 0.225, 0.175);
+    const Eigen::Vector3d step = shelf ? Eigen::Vector3d(0, -0.07, 0) : Eigen::Vector3d(0.065, 0, 0);
+    goal.target = tf2::toMsg(first);
+    tf2::toMsg(step, goal.row_step);
+    vpp_msgs::SpawnCubes spawn;
+    spawn.request.count = n;
+    spawn.request.region = "table";
+    spawn.request.rng_seed = rng();
+    spawn.request.random_face = true;
+    spawn.request.min_separation = min_separation;
+    const auto wall0 = std::chrono::steady_clock::now();
+    if (!ros::service::call("sim/spawn_cubes", spawn) || !spawn.response.success) {
+      ROS_ERROR("bench_clutter: scene %d: spawn failed: %s", s, spawn.response.message.c_str());
+      continue;
+    }
+    ros::Duration(0.5).sleep();
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      truth.reset();
+      rounds.clear();
+    }
+    while (latestTruth().size() != static_cast<size_t>(n) && ros::ok()) ros::Duration(0.05).sleep();
+    int disturbed_total = 0;
+    std::vector<Eigen::Isometry3d> last = latestTruth();
+    task.sendGoal(goal, {}, {}, [&](const vpp_msgs::PickPlaceFeedbackConstPtr& f) {
+      if (f->state != "observe") return;
+      const auto now = latestTruth();
+      std::lock_guard<std::mutex> l(mutex);
+      rounds.push_back(now);
+    });
+    vpp_msgs::PickPlaceResult r;
+    if (task.waitForResult(ros::Duration(900))) {
+      r = *task.getResult();
+    } else {
+      task.cancelGoal();
+      r.message = "no result in 900 s";
+    }
+    ros::Duration(0.3).sleep();
+    const auto end = latestTruth();
+    {
+      std::lock_guard<std::mutex> l(mutex);
+      rounds.push_back(end);
+      for (const auto& now : rounds) {
+        disturbed_total += disturbed(last, now);
+        last = now;
+      }
+    }
+    int placed = 0, false_successes = 0;
+    for (int k = 0; k < n; ++k) {
+      const auto judged = vpp_eval::judgePlacement(end, cube, first + k * step, goal.yaw);
+      const bool there = vpp_eval::placed(judged);
+      placed += there;
+      false_successes += k < r.cubes_placed && !there;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    csv << s << ',' << spawn.request.rng_seed << ',' << n << ',' << (shelf ? "shelf" : "table_row") << ','
+        << int(r.success) << ',' << r.cubes_placed << ',' << placed << ',' << false_successes << ','
+        << disturbed_total << ',' << r.total_time << ',' << wall << ',' << csvQuoted(r.message) << '\n';
+    csv.flush();
+    ROS_INFO(
+        "bench_clutter: scene %d: %d cubes to the %s: %d placed (the task said %d), %d disturbed, %.1f s "
+        "(%s)",
+        s, n, shelf ? "shelf" : "table row", placed, r.cubes_placed, disturbed_total, r.total_time,
+        r.message.c_str());
+  }
+  return 0;
+}

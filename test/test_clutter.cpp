@@ -1,0 +1,113 @@
+// rostest (clutter.test): the task among several cubes. The picked cube is the one every
+// look of the pick saw, its neighbours are obstacles of the plans and stay where they are;
+// ground truth is read by the test only.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <vpp_msgs/SpawnCubes.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "task_test_util.h"
+#include "vpp_eval/placement_judge.h"
+#include "vpp_world/cube_model.h"
+#include "vpp_world/scene_spec.h"
+
+using namespace vpp_test;
+
+namespace {
+
+const vpp_world::SceneSpec& scene() {
+  static const auto s = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  return s;
+}
+
+const vpp_world::CubeSpec& cube() {
+  static const auto c = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  return c;
+}
+
+// Shelf slot k of a row along -y, 7 cm apart.
+Eigen::Vector3d shelfSlot(int k) {
+  return scene().places.at("shelf") + Eigen::Vector3d(0, 0.07 - 0.07 * k, 0);
+}
+
+}  // namespace
+
+// Seed 33's three cubes: the pick's later looks once took a neighbour seen larger than the
+// cube the first look chose, and the arm carried that one off.
+TEST(Clutter, TheSeed33SceneIsClearedIntoARowOnTheShelf) {
+  spawnRandom(3, 33);
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "shelf";
+  goal.yaw = 0.5;
+  goal.all_cubes = true;
+  goal.row_step.y = -0.07;
+  const auto r = sendAndWait(goal);
+  ASSERT_TRUE(r);
+  ASSERT_TRUE(r->success) << r->message;
+  EXPECT_EQ(r->cubes_placed, 3);
+  const auto cubes = truth();
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d slot = scene().places.at("shelf") + Eigen::Vector3d(0, -0.07 * k, 0);
+    const auto judged = vpp_eval::judgePlacement(cubes, cube(), slot, goal.yaw);
+    EXPECT_TRUE(vpp_eval::placed(judged))
+        << "slot " << k << ": " << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
+  }
+}
+
+// Three cubes in a row, centres 6.5 cm apart (2 cm between faces): each goal places one,
+// and the cubes still on the table move less than 2 mm while it does.
+TEST(Clutter, CubesInARowSixAndAHalfCentimetresApartArePickedWithoutDisturbingTheOthers) {
+  vpp_msgs::SpawnCubes spawn;
+  const double yaws[] = {0.3, -0.2, 0.7};
+  for (int k = 0; k < 3; ++k) {
+    geometry_msgs::Pose p;
+    p.position.x = 0.55;
+    p.position.y = -0.065 + 0.065 * k;
+    p.position.z = scene().spawn_regions.at("table").z;
+    p.orientation = tf2::toMsg(Eigen::Quaterniond(Eigen::AngleAxisd(yaws[k], Eigen::Vector3d::UnitZ())));
+    spawn.request.poses.push_back(p);
+  }
+  ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ros::Duration(0.5).sleep();
+  for (int k = 0; k < 3; ++k) {
+    const auto before = truth();
+    ASSERT_EQ(before.size(), 3u);
+    vpp_msgs::PickPlaceGoal goal;
+    goal.use_target = true;
+    goal.target = tf2::toMsg(shelfSlot(k));
+    goal.yaw = 0.5;
+    const auto r = sendAndWait(goal);
+    ASSERT_TRUE(r);
+    ASSERT_TRUE(r->success) << "goal " << k << ": " << r->message;
+    const auto after = truth();
+    ASSERT_EQ(after.size(), 3u);
+    EXPECT_TRUE(vpp_eval::placed(vpp_eval::judgePlacement(after, cube(), shelfSlot(k), goal.yaw))) << k;
+    // The one carried moved most; every other cube still on the table stayed.
+    size_t carried = 0;
+    for (size_t i = 0; i < 3; ++i)
+      if ((after[i].translation() - before[i].translation()).norm() >
+          (after[carried].translation() - before[carried].translation()).norm())
+        carried = i;
+    for (size_t i = 0; i < 3; ++i) {
+      if (i == carried) continue;
+      const double moved = (after[i].translation() - before[i].translation()).norm();
+      const double turned = Eigen::AngleAxisd(before[i].linear().transpose() * after[i].linear()).angle();
+      EXPECT_LT(moved, 0.002) << "goal " << k << ": cube " << i << " was pushed";
+      EXPECT_LT(turned, 1 * M_PI / 180) << "goal " << k << ": cube " << i << " was turned";
+    }
+  }
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_clutter");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  return RUN_ALL_TESTS();
+}
