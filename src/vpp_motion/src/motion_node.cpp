@@ -209,6 +209,7 @@ class MotionNode {
     model_.setHeldCube(in.held_cube_edge);
     model_.setFingerOpening(in.finger_opening > 0 ? in.finger_opening : vpp_world::kGripperStroke);
     model_.setRequestObstacles(solids, names);
+    request_boxes_ = in.obstacles;
     return true;
   }
 
@@ -254,6 +255,22 @@ class MotionNode {
       geometry_msgs::Point pt;
       pt.x = x.x(), pt.y = x.y(), pt.z = x.z();
       line.points.push_back(pt);
+    }
+    // The request's own obstacles beside it (translucent orange); DELETEALL clears the last ones.
+    visualization_msgs::Marker clear;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    clear.ns = "request_obstacles";
+    arr.markers.insert(arr.markers.begin(), clear);
+    for (size_t k = 0; k < request_boxes_.size(); ++k) {
+      visualization_msgs::Marker box;
+      box.header = line.header;
+      box.ns = "request_obstacles";
+      box.id = static_cast<int>(k);
+      box.type = visualization_msgs::Marker::CUBE;
+      box.pose = request_boxes_[k].pose;
+      box.scale = request_boxes_[k].size;
+      box.color.r = 1.0f, box.color.g = 0.5f, box.color.b = 0.1f, box.color.a = 0.5f;
+      arr.markers.push_back(box);
     }
     arr.markers.push_back(line);
     path_pub_.publish(arr);
@@ -368,6 +385,7 @@ class MotionNode {
   double default_timeout_ = 1, default_margin_ = 0.02, acceleration_ = 2;
   ros::Subscriber joints_sub_;
   ros::Publisher path_pub_;
+  std::vector<vpp_msgs::Box> request_boxes_;  // the last request's obstacles, for rviz
   ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_;
   std::mutex mutex_, plan_mutex_;
   static constexpr size_t kMaxRequestObstacles = 64;

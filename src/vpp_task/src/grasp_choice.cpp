@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "vpp_task/grasp.h"
 
@@ -53,8 +55,9 @@ LineConfigs straightLineConfigs(const vpp_motion::Kinematics& tool, const Eigen:
 namespace {
 
 // The configurations at `pick` and every centimetre up the approach keep the clearance.
+// `why`, when one does not: the closest pair there.
 bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
-                  const vpp_motion::ArmVector& at_pick, const FingerCheck& f) {
+                  const vpp_motion::ArmVector& at_pick, const FingerCheck& f, std::string* why) {
   vpp_motion::IkOptions follow;
   follow.max_attempts = 1;
   std::mt19937 rng(1);
@@ -65,7 +68,15 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
       if (!r.ok) return true;  // the approach is planned and checked by the motion node
       q = r.q;
     }
-    if (!f.model->isFree(q, f.clearance)) return false;
+    if (!f.model->isFree(q, f.clearance)) {
+      vpp_motion::ClosestPair worst;
+      f.model->clearance(q, 0.5, &worst);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s %.1f mm from %s, %.0f mm above the pick", worst.first.c_str(),
+                    worst.distance * 1e3, worst.second.c_str(), up * 1e3);
+      *why = buf;
+      return false;
+    }
   }
   return true;
 }
@@ -89,14 +100,15 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometr
     std::mt19937 rng(1);
     const auto at_pick = tool.solveIk(backOff(grasp, grasp_offset), seed, vpp_motion::IkOptions{}, &rng);
     if (!at_pick.ok) continue;
-    if (fingers.model && !fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers)) {
-      ++best.blocked;
-      continue;
-    }
     const Eigen::Isometry3d put =
         backOff(placeToolPose(grasp.inverse() * face, edge, place.target, place.yaw), place.tool_offset);
     const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, seed);
     if (!line.ok) continue;
+    if (fingers.model &&
+        !fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers, &best.blocked_by)) {
+      ++best.blocked;
+      continue;
+    }
     // Both ends count (A4 near its limit at a close pick is the same for every grasp).
     const double pick_margin = jointLimitMargin(tool, at_pick.q);
     const double score = std::min(pick_margin, kEnoughMargin) + std::min(line.limit_margin, kEnoughMargin);

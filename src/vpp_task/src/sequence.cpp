@@ -89,7 +89,6 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     }
   }
   placed->push_back(target);
-  placed_cubes_.push_back(Eigen::Translation3d(target) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
   ++r->cubes_placed;
   r->message = format("placed (seen %.1f mm from the target)", r->verified_err * 1e3);
 }
@@ -250,7 +249,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const Eigen::Isometry3d& face, 
                             tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe, fingers);
   if (!c.ok && c.blocked > 0)
     throw TaskFailure("no grasp of the cube clears its neighbours (" + std::to_string(c.blocked) +
-                      " reach the place, each with a finger against another cube)");
+                      " reach the place; " + c.blocked_by + ")");
   if (!c.ok) throw TaskFailure("the place target is out of reach (no grasp of the cube reaches it)");
   return c.grasp;
 }
@@ -269,14 +268,17 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
   for (const auto& f : seen)
     if ((cubeCentre(f, e) - cubeCentre(chosen, e)).norm() > 0.5 * e && !putDown(cubeCentre(f, e)))
       candidates.push_back(f);
-  std::string blocked;
+  std::string blocked, detail;  // the first cube left, and why
   for (const auto& face : candidates) {
     const Eigen::Vector3d centre = cubeCentre(face, e);
-    std::vector<Eigen::Isometry3d> others = placed_cubes_;
+    // Cubes put down are not obstacles: a row 7 cm apart is closer than the capsules
+    // enclosing the fingers' 7 mm pads (11.5 mm radius) clear at the put-down; the narrow
+    // release handles them.
+    std::vector<Eigen::Isometry3d> others;
     bool crowded = false;
     for (const auto& f : seen) {
       const Eigen::Vector3d c = cubeCentre(f, e);
-      if ((c - centre).norm() <= 0.5 * e) continue;
+      if ((c - centre).norm() <= 0.5 * e || putDown(c)) continue;
       Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
       cube.translation() = c;
       cube.linear() = f.linear();
@@ -293,16 +295,18 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
     }
     try {
       chooseGrasp(topFace(face, e), place);
-      if (!blocked.empty()) ports_.feedback("detect", blocked + "; picking another first");
+      if (!blocked.empty()) ports_.feedback("detect", blocked + "; picking another first (" + detail + ")");
       return face;
     } catch (const TaskFailure& f) {
       if (std::string(f.what()).rfind("no grasp of the cube clears", 0) != 0) throw;
-      if (blocked.empty())
+      if (blocked.empty()) {
         blocked = format("the cube at (%.3f, %.3f) has a neighbour in the way of every grasp", centre.x(),
                          centre.y());
+        detail = f.what();
+      }
     }
   }
-  throw TaskFailure(blocked + ", and so has every other cube in view");
+  throw TaskFailure(blocked + ", and so has every other cube in view (" + detail + ")");
 }
 
 // After a failed attempt: open, straight back up, and look for the cube from there (from

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <string>
 
 #include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
@@ -37,8 +38,9 @@ struct GraspChoice {
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();  // tool pose at the pick (world)
   LineConfigs place;                                        // the put-down with that grasp
   double pick_margin = 0;                                   // rad: least joint-limit distance at the pick
-  double score = 0;  // pick and put-down margins, each capped at 0.3 rad, summed
-  int blocked = 0;   // grasps left out: their open fingers would touch a neighbour
+  double score = 0;        // pick and put-down margins, each capped at 0.3 rad, summed
+  int blocked = 0;         // grasps reaching pick and place left out: a finger would touch a neighbour
+  std::string blocked_by;  // the closest pair of the last one left out
 };
 
 // The fingers against the cubes beside the one picked: `model` is the robot alone with

@@ -138,7 +138,7 @@ class PickPlaceSequence {
   Eigen::Isometry3d chooseGrasp(const Eigen::Isometry3d& face, const PlaceGeometry& place);
   // Of the cubes seen in the first look (`chosen` is perception's choice), the first in
   // perception's order that some grasp reaches without its fingers touching a neighbour;
-  // the others and the cubes put down become the obstacles of its pick.
+  // the others not put down become the obstacles of its pick.
   Eigen::Isometry3d chooseCube(const Eigen::Isometry3d& chosen, const std::vector<Eigen::Vector3d>& placed,
                                const PlaceGeometry& place);
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw) const;
@@ -148,8 +148,7 @@ class PickPlaceSequence {
   SequenceConfig config_;
   TaskPorts& ports_;
   vpp_motion::CollisionModel* fingers_;
-  std::vector<Eigen::Isometry3d> placed_cubes_;  // centre poses of the cubes this goal put down
-  double opening_ = 0;                           // the fingers' opening for the next approach
+  double opening_ = 0;  // the fingers' opening for the next approach
 };
 
 }  // namespace vpp_task
