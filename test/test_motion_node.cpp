@@ -234,22 +234,25 @@ TEST_F(MotionNode, APlanGoesAroundACubeOfTheRequestAndAStraightLineThroughOneIsR
   down.request.options.margin = 0.0;
   ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", down));
   ASSERT_EQ(down.response.plan.error_code, 0) << "free without the cube: " << down.response.plan.message;
-  down.request.options.obstacles.push_back(cubeBox("cube 7", Eigen::Vector3d(0.55, 0.05, 0.22), 0.045));
+  // Under the gripper's body (between the open fingers a cube on the table would pass).
+  down.request.options.obstacles.push_back(cubeBox("cube 7", Eigen::Vector3d(0.55, 0.05, 0.30), 0.045));
   ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", down));
   EXPECT_EQ(down.response.plan.error_code, vpp_msgs::MotionPlan::CARTESIAN_BROKEN);
   EXPECT_NE(down.response.plan.message.find("cube 7"), std::string::npos) << down.response.plan.message;
 
   // A joint-space move with a box where the straight joint path's tool passes: around it.
-  const auto goal = kin_->solveIk(toEigen(toolDown(0.45, -0.10, 0.40, -0.9)), q_ob, {}, &rng);
+  const auto goal = kin_->solveIk(toEigen(toolDown(0.40, -0.25, 0.45, 0.0)), q_ob, {}, &rng);
   ASSERT_TRUE(goal.ok);
   vpp_motion::ArmVector mid;
   for (int i = 0; i < 7; ++i) mid[i] = 0.5 * (q_ob[i] + goal.q[i]);
   const Eigen::Vector3d in_the_way = kin_->tipPose(mid).translation();
-  const auto box = cubeBox("cube 8", in_the_way, 0.08);
+  const auto box = cubeBox("cube 8", in_the_way, 0.04);
   model_->setRequestObstacles({vpp_motion::makeBox(Eigen::Isometry3d(Eigen::Translation3d(in_the_way)),
-                                                   Eigen::Vector3d::Constant(0.08))},
+                                                   Eigen::Vector3d::Constant(0.04))},
                               {"cube 8"});
   ASSERT_LT(model_->clearance(mid), 0.0) << "the straight joint path goes through the box";
+  ASSERT_GT(model_->clearance(q_ob), 0.02) << "the start is clear of it";
+  ASSERT_GT(model_->clearance(goal.q), 0.02) << "and the goal";
   vpp_msgs::PlanToJoints around;
   around.request.start = kObserve;
   around.request.goal.assign(goal.q.begin(), goal.q.end());
