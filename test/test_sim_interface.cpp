@@ -268,9 +268,11 @@ TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
   auto g = goalTo(kObserve, 3.0);
   const ros::Time start = ros::Time::now() + ros::Duration(1.0);
   g.trajectory.header.stamp = start;
+  const std::vector<double> before = armPositions();  // where an earlier test left it
   trajectory_->sendGoal(g);
   ros::Duration(0.8).sleep();
-  for (double q : armPositions()) EXPECT_NEAR(q, 0.0, 1e-3) << "moved before its start";
+  const std::vector<double> waiting = armPositions();
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(waiting[i], before[i], 1e-3) << "moved before its start";
   ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
   ASSERT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
       << trajectory_->getResult()->error_string;
