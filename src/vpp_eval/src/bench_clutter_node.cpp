@@ -1,6 +1,6 @@
 // bench_clutter: the scenes of `make bench-clutter` (evaluation code: it reads ground truth,
 // the task never does). Each scene spawns 3 to 6 cubes at seeded random poses at least
-// ~min_separation apart and sends one all_cubes goal: a row on the shelf (up to 4 cubes) or
+// ~min_separation apart and sends one all_cubes goal: a row on the shelf (up to 3 cubes) or
 // on the table's left edge. Between the task's rounds (its "observe" feedback) and at the
 // end, ground truth tells which cube moved: the one carried moves most, any other that moved
 // more than 5 mm or 3 deg was disturbed. One CSV row per scene; scripts/bench_clutter.py
@@ -110,15 +110,15 @@ int main(int argc, char** argv) {
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(s)};
     std::mt19937 rng(seq);
     const int n = std::uniform_int_distribution<int>(min_cubes, max_cubes)(rng);
-    const bool shelf = n <= 4 && std::bernoulli_distribution(0.5)(rng);
+    const bool shelf = n <= 3 && std::bernoulli_distribution(0.5)(rng);
     vpp_msgs::PickPlaceGoal goal;
     goal.all_cubes = true;
     goal.use_target = true;
     goal.yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
-    // The shelf's top board takes four in a row along y; the table's left edge six along x.
-    const Eigen::Vector3d first = shelf ? Eigen::Vector3d(0.30, 0.72, scene.places.at("shelf").z())
-                                        : Eigen::Vector3d(0.42, 0.225, 0.175);
-    const Eigen::Vector3d step = shelf ? Eigen::Vector3d(0, -0.07, 0) : Eigen::Vector3d(0.065, 0, 0);
+    // Rows 7 cm apart (as the all_cubes rostest): three from the shelf's place along -y (a
+    // fourth would meet the shelf's side), six along the table's left edge.
+    const Eigen::Vector3d first = shelf ? scene.places.at("shelf") : Eigen::Vector3d(0.42, 0.225, 0.175);
+    const Eigen::Vector3d step = shelf ? Eigen::Vector3d(0, -0.07, 0) : Eigen::Vector3d(0.07, 0, 0);
     goal.target = tf2::toMsg(first);
     tf2::toMsg(step, goal.row_step);
     vpp_msgs::SpawnCubes spawn;

@@ -78,6 +78,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     }
     face = chooseCube(face, *placed, placeGeometry(target, yaw));
     try {
+      placed_ = placed;
       pickAndPlace(face, target, yaw, r);
       break;
     } catch (const CubeDropped& e) {
@@ -181,6 +182,29 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
     throw TaskFailure(
         format("final look: the cube is turned %.1f deg from the yaw asked (tolerance %.1f deg)",
                turned * 180 / M_PI, config_.verify_yaw_tolerance * 180 / M_PI));
+  // The cubes this goal put down beside it, where the frame shows one near its target (a
+  // target out of view, or a cube knocked far, is not judged), are still where they were.
+  if (!placed_) return;
+  const std::vector<Eigen::Isometry3d> seen = ports_.facesSeen();
+  for (const Eigen::Vector3d& p : *placed_) {
+    if ((p - target).norm() > config_.crowded) continue;
+    const Eigen::Isometry3d* nearest = nullptr;
+    double d = 1e9;
+    for (const auto& f : seen) {
+      const double df = (cubeCentre(f, config_.edge) - p).norm();
+      if (df < d) d = df, nearest = &f;
+    }
+    if (!nearest || d > 3 * config_.verify_tolerance) continue;
+    const double off = (p - target).norm() * 1e3;
+    if (d > config_.verify_tolerance)
+      throw TaskFailure(format(
+          "final look: the cube put down %.0f mm from this one is %.1f mm off its target", off, d * 1e3));
+    // Cubes of one goal share its yaw; a face seen from above is the one that was grasped.
+    const double turn = std::abs(std::remainder(faceYaw(*nearest) - yaw, 2 * M_PI));
+    if (-nearest->linear().col(2).z() > 0.9 && turn > config_.verify_yaw_tolerance)
+      throw TaskFailure(format("final look: the cube put down %.0f mm from this one is turned %.1f deg", off,
+                               turn * 180 / M_PI));
+  }
 }
 
 // One grasp attempt from the cube's top face seen last: pre-grasp, look from above, IBVS,

@@ -31,6 +31,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
   // view (a neighbour seen larger than the cube being picked).
   int largest_in_later_looks = -1;
   Eigen::Vector3d nudge_on_release = Eigen::Vector3d::Zero();
+  // The second release pushes the cube released first by this much (a neighbour knocked).
+  Eigen::Vector3d nudge_first_on_second_release = Eigen::Vector3d::Zero();
 
   std::vector<Eigen::Isometry3d> cubes;                            // centre poses, world
   std::vector<Eigen::Isometry3d> obstacles;                        // the last setObstacles
@@ -74,6 +76,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
       if (held >= 0) {
         cubes[held].translation() += nudge_on_release;
         land(&cubes[held]);
+        if (++releases == 1) first_released = held;
+        if (releases == 2) cubes[first_released].translation() += nudge_first_on_second_release;
       }
       held = -1;
       return false;
@@ -172,7 +176,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   }
 
   std::vector<double> surfaces;  // heights a cube's centre rests at
-  int held = -1, looks = 0;
+  int held = -1, looks = 0, releases = 0, first_released = -1;
   Eigen::Isometry3d held_in_tool = Eigen::Isometry3d::Identity();
 };
 
@@ -393,6 +397,23 @@ TEST_F(Sequence, ACubeLandingOffItsSpotFailsTheFinalLook) {
 
 // The cubes go to the table spot in a row, inside the observe view: the ones put down are
 // seen again and must be passed over, and the goal ends when no other cube is left.
+// A cube put down and then knocked 15 mm off its target by the next placement: the next
+// final look sees it and the goal fails saying so, never a success for both.
+TEST_F(Sequence, AllCubesFailsWhenTheFinalLookSeesACubePutDownBeforeKnockedOff) {
+  addCube(0.50, -0.10, 0.2);
+  addCube(0.62, 0.02, -2.0);
+  world.nudge_first_on_second_release = Eigen::Vector3d(0.015, 0, 0);
+  vpp_task::SequenceGoal g = goalAt("table_spot", 0.0);
+  g.all_cubes = true;
+  g.row_step = Eigen::Vector3d(0.07, 0, 0);
+  const auto r = run(g);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.cubes_placed, 1);
+  EXPECT_EQ(r.message.rfind("final look: the cube put down 70 mm from this one is 15.0 mm off its target", 0),
+            0u)
+      << r.message;
+}
+
 TEST_F(Sequence, AllCubesGoInARowUntilNoneIsLeftPassingOverThosePutDown) {
   addCube(0.50, -0.10, 0.2);
   addCube(0.62, 0.02, -2.0);

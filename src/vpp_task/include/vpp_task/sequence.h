@@ -148,7 +148,8 @@ class PickPlaceSequence {
   SequenceConfig config_;
   TaskPorts& ports_;
   vpp_motion::CollisionModel* fingers_;
-  double opening_ = 0;  // the fingers' opening for the next approach
+  const std::vector<Eigen::Vector3d>* placed_ = nullptr;  // this goal's targets put down before
+  double opening_ = 0;                                    // the fingers' opening for the next approach
 };
 
 }  // namespace vpp_task
