@@ -19,6 +19,7 @@
 #include <mutex>
 #include <random>
 
+#include "vpp_eval/csv.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_world/scene_spec.h"
 
@@ -51,12 +52,6 @@ int disturbed(const std::vector<Eigen::Isometry3d>& before, const std::vector<Ei
   int n = 0;
   for (size_t i = 0; i < before.size(); ++i) n += i != carried && moved[i];
   return n;
-}
-
-std::string csvQuoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
 }
 
 }  // namespace
@@ -174,7 +169,8 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << s << ',' << spawn.request.rng_seed << ',' << n << ',' << (shelf ? "shelf" : "table_row") << ','
         << int(r.success) << ',' << r.cubes_placed << ',' << placed << ',' << false_successes << ','
-        << disturbed_total << ',' << r.total_time << ',' << wall << ',' << csvQuoted(r.message) << '\n';
+        << disturbed_total << ',' << r.total_time << ',' << wall << ',' << vpp_eval::csvQuoted(r.message)
+        << '\n';
     csv.flush();
     ROS_INFO(
         "bench_clutter: scene %d: %d cubes to the %s: %d placed (the task said %d), %d disturbed, %.1f s "

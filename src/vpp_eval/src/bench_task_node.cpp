@@ -17,17 +17,12 @@
 #include <random>
 #include <sstream>
 
+#include "vpp_eval/csv.h"
 #include "vpp_eval/ground_truth.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_world/scene_spec.h"
 
 namespace {
-
-std::string csvQuoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 std::vector<std::string> splitCommas(const std::string& s) {
   std::vector<std::string> out;
@@ -117,8 +112,8 @@ int main(int argc, char** argv) {
         << judged.yaw_err * 180 / M_PI << ',' << r.total_time;
     for (size_t p = 0; p < 5; ++p) csv << ',' << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
     csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << r.pick_attempts << ','
-        << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ',' << csvQuoted(r.message)
-        << '\n';
+        << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ','
+        << vpp_eval::csvQuoted(r.message) << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,
