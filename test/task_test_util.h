@@ -74,6 +74,34 @@ inline void spawnRandom(int count, unsigned seed) {
   ros::Duration(0.5).sleep();
 }
 
+// Spawns `count` random cubes (seed `seed`) and clears them with one all_cubes goal into a
+// row on the shelf, 7 cm apart along -y; checks with ground truth that every slot holds a
+// cube, flat and turned as asked, and returns the result.
+inline vpp_msgs::PickPlaceResultConstPtr clearIntoShelfRow(int count, unsigned seed) {
+  spawnRandom(count, seed);
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "shelf";
+  goal.yaw = 0.5;
+  goal.all_cubes = true;
+  goal.row_step.y = -0.07;
+  const auto r = sendAndWait(goal);
+  EXPECT_TRUE(r);
+  if (!r) return r;
+  EXPECT_TRUE(r->success) << r->message;
+  EXPECT_EQ(r->cubes_placed, count);
+  const auto scene = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  const auto cubes = truth();
+  EXPECT_EQ(cubes.size(), static_cast<size_t>(count));
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d slot = scene.places.at("shelf") + Eigen::Vector3d(0, -0.07 * k, 0);
+    const auto judged = vpp_eval::judgePlacement(cubes, cube, slot, goal.yaw);
+    EXPECT_TRUE(vpp_eval::placed(judged))
+        << "slot " << k << ": " << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
+  }
+  return r;
+}
+
 // Spawns one cube at a random pose, asks for it at `region` with `yaw`, and checks with
 // ground truth that it is placed (vpp_eval::placed; the grasped face is the top one,
 // so the placed cube's yaw is that of its top face's x axis).

@@ -35,25 +35,7 @@ Eigen::Vector3d shelfSlot(int k) { return scene().places.at("shelf") + Eigen::Ve
 
 // Seed 33's three cubes: the pick's later looks once took a neighbour seen larger than the
 // cube the first look chose, and the arm carried that one off.
-TEST(Clutter, TheSeed33SceneIsClearedIntoARowOnTheShelf) {
-  spawnRandom(3, 33);
-  vpp_msgs::PickPlaceGoal goal;
-  goal.region = "shelf";
-  goal.yaw = 0.5;
-  goal.all_cubes = true;
-  goal.row_step.y = -0.07;
-  const auto r = sendAndWait(goal);
-  ASSERT_TRUE(r);
-  ASSERT_TRUE(r->success) << r->message;
-  EXPECT_EQ(r->cubes_placed, 3);
-  const auto cubes = truth();
-  for (int k = 0; k < 3; ++k) {
-    const Eigen::Vector3d slot = scene().places.at("shelf") + Eigen::Vector3d(0, -0.07 * k, 0);
-    const auto judged = vpp_eval::judgePlacement(cubes, cube(), slot, goal.yaw);
-    EXPECT_TRUE(vpp_eval::placed(judged))
-        << "slot " << k << ": " << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
-  }
-}
+TEST(Clutter, TheSeed33SceneIsClearedIntoARowOnTheShelf) { clearIntoShelfRow(3, 33); }
 
 namespace {
 
