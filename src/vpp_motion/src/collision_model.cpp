@@ -23,32 +23,49 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   return t;
 }
 
-// The capsule enclosing a cylinder, box or sphere given in its link's frame.
-bool encloseGeometry(const urdf::Collision& col, Eigen::Vector3d* a, Eigen::Vector3d* b, double* radius) {
+// A link's shape from a URDF collision element: a box as it is, a cylinder or sphere as
+// the capsule enclosing it.
+bool shapeOf(const urdf::Collision& col, LinkShape* shape) {
   const Eigen::Isometry3d origin = toEigen(col.origin);
+  if (col.geometry->type == urdf::Geometry::BOX) {
+    const auto& d = static_cast<const urdf::Box&>(*col.geometry).dim;
+    shape->is_box = true;
+    shape->box_origin = origin;
+    shape->box_size = Eigen::Vector3d(d.x, d.y, d.z);
+    return true;
+  }
   Eigen::Vector3d half_axis = Eigen::Vector3d::Zero();
   if (col.geometry->type == urdf::Geometry::CYLINDER) {
     const auto& c = static_cast<const urdf::Cylinder&>(*col.geometry);
     half_axis = Eigen::Vector3d(0, 0, 0.5 * c.length);
-    *radius = c.radius;
+    shape->radius = c.radius;
   } else if (col.geometry->type == urdf::Geometry::SPHERE) {
-    *radius = static_cast<const urdf::Sphere&>(*col.geometry).radius;
-  } else if (col.geometry->type == urdf::Geometry::BOX) {
-    // Along the longest side, the radius reaching the corners of the cross-section.
-    const auto& d = static_cast<const urdf::Box&>(*col.geometry).dim;
-    const Eigen::Vector3d size(d.x, d.y, d.z);
-    int axis = 0;
-    size.maxCoeff(&axis);
-    half_axis[axis] = 0.5 * size[axis];
-    Eigen::Vector3d cross = 0.5 * size;
-    cross[axis] = 0;
-    *radius = cross.norm();
+    shape->radius = static_cast<const urdf::Sphere&>(*col.geometry).radius;
   } else {
     return false;
   }
-  *a = origin * (-half_axis);
-  *b = origin * half_axis;
+  shape->a = origin * (-half_axis);
+  shape->b = origin * half_axis;
   return true;
+}
+
+double shapeSolidDistance(const WorldShape& w, const Solid& s) {
+  return w.is_box ? boxSolidDistance(w.box, s) : capsuleSolidDistance(w.capsule, s);
+}
+
+double shapeShapeDistance(const WorldShape& w1, const WorldShape& w2) {
+  if (w1.is_box)
+    return w2.is_box ? boxSolidDistance(w1.box, w2.box) : capsuleSolidDistance(w2.capsule, w1.box);
+  return w2.is_box ? capsuleSolidDistance(w1.capsule, w2.box)
+                   : capsuleCapsuleDistance(w1.capsule, w2.capsule);
+}
+
+// The farthest any point of the shape is from p.
+double farthestFrom(const WorldShape& w, const Eigen::Vector3d& p) {
+  if (!w.is_box) return std::max((w.capsule.a - p).norm(), (w.capsule.b - p).norm()) + w.capsule.radius;
+  double d = 0;
+  for (const auto& c : boxCorners(w.box)) d = std::max(d, (c - p).norm());
+  return d;
 }
 
 }  // namespace
@@ -70,23 +87,23 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
     if (!link) continue;
     int n = 0;
     for (const auto& col : link->collision_array) {
-      LinkCapsule c;
-      if (!col || !col->geometry || !encloseGeometry(*col, &c.a, &c.b, &c.radius)) {
+      LinkShape c;
+      if (!col || !col->geometry || !shapeOf(*col, &c)) {
         throw vpp_world::ConfigError(urdf_path + ": link '" + names[l] +
                                      "' has a collision geometry that is not a box, cylinder or sphere");
       }
       c.link = static_cast<int>(l);
       c.body = bodyOf(c.link);
       c.name = names[l] + "/" + std::to_string(n++);
-      capsules_.push_back(c);
+      shapes_.push_back(c);
     }
   }
-  robot_capsules_ = capsules_.size();
+  robot_shapes_ = shapes_.size();
   tool_link_ = kin_.linkIndex("tool");
   held_body_ = bodyOf(tool_link_);
-  for (const auto& c : capsules_) {
+  for (const auto& c : shapes_) {
     // Fixed to the world: the base link never moves, so it is only a self-collision target.
-    static_capsule_.push_back(kin_.armJointOfLink(c.body) < 0);
+    static_shape_.push_back(kin_.armJointOfLink(c.body) < 0);
   }
   // Obstacles: the scene's primitives and the floor.
   for (const auto& p : scene.obstacles) {
@@ -121,17 +138,17 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
   scene_obstacles_ = obstacles_.size();
   scene_groups_ = groups_.size();
   // Self pairs: different bodies, not parent and child, not touching at q = 0.
-  std::vector<Capsule> world;
+  std::vector<WorldShape> world;
   computeWorld(ArmVector{}, &world);
   auto adjacent = [&](int b1, int b2) {
     return bodyOf(std::max(kin_.parentLink(b1), 0)) == b2 || bodyOf(std::max(kin_.parentLink(b2), 0)) == b1;
   };
-  for (size_t i = 0; i < robot_capsules_; ++i) {
-    for (size_t j = i + 1; j < robot_capsules_; ++j) {
-      const int bi = capsules_[i].body, bj = capsules_[j].body;
+  for (size_t i = 0; i < robot_shapes_; ++i) {
+    for (size_t j = i + 1; j < robot_shapes_; ++j) {
+      const int bi = shapes_[i].body, bj = shapes_[j].body;
       if (bi == bj || adjacent(bi, bj)) continue;
-      if (capsuleCapsuleDistance(world[i], world[j]) < kDefaultContactGap) {
-        excluded_names_.emplace_back(capsules_[i].name, capsules_[j].name);
+      if (shapeShapeDistance(world[i], world[j]) < kDefaultContactGap) {
+        excluded_names_.emplace_back(shapes_[i].name, shapes_[j].name);
         continue;
       }
       self_pairs_.emplace_back(static_cast<int>(i), static_cast<int>(j));
@@ -141,28 +158,28 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
 }
 
 void CollisionModel::setHeldCube(double edge) {
-  capsules_.resize(robot_capsules_);
-  static_capsule_.resize(robot_capsules_);
+  shapes_.resize(robot_shapes_);
+  static_shape_.resize(robot_shapes_);
   self_pairs_.erase(std::remove_if(self_pairs_.begin(), self_pairs_.end(),
                                    [&](const std::pair<int, int>& p) {
-                                     return p.second >= static_cast<int>(robot_capsules_);
+                                     return p.second >= static_cast<int>(robot_shapes_);
                                    }),
                     self_pairs_.end());
   held_cube_edge_ = edge > 0 ? edge : 0;
   if (held_cube_edge_ > 0) {
-    LinkCapsule c;
+    LinkShape c;
     c.link = tool_link_;
     c.body = held_body_;
-    c.a = c.b = Eigen::Vector3d::Zero();
-    c.radius = 0.5 * std::sqrt(3.0) * held_cube_edge_;
+    c.is_box = true;
+    c.box_size = Eigen::Vector3d::Constant(held_cube_edge_ + 2 * kHeldCubeSlack);
     c.name = "held_cube";
-    capsules_.push_back(c);
-    static_capsule_.push_back(false);
+    shapes_.push_back(c);
+    static_shape_.push_back(false);
     // Against every link except those of the holding body and the one before it.
-    const int idx = static_cast<int>(capsules_.size()) - 1;
+    const int idx = static_cast<int>(shapes_.size()) - 1;
     const int holder_parent = bodyOf(kin_.parentLink(held_body_));
-    for (size_t i = 0; i < robot_capsules_; ++i) {
-      const int b = capsules_[i].body;
+    for (size_t i = 0; i < robot_shapes_; ++i) {
+      const int b = shapes_[i].body;
       if (b != held_body_ && b != holder_parent) self_pairs_.emplace_back(static_cast<int>(i), idx);
     }
   }
@@ -188,75 +205,76 @@ void CollisionModel::setRequestObstacles(const std::vector<Solid>& solids,
 }
 
 void CollisionModel::updateReach() {
-  // r_i: joint spacing from joint i outwards plus the farthest point of any capsule
+  // r_i: joint spacing from joint i outwards plus the farthest point of any shape
   // beyond the last joint it follows, measured from that joint's origin.
   const auto& spacing = kin_.jointSpacing();
   std::vector<Eigen::Isometry3d> poses;
   kin_.linkPoses(ArmVector{}, finger_opening_, &poses);
-  std::vector<Capsule> world;
+  std::vector<WorldShape> world;
   computeWorld(ArmVector{}, &world);
   reach_.assign(vpp_world::kArmJoints, 0.0);
-  capsule_reach_.assign(capsules_.size(), ArmVector{});
-  capsule_joint_.assign(capsules_.size(), -1);
-  for (size_t c = 0; c < capsules_.size(); ++c) {
-    const int body = capsules_[c].body;
-    const int k = kin_.armJointOfLink(body);  // the last arm joint before the capsule
-    capsule_joint_[c] = k;
+  shape_reach_.assign(shapes_.size(), ArmVector{});
+  shape_joint_.assign(shapes_.size(), -1);
+  for (size_t c = 0; c < shapes_.size(); ++c) {
+    const int body = shapes_[c].body;
+    const int k = kin_.armJointOfLink(body);  // the last arm joint before the shape
+    shape_joint_[c] = k;
     if (k < 0) continue;
     // The body's frame origin lies on joint k's axis.
-    const Eigen::Vector3d origin = poses[body].translation();
-    const double extent =
-        std::max((world[c].a - origin).norm(), (world[c].b - origin).norm()) + world[c].radius;
+    const double extent = farthestFrom(world[c], poses[body].translation());
     double along = 0;
     for (int i = k; i >= 0; --i) {
       reach_[i] = std::max(reach_[i], along + extent);
-      capsule_reach_[c][i] = along + extent;
+      shape_reach_[c][i] = along + extent;
       if (i > 0) along += spacing[i - 1];
     }
   }
 }
 
-void CollisionModel::computeWorld(const ArmVector& q, std::vector<Capsule>* out) const {
+void CollisionModel::computeWorld(const ArmVector& q, std::vector<WorldShape>* out) const {
   thread_local std::vector<Eigen::Isometry3d> poses;
   kin_.linkPoses(q, finger_opening_, &poses);
-  out->resize(capsules_.size());
-  for (size_t i = 0; i < capsules_.size(); ++i) {
-    const Eigen::Isometry3d& t = poses[capsules_[i].link];
-    (*out)[i].a = t * capsules_[i].a;
-    (*out)[i].b = t * capsules_[i].b;
-    (*out)[i].radius = capsules_[i].radius;
+  out->resize(shapes_.size());
+  for (size_t i = 0; i < shapes_.size(); ++i) {
+    const LinkShape& s = shapes_[i];
+    const Eigen::Isometry3d& t = poses[s.link];
+    WorldShape& w = (*out)[i];
+    w.is_box = s.is_box;
+    if (s.is_box) {
+      w.box = makeBox(t * s.box_origin, s.box_size);
+      w.aabb_min = w.box.aabb_min;
+      w.aabb_max = w.box.aabb_max;
+    } else {
+      w.capsule = Capsule{t * s.a, t * s.b, s.radius};
+      w.aabb_min = w.capsule.a.cwiseMin(w.capsule.b).array() - s.radius;
+      w.aabb_max = w.capsule.a.cwiseMax(w.capsule.b).array() + s.radius;
+    }
   }
 }
 
-std::vector<Capsule> CollisionModel::worldCapsules(const ArmVector& q) const {
-  std::vector<Capsule> out;
+std::vector<WorldShape> CollisionModel::worldShapes(const ArmVector& q) const {
+  std::vector<WorldShape> out;
   computeWorld(q, &out);
   return out;
 }
 
 double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_below, ClosestPair* worst) const {
-  thread_local std::vector<Capsule> world;
+  thread_local std::vector<WorldShape> world;
   computeWorld(q, &world);
   double best = cap;
   int bi = -1, bj = -1;
   bool self = false;
-  thread_local std::vector<Eigen::Vector3d> lo, hi;
-  lo.resize(world.size());
-  hi.resize(world.size());
-  for (size_t i = 0; i < world.size(); ++i) {
-    lo[i] = world[i].a.cwiseMin(world[i].b).array() - world[i].radius;
-    hi[i] = world[i].a.cwiseMax(world[i].b).array() + world[i].radius;
-  }
   // A pair whose boxes are `gap` apart cannot beat `best` (boxes that touch always might:
   // best may be negative).
   auto prune = [&](double gap) { return gap >= std::max(best, 1e-12); };
   for (size_t i = 0; i < world.size(); ++i) {
-    if (static_capsule_[i]) continue;
+    if (static_shape_[i]) continue;
+    const Eigen::Vector3d &lo = world[i].aabb_min, &hi = world[i].aabb_max;
     for (const auto& g : groups_) {
-      if (prune(aabbGap(lo[i], hi[i], g.min, g.max))) continue;
+      if (prune(aabbGap(lo, hi, g.min, g.max))) continue;
       for (int o : g.members) {
-        if (prune(aabbGap(lo[i], hi[i], obstacles_[o].aabb_min, obstacles_[o].aabb_max))) continue;
-        const double d = capsuleSolidDistance(world[i], obstacles_[o]);
+        if (prune(aabbGap(lo, hi, obstacles_[o].aabb_min, obstacles_[o].aabb_max))) continue;
+        const double d = shapeSolidDistance(world[i], obstacles_[o]);
         if (d < best) {
           best = d, bi = static_cast<int>(i), bj = o, self = false;
           if (best < stop_below) goto done;
@@ -265,8 +283,8 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
     }
   }
   for (const auto& [i, j] : self_pairs_) {
-    if (prune(aabbGap(lo[i], hi[i], lo[j], hi[j]))) continue;
-    const double d = capsuleCapsuleDistance(world[i], world[j]);
+    if (prune(aabbGap(world[i].aabb_min, world[i].aabb_max, world[j].aabb_min, world[j].aabb_max))) continue;
+    const double d = shapeShapeDistance(world[i], world[j]);
     if (d < best) {
       best = d, bi = i, bj = j, self = true;
       if (best < stop_below) goto done;
@@ -275,8 +293,8 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
 done:
   if (worst) {
     worst->distance = best;
-    worst->first = bi >= 0 ? capsules_[bi].name : "";
-    worst->second = bj < 0 ? "" : (self ? capsules_[bj].name : obstacle_names_[bj]);
+    worst->first = bi >= 0 ? shapes_[bi].name : "";
+    worst->second = bj < 0 ? "" : (self ? shapes_[bj].name : obstacle_names_[bj]);
   }
   return best;
 }
@@ -291,19 +309,14 @@ bool CollisionModel::isFree(const ArmVector& q, double margin) const {
 
 double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double required, double min_progress,
                                 double enough) const {
-  thread_local std::vector<Capsule> world;
+  thread_local std::vector<WorldShape> world;
   thread_local std::vector<double> travel;
-  thread_local std::vector<Eigen::Vector3d> lo, hi;
   computeWorld(q, &world);
   travel.resize(world.size());
-  lo.resize(world.size());
-  hi.resize(world.size());
   for (size_t i = 0; i < world.size(); ++i) {
     double t = 0;
-    for (int j = 0; j < vpp_world::kArmJoints; ++j) t += capsule_reach_[i][j] * std::abs(dq[j]);
+    for (int j = 0; j < vpp_world::kArmJoints; ++j) t += shape_reach_[i][j] * std::abs(dq[j]);
     travel[i] = t;
-    lo[i] = world[i].a.cwiseMin(world[i].b).array() - world[i].radius;
-    hi[i] = world[i].a.cwiseMax(world[i].b).array() + world[i].radius;
   }
   double step = enough;
   // A pair at distance d whose ends travel (Ta + Tb) per unit t allows t = (d - required) / (Ta + Tb).
@@ -313,26 +326,29 @@ double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double 
     return true;
   };
   for (size_t i = 0; i < world.size(); ++i) {
-    if (static_capsule_[i]) continue;
+    if (static_shape_[i]) continue;
+    const Eigen::Vector3d &lo = world[i].aabb_min, &hi = world[i].aabb_max;
     for (const auto& g : groups_) {
-      if (aabbGap(lo[i], hi[i], g.min, g.max) >= required + step * travel[i] + min_progress) continue;
+      if (aabbGap(lo, hi, g.min, g.max) >= required + step * travel[i] + min_progress) continue;
       for (int o : g.members) {
-        if (aabbGap(lo[i], hi[i], obstacles_[o].aabb_min, obstacles_[o].aabb_max) >=
+        if (aabbGap(lo, hi, obstacles_[o].aabb_min, obstacles_[o].aabb_max) >=
             required + step * travel[i] + min_progress)
           continue;
-        if (!consider(capsuleSolidDistance(world[i], obstacles_[o]), travel[i])) return -1;
+        if (!consider(shapeSolidDistance(world[i], obstacles_[o]), travel[i])) return -1;
       }
     }
   }
   for (const auto& [i, j] : self_pairs_) {
     // Relative to the proximal capsule only the joints between the two move the other.
-    const bool i_distal = capsule_joint_[i] > capsule_joint_[j];
+    const bool i_distal = shape_joint_[i] > shape_joint_[j];
     const int near = i_distal ? j : i, far = i_distal ? i : j;
     double t = 0;
-    for (int m = capsule_joint_[near] + 1; m <= capsule_joint_[far]; ++m)
-      t += capsule_reach_[far][m] * std::abs(dq[m]);
-    if (aabbGap(lo[i], hi[i], lo[j], hi[j]) >= required + step * t + min_progress) continue;
-    if (!consider(capsuleCapsuleDistance(world[i], world[j]), t)) return -1;
+    for (int m = shape_joint_[near] + 1; m <= shape_joint_[far]; ++m)
+      t += shape_reach_[far][m] * std::abs(dq[m]);
+    if (aabbGap(world[i].aabb_min, world[i].aabb_max, world[j].aabb_min, world[j].aabb_max) >=
+        required + step * t + min_progress)
+      continue;
+    if (!consider(shapeShapeDistance(world[i], world[j]), t)) return -1;
   }
   return step;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace vpp_motion {
 
@@ -92,6 +93,44 @@ double capsuleSolidDistance(const Capsule& c, const Solid& s) {
   // subtracting (hi - lo) |d| keeps the answer a lower bound (conservative).
   const double best = std::min({f1, f2, f(0.0), f(1.0)});
   return best - c.radius - (hi - lo) * std::sqrt(d.squaredNorm());
+}
+
+std::array<Eigen::Vector3d, 8> boxCorners(const Solid& box) {
+  std::array<Eigen::Vector3d, 8> out;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d sign(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+    out[k] = box.pose * box.half.cwiseProduct(sign);
+  }
+  return out;
+}
+
+namespace {
+
+// The smallest distance of the box's edges (corners k and k | bit, for the corners k
+// without that bit) to the solid.
+double edgesToSolid(const std::array<Eigen::Vector3d, 8>& corners, const Solid& s, double best) {
+  for (int k = 0; k < 8; ++k) {
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      if (k & bit) continue;
+      best = std::min(best, capsuleSolidDistance(Capsule{corners[k], corners[k | bit], 0.0}, s));
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+double boxSolidDistance(const Solid& box, const Solid& s) {
+  const auto corners = boxCorners(box);
+  if (s.type == Solid::Type::kHalfSpaceBelowZ0) {
+    double z = corners[0].z();
+    for (const auto& c : corners) z = std::min(z, c.z());
+    return z;
+  }
+  Solid other = s;
+  other.type = Solid::Type::kBox;  // a cylinder's half extents are its enclosing box's
+  const double d = edgesToSolid(corners, other, std::numeric_limits<double>::infinity());
+  return edgesToSolid(boxCorners(other), box, d);
 }
 
 double capsuleCapsuleDistance(const Capsule& c1, const Capsule& c2) {

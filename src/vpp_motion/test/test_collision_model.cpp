@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <tuple>
 
 #include "vpp_motion/collision_model.h"
 #include "vpp_world/task_config.h"
@@ -64,14 +65,15 @@ TEST_F(Fixture, SelfCollisionIsFound) {
     std::printf("excluded: %s - %s\n", p.first.c_str(), p.second.c_str());
 }
 
-TEST_F(Fixture, HeldCubeAddsItsSphere) {
+TEST_F(Fixture, HeldCubeAddsItsBox) {
   vpp_motion::ArmVector q = q_ob;
   const double without = model.clearance(q);
   model.setHeldCube(0.05);
-  EXPECT_EQ(model.capsules().back().name, "held_cube");
+  EXPECT_EQ(model.shapes().back().name, "held_cube");
+  EXPECT_TRUE(model.shapes().back().is_box);
   EXPECT_LE(model.clearance(q), without);
   model.setHeldCube(0);
-  EXPECT_NE(model.capsules().back().name, "held_cube");
+  EXPECT_NE(model.shapes().back().name, "held_cube");
   EXPECT_DOUBLE_EQ(model.clearance(q), without);
 }
 
@@ -96,7 +98,57 @@ TEST_F(Fixture, ARequestsObstacleIsCheckedUntilReplaced) {
   EXPECT_EQ(model.obstacleNames().back(), "floor") << "the scene's obstacles are kept";
 }
 
-TEST_F(Fixture, DisplacementBoundHoldsForEveryCapsuleEnd) {
+namespace {
+
+// The points whose motion bounds every point of a shape: a capsule's ends, a box's corners.
+std::vector<Eigen::Vector3d> keyPoints(const vpp_motion::WorldShape& w) {
+  if (!w.is_box) return {w.capsule.a, w.capsule.b};
+  const auto c = vpp_motion::boxCorners(w.box);
+  return {c.begin(), c.end()};
+}
+
+// The tool 12.5 cm above a table point, pointing down, the fingers closing along world y.
+vpp_motion::ArmVector toolDownAt(const vpp_motion::Kinematics& kin, const Eigen::Vector3d& p,
+                                 const vpp_motion::ArmVector& seed) {
+  Eigen::Isometry3d target = Eigen::Isometry3d::Identity();
+  target.translation() = p;
+  target.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  std::mt19937 rng(2);
+  const auto ik = kin.solveIk(target, seed, {}, &rng);
+  EXPECT_TRUE(ik.ok);
+  return ik.q;
+}
+
+}  // namespace
+
+// A cube held at a table point and a neighbour cube 10 cm away along the fingers' axis: the
+// URDF's 130 mm gripper box reaches 65 mm from the axis, so they are 10 mm apart (the old
+// capsule around that box reached 119 mm). Across the axis at 7 cm, the box's 30 mm half
+// width leaves 15 mm.
+TEST_F(Fixture, TheGripperIsItsBoxNotTheCapsuleAroundIt) {
+  const vpp_motion::CollisionModel bare(kin, VPP_URDF, vpp_world::SceneSpec{});
+  const Eigen::Vector3d centre(0.5, 0.0, 0.2);  // in the air: the floor stays out of it
+  const auto q = toolDownAt(kin, centre, q_ob);
+  const Eigen::Matrix3d tool = kin.tipPose(q).linear();
+  const Eigen::Vector3d finger_axis = tool.col(1), across = tool.col(0);
+  for (const auto& [dir, spacing, expected] : {std::make_tuple(finger_axis, 0.10, 0.10 - 0.025 - 0.065),
+                                               std::make_tuple(across, 0.07, 0.07 - 0.025 - 0.03)}) {
+    vpp_motion::CollisionModel m(kin, VPP_URDF, vpp_world::SceneSpec{});
+    m.setHeldCube(0.05);
+    Eigen::Isometry3d at = Eigen::Isometry3d::Identity();
+    at.translation() = centre + spacing * dir;
+    m.setRequestObstacles({vpp_motion::makeBox(at, Eigen::Vector3d::Constant(0.05))}, {"neighbour"});
+    vpp_motion::ClosestPair worst;
+    const double c = m.clearance(q, 0.5, &worst);
+    std::printf("neighbour %.0f mm off: clearance %.4f m (%s vs %s)\n", spacing * 1e3, c, worst.first.c_str(),
+                worst.second.c_str());
+    EXPECT_EQ(worst.second, "neighbour");
+    EXPECT_NEAR(c, expected, 1e-3) << worst.first;
+  }
+  EXPECT_TRUE(bare.isFree(q, 0.02));
+}
+
+TEST_F(Fixture, DisplacementBoundHoldsForEveryShapesExtremePoints) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(-1, 1);
   model.setHeldCube(0.05);
@@ -105,11 +157,11 @@ TEST_F(Fixture, DisplacementBoundHoldsForEveryCapsuleEnd) {
     for (int i = 0; i < 7; ++i) q[i] = 2 * u(rng), dq[i] = 0.05 * u(rng);
     auto q2 = q;
     for (int i = 0; i < 7; ++i) q2[i] += dq[i];
-    const auto c1 = model.worldCapsules(q), c2 = model.worldCapsules(q2);
+    const auto w1 = model.worldShapes(q), w2 = model.worldShapes(q2);
     const double bound = model.displacementBound(dq);
-    for (size_t k = 0; k < c1.size(); ++k) {
-      EXPECT_LE((c1[k].a - c2[k].a).norm(), bound + 1e-12);
-      EXPECT_LE((c1[k].b - c2[k].b).norm(), bound + 1e-12);
+    for (size_t k = 0; k < w1.size(); ++k) {
+      const auto p1 = keyPoints(w1[k]), p2 = keyPoints(w2[k]);
+      for (size_t m = 0; m < p1.size(); ++m) EXPECT_LE((p1[m] - p2[m]).norm(), bound + 1e-12);
     }
   }
 }
@@ -128,10 +180,13 @@ TEST_F(Fixture, TheWorkspaceBoxWallsAreObstaclesWhenGiven) {
   EXPECT_EQ(worst.second, "workspace/x_min");
   EXPECT_FALSE(boxed.isFree(behind, 0.02));
   auto up = q_ob;
-  up[1] = up[3] = up[5] = 0;  // standing straight up: the fingertips near the ceiling, 1.5 m
+  up[1] = up[3] = up[5] = 0;  // standing straight up: the fingertips 20 mm past the tool
+  auto low = box;
+  low.max.z() = kin.tipPose(up).translation().z() + 0.04;  // a ceiling 20 mm above them
+  vpp_motion::CollisionModel ceiling(kin, VPP_URDF, scene, &low);
   vpp_motion::ClosestPair top;
-  const double c = boxed.clearance(up, 0.5, &top);
+  const double c = ceiling.clearance(up, 0.5, &top);
   std::printf("straight up: %.3f m to %s\n", c, top.second.c_str());
-  EXPECT_LT(c, model.clearance(up));
+  EXPECT_NEAR(c, 0.02, 1e-3);
   EXPECT_EQ(top.second, "workspace/z_max");
 }

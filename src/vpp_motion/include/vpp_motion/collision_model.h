@@ -1,7 +1,7 @@
-// The planner's collision model: every robot link as capsules enclosing the URDF's
-// collision geometry, the held cube as a sphere, the scene's obstacles (scene.yaml) and
-// the floor; signed distances between them, with self-collision between links that are
-// not rigidly attached or adjacent.
+// The planner's collision model: every robot link's URDF collision geometry (boxes as
+// boxes, cylinders and spheres as the capsules enclosing them), the held cube as a box at
+// the tool, the scene's obstacles (scene.yaml) and the floor; signed distances between
+// them, with self-collision between links that are not rigidly attached or adjacent.
 #pragma once
 
 #include <string>
@@ -15,17 +15,29 @@
 
 namespace vpp_motion {
 
-struct LinkCapsule {
+// One collision shape of a link, in the link's frame: a capsule (a, b, radius) or a box.
+struct LinkShape {
   int link = -1;  // Kinematics link index
   int body = -1;  // the moving body it is rigidly attached to (collision groups)
-  Eigen::Vector3d a, b;
+  bool is_box = false;
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();
   double radius = 0;
-  std::string name;  // "<link>/<n>"
+  Eigen::Isometry3d box_origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d box_size = Eigen::Vector3d::Zero();  // full extents
+  std::string name;                                    // "<link>/<n>"
+};
+
+// A shape placed in the world at one configuration.
+struct WorldShape {
+  bool is_box = false;
+  Capsule capsule;  // when !is_box
+  Solid box;        // when is_box
+  Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(), aabb_max = Eigen::Vector3d::Zero();
 };
 
 struct ClosestPair {
   double distance = 0;
-  std::string first, second;  // capsule and obstacle (or capsule) names
+  std::string first, second;  // shape and obstacle (or shape) names
 };
 
 class CollisionModel {
@@ -38,10 +50,12 @@ class CollisionModel {
                  const vpp_world::SceneSpec& scene, const vpp_world::WorkspaceBox* workspace = nullptr);
 
   // Planning conditions: the finger opening (m, pad to pad; default fully open) and a
-  // held cube of this edge (0: none), a sphere around its centre at the tool frame.
+  // held cube of this edge (0: none): a box at the tool frame, its faces along the tool's
+  // axes (the pads square it), kHeldCubeSlack larger on every side for how it sits.
   void setFingerOpening(double opening);
   void setHeldCube(double edge);
   double heldCubeEdge() const { return held_cube_edge_; }
+  static constexpr double kHeldCubeSlack = 0.002;
   // Obstacles of one planning request (objects seen, such as cubes beside the one picked),
   // checked beside the scene's until the next call replaces them; empty removes them.
   void setRequestObstacles(const std::vector<Solid>& solids, const std::vector<std::string>& names);
@@ -60,29 +74,29 @@ class CollisionModel {
   const std::vector<double>& jointReach() const { return reach_; }
 
   // Conservative advancement, pair by pair: along q + t dq, how far t may grow before any
-  // checked pair could come closer than `required`, given each capsule's own bound of
-  // travel (capsules near the base travel little). Returns a value >= `enough` as soon
+  // checked pair could come closer than `required`, given each shape's own bound of
+  // travel (shapes near the base travel little). Returns a value >= `enough` as soon
   // as that is certain, and a negative one when some pair is already within
   // required + min_progress.
   double safeStep(const ArmVector& q, const ArmVector& dq, double required, double min_progress,
                   double enough) const;
 
-  const std::vector<LinkCapsule>& capsules() const { return capsules_; }
+  const std::vector<LinkShape>& shapes() const { return shapes_; }
   const std::vector<Solid>& obstacles() const { return obstacles_; }
   const std::vector<std::string>& obstacleNames() const { return obstacle_names_; }
   // Self pairs left out because they are within 3 cm at q = 0 (by design, as in an SRDF).
   const std::vector<std::pair<std::string, std::string>>& excludedPairs() const { return excluded_names_; }
-  std::vector<Capsule> worldCapsules(const ArmVector& q) const;
+  std::vector<WorldShape> worldShapes(const ArmVector& q) const;
 
  private:
-  void computeWorld(const ArmVector& q, std::vector<Capsule>* out) const;
+  void computeWorld(const ArmVector& q, std::vector<WorldShape>* out) const;
   double evaluate(const ArmVector& q, double cap, double stop_below, ClosestPair* worst) const;
   void updateReach();
   // A link's body: the nearest link at or above it whose joint is an arm joint (or the root).
   int bodyOf(int link) const;
 
   const Kinematics& kin_;
-  std::vector<LinkCapsule> capsules_;  // the held cube, when any, is the last
+  std::vector<LinkShape> shapes_;  // the held cube, when any, is the last
   std::vector<Solid> obstacles_;
   std::vector<std::string> obstacle_names_;
   // Obstacles of one scene entry (a bowl's parts) share a bounding box: tested first.
@@ -94,14 +108,14 @@ class CollisionModel {
   size_t scene_obstacles_ = 0, scene_groups_ = 0;  // the rest are the request's
   std::vector<std::pair<int, int>> self_pairs_;
   std::vector<std::pair<std::string, std::string>> excluded_names_;
-  std::vector<bool> static_capsule_;  // fixed to the world: never checked against obstacles
+  std::vector<bool> static_shape_;  // fixed to the world: never checked against obstacles
   std::vector<double> reach_;
-  std::vector<ArmVector> capsule_reach_;  // per capsule: r_i of the joints it follows
-  std::vector<int> capsule_joint_;        // per capsule: the last arm joint before it (-1: base)
+  std::vector<ArmVector> shape_reach_;  // per shape: r_i of the joints it follows
+  std::vector<int> shape_joint_;        // per shape: the last arm joint before it (-1: base)
   double finger_opening_ = vpp_world::kGripperStroke;
   double held_cube_edge_ = 0;
   int tool_link_ = -1, held_body_ = -1;
-  size_t robot_capsules_ = 0;
+  size_t robot_shapes_ = 0;
 };
 
 }  // namespace vpp_motion

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <array>
 
 namespace vpp_motion {
 
@@ -36,6 +37,16 @@ double capsuleSolidDistance(const Capsule& c, const Solid& s);
 // Distance between two segments' closest points (Ericson, Real-Time Collision Detection
 // 5.1.9), minus both radii.
 double capsuleCapsuleDistance(const Capsule& c1, const Capsule& c2);
+
+// The eight corners of a box solid, in the world frame.
+std::array<Eigen::Vector3d, 8> boxCorners(const Solid& box);
+
+// Signed distance between a box solid and a box, cylinder or the floor: the smallest
+// distance of each box's 12 edges to the other solid (a cylinder counts as its enclosing
+// box). Disjoint convex polyhedra are closest at a point of an edge of one of them, so this
+// is the distance, less at most the segment search's tolerance; overlapping ones give a
+// value <= 0 (an edge of one of two overlapping polyhedra meets the other).
+double boxSolidDistance(const Solid& box, const Solid& s);
 
 // Lower bound of capsuleSolidDistance from axis-aligned boxes: cheap rejection.
 double capsuleSolidAabbGap(const Capsule& c, const Solid& s);

@@ -11,7 +11,7 @@ namespace vpp_motion {
 inline std::vector<vpp_ros::ParamSpec> motionNodeParams() {
   using namespace vpp_ros::param;
   return join(
-      {robotFiles("joint limits, links, collision capsules", "scene.yaml, sim.yaml's workspace box"),
+      {robotFiles("joint limits, links, collision shapes", "scene.yaml, sim.yaml's workspace box"),
        {
            choice("planner", "rrtconnect", plannerNames(), "planner of requests that name none"),
            number("timeout", 1.0, 0.001, 60, "s", "planning time limit of requests that give none"),
