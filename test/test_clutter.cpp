@@ -7,6 +7,7 @@
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "task_test_util.h"
@@ -107,14 +108,50 @@ TEST(Clutter, CubesInARowSixAndAHalfCentimetresApartArePickedWithoutDisturbingTh
 }
 
 // A row along y: with the shelf's yaw only the grasps along the row reach the place, and
-// their open fingers would touch a neighbour. The goal is refused naming that, and nothing
-// moves (a known limit: the fingers' collision capsules are 11.5 mm thick around 7 mm pads).
+// their fingers, open 2 cm beyond the edge, reach 42 mm from the cube's centre where the
+// neighbour's face is 40 mm away. The goal is refused naming that, and nothing moves.
 TEST(Clutter, AGraspBlockedByANeighbourIsRefusedAndNothingMoves) {
   spawnRow(Eigen::Vector3d::UnitY());
   const auto r = placeWithoutDisturbing(0);
   ASSERT_TRUE(r);
-  if (!r->success) {
-    EXPECT_NE(r->message.find("has a neighbour in the way of every grasp"), std::string::npos) << r->message;
+  EXPECT_FALSE(r->success);
+  EXPECT_NE(r->message.find("has a neighbour in the way of every grasp"), std::string::npos) << r->message;
+}
+
+// Three cubes on the table, one stack goal: a tower at the table's left edge, each level
+// within 2 mm (x, y) of the one below and resting on it.
+TEST(Clutter, AStackGoalBuildsATowerOfThree) {
+  vpp_msgs::SpawnCubes spawn;
+  const double at[3][3] = {{0.50, -0.06, 0.4}, {0.62, 0.07, -1.1}, {0.46, 0.09, 2.0}};
+  for (const auto& c : at) {
+    geometry_msgs::Pose p;
+    p.position = tf2::toMsg(Eigen::Vector3d(c[0], c[1], scene().spawn_regions.at("table").z));
+    p.orientation = tf2::toMsg(Eigen::Quaterniond(Eigen::AngleAxisd(c[2], Eigen::Vector3d::UnitZ())));
+    spawn.request.poses.push_back(p);
+  }
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ros::Duration(0.5).sleep();
+  vpp_msgs::PickPlaceGoal goal;
+  goal.use_target = true;
+  goal.stack = true;
+  const Eigen::Vector3d base(0.40, 0.225, scene().spawn_regions.at("table").z);
+  goal.target = tf2::toMsg(base);
+  goal.yaw = 0.3;
+  const auto r = sendAndWait(goal);
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(r->success) << r->message;
+  EXPECT_EQ(r->cubes_placed, 3);
+  auto cubes = truth();
+  ASSERT_EQ(cubes.size(), 3u);
+  std::sort(cubes.begin(), cubes.end(), [](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    return a.translation().z() < b.translation().z();
+  });
+  EXPECT_LT((cubes[0].translation() - base).head<2>().norm(), 0.005) << "the tower's foot";
+  for (int k = 1; k < 3; ++k) {
+    const Eigen::Vector3d d = cubes[k].translation() - cubes[k - 1].translation();
+    EXPECT_LT(d.head<2>().norm(), 0.002) << "level " << k << " is off the one below";
+    EXPECT_NEAR(d.z(), cube().edge, 0.002) << "level " << k << " does not rest on the one below";
   }
 }
 

@@ -3,10 +3,12 @@
 // ~min_separation apart and sends one all_cubes goal: a row on the shelf (up to 3 cubes) or
 // on the table's left edge. Between the task's rounds (its "observe" feedback) and at the
 // end, ground truth tells which cube moved: the one carried moves most, any other that moved
-// more than 5 mm or 3 deg was disturbed. One CSV row per scene; scripts/bench_clutter.py
-// summarises.
+// more than 5 mm or 3 deg was disturbed. Then ~towers scenes of ~tower_cubes cubes, one
+// stack goal each at the table's left edge, judged by the tower ground truth shows (each
+// level resting on the one below; its x-y offset from it). One CSV row per scene;
+// scripts/bench_clutter.py summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~scenes, ~min_cubes (3), ~max_cubes (6),
-//   ~min_separation (0.065 m)
+//   ~min_separation (0.065 m), ~towers (0), ~tower_cubes (5)
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -14,6 +16,7 @@
 #include <vpp_msgs/PickPlaceAction.h>
 #include <vpp_msgs/SpawnCubes.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <mutex>
@@ -54,29 +57,52 @@ int disturbed(const std::vector<Eigen::Isometry3d>& before, const std::vector<Ei
   return n;
 }
 
+// The tower ground truth shows on `foot` (x, y; the table's height): the cube resting there,
+// then each cube resting on the last (its centre one edge higher, within 5 mm, and within
+// half an edge of it in x and y). `offsets`: each level's x-y distance from the one below.
+int towerLevels(const std::vector<Eigen::Isometry3d>& cubes, const Eigen::Vector3d& foot, double edge,
+                std::vector<double>* offsets) {
+  Eigen::Vector3d below = foot - Eigen::Vector3d(0, 0, edge);
+  int levels = 0;
+  for (;;) {
+    const Eigen::Isometry3d* next = nullptr;
+    for (const auto& c : cubes) {
+      const Eigen::Vector3d d = c.translation() - below;
+      if (std::abs(d.z() - edge) < 0.005 && d.head<2>().norm() < 0.5 * edge) next = &c;
+    }
+    if (!next) return levels;
+    if (levels > 0) offsets->push_back((next->translation() - below).head<2>().norm());
+    below = next->translation();
+    ++levels;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "bench_clutter");
   ros::NodeHandle nh, pnh("~");
   std::string config_dir, out_csv;
-  int seed = 1, scenes = 0, min_cubes = 3, max_cubes = 6;
+  int seed = 1, scenes = 0, min_cubes = 3, max_cubes = 6, towers = 0, tower_cubes = 5;
   double min_separation = 0.065;
+  pnh.param("towers", towers, 0);
+  pnh.param("tower_cubes", tower_cubes, 5);
   pnh.param("min_cubes", min_cubes, 3);
   pnh.param("max_cubes", max_cubes, 6);
   pnh.param("min_separation", min_separation, 0.065);
   if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
       !pnh.getParam("seed", seed) || !pnh.getParam("scenes", scenes) || scenes < 0 || min_cubes < 1 ||
-      max_cubes < min_cubes || !(min_separation > 0)) {
+      max_cubes < min_cubes || !(min_separation > 0) || towers < 0 || tower_cubes < 1) {
     ROS_FATAL(
         "bench_clutter: set ~config_dir, ~out_csv, ~seed, ~scenes >= 0, 1 <= ~min_cubes <= ~max_cubes, "
-        "~min_separation > 0");
+        "~min_separation > 0, ~towers >= 0, ~tower_cubes >= 1");
     return 1;
   }
   const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
   const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
-  if (max_cubes > scene.cube_pool) {
-    ROS_FATAL("bench_clutter: ~max_cubes %d is more than the pool's %d cubes", max_cubes, scene.cube_pool);
+  if (std::max(max_cubes, towers > 0 ? tower_cubes : 0) > scene.cube_pool) {
+    ROS_FATAL("bench_clutter: ~max_cubes %d or ~tower_cubes %d is more than the pool's %d cubes", max_cubes,
+              tower_cubes, scene.cube_pool);
     return 1;
   }
   std::mutex mutex;
@@ -100,19 +126,25 @@ int main(int argc, char** argv) {
   };
   std::ofstream csv(out_csv);
   csv << "scene,seed,cubes,region,task_success,claimed,placed,false_successes,disturbed,cycle_s,wall_s,"
-         "message\n";
-  for (int s = 0; s < scenes && ros::ok(); ++s) {
+         "max_level_offset_mm,message\n";
+  for (int s = 0; s < scenes + towers && ros::ok(); ++s) {
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(s)};
     std::mt19937 rng(seq);
-    const int n = std::uniform_int_distribution<int>(min_cubes, max_cubes)(rng);
-    const bool shelf = n <= 3 && std::bernoulli_distribution(0.5)(rng);
+    const bool tower = s >= scenes;
+    const int n = tower ? tower_cubes : std::uniform_int_distribution<int>(min_cubes, max_cubes)(rng);
+    const bool shelf = !tower && n <= 3 && std::bernoulli_distribution(0.5)(rng);
     vpp_msgs::PickPlaceGoal goal;
-    goal.all_cubes = true;
+    goal.all_cubes = !tower;
+    goal.stack = tower;
     goal.use_target = true;
     goal.yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
     // Rows 7 cm apart (as the all_cubes rostest): three from the shelf's place along -y (a
-    // fourth would meet the shelf's side), six along the table's left edge.
-    const Eigen::Vector3d first = shelf ? scene.places.at("shelf") : Eigen::Vector3d(0.42, 0.225, 0.175);
+    // fourth would meet the shelf's side), six along the table's left edge, x 0.385 to 0.735
+    // (the grasps from the spawn region reach a top-down put-down at y = 0.225 up to x = 0.745).
+    // A tower stands at the row's second slot.
+    const Eigen::Vector3d first = shelf   ? scene.places.at("shelf")
+                                  : tower ? Eigen::Vector3d(0.40, 0.225, 0.175)
+                                          : Eigen::Vector3d(0.385, 0.225, 0.175);
     const Eigen::Vector3d step = shelf ? Eigen::Vector3d(0, -0.07, 0) : Eigen::Vector3d(0.07, 0, 0);
     goal.target = tf2::toMsg(first);
     tf2::toMsg(step, goal.row_step);
@@ -160,23 +192,31 @@ int main(int argc, char** argv) {
       }
     }
     int placed = 0, false_successes = 0;
-    for (int k = 0; k < n; ++k) {
+    std::vector<double> offsets;
+    if (tower) {
+      // Cubes are carried on purpose; a tower lower than the task says is a false success.
+      disturbed_total = 0;
+      placed = towerLevels(end, first, cube.edge, &offsets);
+      false_successes = std::max(0, r.cubes_placed - placed);
+    }
+    for (int k = 0; k < n && !tower; ++k) {
       const auto judged = vpp_eval::judgePlacement(end, cube, first + k * step, goal.yaw);
       const bool there = vpp_eval::placed(judged);
       placed += there;
       false_successes += k < r.cubes_placed && !there;
     }
+    const double max_offset = offsets.empty() ? 0 : *std::max_element(offsets.begin(), offsets.end());
+    const char* region = tower ? "tower" : shelf ? "shelf" : "table_row";
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    csv << s << ',' << spawn.request.rng_seed << ',' << n << ',' << (shelf ? "shelf" : "table_row") << ','
-        << int(r.success) << ',' << r.cubes_placed << ',' << placed << ',' << false_successes << ','
-        << disturbed_total << ',' << r.total_time << ',' << wall << ',' << vpp_eval::csvQuoted(r.message)
+    csv << s << ',' << spawn.request.rng_seed << ',' << n << ',' << region << ',' << int(r.success) << ','
+        << r.cubes_placed << ',' << placed << ',' << false_successes << ',' << disturbed_total << ','
+        << r.total_time << ',' << wall << ',' << max_offset * 1e3 << ',' << vpp_eval::csvQuoted(r.message)
         << '\n';
     csv.flush();
     ROS_INFO(
         "bench_clutter: scene %d: %d cubes to the %s: %d placed (the task said %d), %d disturbed, %.1f s "
         "(%s)",
-        s, n, shelf ? "shelf" : "table row", placed, r.cubes_placed, disturbed_total, r.total_time,
-        r.message.c_str());
+        s, n, region, placed, r.cubes_placed, disturbed_total, r.total_time, r.message.c_str());
   }
   return 0;
 }

@@ -54,15 +54,16 @@ LineConfigs straightLineConfigs(const vpp_motion::Kinematics& tool, const Eigen:
 
 namespace {
 
-// The configurations at `pick` and every centimetre up the approach keep the clearance.
-// `why`, when one does not: the closest pair there.
+// The configurations at `pick` (or the place) and every centimetre up to `approach` above
+// it keep the clearance. `why`, when one does not: the closest pair there.
 bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
-                  const vpp_motion::ArmVector& at_pick, const FingerCheck& f, std::string* why) {
+                  const vpp_motion::ArmVector& at_pick, double approach, const FingerCheck& f,
+                  const char* where, std::string* why) {
   vpp_motion::IkOptions follow;
   follow.max_attempts = 1;
   std::mt19937 rng(1);
   vpp_motion::ArmVector q = at_pick;
-  for (double up = 0; up <= f.approach + 1e-9; up += 0.01) {
+  for (double up = 0; up <= approach + 1e-9; up += 0.01) {
     if (up > 0) {
       const auto r = tool.solveIk(backOff(pick, up), q, follow, &rng);
       if (!r.ok) return true;  // the approach is planned and checked by the motion node
@@ -72,8 +73,8 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
       vpp_motion::ClosestPair worst;
       f.model->clearance(q, 0.5, &worst);
       char buf[160];
-      std::snprintf(buf, sizeof buf, "%s %.1f mm from %s, %.0f mm above the pick", worst.first.c_str(),
-                    worst.distance * 1e3, worst.second.c_str(), up * 1e3);
+      std::snprintf(buf, sizeof buf, "%s %.1f mm from %s, %.0f mm above the %s", worst.first.c_str(),
+                    worst.distance * 1e3, worst.second.c_str(), up * 1e3, where);
       *why = buf;
       return false;
     }
@@ -105,7 +106,9 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometr
     const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, seed);
     if (!line.ok) continue;
     if (fingers.model &&
-        !fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers, &best.blocked_by)) {
+        !(fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach, fingers, "pick",
+                       &best.blocked_by) &&
+          fingersClear(tool, put, line.to, place.above, fingers, "place", &best.blocked_by))) {
       ++best.blocked;
       continue;
     }

@@ -31,12 +31,24 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     if (goal.all_cubes && !(goal.row_step.allFinite() && goal.row_step.norm() >= 1.2 * config_.edge))
       throw TaskFailure(
           "all_cubes needs a row_step of at least 1.2 cube edges: the cubes would land on each other");
+    if (goal.stack && goal.all_cubes) throw TaskFailure("stack and all_cubes exclude each other");
+    if (goal.onto_cube && goal.all_cubes) throw TaskFailure("onto_cube and all_cubes exclude each other");
     std::vector<Eigen::Vector3d> placed;  // not to be picked again when still in view
-    const int cubes = goal.all_cubes ? config_.max_cubes : 1;
+    Eigen::Vector3d target = goal.target;
+    found_below_ = 0;
+    if (goal.onto_cube) {
+      placed.push_back(cubeSeenNear(goal.target));
+      found_below_ = 1;
+      target = placed.back() + Eigen::Vector3d(0, 0, config_.edge);
+    }
+    const int cubes = goal.all_cubes || goal.stack ? config_.max_cubes : 1;
     for (int k = 0; k < cubes; ++k) {
       cube_label = "cube " + std::to_string(k + 1);
       bool none_left = false;
-      placeOne(k, goal.target + k * goal.row_step, goal.yaw, &placed, &r, &none_left);
+      if (k > 0)
+        target = goal.stack ? Eigen::Vector3d(placed.back() + Eigen::Vector3d(0, 0, config_.edge))
+                            : Eigen::Vector3d(goal.target + k * goal.row_step);
+      placeOne(k, target, goal.yaw, &placed, &r, &none_left);
       if (none_left) {
         cube_label.clear();
         break;
@@ -45,6 +57,7 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
       cube_label.clear();
     }
     if (goal.all_cubes) r.message = std::to_string(r.cubes_placed) + " cubes placed";
+    if (goal.stack) r.message = "a tower of " + std::to_string(r.cubes_placed) + " cubes built";
     r.success = true;
   } catch (const std::exception& e) {
     ports_.stop();
@@ -89,7 +102,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
       ports_.feedback("recover", dropped + "; looking for it again from q_ob");
     }
   }
-  placed->push_back(target);
+  placed->push_back(seen_placed_);
   ++r->cubes_placed;
   r->message = format("placed (seen %.1f mm from the target)", r->verified_err * 1e3);
 }
@@ -172,7 +185,8 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
   }
   // The cube nearest the target: others put down before it may be in view too.
   const Eigen::Isometry3d face = ports_.detect("final look", {}, &target);
-  r->verified_err = (cubeCentre(face, config_.edge) - target).norm();
+  seen_placed_ = cubeCentre(face, config_.edge);
+  r->verified_err = (seen_placed_ - target).norm();
   if (r->verified_err > config_.verify_tolerance)
     throw TaskFailure(format("final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
                              r->verified_err * 1e3, config_.verify_tolerance * 1e3));
@@ -186,7 +200,8 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
   // target out of view, or a cube knocked far, is not judged), are still where they were.
   if (!placed_) return;
   const std::vector<Eigen::Isometry3d> seen = ports_.facesSeen();
-  for (const Eigen::Vector3d& p : *placed_) {
+  for (size_t i = 0; i < placed_->size(); ++i) {
+    const Eigen::Vector3d& p = (*placed_)[i];
     if ((p - target).norm() > config_.crowded) continue;
     const Eigen::Isometry3d* nearest = nullptr;
     double d = 1e9;
@@ -199,7 +214,9 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
     if (d > config_.verify_tolerance)
       throw TaskFailure(format(
           "final look: the cube put down %.0f mm from this one is %.1f mm off its target", off, d * 1e3));
-    // Cubes of one goal share its yaw; a face seen from above is the one that was grasped.
+    // Cubes of one goal share its yaw (the cube under an onto_cube goal has its own); a face
+    // seen from above is the one that was grasped.
+    if (i < found_below_) continue;
     const double turn = std::abs(std::remainder(faceYaw(*nearest) - yaw, 2 * M_PI));
     if (-nearest->linear().col(2).z() > 0.9 && turn > config_.verify_yaw_tolerance)
       throw TaskFailure(format("final look: the cube put down %.0f mm from this one is turned %.1f deg", off,
@@ -295,10 +312,14 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
   std::string blocked, detail;  // the first cube left, and why
   for (const auto& face : candidates) {
     const Eigen::Vector3d centre = cubeCentre(face, e);
-    // Cubes put down are not obstacles: a row 7 cm apart is closer than the capsules
-    // enclosing the fingers' 7 mm pads (11.5 mm radius) clear at the put-down; the narrow
-    // release handles them.
+    // The cubes put down are obstacles where this goal put them (its yaw), the others where
+    // they are seen.
     std::vector<Eigen::Isometry3d> others;
+    for (const auto& p : placed) {
+      Eigen::Isometry3d cube{Eigen::Translation3d(p)};
+      cube.rotate(Eigen::AngleAxisd(place.yaw, Eigen::Vector3d::UnitZ()));
+      others.push_back(cube);
+    }
     bool crowded = false;
     for (const auto& f : seen) {
       const Eigen::Vector3d c = cubeCentre(f, e);
@@ -331,6 +352,28 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
     }
   }
   throw TaskFailure(blocked + ", and so has every other cube in view (" + detail + ")");
+}
+
+Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {
+  ports_.feedback("observe", "to q_ob, to find the cube to put this one on");
+  ports_.grip(config_.open, "open");
+  ports_.moveJoints(config_.q_observe, 0, "observe");
+  const Eigen::Vector3d flat(point.x(), point.y(), 0);
+  double best = 1e9;
+  Eigen::Vector3d below = Eigen::Vector3d::Zero();
+  ports_.detect("the cube to put it on", {}, &point);
+  for (const auto& f : ports_.facesSeen()) {
+    const Eigen::Vector3d c = cubeCentre(f, config_.edge);
+    const double d = (Eigen::Vector3d(c.x(), c.y(), 0) - flat).norm();
+    if (d < best) best = d, below = c;
+  }
+  if (best > SequenceGoal::kOntoCubeRadius)
+    throw TaskFailure(format("onto_cube: no cube seen within %.0f mm of (%.3f, ",
+                             SequenceGoal::kOntoCubeRadius * 1e3, point.x()) +
+                      format("%.3f) in x and y", point.y()));
+  ports_.feedback("detect", format("putting it on the cube at (%.3f, %.3f, ", below.x(), below.y()) +
+                                format("%.3f)", below.z()));
+  return below;
 }
 
 // After a failed attempt: open, straight back up, and look for the cube from there (from

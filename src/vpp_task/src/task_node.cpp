@@ -666,9 +666,13 @@ class TaskNode : public vpp_task::TaskPorts {
     vpp_task::SequenceGoal g;
     g.yaw = goal->yaw;
     g.all_cubes = goal->all_cubes;
+    g.stack = goal->stack;
+    g.onto_cube = goal->onto_cube;
     tf2::fromMsg(goal->row_step, g.row_step);
     vpp_task::SequenceResult r;
     try {
+      if (goal->onto_cube && !goal->use_target)
+        throw Failure("onto_cube needs use_target: the target's x and y choose the cube below");
       if (goal->use_target) {
         tf2::fromMsg(goal->target, g.target);
       } else {

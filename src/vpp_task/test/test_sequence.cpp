@@ -169,9 +169,14 @@ class KinematicWorld : public vpp_task::TaskPorts {
     }
   }
   void land(Eigen::Isometry3d* c) const {
-    double rest = -1e9;  // the highest surface under it
+    double rest = -1e9;  // the highest surface under it, a cube's top among them
     for (double z : surfaces)
       if (z <= c->translation().z() + 1e-6) rest = std::max(rest, z);
+    for (const auto& other : cubes) {
+      const Eigen::Vector3d d = c->translation() - other.translation();
+      if (&other != c && d.head<2>().norm() < 0.8 * cube.edge && d.z() > 0.5 * cube.edge)
+        rest = std::max(rest, other.translation().z() + cube.edge);
+    }
     c->translation().z() = rest;
   }
 
@@ -442,6 +447,52 @@ TEST_F(Sequence, AllCubesGoInARowUntilNoneIsLeftPassingOverThosePutDown) {
   }
 }
 
+TEST_F(Sequence, AStackGoalBuildsATowerOfEveryCubeEachOnTheOneBelow) {
+  addCube(0.50, -0.10, 0.2);
+  addCube(0.62, 0.02, -2.0);
+  addCube(0.56, -0.13, 1.1);
+  vpp_task::SequenceGoal g = goalAt("table_spot", 0.4);
+  g.stack = true;
+  const auto r = run(g);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.cubes_placed, 3);
+  EXPECT_EQ(r.message, "a tower of 3 cubes built");
+  std::vector<double> heights;
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Vector3d d = world.cubes[i].translation() - g.target;
+    EXPECT_LT(d.head<2>().norm(), 1e-5) << "cube " << i;
+    EXPECT_LT(yawError(i, 0.4), 1e-5) << "cube " << i;
+    heights.push_back(d.z());
+  }
+  std::sort(heights.begin(), heights.end());
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(heights[k], k * world.cube.edge, 1e-5) << "level " << k;
+}
+
+TEST_F(Sequence, OntoCubePutsTheOtherCubeOnTheOneSeenNearTheTarget) {
+  addCube(0.50, -0.10, 0.2);
+  addCube(0.62, 0.05, -2.0);
+  vpp_task::SequenceGoal g;
+  g.onto_cube = true;
+  g.target = Eigen::Vector3d(0.51, -0.08, 0.0);  // 22 mm from cube 0 in x and y; z not used
+  g.yaw = 0.2;
+  const Eigen::Vector3d below = world.cubes[0].translation();
+  const auto r = run(g);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_LT((world.cubes[0].translation() - below).norm(), 1e-9) << "the cube below moved";
+  EXPECT_LT((world.cubes[1].translation() - (below + Eigen::Vector3d(0, 0, world.cube.edge))).norm(), 1e-5);
+  // No cube near the point: refused at q_ob, nothing touched.
+  world.moves.clear();
+  const auto before = world.cubes;
+  g.target = Eigen::Vector3d(0.45, 0.12, 0.0);
+  const auto refused = run(g);
+  EXPECT_FALSE(refused.success);
+  EXPECT_NE(refused.message.find("onto_cube: no cube seen within 50 mm"), std::string::npos)
+      << refused.message;
+  EXPECT_EQ(world.moves, std::vector<std::string>{"observe"});
+  for (size_t i = 0; i < before.size(); ++i)
+    EXPECT_LT((world.cubes[i].translation() - before[i].translation()).norm(), 1e-9);
+}
+
 TEST_F(Sequence, BadGoalsAndAnUnreachableTargetAreRefusedBeforeTheCubeIsTouched) {
   addCube(0.55, 0.0, 0.0);
   vpp_task::SequenceGoal nan_target = goalAt("bowl", 0);
@@ -453,6 +504,10 @@ TEST_F(Sequence, BadGoalsAndAnUnreachableTargetAreRefusedBeforeTheCubeIsTouched)
   pile.all_cubes = true;
   pile.row_step = Eigen::Vector3d(0.05, 0, 0);  // one edge: cubes would touch
   EXPECT_NE(run(pile).message.find("row_step"), std::string::npos);
+  vpp_task::SequenceGoal both = goalAt("bowl", 0);
+  both.all_cubes = both.stack = true;
+  both.row_step = Eigen::Vector3d(0.07, 0, 0);
+  EXPECT_EQ(run(both).message, "stack and all_cubes exclude each other");
   EXPECT_TRUE(world.moves.empty());
   vpp_task::SequenceGoal far = goalAt("bowl", 0);
   far.target = Eigen::Vector3d(1.6, 0, 0.175);

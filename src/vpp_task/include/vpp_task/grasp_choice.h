@@ -43,10 +43,10 @@ struct GraspChoice {
   std::string blocked_by;  // the closest pair of the last one left out
 };
 
-// The fingers against the cubes beside the one picked: `model` is the robot alone with
-// those cubes as its request obstacles and the opening set; a grasp whose configurations at
-// the pick and on the straight approach `approach` above it come closer than `clearance`
-// to anything is left out.
+// The fingers against the cubes beside the one picked and those put down: `model` is the
+// robot alone with those cubes as its request obstacles and the opening set; a grasp whose
+// configurations at the pick and on the straight approach `approach` above it, or at the
+// place and on the put-down above it, come closer than `clearance` to anything is left out.
 struct FingerCheck {
   const vpp_motion::CollisionModel* model = nullptr;
   double approach = 0.07, clearance = 0.003;  // m

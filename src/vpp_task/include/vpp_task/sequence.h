@@ -104,6 +104,13 @@ struct SequenceGoal {
   double yaw = 0;                                    // of its top face's x axis (rad)
   bool all_cubes = false;                            // cube k to target + k * row_step until none is seen
   Eigen::Vector3d row_step = Eigen::Vector3d::Zero();
+  // Every cube seen, one on another: the first at the target, each next on the one below
+  // where the final look saw that one.
+  bool stack = false;
+  // On the cube seen from q_ob nearest the target (within kOntoCubeRadius of it in x and
+  // y; the target's z is not used), where that look sees it.
+  bool onto_cube = false;
+  static constexpr double kOntoCubeRadius = 0.05;  // m
 };
 
 struct SequenceResult {
@@ -143,13 +150,17 @@ class PickPlaceSequence {
                                const PlaceGeometry& place);
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw) const;
   void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
+  // The centre of the cube seen from q_ob nearest `point` in x and y, for onto_cube.
+  Eigen::Vector3d cubeSeenNear(const Eigen::Vector3d& point);
 
   const vpp_motion::Kinematics& tool_;
   SequenceConfig config_;
   TaskPorts& ports_;
   vpp_motion::CollisionModel* fingers_;
-  const std::vector<Eigen::Vector3d>* placed_ = nullptr;  // this goal's targets put down before
-  double opening_ = 0;                                    // the fingers' opening for the next approach
+  const std::vector<Eigen::Vector3d>* placed_ = nullptr;   // this goal's targets put down before
+  double opening_ = 0;                                     // the fingers' opening for the next approach
+  Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
+  size_t found_below_ = 0;  // leading entries of *placed_ not put down by this goal (onto_cube's)
 };
 
 }  // namespace vpp_task
