@@ -134,10 +134,11 @@ bench-task: build
 # all_cubes goal into a row; ground truth judges placements and disturbed neighbours.
 SCENES ?= 10
 TOWERS ?= 0
+TOUCHING ?= 0
 bench-clutter: build
 	@mkdir -p $(RESULTS)/bench/clutter
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_clutter.py --scenes $(SCENES) --seed $(SEED) \
-	  --towers $(TOWERS) --out $(RESULTS)/bench/clutter
+	  --touching $(TOUCHING) --towers $(TOWERS) --out $(RESULTS)/bench/clutter
 
 # Soak: one stack places SOAK_CUBES cubes in succession (a fresh one spawned each time)
 # while every node's memory is sampled; results/bench/soak/summary.json.

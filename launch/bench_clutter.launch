@@ -10,6 +10,7 @@
   <arg name="min_cubes" default="3"/>
   <arg name="max_cubes" default="6"/>
   <arg name="min_separation" default="0.065" doc="m between cube centres"/>
+  <arg name="touching" default="0" doc="scenes with one or two touching pairs, after the others"/>
   <arg name="towers" default="0" doc="tower scenes after the others: one stack goal each"/>
   <arg name="tower_cubes" default="5" doc="cubes of a tower scene"/>
   <include file="$(find vision_pick_place)/launch/pick_place.launch"/>
@@ -21,6 +22,7 @@
     <param name="min_cubes" value="$(arg min_cubes)"/>
     <param name="max_cubes" value="$(arg max_cubes)"/>
     <param name="min_separation" value="$(arg min_separation)"/>
+    <param name="touching" value="$(arg touching)"/>
     <param name="towers" value="$(arg towers)"/>
     <param name="tower_cubes" value="$(arg tower_cubes)"/>
   </node>

@@ -2,11 +2,12 @@
 """make bench-clutter: scenes of several cubes, each cleared by one all_cubes goal.
 
 Usage: bench_clutter.py --scenes N --seed S --out DIR [--min-cubes 3 --max-cubes 6 --min-separation 0.065
-                        --towers T --tower-cubes 5]
+                        --touching M --towers T --tower-cubes 5]
 Runs launch/bench_clutter.launch on its own ROS master (a free loopback port) and writes
-DIR/scenes.csv (a row per scene), DIR/summary.json (over the row scenes: scenes, cubes,
-cubes_placed, placed_rate, false_successes, neighbours_disturbed, scenes_cleared,
-median_cycle_per_cube_s, failures by cause; over the tower scenes: towers, towers_built (every
+DIR/scenes.csv (a row per scene), DIR/summary.json (over the row scenes with cubes apart:
+scenes, cubes, cubes_placed, placed_rate, false_successes, neighbours_disturbed,
+scenes_cleared, median_cycle_per_cube_s, failures by cause; over those with touching pairs
+the same under "touching"; over the tower scenes: towers, towers_built (every
 cube on the tower, each level within 2 mm of the one below), tower_levels_median,
 tower_max_level_offset_mm, tower_false_successes, tower_failures) and DIR/clutter.png.
 Prints a table.
@@ -25,19 +26,43 @@ import bench_task  # noqa: E402
 
 
 def summarise(all_rows, wall_s, args):
-    rows = [r for r in all_rows if r["region"] != "tower"]
+    rows = [r for r in all_rows if r["region"] != "tower" and r["touching"] == "0"]
+    touching = [r for r in all_rows if r["region"] != "tower" and r["touching"] == "1"]
     towers = [r for r in all_rows if r["region"] == "tower"]
-    cubes = sum(int(r["cubes"]) for r in rows)
-    placed = sum(int(r["placed"]) for r in rows)
-    failures = {}
+    s = summarise_rows(rows)
+    s.update({
+        "scenes_asked": args.scenes,
+        "touching": summarise_rows(touching),
+        "towers": len(towers),
+        "towers_built": sum(int(r["placed"]) == int(r["cubes"]) and float(r["max_level_offset_mm"]) <= 2.0
+                            for r in towers),
+        "tower_levels_median": bench_task.median([int(r["placed"]) for r in towers]) if towers else None,
+        "tower_max_level_offset_mm": max([float(r["max_level_offset_mm"]) for r in towers], default=None),
+        "tower_false_successes": sum(int(r["false_successes"]) for r in towers),
+        "tower_failures": failures(towers),
+        "min_separation_m": args.min_separation,
+        "cubes_per_scene": [args.min_cubes, args.max_cubes],
+        "seed": args.seed,
+        "wall_s": wall_s,
+    })
+    return s
+
+
+def failures(rows):
+    out = {}
     for r in rows:
         if int(r["placed"]) < int(r["cubes"]):
             cause = r["message"] or "placed off target"
-            failures[cause] = failures.get(cause, 0) + 1
+            out[cause] = out.get(cause, 0) + 1
+    return out
+
+
+def summarise_rows(rows):
+    cubes = sum(int(r["cubes"]) for r in rows)
+    placed = sum(int(r["placed"]) for r in rows)
     per_cube = [float(r["cycle_s"]) / int(r["placed"]) for r in rows if int(r["placed"]) > 0]
     return {
         "scenes": len(rows),
-        "scenes_asked": args.scenes,
         "cubes": cubes,
         "cubes_placed": placed,
         "placed_rate": placed / cubes if cubes else 0.0,
@@ -45,20 +70,8 @@ def summarise(all_rows, wall_s, args):
         "false_successes": sum(int(r["false_successes"]) for r in rows),
         "neighbours_disturbed": sum(int(r["disturbed"]) for r in rows),
         "scenes_cleared": sum(int(r["placed"]) == int(r["cubes"]) for r in rows),
-        "median_cycle_per_cube_s": bench_task.median(per_cube),
-        "towers": len(towers),
-        "towers_built": sum(int(r["placed"]) == int(r["cubes"]) and float(r["max_level_offset_mm"]) <= 2.0
-                            for r in towers),
-        "tower_levels_median": bench_task.median([int(r["placed"]) for r in towers]) if towers else None,
-        "tower_max_level_offset_mm": max([float(r["max_level_offset_mm"]) for r in towers], default=None),
-        "tower_false_successes": sum(int(r["false_successes"]) for r in towers),
-        "tower_failures": {m: sum(r["message"] == m for r in towers if int(r["placed"]) < int(r["cubes"]))
-                           for m in {r["message"] for r in towers if int(r["placed"]) < int(r["cubes"])}},
-        "min_separation_m": args.min_separation,
-        "cubes_per_scene": [args.min_cubes, args.max_cubes],
-        "seed": args.seed,
-        "wall_s": wall_s,
-        "failures": failures,
+        "median_cycle_per_cube_s": bench_task.median(per_cube) if per_cube else None,
+        "failures": failures(rows),
     }
 
 
@@ -94,13 +107,14 @@ def main():
     ap.add_argument("--min-cubes", type=int, default=3)
     ap.add_argument("--max-cubes", type=int, default=6)
     ap.add_argument("--min-separation", type=float, default=0.065)
+    ap.add_argument("--touching", type=int, default=0)
     ap.add_argument("--towers", type=int, default=0)
     ap.add_argument("--tower-cubes", type=int, default=5)
     ap.add_argument("--out", required=True)
     args = ap.parse_args()
-    if (args.scenes < 0 or args.towers < 0 or args.scenes + args.towers < 1 or
+    if (args.scenes < 0 or args.towers < 0 or args.touching < 0 or args.scenes + args.touching + args.towers < 1 or
             not 1 <= args.min_cubes <= args.max_cubes or args.min_separation <= 0 or args.tower_cubes < 1):
-        ap.error("need --scenes >= 0, --towers >= 0 (one at least of them), 1 <= --min-cubes <= --max-cubes, "
+        ap.error("need --scenes, --touching, --towers >= 0 (one at least of them), 1 <= --min-cubes <= --max-cubes, "
                  "--min-separation > 0, --tower-cubes >= 1")
     os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.out, "scenes.csv")
@@ -108,7 +122,7 @@ def main():
     cmd = ["roslaunch", "-p", str(port), "vision_pick_place", "bench_clutter.launch", "out_csv:=%s" % path,
            "seed:=%d" % args.seed, "scenes:=%d" % args.scenes, "min_cubes:=%d" % args.min_cubes,
            "max_cubes:=%d" % args.max_cubes, "min_separation:=%g" % args.min_separation,
-           "towers:=%d" % args.towers, "tower_cubes:=%d" % args.tower_cubes]
+           "touching:=%d" % args.touching, "towers:=%d" % args.towers, "tower_cubes:=%d" % args.tower_cubes]
     t0 = time.time()
     with open(os.path.join(args.out, "stack.log"), "w") as log:
         rc = subprocess.call(cmd, env=bench_task.stack_env(port), stdout=log, stderr=subprocess.STDOUT)
@@ -132,17 +146,23 @@ def main():
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
         print("| %s | %s | %s | %s | %s | %s | %s | %s | %.1f | %s |" % (
-            r["scene"], r["cubes"], r["region"], r["placed"], r["claimed"], r["false_successes"], r["disturbed"],
+            r["scene"], r["cubes"], r["region"] + (" (touching)" if r["touching"] == "1" else ""), r["placed"], r["claimed"], r["false_successes"], r["disturbed"],
             r["max_level_offset_mm"] if r["region"] == "tower" else "-", float(r["cycle_s"]), r["message"][:70]))
     print("\n%d of %d cubes placed (Wilson 95 %%: %.1f-%.1f %%), %d false successes, %d neighbours disturbed, "
           "%d of %d scenes cleared, %.0f s wall" % (
               s["cubes_placed"], s["cubes"], 100 * s["placed_ci95"][0], 100 * s["placed_ci95"][1],
               s["false_successes"], s["neighbours_disturbed"], s["scenes_cleared"], s["scenes"], wall))
+    t = s["touching"]
+    if t["scenes"]:
+        print("touching pairs: %d of %d cubes placed (Wilson 95 %%: %.1f-%.1f %%), %d false successes, "
+              "%d neighbours disturbed" % (t["cubes_placed"], t["cubes"], 100 * t["placed_ci95"][0],
+                                          100 * t["placed_ci95"][1], t["false_successes"],
+                                          t["neighbours_disturbed"]))
     if s["towers"]:
         print("towers: %d of %d built (every cube, each level within 2 mm), median %s levels, max level offset "
               "%.2f mm, %d false successes" % (s["towers_built"], s["towers"], s["tower_levels_median"],
                                                s["tower_max_level_offset_mm"], s["tower_false_successes"]))
-    return 0 if len(rows) == args.scenes + args.towers else 1
+    return 0 if len(rows) == args.scenes + args.touching + args.towers else 1
 
 
 if __name__ == "__main__":

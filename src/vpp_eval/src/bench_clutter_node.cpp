@@ -3,12 +3,14 @@
 // ~min_separation apart and sends one all_cubes goal: a row on the shelf (up to 3 cubes) or
 // on the table's left edge. Between the task's rounds (its "observe" feedback) and at the
 // end, ground truth tells which cube moved: the one carried moves most, any other that moved
-// more than 5 mm or 3 deg was disturbed. Then ~towers scenes of ~tower_cubes cubes, one
+// more than 5 mm or 3 deg was disturbed. Then ~touching scenes of the same kind in which one
+// or two pairs of cubes touch face to face (0.5 mm apart) and the rest stand 7.5 cm clear,
+// then ~towers scenes of ~tower_cubes cubes, one
 // stack goal each at the table's left edge, judged by the tower ground truth shows (each
 // level resting on the one below; its x-y offset from it). One CSV row per scene;
 // scripts/bench_clutter.py summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~scenes, ~min_cubes (3), ~max_cubes (6),
-//   ~min_separation (0.065 m), ~towers (0), ~tower_cubes (5)
+//   ~min_separation (0.065 m), ~touching (0), ~towers (0), ~tower_cubes (5)
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -57,6 +59,58 @@ int disturbed(const std::vector<Eigen::Isometry3d>& before, const std::vector<Ei
   return n;
 }
 
+// n cubes in the spawn region, one or two pairs of them face to face (a pair shares its yaw
+// and stands one edge and 0.5 mm apart), every other two cubes at least 7.5 cm apart (more
+// than the 7.1 cm across a cube's corners: no overlap at any yaw); random resting faces.
+std::vector<geometry_msgs::Pose> touchingScene(std::mt19937* rng, int n, const vpp_world::SpawnRegion& region,
+                                               double edge) {
+  std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max),
+      uyaw(-M_PI, M_PI);
+  const int pairs = n >= 4 && std::bernoulli_distribution(0.5)(*rng) ? 2 : 1;
+  const Eigen::Matrix3d faces[] = {Eigen::Matrix3d::Identity(),
+                                   Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                                   Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                                   Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                                   Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix(),
+                                   Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitY()).toRotationMatrix()};
+  auto inRegion = [&](const Eigen::Vector2d& p) {
+    return p.x() >= region.x_min && p.x() <= region.x_max && p.y() >= region.y_min && p.y() <= region.y_max;
+  };
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    std::vector<std::vector<Eigen::Vector2d>> units;
+    std::vector<double> yaws;
+    bool ok = true;
+    for (int u = 0; u < n - pairs && ok; ++u) {
+      const double yaw = uyaw(*rng);
+      std::vector<Eigen::Vector2d> unit{{ux(*rng), uy(*rng)}};
+      if (u < pairs) {
+        const double dir = yaw + M_PI / 2 * std::uniform_int_distribution<int>(0, 3)(*rng);
+        unit.push_back(unit[0] + (edge + 0.0005) * Eigen::Vector2d(std::cos(dir), std::sin(dir)));
+        ok = inRegion(unit[1]);
+      }
+      for (const auto& other : units)
+        for (const auto& a : other)
+          for (const auto& b : unit) ok = ok && (a - b).norm() >= 0.075;
+      units.push_back(unit);
+      yaws.push_back(yaw);
+    }
+    if (!ok) continue;
+    std::vector<geometry_msgs::Pose> out;
+    for (size_t u = 0; u < units.size(); ++u) {
+      for (const auto& c : units[u]) {
+        geometry_msgs::Pose p;
+        p.position = tf2::toMsg(Eigen::Vector3d(c.x(), c.y(), region.z));
+        const Eigen::Matrix3d r = Eigen::AngleAxisd(yaws[u], Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+                                  faces[std::uniform_int_distribution<int>(0, 5)(*rng)];
+        p.orientation = tf2::toMsg(Eigen::Quaterniond(r));
+        out.push_back(p);
+      }
+    }
+    return out;
+  }
+  return {};
+}
+
 // The tower ground truth shows on `foot` (x, y; the table's height): the cube resting there,
 // then each cube resting on the last (its centre one edge higher, within 5 mm, and within
 // half an edge of it in x and y). `offsets`: each level's x-y distance from the one below.
@@ -83,19 +137,20 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "bench_clutter");
   ros::NodeHandle nh, pnh("~");
   std::string config_dir, out_csv;
-  int seed = 1, scenes = 0, min_cubes = 3, max_cubes = 6, towers = 0, tower_cubes = 5;
+  int seed = 1, scenes = 0, min_cubes = 3, max_cubes = 6, towers = 0, tower_cubes = 5, touching = 0;
   double min_separation = 0.065;
   pnh.param("towers", towers, 0);
+  pnh.param("touching", touching, 0);
   pnh.param("tower_cubes", tower_cubes, 5);
   pnh.param("min_cubes", min_cubes, 3);
   pnh.param("max_cubes", max_cubes, 6);
   pnh.param("min_separation", min_separation, 0.065);
   if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
       !pnh.getParam("seed", seed) || !pnh.getParam("scenes", scenes) || scenes < 0 || min_cubes < 1 ||
-      max_cubes < min_cubes || !(min_separation > 0) || towers < 0 || tower_cubes < 1) {
+      max_cubes < min_cubes || !(min_separation > 0) || towers < 0 || tower_cubes < 1 || touching < 0) {
     ROS_FATAL(
         "bench_clutter: set ~config_dir, ~out_csv, ~seed, ~scenes >= 0, 1 <= ~min_cubes <= ~max_cubes, "
-        "~min_separation > 0, ~towers >= 0, ~tower_cubes >= 1");
+        "~min_separation > 0, ~touching >= 0, ~towers >= 0, ~tower_cubes >= 1");
     return 1;
   }
   const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
@@ -126,11 +181,11 @@ int main(int argc, char** argv) {
   };
   std::ofstream csv(out_csv);
   csv << "scene,seed,cubes,region,task_success,claimed,placed,false_successes,disturbed,cycle_s,wall_s,"
-         "max_level_offset_mm,message\n";
-  for (int s = 0; s < scenes + towers && ros::ok(); ++s) {
+         "max_level_offset_mm,touching,message\n";
+  for (int s = 0; s < scenes + touching + towers && ros::ok(); ++s) {
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(s)};
     std::mt19937 rng(seq);
-    const bool tower = s >= scenes;
+    const bool tower = s >= scenes + touching, touch = !tower && s >= scenes;
     const int n = tower ? tower_cubes : std::uniform_int_distribution<int>(min_cubes, max_cubes)(rng);
     const bool shelf = !tower && n <= 3 && std::bernoulli_distribution(0.5)(rng);
     vpp_msgs::PickPlaceGoal goal;
@@ -154,6 +209,13 @@ int main(int argc, char** argv) {
     spawn.request.rng_seed = rng();
     spawn.request.random_face = true;
     spawn.request.min_separation = min_separation;
+    if (touch) {
+      spawn.request.poses = touchingScene(&rng, n, scene.spawn_regions.at("table"), cube.edge);
+      if (spawn.request.poses.empty()) {
+        ROS_ERROR("bench_clutter: scene %d: no touching layout of %d cubes found", s, n);
+        continue;
+      }
+    }
     const auto wall0 = std::chrono::steady_clock::now();
     if (!ros::service::call("sim/spawn_cubes", spawn) || !spawn.response.success) {
       ROS_ERROR("bench_clutter: scene %d: spawn failed: %s", s, spawn.response.message.c_str());
@@ -210,8 +272,8 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << s << ',' << spawn.request.rng_seed << ',' << n << ',' << region << ',' << int(r.success) << ','
         << r.cubes_placed << ',' << placed << ',' << false_successes << ',' << disturbed_total << ','
-        << r.total_time << ',' << wall << ',' << max_offset * 1e3 << ',' << vpp_eval::csvQuoted(r.message)
-        << '\n';
+        << r.total_time << ',' << wall << ',' << max_offset * 1e3 << ',' << int(touch) << ','
+        << vpp_eval::csvQuoted(r.message) << '\n';
     csv.flush();
     ROS_INFO(
         "bench_clutter: scene %d: %d cubes to the %s: %d placed (the task said %d), %d disturbed, %.1f s "

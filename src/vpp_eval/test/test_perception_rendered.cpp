@@ -83,6 +83,47 @@ TEST_F(RenderedFrames, EveryPoseMethodIsWithin1mmAndHalfADegreeLookingStraightDo
   }
 }
 
+// Two cubes face to face (0, 0.5 and 2 mm apart, the pair turned): their blue top faces
+// are kept apart by the red borders along the touching edges, so each is found on its own
+// with its own pose, as a lone cube's is.
+TEST_F(RenderedFrames, TouchingCubesAreSeparatedByTheirBorders) {
+  const double z = sim_->scene().scene.spawn_regions.at("table").z, edge = sim_->scene().cube.edge;
+  for (const double gap : {0.0, 0.0005, 0.002}) {
+    for (const double yaw : {0.0, 0.7, -2.2}) {
+      const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+      const Eigen::Vector3d a(0.53, 0.02, z), b = a + q * Eigen::Vector3d(edge + gap, 0, 0);
+      ASSERT_TRUE(sim_->spawnCubes({vpp_sim::CubePose{"", a, q}, vpp_sim::CubePose{"", b, q}}).ok());
+      for (int i = 0; i < 30; ++i) sim_->step();
+      vpp_sim::RgbImage img;
+      sim_->renderWrist(&img);
+      const cv::Mat rgb = cv::Mat(img.height, img.width, CV_8UC3, img.data.data()).clone();
+      const Detections d = detectCubes(rgb, intrinsics(), sim_->scene().cube, DetectorOptions{});
+      const auto cubes = sim_->cubePoses();
+      EXPECT_EQ(cubes.size(), 2u) << "gap " << gap << ", yaw " << yaw;
+      for (const auto& cube : cubes) {
+        const Eigen::Isometry3d truth = sim_->wristCameraPose().inverse() *
+                                        Eigen::Translation3d(cube.position) * cube.orientation *
+                                        vpp_world::faceFrame(sim_->scene().cube, vpp_world::CubeFace::kPosZ);
+        const FaceDetection* best = nullptr;
+        double best_mm = 1e9;
+        for (const auto& f : d.faces) {
+          const double mm = 1e3 * (f.camera_T_face.translation() - truth.translation()).norm();
+          if (mm < best_mm) best_mm = mm, best = &f;
+        }
+        ASSERT_TRUE(best) << "gap " << gap << ", yaw " << yaw << ": no face found";
+        const double deg =
+            Eigen::AngleAxisd(best->camera_T_face.linear().transpose() * truth.linear()).angle() * 180 / M_PI;
+        std::printf("touching, gap %.1f mm, yaw %.1f: top face at %.3f mm, %.3f deg\n", gap * 1e3, yaw,
+                    best_mm, deg);
+        EXPECT_LT(best_mm, 1.0) << "gap " << gap << ", yaw " << yaw;
+        // A lone cube's bound is 0.5 deg; the neighbour's border beside this one's costs up to
+        // 0.3 deg more (0.71 deg measured at a 0.5 mm gap, yaw 0).
+        EXPECT_LT(deg, 1.0) << "gap " << gap << ", yaw " << yaw;
+      }
+    }
+  }
+}
+
 // Radial distortion carried in the intrinsics is undone by the detector: a frame warped
 // with k1 = +-0.05 gives the same pose as the ideal one.
 TEST_F(RenderedFrames, RadialDistortionInTheIntrinsicsIsUndone) {
