@@ -105,12 +105,16 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometr
         backOff(placeToolPose(grasp.inverse() * face, edge, place.target, place.yaw), place.tool_offset);
     const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, seed);
     if (!line.ok) continue;
-    if (fingers.model &&
-        !(fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach, fingers, "pick",
-                       &best.blocked_by) &&
-          fingersClear(tool, put, line.to, place.above, fingers, "place", &best.blocked_by))) {
-      ++best.blocked;
-      continue;
+    if (fingers.model) {
+      fingers.model->setFingerOpening(fingers.pick_opening);
+      bool clear = fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach, fingers,
+                                "pick", &best.blocked_by);
+      fingers.model->setFingerOpening(fingers.place_opening);
+      clear = clear && fingersClear(tool, put, line.to, place.above, fingers, "place", &best.blocked_by);
+      if (!clear) {
+        ++best.blocked;
+        continue;
+      }
     }
     // Both ends count (A4 near its limit at a close pick is the same for every grasp).
     const double pick_margin = jointLimitMargin(tool, at_pick.q);

@@ -161,9 +161,9 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
     ports_.feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
   }
   ports_.feedback("release", "open");
-  // Only 10 mm clear of the cube each side: fully open (85 mm) fingers knocked the
+  // Only 5 mm clear of the cube each side: fully open (85 mm) fingers knocked the
   // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).
-  ports_.grip(std::min(config_.open, config_.edge + 0.02), "release");
+  ports_.grip(releaseOpening(), "release");
   verify(place, target, yaw, r);
   ports_.feedback("home", "to q_ob");
   ports_.moveJoints(config_.q_observe, 0, "home");
@@ -284,6 +284,8 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const Eigen::Isometry3d& face, 
   FingerCheck fingers;
   fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
   fingers.clearance = config_.finger_clearance;
+  fingers.pick_opening = opening_;
+  fingers.place_opening = releaseOpening();
   fingers.approach = config_.edge + config_.narrow_open;
   const auto c =
       vpp_task::chooseGrasp(tool_, face, config_.edge, config_.grasp_offset, place,
@@ -329,6 +331,10 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
       cube.linear() = f.linear();
       others.push_back(cube);
       crowded = crowded || (c - centre).norm() < config_.crowded;
+      // Face to face: centres one edge apart, within what the poses' errors allow.
+      if ((c - centre).norm() < e + 0.003)
+        ports_.feedback("detect", format("the cube at (%.3f, %.3f) touches ", centre.x(), centre.y()) +
+                                      format("the one at (%.3f, %.3f)", c.x(), c.y()));
     }
     ports_.setObstacles(others);
     opening_ = crowded ? std::min(config_.open, e + config_.narrow_open) : config_.open;
@@ -336,7 +342,6 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
       std::vector<vpp_motion::Solid> boxes;
       for (const auto& c : others) boxes.push_back(vpp_motion::makeBox(c, Eigen::Vector3d::Constant(e)));
       fingers_->setRequestObstacles(boxes, std::vector<std::string>(boxes.size(), "a neighbour"));
-      fingers_->setFingerOpening(opening_);
     }
     try {
       chooseGrasp(topFace(face, e), place);

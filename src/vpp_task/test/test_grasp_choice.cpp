@@ -137,3 +137,46 @@ TEST_F(GraspChoiceTest, EveryCubeInTheSpawnRegionIsWhollyInViewFromTheObservePos
   std::printf("spawn region: the nearest cube corner is %.1f px inside the image border\n", least_clearance);
   EXPECT_GT(least_clearance, 5.0);
 }
+
+// A cube touching a neighbour along y can only be grasped with its fingers along x; placed
+// beside a cube put down 6.9 cm away along where those fingers then point, the release's
+// opening decides: fingers open 2 cm beyond the edge reach 42 mm from the centre, 2 mm from
+// the neighbour (refused, at the place), 1 cm beyond it 37 mm (chosen).
+TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutDown) {
+  const Eigen::Isometry3d face = topFace(0.55, 0.0, 0.0);
+  const Eigen::Vector3d centre = vpp_task::cubeCentre(face, cube.edge);
+  vpp_task::PlaceGeometry g;
+  g.target = scene.places.at("table_spot");
+  g.yaw = 0.3;
+  g.tool_offset = kGraspOffset + kClearance;
+  g.above = kAbove;
+  vpp_motion::CollisionModel fingers(tool, VPP_URDF, vpp_world::SceneSpec{});
+  const auto box = [&](const Eigen::Vector3d& at, double yaw) {
+    Eigen::Isometry3d pose(Eigen::Translation3d{at});
+    pose.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+    return vpp_motion::makeBox(pose, Eigen::Vector3d::Constant(cube.edge));
+  };
+  const auto touching = box(centre + Eigen::Vector3d(0, cube.edge + 0.0005, 0), 0.0);
+  fingers.setRequestObstacles({touching}, {"touching neighbour"});
+  vpp_task::FingerCheck check;
+  check.model = &fingers;
+  check.pick_opening = cube.edge + 0.02;
+  check.place_opening = cube.edge + 0.02;
+  check.approach = cube.edge + 0.02;
+  const auto alone = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, Eigen::Vector3d::UnitX(),
+                                           kObserve, check);
+  ASSERT_TRUE(alone.ok) << alone.blocked_by;
+  EXPECT_EQ(alone.blocked, 2) << "the two grasps with fingers along y";
+  EXPECT_LT(std::abs(alone.grasp.linear().col(1).y()), 0.2) << "the fingers close along x";
+  const Eigen::Vector3d finger_axis_at_place = tool.tipPose(alone.place.to).linear().col(1);
+  fingers.setRequestObstacles({touching, box(g.target + 0.069 * finger_axis_at_place, g.yaw)},
+                              {"touching neighbour", "cube put down"});
+  const auto wide = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, Eigen::Vector3d::UnitX(),
+                                          kObserve, check);
+  EXPECT_FALSE(wide.ok);
+  EXPECT_EQ(wide.blocked, 4);
+  check.place_opening = cube.edge + 0.01;
+  const auto narrow = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, Eigen::Vector3d::UnitX(),
+                                            kObserve, check);
+  EXPECT_TRUE(narrow.ok) << narrow.blocked_by;
+}

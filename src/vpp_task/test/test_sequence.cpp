@@ -284,6 +284,21 @@ TEST_F(Sequence, TheGraspsFingersStayOutOfTheGapToANeighbour) {
   EXPECT_LT((world.obstacles[0].translation() - neighbour.translation()).norm(), 1e-6);
 }
 
+// Two cubes face to face: the contact is reported, the fingers close across its normal and
+// the neighbour stays.
+TEST_F(Sequence, ACubeTouchingANeighbourIsReportedAndGraspedAcrossTheContact) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  addCube(under.x(), under.y(), 0.0);
+  addCube(under.x(), under.y() + 0.0505, 0.0);
+  const Eigen::Isometry3d neighbour = world.cubes[1];
+  vpp_motion::CollisionModel fingers(world.tool, VPP_URDF, vpp_world::SceneSpec{});
+  const auto r = vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goalAt("shelf", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("touches the one at")) << "the contact is reported";
+  EXPECT_LT(std::abs(world.grasped_with.linear().col(1).y()), 0.2) << "the fingers close across y";
+  EXPECT_LT((world.cubes[1].translation() - neighbour.translation()).norm(), 1e-9);
+}
+
 // A cube with neighbours 62 mm off along both of its axes has no grasp that clears them: a
 // neighbour that has one is picked first.
 TEST_F(Sequence, ACubeBlockedOnEveryAxisIsLeftAndAnotherPickedFirst) {

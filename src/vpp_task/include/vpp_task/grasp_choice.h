@@ -44,12 +44,14 @@ struct GraspChoice {
 };
 
 // The fingers against the cubes beside the one picked and those put down: `model` is the
-// robot alone with those cubes as its request obstacles and the opening set; a grasp whose
-// configurations at the pick and on the straight approach `approach` above it, or at the
-// place and on the put-down above it, come closer than `clearance` to anything is left out.
+// robot alone with those cubes as its request obstacles; a grasp whose configurations at
+// the pick and on the straight approach `approach` above it (fingers at `pick_opening`), or
+// at the place and on the put-down above it (at `place_opening`, the release's), come
+// closer than `clearance` to anything is left out. The model's opening is changed.
 struct FingerCheck {
-  const vpp_motion::CollisionModel* model = nullptr;
-  double approach = 0.07, clearance = 0.003;  // m
+  vpp_motion::CollisionModel* model = nullptr;
+  double approach = 0.07, clearance = 0.003;           // m
+  double pick_opening = 0.085, place_opening = 0.085;  // m, pad to pad
 };
 
 // Of the four grasps of `face` (a face frame in world, seed convention), the one whose

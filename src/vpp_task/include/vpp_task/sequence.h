@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -97,6 +98,9 @@ struct SequenceConfig {
   // open only `narrow_open` beyond the edge; a grasp whose open fingers come closer than
   // `finger_clearance` to a neighbour on the way down is not chosen.
   double crowded = 0.12, narrow_open = 0.02, finger_clearance = 0.003;  // m
+  // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
+  // away is 20 mm from the cube's face.
+  double release_open = 0.01;  // m
 };
 
 struct SequenceGoal {
@@ -149,6 +153,7 @@ class PickPlaceSequence {
   Eigen::Isometry3d chooseCube(const Eigen::Isometry3d& chosen, const std::vector<Eigen::Vector3d>& placed,
                                const PlaceGeometry& place);
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw) const;
+  double releaseOpening() const { return std::min(config_.open, config_.edge + config_.release_open); }
   void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
   // The centre of the cube seen from q_ob nearest `point` in x and y, for onto_cube.
   Eigen::Vector3d cubeSeenNear(const Eigen::Vector3d& point);
