@@ -192,7 +192,10 @@ int main(int argc, char** argv) {
     goal.all_cubes = !tower;
     goal.stack = tower;
     goal.use_target = true;
-    goal.yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    // The row's cubes face along it, within 10 deg, the dot any way: turned 45 deg a cube is
+    // 70.7 mm long along a row 70 mm apart (the task refuses that).
+    goal.yaw = M_PI / 2 * std::uniform_int_distribution<int>(0, 3)(rng) +
+               std::uniform_real_distribution<double>(-10, 10)(rng) * M_PI / 180;
     // Rows 7 cm apart (as the all_cubes rostest): three from the shelf's place along -y (a
     // fourth would meet the shelf's side), six along the table's left edge, x 0.385 to 0.735
     // (the grasps from the spawn region reach a top-down put-down at y = 0.225 up to x = 0.745).

@@ -31,6 +31,16 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     if (goal.all_cubes && !(goal.row_step.allFinite() && goal.row_step.norm() >= 1.2 * config_.edge))
       throw TaskFailure(
           "all_cubes needs a row_step of at least 1.2 cube edges: the cubes would land on each other");
+    if (goal.all_cubes) {
+      // A cube turned from the row is longer along it: at 45 deg, 70.7 mm for a 50 mm edge.
+      const double turn = goal.yaw - std::atan2(goal.row_step.y(), goal.row_step.x());
+      const double along = config_.edge * (std::abs(std::cos(turn)) + std::abs(std::sin(turn)));
+      if (goal.row_step.norm() < along + 0.002)
+        throw TaskFailure(
+            format("all_cubes: turned %.0f deg from the row, the cubes are ", turn * 180 / M_PI) +
+            format("%.1f mm long along it; a row_step of %.1f mm would have them touch", along * 1e3,
+                   goal.row_step.norm() * 1e3));
+    }
     if (goal.stack && goal.all_cubes) throw TaskFailure("stack and all_cubes exclude each other");
     if (goal.onto_cube && goal.all_cubes) throw TaskFailure("onto_cube and all_cubes exclude each other");
     std::vector<Eigen::Vector3d> placed;  // not to be picked again when still in view

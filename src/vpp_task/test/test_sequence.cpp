@@ -519,6 +519,12 @@ TEST_F(Sequence, BadGoalsAndAnUnreachableTargetAreRefusedBeforeTheCubeIsTouched)
   pile.all_cubes = true;
   pile.row_step = Eigen::Vector3d(0.05, 0, 0);  // one edge: cubes would touch
   EXPECT_NE(run(pile).message.find("row_step"), std::string::npos);
+  vpp_task::SequenceGoal turned = goalAt("bowl", M_PI / 4);  // 7 cm apart, 70.7 mm long along the row
+  turned.all_cubes = true;
+  turned.row_step = Eigen::Vector3d(0.07, 0, 0);
+  EXPECT_NE(run(turned).message.find("70.7 mm long along it; a row_step of 70.0 mm would have them touch"),
+            std::string::npos)
+      << run(turned).message;
   vpp_task::SequenceGoal both = goalAt("bowl", 0);
   both.all_cubes = both.stack = true;
   both.row_step = Eigen::Vector3d(0.07, 0, 0);
