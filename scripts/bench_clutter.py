@@ -76,26 +76,40 @@ def summarise_rows(rows):
 
 
 def plot(all_rows, out):
-    rows = [r for r in all_rows if r["region"] != "tower"]
-    if not rows:
-        return
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    sizes = sorted({int(r["cubes"]) for r in rows})
-    fig, ax = plt.subplots(figsize=(7, 4))
-    total = [sum(int(r["cubes"]) for r in rows if int(r["cubes"]) == n) for n in sizes]
-    done = [sum(int(r["placed"]) for r in rows if int(r["cubes"]) == n) for n in sizes]
-    moved = [sum(int(r["disturbed"]) for r in rows if int(r["cubes"]) == n) for n in sizes]
-    x = range(len(sizes))
-    ax.bar([i - 0.25 for i in x], total, width=0.25, label="cubes")
-    ax.bar(list(x), done, width=0.25, label="placed (ground truth)")
-    ax.bar([i + 0.25 for i in x], moved, width=0.25, label="neighbours disturbed")
-    ax.set_xticks(list(x))
+    towers = [r for r in all_rows if r["region"] == "tower"]
+    fig, (ax, tx) = plt.subplots(1, 2, figsize=(11, 4), gridspec_kw={"width_ratios": [2, 1]})
+    kinds = [("0", "apart"), ("1", "touching")]
+    sizes = sorted({int(r["cubes"]) for r in all_rows if r["region"] != "tower"})
+    width = 0.8 / (3 * len(kinds))
+    for j, (flag, name) in enumerate(kinds):
+        rows = [r for r in all_rows if r["region"] != "tower" and r["touching"] == flag]
+        for k, (what, key) in enumerate([("cubes", "cubes"), ("placed", "placed"), ("disturbed", "disturbed")]):
+            vals = [sum(int(r[key]) for r in rows if int(r["cubes"]) == n) for n in sizes]
+            off = (3 * j + k) * width - 0.4 + width / 2
+            ax.bar([i + off for i in range(len(sizes))], vals, width=width, label="%s: %s" % (name, what))
+    ax.set_xticks(range(len(sizes)))
     ax.set_xticklabels(["%d cubes" % n for n in sizes])
     ax.set_ylabel("count over the scenes")
-    ax.set_title("Clutter: %d scenes, centres at least %.1f cm apart" % (len(rows), 100 * rows[0]["sep"]))
-    ax.legend()
+    ax.set_title("Rows: centres >= %.1f cm apart, or touching pairs" % (100 * all_rows[0]["sep"]))
+    ax.legend(fontsize=7, ncol=2)
+    if towers:
+        offsets = [float(r["max_level_offset_mm"]) for r in towers]
+        levels = [int(r["placed"]) for r in towers]
+        tx.scatter(levels, offsets)
+        tx.axhline(2.0, color="grey", linestyle="--", label="goal: 2 mm")
+        tx.set_xlabel("tower levels built (ground truth)")
+        tx.set_ylabel("largest level offset (mm)")
+        tx.set_title("%d towers of %s cubes" % (len(towers), towers[0]["cubes"]))
+        tx.set_ylim(0, max(2.5, max(offsets) * 1.1))
+        most = int(towers[0]["cubes"])
+        tx.set_xticks(range(most + 1))
+        tx.set_xlim(-0.5, most + 0.5)
+        tx.legend(fontsize=7)
+    else:
+        tx.axis("off")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "clutter.png"), dpi=120)
 
