@@ -23,8 +23,27 @@ Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   return t;
 }
 
-// A link's shape from a URDF collision element: a box as it is, a cylinder or sphere as
-// the capsule enclosing it.
+// The capsule enclosing a box (in the link's frame): a sphere for a near-cube, else along
+// the longest side with the radius reaching the corners of the cross-section.
+void encloseBox(LinkShape* shape) {
+  const Eigen::Vector3d& size = shape->box_size;
+  Eigen::Vector3d half_axis = Eigen::Vector3d::Zero();
+  int axis = 0;
+  if (size.maxCoeff() < 1.5 * size.minCoeff()) {
+    shape->radius = 0.5 * size.norm();
+  } else {
+    size.maxCoeff(&axis);
+    half_axis[axis] = 0.5 * size[axis];
+    Eigen::Vector3d cross = 0.5 * size;
+    cross[axis] = 0;
+    shape->radius = cross.norm();
+  }
+  shape->a = shape->box_origin * (-half_axis);
+  shape->b = shape->box_origin * half_axis;
+}
+
+// A link's shape from a URDF collision element: a box as it is (with the capsule enclosing
+// it, a cheap lower bound), a cylinder or sphere as the capsule enclosing it.
 bool shapeOf(const urdf::Collision& col, LinkShape* shape) {
   const Eigen::Isometry3d origin = toEigen(col.origin);
   if (col.geometry->type == urdf::Geometry::BOX) {
@@ -32,6 +51,7 @@ bool shapeOf(const urdf::Collision& col, LinkShape* shape) {
     shape->is_box = true;
     shape->box_origin = origin;
     shape->box_size = Eigen::Vector3d(d.x, d.y, d.z);
+    encloseBox(shape);
     return true;
   }
   Eigen::Vector3d half_axis = Eigen::Vector3d::Zero();
@@ -49,15 +69,20 @@ bool shapeOf(const urdf::Collision& col, LinkShape* shape) {
   return true;
 }
 
-double shapeSolidDistance(const WorldShape& w, const Solid& s) {
-  return w.is_box ? boxSolidDistance(w.box, s) : capsuleSolidDistance(w.capsule, s);
+// The distance of a shape to a solid, exact for a capsule. For a box, the distance of its
+// enclosing capsule when that is at least `enough` already (a lower bound; the pair cannot
+// matter), else the box's own (24 segment searches instead of one).
+double shapeSolidDistance(const WorldShape& w, const Solid& s, double enough) {
+  const double bound = capsuleSolidDistance(w.capsule, s);
+  if (!w.is_box || bound >= enough) return bound;
+  return boxSolidDistance(w.box, s);
 }
 
-double shapeShapeDistance(const WorldShape& w1, const WorldShape& w2) {
-  if (w1.is_box)
-    return w2.is_box ? boxSolidDistance(w1.box, w2.box) : capsuleSolidDistance(w2.capsule, w1.box);
-  return w2.is_box ? capsuleSolidDistance(w1.capsule, w2.box)
-                   : capsuleCapsuleDistance(w1.capsule, w2.capsule);
+double shapeShapeDistance(const WorldShape& w1, const WorldShape& w2, double enough) {
+  const double bound = capsuleCapsuleDistance(w1.capsule, w2.capsule);
+  if ((!w1.is_box && !w2.is_box) || bound >= enough) return bound;
+  if (w1.is_box && w2.is_box) return boxSolidDistance(w1.box, w2.box);
+  return w1.is_box ? capsuleSolidDistance(w2.capsule, w1.box) : capsuleSolidDistance(w1.capsule, w2.box);
 }
 
 // The farthest any point of the shape is from p.
@@ -147,7 +172,7 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
     for (size_t j = i + 1; j < robot_shapes_; ++j) {
       const int bi = shapes_[i].body, bj = shapes_[j].body;
       if (bi == bj || adjacent(bi, bj)) continue;
-      if (shapeShapeDistance(world[i], world[j]) < kDefaultContactGap) {
+      if (shapeShapeDistance(world[i], world[j], kDefaultContactGap) < kDefaultContactGap) {
         excluded_names_.emplace_back(shapes_[i].name, shapes_[j].name);
         continue;
       }
@@ -172,6 +197,7 @@ void CollisionModel::setHeldCube(double edge) {
     c.body = held_body_;
     c.is_box = true;
     c.box_size = Eigen::Vector3d::Constant(held_cube_edge_ + 2 * kHeldCubeSlack);
+    encloseBox(&c);
     c.name = "held_cube";
     shapes_.push_back(c);
     static_shape_.push_back(false);
@@ -240,12 +266,12 @@ void CollisionModel::computeWorld(const ArmVector& q, std::vector<WorldShape>* o
     const Eigen::Isometry3d& t = poses[s.link];
     WorldShape& w = (*out)[i];
     w.is_box = s.is_box;
+    w.capsule = Capsule{t * s.a, t * s.b, s.radius};
     if (s.is_box) {
       w.box = makeBox(t * s.box_origin, s.box_size);
       w.aabb_min = w.box.aabb_min;
       w.aabb_max = w.box.aabb_max;
     } else {
-      w.capsule = Capsule{t * s.a, t * s.b, s.radius};
       w.aabb_min = w.capsule.a.cwiseMin(w.capsule.b).array() - s.radius;
       w.aabb_max = w.capsule.a.cwiseMax(w.capsule.b).array() + s.radius;
     }
@@ -274,7 +300,7 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
       if (prune(aabbGap(lo, hi, g.min, g.max))) continue;
       for (int o : g.members) {
         if (prune(aabbGap(lo, hi, obstacles_[o].aabb_min, obstacles_[o].aabb_max))) continue;
-        const double d = shapeSolidDistance(world[i], obstacles_[o]);
+        const double d = shapeSolidDistance(world[i], obstacles_[o], best);
         if (d < best) {
           best = d, bi = static_cast<int>(i), bj = o, self = false;
           if (best < stop_below) goto done;
@@ -284,7 +310,7 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
   }
   for (const auto& [i, j] : self_pairs_) {
     if (prune(aabbGap(world[i].aabb_min, world[i].aabb_max, world[j].aabb_min, world[j].aabb_max))) continue;
-    const double d = shapeShapeDistance(world[i], world[j]);
+    const double d = shapeShapeDistance(world[i], world[j], best);
     if (d < best) {
       best = d, bi = i, bj = j, self = true;
       if (best < stop_below) goto done;
@@ -334,7 +360,8 @@ double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double 
         if (aabbGap(lo, hi, obstacles_[o].aabb_min, obstacles_[o].aabb_max) >=
             required + step * travel[i] + min_progress)
           continue;
-        if (!consider(shapeSolidDistance(world[i], obstacles_[o]), travel[i])) return -1;
+        const double enough = required + step * travel[i] + min_progress;
+        if (!consider(shapeSolidDistance(world[i], obstacles_[o], enough), travel[i])) return -1;
       }
     }
   }
@@ -348,7 +375,7 @@ double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double 
     if (aabbGap(world[i].aabb_min, world[i].aabb_max, world[j].aabb_min, world[j].aabb_max) >=
         required + step * t + min_progress)
       continue;
-    if (!consider(shapeShapeDistance(world[i], world[j]), t)) return -1;
+    if (!consider(shapeShapeDistance(world[i], world[j], required + step * t + min_progress), t)) return -1;
   }
   return step;
 }

@@ -47,9 +47,10 @@ Solid makeFloor() {
   return s;
 }
 
-double pointSolidDistance(const Eigen::Vector3d& p_world, const Solid& s) {
-  if (s.type == Solid::Type::kHalfSpaceBelowZ0) return p_world.z();
-  const Eigen::Vector3d p = s.inverse * p_world;
+namespace {
+
+// Signed distance of a point given in the solid's own frame (box or cylinder).
+double localDistance(const Eigen::Vector3d& p, const Solid& s) {
   if (s.type == Solid::Type::kBox) {
     const Eigen::Vector3d q = p.cwiseAbs() - s.half;
     const double outside = q.cwiseMax(0.0).norm();
@@ -64,10 +65,18 @@ double pointSolidDistance(const Eigen::Vector3d& p_world, const Solid& s) {
   return outside + inside;
 }
 
+}  // namespace
+
+double pointSolidDistance(const Eigen::Vector3d& p_world, const Solid& s) {
+  if (s.type == Solid::Type::kHalfSpaceBelowZ0) return p_world.z();
+  return localDistance(s.inverse * p_world, s);
+}
+
 double capsuleSolidDistance(const Capsule& c, const Solid& s) {
   if (s.type == Solid::Type::kHalfSpaceBelowZ0) return std::min(c.a.z(), c.b.z()) - c.radius;
-  const Eigen::Vector3d d = c.b - c.a;
-  auto f = [&](double t) { return pointSolidDistance(c.a + t * d, s); };
+  // In the solid's frame once, not at every step of the search.
+  const Eigen::Vector3d a = s.inverse * c.a, d = s.inverse.linear() * (c.b - c.a);
+  auto f = [&](double t) { return localDistance(a + t * d, s); };
   if (d.squaredNorm() < 1e-18) return f(0.0) - c.radius;
   // Golden-section search of the convex f on [0, 1].
   constexpr double kInvPhi = 0.6180339887498949;
@@ -112,7 +121,10 @@ double edgesToSolid(const std::array<Eigen::Vector3d, 8>& corners, const Solid& 
   for (int k = 0; k < 8; ++k) {
     for (int bit = 1; bit < 8; bit <<= 1) {
       if (k & bit) continue;
-      best = std::min(best, capsuleSolidDistance(Capsule{corners[k], corners[k | bit], 0.0}, s));
+      const Eigen::Vector3d &a = corners[k], &b = corners[k | bit];
+      // An edge whose box is farther from the solid's than the best so far cannot beat it.
+      if (aabbGap(a.cwiseMin(b), a.cwiseMax(b), s.aabb_min, s.aabb_max) >= std::max(best, 1e-12)) continue;
+      best = std::min(best, capsuleSolidDistance(Capsule{a, b, 0.0}, s));
     }
   }
   return best;

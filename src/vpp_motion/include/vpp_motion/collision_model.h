@@ -15,7 +15,8 @@
 
 namespace vpp_motion {
 
-// One collision shape of a link, in the link's frame: a capsule (a, b, radius) or a box.
+// One collision shape of a link, in the link's frame: a capsule (a, b, radius) or a box
+// (then a, b, radius are the capsule enclosing it, a cheap lower bound of its distances).
 struct LinkShape {
   int link = -1;  // Kinematics link index
   int body = -1;  // the moving body it is rigidly attached to (collision groups)
@@ -30,7 +31,7 @@ struct LinkShape {
 // A shape placed in the world at one configuration.
 struct WorldShape {
   bool is_box = false;
-  Capsule capsule;  // when !is_box
+  Capsule capsule;  // the shape, or the capsule enclosing the box
   Solid box;        // when is_box
   Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(), aabb_max = Eigen::Vector3d::Zero();
 };
