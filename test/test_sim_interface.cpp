@@ -58,9 +58,22 @@ class SimInterface : public vpp_test::RosSuite {
     return g;
   }
 
+  // The arm's joints from the latest joint_states; the subscriber of this test's SetUp may
+  // not have had one yet, so wait for it (up to 5 s wall).
   std::vector<double> armPositions() {
-    std::lock_guard<std::mutex> l(mutex_);
-    return std::vector<double>(last_joints_.position.begin(), last_joints_.position.begin() + 7);
+    const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(5.0);
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (last_joints_.position.size() >= 7)
+          return std::vector<double>(last_joints_.position.begin(), last_joints_.position.begin() + 7);
+      }
+      if (ros::WallTime::now() > until) {
+        ADD_FAILURE() << "no joint_states with the arm's 7 joints in 5 s";
+        return std::vector<double>(7, 0.0);
+      }
+      ros::WallDuration(0.01).sleep();
+    }
   }
 
   void moveToObserve() {
