@@ -205,6 +205,12 @@ struct Sequence : ::testing::Test {
     return vpp_task::PickPlaceSequence(world.tool, config, world).run(goal);
   }
 
+  // With the grasps checked on the robot's own collision model against the cubes seen.
+  vpp_task::SequenceResult runWithFingers(const vpp_task::SequenceGoal& goal) {
+    vpp_motion::CollisionModel fingers(world.tool, VPP_URDF, vpp_world::SceneSpec{});
+    return vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goal);
+  }
+
   vpp_task::SequenceGoal goalAt(const std::string& region, double yaw) const {
     vpp_task::SequenceGoal g;
     g.target = world.scene.places.at(region);
@@ -270,8 +276,7 @@ TEST_F(Sequence, TheGraspsFingersStayOutOfTheGapToANeighbour) {
   addCube(under.x(), under.y(), 0.0);
   addCube(under.x(), under.y() + 0.062, 0.0);
   const Eigen::Isometry3d neighbour = world.cubes[1];
-  vpp_motion::CollisionModel fingers(world.tool, VPP_URDF, vpp_world::SceneSpec{});
-  const auto r = vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goalAt("shelf", 0.5));
+  const auto r = runWithFingers(goalAt("shelf", 0.5));
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
   EXPECT_LT((world.cubes[1].translation() - neighbour.translation()).norm(), 1e-9);
@@ -291,8 +296,7 @@ TEST_F(Sequence, ACubeTouchingANeighbourIsReportedAndGraspedAcrossTheContact) {
   addCube(under.x(), under.y(), 0.0);
   addCube(under.x(), under.y() + 0.0505, 0.0);
   const Eigen::Isometry3d neighbour = world.cubes[1];
-  vpp_motion::CollisionModel fingers(world.tool, VPP_URDF, vpp_world::SceneSpec{});
-  const auto r = vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goalAt("shelf", 0.5));
+  const auto r = runWithFingers(goalAt("shelf", 0.5));
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_TRUE(world.said("touches the one at")) << "the contact is reported";
   EXPECT_LT(std::abs(world.grasped_with.linear().col(1).y()), 0.2) << "the fingers close across y";
@@ -307,8 +311,7 @@ TEST_F(Sequence, ACubeBlockedOnEveryAxisIsLeftAndAnotherPickedFirst) {
   addCube(under.x(), under.y() + 0.062, 0.0);  // beside it along y
   addCube(under.x() - 0.062, under.y(), 0.0);  // and along x
   const Eigen::Isometry3d blocked = world.cubes[0];
-  vpp_motion::CollisionModel fingers(world.tool, VPP_URDF, vpp_world::SceneSpec{});
-  const auto r = vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goalAt("shelf", 0.5));
+  const auto r = runWithFingers(goalAt("shelf", 0.5));
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_TRUE(world.said("has a neighbour in the way of every grasp; picking another first"));
   EXPECT_LT((world.cubes[0].translation() - blocked.translation()).norm(), 1e-9) << "left where it was";
