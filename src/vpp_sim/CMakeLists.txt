@@ -19,6 +19,9 @@ pkg_check_modules(OSMESA REQUIRED osmesa)
 pkg_check_modules(EGL REQUIRED egl)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+# The tag bitmaps come from the apriltag library's family codes (tag_textures.cpp).
+find_library(APRILTAG_LIBRARY apriltag REQUIRED)
+find_library(APRILTAG_UTILS_LIBRARY apriltag-utils REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -40,9 +43,10 @@ add_library(vpp_sim_core
   src/simulator.cpp
   src/harness_ik.cpp
   src/gl_context.cpp
-  src/offscreen_renderer.cpp)
+  src/offscreen_renderer.cpp
+  src/tag_textures.cpp)
 target_link_libraries(vpp_sim_core ${vpp_world_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}
-  ${MUJOCO_LIBRARY})
+  ${MUJOCO_LIBRARY} ${APRILTAG_LIBRARY} ${APRILTAG_UTILS_LIBRARY})
 
 # A calibration's lens distortion put into rendered frames (apart: the core needs no OpenCV).
 add_library(vpp_sim_lens src/lens_distortion.cpp)

@@ -22,5 +22,6 @@
   <depend>tf2_eigen</depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <build_depend>liburdfdom-dev</build_depend>
+  <build_depend>libapriltag-dev</build_depend>
   <test_depend>rosunit</test_depend>
 </package>

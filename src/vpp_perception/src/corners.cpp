@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 
 namespace vpp_perception {
@@ -52,12 +53,13 @@ bool roughCorners(const std::vector<cv::Point>& contour, Quad* q) {
   return false;
 }
 
-// Refines each side: along its normal, where the blueness crosses the level halfway
-// between inside and outside; a line through those points; corners where lines meet.
-bool refineSubpixel(const cv::Mat& rgb, const SegmentationOptions& seg, const Quad& rough, Quad* out) {
-  const double threshold = bluenessThreshold(seg);
+}  // namespace
+
+bool refineQuadEdges(const std::function<float(double, double)>& level, const Quad& rough,
+                     const EdgeAcceptance& accept, Quad* out) {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (const auto& c : rough) centre += c / 4;
+  const double step = accept.reach_px / 16;
   Line lines[4];
   for (int s = 0; s < 4; ++s) {
     const Eigen::Vector2d a = rough[s], b = rough[(s + 1) % 4];
@@ -68,23 +70,25 @@ bool refineSubpixel(const cv::Mat& rgb, const SegmentationOptions& seg, const Qu
     std::vector<Eigen::Vector2d> edge;
     for (double l = 0.1 * len; l <= 0.9 * len; l += 0.5) {
       const Eigen::Vector2d p = a + l * t;
-      // Profile from 4 px inside to 4 px outside.
+      // Profile from reach_px inside to reach_px outside.
       const int kSteps = 33;
       float prof[kSteps];
       bool ok = true;
       for (int k = 0; k < kSteps; ++k) {
-        const Eigen::Vector2d q = p + n * (-4.0 + 0.25 * k);
-        prof[k] = bluenessAt(rgb, q.x(), q.y(), seg);
+        const Eigen::Vector2d q = p + n * (-accept.reach_px + step * k);
+        prof[k] = level(q.x(), q.y());
         ok = ok && prof[k] >= 0;
       }
       if (!ok) continue;
       const float inside = (prof[0] + prof[1] + prof[2]) / 3, outside = (prof[30] + prof[31] + prof[32]) / 3;
-      if (inside < threshold || outside > threshold) continue;
-      const float level = 0.5f * (inside + outside);
+      if (inside < accept.inside_min || outside > accept.outside_max ||
+          inside - outside < accept.min_contrast)
+        continue;
+      const float mid = 0.5f * (inside + outside);
       for (int k = 0; k + 1 < kSteps; ++k) {
-        if (prof[k] >= level && prof[k + 1] < level) {
-          const double f = (prof[k] - level) / (prof[k] - prof[k + 1]);
-          edge.push_back(p + n * (-4.0 + 0.25 * (k + f)));
+        if (prof[k] >= mid && prof[k + 1] < mid) {
+          const double f = (prof[k] - mid) / (prof[k] - prof[k + 1]);
+          edge.push_back(p + n * (-accept.reach_px + step * (k + f)));
           break;
         }
       }
@@ -97,6 +101,15 @@ bool refineSubpixel(const cv::Mat& rgb, const SegmentationOptions& seg, const Qu
     (*out)[c] = p;
   }
   return true;
+}
+
+namespace {
+
+// Each side where the blueness crosses the level halfway between inside and outside.
+bool refineSubpixel(const cv::Mat& rgb, const SegmentationOptions& seg, const Quad& rough, Quad* out) {
+  EdgeAcceptance accept;
+  accept.inside_min = accept.outside_max = bluenessThreshold(seg);
+  return refineQuadEdges([&](double u, double v) { return bluenessAt(rgb, u, v, seg); }, rough, accept, out);
 }
 
 bool harrisCorners(const FaceRegion& region, Quad* out) {

@@ -35,9 +35,9 @@ bool insideImage(const Quad& q, int cols, int rows) {
   return true;
 }
 
-// Corners found in a distorted image, moved to where an ideal camera with the same K
-// would have seen them (the pose methods assume an ideal pinhole).
-Quad undistort(const Quad& q, const Intrinsics& k) {
+}  // namespace
+
+Quad undistortQuad(const Quad& q, const Intrinsics& k) {
   std::vector<cv::Point2d> in, out;
   for (const auto& p : q) in.emplace_back(p.x(), p.y());
   const cv::Matx33d kmat(k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1);
@@ -47,8 +47,6 @@ Quad undistort(const Quad& q, const Intrinsics& k) {
   for (int i = 0; i < 4; ++i) r[i] = Point2(out[i].x, out[i].y);
   return r;
 }
-
-}  // namespace
 
 int Detections::valid() const {
   int n = 0;
@@ -87,7 +85,7 @@ Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world:
     } else if (!orderCorners(found, region.dot, o.ordering, &f.corners, &f.status)) {
       f.corners = found;
     } else {
-      if (k.distorted()) f.corners = undistort(f.corners, k);
+      if (k.distorted()) f.corners = undistortQuad(f.corners, k);
       const PoseResult p = estimatePose(o.pose_method, model, f.corners, k);
       if (!p.ok || p.reprojection_rms_px > o.max_reprojection_px) {
         f.status = FaceStatus::kPoseFailed;

@@ -47,13 +47,14 @@ double reprojectionRms(const Eigen::Isometry3d& pose, const std::array<Eigen::Ve
   return std::sqrt(e / 4);
 }
 
-namespace {
-
-PoseResult visp(const std::array<Eigen::Vector3d, 4>& model, const Quad& image, const Intrinsics& k) {
+PoseResult estimatePoseVisp(const std::vector<Eigen::Vector3d>& model, const std::vector<Point2>& image,
+                            const Intrinsics& k) {
+  PoseResult r;
+  if (model.size() != image.size() || model.size() < 4) return r;
   vpPose pose;
   pose.setVvsEpsilon(1e-20);
   pose.setVvsIterMax(1000);
-  for (int i = 0; i < 4; ++i) {
+  for (size_t i = 0; i < model.size(); ++i) {
     vpPoint p(model[i].x(), model[i].y(), model[i].z());
     const Eigen::Vector2d x = k.normalise(image[i]);
     p.set_x(x.x());
@@ -61,7 +62,6 @@ PoseResult visp(const std::array<Eigen::Vector3d, 4>& model, const Quad& image, 
     pose.addPoint(p);
   }
   vpHomogeneousMatrix cMo;
-  PoseResult r;
   try {
     r.ok = pose.computePose(vpPose::LAGRANGE_VIRTUAL_VS, cMo);
   } catch (const std::exception&) {
@@ -72,7 +72,21 @@ PoseResult visp(const std::array<Eigen::Vector3d, 4>& model, const Quad& image, 
     for (int j = 0; j < 3; ++j) r.camera_T_face.linear()(i, j) = cMo[i][j];
     r.camera_T_face.translation()[i] = cMo[i][3];
   }
+  double e = 0;
+  for (size_t i = 0; i < model.size(); ++i) {
+    const Eigen::Vector3d c = r.camera_T_face * model[i];
+    e += c.z() > 0 ? (k.project(c) - image[i]).squaredNorm() : 1e18;
+  }
+  r.reprojection_rms_px = std::sqrt(e / model.size());
+  r.ok = r.camera_T_face.matrix().allFinite() && r.camera_T_face.translation().z() > 0;
   return r;
+}
+
+namespace {
+
+PoseResult visp(const std::array<Eigen::Vector3d, 4>& model, const Quad& image, const Intrinsics& k) {
+  return estimatePoseVisp(std::vector<Eigen::Vector3d>(model.begin(), model.end()),
+                          std::vector<Point2>(image.begin(), image.end()), k);
 }
 
 PoseResult posit(const std::array<Eigen::Vector3d, 4>& model, const Quad& image, const Intrinsics& k,

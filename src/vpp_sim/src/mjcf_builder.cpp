@@ -139,7 +139,7 @@ class Writer {
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
        << "    <material name=\"cube_mark\" rgba=\"" << rgba(in_.cube.mark_rgba)
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
-       << "  </asset>\n"
+       << in_.extra_assets << "  </asset>\n"
        << "  <default>\n"
        << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\" contype=\"" << kRobotContype
        << "\" conaffinity=\"" << kRobotConaffinity << "\"/>\n"

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/tag_textures.h"
 
 namespace vpp_sim {
 namespace {
@@ -36,6 +37,7 @@ ModelPtr loadModelFromXml(const std::string& xml) {
   ModelPtr m(mj_loadXML(kName, vfs.get(), error, sizeof(error)));
   mj_deleteVFS(vfs.get());
   if (!m) throw std::runtime_error(std::string("MuJoCo could not compile the scene: ") + error);
+  paintTagTextures(m.get());
   return m;
 }
 

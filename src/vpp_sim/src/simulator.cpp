@@ -500,6 +500,21 @@ GripperStatus Simulator::gripper() const {
   return g;
 }
 
+Verdict Simulator::placeFixture(const std::string& body, const Eigen::Isometry3d& world_T_body) {
+  const int b = mj_name2id(model_.get(), mjOBJ_BODY, body.c_str());
+  if (b < 0 || model_->body_mocapid[b] < 0)
+    return refuse(TrajectoryError::kInvalidGoal, "placeFixture: no mocap body '" + body + "' in the scene");
+  const int m = model_->body_mocapid[b];
+  const Eigen::Quaterniond q(world_T_body.linear());
+  for (int k = 0; k < 3; ++k) data_->mocap_pos[3 * m + k] = world_T_body.translation()[k];
+  data_->mocap_quat[4 * m] = q.w();
+  data_->mocap_quat[4 * m + 1] = q.x();
+  data_->mocap_quat[4 * m + 2] = q.y();
+  data_->mocap_quat[4 * m + 3] = q.z();
+  mj_kinematics(model_.get(), data_.get());
+  return {};
+}
+
 Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses) {
   const int pool = scene_.scene.cube_pool;
   if (static_cast<int>(poses.size()) > pool) {

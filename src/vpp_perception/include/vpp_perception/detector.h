@@ -37,6 +37,10 @@ struct Detections {
   int valid() const;
 };
 
+// Corners found in a distorted image, moved to where an ideal camera with the same K
+// would have seen them (the pose methods assume an ideal pinhole).
+Quad undistortQuad(const Quad& q, const Intrinsics& k);
+
 // `rgb` must be CV_8UC3 with the size in `k`; throws std::invalid_argument otherwise.
 Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world::CubeSpec& cube,
                        const DetectorOptions& o);

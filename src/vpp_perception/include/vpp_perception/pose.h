@@ -33,6 +33,11 @@ struct PoseResult {
 PoseResult estimatePose(PoseMethod method, const std::array<Eigen::Vector3d, 4>& model, const Quad& image,
                         const Intrinsics& k);
 
+// ViSP's vpPose (Lagrange, then virtual visual servoing) on any number (>= 4) of points
+// of a planar or non-planar model; reprojection_rms_px filled in.
+PoseResult estimatePoseVisp(const std::vector<Eigen::Vector3d>& model, const std::vector<Point2>& image,
+                            const Intrinsics& k);
+
 // RMS distance in pixels between the image points and the model projected with `pose`.
 double reprojectionRms(const Eigen::Isometry3d& camera_T_face, const std::array<Eigen::Vector3d, 4>& model,
                        const Quad& image, const Intrinsics& k);

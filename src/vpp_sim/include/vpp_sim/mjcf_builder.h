@@ -34,6 +34,7 @@ struct SceneInputs {
   // MJCF written into <worldbody> as it is: fixtures of harnesses (a calibration board),
   // never part of the product's scene.
   std::string extra_worldbody;
+  std::string extra_assets;  // written into <asset>: the fixtures' textures and materials
 };
 
 // Reads the URDF and {cube,scene,camera,sim}.yaml from `config_dir`; throws

@@ -112,6 +112,8 @@ class Simulator {
 
   // Cubes at given centre poses (world), the rest parked.
   Verdict spawnCubes(const std::vector<CubePose>& poses);
+  // Moves a harness fixture (a mocap body of SceneInputs::extra_worldbody) to a world pose.
+  Verdict placeFixture(const std::string& body, const Eigen::Isometry3d& world_T_body);
   // `count` random cubes in a spawn region, drawn from `seed`.
   Verdict spawnRandomCubes(const std::string& region, int count, uint32_t seed, bool random_face,
                            double min_separation, std::vector<CubePose>* placed);
