@@ -30,3 +30,11 @@ safety:
   max_acceleration: 10.0              # rad/s^2, every arm joint (the URDF has no acceleration limits)
   workspace_min: [-0.5, -1.0, 0.01]   # m, world: the flange and the tool point stay inside this box
   workspace_max: [1.1, 1.0, 1.5]
+
+# The simulated camera's offset from the URDF's nominal mount, in the nominal optical frame
+# (x right, y down, z forward): what a real mount's tolerances do and what `make handeye`
+# must measure. Only the rendered camera moves; no other node sees it. The sim node's
+# camera_mount_error parameter ("tx ty tz roll pitch yaw") overrides it.
+camera_mount_error:
+  translation_mm: [0, 0, 0]
+  rotation_deg: [0, 0, 0]     # roll, pitch, yaw about the optical x, y, z

@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 def main():
     out = sys.argv[1]
     rows = list(csv.DictReader(open(os.path.join(out, "pose.csv"))))
-    methods = ["visp", "posit", "posit_baseline", "ippe"]
+    methods = ["visp", "posit", "posit_baseline", "ippe", "apriltag_visp", "apriltag_ippe", "apriltag_visp_tag"]
 
     # Seed Fig. 9: arrows from true to estimated position, camera at q_ob (visp), scaled.
     obs = [r for r in rows if r["scenario"] == "observe" and r["method"] == "visp" and r["detected"] == "1"]
@@ -37,11 +37,12 @@ def main():
 
     # Seed Fig. 10 and the tilted case: yaw and position error per method.
     for key, name, unit in (("err_yaw_deg", "yaw_error.png", "deg"), ("err_pos_mm", "position_error.png", "mm")):
-        fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+        fig, axes = plt.subplots(1, 2, figsize=(14, 4.8), sharey=True)
         for ax, scenario in zip(axes, ("observe", "tilted")):
             data = [[float(r[key]) for r in rows if r["scenario"] == scenario and r["method"] == m
                      and r["detected"] == "1"] for m in methods]
-            ax.boxplot(data, labels=methods, showfliers=True)
+            ax.boxplot(data, labels=[m.replace("apriltag_", "tag ") for m in methods], showfliers=True)
+            ax.tick_params(axis="x", labelrotation=30)
             ax.set_yscale("log")
             ax.set_title("%s (%s)" % (scenario, "camera at q_ob" if scenario == "observe" else "tilted up to 30 deg"))
             ax.set_ylabel("%s error (%s)" % (key.split("_")[1], unit))

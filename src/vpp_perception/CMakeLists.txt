@@ -23,9 +23,9 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
-# ROS-free core: ViSP only inside pose.cpp and tags.cpp.
+# ROS-free core: ViSP only inside pose.cpp, tags.cpp and handeye.cpp.
 add_library(vpp_perception_core src/segmentation.cpp src/corners.cpp src/ordering.cpp src/posit.cpp src/pose.cpp
-  src/detector.cpp src/calibration.cpp src/debug_overlay.cpp src/tags.cpp)
+  src/detector.cpp src/calibration.cpp src/debug_overlay.cpp src/tags.cpp src/handeye.cpp)
 target_include_directories(vpp_perception_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_perception_core ${vpp_world_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES})
 
@@ -45,7 +45,7 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   catkin_add_gtest(test_perception_core test/test_pose.cpp test/test_ordering.cpp test/test_detector.cpp
-    test/test_debug_overlay.cpp)
+    test/test_debug_overlay.cpp test/test_handeye.cpp)
   target_link_libraries(test_perception_core vpp_perception_core ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_perception_core PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
 endif()

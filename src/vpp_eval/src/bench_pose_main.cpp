@@ -4,7 +4,8 @@
 //         random yaw; then N cubes on random faces with the camera tilted up to 30 deg; then
 //         max(50, N/5) at q_observe for each robustness level (pixel noise sigma 2, 5, 10;
 //         light x0.3, x0.6, x1.5; radial distortion k1 = +-0.05 in the intrinsics).
-//         Every pose method on every frame: <out>/pose.csv, <out>/summary.json.
+//         Every pose method on every frame: <out>/pose.csv, <out>/summary.json. At q_observe
+//         and tilted, the tagged cube of config/tags.yaml at the same pose: apriltag_* rows.
 // timing: the default pipeline (segmentation + corners + ViSP pose) per 1024 x 1024 frame,
 //         one thread: <out>/timing.csv, <out>/summary.json.
 // Ground truth comes from the simulator: this is evaluation code.
@@ -19,8 +20,10 @@
 #include <sstream>
 
 #include "vpp_perception/detector.h"
+#include "vpp_perception/tags.h"
 #include "vpp_sim/harness_ik.h"
 #include "vpp_sim/simulator.h"
+#include "vpp_sim/tag_textures.h"
 #include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
 
@@ -29,6 +32,18 @@ namespace {
 using vpp_perception::PoseMethod;
 const PoseMethod kMethods[] = {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositBaseline,
                                PoseMethod::kIppe};
+constexpr const char* kTaggedCube = "tagged_cube";
+const Eigen::Isometry3d kParked(Eigen::Translation3d(2, 2, 0.1));
+
+// The tag variants: the project's methods on the refined corners, and ViSP's own tag pose.
+struct TagVariant {
+  const char* name;
+  PoseMethod method;
+  bool visp_tag_pose;
+};
+const TagVariant kTagVariants[] = {{"apriltag_visp", PoseMethod::kVisp, false},
+                                   {"apriltag_ippe", PoseMethod::kIppe, false},
+                                   {"apriltag_visp_tag", PoseMethod::kVisp, true}};
 
 struct Row {
   std::string method, scenario;
@@ -50,11 +65,23 @@ cv::Mat frame(vpp_sim::Simulator* sim) {
   return cv::Mat(img.height, img.width, CV_8UC3, img.data.data()).clone();
 }
 
+Row compare(const Eigen::Isometry3d& estimate, const Eigen::Isometry3d& truth) {
+  Row r;
+  r.detected = true;
+  const Eigen::Vector3d d = estimate.translation() - truth.translation();
+  r.pos_mm = 1e3 * d.norm();
+  r.xy_mm = 1e3 * d.head<2>().norm();
+  const Eigen::Matrix3d rel = truth.linear().transpose() * estimate.linear();
+  r.rot_deg = Eigen::AngleAxisd(rel).angle() * 180 / M_PI;
+  r.yaw_deg = std::abs(std::atan2(rel(1, 0), rel(0, 0))) * 180 / M_PI;
+  r.true_t = truth.translation();
+  r.est_t = estimate.translation();
+  return r;
+}
+
 // Compares a detection with the cube face whose normal it matches best.
 Row evaluate(const vpp_perception::FaceDetection& f, const vpp_sim::CubePose& cube,
              const Eigen::Isometry3d& world_T_cam, const vpp_world::CubeSpec& spec) {
-  Row r;
-  r.detected = true;
   const Eigen::Isometry3d cam_T_cube =
       world_T_cam.inverse() * Eigen::Translation3d(cube.position) * cube.orientation;
   double best = -2;
@@ -68,15 +95,24 @@ Row evaluate(const vpp_perception::FaceDetection& f, const vpp_sim::CubePose& cu
       truth = t;
     }
   }
-  const Eigen::Vector3d d = f.camera_T_face.translation() - truth.translation();
-  r.pos_mm = 1e3 * d.norm();
-  r.xy_mm = 1e3 * d.head<2>().norm();
-  const Eigen::Matrix3d rel = truth.linear().transpose() * f.camera_T_face.linear();
-  r.rot_deg = Eigen::AngleAxisd(rel).angle() * 180 / M_PI;
-  r.yaw_deg = std::abs(std::atan2(rel(1, 0), rel(0, 0))) * 180 / M_PI;
-  r.true_t = truth.translation();
-  r.est_t = f.camera_T_face.translation();
-  return r;
+  return compare(f.camera_T_face, truth);
+}
+
+// The largest tag with a pose, against the truth of the cube face carrying its id.
+Row evaluateTag(const std::vector<vpp_perception::TagDetection>& tags, const Eigen::Isometry3d& world_T_cube,
+                const Eigen::Isometry3d& world_T_cam, const vpp_world::TagSpec& spec) {
+  const vpp_perception::TagDetection* best = nullptr;
+  for (const auto& t : tags) {
+    if (t.status == vpp_perception::TagStatus::kOk && (!best || t.side_px > best->side_px)) best = &t;
+  }
+  for (int f = 0; best && f < vpp_world::kNumFaces; ++f) {
+    if (spec.cube_ids[f] != best->id) continue;
+    const Eigen::Isometry3d truth =
+        world_T_cam.inverse() * world_T_cube *
+        vpp_world::cubeTagFrame(spec.cube_edge, static_cast<vpp_world::CubeFace>(f));
+    return compare(best->camera_T_tag, truth);
+  }
+  return Row{};  // no tag, or one not on the cube: not detected
 }
 
 // A camera pose looking at `target` from `distance`, tilted `tilt` from straight down
@@ -101,11 +137,16 @@ void summarise(const std::vector<Row>& rows, const std::string& scenario, std::o
       "median yaw deg |\n"
       "|---|---|---|---|---|---|---|---|\n",
       scenario.c_str());
-  for (PoseMethod m : kMethods) {
+  std::vector<std::string> methods;
+  for (const Row& r : rows) {
+    if (r.scenario == scenario && std::find(methods.begin(), methods.end(), r.method) == methods.end())
+      methods.push_back(r.method);
+  }
+  for (const std::string& m : methods) {
     std::vector<double> pos, xy, yaw;
     int n = 0;
     for (const Row& r : rows) {
-      if (r.scenario != scenario || r.method != vpp_perception::poseMethodName(m)) continue;
+      if (r.scenario != scenario || r.method != m) continue;
       ++n;
       if (!r.detected) continue;
       pos.push_back(r.pos_mm);
@@ -113,15 +154,14 @@ void summarise(const std::vector<Row>& rows, const std::string& scenario, std::o
       yaw.push_back(r.yaw_deg);
     }
     const double rate = n ? static_cast<double>(pos.size()) / n : 0;
-    std::printf("| %s | %.1f%% | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n",
-                vpp_perception::poseMethodName(m), 100 * rate, percentile(pos, 1), percentile(pos, 0.5),
-                percentile(pos, 0.95), percentile(xy, 1), percentile(yaw, 1), percentile(yaw, 0.5));
-    json << (first_method ? "" : ",") << "\n    \"" << vpp_perception::poseMethodName(m)
-         << "\": {\"trials\": " << n << ", \"detection_rate\": " << rate
-         << ", \"max_pos_mm\": " << percentile(pos, 1) << ", \"median_pos_mm\": " << percentile(pos, 0.5)
-         << ", \"p95_pos_mm\": " << percentile(pos, 0.95) << ", \"max_xy_mm\": " << percentile(xy, 1)
-         << ", \"max_yaw_deg\": " << percentile(yaw, 1) << ", \"median_yaw_deg\": " << percentile(yaw, 0.5)
-         << "}";
+    std::printf("| %s | %.1f%% | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", m.c_str(), 100 * rate,
+                percentile(pos, 1), percentile(pos, 0.5), percentile(pos, 0.95), percentile(xy, 1),
+                percentile(yaw, 1), percentile(yaw, 0.5));
+    json << (first_method ? "" : ",") << "\n    \"" << m << "\": {\"trials\": " << n
+         << ", \"detection_rate\": " << rate << ", \"max_pos_mm\": " << percentile(pos, 1)
+         << ", \"median_pos_mm\": " << percentile(pos, 0.5) << ", \"p95_pos_mm\": " << percentile(pos, 0.95)
+         << ", \"max_xy_mm\": " << percentile(xy, 1) << ", \"max_yaw_deg\": " << percentile(yaw, 1)
+         << ", \"median_yaw_deg\": " << percentile(yaw, 0.5) << "}";
     first_method = false;
   }
   json << "\n  }";
@@ -145,7 +185,12 @@ int main(int argc, char** argv) {
     vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(args.get("--urdf"), config);
     const vpp_sim::ArmVector kObserve = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
     scene.sim.controller.initial_arm = kObserve;
+    const vpp_world::TagSpec tag_spec = vpp_world::loadTagSpec(config + "/tags.yaml");
+    const vpp_sim::TagMjcf tagged = vpp_sim::taggedCubeMjcf(tag_spec, kTaggedCube, kParked.translation(), 0);
+    scene.extra_assets += tagged.assets;
+    scene.extra_worldbody += tagged.worldbody;
     vpp_sim::Simulator sim(scene);
+    const vpp_perception::TagDetector tag_detector;
     const vpp_perception::Intrinsics k = vpp_perception::fromPinhole(sim.wristIntrinsics());
     const vpp_world::CubeSpec& cube = sim.scene().cube;
     const double z = sim.scene().scene.spawn_regions.at("table").z;
@@ -281,6 +326,25 @@ int main(int argc, char** argv) {
           r.scenario = scenario;
           r.trial = t;
           rows.push_back(r);
+        }
+        if (sc.name == "observe" || sc.name == "tilted") {
+          // The same pose for the tagged cube (the marked one parked), the same camera.
+          const Eigen::Isometry3d world_T_cube = Eigen::Translation3d(p) * q;
+          sim.spawnCubes({});
+          sim.placeFixture(kTaggedCube, world_T_cube);
+          const cv::Mat tag_img = frame(&sim);
+          for (const TagVariant& v : kTagVariants) {
+            vpp_perception::TagOptions o;
+            o.pose_method = v.method;
+            o.visp_tag_pose = v.visp_tag_pose;
+            Row r = evaluateTag(tag_detector.detect(tag_img, kd, vpp_perception::tagSizes(tag_spec), o),
+                                world_T_cube, world_T_cam, tag_spec);
+            r.method = v.name;
+            r.scenario = scenario;
+            r.trial = t;
+            rows.push_back(r);
+          }
+          sim.placeFixture(kTaggedCube, kParked);
         }
       }
       if (skipped) std::printf("%s: %d camera poses not reachable, redrawn\n", scenario.c_str(), skipped);

@@ -232,8 +232,11 @@ class Writer {
     if (l->name == "camera_optical") {
       // REP-103 optical frame (z forward, y down) to MuJoCo's camera (looks along -z,
       // y up): a half turn about x.
-      o_ << ind << "  <camera name=\"" << kWristCamera << "\" pos=\"0 0 0\" quat=\"0 1 0 0\" fovy=\""
-         << num(in_.camera.fovy_deg) << "\"/>\n";
+      // A mounting error (sim.yaml) moves the camera in the nominal optical frame.
+      const Eigen::Isometry3d e = in_.sim.camera_mount_error.transform();
+      const Eigen::Quaterniond q(e.linear() * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+      o_ << ind << "  <camera name=\"" << kWristCamera << "\" pos=\"" << vec(e.translation()) << "\" quat=\""
+         << quat(q) << "\" fovy=\"" << num(in_.camera.fovy_deg) << "\"/>\n";
     }
     for (const auto& child : l->child_links) link(child, depth + 1);
     o_ << ind << "</body>\n";

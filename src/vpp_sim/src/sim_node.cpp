@@ -34,6 +34,7 @@
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/sim_node_params.h"
 #include "vpp_sim/simulator.h"
+#include "vpp_sim/tag_textures.h"
 
 namespace {
 
@@ -669,6 +670,18 @@ std::unique_ptr<vpp_sim::Simulator> makeSimulator(vpp_ros::ParamReader& params) 
         b, (r.x_min + r.x_max - (b.inner_cols + 1) * b.square) / 2,
         (r.y_min + r.y_max - (b.inner_rows + 1) * b.square) / 2, r.z - scene.cube.edge / 2);
   }
+  if (params.flag("tag_board")) {
+    const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
+    const vpp_sim::TagMjcf board = vpp_sim::tagBoardMjcf(
+        vpp_world::loadTagSpec(config_dir + "/tags.yaml"),
+        Eigen::Vector3d((r.x_min + r.x_max) / 2, (r.y_min + r.y_max) / 2, r.z - scene.cube.edge / 2));
+    scene.extra_assets += board.assets;
+    scene.extra_worldbody += board.worldbody;
+  }
+  const std::string mount_error = params.text("camera_mount_error");
+  if (!mount_error.empty()) scene.sim.camera_mount_error = vpp_sim::parseCameraMountError(mount_error);
+  if (!scene.sim.camera_mount_error.zero())
+    ROS_INFO("sim: the camera is off its nominal mount (the truth a hand-eye calibration should find)");
   return std::make_unique<vpp_sim::Simulator>(scene, vpp_sim::parseGlBackend(params.choice("gl_backend")));
 }
 

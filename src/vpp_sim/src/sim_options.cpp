@@ -1,5 +1,9 @@
 #include "vpp_sim/sim_options.h"
 
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
 #include "vpp_world/gripper_rating.h"
 #include "vpp_world/workspace_box.h"
 #include "vpp_world/yaml_reader.h"
@@ -61,7 +65,44 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
   const vpp_world::WorkspaceBox box = vpp_world::loadWorkspaceBox(yaml_path);
   o.safety.workspace_min = box.min;
   o.safety.workspace_max = box.max;
+  if (y.has("camera_mount_error")) {
+    const vpp_world::YamlReader e = y.child("camera_mount_error");
+    const auto t = e.fixed<3>("translation_mm"), r = e.fixed<3>("rotation_deg");
+    o.camera_mount_error.translation_mm = Eigen::Vector3d(t[0], t[1], t[2]);
+    o.camera_mount_error.rotation_deg = Eigen::Vector3d(r[0], r[1], r[2]);
+  }
   return o;
+}
+
+Eigen::Isometry3d CameraMountError::transform() const {
+  const Eigen::Vector3d r = rotation_deg * M_PI / 180;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translation() = translation_mm / 1000;
+  t.linear() = (Eigen::AngleAxisd(r.z(), Eigen::Vector3d::UnitZ()) *
+                Eigen::AngleAxisd(r.y(), Eigen::Vector3d::UnitY()) *
+                Eigen::AngleAxisd(r.x(), Eigen::Vector3d::UnitX()))
+                   .toRotationMatrix();
+  return t;
+}
+
+CameraMountError parseCameraMountError(const std::string& six_numbers) {
+  std::istringstream in(six_numbers);
+  double v[6];
+  for (double& x : v) {
+    if (!(in >> x) || !std::isfinite(x))
+      throw std::invalid_argument(
+          "camera_mount_error: want 6 numbers 'tx ty tz roll pitch yaw' (mm, deg), got '" + six_numbers +
+          "'");
+  }
+  std::string rest;
+  if (in >> rest)
+    throw std::invalid_argument("camera_mount_error: more than 6 numbers in '" + six_numbers + "'");
+  CameraMountError e;
+  e.translation_mm = Eigen::Vector3d(v[0], v[1], v[2]);
+  e.rotation_deg = Eigen::Vector3d(v[3], v[4], v[5]);
+  if (e.translation_mm.norm() > 50 || e.rotation_deg.cwiseAbs().maxCoeff() > 20)
+    throw std::invalid_argument("camera_mount_error: beyond 50 mm or 20 deg, not a mounting error");
+  return e;
 }
 
 }  // namespace vpp_sim

@@ -24,6 +24,12 @@ inline std::vector<vpp_ros::ParamSpec> simNodeParams() {
                 "an 8 x 6 inner-corner board on the table, centred in the spawn region, visual only"),
            number("checkerboard_square", vpp_world::Checkerboard{}.square, 0.005, 0.05, "m",
                   "the board's square"),
+           flag("tag_board", false,
+                "config/tags.yaml's AprilTag board on the table, centred in the spawn region, visual only "
+                "(the hand-eye calibration's target)"),
+           text("camera_mount_error", "",
+                "'tx ty tz roll pitch yaw' (mm, deg): the simulated camera this far from the URDF's mount, "
+                "in its optical frame, seen by no other node (empty: sim.yaml's camera_mount_error)"),
            number("realtime_factor", 0, 0, 100, "",
                   "0: as fast as possible while the robot moves (idle_realtime_factor while it holds); 1: "
                   "lockstep with wall time"),

@@ -3,7 +3,7 @@
 // efforts and geometry are not here: they come from the URDF.
 #pragma once
 
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <string>
 
@@ -33,6 +33,19 @@ struct SafetyOptions {
   Eigen::Vector3d workspace_max{1.1, 1.0, 1.5};     // m, world
 };
 
+// How far the simulated camera sits from the URDF's nominal mount, in the nominal optical
+// frame: the truth a hand-eye calibration must find. Only the renderer's camera moves; the
+// URDF (and so perception, motion and task) keeps the nominal mount.
+struct CameraMountError {
+  Eigen::Vector3d translation_mm{0, 0, 0};
+  Eigen::Vector3d rotation_deg{0, 0, 0};  // roll, pitch, yaw about the optical x, y, z
+  bool zero() const { return translation_mm.isZero() && rotation_deg.isZero(); }
+  // nominal optical frame -> true optical frame
+  Eigen::Isometry3d transform() const;
+};
+// "tx ty tz roll pitch yaw" (mm, deg); throws std::invalid_argument otherwise.
+CameraMountError parseCameraMountError(const std::string& six_numbers);
+
 struct SimOptions {
   double timestep = 0.001;  // s
   std::string integrator = "euler";
@@ -46,6 +59,7 @@ struct SimOptions {
   double gripper_force = 100;            // N, grip force limit
   ControllerOptions controller;
   SafetyOptions safety;
+  CameraMountError camera_mount_error;
 
   // The trajectory checks these options ask for.
   ValidationOptions validation() const {
