@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -122,13 +122,19 @@ bench-perception: build
 # truth judges.
 # TRIALS defaults to 50 here (bench-pose's default is 1000).
 # BACKEND=slurm: the trials as a Slurm job array of SHARDS tasks (README, "On a cluster").
+# MOUNT_ERROR="tx ty tz roll pitch yaw" (mm, deg) puts the simulated camera off its mount;
+# CAMERA_MOUNT=file runs the stacks on a hand-eye calibration (make handeye writes one).
 BACKEND ?= local
+MOUNT_ERROR ?=
+CAMERA_MOUNT ?=
+TASK_SUFFIX ?=
 SHARDS ?= 4
 TRIALS_TASK = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),50)
 bench-task: build
 	@mkdir -p $(RESULTS)/bench/task
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
-	  --jobs $(JOBS) --backend $(BACKEND) --shards $(SHARDS) --out $(RESULTS)/bench/task
+	  --jobs $(JOBS) --backend $(BACKEND) --shards $(SHARDS) --out $(RESULTS)/bench/task$(TASK_SUFFIX) \
+	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)"
 
 # Clutter: SCENES scenes of 3 to 6 cubes (centres >= 6.5 cm apart), each cleared by one
 # all_cubes goal into a row; ground truth judges placements and disturbed neighbours.
@@ -146,6 +152,30 @@ SOAK_CUBES ?= 100
 bench-soak: build
 	@mkdir -p $(RESULTS)/bench/soak
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_soak.py --cubes $(SOAK_CUBES) --seed $(SEED) --out $(RESULTS)/bench/soak
+
+# Eye-in-hand calibration (launch/handeye.launch): the arm visits POSES views of the tag
+# board, results/handeye/camera_mount.yaml is written (launch with camera_mount:= it), and in
+# simulation the result is judged against the true mount (MOUNT_ERROR, else sim.yaml's).
+POSES ?= 12
+HANDEYE_PORT ?= 11911
+handeye: build
+	@mkdir -p $(RESULTS)/handeye
+	@$(DEVEL) && export ROS_MASTER_URI=http://127.0.0.1:$(HANDEYE_PORT) ROS_IP=127.0.0.1 && \
+	  roslaunch -p $(HANDEYE_PORT) vision_pick_place handeye.launch poses:=$(POSES) \
+	  out_file:=$(RESULTS)/handeye/camera_mount.yaml summary_file:=$(RESULTS)/handeye/summary.json \
+	  camera_mount_error:="$(MOUNT_ERROR)"
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/handeye_error --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --mount $(RESULTS)/handeye/camera_mount.yaml --mount-error "$(MOUNT_ERROR)" \
+	  --summary $(RESULTS)/handeye/summary.json
+	@cat $(RESULTS)/handeye/summary.json
+
+# The hand-eye study without ROS: error against the true mount by pose count and pixel noise.
+bench-handeye: build
+	@mkdir -p $(RESULTS)/bench/handeye
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_handeye --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/bench/handeye --seed $(SEED) \
+	  $(if $(MOUNT_ERROR),--mount-error "$(MOUNT_ERROR)",)
+	@/usr/bin/python3 scripts/plot_handeye.py $(RESULTS)/bench/handeye
 
 # Calibrate the wrist camera from simulated checkerboard views (replaces the seed's MATLAB step).
 calibrate: build

@@ -10,7 +10,12 @@
   <arg name="stride" default="1"/>
   <arg name="count" default="50"/>
   <arg name="regions" default="table_spot,bowl,shelf"/>
-  <include file="$(find vision_pick_place)/launch/pick_place.launch"/>
+  <arg name="camera_mount" default="" doc="hand-eye calibration file (empty: the URDF's mount)"/>
+  <arg name="camera_mount_error" default="" doc="the simulated camera off its mount (empty: sim.yaml's)"/>
+  <include file="$(find vision_pick_place)/launch/pick_place.launch">
+    <arg name="camera_mount" value="$(arg camera_mount)"/>
+    <arg name="camera_mount_error" value="$(arg camera_mount_error)"/>
+  </include>
   <node pkg="vpp_eval" type="bench_task" name="bench_task" output="screen" required="true">
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
     <param name="out_csv" value="$(arg out_csv)"/>

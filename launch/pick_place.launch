@@ -14,6 +14,9 @@
   <arg name="joint_states" default="joint_states" doc="sensor_msgs/JointState of the arm and the finger (iiwa_stack: /iiwa/joint_states)"/>
   <arg name="camera" default="camera" doc="namespace of the wrist camera's image_raw and camera_info"/>
   <arg name="rviz" default="false" doc="open rviz on the cell"/>
+  <arg name="camera_mount" default="" doc="hand-eye calibration file (make handeye writes one): its camera mount replaces the URDF's in the task and in robot_description (empty: the URDF's)"/>
+  <arg name="camera_mount_error" default="" doc="robot:=sim: 'tx ty tz roll pitch yaw' (mm, deg), the simulated camera off its URDF mount (empty: sim.yaml's)"/>
+  <arg name="tag_board" default="" doc="robot:=sim: the AprilTag calibration board on the table (empty: none)"/>
   <arg name="realtime_factor" default="" doc="robot:=sim: 0 as fast as possible (the simulator's default), 1 lockstep with wall time"/>
   <arg name="planner" default="" doc="(empty: motion's default, rrtconnect)"/>
   <arg name="pose_method" default="" doc="visp, posit, posit_baseline or ippe (empty: perception's default)"/>
@@ -31,9 +34,12 @@
   <include if="$(arg sim)" file="$(find vision_pick_place)/launch/sim.launch">
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="realtime_factor" value="$(arg realtime_factor)"/>
+    <arg name="camera_mount" value="$(arg camera_mount)"/>
+    <arg name="camera_mount_error" value="$(arg camera_mount_error)"/>
+    <arg name="tag_board" value="$(arg tag_board)"/>
   </include>
   <group unless="$(arg sim)">
-    <param name="robot_description" textfile="$(arg urdf)"/>
+    <param name="robot_description" command="rosrun vpp_world camera_mount_urdf $(arg urdf) $(arg camera_mount)"/>
     <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
       <param name="publish_frequency" value="100"/>
       <remap from="joint_states" to="$(arg joint_states)"/>
@@ -56,6 +62,7 @@
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
     <param name="arm_action" value="$(arg arm_action)"/>
     <param name="gripper_action" value="$(arg gripper_action)"/>
+    <param name="camera_mount" value="$(arg camera_mount)"/>
     <remap from="joint_states" to="$(arg joint_states)"/>
     <remap from="camera/camera_info" to="$(arg camera)/camera_info"/>
   </node>

@@ -11,11 +11,16 @@
   <arg name="camera_info_url" default="" doc="CameraInfo from a ROS calibration file (make calibrate writes one) instead of the model's (empty: the node's default)"/>
   <arg name="checkerboard" default="" doc="a calibration board (8 x 6 inner corners) on the table, for camera_calibration's tools (empty: the node's default)"/>
   <arg name="checkerboard_square" default="" doc="the board's squares, m (empty: the node's default)"/>
+  <arg name="tag_board" default="" doc="config/tags.yaml's AprilTag board on the table, the hand-eye calibration's target (empty: the node's default)"/>
+  <arg name="empty_table" default="" doc="start with no cube on the table (empty: the node's default, scene.yaml's cubes)"/>
+  <arg name="camera_mount_error" default="" doc="'tx ty tz roll pitch yaw' (mm, deg): the simulated camera off its URDF mount, the truth make handeye must find (empty: sim.yaml's)"/>
+  <arg name="camera_mount" default="" doc="hand-eye calibration file: robot_description (and so tf) carries its camera mount (empty: the URDF's)"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
 
   <param name="/use_sim_time" value="true"/>
-  <param name="robot_description" textfile="$(arg urdf)"/>
+  <!-- What the robot believes: the URDF with the calibrated camera mount, if any. -->
+  <param name="robot_description" command="rosrun vpp_world camera_mount_urdf $(arg urdf) $(arg camera_mount)"/>
 
   <node pkg="vpp_sim" type="sim_node" name="vpp_sim" output="screen" required="true">
     <param name="urdf" value="$(arg urdf)"/>
@@ -26,6 +31,9 @@
     <param if="$(eval arg('camera_info_url') != '')" name="camera_info_url" value="$(arg camera_info_url)"/>
     <param if="$(eval arg('checkerboard') != '')" name="checkerboard" value="$(arg checkerboard)"/>
     <param if="$(eval arg('checkerboard_square') != '')" name="checkerboard_square" value="$(arg checkerboard_square)"/>
+    <param if="$(eval arg('tag_board') != '')" name="tag_board" value="$(arg tag_board)"/>
+    <param if="$(eval arg('empty_table') != '')" name="empty_table" value="$(arg empty_table)"/>
+    <param if="$(eval arg('camera_mount_error') != '')" name="camera_mount_error" value="$(arg camera_mount_error)"/>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

@@ -31,7 +31,9 @@ def stack_command(args, k, stride, port, count):
     """roslaunch of one stack: trials k, k + stride, ... (count of them) on its own master."""
     return ["roslaunch", "-p", str(port), "vision_pick_place", "bench_task.launch",
             "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
-            "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count]
+            "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count,
+            "camera_mount:=%s" % (os.path.abspath(args.camera_mount) if args.camera_mount else ""),
+            "camera_mount_error:=%s" % args.camera_mount_error]
 
 
 def stack_env(port):
@@ -89,7 +91,9 @@ def run_slurm(args):
            "--cpus-per-task=%d" % args.slurm_cpus, "--output=%s" % os.path.join(args.out, "shard%a.slurm.log"),
            "--wrap", " ".join(shlex.quote(a) for a in [sys.executable, os.path.abspath(__file__), "--run-shard",
                                                       "--trials", str(args.trials), "--seed", str(args.seed),
-                                                      "--shards", str(args.shards), "--out", args.out])]
+                                                      "--shards", str(args.shards), "--out", args.out,
+                                                      "--camera-mount", args.camera_mount,
+                                                      "--camera-mount-error", args.camera_mount_error])]
     print("bench_task: submitting %d shards: %s" % (len(shards), " ".join(cmd[:7])), flush=True)
     rc = subprocess.call(cmd, stdout=subprocess.DEVNULL)
     ok = rc == 0
@@ -153,6 +157,8 @@ def summarise(rows, wall_s, args):
         "backend": args.backend,
         "shards": args.shards if args.backend == "slurm" else None,
         "seed": args.seed,
+        "camera_mount": args.camera_mount,
+        "camera_mount_error": args.camera_mount_error,
         "failures": failures,
         "by_region": {reg: {"trials": sum(r["region"] == reg for r in rows),
                             "successes": sum(r["region"] == reg for r in ok),
@@ -223,6 +229,9 @@ def main():
     ap.add_argument("--backend", choices=["local", "slurm"], default="local",
                     help="local: --jobs stacks here; slurm: --shards array tasks through sbatch")
     ap.add_argument("--shards", type=int, default=4, help="slurm: array tasks (each one stack)")
+    ap.add_argument("--camera-mount", default="", help="hand-eye calibration file the stacks use (empty: the URDF's)")
+    ap.add_argument("--camera-mount-error", default="",
+                    help="'tx ty tz roll pitch yaw' (mm, deg): the simulated camera off its mount (empty: sim.yaml's)")
     ap.add_argument("--slurm-cpus", type=int, default=1, help="slurm: --cpus-per-task of each shard")
     ap.add_argument("--run-shard", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--summarise-only", action="store_true",

@@ -8,15 +8,15 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_motion vpp_msgs control_msgs trajectory_msgs roscpp actionlib tf2_ros tf2_eigen sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_motion vpp_perception vpp_msgs control_msgs trajectory_msgs roscpp actionlib tf2_ros tf2_eigen sensor_msgs image_transport)
 find_package(Eigen3 REQUIRED)
 find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_task_core
-  CATKIN_DEPENDS vpp_world vpp_ros vpp_motion vpp_msgs control_msgs trajectory_msgs roscpp actionlib tf2_ros tf2_eigen
-    sensor_msgs
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_motion vpp_perception vpp_msgs control_msgs trajectory_msgs roscpp actionlib
+    tf2_ros tf2_eigen sensor_msgs image_transport
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
@@ -32,8 +32,15 @@ add_executable(task_node src/task_node.cpp)
 add_dependencies(task_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(task_node vpp_task_core ${catkin_LIBRARIES})
 
+# Eye-in-hand calibration of the wrist camera on the running robot (make handeye).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc)
+add_executable(handeye_node src/handeye_node.cpp)
+add_dependencies(handeye_node ${catkin_EXPORTED_TARGETS})
+target_include_directories(handeye_node SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(handeye_node ${catkin_LIBRARIES} ${OpenCV_LIBS})
+
 # Install space: the library, its headers and the nodes (catkin_make install).
-install(TARGETS vpp_task_core task_node
+install(TARGETS vpp_task_core task_node handeye_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

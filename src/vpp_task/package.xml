@@ -11,6 +11,8 @@
   <depend>vpp_world</depend>
   <depend>vpp_ros</depend>
   <depend>vpp_motion</depend>
+  <depend>vpp_perception</depend>
+  <depend>image_transport</depend>
   <depend>vpp_msgs</depend>
   <depend>control_msgs</depend>
   <depend>trajectory_msgs</depend>

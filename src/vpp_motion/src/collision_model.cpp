@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "vpp_world/config_error.h"
+#include "vpp_world/robot_limits.h"
 
 namespace vpp_motion {
 
@@ -101,10 +102,12 @@ int CollisionModel::bodyOf(int link) const {
   return link;
 }
 
-CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& urdf_path,
+CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& urdf,
                                const vpp_world::SceneSpec& scene, const vpp_world::WorkspaceBox* workspace)
     : kin_(kinematics) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
+  const std::string urdf_path = vpp_world::urdfName(urdf);
+  const urdf::ModelInterfaceSharedPtr model =
+      vpp_world::isUrdfText(urdf) ? urdf::parseURDF(urdf) : urdf::parseURDFFile(urdf);
   if (!model) throw vpp_world::ConfigError(urdf_path + ": cannot parse the URDF");
   const auto& names = kin_.linkNames();
   for (size_t l = 0; l < names.size(); ++l) {

@@ -59,10 +59,12 @@ struct Kinematics::Impl {
   std::vector<int> tip_path;  // link indices root .. tip
 };
 
-Kinematics::Kinematics(const std::string& urdf_path, const std::string& tip) : impl_(new Impl) {
-  limits_ = vpp_world::loadJointLimits(urdf_path, vpp_world::armJointNames());
+Kinematics::Kinematics(const std::string& urdf, const std::string& tip) : impl_(new Impl) {
+  limits_ = vpp_world::loadJointLimits(urdf, vpp_world::armJointNames());
+  const std::string urdf_path = vpp_world::urdfName(urdf);
   KDL::Tree tree;
-  if (!kdl_parser::treeFromFile(urdf_path, tree))
+  if (!(vpp_world::isUrdfText(urdf) ? kdl_parser::treeFromString(urdf, tree)
+                                    : kdl_parser::treeFromFile(urdf, tree)))
     throw vpp_world::ConfigError(urdf_path + ": kdl_parser failed");
   const auto& arm = vpp_world::armJointNames();
   // Breadth-first from the root so parents precede children.
@@ -256,8 +258,8 @@ bool Kinematics::attempt(const Eigen::Isometry3d& target, ArmVector* q_io, const
   return false;
 }
 
-IkResult Kinematics::solveIk(const Eigen::Isometry3d& target, const ArmVector& initial_guess, const IkOptions& options,
-                             std::mt19937* rng) const {
+IkResult Kinematics::solveIk(const Eigen::Isometry3d& target, const ArmVector& initial_guess,
+                             const IkOptions& options, std::mt19937* rng) const {
   IkResult r;
   if (!target.matrix().allFinite()) return r;
   for (int a = 0; a < options.max_attempts; ++a) {
@@ -277,8 +279,9 @@ IkResult Kinematics::solveIk(const Eigen::Isometry3d& target, const ArmVector& i
   return r;
 }
 
-std::vector<ArmVector> Kinematics::solveIkMany(const Eigen::Isometry3d& target, const ArmVector& initial_guess,
-                                               int count, const IkOptions& options, std::mt19937* rng) const {
+std::vector<ArmVector> Kinematics::solveIkMany(const Eigen::Isometry3d& target,
+                                               const ArmVector& initial_guess, int count,
+                                               const IkOptions& options, std::mt19937* rng) const {
   std::vector<ArmVector> found;
   const int tries = std::max(count * 4, options.max_attempts);
   for (int a = 0; a < tries && static_cast<int>(found.size()) < count; ++a) {

@@ -106,23 +106,26 @@ HandEyeResult calibrateEyeInHand(const std::vector<HandEyeSample>& samples) {
   return r;
 }
 
+Eigen::Isometry3d handEyeView(const Eigen::Vector3d& target, int i, int n, const Eigen::Matrix3d& down,
+                              double softer) {
+  const double golden = M_PI * (3 - std::sqrt(5.0));
+  const double f = n > 1 ? static_cast<double>(i) / (n - 1) : 0.5;
+  const double tilt = (15 + 25 * f) * (1 - 0.4 * softer) * M_PI / 180, azimuth = i * golden;
+  const double distance = 0.3 + 0.1 * std::fmod(i * 0.618034, 1.0);
+  const double roll = (1 - softer) * 25 * M_PI / 180 * std::sin(2.3 * i + 0.5);
+  const Eigen::Vector3d dir(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
+                            std::cos(tilt));
+  Eigen::Isometry3d v = Eigen::Isometry3d::Identity();
+  v.translation() = target + distance * dir;
+  v.linear() = Eigen::Quaterniond::FromTwoVectors(down.col(2), -dir).toRotationMatrix() * down *
+               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
+  return v;
+}
+
 std::vector<Eigen::Isometry3d> handEyeViews(const Eigen::Vector3d& target, int n,
                                             const Eigen::Matrix3d& down) {
   std::vector<Eigen::Isometry3d> views;
-  const double golden = M_PI * (3 - std::sqrt(5.0));
-  for (int i = 0; i < n; ++i) {
-    const double f = n > 1 ? static_cast<double>(i) / (n - 1) : 0.5;
-    const double tilt = (15 + 25 * f) * M_PI / 180, azimuth = i * golden;
-    const double distance = 0.3 + 0.1 * std::fmod(i * 0.618034, 1.0);
-    const double roll = 25 * M_PI / 180 * std::sin(2.3 * i + 0.5);
-    const Eigen::Vector3d dir(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
-                              std::cos(tilt));
-    Eigen::Isometry3d v = Eigen::Isometry3d::Identity();
-    v.translation() = target + distance * dir;
-    v.linear() = Eigen::Quaterniond::FromTwoVectors(down.col(2), -dir).toRotationMatrix() * down *
-                 Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
-    views.push_back(v);
-  }
+  for (int i = 0; i < n; ++i) views.push_back(handEyeView(target, i, n, down, 0));
   return views;
 }
 

@@ -671,10 +671,8 @@ std::unique_ptr<vpp_sim::Simulator> makeSimulator(vpp_ros::ParamReader& params) 
         (r.y_min + r.y_max - (b.inner_rows + 1) * b.square) / 2, r.z - scene.cube.edge / 2);
   }
   if (params.flag("tag_board")) {
-    const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
-    const vpp_sim::TagMjcf board = vpp_sim::tagBoardMjcf(
-        vpp_world::loadTagSpec(config_dir + "/tags.yaml"),
-        Eigen::Vector3d((r.x_min + r.x_max) / 2, (r.y_min + r.y_max) / 2, r.z - scene.cube.edge / 2));
+    const vpp_sim::TagMjcf board = vpp_sim::tagBoardMjcf(vpp_world::loadTagSpec(config_dir + "/tags.yaml"),
+                                                         vpp_sim::tagBoardCentre(scene));
     scene.extra_assets += board.assets;
     scene.extra_worldbody += board.worldbody;
   }
@@ -682,7 +680,10 @@ std::unique_ptr<vpp_sim::Simulator> makeSimulator(vpp_ros::ParamReader& params) 
   if (!mount_error.empty()) scene.sim.camera_mount_error = vpp_sim::parseCameraMountError(mount_error);
   if (!scene.sim.camera_mount_error.zero())
     ROS_INFO("sim: the camera is off its nominal mount (the truth a hand-eye calibration should find)");
-  return std::make_unique<vpp_sim::Simulator>(scene, vpp_sim::parseGlBackend(params.choice("gl_backend")));
+  auto sim =
+      std::make_unique<vpp_sim::Simulator>(scene, vpp_sim::parseGlBackend(params.choice("gl_backend")));
+  if (params.flag("empty_table")) sim->spawnCubes({});
+  return sim;
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vpp_sim/mjcf_builder.h"
+
 namespace vpp_sim {
 namespace {
 
@@ -127,12 +129,18 @@ TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, 
   return out;
 }
 
+Eigen::Vector3d tagBoardCentre(const SceneInputs& scene) {
+  const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
+  return Eigen::Vector3d((r.x_min + r.x_max) / 2, (r.y_min + r.y_max) / 2, r.z - scene.cube.edge / 2);
+}
+
 TagMjcf tagBoardMjcf(const vpp_world::TagSpec& tags, const Eigen::Vector3d& centre) {
   const vpp_world::TagBoard& b = tags.board;
   TagMjcf out;
   std::ostringstream w;
   const double hx = (b.cols * b.pitch() + b.gap) / 2, hy = (b.rows * b.pitch() + b.gap) / 2;
   w << "    <body name=\"tag_board\" pos=\"" << vec(centre) << "\">\n"
+    << kFixtureInertial
     << "      <geom class=\"visual\" type=\"box\" rgba=\"1 1 1 1\" pos=\"0 0 -0.0005\" size=\"" << num(hx)
     << " " << num(hy) << " 0.0005\"/>\n";
   for (int i = 0; i < b.count(); ++i) {

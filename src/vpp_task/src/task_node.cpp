@@ -35,6 +35,7 @@
 #include "vpp_task/sequence.h"
 #include "vpp_task/servo_loop.h"
 #include "vpp_task/task_node_params.h"
+#include "vpp_world/camera_mount.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/gripper_rating.h"
 #include "vpp_world/scene_spec.h"
@@ -772,7 +773,11 @@ int main(int argc, char** argv) {
   return vpp_ros::runNode(
       argc, argv, {"vpp_task", vpp_task::taskNodeParams(), 3, true},
       [](ros::NodeHandle& nh, ros::NodeHandle&, vpp_ros::ParamReader& params) {
-        const std::string urdf = params.required("urdf");
+        const std::string mount = params.text("camera_mount");
+        // The URDF's text, with the calibrated camera mount when there is one.
+        const std::string urdf = vpp_world::urdfWithCameraMount(params.required("urdf"), mount);
+        if (!mount.empty())
+          ROS_INFO("task_node: the camera mount of %s (hand-eye calibration)", mount.c_str());
         const std::string config_dir = params.required("config_dir");
         return vpp_ros::StartedNode{std::make_shared<TaskNode>(nh, params, urdf, config_dir), {}};
       });

@@ -13,8 +13,17 @@ const std::vector<std::string>& armJointNames() {
   return names;
 }
 
-std::vector<JointLimit> loadJointLimits(const std::string& urdf_path, const std::vector<std::string>& names) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf_path);
+bool isUrdfText(const std::string& urdf) {
+  const size_t first = urdf.find_first_not_of(" \t\r\n");
+  return first != std::string::npos && urdf[first] == '<';
+}
+
+std::string urdfName(const std::string& urdf) { return isUrdfText(urdf) ? "the URDF text" : urdf; }
+
+std::vector<JointLimit> loadJointLimits(const std::string& urdf, const std::vector<std::string>& names) {
+  const std::string urdf_path = urdfName(urdf);
+  const urdf::ModelInterfaceSharedPtr model =
+      isUrdfText(urdf) ? urdf::parseURDF(urdf) : urdf::parseURDFFile(urdf);
   if (!model) throw ConfigError(urdf_path + ": cannot parse the URDF");
   std::vector<JointLimit> out;
   for (const std::string& name : names) {

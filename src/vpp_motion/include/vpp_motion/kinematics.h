@@ -33,8 +33,9 @@ struct IkResult {
 
 class Kinematics {
  public:
-  // Reads the URDF; `tip` is the frame IK solves for. Throws vpp_world::ConfigError.
-  explicit Kinematics(const std::string& urdf_path, const std::string& tip = "tool");
+  // Reads the URDF (a path or the XML text, vpp_world::isUrdfText); `tip` is the frame IK
+  // solves for. Throws vpp_world::ConfigError.
+  explicit Kinematics(const std::string& urdf, const std::string& tip = "tool");
   ~Kinematics();
 
   const std::vector<vpp_world::JointLimit>& limits() const { return limits_; }
@@ -64,8 +65,8 @@ class Kinematics {
   IkResult solveIk(const Eigen::Isometry3d& target, const ArmVector& initial_guess, const IkOptions& options,
                    std::mt19937* rng) const;
   // Up to `count` distinct solutions (apart by > 0.1 rad), nearest to `initial_guess` first.
-  std::vector<ArmVector> solveIkMany(const Eigen::Isometry3d& target, const ArmVector& initial_guess, int count,
-                                     const IkOptions& options, std::mt19937* rng) const;
+  std::vector<ArmVector> solveIkMany(const Eigen::Isometry3d& target, const ArmVector& initial_guess,
+                                     int count, const IkOptions& options, std::mt19937* rng) const;
 
  private:
   struct Impl;

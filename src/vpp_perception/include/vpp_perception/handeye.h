@@ -37,6 +37,11 @@ void handEyeResiduals(const std::vector<HandEyeSample>& samples, const Eigen::Is
 // (its image axes are kept near those). Deterministic in n.
 std::vector<Eigen::Isometry3d> handEyeViews(const Eigen::Vector3d& target, int n,
                                             const Eigen::Matrix3d& down);
+// View i of n, made easier to reach by `softer`: 0 as planned, 1 without its roll and 40 %
+// less tilted, 1.5 rolled half the other way and 60 % less tilted (fallbacks for a view the
+// arm cannot reach).
+Eigen::Isometry3d handEyeView(const Eigen::Vector3d& target, int i, int n, const Eigen::Matrix3d& down,
+                              double softer);
 
 // Distance (mm) and angle (deg) between two poses.
 double translationErrorMm(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);

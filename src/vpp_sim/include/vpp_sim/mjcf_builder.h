@@ -53,6 +53,7 @@ std::string checkerboardMjcf(const vpp_world::Checkerboard& board, double x, dou
 // Names shared by the builder and the code that drives the model.
 constexpr const char* kWristCamera = "wrist_camera";
 constexpr const char* kOverviewCamera = "overview";
+constexpr const char* kCameraMountParent = "gripper_base";  // the URDF's camera_joint's parent: the hand
 constexpr const char* kFingerJoint = "gripper_finger_left_joint";
 constexpr const char* kFingerMimicJoint = "gripper_finger_right_joint";
 // contype / conaffinity: two geoms touch when one's contype shares a bit with the

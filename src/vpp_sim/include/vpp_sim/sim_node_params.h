@@ -27,6 +27,7 @@ inline std::vector<vpp_ros::ParamSpec> simNodeParams() {
            flag("tag_board", false,
                 "config/tags.yaml's AprilTag board on the table, centred in the spawn region, visual only "
                 "(the hand-eye calibration's target)"),
+           flag("empty_table", false, "start with every cube parked (scene.yaml's initial cubes left out)"),
            text("camera_mount_error", "",
                 "'tx ty tz roll pitch yaw' (mm, deg): the simulated camera this far from the URDF's mount, "
                 "in its optical frame, seen by no other node (empty: sim.yaml's camera_mount_error)"),

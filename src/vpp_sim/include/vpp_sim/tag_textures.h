@@ -32,6 +32,10 @@ struct TagMjcf {
 TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, const Eigen::Vector3d& pos,
                        double yaw);
 
+// Where the sim node's tag_board lies: the table spawn region's centre, on the table.
+struct SceneInputs;
+Eigen::Vector3d tagBoardCentre(const SceneInputs& scene);
+
 // The calibration board lying flat with its centre at `centre` (the board frame's x along
 // the world's x, its y along the world's -y), visual only.
 TagMjcf tagBoardMjcf(const vpp_world::TagSpec& tags, const Eigen::Vector3d& centre);

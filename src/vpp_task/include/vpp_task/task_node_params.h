@@ -14,6 +14,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
       {robotFiles("kinematics of the tool and the camera", "task.yaml, cube.yaml, scene.yaml"),
        actionNames("its client: the task sends its goals there"),
        {
+           text("camera_mount", "",
+                "hand-eye calibration file (make handeye) whose camera mount replaces the URDF's (empty: the "
+                "URDF's nominal mount)"),
            text("finger_joint", "gripper_finger_left_joint",
                 "joint_states name of the finger (half the gap, m)"),
            number("pregrasp_distance", 0.20, 0.05, 0.5, "m", "height of the pre-grasp pose above the face"),

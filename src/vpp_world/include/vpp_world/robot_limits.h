@@ -18,8 +18,13 @@ struct JointLimit {
 // "iiwa_joint_1" .. "iiwa_joint_7", base to flange.
 const std::vector<std::string>& armJointNames();
 
+// `urdf` everywhere below is a file path or the URDF's XML text itself (what
+// urdfWithCameraMount gives, or a robot_description): text starts with '<'.
+bool isUrdfText(const std::string& urdf);
+std::string urdfName(const std::string& urdf);  // the path, or "the URDF text", for messages
+
 // Limits of the named joints, in the order given; throws ConfigError if the URDF cannot
 // be parsed or a joint is missing or has no limits.
-std::vector<JointLimit> loadJointLimits(const std::string& urdf_path, const std::vector<std::string>& names);
+std::vector<JointLimit> loadJointLimits(const std::string& urdf, const std::vector<std::string>& names);
 
 }  // namespace vpp_world
