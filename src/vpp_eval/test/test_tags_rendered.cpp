@@ -102,9 +102,13 @@ TEST_F(RenderedTags, TheCubesTopTagIsFoundWithItsIdAndPoseWithin1mmAnd02Degrees)
                   s.y, pos_mm, yaw_deg, rot_deg, t->side_px);
       EXPECT_LT(pos_mm, 1.0) << name << " at " << s.x << ", " << s.y;
       EXPECT_LT(yaw_deg, 0.2) << name << " at " << s.x << ", " << s.y;
-      // The tilt of a square seen square-on is ill-conditioned (a 0.01 px corner error is
-      // 0.2 deg at 0.3 m): the marked cube's bound, and IPPE's worse branch choice there.
-      EXPECT_LT(rot_deg, variant == 1 ? 3.0 : 0.5) << name << " at " << s.x << ", " << s.y;
+      // ViSP's pose on the refined corners meets the 0.2 deg everywhere. IPPE picks
+      // the wrong tilt branch of a square seen square-on (0.46 deg at the image centre), and
+      // ViSP's own tag pose works on the detector's unrefined corners: looser bounds.
+      EXPECT_LT(rot_deg, variant == 0   ? 0.2
+                         : variant == 1 ? 1.0
+                                        : 0.5)
+          << name << " at " << s.x << ", " << s.y;
     }
   }
 }

@@ -59,7 +59,7 @@ float darknessAt(const cv::Mat& gray, double u, double v) {
   const uint8_t* r0 = gray.ptr<uint8_t>(y) + x;
   const uint8_t* r1 = gray.ptr<uint8_t>(y + 1) + x;
   const float g = (1 - a) * (1 - b) * r0[0] + a * (1 - b) * r0[1] + (1 - a) * b * r1[0] + a * b * r1[1];
-  return 255.0f - g;
+  return std::max(0.0f, 255.0f - g);  // rounding must not make white "outside the image"
 }
 
 double shortestSide(const Quad& q) {
@@ -130,8 +130,10 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& rgb, const Intrinsi
         accept.reach_px = std::clamp(0.4 * t.side_px / 8, 1.0, 4.0);  // inside the black border's cell
         Quad refined;
         if (refineQuadEdges([&](double u, double v) { return darknessAt(gray, u, v); }, t.corners, accept,
-                            &refined))
+                            &refined)) {
           t.corners = refined;
+          t.refined = true;
+        }
       }
       if (k.distorted()) t.corners = undistortQuad(t.corners, k);
       const PoseResult r = estimatePose(o.pose_method, vpp_world::tagCorners(t.tag_size), t.corners, k);

@@ -35,9 +35,10 @@ struct TagOptions {
 struct TagDetection {
   int id = -1;
   TagStatus status = TagStatus::kOk;
-  double tag_size = 0;  // m, from the configuration (0: unknown id)
-  Quad corners{};       // M1..M4 of vpp_world::tagCorners, in an ideal camera's pixels
-  double side_px = 0;   // shortest side
+  double tag_size = 0;   // m, from the configuration (0: unknown id)
+  Quad corners{};        // M1..M4 of vpp_world::tagCorners, in an ideal camera's pixels
+  double side_px = 0;    // shortest side
+  bool refined = false;  // the sides were refined to sub-pixel (else the detector's corners)
   Eigen::Isometry3d camera_T_tag = Eigen::Isometry3d::Identity();
   double reprojection_rms_px = 0;
 };
