@@ -102,6 +102,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_faults ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_faults ${catkin_LIBRARIES})
   target_compile_definitions(test_faults PRIVATE ${VPP_DEFS})
+  # make handeye's node with the simulated camera off its mount, against the truth.
+  add_rostest_gtest(test_handeye_node test/handeye.test test/test_handeye_node.cpp)
+  add_dependencies(test_handeye_node ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(test_handeye_node ${catkin_LIBRARIES})
+  target_compile_definitions(test_handeye_node PRIVATE ${VPP_DEFS})
   # Every node started with bad and unknown parameters (python test node).
   add_rostest(test/params.test)
   # make viz: a bag recorded by the test itself, rendered offscreen (python test node).

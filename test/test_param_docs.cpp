@@ -13,6 +13,7 @@
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_perception/perception_node_params.h"
 #include "vpp_sim/sim_node_params.h"
+#include "vpp_task/handeye_node_params.h"
 #include "vpp_task/task_node_params.h"
 
 namespace {
@@ -24,6 +25,7 @@ const std::string kEnd = "<!-- end of parameters -->";
 struct NodeDoc {
   std::string readme;
   std::vector<vpp_ros::ParamSpec> specs;
+  std::string begin = kBegin;  // a second node of a package has its own opening line
 };
 
 std::vector<NodeDoc> nodeDocs() {
@@ -31,7 +33,9 @@ std::vector<NodeDoc> nodeDocs() {
   return {{root + "/src/vpp_sim/README.md", vpp_sim::simNodeParams()},
           {root + "/src/vpp_perception/README.md", vpp_perception::perceptionNodeParams()},
           {root + "/src/vpp_motion/README.md", vpp_motion::motionNodeParams()},
-          {root + "/src/vpp_task/README.md", vpp_task::taskNodeParams()}};
+          {root + "/src/vpp_task/README.md", vpp_task::taskNodeParams()},
+          {root + "/src/vpp_task/README.md", vpp_task::handeyeNodeParams(),
+           "<!-- handeye_node parameters: generated from handeye_node_params.h by make param-docs -->\n"}};
 }
 
 std::string fileText(const std::string& path) {
@@ -47,14 +51,14 @@ TEST(ParamDocs, EveryNodesReadmeTableIsItsDeclarations) {
   const bool write = std::getenv("VPP_WRITE_PARAM_DOCS") != nullptr;
   for (const auto& doc : nodeDocs()) {
     std::string text = fileText(doc.readme);
-    const size_t b = text.find(kBegin), e = text.find(kEnd);
-    ASSERT_NE(b, std::string::npos) << doc.readme << " has no line " << kBegin;
+    const size_t b = text.find(doc.begin), e = text.find(kEnd, b == std::string::npos ? 0 : b);
+    ASSERT_NE(b, std::string::npos) << doc.readme << " has no line " << doc.begin;
     ASSERT_NE(e, std::string::npos) << doc.readme << " has no line " << kEnd;
     ASSERT_LT(b, e) << doc.readme;
     const std::string table = vpp_ros::markdownTable(doc.specs);
-    const std::string written = text.substr(b + kBegin.size(), e - b - kBegin.size());
+    const std::string written = text.substr(b + doc.begin.size(), e - b - doc.begin.size());
     if (write && written != table) {
-      text.replace(b + kBegin.size(), e - b - kBegin.size(), table);
+      text.replace(b + doc.begin.size(), e - b - doc.begin.size(), table);
       std::ofstream(doc.readme) << text;
       std::printf("rewrote the parameter table of %s\n", doc.readme.c_str());
       continue;

@@ -56,6 +56,7 @@ add_dependencies(bench_clutter ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_clutter ${catkin_LIBRARIES})
 
 install(TARGETS bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter
+  bench_handeye handeye_error
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 

@@ -63,12 +63,16 @@ std::string asset(const std::string& fam, int id) {
          "\" texture=\"" + name + "\" specular=\"0\" shininess=\"0\"/>\n";
 }
 
-// A tag plate: its frame's x is the tag image's right, y its up, z out of the object.
+constexpr double kPlateHalf = 0.000025;  // m: half a tag plate's thickness
+
+// A tag plate: its frame's x is the tag image's right, y its up, z out of the object; its
+// printed face is at `pos` + kPlateHalf along z, so callers put that face on the surface.
 std::string plate(const std::string& fam, int id, double tag_size, const Eigen::Vector3d& pos,
                   const Eigen::Quaterniond& q) {
   const double half = tag_size / 2 * totalCells(fam) / (totalCells(fam) - 2);
   return "      <geom class=\"visual\" type=\"box\" material=\"" + tagTextureName(fam, id) + "\" pos=\"" +
-         vec(pos) + "\" quat=\"" + quat(q) + "\" size=\"" + num(half) + " " + num(half) + " 0.000025\"/>\n";
+         vec(pos) + "\" quat=\"" + quat(q) + "\" size=\"" + num(half) + " " + num(half) + " " +
+         num(kPlateHalf) + "\"/>\n";
 }
 
 }  // namespace
@@ -111,7 +115,8 @@ TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, 
   w << "    <body name=\"" << body << "\" mocap=\"true\" pos=\"" << vec(pos) << "\" quat=\""
     << quat(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))) << "\">\n"
     << kFixtureInertial << "      <geom class=\"visual\" type=\"box\" size=\""
-    << vec(Eigen::Vector3d::Constant(h)) << "\" rgba=\"0.92 0.92 0.92 1\"/>\n";
+    << vec(Eigen::Vector3d::Constant(h - 2 * kPlateHalf))
+    << "\" rgba=\"0.92 0.92 0.92 1\"/>\n";  // inside the tags' faces
   std::set<int> ids;
   for (int f = 0; f < vpp_world::kNumFaces; ++f) {
     const Eigen::Isometry3d tag =
@@ -120,7 +125,7 @@ TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, 
     Eigen::Matrix3d p;
     p << tag.linear().col(0), -tag.linear().col(1), -tag.linear().col(2);
     const Eigen::Vector3d out_dir = p.col(2);
-    w << plate(tags.family, tags.cube_ids[f], tags.cube_tag_size, tag.translation() + 0.000025 * out_dir,
+    w << plate(tags.family, tags.cube_ids[f], tags.cube_tag_size, tag.translation() - kPlateHalf * out_dir,
                Eigen::Quaterniond(p));
     if (ids.insert(tags.cube_ids[f]).second) out.assets += asset(tags.family, tags.cube_ids[f]);
   }
@@ -141,12 +146,13 @@ TagMjcf tagBoardMjcf(const vpp_world::TagSpec& tags, const Eigen::Vector3d& cent
   const double hx = (b.cols * b.pitch() + b.gap) / 2, hy = (b.rows * b.pitch() + b.gap) / 2;
   w << "    <body name=\"tag_board\" pos=\"" << vec(centre) << "\">\n"
     << kFixtureInertial
-    << "      <geom class=\"visual\" type=\"box\" rgba=\"1 1 1 1\" pos=\"0 0 -0.0005\" size=\"" << num(hx)
+    // The white plate just below the tags' printed faces, which lie on the board frame's z = 0.
+    << "      <geom class=\"visual\" type=\"box\" rgba=\"1 1 1 1\" pos=\"0 0 -0.00055\" size=\"" << num(hx)
     << " " << num(hy) << " 0.0005\"/>\n";
   for (int i = 0; i < b.count(); ++i) {
     const Eigen::Vector3d t = vpp_world::boardTagFrame(b, i).translation();
     // Board frame (y down the rows, z into the table) to the body's: y and z flip.
-    w << plate(tags.family, b.first_id + i, b.tag_size, Eigen::Vector3d(t.x(), -t.y(), 0.000025),
+    w << plate(tags.family, b.first_id + i, b.tag_size, Eigen::Vector3d(t.x(), -t.y(), -kPlateHalf),
                Eigen::Quaterniond::Identity());
     out.assets += asset(tags.family, b.first_id + i);
   }
