@@ -13,6 +13,7 @@
 #include <vpp_msgs/PlanToPose.h>
 
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 
@@ -119,7 +120,13 @@ class HandEyeNode {
     char stamp[32];
     std::strftime(stamp, sizeof(stamp), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     mount.stamp = stamp;
-    vpp_world::writeCameraMount(out_file_, mount);
+    try {
+      const std::filesystem::path dir = std::filesystem::path(out_file_).parent_path();
+      if (!dir.empty()) std::filesystem::create_directories(dir);
+      vpp_world::writeCameraMount(out_file_, mount);
+    } catch (const std::exception& e) {
+      return fail(std::string("cannot write the calibration: ") + e.what());
+    }
     const vpp_world::CameraMount before = vpp_world::nominalCameraMount(urdf_);
     const double moved_mm = vpp_perception::translationErrorMm(before.hand_T_optical, r.hand_T_camera);
     const double moved_deg = vpp_perception::rotationErrorDeg(before.hand_T_optical, r.hand_T_camera);

@@ -32,12 +32,14 @@ struct TagMjcf {
 TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, const Eigen::Vector3d& pos,
                        double yaw);
 
-// Where the sim node's tag_board lies: the table spawn region's centre, on the table.
+// Where the sim node's tag_board lies: the table spawn region's centre, the board's
+// printed face 1.1 mm above the table (its 1 mm plate under it).
 struct SceneInputs;
 Eigen::Vector3d tagBoardCentre(const SceneInputs& scene);
 
-// The calibration board lying flat with its centre at `centre` (the board frame's x along
-// the world's x, its y along the world's -y), visual only.
+// The calibration board lying flat, its tags' printed faces on the board frame's z = 0 at
+// `centre` (the frame's x along the world's x, its y along the world's -y), a 1 mm white
+// plate below them; visual only.
 TagMjcf tagBoardMjcf(const vpp_world::TagSpec& tags, const Eigen::Vector3d& centre);
 
 // One tag of any family the apriltag library has (`family` e.g. "tag16h5"), alone on a
