@@ -380,3 +380,25 @@ TEST(Simulator, AHeldCubeToldToSlipFallsToTheTableAndTheFingersCloseOnNothing) {
   EXPECT_LT((cubes[0].position - cube).head<2>().norm(), 0.03);
   EXPECT_FALSE(sim.dropHeldCube().ok()) << "nothing left to drop";
 }
+
+TEST(Simulator, AMountErrorMovesOnlyTheRenderedCameraByItsTransform) {
+  vpp_sim::SceneInputs scene = vpp_sim_test::projectScene();
+  scene.sim.camera_mount_error = vpp_sim::parseCameraMountError("3 -3 2.65 1.2 -1.2 1");
+  vpp_sim::Simulator sim(scene, vpp_sim_test::kTestGl);
+  const int optical = vpp_sim::bodyId(sim.model(), "camera_optical");
+  // The URDF's camera_optical body stays where the URDF puts it; the camera is moved in it.
+  const Eigen::Isometry3d nominal = vpp_sim::bodyPose(sim.model(), sim.data(), optical);
+  const Eigen::Isometry3d want = nominal * scene.sim.camera_mount_error.transform();
+  const Eigen::Isometry3d got = sim.wristCameraPose();
+  EXPECT_LT((got.translation() - want.translation()).norm(), 1e-9);
+  EXPECT_LT(Eigen::AngleAxisd(got.linear().transpose() * want.linear()).angle(), 1e-9);
+  EXPECT_NEAR((got.translation() - nominal.translation()).norm(), 0.005, 0.0001);
+}
+
+TEST(Simulator, AMountErrorThatIsNotSixSaneNumbersIsRefused) {
+  for (const char* bad :
+       {"", "1 2 3", "1 2 3 4 5 6 7", "1 2 nan 0 0 0", "60 0 0 0 0 0", "0 0 0 0 25 0", "a b c d e f"}) {
+    EXPECT_THROW(vpp_sim::parseCameraMountError(bad), std::invalid_argument) << "'" << bad << "'";
+  }
+  EXPECT_TRUE(vpp_sim::parseCameraMountError("0 0 0 0 0 0").zero());
+}
