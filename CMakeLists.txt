@@ -102,6 +102,11 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_faults ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_faults ${catkin_LIBRARIES})
   target_compile_definitions(test_faults PRIVATE ${VPP_DEFS})
+  # The perception node's AprilTags on the simulated hand-eye board, against where it lies.
+  add_rostest_gtest(test_perception_tags test/tags.test test/test_perception_tags.cpp)
+  add_dependencies(test_perception_tags ${catkin_EXPORTED_TARGETS})
+  target_link_libraries(test_perception_tags ${catkin_LIBRARIES})
+  target_compile_definitions(test_perception_tags PRIVATE ${VPP_DEFS})
   # make handeye's node with the simulated camera off its mount, against the truth.
   add_rostest_gtest(test_handeye_node test/handeye.test test/test_handeye_node.cpp)
   add_dependencies(test_handeye_node ${catkin_EXPORTED_TARGETS})

@@ -21,6 +21,7 @@
         respawn="true" respawn_delay="1">
     <remap from="camera/image_raw" to="$(arg camera)/image_raw"/>
     <param name="cube_config" value="$(find vision_pick_place)/config/cube.yaml"/>
+    <param name="tag_config" value="$(find vision_pick_place)/config/tags.yaml"/>
     <param if="$(eval arg('pose_method') != '')" name="pose_method" value="$(arg pose_method)"/>
     <param if="$(eval arg('segmentation') != '')" name="segmentation" value="$(arg segmentation)"/>
     <param if="$(eval arg('corners') != '')" name="corners" value="$(arg corners)"/>

@@ -26,21 +26,7 @@ const std::vector<double> kObserve = vpp_test::observeJoints();
 
 class PerceptionNode : public vpp_test::RosSuite {};
 
-void moveToObserve() {
-  actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction> arm(
-      "arm_controller/follow_joint_trajectory", true);
-  ASSERT_TRUE(arm.waitForServer(ros::Duration(60)));
-  control_msgs::FollowJointTrajectoryGoal g;
-  g.trajectory.joint_names = {"iiwa_joint_1", "iiwa_joint_2", "iiwa_joint_3", "iiwa_joint_4",
-                              "iiwa_joint_5", "iiwa_joint_6", "iiwa_joint_7"};
-  trajectory_msgs::JointTrajectoryPoint p;
-  p.positions = kObserve;
-  p.time_from_start = ros::Duration(3.0);
-  g.trajectory.points.push_back(p);
-  arm.sendGoal(g);
-  ASSERT_TRUE(arm.waitForResult(ros::Duration(60)));
-  ASSERT_EQ(arm.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
-}
+using vpp_test::moveToObserve;
 
 }  // namespace
 

@@ -5,7 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msg
   actionlib_msgs)
 
 add_message_files(FILES GripperState.msg ObjectPoses.msg CubeFace.msg CubeDetections.msg PlanOptions.msg
-  MotionPlan.msg ServoStatus.msg FrameDemand.msg Box.msg)
+  MotionPlan.msg ServoStatus.msg FrameDemand.msg Box.msg TagDetection.msg TagDetections.msg)
 add_service_files(FILES SpawnCubes.srv DetectCubes.srv PlanToJoints.srv PlanToPose.srv PlanCartesian.srv
   ServoToCube.srv SetCameraFaults.srv)
 add_action_files(FILES PickPlace.action)

@@ -10,6 +10,7 @@
 #include <vpp_msgs/CubeDetections.h>
 #include <vpp_msgs/DetectCubes.h>
 #include <vpp_msgs/FrameDemand.h>
+#include <vpp_msgs/TagDetections.h>
 
 #include <condition_variable>
 #include <mutex>
@@ -20,6 +21,7 @@
 #include "vpp_perception/detector.h"
 #include "vpp_perception/image_message.h"
 #include "vpp_perception/perception_node_params.h"
+#include "vpp_perception/tags.h"
 #include "vpp_ros/node_main.h"
 
 namespace {
@@ -39,6 +41,8 @@ class PerceptionNode {
     // Recording the overlay at the camera's 30 Hz and full size fills a bag fast.
     debug_rate_ = params.number("debug_image_rate");
     debug_scale_ = params.number("debug_image_scale");
+    const std::string tag_config = params.text("tag_config");
+    if (!tag_config.empty()) tags_ = std::make_unique<vpp_world::TagSpec>(vpp_world::loadTagSpec(tag_config));
     // Frames are needed while a detect request waits or someone watches the output; the
     // demand says so to a simulated camera (a real one streams anyway).
     camera_sub_ = it_.subscribeCamera("camera/image_raw", 2, &PerceptionNode::onFrame, this);
@@ -46,6 +50,9 @@ class PerceptionNode {
         ros::names::parentNamespace(camera_sub_.getTopic()) + "/frame_demand", 1, true);
     detections_pub_ = nh.advertise<vpp_msgs::CubeDetections>(
         "perception/detections", 5, [this](const ros::SingleSubscriberPublisher&) { updateDemand(); },
+        [this](const ros::SingleSubscriberPublisher&) { updateDemand(); });
+    tags_pub_ = nh.advertise<vpp_msgs::TagDetections>(
+        "perception/tags", 5, [this](const ros::SingleSubscriberPublisher&) { updateDemand(); },
         [this](const ros::SingleSubscriberPublisher&) { updateDemand(); });
     debug_pub_ = it_.advertise(
         "perception/debug_image", 1,
@@ -75,6 +82,7 @@ class PerceptionNode {
       return;
     }
     const vpp_perception::Intrinsics k = vpp_perception::intrinsicsFromMessage(*info);
+    if (tagsWatched()) publishTags(img->header, rgb, k);
     vpp_perception::Detections d;
     try {
       d = vpp_perception::detectCubes(rgb, k, cube_, options_);
@@ -118,6 +126,51 @@ class PerceptionNode {
     deliver(out);
   }
 
+  bool tagsWatched() const { return tags_ && tags_pub_.getNumSubscribers() > 0; }
+
+  // Every tag of the frame, and tf `tag_<id>` for each with a pose.
+  void publishTags(const std_msgs::Header& header, const cv::Mat& rgb, const vpp_perception::Intrinsics& k) {
+    vpp_msgs::TagDetections out;
+    out.header = header;
+    std::vector<vpp_perception::TagDetection> found;
+    try {
+      found = tag_detector_.detect(rgb, k, vpp_perception::tagSizes(*tags_), vpp_perception::TagOptions{});
+    } catch (const std::exception& e) {
+      out.status = "bad_image";
+      out.message = e.what();
+      tags_pub_.publish(out);
+      return;
+    }
+    for (const auto& t : found) {
+      vpp_msgs::TagDetection m;
+      m.id = t.id;
+      m.status = vpp_perception::tagStatusName(t.status);
+      m.size = t.tag_size;
+      m.pose.orientation.w = 1;
+      if (t.status == vpp_perception::TagStatus::kOk) {
+        m.pose = toPose(t.camera_T_tag);
+        geometry_msgs::TransformStamped tf = tf2::eigenToTransform(t.camera_T_tag);
+        tf.header = header;
+        if (!camera_frame_override_.empty()) tf.header.frame_id = camera_frame_override_;
+        tf.child_frame_id = "tag_" + std::to_string(t.id);
+        tf_.sendTransform(tf);
+        out.status = "ok";
+      }
+      for (int i = 0; i < 4; ++i) {
+        m.corners[2 * i] = t.corners[i].x();
+        m.corners[2 * i + 1] = t.corners[i].y();
+      }
+      m.reprojection_rms_px = t.reprojection_rms_px;
+      out.tags.push_back(m);
+    }
+    if (out.status.empty()) {
+      out.status = "no_tag";
+      out.message = found.empty() ? "no tag36h11 tag in view"
+                                  : "no tag with a pose: the first is " + std::string(out.tags[0].status);
+    }
+    tags_pub_.publish(out);
+  }
+
   void broadcast(const std_msgs::Header& header, const vpp_perception::FaceDetection& f) {
     geometry_msgs::TransformStamped cube = tf2::eigenToTransform(f.camera_T_cube);
     cube.header = header;
@@ -155,8 +208,8 @@ class PerceptionNode {
     vpp_msgs::FrameDemand d;
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      const bool watched =
-          detections_pub_.getNumSubscribers() > 0 || (publish_debug_ && debug_pub_.getNumSubscribers() > 0);
+      const bool watched = detections_pub_.getNumSubscribers() > 0 ||
+                           (publish_debug_ && debug_pub_.getNumSubscribers() > 0) || tagsWatched();
       d.active = watched || !waiting_.empty();
       if (!watched && !waiting_.empty()) d.not_before = *waiting_.begin();
       if (demand_sent_ && d.active == demand_.active && d.not_before == demand_.not_before) return;
@@ -200,7 +253,9 @@ class PerceptionNode {
   image_transport::ImageTransport it_;
   image_transport::CameraSubscriber camera_sub_;
   image_transport::Publisher debug_pub_;
-  ros::Publisher detections_pub_, demand_pub_;
+  ros::Publisher detections_pub_, demand_pub_, tags_pub_;
+  std::unique_ptr<vpp_world::TagSpec> tags_;  // null: no tag detection
+  vpp_perception::TagDetector tag_detector_;
   ros::WallTimer demand_timer_;
   ros::ServiceServer detect_srv_;
   std::multiset<ros::Time> waiting_;  // not_before of the detect requests waiting for a frame
