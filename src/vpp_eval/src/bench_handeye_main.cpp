@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
       for (int i = 0; i < n; ++i) {
         // As handeye_node does: a view out of reach is tried without its roll, then less tilted.
         bool there = false;
-        for (double softer : {0.0, 1.0, 1.5}) {
+        for (double softer : vpp_perception::kHandEyeFallbacks) {
           bool ok = false;
           const Eigen::Isometry3d want = vpp_perception::handEyeView(centre, i, n, down, softer);
           const vpp_sim::ArmVector q = vpp_sim::harnessIk(sim.model(), "camera_optical", want, observe, &ok);

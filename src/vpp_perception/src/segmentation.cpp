@@ -11,13 +11,7 @@ double bluenessThreshold(const SegmentationOptions& o) {
 }
 
 float bluenessAt(const cv::Mat& rgb, double u, double v, const SegmentationOptions& o) {
-  const int x = static_cast<int>(std::floor(u)), y = static_cast<int>(std::floor(v));
-  if (x < 0 || y < 0 || x + 1 >= rgb.cols || y + 1 >= rgb.rows) return -1;
-  const float a = static_cast<float>(u - x), b = static_cast<float>(v - y);
-  const uint8_t* r0 = rgb.ptr<uint8_t>(y) + 3 * x;
-  const uint8_t* r1 = rgb.ptr<uint8_t>(y + 1) + 3 * x;
-  return (1 - a) * (1 - b) * bluenessOf(r0, o) + a * (1 - b) * bluenessOf(r0 + 3, o) +
-         (1 - a) * b * bluenessOf(r1, o) + a * b * bluenessOf(r1 + 3, o);
+  return bilinearAt(rgb, 3, u, v, [&](const uint8_t* p) { return bluenessOf(p, o); });
 }
 
 cv::Mat blueMask(const cv::Mat& rgb, const SegmentationOptions& o) {

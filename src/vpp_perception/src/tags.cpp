@@ -11,6 +11,7 @@
 
 #include "vpp_perception/corners.h"
 #include "vpp_perception/detector.h"
+#include "vpp_perception/segmentation.h"
 
 namespace vpp_perception {
 
@@ -53,12 +54,8 @@ TagDetector::~TagDetector() = default;
 namespace {
 
 float darknessAt(const cv::Mat& gray, double u, double v) {
-  const int x = static_cast<int>(std::floor(u)), y = static_cast<int>(std::floor(v));
-  if (x < 0 || y < 0 || x + 1 >= gray.cols || y + 1 >= gray.rows) return -1;
-  const float a = static_cast<float>(u - x), b = static_cast<float>(v - y);
-  const uint8_t* r0 = gray.ptr<uint8_t>(y) + x;
-  const uint8_t* r1 = gray.ptr<uint8_t>(y + 1) + x;
-  const float g = (1 - a) * (1 - b) * r0[0] + a * (1 - b) * r0[1] + (1 - a) * b * r1[0] + a * b * r1[1];
+  const float g = bilinearAt(gray, 1, u, v, [](const uint8_t* p) { return static_cast<float>(p[0]); });
+  if (g < 0) return -1;
   return std::max(0.0f, 255.0f - g);  // rounding must not make white "outside the image"
 }
 

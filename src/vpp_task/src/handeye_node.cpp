@@ -81,7 +81,7 @@ class HandEyeNode {
       if (!ros::ok()) return fail("shut down");
       // A view out of reach is tried again without its roll, then less tilted.
       bool there = false;
-      for (double softer : {0.0, 1.0, 1.5}) {
+      for (double softer : vpp_perception::kHandEyeFallbacks) {
         const Eigen::Isometry3d want =
             vpp_perception::handEyeView(board, i, poses_, base_T_camera.linear(), softer);
         there = moveToTool(want * tool_T_camera.inverse(), view);

@@ -42,6 +42,8 @@ std::vector<Eigen::Isometry3d> handEyeViews(const Eigen::Vector3d& target, int n
 // arm cannot reach).
 Eigen::Isometry3d handEyeView(const Eigen::Vector3d& target, int i, int n, const Eigen::Matrix3d& down,
                               double softer);
+// The `softer` values a view is tried at, in turn, until the arm reaches one.
+constexpr double kHandEyeFallbacks[] = {0.0, 1.0, 1.5};
 
 // Distance (mm) and angle (deg) between two poses.
 double translationErrorMm(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b);

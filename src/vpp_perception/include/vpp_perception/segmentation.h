@@ -2,6 +2,7 @@
 // dot's hole centroid p_f.
 #pragma once
 
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -40,6 +41,19 @@ inline float bluenessOf(const uint8_t* p, const SegmentationOptions& o) {
   if (o.method == SegmentationOptions::Method::kBlueChannel) return p[2] / 255.0f;
   if (p[2] < o.min_blue) return 0;
   return p[2] / static_cast<float>(p[0] + p[1] + p[2]);
+}
+
+// Bilinear interpolation of `value(pixel pointer)` over an 8-bit image of `channels`
+// channels at a sub-pixel position (pixel centres at integers); -1 outside the image.
+template <class PixelValue>
+float bilinearAt(const cv::Mat& image, int channels, double u, double v, PixelValue value) {
+  const int x = static_cast<int>(std::floor(u)), y = static_cast<int>(std::floor(v));
+  if (x < 0 || y < 0 || x + 1 >= image.cols || y + 1 >= image.rows) return -1;
+  const float a = static_cast<float>(u - x), b = static_cast<float>(v - y);
+  const uint8_t* r0 = image.ptr<uint8_t>(y) + channels * x;
+  const uint8_t* r1 = image.ptr<uint8_t>(y + 1) + channels * x;
+  return (1 - a) * (1 - b) * value(r0) + a * (1 - b) * value(r0 + channels) + (1 - a) * b * value(r1) +
+         a * b * value(r1 + channels);
 }
 
 // Bilinear blueness at a sub-pixel position; -1 outside the image.
