@@ -3,10 +3,11 @@
 # the hand-eye calibration. Units: metres. Tag sizes are the black square's side (ViSP's
 # and apriltag's convention); a 36h11 tag is 10 cells wide, its black square 8.
 family: tag36h11
-tagged_cube:             # a white cube with one tag per face
-  edge: 0.050
+tagged_cube:             # white cubes with one tag per face; their body is the marked cube's
+                         # (cube.yaml: edge, mass, friction), so the task grasps them alike
+  count: 3               # in the simulator's pool beside the marked cubes
   tag_size: 0.040        # leaves a 5 mm white border on each face
-  ids: {px: 0, nx: 1, py: 2, ny: 3, pz: 4, nz: 5}
+  ids: {px: 0, nx: 1, py: 2, ny: 3, pz: 4, nz: 5}   # the first cube's; cube k's are these + 6 k
 board:                   # the hand-eye calibration target, lying flat on the table
   cols: 4
   rows: 3

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "vpp_sim/mjcf_builder.h"
+#include "vpp_sim/tag_textures.h"
 #include "vpp_sim/mujoco_model.h"
 #include "vpp_world/task_config.h"
 
@@ -37,11 +38,12 @@ TEST_F(Scene, CompilesWithMujoco222) {
     }
   }
   // 7 arm joints + 2 fingers + one free joint per pool cube.
-  EXPECT_EQ(m()->njnt, 9 + in_.scene.cube_pool);
+  EXPECT_EQ(m()->njnt, 9 + in_.poolSize());
 }
 
 TEST_F(Scene, CubesMatchTheCubeConfig) {
-  for (int i = 0; i < in_.scene.cube_pool; ++i) {
+  ASSERT_GT(in_.tags.cube_count, 0);
+  for (int i = 0; i < in_.poolSize(); ++i) {  // the tagged cubes' bodies too
     const int body = vpp_sim::bodyId(m(), vpp_sim::cubeBodyName(i));
     EXPECT_NEAR(m()->body_mass[body], in_.cube.mass, 1e-12);
     const int geom = mj_name2id(m(), mjOBJ_GEOM, (vpp_sim::cubeBodyName(i) + "_box").c_str());
@@ -50,9 +52,13 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     for (int k = 0; k < 3; ++k) EXPECT_NEAR(m()->geom_size[3 * geom + k], in_.cube.edge / 2, 1e-12);
     const int mat = m()->geom_matid[geom];
     ASSERT_GE(mat, 0);
-    for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * mat + k], in_.cube.mark_rgba[k], 1e-6);
-    // Marks: per face a blue plate inside the red border and a red dot, visual only.
-    int plates = 0, dots = 0, corners = 0;
+    const bool tagged = in_.taggedCube(i) >= 0;
+    if (!tagged) {
+      for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * mat + k], in_.cube.mark_rgba[k], 1e-6);
+    }
+    // Marks: per face a blue plate inside the red border and a red dot, visual only; a
+    // tagged cube has a tag plate per face instead, its texture the tag of that face.
+    int plates = 0, dots = 0, corners = 0, tags = 0;
     for (int g = 0; g < m()->ngeom; ++g) {
       if (m()->geom_bodyid[g] != body || g == geom) continue;
       if (m()->geom_type[g] == mjGEOM_SPHERE) {
@@ -68,6 +74,18 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
       EXPECT_EQ(m()->geom_conaffinity[g], 0);
       const int gm = m()->geom_matid[g];
       ASSERT_GE(gm, 0);
+      if (tagged) {
+        const std::string texture = m()->names + m()->name_texadr[m()->mat_texid[gm]];
+        bool on_this_cube = false;
+        for (int f = 0; f < vpp_world::kNumFaces; ++f)
+          on_this_cube = on_this_cube ||
+                         texture == vpp_sim::tagTextureName(in_.tags.family,
+                                                            in_.tags.cubeTagId(in_.taggedCube(i),
+                                                                               static_cast<vpp_world::CubeFace>(f)));
+        EXPECT_TRUE(on_this_cube) << vpp_sim::cubeBodyName(i) << ": " << texture;
+        ++tags;
+        continue;
+      }
       const bool plate = m()->geom_type[g] == mjGEOM_BOX;
       plates += plate;
       dots += !plate;
@@ -80,8 +98,9 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
         EXPECT_NEAR(m()->geom_size[3 * g], in_.cube.dot_radius, 1e-12);
       }
     }
-    EXPECT_EQ(plates, 6);
-    EXPECT_EQ(dots, 6);
+    EXPECT_EQ(plates, tagged ? 0 : 6);
+    EXPECT_EQ(dots, tagged ? 0 : 6);
+    EXPECT_EQ(tags, tagged ? 6 : 0);
     EXPECT_EQ(corners, 8);
     // The box touches the robot, not the world (MuJoCo 2.2's box-box contact threw cubes).
     const int table = mj_name2id(m(), mjOBJ_GEOM, "table");

@@ -25,7 +25,7 @@ class RenderedTags : public ::testing::Test {
     const Eigen::Vector3d away(2, 2, 0.1);
     for (const vpp_sim::TagMjcf& f : {vpp_sim::taggedCubeMjcf(tags_, "tagged_cube", away, 0),
                                       vpp_sim::singleTagMjcf("tag16h5", 3, 0.04, away, 0),
-                                      vpp_sim::singleTagMjcf("tag36h11", 7, kSmallTag, away, 0),
+                                      vpp_sim::singleTagMjcf("tag36h11", 50, kSmallTag, away, 0),
                                       vpp_sim::singleTagMjcf("tag36h11", 300, 0.04, away, 0)}) {
       scene.extra_assets += f.assets;
       scene.extra_worldbody += f.worldbody;
@@ -40,7 +40,7 @@ class RenderedTags : public ::testing::Test {
 
   // Only `body` in view, at (x, y) on the table turned by yaw; the others parked away.
   static Eigen::Isometry3d show(const std::string& body, double x, double y, double yaw, double z) {
-    for (const char* b : {"tagged_cube", "tag_3", "tag_7", "tag_300"}) {
+    for (const char* b : {"tagged_cube", "tag_3", "tag_50", "tag_300"}) {
       EXPECT_TRUE(sim_->placeFixture(b, Eigen::Isometry3d(Eigen::Translation3d(2, 2, 0.1))).ok());
     }
     const Eigen::Isometry3d pose =
@@ -120,11 +120,11 @@ TEST_F(RenderedTags, ATagOfAnotherFamilyIsNotTakenForOne) {
 }
 
 TEST_F(RenderedTags, ATagTooSmallOrOfAnUnknownIdGetsAStatusNotAPose) {
-  show("tag_7", 0.545, 0.0, 0.2, table_z_ - 0.024);
-  const auto small = [](int id) { return id == 7 ? kSmallTag : 0.0; };
+  show("tag_50", 0.545, 0.0, 0.2, table_z_ - 0.024);
+  const auto small = [](int id) { return id == 50 ? kSmallTag : 0.0; };
   std::vector<TagDetection> d = detector_.detect(frame(), intrinsics(), small, TagOptions{});
   ASSERT_EQ(d.size(), 1u);
-  EXPECT_EQ(d[0].id, 7);
+  EXPECT_EQ(d[0].id, 50);
   EXPECT_EQ(d[0].status, TagStatus::kTooSmall) << tagStatusName(d[0].status) << ", side " << d[0].side_px;
   EXPECT_LT(d[0].side_px, TagOptions{}.min_side_px);
 
@@ -169,4 +169,44 @@ TEST_F(RenderedTags, ATagCutByTheImageBorderGivesNoPose) {
   }
   EXPECT_GT(whole, 0);
   EXPECT_GT(cut, 0);
+}
+
+// A tagged cube of the simulator's pool, lying turned on the table: perception's face from
+// its top tag is the face frame of the marked cubes (centre e/2 inside along each axis), on
+// the right cube, and the tag's corners project where cubeTagCornersInFaceFrame puts them.
+TEST_F(RenderedTags, APoolTaggedCubeIsSeenAsACubeFaceOfTheRightCube) {
+  const vpp_sim::SceneInputs& scene = sim_->scene();
+  const int cube = 2;
+  ASSERT_LT(cube, tags_.cube_count);
+  show("tagged_cube", 2, 2, 0, 0.1);  // the fixture out of view
+  const double z = table_z_ + 0.0005;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  // Fill the tagged slots before `cube` with cubes far off the table, out of view.
+  std::vector<vpp_sim::CubePose> poses;
+  for (int k = 0; k < cube; ++k) poses.push_back({"", Eigen::Vector3d(2 + k, -2, 0.1), q});
+  poses.push_back({"", Eigen::Vector3d(0.55, 0.03, z), q});
+  ASSERT_TRUE(sim_->spawnCubes(poses, cube + 1).ok());
+  const vpp_sim::CubePose truth = sim_->cubePoses().back();
+  ASSERT_EQ(truth.name, vpp_sim::cubeBodyName(scene.scene.cube_pool + cube));
+  const Eigen::Isometry3d camera = sim_->wristCameraPose();
+  const std::vector<TaggedCubeFace> faces =
+      taggedCubeFaces(detector_.detect(frame(), intrinsics(), tagSizes(tags_), TagOptions{}), tags_);
+  EXPECT_TRUE(sim_->spawnCubes({}).ok());
+  ASSERT_FALSE(faces.empty());
+  const TaggedCubeFace& top = faces[0];
+  ASSERT_EQ(top.status, TagStatus::kOk);
+  EXPECT_EQ(top.cube, cube);
+  EXPECT_EQ(top.tag_id, tags_.cubeTagId(cube, vpp_world::CubeFace::kPosZ));
+  const Eigen::Vector3d centre = camera * top.camera_T_cube.translation();
+  EXPECT_LT((centre - truth.position).norm(), 1e-3) << centre.transpose();
+  EXPECT_LT((camera * top.camera_T_face * Eigen::Vector3d::Constant(tags_.cube_edge / 2) - centre).norm(), 1e-9);
+  // The face's z points down into the cube.
+  EXPECT_LT((camera.linear() * top.camera_T_face.linear().col(2)).z(), -0.999);
+  const Intrinsics k = intrinsics();
+  const auto model = vpp_world::cubeTagCornersInFaceFrame(tags_);
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector3d p = top.camera_T_face * model[i];
+    const Eigen::Vector2d px(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
+    EXPECT_LT((px - top.corners[i]).norm(), 0.5) << "corner M" << i + 1;
+  }
 }

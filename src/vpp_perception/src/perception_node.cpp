@@ -82,7 +82,20 @@ class PerceptionNode {
       return;
     }
     const vpp_perception::Intrinsics k = vpp_perception::intrinsicsFromMessage(*info);
-    if (tagsWatched()) publishTags(img->header, rgb, k);
+    // Tags are looked for while someone watches them, and for detect requests when the
+    // scene may hold tagged cubes: the cube pipeline alone keeps its 2 ms a frame.
+    std::vector<vpp_perception::TaggedCubeFace> tagged;
+    if (tagsWatched() || (tags_ && tags_->cube_count > 0 && detectWaiting())) {
+      std::vector<vpp_perception::TagDetection> found;
+      std::string tag_error;
+      try {
+        found = tag_detector_.detect(rgb, k, vpp_perception::tagSizes(*tags_), vpp_perception::TagOptions{});
+      } catch (const std::exception& e) {
+        tag_error = e.what();
+      }
+      if (tagsWatched()) publishTags(img->header, found, tag_error);
+      tagged = vpp_perception::taggedCubeFaces(found, *tags_);
+    }
     vpp_perception::Detections d;
     try {
       d = vpp_perception::detectCubes(rgb, k, cube_, options_);
@@ -92,15 +105,9 @@ class PerceptionNode {
       deliver(out);
       return;
     }
-    out.chosen = d.chosen;
-    out.status = d.chosen >= 0 ? "ok" : "no_cube";
-    if (d.chosen < 0) {
-      out.message = d.faces.empty()
-                        ? "no blue face in view"
-                        : "no usable face: the largest is " + std::string(statusName(d.faces[0].status));
-    }
     for (const auto& f : d.faces) {
       vpp_msgs::CubeFace m;
+      m.tag_id = -1;
       m.status = statusName(f.status);
       if (f.status == FaceStatus::kOk) {
         m.face_pose = toPose(f.camera_T_face);
@@ -116,7 +123,15 @@ class PerceptionNode {
       m.area_px = f.area_px;
       out.faces.push_back(m);
     }
-    if (d.chosen >= 0) broadcast(out.header, d.faces[d.chosen]);
+    addTaggedFaces(tagged, &out);
+    if (out.chosen < 0) {
+      out.status = "no_cube";
+      out.message = out.faces.empty() ? "no blue face or cube tag in view"
+                                      : "no usable face: the largest is " + out.faces[0].status;
+    } else {
+      out.status = "ok";
+      if (d.chosen >= 0 && out.faces[out.chosen].tag_id < 0) broadcast(out.header, d.faces[d.chosen]);
+    }
     if (publish_debug_ && debug_pub_.getNumSubscribers() > 0 &&
         (debug_rate_ <= 0 || (img->header.stamp - last_debug_).toSec() >= 1.0 / debug_rate_ ||
          img->header.stamp < last_debug_)) {
@@ -128,16 +143,47 @@ class PerceptionNode {
 
   bool tagsWatched() const { return tags_ && tags_pub_.getNumSubscribers() > 0; }
 
+  bool detectWaiting() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return !waiting_.empty();
+  }
+
+  // The tagged cubes' faces among the marked ones, all largest first; `chosen` the first ok.
+  static void addTaggedFaces(const std::vector<vpp_perception::TaggedCubeFace>& tagged,
+                             vpp_msgs::CubeDetections* out) {
+    for (const auto& t : tagged) {
+      vpp_msgs::CubeFace m;
+      m.tag_id = t.tag_id;
+      m.status = vpp_perception::tagStatusName(t.status);
+      if (t.status == vpp_perception::TagStatus::kOk) {
+        m.face_pose = toPose(t.camera_T_face);
+        m.cube_pose = toPose(t.camera_T_cube);
+      } else {
+        m.face_pose.orientation.w = m.cube_pose.orientation.w = 1;
+      }
+      for (int i = 0; i < 4; ++i) {
+        m.corners[2 * i] = t.corners[i].x();
+        m.corners[2 * i + 1] = t.corners[i].y();
+      }
+      m.reprojection_rms_px = t.reprojection_rms_px;
+      m.area_px = t.area_px;
+      out->faces.push_back(m);
+    }
+    std::stable_sort(out->faces.begin(), out->faces.end(),
+                     [](const vpp_msgs::CubeFace& a, const vpp_msgs::CubeFace& b) { return a.area_px > b.area_px; });
+    out->chosen = -1;
+    for (size_t i = 0; i < out->faces.size() && out->chosen < 0; ++i)
+      if (out->faces[i].status == "ok") out->chosen = static_cast<int>(i);
+  }
+
   // Every tag of the frame, and tf `tag_<id>` for each with a pose.
-  void publishTags(const std_msgs::Header& header, const cv::Mat& rgb, const vpp_perception::Intrinsics& k) {
+  void publishTags(const std_msgs::Header& header, const std::vector<vpp_perception::TagDetection>& found,
+                   const std::string& error) {
     vpp_msgs::TagDetections out;
     out.header = header;
-    std::vector<vpp_perception::TagDetection> found;
-    try {
-      found = tag_detector_.detect(rgb, k, vpp_perception::tagSizes(*tags_), vpp_perception::TagOptions{});
-    } catch (const std::exception& e) {
+    if (!error.empty()) {
       out.status = "bad_image";
-      out.message = e.what();
+      out.message = error;
       tags_pub_.publish(out);
       return;
     }

@@ -33,13 +33,38 @@ const char* tagStatusName(TagStatus s) {
 
 TagSizeOf tagSizes(const vpp_world::TagSpec& spec) {
   return [spec](int id) {
-    for (int f : spec.cube_ids) {
-      if (f == id) return spec.cube_tag_size;
-    }
+    if (spec.findCubeTag(id, nullptr, nullptr)) return spec.cube_tag_size;
     if (id >= spec.board.first_id && id < spec.board.first_id + spec.board.count())
       return spec.board.tag_size;
     return 0.0;
   };
+}
+
+std::vector<TaggedCubeFace> taggedCubeFaces(const std::vector<TagDetection>& tags,
+                                            const vpp_world::TagSpec& spec) {
+  std::vector<TaggedCubeFace> out;
+  const Eigen::Isometry3d face_in_tag = vpp_world::cubeFaceInTagFrame(spec.cube_edge);
+  for (const TagDetection& t : tags) {
+    TaggedCubeFace f;
+    if (!spec.findCubeTag(t.id, &f.cube, nullptr)) continue;
+    f.tag_id = t.id;
+    f.status = t.status;
+    f.corners = t.corners;
+    f.reprojection_rms_px = t.reprojection_rms_px;
+    // The shoelace area of the quadrilateral.
+    for (int i = 0; i < 4; ++i) {
+      const Point2 &a = t.corners[i], &b = t.corners[(i + 1) % 4];
+      f.area_px += 0.5 * (a.x() * b.y() - b.x() * a.y());
+    }
+    f.area_px = std::abs(f.area_px);
+    f.camera_T_face = t.camera_T_tag * face_in_tag;
+    f.camera_T_cube = f.camera_T_face;
+    f.camera_T_cube.translation() = f.camera_T_face * Eigen::Vector3d::Constant(spec.cube_edge / 2);
+    out.push_back(f);
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const TaggedCubeFace& a, const TaggedCubeFace& b) { return a.area_px > b.area_px; });
+  return out;
 }
 
 struct TagDetector::Impl {

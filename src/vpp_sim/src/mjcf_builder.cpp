@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "vpp_sim/tag_textures.h"
 #include "vpp_world/robot_limits.h"
 
 namespace vpp_sim {
@@ -139,7 +140,9 @@ class Writer {
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
        << "    <material name=\"cube_mark\" rgba=\"" << rgba(in_.cube.mark_rgba)
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
-       << in_.extra_assets << "  </asset>\n"
+       << "    <material name=\"cube_tagged\" rgba=\"" << kTaggedCubeRgba << "\" specular=\"0\" shininess=\"0\"/>\n";
+    for (int k = 0; k < in_.tags.cube_count; ++k) o_ << taggedCubeFaces(in_.tags, k).assets;
+    o_ << in_.extra_assets << "  </asset>\n"
        << "  <default>\n"
        << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\" contype=\"" << kRobotContype
        << "\" conaffinity=\"" << kRobotConaffinity << "\"/>\n"
@@ -262,12 +265,14 @@ class Writer {
   // Pool cubes: a free body each whose collision box is red; a blue plate inside the
   // border on each face and a red dot on the plate, visual only and standing 0.05 mm
   // proud so they render without depth fighting (13 geoms a cube keeps the physics fast).
+  // The tagged cubes (the pool's last slots) have a white box and a tag on each face.
   void cubes() {
     const auto& c = in_.cube;
     const double h = c.edge / 2;
     const double t = 0.000025;  // half thickness of plates and dots
     const double inertia = c.mass * c.edge * c.edge / 6;
-    for (int i = 0; i < in_.scene.cube_pool; ++i) {
+    for (int i = 0; i < in_.poolSize(); ++i) {
+      const bool tagged = in_.taggedCube(i) >= 0;
       Eigen::Vector3d pos = in_.scene.parkingPosition(i);
       double yaw = 0;
       if (i < static_cast<int>(in_.scene.initial_cubes.size())) {
@@ -280,7 +285,7 @@ class Writer {
          << "      <inertial pos=\"0 0 0\" mass=\"" << num(c.mass) << "\" diaginertia=\""
          << nums(inertia, inertia, inertia) << "\"/>\n"
          << "      <geom name=\"" << cubeBodyName(i) << "_box\" type=\"box\" size=\"" << nums(h, h, h)
-         << "\" material=\"cube_mark\" condim=\"4\" friction=\""
+         << "\" material=\"" << (tagged ? "cube_tagged" : "cube_mark") << "\" condim=\"4\" friction=\""
          << nums(c.friction[0], c.friction[1], c.friction[2]) << "\" contype=\"" << kCubeBoxContype
          << "\" conaffinity=\"" << kCubeBoxConaffinity << "\"/>\n";
       for (int k = 0; k < 8; ++k) {
@@ -292,7 +297,8 @@ class Writer {
            << "\" contype=\"" << kCornerContype << "\" conaffinity=\"" << kCornerConaffinity << "\"/>\n";
       }
       const double plate = h - c.border_width;
-      for (int f = 0; f < vpp_world::kNumFaces; ++f) {
+      if (tagged) o_ << taggedCubeFaces(in_.tags, in_.taggedCube(i)).worldbody;
+      for (int f = 0; f < vpp_world::kNumFaces && !tagged; ++f) {
         const auto face = static_cast<CubeFace>(f);
         const vpp_world::FaceGeometry g = vpp_world::faceGeometry(c, face);
         Eigen::Matrix3d r;
@@ -365,6 +371,7 @@ SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& con
   in.scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
   in.camera = vpp_world::loadCameraSpec(config_dir + "/camera.yaml");
   in.sim = loadSimOptions(config_dir + "/sim.yaml");
+  in.tags = vpp_world::loadTagSpec(config_dir + "/tags.yaml");
   return in;
 }
 

@@ -141,8 +141,8 @@ class SimNode {
     joint_names_.push_back(vpp_sim::kFingerMimicJoint);
     intrinsics_ = sim_.wristIntrinsics();
     if (!camera_info_url.empty()) loadCameraInfo(camera_info_url);
-    ROS_INFO("vpp_sim: %d pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (%s)",
-             sim_.scene().scene.cube_pool, sim_.timestep(),
+    ROS_INFO("vpp_sim: %d marked and %d tagged pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (%s)",
+             sim_.scene().scene.cube_pool, sim_.scene().tags.cube_count, sim_.timestep(),
              realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
                                   : "as fast as possible",
              intrinsics_.width, intrinsics_.height, 1.0 / camera_.period,
@@ -599,10 +599,12 @@ class SimNode {
             "", Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
             Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)});
       }
-      v = sim_.spawnCubes(poses);
+      v = sim_.spawnCubes(poses, req.tagged);
+    } else if (req.tagged < 0 || req.tagged > req.count) {
+      v = vpp_sim::Verdict{vpp_sim::TrajectoryError::kInvalidGoal, "tagged must be within 0 and count"};
     } else {
       v = sim_.spawnRandomCubes(req.region, req.count, req.rng_seed, req.random_face, req.min_separation,
-                                nullptr);
+                                nullptr, req.tagged);
     }
     res.success = v.ok();
     res.message = v.ok() ? "spawned" : v.message;

@@ -59,7 +59,7 @@ Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
   tool_body_ = mj_name2id(m, mjOBJ_BODY, "tool");
   if (flange_body_ < 0 || tool_body_ < 0)
     throw std::runtime_error("the scene has no iiwa_link_ee or tool body");
-  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+  for (int i = 0; i < scene_.poolSize(); ++i) {
     cube_qpos_.push_back(m->jnt_qposadr[jointId(m, cubeJointName(i))]);
     cube_dof_.push_back(m->jnt_dofadr[jointId(m, cubeJointName(i))]);
     // Every colliding geom of the cube (its box and corner spheres) with its contact bits.
@@ -84,8 +84,8 @@ void Simulator::setInitialState() {
   mju_zero(d->qacc_warmstart, m->nv);
   for (int i = 0; i < kN; ++i) d->qpos[arm_qpos_[i]] = scene_.sim.controller.initial_arm[i];
   d->qpos[finger_qpos_] = d->qpos[mimic_qpos_] = scene_.sim.controller.initial_gripper_width / 2;
-  cube_active_.assign(scene_.scene.cube_pool, false);
-  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+  cube_active_.assign(scene_.poolSize(), false);
+  for (int i = 0; i < scene_.poolSize(); ++i) {
     const bool initial = i < static_cast<int>(scene_.scene.initial_cubes.size());
     const Eigen::Vector3d p = initial ? scene_.scene.initial_cubes[i].pos : scene_.scene.parkingPosition(i);
     const double yaw = initial ? scene_.scene.initial_cubes[i].yaw : 0.0;
@@ -137,7 +137,7 @@ void Simulator::setCubeActive(int i, bool active) {
 }
 
 void Simulator::holdParkedCubes() {
-  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+  for (int i = 0; i < scene_.poolSize(); ++i) {
     if (cube_active_[i]) continue;
     const Eigen::Vector3d p = scene_.scene.parkingPosition(i);
     double* q = data_->qpos + cube_qpos_[i];
@@ -515,11 +515,16 @@ Verdict Simulator::placeFixture(const std::string& body, const Eigen::Isometry3d
   return {};
 }
 
-Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses) {
-  const int pool = scene_.scene.cube_pool;
-  if (static_cast<int>(poses.size()) > pool) {
+Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged) {
+  const int marked_pool = scene_.scene.cube_pool, tagged_pool = scene_.tags.cube_count;
+  if (tagged < 0 || tagged > static_cast<int>(poses.size()))
+    return refuse(TrajectoryError::kInvalidGoal, "tagged must be within 0 and the number of poses");
+  const int marked = static_cast<int>(poses.size()) - tagged;
+  if (marked > marked_pool || tagged > tagged_pool) {
     return refuse(TrajectoryError::kInvalidGoal,
-                  std::to_string(poses.size()) + " cubes asked for, the pool holds " + std::to_string(pool));
+                  std::to_string(marked) + " marked and " + std::to_string(tagged) +
+                      " tagged cubes asked for, the pool holds " + std::to_string(marked_pool) + " and " +
+                      std::to_string(tagged_pool));
   }
   for (const CubePose& p : poses) {
     const Eigen::Vector4d q = p.orientation.coeffs();
@@ -530,10 +535,13 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses) {
   }
   const mjModel* m = model_.get();
   mjData* d = data_.get();
-  for (int i = 0; i < pool; ++i) {
-    setCubeActive(i, i < static_cast<int>(poses.size()));
-    if (cube_active_[i]) {
-      setCubePose(m, d, i, poses[i].position, poses[i].orientation.normalized());
+  for (int i = 0; i < scene_.poolSize(); ++i) {
+    // Slot i holds pose k: the marked cubes fill the first slots, the tagged ones theirs.
+    const int t = scene_.taggedCube(i);
+    const int k = t < 0 ? (i < marked ? i : -1) : (t < tagged ? marked + t : -1);
+    setCubeActive(i, k >= 0);
+    if (k >= 0) {
+      setCubePose(m, d, i, poses[k].position, poses[k].orientation.normalized());
     } else {
       setCubePose(m, d, i, scene_.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
     }
@@ -550,14 +558,14 @@ constexpr double kSpawnDrop = 0.0005;  // m
 }  // namespace
 
 Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, uint32_t seed,
-                                    bool random_face, double min_separation, std::vector<CubePose>* placed) {
+                                    bool random_face, double min_separation, std::vector<CubePose>* placed,
+                                    int tagged) {
   const auto it = scene_.scene.spawn_regions.find(region_name);
   if (it == scene_.scene.spawn_regions.end()) {
     return refuse(TrajectoryError::kInvalidGoal, "no spawn region '" + region_name + "' in the scene config");
   }
-  if (count < 0 || count > scene_.scene.cube_pool) {
-    return refuse(TrajectoryError::kInvalidGoal,
-                  "count must be within 0.." + std::to_string(scene_.scene.cube_pool));
+  if (count < 0 || count > scene_.poolSize()) {
+    return refuse(TrajectoryError::kInvalidGoal, "count must be within 0.." + std::to_string(scene_.poolSize()));
   }
   if (!(min_separation >= 0) || !std::isfinite(min_separation)) {
     return refuse(TrajectoryError::kInvalidGoal, "min_separation must be a non-negative number");
@@ -588,7 +596,10 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
                                                      std::to_string(min_separation) + " m apart in '" +
                                                      region_name + "'");
   }
-  const Verdict v = spawnCubes(out);
+  const Verdict v = spawnCubes(out, tagged);
+  // The names of the slots they went to: marked cubes first, then tagged ones.
+  for (int k = 0; k < count; ++k)
+    out[k].name = cubeBodyName(k < count - tagged ? k : scene_.scene.cube_pool + k - (count - tagged));
   if (v.ok() && placed) *placed = out;
   return v;
 }
@@ -597,7 +608,7 @@ Verdict Simulator::dropHeldCube() {
   updatePositions();
   const Eigen::Vector3d tool(data_->xpos + 3 * tool_body_);
   const double edge = scene_.cube.edge;
-  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+  for (int i = 0; i < scene_.poolSize(); ++i) {
     if (!cube_active_[i]) continue;
     double* q = data_->qpos + cube_qpos_[i];
     if ((Eigen::Vector3d(q[0], q[1], q[2]) - tool).norm() > edge) continue;
@@ -611,7 +622,7 @@ Verdict Simulator::dropHeldCube() {
 
 std::vector<CubePose> Simulator::cubePoses() const {
   std::vector<CubePose> out;
-  for (int i = 0; i < scene_.scene.cube_pool; ++i) {
+  for (int i = 0; i < scene_.poolSize(); ++i) {
     if (!cube_active_[i]) continue;
     const double* q = data_->qpos + cube_qpos_[i];
     out.push_back(CubePose{cubeBodyName(i), Eigen::Vector3d(q[0], q[1], q[2]),

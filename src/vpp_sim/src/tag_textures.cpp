@@ -107,30 +107,35 @@ int paintTagTextures(mjModel* m) {
   return painted;
 }
 
+TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube) {
+  TagMjcf out;
+  for (int f = 0; f < vpp_world::kNumFaces; ++f) {
+    const auto face = static_cast<vpp_world::CubeFace>(f);
+    const Eigen::Isometry3d tag = vpp_world::cubeTagFrame(tags.cube_edge, face);
+    // The plate's frame from the tag's: image up = -y, out = -z.
+    Eigen::Matrix3d p;
+    p << tag.linear().col(0), -tag.linear().col(1), -tag.linear().col(2);
+    const int id = tags.cubeTagId(cube, face);
+    out.worldbody += plate(tags.family, id, tags.cube_tag_size, tag.translation() - kPlateHalf * p.col(2),
+                           Eigen::Quaterniond(p));
+    out.assets += asset(tags.family, id);
+  }
+  return out;
+}
+
 TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, const Eigen::Vector3d& pos,
                        double yaw) {
-  TagMjcf out;
   const double h = tags.cube_edge / 2;
+  TagMjcf out = taggedCubeFaces(tags, 0);
   std::ostringstream w;
   w << "    <body name=\"" << body << "\" mocap=\"true\" pos=\"" << vec(pos) << "\" quat=\""
     << quat(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))) << "\">\n"
     << kFixtureInertial << "      <geom class=\"visual\" type=\"box\" size=\""
-    << vec(Eigen::Vector3d::Constant(h - 2 * kPlateHalf))
-    << "\" rgba=\"0.92 0.92 0.92 1\"/>\n";  // inside the tags' faces
-  std::set<int> ids;
-  for (int f = 0; f < vpp_world::kNumFaces; ++f) {
-    const Eigen::Isometry3d tag =
-        vpp_world::cubeTagFrame(tags.cube_edge, static_cast<vpp_world::CubeFace>(f));
-    // The plate's frame from the tag's: image up = -y, out = -z.
-    Eigen::Matrix3d p;
-    p << tag.linear().col(0), -tag.linear().col(1), -tag.linear().col(2);
-    const Eigen::Vector3d out_dir = p.col(2);
-    w << plate(tags.family, tags.cube_ids[f], tags.cube_tag_size, tag.translation() - kPlateHalf * out_dir,
-               Eigen::Quaterniond(p));
-    if (ids.insert(tags.cube_ids[f]).second) out.assets += asset(tags.family, tags.cube_ids[f]);
-  }
-  w << "    </body>\n";
+    << vec(Eigen::Vector3d::Constant(h - 2 * kPlateHalf)) << "\" rgba=\"" << kTaggedCubeRgba
+    << "\"/>\n"  // inside the tags' faces
+    << out.worldbody << "    </body>\n";
   out.worldbody = w.str();
+  out.assets.clear();  // the scene has them: its pool holds this cube too
   return out;
 }
 

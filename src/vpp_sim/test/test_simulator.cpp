@@ -241,6 +241,36 @@ TEST(Simulator, RandomSpawnsStayInTheirRegionApartAndRefuseNonsense) {
   EXPECT_EQ(static_cast<int>(sim.cubePoses().size()), pool) << "a refused spawn changes nothing";
 }
 
+TEST(Simulator, TaggedCubesComeFromTheirOwnPoolSlots) {
+  Simulator sim(projectScene(), kTestGl);
+  const int marked = sim.scene().scene.cube_pool, tagged = sim.scene().tags.cube_count;
+  ASSERT_GE(tagged, 2);
+  std::vector<CubePose> placed;
+  ASSERT_TRUE(sim.spawnRandomCubes("table", 3, 5, false, 0, &placed, 2).ok());
+  ASSERT_EQ(placed.size(), 3u);
+  // One marked cube in slot 0, then the first two tagged slots.
+  EXPECT_EQ(placed[0].name, cubeBodyName(0));
+  EXPECT_EQ(placed[1].name, cubeBodyName(marked));
+  EXPECT_EQ(placed[2].name, cubeBodyName(marked + 1));
+  const std::vector<CubePose> now = sim.cubePoses();
+  ASSERT_EQ(now.size(), 3u);
+  for (const CubePose& p : placed) {
+    bool found = false;
+    for (const CubePose& c : now) found = found || (c.name == p.name && (c.position - p.position).norm() < 1e-9);
+    EXPECT_TRUE(found) << p.name;
+  }
+  // The same draws with or without tags: only the slots differ.
+  std::vector<CubePose> plain;
+  ASSERT_TRUE(sim.spawnRandomCubes("table", 3, 5, false, 0, &plain).ok());
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR((plain[k].position - placed[k].position).norm(), 0, 1e-12);
+  EXPECT_FALSE(sim.spawnCubes(std::vector<CubePose>(tagged + 1, placed[0]), tagged + 1).ok())
+      << "more tagged cubes than the pool holds";
+  EXPECT_FALSE(sim.spawnCubes({placed[0]}, 2).ok()) << "more tagged than cubes";
+  EXPECT_FALSE(sim.spawnRandomCubes("table", marked + 1, 1, false, 0.01, nullptr).ok())
+      << "more marked cubes than the pool holds";
+  EXPECT_EQ(sim.cubePoses().size(), 3u) << "refused spawns change nothing";
+}
+
 // The pixel-centre convention of vpp_world/camera_model.h (and so of CameraInfo): the red
 // dot on a cube's top face is found where the model projects its centre.
 TEST(Simulator, TheCameraModelProjectsAKnownPointWithinHalfAPixel) {

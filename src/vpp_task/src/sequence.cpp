@@ -45,6 +45,9 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     if (goal.onto_cube && goal.all_cubes) throw TaskFailure("onto_cube and all_cubes exclude each other");
     std::vector<Eigen::Vector3d> placed;  // not to be picked again when still in view
     Eigen::Vector3d target = goal.target;
+    if (goal.named_cube && (goal.all_cubes || goal.stack))
+      throw TaskFailure("a goal naming its cube moves that one cube: not with all_cubes or stack");
+    named_cube_ = goal.named_cube;
     found_below_ = 0;
     if (goal.onto_cube) {
       placed.push_back(cubeSeenNear(goal.target));
@@ -99,7 +102,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
       *none_left = true;
       return;
     }
-    face = chooseCube(face, *placed, placeGeometry(target, yaw));
+    face = chooseCube(face, *placed, placeGeometry(target, yaw), named_cube_);
     try {
       placed_ = placed;
       pickAndPlace(face, target, yaw, r);
@@ -309,7 +312,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const Eigen::Isometry3d& face, 
 
 Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
                                                 const std::vector<Eigen::Vector3d>& placed,
-                                                const PlaceGeometry& place) {
+                                                const PlaceGeometry& place, bool named_cube) {
   const double e = config_.edge;
   // Perception's choice first, then the other cubes not put down, largest first.
   std::vector<Eigen::Isometry3d> candidates{chosen}, seen = ports_.facesSeen();
@@ -319,7 +322,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
     return false;
   };
   for (const auto& f : seen)
-    if ((cubeCentre(f, e) - cubeCentre(chosen, e)).norm() > 0.5 * e && !putDown(cubeCentre(f, e)))
+    if (!named_cube && (cubeCentre(f, e) - cubeCentre(chosen, e)).norm() > 0.5 * e && !putDown(cubeCentre(f, e)))
       candidates.push_back(f);
   std::string blocked, detail;  // the first cube left, and why
   for (const auto& face : candidates) {
@@ -366,6 +369,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
       }
     }
   }
+  if (named_cube) throw TaskFailure(blocked + " (" + detail + ")");
   throw TaskFailure(blocked + ", and so has every other cube in view (" + detail + ")");
 }
 

@@ -18,6 +18,7 @@
 #include <vpp_msgs/PlanToPose.h>
 #include <vpp_msgs/ServoStatus.h>
 #include <vpp_msgs/ServoToCube.h>
+#include <vpp_msgs/TagDetections.h>
 
 #include <algorithm>
 #include <chrono>
@@ -39,6 +40,7 @@
 #include "vpp_world/cube_model.h"
 #include "vpp_world/gripper_rating.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/tag_model.h"
 #include "vpp_world/task_config.h"
 
 namespace {
@@ -75,6 +77,7 @@ class TaskNode : public vpp_task::TaskPorts {
         cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         config_(vpp_world::loadTaskConfig(config_dir + "/task.yaml")),
+        tags_(vpp_world::loadTagSpec(config_dir + "/tags.yaml")),
         tf_listener_(tf_buffer_),
         arm_(nh, params.text("arm_action"), true),
         gripper_(nh, params.text("gripper_action"), true),
@@ -207,6 +210,11 @@ class TaskNode : public vpp_task::TaskPorts {
   void onDetections(const vpp_msgs::CubeDetections::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
     detections_ = m;
+  }
+
+  void onTags(const vpp_msgs::TagDetections::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mutex_);
+    tag_detections_ = m;
   }
 
   vpp_motion::ArmVector joints() override {
@@ -426,13 +434,19 @@ class TaskNode : public vpp_task::TaskPorts {
       }
       const Eigen::Isometry3d camera = cameraInWorld(d.header);
       rememberFaces(d, camera);
-      const int k = near ? vpp_task::trackFace(sightings(d), camera.inverse() * *near, 1.0)
-                         : vpp_task::firstFaceAwayFrom(sightings(d), camera, placed, 0.03);
+      const std::vector<vpp_task::FaceSighting> seen = sightings(d, target_cube_);
+      const int k = near ? vpp_task::trackFace(seen, camera.inverse() * *near, 1.0)
+                         : vpp_task::firstFaceAwayFrom(seen, camera, placed, 0.03);
       if (k < 0) {
-        why = near ? "no face seen from the front" : "only cubes already placed";
+        why = target_cube_ >= 0 && std::none_of(seen.begin(), seen.end(), [](const auto& f) { return f.ok; })
+                  ? "no tag of tagged cube " + std::to_string(target_cube_) + " in view"
+              : near ? "no face seen from the front"
+                     : "only cubes already placed";
         answered = true;
         continue;
       }
+      // The servo follows the kind of cube this face is on: a tagged cube by its tag.
+      servo_cube_ = d.faces[k].tag_id < 0 ? -1 : tagCube(d.faces[k].tag_id);
       return camera * toEigen(d.faces[k].face_pose);
     }
     const std::string message = what + ": no cube seen in three frames (" + why + ")";
@@ -466,11 +480,22 @@ class TaskNode : public vpp_task::TaskPorts {
     }
   }
 
-  static std::vector<vpp_task::FaceSighting> sightings(const vpp_msgs::CubeDetections& d) {
+  // The tagged cube carrying tag `id`; -1 for none.
+  int tagCube(int id) const {
+    int cube = -1;
+    return tags_.findCubeTag(id, &cube, nullptr) ? cube : -1;
+  }
+
+  // The faces of a frame as sightings; with `only_cube` >= 0 only that tagged cube's count
+  // (the others are not ok), with kMarkedOnly only the marked cubes'.
+  static constexpr int kAnyCube = -1, kMarkedOnly = -2;
+  std::vector<vpp_task::FaceSighting> sightings(const vpp_msgs::CubeDetections& d, int only_cube) const {
     std::vector<vpp_task::FaceSighting> out;
     for (const auto& f : d.faces) {
       vpp_task::FaceSighting s;
-      s.ok = f.status == "ok";
+      const bool counts = only_cube == kAnyCube || (only_cube == kMarkedOnly && f.tag_id < 0) ||
+                          (only_cube >= 0 && f.tag_id >= 0 && tagCube(f.tag_id) == only_cube);
+      s.ok = f.status == "ok" && counts;
       tf2::fromMsg(f.cube_pose.position, s.cube_centre);
       s.face_z = toEigen(f.face_pose).linear().col(2);
       out.push_back(s);
@@ -550,43 +575,80 @@ class TaskNode : public vpp_task::TaskPorts {
     return out;
   }
 
-  // The servo loop's ports over perception's detections and the arm's action.
+  // The servo loop's ports over perception's detections (a tagged cube's: perception/tags)
+  // and the arm's action.
   class ServoAdapter : public vpp_task::ServoPorts {
    public:
     // Subscribed to the detections only while servoing: a simulated camera renders frames
-    // only for someone who needs them (vpp_msgs/FrameDemand).
-    explicit ServoAdapter(TaskNode& node)
-        : node_(node), sub_(node.nh_.subscribe("perception/detections", 2, &TaskNode::onDetections, &node)) {
+    // only for someone who needs them (vpp_msgs/FrameDemand). `tag_cube` >= 0: the faces
+    // are that tagged cube's, from its tags.
+    ServoAdapter(TaskNode& node, int tag_cube) : node_(node), tag_cube_(tag_cube) {
       std::lock_guard<std::mutex> l(node_.mutex_);
-      if (node_.detections_) last_.stamp = node_.detections_->header.stamp;
+      if (tag_cube_ >= 0) {
+        sub_ = node.nh_.subscribe("perception/tags", 2, &TaskNode::onTags, &node);
+        if (node_.tag_detections_) last_.stamp = node_.tag_detections_->header.stamp;
+      } else {
+        sub_ = node.nh_.subscribe("perception/detections", 2, &TaskNode::onDetections, &node);
+        if (node_.detections_) last_.stamp = node_.detections_->header.stamp;
+      }
     }
     ~ServoAdapter() override { sub_.shutdown(); }
     double now() override { return node_.now(); }
     bool nextFrame(double deadline, vpp_task::ServoFrame* frame) override {
       while (ros::ok() && now() < deadline) {
-        vpp_msgs::CubeDetections::ConstPtr d;
-        {
-          std::lock_guard<std::mutex> l(node_.mutex_);
-          d = node_.detections_;
-        }
-        if (!d || d->header.stamp <= last_.stamp) {
-          ros::WallDuration(0.002).sleep();
-          continue;
-        }
-        last_ = d->header;
-        frame->faces = sightings(*d);
-        frame->corners.clear();
-        frame->poses.clear();
-        for (const auto& f : d->faces) {
-          vpp_task::Corners c;
-          for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
-          frame->corners.push_back(c);
-          frame->poses.push_back(toEigen(f.face_pose));
-        }
-        frame->status = d->status + ": " + d->message;
-        return true;
+        if (tag_cube_ >= 0 ? tagFrame(frame) : cubeFrame(frame)) return true;
+        ros::WallDuration(0.002).sleep();
       }
       return false;
+    }
+    bool cubeFrame(vpp_task::ServoFrame* frame) {
+      vpp_msgs::CubeDetections::ConstPtr d;
+      {
+        std::lock_guard<std::mutex> l(node_.mutex_);
+        d = node_.detections_;
+      }
+      if (!d || d->header.stamp <= last_.stamp) return false;
+      last_ = d->header;
+      frame->faces = node_.sightings(*d, kMarkedOnly);
+      frame->corners.clear();
+      frame->poses.clear();
+      for (const auto& f : d->faces) {
+        vpp_task::Corners c;
+        for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
+        frame->corners.push_back(c);
+        frame->poses.push_back(toEigen(f.face_pose));
+      }
+      frame->status = d->status + ": " + d->message;
+      return true;
+    }
+    // The tagged cube's faces, each from its tag (vpp_world::cubeFaceInTagFrame).
+    bool tagFrame(vpp_task::ServoFrame* frame) {
+      vpp_msgs::TagDetections::ConstPtr d;
+      {
+        std::lock_guard<std::mutex> l(node_.mutex_);
+        d = node_.tag_detections_;
+      }
+      if (!d || d->header.stamp <= last_.stamp) return false;
+      last_ = d->header;
+      *frame = vpp_task::ServoFrame{};
+      const Eigen::Isometry3d face_in_tag = vpp_world::cubeFaceInTagFrame(node_.tags_.cube_edge);
+      for (const auto& t : d->tags) {
+        if (node_.tagCube(t.id) != tag_cube_) continue;
+        const Eigen::Isometry3d face = toEigen(t.pose) * face_in_tag;
+        vpp_task::FaceSighting s;
+        s.ok = t.status == "ok";
+        s.cube_centre = face * Eigen::Vector3d::Constant(node_.tags_.cube_edge / 2);
+        s.face_z = face.linear().col(2);
+        vpp_task::Corners c;
+        for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(t.corners[2 * i], t.corners[2 * i + 1]);
+        frame->faces.push_back(s);
+        frame->corners.push_back(c);
+        frame->poses.push_back(face);
+      }
+      frame->status = frame->faces.empty() ? "no tag of tagged cube " + std::to_string(tag_cube_) + " (" +
+                                                 d->status + (d->message.empty() ? "" : ": " + d->message) + ")"
+                                           : d->status;
+      return true;
     }
     vpp_motion::ArmVector joints() override { return node_.joints(); }
     void commandVelocity(const vpp_motion::ArmVector& qd) override { node_.commandVelocity(qd); }
@@ -605,6 +667,7 @@ class TaskNode : public vpp_task::TaskPorts {
 
    private:
     TaskNode& node_;
+    int tag_cube_;
     ros::Subscriber sub_;
     std_msgs::Header last_;
   };
@@ -613,12 +676,17 @@ class TaskNode : public vpp_task::TaskPorts {
                    double* first_rms = nullptr) {
     const double t0 = now();
     const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world;
-    vpp_task::IbvsController ibvs(intrinsics(), vpp_world::blueCornersInFaceFrame(cube_), desired);
+    // A tagged cube is servoed on its tag's corners, a marked one on its blue face's.
+    const int tag_cube = servo_cube_;
+    vpp_task::IbvsController ibvs(intrinsics(),
+                                  tag_cube >= 0 ? vpp_world::cubeTagCornersInFaceFrame(tags_)
+                                                : vpp_world::blueCornersInFaceFrame(cube_),
+                                  desired);
     vpp_task::ServoLoopConfig c;
     c.rms_goal_px = servo_rms_px_;
     c.timeout_s = servo_timeout_;
     c.max_lost_frames = config_.servo_lost_frames;
-    ServoAdapter ports(*this);
+    ServoAdapter ports(*this, tag_cube);
     const vpp_task::ServoLoopResult r =
         vpp_task::runServoLoop(ports, camera_kin_, ibvs, vpp_task::cubeCentre(face_world, cube_.edge), c);
     phase_[kServoing] += now() - t0;
@@ -669,9 +737,19 @@ class TaskNode : public vpp_task::TaskPorts {
     g.all_cubes = goal->all_cubes;
     g.stack = goal->stack;
     g.onto_cube = goal->onto_cube;
+    g.named_cube = goal->use_tag;
     tf2::fromMsg(goal->row_step, g.row_step);
     vpp_task::SequenceResult r;
+    target_cube_ = kAnyCube;
+    servo_cube_ = -1;
     try {
+      if (goal->use_tag) {
+        target_cube_ = tagCube(goal->tag_id);
+        if (target_cube_ < 0)
+          throw Failure("tag id " + std::to_string(goal->tag_id) +
+                        " is on no tagged cube (config/tags.yaml: " + std::to_string(tags_.cube_count) +
+                        " tagged cubes, the first's ids from " + std::to_string(tags_.cube_ids[0]) + ")");
+      }
       if (goal->onto_cube && !goal->use_target)
         throw Failure("onto_cube needs use_target: the target's x and y choose the cube below");
       if (goal->use_target) {
@@ -696,11 +774,14 @@ class TaskNode : public vpp_task::TaskPorts {
       r = vpp_task::PickPlaceSequence(tool_kin_, sequence_config_, *this, &finger_model_).run(g);
       obstacles_.clear();
       if (r.success) r.message += " in " + region;
+      if (r.success && goal->use_tag) r.message = "tagged cube " + std::to_string(target_cube_) + " (tag " +
+                                                  std::to_string(goal->tag_id) + ") " + r.message;
     } catch (const std::exception& ex) {
       stop();
       r.success = false;
       r.message = ex.what();
     }
+    target_cube_ = kAnyCube;
     if (!r.success) ROS_WARN("task: failed: %s", r.message.c_str());
     result.success = r.success;
     result.message = r.message;
@@ -727,6 +808,7 @@ class TaskNode : public vpp_task::TaskPorts {
   vpp_world::CubeSpec cube_;
   vpp_world::SceneSpec scene_;
   vpp_world::TaskConfig config_;
+  vpp_world::TagSpec tags_;  // the tagged cubes
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   TrajectoryClient arm_;
@@ -758,6 +840,9 @@ class TaskNode : public vpp_task::TaskPorts {
   vpp_motion::ArmVector joints_{}, q_observe_{};
   bool have_joints_ = false;
   vpp_msgs::CubeDetections::ConstPtr detections_;
+  vpp_msgs::TagDetections::ConstPtr tag_detections_;
+  int target_cube_ = kAnyCube;  // the goal's tagged cube (use_tag), or kAnyCube
+  int servo_cube_ = -1;         // the tagged cube of the face detect returned last; -1: a marked one
   Eigen::Isometry3d tool_to_camera_;
   vpp_world::PinholeIntrinsics intrinsics_;
   double pregrasp_distance_, servo_rms_px_, servo_timeout_, grip_force_, dependency_timeout_,

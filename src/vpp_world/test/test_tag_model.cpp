@@ -33,8 +33,11 @@ TEST(TagModel, TheRepositorysTagsLoadAndTheirFramesFaceOut) {
 
 TEST(TagModel, BadTagConfigsAreRefusedNamingTheKey) {
   const std::string path = std::string(testing::TempDir()) + "tags.yaml";
+  // The tagged cubes' edge comes from the cube.yaml beside tags.yaml.
+  std::ofstream(std::string(testing::TempDir()) + "cube.yaml")
+      << std::ifstream(VPP_CONFIG_DIR "/cube.yaml").rdbuf();
   const std::string good =
-      "family: tag36h11\ntagged_cube:\n  edge: 0.05\n  tag_size: 0.04\n  ids: {px: 0, nx: 1, py: 2, ny: 3, "
+      "family: tag36h11\ntagged_cube:\n  count: 3\n  tag_size: 0.04\n  ids: {px: 0, nx: 1, py: 2, ny: 3, "
       "pz: 4, nz: "
       "5}\nboard:\n  cols: 4\n  rows: 3\n  tag_size: 0.04\n  gap: 0.012\n  first_id: 100\n";
   std::ofstream(path) << good;
@@ -44,7 +47,10 @@ TEST(TagModel, BadTagConfigsAreRefusedNamingTheKey) {
   } bad[] = {{"tag36h11", "tag16h5", "family"},
              {"tag_size: 0.04\n  ids", "tag_size: 0.045\n  ids", "tag_size"},
              {"nz: 5", "nz: 4", "nz"},
+             {"nz: 5", "nz: 6", "px"},  // tagged cube 1's px: the clash is found there
+             {"count: 3", "count: 17", "count"},
              {"first_id: 100", "first_id: 0", "px"},
+             {"first_id: 100", "first_id: 14", "py"},  // tagged cube 2's
              {"gap: 0.012", "gap: 0.005", "gap"}};
   for (const auto& b : bad) {
     std::string text = good;

@@ -22,6 +22,7 @@
 #include "vpp_world/checkerboard.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/tag_model.h"
 
 namespace vpp_sim {
 
@@ -31,13 +32,18 @@ struct SceneInputs {
   vpp_world::SceneSpec scene;
   vpp_world::CameraSpec camera;
   SimOptions sim;
+  vpp_world::TagSpec tags;  // the tagged cubes of the pool (config/tags.yaml)
+  // The pool: scene.cube_pool marked cubes, then tags.cube_count tagged ones.
+  int poolSize() const { return scene.cube_pool + tags.cube_count; }
+  // Which tagged cube pool slot `i` holds (0..cube_count-1); -1 for a marked cube.
+  int taggedCube(int i) const { return i >= scene.cube_pool && i < poolSize() ? i - scene.cube_pool : -1; }
   // MJCF written into <worldbody> as it is: fixtures of harnesses (a calibration board),
   // never part of the product's scene.
   std::string extra_worldbody;
   std::string extra_assets;  // written into <asset>: the fixtures' textures and materials
 };
 
-// Reads the URDF and {cube,scene,camera,sim}.yaml from `config_dir`; throws
+// Reads the URDF and {cube,scene,camera,sim,tags}.yaml from `config_dir`; throws
 // vpp_world::ConfigError naming the file and key at fault.
 SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& config_dir);
 

@@ -110,13 +110,15 @@ class Simulator {
   // product (which moves the arm through trajectories). Refuses positions beyond limits.
   Verdict teleportArm(const ArmVector& q);
 
-  // Cubes at given centre poses (world), the rest parked.
-  Verdict spawnCubes(const std::vector<CubePose>& poses);
+  // Cubes at given centre poses (world), the rest parked: the last `tagged` of them are
+  // tagged cubes (SceneInputs::taggedCube), the others marked ones.
+  Verdict spawnCubes(const std::vector<CubePose>& poses, int tagged = 0);
   // Moves a harness fixture (a mocap body of SceneInputs::extra_worldbody) to a world pose.
   Verdict placeFixture(const std::string& body, const Eigen::Isometry3d& world_T_body);
-  // `count` random cubes in a spawn region, drawn from `seed`.
+  // `count` random cubes in a spawn region, drawn from `seed` (the draws do not depend on
+  // `tagged`, how many of them, the last, are tagged cubes).
   Verdict spawnRandomCubes(const std::string& region, int count, uint32_t seed, bool random_face,
-                           double min_separation, std::vector<CubePose>* placed);
+                           double min_separation, std::vector<CubePose>* placed, int tagged = 0);
   // Ground truth: the cubes in the scene (not parked). For evaluation and tests only.
   std::vector<CubePose> cubePoses() const;
 

@@ -27,8 +27,15 @@ struct TagMjcf {
   std::string worldbody;
 };
 
-// A white cube with one tag per face (ids and sizes from `tags`): a mocap body named
+constexpr const char* kTaggedCubeRgba = "0.92 0.92 0.92 1";  // the tagged cubes' white
+
+// Tagged cube `cube`'s six tag plates (geoms in the cube's body frame, printed faces on the
+// cube's faces) and their textures.
+TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube);
+
+// The first tagged cube (ids and sizes from `tags`) as a fixture: a mocap body named
 // `body` (Simulator::placeFixture moves it) at `pos` turned by `yaw` about z, visual only.
+// No assets: the scene's pool cube has the same tags, and buildSceneMjcf writes them.
 TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, const Eigen::Vector3d& pos,
                        double yaw);
 

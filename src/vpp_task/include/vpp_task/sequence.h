@@ -115,6 +115,9 @@ struct SequenceGoal {
   // y; the target's z is not used), where that look sees it.
   bool onto_cube = false;
   static constexpr double kOntoCubeRadius = 0.05;  // m
+  // The goal names its cube (a tag id: the ports' detect sees no other): that cube or a
+  // failure, never another one in its place when its neighbours block every grasp.
+  bool named_cube = false;
 };
 
 struct SequenceResult {
@@ -151,7 +154,7 @@ class PickPlaceSequence {
   // perception's order that some grasp reaches without its fingers touching a neighbour;
   // the others not put down become the obstacles of its pick.
   Eigen::Isometry3d chooseCube(const Eigen::Isometry3d& chosen, const std::vector<Eigen::Vector3d>& placed,
-                               const PlaceGeometry& place);
+                               const PlaceGeometry& place, bool named_cube);
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw) const;
   double releaseOpening() const { return std::min(config_.open, config_.edge + config_.release_open); }
   void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
@@ -165,6 +168,7 @@ class PickPlaceSequence {
   const std::vector<Eigen::Vector3d>* placed_ = nullptr;   // this goal's targets put down before
   double opening_ = 0;                                     // the fingers' opening for the next approach
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
+  bool named_cube_ = false;  // the goal's SequenceGoal::named_cube
   size_t found_below_ = 0;  // leading entries of *placed_ not put down by this goal (onto_cube's)
 };
 
