@@ -128,13 +128,16 @@ BACKEND ?= local
 MOUNT_ERROR ?=
 CAMERA_MOUNT ?=
 TASK_SUFFIX ?=
+# TAGGED=N: each trial a marked cube and N tagged cubes (config/tags.yaml), the goal naming
+# one tagged cube by a random one of its tag ids.
+TAGGED ?= 0
 SHARDS ?= 4
 TRIALS_TASK = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),50)
 bench-task: build
 	@mkdir -p $(RESULTS)/bench/task
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
 	  --jobs $(JOBS) --backend $(BACKEND) --shards $(SHARDS) --out $(RESULTS)/bench/task$(TASK_SUFFIX) \
-	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)"
+	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)" --tagged $(TAGGED)
 
 # Clutter: SCENES scenes of 3 to 6 cubes (centres >= 6.5 cm apart), each cleared by one
 # all_cubes goal into a row; ground truth judges placements and disturbed neighbours.

@@ -33,7 +33,7 @@ def stack_command(args, k, stride, port, count):
             "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
             "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count,
             "camera_mount:=%s" % (os.path.abspath(args.camera_mount) if args.camera_mount else ""),
-            "camera_mount_error:=%s" % args.camera_mount_error]
+            "camera_mount_error:=%s" % args.camera_mount_error, "tagged:=%d" % args.tagged]
 
 
 def stack_env(port):
@@ -93,7 +93,8 @@ def run_slurm(args):
                                                       "--trials", str(args.trials), "--seed", str(args.seed),
                                                       "--shards", str(args.shards), "--out", args.out,
                                                       "--camera-mount", args.camera_mount,
-                                                      "--camera-mount-error", args.camera_mount_error])]
+                                                      "--camera-mount-error", args.camera_mount_error,
+                                                      "--tagged", str(args.tagged)])]
     print("bench_task: submitting %d shards: %s" % (len(shards), " ".join(cmd[:7])), flush=True)
     rc = subprocess.call(cmd, stdout=subprocess.DEVNULL)
     ok = rc == 0
@@ -159,6 +160,7 @@ def summarise(rows, wall_s, args):
         "seed": args.seed,
         "camera_mount": args.camera_mount,
         "camera_mount_error": args.camera_mount_error,
+        "tagged": args.tagged,
         "failures": failures,
         "by_region": {reg: {"trials": sum(r["region"] == reg for r in rows),
                             "successes": sum(r["region"] == reg for r in ok),
@@ -232,6 +234,9 @@ def main():
     ap.add_argument("--camera-mount", default="", help="hand-eye calibration file the stacks use (empty: the URDF's)")
     ap.add_argument("--camera-mount-error", default="",
                     help="'tx ty tz roll pitch yaw' (mm, deg): the simulated camera off its mount (empty: sim.yaml's)")
+    ap.add_argument("--tagged", type=int, default=0,
+                    help="0: one marked cube a trial; N: a marked cube and N tagged cubes, the goal naming one "
+                         "tagged cube by a random one of its tags (judged on that cube)")
     ap.add_argument("--slurm-cpus", type=int, default=1, help="slurm: --cpus-per-task of each shard")
     ap.add_argument("--run-shard", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--summarise-only", action="store_true",

@@ -23,9 +23,11 @@
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/task_node_params.h"
+#include "vpp_sim/mjcf_builder.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/tag_model.h"
 #include "vpp_world/task_config.h"
 
 using vpp_test::armJoints;
@@ -174,6 +176,85 @@ TEST(Task, WithTheCameraCoveredTheTaskSeesNoCubeAndDoesNotMoveBlindly) {
   const auto after = truth();
   ASSERT_EQ(after.size(), 1u);
   EXPECT_LT((after[0].translation() - before[0].translation()).norm(), 0.002) << "the cube was not touched";
+}
+
+// AprilTags: a goal names a tagged cube by the tag on one of its side faces; with a marked
+// cube and another tagged cube beside it, that one cube, and no other, ends in the bowl,
+// upright and turned as asked (ground truth, by body name).
+TEST(Task, ATaggedCubeNamedByOneOfItsTagsIsPlacedAndNoOther) {
+  const vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR);
+  ASSERT_GE(scene.tags.cube_count, 2);
+  ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
+  vpp_msgs::SpawnCubes spawn;
+  spawn.request.count = 3;
+  spawn.request.tagged = 2;
+  spawn.request.region = "table";
+  spawn.request.rng_seed = 61;
+  spawn.request.random_face = true;
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ros::Duration(0.5).sleep();
+  const std::string named = vpp_sim::cubeBodyName(scene.scene.cube_pool + 1);
+  std::vector<std::string> names_before;
+  const auto before = vpp_eval::groundTruthCubes(300, &names_before);
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "bowl";
+  goal.yaw = 0.6;
+  goal.use_tag = true;
+  goal.tag_id = scene.tags.cubeTagId(1, vpp_world::CubeFace::kNegY);
+  const auto r = sendAndWait(goal);
+  ASSERT_TRUE(r);
+  ASSERT_TRUE(r->success) << r->message;
+  EXPECT_NE(r->message.find("tagged cube 1"), std::string::npos) << r->message;
+  std::vector<std::string> names;
+  const auto after = vpp_eval::groundTruthCubes(300, &names);
+  ASSERT_EQ(after.size(), 3u);
+  ASSERT_EQ(names, names_before);
+  for (size_t i = 0; i < after.size(); ++i) {
+    if (names[i] == named) {
+      // The goal's yaw turns a tagged cube's top tag (its M1 to M2).
+      const auto judged =
+          vpp_eval::judgeTaggedPlacement({after[i]}, scene.tags, scene.scene.places.at("bowl"), goal.yaw);
+      EXPECT_TRUE(vpp_eval::placed(judged)) << named << ": " << judged.err_m * 1e3 << " mm, "
+                                            << judged.yaw_err * 180 / M_PI << " deg";
+      std::printf("tagged cube 1 (tag %d): %.2f mm, %.2f deg from the target, %d IBVS iterations to %.2f px\n",
+                  goal.tag_id, judged.err_m * 1e3, judged.yaw_err * 180 / M_PI, r->ibvs_iterations,
+                  r->ibvs_final_rms_px);
+    } else {
+      EXPECT_LT((after[i].translation() - before[i].translation()).norm(), 0.002) << names[i] << " was moved";
+    }
+  }
+}
+
+// A tag on no tagged cube is refused before the arm moves; a tagged cube not in the scene
+// is a failure naming it, never a success.
+TEST(Task, AnUnknownTagIdIsRefusedAndAnAbsentTaggedCubeIsNotFound) {
+  const vpp_world::TagSpec tags = vpp_world::loadTagSpec(VPP_CONFIG_DIR "/tags.yaml");
+  spawnRandom(1, 71);  // one marked cube, no tagged one
+  const auto joints_before = armJoints();
+  vpp_msgs::PickPlaceGoal board;
+  board.region = "bowl";
+  board.use_tag = true;
+  board.tag_id = tags.board.first_id;  // a board tag: on no cube
+  const auto r = sendAndWait(board);
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->success);
+  EXPECT_NE(r->message.find("on no tagged cube"), std::string::npos) << r->message;
+  const auto joints_after = armJoints();
+  ASSERT_EQ(joints_before.size(), joints_after.size());
+  for (size_t i = 0; i < joints_before.size(); ++i)
+    EXPECT_NEAR(joints_before[i], joints_after[i], 1e-3) << "the arm did not move";
+  const auto cubes_before = truth();
+  vpp_msgs::PickPlaceGoal absent = board;
+  absent.tag_id = tags.cubeTagId(0, vpp_world::CubeFace::kPosZ);
+  const auto r2 = sendAndWait(absent);
+  ASSERT_TRUE(r2);
+  EXPECT_FALSE(r2->success);
+  EXPECT_NE(r2->message.find("no tag of tagged cube 0"), std::string::npos) << r2->message;
+  const auto cubes_after = truth();
+  ASSERT_EQ(cubes_after.size(), 1u);
+  EXPECT_LT((cubes_after[0].translation() - cubes_before[0].translation()).norm(), 0.002)
+      << "the marked cube was not taken in its place";
 }
 
 TEST(Task, AnUnknownRegionANaNTargetANaNYawAndAPileAreRefusedBeforeTheArmMoves) {

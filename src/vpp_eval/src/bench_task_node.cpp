@@ -4,7 +4,9 @@
 // to place it at a seeded random target (region and yaw), judges the result from ground
 // truth and appends a CSV row. scripts/bench_task.py runs several stacks and merges.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (trials first,
-//   first + stride, ...), ~regions (comma separated; default table_spot,bowl,shelf)
+//   first + stride, ...), ~regions (comma separated; default table_spot,bowl,shelf),
+//   ~tagged (0: one marked cube a trial; N > 0: a marked cube and N tagged cubes, the goal
+//   naming one tagged cube by a random one of its tags, judged on that cube)
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -21,6 +23,7 @@
 #include "vpp_eval/ground_truth.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/tag_model.h"
 
 namespace {
 
@@ -38,8 +41,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "bench_task");
   ros::NodeHandle nh, pnh("~");
   std::string config_dir, out_csv, regions_param;
-  int seed = 1, first = 0, stride = 1, count = 0;
+  int seed = 1, first = 0, stride = 1, count = 0, tagged = 0;
   pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
+  pnh.param("tagged", tagged, 0);
   if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
       !pnh.getParam("seed", seed) || !pnh.getParam("first", first) || !pnh.getParam("stride", stride) ||
       !pnh.getParam("count", count) || stride < 1 || count < 0 || first < 0) {
@@ -48,6 +52,11 @@ int main(int argc, char** argv) {
   }
   const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
   const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
+  const auto tags = vpp_world::loadTagSpec(config_dir + "/tags.yaml");
+  if (tagged < 0 || tagged > tags.cube_count) {
+    ROS_FATAL("bench_task: ~tagged must be within 0..%d (config/tags.yaml's tagged cubes)", tags.cube_count);
+    return 1;
+  }
   const std::vector<std::string> regions = splitCommas(regions_param);
   for (const auto& r : regions)
     if (!scene.places.count(r)) {
@@ -67,7 +76,7 @@ int main(int argc, char** argv) {
   std::ofstream csv(out_csv);
   csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
          "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
-         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,message\n";
+         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,message\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -75,24 +84,37 @@ int main(int argc, char** argv) {
     const std::string region = regions[std::uniform_int_distribution<size_t>(0, regions.size() - 1)(rng)];
     const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
     vpp_msgs::SpawnCubes spawn;
-    spawn.request.count = 1;
+    spawn.request.count = 1 + tagged;
+    spawn.request.tagged = tagged;
     spawn.request.region = "table";
     spawn.request.rng_seed = rng();
     spawn.request.random_face = true;
+    // The cube the goal names: one of the tagged cubes, by one of its six tags.
+    const int named = tagged > 0 ? std::uniform_int_distribution<int>(0, tagged - 1)(rng) : -1;
+    const int tag_id =
+        named >= 0 ? tags.cubeTagId(named, static_cast<vpp_world::CubeFace>(
+                                               std::uniform_int_distribution<int>(0, vpp_world::kNumFaces - 1)(rng)))
+                   : -1;
+    const std::string body = "cube_" + std::to_string(named >= 0 ? scene.cube_pool + named : 0);
     const auto wall0 = std::chrono::steady_clock::now();
     if (!ros::service::call("sim/spawn_cubes", spawn) || !spawn.response.success ||
-        spawn.response.poses.size() != 1) {
+        static_cast<int>(spawn.response.poses.size()) != 1 + tagged) {
       ROS_ERROR("bench_task: trial %d: spawn failed: %s", trial, spawn.response.message.c_str());
       continue;
     }
     ros::Duration(0.5).sleep();  // let it settle (it rests where put: test_simulator)
-    Eigen::Isometry3d spawned;
-    tf2::fromMsg(spawn.response.poses[0], spawned);
-    const int top = vpp_eval::judgePlacement({spawned}, cube, spawned.translation(), 0).top_face;
+    Eigen::Isometry3d spawned = Eigen::Isometry3d::Identity();
+    for (size_t i = 0; i < spawn.response.names.size(); ++i)
+      if (spawn.response.names[i] == body) tf2::fromMsg(spawn.response.poses[i], spawned);
+    const int top = (named >= 0 ? vpp_eval::judgeTaggedPlacement({spawned}, tags, spawned.translation(), 0)
+                                : vpp_eval::judgePlacement({spawned}, cube, spawned.translation(), 0))
+                        .top_face;
     const Eigen::Vector3d sx = spawned.linear().col(0);
     vpp_msgs::PickPlaceGoal goal;
     goal.region = region;
     goal.yaw = yaw;
+    goal.use_tag = named >= 0;
+    goal.tag_id = tag_id;
     task.sendGoal(goal);
     vpp_msgs::PickPlaceResult r;
     if (task.waitForResult(ros::Duration(300))) {
@@ -101,8 +123,17 @@ int main(int argc, char** argv) {
       task.cancelGoal();
       r.message = "no result in 300 s";
     }
-    const auto judged =
-        vpp_eval::judgePlacement(vpp_eval::groundTruthCubes(), cube, scene.places.at(region), yaw);
+    // With a named cube only it counts: another cube at the target is a failure.
+    std::vector<std::string> names;
+    std::vector<Eigen::Isometry3d> truth = vpp_eval::groundTruthCubes(300, &names);
+    if (named >= 0) {
+      std::vector<Eigen::Isometry3d> only;
+      for (size_t i = 0; i < truth.size(); ++i)
+        if (names[i] == body) only.push_back(truth[i]);
+      truth = only;
+    }
+    const auto judged = named >= 0 ? vpp_eval::judgeTaggedPlacement(truth, tags, scene.places.at(region), yaw)
+                                   : vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
     const bool placed = vpp_eval::placed(judged);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << trial << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ','
@@ -112,7 +143,7 @@ int main(int argc, char** argv) {
         << judged.yaw_err * 180 / M_PI << ',' << r.total_time;
     for (size_t p = 0; p < 5; ++p) csv << ',' << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
     csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << r.pick_attempts << ','
-        << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ','
+        << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ',' << tag_id << ','
         << vpp_eval::csvQuoted(r.message) << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),

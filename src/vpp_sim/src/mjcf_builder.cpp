@@ -141,7 +141,7 @@ class Writer {
        << "    <material name=\"cube_mark\" rgba=\"" << rgba(in_.cube.mark_rgba)
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
        << "    <material name=\"cube_tagged\" rgba=\"" << kTaggedCubeRgba << "\" specular=\"0\" shininess=\"0\"/>\n";
-    for (int k = 0; k < in_.tags.cube_count; ++k) o_ << taggedCubeFaces(in_.tags, k).assets;
+    for (int k = 0; k < in_.tags.cube_count; ++k) o_ << taggedCubeFaces(in_.tags, k, 0).assets;
     o_ << in_.extra_assets << "  </asset>\n"
        << "  <default>\n"
        << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\" contype=\"" << kRobotContype
@@ -297,7 +297,9 @@ class Writer {
            << "\" contype=\"" << kCornerContype << "\" conaffinity=\"" << kCornerConaffinity << "\"/>\n";
       }
       const double plate = h - c.border_width;
-      if (tagged) o_ << taggedCubeFaces(in_.tags, in_.taggedCube(i)).worldbody;
+      // The tags stand as proud as the blue plates: on the box's own faces they would
+      // depth-fight with them.
+      if (tagged) o_ << taggedCubeFaces(in_.tags, in_.taggedCube(i), 2 * t).worldbody;
       for (int f = 0; f < vpp_world::kNumFaces && !tagged; ++f) {
         const auto face = static_cast<CubeFace>(f);
         const vpp_world::FaceGeometry g = vpp_world::faceGeometry(c, face);

@@ -107,7 +107,7 @@ int paintTagTextures(mjModel* m) {
   return painted;
 }
 
-TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube) {
+TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube, double proud) {
   TagMjcf out;
   for (int f = 0; f < vpp_world::kNumFaces; ++f) {
     const auto face = static_cast<vpp_world::CubeFace>(f);
@@ -116,8 +116,8 @@ TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube) {
     Eigen::Matrix3d p;
     p << tag.linear().col(0), -tag.linear().col(1), -tag.linear().col(2);
     const int id = tags.cubeTagId(cube, face);
-    out.worldbody += plate(tags.family, id, tags.cube_tag_size, tag.translation() - kPlateHalf * p.col(2),
-                           Eigen::Quaterniond(p));
+    out.worldbody += plate(tags.family, id, tags.cube_tag_size,
+                           tag.translation() + (proud - kPlateHalf) * p.col(2), Eigen::Quaterniond(p));
     out.assets += asset(tags.family, id);
   }
   return out;
@@ -126,7 +126,7 @@ TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube) {
 TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, const Eigen::Vector3d& pos,
                        double yaw) {
   const double h = tags.cube_edge / 2;
-  TagMjcf out = taggedCubeFaces(tags, 0);
+  TagMjcf out = taggedCubeFaces(tags, 0, 0);
   std::ostringstream w;
   w << "    <body name=\"" << body << "\" mocap=\"true\" pos=\"" << vec(pos) << "\" quat=\""
     << quat(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))) << "\">\n"

@@ -4,9 +4,11 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "vpp_world/cube_model.h"
+#include "vpp_world/tag_model.h"
 
 namespace vpp_eval {
 
@@ -19,7 +21,10 @@ struct Placement {
 };
 
 // The yaw of the face now on top: the grasped one, since the gripper comes from above.
-inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, const vpp_world::CubeSpec& spec,
+// `face_frame`: a face's frame in the cube's body frame (z into the cube, x the axis the
+// goal's yaw turns): a marked cube's vpp_world::faceFrame, a tagged cube's tag frame.
+inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes,
+                                const std::function<Eigen::Isometry3d(vpp_world::CubeFace)>& face_frame,
                                 const Eigen::Vector3d& target, double yaw) {
   Placement p;
   for (size_t i = 0; i < cubes.size(); ++i) {
@@ -29,8 +34,7 @@ inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, con
     p.err_m = e;
     double best_up = -2;
     for (int f = 0; f < vpp_world::kNumFaces; ++f) {
-      const Eigen::Isometry3d face =
-          cubes[i] * vpp_world::faceFrame(spec, static_cast<vpp_world::CubeFace>(f));
+      const Eigen::Isometry3d face = cubes[i] * face_frame(static_cast<vpp_world::CubeFace>(f));
       const double up = -face.linear().col(2).z();  // face frames' z points into the cube
       if (up <= best_up) continue;
       best_up = up;
@@ -41,6 +45,20 @@ inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, con
     p.upright = best_up > std::cos(10 * M_PI / 180);
   }
   return p;
+}
+
+// Marked cubes (their faces' seed 1.2 frames).
+inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, const vpp_world::CubeSpec& spec,
+                                const Eigen::Vector3d& target, double yaw) {
+  return judgePlacement(
+      cubes, [&spec](vpp_world::CubeFace f) { return vpp_world::faceFrame(spec, f); }, target, yaw);
+}
+
+// Tagged cubes: a face's x is its tag's (M1 to M2), what a goal's yaw turns for them.
+inline Placement judgeTaggedPlacement(const std::vector<Eigen::Isometry3d>& cubes, const vpp_world::TagSpec& tags,
+                                      const Eigen::Vector3d& target, double yaw) {
+  return judgePlacement(
+      cubes, [&tags](vpp_world::CubeFace f) { return vpp_world::cubeTagFrame(tags.cube_edge, f); }, target, yaw);
 }
 
 // The one verdict the demo, the benchmark and the tests give a placement: the cube rests

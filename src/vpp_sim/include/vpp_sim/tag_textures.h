@@ -29,9 +29,9 @@ struct TagMjcf {
 
 constexpr const char* kTaggedCubeRgba = "0.92 0.92 0.92 1";  // the tagged cubes' white
 
-// Tagged cube `cube`'s six tag plates (geoms in the cube's body frame, printed faces on the
-// cube's faces) and their textures.
-TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube);
+// Tagged cube `cube`'s six tag plates (geoms in the cube's body frame, printed faces
+// `proud` (m) out of the cube's faces) and their textures.
+TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube, double proud);
 
 // The first tagged cube (ids and sizes from `tags`) as a fixture: a mocap body named
 // `body` (Simulator::placeFixture moves it) at `pos` turned by `yaw` about z, visual only.
