@@ -80,12 +80,23 @@ TEST(Task, EveryCubeInViewIsPlacedInARowUntilNoneIsLeft) {
 // The second look on the whole system: the camera started 3 cm and 10 deg (about an
 // oblique axis) off its pre-grasp pose above a cube; the task's IBVS brings the corners
 // below 0.5 px and the camera to that pose (the goal pose from ground truth).
-TEST(Task, TheSecondLookServoesFromThreeCentimetresAndTenDegreesOffToBelowHalfAPixel) {
-  spawnRandom(1, 51);
+// A tagged cube is servoed on its top tag's four corners (perception/tags).
+void servoFromOffThePregrasp(bool tagged) {
+  ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
+  vpp_msgs::SpawnCubes spawn;
+  spawn.request.count = 1;
+  spawn.request.tagged = tagged ? 1 : 0;
+  spawn.request.region = "table";
+  spawn.request.rng_seed = 51;
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn) && spawn.response.success);
+  ros::Duration(0.5).sleep();
   const auto cubes = truth();
   ASSERT_EQ(cubes.size(), 1u);
   const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
-  const Eigen::Isometry3d face = cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+  const double e = cube.edge;
+  const Eigen::Isometry3d face =
+      tagged ? cubes[0] * vpp_world::cubeTagFrame(e, vpp_world::CubeFace::kPosZ) * vpp_world::cubeFaceInTagFrame(e)
+             : cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
   ASSERT_GT(-face.linear().col(2).z(), 0.99) << "the cube rests on its bottom face";
   const vpp_motion::Kinematics tool_kin(VPP_URDF, "tool"), camera_kin(VPP_URDF, "camera_optical");
   const vpp_motion::ArmVector q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
@@ -121,7 +132,8 @@ TEST(Task, TheSecondLookServoesFromThreeCentimetresAndTenDegreesOffToBelowHalfAP
   vpp_msgs::ServoToCube servo;
   ASSERT_TRUE(ros::service::waitForService("vpp_task/servo_to_cube", ros::Duration(60)));
   ASSERT_TRUE(ros::service::call("vpp_task/servo_to_cube", servo));
-  std::printf("servo from 3 cm / 10 deg off: %s\n", servo.response.message.c_str());
+  std::printf("%s: servo from 3 cm / 10 deg off: %s\n", tagged ? "tagged cube" : "marked cube",
+              servo.response.message.c_str());
   EXPECT_TRUE(servo.response.success) << servo.response.message;
   EXPECT_GT(servo.response.initial_rms_px, 30.0) << "it really started far off";
   EXPECT_LT(servo.response.final_rms_px, 0.5);
@@ -137,6 +149,14 @@ TEST(Task, TheSecondLookServoesFromThreeCentimetresAndTenDegreesOffToBelowHalfAP
               rot_err * 180 / M_PI);
   EXPECT_LT(pos_err, 0.003);
   EXPECT_LT(rot_err, 1.0 * M_PI / 180);
+}
+
+TEST(Task, TheSecondLookServoesFromThreeCentimetresAndTenDegreesOffToBelowHalfAPixel) {
+  servoFromOffThePregrasp(false);
+}
+
+TEST(Task, OnATaggedCubeTheSecondLookServoesOnTheTagsCornersToBelowHalfAPixel) {
+  servoFromOffThePregrasp(true);
 }
 
 TEST(Task, ATargetOutOfReachIsRefusedAndTheArmWaitsAtTheObservePose) {

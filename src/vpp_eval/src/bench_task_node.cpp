@@ -6,7 +6,8 @@
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (trials first,
 //   first + stride, ...), ~regions (comma separated; default table_spot,bowl,shelf),
 //   ~tagged (0: one marked cube a trial; N > 0: a marked cube and N tagged cubes, the goal
-//   naming one tagged cube by a random one of its tags, judged on that cube)
+//   naming one tagged cube by a random one of its tags, judged on that cube), ~free_place
+//   (with tagged cubes: redraw a scene with a cube within 8 cm of the target; default true)
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -15,6 +16,7 @@
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -44,6 +46,8 @@ int main(int argc, char** argv) {
   int seed = 1, first = 0, stride = 1, count = 0, tagged = 0;
   pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
   pnh.param("tagged", tagged, 0);
+  bool free_place = true;
+  pnh.param("free_place", free_place, true);
   if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
       !pnh.getParam("seed", seed) || !pnh.getParam("first", first) || !pnh.getParam("stride", stride) ||
       !pnh.getParam("count", count) || stride < 1 || count < 0 || first < 0) {
@@ -76,7 +80,7 @@ int main(int argc, char** argv) {
   std::ofstream csv(out_csv);
   csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
          "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
-         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,message\n";
+         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,redraws,message\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -97,8 +101,25 @@ int main(int argc, char** argv) {
                    : -1;
     const std::string body = "cube_" + std::to_string(named >= 0 ? scene.cube_pool + named : 0);
     const auto wall0 = std::chrono::steady_clock::now();
-    if (!ros::service::call("sim/spawn_cubes", spawn) || !spawn.response.success ||
-        static_cast<int>(spawn.response.poses.size()) != 1 + tagged) {
+    // With neighbours, the place is kept free: a scene with another cube within the spawn's
+    // 8 cm separation of the target (table_spot is 3.5 cm past the spawn region's edge) is
+    // drawn again, up to 20 times; the redraws go into the CSV.
+    int redraws = 0;
+    bool spawned_ok = false;
+    for (;; ++redraws) {
+      spawned_ok = ros::service::call("sim/spawn_cubes", spawn) && spawn.response.success &&
+                   static_cast<int>(spawn.response.poses.size()) == 1 + tagged;
+      if (!spawned_ok || !free_place || redraws >= 20) break;
+      bool taken = false;
+      for (size_t i = 0; i < spawn.response.names.size(); ++i) {
+        if (spawn.response.names[i] == body) continue;
+        const auto& p = spawn.response.poses[i].position;
+        taken = taken || std::hypot(p.x - scene.places.at(region).x(), p.y - scene.places.at(region).y()) < 0.08;
+      }
+      if (!taken) break;
+      spawn.request.rng_seed = rng();
+    }
+    if (!spawned_ok) {
       ROS_ERROR("bench_task: trial %d: spawn failed: %s", trial, spawn.response.message.c_str());
       continue;
     }
@@ -144,7 +165,7 @@ int main(int argc, char** argv) {
     for (size_t p = 0; p < 5; ++p) csv << ',' << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
     csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << r.pick_attempts << ','
         << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ',' << tag_id << ','
-        << vpp_eval::csvQuoted(r.message) << '\n';
+        << redraws << ',' << vpp_eval::csvQuoted(r.message) << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,

@@ -321,6 +321,27 @@ TEST_F(Sequence, ACubeBlockedOnEveryAxisIsLeftAndAnotherPickedFirst) {
   EXPECT_LT(nearest, 1e-5) << "another cube is on the shelf";
 }
 
+// A goal naming its cube (a tag id) with that cube blocked: a failure saying so, and no
+// other cube taken in its place.
+TEST_F(Sequence, ANamedCubeBlockedOnEveryAxisFailsAndNoOtherIsTaken) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  addCube(under.x(), under.y(), 0.0);
+  addCube(under.x(), under.y() + 0.062, 0.0);
+  addCube(under.x() - 0.062, under.y(), 0.0);
+  const std::vector<Eigen::Isometry3d> before = world.cubes;
+  vpp_task::SequenceGoal goal = goalAt("shelf", 0.5);
+  goal.named_cube = true;
+  const auto r = runWithFingers(goal);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("has a neighbour in the way of every grasp"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("every other cube"), std::string::npos) << r.message;
+  for (size_t i = 0; i < before.size(); ++i)
+    EXPECT_LT((world.cubes[i].translation() - before[i].translation()).norm(), 1e-9) << "cube " << i;
+  goal.all_cubes = true;
+  goal.row_step = Eigen::Vector3d(0, 0.07, 0);
+  EXPECT_NE(runWithFingers(goal).message.find("not with all_cubes"), std::string::npos);
+}
+
 // A missed grasp, a refused straight approach, a cube lost while servoing: each is retried
 // once, from above or from q_ob, and its cause reported.
 struct RetryCase {

@@ -13,8 +13,8 @@ inline std::vector<vpp_ros::ParamSpec> perceptionNodeParams() {
   return {
       required("cube_config", "the cube's geometry and markings, config/cube.yaml"),
       text("tag_config", "",
-           "config/tags.yaml: AprilTags are detected, on perception/tags, while someone subscribes (empty: "
-           "no tags)"),
+           "config/tags.yaml: AprilTags are detected, on perception/tags, while someone subscribes, and for "
+           "detect requests (empty: no tags)"),
       choice("pose_method", "visp", {"visp", "posit", "posit_baseline", "ippe"},
              "face pose from its four corners: ViSP's planar pose, coplanar POSIT, the seed's POSIT, "
              "OpenCV's IPPE"),

@@ -11,7 +11,7 @@ namespace vpp_task {
 inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
   using namespace vpp_ros::param;
   return join(
-      {robotFiles("kinematics of the tool and the camera", "task.yaml, cube.yaml, scene.yaml"),
+      {robotFiles("kinematics of the tool and the camera", "task.yaml, cube.yaml, scene.yaml, tags.yaml"),
        actionNames("its client: the task sends its goals there"),
        {
            text("camera_mount", "",
