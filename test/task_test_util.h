@@ -43,6 +43,13 @@ inline std::vector<double> armJoints() {
   return q;
 }
 
+// The arm is where `before` (armJoints()) saw it, within 1 mrad a joint.
+inline void expectArmUnmoved(const std::vector<double>& before) {
+  const auto after = armJoints();
+  ASSERT_EQ(before.size(), after.size());
+  for (size_t i = 0; i < before.size(); ++i) EXPECT_NEAR(before[i], after[i], 1e-3) << "the arm did not move";
+}
+
 inline double maxDistanceFromObserve(const std::vector<double>& q) {
   const auto q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
   double d = 0;

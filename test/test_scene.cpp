@@ -6,8 +6,8 @@
 #include <random>
 
 #include "vpp_sim/mjcf_builder.h"
-#include "vpp_sim/tag_textures.h"
 #include "vpp_sim/mujoco_model.h"
+#include "vpp_sim/tag_textures.h"
 #include "vpp_world/task_config.h"
 
 namespace {
@@ -78,10 +78,11 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
         const std::string texture = m()->names + m()->name_texadr[m()->mat_texid[gm]];
         bool on_this_cube = false;
         for (int f = 0; f < vpp_world::kNumFaces; ++f)
-          on_this_cube = on_this_cube ||
-                         texture == vpp_sim::tagTextureName(in_.tags.family,
-                                                            in_.tags.cubeTagId(in_.taggedCube(i),
-                                                                               static_cast<vpp_world::CubeFace>(f)));
+          on_this_cube =
+              on_this_cube ||
+              texture == vpp_sim::tagTextureName(
+                             in_.tags.family,
+                             in_.tags.cubeTagId(in_.taggedCube(i), static_cast<vpp_world::CubeFace>(f)));
         EXPECT_TRUE(on_this_cube) << vpp_sim::cubeBodyName(i) << ": " << texture;
         ++tags;
         continue;

@@ -21,9 +21,9 @@
 #include "vpp_eval/ground_truth.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_motion/kinematics.h"
+#include "vpp_sim/mjcf_builder.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/task_node_params.h"
-#include "vpp_sim/mjcf_builder.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
 #include "vpp_world/scene_spec.h"
@@ -94,9 +94,9 @@ void servoFromOffThePregrasp(bool tagged) {
   ASSERT_EQ(cubes.size(), 1u);
   const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
   const double e = cube.edge;
-  const Eigen::Isometry3d face =
-      tagged ? cubes[0] * vpp_world::cubeTagFrame(e, vpp_world::CubeFace::kPosZ) * vpp_world::cubeFaceInTagFrame(e)
-             : cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+  const Eigen::Isometry3d face = tagged ? cubes[0] * vpp_world::cubeTagFrame(e, vpp_world::CubeFace::kPosZ) *
+                                              vpp_world::cubeFaceInTagFrame(e)
+                                        : cubes[0] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
   ASSERT_GT(-face.linear().col(2).z(), 0.99) << "the cube rests on its bottom face";
   const vpp_motion::Kinematics tool_kin(VPP_URDF, "tool"), camera_kin(VPP_URDF, "camera_optical");
   const vpp_motion::ArmVector q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
@@ -235,11 +235,12 @@ TEST(Task, ATaggedCubeNamedByOneOfItsTagsIsPlacedAndNoOther) {
       // The goal's yaw turns a tagged cube's top tag (its M1 to M2).
       const auto judged =
           vpp_eval::judgeTaggedPlacement({after[i]}, scene.tags, scene.scene.places.at("bowl"), goal.yaw);
-      EXPECT_TRUE(vpp_eval::placed(judged)) << named << ": " << judged.err_m * 1e3 << " mm, "
-                                            << judged.yaw_err * 180 / M_PI << " deg";
-      std::printf("tagged cube 1 (tag %d): %.2f mm, %.2f deg from the target, %d IBVS iterations to %.2f px\n",
-                  goal.tag_id, judged.err_m * 1e3, judged.yaw_err * 180 / M_PI, r->ibvs_iterations,
-                  r->ibvs_final_rms_px);
+      EXPECT_TRUE(vpp_eval::placed(judged))
+          << named << ": " << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
+      std::printf(
+          "tagged cube 1 (tag %d): %.2f mm, %.2f deg from the target, %d IBVS iterations to %.2f px\n",
+          goal.tag_id, judged.err_m * 1e3, judged.yaw_err * 180 / M_PI, r->ibvs_iterations,
+          r->ibvs_final_rms_px);
     } else {
       EXPECT_LT((after[i].translation() - before[i].translation()).norm(), 0.002) << names[i] << " was moved";
     }
@@ -260,10 +261,7 @@ TEST(Task, AnUnknownTagIdIsRefusedAndAnAbsentTaggedCubeIsNotFound) {
   ASSERT_TRUE(r);
   EXPECT_FALSE(r->success);
   EXPECT_NE(r->message.find("on no tagged cube"), std::string::npos) << r->message;
-  const auto joints_after = armJoints();
-  ASSERT_EQ(joints_before.size(), joints_after.size());
-  for (size_t i = 0; i < joints_before.size(); ++i)
-    EXPECT_NEAR(joints_before[i], joints_after[i], 1e-3) << "the arm did not move";
+  vpp_test::expectArmUnmoved(joints_before);
   const auto cubes_before = truth();
   vpp_msgs::PickPlaceGoal absent = board;
   absent.tag_id = tags.cubeTagId(0, vpp_world::CubeFace::kPosZ);
@@ -308,9 +306,7 @@ TEST(Task, AnUnknownRegionANaNTargetANaNYawAndAPileAreRefusedBeforeTheArmMoves) 
   ASSERT_TRUE(r3);
   EXPECT_FALSE(r3->success);
   EXPECT_NE(r3->message.find("row_step"), std::string::npos) << r3->message;
-  const auto after = armJoints();
-  ASSERT_EQ(before.size(), after.size());
-  for (size_t i = 0; i < before.size(); ++i) EXPECT_NEAR(before[i], after[i], 1e-3) << "the arm did not move";
+  vpp_test::expectArmUnmoved(before);
 }
 
 int main(int argc, char** argv) {

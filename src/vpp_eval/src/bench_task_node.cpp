@@ -96,9 +96,10 @@ int main(int argc, char** argv) {
     // The cube the goal names: one of the tagged cubes, by one of its six tags.
     const int named = tagged > 0 ? std::uniform_int_distribution<int>(0, tagged - 1)(rng) : -1;
     const int tag_id =
-        named >= 0 ? tags.cubeTagId(named, static_cast<vpp_world::CubeFace>(
-                                               std::uniform_int_distribution<int>(0, vpp_world::kNumFaces - 1)(rng)))
-                   : -1;
+        named >= 0
+            ? tags.cubeTagId(named, static_cast<vpp_world::CubeFace>(
+                                        std::uniform_int_distribution<int>(0, vpp_world::kNumFaces - 1)(rng)))
+            : -1;
     const std::string body = "cube_" + std::to_string(named >= 0 ? scene.cube_pool + named : 0);
     const auto wall0 = std::chrono::steady_clock::now();
     // With neighbours, the place is kept free: a scene with another cube within the spawn's
@@ -114,7 +115,8 @@ int main(int argc, char** argv) {
       for (size_t i = 0; i < spawn.response.names.size(); ++i) {
         if (spawn.response.names[i] == body) continue;
         const auto& p = spawn.response.poses[i].position;
-        taken = taken || std::hypot(p.x - scene.places.at(region).x(), p.y - scene.places.at(region).y()) < 0.08;
+        taken =
+            taken || std::hypot(p.x - scene.places.at(region).x(), p.y - scene.places.at(region).y()) < 0.08;
       }
       if (!taken) break;
       spawn.request.rng_seed = rng();

@@ -199,7 +199,8 @@ TEST_F(RenderedTags, APoolTaggedCubeIsSeenAsACubeFaceOfTheRightCube) {
   EXPECT_EQ(top.tag_id, tags_.cubeTagId(cube, vpp_world::CubeFace::kPosZ));
   const Eigen::Vector3d centre = camera * top.camera_T_cube.translation();
   EXPECT_LT((centre - truth.position).norm(), 1e-3) << centre.transpose();
-  EXPECT_LT((camera * top.camera_T_face * Eigen::Vector3d::Constant(tags_.cube_edge / 2) - centre).norm(), 1e-9);
+  EXPECT_LT((camera * top.camera_T_face * Eigen::Vector3d::Constant(tags_.cube_edge / 2) - centre).norm(),
+            1e-9);
   // The face's z points down into the cube.
   EXPECT_LT((camera.linear() * top.camera_T_face.linear().col(2)).z(), -0.999);
   const Intrinsics k = intrinsics();

@@ -106,22 +106,8 @@ class PerceptionNode {
       return;
     }
     for (const auto& f : d.faces) {
-      vpp_msgs::CubeFace m;
-      m.tag_id = -1;
-      m.status = statusName(f.status);
-      if (f.status == FaceStatus::kOk) {
-        m.face_pose = toPose(f.camera_T_face);
-        m.cube_pose = toPose(f.camera_T_cube);
-      } else {
-        m.face_pose.orientation.w = m.cube_pose.orientation.w = 1;
-      }
-      for (int i = 0; i < 4; ++i) {
-        m.corners[2 * i] = f.corners[i].x();
-        m.corners[2 * i + 1] = f.corners[i].y();
-      }
-      m.reprojection_rms_px = f.reprojection_rms_px;
-      m.area_px = f.area_px;
-      out.faces.push_back(m);
+      out.faces.push_back(faceMessage(-1, statusName(f.status), f.status == FaceStatus::kOk, f.camera_T_face,
+                                      f.camera_T_cube, f.corners, f.reprojection_rms_px, f.area_px));
     }
     addTaggedFaces(tagged, &out);
     if (out.chosen < 0) {
@@ -148,29 +134,40 @@ class PerceptionNode {
     return !waiting_.empty();
   }
 
+  // A face of a marked cube (tag_id -1) or of a tagged one; poses only when `ok`.
+  static vpp_msgs::CubeFace faceMessage(int tag_id, const std::string& status, bool ok,
+                                        const Eigen::Isometry3d& camera_T_face,
+                                        const Eigen::Isometry3d& camera_T_cube,
+                                        const vpp_perception::Quad& corners, double rms_px, double area_px) {
+    vpp_msgs::CubeFace m;
+    m.tag_id = tag_id;
+    m.status = status;
+    if (ok) {
+      m.face_pose = toPose(camera_T_face);
+      m.cube_pose = toPose(camera_T_cube);
+    } else {
+      m.face_pose.orientation.w = m.cube_pose.orientation.w = 1;
+    }
+    for (int i = 0; i < 4; ++i) {
+      m.corners[2 * i] = corners[i].x();
+      m.corners[2 * i + 1] = corners[i].y();
+    }
+    m.reprojection_rms_px = rms_px;
+    m.area_px = area_px;
+    return m;
+  }
+
   // The tagged cubes' faces among the marked ones, all largest first; `chosen` the first ok.
   static void addTaggedFaces(const std::vector<vpp_perception::TaggedCubeFace>& tagged,
                              vpp_msgs::CubeDetections* out) {
     for (const auto& t : tagged) {
-      vpp_msgs::CubeFace m;
-      m.tag_id = t.tag_id;
-      m.status = vpp_perception::tagStatusName(t.status);
-      if (t.status == vpp_perception::TagStatus::kOk) {
-        m.face_pose = toPose(t.camera_T_face);
-        m.cube_pose = toPose(t.camera_T_cube);
-      } else {
-        m.face_pose.orientation.w = m.cube_pose.orientation.w = 1;
-      }
-      for (int i = 0; i < 4; ++i) {
-        m.corners[2 * i] = t.corners[i].x();
-        m.corners[2 * i + 1] = t.corners[i].y();
-      }
-      m.reprojection_rms_px = t.reprojection_rms_px;
-      m.area_px = t.area_px;
-      out->faces.push_back(m);
+      out->faces.push_back(faceMessage(t.tag_id, vpp_perception::tagStatusName(t.status),
+                                       t.status == vpp_perception::TagStatus::kOk, t.camera_T_face,
+                                       t.camera_T_cube, t.corners, t.reprojection_rms_px, t.area_px));
     }
-    std::stable_sort(out->faces.begin(), out->faces.end(),
-                     [](const vpp_msgs::CubeFace& a, const vpp_msgs::CubeFace& b) { return a.area_px > b.area_px; });
+    std::stable_sort(
+        out->faces.begin(), out->faces.end(),
+        [](const vpp_msgs::CubeFace& a, const vpp_msgs::CubeFace& b) { return a.area_px > b.area_px; });
     out->chosen = -1;
     for (size_t i = 0; i < out->faces.size() && out->chosen < 0; ++i)
       if (out->faces[i].status == "ok") out->chosen = static_cast<int>(i);

@@ -140,7 +140,8 @@ class Writer {
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
        << "    <material name=\"cube_mark\" rgba=\"" << rgba(in_.cube.mark_rgba)
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
-       << "    <material name=\"cube_tagged\" rgba=\"" << kTaggedCubeRgba << "\" specular=\"0\" shininess=\"0\"/>\n";
+       << "    <material name=\"cube_tagged\" rgba=\"" << kTaggedCubeRgba
+       << "\" specular=\"0\" shininess=\"0\"/>\n";
     for (int k = 0; k < in_.tags.cube_count; ++k) o_ << taggedCubeFaces(in_.tags, k, 0).assets;
     o_ << in_.extra_assets << "  </asset>\n"
        << "  <default>\n"

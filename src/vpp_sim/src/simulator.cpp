@@ -565,7 +565,8 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
     return refuse(TrajectoryError::kInvalidGoal, "no spawn region '" + region_name + "' in the scene config");
   }
   if (count < 0 || count > scene_.poolSize()) {
-    return refuse(TrajectoryError::kInvalidGoal, "count must be within 0.." + std::to_string(scene_.poolSize()));
+    return refuse(TrajectoryError::kInvalidGoal,
+                  "count must be within 0.." + std::to_string(scene_.poolSize()));
   }
   if (!(min_separation >= 0) || !std::isfinite(min_separation)) {
     return refuse(TrajectoryError::kInvalidGoal, "min_separation must be a non-negative number");

@@ -142,7 +142,8 @@ TagMjcf taggedCubeMjcf(const vpp_world::TagSpec& tags, const std::string& body, 
 Eigen::Vector3d tagBoardCentre(const SceneInputs& scene) {
   const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
   // The board's printed face over the table by its 1 mm white plate, and 0.05 mm of air.
-  return Eigen::Vector3d((r.x_min + r.x_max) / 2, (r.y_min + r.y_max) / 2, r.z - scene.cube.edge / 2 + 0.0011);
+  return Eigen::Vector3d((r.x_min + r.x_max) / 2, (r.y_min + r.y_max) / 2,
+                         r.z - scene.cube.edge / 2 + 0.0011);
 }
 
 TagMjcf tagBoardMjcf(const vpp_world::TagSpec& tags, const Eigen::Vector3d& centre) {

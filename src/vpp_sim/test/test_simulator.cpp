@@ -256,7 +256,8 @@ TEST(Simulator, TaggedCubesComeFromTheirOwnPoolSlots) {
   ASSERT_EQ(now.size(), 3u);
   for (const CubePose& p : placed) {
     bool found = false;
-    for (const CubePose& c : now) found = found || (c.name == p.name && (c.position - p.position).norm() < 1e-9);
+    for (const CubePose& c : now)
+      found = found || (c.name == p.name && (c.position - p.position).norm() < 1e-9);
     EXPECT_TRUE(found) << p.name;
   }
   // The same draws with or without tags: only the slots differ.

@@ -322,7 +322,8 @@ Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
     return false;
   };
   for (const auto& f : seen)
-    if (!named_cube && (cubeCentre(f, e) - cubeCentre(chosen, e)).norm() > 0.5 * e && !putDown(cubeCentre(f, e)))
+    if (!named_cube && (cubeCentre(f, e) - cubeCentre(chosen, e)).norm() > 0.5 * e &&
+        !putDown(cubeCentre(f, e)))
       candidates.push_back(f);
   std::string blocked, detail;  // the first cube left, and why
   for (const auto& face : candidates) {

@@ -601,21 +601,31 @@ class TaskNode : public vpp_task::TaskPorts {
       }
       return false;
     }
-    bool cubeFrame(vpp_task::ServoFrame* frame) {
-      vpp_msgs::CubeDetections::ConstPtr d;
+    // The message in `slot` when it is newer than the last frame taken, else null.
+    template <class Message>
+    boost::shared_ptr<const Message> takeNewer(const boost::shared_ptr<const Message>& slot) {
+      boost::shared_ptr<const Message> d;
       {
         std::lock_guard<std::mutex> l(node_.mutex_);
-        d = node_.detections_;
+        d = slot;
       }
-      if (!d || d->header.stamp <= last_.stamp) return false;
+      if (!d || d->header.stamp <= last_.stamp) return nullptr;
       last_ = d->header;
+      return d;
+    }
+    static vpp_task::Corners corners(const boost::array<double, 8>& uv) {
+      vpp_task::Corners c;
+      for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(uv[2 * i], uv[2 * i + 1]);
+      return c;
+    }
+    bool cubeFrame(vpp_task::ServoFrame* frame) {
+      const vpp_msgs::CubeDetections::ConstPtr d = takeNewer(node_.detections_);
+      if (!d) return false;
       frame->faces = node_.sightings(*d, kMarkedOnly);
       frame->corners.clear();
       frame->poses.clear();
       for (const auto& f : d->faces) {
-        vpp_task::Corners c;
-        for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(f.corners[2 * i], f.corners[2 * i + 1]);
-        frame->corners.push_back(c);
+        frame->corners.push_back(corners(f.corners));
         frame->poses.push_back(toEigen(f.face_pose));
       }
       frame->status = d->status + ": " + d->message;
@@ -623,13 +633,8 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     // The tagged cube's faces, each from its tag (vpp_world::cubeFaceInTagFrame).
     bool tagFrame(vpp_task::ServoFrame* frame) {
-      vpp_msgs::TagDetections::ConstPtr d;
-      {
-        std::lock_guard<std::mutex> l(node_.mutex_);
-        d = node_.tag_detections_;
-      }
-      if (!d || d->header.stamp <= last_.stamp) return false;
-      last_ = d->header;
+      const vpp_msgs::TagDetections::ConstPtr d = takeNewer(node_.tag_detections_);
+      if (!d) return false;
       *frame = vpp_task::ServoFrame{};
       const Eigen::Isometry3d face_in_tag = vpp_world::cubeFaceInTagFrame(node_.tags_.cube_edge);
       for (const auto& t : d->tags) {
@@ -639,15 +644,14 @@ class TaskNode : public vpp_task::TaskPorts {
         s.ok = t.status == "ok";
         s.cube_centre = face * Eigen::Vector3d::Constant(node_.tags_.cube_edge / 2);
         s.face_z = face.linear().col(2);
-        vpp_task::Corners c;
-        for (int i = 0; i < 4; ++i) c[i] = Eigen::Vector2d(t.corners[2 * i], t.corners[2 * i + 1]);
         frame->faces.push_back(s);
-        frame->corners.push_back(c);
+        frame->corners.push_back(corners(t.corners));
         frame->poses.push_back(face);
       }
-      frame->status = frame->faces.empty() ? "no tag of tagged cube " + std::to_string(tag_cube_) + " (" +
-                                                 d->status + (d->message.empty() ? "" : ": " + d->message) + ")"
-                                           : d->status;
+      frame->status = frame->faces.empty()
+                          ? "no tag of tagged cube " + std::to_string(tag_cube_) + " (" + d->status +
+                                (d->message.empty() ? "" : ": " + d->message) + ")"
+                          : d->status;
       return true;
     }
     vpp_motion::ArmVector joints() override { return node_.joints(); }
@@ -748,7 +752,7 @@ class TaskNode : public vpp_task::TaskPorts {
         if (target_cube_ < 0)
           throw Failure("tag id " + std::to_string(goal->tag_id) +
                         " is on no tagged cube (config/tags.yaml: " + std::to_string(tags_.cube_count) +
-                        " tagged cubes, the first's ids from " + std::to_string(tags_.cube_ids[0]) + ")");
+                        " tagged cubes, cube k's ids those of cube 0 + 6 k)");
       }
       if (goal->onto_cube && !goal->use_target)
         throw Failure("onto_cube needs use_target: the target's x and y choose the cube below");
@@ -774,8 +778,9 @@ class TaskNode : public vpp_task::TaskPorts {
       r = vpp_task::PickPlaceSequence(tool_kin_, sequence_config_, *this, &finger_model_).run(g);
       obstacles_.clear();
       if (r.success) r.message += " in " + region;
-      if (r.success && goal->use_tag) r.message = "tagged cube " + std::to_string(target_cube_) + " (tag " +
-                                                  std::to_string(goal->tag_id) + ") " + r.message;
+      if (r.success && goal->use_tag)
+        r.message = "tagged cube " + std::to_string(target_cube_) + " (tag " + std::to_string(goal->tag_id) +
+                    ") " + r.message;
     } catch (const std::exception& ex) {
       stop();
       r.success = false;

@@ -25,7 +25,8 @@ TagSpec loadTagSpec(const std::string& yaml_path) {
   if (t.family != "tag36h11") y.fail("family", "must be tag36h11 (got '" + t.family + "')");
   const YamlReader cube = y.child("tagged_cube");
   const size_t slash = yaml_path.rfind('/');
-  t.cube_edge = loadCubeSpec((slash == std::string::npos ? "." : yaml_path.substr(0, slash)) + "/cube.yaml").edge;
+  t.cube_edge =
+      loadCubeSpec((slash == std::string::npos ? "." : yaml_path.substr(0, slash)) + "/cube.yaml").edge;
   t.cube_count = cube.integer("count", 0, 16);
   t.cube_tag_size = cube.positive("tag_size");
   // The tag's white border (one cell of the 10 of a 36h11 tag) must fit on the face.
@@ -46,11 +47,13 @@ TagSpec loadTagSpec(const std::string& yaml_path) {
     for (int f = 0; f < kNumFaces; ++f) {
       const int id = t.cubeTagId(k, static_cast<CubeFace>(f));
       const std::string key = faceName(static_cast<CubeFace>(f));
-      if (id > 586) ids.fail(key, "takes tagged cube " + std::to_string(k) + " beyond tag36h11's ids (0..586)");
+      if (id > 586)
+        ids.fail(key, "takes tagged cube " + std::to_string(k) + " beyond tag36h11's ids (0..586)");
       if (id >= t.board.first_id && id < t.board.first_id + t.board.count())
         ids.fail(key, "gives tagged cube " + std::to_string(k) + " a board tag's id");
       if (!seen.insert(id).second)
-        ids.fail(key, "gives tagged cube " + std::to_string(k) + " an id another face has (cube k's ids are these + 6 k)");
+        ids.fail(key, "gives tagged cube " + std::to_string(k) +
+                          " an id another face has (cube k's ids are these + 6 k)");
     }
   }
   return t;

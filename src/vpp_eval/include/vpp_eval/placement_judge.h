@@ -55,10 +55,12 @@ inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, con
 }
 
 // Tagged cubes: a face's x is its tag's (M1 to M2), what a goal's yaw turns for them.
-inline Placement judgeTaggedPlacement(const std::vector<Eigen::Isometry3d>& cubes, const vpp_world::TagSpec& tags,
-                                      const Eigen::Vector3d& target, double yaw) {
+inline Placement judgeTaggedPlacement(const std::vector<Eigen::Isometry3d>& cubes,
+                                      const vpp_world::TagSpec& tags, const Eigen::Vector3d& target,
+                                      double yaw) {
   return judgePlacement(
-      cubes, [&tags](vpp_world::CubeFace f) { return vpp_world::cubeTagFrame(tags.cube_edge, f); }, target, yaw);
+      cubes, [&tags](vpp_world::CubeFace f) { return vpp_world::cubeTagFrame(tags.cube_edge, f); }, target,
+      yaw);
 }
 
 // The one verdict the demo, the benchmark and the tests give a placement: the cube rests

@@ -78,7 +78,8 @@ struct TaggedCubeFace {
 
 // The tags of `tags` that are on tagged cubes, as faces, largest first (board tags and
 // unknown ids are left out).
-std::vector<TaggedCubeFace> taggedCubeFaces(const std::vector<TagDetection>& tags, const vpp_world::TagSpec& spec);
+std::vector<TaggedCubeFace> taggedCubeFaces(const std::vector<TagDetection>& tags,
+                                            const vpp_world::TagSpec& spec);
 
 // The board's pose from every valid tag of it in view (all their corners in one ViSP
 // virtual-visual-servoing pose); ok false with fewer than `min_tags`.

@@ -168,7 +168,7 @@ class PickPlaceSequence {
   const std::vector<Eigen::Vector3d>* placed_ = nullptr;   // this goal's targets put down before
   double opening_ = 0;                                     // the fingers' opening for the next approach
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
-  bool named_cube_ = false;  // the goal's SequenceGoal::named_cube
+  bool named_cube_ = false;                                // the goal's SequenceGoal::named_cube
   size_t found_below_ = 0;  // leading entries of *placed_ not put down by this goal (onto_cube's)
 };
 
