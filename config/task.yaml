@@ -6,7 +6,7 @@ q_observe: [0.0, 0.5235987755982988, 0.0, -1.0471975511965976, 0.0, 1.5707963267
 joint_state_max_age: 0.5      # s: a finger reading this old in simulated and in wall time is no reading
 hold_slip: 0.005              # m: fingers this far inside the cube's edge have lost it
 arm_result_timeout: 120       # s, wall: longest wait for one arm goal's result
-gripper_result_timeout: 30    # s, simulated: longest wait for one gripper goal's result
+gripper_result_timeout: 30    # s, simulated (and wall, should the clock stall): longest wait for one gripper goal's result
 back_off: 0.05                # m: retreat along the tool axis after a failed approach
 detection_attempts: 3         # detection calls per look before "no cube"
 detection_timeout: 5          # s, wall: at most this per detection call (and half ~service_timeout)

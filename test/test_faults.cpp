@@ -5,6 +5,7 @@
 #include <ros/network.h>
 #include <ros/ros.h>
 #include <signal.h>
+#include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <vpp_msgs/SetCameraFaults.h>
 #include <xmlrpcpp/XmlRpcClient.h>
@@ -183,6 +184,49 @@ TEST(Faults, ACubeSlippingOutInTransitIsStoppedForFoundAgainAndPlaced) {
   for (const auto& s : said) noticed = noticed || s.find("slipped out of the gripper") != std::string::npos;
   EXPECT_TRUE(noticed) << "the task said the cube slipped";
   EXPECT_TRUE(judge(r, scene().places.at("table_spot"), -0.6));
+  EXPECT_TRUE(r && r->success) << (r ? r->message : "");
+}
+
+// The simulator stalls (sim/pause: no steps, no /clock) for 5 s of wall time in the middle
+// of the move to the place. The task's waits count wall time too, so it neither hangs
+// nor gives up: it says the clock stands still, the arm stays where the stall froze it, and
+// when the clock moves again the move goes on and the cube is placed.
+TEST(Faults, AClockStalledFor5sMidTrajectoryIsReportedAndTheMoveGoesOnWhenItResumes) {
+  spawnRandom(1, 56);
+  std::atomic<bool> paused{false};
+  std::vector<std::string> said;
+  std::thread staller;
+  double frozen_for = -1;  // s of simulated time that passed during the stall
+  const auto r = sendAndWait(goalAt("shelf", 0.2), [&](const vpp_msgs::PickPlaceFeedback& f) {
+    said.push_back(f.state + ": " + f.message);
+    if (f.state == "place" && !paused.exchange(true)) {
+      staller = std::thread([&] {
+        // Mid-trajectory: once the arm is under way (the simulator runs fast while it moves).
+        const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(20);
+        while (armSpeed() < 0.2 && ros::WallTime::now() < give_up) continue;
+        std_srvs::SetBool p;
+        p.request.data = true;
+        EXPECT_TRUE(ros::service::call("sim/pause", p) && p.response.success) << p.response.message;
+        ros::WallDuration(0.5).sleep();  // the /clock ticks already on their way arrive
+        const ros::Time t0 = ros::Time::now();
+        ros::WallDuration(4.5).sleep();
+        frozen_for = (ros::Time::now() - t0).toSec();
+        p.request.data = false;
+        EXPECT_TRUE(ros::service::call("sim/pause", p) && p.response.success) << p.response.message;
+      });
+    }
+  });
+  if (staller.joinable()) staller.join();
+  ASSERT_TRUE(paused);
+  EXPECT_LT(frozen_for, 0.05) << "the clock stood still";
+  bool stalled = false, resumed = false;
+  for (const auto& s : said) {
+    stalled = stalled || s.find("clock has stood still") != std::string::npos;
+    resumed = resumed || s.find("clock moves again") != std::string::npos;
+  }
+  EXPECT_TRUE(stalled) << "the task said the clock stands still";
+  EXPECT_TRUE(resumed) << "and that it moves again";
+  EXPECT_TRUE(judge(r, scene().places.at("shelf"), 0.2));
   EXPECT_TRUE(r && r->success) << (r ? r->message : "");
 }
 

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -127,6 +128,7 @@ class SimNode {
     cover_srv_ = nh.advertiseService("sim/cover_camera", &SimNode::onCoverCamera, this);
     camera_faults_srv_ = nh.advertiseService("sim/set_camera_faults", &SimNode::onCameraFaults, this);
     drop_srv_ = nh.advertiseService("sim/drop_held_cube", &SimNode::onDropHeldCube, this);
+    pause_srv_ = nh.advertiseService("sim/pause", &SimNode::onPause, this);
     trajectory_server_.registerGoalCallback(
         [this](TrajectoryServer::GoalHandle gh) { onTrajectoryGoal(gh); });
     trajectory_server_.registerCancelCallback(
@@ -193,6 +195,11 @@ class SimNode {
   void run() {
     publishClock(sim_.time());
     while (ros::ok()) {
+      if (paused_) {  // a stalled simulator: no step, no /clock, no messages
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        pace_factor_ = -1;  // the pace starts afresh on resuming
+        continue;
+      }
       {
         std::lock_guard<std::mutex> lock(mutex_);
         sim_.step();
@@ -536,6 +543,15 @@ class SimNode {
     cancelActiveTrajectory("replaced by a joint velocity command");
   }
 
+  bool onPause(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);  // between steps
+    paused_ = req.data;
+    res.success = true;
+    res.message = req.data ? "paused: no steps, /clock stopped" : "running";
+    ROS_WARN("vpp_sim: %s at %.3f s simulated", res.message.c_str(), sim_.time());
+    return true;
+  }
+
   bool onCoverCamera(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     camera_covered_ = req.data;
@@ -631,7 +647,7 @@ class SimNode {
   bool camera_on_demand_ = true;
   ros::Subscriber velocity_sub_;
   ros::Time trajectory_accepted_at_;
-  ros::ServiceServer cover_srv_, camera_faults_srv_, drop_srv_;
+  ros::ServiceServer cover_srv_, camera_faults_srv_, drop_srv_, pause_srv_;
   bool camera_covered_ = false;
   double frame_drop_fraction_ = 0, frame_delay_ = 0;  // sim/set_camera_faults
   std::mt19937 fault_rng_;
@@ -642,6 +658,7 @@ class SimNode {
   std::optional<GripperServer::GoalHandle> active_gripper_;
   int64_t gripper_goal_start_ = 0;
   double realtime_factor_ = 0, idle_realtime_factor_ = 1;
+  std::atomic<bool> paused_{false};  // sim/pause
   static constexpr std::chrono::milliseconds kMaxLag{20};
   double pace_factor_ = -1, pace_sim_ = 0;  // the pace's anchor: factor, simulated and wall time
   std::chrono::steady_clock::time_point pace_wall_;

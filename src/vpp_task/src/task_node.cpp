@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -268,6 +269,49 @@ class TaskNode : public vpp_task::TaskPorts {
     return true;
   }
 
+  // Waits for `client`'s goal to end, polling on wall time: actionlib's own waits count in
+  // ros::Time and never end while a simulated clock stands still. Bounded by `sim_timeout`
+  // (s, simulated; 0: none) and `wall_timeout` (s); `check` runs at every poll and may throw.
+  template <class Client>
+  bool waitDone(Client& client, double sim_timeout, double wall_timeout,
+                const std::function<void()>& check = {}) {
+    const ros::Time t0 = ros::Time::now();
+    const ros::WallTime w0 = ros::WallTime::now();
+    while (ros::ok()) {
+      if (client.getState().isDone()) return true;
+      if (check) check();
+      watchClock();
+      if (sim_timeout > 0 && (ros::Time::now() - t0).toSec() > sim_timeout) return false;
+      if ((ros::WallTime::now() - w0).toSec() > wall_timeout) return false;
+      ros::WallDuration(0.005).sleep();
+    }
+    return false;
+  }
+
+  // Reports, once, a simulated clock that has not moved for kClockStall of wall time since
+  // it was last seen moving, and reports it moving again.
+  void watchClock() {
+    const ros::Time t = ros::Time::now();
+    const ros::WallTime w = ros::WallTime::now();
+    if (t != clock_seen_) {
+      if (clock_stalled_) {
+        char buf[120];
+        std::snprintf(buf, sizeof buf, "the simulated clock moves again after %.1f s of wall time; going on",
+                      (w - clock_seen_wall_).toSec());
+        feedback("recover", buf);
+      }
+      clock_seen_ = t, clock_seen_wall_ = w, clock_stalled_ = false;
+    } else if (!clock_stalled_ && (w - clock_seen_wall_).toSec() > kClockStall) {
+      clock_stalled_ = true;
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "the simulated clock has stood still for %.1f s of wall time; waiting for it (the arm "
+                    "moves only as it does)",
+                    kClockStall);
+      feedback("recover", buf);
+    }
+  }
+
   // Runs a trajectory to its end. Holding a cube (held_edge > 0), the fingers are watched on
   // the way: when they lose it the trajectory is canceled (the arm holds where it is) and
   // CubeDropped thrown.
@@ -276,18 +320,17 @@ class TaskNode : public vpp_task::TaskPorts {
     control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
-    const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(config_.arm_result_timeout);
-    while (!arm_.waitForResult(ros::Duration(0.02))) {
+    const bool done = waitDone(arm_, 0, config_.arm_result_timeout, [&] {
       if (held_edge > 0 && lostHold(held_edge)) {
         arm_.cancelGoal();
         stop();
         throw vpp_task::CubeDropped(what +
                                     ": the cube slipped out of the gripper in transit; the arm was stopped");
       }
-      if (ros::WallTime::now() > deadline || !ros::ok()) {
-        arm_.cancelGoal();
-        throw Failure(what + ": the arm did not finish");
-      }
+    });
+    if (!done) {
+      arm_.cancelGoal();
+      throw Failure(what + ": the arm did not finish");
     }
     const auto r = arm_.getResult();
     const actionlib::SimpleClientGoalState state = arm_.getState();
@@ -395,7 +438,7 @@ class TaskNode : public vpp_task::TaskPorts {
     g.command.position = opening;
     g.command.max_effort = grip_force_;
     gripper_.sendGoal(g);
-    if (!gripper_.waitForResult(ros::Duration(config_.gripper_result_timeout)))
+    if (!waitDone(gripper_, config_.gripper_result_timeout, config_.gripper_result_timeout))
       throw Failure(what + ": the gripper did not finish");
     if (gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
       throw Failure(what + ": the gripper refused or failed: " + gripper_.getState().getText());
@@ -563,7 +606,7 @@ class TaskNode : public vpp_task::TaskPorts {
         vpp_task::servoStepTrajectory(q, servo_velocity_, 0, servo_horizon_, servo_acceleration_);
     servo_velocity_ = vpp_motion::ArmVector{};
     sendServoTrajectory(points);
-    arm_.waitForResult(ros::Duration(points.back().time + 0.5));
+    waitDone(arm_, points.back().time + 0.5, points.back().time + 5.0);
     awaitRestingJoints();
   }
 
@@ -594,9 +637,14 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     ~ServoAdapter() override { sub_.shutdown(); }
     double now() override { return node_.now(); }
+    // Also ends after ~servo_timeout of wall time without a frame: a stalled clock.
     bool nextFrame(double deadline, vpp_task::ServoFrame* frame) override {
-      while (ros::ok() && now() < deadline) {
-        if (tag_cube_ >= 0 ? tagFrame(frame) : cubeFrame(frame)) return true;
+      while (ros::ok() && now() < deadline &&
+             (ros::WallTime::now() - last_frame_wall_).toSec() < node_.servo_timeout_) {
+        if (tag_cube_ >= 0 ? tagFrame(frame) : cubeFrame(frame)) {
+          last_frame_wall_ = ros::WallTime::now();
+          return true;
+        }
         ros::WallDuration(0.002).sleep();
       }
       return false;
@@ -674,6 +722,7 @@ class TaskNode : public vpp_task::TaskPorts {
     int tag_cube_;
     ros::Subscriber sub_;
     std_msgs::Header last_;
+    ros::WallTime last_frame_wall_ = ros::WallTime::now();
   };
 
   double servoLoop(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
@@ -831,6 +880,10 @@ class TaskNode : public vpp_task::TaskPorts {
   bool arm_at_rest_ = false;
   static constexpr double kRestSpeed = 0.05;  // rad/s: every arm joint slower is at rest
   static constexpr std::chrono::milliseconds kRestWait{500};
+  static constexpr double kClockStall = 1.0;  // s of wall time without a /clock tick: reported
+  ros::Time clock_seen_;                      // watchClock's last reading, and when it changed
+  ros::WallTime clock_seen_wall_;
+  bool clock_stalled_ = false;
   bool fingers_at_rest_ = false;
   uint64_t finger_messages_ = 0;
   static constexpr double kFingerRestSpeed = 0.002;  // m/s of gap change: the fingers are still
