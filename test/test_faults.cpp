@@ -1,6 +1,7 @@
 // rostest (faults.test): the whole system picking and placing while faults are injected.
 // For each: the task notices, the arm stops or waits, and the goal either succeeds with the
 // cube where ground truth says it is, or fails naming the cause; never a false success.
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <ros/network.h>
 #include <ros/ros.h>
@@ -228,6 +229,48 @@ TEST(Faults, AClockStalledFor5sMidTrajectoryIsReportedAndTheMoveGoesOnWhenItResu
   EXPECT_TRUE(resumed) << "and that it moves again";
   EXPECT_TRUE(judge(r, scene().places.at("shelf"), 0.2));
   EXPECT_TRUE(r && r->success) << (r ? r->message : "");
+}
+
+// Threads of a process (Linux: its /proc/<pid>/task entries); -1 when it cannot be read.
+int threadCount(int pid) {
+  DIR* d = opendir(("/proc/" + std::to_string(pid) + "/task").c_str());
+  if (!d) return -1;
+  int n = 0;
+  while (const dirent* e = readdir(d)) n += e->d_name[0] != '.';
+  closedir(d);
+  return n;
+}
+
+// A planner that never answers (last: the calls it holds are never answered in this run).
+// Each goal fails naming the call; the task gives up on each call after ~service_timeout
+// and leaves its thread waiting, but no more than 4 per service: goal after goal, its
+// thread count stays within 4 of where it was, and the later goals fail at once.
+TEST(Faults, APlannerThatNeverAnswersFailsEachGoalWithTheCauseAndCostsAtMostFourThreads) {
+  spawnRandom(1, 57);
+  const int pid = nodePid("/vpp_task");
+  ASSERT_GT(pid, 0);
+  ros::param::set("/delayed_motion/delay", 0.0);
+  // A first goal with an answering planner: every thread the task keeps is started.
+  EXPECT_TRUE(judge(sendAndWait(goalAt("table_spot", 0.0)), scene().places.at("table_spot"), 0.0));
+  spawnRandom(1, 58);
+  const int before = threadCount(pid);
+  ASSERT_GT(before, 0);
+  ros::param::set("/delayed_motion/delay", 1e5);
+  std::vector<double> seconds;
+  for (int goal = 0; goal < 3; ++goal) {
+    const ros::WallTime t0 = ros::WallTime::now();
+    const auto r = sendAndWait(goalAt("bowl", 0.0));
+    seconds.push_back((ros::WallTime::now() - t0).toSec());
+    ASSERT_TRUE(r);
+    EXPECT_FALSE(r->success);
+    EXPECT_NE(r->message.find("the call to"), std::string::npos) << r->message;
+    EXPECT_NE(r->message.find("failed twice"), std::string::npos) << r->message;
+    const int now = threadCount(pid);
+    std::printf("goal %d: %.1f s wall, %d threads (%d before): %s\n", goal + 1, seconds.back(), now, before,
+                r->message.c_str());
+    EXPECT_LE(now, before + 4) << "goal " << goal + 1;
+  }
+  EXPECT_LT(seconds[2], 5.0) << "with 4 calls given up on, the third goal is refused at once";
 }
 
 int main(int argc, char** argv) {

@@ -21,11 +21,13 @@
 #include <vpp_msgs/TagDetections.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <functional>
 #include <future>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -234,6 +236,14 @@ class TaskNode : public vpp_task::TaskPorts {
 
   double now() const { return ros::Time::now().toSec(); }
 
+  // The count of callOnce's calls to `service` given up on and not answered yet.
+  std::shared_ptr<std::atomic<int>> abandonedCalls(const std::string& service) {
+    std::lock_guard<std::mutex> l(abandoned_mutex_);
+    auto& c = abandoned_calls_[service];
+    if (!c) c = std::make_shared<std::atomic<int>>(0);
+    return c;
+  }
+
   // A service call that fails or does not answer within ~service_timeout (wall time; the
   // server restarting, a dropped connection, a hung planner) is asked once more, after the
   // service is back (within ~service_timeout, at least 5 s); the requests are stateless, so
@@ -253,19 +263,45 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
   // One call on its own thread, so that a server that never answers cannot hold the task:
-  // after the timeout the thread is left to finish on its own copy of the request.
+  // after the timeout the thread is left to finish on its own copy of the request. Threads
+  // left so are counted per service; with kMaxAbandonedCalls of them still waiting, a call
+  // to that service is refused at once, so a server that never answers costs at most that
+  // many threads.
   template <class Service>
   bool callOnce(const std::string& name, Service& s) {
-    auto call = std::make_shared<Service>(s);
-    auto answered = std::make_shared<std::promise<bool>>();
-    std::future<bool> done = answered->get_future();
-    std::thread([name, call, answered] { answered->set_value(ros::service::call(name, *call)); }).detach();
-    if (done.wait_for(std::chrono::duration<double>(service_timeout_)) != std::future_status::ready) {
-      ROS_ERROR("task: %s did not answer within %.1f s", name.c_str(), service_timeout_);
+    const std::shared_ptr<std::atomic<int>> abandoned = abandonedCalls(name);
+    if (*abandoned >= kMaxAbandonedCalls) {
+      ROS_ERROR("task: %s: %d earlier calls have not been answered; not calling it again until one is",
+                name.c_str(), abandoned->load());
       return false;
     }
+    struct Call {
+      Service service;
+      std::promise<bool> answered;
+      std::mutex mutex;
+      bool finished = false, given_up = false;  // under mutex
+    };
+    auto call = std::make_shared<Call>();
+    call->service = s;
+    std::future<bool> done = call->answered.get_future();
+    std::thread([name, call, abandoned] {
+      const bool ok = ros::service::call(name, call->service);
+      std::lock_guard<std::mutex> l(call->mutex);
+      call->finished = true;
+      if (call->given_up) --*abandoned;
+      call->answered.set_value(ok);
+    }).detach();
+    if (done.wait_for(std::chrono::duration<double>(service_timeout_)) != std::future_status::ready) {
+      std::lock_guard<std::mutex> l(call->mutex);
+      if (!call->finished) {
+        call->given_up = true;
+        ++*abandoned;
+        ROS_ERROR("task: %s did not answer within %.1f s", name.c_str(), service_timeout_);
+        return false;
+      }
+    }
     if (!done.get()) return false;
-    s.response = call->response;
+    s.response = call->service.response;
     return true;
   }
 
@@ -880,6 +916,9 @@ class TaskNode : public vpp_task::TaskPorts {
   bool arm_at_rest_ = false;
   static constexpr double kRestSpeed = 0.05;  // rad/s: every arm joint slower is at rest
   static constexpr std::chrono::milliseconds kRestWait{500};
+  static constexpr int kMaxAbandonedCalls = 4;  // per service: callOnce
+  std::mutex abandoned_mutex_;
+  std::map<std::string, std::shared_ptr<std::atomic<int>>> abandoned_calls_;  // by service
   static constexpr double kClockStall = 1.0;  // s of wall time without a /clock tick: reported
   ros::Time clock_seen_;                      // watchClock's last reading, and when it changed
   ros::WallTime clock_seen_wall_;
