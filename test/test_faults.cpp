@@ -257,11 +257,13 @@ TEST(Faults, APlannerThatNeverAnswersFailsEachGoalWithTheCauseAndCostsAtMostFour
   ASSERT_GT(before, 0);
   ros::param::set("/delayed_motion/delay", 1e5);
   std::vector<double> seconds;
+  std::string last_message;
   for (int goal = 0; goal < 3; ++goal) {
     const ros::WallTime t0 = ros::WallTime::now();
     const auto r = sendAndWait(goalAt("bowl", 0.0));
     seconds.push_back((ros::WallTime::now() - t0).toSec());
     ASSERT_TRUE(r);
+    last_message = r->message;
     EXPECT_FALSE(r->success);
     EXPECT_NE(r->message.find("the call to"), std::string::npos) << r->message;
     EXPECT_NE(r->message.find("failed twice"), std::string::npos) << r->message;
@@ -271,6 +273,7 @@ TEST(Faults, APlannerThatNeverAnswersFailsEachGoalWithTheCauseAndCostsAtMostFour
     EXPECT_LE(now, before + 4) << "goal " << goal + 1;
   }
   EXPECT_LT(seconds[2], 5.0) << "with 4 calls given up on, the third goal is refused at once";
+  EXPECT_NE(last_message.find("earlier calls have not been answered"), std::string::npos) << last_message;
 }
 
 int main(int argc, char** argv) {

@@ -251,15 +251,18 @@ class TaskNode : public vpp_task::TaskPorts {
   // Throws a Failure naming `what` when neither answers.
   template <class Service>
   void callService(const std::string& name, Service& s, const std::string& what) {
-    if (callOnce(name, s)) return;
+    std::string why;
+    if (callOnce(name, s, &why)) return;
     // A respawned node takes seconds to serve again (perception: 5.3 s in CI after SIGKILL).
     const double wait = std::max(5.0, service_timeout_);
     ROS_WARN("task: %s: the call to %s failed or timed out; waiting up to %.0f s for it and asking once more",
              what.c_str(), name.c_str(), wait);
-    if (ros::service::waitForService(name, ros::Duration(wait)) && callOnce(name, s)) return;
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.0f", service_timeout_);
-    throw Failure(what + ": the call to " + name + " failed twice (no answer, or none within " + buf + " s)");
+    if (!ros::service::waitForService(name, ros::Duration(wait))) {
+      why = "not advertised again within " + std::to_string(static_cast<int>(wait)) + " s";
+    } else if (callOnce(name, s, &why)) {
+      return;
+    }
+    throw Failure(what + ": the call to " + name + " failed twice (" + why + ")");
   }
 
   // One call on its own thread, so that a server that never answers cannot hold the task:
@@ -268,11 +271,12 @@ class TaskNode : public vpp_task::TaskPorts {
   // to that service is refused at once, so a server that never answers costs at most that
   // many threads.
   template <class Service>
-  bool callOnce(const std::string& name, Service& s) {
+  // `why`: the reason when it returns false.
+  bool callOnce(const std::string& name, Service& s, std::string* why) {
     const std::shared_ptr<std::atomic<int>> abandoned = abandonedCalls(name);
     if (*abandoned >= kMaxAbandonedCalls) {
-      ROS_ERROR("task: %s: %d earlier calls have not been answered; not calling it again until one is",
-                name.c_str(), abandoned->load());
+      *why = "not called: " + std::to_string(abandoned->load()) + " earlier calls have not been answered";
+      ROS_ERROR("task: %s: %s", name.c_str(), why->c_str());
       return false;
     }
     struct Call {
@@ -296,11 +300,17 @@ class TaskNode : public vpp_task::TaskPorts {
       if (!call->finished) {
         call->given_up = true;
         ++*abandoned;
-        ROS_ERROR("task: %s did not answer within %.1f s", name.c_str(), service_timeout_);
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "no answer within %.0f s", service_timeout_);
+        *why = buf;
+        ROS_ERROR("task: %s: %s", name.c_str(), buf);
         return false;
       }
     }
-    if (!done.get()) return false;
+    if (!done.get()) {
+      *why = "the call failed (no server, or the connection dropped)";
+      return false;
+    }
     s.response = call->service.response;
     return true;
   }
