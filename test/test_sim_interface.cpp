@@ -264,20 +264,16 @@ TEST_F(SimInterface, TheGripperClosesOnNothingAndRefusesBadCommands) {
 }
 
 TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
-  // When the arm started and stopped moving, by the joint states' stamps (the simulator's
-  // time; this node's clock lags it while physics runs free).
+  // The arm's path in time, by the joint states' stamps (the simulator's time; this node's
+  // clock lags it while physics runs free).
   std::mutex m;
-  ros::Time first_move, last_move;
-  auto sub = nh_->subscribe<sensor_msgs::JointState>("joint_states", 100,
-                                                     [&](const sensor_msgs::JointStateConstPtr& js) {
-                                                       bool moving = false;
-                                                       for (int i = 0; i < 7; ++i)
-                                                         moving = moving || std::abs(js->velocity[i]) > 1e-3;
-                                                       std::lock_guard<std::mutex> l(m);
-                                                       if (moving && first_move.isZero())
-                                                         first_move = js->header.stamp;
-                                                       if (moving) last_move = js->header.stamp;
-                                                     });
+  std::vector<std::pair<ros::Time, std::vector<double>>> path;
+  auto sub = nh_->subscribe<sensor_msgs::JointState>(
+      "joint_states", 1000, [&](const sensor_msgs::JointStateConstPtr& js) {
+        std::lock_guard<std::mutex> l(m);
+        path.emplace_back(js->header.stamp,
+                          std::vector<double>(js->position.begin(), js->position.begin() + 7));
+      });
   auto g = goalTo(kObserve, 3.0);
   const ros::Time start = ros::Time::now() + ros::Duration(1.0);
   g.trajectory.header.stamp = start;
@@ -289,13 +285,41 @@ TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
   ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
   ASSERT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
       << trajectory_->getResult()->error_string;
+  // The result can overtake the motion's last joint_states by a lot under load: read the
+  // path once a message from after the trajectory's end has come in (up to 10 s wall).
+  const ros::Time after_end = start + ros::Duration(3.2);
+  for (const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10.0);
+       ros::WallTime::now() < until; ros::WallDuration(0.01).sleep()) {
+    std::lock_guard<std::mutex> l(m);
+    if (!path.empty() && path.back().first >= after_end) break;
+  }
+  // A single point without velocities is followed at constant speed: the joint that travels
+  // furthest passes a quarter and three quarters of its travel at 0.75 s and 2.25 s after the
+  // stamp (plus the tracking lag, a few milliseconds).
+  int j = 0;
+  for (int i = 1; i < 7; ++i)
+    if (std::abs(kObserve[i] - before[i]) > std::abs(kObserve[j] - before[j])) j = i;
+  ASSERT_GT(std::abs(kObserve[j] - before[j]), 0.3) << "the test needs a motion to time";
+  auto passes = [&](double fraction) {
+    const double level = before[j] + fraction * (kObserve[j] - before[j]);
+    const double sign = kObserve[j] > before[j] ? 1.0 : -1.0;
+    for (size_t k = 1; k < path.size(); ++k) {
+      const double q0 = path[k - 1].second[j], q1 = path[k].second[j];
+      if (sign * (q0 - level) < 0 && sign * (q1 - level) >= 0) {
+        const double s = (level - q0) / (q1 - q0);
+        return (path[k - 1].first - start).toSec() + s * (path[k].first - path[k - 1].first).toSec();
+      }
+    }
+    return -1.0;
+  };
   {
     std::lock_guard<std::mutex> l(m);
-    ASSERT_FALSE(first_move.isZero());
-    EXPECT_GE((first_move - start).toSec(), -0.011) << "the arm moved before the stamp";
-    EXPECT_NEAR((last_move - start).toSec(), 3.0, 0.05) << "the motion did not take the trajectory's 3 s";
+    ASSERT_GE(path.back().first, after_end) << "no joint_states from after the trajectory's end";
+    const double quarter = passes(0.25), three_quarters = passes(0.75);
+    EXPECT_NEAR(quarter, 0.75, 0.05) << "a quarter of the way " << quarter << " s after the stamp";
+    EXPECT_NEAR(three_quarters, 2.25, 0.05) << "three quarters " << three_quarters << " s after the stamp";
   }
-  ros::Duration(0.5).sleep();  // joint_states lags the result by up to a message
+  ros::Duration(0.5).sleep();
   const std::vector<double> q = armPositions();
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(q[i], kObserve[i], 0.003);
 }
