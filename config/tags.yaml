@@ -14,3 +14,10 @@ board:                   # the hand-eye calibration target, lying flat on the ta
   tag_size: 0.040
   gap: 0.012
   first_id: 100          # ids run along rows from the top-left tag (as the camera sees it upright)
+tagged_box:              # white boxes of another size, one tag per face, grasped across their
+                         # narrowest side under the top face; body as the marked cube's
+                         # (friction; mass by volume at the cube's density)
+  count: 2               # in the simulator's pool after the tagged cubes
+  size: {x: 0.040, y: 0.060, z: 0.030}
+  ids: {px: 40, nx: 41, py: 42, ny: 43, pz: 44, nz: 45}   # the first box's; box k's are these + 6 k
+  tag_sizes: {px: 0.020, nx: 0.020, py: 0.020, ny: 0.020, pz: 0.030, nz: 0.030}

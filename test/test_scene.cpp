@@ -43,16 +43,23 @@ TEST_F(Scene, CompilesWithMujoco222) {
 
 TEST_F(Scene, CubesMatchTheCubeConfig) {
   ASSERT_GT(in_.tags.cube_count, 0);
-  for (int i = 0; i < in_.poolSize(); ++i) {  // the tagged cubes' bodies too
+  ASSERT_GT(in_.tags.box_count, 0);
+  int boxes = 0;
+  for (int i = 0; i < in_.poolSize(); ++i) {  // the tagged cubes' and boxes' bodies too
+    const int object = in_.taggedObject(i);
+    const bool tagged = object >= 0;
+    // A tagged box has its own size and the cube's density.
+    const Eigen::Vector3d size =
+        tagged ? in_.tags.objectSize(object) : Eigen::Vector3d::Constant(in_.cube.edge);
+    boxes += tagged && in_.tags.isBox(object);
     const int body = vpp_sim::bodyId(m(), vpp_sim::cubeBodyName(i));
-    EXPECT_NEAR(m()->body_mass[body], in_.cube.mass, 1e-12);
+    EXPECT_NEAR(m()->body_mass[body], in_.cube.mass * size.prod() / std::pow(in_.cube.edge, 3), 1e-12);
     const int geom = mj_name2id(m(), mjOBJ_GEOM, (vpp_sim::cubeBodyName(i) + "_box").c_str());
     ASSERT_GE(geom, 0);
     EXPECT_EQ(m()->geom_type[geom], mjGEOM_BOX);
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m()->geom_size[3 * geom + k], in_.cube.edge / 2, 1e-12);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(m()->geom_size[3 * geom + k], size[k] / 2, 1e-12);
     const int mat = m()->geom_matid[geom];
     ASSERT_GE(mat, 0);
-    const bool tagged = in_.taggedCube(i) >= 0;
     if (!tagged) {
       for (int k = 0; k < 4; ++k) EXPECT_NEAR(m()->mat_rgba[4 * mat + k], in_.cube.mark_rgba[k], 1e-6);
     }
@@ -65,8 +72,7 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
         // Corner spheres (mjcf_builder.h): inside the box, tangent to its three faces.
         ++corners;
         const double r = m()->geom_size[3 * g];
-        for (int k = 0; k < 3; ++k)
-          EXPECT_NEAR(std::abs(m()->geom_pos[3 * g + k]) + r, in_.cube.edge / 2, 1e-12);
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::abs(m()->geom_pos[3 * g + k]) + r, size[k] / 2, 1e-12);
         EXPECT_EQ(m()->geom_contype[g], vpp_sim::kCornerContype);
         continue;
       }
@@ -78,11 +84,10 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
         const std::string texture = m()->names + m()->name_texadr[m()->mat_texid[gm]];
         bool on_this_cube = false;
         for (int f = 0; f < vpp_world::kNumFaces; ++f)
-          on_this_cube =
-              on_this_cube ||
-              texture == vpp_sim::tagTextureName(
-                             in_.tags.family,
-                             in_.tags.cubeTagId(in_.taggedCube(i), static_cast<vpp_world::CubeFace>(f)));
+          on_this_cube = on_this_cube ||
+                         texture == vpp_sim::tagTextureName(
+                                        in_.tags.family, in_.tags.tagId(in_.taggedObject(i),
+                                                                        static_cast<vpp_world::CubeFace>(f)));
         EXPECT_TRUE(on_this_cube) << vpp_sim::cubeBodyName(i) << ": " << texture;
         ++tags;
         continue;
@@ -109,6 +114,7 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     EXPECT_FALSE((m()->geom_contype[geom] & m()->geom_conaffinity[table]) ||
                  (m()->geom_contype[table] & m()->geom_conaffinity[geom]));
   }
+  EXPECT_EQ(boxes, in_.tags.box_count);
 }
 
 TEST_F(Scene, CubesStartWhereTheSceneConfigPutsThem) {

@@ -221,7 +221,7 @@ TEST(Task, ATaggedCubeNamedByOneOfItsTagsIsPlacedAndNoOther) {
   goal.region = "bowl";
   goal.yaw = 0.6;
   goal.use_tag = true;
-  goal.tag_id = scene.tags.cubeTagId(1, vpp_world::CubeFace::kNegY);
+  goal.tag_id = scene.tags.tagId(1, vpp_world::CubeFace::kNegY);
   const auto r = sendAndWait(goal);
   ASSERT_TRUE(r);
   ASSERT_TRUE(r->success) << r->message;
@@ -264,7 +264,7 @@ TEST(Task, AnUnknownTagIdIsRefusedAndAnAbsentTaggedCubeIsNotFound) {
   vpp_test::expectArmUnmoved(joints_before);
   const auto cubes_before = truth();
   vpp_msgs::PickPlaceGoal absent = board;
-  absent.tag_id = tags.cubeTagId(0, vpp_world::CubeFace::kPosZ);
+  absent.tag_id = tags.tagId(0, vpp_world::CubeFace::kPosZ);
   const auto r2 = sendAndWait(absent);
   ASSERT_TRUE(r2);
   EXPECT_FALSE(r2->success);

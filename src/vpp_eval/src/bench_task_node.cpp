@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
     const int named = tagged > 0 ? std::uniform_int_distribution<int>(0, tagged - 1)(rng) : -1;
     const int tag_id =
         named >= 0
-            ? tags.cubeTagId(named, static_cast<vpp_world::CubeFace>(
+            ? tags.tagId(named, static_cast<vpp_world::CubeFace>(
                                         std::uniform_int_distribution<int>(0, vpp_world::kNumFaces - 1)(rng)))
             : -1;
     const std::string body = "cube_" + std::to_string(named >= 0 ? scene.cube_pool + named : 0);

@@ -173,7 +173,7 @@ TEST_F(RenderedTags, ATagCutByTheImageBorderGivesNoPose) {
 
 // A tagged cube of the simulator's pool, lying turned on the table: perception's face from
 // its top tag is the face frame of the marked cubes (centre e/2 inside along each axis), on
-// the right cube, and the tag's corners project where cubeTagCornersInFaceFrame puts them.
+// the right cube, and the tag's corners project where tagCornersInFaceFrame puts them.
 TEST_F(RenderedTags, APoolTaggedCubeIsSeenAsACubeFaceOfTheRightCube) {
   const vpp_sim::SceneInputs& scene = sim_->scene();
   const int cube = 2;
@@ -196,7 +196,7 @@ TEST_F(RenderedTags, APoolTaggedCubeIsSeenAsACubeFaceOfTheRightCube) {
   const TaggedCubeFace& top = faces[0];
   ASSERT_EQ(top.status, TagStatus::kOk);
   EXPECT_EQ(top.cube, cube);
-  EXPECT_EQ(top.tag_id, tags_.cubeTagId(cube, vpp_world::CubeFace::kPosZ));
+  EXPECT_EQ(top.tag_id, tags_.tagId(cube, vpp_world::CubeFace::kPosZ));
   const Eigen::Vector3d centre = camera * top.camera_T_cube.translation();
   EXPECT_LT((centre - truth.position).norm(), 1e-3) << centre.transpose();
   EXPECT_LT((camera * top.camera_T_face * Eigen::Vector3d::Constant(tags_.cube_edge / 2) - centre).norm(),
@@ -204,7 +204,7 @@ TEST_F(RenderedTags, APoolTaggedCubeIsSeenAsACubeFaceOfTheRightCube) {
   // The face's z points down into the cube.
   EXPECT_LT((camera.linear() * top.camera_T_face.linear().col(2)).z(), -0.999);
   const Intrinsics k = intrinsics();
-  const auto model = vpp_world::cubeTagCornersInFaceFrame(tags_);
+  const auto model = vpp_world::tagCornersInFaceFrame(tags_, top.tag_id);
   for (int i = 0; i < 4; ++i) {
     const Eigen::Vector3d p = top.camera_T_face * model[i];
     const Eigen::Vector2d px(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);

@@ -85,7 +85,7 @@ class PerceptionNode {
     // Tags are looked for while someone watches them, and for detect requests when the
     // scene may hold tagged cubes: the cube pipeline alone keeps its 2 ms a frame.
     std::vector<vpp_perception::TaggedCubeFace> tagged;
-    if (tagsWatched() || (tags_ && tags_->cube_count > 0 && detectWaiting())) {
+    if (tagsWatched() || (tags_ && tags_->objectCount() > 0 && detectWaiting())) {
       std::vector<vpp_perception::TagDetection> found;
       std::string tag_error;
       try {
@@ -106,8 +106,11 @@ class PerceptionNode {
       return;
     }
     for (const auto& f : d.faces) {
-      out.faces.push_back(faceMessage(-1, statusName(f.status), f.status == FaceStatus::kOk, f.camera_T_face,
-                                      f.camera_T_cube, f.corners, f.reprojection_rms_px, f.area_px));
+      vpp_msgs::CubeFace m =
+          faceMessage(-1, statusName(f.status), f.status == FaceStatus::kOk, f.camera_T_face, f.camera_T_cube,
+                      f.corners, f.reprojection_rms_px, f.area_px);
+      m.size.x = m.size.y = m.size.z = cube_.edge;
+      out.faces.push_back(m);
     }
     addTaggedFaces(tagged, &out);
     if (out.chosen < 0) {
@@ -157,13 +160,15 @@ class PerceptionNode {
     return m;
   }
 
-  // The tagged cubes' faces among the marked ones, all largest first; `chosen` the first ok.
+  // The tagged objects' faces among the marked cubes', all largest first; `chosen` the first ok.
   static void addTaggedFaces(const std::vector<vpp_perception::TaggedCubeFace>& tagged,
                              vpp_msgs::CubeDetections* out) {
     for (const auto& t : tagged) {
-      out->faces.push_back(faceMessage(t.tag_id, vpp_perception::tagStatusName(t.status),
-                                       t.status == vpp_perception::TagStatus::kOk, t.camera_T_face,
-                                       t.camera_T_cube, t.corners, t.reprojection_rms_px, t.area_px));
+      vpp_msgs::CubeFace m = faceMessage(t.tag_id, vpp_perception::tagStatusName(t.status),
+                                         t.status == vpp_perception::TagStatus::kOk, t.camera_T_face,
+                                         t.camera_T_cube, t.corners, t.reprojection_rms_px, t.area_px);
+      m.size.x = t.size.x(), m.size.y = t.size.y(), m.size.z = t.size.z();
+      out->faces.push_back(m);
     }
     std::stable_sort(
         out->faces.begin(), out->faces.end(),

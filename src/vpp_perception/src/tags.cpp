@@ -33,7 +33,9 @@ const char* tagStatusName(TagStatus s) {
 
 TagSizeOf tagSizes(const vpp_world::TagSpec& spec) {
   return [spec](int id) {
-    if (spec.findCubeTag(id, nullptr, nullptr)) return spec.cube_tag_size;
+    int object = -1;
+    vpp_world::CubeFace face = vpp_world::CubeFace::kPosZ;
+    if (spec.findTag(id, &object, &face)) return spec.tagSize(object, face);
     if (id >= spec.board.first_id && id < spec.board.first_id + spec.board.count())
       return spec.board.tag_size;
     return 0.0;
@@ -43,10 +45,9 @@ TagSizeOf tagSizes(const vpp_world::TagSpec& spec) {
 std::vector<TaggedCubeFace> taggedCubeFaces(const std::vector<TagDetection>& tags,
                                             const vpp_world::TagSpec& spec) {
   std::vector<TaggedCubeFace> out;
-  const Eigen::Isometry3d face_in_tag = vpp_world::cubeFaceInTagFrame(spec.cube_edge);
   for (const TagDetection& t : tags) {
     TaggedCubeFace f;
-    if (!spec.findCubeTag(t.id, &f.cube, nullptr)) continue;
+    if (!spec.findTag(t.id, &f.cube, nullptr)) continue;
     f.tag_id = t.id;
     f.status = t.status;
     f.corners = t.corners;
@@ -57,9 +58,10 @@ std::vector<TaggedCubeFace> taggedCubeFaces(const std::vector<TagDetection>& tag
       f.area_px += 0.5 * (a.x() * b.y() - b.x() * a.y());
     }
     f.area_px = std::abs(f.area_px);
-    f.camera_T_face = t.camera_T_tag * face_in_tag;
+    f.size = spec.faceSizeOfTag(t.id);
+    f.camera_T_face = t.camera_T_tag * vpp_world::faceInTagFrame(f.size);
     f.camera_T_cube = f.camera_T_face;
-    f.camera_T_cube.translation() = f.camera_T_face * Eigen::Vector3d::Constant(spec.cube_edge / 2);
+    f.camera_T_cube.translation() = f.camera_T_face * (0.5 * f.size);
     out.push_back(f);
   }
   std::stable_sort(out.begin(), out.end(),

@@ -142,7 +142,7 @@ class Writer {
        << "\" specular=\"0.05\" shininess=\"0.1\"/>\n"
        << "    <material name=\"cube_tagged\" rgba=\"" << kTaggedCubeRgba
        << "\" specular=\"0\" shininess=\"0\"/>\n";
-    for (int k = 0; k < in_.tags.cube_count; ++k) o_ << taggedCubeFaces(in_.tags, k, 0).assets;
+    for (int k = 0; k < in_.tags.objectCount(); ++k) o_ << taggedCubeFaces(in_.tags, k, 0).assets;
     o_ << in_.extra_assets << "  </asset>\n"
        << "  <default>\n"
        << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\" contype=\"" << kRobotContype
@@ -266,14 +266,22 @@ class Writer {
   // Pool cubes: a free body each whose collision box is red; a blue plate inside the
   // border on each face and a red dot on the plate, visual only and standing 0.05 mm
   // proud so they render without depth fighting (13 geoms a cube keeps the physics fast).
-  // The tagged cubes (the pool's last slots) have a white box and a tag on each face.
+  // The tagged objects (the pool's last slots) have a white box and a tag on each face;
+  // a tagged box has its own size, and the cube's density and friction.
   void cubes() {
     const auto& c = in_.cube;
-    const double h = c.edge / 2;
     const double t = 0.000025;  // half thickness of plates and dots
-    const double inertia = c.mass * c.edge * c.edge / 6;
     for (int i = 0; i < in_.poolSize(); ++i) {
-      const bool tagged = in_.taggedCube(i) >= 0;
+      const int object = in_.taggedObject(i);
+      const bool tagged = object >= 0;
+      const Eigen::Vector3d size = tagged ? in_.tags.objectSize(object) : Eigen::Vector3d::Constant(c.edge);
+      const Eigen::Vector3d half = size / 2;
+      const double h = c.edge / 2;
+      const double mass = c.mass * size.prod() / std::pow(c.edge, 3);
+      const Eigen::Vector3d inertia = mass / 12 *
+                                      Eigen::Vector3d(size.y() * size.y() + size.z() * size.z(),
+                                                      size.x() * size.x() + size.z() * size.z(),
+                                                      size.x() * size.x() + size.y() * size.y());
       Eigen::Vector3d pos = in_.scene.parkingPosition(i);
       double yaw = 0;
       if (i < static_cast<int>(in_.scene.initial_cubes.size())) {
@@ -283,24 +291,26 @@ class Writer {
       o_ << "    <body name=\"" << cubeBodyName(i) << "\" pos=\"" << vec(pos) << "\" quat=\""
          << quat(Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()))) << "\">\n"
          << "      <freejoint name=\"" << cubeJointName(i) << "\"/>\n"
-         << "      <inertial pos=\"0 0 0\" mass=\"" << num(c.mass) << "\" diaginertia=\""
-         << nums(inertia, inertia, inertia) << "\"/>\n"
-         << "      <geom name=\"" << cubeBodyName(i) << "_box\" type=\"box\" size=\"" << nums(h, h, h)
+         << "      <inertial pos=\"0 0 0\" mass=\"" << num(mass) << "\" diaginertia=\""
+         << nums(inertia.x(), inertia.y(), inertia.z()) << "\"/>\n"
+         << "      <geom name=\"" << cubeBodyName(i) << "_box\" type=\"box\" size=\"" << vec(half)
          << "\" material=\"" << (tagged ? "cube_tagged" : "cube_mark") << "\" condim=\"4\" friction=\""
          << nums(c.friction[0], c.friction[1], c.friction[2]) << "\" contype=\"" << kCubeBoxContype
          << "\" conaffinity=\"" << kCubeBoxConaffinity << "\"/>\n";
       for (int k = 0; k < 8; ++k) {
-        const double r = kCornerRadius, a = h - r;
+        const double r = kCornerRadius;
+        const Eigen::Vector3d a = half - Eigen::Vector3d::Constant(r);
         o_ << "      <geom name=\"" << cubeBodyName(i) << "_corner_" << k
            << "\" class=\"collision\" type=\"sphere\" "
-           << "size=\"" << num(r) << "\" pos=\"" << nums(k & 1 ? a : -a, k & 2 ? a : -a, k & 4 ? a : -a)
+           << "size=\"" << num(r) << "\" pos=\""
+           << nums(k & 1 ? a.x() : -a.x(), k & 2 ? a.y() : -a.y(), k & 4 ? a.z() : -a.z())
            << "\" condim=\"4\" friction=\"" << nums(c.friction[0], c.friction[1], c.friction[2])
            << "\" contype=\"" << kCornerContype << "\" conaffinity=\"" << kCornerConaffinity << "\"/>\n";
       }
       const double plate = h - c.border_width;
       // The tags stand as proud as the blue plates: on the box's own faces they would
       // depth-fight with them.
-      if (tagged) o_ << taggedCubeFaces(in_.tags, in_.taggedCube(i), 2 * t).worldbody;
+      if (tagged) o_ << taggedCubeFaces(in_.tags, object, 2 * t).worldbody;
       for (int f = 0; f < vpp_world::kNumFaces && !tagged; ++f) {
         const auto face = static_cast<CubeFace>(f);
         const vpp_world::FaceGeometry g = vpp_world::faceGeometry(c, face);

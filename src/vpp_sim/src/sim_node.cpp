@@ -143,13 +143,16 @@ class SimNode {
     joint_names_.push_back(vpp_sim::kFingerMimicJoint);
     intrinsics_ = sim_.wristIntrinsics();
     if (!camera_info_url.empty()) loadCameraInfo(camera_info_url);
-    ROS_INFO("vpp_sim: %d marked and %d tagged pool cubes, step %.4f s, %s, camera %dx%d at %.1f Hz (%s)",
-             sim_.scene().scene.cube_pool, sim_.scene().tags.cube_count, sim_.timestep(),
-             realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
-                                  : "as fast as possible",
-             intrinsics_.width, intrinsics_.height, 1.0 / camera_.period,
-             camera_on_demand_ ? "frames rendered for streaming subscribers and camera/frame_demand"
-                               : "every frame rendered while subscribed");
+    ROS_INFO(
+        "vpp_sim: %d marked cubes, %d tagged cubes and %d tagged boxes in the pool, step %.4f s, %s, camera "
+        "%dx%d at %.1f Hz (%s)",
+        sim_.scene().scene.cube_pool, sim_.scene().tags.cube_count, sim_.scene().tags.box_count,
+        sim_.timestep(),
+        realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
+                             : "as fast as possible",
+        intrinsics_.width, intrinsics_.height, 1.0 / camera_.period,
+        camera_on_demand_ ? "frames rendered for streaming subscribers and camera/frame_demand"
+                          : "every frame rendered while subscribed");
   }
 
   // CameraInfo from a calibration file in ROS's format (file:// URL or path), as
@@ -615,12 +618,13 @@ class SimNode {
             "", Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
             Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)});
       }
-      v = sim_.spawnCubes(poses, req.tagged);
-    } else if (req.tagged < 0 || req.tagged > req.count) {
-      v = vpp_sim::Verdict{vpp_sim::TrajectoryError::kInvalidGoal, "tagged must be within 0 and count"};
+      v = sim_.spawnCubes(poses, req.tagged, req.boxes);
+    } else if (req.tagged < 0 || req.boxes < 0 || req.tagged + req.boxes > req.count) {
+      v = vpp_sim::Verdict{vpp_sim::TrajectoryError::kInvalidGoal,
+                           "tagged and boxes must be at least 0 and together at most count"};
     } else {
       v = sim_.spawnRandomCubes(req.region, req.count, req.rng_seed, req.random_face, req.min_separation,
-                                nullptr, req.tagged);
+                                nullptr, req.tagged, req.boxes);
     }
     res.success = v.ok();
     res.message = v.ok() ? "spawned" : v.message;

@@ -515,16 +515,19 @@ Verdict Simulator::placeFixture(const std::string& body, const Eigen::Isometry3d
   return {};
 }
 
-Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged) {
-  const int marked_pool = scene_.scene.cube_pool, tagged_pool = scene_.tags.cube_count;
-  if (tagged < 0 || tagged > static_cast<int>(poses.size()))
-    return refuse(TrajectoryError::kInvalidGoal, "tagged must be within 0 and the number of poses");
-  const int marked = static_cast<int>(poses.size()) - tagged;
-  if (marked > marked_pool || tagged > tagged_pool) {
+Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged, int boxes) {
+  const int marked_pool = scene_.scene.cube_pool, tagged_pool = scene_.tags.cube_count,
+            box_pool = scene_.tags.box_count;
+  if (tagged < 0 || boxes < 0 || tagged + boxes > static_cast<int>(poses.size()))
     return refuse(TrajectoryError::kInvalidGoal,
-                  std::to_string(marked) + " marked and " + std::to_string(tagged) +
-                      " tagged cubes asked for, the pool holds " + std::to_string(marked_pool) + " and " +
-                      std::to_string(tagged_pool));
+                  "tagged and boxes must be at least 0 and together at most the number of poses");
+  const int marked = static_cast<int>(poses.size()) - tagged - boxes;
+  if (marked > marked_pool || tagged > tagged_pool || boxes > box_pool) {
+    return refuse(TrajectoryError::kInvalidGoal,
+                  std::to_string(marked) + " marked cubes, " + std::to_string(tagged) + " tagged cubes and " +
+                      std::to_string(boxes) + " tagged boxes asked for, the pool holds " +
+                      std::to_string(marked_pool) + ", " + std::to_string(tagged_pool) + " and " +
+                      std::to_string(box_pool));
   }
   for (const CubePose& p : poses) {
     const Eigen::Vector4d q = p.orientation.coeffs();
@@ -537,8 +540,11 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged) {
   mjData* d = data_.get();
   for (int i = 0; i < scene_.poolSize(); ++i) {
     // Slot i holds pose k: the marked cubes fill the first slots, the tagged ones theirs.
-    const int t = scene_.taggedCube(i);
-    const int k = t < 0 ? (i < marked ? i : -1) : (t < tagged ? marked + t : -1);
+    const int t = scene_.taggedObject(i);
+    const int b = t - tagged_pool;  // which box, for t >= tagged_pool
+    const int k = t < 0             ? (i < marked ? i : -1)
+                  : t < tagged_pool ? (t < tagged ? marked + t : -1)
+                                    : (b < boxes ? marked + tagged + b : -1);
     setCubeActive(i, k >= 0);
     if (k >= 0) {
       setCubePose(m, d, i, poses[k].position, poses[k].orientation.normalized());
@@ -559,7 +565,7 @@ constexpr double kSpawnDrop = 0.0005;  // m
 
 Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, uint32_t seed,
                                     bool random_face, double min_separation, std::vector<CubePose>* placed,
-                                    int tagged) {
+                                    int tagged, int boxes) {
   const auto it = scene_.scene.spawn_regions.find(region_name);
   if (it == scene_.scene.spawn_regions.end()) {
     return refuse(TrajectoryError::kInvalidGoal, "no spawn region '" + region_name + "' in the scene config");
@@ -597,10 +603,22 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
                                                      std::to_string(min_separation) + " m apart in '" +
                                                      region_name + "'");
   }
-  const Verdict v = spawnCubes(out, tagged);
-  // The names of the slots they went to: marked cubes first, then tagged ones.
-  for (int k = 0; k < count; ++k)
-    out[k].name = cubeBodyName(k < count - tagged ? k : scene_.scene.cube_pool + k - (count - tagged));
+  // A box rests on the drawn face: its centre as high over the surface as half its extent
+  // along that face's normal.
+  const int marked = count - tagged - boxes;
+  for (int k = std::max(0, count - boxes); k < count; ++k) {
+    const Eigen::Vector3d up = out[k].orientation.conjugate() * Eigen::Vector3d::UnitZ();
+    out[k].position.z() += 0.5 * (std::abs(up.dot(scene_.tags.box_size)) - scene_.cube.edge);
+  }
+  const Verdict v = spawnCubes(out, tagged, boxes);
+  // The names of the slots they went to: marked cubes first, then tagged cubes, then boxes.
+  for (int k = 0; k < count; ++k) {
+    const int slot = k < marked ? k
+                     : k < marked + tagged
+                         ? scene_.scene.cube_pool + k - marked
+                         : scene_.scene.cube_pool + scene_.tags.cube_count + k - marked - tagged;
+    out[k].name = cubeBodyName(slot);
+  }
   if (v.ok() && placed) *placed = out;
   return v;
 }

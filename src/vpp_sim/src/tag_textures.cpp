@@ -111,12 +111,12 @@ TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube, double proud) 
   TagMjcf out;
   for (int f = 0; f < vpp_world::kNumFaces; ++f) {
     const auto face = static_cast<vpp_world::CubeFace>(f);
-    const Eigen::Isometry3d tag = vpp_world::cubeTagFrame(tags.cube_edge, face);
+    const Eigen::Isometry3d tag = vpp_world::objectTagFrame(tags.objectSize(cube), face);
     // The plate's frame from the tag's: image up = -y, out = -z.
     Eigen::Matrix3d p;
     p << tag.linear().col(0), -tag.linear().col(1), -tag.linear().col(2);
-    const int id = tags.cubeTagId(cube, face);
-    out.worldbody += plate(tags.family, id, tags.cube_tag_size,
+    const int id = tags.tagId(cube, face);
+    out.worldbody += plate(tags.family, id, tags.tagSize(cube, face),
                            tag.translation() + (proud - kPlateHalf) * p.col(2), Eigen::Quaterniond(p));
     out.assets += asset(tags.family, id);
   }

@@ -272,6 +272,42 @@ TEST(Simulator, TaggedCubesComeFromTheirOwnPoolSlots) {
   EXPECT_EQ(sim.cubePoses().size(), 3u) << "refused spawns change nothing";
 }
 
+// Tagged boxes come after the tagged cubes and rest on whichever face was drawn: their
+// centre as high over the table as half their extent along the up axis, and still there
+// after a second of physics.
+TEST(Simulator, TaggedBoxesRestOnTheDrawnFaceAtTheirHeight) {
+  Simulator sim(projectScene(), kTestGl);
+  const auto& tags = sim.scene().tags;
+  const int marked = sim.scene().scene.cube_pool;
+  ASSERT_GE(tags.box_count, 2);
+  const double table_top = sim.scene().scene.spawn_regions.at("table").z - sim.scene().cube.edge / 2;
+  int heights_seen = 0;
+  double last_height = 0;
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    std::vector<CubePose> placed;
+    ASSERT_TRUE(sim.spawnRandomCubes("table", 4, seed, true, 0.1, &placed, 1, 2).ok());
+    ASSERT_EQ(placed.size(), 4u);
+    EXPECT_EQ(placed[1].name, cubeBodyName(marked));
+    EXPECT_EQ(placed[2].name, cubeBodyName(marked + tags.cube_count));
+    EXPECT_EQ(placed[3].name, cubeBodyName(marked + tags.cube_count + 1));
+    runFor(&sim, 1.0);
+    for (const CubePose& now : sim.cubePoses()) {
+      if (now.name != placed[2].name && now.name != placed[3].name) continue;
+      const Eigen::Vector3d up = now.orientation.conjugate() * Eigen::Vector3d::UnitZ();
+      const double height = std::abs(up.dot(tags.box_size));
+      EXPECT_NEAR(now.position.z(), table_top + height / 2, 1e-3) << now.name << ", seed " << seed;
+      for (const CubePose& p : placed)
+        if (p.name == now.name) EXPECT_LT((p.position - now.position).head<2>().norm(), 1e-3) << "it moved";
+      heights_seen += std::abs(height - last_height) > 1e-6;
+      last_height = height;
+    }
+  }
+  EXPECT_GT(heights_seen, 2) << "the boxes lay on more than one kind of face";
+  EXPECT_FALSE(sim.spawnRandomCubes("table", 3, 1, false, 0, nullptr, 0, tags.box_count + 1).ok())
+      << "more boxes than the pool holds";
+  EXPECT_FALSE(sim.spawnRandomCubes("table", 3, 1, false, 0, nullptr, 2, 2).ok()) << "more tagged than cubes";
+}
+
 // The pixel-centre convention of vpp_world/camera_model.h (and so of CameraInfo): the red
 // dot on a cube's top face is found where the model projects its centre.
 TEST(Simulator, TheCameraModelProjectsAKnownPointWithinHalfAPixel) {

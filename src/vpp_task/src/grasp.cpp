@@ -8,14 +8,25 @@ Eigen::Vector3d cubeCentre(const Eigen::Isometry3d& face, double edge) {
   return face * Eigen::Vector3d(0.5 * edge, 0.5 * edge, 0.5 * edge);
 }
 
-Eigen::Isometry3d graspToolPose(const Eigen::Isometry3d& face, double edge,
-                                const Eigen::Vector3d& preferred_x) {
+ObjectFace objectAt(const Eigen::Isometry3d& centre, const Eigen::Vector3d& size) {
+  return ObjectFace{centre * Eigen::Translation3d(-0.5 * size), size};
+}
+
+bool closesAcrossNarrowSide(const ObjectFace& face, int quarter_turns) {
+  // Turned by an even number of quarters the fingers close along the face's y, else its x.
+  const double across = (quarter_turns % 2 == 0) ? face.size.y() : face.size.x();
+  return across <= face.graspWidth() + 1e-6;
+}
+
+Eigen::Isometry3d graspToolPose(const ObjectFace& face, const Eigen::Vector3d& preferred_x) {
   Eigen::Isometry3d best = Eigen::Isometry3d::Identity();
   double best_dot = -2;
   for (int k = 0; k < 4; ++k) {
+    if (!closesAcrossNarrowSide(face, k)) continue;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.linear() = face.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    t.translation() = cubeCentre(face, edge);
+    t.linear() =
+        face.pose.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    t.translation() = face.centre();
     const double d = t.linear().col(0).dot(preferred_x.normalized());
     if (d > best_dot) best_dot = d, best = t;
   }
@@ -28,19 +39,19 @@ Eigen::Isometry3d backOff(const Eigen::Isometry3d& tool, double distance) {
   return t;
 }
 
-Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, double edge,
+Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, const Eigen::Vector3d& size,
                                 const Eigen::Vector3d& centre, double yaw) {
-  // The face at the target: z (into the cube) pointing down, x at `yaw`.
+  // The face at the target: z (into the object) pointing down, x at `yaw`.
   Eigen::Isometry3d face = Eigen::Isometry3d::Identity();
   face.linear() =
       (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()))
           .toRotationMatrix();
-  face.translation() = centre - face.linear() * Eigen::Vector3d(0.5 * edge, 0.5 * edge, 0.5 * edge);
+  face.translation() = centre - face.linear() * (0.5 * size);
   return face * tool_to_face.inverse();
 }
 
-Eigen::Isometry3d topFace(const Eigen::Isometry3d& any_face, double edge) {
-  const Eigen::Matrix3d axes = any_face.linear();
+ObjectFace topFace(const ObjectFace& any_face) {
+  const Eigen::Matrix3d axes = any_face.pose.linear();
   int up = 0;
   double best = -2;
   Eigen::Vector3d n_up = Eigen::Vector3d::UnitZ();
@@ -50,13 +61,16 @@ Eigen::Isometry3d topFace(const Eigen::Isometry3d& any_face, double edge) {
       if (a.z() > best) best = a.z(), up = k, n_up = a;
     }
   }
-  const Eigen::Vector3d x = axes.col((up + 1) % 3);
-  Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
-  f.linear().col(0) = x;
-  f.linear().col(2) = -n_up;
-  f.linear().col(1) = f.linear().col(2).cross(x);
-  const Eigen::Vector3d c = cubeCentre(any_face, edge);
-  f.translation() = c - 0.5 * edge * (f.linear().col(0) + f.linear().col(1)) + 0.5 * edge * n_up;
+  const int along_x = (up + 1) % 3, along_y = (up + 2) % 3;
+  ObjectFace f;
+  f.size = Eigen::Vector3d(any_face.size[along_x], any_face.size[along_y], any_face.size[up]);
+  f.pose.linear().col(0) = axes.col(along_x);
+  f.pose.linear().col(2) = -n_up;
+  f.pose.linear().col(1) = f.pose.linear().col(2).cross(axes.col(along_x));
+  const Eigen::Vector3d c = any_face.centre();
+  f.pose.translation() = c -
+                         0.5 * (f.size.x() * f.pose.linear().col(0) + f.size.y() * f.pose.linear().col(1)) +
+                         0.5 * f.size.z() * n_up;
   return f;
 }
 

@@ -84,25 +84,24 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
 
 }  // namespace
 
-GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& face, double edge,
-                        double grasp_offset, const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
+GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
+                        const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
                         const vpp_motion::ArmVector& seed, const FingerCheck& fingers) {
   constexpr double kEnoughMargin = 0.3;  // rad: farther from every limit than this is as good
   GraspChoice best;
   double best_turn = -2;
   for (int k = 0; k < 4; ++k) {
-    // Quarter turns of the face frame about its normal give the four grasps.
-    Eigen::Isometry3d turned = face;
-    turned.linear() =
-        face.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    // Quarter turns of the face frame about its normal give the grasps.
+    if (!closesAcrossNarrowSide(face, k)) continue;
     Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
-    grasp.linear() = turned.linear();
-    grasp.translation() = cubeCentre(face, edge);
+    grasp.linear() =
+        face.pose.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    grasp.translation() = face.centre();
     std::mt19937 rng(1);
     const auto at_pick = tool.solveIk(backOff(grasp, grasp_offset), seed, vpp_motion::IkOptions{}, &rng);
     if (!at_pick.ok) continue;
-    const Eigen::Isometry3d put =
-        backOff(placeToolPose(grasp.inverse() * face, edge, place.target, place.yaw), place.tool_offset);
+    const Eigen::Isometry3d put = backOff(
+        placeToolPose(grasp.inverse() * face.pose, face.size, place.target, place.yaw), place.tool_offset);
     const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, seed);
     if (!line.ok) continue;
     if (fingers.model) {

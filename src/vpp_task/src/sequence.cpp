@@ -92,7 +92,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     ports_.grip(config_.open, "open");
     ports_.moveJoints(config_.q_observe, 0, "observe");
     ports_.feedback("detect", dropped.empty() ? "first look" : "looking for the cube that slipped out");
-    Eigen::Isometry3d face;
+    ObjectFace face;
     try {
       face = ports_.detect("first look", *placed, nullptr);
     } catch (const NoCubeSeen& e) {
@@ -102,7 +102,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
       *none_left = true;
       return;
     }
-    face = chooseCube(face, *placed, placeGeometry(target, yaw), named_cube_);
+    face = chooseCube(face, *placed, target, yaw, named_cube_);
     try {
       placed_ = placed;
       pickAndPlace(face, target, yaw, r);
@@ -120,34 +120,37 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
   r->message = format("placed (seen %.1f mm from the target)", r->verified_err * 1e3);
 }
 
-void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector3d& target, double yaw,
+void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cube_target, double yaw,
                                      SequenceResult* r) {
-  const double e = config_.edge;
   {
-    const Eigen::Vector3d c = cubeCentre(face, e), n = -face.linear().col(2);
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "cube at (%.3f, %.3f, %.3f), face normal (%.2f, %.2f, %.2f), yaw %.2f",
-                  c.x(), c.y(), c.z(), n.x(), n.y(), n.z(), faceYaw(face));
+    const Eigen::Vector3d c = face.centre(), n = -face.pose.linear().col(2);
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%s at (%.3f, %.3f, %.3f), face normal (%.2f, %.2f, %.2f), yaw %.2f",
+                  (face.size.array() - config_.edge).abs().maxCoeff() < 1e-3 ? "cube" : "box", c.x(), c.y(),
+                  c.z(), n.x(), n.y(), n.z(), faceYaw(face.pose));
     ports_.feedback("detect", buf);
   }
-  // The gripper comes from above: the first look only needs the cube's centre and edges,
+  // The gripper comes from above: the first look only needs the object's centre and edges,
   // so a side face perception chose serves through the top face it implies.
-  face = topFace(face, e);
-  const PlaceGeometry place_geometry = placeGeometry(target, yaw);
+  face = topFace(face);
+  const PlaceGeometry place_geometry = placeGeometry(cube_target, yaw, face);
+  const Eigen::Vector3d target = place_geometry.target;
+  // The object's enclosing cube, for the planner's moves holding it.
+  const double held_edge = face.size.maxCoeff();
   // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
   chooseGrasp(face, place_geometry);
   // Beside neighbours the fingers open only as far as the grasp needs.
-  if (opening_ < config_.open - 1e-6) ports_.grip(opening_, "open to the cube's edge and 2 cm");
-  Eigen::Isometry3d tool_to_face;
+  if (opening_ < config_.open - 1e-6) ports_.grip(opening_, "open to the object's width and 2 cm");
+  ObjectFace held;  // the grasped face in the tool frame
   for (int attempt = 1;; ++attempt) {
     r->pick_attempts = attempt;
     try {
-      tool_to_face = pickOnce(face, place_geometry, r);
+      held = pickOnce(face, place_geometry, r);
       break;
     } catch (const RetryableFailure& f) {
       if (attempt >= config_.max_pick_attempts)
         throw TaskFailure(std::string(f.what()) + " (after " + std::to_string(attempt) + " attempts)");
-      face = recover(f.what(), attempt, cubeCentre(face, e));
+      face = recover(f.what(), attempt, face.centre());
     }
   }
   ports_.feedback("lift", "up");
@@ -157,12 +160,12 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
   if (!ports_.holding()) throw CubeDropped("lift: the cube slipped out of the gripper");
   ports_.feedback("place", "to the target");
   const Eigen::Isometry3d place =
-      backOff(placeToolPose(tool_to_face, e, target, yaw), place_geometry.tool_offset);
+      backOff(placeToolPose(held.pose, held.size, target, yaw), place_geometry.tool_offset);
   // The pre-place as joints on the IK branch whose straight line down reaches the place.
   const auto put_down =
       straightLineConfigs(tool_, backOff(place, config_.above_place), place, config_.q_observe);
   if (!put_down.ok) throw TaskFailure("pre-place: no straight put-down reaches the place with this grasp");
-  ports_.moveJoints(put_down.from, e, "pre-place");
+  ports_.moveJoints(put_down.from, held_edge, "pre-place");
   if (!ports_.holding()) throw CubeDropped("pre-place: the cube slipped out of the gripper in transit");
   // The last centimetres set the cube onto the surface: planned without it. A cube that
   // slipped a little in the fingers meets the surface first and stops the arm short: then
@@ -176,7 +179,7 @@ void PickPlaceSequence::pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector
   ports_.feedback("release", "open");
   // Only 5 mm clear of the cube each side: fully open (85 mm) fingers knocked the
   // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).
-  ports_.grip(releaseOpening(), "release");
+  ports_.grip(releaseOpening(held.graspWidth()), "release");
   verify(place, target, yaw, r);
   ports_.feedback("home", "to q_ob");
   ports_.moveJoints(config_.q_observe, 0, "home");
@@ -197,14 +200,14 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
     }
   }
   // The cube nearest the target: others put down before it may be in view too.
-  const Eigen::Isometry3d face = ports_.detect("final look", {}, &target);
-  seen_placed_ = cubeCentre(face, config_.edge);
+  const ObjectFace face = ports_.detect("final look", {}, &target);
+  seen_placed_ = face.centre();
   r->verified_err = (seen_placed_ - target).norm();
   if (r->verified_err > config_.verify_tolerance)
     throw TaskFailure(format("final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
                              r->verified_err * 1e3, config_.verify_tolerance * 1e3));
   // The top face seen from above is the grasped one, its dot fixing its x axis.
-  const double turned = std::abs(std::remainder(faceYaw(face) - yaw, 2 * M_PI));
+  const double turned = std::abs(std::remainder(faceYaw(face.pose) - yaw, 2 * M_PI));
   if (turned > config_.verify_yaw_tolerance)
     throw TaskFailure(
         format("final look: the cube is turned %.1f deg from the yaw asked (tolerance %.1f deg)",
@@ -212,14 +215,14 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
   // The cubes this goal put down beside it, where the frame shows one near its target (a
   // target out of view, or a cube knocked far, is not judged), are still where they were.
   if (!placed_) return;
-  const std::vector<Eigen::Isometry3d> seen = ports_.facesSeen();
+  const std::vector<ObjectFace> seen = ports_.facesSeen();
   for (size_t i = 0; i < placed_->size(); ++i) {
     const Eigen::Vector3d& p = (*placed_)[i];
     if ((p - target).norm() > config_.crowded) continue;
-    const Eigen::Isometry3d* nearest = nullptr;
+    const ObjectFace* nearest = nullptr;
     double d = 1e9;
     for (const auto& f : seen) {
-      const double df = (cubeCentre(f, config_.edge) - p).norm();
+      const double df = (f.centre() - p).norm();
       if (df < d) d = df, nearest = &f;
     }
     if (!nearest || d > 3 * config_.verify_tolerance) continue;
@@ -230,27 +233,25 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
     // Cubes of one goal share its yaw (the cube under an onto_cube goal has its own); a face
     // seen from above is the one that was grasped.
     if (i < found_below_) continue;
-    const double turn = std::abs(std::remainder(faceYaw(*nearest) - yaw, 2 * M_PI));
-    if (-nearest->linear().col(2).z() > 0.9 && turn > config_.verify_yaw_tolerance)
+    const double turn = std::abs(std::remainder(faceYaw(nearest->pose) - yaw, 2 * M_PI));
+    if (-nearest->pose.linear().col(2).z() > 0.9 && turn > config_.verify_yaw_tolerance)
       throw TaskFailure(format("final look: the cube put down %.0f mm from this one is turned %.1f deg", off,
                                turn * 180 / M_PI));
   }
 }
 
 // One grasp attempt from the cube's top face seen last: pre-grasp, look from above, IBVS,
-// look again, straight approach, close. Returns the tool-to-face transform of the grasp.
-Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const PlaceGeometry& place,
-                                              SequenceResult* r) {
-  const double e = config_.edge;
+// look again, straight approach, close.
+ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& place, SequenceResult* r) {
   Eigen::Isometry3d pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
   ports_.feedback("plan_pregrasp", "to 20 cm above the face");
   ports_.moveTool(pregrasp, 0, "pre-grasp");
   // From above, the top face with its dot: the servo's target is built on it. Every look of
   // one pick is of the cube nearest where the last one saw it: with neighbours in view,
   // perception's largest face may be another cube's.
-  Eigen::Vector3d centre = cubeCentre(face, e);
+  Eigen::Vector3d centre = face.centre();
   face = ports_.detect("look from the pre-grasp", {}, &centre);
-  if (-face.linear().col(2).z() < 0.9)
+  if (-face.pose.linear().col(2).z() < 0.9)
     throw RetryableFailure("from the pre-grasp, the face seen is not the top one");
   // The dot fixes the face's x axis, and with it which grasp suits the place: when that is
   // another quarter turn of the wrist, turn by a planned move (IBVS is for small
@@ -265,9 +266,9 @@ Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const Plac
   const ServoOutcome servoed = ports_.servo(face, pregrasp);
   r->ibvs_final_rms_px = servoed.final_rms_px;
   r->ibvs_iterations = servoed.iterations;
-  centre = cubeCentre(face, e);
+  centre = face.centre();
   face = ports_.detect("second look", {}, &centre);
-  const Eigen::Isometry3d grasp = graspToolPose(face, e, tool_.tipPose(ports_.joints()).linear().col(0));
+  const Eigen::Isometry3d grasp = graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0));
   ports_.feedback("grasp", "approach and close");
   try {
     ports_.moveLine(backOff(grasp, config_.grasp_offset), "approach");
@@ -279,12 +280,13 @@ Eigen::Isometry3d PickPlaceSequence::pickOnce(Eigen::Isometry3d face, const Plac
     throw RetryableFailure(f.what());
   }
   if (!ports_.grip(0.0, "close")) throw RetryableFailure("grasp: the gripper closed on nothing");
-  return grasp.inverse() * face;
+  return ObjectFace{grasp.inverse() * face.pose, face.size};
 }
 
-PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, double yaw) const {
+PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, double yaw,
+                                               const ObjectFace& top) const {
   PlaceGeometry p;
-  p.target = target;
+  p.target = target + Eigen::Vector3d(0, 0, 0.5 * (top.size.z() - config_.edge));
   p.yaw = yaw;
   p.tool_offset = config_.grasp_offset + config_.put_down_clearance;
   p.above = config_.above_place;
@@ -293,15 +295,15 @@ PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, do
 
 // The grasp of `face` for the place, or a failure when none reaches both (or none of those
 // that do keeps its fingers off the neighbours).
-Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const Eigen::Isometry3d& face, const PlaceGeometry& place) {
+Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const PlaceGeometry& place) {
   FingerCheck fingers;
   fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
   fingers.clearance = config_.finger_clearance;
   fingers.pick_opening = opening_;
-  fingers.place_opening = releaseOpening();
-  fingers.approach = config_.edge + config_.narrow_open;
+  fingers.place_opening = releaseOpening(top.graspWidth());
+  fingers.approach = top.size.z() + config_.narrow_open;
   const auto c =
-      vpp_task::chooseGrasp(tool_, face, config_.edge, config_.grasp_offset, place,
+      vpp_task::chooseGrasp(tool_, top, config_.grasp_offset, place,
                             tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe, fingers);
   if (!c.ok && c.blocked > 0)
     throw TaskFailure("no grasp of the cube clears its neighbours (" + std::to_string(c.blocked) +
@@ -310,68 +312,72 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const Eigen::Isometry3d& face, 
   return c.grasp;
 }
 
-Eigen::Isometry3d PickPlaceSequence::chooseCube(const Eigen::Isometry3d& chosen,
-                                                const std::vector<Eigen::Vector3d>& placed,
-                                                const PlaceGeometry& place, bool named_cube) {
+ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
+                                         const Eigen::Vector3d& target, double yaw, bool named_cube) {
   const double e = config_.edge;
-  // Perception's choice first, then the other cubes not put down, largest first.
-  std::vector<Eigen::Isometry3d> candidates{chosen}, seen = ports_.facesSeen();
+  // Perception's choice first, then the other objects not put down, largest first.
+  std::vector<ObjectFace> candidates{chosen}, seen = ports_.facesSeen();
   auto putDown = [&](const Eigen::Vector3d& c) {
     for (const auto& p : placed)
       if ((c - p).norm() < 0.03) return true;
     return false;
   };
+  // Two faces of one object: centres closer than half the smaller's least side.
+  auto same = [](const ObjectFace& a, const ObjectFace& b) {
+    return (a.centre() - b.centre()).norm() <= 0.5 * std::min(a.size.minCoeff(), b.size.minCoeff());
+  };
   for (const auto& f : seen)
-    if (!named_cube && (cubeCentre(f, e) - cubeCentre(chosen, e)).norm() > 0.5 * e &&
-        !putDown(cubeCentre(f, e)))
-      candidates.push_back(f);
-  std::string blocked, detail;  // the first cube left, and why
+    if (!named_cube && !same(f, chosen) && !putDown(f.centre())) candidates.push_back(f);
+  std::string blocked, detail;  // the first object left, and why
   for (const auto& face : candidates) {
-    const Eigen::Vector3d centre = cubeCentre(face, e);
+    const Eigen::Vector3d centre = face.centre();
     // The cubes put down are obstacles where this goal put them (its yaw), the others where
     // they are seen.
-    std::vector<Eigen::Isometry3d> others;
+    std::vector<ObjectFace> others;
     for (const auto& p : placed) {
       Eigen::Isometry3d cube{Eigen::Translation3d(p)};
-      cube.rotate(Eigen::AngleAxisd(place.yaw, Eigen::Vector3d::UnitZ()));
-      others.push_back(cube);
+      cube.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+      others.push_back(objectAt(cube, Eigen::Vector3d::Constant(e)));
     }
     bool crowded = false;
     for (const auto& f : seen) {
-      const Eigen::Vector3d c = cubeCentre(f, e);
-      if ((c - centre).norm() <= 0.5 * e || putDown(c)) continue;
-      Eigen::Isometry3d cube = Eigen::Isometry3d::Identity();
-      cube.translation() = c;
-      cube.linear() = f.linear();
-      others.push_back(cube);
+      const Eigen::Vector3d c = f.centre();
+      if (same(f, face) || putDown(c)) continue;
+      others.push_back(f);
       crowded = crowded || (c - centre).norm() < config_.crowded;
-      // Face to face: centres one edge apart, within what the poses' errors allow.
-      if ((c - centre).norm() < e + 0.003)
-        ports_.feedback("detect", format("the cube at (%.3f, %.3f) touches ", centre.x(), centre.y()) +
+      // Face to face (surely, for boxes): centres their half least sides apart, within what
+      // the poses' errors allow.
+      if ((c - centre).norm() < 0.5 * (f.size.minCoeff() + face.size.minCoeff()) + 0.003)
+        ports_.feedback("detect", format("the object at (%.3f, %.3f) touches ", centre.x(), centre.y()) +
                                       format("the one at (%.3f, %.3f)", c.x(), c.y()));
     }
     ports_.setObstacles(others);
-    opening_ = crowded ? std::min(config_.open, e + config_.narrow_open) : config_.open;
+    const ObjectFace top = topFace(face);
+    opening_ = crowded ? std::min(config_.open, top.graspWidth() + config_.narrow_open) : config_.open;
     if (fingers_) {
       std::vector<vpp_motion::Solid> boxes;
-      for (const auto& c : others) boxes.push_back(vpp_motion::makeBox(c, Eigen::Vector3d::Constant(e)));
+      for (const auto& o : others) {
+        Eigen::Isometry3d box = o.pose;
+        box.translation() = o.centre();
+        boxes.push_back(vpp_motion::makeBox(box, o.size));
+      }
       fingers_->setRequestObstacles(boxes, std::vector<std::string>(boxes.size(), "a neighbour"));
     }
     try {
-      chooseGrasp(topFace(face, e), place);
+      chooseGrasp(top, placeGeometry(target, yaw, top));
       if (!blocked.empty()) ports_.feedback("detect", blocked + "; picking another first (" + detail + ")");
       return face;
     } catch (const TaskFailure& f) {
       if (std::string(f.what()).rfind("no grasp of the cube clears", 0) != 0) throw;
       if (blocked.empty()) {
-        blocked = format("the cube at (%.3f, %.3f) has a neighbour in the way of every grasp", centre.x(),
+        blocked = format("the object at (%.3f, %.3f) has a neighbour in the way of every grasp", centre.x(),
                          centre.y());
         detail = f.what();
       }
     }
   }
   if (named_cube) throw TaskFailure(blocked + " (" + detail + ")");
-  throw TaskFailure(blocked + ", and so has every other cube in view (" + detail + ")");
+  throw TaskFailure(blocked + ", and so has every other object in view (" + detail + ")");
 }
 
 Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {
@@ -383,7 +389,7 @@ Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {
   Eigen::Vector3d below = Eigen::Vector3d::Zero();
   ports_.detect("the cube to put it on", {}, &point);
   for (const auto& f : ports_.facesSeen()) {
-    const Eigen::Vector3d c = cubeCentre(f, config_.edge);
+    const Eigen::Vector3d c = f.centre();
     const double d = (Eigen::Vector3d(c.x(), c.y(), 0) - flat).norm();
     if (d < best) best = d, below = c;
   }
@@ -398,8 +404,8 @@ Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {
 
 // After a failed attempt: open, straight back up, and look for the cube from there (from
 // q_ob when it is not in view).
-Eigen::Isometry3d PickPlaceSequence::recover(const std::string& why, int attempt,
-                                             const Eigen::Vector3d& last_centre) {
+ObjectFace PickPlaceSequence::recover(const std::string& why, int attempt,
+                                      const Eigen::Vector3d& last_centre) {
   ports_.feedback("recover", "attempt " + std::to_string(attempt) + " failed (" + why + "); backing off");
   ports_.grip(opening_, "open");
   const Eigen::Isometry3d tool = tool_.tipPose(ports_.joints());
@@ -409,10 +415,10 @@ Eigen::Isometry3d PickPlaceSequence::recover(const std::string& why, int attempt
     ports_.moveJoints(config_.q_observe, 0, "back off to q_ob");
   }
   try {
-    return topFace(ports_.detect("look after backing off", {}, &last_centre), config_.edge);
+    return topFace(ports_.detect("look after backing off", {}, &last_centre));
   } catch (const TaskFailure&) {
     ports_.moveJoints(config_.q_observe, 0, "back to q_ob");
-    return topFace(ports_.detect("look again from q_ob", {}, &last_centre), config_.edge);
+    return topFace(ports_.detect("look again from q_ob", {}, &last_centre));
   }
 }
 

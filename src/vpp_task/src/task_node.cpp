@@ -192,12 +192,12 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
   // Holding: the last close stalled on something and the fingers have not closed past the
-  // cube's edge (by more than hold_slip) since. Judged on fingers at rest: a cube that slipped
-  // out as a motion ended leaves them still closing, short of that edge for a moment.
+  // gap they stalled at (by more than hold_slip) since. Judged on fingers at rest: an object
+  // that slipped out as a motion ended leaves them still closing, short of that gap for a moment.
   bool holding() override {
     if (!last_close_stalled_) return false;
     awaitRestingFingers();
-    return fingerGap() >= cube_.edge - config_.hold_slip;
+    return fingerGap() >= held_gap_ - config_.hold_slip;
   }
 
   // Waits (up to kRestWait of wall time) for a finger reading that arrives from now on and
@@ -358,7 +358,7 @@ class TaskNode : public vpp_task::TaskPorts {
     }
   }
 
-  // Runs a trajectory to its end. Holding a cube (held_edge > 0), the fingers are watched on
+  // Runs a trajectory to its end. Holding an object (held_edge > 0), the fingers are watched on
   // the way: when they lose it the trajectory is canceled (the arm holds where it is) and
   // CubeDropped thrown.
   void run(const trajectory_msgs::JointTrajectory& t, const std::string& what, double held_edge) {
@@ -367,7 +367,7 @@ class TaskNode : public vpp_task::TaskPorts {
     g.trajectory = t;
     arm_.sendGoal(g);
     const bool done = waitDone(arm_, 0, config_.arm_result_timeout, [&] {
-      if (held_edge > 0 && lostHold(held_edge)) {
+      if (held_edge > 0 && lostHold()) {
         arm_.cancelGoal();
         stop();
         throw vpp_task::CubeDropped(what +
@@ -390,22 +390,25 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
   // Fingers (in a recent joint state) closed 5 mm past the held cube's edge: it is gone.
-  bool lostHold(double held_edge) {
+  bool lostHold() {
     std::lock_guard<std::mutex> l(mutex_);
-    return fingerReadingFresh() && finger_gap_ < held_edge - config_.hold_slip;
+    return fingerReadingFresh() && finger_gap_ < held_gap_ - config_.hold_slip;
   }
 
-  std::vector<Eigen::Isometry3d> facesSeen() override { return faces_seen_; }
+  std::vector<vpp_task::ObjectFace> facesSeen() override { return faces_seen_; }
 
-  void setObstacles(const std::vector<Eigen::Isometry3d>& cubes) override {
+  void setObstacles(const std::vector<vpp_task::ObjectFace>& objects) override {
     obstacles_.clear();
-    for (const auto& c : cubes) {
+    for (const auto& o : objects) {
+      Eigen::Isometry3d centre = o.pose;
+      centre.translation() = o.centre();
       vpp_msgs::Box b;
       char name[64];
-      std::snprintf(name, sizeof name, "cube seen at (%.3f, %.3f)", c.translation().x(), c.translation().y());
+      std::snprintf(name, sizeof name, "object seen at (%.3f, %.3f)", centre.translation().x(),
+                    centre.translation().y());
       b.name = name;
-      b.pose = tf2::toMsg(c);
-      b.size.x = b.size.y = b.size.z = cube_.edge;
+      b.pose = tf2::toMsg(centre);
+      b.size.x = o.size.x(), b.size.y = o.size.y(), b.size.z = o.size.z();
       obstacles_.push_back(b);
     }
   }
@@ -489,8 +492,11 @@ class TaskNode : public vpp_task::TaskPorts {
     if (gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
       throw Failure(what + ": the gripper refused or failed: " + gripper_.getState().getText());
     phase_[kManipulation] += now() - t0;
-    // Stalled short of the commanded gap while closing: something is between the fingers.
-    last_close_stalled_ = gripper_.getResult()->stalled && opening < cube_.edge;
+    // Stalled short of the commanded gap while closing: something is between the fingers,
+    // and the fingers hold it as long as they stay near the gap they stalled at.
+    const auto& result = *gripper_.getResult();
+    last_close_stalled_ = result.stalled && result.position > opening;
+    if (last_close_stalled_) held_gap_ = result.position;
     return last_close_stalled_;
   }
 
@@ -499,8 +505,8 @@ class TaskNode : public vpp_task::TaskPorts {
   // Cubes within 3 cm of a point of `placed` are passed over (perception's choice is the
   // largest face, which may be a cube already put down in view); with `near`, the face
   // seen from the front nearest that point (world) is taken instead.
-  Eigen::Isometry3d detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
-                           const Eigen::Vector3d* near) override {
+  vpp_task::ObjectFace detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                              const Eigen::Vector3d* near) override {
     const ros::Time asked = ros::Time::now();
     std::string why;
     bool answered = false;
@@ -528,7 +534,7 @@ class TaskNode : public vpp_task::TaskPorts {
                          : vpp_task::firstFaceAwayFrom(seen, camera, placed, 0.03);
       if (k < 0) {
         why = target_cube_ >= 0 && std::none_of(seen.begin(), seen.end(), [](const auto& f) { return f.ok; })
-                  ? "no tag of tagged cube " + std::to_string(target_cube_) + " in view"
+                  ? "no tag of " + tags_.objectName(target_cube_) + " in view"
               : near ? "no face seen from the front"
                      : "only cubes already placed";
         answered = true;
@@ -536,14 +542,19 @@ class TaskNode : public vpp_task::TaskPorts {
       }
       // The servo follows the kind of cube this face is on: a tagged cube by its tag.
       servo_cube_ = d.faces[k].tag_id < 0 ? -1 : tagCube(d.faces[k].tag_id);
-      return camera * toEigen(d.faces[k].face_pose);
+      servo_tag_ = d.faces[k].tag_id;
+      return objectFace(d.faces[k], camera);
     }
     const std::string message = what + ": no cube seen in three frames (" + why + ")";
     if (answered) throw NoCubeSeen(message);
     throw Failure(message);
   }
 
-  // One face per cube of the frame (world), perception's order (largest first).
+  static vpp_task::ObjectFace objectFace(const vpp_msgs::CubeFace& f, const Eigen::Isometry3d& camera) {
+    return {camera * toEigen(f.face_pose), Eigen::Vector3d(f.size.x, f.size.y, f.size.z)};
+  }
+
+  // One face per object of the frame (world), perception's order (largest first).
   void rememberFaces(const vpp_msgs::CubeDetections& d, const Eigen::Isometry3d& camera) {
     faces_seen_.clear();
     std::vector<Eigen::Vector3d> centres;
@@ -553,10 +564,11 @@ class TaskNode : public vpp_task::TaskPorts {
       tf2::fromMsg(f.cube_pose.position, c);
       c = camera * c;
       bool again = false;
-      for (const auto& seen : centres) again = again || (seen - c).norm() < 0.5 * cube_.edge;
+      const double least_side = std::min({f.size.x, f.size.y, f.size.z});
+      for (const auto& seen : centres) again = again || (seen - c).norm() < 0.5 * least_side;
       if (again) continue;
       centres.push_back(c);
-      faces_seen_.push_back(camera * toEigen(f.face_pose));
+      faces_seen_.push_back(objectFace(f, camera));
     }
   }
 
@@ -572,7 +584,7 @@ class TaskNode : public vpp_task::TaskPorts {
   // The tagged cube carrying tag `id`; -1 for none.
   int tagCube(int id) const {
     int cube = -1;
-    return tags_.findCubeTag(id, &cube, nullptr) ? cube : -1;
+    return tags_.findTag(id, &cube, nullptr) ? cube : -1;
   }
 
   // The faces of a frame as sightings; with `only_cube` >= 0 only that tagged cube's count
@@ -658,7 +670,7 @@ class TaskNode : public vpp_task::TaskPorts {
 
   // IBVS from the pre-grasp: the chosen face's corners to where they appear from the
   // pre-grasp pose. Returns the final RMS error (px).
-  vpp_task::ServoOutcome servo(const Eigen::Isometry3d& face, const Eigen::Isometry3d& pregrasp) override {
+  vpp_task::ServoOutcome servo(const vpp_task::ObjectFace& face, const Eigen::Isometry3d& pregrasp) override {
     vpp_task::ServoOutcome out;
     out.final_rms_px = servoLoop(face, pregrasp, &out.iterations);
     return out;
@@ -725,25 +737,25 @@ class TaskNode : public vpp_task::TaskPorts {
       frame->status = d->status + ": " + d->message;
       return true;
     }
-    // The tagged cube's faces, each from its tag (vpp_world::cubeFaceInTagFrame).
+    // The tagged object's faces, each from its tag (vpp_world::faceInTagFrame).
     bool tagFrame(vpp_task::ServoFrame* frame) {
       const vpp_msgs::TagDetections::ConstPtr d = takeNewer(node_.tag_detections_);
       if (!d) return false;
       *frame = vpp_task::ServoFrame{};
-      const Eigen::Isometry3d face_in_tag = vpp_world::cubeFaceInTagFrame(node_.tags_.cube_edge);
       for (const auto& t : d->tags) {
         if (node_.tagCube(t.id) != tag_cube_) continue;
-        const Eigen::Isometry3d face = toEigen(t.pose) * face_in_tag;
+        const Eigen::Vector3d size = node_.tags_.faceSizeOfTag(t.id);
+        const Eigen::Isometry3d face = toEigen(t.pose) * vpp_world::faceInTagFrame(size);
         vpp_task::FaceSighting s;
         s.ok = t.status == "ok";
-        s.cube_centre = face * Eigen::Vector3d::Constant(node_.tags_.cube_edge / 2);
+        s.cube_centre = face * (0.5 * size);
         s.face_z = face.linear().col(2);
         frame->faces.push_back(s);
         frame->corners.push_back(corners(t.corners));
         frame->poses.push_back(face);
       }
       frame->status = frame->faces.empty()
-                          ? "no tag of tagged cube " + std::to_string(tag_cube_) + " (" + d->status +
+                          ? "no tag of " + node_.tags_.objectName(tag_cube_) + " (" + d->status +
                                 (d->message.empty() ? "" : ": " + d->message) + ")"
                           : d->status;
       return true;
@@ -771,14 +783,14 @@ class TaskNode : public vpp_task::TaskPorts {
     ros::WallTime last_frame_wall_ = ros::WallTime::now();
   };
 
-  double servoLoop(const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
+  double servoLoop(const vpp_task::ObjectFace& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
                    double* first_rms = nullptr) {
     const double t0 = now();
-    const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world;
+    const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world.pose;
     // A tagged cube is servoed on its tag's corners, a marked one on its blue face's.
     const int tag_cube = servo_cube_;
     vpp_task::IbvsController ibvs(intrinsics(),
-                                  tag_cube >= 0 ? vpp_world::cubeTagCornersInFaceFrame(tags_)
+                                  tag_cube >= 0 ? vpp_world::tagCornersInFaceFrame(tags_, servo_tag_)
                                                 : vpp_world::blueCornersInFaceFrame(cube_),
                                   desired);
     vpp_task::ServoLoopConfig c;
@@ -787,7 +799,7 @@ class TaskNode : public vpp_task::TaskPorts {
     c.max_lost_frames = config_.servo_lost_frames;
     ServoAdapter ports(*this, tag_cube);
     const vpp_task::ServoLoopResult r =
-        vpp_task::runServoLoop(ports, camera_kin_, ibvs, vpp_task::cubeCentre(face_world, cube_.edge), c);
+        vpp_task::runServoLoop(ports, camera_kin_, ibvs, face_world.centre(), c);
     phase_[kServoing] += now() - t0;
     *iterations = r.iterations;
     if (first_rms) *first_rms = r.first_rms_px;
@@ -802,12 +814,12 @@ class TaskNode : public vpp_task::TaskPorts {
       return true;
     }
     try {
-      const Eigen::Isometry3d face_world = detect("servo: look", {}, nullptr);
-      if (-face_world.linear().col(2).z() < config_.top_face_min_cos)
+      const vpp_task::ObjectFace face_world = detect("servo: look", {}, nullptr);
+      if (-face_world.pose.linear().col(2).z() < config_.top_face_min_cos)
         throw Failure("servo: the face seen is not the top one");
-      const Eigen::Isometry3d pregrasp = vpp_task::backOff(
-          vpp_task::graspToolPose(face_world, cube_.edge, tool_kin_.tipPose(joints()).linear().col(0)),
-          pregrasp_distance_);
+      const Eigen::Isometry3d pregrasp =
+          vpp_task::backOff(vpp_task::graspToolPose(face_world, tool_kin_.tipPose(joints()).linear().col(0)),
+                            pregrasp_distance_);
       res.final_rms_px = servoLoop(face_world, pregrasp, &res.iterations, &res.initial_rms_px);
       res.success = res.final_rms_px < servo_rms_px_;
       char buf[120];
@@ -845,9 +857,10 @@ class TaskNode : public vpp_task::TaskPorts {
       if (goal->use_tag) {
         target_cube_ = tagCube(goal->tag_id);
         if (target_cube_ < 0)
-          throw Failure("tag id " + std::to_string(goal->tag_id) +
-                        " is on no tagged cube (config/tags.yaml: " + std::to_string(tags_.cube_count) +
-                        " tagged cubes, cube k's ids those of cube 0 + 6 k)");
+          throw Failure(
+              "tag id " + std::to_string(goal->tag_id) + " is on no tagged cube or box (config/tags.yaml: " +
+              std::to_string(tags_.cube_count) + " tagged cubes and " + std::to_string(tags_.box_count) +
+              " boxes, object k's ids those of the first of its kind + 6 k)");
       }
       if (goal->onto_cube && !goal->use_target)
         throw Failure("onto_cube needs use_target: the target's x and y choose the cube below");
@@ -874,8 +887,8 @@ class TaskNode : public vpp_task::TaskPorts {
       obstacles_.clear();
       if (r.success) r.message += " in " + region;
       if (r.success && goal->use_tag)
-        r.message = "tagged cube " + std::to_string(target_cube_) + " (tag " + std::to_string(goal->tag_id) +
-                    ") " + r.message;
+        r.message =
+            tags_.objectName(target_cube_) + " (tag " + std::to_string(goal->tag_id) + ") " + r.message;
     } catch (const std::exception& ex) {
       stop();
       r.success = false;
@@ -902,9 +915,9 @@ class TaskNode : public vpp_task::TaskPorts {
 
   ros::NodeHandle nh_;
   vpp_motion::Kinematics camera_kin_, tool_kin_;
-  vpp_motion::CollisionModel finger_model_;    // the robot alone: grasps against neighbours
-  std::vector<Eigen::Isometry3d> faces_seen_;  // world, the last detection's cubes
-  std::vector<vpp_msgs::Box> obstacles_;       // sent with every plan of the current pick
+  vpp_motion::CollisionModel finger_model_;       // the robot alone: grasps against neighbours
+  std::vector<vpp_task::ObjectFace> faces_seen_;  // world, the last detection's objects
+  std::vector<vpp_msgs::Box> obstacles_;          // sent with every plan of the current pick
   vpp_world::CubeSpec cube_;
   vpp_world::SceneSpec scene_;
   vpp_world::TaskConfig config_;
@@ -937,6 +950,7 @@ class TaskNode : public vpp_task::TaskPorts {
   uint64_t finger_messages_ = 0;
   static constexpr double kFingerRestSpeed = 0.002;  // m/s of gap change: the fingers are still
   bool last_close_stalled_ = false;
+  double held_gap_ = 0;  // m, where the fingers stalled on the object held
   double servo_horizon_ = 0.1, servo_acceleration_ = 4.0;
   vpp_task::SequenceConfig sequence_config_;
   double line_speed_scale_;
@@ -949,7 +963,8 @@ class TaskNode : public vpp_task::TaskPorts {
   vpp_msgs::CubeDetections::ConstPtr detections_;
   vpp_msgs::TagDetections::ConstPtr tag_detections_;
   int target_cube_ = kAnyCube;  // the goal's tagged cube (use_tag), or kAnyCube
-  int servo_cube_ = -1;         // the tagged cube of the face detect returned last; -1: a marked one
+  int servo_cube_ = -1;         // the tagged object of the face detect returned last; -1: a marked cube
+  int servo_tag_ = -1;          // and the tag on that face
   Eigen::Isometry3d tool_to_camera_;
   vpp_world::PinholeIntrinsics intrinsics_;
   double pregrasp_distance_, servo_rms_px_, servo_timeout_, grip_force_, dependency_timeout_,

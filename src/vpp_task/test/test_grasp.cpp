@@ -62,3 +62,43 @@ TEST(Grasp, TheTopFaceFromASideFace) {
   const double d = std::remainder(vpp_task::faceYaw(found) - 0.7, M_PI / 2);
   EXPECT_NEAR(d, 0, 1e-9);
 }
+
+// A 40 x 60 x 30 mm box standing on its 40 x 30 side (60 mm tall), seen by a side face:
+// its top face is 40 x 30 and 60 deep, and the grasp closes across the 30 mm side.
+TEST(Grasp, ABoxSeenFromTheSideHasItsTopFaceSizesAndIsGraspedAcrossTheNarrowSide) {
+  const Eigen::Vector3d size(0.04, 0.06, 0.03);  // along the box's body axes
+  // The body: its y axis up, turned 0.4 rad about world z.
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+  body.translation() = Eigen::Vector3d(0.55, 0.02, 0.1 + 0.03);
+  body.linear() = (Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) *
+                   Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()))
+                      .toRotationMatrix();
+  ASSERT_NEAR(body.linear().col(1).z(), 1, 1e-12);
+  // The face on its body +x side: face x along body y, face y against body z, z into the box.
+  Eigen::Isometry3d side_in_body = Eigen::Isometry3d::Identity();
+  side_in_body.linear().col(0) = Eigen::Vector3d::UnitY();
+  side_in_body.linear().col(1) = -Eigen::Vector3d::UnitZ();
+  side_in_body.linear().col(2) = -Eigen::Vector3d::UnitX();
+  side_in_body.translation() = Eigen::Vector3d(size.x() / 2, -size.y() / 2, size.z() / 2);
+  const vpp_task::ObjectFace side{body * side_in_body, Eigen::Vector3d(size.y(), size.z(), size.x())};
+  ASSERT_LT((side.centre() - body.translation()).norm(), 1e-12);
+  const vpp_task::ObjectFace top = vpp_task::topFace(side);
+  EXPECT_LT((top.centre() - body.translation()).norm(), 1e-12);
+  EXPECT_LT((top.pose.linear().col(2) - Eigen::Vector3d(0, 0, -1)).norm(), 1e-12);
+  EXPECT_NEAR(top.size.z(), size.y(), 1e-12) << "the depth is the box's height";
+  EXPECT_NEAR(top.size.x() * top.size.y(), size.x() * size.z(), 1e-12);
+  EXPECT_NEAR(top.graspWidth(), 0.03, 1e-12);
+  // Both grasps whatever the preferred x: the fingers (tool y) along the body's z (30 mm).
+  for (double a = 0; a < 2 * M_PI; a += 0.3) {
+    const Eigen::Isometry3d g = vpp_task::graspToolPose(top, Eigen::Vector3d(std::cos(a), std::sin(a), 0));
+    EXPECT_GT(std::abs(g.linear().col(1).dot(body.linear().col(2))), 1 - 1e-12) << a;
+    EXPECT_LT((g.translation() - body.translation()).norm(), 1e-12);
+  }
+  // Put down at a centre and yaw: the top face (its extents) lands there, face down.
+  const Eigen::Isometry3d grasp = vpp_task::graspToolPose(top, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d target(0.3, -0.4, 0.2);
+  const Eigen::Isometry3d put = vpp_task::placeToolPose(grasp.inverse() * top.pose, top.size, target, 1.1);
+  const vpp_task::ObjectFace placed{put * grasp.inverse() * top.pose, top.size};
+  EXPECT_LT((placed.centre() - target).norm(), 1e-12);
+  EXPECT_NEAR(std::remainder(vpp_task::faceYaw(placed.pose) - 1.1, 2 * M_PI), 0, 1e-12);
+}

@@ -82,7 +82,8 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
     g.tool_offset = kGraspOffset + kClearance;
     g.above = kAbove;
     const Eigen::Vector3d preferred_x = tool.tipPose(kObserve).linear().col(0);
-    const auto choice = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, preferred_x, kObserve);
+    const auto choice = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)},
+                                              kGraspOffset, g, preferred_x, kObserve);
     ASSERT_TRUE(choice.ok) << "trial " << t << " cube at "
                            << vpp_task::cubeCentre(face, cube.edge).transpose();
     EXPECT_LT((choice.grasp.translation() - vpp_task::cubeCentre(face, cube.edge)).norm(), 1e-12);
@@ -163,20 +164,20 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
   check.pick_opening = cube.edge + 0.02;
   check.place_opening = cube.edge + 0.02;
   check.approach = cube.edge + 0.02;
-  const auto alone = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, Eigen::Vector3d::UnitX(),
-                                           kObserve, check);
+  const auto alone = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset,
+                                           g, Eigen::Vector3d::UnitX(), kObserve, check);
   ASSERT_TRUE(alone.ok) << alone.blocked_by;
   EXPECT_EQ(alone.blocked, 2) << "the two grasps with fingers along y";
   EXPECT_LT(std::abs(alone.grasp.linear().col(1).y()), 0.2) << "the fingers close along x";
   const Eigen::Vector3d finger_axis_at_place = tool.tipPose(alone.place.to).linear().col(1);
   fingers.setRequestObstacles({touching, box(g.target + 0.069 * finger_axis_at_place, g.yaw)},
                               {"touching neighbour", "cube put down"});
-  const auto wide = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, Eigen::Vector3d::UnitX(),
-                                          kObserve, check);
+  const auto wide = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
+                                          Eigen::Vector3d::UnitX(), kObserve, check);
   EXPECT_FALSE(wide.ok);
   EXPECT_EQ(wide.blocked, 4);
   check.place_opening = cube.edge + 0.01;
-  const auto narrow = vpp_task::chooseGrasp(tool, face, cube.edge, kGraspOffset, g, Eigen::Vector3d::UnitX(),
-                                            kObserve, check);
+  const auto narrow = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset,
+                                            g, Eigen::Vector3d::UnitX(), kObserve, check);
   EXPECT_TRUE(narrow.ok) << narrow.blocked_by;
 }

@@ -12,6 +12,7 @@
 #include "vpp_task/sequence.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/scene_spec.h"
+#include "vpp_world/tag_model.h"
 #include "vpp_world/task_config.h"
 
 namespace {
@@ -34,8 +35,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
   // The second release pushes the cube released first by this much (a neighbour knocked).
   Eigen::Vector3d nudge_first_on_second_release = Eigen::Vector3d::Zero();
 
-  std::vector<Eigen::Isometry3d> cubes;                            // centre poses, world
-  std::vector<Eigen::Isometry3d> obstacles;                        // the last setObstacles
+  std::vector<Eigen::Isometry3d> cubes;      // centre poses, world
+  std::vector<Eigen::Vector3d> sizes;        // along the body axes; cubes past its end are marked cubes
+  std::vector<Eigen::Isometry3d> obstacles;  // the last setObstacles' centres
   Eigen::Isometry3d grasped_with = Eigen::Isometry3d::Identity();  // the tool at the last close
   std::vector<double> openings;                                    // every grip's, in order
   std::vector<std::string> moves, states;
@@ -71,8 +73,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
   bool grip(double opening, const std::string&) override {
     const Eigen::Isometry3d t = tool.tipPose(q);
     openings.push_back(opening);
-    if (opening <= 0.05) grasped_with = t;
-    if (opening > 0.05) {
+    // The sequence closes to 0; any wider command opens (a held object falls out).
+    if (opening < 0.005) grasped_with = t;
+    if (opening >= 0.005) {
       if (held >= 0) {
         cubes[held].translation() += nudge_on_release;
         land(&cubes[held]);
@@ -85,6 +88,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
     if (misses > 0) return --misses, false;
     for (size_t i = 0; i < cubes.size(); ++i) {
       const Eigen::Vector3d p = t.inverse() * cubes[i].translation();  // the cube in the tool frame
+      // The fingers (closing along the tool's y) span a box's narrower side.
+      const Eigen::Vector3d span = (cubes[i].linear().transpose() * t.linear().col(1)).cwiseAbs();
+      if (span.dot(sizeOf(i)) > sizeOf(i).head<2>().minCoeff() + 1e-6) continue;
       if (std::hypot(p.x(), p.y()) < 0.003 && std::abs(p.z() - 0.01) < 0.003) {
         held = static_cast<int>(i);
         held_in_tool = t.inverse() * cubes[i];
@@ -94,21 +100,28 @@ class KinematicWorld : public vpp_task::TaskPorts {
     return false;
   }
   bool holding() override { return held >= 0; }
-  std::vector<Eigen::Isometry3d> facesSeen() override {
-    std::vector<Eigen::Isometry3d> out;
+  std::vector<vpp_task::ObjectFace> facesSeen() override {
+    std::vector<vpp_task::ObjectFace> out;
     const Eigen::Isometry3d cam = camera.tipPose(q);
     for (size_t i = 0; i < cubes.size(); ++i) {
       const Eigen::Vector3d in_cam = cam.inverse() * cubes[i].translation();
       if (static_cast<int>(i) == held || in_cam.z() < 0.05 ||
           std::atan2(in_cam.head<2>().norm(), in_cam.z()) > 30 * M_PI / 180)
         continue;
-      out.push_back(cubes[i] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ));
+      out.push_back(topOf(i));
     }
     return out;
   }
-  void setObstacles(const std::vector<Eigen::Isometry3d>& c) override { obstacles = c; }
-  Eigen::Isometry3d detect(const std::string&, const std::vector<Eigen::Vector3d>& placed,
-                           const Eigen::Vector3d* near) override {
+  void setObstacles(const std::vector<vpp_task::ObjectFace>& objects) override {
+    obstacles.clear();
+    for (const auto& o : objects) {
+      Eigen::Isometry3d c = o.pose;
+      c.translation() = o.centre();
+      obstacles.push_back(c);
+    }
+  }
+  vpp_task::ObjectFace detect(const std::string&, const std::vector<Eigen::Vector3d>& placed,
+                              const Eigen::Vector3d* near) override {
     const Eigen::Isometry3d cam = camera.tipPose(q);
     const bool later_look = looks++ > 0;
     int best = -1;
@@ -125,9 +138,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
       if (d < best_d) best_d = d, best = static_cast<int>(i);
     }
     if (best < 0) throw vpp_task::NoCubeSeen("no cube seen in three frames (no_cube)");
-    return cubes[best] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+    return topOf(best);
   }
-  vpp_task::ServoOutcome servo(const Eigen::Isometry3d&, const Eigen::Isometry3d& pregrasp) override {
+  vpp_task::ServoOutcome servo(const vpp_task::ObjectFace&, const Eigen::Isometry3d& pregrasp) override {
     if (losses > 0) {
       --losses;
       throw vpp_task::RetryableFailure("servo: the cube was lost from view");
@@ -138,6 +151,20 @@ class KinematicWorld : public vpp_task::TaskPorts {
   void stop() override { ++stops; }
   void feedback(const std::string& state, const std::string& message) override {
     states.push_back(state + ": " + message);
+  }
+
+  Eigen::Vector3d sizeOf(size_t i) const {
+    return i < sizes.size() ? sizes[i] : Eigen::Vector3d::Constant(cube.edge);
+  }
+  // Cube i's top face (it lies on its -z face): a marked cube's by its dot, a box's by the
+  // tag frame's convention.
+  vpp_task::ObjectFace topOf(size_t i) const {
+    if (i >= sizes.size())
+      return {cubes[i] * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ), sizeOf(i)};
+    const Eigen::Vector3d e = vpp_world::faceExtents(sizes[i], vpp_world::CubeFace::kPosZ);
+    return {cubes[i] * vpp_world::objectTagFrame(sizes[i], vpp_world::CubeFace::kPosZ) *
+                vpp_world::faceInTagFrame(e),
+            e};
   }
 
   bool said(const std::string& text) const {
@@ -169,9 +196,11 @@ class KinematicWorld : public vpp_task::TaskPorts {
     }
   }
   void land(Eigen::Isometry3d* c) const {
+    // The height a cube's centre rests at; a box's is lower or higher by half the difference.
+    const double raise = 0.5 * (sizeOf(c - cubes.data()).z() - cube.edge);
     double rest = -1e9;  // the highest surface under it, a cube's top among them
     for (double z : surfaces)
-      if (z <= c->translation().z() + 1e-6) rest = std::max(rest, z);
+      if (z + raise <= c->translation().z() + 1e-6) rest = std::max(rest, z + raise);
     for (const auto& other : cubes) {
       const Eigen::Vector3d d = c->translation() - other.translation();
       if (&other != c && d.head<2>().norm() < 0.8 * cube.edge && d.z() > 0.5 * cube.edge)
@@ -561,4 +590,32 @@ TEST_F(Sequence, BadGoalsAndAnUnreachableTargetAreRefusedBeforeTheCubeIsTouched)
   EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
   EXPECT_EQ(world.moves, std::vector<std::string>{"observe"});
   EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0, 0.175)).norm(), 1e-9);
+}
+
+// A box (40 x 60 x 30 mm, lying flat) is grasped across its 40 mm side, held, and put down
+// with its bottom where a cube's would be: its centre 10 mm lower than a cube's target.
+TEST_F(Sequence, ABoxIsGraspedAcrossItsNarrowSideAndPutDownOnItsBottom) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(0.45, 0.65), uy(-0.12, 0.12), uyaw(-M_PI, M_PI);
+  const Eigen::Vector3d size(0.04, 0.06, 0.03);
+  const double raise = 0.5 * (size.z() - world.cube.edge);
+  for (const std::string region : {"table_spot", "shelf", "bowl"}) {
+    world.cubes.clear();
+    addCube(ux(rng), uy(rng), uyaw(rng));
+    world.sizes = {size};
+    world.cubes[0].translation().z() += raise;
+    const double yaw = uyaw(rng);
+    const Eigen::Isometry3d before = world.cubes[0];
+    const auto r = run(goalAt(region, yaw));
+    ASSERT_TRUE(r.success) << region << ": " << r.message;
+    EXPECT_EQ(r.pick_attempts, 1) << "the fingers closed across the wide side";
+    // The grasp closed across the box's x (its 40 mm side).
+    EXPECT_GT(std::abs(world.grasped_with.linear().col(1).dot(before.linear().col(0))), 0.999);
+    const Eigen::Vector3d target = world.scene.places.at(region) + Eigen::Vector3d(0, 0, raise);
+    EXPECT_LT((world.cubes[0].translation() - target).norm(), 1e-5) << region;
+    EXPECT_LT(std::abs(std::remainder(vpp_task::faceYaw(world.topOf(0).pose) - yaw, 2 * M_PI)), 1e-5);
+    EXPECT_LT(r.verified_err, 1e-5);
+    // Beside nothing the fingers open fully, and release at the box's width and 1 cm.
+    EXPECT_NEAR(world.openings.back(), size.x() + config.release_open, 1e-9);
+  }
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include "vpp_world/config_error.h"
 #include "vpp_world/tag_model.h"
@@ -62,5 +63,64 @@ TEST(TagModel, BadTagConfigsAreRefusedNamingTheKey) {
     } catch (const ConfigError& e) {
       EXPECT_NE(std::string(e.what()).find(b.key), std::string::npos) << e.what();
     }
+  }
+}
+
+TEST(TagModel, TaggedBoxesComeAfterTheCubesWithTheirOwnFacesAndTagSizes) {
+  const TagSpec t = loadTagSpec(VPP_CONFIG_DIR "/tags.yaml");
+  ASSERT_GT(t.box_count, 0);
+  const int box = t.cube_count;  // the first box
+  EXPECT_TRUE(t.isBox(box));
+  EXPECT_FALSE(t.isBox(box - 1));
+  EXPECT_EQ(t.objectSize(box), t.box_size);
+  // The top face of a box lying flat: its x and y sides, its depth the height.
+  const Eigen::Vector3d top = faceExtents(t.box_size, CubeFace::kPosZ);
+  EXPECT_NEAR(top.z(), t.box_size.z(), 1e-12);
+  EXPECT_NEAR(top.x() * top.y(), t.box_size.x() * t.box_size.y(), 1e-12);
+  for (int f = 0; f < kNumFaces; ++f) {
+    const auto face = static_cast<CubeFace>(f);
+    const Eigen::Vector3d e = faceExtents(t.box_size, face);
+    EXPECT_NEAR(e.x() * e.y() * e.z(), t.box_size.prod(), 1e-15);
+    // The tag frame on the face's centre, half the depth out along the normal.
+    const Eigen::Isometry3d tag = objectTagFrame(t.box_size, face);
+    EXPECT_NEAR(tag.translation().norm(), e.z() / 2, 1e-12);
+    EXPECT_NEAR(tag.linear().col(2).dot(tag.translation().normalized()), -1, 1e-12);
+    // The face frame's far corner is the face's opposite corner, and the object's centre
+    // lies half the extents in.
+    const Eigen::Isometry3d face_frame = tag * faceInTagFrame(e);
+    EXPECT_LT((face_frame * (0.5 * e)).norm(), 1e-12) << faceName(face);
+    int object = -1;
+    CubeFace found = CubeFace::kPosX;
+    ASSERT_TRUE(t.findTag(t.tagId(box + 1, face), &object, &found));
+    EXPECT_EQ(object, box + 1);
+    EXPECT_EQ(found, face);
+    EXPECT_EQ(t.faceSizeOfTag(t.tagId(box, face)), e);
+    // The corners lie on the face, the tag's size apart.
+    const auto c = tagCornersInFaceFrame(t, t.tagId(box, face));
+    EXPECT_NEAR((c[1] - c[0]).norm(), t.tagSize(box, face), 1e-12);
+    for (const auto& p : c)
+      EXPECT_TRUE(p.x() > 0 && p.x() < e.x() && p.y() > 0 && p.y() < e.y() && p.z() == 0);
+  }
+  EXPECT_EQ(t.faceSizeOfTag(t.board.first_id), Eigen::Vector3d::Zero());
+}
+
+TEST(TagModel, ABoxTagTooLargeForItsFaceIsRefused) {
+  const std::string dir = std::string(testing::TempDir());
+  std::ofstream(dir + "cube.yaml") << std::ifstream(VPP_CONFIG_DIR "/cube.yaml").rdbuf();
+  std::stringstream repo;
+  repo << std::ifstream(VPP_CONFIG_DIR "/tags.yaml").rdbuf();
+  std::string text = repo.str();
+  std::ofstream(dir + "tags.yaml") << text;
+  EXPECT_EQ(loadTagSpec(dir + "tags.yaml").box_count, 2);
+  // A 30 mm face side holds a tag of at most 24 mm.
+  const std::string from = "px: 0.020", to = "px: 0.026";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(dir + "tags.yaml") << text;
+  try {
+    loadTagSpec(dir + "tags.yaml");
+    ADD_FAILURE() << "a 26 mm tag on a 30 mm side was taken";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("px"), std::string::npos) << e.what();
   }
 }

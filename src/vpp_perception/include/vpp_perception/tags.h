@@ -64,19 +64,21 @@ class TagDetector {
   std::unique_ptr<Impl> impl_;
 };
 
-// A tagged cube's face, from the tag on it, as perception reports the marked cubes' faces.
+// A tagged object's face (a tagged cube's or box's), from the tag on it, as perception
+// reports the marked cubes' faces.
 struct TaggedCubeFace {
   int tag_id = -1;
-  int cube = -1;  // which tagged cube (vpp_world::TagSpec::findCubeTag)
+  int cube = -1;                                   // which tagged object (vpp_world::TagSpec::findTag)
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // the face's extents (vpp_world::faceExtents)
   TagStatus status = TagStatus::kOk;
-  Quad corners{};      // the tag's M1..M4 (vpp_world::cubeTagCornersInFaceFrame in the face frame)
+  Quad corners{};      // the tag's M1..M4 (vpp_world::tagCornersInFaceFrame in the face frame)
   double area_px = 0;  // of the tag's black square
-  Eigen::Isometry3d camera_T_face = Eigen::Isometry3d::Identity();  // vpp_world::cubeFaceInTagFrame
-  Eigen::Isometry3d camera_T_cube = Eigen::Isometry3d::Identity();  // cube centre, face axes
+  Eigen::Isometry3d camera_T_face = Eigen::Isometry3d::Identity();  // vpp_world::faceInTagFrame
+  Eigen::Isometry3d camera_T_cube = Eigen::Isometry3d::Identity();  // object centre, face axes
   double reprojection_rms_px = 0;
 };
 
-// The tags of `tags` that are on tagged cubes, as faces, largest first (board tags and
+// The tags of `tags` that are on tagged objects, as faces, largest first (board tags and
 // unknown ids are left out).
 std::vector<TaggedCubeFace> taggedCubeFaces(const std::vector<TagDetection>& tags,
                                             const vpp_world::TagSpec& spec);

@@ -32,11 +32,11 @@ struct SceneInputs {
   vpp_world::SceneSpec scene;
   vpp_world::CameraSpec camera;
   SimOptions sim;
-  vpp_world::TagSpec tags;  // the tagged cubes of the pool (config/tags.yaml)
-  // The pool: scene.cube_pool marked cubes, then tags.cube_count tagged ones.
-  int poolSize() const { return scene.cube_pool + tags.cube_count; }
-  // Which tagged cube pool slot `i` holds (0..cube_count-1); -1 for a marked cube.
-  int taggedCube(int i) const { return i >= scene.cube_pool && i < poolSize() ? i - scene.cube_pool : -1; }
+  vpp_world::TagSpec tags;  // the tagged cubes and boxes of the pool (config/tags.yaml)
+  // The pool: scene.cube_pool marked cubes, then the tagged objects (cubes, then boxes).
+  int poolSize() const { return scene.cube_pool + tags.objectCount(); }
+  // Which tagged object pool slot `i` holds (vpp_world::TagSpec's numbering); -1 for a marked cube.
+  int taggedObject(int i) const { return i >= scene.cube_pool && i < poolSize() ? i - scene.cube_pool : -1; }
   // MJCF written into <worldbody> as it is: fixtures of harnesses (a calibration board),
   // never part of the product's scene.
   std::string extra_worldbody;

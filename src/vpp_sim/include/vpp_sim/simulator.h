@@ -110,15 +110,17 @@ class Simulator {
   // product (which moves the arm through trajectories). Refuses positions beyond limits.
   Verdict teleportArm(const ArmVector& q);
 
-  // Cubes at given centre poses (world), the rest parked: the last `tagged` of them are
-  // tagged cubes (SceneInputs::taggedCube), the others marked ones.
-  Verdict spawnCubes(const std::vector<CubePose>& poses, int tagged = 0);
+  // Cubes at given centre poses (world), the rest parked: the last `boxes` of them are
+  // tagged boxes, the `tagged` before those tagged cubes (SceneInputs::taggedObject), the
+  // others marked cubes.
+  Verdict spawnCubes(const std::vector<CubePose>& poses, int tagged = 0, int boxes = 0);
   // Moves a harness fixture (a mocap body of SceneInputs::extra_worldbody) to a world pose.
   Verdict placeFixture(const std::string& body, const Eigen::Isometry3d& world_T_body);
   // `count` random cubes in a spawn region, drawn from `seed` (the draws do not depend on
-  // `tagged`, how many of them, the last, are tagged cubes).
+  // `tagged` and `boxes`, as spawnCubes's; a box rests on the drawn face at its height).
   Verdict spawnRandomCubes(const std::string& region, int count, uint32_t seed, bool random_face,
-                           double min_separation, std::vector<CubePose>* placed, int tagged = 0);
+                           double min_separation, std::vector<CubePose>* placed, int tagged = 0,
+                           int boxes = 0);
   // Ground truth: the cubes in the scene (not parked). For evaluation and tests only.
   std::vector<CubePose> cubePoses() const;
 

@@ -29,8 +29,8 @@ struct TagMjcf {
 
 constexpr const char* kTaggedCubeRgba = "0.92 0.92 0.92 1";  // the tagged cubes' white
 
-// Tagged cube `cube`'s six tag plates (geoms in the cube's body frame, printed faces
-// `proud` (m) out of the cube's faces) and their textures.
+// Tagged object `cube`'s six tag plates (a cube's or a box's: geoms in its body frame,
+// printed faces `proud` (m) out of its faces) and their textures.
 TagMjcf taggedCubeFaces(const vpp_world::TagSpec& tags, int cube, double proud);
 
 // The first tagged cube (ids and sizes from `tags`) as a fixture: a mocap body named

@@ -1,28 +1,52 @@
-// Where the tool goes to grasp a cube by a face, and to put it down where asked.
-// Frames: the face frame is the seed's object frame (perception's CubeFace.face_pose):
-// origin M1, x toward M2, y toward M4, z into the cube. The tool frame (URDF `tool`): the
-// pads' centre, z the approach direction, fingers closing along y.
+// Where the tool goes to grasp an object (a cube or a box) by a face, and to put it down
+// where asked. Frames: the face frame is the seed's object frame (perception's
+// CubeFace.face_pose): origin M1, x toward M2, y toward M4, z into the object. The tool
+// frame (URDF `tool`): the pads' centre, z the approach direction, fingers closing along y.
 #pragma once
 
 #include <Eigen/Geometry>
 
 namespace vpp_task {
 
-// The tool grasping the cube by `face` (in world): z into the face, pads' centre at the
-// cube's centre, x along one of the face's edges: of the four choices (90 deg apart, the
-// cube is symmetric under them) the one nearest `preferred_x` (world), so the wrist turns
-// least.
-Eigen::Isometry3d graspToolPose(const Eigen::Isometry3d& face, double edge,
-                                const Eigen::Vector3d& preferred_x);
+// A face of an object in world, with the object's extents along the face frame's axes:
+// the face's sides along x and y, the object's depth under it along z.
+struct ObjectFace {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // m
+  Eigen::Vector3d centre() const { return pose * (0.5 * size); }
+  // The fingers' span across the face's narrower side: what a grasp closes on.
+  double graspWidth() const { return size.head<2>().minCoeff(); }
+};
+
+// A box of `size` centred at `centre` (world, axes along its edges) as one of its faces.
+ObjectFace objectAt(const Eigen::Isometry3d& centre, const Eigen::Vector3d& size);
+
+// Whether the grasp turned `quarter_turns` * 90 deg about the face's normal from the face
+// frame (fingers closing along the turned y axis) closes across the narrower side.
+bool closesAcrossNarrowSide(const ObjectFace& face, int quarter_turns);
+
+// The tool grasping the object by `face` (in world): z into the face, pads' centre at the
+// object's centre, fingers closing across the face's narrower side, x along one of its
+// edges: of those grasps (90 deg apart on a cube, 180 on a box) the one whose x is nearest
+// `preferred_x` (world), so the wrist turns least.
+Eigen::Isometry3d graspToolPose(const ObjectFace& face, const Eigen::Vector3d& preferred_x);
+inline Eigen::Isometry3d graspToolPose(const Eigen::Isometry3d& face, double edge,
+                                       const Eigen::Vector3d& preferred_x) {
+  return graspToolPose(ObjectFace{face, Eigen::Vector3d::Constant(edge)}, preferred_x);
+}
 
 // The same tool pose moved back `distance` against its approach direction.
 Eigen::Isometry3d backOff(const Eigen::Isometry3d& tool, double distance);
 
-// The tool pose that puts a cube held as `tool_to_face` (the face in the tool frame) with
-// its centre at `centre` (world), the grasped face up, the face's x axis at `yaw` about
-// world z.
-Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, double edge,
+// The tool pose that puts an object held as `tool_to_face` (the face, of extents `size`,
+// in the tool frame) with its centre at `centre` (world), the grasped face up, the face's
+// x axis at `yaw` about world z.
+Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, const Eigen::Vector3d& size,
                                 const Eigen::Vector3d& centre, double yaw);
+inline Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, double edge,
+                                       const Eigen::Vector3d& centre, double yaw) {
+  return placeToolPose(tool_to_face, Eigen::Vector3d::Constant(edge), centre, yaw);
+}
 
 // The face frame's x axis as a yaw about world z (rad).
 double faceYaw(const Eigen::Isometry3d& face);
@@ -30,10 +54,13 @@ double faceYaw(const Eigen::Isometry3d& face);
 // The cube's centre from a face frame.
 Eigen::Vector3d cubeCentre(const Eigen::Isometry3d& face, double edge);
 
-// A face frame (seed convention) on the cube's upward face, from any face frame of the
-// same cube: the cube axis nearest world +z is the top normal, an edge of the given face
-// the x axis. Which corner is M1 is not known from another face (the dot is on the top
-// face): the second look, from above, finds it.
-Eigen::Isometry3d topFace(const Eigen::Isometry3d& any_face, double edge);
+// A face frame (seed convention) on the object's upward face, with that face's extents,
+// from any face of the same object: the object axis nearest world +z is the top normal, an
+// edge of the given face the x axis. Which corner is M1 is not known from another face
+// (the dot or tag is on the top face): the second look, from above, finds it.
+ObjectFace topFace(const ObjectFace& any_face);
+inline Eigen::Isometry3d topFace(const Eigen::Isometry3d& any_face, double edge) {
+  return topFace(ObjectFace{any_face, Eigen::Vector3d::Constant(edge)}).pose;
+}
 
 }  // namespace vpp_task

@@ -9,12 +9,13 @@
 
 #include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
+#include "vpp_task/grasp.h"
 
 namespace vpp_task {
 
-// Where the task puts the cube down: the tool over the target, and `above` higher.
+// Where the task puts the object down: the tool over the target, and `above` higher.
 struct PlaceGeometry {
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // the cube's centre, world (m)
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // the object's centre, world (m)
   double yaw = 0;                                    // of the grasped face's x axis (rad)
   double tool_offset = 0;  // m the tool stays back from the grasp pose (grasp depth + clearance)
   double above = 0.10;     // m: the straight put-down's length
@@ -54,13 +55,14 @@ struct FingerCheck {
   double pick_opening = 0.085, place_opening = 0.085;  // m, pad to pad
 };
 
-// Of the four grasps of `face` (a face frame in world, seed convention), the one whose
+// Of the grasps of `face` (a face frame in world, seed convention, with the object's
+// extents) closing across its narrower side (four on a cube's face, two on a box's), the one whose
 // pick (the tool `grasp_offset` back from the grasp pose) and put-down keep farthest from
 // the joint limits: the margins at both, each capped at 0.3 rad (farther counts as equal),
 // summed; on a tie, the wrist turning least from `preferred_x` at the pick. `seed` seeds
 // every IK (q_ob, say).
-GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& face, double edge,
-                        double grasp_offset, const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
+GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
+                        const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
                         const vpp_motion::ArmVector& seed, const FingerCheck& fingers = {});
 
 // The least distance of any joint of `q` to its limits (rad).

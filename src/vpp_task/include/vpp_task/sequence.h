@@ -58,26 +58,28 @@ class TaskPorts {
  public:
   virtual ~TaskPorts() = default;
   virtual vpp_motion::ArmVector joints() = 0;
-  // Planned moves (collision-free at the planner's margin), holding a cube of `held_edge`;
-  // holding one, a move stops and throws CubeDropped when the fingers lose it.
+  // Planned moves (collision-free at the planner's margin), holding an object inside a cube
+  // of `held_edge` (0: none); holding one, a move stops and throws CubeDropped when the
+  // fingers lose it.
   virtual void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) = 0;
   virtual void moveTool(const Eigen::Isometry3d& tool_pose, double held_edge, const std::string& what) = 0;
   // A straight tool line near surfaces (margin 0, planned without a held cube).
   virtual void moveLine(const Eigen::Isometry3d& tool_pose, const std::string& what) = 0;
-  // Fingers to `opening` (m); whether they hold something after.
+  // Fingers to `opening` (m); whether they hold something after (they stopped on it short
+  // of `opening`: later, holding() while they stay within a slip of that gap).
   virtual bool grip(double opening, const std::string& what) = 0;
   virtual bool holding() = 0;
-  // A face of a cube in world from a fresh frame: the largest not within 3 cm of `placed`,
-  // or with `near` the one nearest that point. Throws NoCubeSeen when there is none.
-  virtual Eigen::Isometry3d detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
-                                   const Eigen::Vector3d* near) = 0;
-  // Every cube of the last detect's frame, one face each (world), the largest first.
-  virtual std::vector<Eigen::Isometry3d> facesSeen() = 0;
-  // Cubes (centre poses in world, axes along their edges) every later planned motion keeps
-  // clear of, until replaced.
-  virtual void setObstacles(const std::vector<Eigen::Isometry3d>& cubes) = 0;
+  // A face of an object (a cube, or a tagged box) in world from a fresh frame: the largest
+  // not within 3 cm of `placed`, or with `near` the one nearest that point. Throws
+  // NoCubeSeen when there is none.
+  virtual ObjectFace detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                            const Eigen::Vector3d* near) = 0;
+  // Every object of the last detect's frame, one face each (world), the largest first.
+  virtual std::vector<ObjectFace> facesSeen() = 0;
+  // Objects every later planned motion keeps clear of, until replaced.
+  virtual void setObstacles(const std::vector<ObjectFace>& objects) = 0;
   // IBVS on `face` (world) until the camera sees it as from the tool at `pregrasp`.
-  virtual ServoOutcome servo(const Eigen::Isometry3d& face, const Eigen::Isometry3d& pregrasp) = 0;
+  virtual ServoOutcome servo(const ObjectFace& face, const Eigen::Isometry3d& pregrasp) = 0;
   virtual void stop() = 0;  // the arm still, now
   virtual void feedback(const std::string& state, const std::string& message) = 0;
 };
@@ -104,9 +106,11 @@ struct SequenceConfig {
 };
 
 struct SequenceGoal {
-  Eigen::Vector3d target = Eigen::Vector3d::Zero();  // the cube's centre, world (m)
-  double yaw = 0;                                    // of its top face's x axis (rad)
-  bool all_cubes = false;                            // cube k to target + k * row_step until none is seen
+  // The cube's centre, world (m). An object of another height is put down with its bottom
+  // where the cube's would be: its centre (height - edge) / 2 higher.
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  double yaw = 0;          // of its top face's x axis (rad)
+  bool all_cubes = false;  // cube k to target + k * row_step until none is seen
   Eigen::Vector3d row_step = Eigen::Vector3d::Zero();
   // Every cube seen, one on another: the first at the target, each next on the one below
   // where the final look saw that one.
@@ -144,19 +148,21 @@ class PickPlaceSequence {
  private:
   void placeOne(int k, const Eigen::Vector3d& target, double yaw, std::vector<Eigen::Vector3d>* placed,
                 SequenceResult* r, bool* none_left);
-  void pickAndPlace(Eigen::Isometry3d face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
-  Eigen::Isometry3d pickOnce(Eigen::Isometry3d face, const PlaceGeometry& place, SequenceResult* r);
+  void pickAndPlace(ObjectFace face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
+  // Returns the grasped face in the tool frame (its pose) with its extents.
+  ObjectFace pickOnce(ObjectFace face, const PlaceGeometry& place, SequenceResult* r);
   // `last_centre`: where the cube was seen last (world); the look afterwards is of the cube
   // nearest it.
-  Eigen::Isometry3d recover(const std::string& why, int attempt, const Eigen::Vector3d& last_centre);
-  Eigen::Isometry3d chooseGrasp(const Eigen::Isometry3d& face, const PlaceGeometry& place);
+  ObjectFace recover(const std::string& why, int attempt, const Eigen::Vector3d& last_centre);
+  Eigen::Isometry3d chooseGrasp(const ObjectFace& top, const PlaceGeometry& place);
   // Of the cubes seen in the first look (`chosen` is perception's choice), the first in
   // perception's order that some grasp reaches without its fingers touching a neighbour;
   // the others not put down become the obstacles of its pick.
-  Eigen::Isometry3d chooseCube(const Eigen::Isometry3d& chosen, const std::vector<Eigen::Vector3d>& placed,
-                               const PlaceGeometry& place, bool named_cube);
-  PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw) const;
-  double releaseOpening() const { return std::min(config_.open, config_.edge + config_.release_open); }
+  ObjectFace chooseCube(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
+                        const Eigen::Vector3d& target, double yaw, bool named_cube);
+  // The place for the object whose top face is `top`: `target` raised for its height.
+  PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw, const ObjectFace& top) const;
+  double releaseOpening(double width) const { return std::min(config_.open, width + config_.release_open); }
   void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
   // The centre of the cube seen from q_ob nearest `point` in x and y, for onto_cube.
   Eigen::Vector3d cubeSeenNear(const Eigen::Vector3d& point);
