@@ -28,7 +28,18 @@ LINE = re.compile(r"Linearity RMS Error: ([0-9.]+) Pixels\s+Reprojection RMS Err
 
 def cameracheck(remaps, lines=8, timeout=120):
     """Runs cameracheck.py on the 8 x 6, 30 mm board; returns its (linearity, reprojection)
-    readings, px, once `lines` have come or the timeout passed."""
+    readings, px, once `lines` have come or the timeout passed. Debian's cameracheck.py
+    subscribes before it creates its queue: a frame arriving in between kills it ("no
+    attribute 'q_mono'", then silence), and it is started again, twice at most."""
+    for _ in range(3):
+        readings, tail = cameracheck_once(remaps, lines, timeout)
+        if readings or not any("q_mono" in line for line in tail):
+            break
+        rospy.logwarn("camera_tools: cameracheck.py died of its start-up race (%s); starting it again", tail[-2:])
+    return readings, tail
+
+
+def cameracheck_once(remaps, lines, timeout):
     args = ["/usr/bin/python3", CHECKER, "--size", "8x6", "--square", "0.03"] + remaps
     proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
     readings, seen = [], []
@@ -37,6 +48,8 @@ def cameracheck(remaps, lines=8, timeout=120):
     try:
         for line in proc.stdout:
             seen.append(line.strip())
+            if "q_mono" in line and not readings:
+                break  # its start-up race: it will print nothing more
             m = LINE.search(line)
             if m:
                 readings.append((float(m.group(1)), float(m.group(2))))
