@@ -19,5 +19,5 @@ tagged_box:              # white boxes of another size, one tag per face, graspe
                          # (friction; mass by volume at the cube's density)
   count: 2               # in the simulator's pool after the tagged cubes
   size: {x: 0.040, y: 0.060, z: 0.030}
-  ids: {px: 40, nx: 41, py: 42, ny: 43, pz: 44, nz: 45}   # the first box's; box k's are these + 6 k
+  ids: {px: 60, nx: 61, py: 62, ny: 63, pz: 64, nz: 65}   # the first box's; box k's are these + 6 k
   tag_sizes: {px: 0.020, nx: 0.020, py: 0.020, ny: 0.020, pz: 0.030, nz: 0.030}

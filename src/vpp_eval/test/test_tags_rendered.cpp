@@ -211,3 +211,48 @@ TEST_F(RenderedTags, APoolTaggedCubeIsSeenAsACubeFaceOfTheRightCube) {
     EXPECT_LT((px - top.corners[i]).norm(), 0.5) << "corner M" << i + 1;
   }
 }
+
+// A tagged box of the pool, lying flat and then standing on a long side: perception's face
+// from its top tag (30 mm, then 20 mm) has that face's extents, the box's centre within 1 mm
+// of the truth, and the tag's corners where the model projects them.
+TEST_F(RenderedTags, APoolTaggedBoxIsSeenByItsTopTagWithThatFacesExtents) {
+  const vpp_sim::SceneInputs& scene = sim_->scene();
+  ASSERT_GT(tags_.box_count, 0);
+  const int box = tags_.cube_count;  // the first box
+  show("tagged_cube", 2, 2, 0, 0.1);
+  const struct {
+    vpp_world::CubeFace up;
+    double yaw;
+  } cases[] = {{vpp_world::CubeFace::kPosZ, 0.7}, {vpp_world::CubeFace::kPosX, -0.4}};
+  for (const auto& c : cases) {
+    const Eigen::Vector3d normal = vpp_world::faceGeometry(vpp_world::CubeSpec{}, c.up).normal;
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(c.yaw, Eigen::Vector3d::UnitZ()) *
+                                 Eigen::Quaterniond::FromTwoVectors(normal, Eigen::Vector3d::UnitZ());
+    const Eigen::Vector3d extents = vpp_world::faceExtents(tags_.box_size, c.up);
+    const double z = table_z_ - tags_.cube_edge / 2 + extents.z() / 2 + 0.0005;
+    ASSERT_TRUE(sim_->spawnCubes({{"", Eigen::Vector3d(0.55, 0.03, z), q}}, 0, 1).ok());
+    const vpp_sim::CubePose truth = sim_->cubePoses().back();
+    ASSERT_EQ(truth.name, vpp_sim::cubeBodyName(scene.scene.cube_pool + box));
+    const Eigen::Isometry3d camera = sim_->wristCameraPose();
+    const std::vector<TaggedCubeFace> faces =
+        taggedCubeFaces(detector_.detect(frame(), intrinsics(), tagSizes(tags_), TagOptions{}), tags_);
+    EXPECT_TRUE(sim_->spawnCubes({}).ok());
+    ASSERT_FALSE(faces.empty()) << vpp_world::faceName(c.up);
+    const TaggedCubeFace& top = faces[0];
+    ASSERT_EQ(top.status, TagStatus::kOk);
+    EXPECT_EQ(top.cube, box);
+    EXPECT_EQ(top.tag_id, tags_.tagId(box, c.up));
+    EXPECT_LT((top.size - extents).norm(), 1e-12);
+    const Eigen::Vector3d centre = camera * top.camera_T_cube.translation();
+    EXPECT_LT((centre - truth.position).norm(), 1e-3)
+        << vpp_world::faceName(c.up) << ": " << centre.transpose();
+    EXPECT_LT((camera.linear() * top.camera_T_face.linear().col(2)).z(), -0.999);
+    const Intrinsics k = intrinsics();
+    const auto model = vpp_world::tagCornersInFaceFrame(tags_, top.tag_id);
+    for (int i = 0; i < 4; ++i) {
+      const Eigen::Vector3d p = top.camera_T_face * model[i];
+      const Eigen::Vector2d px(k.fx * p.x() / p.z() + k.cx, k.fy * p.y() / p.z() + k.cy);
+      EXPECT_LT((px - top.corners[i]).norm(), 0.5) << vpp_world::faceName(c.up) << ": corner M" << i + 1;
+    }
+  }
+}
