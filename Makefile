@@ -131,13 +131,15 @@ TASK_SUFFIX ?=
 # TAGGED=N: each trial a marked cube and N tagged cubes (config/tags.yaml), the goal naming
 # one tagged cube by a random one of its tag ids.
 TAGGED ?= 0
+# BOXES=N: and N tagged boxes (40 x 60 x 30 mm), the goal naming one of the tagged objects.
+BOXES ?= 0
 SHARDS ?= 4
 TRIALS_TASK = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),50)
 bench-task: build
 	@mkdir -p $(RESULTS)/bench/task
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
 	  --jobs $(JOBS) --backend $(BACKEND) --shards $(SHARDS) --out $(RESULTS)/bench/task$(TASK_SUFFIX) \
-	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)" --tagged $(TAGGED)
+	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)" --tagged $(TAGGED) --boxes $(BOXES)
 
 # Clutter: SCENES scenes of 3 to 6 cubes (centres >= 6.5 cm apart), each cleared by one
 # all_cubes goal into a row; ground truth judges placements and disturbed neighbours.

@@ -11,6 +11,7 @@
   <arg name="count" default="50"/>
   <arg name="regions" default="table_spot,bowl,shelf"/>
   <arg name="tagged" default="0" doc="0: one marked cube a trial; N: a marked cube and N tagged cubes, the goal naming a tagged one by tag id"/>
+  <arg name="boxes" default="0" doc="N tagged boxes a trial beside them; the goal names one of the tagged cubes and boxes"/>
   <arg name="camera_mount" default="" doc="hand-eye calibration file (empty: the URDF's mount)"/>
   <arg name="camera_mount_error" default="" doc="the simulated camera off its mount (empty: sim.yaml's)"/>
   <include file="$(find vision_pick_place)/launch/pick_place.launch">
@@ -26,5 +27,6 @@
     <param name="count" value="$(arg count)"/>
     <param name="regions" value="$(arg regions)"/>
     <param name="tagged" value="$(arg tagged)"/>
+    <param name="boxes" value="$(arg boxes)"/>
   </node>
 </launch>

@@ -33,7 +33,8 @@ def stack_command(args, k, stride, port, count):
             "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
             "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count,
             "camera_mount:=%s" % (os.path.abspath(args.camera_mount) if args.camera_mount else ""),
-            "camera_mount_error:=%s" % args.camera_mount_error, "tagged:=%d" % args.tagged]
+            "camera_mount_error:=%s" % args.camera_mount_error, "tagged:=%d" % args.tagged,
+            "boxes:=%d" % args.boxes]
 
 
 def stack_env(port):
@@ -94,7 +95,7 @@ def run_slurm(args):
                                                       "--shards", str(args.shards), "--out", args.out,
                                                       "--camera-mount", args.camera_mount,
                                                       "--camera-mount-error", args.camera_mount_error,
-                                                      "--tagged", str(args.tagged)])]
+                                                      "--tagged", str(args.tagged), "--boxes", str(args.boxes)])]
     print("bench_task: submitting %d shards: %s" % (len(shards), " ".join(cmd[:7])), flush=True)
     rc = subprocess.call(cmd, stdout=subprocess.DEVNULL)
     ok = rc == 0
@@ -161,6 +162,14 @@ def summarise(rows, wall_s, args):
         "camera_mount": args.camera_mount,
         "camera_mount_error": args.camera_mount_error,
         "tagged": args.tagged,
+        "boxes": args.boxes,
+        "by_object": {kind: {"trials": sum(r.get("object") == kind for r in rows),
+                             "successes": sum(r.get("object") == kind for r in ok),
+                             "false_successes": sum(r.get("object") == kind and r["false_success"] == "1"
+                                                    for r in rows),
+                             "median_place_err_mm": median(f("place_err_mm", [r for r in ok
+                                                                              if r.get("object") == kind]))}
+                      for kind in sorted({r.get("object", "marked") for r in rows})},
         "failures": failures,
         "by_region": {reg: {"trials": sum(r["region"] == reg for r in rows),
                             "successes": sum(r["region"] == reg for r in ok),
@@ -237,6 +246,9 @@ def main():
     ap.add_argument("--tagged", type=int, default=0,
                     help="0: one marked cube a trial; N: a marked cube and N tagged cubes, the goal naming one "
                          "tagged cube by a random one of its tags (judged on that cube)")
+    ap.add_argument("--boxes", type=int, default=0,
+                    help="N tagged boxes (40 x 60 x 30 mm) a trial beside them, the goal naming one of the tagged "
+                         "cubes and boxes")
     ap.add_argument("--slurm-cpus", type=int, default=1, help="slurm: --cpus-per-task of each shard")
     ap.add_argument("--run-shard", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--summarise-only", action="store_true",

@@ -43,9 +43,10 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "bench_task");
   ros::NodeHandle nh, pnh("~");
   std::string config_dir, out_csv, regions_param;
-  int seed = 1, first = 0, stride = 1, count = 0, tagged = 0;
+  int seed = 1, first = 0, stride = 1, count = 0, tagged = 0, boxes = 0;
   pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
   pnh.param("tagged", tagged, 0);
+  pnh.param("boxes", boxes, 0);
   bool free_place = true;
   pnh.param("free_place", free_place, true);
   if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
   const auto tags = vpp_world::loadTagSpec(config_dir + "/tags.yaml");
   if (tagged < 0 || tagged > tags.cube_count) {
     ROS_FATAL("bench_task: ~tagged must be within 0..%d (config/tags.yaml's tagged cubes)", tags.cube_count);
+    return 1;
+  }
+  if (boxes < 0 || boxes > tags.box_count) {
+    ROS_FATAL("bench_task: ~boxes must be within 0..%d (config/tags.yaml's tagged boxes)", tags.box_count);
     return 1;
   }
   const std::vector<std::string> regions = splitCommas(regions_param);
@@ -80,7 +85,8 @@ int main(int argc, char** argv) {
   std::ofstream csv(out_csv);
   csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
          "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
-         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,redraws,message\n";
+         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,redraws,object,"
+         "message\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -88,18 +94,20 @@ int main(int argc, char** argv) {
     const std::string region = regions[std::uniform_int_distribution<size_t>(0, regions.size() - 1)(rng)];
     const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
     vpp_msgs::SpawnCubes spawn;
-    spawn.request.count = 1 + tagged;
+    spawn.request.count = 1 + tagged + boxes;
     spawn.request.tagged = tagged;
+    spawn.request.boxes = boxes;
     spawn.request.region = "table";
     spawn.request.rng_seed = rng();
     spawn.request.random_face = true;
-    // The cube the goal names: one of the tagged cubes, by one of its six tags.
-    const int named = tagged > 0 ? std::uniform_int_distribution<int>(0, tagged - 1)(rng) : -1;
+    // The object the goal names: one of the tagged cubes and boxes (tags' numbering), by one
+    // of its six tags.
+    const int pick = tagged + boxes > 0 ? std::uniform_int_distribution<int>(0, tagged + boxes - 1)(rng) : -1;
+    const int named = pick < tagged ? pick : tags.cube_count + pick - tagged;
     const int tag_id =
-        named >= 0
-            ? tags.tagId(named, static_cast<vpp_world::CubeFace>(
-                                        std::uniform_int_distribution<int>(0, vpp_world::kNumFaces - 1)(rng)))
-            : -1;
+        named >= 0 ? tags.tagId(named, static_cast<vpp_world::CubeFace>(std::uniform_int_distribution<int>(
+                                           0, vpp_world::kNumFaces - 1)(rng)))
+                   : -1;
     const std::string body = "cube_" + std::to_string(named >= 0 ? scene.cube_pool + named : 0);
     const auto wall0 = std::chrono::steady_clock::now();
     // With neighbours, the place is kept free: a scene with another cube within the spawn's
@@ -109,7 +117,7 @@ int main(int argc, char** argv) {
     bool spawned_ok = false;
     for (;; ++redraws) {
       spawned_ok = ros::service::call("sim/spawn_cubes", spawn) && spawn.response.success &&
-                   static_cast<int>(spawn.response.poses.size()) == 1 + tagged;
+                   static_cast<int>(spawn.response.poses.size()) == 1 + tagged + boxes;
       if (!spawned_ok || !free_place || redraws >= 20) break;
       bool taken = false;
       for (size_t i = 0; i < spawn.response.names.size(); ++i) {
@@ -129,9 +137,10 @@ int main(int argc, char** argv) {
     Eigen::Isometry3d spawned = Eigen::Isometry3d::Identity();
     for (size_t i = 0; i < spawn.response.names.size(); ++i)
       if (spawn.response.names[i] == body) tf2::fromMsg(spawn.response.poses[i], spawned);
-    const int top = (named >= 0 ? vpp_eval::judgeTaggedPlacement({spawned}, tags, spawned.translation(), 0)
-                                : vpp_eval::judgePlacement({spawned}, cube, spawned.translation(), 0))
-                        .top_face;
+    const int top =
+        (named >= 0 ? vpp_eval::judgeTaggedPlacement({spawned}, tags, spawned.translation(), 0, named)
+                    : vpp_eval::judgePlacement({spawned}, cube, spawned.translation(), 0))
+            .top_face;
     const Eigen::Vector3d sx = spawned.linear().col(0);
     vpp_msgs::PickPlaceGoal goal;
     goal.region = region;
@@ -155,8 +164,9 @@ int main(int argc, char** argv) {
         if (names[i] == body) only.push_back(truth[i]);
       truth = only;
     }
-    const auto judged = named >= 0 ? vpp_eval::judgeTaggedPlacement(truth, tags, scene.places.at(region), yaw)
-                                   : vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
+    const auto judged = named >= 0
+                            ? vpp_eval::judgeTaggedPlacement(truth, tags, scene.places.at(region), yaw, named)
+                            : vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
     const bool placed = vpp_eval::placed(judged);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << trial << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ','
@@ -167,7 +177,11 @@ int main(int argc, char** argv) {
     for (size_t p = 0; p < 5; ++p) csv << ',' << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
     csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << r.pick_attempts << ','
         << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ',' << tag_id << ','
-        << redraws << ',' << vpp_eval::csvQuoted(r.message) << '\n';
+        << redraws << ','
+        << (named < 0           ? "marked"
+            : tags.isBox(named) ? "box"
+                                : "tagged_cube")
+        << ',' << vpp_eval::csvQuoted(r.message) << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,

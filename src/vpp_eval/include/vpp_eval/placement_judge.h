@@ -54,13 +54,27 @@ inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, con
       cubes, [&spec](vpp_world::CubeFace f) { return vpp_world::faceFrame(spec, f); }, target, yaw);
 }
 
-// Tagged cubes: a face's x is its tag's (M1 to M2), what a goal's yaw turns for them.
-inline Placement judgeTaggedPlacement(const std::vector<Eigen::Isometry3d>& cubes,
-                                      const vpp_world::TagSpec& tags, const Eigen::Vector3d& target,
-                                      double yaw) {
-  return judgePlacement(
-      cubes, [&tags](vpp_world::CubeFace f) { return vpp_world::cubeTagFrame(tags.cube_edge, f); }, target,
-      yaw);
+// Tagged objects (all of them tagged object `object`, a cube or a box): a face's x is its
+// tag's (M1 to M2), what a goal's yaw turns for them. `cube_target` is where a cube's
+// centre would be; a box's bottom goes where the cube's would: its target is raised by half
+// its height (along its axis now nearest up) less the cube's edge.
+inline Placement judgeTaggedPlacement(const std::vector<Eigen::Isometry3d>& objects,
+                                      const vpp_world::TagSpec& tags, const Eigen::Vector3d& cube_target,
+                                      double yaw, int object = 0) {
+  const Eigen::Vector3d size = tags.objectSize(object);
+  const auto frame = [&](vpp_world::CubeFace f) { return vpp_world::objectTagFrame(size, f); };
+  Placement best;
+  for (size_t i = 0; i < objects.size(); ++i) {
+    const Eigen::Vector3d up = objects[i].linear().transpose() * Eigen::Vector3d::UnitZ();
+    Eigen::Index axis = 0;
+    up.cwiseAbs().maxCoeff(&axis);
+    const Eigen::Vector3d target = cube_target + Eigen::Vector3d(0, 0, 0.5 * (size[axis] - tags.cube_edge));
+    Placement p = judgePlacement({objects[i]}, frame, target, yaw);
+    if (best.cube >= 0 && p.err_m >= best.err_m) continue;
+    p.cube = static_cast<int>(i);
+    best = p;
+  }
+  return best;
 }
 
 // The one verdict the demo, the benchmark and the tests give a placement: the cube rests
