@@ -4,7 +4,7 @@
 # wrist camera looks straight down at the table from 0.52 m above the floor.
 q_observe: [0.0, 0.5235987755982988, 0.0, -1.0471975511965976, 0.0, 1.5707963267948966, 0.0]
 joint_state_max_age: 0.5      # s: a finger reading this old in simulated and in wall time is no reading
-hold_slip: 0.005              # m: fingers this far inside the cube's edge have lost it
+hold_slip: 0.005              # m: fingers this far inside the gap they closed at have lost it
 arm_result_timeout: 120       # s, wall: longest wait for one arm goal's result
 gripper_result_timeout: 30    # s, simulated (and wall, should the clock stall): longest wait for one gripper goal's result
 back_off: 0.05                # m: retreat along the tool axis after a failed approach

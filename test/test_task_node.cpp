@@ -2,6 +2,7 @@
 // and places it; the test alone reads the simulator's ground truth to judge where it went.
 #include <actionlib/client/simple_action_client.h>
 #include <control_msgs/FollowJointTrajectoryAction.h>
+#include <control_msgs/GripperCommandAction.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
@@ -16,6 +17,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <mutex>
 
 #include "task_test_util.h"
 #include "vpp_eval/ground_truth.h"
@@ -241,6 +243,81 @@ TEST(Task, ATaggedCubeNamedByOneOfItsTagsIsPlacedAndNoOther) {
           "tagged cube 1 (tag %d): %.2f mm, %.2f deg from the target, %d IBVS iterations to %.2f px\n",
           goal.tag_id, judged.err_m * 1e3, judged.yaw_err * 180 / M_PI, r->ibvs_iterations,
           r->ibvs_final_rms_px);
+    } else {
+      EXPECT_LT((after[i].translation() - before[i].translation()).norm(), 0.002) << names[i] << " was moved";
+    }
+  }
+}
+
+// A tagged box (40 x 60 x 30 mm) named by one of its tags, beside a marked cube and the
+// other box: it, and nothing else, ends on the shelf with its bottom where a cube's would
+// be, turned as asked; the gripper closed on it across its narrower side (the close's
+// stall width, from the driver's action result).
+TEST(Task, ATaggedBoxNamedByItsTagIsGraspedAcrossItsNarrowSideAndPlaced) {
+  const vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR);
+  ASSERT_GE(scene.tags.box_count, 2);
+  ASSERT_TRUE(ros::service::waitForService("sim/spawn_cubes", ros::Duration(60)));
+  vpp_msgs::SpawnCubes spawn;
+  spawn.request.count = 3;
+  spawn.request.boxes = 2;
+  spawn.request.region = "table";
+  spawn.request.rng_seed = 17;
+  spawn.request.random_face = true;
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ros::Duration(0.5).sleep();
+  const int box = scene.tags.cube_count + 1;  // the second box
+  const std::string named = vpp_sim::cubeBodyName(scene.scene.cube_pool + box);
+  std::vector<std::string> names_before;
+  const auto before = vpp_eval::groundTruthCubes(300, &names_before);
+  // The box's top face at the start, and the side the fingers should span.
+  double narrow = 0;
+  for (size_t i = 0; i < before.size(); ++i) {
+    if (names_before[i] != named) continue;
+    const Eigen::Vector3d up = (before[i].linear().transpose() * Eigen::Vector3d::UnitZ()).cwiseAbs();
+    Eigen::Index axis = 0;
+    up.maxCoeff(&axis);
+    narrow = 1e9;
+    for (int k = 0; k < 3; ++k)
+      if (k != axis) narrow = std::min(narrow, scene.tags.box_size[k]);
+  }
+  ASSERT_GT(narrow, 0) << named << " is not in the scene";
+  std::mutex m;
+  std::vector<double> stalls;  // the gripper's stall widths, m
+  ros::NodeHandle nh;
+  auto sub = nh.subscribe<control_msgs::GripperCommandActionResult>(
+      "gripper_controller/gripper_cmd/result", 10,
+      [&](const control_msgs::GripperCommandActionResultConstPtr& r) {
+        std::lock_guard<std::mutex> l(m);
+        if (r->result.stalled) stalls.push_back(r->result.position);
+      });
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "shelf";
+  goal.yaw = -1.2;
+  goal.use_tag = true;
+  goal.tag_id = scene.tags.tagId(box, vpp_world::CubeFace::kPosX);
+  const auto r = sendAndWait(goal);
+  ASSERT_TRUE(r);
+  ASSERT_TRUE(r->success) << r->message;
+  EXPECT_NE(r->message.find("tagged box 1"), std::string::npos) << r->message;
+  {
+    std::lock_guard<std::mutex> l(m);
+    ASSERT_FALSE(stalls.empty()) << "the gripper never closed on anything";
+    EXPECT_NEAR(stalls.back(), narrow, 0.003) << "the fingers closed on " << stalls.back() * 1e3 << " mm";
+  }
+  std::vector<std::string> names;
+  const auto after = vpp_eval::groundTruthCubes(300, &names);
+  ASSERT_EQ(names, names_before);
+  for (size_t i = 0; i < after.size(); ++i) {
+    if (names[i] == named) {
+      const auto judged = vpp_eval::judgeTaggedPlacement({after[i]}, scene.tags,
+                                                         scene.scene.places.at("shelf"), goal.yaw, box);
+      EXPECT_TRUE(vpp_eval::placed(judged))
+          << named << ": " << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
+      std::printf(
+          "tagged box 1 (tag %d): closed on %.1f mm (narrow side %.0f mm), %.2f mm, %.2f deg from the "
+          "target\n",
+          goal.tag_id, stalls.back() * 1e3, narrow * 1e3, judged.err_m * 1e3, judged.yaw_err * 180 / M_PI);
     } else {
       EXPECT_LT((after[i].translation() - before[i].translation()).norm(), 0.002) << names[i] << " was moved";
     }

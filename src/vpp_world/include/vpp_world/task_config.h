@@ -10,7 +10,7 @@ namespace vpp_world {
 struct TaskConfig {
   std::array<double, 7> q_observe{};   // rad
   double joint_state_max_age = 0.5;    // s: an older finger reading is no reading
-  double hold_slip = 0.005;            // m: fingers this far inside the cube's edge have lost it
+  double hold_slip = 0.005;            // m: fingers this far inside the gap they closed at have lost it
   double arm_result_timeout = 120;     // s, wall: longest wait for one arm goal's result
   double gripper_result_timeout = 30;  // s: longest wait for one gripper goal's result
   double back_off = 0.05;              // m: retreat along the tool axis after a failed approach
