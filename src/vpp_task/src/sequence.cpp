@@ -271,7 +271,7 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   const Eigen::Isometry3d grasp = graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0));
   ports_.feedback("grasp", "approach and close");
   try {
-    ports_.moveLine(backOff(grasp, config_.grasp_offset), "approach");
+    ports_.moveLine(backOff(grasp, graspOffset(face)), "approach");
   } catch (const ArmFailure&) {
     throw;
   } catch (const TaskFailure& f) {
@@ -288,7 +288,7 @@ PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, do
   PlaceGeometry p;
   p.target = target + Eigen::Vector3d(0, 0, 0.5 * (top.size.z() - config_.edge));
   p.yaw = yaw;
-  p.tool_offset = config_.grasp_offset + config_.put_down_clearance;
+  p.tool_offset = graspOffset(top) + config_.put_down_clearance;
   p.above = config_.above_place;
   return p;
 }
@@ -303,7 +303,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
   fingers.place_opening = releaseOpening(top.graspWidth());
   fingers.approach = top.size.z() + config_.narrow_open;
   const auto c =
-      vpp_task::chooseGrasp(tool_, top, config_.grasp_offset, place,
+      vpp_task::chooseGrasp(tool_, top, graspOffset(top), place,
                             tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe, fingers);
   if (!c.ok && c.blocked > 0)
     throw TaskFailure("no grasp of the cube clears its neighbours (" + std::to_string(c.blocked) +

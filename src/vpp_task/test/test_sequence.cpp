@@ -91,7 +91,11 @@ class KinematicWorld : public vpp_task::TaskPorts {
       // The fingers (closing along the tool's y) span a box's narrower side.
       const Eigen::Vector3d span = (cubes[i].linear().transpose() * t.linear().col(1)).cwiseAbs();
       if (span.dot(sizeOf(i)) > sizeOf(i).head<2>().minCoeff() + 1e-6) continue;
-      if (std::hypot(p.x(), p.y()) < 0.003 && std::abs(p.z() - 0.01) < 0.003) {
+      // The pads (20 mm either side of the tool point along the approach) overlap the object
+      // by 10 mm or more, and the palm (20 mm back) stays 3 mm clear of its top.
+      const double h = std::abs((cubes[i].linear().transpose() * t.linear().col(2)).dot(sizeOf(i)));
+      const double overlap = std::min(0.02, p.z() + h / 2) - std::max(-0.02, p.z() - h / 2);
+      if (std::hypot(p.x(), p.y()) < 0.003 && overlap >= 0.01 && p.z() - h / 2 >= -0.02 + 0.003) {
         held = static_cast<int>(i);
         held_in_tool = t.inverse() * cubes[i];
         return true;
@@ -609,8 +613,11 @@ TEST_F(Sequence, ABoxIsGraspedAcrossItsNarrowSideAndPutDownOnItsBottom) {
     const auto r = run(goalAt(region, yaw));
     ASSERT_TRUE(r.success) << region << ": " << r.message;
     EXPECT_EQ(r.pick_attempts, 1) << "the fingers closed across the wide side";
-    // The grasp closed across the box's x (its 40 mm side).
+    // The grasp closed across the box's x (its 40 mm side), the tool as high over the table
+    // as over a cube (the palm clears cube-high neighbours).
     EXPECT_GT(std::abs(world.grasped_with.linear().col(1).dot(before.linear().col(0))), 0.999);
+    EXPECT_NEAR(world.grasped_with.translation().z(),
+                world.scene.spawn_regions.at("table").z + config.grasp_offset, 1e-6);
     const Eigen::Vector3d target = world.scene.places.at(region) + Eigen::Vector3d(0, 0, raise);
     EXPECT_LT((world.cubes[0].translation() - target).norm(), 1e-5) << region;
     EXPECT_LT(std::abs(std::remainder(vpp_task::faceYaw(world.topOf(0).pose) - yaw, 2 * M_PI)), 1e-5);

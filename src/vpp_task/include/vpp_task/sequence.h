@@ -88,7 +88,7 @@ struct SequenceConfig {
   vpp_motion::ArmVector q_observe{};
   double edge = 0.05;                      // m, the cube's
   double pregrasp_distance = 0.20;         // m above the face
-  double grasp_offset = 0.01;              // m the tool stops above the grasp pose (cube centre)
+  double grasp_offset = 0.01;              // m the tool stops above a cube's centre (graspOffset)
   double put_down_clearance = 0.002;       // m above the surface the put-down ends
   double lift = 0.10, above_place = 0.10;  // m
   int max_pick_attempts = 3;
@@ -162,6 +162,13 @@ class PickPlaceSequence {
                         const Eigen::Vector3d& target, double yaw, bool named_cube);
   // The place for the object whose top face is `top`: `target` raised for its height.
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw, const ObjectFace& top) const;
+  // How far above the object's centre the tool stops: as high over its bottom as over a
+  // cube's, so the palm clears cube-high neighbours as beside a cube, and at least as far
+  // below its top as on a cube, so the palm clears the object itself.
+  double graspOffset(const ObjectFace& top) const {
+    const double h = top.size.z(), e = config_.edge, o = config_.grasp_offset;
+    return std::max(e / 2 + o - h / 2, h / 2 - (e / 2 - o));
+  }
   double releaseOpening(double width) const { return std::min(config_.open, width + config_.release_open); }
   void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
   // The centre of the cube seen from q_ob nearest `point` in x and y, for onto_cube.
