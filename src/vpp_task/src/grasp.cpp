@@ -12,17 +12,21 @@ ObjectFace objectAt(const Eigen::Isometry3d& centre, const Eigen::Vector3d& size
   return ObjectFace{centre * Eigen::Translation3d(-0.5 * size), size};
 }
 
-bool closesAcrossNarrowSide(const ObjectFace& face, int quarter_turns) {
+double closingWidth(const ObjectFace& face, int quarter_turns) {
   // Turned by an even number of quarters the fingers close along the face's y, else its x.
-  const double across = (quarter_turns % 2 == 0) ? face.size.y() : face.size.x();
-  return across <= face.graspWidth() + 1e-6;
+  return (quarter_turns % 2 == 0) ? face.size.y() : face.size.x();
 }
 
-Eigen::Isometry3d graspToolPose(const ObjectFace& face, const Eigen::Vector3d& preferred_x) {
+bool closesAcross(const ObjectFace& face, int quarter_turns, bool wide) {
+  const double across = closingWidth(face, quarter_turns);
+  return wide ? across >= face.size.head<2>().maxCoeff() - 1e-6 : across <= face.graspWidth() + 1e-6;
+}
+
+Eigen::Isometry3d graspToolPose(const ObjectFace& face, const Eigen::Vector3d& preferred_x, bool wide) {
   Eigen::Isometry3d best = Eigen::Isometry3d::Identity();
   double best_dot = -2;
   for (int k = 0; k < 4; ++k) {
-    if (!closesAcrossNarrowSide(face, k)) continue;
+    if (!closesAcross(face, k, wide)) continue;
     Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
     t.linear() =
         face.pose.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();

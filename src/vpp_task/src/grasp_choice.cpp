@@ -86,13 +86,13 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
 
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
-                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers) {
+                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers, bool wide) {
   constexpr double kEnoughMargin = 0.3;  // rad: farther from every limit than this is as good
   GraspChoice best;
   double best_turn = -2;
   for (int k = 0; k < 4; ++k) {
     // Quarter turns of the face frame about its normal give the grasps.
-    if (!closesAcrossNarrowSide(face, k)) continue;
+    if (!closesAcross(face, k, wide)) continue;
     Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
     grasp.linear() =
         face.pose.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -179,7 +179,7 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   ports_.feedback("release", "open");
   // Only 5 mm clear of the cube each side: fully open (85 mm) fingers knocked the
   // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).
-  ports_.grip(releaseOpening(held.graspWidth()), "release");
+  ports_.grip(releaseOpening(grasp_width_), "release");
   verify(place, target, yaw, r);
   ports_.feedback("home", "to q_ob");
   ports_.moveJoints(config_.q_observe, 0, "home");
@@ -256,7 +256,9 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   // The dot fixes the face's x axis, and with it which grasp suits the place: when that is
   // another quarter turn of the wrist, turn by a planned move (IBVS is for small
   // corrections; a large turn about the optical axis makes it retreat).
+  const double opened = opening_;
   pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
+  if (opening_ > opened + 1e-6) ports_.grip(opening_, "open to the grasp's width and 2 cm");
   const Eigen::Isometry3d tool_now = tool_.tipPose(ports_.joints());
   if (Eigen::AngleAxisd(tool_now.linear().transpose() * pregrasp.linear()).angle() > 20 * M_PI / 180) {
     ports_.feedback("plan_pregrasp", "turning the wrist to the grasp that suits the place");
@@ -268,7 +270,8 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   r->ibvs_iterations = servoed.iterations;
   centre = face.centre();
   face = ports_.detect("second look", {}, &centre);
-  const Eigen::Isometry3d grasp = graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0));
+  const Eigen::Isometry3d grasp =
+      graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0), wide_grasp_);
   ports_.feedback("grasp", "approach and close");
   try {
     ports_.moveLine(backOff(grasp, graspOffset(face)), "approach");
@@ -294,22 +297,37 @@ PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, do
 }
 
 // The grasp of `face` for the place, or a failure when none reaches both (or none of those
-// that do keeps its fingers off the neighbours).
+// that do keeps its fingers off the neighbours). A box is grasped across its narrower side;
+// across its wider one only when no narrower grasp will do and that side, with the
+// release's opening beyond it, fits the stroke. Sets the fingers' opening for the approach.
 Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const PlaceGeometry& place) {
-  FingerCheck fingers;
-  fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
-  fingers.clearance = config_.finger_clearance;
-  fingers.pick_opening = opening_;
-  fingers.place_opening = releaseOpening(top.graspWidth());
-  fingers.approach = top.size.z() + config_.narrow_open;
-  const auto c =
-      vpp_task::chooseGrasp(tool_, top, graspOffset(top), place,
-                            tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe, fingers);
-  if (!c.ok && c.blocked > 0)
-    throw TaskFailure("no grasp of the cube clears its neighbours (" + std::to_string(c.blocked) +
-                      " reach the place; " + c.blocked_by + ")");
-  if (!c.ok) throw TaskFailure("the place target is out of reach (no grasp of the cube reaches it)");
-  return c.grasp;
+  GraspChoice narrow;
+  for (const bool wide : {false, true}) {
+    const double width = wide ? top.size.head<2>().maxCoeff() : top.graspWidth();
+    if (wide && (width - top.graspWidth() < 1e-6 || width + config_.release_open > config_.open)) break;
+    const double opening = crowded_ ? std::min(config_.open, width + config_.narrow_open) : config_.open;
+    FingerCheck fingers;
+    fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
+    fingers.clearance = config_.finger_clearance;
+    fingers.pick_opening = opening;
+    fingers.place_opening = releaseOpening(width);
+    fingers.approach = top.size.z() + config_.narrow_open;
+    const auto c = vpp_task::chooseGrasp(tool_, top, graspOffset(top), place,
+                                         tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe,
+                                         fingers, wide);
+    if (!wide) narrow = c;
+    if (c.ok) {
+      if (wide) ports_.feedback("detect", "no grasp across the narrower side will do: across the wider one");
+      wide_grasp_ = wide;
+      grasp_width_ = width;
+      opening_ = opening;
+      return c.grasp;
+    }
+  }
+  if (narrow.blocked > 0)
+    throw TaskFailure("no grasp of the cube clears its neighbours (" + std::to_string(narrow.blocked) +
+                      " reach the place; " + narrow.blocked_by + ")");
+  throw TaskFailure("the place target is out of reach (no grasp of the cube reaches it)");
 }
 
 ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
@@ -353,7 +371,7 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     }
     ports_.setObstacles(others);
     const ObjectFace top = topFace(face);
-    opening_ = crowded ? std::min(config_.open, top.graspWidth() + config_.narrow_open) : config_.open;
+    crowded_ = crowded;
     if (fingers_) {
       std::vector<vpp_motion::Solid> boxes;
       for (const auto& o : others) {

@@ -88,9 +88,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
     if (misses > 0) return --misses, false;
     for (size_t i = 0; i < cubes.size(); ++i) {
       const Eigen::Vector3d p = t.inverse() * cubes[i].translation();  // the cube in the tool frame
-      // The fingers (closing along the tool's y) span a box's narrower side.
+      // The fingers (closing along the tool's y) span a side within the 85 mm stroke.
       const Eigen::Vector3d span = (cubes[i].linear().transpose() * t.linear().col(1)).cwiseAbs();
-      if (span.dot(sizeOf(i)) > sizeOf(i).head<2>().minCoeff() + 1e-6) continue;
+      if (span.dot(sizeOf(i)) > 0.085) continue;
       // The pads (20 mm either side of the tool point along the approach) overlap the object
       // by 10 mm or more, and the palm (20 mm back) stays 3 mm clear of its top.
       const double h = std::abs((cubes[i].linear().transpose() * t.linear().col(2)).dot(sizeOf(i)));
@@ -625,4 +625,28 @@ TEST_F(Sequence, ABoxIsGraspedAcrossItsNarrowSideAndPutDownOnItsBottom) {
     // Beside nothing the fingers open fully, and release at the box's width and 1 cm.
     EXPECT_NEAR(world.openings.back(), size.x() + config.release_open, 1e-9);
   }
+}
+
+// A box whose grasps across its narrower side would put a finger on a neighbour beside it
+// (another box 57 mm along that side) is grasped across its wider side instead, said so,
+// and released at that width and 1 cm.
+TEST_F(Sequence, ABoxBlockedAcrossItsNarrowSideIsGraspedAcrossItsWiderOne) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  const Eigen::Vector3d size(0.04, 0.06, 0.03);
+  addCube(under.x(), under.y(), 0.0);
+  addCube(under.x() + 0.057, under.y(), 0.0);
+  world.sizes = {size, size};
+  for (auto& c : world.cubes) c.translation().z() += 0.5 * (size.z() - world.cube.edge);
+  const Eigen::Isometry3d before = world.cubes[0];
+  vpp_task::SequenceGoal goal = goalAt("shelf", 0.5);
+  goal.named_cube = true;
+  const auto r = runWithFingers(goal);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("across the wider one"));
+  EXPECT_GT(std::abs(world.grasped_with.linear().col(1).dot(before.linear().col(1))), 0.999)
+      << "the fingers close along the box's 60 mm side";
+  EXPECT_NEAR(world.openings.back(), size.y() + config.release_open, 1e-9);
+  const Eigen::Vector3d target =
+      world.scene.places.at("shelf") + Eigen::Vector3d(0, 0, 0.5 * (size.z() - world.cube.edge));
+  EXPECT_LT((world.cubes[0].translation() - target).norm(), 1e-5);
 }

@@ -21,15 +21,21 @@ struct ObjectFace {
 // A box of `size` centred at `centre` (world, axes along its edges) as one of its faces.
 ObjectFace objectAt(const Eigen::Isometry3d& centre, const Eigen::Vector3d& size);
 
-// Whether the grasp turned `quarter_turns` * 90 deg about the face's normal from the face
-// frame (fingers closing along the turned y axis) closes across the narrower side.
-bool closesAcrossNarrowSide(const ObjectFace& face, int quarter_turns);
+// The span the grasp turned `quarter_turns` * 90 deg about the face's normal from the face
+// frame closes on (fingers along the turned y axis), and whether that is the narrower side
+// (`wide`: the wider one; a square face's grasps are both).
+double closingWidth(const ObjectFace& face, int quarter_turns);
+bool closesAcross(const ObjectFace& face, int quarter_turns, bool wide);
+inline bool closesAcrossNarrowSide(const ObjectFace& face, int quarter_turns) {
+  return closesAcross(face, quarter_turns, false);
+}
 
 // The tool grasping the object by `face` (in world): z into the face, pads' centre at the
-// object's centre, fingers closing across the face's narrower side, x along one of its
-// edges: of those grasps (90 deg apart on a cube, 180 on a box) the one whose x is nearest
-// `preferred_x` (world), so the wrist turns least.
-Eigen::Isometry3d graspToolPose(const ObjectFace& face, const Eigen::Vector3d& preferred_x);
+// object's centre, fingers closing across the face's narrower side (`wide`: its wider one),
+// x along one of its edges: of those grasps (90 deg apart on a cube, 180 on a box) the one
+// whose x is nearest `preferred_x` (world), so the wrist turns least.
+Eigen::Isometry3d graspToolPose(const ObjectFace& face, const Eigen::Vector3d& preferred_x,
+                                bool wide = false);
 inline Eigen::Isometry3d graspToolPose(const Eigen::Isometry3d& face, double edge,
                                        const Eigen::Vector3d& preferred_x) {
   return graspToolPose(ObjectFace{face, Eigen::Vector3d::Constant(edge)}, preferred_x);

@@ -56,14 +56,16 @@ struct FingerCheck {
 };
 
 // Of the grasps of `face` (a face frame in world, seed convention, with the object's
-// extents) closing across its narrower side (four on a cube's face, two on a box's), the one whose
+// extents) closing across its narrower side (four on a cube's face, two on a box's; `wide`:
+// across its wider one), the one whose
 // pick (the tool `grasp_offset` back from the grasp pose) and put-down keep farthest from
 // the joint limits: the margins at both, each capped at 0.3 rad (farther counts as equal),
 // summed; on a tie, the wrist turning least from `preferred_x` at the pick. `seed` seeds
 // every IK (q_ob, say).
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
-                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers = {});
+                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers = {},
+                        bool wide = false);
 
 // The least distance of any joint of `q` to its limits (rad).
 double jointLimitMargin(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& q);

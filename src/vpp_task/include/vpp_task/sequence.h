@@ -178,8 +178,11 @@ class PickPlaceSequence {
   SequenceConfig config_;
   TaskPorts& ports_;
   vpp_motion::CollisionModel* fingers_;
-  const std::vector<Eigen::Vector3d>* placed_ = nullptr;   // this goal's targets put down before
-  double opening_ = 0;                                     // the fingers' opening for the next approach
+  const std::vector<Eigen::Vector3d>* placed_ = nullptr;  // this goal's targets put down before
+  double opening_ = 0;                                    // the fingers' opening for the next approach
+  bool crowded_ = false;     // a neighbour near the object picked: the fingers open only as far as needed
+  bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
+  double grasp_width_ = 0;   // m, the span it closes on
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
   bool named_cube_ = false;                                // the goal's SequenceGoal::named_cube
   size_t found_below_ = 0;  // leading entries of *placed_ not put down by this goal (onto_cube's)
