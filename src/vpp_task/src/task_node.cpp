@@ -494,9 +494,12 @@ class TaskNode : public vpp_task::TaskPorts {
     phase_[kManipulation] += now() - t0;
     // Stalled short of the commanded gap while closing: something is between the fingers,
     // and the fingers hold it as long as they stay near the gap they stalled at.
-    const auto& result = *gripper_.getResult();
+    const control_msgs::GripperCommandResult result = *gripper_.getResult();
     last_close_stalled_ = result.stalled && result.position > opening;
-    if (last_close_stalled_) held_gap_ = result.position;
+    if (last_close_stalled_) {
+      held_gap_ = result.position;
+      ROS_INFO("task: %s: the fingers stopped on something %.1f mm apart", what.c_str(), held_gap_ * 1e3);
+    }
     return last_close_stalled_;
   }
 
