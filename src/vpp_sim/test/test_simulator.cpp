@@ -296,8 +296,11 @@ TEST(Simulator, TaggedBoxesRestOnTheDrawnFaceAtTheirHeight) {
       const Eigen::Vector3d up = now.orientation.conjugate() * Eigen::Vector3d::UnitZ();
       const double height = std::abs(up.dot(tags.box_size));
       EXPECT_NEAR(now.position.z(), table_top + height / 2, 1e-3) << now.name << ", seed " << seed;
-      for (const CubePose& p : placed)
-        if (p.name == now.name) EXPECT_LT((p.position - now.position).head<2>().norm(), 1e-3) << "it moved";
+      for (const CubePose& p : placed) {
+        if (p.name == now.name) {
+          EXPECT_LT((p.position - now.position).head<2>().norm(), 1e-3) << "it moved";
+        }
+      }
       heights_seen += std::abs(height - last_height) > 1e-6;
       last_height = height;
     }
