@@ -280,6 +280,10 @@ void Simulator::updateGripper() {
   // The setpoint moves toward the target at the gripper's speed; the servo's force
   // saturates at the force limit once the fingers are blocked by an object.
   const double step = scene_.sim.controller.gripper_speed * timestep();
+  // Opening starts from where the fingers are, as the 2F-85's does: a setpoint left inside
+  // the object they closed on would first travel back out of it (0.4 s from a 50 mm cube).
+  const double width = data_->qpos[finger_qpos_] + data_->qpos[mimic_qpos_];
+  if (gripper_target_ > gripper_setpoint_ && gripper_setpoint_ < width) gripper_setpoint_ = width;
   const double delta = gripper_target_ - gripper_setpoint_;
   gripper_setpoint_ += std::clamp(delta, -step, step);
   for (int a : gripper_actuator_) data_->ctrl[a] = gripper_setpoint_ / 2;

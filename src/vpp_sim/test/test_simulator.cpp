@@ -150,6 +150,24 @@ ArmVector graspAndLift(Simulator* sim, const Eigen::Vector3d& cube) {
 
 }  // namespace
 
+TEST(Simulator, FingersClosedOnACubeOpenFromWhereTheyStopped) {
+  Simulator sim(projectScene(), kTestGl);
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  graspAndLift(&sim, Eigen::Vector3d(0.55, 0.0, z));
+  ASSERT_FALSE(HasFailure());
+  const double held = sim.gripper().width;
+  ASSERT_TRUE(sim.commandGripper(held + 0.01, 100).ok());
+  // 10 mm at the gripper's speed, then the 30 ms still that ends a move: not the way back
+  // from the setpoint the close left inside the cube (40 mm more).
+  const double expected = 0.01 / sim.scene().sim.controller.gripper_speed + 0.03;
+  double t = 0;
+  for (sim.step(), t += sim.timestep(); !sim.gripper().settled && t < 2; sim.step()) t += sim.timestep();
+  RecordProperty("reopen_s", std::to_string(t));
+  EXPECT_LT(t, expected + 0.05) << "10 mm took " << t << " s";
+  EXPECT_NEAR(sim.gripper().width, held + 0.01, 0.002);
+  EXPECT_FALSE(sim.gripper().holding);
+}
+
 TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
   Simulator sim(projectScene(), kTestGl);
   const double z = sim.scene().scene.spawn_regions.at("table").z;

@@ -10,6 +10,8 @@ namespace vpp_task {
 
 namespace {
 
+constexpr double kAtObserve = 0.002;  // rad: the controller's goal tolerance
+
 std::string format(const char* fmt, double a, double b = 0) {
   char buf[200];
   std::snprintf(buf, sizeof buf, fmt, a, b);
@@ -81,6 +83,14 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
   return r;
 }
 
+// Fingers open, the arm at q_ob. A goal after another starts where that one ended, at q_ob:
+// no move to make.
+void PickPlaceSequence::toObserve() {
+  ports_.grip(config_.open, "open");
+  if (vpp_motion::linfDistance(ports_.joints(), config_.q_observe) > kAtObserve)
+    ports_.moveJoints(config_.q_observe, 0, "observe");
+}
+
 // Cube k from the first look at q_ob to its target. A cube that slips out in transit is
 // looked for again from q_ob and picked anew, once; *none_left when, in a later round of
 // all_cubes, no cube is left in view.
@@ -89,8 +99,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
   std::string dropped;  // why the cube was lost in transit, once it was
   for (;;) {
     ports_.feedback("observe", "to q_ob");
-    ports_.grip(config_.open, "open");
-    ports_.moveJoints(config_.q_observe, 0, "observe");
+    toObserve();
     ports_.feedback("detect", dropped.empty() ? "first look" : "looking for the cube that slipped out");
     ObjectFace face;
     try {
@@ -186,15 +195,27 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
 }
 
 // The final look, from as high above the target as the pre-grasp was above the cube where
-// the arm reaches that (2 cm lower each time it cannot), else from the retreat.
+// the arm reaches that (2 cm lower each time it cannot), else from the retreat. The retreat
+// goes straight up to that height when it can: one move, not a retreat and a planned one.
 void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw,
                                SequenceResult* r) {
   ports_.feedback("verify", "looking at the target");
-  ports_.moveLine(backOff(place, config_.above_place), "retreat");
-  for (double h = config_.pregrasp_distance; h > config_.above_place + 0.005; h -= 0.02) {
+  bool up = false;
+  for (double h = config_.pregrasp_distance; h > config_.above_place + 0.005 && !up; h -= 0.02) {
+    try {
+      ports_.moveLine(backOff(place, h), "retreat to the final look");
+      up = true;
+    } catch (const ArmFailure&) {
+      throw;
+    } catch (const TaskFailure& f) {
+      ports_.feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
+    }
+  }
+  if (!up) ports_.moveLine(backOff(place, config_.above_place), "retreat");
+  for (double h = config_.pregrasp_distance; h > config_.above_place + 0.005 && !up; h -= 0.02) {
     try {
       ports_.moveTool(backOff(place, h), 0, "to the final look");
-      break;
+      up = true;
     } catch (const TaskFailure& f) {
       ports_.feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
     }
@@ -400,8 +421,7 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
 
 Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {
   ports_.feedback("observe", "to q_ob, to find the cube to put this one on");
-  ports_.grip(config_.open, "open");
-  ports_.moveJoints(config_.q_observe, 0, "observe");
+  toObserve();
   const Eigen::Vector3d flat(point.x(), point.y(), 0);
   double best = 1e9;
   Eigen::Vector3d below = Eigen::Vector3d::Zero();

@@ -283,6 +283,13 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
     EXPECT_LT(r.verified_err, 1e-5);
     EXPECT_LT(fromObserve(), 1e-9);
     EXPECT_EQ(world.stops, 0);
+    // The final look is where the retreat ends: one straight move up, no planned one after.
+    const auto moved = [&](const char* what) {
+      return std::count(world.moves.begin(), world.moves.end(), std::string(what));
+    };
+    EXPECT_EQ(moved("retreat to the final look"), 1) << region;
+    EXPECT_EQ(moved("to the final look") + moved("retreat"), 0) << region;
+    world.moves.clear();
   }
 }
 
@@ -420,7 +427,7 @@ TEST_F(Sequence, NoCubeInViewEndsTheGoalAtTheObservePoseWithoutAMove) {
   const auto r = run(goalAt("bowl", 0));
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("no cube seen"), std::string::npos) << r.message;
-  EXPECT_EQ(world.moves, std::vector<std::string>{"observe"});
+  EXPECT_TRUE(world.moves.empty()) << "the arm starts at q_ob";
   EXPECT_EQ(world.stops, 1);
 }
 
@@ -560,7 +567,7 @@ TEST_F(Sequence, OntoCubePutsTheOtherCubeOnTheOneSeenNearTheTarget) {
   EXPECT_FALSE(refused.success);
   EXPECT_NE(refused.message.find("onto_cube: no cube seen within 50 mm"), std::string::npos)
       << refused.message;
-  EXPECT_EQ(world.moves, std::vector<std::string>{"observe"});
+  EXPECT_TRUE(world.moves.empty()) << "the arm starts at q_ob";
   for (size_t i = 0; i < before.size(); ++i)
     EXPECT_LT((world.cubes[i].translation() - before[i].translation()).norm(), 1e-9);
 }
@@ -592,7 +599,7 @@ TEST_F(Sequence, BadGoalsAndAnUnreachableTargetAreRefusedBeforeTheCubeIsTouched)
   const auto r = run(far);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("out of reach"), std::string::npos) << r.message;
-  EXPECT_EQ(world.moves, std::vector<std::string>{"observe"});
+  EXPECT_TRUE(world.moves.empty()) << "the arm starts at q_ob";
   EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0, 0.175)).norm(), 1e-9);
 }
 

@@ -17,8 +17,10 @@ inline std::vector<vpp_ros::ParamSpec> motionNodeParams() {
            number("timeout", 1.0, 0.001, 60, "s", "planning time limit of requests that give none"),
            number("margin", 0.02, 0, 0.2, "m",
                   "clearance of every planned configuration from obstacles and the robot"),
-           number("acceleration", 4.0, 0.01, 10, "rad/s^2",
-                  "joint acceleration limit of the timed trajectories (the simulator refuses above 10)"),
+           number("acceleration", 8.0, 0.01, 10, "rad/s^2",
+                  "joint acceleration limit of the timed trajectories (KUKA publishes none for the iiwa 14; "
+                  "8 is 20 % "
+                  "under the simulator's safety limit of 10, docs/results.md)"),
            integer("baseline_prm_nodes", 2000, 10, 100000, "", "roadmap size N of the 2018 PRM replica"),
            integer("baseline_prm_neighbours", 50, 1, 1000, "", "neighbours K each roadmap node is joined to"),
            text("roadmap_dir", "", "where the replica's roadmap is cached (empty: not saved)"),

@@ -146,6 +146,7 @@ class PickPlaceSequence {
   SequenceResult run(const SequenceGoal& goal);
 
  private:
+  void toObserve();
   void placeOne(int k, const Eigen::Vector3d& target, double yaw, std::vector<Eigen::Vector3d>* placed,
                 SequenceResult* r, bool* none_left);
   void pickAndPlace(ObjectFace face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
