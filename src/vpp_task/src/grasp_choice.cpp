@@ -52,6 +52,14 @@ LineConfigs straightLineConfigs(const vpp_motion::Kinematics& tool, const Eigen:
   return out;
 }
 
+double jointTravelTime(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& from,
+                       const vpp_motion::ArmVector& to) {
+  double t = 0;
+  for (size_t j = 0; j < from.size(); ++j)
+    t = std::max(t, std::abs(to[j] - from[j]) / kin.limits()[j].velocity);
+  return t;
+}
+
 namespace {
 
 // The configurations at `pick` (or the place) and every centimetre up to `approach` above
@@ -88,6 +96,9 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
                         const vpp_motion::ArmVector& seed, const FingerCheck& fingers, bool wide) {
   constexpr double kEnoughMargin = 0.3;  // rad: farther from every limit than this is as good
+  // s: transits this close count as equal, so the look from the pre-grasp, a little off the
+  // first, keeps the grasp the arm went there for.
+  constexpr double kSameTransit = 0.1;
   GraspChoice best;
   double best_turn = -2;
   for (int k = 0; k < 4; ++k) {
@@ -119,12 +130,17 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
     const double pick_margin = jointLimitMargin(tool, at_pick.q);
     const double score = std::min(pick_margin, kEnoughMargin) + std::min(line.limit_margin, kEnoughMargin);
     const double turn = grasp.linear().col(0).dot(preferred_x.normalized());
-    if (!best.ok || score > best.score + 1e-9 || (score > best.score - 1e-9 && turn > best_turn)) {
+    const double transit = jointTravelTime(tool, seed, at_pick.q) +
+                           jointTravelTime(tool, at_pick.q, line.from) + jointTravelTime(tool, line.to, seed);
+    const bool tie = score > best.score - 1e-9;
+    if (!best.ok || score > best.score + 1e-9 || (tie && transit < best.transit_s - kSameTransit) ||
+        (tie && std::abs(transit - best.transit_s) <= kSameTransit && turn > best_turn)) {
       best.ok = true;
       best.grasp = grasp;
       best.place = line;
       best.pick_margin = pick_margin;
       best.score = score;
+      best.transit_s = transit;
       best_turn = turn;
     }
   }

@@ -111,6 +111,50 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
   EXPECT_GT(least_margin, 0.2);
 }
 
+// Of the grasps as far from the limits as the best, the choice is the quickest transit
+// (q_ob to the pick, to the pre-place, back to q_ob) within the 0.1 s that counts as equal.
+TEST_F(GraspChoiceTest, OfTheGraspsFarthestFromTheLimitsTheChoiceHasTheShortestTransit) {
+  std::mt19937 rng(11);
+  const auto& region = scene.spawn_regions.at("table");
+  std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max),
+      uyaw(-M_PI, M_PI);
+  const std::vector<std::string> regions = {"table_spot", "shelf", "bowl"};
+  double chosen_sum = 0, worst_sum = 0;
+  const int trials = 150;
+  for (int t = 0; t < trials; ++t) {
+    const Eigen::Isometry3d face = topFace(ux(rng), uy(rng), uyaw(rng));
+    vpp_task::PlaceGeometry g;
+    g.target = scene.places.at(regions[t % 3]);
+    g.yaw = uyaw(rng);
+    g.tool_offset = kGraspOffset + kClearance;
+    g.above = kAbove;
+    const auto choice =
+        vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
+                              tool.tipPose(kObserve).linear().col(0), kObserve);
+    ASSERT_TRUE(choice.ok) << "trial " << t;
+    double worst = 0;
+    for (int k = 0; k < 4; ++k) {
+      Eigen::Isometry3d grasp = choice.grasp;
+      grasp.linear() = face.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ());
+      if (scoreOf(grasp, face, g) < choice.score - 1e-9) continue;
+      std::mt19937 ik_rng(1);
+      const auto pick = tool.solveIk(vpp_task::backOff(grasp, kGraspOffset), kObserve, {}, &ik_rng);
+      const Eigen::Isometry3d put = putDown(grasp, face, g);
+      const auto line = vpp_task::straightLineConfigs(tool, vpp_task::backOff(put, g.above), put, kObserve);
+      const double transit = vpp_task::jointTravelTime(tool, kObserve, pick.q) +
+                             vpp_task::jointTravelTime(tool, pick.q, line.from) +
+                             vpp_task::jointTravelTime(tool, line.to, kObserve);
+      EXPECT_GE(transit, choice.transit_s - 0.1 - 1e-9) << "trial " << t << ", grasp " << k;
+      worst = std::max(worst, transit);
+    }
+    chosen_sum += choice.transit_s;
+    worst_sum += worst;
+  }
+  std::printf("grasp choice: mean transit at the velocity limits %.2f s chosen, %.2f s the slowest grasp\n",
+              chosen_sum / trials, worst_sum / trials);
+  EXPECT_LT(chosen_sum, worst_sum);
+}
+
 // The table's spawn region is where the task can work from q_ob: a cube anywhere in it, at
 // any yaw and on any face, is wholly inside the wrist camera's image (5 px clear of the
 // border: perception refuses a face cut by it), the first look needing no search.

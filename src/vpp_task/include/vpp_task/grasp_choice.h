@@ -40,6 +40,7 @@ struct GraspChoice {
   LineConfigs place;                                        // the put-down with that grasp
   double pick_margin = 0;                                   // rad: least joint-limit distance at the pick
   double score = 0;        // pick and put-down margins, each capped at 0.3 rad, summed
+  double transit_s = 0;    // jointTravelTime from the seed to the pick, to the pre-place, and back
   int blocked = 0;         // grasps reaching pick and place left out: a finger would touch a neighbour
   std::string blocked_by;  // the closest pair of the last one left out
 };
@@ -55,12 +56,19 @@ struct FingerCheck {
   double pick_opening = 0.085, place_opening = 0.085;  // m, pad to pad
 };
 
+// A lower bound of a move's time at the joints' velocity limits alone (s): the slowest
+// joint's travel over its limit.
+double jointTravelTime(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& from,
+                       const vpp_motion::ArmVector& to);
+
 // Of the grasps of `face` (a face frame in world, seed convention, with the object's
 // extents) closing across its narrower side (four on a cube's face, two on a box's; `wide`:
 // across its wider one), the one whose
 // pick (the tool `grasp_offset` back from the grasp pose) and put-down keep farthest from
 // the joint limits: the margins at both, each capped at 0.3 rad (farther counts as equal),
-// summed; on a tie, the wrist turning least from `preferred_x` at the pick. `seed` seeds
+// summed; on a tie, the shortest transit (jointTravelTime from `seed` to the pick, from
+// there to the pre-place, and from the place back to `seed`), and among transits within
+// 0.1 s of each other the wrist turning least from `preferred_x` at the pick. `seed` seeds
 // every IK (q_ob, say).
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
