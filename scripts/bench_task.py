@@ -7,7 +7,8 @@ Each stack is launch/bench_task.launch on its own ROS master (loopback, ports 11
 locally; a free port on its node under Slurm) running trials k, k+K, ...; their CSVs are
 merged into DIR/trials.csv, summarised into DIR/summary.json (trials, successes,
 success_ci95 (Wilson), median_cycle_s, median_place_err_mm, median_yaw_err_deg, phase_s,
-wall_s, trials_per_hour, ...) and plotted (cycle_time.png, phases.png, errors.png). Prints
+wall_s, trials_per_hour, median_bound_s, median_ratio_to_bound, ...) and plotted
+(cycle_time.png, phases.png, errors.png, bound.png). Prints
 a table. Exits non-zero if a stack or shard failed to run.
 """
 import argparse
@@ -24,6 +25,7 @@ import sys
 import time
 
 PHASES = ["perception_s", "planning_s", "execution_s", "manipulation_s", "servoing_s"]
+BOUND_PARTS = ["bound_arm_s", "bound_gripper_s", "bound_camera_s"]
 BASE_PORT = 11611
 
 
@@ -136,6 +138,8 @@ def summarise(rows, wall_s, args):
                 cause = "task reported success, ground truth disagrees"
             failures[cause] = failures.get(cause, 0) + 1
     f = lambda key, rs: [float(r[key]) for r in rs]
+    bounded = [r for r in ok if float(r.get("bound_s") or 0) > 0]
+    ratios = [float(r["cycle_s"]) / float(r["bound_s"]) for r in bounded]
     return {
         "trials": len(rows),
         "trials_asked": args.trials,
@@ -150,6 +154,11 @@ def summarise(rows, wall_s, args):
         "median_yaw_err_deg": median(f("yaw_err_deg", ok)),
         "max_yaw_err_deg": max(f("yaw_err_deg", ok)) if ok else None,
         "phase_s": {p[:-2]: median(f(p, ok)) for p in PHASES},
+        # The physical bound of each trial (bench_task_node's CycleBound) and cycle / bound.
+        "median_bound_s": median(f("bound_s", bounded)),
+        "bound_s": {k[6:-2]: median(f(k, bounded)) for k in BOUND_PARTS},
+        "median_ratio_to_bound": median(ratios),
+        "p95_ratio_to_bound": sorted(ratios)[int(0.95 * (len(ratios) - 1))] if ratios else None,
         "median_ibvs_iterations": median(f("ibvs_iterations", ok)),
         "median_ibvs_final_rms_px": median(f("ibvs_final_rms_px", ok)),
         "median_trial_wall_s": median(f("wall_s", rows)),
@@ -189,7 +198,7 @@ def plot(rows, out):
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.hist([[float(r["cycle_s"]) for r in ok if r["region"] == g] for g in regions], bins=20, stacked=True,
             label=regions)
-    ax.axvline(10, color="k", ls="--", label="goal 10 s")
+    ax.axvline(5, color="k", ls="--", label="goal 5 s (median)")
     ax.axvline(23.75, color="r", ls=":", label="seed 23.75 s")
     ax.set_xlabel("cycle time (s, simulated)")
     ax.set_ylabel("trials")
@@ -210,6 +219,12 @@ def plot(rows, out):
     fig.tight_layout()
     fig.savefig(os.path.join(out, "phases.png"), dpi=120)
 
+    bounded = [r for r in ok if float(r.get("bound_s") or 0) > 0]
+    if bounded:
+        point_plot(os.path.join(out, "bound.png"), [float(r["bound_s"]) for r in bounded],
+                   [float(r["cycle_s"]) for r in bounded], "physical bound (s)", "cycle (s, simulated)",
+                   "Cycle against its physical bound (median ratio %.2f)" %
+                   median([float(r["cycle_s"]) / float(r["bound_s"]) for r in bounded]))
     point_plot(os.path.join(out, "errors.png"), [float(r["place_err_mm"]) for r in ok],
                [float(r["yaw_err_deg"]) for r in ok], "placement error (mm, ground truth)", "yaw error (deg)",
                "Placement accuracy", size=(6, 4))
@@ -295,7 +310,7 @@ def main():
     print("%-22s %s" % ("placed (1 cm, 5 deg)", "%d (%.1f %%; Wilson 95 %% interval %.1f to %.1f %%)" % (
         s["successes"], 100 * s["success_rate"], 100 * lo, 100 * hi)))
     print("%-22s %d" % ("false successes", s["false_successes"]))
-    print("%-22s %s s (p95 %s s; goal 10, seed 23.75)" % ("median cycle", fmt(s["median_cycle_s"], ".2f"),
+    print("%-22s %s s (p95 %s s; goal 5, p95 7; seed 23.75)" % ("median cycle", fmt(s["median_cycle_s"], ".2f"),
                                                          fmt(s["p95_cycle_s"], ".2f")))
     print("%-22s %s mm (max %s)" % ("median place error", fmt(s["median_place_err_mm"], ".2f"),
                                     fmt(s["max_place_err_mm"], ".2f")))
@@ -303,6 +318,10 @@ def main():
                                      fmt(s["max_yaw_err_deg"], ".2f")))
     for p, v in s["phase_s"].items():
         print("%-22s %s s" % ("  " + p, fmt(v, ".2f")))
+    print("%-22s %s s (arm %s, gripper %s, camera %s); cycle / bound median %s (p95 %s; goal 1.3)" % (
+        "physical bound", fmt(s["median_bound_s"], ".2f"), fmt(s["bound_s"]["arm"], ".2f"),
+        fmt(s["bound_s"]["gripper"], ".2f"), fmt(s["bound_s"]["camera"], ".2f"),
+        fmt(s["median_ratio_to_bound"], ".2f"), fmt(s["p95_ratio_to_bound"], ".2f")))
     for reg, v in s["by_region"].items():
         print("%-22s %d / %d placed, median %s s" % ("  " + reg, v["successes"], v["trials"],
                                                     fmt(v["median_cycle_s"], ".2f")))

@@ -9,6 +9,8 @@
 //   naming one tagged cube by a random one of its tags, judged on that cube), ~free_place
 //   (with tagged cubes: redraw a scene with a cube within 8 cm of the target; default true)
 #include <actionlib/client/simple_action_client.h>
+#include <control_msgs/FollowJointTrajectoryActionGoal.h>
+#include <control_msgs/GripperCommandActionResult.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/ObjectPoses.h>
@@ -18,12 +20,17 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <mutex>
 #include <random>
 #include <sstream>
 
 #include "vpp_eval/csv.h"
 #include "vpp_eval/ground_truth.h"
 #include "vpp_eval/placement_judge.h"
+#include "vpp_motion/motion_node_params.h"
+#include "vpp_motion/time_parameterization.h"
+#include "vpp_world/camera_model.h"
+#include "vpp_world/gripper_rating.h"
 #include "vpp_world/scene_spec.h"
 #include "vpp_world/tag_model.h"
 
@@ -35,6 +42,75 @@ std::vector<std::string> splitCommas(const std::string& s) {
   for (std::string item; std::getline(in, item, ',');)
     if (!item.empty()) out.push_back(item);
   return out;
+}
+
+// The physical bound of one trial's cycle (s): every trajectory the arm was sent traversed
+// time-optimally from rest to rest along its own path (the motion node's acceleration, the
+// URDF's velocities), every gripper move at the gripper's top speed, and one camera frame
+// per look (three a pick attempt and the final look) and per servo iteration. Planning
+// counts zero. The servo's own short trajectories are its frames' share.
+class CycleBound {
+ public:
+  CycleBound(ros::NodeHandle& nh, const vpp_motion::TimingLimits& limits, double gripper_speed,
+             double frame_s)
+      : limits_(limits), gripper_speed_(gripper_speed), frame_s_(frame_s) {
+    arm_sub_ = nh.subscribe("arm_controller/follow_joint_trajectory/goal", 50, &CycleBound::onArm, this);
+    gripper_sub_ = nh.subscribe("gripper_controller/gripper_cmd/result", 50, &CycleBound::onGripper, this);
+  }
+
+  void start() {
+    std::lock_guard<std::mutex> l(mutex_);
+    arm_s_ = gripper_s_ = 0;
+  }
+
+  struct Parts {
+    double arm = 0, gripper = 0, camera = 0;
+    double total() const { return arm + gripper + camera; }
+  };
+  Parts finish(int pick_attempts, int servo_iterations) {
+    std::lock_guard<std::mutex> l(mutex_);
+    return {arm_s_, gripper_s_, frame_s_ * (3 * std::max(pick_attempts, 1) + 1 + servo_iterations)};
+  }
+
+ private:
+  void onArm(const control_msgs::FollowJointTrajectoryActionGoal::ConstPtr& g) {
+    const auto& pts = g->goal.trajectory.points;
+    if (pts.size() < 2) return;  // a servo step
+    std::vector<vpp_motion::ArmVector> path;
+    for (const auto& p : pts) {
+      if (p.positions.size() != vpp_motion::ArmVector().size()) return;
+      vpp_motion::ArmVector q;
+      std::copy(p.positions.begin(), p.positions.end(), q.begin());
+      path.push_back(q);
+    }
+    const double t = vpp_motion::timeOptimalDuration(path, limits_);
+    std::lock_guard<std::mutex> l(mutex_);
+    arm_s_ += t;
+  }
+
+  void onGripper(const control_msgs::GripperCommandActionResult::ConstPtr& r) {
+    std::lock_guard<std::mutex> l(mutex_);
+    const double width = r->result.position;
+    if (width_ >= 0) gripper_s_ += std::abs(width - width_) / gripper_speed_;
+    width_ = width;
+  }
+
+  vpp_motion::TimingLimits limits_;
+  double gripper_speed_, frame_s_;
+  ros::Subscriber arm_sub_, gripper_sub_;
+  std::mutex mutex_;
+  double arm_s_ = 0, gripper_s_ = 0, width_ = -1;
+};
+
+// The motion node's acceleration: its parameter if set, else its declared default.
+double motionAcceleration() {
+  for (const auto& p : vpp_motion::motionNodeParams())
+    if (p.name == "acceleration") {
+      double a = p.number_default;
+      ros::param::get("vpp_motion/acceleration", a);
+      return a;
+    }
+  throw std::logic_error("motionNodeParams declares no acceleration");
 }
 
 }  // namespace
@@ -82,11 +158,21 @@ int main(int argc, char** argv) {
     ROS_FATAL("bench_task: the simulator or the task is not up");
     return 1;
   }
+  std::string urdf;
+  if (!ros::param::get("robot_description", urdf)) {
+    ROS_FATAL("bench_task: no robot_description (the cycle's bound needs the URDF's velocity limits)");
+    return 1;
+  }
+  const vpp_motion::Kinematics kin(urdf, "tool");
+  CycleBound bound(nh, vpp_motion::timingLimits(kin, motionAcceleration()), vpp_world::kGripperMaxSpeed,
+                   1.0 / vpp_world::loadCameraSpec(config_dir + "/camera.yaml").rate_hz);
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
   std::ofstream csv(out_csv);
   csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
          "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
          "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,redraws,object,"
-         "message\n";
+         "bound_s,bound_arm_s,bound_gripper_s,bound_camera_s,message\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -147,6 +233,7 @@ int main(int argc, char** argv) {
     goal.yaw = yaw;
     goal.use_tag = named >= 0;
     goal.tag_id = tag_id;
+    bound.start();
     task.sendGoal(goal);
     vpp_msgs::PickPlaceResult r;
     if (task.waitForResult(ros::Duration(300))) {
@@ -168,6 +255,7 @@ int main(int argc, char** argv) {
                             ? vpp_eval::judgeTaggedPlacement(truth, tags, scene.places.at(region), yaw, named)
                             : vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
     const bool placed = vpp_eval::placed(judged);
+    const CycleBound::Parts b = bound.finish(r.pick_attempts, r.ibvs_iterations);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << trial << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ','
         << spawned.translation().x() << ',' << spawned.translation().y() << ',' << std::atan2(sx.y(), sx.x())
@@ -181,7 +269,8 @@ int main(int argc, char** argv) {
         << (named < 0           ? "marked"
             : tags.isBox(named) ? "box"
                                 : "tagged_cube")
-        << ',' << vpp_eval::csvQuoted(r.message) << '\n';
+        << ',' << b.total() << ',' << b.arm << ',' << b.gripper << ',' << b.camera << ','
+        << vpp_eval::csvQuoted(r.message) << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,

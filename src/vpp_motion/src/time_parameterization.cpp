@@ -98,13 +98,15 @@ TimingLimits timingLimits(const Kinematics& kin, double acceleration, double vel
   return l;
 }
 
-std::vector<TimedPoint> timeParameterize(const std::vector<ArmVector>& path, const TimingLimits& lim,
-                                         double max_step) {
+namespace {
+
+// The path resampled so no joint moves more than `max_step` between points, at least two
+// pieces per segment (so every segment has a knot to pass at speed), repeats dropped.
+std::vector<TimedPoint> densify(const std::vector<ArmVector>& path, double max_step) {
   std::vector<TimedPoint> pts;
   if (path.empty()) return pts;
   pts.push_back({path.front(), {}, 0});
   for (size_t k = 0; k + 1 < path.size(); ++k) {
-    // At least two pieces per segment, so every segment has a knot to pass at speed.
     const int pieces =
         std::max(2, static_cast<int>(std::ceil(linfDistance(path[k], path[k + 1]) / max_step)));
     for (int s = 1; s <= pieces; ++s) {
@@ -113,6 +115,23 @@ std::vector<TimedPoint> timeParameterize(const std::vector<ArmVector>& path, con
       if (linfDistance(p.q, pts.back().q) > 1e-9) pts.push_back(p);
     }
   }
+  return pts;
+}
+
+}  // namespace
+
+double timeOptimalDuration(const std::vector<ArmVector>& path, const TimingLimits& lim, double max_step) {
+  std::vector<TimedPoint> pts = densify(path, max_step);
+  if (pts.size() < 2) return 0;
+  double t = 0;
+  for (double d : pathSpeedDurations(&pts, lim)) t += d;
+  return t;
+}
+
+std::vector<TimedPoint> timeParameterize(const std::vector<ArmVector>& path, const TimingLimits& lim,
+                                         double max_step) {
+  std::vector<TimedPoint> pts = densify(path, max_step);
+  if (pts.empty()) return pts;
   if (pts.size() == 1) {
     // Already there: a trajectory still needs an end, so it holds the start for a moment.
     TimedPoint hold = pts.front();

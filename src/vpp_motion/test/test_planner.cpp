@@ -166,6 +166,30 @@ TEST_F(Planning, TimeParameterizationRespectsTheLimitsAndPassesThroughThePath) {
     ASSERT_GE(model.clearance(vpp_motion::sampleTrajectory(traj, t)), 0.005) << t;
 }
 
+// One joint, rest to rest: the bang-bang time, 2 sqrt(d / a) below v^2 / a and d / v + v / a
+// above. A planned path's trajectory takes no less than its bound, and not much more.
+TEST_F(Planning, TheTimeOptimalBoundIsBangBangOnOneJointAndBelowEveryTrajectory) {
+  const auto limits = vpp_motion::timingLimits(kin, 8.0);
+  const double v = limits.velocity[0], a = limits.acceleration[0];
+  for (double d : {0.05, 0.2, 1.0, 2.5}) {
+    auto q = kObserve;
+    q[0] += d;
+    const double expected = d < v * v / a ? 2 * std::sqrt(d / a) : d / v + v / a;
+    EXPECT_NEAR(vpp_motion::timeOptimalDuration({kObserve, q}, limits), expected, 0.01 * expected) << d;
+  }
+  EXPECT_EQ(vpp_motion::timeOptimalDuration({kObserve}, limits), 0);
+  for (const auto& goal : {toolDown({0.45, -0.12, 0.40}, -0.9), toolDown({0.30, 0.55, 0.45}, 1.2)}) {
+    const auto r = planner.planToPose(kObserve, goal, {});
+    ASSERT_EQ(r.code, vpp_motion::MotionError::kOk) << r.message;
+    const double bound = vpp_motion::timeOptimalDuration(r.path, limits);
+    const double timed = vpp_motion::timeParameterize(r.path, limits).back().t;
+    std::printf("bound %.3f s, trajectory %.3f s\n", bound, timed);
+    EXPECT_GT(bound, 0.1);
+    EXPECT_GE(timed, bound - 1e-9);
+    EXPECT_LT(timed, 1.5 * bound);
+  }
+}
+
 TEST_F(Planning, TinyAndZeroMotionsGetShortTrajectories) {
   // A 1e-5 rad move once took 20000 s: both ends at rest and no knot between.
   const auto limits = vpp_motion::timingLimits(kin, 2.0);

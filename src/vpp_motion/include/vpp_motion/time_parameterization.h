@@ -28,6 +28,13 @@ struct TimedPoint {
 std::vector<TimedPoint> timeParameterize(const std::vector<ArmVector>& path, const TimingLimits& limits,
                                          double max_step = 0.05);
 
+// The time-optimal rest-to-rest traversal of the path (s) under the limits: the path-speed
+// profile timeParameterize starts from (forward and backward passes at each joint's
+// acceleration limit, capped at each knot by the joint velocities and the path's turn)
+// before the Hermite spline's slow-down. The bound a trajectory along this path can reach.
+double timeOptimalDuration(const std::vector<ArmVector>& path, const TimingLimits& limits,
+                           double max_step = 0.05);
+
 // The largest |velocity| / limit and |acceleration| / limit over the Hermite spline.
 struct TimingCheck {
   double velocity_ratio = 0, acceleration_ratio = 0;
