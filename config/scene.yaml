@@ -59,7 +59,10 @@ obstacles:
 places:
   table_spot: {pos: [0.50, 0.18, 0.175]}
   shelf: {pos: [0.30, 0.62, 0.365]}
-  bowl: {pos: [0.42, -0.52, 0.033]}
+  # approach: m above the place its pre-place is (default: the task's ~above_place). The
+  # bowl stands on the floor beside the table: from 10 cm above it, below the table top,
+  # the held cube's way around the table edge took 3.5 to 4.7 s; from 24 cm, about 1.3 s.
+  bowl: {pos: [0.42, -0.52, 0.033], approach: 0.24}
 
 # Named regions cubes are spawned in, uniform over x, y and yaw; z is the resting height
 # of the cube's centre. The table's is where the task works from q_ob (test_grasp_choice

@@ -50,6 +50,9 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     if (goal.named_cube && (goal.all_cubes || goal.stack))
       throw TaskFailure("a goal naming its cube moves that one cube: not with all_cubes or stack");
     named_cube_ = goal.named_cube;
+    if (!(goal.above_place >= 0) || !std::isfinite(goal.above_place))
+      throw TaskFailure("above_place must be zero (the task's) or a positive height");
+    above_place_ = goal.above_place > 0 ? goal.above_place : config_.above_place;
     found_below_ = 0;
     if (goal.onto_cube) {
       placed.push_back(cubeSeenNear(goal.target));
@@ -172,7 +175,7 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
       backOff(placeToolPose(held.pose, held.size, target, yaw), place_geometry.tool_offset);
   // The pre-place as joints on the IK branch whose straight line down reaches the place.
   const auto put_down =
-      straightLineConfigs(tool_, backOff(place, config_.above_place), place, config_.q_observe);
+      straightLineConfigs(tool_, backOff(place, place_geometry.above), place, config_.q_observe);
   if (!put_down.ok) throw TaskFailure("pre-place: no straight put-down reaches the place with this grasp");
   ports_.moveJoints(put_down.from, held_edge, "pre-place");
   if (!ports_.holding()) throw CubeDropped("pre-place: the cube slipped out of the gripper in transit");
@@ -201,7 +204,8 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
                                SequenceResult* r) {
   ports_.feedback("verify", "looking at the target");
   bool up = false;
-  for (double h = config_.pregrasp_distance; h > config_.above_place + 0.005 && !up; h -= 0.02) {
+  const double above = above_place_, highest = std::max(config_.pregrasp_distance, above);
+  for (double h = highest; h > above + 0.005 && !up; h -= 0.02) {
     try {
       ports_.moveLine(backOff(place, h), "retreat to the final look");
       up = true;
@@ -211,8 +215,8 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
       ports_.feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
     }
   }
-  if (!up) ports_.moveLine(backOff(place, config_.above_place), "retreat");
-  for (double h = config_.pregrasp_distance; h > config_.above_place + 0.005 && !up; h -= 0.02) {
+  if (!up) ports_.moveLine(backOff(place, above), "retreat");
+  for (double h = highest; h > above + 0.005 && !up; h -= 0.02) {
     try {
       ports_.moveTool(backOff(place, h), 0, "to the final look");
       up = true;
@@ -313,7 +317,7 @@ PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, do
   p.target = target + Eigen::Vector3d(0, 0, 0.5 * (top.size.z() - config_.edge));
   p.yaw = yaw;
   p.tool_offset = graspOffset(top) + config_.put_down_clearance;
-  p.above = config_.above_place;
+  p.above = above_place_;
   return p;
 }
 

@@ -873,6 +873,8 @@ class TaskNode : public vpp_task::TaskPorts {
         const auto place_it = scene_.places.find(region);
         if (place_it == scene_.places.end()) throw Failure("unknown target region '" + region + "'");
         g.target = place_it->second;
+        const auto approach = scene_.place_approach.find(region);
+        if (approach != scene_.place_approach.end()) g.above_place = approach->second;
       }
       if (!arm_.waitForServer(ros::Duration(10)) || !gripper_.waitForServer(ros::Duration(10)))
         throw Failure("the arm's or the gripper's action server is not up");

@@ -41,6 +41,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   Eigen::Isometry3d grasped_with = Eigen::Isometry3d::Identity();  // the tool at the last close
   std::vector<double> openings;                                    // every grip's, in order
   std::vector<std::string> moves, states;
+  std::vector<Eigen::Isometry3d> tool_after;  // the tool after each of `moves`
   int stops = 0;
   vpp_motion::ArmVector q = kObserve;
 
@@ -191,6 +192,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   }
   void moved(const std::string& what) {
     moves.push_back(what);
+    tool_after.push_back(tool.tipPose(q));
     if (held >= 0) cubes[held] = tool.tipPose(q) * held_in_tool;
     if (slips_in_transit > 0 && what == "pre-place" && held >= 0) {
       --slips_in_transit;
@@ -248,6 +250,8 @@ struct Sequence : ::testing::Test {
     vpp_task::SequenceGoal g;
     g.target = world.scene.places.at(region);
     g.yaw = yaw;
+    const auto approach = world.scene.place_approach.find(region);  // as task_node does
+    if (approach != world.scene.place_approach.end()) g.above_place = approach->second;
     return g;
   }
 
@@ -283,13 +287,24 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
     EXPECT_LT(r.verified_err, 1e-5);
     EXPECT_LT(fromObserve(), 1e-9);
     EXPECT_EQ(world.stops, 0);
-    // The final look is where the retreat ends: one straight move up, no planned one after.
+    // The final look is where the retreat ends: one straight move up, no planned one after
+    // (from the bowl's 24 cm approach, higher than the pre-grasp's 20 cm, the retreat's end).
     const auto moved = [&](const char* what) {
       return std::count(world.moves.begin(), world.moves.end(), std::string(what));
     };
-    EXPECT_EQ(moved("retreat to the final look"), 1) << region;
-    EXPECT_EQ(moved("to the final look") + moved("retreat"), 0) << region;
+    const bool high = region == "bowl";
+    EXPECT_EQ(moved(high ? "retreat" : "retreat to the final look"), 1) << region;
+    EXPECT_EQ(moved("to the final look") + moved(high ? "retreat to the final look" : "retreat"), 0)
+        << region;
+    // The put-down starts the place's approach height above where it ends.
+    const auto at = [&](const char* what) {
+      const auto it = std::find(world.moves.begin(), world.moves.end(), std::string(what));
+      EXPECT_NE(it, world.moves.end()) << what;
+      return world.tool_after[it - world.moves.begin()].translation();
+    };
+    EXPECT_NEAR((at("pre-place") - at("put down")).z(), high ? 0.24 : config.above_place, 1e-4) << region;
     world.moves.clear();
+    world.tool_after.clear();
   }
 }
 

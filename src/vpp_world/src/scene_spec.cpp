@@ -90,7 +90,11 @@ SceneSpec loadSceneSpec(const std::string& yaml_path) {
   }
 
   const YamlReader places = y.child("places");
-  for (const std::string& name : places.keys()) s.places[name] = vec3(places.child(name), "pos");
+  for (const std::string& name : places.keys()) {
+    const YamlReader place = places.child(name);
+    s.places[name] = vec3(place, "pos");
+    if (place.has("approach")) s.place_approach[name] = place.positive("approach");
+  }
 
   const YamlReader regions = y.child("spawn_regions");
   for (const std::string& name : regions.keys()) {

@@ -38,6 +38,9 @@ TEST(SceneSpec, LoadsTheProjectScene) {
   EXPECT_EQ(s.obstacles[0].name, "table");
   EXPECT_EQ(s.places.count("bowl"), 1u);
   EXPECT_EQ(s.places.count("shelf"), 1u);
+  // The bowl below the table top is entered from higher up; the others from the task's height.
+  EXPECT_NEAR(s.place_approach.at("bowl"), 0.24, 1e-12);
+  EXPECT_EQ(s.place_approach.count("shelf") + s.place_approach.count("table_spot"), 0u);
   EXPECT_EQ(s.spawn_regions.count("table"), 1u);
   EXPECT_GE(s.cube_pool, static_cast<int>(s.initial_cubes.size()));
   // The bowl is expanded into a bottom and its wall pieces.

@@ -122,6 +122,8 @@ struct SequenceGoal {
   // The goal names its cube (a tag id: the ports' detect sees no other): that cube or a
   // failure, never another one in its place when its neighbours block every grasp.
   bool named_cube = false;
+  // m above the place its pre-place and the put-down's start are (0: SequenceConfig's).
+  double above_place = 0;
 };
 
 struct SequenceResult {
@@ -186,6 +188,7 @@ class PickPlaceSequence {
   double grasp_width_ = 0;   // m, the span it closes on
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
   bool named_cube_ = false;                                // the goal's SequenceGoal::named_cube
+  double above_place_ = 0;                                 // m: this goal's pre-place height
   size_t found_below_ = 0;  // leading entries of *placed_ not put down by this goal (onto_cube's)
 };
 

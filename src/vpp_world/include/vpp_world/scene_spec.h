@@ -45,6 +45,8 @@ struct OverviewCamera {
 struct SceneSpec {
   std::vector<Primitive> obstacles;
   std::map<std::string, Eigen::Vector3d> places;
+  // m above a place its pre-place is, where the scene says (otherwise the task's own).
+  std::map<std::string, double> place_approach;
   std::map<std::string, SpawnRegion> spawn_regions;
   int cube_pool = 0;
   Eigen::Vector3d parking_origin = Eigen::Vector3d::Zero();
