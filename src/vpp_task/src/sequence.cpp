@@ -151,8 +151,9 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   const double held_edge = face.size.maxCoeff();
   // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
   chooseGrasp(face, place_geometry);
-  // Beside neighbours the fingers open only as far as the grasp needs.
-  if (opening_ < config_.open - 1e-6) ports_.grip(opening_, "open to the object's width and 2 cm");
+  // The fingers open only as far as the grasp needs (the close is shorter, and beside
+  // neighbours they keep out of the gaps), closing to that on the way to the pre-grasp.
+  if (opening_ < config_.open - 1e-6) ports_.startGrip(opening_, "open to the object's width and 2 cm");
   ObjectFace held;  // the grasped face in the tool frame
   for (int attempt = 1;; ++attempt) {
     r->pick_attempts = attempt;
@@ -194,6 +195,8 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   ports_.grip(releaseOpening(grasp_width_), "release");
   verify(place, target, yaw, r);
   ports_.feedback("home", "to q_ob");
+  // 20 cm above the cubes, the fingers open fully for the next first look on the way.
+  ports_.startGrip(config_.open, "open for the next pick");
   ports_.moveJoints(config_.q_observe, 0, "home");
 }
 
@@ -330,7 +333,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
   for (const bool wide : {false, true}) {
     const double width = wide ? top.size.head<2>().maxCoeff() : top.graspWidth();
     if (wide && (width - top.graspWidth() < 1e-6 || width + config_.release_open > config_.open)) break;
-    const double opening = crowded_ ? std::min(config_.open, width + config_.narrow_open) : config_.open;
+    const double opening = std::min(config_.open, width + config_.narrow_open);
     FingerCheck fingers;
     fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
     fingers.clearance = config_.finger_clearance;

@@ -481,6 +481,16 @@ class TaskNode : public vpp_task::TaskPorts {
     planAndRun("vpp_motion/plan_cartesian", s, kManipulation, what);
   }
 
+  // An opening (nothing held afterwards); the next grip's goal replaces it if still running.
+  void startGrip(double opening, const std::string& what) override {
+    control_msgs::GripperCommandGoal g;
+    g.command.position = opening;
+    g.command.max_effort = grip_force_;
+    last_close_stalled_ = false;
+    gripper_.sendGoal(g);
+    ROS_DEBUG("task: %s: %.1f mm, not waited for", what.c_str(), opening * 1e3);
+  }
+
   bool grip(double opening, const std::string& what) override {
     const double t0 = now();
     control_msgs::GripperCommandGoal g;

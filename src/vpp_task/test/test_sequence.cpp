@@ -39,7 +39,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
   std::vector<Eigen::Vector3d> sizes;        // along the body axes; cubes past its end are marked cubes
   std::vector<Eigen::Isometry3d> obstacles;  // the last setObstacles' centres
   Eigen::Isometry3d grasped_with = Eigen::Isometry3d::Identity();  // the tool at the last close
-  std::vector<double> openings;                                    // every grip's, in order
+  std::vector<double> openings;                                    // every grip's and startGrip's, in order
+  std::vector<double> started;                                     // startGrip's
+  double released_at = -1;  // the opening of the last grip that let go of a cube
   std::vector<std::string> moves, states;
   std::vector<Eigen::Isometry3d> tool_after;  // the tool after each of `moves`
   int stops = 0;
@@ -71,6 +73,11 @@ class KinematicWorld : public vpp_task::TaskPorts {
     }
     reach(pose, what);
   }
+  void startGrip(double opening, const std::string& what) override {
+    if (held >= 0) throw std::logic_error(what + ": startGrip while holding a cube");
+    started.push_back(opening);
+    openings.push_back(opening);
+  }
   bool grip(double opening, const std::string&) override {
     const Eigen::Isometry3d t = tool.tipPose(q);
     openings.push_back(opening);
@@ -78,6 +85,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
     if (opening < 0.005) grasped_with = t;
     if (opening >= 0.005) {
       if (held >= 0) {
+        released_at = opening;
         cubes[held].translation() += nudge_on_release;
         land(&cubes[held]);
         if (++releases == 1) first_released = held;
@@ -287,6 +295,12 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
     EXPECT_LT(r.verified_err, 1e-5);
     EXPECT_LT(fromObserve(), 1e-9);
     EXPECT_EQ(world.stops, 0);
+    // Opened for the pick on the way to the pre-grasp, only the cube and 2 cm; fully for the
+    // next first look on the way home.
+    ASSERT_EQ(world.started.size(), 2u) << region;
+    EXPECT_NEAR(world.started[0], world.cube.edge + config.narrow_open, 1e-9);
+    EXPECT_EQ(world.started[1], config.open);
+    world.started.clear();
     // The final look is where the retreat ends: one straight move up, no planned one after
     // (from the bowl's 24 cm approach, higher than the pre-grasp's 20 cm, the retreat's end).
     const auto moved = [&](const char* what) {
@@ -644,8 +658,8 @@ TEST_F(Sequence, ABoxIsGraspedAcrossItsNarrowSideAndPutDownOnItsBottom) {
     EXPECT_LT((world.cubes[0].translation() - target).norm(), 1e-5) << region;
     EXPECT_LT(std::abs(std::remainder(vpp_task::faceYaw(world.topOf(0).pose) - yaw, 2 * M_PI)), 1e-5);
     EXPECT_LT(r.verified_err, 1e-5);
-    // Beside nothing the fingers open fully, and release at the box's width and 1 cm.
-    EXPECT_NEAR(world.openings.back(), size.x() + config.release_open, 1e-9);
+    // The fingers release at the box's width and 1 cm.
+    EXPECT_NEAR(world.released_at, size.x() + config.release_open, 1e-9);
   }
 }
 
@@ -667,7 +681,7 @@ TEST_F(Sequence, ABoxBlockedAcrossItsNarrowSideIsGraspedAcrossItsWiderOne) {
   EXPECT_TRUE(world.said("across the wider one"));
   EXPECT_GT(std::abs(world.grasped_with.linear().col(1).dot(before.linear().col(1))), 0.999)
       << "the fingers close along the box's 60 mm side";
-  EXPECT_NEAR(world.openings.back(), size.y() + config.release_open, 1e-9);
+  EXPECT_NEAR(world.released_at, size.y() + config.release_open, 1e-9);
   const Eigen::Vector3d target =
       world.scene.places.at("shelf") + Eigen::Vector3d(0, 0, 0.5 * (size.z() - world.cube.edge));
   EXPECT_LT((world.cubes[0].translation() - target).norm(), 1e-5);

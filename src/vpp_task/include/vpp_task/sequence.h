@@ -68,6 +68,9 @@ class TaskPorts {
   // Fingers to `opening` (m); whether they hold something after (they stopped on it short
   // of `opening`: later, holding() while they stay within a slip of that gap).
   virtual bool grip(double opening, const std::string& what) = 0;
+  // Fingers to `opening` while the arm goes on (only where their motion can touch nothing):
+  // returns at once; a failure shows at the next grip.
+  virtual void startGrip(double opening, const std::string& what) = 0;
   virtual bool holding() = 0;
   // A face of an object (a cube, or a tagged box) in world from a fresh frame: the largest
   // not within 3 cm of `placed`, or with `near` the one nearest that point. Throws
