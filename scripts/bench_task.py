@@ -136,6 +136,8 @@ def summarise(rows, wall_s, args):
             cause = r["message"] or "placed off target"
             if r["task_success"] == "1":
                 cause = "task reported success, ground truth disagrees"
+            if int(r.get("contacts") or 0) > 0:
+                cause = "contact with the scene: " + r["contact"].rsplit(" at ", 1)[0]
             failures[cause] = failures.get(cause, 0) + 1
     f = lambda key, rs: [float(r[key]) for r in rs]
     bounded = [r for r in ok if float(r.get("bound_s") or 0) > 0]
@@ -147,6 +149,9 @@ def summarise(rows, wall_s, args):
         "success_rate": len(ok) / len(rows) if rows else 0.0,
         "success_ci95": wilson_interval(len(ok), len(rows)),
         "false_successes": sum(r["false_success"] == "1" for r in rows),
+        # The robot's contacts with the scene (ground_truth/scene_contacts); any fails a trial.
+        "contacts": sum(int(r.get("contacts") or 0) for r in rows),
+        "trials_with_contacts": sum(int(r.get("contacts") or 0) > 0 for r in rows),
         "median_cycle_s": median(f("cycle_s", ok)),
         "p95_cycle_s": sorted(f("cycle_s", ok))[int(0.95 * (len(ok) - 1))] if ok else None,
         "median_place_err_mm": median(f("place_err_mm", ok)),
@@ -310,6 +315,7 @@ def main():
     print("%-22s %s" % ("placed (1 cm, 5 deg)", "%d (%.1f %%; Wilson 95 %% interval %.1f to %.1f %%)" % (
         s["successes"], 100 * s["success_rate"], 100 * lo, 100 * hi)))
     print("%-22s %d" % ("false successes", s["false_successes"]))
+    print("%-22s %d in %d trials (goal 0)" % ("contacts with scene", s["contacts"], s["trials_with_contacts"]))
     print("%-22s %s s (p95 %s s; goal 5, p95 7; seed 23.75)" % ("median cycle", fmt(s["median_cycle_s"], ".2f"),
                                                          fmt(s["p95_cycle_s"], ".2f")))
     print("%-22s %s mm (max %s)" % ("median place error", fmt(s["median_place_err_mm"], ".2f"),

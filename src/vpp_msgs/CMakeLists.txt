@@ -4,7 +4,7 @@ project(vpp_msgs)
 find_package(catkin REQUIRED COMPONENTS message_generation std_msgs geometry_msgs trajectory_msgs
   actionlib_msgs)
 
-add_message_files(FILES GripperState.msg ObjectPoses.msg CubeFace.msg CubeDetections.msg PlanOptions.msg
+add_message_files(FILES GripperState.msg ObjectPoses.msg SceneContacts.msg CubeFace.msg CubeDetections.msg PlanOptions.msg
   MotionPlan.msg ServoStatus.msg FrameDemand.msg Box.msg TagDetection.msg TagDetections.msg)
 add_service_files(FILES SpawnCubes.srv DetectCubes.srv PlanToJoints.srv PlanToPose.srv PlanCartesian.srv
   ServoToCube.srv SetCameraFaults.srv)

@@ -41,6 +41,7 @@ add_library(vpp_sim_core
   src/mujoco_model.cpp
   src/trajectory.cpp
   src/simulator.cpp
+  src/contact_monitor.cpp
   src/harness_ik.cpp
   src/gl_context.cpp
   src/offscreen_renderer.cpp

@@ -15,6 +15,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/PickPlaceAction.h>
+#include <vpp_msgs/SceneContacts.h>
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <chrono>
@@ -102,6 +103,40 @@ class CycleBound {
   double arm_s_ = 0, gripper_s_ = 0, width_ = -1;
 };
 
+// The simulator's count of the robot's contacts with the scene (ground truth).
+class SceneContacts {
+ public:
+  explicit SceneContacts(ros::NodeHandle& nh)
+      : sub_(nh.subscribe("ground_truth/scene_contacts", 10, &SceneContacts::onContacts, this)) {}
+  // The count now and the last pair, from a message stamped at or after `after`.
+  bool read(const ros::Time& after, uint64_t* count, std::string* last) {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(10);
+    while (ros::ok() && ros::WallTime::now() < give_up) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (seen_ && stamp_ >= after) {
+          *count = count_, *last = last_;
+          return true;
+        }
+      }
+      ros::WallDuration(0.01).sleep();
+    }
+    return false;
+  }
+
+ private:
+  void onContacts(const vpp_msgs::SceneContacts::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mutex_);
+    seen_ = true, stamp_ = m->header.stamp, count_ = m->count, last_ = m->last;
+  }
+  ros::Subscriber sub_;
+  std::mutex mutex_;
+  bool seen_ = false;
+  ros::Time stamp_;
+  uint64_t count_ = 0;
+  std::string last_;
+};
+
 // The motion node's acceleration: its parameter if set, else its declared default.
 double motionAcceleration() {
   for (const auto& p : vpp_motion::motionNodeParams())
@@ -166,13 +201,14 @@ int main(int argc, char** argv) {
   const vpp_motion::Kinematics kin(urdf, "tool");
   CycleBound bound(nh, vpp_motion::timingLimits(kin, motionAcceleration()), vpp_world::kGripperMaxSpeed,
                    1.0 / vpp_world::loadCameraSpec(config_dir + "/camera.yaml").rate_hz);
+  SceneContacts contacts(nh);
   ros::AsyncSpinner spinner(1);
   spinner.start();
   std::ofstream csv(out_csv);
   csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
          "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
          "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,redraws,object,"
-         "bound_s,bound_arm_s,bound_gripper_s,bound_camera_s,message\n";
+         "bound_s,bound_arm_s,bound_gripper_s,bound_camera_s,contacts,contact,message\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -234,6 +270,12 @@ int main(int argc, char** argv) {
     goal.use_tag = named >= 0;
     goal.tag_id = tag_id;
     bound.start();
+    uint64_t contacts_before = 0, contacts_after = 0;
+    std::string contact;
+    if (!contacts.read(ros::Time::now(), &contacts_before, &contact)) {
+      ROS_FATAL("bench_task: no ground_truth/scene_contacts from the simulator");
+      return 1;
+    }
     task.sendGoal(goal);
     vpp_msgs::PickPlaceResult r;
     if (task.waitForResult(ros::Duration(300))) {
@@ -254,7 +296,14 @@ int main(int argc, char** argv) {
     const auto judged = named >= 0
                             ? vpp_eval::judgeTaggedPlacement(truth, tags, scene.places.at(region), yaw, named)
                             : vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
-    const bool placed = vpp_eval::placed(judged);
+    if (!contacts.read(ros::Time::now(), &contacts_after, &contact)) {
+      ROS_FATAL("bench_task: no ground_truth/scene_contacts from the simulator");
+      return 1;
+    }
+    const uint64_t touched = contacts_after - contacts_before;
+    if (touched == 0) contact.clear();
+    // A contact of the robot with the scene fails the trial, whatever else happened.
+    const bool placed = vpp_eval::placed(judged) && touched == 0;
     const CycleBound::Parts b = bound.finish(r.pick_attempts, r.ibvs_iterations);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     csv << trial << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ','
@@ -269,8 +318,8 @@ int main(int argc, char** argv) {
         << (named < 0           ? "marked"
             : tags.isBox(named) ? "box"
                                 : "tagged_cube")
-        << ',' << b.total() << ',' << b.arm << ',' << b.gripper << ',' << b.camera << ','
-        << vpp_eval::csvQuoted(r.message) << '\n';
+        << ',' << b.total() << ',' << b.arm << ',' << b.gripper << ',' << b.camera << ',' << touched << ','
+        << vpp_eval::csvQuoted(contact) << ',' << vpp_eval::csvQuoted(r.message) << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,

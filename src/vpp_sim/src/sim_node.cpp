@@ -15,6 +15,7 @@
 #include <vpp_msgs/FrameDemand.h>
 #include <vpp_msgs/GripperState.h>
 #include <vpp_msgs/ObjectPoses.h>
+#include <vpp_msgs/SceneContacts.h>
 #include <vpp_msgs/SetCameraFaults.h>
 #include <vpp_msgs/SpawnCubes.h>
 
@@ -110,6 +111,7 @@ class SimNode {
     joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     gripper_pub_ = nh.advertise<vpp_msgs::GripperState>("gripper/state", 10);
     truth_pub_ = nh.advertise<vpp_msgs::ObjectPoses>("ground_truth/cubes", 10);
+    contacts_pub_ = nh.advertise<vpp_msgs::SceneContacts>("ground_truth/scene_contacts", 10);
     image_pub_ = it_.advertise(
         "camera/image_raw", 2,
         [this](const image_transport::SingleSubscriberPublisher& p) {
@@ -272,6 +274,11 @@ class SimNode {
       msg.poses.push_back(toPose(c));
     }
     truth_pub_.publish(msg);
+    vpp_msgs::SceneContacts contacts;
+    contacts.header = msg.header;
+    contacts.count = sim_.sceneContacts().count();
+    contacts.last = sim_.sceneContacts().last();
+    contacts_pub_.publish(contacts);
   }
 
   // Renders a frame showing time t and queues it; sim/set_camera_faults may drop it or
@@ -643,7 +650,7 @@ class SimNode {
   image_transport::ImageTransport it_;
   TrajectoryServer trajectory_server_;
   GripperServer gripper_server_;
-  ros::Publisher clock_pub_, joint_pub_, gripper_pub_, truth_pub_;
+  ros::Publisher clock_pub_, joint_pub_, gripper_pub_, truth_pub_, contacts_pub_;
   image_transport::Publisher image_pub_;
   ros::Publisher info_pub_;
   ros::Subscriber demand_sub_;

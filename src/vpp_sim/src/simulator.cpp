@@ -59,6 +59,7 @@ Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
   tool_body_ = mj_name2id(m, mjOBJ_BODY, "tool");
   if (flange_body_ < 0 || tool_body_ < 0)
     throw std::runtime_error("the scene has no iiwa_link_ee or tool body");
+  std::vector<int> cube_bodies;
   for (int i = 0; i < scene_.poolSize(); ++i) {
     cube_qpos_.push_back(m->jnt_qposadr[jointId(m, cubeJointName(i))]);
     cube_dof_.push_back(m->jnt_dofadr[jointId(m, cubeJointName(i))]);
@@ -69,7 +70,14 @@ Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
       if (m->geom_bodyid[g] == body && (m->geom_contype[g] || m->geom_conaffinity[g]))
         geoms.push_back(CubeGeom{g, m->geom_contype[g], m->geom_conaffinity[g]});
     cube_geoms_.push_back(geoms);
+    cube_bodies.push_back(body);
   }
+  std::vector<int> fingers;
+  for (const char* name : {"gripper_finger_left", "gripper_finger_right"}) {
+    fingers.push_back(mj_name2id(m, mjOBJ_BODY, name));
+    if (fingers.back() < 0) throw std::runtime_error(std::string("the scene has no ") + name + " body");
+  }
+  contacts_ = std::make_unique<SceneContactMonitor>(m, tool_body_, fingers, cube_bodies);
   setInitialState();
 }
 
@@ -121,6 +129,7 @@ void Simulator::step() {
   applyArmTorques();
   updateGripper();
   mj_step2(m, d);
+  contacts_->update(m, d);
   holdParkedCubes();
   ++steps_;
   if (mode_ == Mode::kTrajectory) checkTrajectory();

@@ -150,6 +150,26 @@ ArmVector graspAndLift(Simulator* sim, const Eigen::Vector3d& cube) {
 
 }  // namespace
 
+// A grasp and lift touches the scene only through the fingers on the cube and the cube on
+// the table; the fingers driven into the table top are counted, with the bodies named.
+TEST(Simulator, TheRobotTouchingTheSceneIsCountedAGraspIsNot) {
+  Simulator sim(projectScene(), kTestGl);
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  const ArmVector pre = graspAndLift(&sim, Eigen::Vector3d(0.55, 0.0, z));
+  ASSERT_FALSE(HasFailure());
+  EXPECT_EQ(sim.sceneContacts().count(), 0) << sim.sceneContacts().last();
+  ASSERT_TRUE(sim.commandGripper(vpp_world::kGripperStroke, 100).ok());
+  runFor(&sim, 1.0);
+  // The tool point 3 cm below the table top 15 cm to the side: the pads (20 mm below it) hit.
+  const ArmVector down = toolDownIk(sim.model(), Eigen::Vector3d(0.55, 0.15, z - 0.025 - 0.03 + 0.02),
+                                    Eigen::Vector3d::UnitX(), pre);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(down, 2.0), nullptr).ok());
+  runTrajectory(&sim, 4.0);
+  EXPECT_GE(sim.sceneContacts().count(), 1);
+  EXPECT_NE(sim.sceneContacts().last().find("gripper_finger"), std::string::npos)
+      << sim.sceneContacts().last();
+}
+
 TEST(Simulator, FingersClosedOnACubeOpenFromWhereTheyStopped) {
   Simulator sim(projectScene(), kTestGl);
   const double z = sim.scene().scene.spawn_regions.at("table").z;

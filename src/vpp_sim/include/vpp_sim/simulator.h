@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "vpp_sim/contact_monitor.h"
 #include "vpp_sim/gl_context.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
@@ -81,6 +82,8 @@ class Simulator {
   // Times a velocity command was stopped at the workspace's walls, and why the last was.
   int64_t safetyStops() const { return safety_stops_; }
   const std::string& lastSafetyStop() const { return last_safety_stop_; }
+  // The robot's contacts with the scene since construction (evaluation only).
+  const SceneContactMonitor& sceneContacts() const { return *contacts_; }
   // Whether the flange and the tool point are inside the workspace box at `q`; if not,
   // `why` names the point and where it would be.
   bool insideWorkspace(const ArmVector& q, std::string* why = nullptr);
@@ -185,6 +188,7 @@ class Simulator {
   int flange_body_ = -1, tool_body_ = -1;
   int64_t safety_stops_ = 0;
   std::string last_safety_stop_;
+  std::unique_ptr<SceneContactMonitor> contacts_;
 
   double gripper_target_ = 0, gripper_setpoint_ = 0, gripper_effort_ = 0;
   int64_t gripper_still_steps_ = 0;

@@ -29,7 +29,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
            number("grip_force", 100, vpp_world::kGripperMinForce, vpp_world::kGripperMaxForce, "N",
                   "GripperCommand max_effort of a close"),
            number("lift", 0.10, 0.02, 0.3, "m", "straight lift after the grasp"),
-           number("above_place", 0.10, 0.02, 0.3, "m", "height of the pre-place pose above the place"),
+           number("above_place", 0.10, 0.02, 0.3, "m",
+                  "height of the pre-place pose above the place (a place's `approach` in scene.yaml "
+                  "overrides it)"),
            number("dependency_timeout", 60, 0.1, 3600, "s",
                   "how long a goal waits for the services and actions to come up"),
            number("service_timeout", 10, 0.5, 600, "s", "longest planning or detection call (wall time)"),
