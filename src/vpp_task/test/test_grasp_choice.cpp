@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "vpp_task/grasp.h"
 #include "vpp_task/grasp_choice.h"
@@ -24,6 +27,22 @@ struct GraspChoiceTest : ::testing::Test {
     body.translation() = Eigen::Vector3d(x, y, scene.spawn_regions.at("table").z);
     body.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     return body * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ);
+  }
+
+  // A cube's top face at a random pose over the table's spawn region, and a place for it
+  // (table spot, shelf and bowl in turn, a random yaw, each place's approach as the task's).
+  std::pair<Eigen::Isometry3d, vpp_task::PlaceGeometry> randomCase(std::mt19937& rng, int t) const {
+    const auto& region = scene.spawn_regions.at("table");
+    std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max),
+        uyaw(-M_PI, M_PI);
+    const Eigen::Isometry3d face = topFace(ux(rng), uy(rng), uyaw(rng));
+    const std::string place = std::vector<std::string>{"table_spot", "shelf", "bowl"}[t % 3];
+    vpp_task::PlaceGeometry g;
+    g.target = scene.places.at(place);
+    g.yaw = uyaw(rng);
+    g.tool_offset = kGraspOffset + kClearance;
+    g.above = scene.place_approach.count(place) ? scene.place_approach.at(place) : kAbove;
+    return {face, g};
   }
 
   // The put-down pose of the tool for a grasp, as the task computes it.
@@ -68,19 +87,10 @@ TEST_F(GraspChoiceTest, TheLineConfigsSitAtBothEndsAndAnUnreachableLineIsRefused
 // grasp that only turns the wrist least would be.
 TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheLimits) {
   std::mt19937 rng(7);
-  const auto& region = scene.spawn_regions.at("table");
-  std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max),
-      uyaw(-M_PI, M_PI);
-  const std::vector<std::string> regions = {"table_spot", "shelf", "bowl"};
   int near_limit_before = 0, trials = 300;
   double least_margin = 1e9;
   for (int t = 0; t < trials; ++t) {
-    const Eigen::Isometry3d face = topFace(ux(rng), uy(rng), uyaw(rng));
-    vpp_task::PlaceGeometry g;
-    g.target = scene.places.at(regions[t % 3]);
-    g.yaw = uyaw(rng);
-    g.tool_offset = kGraspOffset + kClearance;
-    g.above = kAbove;
+    const auto [face, g] = randomCase(rng, t);
     const Eigen::Vector3d preferred_x = tool.tipPose(kObserve).linear().col(0);
     const auto choice = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)},
                                               kGraspOffset, g, preferred_x, kObserve);
@@ -90,9 +100,9 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
     EXPECT_GT(choice.grasp.linear().col(2).dot(face.linear().col(2)), 1 - 1e-12);  // into the face
     const Eigen::Isometry3d put = putDown(choice.grasp, face, g);
     EXPECT_LT((tool.tipPose(choice.place.to).translation() - put.translation()).norm(), 1e-5);
-    EXPECT_LT(
-        (tool.tipPose(choice.place.from).translation() - vpp_task::backOff(put, kAbove).translation()).norm(),
-        1e-5);
+    EXPECT_LT((tool.tipPose(choice.place.from).translation() - vpp_task::backOff(put, g.above).translation())
+                  .norm(),
+              1e-5);
     const auto least_turn = vpp_task::graspToolPose(face, cube.edge, preferred_x);
     const double naive = scoreOf(least_turn, face, g);
     EXPECT_GE(choice.score, naive - 1e-9) << "trial " << t;
@@ -100,7 +110,7 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
     // How near the limits the put-down came with the least-turn grasp, and with the choice.
     const Eigen::Isometry3d put_naive = putDown(least_turn, face, g);
     const auto line_naive =
-        vpp_task::straightLineConfigs(tool, vpp_task::backOff(put_naive, kAbove), put_naive, kObserve);
+        vpp_task::straightLineConfigs(tool, vpp_task::backOff(put_naive, g.above), put_naive, kObserve);
     near_limit_before += !line_naive.ok || line_naive.limit_margin < 0.1;
     least_margin = std::min(least_margin, choice.place.limit_margin);
   }
@@ -115,19 +125,10 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
 // (q_ob to the pick, to the pre-place, back to q_ob) within the 0.1 s that counts as equal.
 TEST_F(GraspChoiceTest, OfTheGraspsFarthestFromTheLimitsTheChoiceHasTheShortestTransit) {
   std::mt19937 rng(11);
-  const auto& region = scene.spawn_regions.at("table");
-  std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max),
-      uyaw(-M_PI, M_PI);
-  const std::vector<std::string> regions = {"table_spot", "shelf", "bowl"};
   double chosen_sum = 0, worst_sum = 0;
   const int trials = 150;
   for (int t = 0; t < trials; ++t) {
-    const Eigen::Isometry3d face = topFace(ux(rng), uy(rng), uyaw(rng));
-    vpp_task::PlaceGeometry g;
-    g.target = scene.places.at(regions[t % 3]);
-    g.yaw = uyaw(rng);
-    g.tool_offset = kGraspOffset + kClearance;
-    g.above = kAbove;
+    const auto [face, g] = randomCase(rng, t);
     const auto choice =
         vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
                               tool.tipPose(kObserve).linear().col(0), kObserve);
