@@ -4,7 +4,9 @@
                 twist's size against the time since the run began, from /vpp_task/servo_status
   joints.png    each arm joint's position and velocity against its URDF limits, from
                 /joint_states
-  timeline.png  the task's phases per goal against time, from /pick_place/feedback
+  timeline.png  the task's phases per goal against time, from /pick_place/feedback, and below
+                them when the arm and when the fingers move, from /joint_states (the
+                fingers open and close while the arm moves: issue 16's overlap)
 A plot whose topic the bag lacks is skipped with a line saying so.
 
 Usage: plot_bag.py BAG OUT_DIR
@@ -20,6 +22,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.realpath(__file__)))
 ARM = ["iiwa_joint_%d" % i for i in range(1, 8)]
+FINGER = "gripper_finger_left_joint"
+MOVING_ARM, MOVING_FINGER = 0.01, 0.002  # rad/s of any arm joint, m/s of the finger: moving
 STATE_COLOURS = {"observe": "#4c72b0", "detect": "#55a868", "plan_pregrasp": "#8172b2", "servo": "#c44e52",
                  "grasp": "#dd8452", "lift": "#937860", "place": "#da8bc3", "release": "#8c8c8c",
                  "verify": "#ccb974", "home": "#64b5cd", "recover": "#000000"}
@@ -92,7 +96,35 @@ def plot_joints(msgs, t0, out):
     plt.close(fig)
 
 
-def plot_timeline(feedback, end, t0, out):
+def moving_spans(joints, t0, moving):
+    """[(start, end)] of the joint states where moving(message) holds, times from t0."""
+    spans, start = [], None
+    for m in joints:
+        t = m.header.stamp.to_sec() - t0
+        if moving(m) and start is None:
+            start = t
+        elif not moving(m) and start is not None:
+            spans.append((start, t))
+            start = None
+    if start is not None:
+        spans.append((start, joints[-1].header.stamp.to_sec() - t0))
+    return spans
+
+
+def motion_rows(joints, t0):
+    """The arm's and the fingers' moving spans (empty without velocities in the bag)."""
+    if not joints or not joints[0].velocity:
+        return []
+    index = {n: i for i, n in enumerate(joints[0].name)}
+    arm = [index[n] for n in ARM if n in index]
+    rows = [("arm moving", moving_spans(joints, t0, lambda m: max(abs(m.velocity[k]) for k in arm) > MOVING_ARM))]
+    if FINGER in index:
+        k = index[FINGER]
+        rows.append(("fingers moving", moving_spans(joints, t0, lambda m: abs(m.velocity[k]) > MOVING_FINGER)))
+    return rows
+
+
+def plot_timeline(feedback, end, t0, out, joints=()):
     goals = []  # per goal id: [(t, state)]
     ids = {}
     for t, m in feedback:
@@ -101,7 +133,8 @@ def plot_timeline(feedback, end, t0, out):
             ids[gid] = len(goals)
             goals.append([])
         goals[ids[gid]].append((t - t0, m.feedback.state))
-    fig, ax = plt.subplots(figsize=(11, max(2.6, 1.2 + 0.5 * len(goals))))
+    rows = motion_rows(joints, t0)
+    fig, ax = plt.subplots(figsize=(11, max(2.6, 1.2 + 0.5 * (len(goals) + len(rows)))))
     seen = set()
     for g, events in enumerate(goals):
         for i, (t, s) in enumerate(events):
@@ -111,8 +144,10 @@ def plot_timeline(feedback, end, t0, out):
             ax.barh(g, t_next - t, left=t, color=STATE_COLOURS.get(s, "#999999"),
                     label=s if s not in seen else None, edgecolor="none")
             seen.add(s)
-    ax.set_yticks(range(len(goals)))
-    ax.set_yticklabels(["goal %d" % (g + 1) for g in range(len(goals))])
+    for r, (name, spans) in enumerate(rows):
+        ax.broken_barh([(a, b - a) for a, b in spans], (len(goals) + r - 0.3, 0.6), color="#333333")
+    ax.set_yticks(range(len(goals) + len(rows)))
+    ax.set_yticklabels(["goal %d" % (g + 1) for g in range(len(goals))] + [name for name, _ in rows])
     ax.invert_yaxis()
     ax.set_xlabel("simulated time from the bag's start (s)")
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
@@ -137,7 +172,7 @@ def main():
         feedback = [(t.to_sec(), m) for _, m, t in bag.read_messages(topics=["/pick_place/feedback"])]
     for name, msgs, plot in [("ibvs.png", servo, lambda: plot_ibvs(servo, t0, out)),
                              ("joints.png", joints, lambda: plot_joints(joints, t0, out)),
-                             ("timeline.png", feedback, lambda: plot_timeline(feedback, end, t0, out))]:
+                             ("timeline.png", feedback, lambda: plot_timeline(feedback, end, t0, out, joints))]:
         if msgs:
             plot()
             print("plot_bag: %s" % os.path.join(out, name))
