@@ -195,7 +195,8 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   ports_.grip(releaseOpening(grasp_width_), "release");
   verify(place, target, yaw, r);
   ports_.feedback("home", "to q_ob");
-  // 20 cm above the cubes, the fingers open fully for the next first look on the way.
+  // Above the cubes (at the final look, at least the retreat's 10 cm), the fingers open
+  // fully for the next first look on the way.
   ports_.startGrip(config_.open, "open for the next pick");
   ports_.moveJoints(config_.q_observe, 0, "home");
 }
@@ -385,12 +386,10 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
       cube.rotate(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
       others.push_back(objectAt(cube, Eigen::Vector3d::Constant(e)));
     }
-    bool crowded = false;
     for (const auto& f : seen) {
       const Eigen::Vector3d c = f.centre();
       if (same(f, face) || putDown(c)) continue;
       others.push_back(f);
-      crowded = crowded || (c - centre).norm() < config_.crowded;
       // Face to face (surely, for boxes): centres their half least sides apart, within what
       // the poses' errors allow.
       if ((c - centre).norm() < 0.5 * (f.size.minCoeff() + face.size.minCoeff()) + 0.003)
@@ -399,7 +398,6 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     }
     ports_.setObstacles(others);
     const ObjectFace top = topFace(face);
-    crowded_ = crowded;
     if (fingers_) {
       std::vector<vpp_motion::Solid> boxes;
       for (const auto& o : others) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "vpp_task/grasp.h"
@@ -450,6 +451,20 @@ TEST_F(Sequence, TheThirdMissedGraspEndsTheGoalWithTheCubeLeftWhereItWas) {
   EXPECT_EQ(r.cube_messages.size(), 1u);
   EXPECT_EQ(world.stops, 1);
   EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0.05, 0.175)).norm(), 1e-9) << "not moved";
+}
+
+// A place's approach height that is no height is refused before anything moves.
+TEST_F(Sequence, ANonsenseApproachHeightIsRefusedBeforeAnyMove) {
+  addCube(0.55, 0.0, 0.3);
+  for (double above : {-0.1, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    vpp_task::SequenceGoal g = goalAt("bowl", 0);
+    g.above_place = above;
+    const auto r = run(g);
+    EXPECT_FALSE(r.success);
+    EXPECT_EQ(r.message, "above_place must be zero (the task's) or a positive height");
+    EXPECT_TRUE(world.moves.empty());
+    EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0.0, 0.175)).norm(), 1e-9);
+  }
 }
 
 TEST_F(Sequence, NoCubeInViewEndsTheGoalAtTheObservePoseWithoutAMove) {

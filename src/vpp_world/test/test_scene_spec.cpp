@@ -68,6 +68,9 @@ TEST(SceneSpec, BadInputNamesTheKey) {
   EXPECT_NE(errorOf("obstacles:\n  - {name: a, type: box, pos: [0,0,0], size: [1,-1,1], rgba: [1,1,1,1]}\n")
                 .find("must be positive"),
             std::string::npos);
+  EXPECT_NE(errorOf("obstacles: []\nplaces:\n  bowl: {pos: [0, 0, 0], approach: -0.1}\n")
+                .find("'places.bowl.approach' must be > 0"),
+            std::string::npos);
   EXPECT_NE(errorOf("[1, 2]\n").find("expected a map"), std::string::npos);
   EXPECT_NE(errorOf("a: [\n").find("not valid YAML"), std::string::npos);
 }

@@ -9,7 +9,6 @@
 #include <mujoco/mujoco.h>
 
 #include <cstdint>
-#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,9 +28,10 @@ class SceneContactMonitor {
 
  private:
   enum class Kind { kWorld, kRobot, kFinger, kCube };
-  std::vector<Kind> kind_;    // per body
-  std::vector<int> fingers_;  // the two finger bodies
-  std::set<std::pair<int, int>> touching_;
+  std::vector<Kind> kind_;                           // per body
+  std::vector<int> fingers_;                         // the two finger bodies
+  std::vector<std::pair<int, int>> touching_, now_;  // body pairs, sorted
+  std::vector<std::pair<int, int>> finger_touches_;  // (cube body, bits of the fingers on it)
   int64_t count_ = 0;
   std::string last_;
 };

@@ -99,9 +99,9 @@ struct SequenceConfig {
   double verify_yaw_tolerance = 5 * M_PI / 180;  // rad: and its top face's turn from the yaw asked
   int max_cubes = 10;                            // with all_cubes
   double open = vpp_world::kGripperStroke;       // m, the fingers open
-  // Neighbours: a cube whose centre is within `crowded` of the picked one's has the fingers
-  // open only `narrow_open` beyond the edge; a grasp whose open fingers come closer than
-  // `finger_clearance` to a neighbour on the way down is not chosen.
+  // The fingers open only `narrow_open` beyond the object for a pick; a grasp whose open
+  // fingers come closer than `finger_clearance` to a neighbour on the way down is not
+  // chosen; the final look checks the cubes put down within `crowded` of the target.
   double crowded = 0.12, narrow_open = 0.02, finger_clearance = 0.003;  // m
   // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
   // away is 20 mm from the cube's face.
@@ -186,7 +186,6 @@ class PickPlaceSequence {
   vpp_motion::CollisionModel* fingers_;
   const std::vector<Eigen::Vector3d>* placed_ = nullptr;  // this goal's targets put down before
   double opening_ = 0;                                    // the fingers' opening for the next approach
-  bool crowded_ = false;     // a neighbour near the object picked: the fingers open only as far as needed
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
   double grasp_width_ = 0;   // m, the span it closes on
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
