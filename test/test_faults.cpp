@@ -3,13 +3,11 @@
 // cube where ground truth says it is, or fails naming the cause; never a false success.
 #include <dirent.h>
 #include <gtest/gtest.h>
-#include <ros/network.h>
 #include <ros/ros.h>
 #include <signal.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <vpp_msgs/SetCameraFaults.h>
-#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <atomic>
 #include <thread>
@@ -26,22 +24,6 @@ namespace {
 const vpp_world::SceneSpec& scene() {
   static const auto s = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
   return s;
-}
-
-// The process id of a node, asked through its XML-RPC API (getPid); -1 when not up.
-int nodePid(const std::string& node) {
-  XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  args[1] = node;
-  if (!ros::master::execute("lookupNode", args, result, payload, false)) return -1;
-  std::string host;
-  uint32_t port = 0;
-  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
-  XmlRpc::XmlRpcClient client(host.c_str(), port, "/");
-  XmlRpc::XmlRpcValue request, response;
-  request[0] = ros::this_node::getName();
-  if (!client.execute("getPid", request, response) || response.size() < 3) return -1;
-  return static_cast<int>(response[2]);
 }
 
 // The goal's verdict against ground truth: a success has the cube placed at `target`;

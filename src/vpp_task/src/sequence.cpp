@@ -20,6 +20,43 @@ std::string format(const char* fmt, double a, double b = 0) {
 
 }  // namespace
 
+std::vector<double> HeldObject::toNumbers() const {
+  std::vector<double> v;
+  for (const ObjectFace* f : {&in_tool, &picked}) {
+    const Eigen::Quaterniond q(f->pose.linear());
+    const Eigen::Vector3d& t = f->pose.translation();
+    v.insert(v.end(),
+             {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w(), f->size.x(), f->size.y(), f->size.z()});
+  }
+  v.push_back(grasp_width);
+  v.push_back(gap);
+  return v;
+}
+
+bool HeldObject::fromNumbers(const std::vector<double>& v, HeldObject* out) {
+  if (v.size() != 22 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+    return false;
+  HeldObject h;
+  size_t i = 0;
+  for (ObjectFace* f : {&h.in_tool, &h.picked}) {
+    const Eigen::Quaterniond q(v[i + 6], v[i + 3], v[i + 4], v[i + 5]);
+    if (!(q.norm() > 0.5)) return false;
+    f->pose = Eigen::Isometry3d::Identity();
+    f->pose.linear() = q.normalized().toRotationMatrix();
+    f->pose.translation() = Eigen::Vector3d(v[i], v[i + 1], v[i + 2]);
+    f->size = Eigen::Vector3d(v[i + 7], v[i + 8], v[i + 9]);
+    i += 10;
+  }
+  h.grasp_width = v[20];
+  h.gap = v[21];
+  *out = h;
+  return true;
+}
+
+Eigen::Vector3d HeldObject::pickedTarget(double edge) const {
+  return picked.centre() - Eigen::Vector3d(0, 0, 0.5 * (picked.size.z() - edge));
+}
+
 PickPlaceSequence::PickPlaceSequence(const vpp_motion::Kinematics& tool, const SequenceConfig& config,
                                      TaskPorts& ports, vpp_motion::CollisionModel* fingers)
     : tool_(tool), config_(config), ports_(ports), fingers_(fingers), opening_(config.open) {}
@@ -86,6 +123,36 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
   return r;
 }
 
+SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::Vector3d& target, double yaw) {
+  SequenceResult r;
+  try {
+    if (!target.allFinite() || !std::isfinite(yaw)) throw TaskFailure("put-down: the target is not finite");
+    above_place_ = config_.above_place;
+    placed_ = nullptr;
+    grasp_width_ = held.grasp_width;
+    ports_.feedback("recover", "putting down the object the fingers hold");
+    // Off whatever surface the object may be on or near; from high in transit the line may
+    // leave the workspace, and the planned pre-place starts from where the arm is.
+    try {
+      ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
+    } catch (const ArmFailure&) {
+      throw;
+    } catch (const TaskFailure& f) {
+      ports_.feedback("recover", std::string(f.what()) + "; to the pre-place from here");
+    }
+    if (!ports_.holding()) throw CubeDropped("put-down: the object slipped out of the gripper");
+    placeHeld(held.in_tool, placeGeometry(target, yaw, held.picked), yaw, &r);
+    r.success = true;
+    r.cubes_placed = 1;
+    r.message = format("put down (seen %.1f mm from the target)", r.verified_err * 1e3);
+  } catch (const std::exception& e) {
+    ports_.stop();
+    r.success = false;
+    r.message = e.what();
+  }
+  return r;
+}
+
 // Fingers open, the arm at q_ob. A goal after another starts where that one ended, at q_ob:
 // no move to make.
 void PickPlaceSequence::toObserve() {
@@ -145,10 +212,8 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   // The gripper comes from above: the first look only needs the object's centre and edges,
   // so a side face perception chose serves through the top face it implies.
   face = topFace(face);
+  picked_ = face;
   const PlaceGeometry place_geometry = placeGeometry(cube_target, yaw, face);
-  const Eigen::Vector3d target = place_geometry.target;
-  // The object's enclosing cube, for the planner's moves holding it.
-  const double held_edge = face.size.maxCoeff();
   // Refuse an unreachable place before touching the cube (the arm stays at q_ob).
   chooseGrasp(face, place_geometry);
   // The fingers open only as far as the grasp needs (the close is shorter, and beside
@@ -171,6 +236,14 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   // inside the table top.
   ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
   if (!ports_.holding()) throw CubeDropped("lift: the cube slipped out of the gripper");
+  placeHeld(held, place_geometry, yaw, r);
+}
+
+void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw,
+                                  SequenceResult* r) {
+  const Eigen::Vector3d target = place_geometry.target;
+  // The object's enclosing cube, for the planner's moves holding it.
+  const double held_edge = held.size.maxCoeff();
   ports_.feedback("place", "to the target");
   const Eigen::Isometry3d place =
       backOff(placeToolPose(held.pose, held.size, target, yaw), place_geometry.tool_offset);
@@ -311,8 +384,10 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
     // all_cubes rostest): from above the cube again, the pre-grasp is planned afresh.
     throw RetryableFailure(f.what());
   }
+  const ObjectFace held{grasp.inverse() * face.pose, face.size};
+  ports_.closingOn(HeldObject{held, picked_, grasp_width_});
   if (!ports_.grip(0.0, "close")) throw RetryableFailure("grasp: the gripper closed on nothing");
-  return ObjectFace{grasp.inverse() * face.pose, face.size};
+  return held;
 }
 
 PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, double yaw,

@@ -30,6 +30,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "vpp_ros/node_main.h"
@@ -118,11 +119,128 @@ class TaskNode : public vpp_task::TaskPorts {
     joints_sub_ = nh.subscribe("joint_states", 10, &TaskNode::onJoints, this);
     servo_status_pub_ = nh.advertise<vpp_msgs::ServoStatus>("vpp_task/servo_status", 20);
     servo_srv_ = nh.advertiseService("vpp_task/servo_to_cube", &TaskNode::onServo, this);
+    put_down_ = params.text("put_down");
+    if (put_down_ != "origin" && !scene_.places.count(put_down_))
+      throw std::invalid_argument("~put_down '" + put_down_ +
+                                  "' is neither origin nor a place of scene.yaml");
+    loadRecord();
+    // Goals wait (execute takes busy_) until the world the last process left is settled.
+    if (interrupted_) {
+      std::unique_lock<std::mutex> started(start_mutex_);
+      resume_thread_ = std::thread([this] { resume(); });
+      start_cv_.wait(started, [this] { return resume_holds_busy_; });
+    }
     server_.start();
     ROS_INFO("task_node: ready (pick_place action)");
   }
 
+  ~TaskNode() override {
+    if (resume_thread_.joinable()) resume_thread_.join();
+  }
+
  private:
+  // What outlives the process, on the parameter server beside the node's own parameters
+  // (<node>_state/goal_active while a goal runs, <node>_state/held while the fingers close
+  // on or hold an object): a respawned task reads it.
+  static ros::NodeHandle record() { return ros::NodeHandle(ros::this_node::getName() + "_state"); }
+
+  void loadRecord() {
+    ros::NodeHandle pnh = record();
+    bool active = false;
+    pnh.param("goal_active", active, false);
+    std::vector<double> numbers;
+    if (pnh.getParam("held", numbers)) {
+      vpp_task::HeldObject h;
+      if (vpp_task::HeldObject::fromNumbers(numbers, &h))
+        held_ = h;
+      else
+        ROS_WARN("task_node: %s is not 22 finite numbers; ignored", pnh.resolveName("held").c_str());
+    }
+    interrupted_ = active || held_.has_value();
+  }
+
+  void recordHeld(const std::optional<vpp_task::HeldObject>& h) {
+    held_ = h;
+    ros::NodeHandle pnh = record();
+    if (h)
+      pnh.setParam("held", h->toNumbers());
+    else if (pnh.hasParam("held"))
+      pnh.deleteParam("held");
+  }
+
+  void closingOn(const vpp_task::HeldObject& object) override { recordHeld(object); }
+
+  // The last process died in a goal: the arm stopped, whatever the fingers still hold put
+  // down (~put_down), the arm back at q_ob, before any goal runs.
+  void resume() {
+    std::lock_guard<std::mutex> busy(busy_);
+    {
+      std::lock_guard<std::mutex> l(start_mutex_);
+      resume_holds_busy_ = true;
+    }
+    start_cv_.notify_all();
+    ROS_WARN("task: restarted in the middle of a goal%s: settling the arm first",
+             held_ ? " with an object in the fingers" : "");
+    try {
+      waitForDependencies();
+      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(dependency_timeout_);
+      while (ros::ok() && ros::WallTime::now() < give_up) {
+        {
+          std::lock_guard<std::mutex> l(mutex_);
+          if (have_joints_ && fingerReadingFresh()) break;
+        }
+        ros::WallDuration(0.05).sleep();
+      }
+      stop();
+      std::string why;
+      if (held_ && !putDownHeld(&why)) {
+        ROS_ERROR("task: restart: %s", why.c_str());
+        return;  // the record stays: the next goal tries again first
+      }
+      if (vpp_motion::linfDistance(joints(), q_observe_) > 0.002) {
+        try {
+          moveLine(vpp_task::backOff(tool_kin_.tipPose(joints()), sequence_config_.lift), "restart: lift");
+        } catch (const Failure& f) {
+          ROS_WARN("task: restart: %s; planning home from here", f.what());
+        }
+        grip(sequence_config_.open, "restart: open");
+        moveJoints(q_observe_, 0, "restart: home");
+      }
+      record().deleteParam("goal_active");
+      ROS_INFO("task: restart: the arm is at q_ob with the fingers empty");
+    } catch (const std::exception& e) {
+      ROS_ERROR("task: restart: the arm could not be settled: %s", e.what());
+    }
+  }
+
+  // With an object on record in the fingers: closes on it again (the gap says whether it
+  // is still there) and puts it down at ~put_down. False, saying why, when it could not.
+  bool putDownHeld(std::string* why) {
+    const double gap = fingerGap();
+    const double edge = 0.003;  // m: fingers this near closed or fully open hold nothing
+    if (gap <= edge || gap >= vpp_world::kGripperStroke - edge ||
+        (held_->gap >= 0 && gap > held_->gap + edge)) {
+      ROS_INFO("task: the fingers are %.1f mm apart: the object on record is not held", gap * 1e3);
+      recordHeld(std::nullopt);
+      return true;
+    }
+    if (!grip(0.0, "close on the object held")) return true;  // nothing there: forgotten
+    const vpp_task::HeldObject h = *held_;
+    const bool origin = put_down_ == "origin";
+    const Eigen::Vector3d target = origin ? h.pickedTarget(cube_.edge) : scene_.places.at(put_down_);
+    const double yaw = origin ? vpp_task::faceYaw(h.picked.pose) : 0.0;
+    const vpp_task::SequenceResult r =
+        vpp_task::PickPlaceSequence(tool_kin_, sequence_config_, *this, &finger_model_)
+            .putDown(h, target, yaw);
+    if (!r.success) {
+      *why = "putting down the object held failed: " + r.message;
+      return false;
+    }
+    ROS_INFO("task: the object held %s at %s", r.message.c_str(),
+             origin ? "where it was picked" : put_down_.c_str());
+    return true;
+  }
+
   // The arm's joints and the finger gap (the URDF's finger joint is half the gap); joint
   // states may come in parts (an arm driver and a gripper driver each publish their own).
   void onJoints(const sensor_msgs::JointState::ConstPtr& m) {
@@ -197,7 +315,9 @@ class TaskNode : public vpp_task::TaskPorts {
   bool holding() override {
     if (!last_close_stalled_) return false;
     awaitRestingFingers();
-    return fingerGap() >= held_gap_ - config_.hold_slip;
+    const bool held = fingerGap() >= held_gap_ - config_.hold_slip;
+    if (!held) recordHeld(std::nullopt);
+    return held;
   }
 
   // Waits (up to kRestWait of wall time) for a finger reading that arrives from now on and
@@ -487,6 +607,7 @@ class TaskNode : public vpp_task::TaskPorts {
     g.command.position = opening;
     g.command.max_effort = grip_force_;
     last_close_stalled_ = false;
+    recordHeld(std::nullopt);
     gripper_.sendGoal(g);
     ROS_DEBUG("task: %s: %.1f mm, not waited for", what.c_str(), opening * 1e3);
   }
@@ -509,6 +630,12 @@ class TaskNode : public vpp_task::TaskPorts {
     if (last_close_stalled_) {
       held_gap_ = result.position;
       ROS_INFO("task: %s: the fingers stopped on something %.1f mm apart", what.c_str(), held_gap_ * 1e3);
+      if (held_) {
+        held_->gap = held_gap_;
+        recordHeld(held_);
+      }
+    } else {
+      recordHeld(std::nullopt);
     }
     return last_close_stalled_;
   }
@@ -849,6 +976,23 @@ class TaskNode : public vpp_task::TaskPorts {
     return true;
   }
 
+  // The actions and services a goal needs, each waited for in wall time (a loaded machine
+  // starts nodes seconds apart; a stalled clock must not make the wait endless).
+  void waitForDependencies() {
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(dependency_timeout_);
+    while (!(arm_.isServerConnected() && gripper_.isServerConnected())) {
+      if (!ros::ok() || ros::WallTime::now() > give_up)
+        throw Failure("the arm's or the gripper's action server is not up after " +
+                      std::to_string(dependency_timeout_) + " s");
+      ros::WallDuration(0.05).sleep();
+    }
+    for (const char* service : {"perception/detect", "vpp_motion/plan_to_joints", "vpp_motion/plan_to_pose",
+                                "vpp_motion/plan_cartesian"})
+      if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
+        throw Failure(std::string("service ") + service + " is not up after " +
+                      std::to_string(dependency_timeout_) + " s");
+  }
+
   void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
     std::lock_guard<std::mutex> busy(busy_);
     vpp_msgs::PickPlaceResult result;
@@ -864,6 +1008,7 @@ class TaskNode : public vpp_task::TaskPorts {
     g.named_cube = goal->use_tag;
     tf2::fromMsg(goal->row_step, g.row_step);
     vpp_task::SequenceResult r;
+    bool put_down_failed = false;
     target_cube_ = kAnyCube;
     servo_cube_ = -1;
     try {
@@ -886,15 +1031,13 @@ class TaskNode : public vpp_task::TaskPorts {
         const auto approach = scene_.place_approach.find(region);
         if (approach != scene_.place_approach.end()) g.above_place = approach->second;
       }
-      if (!arm_.waitForServer(ros::Duration(10)) || !gripper_.waitForServer(ros::Duration(10)))
-        throw Failure("the arm's or the gripper's action server is not up");
-      // A goal may arrive while the rest of the system is still starting (a loaded machine
-      // starts nodes seconds apart): wait for each service rather than fail at first use.
-      for (const char* service : {"perception/detect", "vpp_motion/plan_to_joints", "vpp_motion/plan_to_pose",
-                                  "vpp_motion/plan_cartesian"})
-        if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
-          throw Failure(std::string("service ") + service + " is not up after " +
-                        std::to_string(dependency_timeout_) + " s");
+      waitForDependencies();
+      record().setParam("goal_active", true);
+      std::string why;
+      if (held_ && !putDownHeld(&why)) {
+        put_down_failed = true;
+        throw Failure("the fingers still hold an object from before: " + why);
+      }
       phase_.fill(0);  // the cycle starts once everything it needs is up
       start = now();
       obstacles_.clear();
@@ -910,6 +1053,18 @@ class TaskNode : public vpp_task::TaskPorts {
       r.message = ex.what();
     }
     target_cube_ = kAnyCube;
+    // Nothing is left in the fingers at a goal's end: a failure while holding puts it down.
+    if (!r.success && held_ && !put_down_failed) {
+      std::string why;
+      try {
+        if (holding())
+          r.message += putDownHeld(&why) ? std::string("; the object held was put down (") + put_down_ + ")"
+                                         : "; " + why;
+      } catch (const std::exception& e) {
+        r.message += std::string("; the object held could not be put down: ") + e.what();
+      }
+    }
+    record().deleteParam("goal_active");
     if (!r.success) ROS_WARN("task: failed: %s", r.message.c_str());
     result.success = r.success;
     result.message = r.message;
@@ -965,7 +1120,14 @@ class TaskNode : public vpp_task::TaskPorts {
   uint64_t finger_messages_ = 0;
   static constexpr double kFingerRestSpeed = 0.002;  // m/s of gap change: the fingers are still
   bool last_close_stalled_ = false;
-  double held_gap_ = 0;  // m, where the fingers stalled on the object held
+  double held_gap_ = 0;                       // m, where the fingers stalled on the object held
+  std::optional<vpp_task::HeldObject> held_;  // what they close on or hold, as on ~held
+  std::string put_down_;                      // ~put_down
+  bool interrupted_ = false;                  // the last process died in a goal
+  std::thread resume_thread_;
+  std::mutex start_mutex_;
+  std::condition_variable start_cv_;
+  bool resume_holds_busy_ = false;
   double servo_horizon_ = 0.1, servo_acceleration_ = 4.0;
   vpp_task::SequenceConfig sequence_config_;
   double line_speed_scale_;

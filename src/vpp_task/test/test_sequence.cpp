@@ -29,6 +29,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
   int slips_in_transit = 0;  // the cube lands on the surface below it, or at slip_lands_at
   Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
   bool stall_put_down = false;
+  std::string refuse_move;                    // the next planned move of this name fails
+  std::vector<vpp_task::HeldObject> closing;  // closingOn's, in order
   // Perception's largest face is this cube's in every look after the first while it is in
   // view (a neighbour seen larger than the cube being picked).
   int largest_in_later_looks = -1;
@@ -55,6 +57,10 @@ class KinematicWorld : public vpp_task::TaskPorts {
 
   vpp_motion::ArmVector joints() override { return q; }
   void moveJoints(const vpp_motion::ArmVector& goal, double, const std::string& what) override {
+    if (what == refuse_move) {
+      refuse_move.clear();
+      throw vpp_task::TaskFailure(what + ": planning failed (-2): no plan in the time allowed");
+    }
     q = goal;
     moved(what);
   }
@@ -114,6 +120,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
     return false;
   }
   bool holding() override { return held >= 0; }
+  void closingOn(const vpp_task::HeldObject& object) override { closing.push_back(object); }
+  int heldCube() const { return held; }
   std::vector<vpp_task::ObjectFace> facesSeen() override {
     std::vector<vpp_task::ObjectFace> out;
     const Eigen::Isometry3d cam = camera.tipPose(q);
@@ -700,4 +708,74 @@ TEST_F(Sequence, ABoxBlockedAcrossItsNarrowSideIsGraspedAcrossItsWiderOne) {
   const Eigen::Vector3d target =
       world.scene.places.at("shelf") + Eigen::Vector3d(0, 0, 0.5 * (size.z() - world.cube.edge));
   EXPECT_LT((world.cubes[0].translation() - target).norm(), 1e-5);
+}
+
+TEST(HeldObject, RoundTripsThroughItsNumbersAndRefusesAnyOtherCountOrANaN) {
+  vpp_task::HeldObject h;
+  h.in_tool.pose =
+      Eigen::Translation3d(0.001, -0.002, 0.03) * Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitX());
+  h.in_tool.size = Eigen::Vector3d(0.05, 0.05, 0.05);
+  h.picked.pose = Eigen::Translation3d(0.55, 0.1, 0.05) * Eigen::AngleAxisd(-2.1, Eigen::Vector3d::UnitZ());
+  h.picked.size = Eigen::Vector3d(0.04, 0.06, 0.03);
+  h.grasp_width = 0.04;
+  h.gap = 0.0395;
+  const std::vector<double> v = h.toNumbers();
+  ASSERT_EQ(v.size(), 22u);
+  vpp_task::HeldObject back;
+  ASSERT_TRUE(vpp_task::HeldObject::fromNumbers(v, &back));
+  EXPECT_TRUE(back.in_tool.pose.isApprox(h.in_tool.pose, 1e-12));
+  EXPECT_TRUE(back.picked.pose.isApprox(h.picked.pose, 1e-12));
+  EXPECT_EQ(back.picked.size, h.picked.size);
+  EXPECT_EQ(back.grasp_width, h.grasp_width);
+  EXPECT_EQ(back.gap, h.gap);
+  EXPECT_FALSE(vpp_task::HeldObject::fromNumbers(std::vector<double>(v.begin(), v.end() - 1), &back));
+  std::vector<double> bad = v;
+  bad[4] = std::nan("");
+  EXPECT_FALSE(vpp_task::HeldObject::fromNumbers(bad, &back));
+  bad = v;
+  for (int k = 3; k < 7; ++k) bad[k] = 0;  // no rotation
+  EXPECT_FALSE(vpp_task::HeldObject::fromNumbers(bad, &back));
+}
+
+// The fingers' object is told to the ports before they close on it (a task that dies then
+// can still put it down); from the record alone, a new sequence (a restarted task's) puts
+// the cube back where it was picked, turned as it was, and goes to q_ob.
+TEST_F(Sequence, TheObjectClosedOnIsToldBeforeTheCloseAndPutBackWhereItWasPickedFromTheRecord) {
+  addCube(0.57, -0.05, 0.4);
+  const Eigen::Isometry3d was = world.cubes[0];
+  world.refuse_move = "pre-place";  // the goal fails in transit, the cube in the fingers
+  const auto failed = run(goalAt("shelf", 1.0));
+  ASSERT_FALSE(failed.success);
+  ASSERT_EQ(world.heldCube(), 0) << failed.message;
+  ASSERT_EQ(world.closing.size(), 1u);
+  vpp_task::HeldObject h = world.closing.back();
+  // The record matches the grasp: the cube's centre in the grasp frame (the tool closes
+  // grasp_offset above it), where it was seen.
+  EXPECT_NEAR((world.grasped_with * h.in_tool.centre() - was.translation()).norm(), config.grasp_offset,
+              1e-6);
+  EXPECT_LT((h.picked.centre() - was.translation()).norm(), 1e-6);
+  EXPECT_NEAR(h.grasp_width, world.cube.edge, 1e-9);
+  vpp_task::HeldObject from_record;
+  ASSERT_TRUE(vpp_task::HeldObject::fromNumbers(h.toNumbers(), &from_record));
+  world.moves.clear();
+  const auto r = vpp_task::PickPlaceSequence(world.tool, config, world)
+                     .putDown(from_record, from_record.pickedTarget(world.cube.edge),
+                              vpp_task::faceYaw(from_record.picked.pose));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(world.heldCube(), -1);
+  EXPECT_LT((world.cubes[0].translation() - was.translation()).norm(), 1e-5);
+  EXPECT_LT(yawError(0, vpp_task::faceYaw(h.picked.pose)), 1e-5);
+  EXPECT_LT(fromObserve(), 1e-9);
+  ASSERT_FALSE(world.moves.empty());
+  EXPECT_EQ(world.moves.front(), "lift");
+  EXPECT_TRUE(world.said("putting down the object the fingers hold"));
+}
+
+TEST_F(Sequence, APutDownToANonFiniteTargetIsRefusedWithoutAMove) {
+  vpp_task::HeldObject h;
+  const auto r =
+      vpp_task::PickPlaceSequence(world.tool, config, world).putDown(h, Eigen::Vector3d(NAN, 0, 0), 0.0);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("not finite"), std::string::npos) << r.message;
+  EXPECT_TRUE(world.moves.empty());
 }

@@ -47,6 +47,22 @@ struct ArmFailure : TaskFailure {
   int code;
 };
 
+// What the fingers close on, as the sequence knows it: the ports keep it where it outlives
+// the task's process (task_node: the parameter server), so a restarted task can put the
+// object down rather than open the fingers wherever the arm stands.
+struct HeldObject {
+  ObjectFace in_tool;      // the grasped face in the tool frame, with the object's extents
+  ObjectFace picked;       // its top face where it was picked (world): where it came from
+  double grasp_width = 0;  // m, the span the fingers close on
+  double gap = -1;         // m, where they stopped on it; -1 while they close
+  // As 22 numbers (poses as x y z qx qy qz qw) and back; fromNumbers is false on any other
+  // count or a non-finite number.
+  std::vector<double> toNumbers() const;
+  static bool fromNumbers(const std::vector<double>& v, HeldObject* out);
+  // SequenceGoal's target (a cube's centre) that puts the object back where it was picked.
+  Eigen::Vector3d pickedTarget(double edge) const;
+};
+
 struct ServoOutcome {
   double final_rms_px = 0;
   int iterations = 0;
@@ -85,6 +101,9 @@ class TaskPorts {
   virtual ServoOutcome servo(const ObjectFace& face, const Eigen::Isometry3d& pregrasp) = 0;
   virtual void stop() = 0;  // the arm still, now
   virtual void feedback(const std::string& state, const std::string& message) = 0;
+  // Called just before the fingers close on `object`; the ports forget it when a grip
+  // leaves nothing held (an opening, a close on nothing) or holding() finds it gone.
+  virtual void closingOn(const HeldObject& /*object*/) {}
 };
 
 struct SequenceConfig {
@@ -149,12 +168,18 @@ class PickPlaceSequence {
                     vpp_motion::CollisionModel* fingers = nullptr);
   // Runs a goal to its end; never throws. On failure the arm is stopped.
   SequenceResult run(const SequenceGoal& goal);
+  // Puts down `held`, which the fingers hold (a restarted task's), at `target` turned to
+  // `yaw` (SequenceGoal's meanings), looks at it and goes to q_ob: first straight up by
+  // the lift where the arm can, then as a goal's place. Never throws.
+  SequenceResult putDown(const HeldObject& held, const Eigen::Vector3d& target, double yaw);
 
  private:
   void toObserve();
   void placeOne(int k, const Eigen::Vector3d& target, double yaw, std::vector<Eigen::Vector3d>* placed,
                 SequenceResult* r, bool* none_left);
   void pickAndPlace(ObjectFace face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
+  // From the lift's end: the pre-place, the put-down, the release, the final look and home.
+  void placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw, SequenceResult* r);
   // Returns the grasped face in the tool frame (its pose) with its extents.
   ObjectFace pickOnce(ObjectFace face, const PlaceGeometry& place, SequenceResult* r);
   // `last_centre`: where the cube was seen last (world); the look afterwards is of the cube
@@ -188,6 +213,7 @@ class PickPlaceSequence {
   double opening_ = 0;                                    // the fingers' opening for the next approach
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
   double grasp_width_ = 0;   // m, the span it closes on
+  ObjectFace picked_;        // the top face of the object being picked, where it was seen first
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
   bool named_cube_ = false;                                // the goal's SequenceGoal::named_cube
   double above_place_ = 0;                                 // m: this goal's pre-place height

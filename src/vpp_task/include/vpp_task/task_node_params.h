@@ -43,6 +43,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
            number("verify_yaw_tolerance", 5, 0.1, 180, "deg",
                   "final look: the cube's turn from the yaw asked it accepts"),
            integer("max_cubes", 10, 1, 100, "", "the most cubes one all_cubes goal places"),
+           text("put_down", "origin",
+                "where an object still in the fingers after a failed goal or a restart goes: origin "
+                "(back where it was picked) or a scene.yaml place"),
        }});
 }
 
