@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-handeye handeye calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -157,6 +157,16 @@ SOAK_CUBES ?= 100
 bench-soak: build
 	@mkdir -p $(RESULTS)/bench/soak
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_soak.py --cubes $(SOAK_CUBES) --seed $(SEED) --out $(RESULTS)/bench/soak
+
+# Chaos: RUNS pick-and-place goals on JOBS stacks, a seeded random fault injected at a
+# seeded random moment of each (a node killed or stopped, the clock paused, frames dropped,
+# delayed or black, the held cube knocked out); a failed goal is sent once more; ground
+# truth judges. results/bench/chaos/summary.json, runs.csv, outcomes.png.
+RUNS ?= 20
+bench-chaos: build
+	@mkdir -p $(RESULTS)/bench/chaos
+	@$(DEVEL) && /usr/bin/python3 scripts/bench_chaos.py --runs $(RUNS) --seed $(SEED) --jobs $(JOBS) \
+	  --out $(RESULTS)/bench/chaos
 
 # Eye-in-hand calibration (launch/handeye.launch): the arm visits POSES views of the tag
 # board, results/handeye/camera_mount.yaml is written (launch with camera_mount:= it), and in

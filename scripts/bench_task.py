@@ -45,8 +45,9 @@ def stack_env(port):
     return env
 
 
-def run_stacks(args):
-    """BACKEND=local: K stacks on this machine, ports 11611 + k."""
+def run_stacks(args, command=None):
+    """BACKEND=local: K stacks on this machine, ports 11611 + k (args.base_port + k); each
+    `command(args, k, stride, port, count)` (default stack_command)."""
     procs = []
     for k in range(args.jobs):
         count = len(range(k, args.trials, args.jobs))
@@ -54,7 +55,8 @@ def run_stacks(args):
             continue
         port = getattr(args, "base_port", BASE_PORT) + k
         log = open(os.path.join(args.out, "stack%d.log" % k), "w")
-        procs.append((k, subprocess.Popen(stack_command(args, k, args.jobs, port, count), env=stack_env(port),
+        procs.append((k, subprocess.Popen((command or stack_command)(args, k, args.jobs, port, count),
+                                          env=stack_env(port),
                                           stdout=log, stderr=subprocess.STDOUT), log))
     ok = True
     for k, p, log in procs:

@@ -4,13 +4,11 @@
 
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
-#include <ros/network.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/PickPlaceAction.h>
 #include <vpp_msgs/SpawnCubes.h>
-#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -21,6 +19,7 @@
 #include <vector>
 
 #include "vpp_eval/ground_truth.h"
+#include "vpp_eval/node_pid.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/robot_limits.h"
@@ -32,21 +31,7 @@ namespace vpp_test {
 using PickPlaceClient = actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction>;
 using FeedbackCallback = std::function<void(const vpp_msgs::PickPlaceFeedback&)>;
 
-// The process id of a node, asked through its XML-RPC API (getPid); -1 when not up.
-inline int nodePid(const std::string& node) {
-  XmlRpc::XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  args[1] = node;
-  if (!ros::master::execute("lookupNode", args, result, payload, false)) return -1;
-  std::string host;
-  uint32_t port = 0;
-  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return -1;
-  XmlRpc::XmlRpcClient client(host.c_str(), port, "/");
-  XmlRpc::XmlRpcValue request, response;
-  request[0] = ros::this_node::getName();
-  if (!client.execute("getPid", request, response) || response.size() < 3) return -1;
-  return static_cast<int>(response[2]);
-}
+using vpp_eval::nodePid;
 
 inline std::vector<Eigen::Isometry3d> truth() { return vpp_eval::groundTruthCubes(); }
 

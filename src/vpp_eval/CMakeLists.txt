@@ -54,8 +54,11 @@ target_link_libraries(bench_task ${catkin_LIBRARIES} ${OMPL_LIBRARIES})
 add_executable(bench_clutter src/bench_clutter_node.cpp)
 add_dependencies(bench_clutter ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_clutter ${catkin_LIBRARIES})
+add_executable(bench_chaos src/bench_chaos_node.cpp)
+add_dependencies(bench_chaos ${catkin_EXPORTED_TARGETS})
+target_link_libraries(bench_chaos ${catkin_LIBRARIES})
 
-install(TARGETS bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter
+install(TARGETS bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter bench_chaos
   bench_handeye handeye_error
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -15,7 +15,6 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/ObjectPoses.h>
 #include <vpp_msgs/PickPlaceAction.h>
-#include <vpp_msgs/SceneContacts.h>
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <chrono>
@@ -28,6 +27,7 @@
 #include "vpp_eval/csv.h"
 #include "vpp_eval/ground_truth.h"
 #include "vpp_eval/placement_judge.h"
+#include "vpp_eval/scene_watch.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/time_parameterization.h"
 #include "vpp_world/camera_model.h"
@@ -103,40 +103,6 @@ class CycleBound {
   double arm_s_ = 0, gripper_s_ = 0, width_ = -1;
 };
 
-// The simulator's count of the robot's contacts with the scene (ground truth).
-class SceneContacts {
- public:
-  explicit SceneContacts(ros::NodeHandle& nh)
-      : sub_(nh.subscribe("ground_truth/scene_contacts", 10, &SceneContacts::onContacts, this)) {}
-  // The count now and the last pair, from a message stamped at or after `after`.
-  bool read(const ros::Time& after, uint64_t* count, std::string* last) {
-    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(10);
-    while (ros::ok() && ros::WallTime::now() < give_up) {
-      {
-        std::lock_guard<std::mutex> l(mutex_);
-        if (seen_ && stamp_ >= after) {
-          *count = count_, *last = last_;
-          return true;
-        }
-      }
-      ros::WallDuration(0.01).sleep();
-    }
-    return false;
-  }
-
- private:
-  void onContacts(const vpp_msgs::SceneContacts::ConstPtr& m) {
-    std::lock_guard<std::mutex> l(mutex_);
-    seen_ = true, stamp_ = m->header.stamp, count_ = m->count, last_ = m->last;
-  }
-  ros::Subscriber sub_;
-  std::mutex mutex_;
-  bool seen_ = false;
-  ros::Time stamp_;
-  uint64_t count_ = 0;
-  std::string last_;
-};
-
 // The motion node's acceleration: its parameter if set, else its declared default.
 double motionAcceleration() {
   for (const auto& p : vpp_motion::motionNodeParams())
@@ -201,7 +167,7 @@ int main(int argc, char** argv) {
   const vpp_motion::Kinematics kin(urdf, "tool");
   CycleBound bound(nh, vpp_motion::timingLimits(kin, motionAcceleration()), vpp_world::kGripperMaxSpeed,
                    1.0 / vpp_world::loadCameraSpec(config_dir + "/camera.yaml").rate_hz);
-  SceneContacts contacts(nh);
+  vpp_eval::SceneContacts contacts(nh);
   ros::AsyncSpinner spinner(1);
   spinner.start();
   std::ofstream csv(out_csv);

@@ -153,6 +153,29 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
   return r;
 }
 
+// A cube that slipped out beside the table's view from q_ob (onto the shelf, into the bowl,
+// past the table's edge) is looked for from as high, above where the fingers lost it.
+ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
+                                               const std::vector<Eigen::Vector3d>& placed) {
+  Eigen::Isometry3d look = tool_.tipPose(config_.q_observe);
+  look.translation().head<2>() = dropped_at_.head<2>();
+  ports_.feedback("detect", format("not seen from q_ob; looking from above where it slipped out (%.2f, ",
+                                   dropped_at_.x()) +
+                                format("%.2f)", dropped_at_.y()));
+  try {
+    ports_.moveTool(look, 0, "to look where it slipped out");
+  } catch (const ArmFailure&) {
+    throw;
+  } catch (const TaskFailure& f) {
+    throw TaskFailure(dropped + "; not seen again from q_ob, and " + f.what());
+  }
+  try {
+    return ports_.detect("look where it slipped out", placed, nullptr);
+  } catch (const NoCubeSeen&) {
+    throw TaskFailure(dropped + "; not seen again from q_ob nor from above where it slipped out");
+  }
+}
+
 // Fingers open, the arm at q_ob. A goal after another starts where that one ended, at q_ob:
 // no move to make.
 void PickPlaceSequence::toObserve() {
@@ -162,8 +185,8 @@ void PickPlaceSequence::toObserve() {
 }
 
 // Cube k from the first look at q_ob to its target. A cube that slips out in transit is
-// looked for again from q_ob and picked anew, once; *none_left when, in a later round of
-// all_cubes, no cube is left in view.
+// looked for again from q_ob (then from above where it slipped out) and picked anew, once; *none_left when,
+// in a later round of all_cubes, no cube is left in view.
 void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double yaw,
                                  std::vector<Eigen::Vector3d>* placed, SequenceResult* r, bool* none_left) {
   std::string dropped;  // why the cube was lost in transit, once it was
@@ -175,11 +198,13 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     try {
       face = ports_.detect("first look", *placed, nullptr);
     } catch (const NoCubeSeen& e) {
-      if (!dropped.empty()) throw TaskFailure(dropped + "; not seen again from q_ob");
-      if (k == 0) throw;
-      ports_.feedback("detect", "no cube left in view");
-      *none_left = true;
-      return;
+      if (dropped.empty() && k == 0) throw;
+      if (dropped.empty()) {
+        ports_.feedback("detect", "no cube left in view");
+        *none_left = true;
+        return;
+      }
+      face = lookWhereDropped(dropped, *placed);
     }
     face = chooseCube(face, *placed, target, yaw, named_cube_);
     try {
@@ -191,6 +216,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
       dropped = e.what();
       ++r->drops;
       ports_.stop();
+      dropped_at_ = tool_.tipPose(ports_.joints()).translation();
       ports_.feedback("recover", dropped + "; looking for it again from q_ob");
     }
   }

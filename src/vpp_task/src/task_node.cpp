@@ -712,10 +712,16 @@ class TaskNode : public vpp_task::TaskPorts {
     }
   }
 
+  // Waits up to kTfWait of wall time for the transform at the frame's stamp: after the node
+  // was stopped a while (SIGSTOP) its listener works through seconds of queued tf first,
+  // and a wait in simulated time would be a fraction of that.
   Eigen::Isometry3d cameraInWorld(const std_msgs::Header& h) {
+    const ros::WallTime give_up = ros::WallTime::now() + kTfWait;
+    while (ros::ok() && ros::WallTime::now() < give_up &&
+           !tf_buffer_.canTransform("world", h.frame_id, h.stamp))
+      ros::WallDuration(0.01).sleep();
     try {
-      return tf2::transformToEigen(
-          tf_buffer_.lookupTransform("world", h.frame_id, h.stamp, ros::Duration(1.0)));
+      return tf2::transformToEigen(tf_buffer_.lookupTransform("world", h.frame_id, h.stamp));
     } catch (const tf2::TransformException& e) {
       throw Failure(std::string("no transform world <- ") + h.frame_id + ": " + e.what());
     }
@@ -1110,6 +1116,7 @@ class TaskNode : public vpp_task::TaskPorts {
   static constexpr double kRestSpeed = 0.05;  // rad/s: every arm joint slower is at rest
   static constexpr std::chrono::milliseconds kRestWait{500};
   static constexpr int kMaxAbandonedCalls = 4;  // per service: callOnce
+  const ros::WallDuration kTfWait{5.0};
   std::mutex abandoned_mutex_;
   std::map<std::string, std::shared_ptr<std::atomic<int>>> abandoned_calls_;  // by service
   static constexpr double kClockStall = 1.0;  // s of wall time without a /clock tick: reported

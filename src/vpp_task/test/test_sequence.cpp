@@ -483,12 +483,32 @@ TEST_F(Sequence, NoCubeInViewEndsTheGoalAtTheObservePoseWithoutAMove) {
   EXPECT_EQ(world.stops, 1);
 }
 
-TEST_F(Sequence, ACubeSlippingOutOfViewInTransitIsNeverASuccess) {
+// Over the bowl it lands on the floor beside it, out of view from q_ob: looked for from
+// above where it slipped out, found, and placed.
+TEST_F(Sequence, ACubeSlippingOutOfViewInTransitIsLookedForWhereItSlippedOutAndPlaced) {
   addCube(0.50, 0.0, 0.0);
-  world.slips_in_transit = 1;  // over the shelf: it lands there, out of view from q_ob
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.47, -0.45, 0.1);
+  const auto r = run(goalAt("bowl", 0));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_TRUE(world.said("not seen from q_ob; looking from above where it slipped out"));
+  EXPECT_NE(std::find(world.moves.begin(), world.moves.end(), "to look where it slipped out"),
+            world.moves.end());
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
+}
+
+// Landed where no look sees it (far past the table): never a success, and said so.
+TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(1.6, 0.0, 0.3);
   const auto r = run(goalAt("shelf", 0));
   EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.message, "pre-place: the cube slipped out of the gripper in transit; not seen again from q_ob");
+  EXPECT_EQ(
+      r.message,
+      "pre-place: the cube slipped out of the gripper in transit; not seen again from q_ob nor from above "
+      "where it slipped out");
   EXPECT_EQ(r.cubes_placed, 0);
   EXPECT_EQ(r.drops, 1);
   ASSERT_EQ(r.cube_messages.size(), 1u);

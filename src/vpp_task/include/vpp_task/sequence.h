@@ -178,6 +178,7 @@ class PickPlaceSequence {
   void placeOne(int k, const Eigen::Vector3d& target, double yaw, std::vector<Eigen::Vector3d>* placed,
                 SequenceResult* r, bool* none_left);
   void pickAndPlace(ObjectFace face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
+  ObjectFace lookWhereDropped(const std::string& dropped, const std::vector<Eigen::Vector3d>& placed);
   // From the lift's end: the pre-place, the put-down, the release, the final look and home.
   void placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw, SequenceResult* r);
   // Returns the grasped face in the tool frame (its pose) with its extents.
@@ -214,6 +215,7 @@ class PickPlaceSequence {
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
   double grasp_width_ = 0;   // m, the span it closes on
   ObjectFace picked_;        // the top face of the object being picked, where it was seen first
+  Eigen::Vector3d dropped_at_ = Eigen::Vector3d::Zero();   // the tool where a cube slipped out
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
   bool named_cube_ = false;                                // the goal's SequenceGoal::named_cube
   double above_place_ = 0;                                 // m: this goal's pre-place height

@@ -1,0 +1,357 @@
+// bench_chaos: one stack's share of `make bench-chaos` (evaluation code: it reads ground
+// truth and injects faults; the task never does). Each run spawns one cube at a seeded
+// random pose, sends a pick-and-place goal to a seeded random place and, at a seeded random
+// moment of it, injects one seeded random fault (faultKinds()). A goal reported failed, or
+// lost with a killed task, is sent once more when the task is back. Judged from ground
+// truth: placed, false successes, the cube lost, contacts with the scene, joints beyond their
+// limits, and the wall time from the fault to the last report. A CSV row per run;
+// scripts/bench_chaos.py runs several stacks and summarises.
+//   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (runs first, first +
+//   stride, ...), ~regions (default table_spot,bowl,shelf)
+#include <actionlib/client/simple_action_client.h>
+#include <ros/ros.h>
+#include <signal.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_eigen/tf2_eigen.h>
+#include <vpp_msgs/PickPlaceAction.h>
+#include <vpp_msgs/SetCameraFaults.h>
+#include <vpp_msgs/SpawnCubes.h>
+
+#include <atomic>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <random>
+#include <sstream>
+
+#include "vpp_eval/csv.h"
+#include "vpp_eval/ground_truth.h"
+#include "vpp_eval/node_pid.h"
+#include "vpp_eval/placement_judge.h"
+#include "vpp_eval/scene_watch.h"
+#include "vpp_world/robot_limits.h"
+#include "vpp_world/scene_spec.h"
+
+namespace {
+
+using TaskClient = actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction>;
+
+const std::vector<std::string>& faultKinds() {
+  static const std::vector<std::string> kinds = {
+      "kill_perception", "kill_motion", "kill_task",    "stop_perception", "stop_motion", "stop_task",
+      "pause_clock",     "drop_frames", "delay_frames", "black_frames",    "knock_cube"};
+  return kinds;
+}
+
+std::string nodeOf(const std::string& kind) {
+  const std::string part = kind.substr(kind.find('_') + 1);
+  return "/vpp_" + part;
+}
+
+bool callBool(const std::string& service, bool on, std::string* why) {
+  std_srvs::SetBool s;
+  s.request.data = on;
+  const bool ok = ros::service::call(service, s) && s.response.success;
+  if (!ok) *why = service + ": " + s.response.message;
+  return ok;
+}
+
+bool setCameraFaults(double drop, double delay, uint32_t seed, std::string* why) {
+  vpp_msgs::SetCameraFaults f;
+  f.request.drop_fraction = drop, f.request.delay = delay, f.request.rng_seed = seed;
+  const bool ok = ros::service::call("sim/set_camera_faults", f) && f.response.success;
+  if (!ok) *why = "sim/set_camera_faults: " + f.response.message;
+  return ok;
+}
+
+// One fault: started at a moment of the goal, ended `duration` s of wall time later
+// (kills and the knock end at once).
+class Fault {
+ public:
+  Fault(std::string kind, double duration, uint32_t seed)
+      : kind_(std::move(kind)), duration_(duration), seed_(seed) {}
+  const std::string& kind() const { return kind_; }
+
+  // Injects it; false (why in `error`) when it could not be.
+  bool start() {
+    const std::string prefix = kind_.substr(0, kind_.find('_'));
+    end_ = ros::WallTime::now() + ros::WallDuration(duration_);
+    if (prefix == "kill" || prefix == "stop") {
+      pid_ = vpp_eval::nodePid(nodeOf(kind_));
+      if (pid_ <= 0) return fail("no pid for " + nodeOf(kind_));
+      if (kill(pid_, prefix == "kill" ? SIGKILL : SIGSTOP) != 0) return fail("kill failed");
+      running_ = prefix == "stop";
+    } else if (kind_ == "pause_clock") {
+      running_ = callBool("sim/pause", true, &error_);
+    } else if (kind_ == "drop_frames") {
+      running_ = setCameraFaults(1.0, 0, seed_, &error_);
+    } else if (kind_ == "delay_frames") {
+      running_ = setCameraFaults(0.2, 0.3, seed_, &error_);
+    } else if (kind_ == "black_frames") {
+      running_ = callBool("sim/cover_camera", true, &error_);
+    } else if (kind_ == "knock_cube") {
+      std_srvs::Trigger t;
+      if (!ros::service::call("sim/drop_held_cube", t) || !t.response.success)
+        return fail("sim/drop_held_cube: " + t.response.message);
+    }
+    return error_.empty();
+  }
+  // Ends it once its time is up (or now with `force`).
+  void poll(bool force = false) {
+    if (!running_ || (!force && ros::WallTime::now() < end_)) return;
+    running_ = false;
+    std::string why;
+    if (kind_.rfind("stop_", 0) == 0) kill(pid_, SIGCONT);
+    if (kind_ == "pause_clock") callBool("sim/pause", false, &why);
+    if (kind_ == "drop_frames" || kind_ == "delay_frames") setCameraFaults(0, 0, 0, &why);
+    if (kind_ == "black_frames") callBool("sim/cover_camera", false, &why);
+    if (!why.empty()) ROS_ERROR("bench_chaos: ending %s: %s", kind_.c_str(), why.c_str());
+  }
+  bool running() const { return running_; }
+  const std::string& error() const { return error_; }
+
+ private:
+  bool fail(const std::string& why) {
+    error_ = why;
+    return false;
+  }
+  std::string kind_;
+  double duration_;
+  uint32_t seed_;
+  ros::WallTime end_;
+  int pid_ = -1;
+  bool running_ = false;
+  std::string error_;
+};
+
+// A goal's outcome as its client saw it.
+struct Attempt {
+  bool done = false, success = false;
+  std::string state, message;
+};
+
+// Waits (wall time) for the task's action server and for it to have settled after a restart
+// (no <node>_state/goal_active left by a process that died in a goal).
+bool awaitTask(TaskClient& task, double wall_s) {
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(wall_s);
+  while (ros::ok() && ros::WallTime::now() < give_up) {
+    if (task.isServerConnected() && !ros::param::has("/vpp_task_state/goal_active")) return true;
+    ros::WallDuration(0.1).sleep();
+  }
+  return false;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "bench_chaos");
+  ros::NodeHandle nh, pnh("~");
+  std::string config_dir, out_csv, regions_param;
+  int seed = 1, first = 0, stride = 1, count = 0;
+  pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
+  if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
+      !pnh.getParam("seed", seed) || !pnh.getParam("first", first) || !pnh.getParam("stride", stride) ||
+      !pnh.getParam("count", count) || stride < 1 || count < 0 || first < 0) {
+    ROS_FATAL("bench_chaos: set ~config_dir, ~out_csv, ~seed, ~first >= 0, ~stride >= 1, ~count >= 0");
+    return 1;
+  }
+  const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
+  const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
+  std::vector<std::string> regions;
+  {
+    std::stringstream in(regions_param);
+    for (std::string r; std::getline(in, r, ',');)
+      if (!r.empty()) regions.push_back(r);
+  }
+  for (const auto& r : regions)
+    if (!scene.places.count(r)) {
+      ROS_FATAL("bench_chaos: no place '%s' in scene.yaml", r.c_str());
+      return 1;
+    }
+  if (regions.empty()) {
+    ROS_FATAL("bench_chaos: ~regions is empty");
+    return 1;
+  }
+  std::string urdf;
+  if (!ros::param::get("robot_description", urdf)) {
+    ROS_FATAL("bench_chaos: no robot_description (the joint limits come from the URDF)");
+    return 1;
+  }
+  TaskClient task("pick_place", true);
+  if (!ros::service::waitForService("sim/spawn_cubes", ros::Duration(120)) ||
+      !task.waitForServer(ros::Duration(120))) {
+    ROS_FATAL("bench_chaos: the simulator or the task is not up");
+    return 1;
+  }
+  vpp_eval::SceneContacts contacts(nh);
+  vpp_eval::JointLimitWatch limits(nh, vpp_world::loadJointLimits(urdf, vpp_world::armJointNames()));
+  std::mutex feedback_mutex;
+  std::string last_state;  // the goal's last feedback state
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  // Heights a resting cube's centre can have: the table's and each place's.
+  std::vector<double> rest_heights = {scene.spawn_regions.at("table").z};
+  for (const auto& [name, p] : scene.places) rest_heights.push_back(p.z());
+  std::ofstream csv(out_csv);
+  csv << "run,seed,region,yaw,fault,fault_at_s,fault_s,injected,state_at_fault,fault_error,first_state,"
+         "first_success,first_message,resent,second_state,second_success,second_message,placed,false_success,"
+         "lost,lost_why,contacts,contact,limit_violations,limit_worst,max_speed_ratio,recover_s,place_err_mm,"
+         "yaw_err_deg\n";
+  for (int j = 0; j < count && ros::ok(); ++j) {
+    const int run = first + j * stride;
+    std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(run), 0xc4a05u};
+    std::mt19937 rng(seq);
+    const std::string region = regions[std::uniform_int_distribution<size_t>(0, regions.size() - 1)(rng)];
+    const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    const std::string kind =
+        faultKinds()[std::uniform_int_distribution<size_t>(0, faultKinds().size() - 1)(rng)];
+    // The moment: simulated seconds into the goal (the knock: after the move to the place
+    // starts); the length: wall seconds.
+    const double at = kind == "knock_cube" ? std::uniform_real_distribution<double>(0.05, 0.6)(rng)
+                                           : std::uniform_real_distribution<double>(0.2, 6.0)(rng);
+    const double length = std::uniform_real_distribution<double>(2.0, 10.0)(rng);
+    Fault fault(kind, length, rng());
+    vpp_msgs::SpawnCubes spawn;
+    spawn.request.count = 1;
+    spawn.request.region = "table";
+    spawn.request.rng_seed = rng();
+    spawn.request.random_face = true;
+    if (!awaitTask(task, 180)) {
+      ROS_FATAL("bench_chaos: run %d: the task is not back after 180 s", run);
+      return 1;
+    }
+    if (!ros::service::call("sim/spawn_cubes", spawn) || !spawn.response.success) {
+      ROS_ERROR("bench_chaos: run %d: spawn failed: %s", run, spawn.response.message.c_str());
+      continue;
+    }
+    ros::Duration(0.5).sleep();
+    uint64_t contacts_before = 0, contacts_after = 0;
+    std::string contact;
+    if (!contacts.read(ros::Time::now(), &contacts_before, &contact)) {
+      ROS_FATAL("bench_chaos: no ground_truth/scene_contacts from the simulator");
+      return 1;
+    }
+    limits.reset();
+    vpp_msgs::PickPlaceGoal goal;
+    goal.region = region;
+    goal.yaw = yaw;
+    // Sends the goal and waits for its end (wall-bounded), injecting the fault on the way.
+    bool injected = false;
+    std::string state_at_fault;
+    ros::WallTime fault_wall;
+    const auto attempt = [&](bool with_fault) {
+      Attempt a;
+      {
+        std::lock_guard<std::mutex> l(feedback_mutex);
+        last_state.clear();
+      }
+      const ros::Time t0 = ros::Time::now();
+      ros::Time place_seen;
+      task.sendGoal(goal, TaskClient::SimpleDoneCallback(), TaskClient::SimpleActiveCallback(),
+                    [&](const vpp_msgs::PickPlaceFeedbackConstPtr& f) {
+                      std::lock_guard<std::mutex> l(feedback_mutex);
+                      last_state = f->state;
+                    });
+      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(240);
+      while (ros::ok() && ros::WallTime::now() < give_up) {
+        if (task.getState().isDone()) break;
+        std::string state;
+        {
+          std::lock_guard<std::mutex> l(feedback_mutex);
+          state = last_state;
+        }
+        if (state == "place" && place_seen.isZero()) place_seen = ros::Time::now();
+        const bool due = kind == "knock_cube"
+                             ? !place_seen.isZero() && (ros::Time::now() - place_seen).toSec() >= at
+                             : (ros::Time::now() - t0).toSec() >= at;
+        if (with_fault && !injected && due) {
+          injected = true;
+          state_at_fault = state;
+          fault_wall = ros::WallTime::now();
+          if (!fault.start())
+            ROS_WARN("bench_chaos: run %d: %s not injected: %s", run, kind.c_str(), fault.error().c_str());
+          ROS_INFO("bench_chaos: run %d: %s at %s for %.1f s", run, kind.c_str(), state.c_str(), length);
+        }
+        fault.poll();
+        ros::WallDuration(0.005).sleep();
+      }
+      const auto s = task.getState();
+      a.state = s.toString();
+      a.done = s.isDone();
+      if (s == actionlib::SimpleClientGoalState::SUCCEEDED ||
+          s == actionlib::SimpleClientGoalState::ABORTED) {
+        const auto r = task.getResult();
+        a.success = r && r->success;
+        a.message = r ? r->message : "";
+      } else {
+        a.message = a.done ? s.getText() : "no result in 240 s of wall time";
+        if (!a.done) task.cancelGoal();
+      }
+      while (fault.running()) {  // a stall outlasting the goal ends before the next step
+        fault.poll();
+        ros::WallDuration(0.01).sleep();
+      }
+      return a;
+    };
+    const Attempt first_try = attempt(true);
+    fault.poll(true);
+    Attempt second;
+    bool resent = false;
+    if (!first_try.success) {
+      if (!awaitTask(task, 180)) {
+        second.message = "the task did not come back within 180 s";
+      } else {
+        resent = true;
+        second = attempt(false);
+      }
+    }
+    const bool reported_success = first_try.success || second.success;
+    std::vector<Eigen::Isometry3d> truth = vpp_eval::groundTruthCubes(300);
+    const auto judged = vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
+    const bool placed = vpp_eval::placed(judged);
+    // Lost: not placed and not resting at a surface's height over the table (in the fingers,
+    // on the floor, or gone).
+    std::string lost_why;
+    if (!placed) {
+      if (truth.empty()) {
+        lost_why = "no cube in ground truth";
+      } else {
+        const Eigen::Vector3d c = truth[0].translation();
+        double off = 1e9;
+        for (double z : rest_heights) off = std::min(off, std::abs(c.z() - z));
+        const auto& table = scene.spawn_regions.at("table");
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "the cube is at (%.3f, %.3f, %.3f), %.0f mm from any resting height",
+                      c.x(), c.y(), c.z(), off * 1e3);
+        if (off > 0.01) lost_why = buf;
+        if (off <= 0.01 && (c.x() < table.x_min - 0.1 || c.x() > table.x_max + 0.1 ||
+                            c.y() < table.y_min - 0.15 || c.y() > table.y_max + 0.15))
+          lost_why = std::string(buf) + ", outside the table's reach";
+      }
+    }
+    if (!contacts.read(ros::Time::now(), &contacts_after, &contact)) {
+      ROS_FATAL("bench_chaos: no ground_truth/scene_contacts from the simulator");
+      return 1;
+    }
+    const uint64_t touched = contacts_after - contacts_before;
+    if (touched == 0) contact.clear();
+    std::string limit_worst;
+    const int beyond = limits.count(&limit_worst);
+    const double recover = injected ? (ros::WallTime::now() - fault_wall).toSec() : 0.0;
+    csv << run << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ',' << kind << ',' << at
+        << ',' << length << ',' << int(injected) << ',' << state_at_fault << ','
+        << vpp_eval::csvQuoted(fault.error()) << ',' << first_try.state << ',' << int(first_try.success)
+        << ',' << vpp_eval::csvQuoted(first_try.message) << ',' << int(resent) << ',' << second.state << ','
+        << int(second.success) << ',' << vpp_eval::csvQuoted(second.message) << ',' << int(placed) << ','
+        << int(reported_success && !placed) << ',' << int(!lost_why.empty()) << ','
+        << vpp_eval::csvQuoted(lost_why) << ',' << touched << ',' << vpp_eval::csvQuoted(contact) << ','
+        << beyond << ',' << vpp_eval::csvQuoted(limit_worst) << ',' << limits.maxSpeedRatio() << ','
+        << recover << ',' << judged.err_m * 1e3 << ',' << judged.yaw_err * 180 / M_PI << '\n';
+    csv.flush();
+    ROS_INFO("bench_chaos: run %d (%s, %s at %s): %s%s; %s", run, region.c_str(), kind.c_str(),
+             injected ? state_at_fault.c_str() : "(not injected)", placed ? "placed" : "NOT placed",
+             resent ? " after a second goal" : "", (resent ? second.message : first_try.message).c_str());
+  }
+  return 0;
+}
