@@ -46,6 +46,7 @@ class MotionNode {
     default_timeout_ = params.number("timeout");
     default_margin_ = params.number("margin");
     acceleration_ = params.number("acceleration");
+    velocity_margin_ = params.number("velocity_margin");
     const int nodes = params.integer("baseline_prm_nodes");
     const int neighbours = params.integer("baseline_prm_neighbours");
     const std::string roadmap_dir = params.text("roadmap_dir");
@@ -61,8 +62,11 @@ class MotionNode {
     joints_srv_ = pnh.advertiseService("plan_to_joints", &MotionNode::onPlanToJoints, this);
     pose_srv_ = pnh.advertiseService("plan_to_pose", &MotionNode::onPlanToPose, this);
     cartesian_srv_ = pnh.advertiseService("plan_cartesian", &MotionNode::onPlanCartesian, this);
-    ROS_INFO("motion_node: ready (planner %s, timeout %.2f s, margin %.3f m, acceleration %.2f rad/s^2)",
-             default_planner_.c_str(), default_timeout_, default_margin_, acceleration_);
+    ROS_INFO(
+        "motion_node: ready (planner %s, timeout %.2f s, margin %.3f m, acceleration %.2f rad/s^2, "
+        "velocities %.0f "
+        "%% of the URDF's)",
+        default_planner_.c_str(), default_timeout_, default_margin_, acceleration_, 100 * velocity_margin_);
   }
 
  private:
@@ -216,7 +220,7 @@ class MotionNode {
   // Times the path, checks the result and fills the answer.
   void answer(const std::vector<ArmVector>& path, double velocity_scale, double margin,
               vpp_msgs::MotionPlan* out) {
-    const auto limits = vpp_motion::timingLimits(kin_, acceleration_, velocity_scale);
+    const auto limits = vpp_motion::timingLimits(kin_, acceleration_, velocity_scale * velocity_margin_);
     const auto traj = vpp_motion::timeParameterize(path, limits);
     // The spline between the knots bends a little off the checked path: sampled again.
     for (double t = 0; t <= traj.back().t; t += 0.005) {
@@ -383,6 +387,7 @@ class MotionNode {
   std::unique_ptr<vpp_motion::MotionPlanner> planner_;
   std::string default_planner_;
   double default_timeout_ = 1, default_margin_ = 0.02, acceleration_ = 2;
+  double velocity_margin_ = 1;  // of the URDF's velocity limits, every trajectory
   ros::Subscriber joints_sub_;
   ros::Publisher path_pub_;
   std::vector<vpp_msgs::Box> request_boxes_;  // the last request's obstacles, for rviz
