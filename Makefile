@@ -162,11 +162,13 @@ bench-soak: build
 # seeded random moment of each (a node killed or stopped, the clock paused, frames dropped,
 # delayed or black, the held cube knocked out); a failed goal is sent once more; ground
 # truth judges. results/bench/chaos/summary.json, runs.csv, outcomes.png.
+# FAULTS=kind,kind: only those kinds (bench_chaos_node.cpp lists them).
 RUNS ?= 20
+FAULTS ?=
 bench-chaos: build
-	@mkdir -p $(RESULTS)/bench/chaos
+	@mkdir -p $(RESULTS)/bench/chaos$(TASK_SUFFIX)
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_chaos.py --runs $(RUNS) --seed $(SEED) --jobs $(JOBS) \
-	  --out $(RESULTS)/bench/chaos
+	  --faults "$(FAULTS)" --out $(RESULTS)/bench/chaos$(TASK_SUFFIX)
 
 # Eye-in-hand calibration (launch/handeye.launch): the arm visits POSES views of the tag
 # board, results/handeye/camera_mount.yaml is written (launch with camera_mount:= it), and in

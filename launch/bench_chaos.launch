@@ -11,6 +11,7 @@
   <arg name="stride" default="1"/>
   <arg name="count" default="20"/>
   <arg name="regions" default="table_spot,bowl,shelf"/>
+  <arg name="faults" default="" doc="comma-separated fault kinds (empty: every kind)"/>
   <include file="$(find vision_pick_place)/launch/pick_place.launch"/>
   <node pkg="vpp_eval" type="bench_chaos" name="bench_chaos" output="screen" required="true">
     <param name="config_dir" value="$(find vision_pick_place)/config"/>
@@ -20,5 +21,6 @@
     <param name="stride" value="$(arg stride)"/>
     <param name="count" value="$(arg count)"/>
     <param name="regions" value="$(arg regions)"/>
+    <param name="faults" value="$(arg faults)"/>
   </node>
 </launch>

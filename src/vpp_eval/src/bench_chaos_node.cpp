@@ -7,7 +7,8 @@
 // limits, and the wall time from the fault to the last report. A CSV row per run;
 // scripts/bench_chaos.py runs several stacks and summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (runs first, first +
-//   stride, ...), ~regions (default table_spot,bowl,shelf)
+//   stride, ...), ~regions (default table_spot,bowl,shelf), ~faults (comma separated kinds;
+//   default every kind)
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <signal.h>
@@ -18,6 +19,7 @@
 #include <vpp_msgs/SetCameraFaults.h>
 #include <vpp_msgs/SpawnCubes.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -149,7 +151,9 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh, pnh("~");
   std::string config_dir, out_csv, regions_param;
   int seed = 1, first = 0, stride = 1, count = 0;
+  std::string faults_param;
   pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
+  pnh.param<std::string>("faults", faults_param, "");
   if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
       !pnh.getParam("seed", seed) || !pnh.getParam("first", first) || !pnh.getParam("stride", stride) ||
       !pnh.getParam("count", count) || stride < 1 || count < 0 || first < 0) {
@@ -158,12 +162,22 @@ int main(int argc, char** argv) {
   }
   const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
   const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
-  std::vector<std::string> regions;
-  {
-    std::stringstream in(regions_param);
+  const auto split = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::stringstream in(text);
     for (std::string r; std::getline(in, r, ',');)
-      if (!r.empty()) regions.push_back(r);
-  }
+      if (!r.empty()) out.push_back(r);
+    return out;
+  };
+  const std::vector<std::string> regions = split(regions_param);
+  const std::vector<std::string> kinds = faults_param.empty() ? faultKinds() : split(faults_param);
+  for (const auto& k : kinds)
+    if (std::find(faultKinds().begin(), faultKinds().end(), k) == faultKinds().end()) {
+      ROS_FATAL(
+          "bench_chaos: no fault '%s' (~faults is a comma-separated list of the kinds in the node's header)",
+          k.c_str());
+      return 1;
+    }
   for (const auto& r : regions)
     if (!scene.places.count(r)) {
       ROS_FATAL("bench_chaos: no place '%s' in scene.yaml", r.c_str());
@@ -204,8 +218,7 @@ int main(int argc, char** argv) {
     std::mt19937 rng(seq);
     const std::string region = regions[std::uniform_int_distribution<size_t>(0, regions.size() - 1)(rng)];
     const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
-    const std::string kind =
-        faultKinds()[std::uniform_int_distribution<size_t>(0, faultKinds().size() - 1)(rng)];
+    const std::string kind = kinds[std::uniform_int_distribution<size_t>(0, kinds.size() - 1)(rng)];
     // The moment: simulated seconds into the goal (the knock: after the move to the place
     // starts); the length: wall seconds.
     const double at = kind == "knock_cube" ? std::uniform_real_distribution<double>(0.05, 0.6)(rng)

@@ -154,26 +154,36 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
 }
 
 // A cube that slipped out beside the table's view from q_ob (onto the shelf, into the bowl,
-// past the table's edge) is looked for from as high, above where the fingers lost it.
+// past the table's edge) is looked for from as high, above where the fingers lost it and
+// then further on the way the arm was going: a cube let go in transit flies on before it
+// lands.
 ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
                                                const std::vector<Eigen::Vector3d>& placed) {
-  Eigen::Isometry3d look = tool_.tipPose(config_.q_observe);
-  look.translation().head<2>() = dropped_at_.head<2>();
-  ports_.feedback("detect", format("not seen from q_ob; looking from above where it slipped out (%.2f, ",
-                                   dropped_at_.x()) +
-                                format("%.2f)", dropped_at_.y()));
-  try {
-    ports_.moveTool(look, 0, "to look where it slipped out");
-  } catch (const ArmFailure&) {
-    throw;
-  } catch (const TaskFailure& f) {
-    throw TaskFailure(dropped + "; not seen again from q_ob, and " + f.what());
+  Eigen::Vector3d on = dropped_at_ - transit_from_;
+  on.z() = 0;
+  const bool moving = on.norm() > 0.05;
+  if (moving) on.normalize();
+  std::string why = "not seen again from q_ob";
+  for (const double ahead : {0.0, 0.2, 0.4}) {
+    if (ahead > 0 && !moving) break;
+    Eigen::Isometry3d look = tool_.tipPose(config_.q_observe);
+    look.translation().head<2>() = (dropped_at_ + ahead * on).head<2>();
+    ports_.feedback("detect", format("looking from above (%.2f, ", look.translation().x()) +
+                                  format("%.2f), where it slipped out", look.translation().y()) +
+                                  (ahead > 0 ? format(" and %.0f cm on", ahead * 100) : ""));
+    try {
+      ports_.moveTool(look, 0, "to look where it slipped out");
+      return ports_.detect("look where it slipped out", placed, nullptr);
+    } catch (const ArmFailure&) {
+      throw;
+    } catch (const NoCubeSeen&) {
+      why += format(ahead > 0 ? ", nor %.0f cm further on" : ", nor from above where it slipped out",
+                    ahead * 100);
+    } catch (const TaskFailure& f) {
+      why += std::string(", ") + f.what();
+    }
   }
-  try {
-    return ports_.detect("look where it slipped out", placed, nullptr);
-  } catch (const NoCubeSeen&) {
-    throw TaskFailure(dropped + "; not seen again from q_ob nor from above where it slipped out");
-  }
+  throw TaskFailure(dropped + "; " + why);
 }
 
 // Fingers open, the arm at q_ob. A goal after another starts where that one ended, at q_ob:
@@ -261,6 +271,7 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   // Straight up off the table: planned without the cube, whose enclosing sphere starts
   // inside the table top.
   ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
+  transit_from_ = tool_.tipPose(ports_.joints()).translation();
   if (!ports_.holding()) throw CubeDropped("lift: the cube slipped out of the gripper");
   placeHeld(held, place_geometry, yaw, r);
 }

@@ -492,7 +492,7 @@ TEST_F(Sequence, ACubeSlippingOutOfViewInTransitIsLookedForWhereItSlippedOutAndP
   const auto r = run(goalAt("bowl", 0));
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.drops, 1);
-  EXPECT_TRUE(world.said("not seen from q_ob; looking from above where it slipped out"));
+  EXPECT_TRUE(world.said("where it slipped out"));
   EXPECT_NE(std::find(world.moves.begin(), world.moves.end(), "to look where it slipped out"),
             world.moves.end());
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
@@ -505,10 +505,15 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
   world.slip_lands_at = Eigen::Vector3d(1.6, 0.0, 0.3);
   const auto r = run(goalAt("shelf", 0));
   EXPECT_FALSE(r.success);
+  // Each look accounted for: above where it slipped out, then 20 and 40 cm on (out of reach
+  // past the shelf).
   EXPECT_EQ(
-      r.message,
-      "pre-place: the cube slipped out of the gripper in transit; not seen again from q_ob nor from above "
-      "where it slipped out");
+      r.message.rfind("pre-place: the cube slipped out of the gripper in transit; not seen again from q_ob, "
+                      "nor from above where it slipped out, ",
+                      0),
+      0u)
+      << r.message;
+  EXPECT_EQ(std::count(r.message.begin(), r.message.end(), ','), 3) << r.message;
   EXPECT_EQ(r.cubes_placed, 0);
   EXPECT_EQ(r.drops, 1);
   ASSERT_EQ(r.cube_messages.size(), 1u);

@@ -215,10 +215,11 @@ class PickPlaceSequence {
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
   double grasp_width_ = 0;   // m, the span it closes on
   ObjectFace picked_;        // the top face of the object being picked, where it was seen first
-  Eigen::Vector3d dropped_at_ = Eigen::Vector3d::Zero();   // the tool where a cube slipped out
-  Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();  // the last final look's cube centre
-  bool named_cube_ = false;                                // the goal's SequenceGoal::named_cube
-  double above_place_ = 0;                                 // m: this goal's pre-place height
+  Eigen::Vector3d dropped_at_ = Eigen::Vector3d::Zero();    // the tool where a cube slipped out
+  Eigen::Vector3d transit_from_ = Eigen::Vector3d::Zero();  // and where its transit began
+  Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();   // the last final look's cube centre
+  bool named_cube_ = false;                                 // the goal's SequenceGoal::named_cube
+  double above_place_ = 0;                                  // m: this goal's pre-place height
   size_t found_below_ = 0;  // leading entries of *placed_ not put down by this goal (onto_cube's)
 };
 
