@@ -146,7 +146,8 @@ def main():
         print("bench_soak: --cubes must be >= 1 and --sample-s > 0", file=sys.stderr)
         return 2
     os.makedirs(args.out, exist_ok=True)
-    stack = argparse.Namespace(trials=args.cubes, jobs=1, seed=args.seed, out=args.out, base_port=PORT)
+    stack = argparse.Namespace(trials=args.cubes, jobs=1, seed=args.seed, out=args.out, base_port=PORT,
+                               camera_mount="", camera_mount_error="", tagged=0, boxes=0)
     rss_path = os.path.join(args.out, "rss.csv")
     if args.summarise_only:
         ran = True
