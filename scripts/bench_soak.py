@@ -147,7 +147,7 @@ def main():
         return 2
     os.makedirs(args.out, exist_ok=True)
     stack = argparse.Namespace(trials=args.cubes, jobs=1, seed=args.seed, out=args.out, base_port=PORT,
-                               camera_mount="", camera_mount_error="", tagged=0, boxes=0)
+                               camera_mount="", camera_mount_error="", tagged=0, boxes=0, backend="local", shards=1)
     rss_path = os.path.join(args.out, "rss.csv")
     if args.summarise_only:
         ran = True

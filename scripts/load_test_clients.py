@@ -5,7 +5,7 @@ its end, exit), with BUSY busy-loop processes beside the stack. Counts the goals
 without the task's own account of them (RECALLED, PREEMPTED, LOST, no result, or a result
 with no message).
 
-Usage: load_test_clients.py --clients N --busy B --seed S --out DIR
+Usage: load_test_clients.py --clients N --busy B --seed S --out DIR [--wait-clock]
 Writes DIR/clients.csv and DIR/summary.json; prints a line per client. Exits non-zero when a
 goal ended without the task's account or the stack did not come up.
 """
@@ -32,6 +32,10 @@ rospy.ServiceProxy("sim/spawn_cubes", SpawnCubes)(req)
 client = actionlib.SimpleActionClient("pick_place", PickPlaceAction)
 if not client.wait_for_server(rospy.Duration(120)):
     print("NO_SERVER\t\t"); sys.exit(0)
+if sys.argv[4] == "1":  # a goal stamped before the first /clock is stamped 0
+    while not rospy.is_shutdown() and rospy.Time.now().is_zero():
+        rospy.sleep(0.01)
+sys.stderr.write("goal stamp %.3f\n" % rospy.Time.now().to_sec())
 client.send_goal(PickPlaceGoal(region=sys.argv[3], yaw=0.3))
 done = client.wait_for_result(rospy.Duration(300))
 state = GoalStatus.to_string(client.get_state()) if hasattr(GoalStatus, "to_string") else str(client.get_state())
@@ -55,6 +59,8 @@ def main():
     ap.add_argument("--busy", type=int, default=2, help="busy-loop processes beside the stack")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", required=True)
+    ap.add_argument("--wait-clock", action="store_true",
+                    help="each client waits for its first /clock before sending (its goal stamped then)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % PORT, ROS_IP="127.0.0.1")
@@ -69,16 +75,19 @@ def main():
         regions = ["table_spot", "bowl", "shelf"]
         for i in range(args.clients):
             start = time.time()
-            p = subprocess.run([sys.executable, "-c", CLIENT, str(i), str(args.seed * 1000 + i), regions[i % 3]],
+            p = subprocess.run([sys.executable, "-c", CLIENT, str(i), str(args.seed * 1000 + i), regions[i % 3],
+                                "1" if args.wait_clock else "0"],
                                env=env, capture_output=True, text=True, timeout=600)
             line = (p.stdout.strip().splitlines() or ["NO_OUTPUT\t0\t" + p.stderr.strip()[-200:]])[-1]
             state, success, message = (line.split("\t") + ["", ""])[:3]
             state = STATES.get(state, state)
             accounted = state in ("SUCCEEDED", "ABORTED") and (success == "1" or message.strip() != "")
+            stamp = [x for x in p.stderr.splitlines() if x.startswith("goal stamp")]
             rows.append({"client": i, "state": state, "success": success, "accounted": int(accounted),
+                         "goal_stamp": stamp[-1].split()[-1] if stamp else "",
                          "wall_s": round(time.time() - start, 1), "message": message})
-            print("client %2d: %-10s %s %5.1f s  %s" % (i, state, "ok " if accounted else "NO ", rows[-1]["wall_s"],
-                                                         message[:90]), flush=True)
+            print("client %2d: %-10s %s %5.1f s  stamp %s  %s" % (i, state, "ok " if accounted else "NO ", rows[-1]["wall_s"],
+                                                                   rows[-1]["goal_stamp"], message[:80]), flush=True)
     finally:
         for h in hogs:
             h.terminate()
