@@ -162,15 +162,9 @@ int main(int argc, char** argv) {
   }
   const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
   const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
-  const auto split = [](const std::string& text) {
-    std::vector<std::string> out;
-    std::stringstream in(text);
-    for (std::string r; std::getline(in, r, ',');)
-      if (!r.empty()) out.push_back(r);
-    return out;
-  };
-  const std::vector<std::string> regions = split(regions_param);
-  const std::vector<std::string> kinds = faults_param.empty() ? faultKinds() : split(faults_param);
+  const std::vector<std::string> regions = vpp_eval::splitCommas(regions_param);
+  const std::vector<std::string> kinds =
+      faults_param.empty() ? faultKinds() : vpp_eval::splitCommas(faults_param);
   for (const auto& k : kinds)
     if (std::find(faultKinds().begin(), faultKinds().end(), k) == faultKinds().end()) {
       ROS_FATAL(

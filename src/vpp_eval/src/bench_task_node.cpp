@@ -37,14 +37,6 @@
 
 namespace {
 
-std::vector<std::string> splitCommas(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream in(s);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 // The physical bound of one trial's cycle (s): every trajectory the arm was sent traversed
 // time-optimally from rest to rest along its own path (the motion node's acceleration, the
 // URDF's velocities), every gripper move at the gripper's top speed, and one camera frame
@@ -143,7 +135,7 @@ int main(int argc, char** argv) {
     ROS_FATAL("bench_task: ~boxes must be within 0..%d (config/tags.yaml's tagged boxes)", tags.box_count);
     return 1;
   }
-  const std::vector<std::string> regions = splitCommas(regions_param);
+  const std::vector<std::string> regions = vpp_eval::splitCommas(regions_param);
   for (const auto& r : regions)
     if (!scene.places.count(r)) {
       ROS_FATAL("bench_task: no place '%s' in scene.yaml", r.c_str());
