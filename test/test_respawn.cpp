@@ -1,7 +1,8 @@
 // rostest (respawn.test): the task node killed with SIGKILL mid-goal and respawned by
 // roslaunch. The new process reads what the old one left on the parameter server (a goal
 // under way, an object in the fingers), settles the arm before it takes a goal, and the
-// goal sent again succeeds. Judged from ground truth.
+// goal sent again succeeds; the killed goal gets the new process's account. Judged from
+// ground truth.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <signal.h>
@@ -33,8 +34,9 @@ Eigen::Vector3d spawnOne(unsigned seed) {
 
 // Sends `goal`, kills the task node when its feedback first reaches `state`, and waits (up
 // to 180 s wall) for a new task process to have settled: its ~goal_active gone. Returns the
-// new process's pid, or -1.
-int killAtAndAwaitRespawn(const vpp_msgs::PickPlaceGoal& goal, const std::string& state) {
+// new process's pid, or -1; `account` gets the new process's answer to the killed goal.
+int killAtAndAwaitRespawn(const vpp_msgs::PickPlaceGoal& goal, const std::string& state,
+                          std::string* account) {
   const int first = nodePid("/vpp_task");
   EXPECT_GT(first, 0);
   PickPlaceClient client("pick_place", true);
@@ -59,6 +61,13 @@ int killAtAndAwaitRespawn(const vpp_msgs::PickPlaceGoal& goal, const std::string
   }
   EXPECT_NE(pid, first);
   EXPECT_FALSE(ros::param::has("/vpp_task_state/goal_active")) << "the respawned task did not settle the arm";
+  // The killed goal is answered by the new process, not left for actionlib to call LOST.
+  while (!client.getState().isDone() && ros::WallTime::now() < give_up) ros::WallDuration(0.05).sleep();
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::ABORTED) << client.getState().toString();
+  *account = client.getResult() ? client.getResult()->message : "";
+  std::printf("the killed goal's answer: %s\n", account->c_str());
+  EXPECT_NE(account->find("restarted during this goal"), std::string::npos) << *account;
+  EXPECT_FALSE(ros::param::has("/vpp_task_state/running_goal"));
   return pid != first ? pid : -1;
 }
 
@@ -87,7 +96,9 @@ vpp_msgs::PickPlaceGoal goalAt(const std::string& region, double yaw) {
 TEST(Respawn, TheTaskKilledCarryingACubePutsItBackWhereItWasPickedAndTheNextGoalPlacesIt) {
   const Eigen::Vector3d was = spawnOne(61);
   const auto goal = goalAt("bowl", 0.4);
-  ASSERT_GT(killAtAndAwaitRespawn(goal, "place"), 0);
+  std::string account;
+  ASSERT_GT(killAtAndAwaitRespawn(goal, "place", &account), 0);
+  EXPECT_NE(account.find("put down where it was picked"), std::string::npos) << account;
   EXPECT_FALSE(ros::param::has("/vpp_task_state/held")) << "the record of the object held is cleared";
   const auto cubes = truth();
   ASSERT_EQ(cubes.size(), 1u);
@@ -103,7 +114,8 @@ TEST(Respawn, TheTaskKilledCarryingACubePutsItBackWhereItWasPickedAndTheNextGoal
 TEST(Respawn, TheTaskKilledMidApproachLeavesTheCubeAndGoesHome) {
   const Eigen::Vector3d was = spawnOne(62);
   const auto goal = goalAt("table_spot", -0.3);
-  ASSERT_GT(killAtAndAwaitRespawn(goal, "grasp"), 0);
+  std::string account;
+  ASSERT_GT(killAtAndAwaitRespawn(goal, "grasp", &account), 0);
   const auto cubes = truth();
   ASSERT_EQ(cubes.size(), 1u);
   EXPECT_LT((cubes[0].translation() - was).norm(), 0.005) << "the cube was not moved";

@@ -386,6 +386,60 @@ TEST(Task, AnUnknownRegionANaNTargetANaNYawAndAPileAreRefusedBeforeTheArmMoves) 
   vpp_test::expectArmUnmoved(before);
 }
 
+// A client up before /use_sim_time stamps its goal in wall time (about 1.8e9 s). The goals
+// that follow, stamped in simulated time, are still taken in arrival order and each gets the
+// task's own account, not RECALLED.
+TEST(Task, GoalsAreTakenInArrivalOrderWhateverTheirStamps) {
+  ros::NodeHandle nh;
+  std::mutex m;
+  std::vector<vpp_msgs::PickPlaceActionResult> results;
+  ros::Subscriber sub = nh.subscribe<vpp_msgs::PickPlaceActionResult>(
+      "pick_place/result", 10, [&](const vpp_msgs::PickPlaceActionResultConstPtr& r) {
+        std::lock_guard<std::mutex> l(m);
+        results.push_back(*r);
+      });
+  ros::Publisher pub = nh.advertise<vpp_msgs::PickPlaceActionGoal>("pick_place/goal", 10);
+  const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(60);
+  while ((pub.getNumSubscribers() == 0 || sub.getNumPublishers() == 0) && ros::WallTime::now() < give_up)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_GT(pub.getNumSubscribers(), 0u);
+  ros::WallDuration(0.5).sleep();
+  const std::vector<std::pair<std::string, std::string>> sent = {
+      {"wall-stamped", "garage"}, {"sim-stamped-1", "attic"}, {"sim-stamped-2", "cellar"}};
+  for (const auto& [id, region] : sent) {
+    vpp_msgs::PickPlaceActionGoal g;
+    g.goal_id.id = id;
+    g.goal_id.stamp = id == "wall-stamped" ? ros::Time(ros::WallTime::now().toSec()) : ros::Time::now();
+    g.header.stamp = g.goal_id.stamp;
+    g.goal.region = region;
+    pub.publish(g);
+  }
+  while (ros::WallTime::now() < give_up) {
+    {
+      std::lock_guard<std::mutex> l(m);
+      if (results.size() >= sent.size()) break;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  std::lock_guard<std::mutex> l(m);
+  ASSERT_EQ(results.size(), sent.size());
+  for (size_t k = 0; k < sent.size(); ++k) {
+    EXPECT_EQ(results[k].status.goal_id.id, sent[k].first) << "answered in arrival order";
+    EXPECT_EQ(int(results[k].status.status), int(actionlib_msgs::GoalStatus::ABORTED))
+        << results[k].status.text;
+    EXPECT_NE(results[k].result.message.find(sent[k].second), std::string::npos) << results[k].result.message;
+  }
+  // And a client's goal after them.
+  vpp_msgs::PickPlaceGoal after;
+  after.region = "loft";
+  PickPlaceClient client("pick_place", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
+  client.sendGoal(after);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(60)));
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::ABORTED) << client.getState().getText();
+  EXPECT_NE(client.getResult()->message.find("loft"), std::string::npos) << client.getResult()->message;
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_task_node");

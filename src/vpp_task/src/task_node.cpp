@@ -2,7 +2,7 @@
 // the simulator's (or a robot's) interfaces, perception and motion. It never reads ground
 // truth. Interface: vpp_task/README.md.
 #include <actionlib/client/simple_action_client.h>
-#include <actionlib/server/simple_action_server.h>
+#include <actionlib/server/action_server.h>
 #include <control_msgs/FollowJointTrajectoryAction.h>
 #include <control_msgs/GripperCommandAction.h>
 #include <ros/ros.h>
@@ -35,6 +35,7 @@
 
 #include "vpp_ros/node_main.h"
 #include "vpp_task/face_tracking.h"
+#include "vpp_task/goal_queue.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/ibvs.h"
 #include "vpp_task/sequence.h"
@@ -51,7 +52,11 @@ namespace {
 
 using TrajectoryClient = actionlib::SimpleActionClient<control_msgs::FollowJointTrajectoryAction>;
 using GripperClient = actionlib::SimpleActionClient<control_msgs::GripperCommandAction>;
-using Server = actionlib::SimpleActionServer<vpp_msgs::PickPlaceAction>;
+// A plain ActionServer with the node's own queue: SimpleActionServer orders goals by their
+// stamps, so one goal stamped in wall time (a client up before /use_sim_time) recalls every
+// later goal.
+using Server = actionlib::ActionServer<vpp_msgs::PickPlaceAction>;
+using GoalHandle = Server::GoalHandle;
 
 Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
   Eigen::Isometry3d t;
@@ -86,7 +91,9 @@ class TaskNode : public vpp_task::TaskPorts {
         arm_(nh, params.text("arm_action"), true),
         gripper_(nh, params.text("gripper_action"), true),
         server_(
-            nh, "pick_place", [this](const vpp_msgs::PickPlaceGoalConstPtr& g) { execute(g); }, false) {
+            nh, "pick_place", [this](GoalHandle g) { onGoal(g); }, [this](GoalHandle g) { onCancel(g); },
+            false),
+        waiting_(params.integer("max_waiting_goals")) {
     for (int i = 0; i < 7; ++i) q_observe_[i] = config_.q_observe[i];
     vpp_task::SequenceConfig& sc = sequence_config_;
     sc.q_observe = q_observe_;
@@ -124,30 +131,31 @@ class TaskNode : public vpp_task::TaskPorts {
       throw std::invalid_argument("~put_down '" + put_down_ +
                                   "' is neither origin nor a place of scene.yaml");
     loadRecord();
-    // Goals wait (execute takes busy_) until the world the last process left is settled.
-    if (interrupted_) {
-      std::unique_lock<std::mutex> started(start_mutex_);
-      resume_thread_ = std::thread([this] { resume(); });
-      start_cv_.wait(started, [this] { return resume_holds_busy_; });
-    }
-    server_.start();
-    ROS_INFO("task_node: ready (pick_place action)");
+    // The worker holds busy_ (no servo request) until the world the last process left is
+    // settled; then it answers that process's goals and starts the server.
+    std::unique_lock<std::mutex> started(start_mutex_);
+    worker_ = std::thread([this] { work(); });
+    start_cv_.wait(started, [this] { return worker_holds_busy_; });
   }
 
   ~TaskNode() override {
-    if (resume_thread_.joinable()) resume_thread_.join();
+    waiting_.close();
+    if (worker_.joinable()) worker_.join();
   }
 
  private:
   // What outlives the process, on the parameter server beside the node's own parameters
   // (<node>_state/goal_active while a goal runs, <node>_state/held while the fingers close
-  // on or hold an object): a respawned task reads it.
+  // on or hold an object, running_goal and waiting_goals: the ids of the goals taken and not
+  // yet answered): a respawned task reads it.
   static ros::NodeHandle record() { return ros::NodeHandle(ros::this_node::getName() + "_state"); }
 
   void loadRecord() {
     ros::NodeHandle pnh = record();
     bool active = false;
     pnh.param("goal_active", active, false);
+    pnh.param("running_goal", orphan_running_, std::string());
+    pnh.param("waiting_goals", orphan_waiting_, std::vector<std::string>());
     std::vector<double> numbers;
     if (pnh.getParam("held", numbers)) {
       vpp_task::HeldObject h;
@@ -170,15 +178,123 @@ class TaskNode : public vpp_task::TaskPorts {
 
   void closingOn(const vpp_task::HeldObject& object) override { recordHeld(object); }
 
-  // The last process died in a goal: the arm stopped, whatever the fingers still hold put
-  // down (~put_down), the arm back at q_ob, before any goal runs.
-  void resume() {
-    std::lock_guard<std::mutex> busy(busy_);
-    {
-      std::lock_guard<std::mutex> l(start_mutex_);
-      resume_holds_busy_ = true;
+  // Writes the ids of the goal running and those waiting (goals_mutex_ held).
+  void recordGoals() {
+    ros::NodeHandle pnh = record();
+    if (has_active_)
+      pnh.setParam("running_goal", active_.getGoalID().id);
+    else
+      pnh.deleteParam("running_goal");
+    const std::vector<std::string> waiting = waiting_.ids();
+    if (waiting.empty())
+      pnh.deleteParam("waiting_goals");
+    else
+      pnh.setParam("waiting_goals", waiting);
+  }
+
+  // Goals are taken in arrival order, whatever their stamps, up to ~max_waiting_goals.
+  void onGoal(GoalHandle goal) {
+    std::lock_guard<std::mutex> l(goals_mutex_);
+    const std::string id = goal.getGoalID().id;
+    const std::size_t ahead = waiting_.ids().size() + (has_active_ ? 1 : 0);
+    if (!waiting_.push(id, goal)) {
+      vpp_msgs::PickPlaceResult r;
+      r.verified_err = -1;
+      r.message =
+          "refused: " + std::to_string(ahead) + " goals are already running or waiting (~max_waiting_goals)";
+      ROS_WARN("task: goal %s %s", id.c_str(), r.message.c_str());
+      goal.setRejected(r, r.message);
+      return;
     }
-    start_cv_.notify_all();
+    recordGoals();
+    if (ahead > 0) ROS_INFO("task: goal %s waits behind %zu", id.c_str(), ahead);
+  }
+
+  // A waiting goal is dropped untouched; the running one goes on to its end and reports it.
+  void onCancel(GoalHandle goal) {
+    std::lock_guard<std::mutex> l(goals_mutex_);
+    GoalHandle waiting;
+    if (waiting_.remove(goal.getGoalID().id, &waiting)) {
+      vpp_msgs::PickPlaceResult r;
+      r.verified_err = -1;
+      r.message = "canceled before it started: nothing was done";
+      waiting.setCanceled(r, r.message);
+      recordGoals();
+    } else {
+      ROS_WARN("task: cancel of the running goal %s: it runs to its end and reports how it went",
+               goal.getGoalID().id.c_str());
+    }
+  }
+
+  // The one thread that runs goals: first the settling a restart needs, then each goal in turn.
+  void work() {
+    std::string settled = "the restarted task found the arm at rest";
+    {
+      std::lock_guard<std::mutex> busy(busy_);
+      {
+        std::lock_guard<std::mutex> l(start_mutex_);
+        worker_holds_busy_ = true;
+      }
+      start_cv_.notify_all();
+      if (interrupted_) settled = resume();
+    }
+    answerOrphans(settled);
+    server_.start();
+    ROS_INFO("task_node: ready (pick_place action)");
+    GoalHandle goal;
+    while (waiting_.pop(&goal)) {
+      {
+        std::lock_guard<std::mutex> l(goals_mutex_);
+        active_ = goal;
+        has_active_ = true;
+        goal.setAccepted();
+        recordGoals();
+      }
+      const vpp_msgs::PickPlaceResult result = execute(goal.getGoal());
+      std::lock_guard<std::mutex> l(goals_mutex_);
+      if (result.success)
+        goal.setSucceeded(result);
+      else
+        goal.setAborted(result, result.message);
+      has_active_ = false;
+      active_ = GoalHandle();
+      recordGoals();
+    }
+  }
+
+  // The last process's goals, which its clients still wait on, get their account before the
+  // server's first status (which would make the clients call them LOST).
+  void answerOrphans(const std::string& settled) {
+    if (orphan_running_.empty() && orphan_waiting_.empty()) return;
+    orphan_pub_ = nh_.advertise<vpp_msgs::PickPlaceActionResult>("pick_place/result", 10);
+    const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(3);
+    while (ros::ok() && orphan_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < give_up)
+      ros::WallDuration(0.02).sleep();
+    ros::WallDuration(0.3).sleep();  // the other clients' connections
+    auto answer = [this](const std::string& id, const std::string& text) {
+      vpp_msgs::PickPlaceActionResult m;
+      m.header.stamp = ros::Time::now();
+      m.status.goal_id.id = id;
+      m.status.status = actionlib_msgs::GoalStatus::ABORTED;
+      m.status.text = text;
+      m.result.success = false;
+      m.result.message = text;
+      m.result.verified_err = -1;
+      orphan_pub_.publish(m);
+      ROS_WARN("task: goal %s of the last process: %s", id.c_str(), text.c_str());
+    };
+    if (!orphan_running_.empty())
+      answer(orphan_running_, "the task node was restarted during this goal; " + settled);
+    for (const auto& id : orphan_waiting_)
+      answer(id, "the task node was restarted before this goal started: nothing was done; send it again");
+    ros::NodeHandle pnh = record();
+    pnh.deleteParam("running_goal");
+    pnh.deleteParam("waiting_goals");
+  }
+
+  // The last process died in a goal: the arm stopped, whatever the fingers still hold put
+  // down (~put_down), the arm back at q_ob, before any goal runs. Returns what was done.
+  std::string resume() {
     ROS_WARN("task: restarted in the middle of a goal%s: settling the arm first",
              held_ ? " with an object in the fingers" : "");
     try {
@@ -192,10 +308,10 @@ class TaskNode : public vpp_task::TaskPorts {
         ros::WallDuration(0.05).sleep();
       }
       stop();
-      std::string why;
-      if (held_ && !putDownHeld(&why)) {
+      std::string why, account = "the arm was stopped";
+      if (held_ && !putDownHeld(&why, &account)) {
         ROS_ERROR("task: restart: %s", why.c_str());
-        return;  // the record stays: the next goal tries again first
+        return account + "; " + why + " (the next goal tries again first)";  // the record stays
       }
       if (vpp_motion::linfDistance(joints(), q_observe_) > 0.002) {
         try {
@@ -208,23 +324,32 @@ class TaskNode : public vpp_task::TaskPorts {
       }
       record().deleteParam("goal_active");
       ROS_INFO("task: restart: the arm is at q_ob with the fingers empty");
+      return account + ", and is at q_ob with the fingers empty";
     } catch (const std::exception& e) {
       ROS_ERROR("task: restart: the arm could not be settled: %s", e.what());
+      return std::string("the arm could not be settled: ") + e.what();
     }
   }
 
   // With an object on record in the fingers: closes on it again (the gap says whether it
-  // is still there) and puts it down at ~put_down. False, saying why, when it could not.
-  bool putDownHeld(std::string* why) {
+  // is still there) and puts it down at ~put_down. False, saying why, when it could not;
+  // `account` (if given) gets what was done.
+  bool putDownHeld(std::string* why, std::string* account = nullptr) {
+    std::string ignored;
+    if (!account) account = &ignored;
     const double gap = fingerGap();
     const double edge = 0.003;  // m: fingers this near closed or fully open hold nothing
     if (gap <= edge || gap >= vpp_world::kGripperStroke - edge ||
         (held_->gap >= 0 && gap > held_->gap + edge)) {
       ROS_INFO("task: the fingers are %.1f mm apart: the object on record is not held", gap * 1e3);
       recordHeld(std::nullopt);
+      *account += ", the fingers held nothing";
       return true;
     }
-    if (!grip(0.0, "close on the object held")) return true;  // nothing there: forgotten
+    if (!grip(0.0, "close on the object held")) {  // nothing there: forgotten
+      *account += ", the fingers closed on nothing";
+      return true;
+    }
     const vpp_task::HeldObject h = *held_;
     const bool origin = put_down_ == "origin";
     const Eigen::Vector3d target = origin ? h.pickedTarget(cube_.edge) : scene_.places.at(put_down_);
@@ -238,6 +363,8 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     ROS_INFO("task: the object held %s at %s", r.message.c_str(),
              origin ? "where it was picked" : put_down_.c_str());
+    *account +=
+        std::string(", the object held was put down ") + (origin ? "where it was picked" : "at " + put_down_);
     return true;
   }
 
@@ -350,7 +477,10 @@ class TaskNode : public vpp_task::TaskPorts {
     vpp_msgs::PickPlaceFeedback f;
     f.state = state;
     f.message = msg;
-    server_.publishFeedback(f);
+    {
+      std::lock_guard<std::mutex> l(goals_mutex_);
+      if (has_active_) active_.publishFeedback(f);
+    }
     ROS_INFO("task: %s: %s", state.c_str(), msg.c_str());
   }
 
@@ -999,7 +1129,7 @@ class TaskNode : public vpp_task::TaskPorts {
                       std::to_string(dependency_timeout_) + " s");
   }
 
-  void execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
+  vpp_msgs::PickPlaceResult execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
     std::lock_guard<std::mutex> busy(busy_);
     vpp_msgs::PickPlaceResult result;
     result.verified_err = -1;
@@ -1082,11 +1212,7 @@ class TaskNode : public vpp_task::TaskPorts {
     result.verified_err = r.verified_err;
     result.total_time = now() - start;
     result.phase_time.assign(phase_.begin(), phase_.end());
-    if (result.success) {
-      server_.setSucceeded(result);
-    } else {
-      server_.setAborted(result, result.message);
-    }
+    return result;
   }
 
   ros::NodeHandle nh_;
@@ -1131,10 +1257,17 @@ class TaskNode : public vpp_task::TaskPorts {
   std::optional<vpp_task::HeldObject> held_;  // what they close on or hold, as on ~held
   std::string put_down_;                      // ~put_down
   bool interrupted_ = false;                  // the last process died in a goal
-  std::thread resume_thread_;
+  std::string orphan_running_;                // the last process's goal running, and those waiting
+  std::vector<std::string> orphan_waiting_;
+  ros::Publisher orphan_pub_;                // their results
+  vpp_task::GoalQueue<GoalHandle> waiting_;  // goals taken, not started
+  std::mutex goals_mutex_;                   // active_, has_active_, the goal record
+  GoalHandle active_;
+  bool has_active_ = false;
+  std::thread worker_;
   std::mutex start_mutex_;
   std::condition_variable start_cv_;
-  bool resume_holds_busy_ = false;
+  bool worker_holds_busy_ = false;
   double servo_horizon_ = 0.1, servo_acceleration_ = 4.0;
   vpp_task::SequenceConfig sequence_config_;
   double line_speed_scale_;

@@ -43,6 +43,8 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
            number("verify_yaw_tolerance", 5, 0.1, 180, "deg",
                   "final look: the cube's turn from the yaw asked it accepts"),
            integer("max_cubes", 10, 1, 100, "", "the most cubes one all_cubes goal places"),
+           integer("max_waiting_goals", 8, 0, 1000, "",
+                   "goals taken to wait, in arrival order, while one runs (more are refused)"),
            text("put_down", "origin",
                 "where an object still in the fingers after a failed goal or a restart goes: origin "
                 "(back where it was picked) or a scene.yaml place"),
