@@ -9,7 +9,8 @@ Faults: SIGKILL or SIGSTOP (2-10 s wall) of perception, motion or the task; /clo
 frames (sim/cover_camera) for 2-10 s; the held cube knocked out (sim/drop_held_cube) on the way
 to the place. A goal reported failed, or lost with its task, is sent once more.
 Writes DIR/runs.csv, DIR/summary.json (runs, injected, placed, placed_ci95, placed_first_goal,
-false_successes, cubes_lost, collisions, limit_violations, first_failures (reported with a
+false_successes, cubes_lost (neither placed nor within 2 cm of where the task's last result
+says it is), cubes_off_table (neither placed nor resting within the table's reach), collisions, limit_violations, first_failures (reported with a
 cause, lost with a killed task, silent), median and p95 recover_s, by_fault) and
 DIR/outcomes.png. Prints a table. Exits non-zero if a stack failed to run.
 """
@@ -62,6 +63,7 @@ def tally(rows):
         "placed_first_goal": sum(r["first_success"] == "1" and r["placed"] == "1" for r in rows),
         "false_successes": sum(r["false_success"] == "1" for r in rows),
         "cubes_lost": sum(r["lost"] == "1" for r in rows),
+        "cubes_off_table": sum(r.get("off_table") == "1" for r in rows),
         "collisions": sum(int(r["contacts"]) > 0 for r in rows),
         "limit_violations": sum(int(r["limit_violations"]) > 0 for r in rows),
         "max_speed_ratio": round(max(float(r["max_speed_ratio"]) for r in rows), 3) if rows else None,
@@ -89,6 +91,7 @@ def summarise(rows, wall_s, seed):
                                       "second_message" if any(r["resent"] == "1" for r in sub) else "first_message")
         s["by_fault"][kind] = t
     s["lost_why"] = [r["lost_why"] for r in rows if r["lost"] == "1"]
+    s["off_table_why"] = [r["off_table_why"] for r in rows if r.get("off_table") == "1"]
     s["limit_worst"] = [r["limit_worst"] for r in rows if int(r["limit_violations"]) > 0][:10]
     s["contacts_seen"] = [r["contact"] for r in rows if int(r["contacts"]) > 0][:10]
     s["wall_s"] = round(wall_s)
@@ -110,8 +113,9 @@ def plot(summary, out):
     ax.barh(kinds, missed, left=[a + b for a, b in zip(first, second)], color="tab:red", label="not placed")
     ax.set_xlabel("runs")
     ax.invert_yaxis()
-    ax.set_title("Outcomes by fault: %d runs, %d placed, %d false successes, %d cubes lost" %
-                 (summary["runs"], summary["placed"], summary["false_successes"], summary["cubes_lost"]))
+    ax.set_title("Outcomes by fault: %d runs, %d placed, %d false successes, %d cubes lost, %d off the table" %
+                 (summary["runs"], summary["placed"], summary["false_successes"], summary["cubes_lost"],
+                  summary["cubes_off_table"]), fontsize=9)
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "outcomes.png"), dpi=120)
@@ -153,12 +157,12 @@ def main():
     s = summarise(rows, wall, args.seed)
     json.dump(s, open(os.path.join(args.out, "summary.json"), "w"), indent=2)
     plot(s, args.out)
-    print("%-16s %5s %5s %6s %6s %5s %5s %5s %5s %9s %8s" % ("fault", "runs", "inj", "placed", "first", "false",
-                                                           "lost", "coll", "limit", "recover_s", "silent"))
+    print("%-16s %5s %5s %6s %6s %5s %5s %5s %5s %5s %9s %8s" % (
+        "fault", "runs", "inj", "placed", "first", "false", "lost", "off", "coll", "limit", "recover_s", "silent"))
     for kind, t in list(s["by_fault"].items()) + [("all", s)]:
-        print("%-16s %5d %5d %6d %6d %5d %5d %5d %5d %9s %8d" % (
+        print("%-16s %5d %5d %6d %6d %5d %5d %5d %5d %5d %9s %8d" % (
             kind, t["runs"], t["injected"], t["placed"], t["placed_first_goal"], t["false_successes"],
-            t["cubes_lost"], t["collisions"], t["limit_violations"], t["median_recover_s"],
+            t["cubes_lost"], t["cubes_off_table"], t["collisions"], t["limit_violations"], t["median_recover_s"],
             t["first_failures"].get("silent", 0)))
     print("placed %d / %d (Wilson 95 %%: %.1f-%.1f %%), %.0f s wall" % (
         s["placed"], s["runs"], 100 * s["placed_ci95"][0], 100 * s["placed_ci95"][1], wall))

@@ -3,8 +3,10 @@
 // random pose, sends a pick-and-place goal to a seeded random place and, at a seeded random
 // moment of it, injects one seeded random fault (faultKinds()). A goal reported failed, or
 // lost with a killed task, is sent once more when the task is back. Judged from ground
-// truth: placed, false successes, the cube lost, contacts with the scene, joints beyond their
-// limits, and the wall time from the fault to the last report. A CSV row per run;
+// truth: placed, false successes, the cube lost (neither placed nor within 2 cm of where
+// the task's latest result with a last_seen says it is), the cube off the table (neither
+// placed nor resting within the table's reach), contacts with the scene, joints beyond
+// their limits, and the wall time from the fault to the last report. A CSV row per run;
 // scripts/bench_chaos.py runs several stacks and summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (runs first, first +
 //   stride, ...), ~regions (default table_spot,bowl,shelf), ~faults (comma separated kinds;
@@ -24,6 +26,7 @@
 #include <cmath>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -131,7 +134,10 @@ class Fault {
 struct Attempt {
   bool done = false, success = false;
   std::string state, message;
+  std::optional<Eigen::Vector3d> seen;  // the result's last_seen
 };
+
+constexpr double kSaidWithin = 0.02;  // m: a cube this near where the task says it is is not lost
 
 // Waits (wall time) for the task's action server and for it to have settled after a restart
 // (no <node>_state/goal_active left by a process that died in a goal).
@@ -204,7 +210,8 @@ int main(int argc, char** argv) {
   std::ofstream csv(out_csv);
   csv << "run,seed,region,yaw,fault,fault_at_s,fault_s,injected,state_at_fault,fault_error,first_state,"
          "first_success,first_message,resent,second_state,second_success,second_message,placed,false_success,"
-         "lost,lost_why,contacts,contact,limit_violations,limit_worst,max_speed_ratio,recover_s,place_err_mm,"
+         "lost,lost_why,off_table,off_table_why,contacts,contact,limit_violations,limit_worst,max_speed_"
+         "ratio,recover_s,place_err_mm,"
          "yaw_err_deg\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int run = first + j * stride;
@@ -291,6 +298,11 @@ int main(int argc, char** argv) {
         const auto r = task.getResult();
         a.success = r && r->success;
         a.message = r ? r->message : "";
+        if (r && !r->last_seen.empty()) {
+          Eigen::Vector3d p;
+          tf2::fromMsg(r->last_seen[0], p);
+          a.seen = p;
+        }
       } else {
         a.message = a.done ? s.getText() : "no result in 240 s of wall time";
         if (!a.done) task.cancelGoal();
@@ -317,12 +329,14 @@ int main(int argc, char** argv) {
     std::vector<Eigen::Isometry3d> truth = vpp_eval::groundTruthCubes(300);
     const auto judged = vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
     const bool placed = vpp_eval::placed(judged);
-    // Lost: not placed and not resting at a surface's height over the table (in the fingers,
-    // on the floor, or gone).
-    std::string lost_why;
+    // Off the table: not placed and not resting at a surface's height over the table (in the
+    // fingers, on the floor, or gone). Lost: not placed and not where the last result says.
+    std::string off_why, lost_why;
+    // The latest statement: a goal sent again that saw no cube says nothing of where it is.
+    const std::optional<Eigen::Vector3d>& said = second.seen ? second.seen : first_try.seen;
     if (!placed) {
       if (truth.empty()) {
-        lost_why = "no cube in ground truth";
+        off_why = lost_why = "no cube in ground truth";
       } else {
         const Eigen::Vector3d c = truth[0].translation();
         double off = 1e9;
@@ -331,10 +345,18 @@ int main(int argc, char** argv) {
         char buf[160];
         std::snprintf(buf, sizeof buf, "the cube is at (%.3f, %.3f, %.3f), %.0f mm from any resting height",
                       c.x(), c.y(), c.z(), off * 1e3);
-        if (off > 0.01) lost_why = buf;
+        if (off > 0.01) off_why = buf;
         if (off <= 0.01 && (c.x() < table.x_min - 0.1 || c.x() > table.x_max + 0.1 ||
                             c.y() < table.y_min - 0.15 || c.y() > table.y_max + 0.15))
-          lost_why = std::string(buf) + ", outside the table's reach";
+          off_why = std::string(buf) + ", outside the table's reach";
+        if (!said) {
+          lost_why = std::string(buf) + "; the task's result says nothing of where it is";
+        } else if ((c - *said).norm() > kSaidWithin) {
+          char far[160];
+          std::snprintf(far, sizeof far, "; %.0f mm from where the task says it is (%.3f, %.3f, %.3f)",
+                        (c - *said).norm() * 1e3, said->x(), said->y(), said->z());
+          lost_why = buf + std::string(far);
+        }
       }
     }
     if (!contacts.read(ros::Time::now(), &contacts_after, &contact)) {
@@ -352,7 +374,8 @@ int main(int argc, char** argv) {
         << ',' << vpp_eval::csvQuoted(first_try.message) << ',' << int(resent) << ',' << second.state << ','
         << int(second.success) << ',' << vpp_eval::csvQuoted(second.message) << ',' << int(placed) << ','
         << int(reported_success && !placed) << ',' << int(!lost_why.empty()) << ','
-        << vpp_eval::csvQuoted(lost_why) << ',' << touched << ',' << vpp_eval::csvQuoted(contact) << ','
+        << vpp_eval::csvQuoted(lost_why) << ',' << int(!off_why.empty()) << ','
+        << vpp_eval::csvQuoted(off_why) << ',' << touched << ',' << vpp_eval::csvQuoted(contact) << ','
         << beyond << ',' << vpp_eval::csvQuoted(limit_worst) << ',' << limits.maxSpeedRatio() << ','
         << recover << ',' << judged.err_m * 1e3 << ',' << judged.yaw_err * 180 / M_PI << '\n';
     csv.flush();

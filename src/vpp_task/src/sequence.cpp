@@ -120,6 +120,7 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     r.message = e.what();
     if (!cube_label.empty()) r.cube_messages.push_back(cube_label + ": " + e.what());
   }
+  r.last_seen = last_seen_;
   return r;
 }
 
@@ -150,13 +151,21 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
     r.success = false;
     r.message = e.what();
   }
+  r.last_seen = last_seen_;
   return r;
+}
+
+ObjectFace PickPlaceSequence::look(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                                   const Eigen::Vector3d* near) {
+  const ObjectFace face = ports_.detect(what, placed, near);
+  last_seen_ = face.centre();
+  return face;
 }
 
 // A cube that slipped out beside the table's view from q_ob (onto the shelf, into the bowl,
 // past the table's edge) is looked for from as high, above where the fingers lost it and
 // then further on the way the arm was going: a cube let go in transit flies on before it
-// lands.
+// lands. Where the arm cannot reach that high, it looks from 10 and then 20 cm lower.
 ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
                                                const std::vector<Eigen::Vector3d>& placed) {
   Eigen::Vector3d on = dropped_at_ - transit_from_;
@@ -166,22 +175,35 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
   std::string why = "not seen again from q_ob";
   for (const double ahead : {0.0, 0.2, 0.4}) {
     if (ahead > 0 && !moving) break;
-    Eigen::Isometry3d look = tool_.tipPose(config_.q_observe);
-    look.translation().head<2>() = (dropped_at_ + ahead * on).head<2>();
-    ports_.feedback("detect", format("looking from above (%.2f, ", look.translation().x()) +
-                                  format("%.2f), where it slipped out", look.translation().y()) +
-                                  (ahead > 0 ? format(" and %.0f cm on", ahead * 100) : ""));
-    try {
-      ports_.moveTool(look, 0, "to look where it slipped out");
-      return ports_.detect("look where it slipped out", placed, nullptr);
-    } catch (const ArmFailure&) {
-      throw;
-    } catch (const NoCubeSeen&) {
-      why += format(ahead > 0 ? ", nor %.0f cm further on" : ", nor from above where it slipped out",
-                    ahead * 100);
-    } catch (const TaskFailure& f) {
-      why += std::string(", ") + f.what();
+    const std::string where =
+        ahead > 0 ? format("%.0f cm further on", ahead * 100) : "above where it slipped out";
+    std::string unreachable;
+    for (const double lower : {0.0, 0.1, 0.2}) {
+      Eigen::Isometry3d from = tool_.tipPose(config_.q_observe);
+      from.translation().head<2>() = (dropped_at_ + ahead * on).head<2>();
+      from.translation().z() -= lower;
+      ports_.feedback("detect", format("looking from (%.2f, ", from.translation().x()) +
+                                    format("%.2f, ", from.translation().y()) +
+                                    format("%.2f), ", from.translation().z()) + where);
+      try {
+        ports_.moveTool(from, 0, "to look where it slipped out");
+      } catch (const ArmFailure&) {
+        throw;
+      } catch (const TaskFailure& f) {
+        unreachable = f.what();
+        continue;
+      }
+      unreachable.clear();
+      try {
+        return look("look where it slipped out", placed, nullptr);
+      } catch (const NoCubeSeen&) {
+        why += ", nor from " + where + (lower > 0 ? format(" (%.0f cm lower)", lower * 100) : "");
+      } catch (const TaskFailure& f) {
+        why += std::string(", ") + f.what();
+      }
+      break;
     }
+    if (!unreachable.empty()) why += ", " + unreachable;
   }
   throw TaskFailure(dropped + "; " + why);
 }
@@ -206,7 +228,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     ports_.feedback("detect", dropped.empty() ? "first look" : "looking for the cube that slipped out");
     ObjectFace face;
     try {
-      face = ports_.detect("first look", *placed, nullptr);
+      face = look("first look", *placed, nullptr);
     } catch (const NoCubeSeen& e) {
       if (dropped.empty() && k == 0) throw;
       if (dropped.empty()) {
@@ -217,6 +239,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
       face = lookWhereDropped(dropped, *placed);
     }
     face = chooseCube(face, *placed, target, yaw, named_cube_);
+    last_seen_ = face.centre();
     try {
       placed_ = placed;
       pickAndPlace(face, target, yaw, r);
@@ -339,7 +362,7 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
     }
   }
   // The cube nearest the target: others put down before it may be in view too.
-  const ObjectFace face = ports_.detect("final look", {}, &target);
+  const ObjectFace face = look("final look", {}, &target);
   seen_placed_ = face.centre();
   r->verified_err = (seen_placed_ - target).norm();
   if (r->verified_err > config_.verify_tolerance)
@@ -389,7 +412,7 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   // one pick is of the cube nearest where the last one saw it: with neighbours in view,
   // perception's largest face may be another cube's.
   Eigen::Vector3d centre = face.centre();
-  face = ports_.detect("look from the pre-grasp", {}, &centre);
+  face = look("look from the pre-grasp", {}, &centre);
   if (-face.pose.linear().col(2).z() < 0.9)
     throw RetryableFailure("from the pre-grasp, the face seen is not the top one");
   // The dot fixes the face's x axis, and with it which grasp suits the place: when that is
@@ -408,7 +431,7 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   r->ibvs_final_rms_px = servoed.final_rms_px;
   r->ibvs_iterations = servoed.iterations;
   centre = face.centre();
-  face = ports_.detect("second look", {}, &centre);
+  face = look("second look", {}, &centre);
   const Eigen::Isometry3d grasp =
       graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0), wide_grasp_);
   ports_.feedback("grasp", "approach and close");
@@ -570,10 +593,10 @@ ObjectFace PickPlaceSequence::recover(const std::string& why, int attempt,
     ports_.moveJoints(config_.q_observe, 0, "back off to q_ob");
   }
   try {
-    return topFace(ports_.detect("look after backing off", {}, &last_centre));
+    return topFace(look("look after backing off", {}, &last_centre));
   } catch (const TaskFailure&) {
     ports_.moveJoints(config_.q_observe, 0, "back to q_ob");
-    return topFace(ports_.detect("look again from q_ob", {}, &last_centre));
+    return topFace(look("look again from q_ob", {}, &last_centre));
   }
 }
 

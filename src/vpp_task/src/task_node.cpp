@@ -299,14 +299,6 @@ class TaskNode : public vpp_task::TaskPorts {
              held_ ? " with an object in the fingers" : "");
     try {
       waitForDependencies();
-      const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(dependency_timeout_);
-      while (ros::ok() && ros::WallTime::now() < give_up) {
-        {
-          std::lock_guard<std::mutex> l(mutex_);
-          if (have_joints_ && fingerReadingFresh()) break;
-        }
-        ros::WallDuration(0.05).sleep();
-      }
       stop();
       std::string why, account = "the arm was stopped";
       if (held_ && !putDownHeld(&why, &account)) {
@@ -365,6 +357,7 @@ class TaskNode : public vpp_task::TaskPorts {
              origin ? "where it was picked" : put_down_.c_str());
     *account +=
         std::string(", the object held was put down ") + (origin ? "where it was picked" : "at " + put_down_);
+    put_down_seen_ = r.last_seen;
     return true;
   }
 
@@ -616,6 +609,7 @@ class TaskNode : public vpp_task::TaskPorts {
     control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
+    arm_goal_sent_ = true;
     const bool done = waitDone(arm_, 0, config_.arm_result_timeout, [&] {
       if (held_edge > 0 && lostHold()) {
         arm_.cancelGoal();
@@ -925,6 +919,7 @@ class TaskNode : public vpp_task::TaskPorts {
       g.trajectory.points.push_back(p);
     }
     arm_.sendGoal(g);
+    arm_goal_sent_ = true;
   }
 
   // Brings the arm to rest near where it is (from a servo's velocity, at servo_acceleration).
@@ -933,7 +928,8 @@ class TaskNode : public vpp_task::TaskPorts {
     try {
       q = joints();
     } catch (const Failure&) {
-      arm_.cancelGoal();  // no joint state to stop from: the controller holds where it is
+      // No joint state to stop from: the controller holds where it is.
+      if (arm_goal_sent_) arm_.cancelGoal();
       return;
     }
     const auto points =
@@ -1127,6 +1123,17 @@ class TaskNode : public vpp_task::TaskPorts {
       if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
         throw Failure(std::string("service ") + service + " is not up after " +
                       std::to_string(dependency_timeout_) + " s");
+    // A goal sent as the stack starts may come before the first joint state.
+    for (;;) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        if (have_joints_ && fingerReadingFresh()) break;
+      }
+      if (!ros::ok() || ros::WallTime::now() > give_up)
+        throw Failure("no joint state with the arm's joints and " + finger_joint_ +
+                      " on joint_states after " + std::to_string(dependency_timeout_) + " s");
+      ros::WallDuration(0.02).sleep();
+    }
   }
 
   vpp_msgs::PickPlaceResult execute(const vpp_msgs::PickPlaceGoalConstPtr& goal) {
@@ -1189,6 +1196,7 @@ class TaskNode : public vpp_task::TaskPorts {
       r.message = ex.what();
     }
     target_cube_ = kAnyCube;
+    put_down_seen_.reset();
     // Nothing is left in the fingers at a goal's end: a failure while holding puts it down.
     if (!r.success && held_ && !put_down_failed) {
       std::string why;
@@ -1206,6 +1214,8 @@ class TaskNode : public vpp_task::TaskPorts {
     result.message = r.message;
     result.cubes_placed = r.cubes_placed;
     result.cube_messages = r.cube_messages;
+    if (put_down_seen_) r.last_seen = put_down_seen_;
+    if (r.last_seen) result.last_seen.push_back(tf2::toMsg(*r.last_seen));
     result.pick_attempts = r.pick_attempts;
     result.ibvs_iterations = r.ibvs_iterations;
     result.ibvs_final_rms_px = r.ibvs_final_rms_px;
@@ -1227,6 +1237,7 @@ class TaskNode : public vpp_task::TaskPorts {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   TrajectoryClient arm_;
+  std::atomic<bool> arm_goal_sent_{false};  // cancelGoal before any goal is an error
   GripperClient gripper_;
   Server server_;
   ros::Subscriber joints_sub_;
@@ -1253,11 +1264,12 @@ class TaskNode : public vpp_task::TaskPorts {
   uint64_t finger_messages_ = 0;
   static constexpr double kFingerRestSpeed = 0.002;  // m/s of gap change: the fingers are still
   bool last_close_stalled_ = false;
-  double held_gap_ = 0;                       // m, where the fingers stalled on the object held
-  std::optional<vpp_task::HeldObject> held_;  // what they close on or hold, as on ~held
-  std::string put_down_;                      // ~put_down
-  bool interrupted_ = false;                  // the last process died in a goal
-  std::string orphan_running_;                // the last process's goal running, and those waiting
+  double held_gap_ = 0;                           // m, where the fingers stalled on the object held
+  std::optional<vpp_task::HeldObject> held_;      // what they close on or hold, as on ~held
+  std::string put_down_;                          // ~put_down
+  std::optional<Eigen::Vector3d> put_down_seen_;  // the object put down, as its final look saw it
+  bool interrupted_ = false;                      // the last process died in a goal
+  std::string orphan_running_;                    // the last process's goal running, and those waiting
   std::vector<std::string> orphan_waiting_;
   ros::Publisher orphan_pub_;                // their results
   vpp_task::GoalQueue<GoalHandle> waiting_;  // goals taken, not started

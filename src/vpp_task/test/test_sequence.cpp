@@ -496,6 +496,28 @@ TEST_F(Sequence, ACubeSlippingOutOfViewInTransitIsLookedForWhereItSlippedOutAndP
   EXPECT_NE(std::find(world.moves.begin(), world.moves.end(), "to look where it slipped out"),
             world.moves.end());
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
+  ASSERT_TRUE(r.last_seen) << "the final look's";
+  EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-5);
+}
+
+// Placing far out, the cube slips out above the place; the look from q_ob's height above it
+// is out of reach, one 10 cm lower is not: found there and placed.
+TEST_F(Sequence, ALookOutOfReachAtTheObserveHeightIsTakenLower) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  auto goal = goalAt("table_spot", 0);
+  goal.target = Eigen::Vector3d(0.75, 0.0, world.scene.spawn_regions.at("table").z);
+  world.slip_lands_at = goal.target;
+  const auto r = run(goal);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.drops, 1);
+  const double high = world.tool.tipPose(kObserve).translation().z();
+  char first[64], lower[64];
+  std::snprintf(first, sizeof first, "%.2f), above where it slipped out", high);
+  std::snprintf(lower, sizeof lower, "%.2f), above where it slipped out", high - 0.1);
+  EXPECT_TRUE(world.said(first)) << "tried first, out of reach";
+  EXPECT_TRUE(world.said(lower));
+  EXPECT_LT((world.cubes[0].translation() - goal.target).norm(), 1e-5);
 }
 
 // Landed where no look sees it (far past the table): never a success, and said so.
@@ -518,6 +540,9 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
   EXPECT_EQ(r.drops, 1);
   ASSERT_EQ(r.cube_messages.size(), 1u);
   EXPECT_EQ(r.cube_messages[0], "cube 1: " + r.message);
+  // Where it was seen last is where it was picked, not where it went: no claim to know.
+  ASSERT_TRUE(r.last_seen);
+  EXPECT_LT((r.last_seen->head<2>() - Eigen::Vector2d(0.50, 0.0)).norm(), 1e-3);
 }
 
 TEST_F(Sequence, ACubeSlippingBackOntoTheTableIsPickedAgainAndPlacedButOnlyOnce) {
@@ -554,6 +579,8 @@ TEST_F(Sequence, ACubeLandingOffItsSpotFailsTheFinalLook) {
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.message, "final look: the cube is 20.0 mm from the target (tolerance 10.0 mm)");
   EXPECT_NEAR(r.verified_err, 0.02, 1e-5);
+  ASSERT_TRUE(r.last_seen) << "the result says where the cube is";
+  EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-5);
 }
 
 // The cubes go to the table spot in a row, inside the observe view: the ones put down are

@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -157,6 +158,9 @@ struct SequenceResult {
   int drops = 0;  // cubes that slipped out in transit and were looked for again
   double ibvs_final_rms_px = 0;
   double verified_err = -1;  // m, the last final look's; -1 if none
+  // World, the centre of the object handled as its last look saw it (after a failure: where
+  // the task says it is); empty when none was seen.
+  std::optional<Eigen::Vector3d> last_seen;
 };
 
 class PickPlaceSequence {
@@ -178,6 +182,9 @@ class PickPlaceSequence {
   void placeOne(int k, const Eigen::Vector3d& target, double yaw, std::vector<Eigen::Vector3d>* placed,
                 SequenceResult* r, bool* none_left);
   void pickAndPlace(ObjectFace face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
+  // ports_.detect of the object handled, keeping where it was seen.
+  ObjectFace look(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                  const Eigen::Vector3d* near);
   ObjectFace lookWhereDropped(const std::string& dropped, const std::vector<Eigen::Vector3d>& placed);
   // From the lift's end: the pre-place, the put-down, the release, the final look and home.
   void placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw, SequenceResult* r);
@@ -216,6 +223,7 @@ class PickPlaceSequence {
   double grasp_width_ = 0;   // m, the span it closes on
   ObjectFace picked_;        // the top face of the object being picked, where it was seen first
   Eigen::Vector3d dropped_at_ = Eigen::Vector3d::Zero();    // the tool where a cube slipped out
+  std::optional<Eigen::Vector3d> last_seen_;                // SequenceResult::last_seen
   Eigen::Vector3d transit_from_ = Eigen::Vector3d::Zero();  // and where its transit began
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();   // the last final look's cube centre
   bool named_cube_ = false;                                 // the goal's SequenceGoal::named_cube
