@@ -228,7 +228,7 @@ class TaskNode : public vpp_task::TaskPorts {
 
   // The one thread that runs goals: first the settling a restart needs, then each goal in turn.
   void work() {
-    std::string settled = "the restarted task found the arm at rest";
+    std::string settled = "the goal had not yet moved the arm";
     {
       std::lock_guard<std::mutex> busy(busy_);
       {
