@@ -142,7 +142,7 @@ TEST_F(PerceptionNode, BadFramesGetAClearStatusAndTheNodeKeepsRunning) {
   const auto empty = send("rgb8", 0, 0, 0, 0, 0);
   EXPECT_EQ(empty.status, "bad_image");
   const auto black = send("rgb8", 1024, 1024, 1024, 1024, 0);
-  EXPECT_EQ(black.status, "no_cube") << black.message;
+  EXPECT_EQ(black.status, "dark_frame") << black.message;
   EXPECT_EQ(black.chosen, -1);
   EXPECT_TRUE(black.faces.empty()) << "no pose published as valid";
   // Still alive: its detect service answers.

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <mutex>
+#include <thread>
 
 #include "task_test_util.h"
 #include "vpp_eval/ground_truth.h"
@@ -193,11 +194,36 @@ TEST(Task, WithTheCameraCoveredTheTaskSeesNoCubeAndDoesNotMoveBlindly) {
   ASSERT_TRUE(ros::service::call("sim/cover_camera", cover));
   ASSERT_TRUE(r);
   EXPECT_FALSE(r->success);
-  EXPECT_NE(r->message.find("no cube seen"), std::string::npos) << r->message;
+  EXPECT_NE(r->message.find("no cube seen: the frames stayed dark"), std::string::npos) << r->message;
   EXPECT_LT(maxDistanceFromObserve(armJoints()), 0.01) << "the arm went to q_ob to look, and no further";
   const auto after = truth();
   ASSERT_EQ(after.size(), 1u);
   EXPECT_LT((after[0].translation() - before[0].translation()).norm(), 0.002) << "the cube was not touched";
+}
+
+// Covered for 2 s of wall time as the goal starts: the first look waits for light
+// (~dark_frame_wait) and the goal places the cube.
+TEST(Task, ACameraCoveredForTwoSecondsIsWaitedOutAndTheCubePlaced) {
+  spawnRandom(1, 43);
+  std_srvs::SetBool cover;
+  cover.request.data = true;
+  ASSERT_TRUE(ros::service::call("sim/cover_camera", cover));
+  std::thread uncover([] {
+    ros::WallDuration(2.0).sleep();
+    std_srvs::SetBool c;
+    c.request.data = false;
+    ros::service::call("sim/cover_camera", c);
+  });
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "table_spot";
+  const auto r = sendAndWait(goal);
+  uncover.join();
+  ASSERT_TRUE(r);
+  EXPECT_TRUE(r->success) << r->message;
+  const auto judged = vpp_eval::judgePlacement(
+      truth(), vpp_world::loadCubeSpec(VPP_CONFIG_DIR "/cube.yaml"),
+      vpp_world::loadSceneSpec(VPP_CONFIG_DIR "/scene.yaml").places.at("table_spot"), 0.0);
+  EXPECT_TRUE(vpp_eval::placed(judged)) << judged.err_m * 1e3 << " mm";
 }
 
 // AprilTags: a goal names a tagged cube by the tag on one of its side faces; with a marked

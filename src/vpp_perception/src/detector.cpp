@@ -65,6 +65,8 @@ Detections detectCubes(const cv::Mat& rgb, const Intrinsics& k, const vpp_world:
   const std::array<Eigen::Vector3d, 4> model = vpp_world::blueCornersInFaceFrame(cube);
   const Eigen::Vector3d centre = vpp_world::cubeCentreInFaceFrame(cube);
   Detections out;
+  out.dark = darkFrame(rgb);
+  if (out.dark) return out;
   for (const FaceRegion& region : segmentBlueFaces(rgb, o.segmentation)) {
     FaceDetection f;
     f.area_px = region.area;

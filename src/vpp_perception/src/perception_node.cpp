@@ -113,7 +113,12 @@ class PerceptionNode {
       out.faces.push_back(m);
     }
     addTaggedFaces(tagged, &out);
-    if (out.chosen < 0) {
+    if (out.chosen < 0 && d.dark) {
+      out.status = "dark_frame";
+      out.message = "the frame is dark (mean byte below " +
+                    std::to_string(int(vpp_perception::kDarkFrameMean)) +
+                    " of 255): the lens covered or no light";
+    } else if (out.chosen < 0) {
       out.status = "no_cube";
       out.message = out.faces.empty() ? "no blue face or cube tag in view"
                                       : "no usable face: the largest is " + out.faces[0].status;

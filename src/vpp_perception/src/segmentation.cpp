@@ -33,6 +33,18 @@ cv::Mat blueMask(const cv::Mat& rgb, const SegmentationOptions& o) {
   return mask;
 }
 
+bool darkFrame(const cv::Mat& rgb, double max_mean) {
+  constexpr int kStride = 8;
+  double sum = 0;
+  long count = 0;
+  for (int y = kStride / 2; y < rgb.rows; y += kStride) {
+    const uint8_t* row = rgb.ptr<uint8_t>(y);
+    for (int x = kStride / 2; x < rgb.cols; x += kStride, ++count)
+      sum += row[3 * x] + row[3 * x + 1] + row[3 * x + 2];
+  }
+  return count > 0 && sum / (3.0 * count) < max_mean;
+}
+
 std::vector<FaceRegion> segmentBlueFaces(const cv::Mat& rgb, const SegmentationOptions& o) {
   const cv::Mat mask = blueMask(rgb, o);
   std::vector<std::vector<cv::Point>> contours;

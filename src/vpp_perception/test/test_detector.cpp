@@ -76,8 +76,11 @@ TEST(Detector, GivesAClearStatusAndNoPoseForBadViews) {
   DetectorOptions o;
   // Nothing in view.
   EXPECT_EQ(detectCubes(background(), k, cube(), o).faces.size(), 0u);
-  // Black image (camera covered).
-  EXPECT_EQ(detectCubes(cv::Mat::zeros(1024, 1024, CV_8UC3), k, cube(), o).valid(), 0);
+  // Black image (camera covered): said to be dark, not empty.
+  const Detections black = detectCubes(cv::Mat::zeros(1024, 1024, CV_8UC3), k, cube(), o);
+  EXPECT_EQ(black.valid(), 0);
+  EXPECT_TRUE(black.dark);
+  EXPECT_FALSE(detectCubes(background(), k, cube(), o).dark);
   // Cut by the image border.
   cv::Mat cut = background();
   drawFace(&cut, pose(0.17, 0.0, 0.3, 0.3), k);
@@ -106,6 +109,7 @@ TEST(Detector, ChromaticitySurvivesDimLightWhereTheSeedThresholdDoesNot) {
   cv::Mat dim = background() * 0.4;
   drawFace(&dim, pose(0.0, 0.0, 0.3, 0.5), k, 0.4);
   DetectorOptions chroma;
+  EXPECT_FALSE(darkFrame(dim)) << "dim is not dark";
   EXPECT_EQ(detectCubes(dim, k, cube(), chroma).valid(), 1);
   DetectorOptions seed;
   seed.segmentation.method = SegmentationOptions::Method::kBlueChannel;

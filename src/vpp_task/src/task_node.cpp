@@ -108,6 +108,7 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.lift = params.number("lift");
     sc.above_place = params.number("above_place");
     dependency_timeout_ = params.number("dependency_timeout");
+    dark_frame_wait_ = params.number("dark_frame_wait");
     service_timeout_ = params.number("service_timeout");
     sc.max_pick_attempts = params.integer("max_pick_attempts");
     line_speed_scale_ = params.number("line_speed_scale");
@@ -773,7 +774,8 @@ class TaskNode : public vpp_task::TaskPorts {
                               const Eigen::Vector3d* near) override {
     const ros::Time asked = ros::Time::now();
     std::string why;
-    bool answered = false;
+    bool answered = false, dark = false;
+    ros::WallTime dark_since;
     for (int attempt = 0; attempt < config_.detection_attempts; ++attempt) {
       const double t0 = now();
       vpp_msgs::DetectCubes s;
@@ -784,6 +786,22 @@ class TaskNode : public vpp_task::TaskPorts {
       const auto& d = s.response.detections;
       if (d.header.stamp < asked) {
         why = "only frames from before the request";
+        continue;
+      }
+      // Dark frames (a covered lens) are waited out, up to ~dark_frame_wait, not counted.
+      dark = d.status == "dark_frame";
+      if (dark) {
+        const ros::WallTime t = ros::WallTime::now();
+        if (dark_since.isZero()) {
+          dark_since = t;
+          ROS_WARN("task: %s: the camera's frames are dark; waiting up to %.0f s for light", what.c_str(),
+                   dark_frame_wait_);
+        }
+        why = d.status + ": " + d.message;
+        if ((t - dark_since).toSec() < dark_frame_wait_) {
+          --attempt;
+          ros::WallDuration(0.1).sleep();
+        }
         continue;
       }
       if (!s.response.success || d.chosen < 0) {
@@ -809,6 +827,10 @@ class TaskNode : public vpp_task::TaskPorts {
       servo_tag_ = d.faces[k].tag_id;
       return objectFace(d.faces[k], camera);
     }
+    // Still dark: not "no cube", which would end an all_cubes goal as done.
+    if (dark)
+      throw Failure(what + ": no cube seen: the frames stayed dark for " +
+                    std::to_string(int(std::round(dark_frame_wait_))) + " s (" + why + ")");
     const std::string message = what + ": no cube seen in three frames (" + why + ")";
     if (answered) throw NoCubeSeen(message);
     throw Failure(message);
@@ -1297,7 +1319,7 @@ class TaskNode : public vpp_task::TaskPorts {
   Eigen::Isometry3d tool_to_camera_;
   vpp_world::PinholeIntrinsics intrinsics_;
   double pregrasp_distance_, servo_rms_px_, servo_timeout_, grip_force_, dependency_timeout_,
-      service_timeout_;
+      service_timeout_, dark_frame_wait_;
   std::array<double, kPhases> phase_{};
   Phase current_phase_ = kExecution;
 };

@@ -34,6 +34,7 @@ struct FaceDetection {
 struct Detections {
   std::vector<FaceDetection> faces;  // every candidate, largest first
   int chosen = -1;                   // the face to grasp (largest valid), -1 if none
+  bool dark = false;                 // darkFrame: nothing was looked for
   int valid() const;
 };
 

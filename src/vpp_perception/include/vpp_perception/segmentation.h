@@ -62,6 +62,14 @@ float bluenessAt(const cv::Mat& rgb, double u, double v, const SegmentationOptio
 // Pixels above the threshold (CV_8U, 255 = blue), in one pass over the image.
 cv::Mat blueMask(const cv::Mat& rgb, const SegmentationOptions& o);
 
+// Mean byte value (of 255) below which a frame shows nothing: a covered lens or no light
+// (a lit scene's frames average well over 40, dimmed to 40 % included).
+constexpr double kDarkFrameMean = 8;
+
+// Whether an 8-bit RGB frame's mean byte value, over a grid of every 8th pixel, is below
+// `max_mean`.
+bool darkFrame(const cv::Mat& rgb, double max_mean = kDarkFrameMean);
+
 // The blue regions of an 8-bit RGB image, largest first.
 std::vector<FaceRegion> segmentBlueFaces(const cv::Mat& rgb, const SegmentationOptions& o);
 

@@ -35,6 +35,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
            number("dependency_timeout", 60, 0.1, 3600, "s",
                   "how long a goal waits for the services and actions to come up"),
            number("service_timeout", 10, 0.5, 600, "s", "longest planning or detection call (wall time)"),
+           number("dark_frame_wait", 10, 0, 600, "s",
+                  "how long (wall time) a look waits for light while perception calls the frames dark (a "
+                  "covered lens) before the goal fails"),
            integer("max_pick_attempts", 3, 1, 10, "", "grasps tried per cube"),
            number("line_speed_scale", 1.0, 0.05, 1, "",
                   "of the URDF velocity limits, for the straight-line moves"),
