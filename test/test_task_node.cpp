@@ -16,6 +16,7 @@
 #include <vpp_msgs/SpawnCubes.h>
 
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cmath>
 #include <mutex>
 #include <thread>
@@ -410,6 +411,38 @@ TEST(Task, AnUnknownRegionANaNTargetANaNYawAndAPileAreRefusedBeforeTheArmMoves) 
   EXPECT_FALSE(r3->success);
   EXPECT_NE(r3->message.find("row_step"), std::string::npos) << r3->message;
   vpp_test::expectArmUnmoved(before);
+}
+
+// Canceled while carrying the cube: the goal stops at its next step, puts the cube back
+// where it was picked, ends PREEMPTED with its account, and the next goal places the cube.
+TEST(Task, AGoalCanceledWhileCarryingTheCubePutsItBackAndEndsPreempted) {
+  spawnRandom(1, 47);
+  const auto before = truth();
+  ASSERT_EQ(before.size(), 1u);
+  PickPlaceClient client("pick_place", true);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(60)));
+  vpp_msgs::PickPlaceGoal goal;
+  goal.region = "bowl";
+  std::atomic<bool> canceled{false};
+  client.sendGoal(goal, PickPlaceClient::SimpleDoneCallback(), PickPlaceClient::SimpleActiveCallback(),
+                  [&](const vpp_msgs::PickPlaceFeedbackConstPtr& f) {
+                    if (f->state == "place" && !canceled.exchange(true)) client.cancelGoal();
+                  });
+  ASSERT_TRUE(client.waitForResult(ros::Duration(600)));
+  ASSERT_TRUE(canceled);
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::PREEMPTED) << client.getState().toString();
+  const auto r = client.getResult();
+  ASSERT_TRUE(r);
+  EXPECT_FALSE(r->success);
+  EXPECT_NE(r->message.find("canceled by the client"), std::string::npos) << r->message;
+  EXPECT_NE(r->message.find("put down"), std::string::npos) << r->message;
+  const auto after = truth();
+  ASSERT_EQ(after.size(), 1u);
+  EXPECT_LT((after[0].translation() - before[0].translation()).norm(), 0.01)
+      << "put back where it was picked";
+  const auto again = sendAndWait(goal);
+  ASSERT_TRUE(again);
+  EXPECT_TRUE(again->success) << again->message;
 }
 
 // A client up before /use_sim_time stamps its goal in wall time (about 1.8e9 s). The goals

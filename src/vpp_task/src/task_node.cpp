@@ -31,6 +31,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <thread>
 
 #include "vpp_ros/node_main.h"
@@ -71,6 +72,9 @@ static_assert(ArmFailure::kGoalToleranceViolated ==
 using vpp_task::NoCubeSeen;
 using Failure = vpp_task::TaskFailure;
 using Retryable = vpp_task::RetryableFailure;
+struct GoalCanceled : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // Simulated-time stopwatch adding into one of the phases.
 enum Phase { kPerception = 0, kPlanning, kExecution, kManipulation, kServoing, kPhases };
@@ -211,7 +215,8 @@ class TaskNode : public vpp_task::TaskPorts {
     if (ahead > 0) ROS_INFO("task: goal %s waits behind %zu", id.c_str(), ahead);
   }
 
-  // A waiting goal is dropped untouched; the running one goes on to its end and reports it.
+  // A waiting goal is dropped untouched; the running one stops at its next step (feedback),
+  // puts down what it holds and ends PREEMPTED.
   void onCancel(GoalHandle goal) {
     std::lock_guard<std::mutex> l(goals_mutex_);
     GoalHandle waiting;
@@ -221,9 +226,9 @@ class TaskNode : public vpp_task::TaskPorts {
       r.message = "canceled before it started: nothing was done";
       waiting.setCanceled(r, r.message);
       recordGoals();
-    } else {
-      ROS_WARN("task: cancel of the running goal %s: it runs to its end and reports how it went",
-               goal.getGoalID().id.c_str());
+    } else if (has_active_ && active_.getGoalID().id == goal.getGoalID().id) {
+      cancel_requested_ = true;
+      ROS_WARN("task: goal %s canceled: it stops at its next step", goal.getGoalID().id.c_str());
     }
   }
 
@@ -253,11 +258,14 @@ class TaskNode : public vpp_task::TaskPorts {
       }
       const vpp_msgs::PickPlaceResult result = execute(goal.getGoal());
       std::lock_guard<std::mutex> l(goals_mutex_);
-      if (result.success)
+      if (cancel_requested_ && !result.success)
+        goal.setCanceled(result, result.message);
+      else if (result.success)
         goal.setSucceeded(result);
       else
         goal.setAborted(result, result.message);
       has_active_ = false;
+      cancel_requested_ = false;
       active_ = GoalHandle();
       recordGoals();
     }
@@ -476,6 +484,7 @@ class TaskNode : public vpp_task::TaskPorts {
       if (has_active_) active_.publishFeedback(f);
     }
     ROS_INFO("task: %s: %s", state.c_str(), msg.c_str());
+    throwIfCanceled("before " + state);
   }
 
   double now() const { return ros::Time::now().toSec(); }
@@ -569,6 +578,7 @@ class TaskNode : public vpp_task::TaskPorts {
     const ros::WallTime w0 = ros::WallTime::now();
     while (ros::ok()) {
       if (client.getState().isDone()) return true;
+      throwIfCanceled("mid-move");
       if (check) check();
       watchClock();
       if (sim_timeout > 0 && (ros::Time::now() - t0).toSec() > sim_timeout) return false;
@@ -576,6 +586,13 @@ class TaskNode : public vpp_task::TaskPorts {
       ros::WallDuration(0.005).sleep();
     }
     return false;
+  }
+
+  // The running goal's client canceled it: the sequence stops here, once (not a TaskFailure,
+  // so no retry catches it; the sequence's run() stops the arm).
+  void throwIfCanceled(const std::string& where) {
+    if (cancel_requested_ && cancellable_.exchange(false))
+      throw GoalCanceled("canceled by the client, " + where);
   }
 
   // Reports, once, a simulated clock that has not moved for kClockStall of wall time since
@@ -1206,13 +1223,16 @@ class TaskNode : public vpp_task::TaskPorts {
       phase_.fill(0);  // the cycle starts once everything it needs is up
       start = now();
       obstacles_.clear();
+      cancellable_ = true;
       r = vpp_task::PickPlaceSequence(tool_kin_, sequence_config_, *this, &finger_model_).run(g);
+      cancellable_ = false;
       obstacles_.clear();
       if (r.success) r.message += " in " + region;
       if (r.success && goal->use_tag)
         r.message =
             tags_.objectName(target_cube_) + " (tag " + std::to_string(goal->tag_id) + ") " + r.message;
     } catch (const std::exception& ex) {
+      cancellable_ = false;
       stop();
       r.success = false;
       r.message = ex.what();
@@ -1298,6 +1318,8 @@ class TaskNode : public vpp_task::TaskPorts {
   std::mutex goals_mutex_;                   // active_, has_active_, the goal record
   GoalHandle active_;
   bool has_active_ = false;
+  std::atomic<bool> cancel_requested_{false};  // the running goal's client canceled it
+  std::atomic<bool> cancellable_{false};       // its sequence runs: the next step throws GoalCanceled
   std::thread worker_;
   std::mutex start_mutex_;
   std::condition_variable start_cv_;
