@@ -46,8 +46,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
            number("verify_yaw_tolerance", 5, 0.1, 180, "deg",
                   "final look: the cube's turn from the yaw asked it accepts"),
            integer("max_cubes", 10, 1, 100, "", "the most cubes one all_cubes goal places"),
-           integer("max_waiting_goals", 8, 0, 1000, "",
-                   "goals taken to wait, in arrival order, while one runs (more are refused)"),
+           integer("max_waiting_goals", 8, 1, 1000, "",
+                   "goals taken to wait, in arrival order, while one runs (more are refused); at least 1, "
+                   "the place every goal passes through"),
            text("put_down", "origin",
                 "where an object still in the fingers after a failed goal or a restart goes: origin "
                 "(back where it was picked) or a scene.yaml place"),
