@@ -160,6 +160,7 @@ void Simulator::holdParkedCubes() {
 }
 
 void Simulator::updateArmCommand() {
+  qdd_des_ = ArmVector{};
   switch (mode_) {
     case Mode::kHold:
       qd_des_ = ArmVector{};
@@ -168,7 +169,7 @@ void Simulator::updateArmCommand() {
       if (steps_ < trajectory_start_) {
         qd_des_ = ArmVector{};  // a scheduled start: hold the setpoint until then
       } else {
-        trajectory_.sample((steps_ - trajectory_start_) * timestep(), &q_des_, &qd_des_);
+        trajectory_.sample((steps_ - trajectory_start_) * timestep(), &q_des_, &qd_des_, &qdd_des_);
       }
       break;
     case Mode::kVelocity:
@@ -274,13 +275,19 @@ Verdict Simulator::checkWorkspace(const ArmTrajectory& trajectory) {
 
 void Simulator::applyArmTorques() {
   const mjData* d = data_.get();
+  // The trajectory's acceleration through the arm's mass matrix (computed torque, as an
+  // industrial controller's model-based feedforward): the PD gains only correct what the
+  // model misses, and the arm keeps to its trajectory when it brakes.
+  std::vector<mjtNum> qdd(model_->nv, 0.0), inertial(model_->nv, 0.0);
+  for (int i = 0; i < kN; ++i) qdd[arm_dof_[i]] = qdd_des_[i];
+  mj_mulM(model_.get(), d, inertial.data(), qdd.data());
   for (int i = 0; i < kN; ++i) {
     const double e = q_des_[i] - d->qpos[arm_qpos_[i]];
     const double ed = qd_des_[i] - d->qvel[arm_dof_[i]];
     // Gravity and Coriolis from the model (qfrc_bias), the joint's own damping fed forward.
     const double damping = model_->dof_damping[arm_dof_[i]] * qd_des_[i];
-    const double tau =
-        scene_.sim.arm_kp[i] * e + scene_.sim.arm_kv[i] * ed + d->qfrc_bias[arm_dof_[i]] + damping;
+    const double tau = scene_.sim.arm_kp[i] * e + scene_.sim.arm_kv[i] * ed + d->qfrc_bias[arm_dof_[i]] +
+                       damping + inertial[arm_dof_[i]];
     data_->ctrl[arm_actuator_[i]] = std::clamp(tau, -limits_[i].effort, limits_[i].effort);
   }
 }

@@ -139,7 +139,8 @@ void ArmTrajectory::addPoint(double t, const ArmVector& q, const ArmVector* qd) 
   knots_.push_back(Knot{t, q, qd ? *qd : ArmVector{}});
 }
 
-void ArmTrajectory::sample(double t, ArmVector* q, ArmVector* qd) const {
+void ArmTrajectory::sample(double t, ArmVector* q, ArmVector* qd, ArmVector* qdd) const {
+  if (qdd) *qdd = ArmVector{};
   if (t >= duration()) {
     *q = knots_.back().q;
     *qd = hermite_ ? knots_.back().qd : ArmVector{};
@@ -163,6 +164,9 @@ void ArmTrajectory::sample(double t, ArmVector* q, ArmVector* qd) const {
     (*q)[j] = h00 * a.q[j] + h10 * h * a.qd[j] + h01 * b.q[j] + h11 * h * b.qd[j];
     const double d00 = 6 * s2 - 6 * s, d10 = 3 * s2 - 4 * s + 1, d01 = -6 * s2 + 6 * s, d11 = 3 * s2 - 2 * s;
     (*qd)[j] = (d00 * a.q[j] + d01 * b.q[j]) / h + d10 * a.qd[j] + d11 * b.qd[j];
+    if (!qdd) continue;
+    const double e00 = 12 * s - 6, e10 = 6 * s - 4, e01 = 6 - 12 * s, e11 = 6 * s - 2;
+    (*qdd)[j] = ((e00 * a.q[j] + e01 * b.q[j]) / h + e10 * a.qd[j] + e11 * b.qd[j]) / h;
   }
 }
 

@@ -54,6 +54,41 @@ TEST(Simulator, FollowsATrajectoryToTheObservePoseAndHoldsWithin1mrad) {
   EXPECT_LT(err, 1e-3) << "rest tracking error " << err << " rad";
 }
 
+// The trajectory's acceleration is fed forward through the mass matrix: braking at the
+// motion node's 8 rad/s^2, the arm keeps to its setpoint (PD alone lagged 8 mrad behind it
+// on this move).
+TEST(Simulator, AtEightRadPerSecondSquaredTheArmKeepsToItsSetpointWithinHalfAMilliradian) {
+  Simulator sim(projectScene(), kTestGl);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 3.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 6.0), TrajectoryStatus::State::kSucceeded);
+  runFor(&sim, 0.5);
+  const ArmVector from = sim.arm().q;
+  ArmVector to = from;
+  for (double& q : to) q += 0.3;  // within every joint's limits from q_ob
+  const double d = maxAbsError(from, to);
+  const double seconds = std::sqrt(6 * d / 8.0);  // one cubic, rest to rest: peak 6 d / T^2
+  JointTrajectory t = moveTo(to, seconds);
+  t.points.back().velocities.assign(7, 0.0);
+  ASSERT_TRUE(sim.followTrajectory(t, nullptr).ok());
+  // How far the arm is from its setpoint on the way, and from the end once there.
+  const double t0 = sim.time();
+  double worst = 0, lag = 0;
+  while (sim.time() < t0 + seconds + 0.3) {
+    const ArmVector before = sim.arm().q;
+    sim.step();
+    const ArmState a = sim.arm();
+    lag = std::max(lag, maxAbsError(before, a.q_desired));
+    if (sim.time() >= t0 + seconds) worst = std::max(worst, maxAbsError(sim.arm().q, to));
+  }
+  RecordProperty("end_error_mrad", std::to_string(worst * 1e3));
+  RecordProperty("lag_mrad", std::to_string(lag * 1e3));
+  EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kSucceeded)
+      << sim.trajectoryStatus().message;
+  EXPECT_LT(lag, 0.5e-3) << "behind its setpoint by " << lag << " rad";
+  EXPECT_LT(worst, 0.5e-3) << "off the end by " << worst << " rad after a " << seconds << " s move of " << d
+                           << " rad";
+}
+
 TEST(Simulator, AScheduledTrajectoryHoldsTheArmUntilItsStart) {
   Simulator sim(projectScene(), kTestGl);
   const ArmVector before = sim.arm().q;

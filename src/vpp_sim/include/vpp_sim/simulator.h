@@ -175,6 +175,7 @@ class Simulator {
   int64_t steps_ = 0;
   enum class Mode { kHold, kTrajectory, kVelocity } mode_ = Mode::kHold;
   ArmVector q_des_{}, qd_des_{};
+  ArmVector qdd_des_{};  // the trajectory's acceleration, fed forward through the mass matrix
   ArmTrajectory trajectory_;
   TrackingTolerances tolerances_;
   int64_t trajectory_start_ = 0;

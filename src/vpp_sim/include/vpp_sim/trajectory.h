@@ -101,7 +101,9 @@ class ArmTrajectory {
   void start(const ArmVector& q, const ArmVector& qd);
   void addPoint(double t, const ArmVector& q, const ArmVector* qd);
   double duration() const { return knots_.empty() ? 0 : knots_.back().t; }
-  void sample(double t, ArmVector* q, ArmVector* qd) const;
+  // Position and velocity at t, and (when asked) the acceleration: zero past the end and on
+  // a linear trajectory.
+  void sample(double t, ArmVector* q, ArmVector* qd, ArmVector* qdd = nullptr) const;
   const ArmVector& finalPositions() const { return knots_.back().q; }
   bool hermite() const { return hermite_; }
   // The largest |acceleration| of each joint over the whole spline (a cubic's is linear
