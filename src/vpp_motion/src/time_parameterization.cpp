@@ -9,7 +9,8 @@ namespace vpp_motion {
 namespace {
 
 constexpr int kJoints = vpp_world::kArmJoints;
-constexpr double kHoldDuration = 0.05;  // s: the trajectory of a path that does not move
+constexpr double kHoldDuration = 0.05;             // s: the trajectory of a path that does not move
+const double kCorner = std::cos(45 * M_PI / 180);  // a sharper turn at a knot is a corner
 
 // Peak |v| / vmax and |a| / amax of one Hermite segment, all joints.
 void segmentRatios(const TimedPoint& p0, const TimedPoint& p1, const TimingLimits& lim, double* vr,
@@ -34,21 +35,37 @@ void segmentRatios(const TimedPoint& p0, const TimedPoint& p1, const TimingLimit
 
 // A first timing from a path-speed profile: the path parameter s (joint-space arc length)
 // accelerates and brakes as fast as the tightest joint allows, limited at each knot by the
-// joint velocities and by the turn of the path there; forward and backward passes.
+// joint velocities and by the turn of the path there; forward and backward passes. A joint's
+// acceleration is q' s'' + q'' s'^2: where the path turns, its share q'' s'^2 is taken from
+// what the joint has for s''. The spline turns over the segments beside the knot, with twice
+// the turn over the shorter one at their ends.
 std::vector<double> pathSpeedDurations(std::vector<TimedPoint>* pts_io, const TimingLimits& lim) {
   std::vector<TimedPoint>& pts = *pts_io;
   const size_t n = pts.size();
-  std::vector<Eigen::Matrix<double, kJoints, 1>> dir(n - 1);
+  using Joints = Eigen::Matrix<double, kJoints, 1>;
+  std::vector<Joints> dir(n - 1);
   std::vector<double> ds(n - 1);
   for (size_t k = 0; k + 1 < n; ++k) {
     for (int i = 0; i < kJoints; ++i) dir[k][i] = pts[k + 1].q[i] - pts[k].q[i];
     ds[k] = dir[k].norm();
     dir[k] /= ds[k];
   }
-  auto segmentAccel = [&](size_t k) {  // path acceleration limit along segment k
+  // A corner (where two motions meet) is passed at rest: a spline through it at any speed
+  // swings wide of the path. Elsewhere |q''| at each knot (rad / rad^2).
+  std::vector<bool> corner(n, false);
+  std::vector<Joints> curve(n, Joints::Zero());
+  for (size_t k = 1; k + 1 < n; ++k) {
+    corner[k] = dir[k - 1].dot(dir[k]) < kCorner;
+    if (!corner[k]) curve[k] = 2 * (dir[k] - dir[k - 1]).cwiseAbs() / std::min(ds[k - 1], ds[k]);
+  }
+  // The path acceleration segment k allows at path speed `speed`: what each joint has left
+  // after the turns at its two knots.
+  auto segmentAccel = [&](size_t k, double speed) {
     double a = 1e9;
-    for (int i = 0; i < kJoints; ++i)
-      a = std::min(a, lim.acceleration[i] / std::max(std::abs(dir[k][i]), 1e-9));
+    for (int i = 0; i < kJoints; ++i) {
+      const double turn = std::max(curve[k][i], curve[k + 1][i]) * speed * speed;
+      a = std::min(a, std::max(lim.acceleration[i] - turn, 0.0) / std::max(std::abs(dir[k][i]), 1e-9));
+    }
     return a;
   };
   std::vector<double> vmax(n, 0.0);
@@ -57,23 +74,25 @@ std::vector<double> pathSpeedDurations(std::vector<TimedPoint>* pts_io, const Ti
     for (int i = 0; i < kJoints; ++i) {
       const double d = std::max(std::abs(dir[k - 1][i]), std::abs(dir[k][i]));
       v = std::min(v, lim.velocity[i] / std::max(d, 1e-9));
-      // Turning at the knot: the joint's velocity changes by |delta dir| sdot over about
-      // ds / sdot of time.
-      const double turn = std::abs(dir[k][i] - dir[k - 1][i]);
-      if (turn > 1e-9) v = std::min(v, std::sqrt(lim.acceleration[i] * 0.5 * (ds[k - 1] + ds[k]) / turn));
+      // Turning at the knot takes the joint's whole acceleration at this speed.
+      if (curve[k][i] > 1e-12) v = std::min(v, std::sqrt(lim.acceleration[i] / curve[k][i]));
     }
-    vmax[k] = v;
+    vmax[k] = corner[k] ? 0.0 : v;
   }
+  // One step of a pass over segment k from speed s0: the acceleration allowed at the faster
+  // end it reaches, found by one refinement (the turn's share grows with the speed).
+  auto reach = [&](size_t k, double s0) {
+    const double first = std::sqrt(s0 * s0 + 2 * segmentAccel(k, s0) * ds[k]);
+    return std::sqrt(s0 * s0 + 2 * segmentAccel(k, first) * ds[k]);
+  };
   std::vector<double> sdot = vmax;
-  for (size_t k = 0; k + 1 < n; ++k)
-    sdot[k + 1] = std::min(sdot[k + 1], std::sqrt(sdot[k] * sdot[k] + 2 * segmentAccel(k) * ds[k]));
-  for (size_t k = n - 1; k > 0; --k)
-    sdot[k - 1] = std::min(sdot[k - 1], std::sqrt(sdot[k] * sdot[k] + 2 * segmentAccel(k - 1) * ds[k - 1]));
+  for (size_t k = 0; k + 1 < n; ++k) sdot[k + 1] = std::min(sdot[k + 1], reach(k, sdot[k]));
+  for (size_t k = n - 1; k > 0; --k) sdot[k - 1] = std::min(sdot[k - 1], reach(k - 1, sdot[k]));
   std::vector<double> dur(n - 1);
   for (size_t k = 0; k + 1 < n; ++k) {
     const double v = sdot[k] + sdot[k + 1];
     // From rest to rest within one segment (no knot between): accelerate, then brake.
-    dur[k] = v > 1e-9 ? 2 * ds[k] / v : 2 * std::sqrt(ds[k] / segmentAccel(k));
+    dur[k] = v > 1e-9 ? 2 * ds[k] / v : 2 * std::sqrt(ds[k] / segmentAccel(k, 0));
     dur[k] = std::max(dur[k], 1e-4);
   }
   // Knot velocities along the mean of the neighbouring directions (exact on straight

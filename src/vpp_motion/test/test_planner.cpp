@@ -190,6 +190,39 @@ TEST_F(Planning, TheTimeOptimalBoundIsBangBangOnOneJointAndBelowEveryTrajectory)
   }
 }
 
+// A curved path (a Cartesian line's IK waypoints turn a little at each one): the spline's
+// accelerations at the turns are budgeted where they happen, so the trajectory keeps to the
+// limits without a slow-down of all of it, at its bound; and a sharp corner (two moves
+// joined) is passed at rest, at the corner itself.
+TEST_F(Planning, CurvesAreTimedWhereTheyTurnAndCornersArePassedAtRest) {
+  const auto limits = vpp_motion::timingLimits(kin, 8.0);
+  std::vector<vpp_motion::ArmVector> arc;
+  for (int k = 0; k <= 60; ++k) {
+    auto q = kObserve;
+    q[1] += 0.6 * std::sin(k * M_PI / 60);
+    q[3] += 0.6 * (1 - std::cos(k * M_PI / 60));
+    arc.push_back(q);
+  }
+  const auto traj = vpp_motion::timeParameterize(arc, limits);
+  const auto check = vpp_motion::checkTiming(traj, limits);
+  EXPECT_LE(check.velocity_ratio, 1 + 1e-6);
+  EXPECT_LE(check.acceleration_ratio, 1 + 1e-6);
+  const double bound = vpp_motion::timeOptimalDuration(arc, limits);
+  std::printf("arc: bound %.3f s, trajectory %.3f s\n", bound, traj.back().t);
+  EXPECT_LT(traj.back().t, 1.02 * bound);
+
+  auto mid = kObserve, end = kObserve;
+  mid[0] += 0.5;
+  end[0] += 0.5, end[2] += 0.5;
+  const auto joined = vpp_motion::timeParameterize({kObserve, mid, end}, limits);
+  const auto at_corner = std::find_if(joined.begin(), joined.end(), [&](const auto& p) {
+    return vpp_motion::linfDistance(p.q, mid) < 1e-12;
+  });
+  ASSERT_NE(at_corner, joined.end());
+  for (double v : at_corner->qd) EXPECT_EQ(v, 0);
+  EXPECT_LE(vpp_motion::checkTiming(joined, limits).acceleration_ratio, 1 + 1e-6);
+}
+
 TEST_F(Planning, TinyAndZeroMotionsGetShortTrajectories) {
   // A 1e-5 rad move once took 20000 s: both ends at rest and no knot between.
   const auto limits = vpp_motion::timingLimits(kin, 2.0);

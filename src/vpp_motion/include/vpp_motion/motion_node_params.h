@@ -21,10 +21,9 @@ inline std::vector<vpp_ros::ParamSpec> motionNodeParams() {
                   "joint acceleration limit of the timed trajectories (KUKA publishes none for the iiwa 14; "
                   "8 is 20 % "
                   "under the simulator's safety limit of 10, docs/results.md)"),
-           number(
-               "velocity_margin", 0.9, 0.1, 1, "",
-               "of the URDF's velocity limits every trajectory is timed at: the simulated arm's PD servo "
-               "overshoots its setpoint's speed by up to 10 % at 8 rad/s^2 (make bench-chaos measures it)"),
+           number("velocity_margin", 0.97, 0.1, 1, "",
+                  "of the URDF's velocity limits every trajectory is timed at: the simulated arm tracks its "
+                  "setpoint's speed within 0.2 % (make bench-chaos measures it); a real controller's margin"),
            integer("baseline_prm_nodes", 2000, 10, 100000, "", "roadmap size N of the 2018 PRM replica"),
            integer("baseline_prm_neighbours", 50, 1, 1000, "", "neighbours K each roadmap node is joined to"),
            text("roadmap_dir", "", "where the replica's roadmap is cached (empty: not saved)"),
