@@ -71,9 +71,10 @@ double armSpeed() {
 
 }  // namespace
 
-// Killed twice with SIGKILL: while the task servoes on its detections (the topic goes
-// quiet; the arm holds on the simulator's watchdog) and while it looks at the placed cube
-// (a service call in flight). roslaunch respawns it; the task carries on.
+// Killed twice with SIGKILL: as the arm leaves for the pre-grasp (its look waits for the
+// respawned node) and while it looks at the placed cube (a service call in flight).
+// roslaunch respawns it; the task carries on. (The servo starts from the pre-grasp look's
+// frame and mostly needs no other, so a kill "while servoing" no longer finds it running.)
 TEST(Faults, ThePerceptionNodeKilledMidTaskIsRespawnedAndTheCubeStillPlaced) {
   spawnRandom(1, 51);
   ASSERT_TRUE(ros::service::waitForService("perception/detect", ros::Duration(60)));
@@ -81,7 +82,7 @@ TEST(Faults, ThePerceptionNodeKilledMidTaskIsRespawnedAndTheCubeStillPlaced) {
   ASSERT_GT(first, 0);
   std::atomic<int> kills{0};
   const auto r = sendAndWait(goalAt("table_spot", 0.3), [&](const vpp_msgs::PickPlaceFeedback& f) {
-    if ((f.state == "servo" && kills == 0) || (f.state == "verify" && kills == 1)) {
+    if ((f.state == "plan_pregrasp" && kills == 0) || (f.state == "verify" && kills == 1)) {
       const int pid = nodePid("/vpp_perception");
       if (pid > 0 && kill(pid, SIGKILL) == 0) {
         std::printf("killed vpp_perception (pid %d) at %s\n", pid, f.state.c_str());
@@ -180,13 +181,22 @@ TEST(Faults, AClockStalledFor5sMidTrajectoryIsReportedAndTheMoveGoesOnWhenItResu
   std::vector<std::string> said;
   std::thread staller;
   double frozen_for = -1;  // s of simulated time that passed during the stall
+  // The arm's speed from every joint state (a subscriber per reading would lag a short move).
+  std::atomic<double> speed{0};
+  ros::NodeHandle nh;
+  const ros::Subscriber joints = nh.subscribe<sensor_msgs::JointState>(
+      "joint_states", 10, [&](const sensor_msgs::JointState::ConstPtr& m) {
+        double v = 0;
+        for (size_t k = 0; k < 7 && k < m->velocity.size(); ++k) v = std::max(v, std::abs(m->velocity[k]));
+        speed = v;
+      });
   const auto r = sendAndWait(goalAt("shelf", 0.2), [&](const vpp_msgs::PickPlaceFeedback& f) {
     said.push_back(f.state + ": " + f.message);
     if (f.state == "place" && !paused.exchange(true)) {
       staller = std::thread([&] {
         // Mid-trajectory: once the arm is under way (the simulator runs fast while it moves).
         const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(20);
-        while (armSpeed() < 0.2 && ros::WallTime::now() < give_up) continue;
+        while (speed < 0.2 && ros::WallTime::now() < give_up) ros::WallDuration(0.001).sleep();
         std_srvs::SetBool p;
         p.request.data = true;
         EXPECT_TRUE(ros::service::call("sim/pause", p) && p.response.success) << p.response.message;

@@ -430,8 +430,9 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   const ServoOutcome servoed = ports_.servo(face, pregrasp);
   r->ibvs_final_rms_px = servoed.final_rms_px;
   r->ibvs_iterations = servoed.iterations;
+  // A servo that did not move the arm leaves the look from the pre-grasp as good as a new one.
   centre = face.centre();
-  face = look("second look", {}, &centre);
+  if (servoed.moved) face = look("second look", {}, &centre);
   const Eigen::Isometry3d grasp =
       graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0), wide_grasp_);
   ports_.feedback("grasp", "approach and close");

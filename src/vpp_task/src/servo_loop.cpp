@@ -13,11 +13,16 @@ ServoLoopResult runServoLoop(ServoPorts& ports, const vpp_motion::Kinematics& ca
   // belong to another one.
   Eigen::Vector3d tracked = camera_kin.tipPose(ports.joints()).inverse() * cube_centre_world;
   int lost = 0;
+  bool moving = false;  // a velocity commanded since the last stop: an arm never set moving needs no stop
+  auto stop = [&] {
+    if (moving) ports.stop();
+    moving = false;
+  };
   ServoFrame frame;
   while (ports.nextFrame(t0 + config.timeout_s, &frame)) {
     const int k = trackFace(frame.faces, tracked, config.max_jump);
     if (k < 0) {
-      ports.stop();
+      stop();
       if (++lost > config.max_lost_frames)
         throw RetryableFailure("servo: the cube was lost from view (" + frame.status + ")");
       continue;
@@ -35,8 +40,9 @@ ServoLoopResult runServoLoop(ServoPorts& ports, const vpp_motion::Kinematics& ca
     ports.report(report);
     if (r.converged) break;
     ports.commandVelocity(cameraTwistToJointVelocities(camera_kin, ports.joints(), st.twist, {}));
+    moving = r.moved = true;
   }
-  ports.stop();
+  stop();
   return r;
 }
 

@@ -469,6 +469,12 @@ class TaskNode : public vpp_task::TaskPorts {
     tag_detections_ = m;
   }
 
+  // The latest joint state has every arm joint slower than kRestSpeed.
+  bool atRest() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return have_joints_ && arm_at_rest_;
+  }
+
   vpp_motion::ArmVector joints() override {
     std::lock_guard<std::mutex> l(mutex_);
     if (!have_joints_) throw Failure("no joint states");
@@ -628,6 +634,7 @@ class TaskNode : public vpp_task::TaskPorts {
     g.trajectory = t;
     arm_.sendGoal(g);
     arm_goal_sent_ = true;
+    ++arm_goals_;
     const bool done = waitDone(arm_, 0, config_.arm_result_timeout, [&] {
       if (held_edge > 0 && lostHold()) {
         arm_.cancelGoal();
@@ -842,6 +849,8 @@ class TaskNode : public vpp_task::TaskPorts {
       // The servo follows the kind of cube this face is on: a tagged cube by its tag.
       servo_cube_ = d.faces[k].tag_id < 0 ? -1 : tagCube(d.faces[k].tag_id);
       servo_tag_ = d.faces[k].tag_id;
+      last_look_ = boost::make_shared<const vpp_msgs::CubeDetections>(d);
+      last_look_arm_goals_ = arm_goals_;
       return objectFace(d.faces[k], camera);
     }
     // Still dark: not "no cube", which would end an all_cubes goal as done.
@@ -959,6 +968,7 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     arm_.sendGoal(g);
     arm_goal_sent_ = true;
+    ++arm_goals_;
   }
 
   // Brings the arm to rest near where it is (from a servo's velocity, at servo_acceleration).
@@ -969,6 +979,11 @@ class TaskNode : public vpp_task::TaskPorts {
     } catch (const Failure&) {
       // No joint state to stop from: the controller holds where it is.
       if (arm_goal_sent_) arm_.cancelGoal();
+      return;
+    }
+    // Already still: the last goal (a servo step ends at rest) is done and the joints rest.
+    if (arm_goal_sent_ && arm_.getState().isDone() && atRest()) {
+      servo_velocity_ = vpp_motion::ArmVector{};
       return;
     }
     const auto points =
@@ -983,7 +998,7 @@ class TaskNode : public vpp_task::TaskPorts {
   // pre-grasp pose. Returns the final RMS error (px).
   vpp_task::ServoOutcome servo(const vpp_task::ObjectFace& face, const Eigen::Isometry3d& pregrasp) override {
     vpp_task::ServoOutcome out;
-    out.final_rms_px = servoLoop(face, pregrasp, &out.iterations);
+    out.final_rms_px = servoLoop(face, pregrasp, &out.iterations, nullptr, &out.moved);
     return out;
   }
 
@@ -1036,7 +1051,15 @@ class TaskNode : public vpp_task::TaskPorts {
       return c;
     }
     bool cubeFrame(vpp_task::ServoFrame* frame) {
-      const vpp_msgs::CubeDetections::ConstPtr d = takeNewer(node_.detections_);
+      vpp_msgs::CubeDetections::ConstPtr d;
+      // The first frame is the look's that chose the face when the arm has not moved since.
+      if (!first_taken_ && node_.last_look_ && node_.last_look_arm_goals_ == node_.arm_goals_) {
+        d = node_.last_look_;
+        last_ = d->header;
+      } else {
+        d = takeNewer(node_.detections_);
+      }
+      first_taken_ = true;
       if (!d) return false;
       frame->faces = node_.sightings(*d, kMarkedOnly);
       frame->corners.clear();
@@ -1091,11 +1114,12 @@ class TaskNode : public vpp_task::TaskPorts {
     int tag_cube_;
     ros::Subscriber sub_;
     std_msgs::Header last_;
+    bool first_taken_ = false;
     ros::WallTime last_frame_wall_ = ros::WallTime::now();
   };
 
   double servoLoop(const vpp_task::ObjectFace& face_world, const Eigen::Isometry3d& pregrasp, int* iterations,
-                   double* first_rms = nullptr) {
+                   double* first_rms = nullptr, bool* moved = nullptr) {
     const double t0 = now();
     const Eigen::Isometry3d desired = (pregrasp * tool_to_camera_).inverse() * face_world.pose;
     // A tagged cube is servoed on its tag's corners, a marked one on its blue face's.
@@ -1114,6 +1138,7 @@ class TaskNode : public vpp_task::TaskPorts {
     phase_[kServoing] += now() - t0;
     *iterations = r.iterations;
     if (first_rms) *first_rms = r.first_rms_px;
+    if (moved) *moved = r.moved;
     return r.iterations > 0 ? r.final_rms_px : 1e9;
   }
 
@@ -1291,6 +1316,9 @@ class TaskNode : public vpp_task::TaskPorts {
   ros::Time finger_stamp_;
   std::condition_variable joints_cv_;
   uint64_t joint_messages_ = 0;
+  uint64_t arm_goals_ = 0;  // arm goals sent, ever: a look's frame is current while none follow it
+  uint64_t last_look_arm_goals_ = 0;
+  vpp_msgs::CubeDetections::ConstPtr last_look_;  // the last detect's frame that gave a face
   bool arm_at_rest_ = false;
   static constexpr double kRestSpeed = 0.05;  // rad/s: every arm joint slower is at rest
   static constexpr std::chrono::milliseconds kRestWait{500};

@@ -145,6 +145,27 @@ TEST_F(Loop, ServoFromThreeCentimetresAndTenDegreesOffConvergesBelowHalfAPixel) 
   EXPECT_TRUE(tool_kin.withinLimits(world.q));
 }
 
+// Already where the face should be seen: one frame, no motion, no stop sent (a stop is a
+// 0.1 s trajectory the arm would wait through).
+TEST_F(Loop, AFirstFrameWithinTheGoalEndsTheLoopWithoutMovingOrStopping) {
+  const Eigen::Isometry3d face = topFace(0.55, 0.05, 0.4);
+  Eigen::Isometry3d desired = Eigen::Isometry3d::Identity();
+  desired.translation() = Eigen::Vector3d(-0.025, -0.025, 0.20);
+  std::mt19937 rng(3);
+  const auto ik = camera_kin.solveIk(face * desired.inverse(), kObserve, {}, &rng);
+  ASSERT_TRUE(ik.ok);
+  vpp_task::IbvsController servo(camera, points, desired);
+  KinematicServoWorld world(*this, face, ik.q);
+  vpp_task::ServoLoopConfig config;
+  const auto r =
+      vpp_task::runServoLoop(world, camera_kin, servo, vpp_task::cubeCentre(face, cube.edge), config);
+  EXPECT_TRUE(r.converged);
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_EQ(world.frames, 1);
+  EXPECT_EQ(world.stops, 0);
+  EXPECT_EQ(world.q, ik.q);
+}
+
 TEST_F(Loop, ServoLoopGivesUpOnALostCubeAndStopsAtItsTimeout) {
   const Eigen::Isometry3d face = topFace(0.55, 0.05, 0.4);
   Eigen::Isometry3d desired = Eigen::Isometry3d::Identity();
@@ -157,14 +178,30 @@ TEST_F(Loop, ServoLoopGivesUpOnALostCubeAndStopsAtItsTimeout) {
   const Eigen::Vector3d centre = vpp_task::cubeCentre(face, cube.edge);
   vpp_task::ServoLoopConfig config;
   {
-    // The face hidden: lost after max_lost_frames + 1 frames, the arm stopped at each.
+    // The face hidden from the start: lost after max_lost_frames + 1 frames; the arm never
+    // moved, so no stop was sent.
     vpp_task::IbvsController servo(camera, points, desired);
     KinematicServoWorld world(*this, face, ik.q);
     world.hidden = true;
     EXPECT_THROW(vpp_task::runServoLoop(world, camera_kin, servo, centre, config),
                  vpp_task::RetryableFailure);
     EXPECT_EQ(world.frames, config.max_lost_frames + 1);
-    EXPECT_EQ(world.stops, config.max_lost_frames + 1);
+    EXPECT_EQ(world.stops, 0);
+  }
+  {
+    // Hidden once the arm moves: stopped at the first frame without it, and only then.
+    vpp_task::IbvsController servo(camera, points, desired);
+    struct HidingWorld : KinematicServoWorld {
+      using KinematicServoWorld::KinematicServoWorld;
+      void commandVelocity(const vpp_motion::ArmVector& v) override {
+        KinematicServoWorld::commandVelocity(v);
+        hidden = true;
+      }
+    } world(*this, face, ik.q);
+    EXPECT_THROW(vpp_task::runServoLoop(world, camera_kin, servo, centre, config),
+                 vpp_task::RetryableFailure);
+    EXPECT_EQ(world.stops, 1);
+    EXPECT_EQ(world.qd, vpp_motion::ArmVector{});
   }
   {
     // Too little time to converge: not converged, still stopped.

@@ -67,6 +67,7 @@ struct HeldObject {
 struct ServoOutcome {
   double final_rms_px = 0;
   int iterations = 0;
+  bool moved = true;  // false: the look before it was already within the goal, the arm stayed
 };
 
 // What the sequence drives. Every call blocks until done and throws a TaskFailure (with

@@ -50,13 +50,15 @@ struct ServoLoopConfig {
 
 struct ServoLoopResult {
   bool converged = false;
+  bool moved = false;  // a velocity was commanded (else the arm stayed where the first frame was)
   int iterations = 0;
   double first_rms_px = -1, final_rms_px = -1;
 };
 
 // IBVS with `ibvs` until its RMS error is below the goal or the time is out; the cube
 // servoed on is tracked by its centre, starting at `cube_centre_world`. Throws
-// RetryableFailure (sequence.h) when the cube is lost from view. Stops the arm at the end.
+// RetryableFailure (sequence.h) when the cube is lost from view. Stops the arm at the end and
+// when the cube is out of view, if it set it moving (a first frame within the goal: no motion).
 ServoLoopResult runServoLoop(ServoPorts& ports, const vpp_motion::Kinematics& camera_kin,
                              IbvsController& ibvs, const Eigen::Vector3d& cube_centre_world,
                              const ServoLoopConfig& config);
