@@ -31,6 +31,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -275,11 +276,31 @@ class TaskNode : public vpp_task::TaskPorts {
   // server's first status (which would make the clients call them LOST).
   void answerOrphans(const std::string& settled) {
     if (orphan_running_.empty() && orphan_waiting_.empty()) return;
-    orphan_pub_ = nh_.advertise<vpp_msgs::PickPlaceActionResult>("pick_place/result", 10);
+    // Answered once every client of those goals (its node named in the goal's id) has
+    // connected, or after 3 s.
+    std::set<std::string> callers;
+    for (const auto& id : orphan_waiting_) callers.insert(vpp_task::goalCaller(id));
+    if (!orphan_running_.empty()) callers.insert(vpp_task::goalCaller(orphan_running_));
+    callers.erase("");
+    struct Connected {
+      std::mutex mutex;
+      std::set<std::string> names;
+    };
+    const auto connected = std::make_shared<Connected>();  // outlives this call with the publisher
+    orphan_pub_ = nh_.advertise<vpp_msgs::PickPlaceActionResult>(
+        "pick_place/result", 10, [connected](const ros::SingleSubscriberPublisher& p) {
+          std::lock_guard<std::mutex> l(connected->mutex);
+          connected->names.insert(p.getSubscriberName());
+        });
+    auto allConnected = [&] {
+      std::lock_guard<std::mutex> l(connected->mutex);
+      if (connected->names.empty()) return false;
+      for (const auto& c : callers)
+        if (!connected->names.count(c)) return false;
+      return true;
+    };
     const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(3);
-    while (ros::ok() && orphan_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < give_up)
-      ros::WallDuration(0.02).sleep();
-    ros::WallDuration(0.3).sleep();  // the other clients' connections
+    while (ros::ok() && !allConnected() && ros::WallTime::now() < give_up) ros::WallDuration(0.02).sleep();
     auto answer = [this](const std::string& id, const std::string& text) {
       vpp_msgs::PickPlaceActionResult m;
       m.header.stamp = ros::Time::now();

@@ -51,3 +51,11 @@ TEST(GoalQueue, PopWaitsForAPushAndCloseWakesIt) {
   EXPECT_FALSE(popped);
   EXPECT_FALSE(q.push("b", 1));
 }
+
+TEST(GoalQueue, AGoalsCallerIsReadFromItsId) {
+  EXPECT_EQ(vpp_task::goalCaller("/bench_task-3-12.345000000"), "/bench_task");
+  EXPECT_EQ(vpp_task::goalCaller("/ns/load_client_4-1-1797728538.180"), "/ns/load_client_4");
+  EXPECT_EQ(vpp_task::goalCaller("no-dashes"), "");
+  EXPECT_EQ(vpp_task::goalCaller("nodash"), "");
+  EXPECT_EQ(vpp_task::goalCaller(""), "");
+}

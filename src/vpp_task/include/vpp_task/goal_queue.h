@@ -74,4 +74,14 @@ class GoalQueue {
   bool closed_ = false;
 };
 
+// The node that sent an actionlib goal, from its id: actionlib's clients (C++ and Python)
+// make ids "<caller node>-<count>-<stamp>". Empty for an id of another form.
+inline std::string goalCaller(const std::string& goal_id) {
+  const auto stamp = goal_id.rfind('-');
+  if (stamp == std::string::npos || stamp == 0) return "";
+  const auto count = goal_id.rfind('-', stamp - 1);
+  if (count == std::string::npos || count == 0) return "";
+  return goal_id.substr(0, count);
+}
+
 }  // namespace vpp_task
