@@ -30,6 +30,8 @@ Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
   model_ = loadModelFromXml(buildSceneMjcf(scene_));
   data_ = makeData(model_.get());
   const mjModel* m = model_.get();
+  ff_qdd_.assign(m->nv, 0.0);
+  ff_torque_.assign(m->nv, 0.0);
   limits_ = vpp_world::loadJointLimits(scene_.urdf_path, vpp_world::armJointNames());
   finger_limit_ = vpp_world::loadJointLimits(scene_.urdf_path, {kFingerJoint})[0];
   for (int i = 0; i < kN; ++i) {
@@ -278,16 +280,15 @@ void Simulator::applyArmTorques() {
   // The trajectory's acceleration through the arm's mass matrix (computed torque, as an
   // industrial controller's model-based feedforward): the PD gains only correct what the
   // model misses, and the arm keeps to its trajectory when it brakes.
-  std::vector<mjtNum> qdd(model_->nv, 0.0), inertial(model_->nv, 0.0);
-  for (int i = 0; i < kN; ++i) qdd[arm_dof_[i]] = qdd_des_[i];
-  mj_mulM(model_.get(), d, inertial.data(), qdd.data());
+  for (int i = 0; i < kN; ++i) ff_qdd_[arm_dof_[i]] = qdd_des_[i];
+  mj_mulM(model_.get(), d, ff_torque_.data(), ff_qdd_.data());
   for (int i = 0; i < kN; ++i) {
     const double e = q_des_[i] - d->qpos[arm_qpos_[i]];
     const double ed = qd_des_[i] - d->qvel[arm_dof_[i]];
     // Gravity and Coriolis from the model (qfrc_bias), the joint's own damping fed forward.
     const double damping = model_->dof_damping[arm_dof_[i]] * qd_des_[i];
     const double tau = scene_.sim.arm_kp[i] * e + scene_.sim.arm_kv[i] * ed + d->qfrc_bias[arm_dof_[i]] +
-                       damping + inertial[arm_dof_[i]];
+                       damping + ff_torque_[arm_dof_[i]];
     data_->ctrl[arm_actuator_[i]] = std::clamp(tau, -limits_[i].effort, limits_[i].effort);
   }
 }

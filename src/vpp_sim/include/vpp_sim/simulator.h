@@ -176,6 +176,7 @@ class Simulator {
   enum class Mode { kHold, kTrajectory, kVelocity } mode_ = Mode::kHold;
   ArmVector q_des_{}, qd_des_{};
   ArmVector qdd_des_{};  // the trajectory's acceleration, fed forward through the mass matrix
+  std::vector<mjtNum> ff_qdd_, ff_torque_;  // that feed-forward's buffers, nv long, kept between steps
   ArmTrajectory trajectory_;
   TrackingTolerances tolerances_;
   int64_t trajectory_start_ = 0;
