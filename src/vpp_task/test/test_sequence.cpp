@@ -26,6 +26,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
   // out after the pre-place move, a put-down stopped short by the surface, a cube landing
   // off its spot.
   int misses = 0, losses = 0, refused_approaches = 0;
+  bool servo_moves = true;   // false: the servo ends at its first frame, the arm not moved
+  int detects = 0;           // detect calls
   int slips_in_transit = 0;  // the cube lands on the surface below it, or at slip_lands_at
   Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
   bool stall_put_down = false;
@@ -145,6 +147,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   vpp_task::ObjectFace detect(const std::string&, const std::vector<Eigen::Vector3d>& placed,
                               const Eigen::Vector3d* near) override {
     const Eigen::Isometry3d cam = camera.tipPose(q);
+    ++detects;
     const bool later_look = looks++ > 0;
     int best = -1;
     double best_d = 1e9;
@@ -167,7 +170,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
       --losses;
       throw vpp_task::RetryableFailure("servo: the cube was lost from view");
     }
-    reach(pregrasp, "servo");  // an ideal servo
+    if (!servo_moves) return {0.3, 1, false};  // the look before it was within the goal
+    reach(pregrasp, "servo");                  // an ideal servo
     return {0.3, 40};
   }
   void stop() override { ++stops; }
@@ -329,6 +333,24 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
     world.moves.clear();
     world.tool_after.clear();
   }
+}
+
+// A servo that ended at its first frame (the pre-grasp look's) did not move the arm: that
+// look is the second one, no other is taken, and the cube is placed as well.
+TEST_F(Sequence, AServoThatDidNotMoveTheArmTakesNoSecondLook) {
+  addCube(0.55, 0.02, 0.3);
+  const auto moving = run(goalAt("table_spot", 0.5));
+  ASSERT_TRUE(moving.success) << moving.message;
+  const int looks_moving = world.detects;
+  world.cubes.clear();
+  world.detects = 0;
+  addCube(0.55, 0.02, 0.3);
+  world.servo_moves = false;
+  const auto r = run(goalAt("table_spot", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(world.detects, looks_moving - 1);
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("table_spot")).norm(), 1e-5);
+  EXPECT_LT(yawError(0, 0.5), 1e-5);
 }
 
 // A neighbour that perception sees larger from above the cube being picked (the seed-33
