@@ -48,6 +48,62 @@ TEST(Task, ACubeAtARandomPoseIsPlacedInTheBowl) { pickAndPlace(6, "bowl", -0.5);
 
 TEST(Task, ACubeAtARandomPoseIsPlacedOnTheShelf) { pickAndPlace(8, "shelf", 1.2); }
 
+// The release lets the arm go as soon as the fingers are clear of the cube: the retreat's
+// trajectory is sent while the release's gripper goal still runs, with the fingers already
+// 1.5 mm or more wider than where they stopped on the cube, and the cube stays placed.
+TEST(Task, TheRetreatStartsOnceTheFingersAreClearOfTheCubeBeforeTheReleaseEnds) {
+  struct Seen {
+    std::mutex m;
+    double stall = -1, gap = 0, gap_at_retreat = -1;
+    ros::Time release_sent, release_done, retreat_sent;
+  } seen;
+  ros::NodeHandle nh;
+  auto results = nh.subscribe<control_msgs::GripperCommandActionResult>(
+      "gripper_controller/gripper_cmd/result", 10,
+      [&](const control_msgs::GripperCommandActionResultConstPtr& r) {
+        std::lock_guard<std::mutex> l(seen.m);
+        if (r->result.stalled && seen.stall < 0) seen.stall = r->result.position;
+        if (!seen.release_sent.isZero() && seen.release_done.isZero()) seen.release_done = r->header.stamp;
+      });
+  auto grips = nh.subscribe<control_msgs::GripperCommandActionGoal>(
+      "gripper_controller/gripper_cmd/goal", 10,
+      [&](const control_msgs::GripperCommandActionGoalConstPtr& g) {
+        std::lock_guard<std::mutex> l(seen.m);
+        if (seen.stall > 0 && seen.release_sent.isZero() && g->goal.command.position > seen.stall)
+          seen.release_sent = g->header.stamp;
+      });
+  auto arm = nh.subscribe<control_msgs::FollowJointTrajectoryActionGoal>(
+      "arm_controller/follow_joint_trajectory/goal", 10,
+      [&](const control_msgs::FollowJointTrajectoryActionGoalConstPtr& g) {
+        std::lock_guard<std::mutex> l(seen.m);
+        if (!seen.release_sent.isZero() && seen.retreat_sent.isZero()) {
+          seen.retreat_sent = g->header.stamp;
+          seen.gap_at_retreat = seen.gap;
+        }
+      });
+  const std::string finger = vpp_ros::findSpec(vpp_task::taskNodeParams(), "finger_joint").text_default;
+  auto joints = nh.subscribe<sensor_msgs::JointState>(
+      "joint_states", 100, [&](const sensor_msgs::JointStateConstPtr& j) {
+        std::lock_guard<std::mutex> l(seen.m);
+        for (size_t k = 0; k < j->name.size() && k < j->position.size(); ++k)
+          if (j->name[k] == finger) seen.gap = 2 * j->position[k];
+      });
+  pickAndPlace(12, "table_spot", -0.4);
+  ros::Duration(0.5).sleep();
+  std::lock_guard<std::mutex> l(seen.m);
+  ASSERT_GT(seen.stall, 0) << "the fingers never stopped on the cube";
+  ASSERT_FALSE(seen.release_sent.isZero()) << "no release was seen";
+  ASSERT_FALSE(seen.retreat_sent.isZero()) << "no arm goal followed the release";
+  ASSERT_FALSE(seen.release_done.isZero()) << "the release never ended";
+  std::printf(
+      "release: sent %.3f s, retreat sent %.3f s later (fingers %.1f mm, stopped at %.1f), release ended "
+      "%.3f s after it\n",
+      seen.release_sent.toSec(), (seen.retreat_sent - seen.release_sent).toSec(), seen.gap_at_retreat * 1e3,
+      seen.stall * 1e3, (seen.release_done - seen.release_sent).toSec());
+  EXPECT_LT(seen.retreat_sent, seen.release_done) << "the retreat waited for the release to end";
+  EXPECT_GE(seen.gap_at_retreat, seen.stall + 0.0015) << "the retreat started with the fingers on the cube";
+}
+
 TEST(Task, ThreeCubesAreAllPlaced) {
   spawnRandom(3, 21);
   const std::vector<std::pair<std::string, double>> goals = {

@@ -325,7 +325,7 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   ports_.feedback("release", "open");
   // Only 5 mm clear of the cube each side: fully open (85 mm) fingers knocked the
   // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).
-  ports_.grip(releaseOpening(grasp_width_), "release");
+  ports_.release(releaseOpening(grasp_width_), config_.release_clear, "release");
   verify(place, target, yaw, r);
   ports_.feedback("home", "to q_ob");
   // Above the cubes (at the final look, at least the retreat's 10 cm), the fingers open
@@ -334,14 +334,14 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   ports_.moveJoints(config_.q_observe, 0, "home");
 }
 
-// The final look, from as high above the target as the pre-grasp was above the cube where
-// the arm reaches that (2 cm lower each time it cannot), else from the retreat. The retreat
-// goes straight up to that height when it can: one move, not a retreat and a planned one.
+// The final look, from final_look_height above the target where the arm reaches that (2 cm
+// lower each time it cannot), else from the retreat. The retreat goes straight up to that
+// height when it can: one move, not a retreat and a planned one.
 void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw,
                                SequenceResult* r) {
   ports_.feedback("verify", "looking at the target");
   bool up = false;
-  const double above = above_place_, highest = std::max(config_.pregrasp_distance, above);
+  const double above = above_place_, highest = std::max(config_.final_look_height, above);
   for (double h = highest; h > above + 0.005 && !up; h -= 0.02) {
     try {
       ports_.moveLine(backOff(place, h), "retreat to the final look");

@@ -112,6 +112,7 @@ class TaskNode : public vpp_task::TaskPorts {
     grip_force_ = params.number("grip_force");
     sc.lift = params.number("lift");
     sc.above_place = params.number("above_place");
+    sc.final_look_height = params.number("final_look_height");
     dependency_timeout_ = params.number("dependency_timeout");
     dark_frame_wait_ = params.number("dark_frame_wait");
     service_timeout_ = params.number("service_timeout");
@@ -595,16 +596,22 @@ class TaskNode : public vpp_task::TaskPorts {
     return true;
   }
 
-  // Waits for `client`'s goal to end, polling on wall time: actionlib's own waits count in
-  // ros::Time and never end while a simulated clock stands still. Bounded by `sim_timeout`
-  // (s, simulated; 0: none) and `wall_timeout` (s); `check` runs at every poll and may throw.
+  // Waits for `client`'s goal to end (waitUntil: until `done`), polling on wall time:
+  // actionlib's own waits count in ros::Time and never end while a simulated clock stands
+  // still. Bounded by `sim_timeout` (s, simulated; 0: none) and `wall_timeout` (s); `check`
+  // runs at every poll and may throw.
   template <class Client>
   bool waitDone(Client& client, double sim_timeout, double wall_timeout,
                 const std::function<void()>& check = {}) {
+    return waitUntil([&] { return client.getState().isDone(); }, sim_timeout, wall_timeout, check);
+  }
+
+  bool waitUntil(const std::function<bool()>& done, double sim_timeout, double wall_timeout,
+                 const std::function<void()>& check = {}) {
     const ros::Time t0 = ros::Time::now();
     const ros::WallTime w0 = ros::WallTime::now();
     while (ros::ok()) {
-      if (client.getState().isDone()) return true;
+      if (done()) return true;
       throwIfCanceled("mid-move");
       if (check) check();
       watchClock();
@@ -704,12 +711,14 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
   // What every plan request of the task carries: the cubes beside the one picked, and the
-  // fingers' opening now (a fresh reading, a little wider; fully open without one).
+  // fingers' opening (a fresh reading, a little wider, or where a running gripper goal is
+  // opening them to, if wider; fully open without a reading).
   void fillScene(vpp_msgs::PlanOptions* o) {
     o->obstacles = obstacles_;
+    const bool opening = gripper_goal_sent_ && !gripper_.getState().isDone();
     std::lock_guard<std::mutex> l(mutex_);
-    o->finger_opening =
-        fingerReadingFresh() ? std::clamp(finger_gap_ + 0.002, 0.001, vpp_world::kGripperStroke) : 0.0;
+    const double gap = std::max(finger_gap_ + 0.002, opening ? finger_goal_ : 0.0);
+    o->finger_opening = fingerReadingFresh() ? std::clamp(gap, 0.001, vpp_world::kGripperStroke) : 0.0;
   }
 
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
@@ -771,6 +780,15 @@ class TaskNode : public vpp_task::TaskPorts {
     planAndRun("vpp_motion/plan_cartesian", s, kManipulation, what);
   }
 
+  void sendGripper(const control_msgs::GripperCommandGoal& g) {
+    {
+      std::lock_guard<std::mutex> l(mutex_);
+      finger_goal_ = g.command.position;
+    }
+    gripper_.sendGoal(g);
+    gripper_goal_sent_ = true;
+  }
+
   // An opening (nothing held afterwards); the next grip's goal replaces it if still running.
   void startGrip(double opening, const std::string& what) override {
     control_msgs::GripperCommandGoal g;
@@ -778,8 +796,26 @@ class TaskNode : public vpp_task::TaskPorts {
     g.command.max_effort = grip_force_;
     last_close_stalled_ = false;
     recordHeld(std::nullopt);
-    gripper_.sendGoal(g);
+    sendGripper(g);
     ROS_DEBUG("task: %s: %.1f mm, not waited for", what.c_str(), opening * 1e3);
+  }
+
+  // The release: the arm may leave once the fingers are measured clear of the object; the
+  // gripper's goal runs on, and the next one replaces it.
+  void release(double opening, double clear_by, const std::string& what) override {
+    const double t0 = now();
+    const double clear_at = std::min(held_gap_ + clear_by, opening);
+    startGrip(opening, what);
+    const auto clear = [&] {
+      std::lock_guard<std::mutex> l(mutex_);
+      return fingerReadingFresh() && finger_gap_ >= clear_at;
+    };
+    const bool ended = waitUntil([&] { return clear() || gripper_.getState().isDone(); },
+                                 config_.gripper_result_timeout, config_.gripper_result_timeout);
+    if (!ended) throw Failure(what + ": the fingers did not open clear of the object");
+    if (!clear() && gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
+      throw Failure(what + ": the gripper refused or failed: " + gripper_.getState().getText());
+    phase_[kManipulation] += now() - t0;
   }
 
   bool grip(double opening, const std::string& what) override {
@@ -787,7 +823,7 @@ class TaskNode : public vpp_task::TaskPorts {
     control_msgs::GripperCommandGoal g;
     g.command.position = opening;
     g.command.max_effort = grip_force_;
-    gripper_.sendGoal(g);
+    sendGripper(g);
     if (!waitDone(gripper_, config_.gripper_result_timeout, config_.gripper_result_timeout))
       throw Failure(what + ": the gripper did not finish");
     if (gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
@@ -1333,6 +1369,8 @@ class TaskNode : public vpp_task::TaskPorts {
   std::mutex busy_;           // one goal or servo request at a time
   std::string finger_joint_;  // the URDF's finger joint in joint_states: half the gap (m)
   double finger_gap_ = 0;
+  double finger_goal_ = 0;  // m: the last gripper goal's opening
+  bool gripper_goal_sent_ = false;
   ros::WallTime finger_received_;
   ros::Time finger_stamp_;
   std::condition_variable joints_cv_;

@@ -89,6 +89,13 @@ class TaskPorts {
   // Fingers to `opening` while the arm goes on (only where their motion can touch nothing):
   // returns at once; a failure shows at the next grip.
   virtual void startGrip(double opening, const std::string& what) = 0;
+  // Fingers to `opening`, letting go of what they hold: returns once they are measured
+  // `clear_by` (m) wider than where they stopped on it, while they go on opening; a failure
+  // to get there throws, one after that shows at the next grip.
+  virtual void release(double opening, double clear_by, const std::string& what) {
+    (void)clear_by;
+    grip(opening, what);
+  }
   virtual bool holding() = 0;
   // A face of an object (a cube, or a tagged box) in world from a fresh frame: the largest
   // not within 3 cm of `placed`, or with `near` the one nearest that point. Throws
@@ -115,6 +122,9 @@ struct SequenceConfig {
   double grasp_offset = 0.01;              // m the tool stops above a cube's centre (graspOffset)
   double put_down_clearance = 0.002;       // m above the surface the put-down ends
   double lift = 0.10, above_place = 0.10;  // m
+  // m: the final look's tool height above the place (at least the pre-place's). From 15 cm the
+  // whole top face is in view at every place; lower, the camera's offset from the tool cuts it.
+  double final_look_height = 0.15;
   int max_pick_attempts = 3;
   double verify_tolerance = 0.01;                // m: the final look's distance of the cube from its target
   double verify_yaw_tolerance = 5 * M_PI / 180;  // rad: and its top face's turn from the yaw asked
@@ -127,6 +137,9 @@ struct SequenceConfig {
   // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
   // away is 20 mm from the cube's face.
   double release_open = 0.01;  // m
+  // The retreat starts once the fingers are this much wider than where they stopped on the
+  // object (1 mm a side: free of it), before they end their stroke, which overlaps the retreat.
+  double release_clear = 0.002;  // m
 };
 
 struct SequenceGoal {

@@ -29,6 +29,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
            number("grip_force", 100, vpp_world::kGripperMinForce, vpp_world::kGripperMaxForce, "N",
                   "GripperCommand max_effort of a close"),
            number("lift", 0.10, 0.02, 0.3, "m", "straight lift after the grasp"),
+           number("final_look_height", 0.15, 0.05, 0.5, "m",
+                  "the final look's tool height above the place (2 cm lower each time the arm cannot reach "
+                  "it, down to the pre-place)"),
            number("above_place", 0.10, 0.02, 0.3, "m",
                   "height of the pre-place pose above the place (a place's `approach` in scene.yaml "
                   "overrides it)"),
