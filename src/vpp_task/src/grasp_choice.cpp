@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "vpp_task/grasp.h"
 
@@ -53,10 +54,15 @@ LineConfigs straightLineConfigs(const vpp_motion::Kinematics& tool, const Eigen:
 }
 
 double jointTravelTime(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& from,
-                       const vpp_motion::ArmVector& to) {
+                       const vpp_motion::ArmVector& to, double acceleration) {
   double t = 0;
-  for (size_t j = 0; j < from.size(); ++j)
-    t = std::max(t, std::abs(to[j] - from[j]) / kin.limits()[j].velocity);
+  for (size_t j = 0; j < from.size(); ++j) {
+    const double d = std::abs(to[j] - from[j]), v = kin.limits()[j].velocity, a = acceleration;
+    if (!(a > 0))
+      t = std::max(t, d / v);
+    else
+      t = std::max(t, d <= v * v / a ? 2 * std::sqrt(d / a) : d / v + v / a);
+  }
   return t;
 }
 
@@ -94,13 +100,19 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
 
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
-                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers, bool wide) {
+                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers, bool wide,
+                        double acceleration) {
   constexpr double kEnoughMargin = 0.3;  // rad: farther from every limit than this is as good
   // s: transits this close count as equal, so the look from the pre-grasp, a little off the
   // first, keeps the grasp the arm went there for.
   constexpr double kSameTransit = 0.1;
-  GraspChoice best;
-  double best_turn = -2;
+  struct Option {
+    GraspChoice choice;
+    bool clear = false;
+    double turn = 0;
+  };
+  std::vector<Option> options;
+  GraspChoice blocked;
   for (int k = 0; k < 4; ++k) {
     // Quarter turns of the face frame about its normal give the grasps.
     if (!closesAcross(face, k, wide)) continue;
@@ -113,38 +125,56 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
     if (!at_pick.ok) continue;
     const Eigen::Isometry3d put = backOff(
         placeToolPose(grasp.inverse() * face.pose, face.size, place.target, place.yaw), place.tool_offset);
-    const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, seed);
-    if (!line.ok) continue;
-    if (fingers.model) {
-      fingers.model->setFingerOpening(fingers.pick_opening);
-      bool clear = fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach, fingers,
-                                "pick", &best.blocked_by);
-      fingers.model->setFingerOpening(fingers.place_opening);
-      clear = clear && fingersClear(tool, put, line.to, place.above, fingers, "place", &best.blocked_by);
-      if (!clear) {
-        ++best.blocked;
-        continue;
+    bool fingers_checked = false;
+    for (const vpp_motion::ArmVector& line_seed : {seed, at_pick.q}) {
+      const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, line_seed);
+      if (!line.ok) continue;
+      if (fingers.model && !fingers_checked) {
+        fingers_checked = true;
+        fingers.model->setFingerOpening(fingers.pick_opening);
+        bool clear = fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach, fingers,
+                                  "pick", &blocked.blocked_by);
+        fingers.model->setFingerOpening(fingers.place_opening);
+        clear = clear && fingersClear(tool, put, line.to, place.above, fingers, "place", &blocked.blocked_by);
+        if (!clear) {
+          ++blocked.blocked;
+          break;
+        }
       }
-    }
-    // Both ends count (A4 near its limit at a close pick is the same for every grasp).
-    const double pick_margin = jointLimitMargin(tool, at_pick.q);
-    const double score = std::min(pick_margin, kEnoughMargin) + std::min(line.limit_margin, kEnoughMargin);
-    const double turn = grasp.linear().col(0).dot(preferred_x.normalized());
-    const double transit = jointTravelTime(tool, seed, at_pick.q) +
-                           jointTravelTime(tool, at_pick.q, line.from) + jointTravelTime(tool, line.to, seed);
-    const bool tie = score > best.score - 1e-9;
-    if (!best.ok || score > best.score + 1e-9 || (tie && transit < best.transit_s - kSameTransit) ||
-        (tie && std::abs(transit - best.transit_s) <= kSameTransit && turn > best_turn)) {
-      best.ok = true;
-      best.grasp = grasp;
-      best.place = line;
-      best.pick_margin = pick_margin;
-      best.score = score;
-      best.transit_s = transit;
-      best_turn = turn;
+      Option o;
+      o.choice.ok = true;
+      o.choice.grasp = grasp;
+      o.choice.place = line;
+      o.choice.pick_margin = jointLimitMargin(tool, at_pick.q);
+      // Both ends count (A4 near its limit at a close pick is the same for every grasp).
+      o.choice.score =
+          std::min(o.choice.pick_margin, kEnoughMargin) + std::min(line.limit_margin, kEnoughMargin);
+      o.choice.transit_s = jointTravelTime(tool, seed, at_pick.q, acceleration) +
+                           jointTravelTime(tool, at_pick.q, line.from, acceleration) +
+                           jointTravelTime(tool, line.to, seed, acceleration);
+      o.clear = std::min(o.choice.pick_margin, line.limit_margin) >= kClearOfLimits;
+      o.turn = grasp.linear().col(0).dot(preferred_x.normalized());
+      options.push_back(o);
     }
   }
-  return best;
+  // The grasps clear of the limits, else those as far from them as the best; of those the
+  // quickest, and of the ones within kSameTransit of it the wrist turning least.
+  const bool any_clear = std::any_of(options.begin(), options.end(), [](const Option& o) { return o.clear; });
+  double best_score = -1, quickest = 1e9;
+  for (const auto& o : options) best_score = std::max(best_score, o.choice.score);
+  const auto eligible = [&](const Option& o) {
+    return any_clear ? o.clear : o.choice.score > best_score - 1e-9;
+  };
+  for (const auto& o : options)
+    if (eligible(o)) quickest = std::min(quickest, o.choice.transit_s);
+  const Option* best = nullptr;
+  for (const auto& o : options)
+    if (eligible(o) && o.choice.transit_s <= quickest + kSameTransit && (!best || o.turn > best->turn + 1e-9))
+      best = &o;
+  GraspChoice out = best ? best->choice : GraspChoice{};
+  out.blocked = blocked.blocked;
+  out.blocked_by = blocked.blocked_by;
+  return out;
 }
 
 }  // namespace vpp_task

@@ -131,6 +131,7 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
     above_place_ = config_.above_place;
     placed_ = nullptr;
     grasp_width_ = held.grasp_width;
+    put_down_seed_.reset();
     ports_.feedback("recover", "putting down the object the fingers hold");
     // Off whatever surface the object may be on or near; from high in transit the line may
     // leave the workspace, and the planned pre-place starts from where the arm is.
@@ -308,8 +309,8 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   const Eigen::Isometry3d place =
       backOff(placeToolPose(held.pose, held.size, target, yaw), place_geometry.tool_offset);
   // The pre-place as joints on the IK branch whose straight line down reaches the place.
-  const auto put_down =
-      straightLineConfigs(tool_, backOff(place, place_geometry.above), place, config_.q_observe);
+  const auto put_down = straightLineConfigs(tool_, backOff(place, place_geometry.above), place,
+                                            put_down_seed_.value_or(config_.q_observe));
   if (!put_down.ok) throw TaskFailure("pre-place: no straight put-down reaches the place with this grasp");
   ports_.moveJoints(put_down.from, held_edge, "pre-place");
   if (!ports_.holding()) throw CubeDropped("pre-place: the cube slipped out of the gripper in transit");
@@ -479,12 +480,13 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     fingers.approach = top.size.z() + config_.narrow_open;
     const auto c = vpp_task::chooseGrasp(tool_, top, graspOffset(top), place,
                                          tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe,
-                                         fingers, wide);
+                                         fingers, wide, config_.move_acceleration);
     if (!wide) narrow = c;
     if (c.ok) {
       if (wide) ports_.feedback("detect", "no grasp across the narrower side will do: across the wider one");
       wide_grasp_ = wide;
       grasp_width_ = width;
+      put_down_seed_ = c.place.to;
       opening_ = opening;
       return c.grasp;
     }

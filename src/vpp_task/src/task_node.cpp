@@ -35,6 +35,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "vpp_motion/motion_node_params.h"
 #include "vpp_ros/node_main.h"
 #include "vpp_task/face_tracking.h"
 #include "vpp_task/goal_queue.h"
@@ -113,6 +114,11 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.lift = params.number("lift");
     sc.above_place = params.number("above_place");
     sc.final_look_height = params.number("final_look_height");
+    // The motion node's acceleration ranks the grasps by their moves' times: its own
+    // parameter, or its default.
+    ros::param::param<double>(
+        "vpp_motion/acceleration", sc.move_acceleration,
+        vpp_ros::findSpec(vpp_motion::motionNodeParams(), "acceleration").number_default);
     dependency_timeout_ = params.number("dependency_timeout");
     dark_frame_wait_ = params.number("dark_frame_wait");
     service_timeout_ = params.number("service_timeout");

@@ -16,6 +16,7 @@ namespace {
 
 const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 constexpr double kGraspOffset = 0.01, kClearance = 0.002, kAbove = 0.10;
+constexpr double kAcceleration = 8.0;  // rad/s^2, the motion node's default
 
 struct GraspChoiceTest : ::testing::Test {
   vpp_motion::Kinematics tool{VPP_URDF, "tool"};
@@ -52,15 +53,37 @@ struct GraspChoiceTest : ::testing::Test {
                              g.tool_offset);
   }
 
-  // The score chooseGrasp would give one grasp (-1: it does not reach).
-  double scoreOf(const Eigen::Isometry3d& grasp, const Eigen::Isometry3d& face,
-                 const vpp_task::PlaceGeometry& g) const {
+  // One grasp with its put-down on the IK branch nearest `line_seed`, as chooseGrasp weighs
+  // it (ok false: it does not reach).
+  struct Option {
+    bool ok = false;
+    double pick_margin = 0, line_margin = 0, transit = 0;
+    bool clear() const { return std::min(pick_margin, line_margin) >= vpp_task::kClearOfLimits; }
+  };
+  Option optionOf(const Eigen::Isometry3d& grasp, const Eigen::Isometry3d& face,
+                  const vpp_task::PlaceGeometry& g, bool seeded_at_pick) const {
     std::mt19937 rng(1);
+    Option o;
     const auto pick = tool.solveIk(vpp_task::backOff(grasp, kGraspOffset), kObserve, {}, &rng);
+    if (!pick.ok) return o;
     const Eigen::Isometry3d put = putDown(grasp, face, g);
-    const auto line = vpp_task::straightLineConfigs(tool, vpp_task::backOff(put, g.above), put, kObserve);
-    if (!pick.ok || !line.ok) return -1;
-    return std::min(vpp_task::jointLimitMargin(tool, pick.q), 0.3) + std::min(line.limit_margin, 0.3);
+    const auto line = vpp_task::straightLineConfigs(tool, vpp_task::backOff(put, g.above), put,
+                                                    seeded_at_pick ? pick.q : kObserve);
+    if (!line.ok) return o;
+    o.ok = true;
+    o.pick_margin = vpp_task::jointLimitMargin(tool, pick.q);
+    o.line_margin = line.limit_margin;
+    o.transit = vpp_task::jointTravelTime(tool, kObserve, pick.q, kAcceleration) +
+                vpp_task::jointTravelTime(tool, pick.q, line.from, kAcceleration) +
+                vpp_task::jointTravelTime(tool, line.to, kObserve, kAcceleration);
+    return o;
+  }
+  // Grasp k of the face (a quarter turn k about its normal), at the cube's centre.
+  Eigen::Isometry3d graspK(const Eigen::Isometry3d& face, int k) const {
+    Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+    grasp.linear() = face.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ());
+    grasp.translation() = vpp_task::cubeCentre(face, cube.edge);
+    return grasp;
   }
 };
 
@@ -83,17 +106,18 @@ TEST_F(GraspChoiceTest, TheLineConfigsSitAtBothEndsAndAnUnreachableLineIsRefused
 
 // Random cubes over the table's spawn region, random targets in every place: a grasp
 // is always found, it grasps the face (tool into the face at the cube's centre), its
-// put-down ends where the task puts the cube, and it is never nearer the limits than the
-// grasp that only turns the wrist least would be.
+// put-down ends where the task puts the cube, and it is clear of the joint limits whenever
+// one of the grasps is.
 TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheLimits) {
   std::mt19937 rng(7);
-  int near_limit_before = 0, trials = 300;
+  int near_limit_before = 0, none_clear = 0, trials = 300;
   double least_margin = 1e9;
   for (int t = 0; t < trials; ++t) {
     const auto [face, g] = randomCase(rng, t);
     const Eigen::Vector3d preferred_x = tool.tipPose(kObserve).linear().col(0);
-    const auto choice = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)},
-                                              kGraspOffset, g, preferred_x, kObserve);
+    const auto choice =
+        vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
+                              preferred_x, kObserve, {}, false, kAcceleration);
     ASSERT_TRUE(choice.ok) << "trial " << t << " cube at "
                            << vpp_task::cubeCentre(face, cube.edge).transpose();
     EXPECT_LT((choice.grasp.translation() - vpp_task::cubeCentre(face, cube.edge)).norm(), 1e-12);
@@ -103,11 +127,18 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
     EXPECT_LT((tool.tipPose(choice.place.from).translation() - vpp_task::backOff(put, g.above).translation())
                   .norm(),
               1e-5);
-    const auto least_turn = vpp_task::graspToolPose(face, cube.edge, preferred_x);
-    const double naive = scoreOf(least_turn, face, g);
-    EXPECT_GE(choice.score, naive - 1e-9) << "trial " << t;
-    EXPECT_NEAR(choice.score, scoreOf(choice.grasp, face, g), 1e-9);
+    bool any_clear = false;
+    for (int k = 0; k < 4; ++k)
+      for (const bool at_pick : {false, true})
+        any_clear = any_clear || optionOf(graspK(face, k), face, g, at_pick).clear();
+    const bool chosen_clear =
+        std::min(choice.pick_margin, choice.place.limit_margin) >= vpp_task::kClearOfLimits;
+    if (any_clear) {
+      EXPECT_TRUE(chosen_clear) << "trial " << t << ": a grasp clear of the limits was passed over";
+    }
+    none_clear += !any_clear;
     // How near the limits the put-down came with the least-turn grasp, and with the choice.
+    const auto least_turn = vpp_task::graspToolPose(face, cube.edge, preferred_x);
     const Eigen::Isometry3d put_naive = putDown(least_turn, face, g);
     const auto line_naive =
         vpp_task::straightLineConfigs(tool, vpp_task::backOff(put_naive, g.above), put_naive, kObserve);
@@ -116,14 +147,15 @@ TEST_F(GraspChoiceTest, EveryTableCubeReachesEveryPlaceAndTheChoiceKeepsFromTheL
   }
   std::printf(
       "grasp choice: least put-down joint-limit margin %.3f rad; with the least-turn grasp < 0.1 rad "
-      "(or none) in %d of %d\n",
-      least_margin, near_limit_before, trials);
+      "(or none) in %d of %d; no grasp clear of the limits in %d\n",
+      least_margin, near_limit_before, trials, none_clear);
   EXPECT_GT(least_margin, 0.2);
 }
 
-// Of the grasps as far from the limits as the best, the choice is the quickest transit
-// (q_ob to the pick, to the pre-place, back to q_ob) within the 0.1 s that counts as equal.
-TEST_F(GraspChoiceTest, OfTheGraspsFarthestFromTheLimitsTheChoiceHasTheShortestTransit) {
+// Of the grasps clear of the limits (each put-down on either IK branch), the choice is the
+// quickest (q_ob to the pick, to the pre-place, back to q_ob, at the joints' velocity and
+// acceleration limits) within the 0.1 s that counts as equal.
+TEST_F(GraspChoiceTest, OfTheGraspsClearOfTheLimitsTheChoiceIsTheQuickest) {
   std::mt19937 rng(11);
   double chosen_sum = 0, worst_sum = 0;
   const int trials = 150;
@@ -131,27 +163,22 @@ TEST_F(GraspChoiceTest, OfTheGraspsFarthestFromTheLimitsTheChoiceHasTheShortestT
     const auto [face, g] = randomCase(rng, t);
     const auto choice =
         vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
-                              tool.tipPose(kObserve).linear().col(0), kObserve);
+                              tool.tipPose(kObserve).linear().col(0), kObserve, {}, false, kAcceleration);
     ASSERT_TRUE(choice.ok) << "trial " << t;
+    if (std::min(choice.pick_margin, choice.place.limit_margin) < vpp_task::kClearOfLimits) continue;
     double worst = 0;
     for (int k = 0; k < 4; ++k) {
-      Eigen::Isometry3d grasp = choice.grasp;
-      grasp.linear() = face.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ());
-      if (scoreOf(grasp, face, g) < choice.score - 1e-9) continue;
-      std::mt19937 ik_rng(1);
-      const auto pick = tool.solveIk(vpp_task::backOff(grasp, kGraspOffset), kObserve, {}, &ik_rng);
-      const Eigen::Isometry3d put = putDown(grasp, face, g);
-      const auto line = vpp_task::straightLineConfigs(tool, vpp_task::backOff(put, g.above), put, kObserve);
-      const double transit = vpp_task::jointTravelTime(tool, kObserve, pick.q) +
-                             vpp_task::jointTravelTime(tool, pick.q, line.from) +
-                             vpp_task::jointTravelTime(tool, line.to, kObserve);
-      EXPECT_GE(transit, choice.transit_s - 0.1 - 1e-9) << "trial " << t << ", grasp " << k;
-      worst = std::max(worst, transit);
+      for (const bool at_pick : {false, true}) {
+        const Option o = optionOf(graspK(face, k), face, g, at_pick);
+        if (!o.ok || !o.clear()) continue;
+        EXPECT_GE(o.transit, choice.transit_s - 0.1 - 1e-9) << "trial " << t << ", grasp " << k;
+        worst = std::max(worst, o.transit);
+      }
     }
     chosen_sum += choice.transit_s;
     worst_sum += worst;
   }
-  std::printf("grasp choice: mean transit at the velocity limits %.2f s chosen, %.2f s the slowest grasp\n",
+  std::printf("grasp choice: mean transit %.2f s chosen, %.2f s the slowest grasp clear of the limits\n",
               chosen_sum / trials, worst_sum / trials);
   EXPECT_LT(chosen_sum, worst_sum);
 }

@@ -56,24 +56,30 @@ struct FingerCheck {
   double pick_opening = 0.085, place_opening = 0.085;  // m, pad to pad
 };
 
-// A lower bound of a move's time at the joints' velocity limits alone (s): the slowest
-// joint's travel over its limit.
+// A lower bound of a move's time (s): the slowest joint's, at its velocity limit and, when
+// `acceleration` (rad/s^2) is given, starting and ending at rest (a trapezoid, or a
+// triangle for a short move).
 double jointTravelTime(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& from,
-                       const vpp_motion::ArmVector& to);
+                       const vpp_motion::ArmVector& to, double acceleration = 0);
+
+// A grasp this far (rad) from every joint limit at the pick and along the put-down is
+// clear of them: a pose seen a little off, or a servo ending a little aside, still reaches.
+constexpr double kClearOfLimits = 0.2;
 
 // Of the grasps of `face` (a face frame in world, seed convention, with the object's
 // extents) closing across its narrower side (four on a cube's face, two on a box's; `wide`:
-// across its wider one), the one whose
-// pick (the tool `grasp_offset` back from the grasp pose) and put-down keep farthest from
-// the joint limits: the margins at both, each capped at 0.3 rad (farther counts as equal),
-// summed; on a tie, the shortest transit (jointTravelTime from `seed` to the pick, from
-// there to the pre-place, and from the place back to `seed`), and among transits within
-// 0.1 s of each other the wrist turning least from `preferred_x` at the pick. `seed` seeds
-// every IK (q_ob, say).
+// across its wider one), each with its put-down on the IK branch nearest `seed` and on the
+// one nearest its pick, the quickest of those whose pick (the tool `grasp_offset` back from
+// the grasp pose) and put-down are clear of the joint limits (kClearOfLimits): transit is
+// jointTravelTime at `acceleration` from `seed` to the pick, from there to the pre-place,
+// and from the place back to `seed`; among transits within 0.1 s of each other, the wrist
+// turning least from `preferred_x` at the pick. When none is clear of the limits, the one
+// farthest from them (margins at pick and put-down, each capped at 0.3 rad, summed), then
+// the quickest. `seed` seeds every IK (q_ob, say).
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
-                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers = {},
-                        bool wide = false);
+                        const vpp_motion::ArmVector& seed, const FingerCheck& fingers = {}, bool wide = false,
+                        double acceleration = 0);
 
 // The least distance of any joint of `q` to its limits (rad).
 double jointLimitMargin(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& q);

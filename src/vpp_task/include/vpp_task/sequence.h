@@ -140,6 +140,9 @@ struct SequenceConfig {
   // The retreat starts once the fingers are this much wider than where they stopped on the
   // object (1 mm a side: free of it), before they end their stroke, which overlaps the retreat.
   double release_clear = 0.002;  // m
+  // rad/s^2: the motion node's joint acceleration, with which grasps are ranked by their
+  // moves' times (0: by the velocity limits alone).
+  double move_acceleration = 0;
 };
 
 struct SequenceGoal {
@@ -235,7 +238,9 @@ class PickPlaceSequence {
   double opening_ = 0;                                    // the fingers' opening for the next approach
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
   double grasp_width_ = 0;   // m, the span it closes on
-  ObjectFace picked_;        // the top face of the object being picked, where it was seen first
+  // Seeds the put-down's IK: the branch the chosen grasp was timed on (q_ob when none is).
+  std::optional<vpp_motion::ArmVector> put_down_seed_;
+  ObjectFace picked_;  // the top face of the object being picked, where it was seen first
   Eigen::Vector3d dropped_at_ = Eigen::Vector3d::Zero();    // the tool where a cube slipped out
   std::optional<Eigen::Vector3d> last_seen_;                // SequenceResult::last_seen
   Eigen::Vector3d transit_from_ = Eigen::Vector3d::Zero();  // and where its transit began
