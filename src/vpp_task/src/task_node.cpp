@@ -523,6 +523,22 @@ class TaskNode : public vpp_task::TaskPorts {
 
   double now() const { return ros::Time::now().toSec(); }
 
+  // A persistent connection to `service`, made on first use (a call then costs no lookup at
+  // the master and no new connection); *reused when it was made by an earlier call.
+  template <class Service>
+  ros::ServiceClient serviceClient(const std::string& service, bool* reused) {
+    std::lock_guard<std::mutex> l(abandoned_mutex_);
+    ros::ServiceClient& c = service_clients_[service];
+    *reused = c.isValid();
+    if (!*reused) c = ros::NodeHandle().serviceClient<Service>(service, true);
+    return c;
+  }
+
+  void forgetClient(const std::string& service) {
+    std::lock_guard<std::mutex> l(abandoned_mutex_);
+    service_clients_.erase(service);
+  }
+
   // The count of callOnce's calls to `service` given up on and not answered yet.
   std::shared_ptr<std::atomic<int>> abandonedCalls(const std::string& service) {
     std::lock_guard<std::mutex> l(abandoned_mutex_);
@@ -575,8 +591,10 @@ class TaskNode : public vpp_task::TaskPorts {
     auto call = std::make_shared<Call>();
     call->service = s;
     std::future<bool> done = call->answered.get_future();
-    std::thread([name, call, abandoned] {
-      const bool ok = ros::service::call(name, call->service);
+    bool reused = false;
+    ros::ServiceClient client = serviceClient<Service>(name, &reused);
+    std::thread([client, call, abandoned]() mutable {
+      const bool ok = client.call(call->service);
       std::lock_guard<std::mutex> l(call->mutex);
       call->finished = true;
       if (call->given_up) --*abandoned;
@@ -587,6 +605,7 @@ class TaskNode : public vpp_task::TaskPorts {
       if (!call->finished) {
         call->given_up = true;
         ++*abandoned;
+        forgetClient(name);  // the next call on a connection of its own, not queued behind this one
         char buf[64];
         std::snprintf(buf, sizeof buf, "no answer within %.0f s", service_timeout_);
         *why = buf;
@@ -595,6 +614,9 @@ class TaskNode : public vpp_task::TaskPorts {
       }
     }
     if (!done.get()) {
+      forgetClient(name);
+      // The server restarted since the connection was made: once more on a new one.
+      if (reused) return callOnce(name, s, why);
       *why = "the call failed (no server, or the connection dropped)";
       return false;
     }
@@ -1391,6 +1413,7 @@ class TaskNode : public vpp_task::TaskPorts {
   const ros::WallDuration kTfWait{5.0};
   std::mutex abandoned_mutex_;
   std::map<std::string, std::shared_ptr<std::atomic<int>>> abandoned_calls_;  // by service
+  std::map<std::string, ros::ServiceClient> service_clients_;                 // by service
   static constexpr double kClockStall = 1.0;  // s of wall time without a /clock tick: reported
   ros::Time clock_seen_;                      // watchClock's last reading, and when it changed
   ros::WallTime clock_seen_wall_;
