@@ -423,6 +423,7 @@ class TaskNode : public vpp_task::TaskPorts {
       return;
     }
     joints_ = q;
+    joints_stamp_ = m->header.stamp;
     have_joints_ = true;
     arm_at_rest_ = true;
     if (m->velocity.size() == m->name.size()) {
@@ -438,9 +439,12 @@ class TaskNode : public vpp_task::TaskPorts {
 
   // Waits (up to kRestWait of wall time) for a joint state that arrives from now on and
   // shows the arm at rest (when the driver sends velocities): an action's result may
-  // overtake the motion's last joint states, and the next motion starts from these.
-  void awaitRestingJoints() {
+  // overtake the motion's last joint states, and the next motion starts from these. A state
+  // at rest already received, stamped at or after `ended` (a trajectory's end, simulated
+  // time), is as good: at rest so near the end, the arm is within 0.1 mrad of it.
+  void awaitRestingJoints(const ros::Time& ended = ros::Time()) {
     std::unique_lock<std::mutex> l(mutex_);
+    if (!ended.isZero() && arm_at_rest_ && joints_stamp_ >= ended) return;
     const uint64_t seen = joint_messages_;
     if (!joints_cv_.wait_for(l, kRestWait, [&] { return joint_messages_ > seen && arm_at_rest_; }))
       ROS_WARN("task: no joint state at rest within %.1f s of the motion's end",
@@ -689,6 +693,10 @@ class TaskNode : public vpp_task::TaskPorts {
     control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
     arm_.sendGoal(g);
+    // Where the trajectory ends, less one joint-state period (a reading at rest then counts).
+    const ros::Time ends = ros::Time::now() +
+                           (t.points.empty() ? ros::Duration(0) : t.points.back().time_from_start) -
+                           ros::Duration(kEndSlack);
     arm_goal_sent_ = true;
     ++arm_goals_;
     const bool done = waitDone(arm_, 0, config_.arm_result_timeout, [&] {
@@ -710,7 +718,7 @@ class TaskNode : public vpp_task::TaskPorts {
       throw ArmFailure(what + ": the arm refused or failed (" + state.toString() + "): " + why,
                        r->error_code);
     }
-    awaitRestingJoints();
+    awaitRestingJoints(ends);
     phase_[current_phase_] += now() - t0;
   }
 
@@ -1403,11 +1411,15 @@ class TaskNode : public vpp_task::TaskPorts {
   ros::Time finger_stamp_;
   std::condition_variable joints_cv_;
   uint64_t joint_messages_ = 0;
+  ros::Time joints_stamp_;  // the latest arm joint state's
   uint64_t arm_goals_ = 0;  // arm goals sent, ever: a look's frame is current while none follow it
   uint64_t last_look_arm_goals_ = 0;
   vpp_msgs::CubeDetections::ConstPtr last_look_;  // the last detect's frame that gave a face
   bool arm_at_rest_ = false;
   static constexpr double kRestSpeed = 0.05;  // rad/s: every arm joint slower is at rest
+  // s: a joint state this long before a trajectory's end, at rest, is taken as its end (at
+  // the 8 rad/s^2 the trajectories brake at, 0.005 s out is 0.04 rad/s and 0.1 mrad away).
+  static constexpr double kEndSlack = 0.005;
   static constexpr std::chrono::milliseconds kRestWait{500};
   static constexpr int kMaxAbandonedCalls = 4;  // per service: callOnce
   const ros::WallDuration kTfWait{5.0};
