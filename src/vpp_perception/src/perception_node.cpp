@@ -256,8 +256,12 @@ class PerceptionNode {
     cv_.notify_all();
   }
 
-  // Publishes the frames this node needs now, when that changed.
+  // Publishes the frames this node needs now, when that changed. Deciding and publishing
+  // are one step (demand_mutex_): a subscriber leaving and a detect call arriving at once
+  // must not publish their demands in the other order, or the camera stops for a detect
+  // that then waits its whole timeout (seen in make bench-task: 1 trial of 60 at 5 s).
   void updateDemand() {
+    std::lock_guard<std::mutex> one_at_a_time(demand_mutex_);
     vpp_msgs::FrameDemand d;
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -312,7 +316,8 @@ class PerceptionNode {
   ros::WallTimer demand_timer_;
   ros::ServiceServer detect_srv_;
   std::multiset<ros::Time> waiting_;  // not_before of the detect requests waiting for a frame
-  vpp_msgs::FrameDemand demand_;      // the last one sent
+  std::mutex demand_mutex_;
+  vpp_msgs::FrameDemand demand_;  // the last one sent
   bool demand_sent_ = false;
   tf2_ros::TransformBroadcaster tf_;
   std::string camera_frame_override_;
