@@ -258,6 +258,7 @@ int main(int argc, char** argv) {
         o.planner = name;
         o.timeout_s = vpp_motion::isOptimizingPlanner(name) ? budget : timeout;
         o.smooth = name != "baseline_prm";
+        o.direct_first = false;
         const auto r = planner.planToJoints(kObserve, seed_goal, o);
         const double rad = r.code == vpp_motion::MotionError::kOk ? vpp_motion::pathJointMotion(r.path) : -1;
         std::printf("  %-12s %s path %.2f rad, %.1f ms\n", name.c_str(), vpp_motion::motionErrorName(r.code),

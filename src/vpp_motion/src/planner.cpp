@@ -244,6 +244,12 @@ PlanOutcome MotionPlanner::planToJoints(const ArmVector& start, const ArmVector&
     return fail(MotionError::kGoalInCollision, "goal is " + std::to_string(worst.distance) +
                                                    " m from collision (" + worst.first + " vs " +
                                                    worst.second + ")");
+  // The straight joint-space line, where it is free, is the quickest path there is: every
+  // joint moves once, monotonically, the slowest setting the time.
+  if (o.direct_first && checkSegment(model_, s, g, 0.5 * margin).free) {
+    r.raw = r.path = {s, g};
+    return r;
+  }
   auto setup = simpleSetup(margin);
   const ob::SpaceInformationPtr si = setup->getSpaceInformation();
   ob::ScopedState<> a(si), b(si);

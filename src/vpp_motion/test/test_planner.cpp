@@ -85,12 +85,50 @@ TEST_F(Planning, EveryPlannerSolvesAQueryToTheShelf) {
     vpp_motion::PlanOptions o;
     o.planner = name;
     o.timeout_s = vpp_motion::isOptimizingPlanner(name) ? 0.3 : 5.0;
+    o.direct_first = false;
     const auto r = planner.planToJoints(kObserve, goal.q, o);
     ASSERT_EQ(r.code, vpp_motion::MotionError::kOk) << name << ": " << r.message;
     EXPECT_TRUE(vpp_motion::pathIsFree(model, r.path, 0.01)) << name;
     EXPECT_LT(vpp_motion::linfDistance(r.path.front(), kObserve), 1e-9);
     EXPECT_LT(vpp_motion::linfDistance(r.path.back(), goal.q), 1e-9);
   }
+}
+
+// A goal the straight joint-space line reaches free of everything gets that line (two
+// points), quicker once timed than what the planner and its smoothing make of it; where the
+// line is blocked (through the table), the planner plans around.
+TEST_F(Planning, AFreeStraightLineIsTakenAsItIsAndABlockedOneIsPlannedAround) {
+  const auto pick = kin.solveIk(toolDown({0.60, -0.10, 0.40}, 0.5), kObserve, {}, &planner.rng());
+  ASSERT_TRUE(pick.ok);
+  vpp_motion::PlanOptions o;
+  ASSERT_TRUE(vpp_motion::checkSegment(model, kObserve, pick.q, 0.5 * o.margin).free);
+  const auto direct = planner.planToJoints(kObserve, pick.q, o);
+  ASSERT_EQ(direct.code, vpp_motion::MotionError::kOk) << direct.message;
+  ASSERT_EQ(direct.path.size(), 2u);
+  o.direct_first = false;
+  const auto planned = planner.planToJoints(kObserve, pick.q, o);
+  ASSERT_EQ(planned.code, vpp_motion::MotionError::kOk) << planned.message;
+  const auto limits = vpp_motion::timingLimits(kin, 8.0);
+  const double t_direct = vpp_motion::timeParameterize(direct.path, limits).back().t;
+  const double t_planned = vpp_motion::timeParameterize(planned.path, limits).back().t;
+  std::printf("q_ob to a pre-grasp: straight line %.3f s, planned and smoothed %.3f s (%zu points)\n",
+              t_direct, t_planned, planned.path.size());
+  EXPECT_LE(t_direct, t_planned + 1e-9);
+
+  // A reach to below the table top, turned about A1 out from under it either way (1.4 rad
+  // one way, 1.6 the other): halfway, the straight line puts the tool into the table.
+  const auto low = kin.solveIk(toolDown({0.60, 0.0, 0.05}, 0.0), kObserve, {}, &planner.rng());
+  ASSERT_TRUE(low.ok);
+  auto under = low, far = low;
+  under.q[0] -= 1.4;
+  far.q[0] += 1.6;
+  ASSERT_TRUE(model.isFree(under.q, o.margin) && model.isFree(far.q, o.margin));
+  o.direct_first = true;
+  ASSERT_FALSE(vpp_motion::checkSegment(model, under.q, far.q, 0.5 * o.margin).free);
+  const auto around = planner.planToJoints(under.q, far.q, o);
+  ASSERT_EQ(around.code, vpp_motion::MotionError::kOk) << around.message;
+  EXPECT_GT(around.path.size(), 2u);
+  EXPECT_TRUE(vpp_motion::pathIsFree(model, around.path, 0.5 * o.margin - 1e-9));
 }
 
 TEST_F(Planning, BadRequestsGetTheirOwnCodes) {

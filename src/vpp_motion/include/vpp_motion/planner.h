@@ -33,6 +33,9 @@ struct PlanOptions {
   double timeout_s = 1.0;  // first solution (or budget of an optimising planner)
   double margin = 0.02;    // clearance of every state (m); motions keep margin / 2
   bool smooth = true;      // shortcut + B-spline
+  // The straight joint-space line when it is free, without the planner (benchmarks of the
+  // planners turn it off).
+  bool direct_first = true;
 };
 
 struct PlanOutcome {
