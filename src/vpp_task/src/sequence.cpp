@@ -278,7 +278,8 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   chooseGrasp(face, place_geometry);
   // The fingers open only as far as the grasp needs (the close is shorter, and beside
   // neighbours they keep out of the gaps), closing to that on the way to the pre-grasp.
-  if (opening_ < config_.open - 1e-6) ports_.startGrip(opening_, "open to the object's width and 2 cm");
+  if (opening_ < config_.open - 1e-6)
+    ports_.startGrip(opening_, format("open to the object's width and %.0f mm", config_.narrow_open * 1e3));
   ObjectFace held;  // the grasped face in the tool frame
   for (int attempt = 1;; ++attempt) {
     r->pick_attempts = attempt;
@@ -421,7 +422,8 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   // corrections; a large turn about the optical axis makes it retreat).
   const double opened = opening_;
   pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
-  if (opening_ > opened + 1e-6) ports_.grip(opening_, "open to the grasp's width and 2 cm");
+  if (opening_ > opened + 1e-6)
+    ports_.grip(opening_, format("open to the grasp's width and %.0f mm", config_.narrow_open * 1e3));
   const Eigen::Isometry3d tool_now = tool_.tipPose(ports_.joints());
   if (Eigen::AngleAxisd(tool_now.linear().transpose() * pregrasp.linear()).angle() > 20 * M_PI / 180) {
     ports_.feedback("plan_pregrasp", "turning the wrist to the grasp that suits the place");

@@ -308,7 +308,7 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
     EXPECT_LT(r.verified_err, 1e-5);
     EXPECT_LT(fromObserve(), 1e-9);
     EXPECT_EQ(world.stops, 0);
-    // Opened for the pick on the way to the pre-grasp, only the cube and 2 cm; fully for the
+    // Opened for the pick on the way to the pre-grasp, only the cube and narrow_open; fully for the
     // next first look on the way home.
     ASSERT_EQ(world.started.size(), 2u) << region;
     EXPECT_NEAR(world.started[0], world.cube.edge + config.narrow_open, 1e-9);
@@ -368,8 +368,8 @@ TEST_F(Sequence, EveryLookOfOnePickIsOfTheCubeTheFirstLookChose) {
   EXPECT_LT((world.cubes[1].translation() - neighbour.translation()).norm(), 1e-9) << "the neighbour moved";
 }
 
-// Beside a neighbour 62 mm away (17 mm between faces), the fingers open only 2 cm beyond
-// the edge and close across the gap's direction, never into it; the neighbour is an
+// Beside a neighbour 62 mm away (12 mm between faces), the fingers open only narrow_open
+// beyond the edge and close across the gap's direction, never into it; the neighbour is an
 // obstacle of every motion of the pick.
 TEST_F(Sequence, TheGraspsFingersStayOutOfTheGapToANeighbour) {
   const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
@@ -381,10 +381,10 @@ TEST_F(Sequence, TheGraspsFingersStayOutOfTheGapToANeighbour) {
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
   EXPECT_LT((world.cubes[1].translation() - neighbour.translation()).norm(), 1e-9);
   EXPECT_LT(std::abs(world.grasped_with.linear().col(1).y()), 0.2) << "the fingers close across y";
-  // The last opening before the close is the edge and 2 cm, not the full 85 mm.
+  // The last opening before the close is the edge and narrow_open, not the full 85 mm.
   const auto close = std::find(world.openings.begin(), world.openings.end(), 0.0);
   ASSERT_TRUE(close != world.openings.begin() && close != world.openings.end());
-  EXPECT_NEAR(*(close - 1), world.cube.edge + 0.02, 1e-9);
+  EXPECT_NEAR(*(close - 1), world.cube.edge + config.narrow_open, 1e-9);
   ASSERT_EQ(world.obstacles.size(), 1u) << "the neighbour";
   EXPECT_LT((world.obstacles[0].translation() - neighbour.translation()).norm(), 1e-6);
 }
@@ -761,13 +761,13 @@ TEST_F(Sequence, ABoxIsGraspedAcrossItsNarrowSideAndPutDownOnItsBottom) {
 }
 
 // A box whose grasps across its narrower side would put a finger on a neighbour beside it
-// (another box 57 mm along that side) is grasped across its wider side instead, said so,
-// and released at that width and 1 cm.
+// (another box 50 mm along that side, 10 mm between them) is grasped across its wider side
+// instead, said so, and released at that width and 1 cm.
 TEST_F(Sequence, ABoxBlockedAcrossItsNarrowSideIsGraspedAcrossItsWiderOne) {
   const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
   const Eigen::Vector3d size(0.04, 0.06, 0.03);
   addCube(under.x(), under.y(), 0.0);
-  addCube(under.x() + 0.057, under.y(), 0.0);
+  addCube(under.x() + 0.050, under.y(), 0.0);
   world.sizes = {size, size};
   for (auto& c : world.cubes) c.translation().z() += 0.5 * (size.z() - world.cube.edge);
   const Eigen::Isometry3d before = world.cubes[0];

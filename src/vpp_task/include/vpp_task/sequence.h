@@ -130,10 +130,11 @@ struct SequenceConfig {
   double verify_yaw_tolerance = 5 * M_PI / 180;  // rad: and its top face's turn from the yaw asked
   int max_cubes = 10;                            // with all_cubes
   double open = vpp_world::kGripperStroke;       // m, the fingers open
-  // The fingers open only `narrow_open` beyond the object for a pick; a grasp whose open
+  // The fingers open only `narrow_open` beyond the object for a pick (5 mm a side: the
+  // poses are within 1 mm, a 5 deg turn adds 4 mm across); a grasp whose open
   // fingers come closer than `finger_clearance` to a neighbour on the way down is not
   // chosen; the final look checks the cubes put down within `crowded` of the target.
-  double crowded = 0.12, narrow_open = 0.02, finger_clearance = 0.003;  // m
+  double crowded = 0.12, narrow_open = 0.01, finger_clearance = 0.003;  // m
   // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
   // away is 20 mm from the cube's face.
   double release_open = 0.01;  // m
