@@ -310,9 +310,13 @@ TEST_F(MotionNode, EveryBadRequestGetsItsCodeAndTheNodeKeepsPlanning) {
   in_table[1] = 1.2;
   EXPECT_EQ(joints(kObserve, in_table), vpp_msgs::MotionPlan::GOAL_IN_COLLISION);
   EXPECT_EQ(joints(in_table, kObserve), vpp_msgs::MotionPlan::START_IN_COLLISION);
-  // A far goal with no time to plan: the planner gives up.
-  const std::vector<double> other_side = {-1.6, 0.3, 0.0, -1.2, 0.0, 1.0, 0.0};
-  EXPECT_EQ(joints(kObserve, other_side, "rrtconnect", 1e-7), vpp_msgs::MotionPlan::NO_PATH);
+  // A goal whose straight line goes through the table (a reach below its top, turned about
+  // A1 from one side to the other), with no time to plan: the planner gives up. (A goal the
+  // straight line reaches needs no planner.)
+  const std::vector<double> beside = {-1.6098, 0.9740, 0.3187, -1.4901, -0.3940, 0.7413, -2.8705};
+  std::vector<double> other_side = beside;
+  other_side[0] = 1.3902;
+  EXPECT_EQ(joints(beside, other_side, "rrtconnect", 1e-7), vpp_msgs::MotionPlan::NO_PATH);
 
   auto pose = [](geometry_msgs::PoseStamped goal) {
     vpp_msgs::PlanToPose s;
