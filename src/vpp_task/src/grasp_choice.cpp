@@ -112,7 +112,8 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
     double turn = 0;
   };
   std::vector<Option> options;
-  GraspChoice blocked;
+  int blocked = 0;  // grasps left out for a finger on a neighbour
+  std::string blocked_by;
   for (int k = 0; k < 4; ++k) {
     // Quarter turns of the face frame about its normal give the grasps.
     if (!closesAcross(face, k, wide)) continue;
@@ -133,11 +134,11 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
         fingers_checked = true;
         fingers.model->setFingerOpening(fingers.pick_opening);
         bool clear = fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach, fingers,
-                                  "pick", &blocked.blocked_by);
+                                  "pick", &blocked_by);
         fingers.model->setFingerOpening(fingers.place_opening);
-        clear = clear && fingersClear(tool, put, line.to, place.above, fingers, "place", &blocked.blocked_by);
+        clear = clear && fingersClear(tool, put, line.to, place.above, fingers, "place", &blocked_by);
         if (!clear) {
-          ++blocked.blocked;
+          ++blocked;
           break;
         }
       }
@@ -172,8 +173,8 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
     if (eligible(o) && o.choice.transit_s <= quickest + kSameTransit && (!best || o.turn > best->turn + 1e-9))
       best = &o;
   GraspChoice out = best ? best->choice : GraspChoice{};
-  out.blocked = blocked.blocked;
-  out.blocked_by = blocked.blocked_by;
+  out.blocked = blocked;
+  out.blocked_by = blocked_by;
   return out;
 }
 

@@ -531,7 +531,7 @@ class TaskNode : public vpp_task::TaskPorts {
   // the master and no new connection); *reused when it was made by an earlier call.
   template <class Service>
   ros::ServiceClient serviceClient(const std::string& service, bool* reused) {
-    std::lock_guard<std::mutex> l(abandoned_mutex_);
+    std::lock_guard<std::mutex> l(calls_mutex_);
     ros::ServiceClient& c = service_clients_[service];
     *reused = c.isValid();
     if (!*reused) c = ros::NodeHandle().serviceClient<Service>(service, true);
@@ -539,13 +539,13 @@ class TaskNode : public vpp_task::TaskPorts {
   }
 
   void forgetClient(const std::string& service) {
-    std::lock_guard<std::mutex> l(abandoned_mutex_);
+    std::lock_guard<std::mutex> l(calls_mutex_);
     service_clients_.erase(service);
   }
 
   // The count of callOnce's calls to `service` given up on and not answered yet.
   std::shared_ptr<std::atomic<int>> abandonedCalls(const std::string& service) {
-    std::lock_guard<std::mutex> l(abandoned_mutex_);
+    std::lock_guard<std::mutex> l(calls_mutex_);
     auto& c = abandoned_calls_[service];
     if (!c) c = std::make_shared<std::atomic<int>>(0);
     return c;
@@ -1423,7 +1423,7 @@ class TaskNode : public vpp_task::TaskPorts {
   static constexpr std::chrono::milliseconds kRestWait{500};
   static constexpr int kMaxAbandonedCalls = 4;  // per service: callOnce
   const ros::WallDuration kTfWait{5.0};
-  std::mutex abandoned_mutex_;
+  std::mutex calls_mutex_;  // abandoned_calls_ and service_clients_
   std::map<std::string, std::shared_ptr<std::atomic<int>>> abandoned_calls_;  // by service
   std::map<std::string, ros::ServiceClient> service_clients_;                 // by service
   static constexpr double kClockStall = 1.0;  // s of wall time without a /clock tick: reported
