@@ -23,6 +23,7 @@ controller:
   goal_time: 1.0                      # s after the last point to get within goal_tolerance
   gripper_speed: 0.15                 # m/s of opening change (2F-85: 0.02 to 0.15)
   start_tolerance: 0.02               # rad: a first point at time 0 must be this close
+  stop_acceleration: 8.0              # rad/s^2: a cancelled trajectory brakes to rest at this (the motions' own)
 
 # Enforced by the simulator before any arm command reaches the physics, with the URDF's
 # position and velocity limits (vpp_sim/README.md, "Safety limits").

@@ -1,6 +1,7 @@
 // rostest (faults.test): the whole system picking and placing while faults are injected.
 // For each: the task notices, the arm stops or waits, and the goal either succeeds with the
 // cube where ground truth says it is, or fails naming the cause; never a false success.
+#include <control_msgs/FollowJointTrajectoryActionResult.h>
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
@@ -9,12 +10,15 @@
 #include <std_srvs/Trigger.h>
 #include <vpp_msgs/SetCameraFaults.h>
 
+#include <array>
 #include <atomic>
+#include <mutex>
 #include <thread>
 
 #include "task_test_util.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_world/cube_model.h"
+#include "vpp_world/robot_limits.h"
 #include "vpp_world/scene_spec.h"
 
 using namespace vpp_test;
@@ -68,6 +72,60 @@ double armSpeed() {
   for (size_t k = 0; m && k < 7 && k < m->velocity.size(); ++k) v = std::max(v, std::abs(m->velocity[k]));
   return m ? v : 1e9;
 }
+
+// While it lives: the arm's largest joint acceleration, from joint-state velocities at
+// least 20 ms apart (rad/s^2), and the arm goals the controller refused.
+class ArmWatch {
+ public:
+  ArmWatch() {
+    ros::NodeHandle nh;
+    joints_ = nh.subscribe("joint_states", 100, &ArmWatch::onJoints, this);
+    results_ = nh.subscribe("arm_controller/follow_joint_trajectory/result", 20, &ArmWatch::onResult, this);
+  }
+  double largestAcceleration() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return largest_;
+  }
+  int refused() {
+    std::lock_guard<std::mutex> l(mutex_);
+    return refused_;
+  }
+  double speed() {  // the fastest joint's, rad/s
+    std::lock_guard<std::mutex> l(mutex_);
+    double v = 0;
+    for (double x : before_) v = std::max(v, std::abs(x));
+    return v;
+  }
+
+ private:
+  void onJoints(const sensor_msgs::JointState::ConstPtr& m) {
+    std::array<double, 7> v{};
+    int found = 0;
+    for (size_t k = 0; k < m->name.size() && k < m->velocity.size(); ++k)
+      for (int j = 0; j < 7; ++j)
+        if (m->name[k] == vpp_world::armJointNames()[j]) v[j] = m->velocity[k], ++found;
+    if (found != 7) return;
+    const double t = m->header.stamp.toSec();
+    std::lock_guard<std::mutex> l(mutex_);
+    if (before_t_ > 0 && t - before_t_ < 0.02) return;
+    if (before_t_ > 0)
+      for (int j = 0; j < 7; ++j)
+        largest_ = std::max(largest_, std::abs(v[j] - before_[j]) / (t - before_t_));
+    before_ = v, before_t_ = t;
+  }
+  void onResult(const control_msgs::FollowJointTrajectoryActionResult::ConstPtr& r) {
+    std::lock_guard<std::mutex> l(mutex_);
+    if (r->status.status == actionlib_msgs::GoalStatus::REJECTED) {
+      ++refused_;
+      std::printf("arm goal refused: %s\n", r->status.text.c_str());
+    }
+  }
+  ros::Subscriber joints_, results_;
+  std::mutex mutex_;
+  std::array<double, 7> before_{};
+  double before_t_ = 0, largest_ = 0;
+  int refused_ = 0;
+};
 
 }  // namespace
 
@@ -145,18 +203,24 @@ TEST(Faults, AMotionNodeAnsweringLateFailsTheGoalWithTheCauseAndTheNextGoalSucce
   EXPECT_TRUE(again && again->success) << (again ? again->message : "");
 }
 
-// The cube slips out of the fingers on the way to the place (sim/drop_held_cube, 0.3 s
-// into the move): the task stops the arm, finds the cube where it fell and places it.
-TEST(Faults, ACubeSlippingOutInTransitIsStoppedForFoundAgainAndPlaced) {
+// The cube slips out of the fingers on the way to the place (sim/drop_held_cube, with a
+// joint moving at 0.5 rad/s or more): the task brings the arm to rest within the acceleration
+// its motions are timed at (the simulator's limit is 10 rad/s^2), finds the cube where it
+// fell and places it. (Measured from 100 Hz joint states 20 ms apart: the braking's 8 rad/s^2
+// and the tracking's ripple; cancelling to a hold where the arm was measured 72 rad/s^2.)
+TEST(Faults, ACubeSlippingOutInTransitIsBroughtToRestFoundAgainAndPlaced) {
   spawnRandom(1, 55);
+  ArmWatch arm;
   std::atomic<bool> dropped{false};
   std::vector<std::string> said;
   std::thread dropper;
   const auto r = sendAndWait(goalAt("table_spot", -0.6), [&](const vpp_msgs::PickPlaceFeedback& f) {
     said.push_back(f.state + ": " + f.message);
     if (f.state == "place" && !dropped.exchange(true)) {
-      dropper = std::thread([] {
-        ros::Duration(0.3).sleep();
+      dropper = std::thread([&arm] {
+        const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(10);
+        while (arm.speed() < 0.5 && ros::WallTime::now() < give_up) ros::WallDuration(0.001).sleep();
+        std::printf("dropped at %.2f rad/s\n", arm.speed());
         std_srvs::Trigger t;
         EXPECT_TRUE(ros::service::call("sim/drop_held_cube", t) && t.response.success) << t.response.message;
       });
@@ -167,6 +231,10 @@ TEST(Faults, ACubeSlippingOutInTransitIsStoppedForFoundAgainAndPlaced) {
   bool noticed = false;
   for (const auto& s : said) noticed = noticed || s.find("slipped out of the gripper") != std::string::npos;
   EXPECT_TRUE(noticed) << "the task said the cube slipped";
+  std::printf("largest joint acceleration %.1f rad/s^2, %d arm goals refused\n", arm.largestAcceleration(),
+              arm.refused());
+  EXPECT_LT(arm.largestAcceleration(), 11.0);
+  EXPECT_EQ(arm.refused(), 0);
   EXPECT_TRUE(judge(r, scene().places.at("table_spot"), -0.6));
   EXPECT_TRUE(r && r->success) << (r ? r->message : "");
 }

@@ -279,9 +279,6 @@ TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
   g.trajectory.header.stamp = start;
   const std::vector<double> before = armPositions();  // where an earlier test left it
   trajectory_->sendGoal(g);
-  ros::Duration(0.8).sleep();
-  const std::vector<double> waiting = armPositions();
-  for (int i = 0; i < 7; ++i) EXPECT_NEAR(waiting[i], before[i], 1e-3) << "moved before its start";
   ASSERT_TRUE(trajectory_->waitForResult(ros::Duration(60)));
   ASSERT_EQ(trajectory_->getState(), actionlib::SimpleClientGoalState::SUCCEEDED)
       << trajectory_->getResult()->error_string;
@@ -315,6 +312,15 @@ TEST_F(SimInterface, AStampInTheFutureSchedulesTheStart) {
   {
     std::lock_guard<std::mutex> l(m);
     ASSERT_GE(path.back().first, after_end) << "no joint_states from after the trajectory's end";
+    // Still until the stamp, by the joint states' own stamps (this node's clock, which lags,
+    // once read the arm moving after a sleep it counted as 0.8 s).
+    int waited = 0;
+    for (const auto& [stamp, q] : path) {
+      if (stamp >= start) break;
+      ++waited;
+      for (int i = 0; i < 7; ++i) ASSERT_NEAR(q[i], before[i], 1e-3) << "moved before its start";
+    }
+    EXPECT_GT(waited, 50) << "joint states at 100 Hz in the second before the start";
     const double quarter = passes(0.25), three_quarters = passes(0.75);
     EXPECT_NEAR(quarter, 0.75, 0.05) << "a quarter of the way " << quarter << " s after the stamp";
     EXPECT_NEAR(three_quarters, 2.25, 0.05) << "three quarters " << three_quarters << " s after the stamp";

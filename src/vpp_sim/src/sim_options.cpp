@@ -29,6 +29,7 @@ ControllerOptions loadController(const vpp_world::YamlReader& y) {
                                 vpp_world::ratingText(vpp_world::kGripperMinSpeed) + ".." +
                                 vpp_world::ratingText(vpp_world::kGripperMaxSpeed) + " m/s");
   o.start_tolerance = y.positive("start_tolerance");
+  o.stop_acceleration = y.positive("stop_acceleration");
   return o;
 }
 
@@ -62,6 +63,8 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
   }
   o.controller = loadController(y.child("controller"));
   o.safety.max_acceleration = y.child("safety").positive("max_acceleration");
+  if (o.controller.stop_acceleration > o.safety.max_acceleration)
+    y.child("controller").fail("stop_acceleration", "must not exceed safety.max_acceleration");
   const vpp_world::WorkspaceBox box = vpp_world::loadWorkspaceBox(yaml_path);
   o.safety.workspace_min = box.min;
   o.safety.workspace_max = box.max;

@@ -185,7 +185,7 @@ void Simulator::updateArmCommand() {
 // at the workspace's walls.
 void Simulator::updateVelocityCommand() {
   const bool stale = (steps_ - velocity_command_step_) * timestep() > scene_.sim.controller.velocity_timeout;
-  const double dv = scene_.sim.safety.max_acceleration * timestep();
+  const double dv = slew_acceleration_ * timestep();
   ArmVector q = q_des_;
   bool at_rest = true;
   for (int i = 0; i < kN; ++i) {
@@ -365,10 +365,20 @@ void Simulator::holdHere() {
   mode_ = Mode::kHold;
 }
 
+// The setpoint brakes to rest from its velocity, each joint at stop_acceleration, and
+// then holds (joint_trajectory_controller's stop trajectory): holding where the arm is
+// would stop it beyond any acceleration limit.
 void Simulator::cancelTrajectory(const std::string& why) {
   if (status_.state != TrajectoryStatus::State::kActive) return;
-  holdHere();
+  const bool moving = mode_ == Mode::kTrajectory && steps_ >= trajectory_start_;
+  const ArmVector qd = qd_des_;
   finishTrajectory(TrajectoryStatus::State::kPreempted, TrajectoryError::kPreempted, why);
+  if (!moving) return;
+  velocity_slewed_ = qd;
+  slew_acceleration_ = scene_.sim.controller.stop_acceleration;
+  velocity_command_ = ArmVector{};
+  velocity_command_step_ = steps_;
+  mode_ = Mode::kVelocity;
 }
 
 TrackingTolerances Simulator::defaultTolerances() const {
@@ -455,6 +465,7 @@ Verdict Simulator::commandJointVelocities(const ArmVector& qd) {
     mode_ = Mode::kVelocity;
     velocity_slewed_ = ArmVector{};
   }
+  slew_acceleration_ = scene_.sim.safety.max_acceleration;
   velocity_command_ = qd;
   velocity_command_step_ = steps_;
   return Verdict{};

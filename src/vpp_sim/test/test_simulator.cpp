@@ -89,6 +89,38 @@ TEST(Simulator, AtEightRadPerSecondSquaredTheArmKeepsToItsSetpointWithinHalfAMil
                            << " rad";
 }
 
+// Cancelled at full speed, the setpoint brakes to rest at stop_acceleration along the way it
+// was going (joint_trajectory_controller's stop trajectory) and the arm follows it; holding
+// where the arm was would have stopped it at some 70 rad/s^2 (faults.test measured that).
+TEST(Simulator, ACancelledTrajectoryBrakesToRestAtTheStopAcceleration) {
+  Simulator sim(projectScene(), kTestGl);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(kObserve, 3.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 6.0), TrajectoryStatus::State::kSucceeded);
+  ArmVector to = kObserve;
+  to[0] += 1.5;
+  ASSERT_TRUE(sim.followTrajectory(moveTo(to, 1.5), nullptr).ok());
+  runFor(&sim, 0.75);  // the middle of the move: A1 at 1 rad/s
+  const ArmVector v0 = sim.arm().qd_desired, q0 = sim.arm().q_desired;
+  ASSERT_GT(v0[0], 0.9);
+  sim.cancelTrajectory("a test");
+  EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kPreempted);
+  const double a = projectScene().sim.controller.stop_acceleration;
+  double worst = 0;
+  ArmVector v = v0;
+  for (int k = 0; k < 600; ++k) {
+    sim.step();
+    const ArmVector now = sim.arm().qd_desired;
+    for (int i = 0; i < 7; ++i) worst = std::max(worst, std::abs(now[i] - v[i]) / sim.timestep());
+    v = now;
+  }
+  EXPECT_LE(worst, a * (1 + 1e-9));
+  EXPECT_LT(maxAbsError(sim.arm().qd_desired, ArmVector{}), 1e-12) << "at rest after 0.6 s";
+  const double stop = sim.arm().q_desired[0] - q0[0];
+  EXPECT_NEAR(stop, v0[0] * v0[0] / (2 * a), 0.01) << "braked along its way, v^2 / 2a on";
+  EXPECT_LT(maxAbsError(sim.arm().q, sim.arm().q_desired), 2e-3);
+  EXPECT_FALSE(sim.armCommanded()) << "holds once at rest";
+}
+
 TEST(Simulator, AScheduledTrajectoryHoldsTheArmUntilItsStart) {
   Simulator sim(projectScene(), kTestGl);
   const ArmVector before = sim.arm().q;

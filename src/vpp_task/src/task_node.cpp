@@ -685,10 +685,9 @@ class TaskNode : public vpp_task::TaskPorts {
     }
   }
 
-  // Runs a trajectory to its end. Holding an object (held_edge > 0), the fingers are watched on
-  // the way: when they lose it the trajectory is canceled (the arm holds where it is) and
-  // CubeDropped thrown.
-  void run(const trajectory_msgs::JointTrajectory& t, const std::string& what, double held_edge) {
+  // Runs a trajectory to its end. Holding an object, the fingers are watched on the way:
+  // when they lose it the arm is brought to rest and CubeDropped thrown.
+  void run(const trajectory_msgs::JointTrajectory& t, const std::string& what) {
     const double t0 = now();
     control_msgs::FollowJointTrajectoryGoal g;
     g.trajectory = t;
@@ -699,12 +698,13 @@ class TaskNode : public vpp_task::TaskPorts {
                            ros::Duration(kEndSlack);
     arm_goal_sent_ = true;
     ++arm_goals_;
+    // On the straight lines too, though they are planned without the object.
+    const bool watch_hold = last_close_stalled_;
     const bool done = waitDone(arm_, 0, config_.arm_result_timeout, [&] {
-      if (held_edge > 0 && lostHold()) {
-        arm_.cancelGoal();
-        stop();
+      if (watch_hold && lostHold()) {
+        brake();
         throw vpp_task::CubeDropped(what +
-                                    ": the cube slipped out of the gripper in transit; the arm was stopped");
+                                    ": the cube slipped out of the gripper; the arm was brought to rest");
       }
     });
     if (!done) {
@@ -786,7 +786,7 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     checkPlan(s.response.plan, what, t0);
     current_phase_ = phase;
-    run(s.response.plan.trajectory, what, s.request.options.held_cube_edge);
+    run(s.response.plan.trajectory, what);
   }
 
   void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) override {
@@ -1079,11 +1079,23 @@ class TaskNode : public vpp_task::TaskPorts {
       servo_velocity_ = vpp_motion::ArmVector{};
       return;
     }
+    if (std::all_of(servo_velocity_.begin(), servo_velocity_.end(), [](double v) { return v == 0; })) {
+      brake();
+      return;
+    }
     const auto points =
         vpp_task::servoStepTrajectory(q, servo_velocity_, 0, servo_horizon_, servo_acceleration_);
     servo_velocity_ = vpp_motion::ArmVector{};
     sendServoTrajectory(points);
     waitDone(arm_, points.back().time + 0.5, points.back().time + 5.0);
+    awaitRestingJoints();
+  }
+
+  // Brings the arm to rest from a planned trajectory: cancelled, the controller brakes
+  // along the way it was going within its acceleration limit (joint_trajectory_controller's
+  // stop trajectory), then holds.
+  void brake() {
+    if (arm_goal_sent_) arm_.cancelGoal();
     awaitRestingJoints();
   }
 

@@ -22,6 +22,7 @@ struct ControllerOptions {
   double goal_time = 1.0;                                    // s after the last point to reach goal_tolerance
   double gripper_speed = 0.1;                                // m/s of opening change (2F-85: 0.02 to 0.15)
   double start_tolerance = 0.02;                             // rad: a first point at time 0 this close
+  double stop_acceleration = 8.0;  // rad/s^2: a cancelled trajectory's setpoint brakes to rest at this
 };
 
 // Enforced before any arm command reaches the physics (with the URDF's position and velocity

@@ -175,7 +175,8 @@ class Simulator {
   int64_t steps_ = 0;
   enum class Mode { kHold, kTrajectory, kVelocity } mode_ = Mode::kHold;
   ArmVector q_des_{}, qd_des_{};
-  ArmVector qdd_des_{};  // the trajectory's acceleration, fed forward through the mass matrix
+  double slew_acceleration_ = 0;  // rad/s^2 of velocity mode: the safety limit, or a stop's
+  ArmVector qdd_des_{};           // the trajectory's acceleration, fed forward through the mass matrix
   std::vector<mjtNum> ff_qdd_, ff_torque_;  // that feed-forward's buffers, nv long, kept between steps
   ArmTrajectory trajectory_;
   TrackingTolerances tolerances_;
