@@ -89,6 +89,7 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_task_node ${catkin_EXPORTED_TARGETS})
   target_link_libraries(test_task_node ${catkin_LIBRARIES})
   target_compile_definitions(test_task_node PRIVATE ${VPP_DEFS})
+  add_rostest(test/release.test DEPENDENCIES test_task_node)
   # The stack with robot:=hardware on the simulator alone under a real robot's names.
   add_rostest_gtest(test_hardware_names test/hardware.test test/test_hardware_names.cpp)
   add_dependencies(test_hardware_names ${catkin_EXPORTED_TARGETS})

@@ -38,8 +38,8 @@
 namespace {
 
 // The physical bound of one trial's cycle (s): every trajectory the arm was sent traversed
-// time-optimally from rest to rest along its own path (the motion node's acceleration, the
-// URDF's velocities), every gripper move at the gripper's top speed, and one camera frame
+// as fast as we know how from rest to rest along its own path (the motion node's
+// acceleration, the URDF's velocities), every gripper move at the gripper's top speed, and one camera frame
 // per look (three a pick attempt and the final look) and per servo iteration. Planning
 // counts zero. The servo's own short trajectories are its frames' share.
 class CycleBound {
@@ -70,13 +70,26 @@ class CycleBound {
     const auto& pts = g->goal.trajectory.points;
     if (pts.size() < 2) return;  // a servo step
     std::vector<vpp_motion::ArmVector> path;
+    std::vector<vpp_motion::TimedPoint> played;
     for (const auto& p : pts) {
       if (p.positions.size() != vpp_motion::ArmVector().size()) return;
-      vpp_motion::ArmVector q;
-      std::copy(p.positions.begin(), p.positions.end(), q.begin());
-      path.push_back(q);
+      vpp_motion::TimedPoint tp;
+      std::copy(p.positions.begin(), p.positions.end(), tp.q.begin());
+      if (p.velocities.size() == tp.qd.size())
+        std::copy(p.velocities.begin(), p.velocities.end(), tp.qd.begin());
+      tp.t = p.time_from_start.toSec();
+      path.push_back(tp.q);
+      played.push_back(tp);
     }
-    const double t = vpp_motion::timeOptimalDuration(path, limits_);
+    // The path-speed profile's time, or the trajectory as played scaled in time until a limit
+    // binds, whichever is quicker: the profile slows for every turn of the path, and a
+    // blended corner is passed faster than it would.
+    double t = vpp_motion::timeOptimalDuration(path, limits_);
+    if (pts.back().velocities.size() == played.back().qd.size()) {
+      const auto c = vpp_motion::checkTiming(played, limits_);
+      const double scale = std::max(c.velocity_ratio, std::sqrt(c.acceleration_ratio));
+      if (scale > 0) t = std::min(t, played.back().t * scale);
+    }
     std::lock_guard<std::mutex> l(mutex_);
     arm_s_ += t;
   }

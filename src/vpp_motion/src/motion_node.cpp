@@ -5,6 +5,7 @@
 #include <sensor_msgs/JointState.h>
 #include <visualization_msgs/MarkerArray.h>
 #include <vpp_msgs/PlanCartesian.h>
+#include <vpp_msgs/PlanSequence.h>
 #include <vpp_msgs/PlanToJoints.h>
 #include <vpp_msgs/PlanToPose.h>
 
@@ -15,6 +16,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "vpp_motion/blend.h"
 #include "vpp_motion/cartesian.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/path_check.h"
@@ -62,6 +64,7 @@ class MotionNode {
     joints_srv_ = pnh.advertiseService("plan_to_joints", &MotionNode::onPlanToJoints, this);
     pose_srv_ = pnh.advertiseService("plan_to_pose", &MotionNode::onPlanToPose, this);
     cartesian_srv_ = pnh.advertiseService("plan_cartesian", &MotionNode::onPlanCartesian, this);
+    sequence_srv_ = pnh.advertiseService("plan_sequence", &MotionNode::onPlanSequence, this);
     ROS_INFO(
         "motion_node: ready (planner %s, timeout %.2f s, margin %.3f m, acceleration %.2f rad/s^2, "
         "velocities %.0f "
@@ -230,6 +233,11 @@ class MotionNode {
         return;
       }
     }
+    fillTrajectory(traj, vpp_motion::pathJointMotion(path), out);
+  }
+
+  void fillTrajectory(const std::vector<vpp_motion::TimedPoint>& traj, double path_length,
+                      vpp_msgs::MotionPlan* out) {
     out->trajectory.joint_names = vpp_world::armJointNames();
     for (const auto& p : traj) {
       trajectory_msgs::JointTrajectoryPoint pt;
@@ -238,7 +246,7 @@ class MotionNode {
       pt.time_from_start = ros::Duration(p.t);
       out->trajectory.points.push_back(pt);
     }
-    out->path_length = vpp_motion::pathJointMotion(path);
+    out->path_length = path_length;
     out->duration = traj.back().t;
     out->error_code = 0;
     publishPath(traj);
@@ -380,6 +388,105 @@ class MotionNode {
     return true;
   }
 
+  // One step's path from `from`, planned as its own service plans it; false with the refusal
+  // in `out` (naming the step) otherwise.
+  bool planStep(size_t k, const vpp_msgs::PlanStep& step, const ArmVector& from, std::vector<ArmVector>* path,
+                double* scale, double* margin, vpp_msgs::MotionPlan* out) {
+    const std::string which = "step " + std::to_string(k + 1) + ": ";
+    vpp_motion::PlanOptions o;
+    std::string why;
+    ArmVector goal;
+    Eigen::Isometry3d pose;
+    const bool line = step.joints.empty();
+    if (!optionsOf(step.options, &o, scale, &why) ||
+        (line ? !toPose(step.pose, &pose, &why) : !toArm(step.joints, &goal, "joints", &why))) {
+      refuse(which + why, out);
+      return false;
+    }
+    *margin = o.margin;
+    MotionError code;
+    std::string message;
+    if (line) {
+      vpp_motion::CartesianOptions co;
+      co.margin = o.margin;
+      const auto r = vpp_motion::planCartesian(kin_, model_, from, pose, co);
+      code = r.code, message = r.message, *path = r.path;
+    } else {
+      const auto r = planner_->planToJoints(from, goal, o);
+      code = r.code, message = r.message, *path = r.path;
+    }
+    if (code != MotionError::kOk) {
+      out->error_code = static_cast<int>(code);
+      out->message = which + message;
+      return false;
+    }
+    return true;
+  }
+
+  bool onPlanSequence(vpp_msgs::PlanSequence::Request& req, vpp_msgs::PlanSequence::Response& res) {
+    std::lock_guard<std::mutex> lock(plan_mutex_);
+    ArmVector q;
+    std::string why;
+    bool ok = startOf(req.start, &q, &why);
+    if (ok && (req.steps.empty() || req.steps.size() > kMaxSequenceSteps)) {
+      ok = false;
+      why = "a sequence has 1 to " + std::to_string(kMaxSequenceSteps) + " steps, got " +
+            std::to_string(req.steps.size());
+    }
+    serve("plan_sequence", ok, why, &res.plan, [&] {
+      const auto t0 = std::chrono::steady_clock::now();
+      std::vector<vpp_motion::ChainMove> moves;
+      std::vector<double> margins;
+      double length = 0;
+      for (size_t k = 0; k < req.steps.size(); ++k) {
+        std::vector<ArmVector> path;
+        double scale = 1, margin = 0;
+        if (!planStep(k, req.steps[k], q, &path, &scale, &margin, &res.plan)) return;
+        moves.push_back({path, vpp_motion::timingLimits(kin_, acceleration_, scale * velocity_margin_)});
+        margins.push_back(margin);
+        length += vpp_motion::pathJointMotion(path);
+        q = path.back();
+      }
+      // A step alone is checked as its own service checks its spline (a quarter of its
+      // margin); an overlap by the larger margin of its two steps, holding the larger cube.
+      int applied = -1;
+      double required = 0;
+      const vpp_motion::RegionCheck free = [&](int region, const ArmVector& at) {
+        if (region != applied) {
+          const size_t k = region / 2;
+          vpp_msgs::PlanOptions o = req.steps[k].options;
+          required = 0.25 * margins[k];
+          if (region % 2 == 1) {
+            const size_t wider = margins[k + 1] > margins[k] ? k + 1 : k;
+            o = req.steps[wider].options;
+            o.held_cube_edge =
+                std::max(req.steps[k].options.held_cube_edge, req.steps[k + 1].options.held_cube_edge);
+            required = margins[wider];
+          }
+          vpp_motion::PlanOptions unused;
+          double scale;
+          std::string ignored;
+          optionsOf(o, &unused, &scale, &ignored);  // parsed once already
+          applied = region;
+        }
+        return model_.isFree(at, required - 1e-9);
+      };
+      const vpp_motion::Chain chain = vpp_motion::blendChain(moves, free, req.blend);
+      const double blocked = vpp_motion::firstBlockedTime(chain, free);
+      res.plan.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (blocked >= 0) {
+        res.plan.error_code = static_cast<int>(MotionError::kNoPath);
+        res.plan.message = "the timed motion leaves its checked paths by more than margin / 4 at " +
+                           std::to_string(blocked) + " s";
+        return;
+      }
+      fillTrajectory(chain.traj, length, &res.plan);
+      res.step_ends = chain.move_ends;
+      res.overlaps = chain.overlaps;
+    });
+    return true;
+  }
+
   vpp_motion::Kinematics kin_;
   vpp_world::SceneSpec scene_;
   vpp_world::WorkspaceBox workspace_;  // its walls are obstacles: the simulator refuses leaving it
@@ -391,9 +498,10 @@ class MotionNode {
   ros::Subscriber joints_sub_;
   ros::Publisher path_pub_;
   std::vector<vpp_msgs::Box> request_boxes_;  // the last request's obstacles, for rviz
-  ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_;
+  ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_, sequence_srv_;
   std::mutex mutex_, plan_mutex_;
   static constexpr size_t kMaxRequestObstacles = 64;
+  static constexpr size_t kMaxSequenceSteps = 8;
   ArmVector current_{};
   bool have_current_ = false;
 };

@@ -185,8 +185,21 @@ TimingCheck checkTiming(const std::vector<TimedPoint>& traj, const TimingLimits&
 
 ArmVector sampleTrajectory(const std::vector<TimedPoint>& traj, double t) {
   if (traj.empty()) return {};
-  if (t <= traj.front().t) return traj.front().q;
-  if (t >= traj.back().t) return traj.back().q;
+  ArmVector q, qd;
+  evaluateTrajectory(traj, t, &q, &qd);
+  return q;
+}
+
+void evaluateTrajectory(const std::vector<TimedPoint>& traj, double t, ArmVector* q, ArmVector* qd) {
+  qd->fill(0);
+  if (t <= traj.front().t) {
+    *q = traj.front().q;
+    return;
+  }
+  if (t >= traj.back().t) {
+    *q = traj.back().q;
+    return;
+  }
   const auto it =
       std::upper_bound(traj.begin(), traj.end(), t, [](double v, const TimedPoint& p) { return v < p.t; });
   const TimedPoint& p1 = *it;
@@ -194,10 +207,12 @@ ArmVector sampleTrajectory(const std::vector<TimedPoint>& traj, double t) {
   const double T = p1.t - p0.t, s = (t - p0.t) / T;
   const double h00 = 2 * s * s * s - 3 * s * s + 1, h10 = s * s * s - 2 * s * s + s;
   const double h01 = -2 * s * s * s + 3 * s * s, h11 = s * s * s - s * s;
-  ArmVector q;
-  for (int i = 0; i < kJoints; ++i)
-    q[i] = h00 * p0.q[i] + h10 * T * p0.qd[i] + h01 * p1.q[i] + h11 * T * p1.qd[i];
-  return q;
+  const double d00 = (6 * s * s - 6 * s) / T, d10 = 3 * s * s - 4 * s + 1;
+  const double d01 = (-6 * s * s + 6 * s) / T, d11 = 3 * s * s - 2 * s;
+  for (int i = 0; i < kJoints; ++i) {
+    (*q)[i] = h00 * p0.q[i] + h10 * T * p0.qd[i] + h01 * p1.q[i] + h11 * T * p1.qd[i];
+    (*qd)[i] = d00 * p0.q[i] + d10 * p0.qd[i] + d01 * p1.q[i] + d11 * p1.qd[i];
+  }
 }
 
 }  // namespace vpp_motion

@@ -292,38 +292,39 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
       face = recover(f.what(), attempt, face.centre());
     }
   }
-  ports_.feedback("lift", "up");
-  // Straight up off the table: planned without the cube, whose enclosing sphere starts
-  // inside the table top.
-  ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
-  transit_from_ = tool_.tipPose(ports_.joints()).translation();
-  if (!ports_.holding()) throw CubeDropped("lift: the cube slipped out of the gripper");
-  placeHeld(held, place_geometry, yaw, r);
+  // Straight up off the table (planned without the cube, whose enclosing sphere starts
+  // inside the table top), and on to the place in the same motion.
+  const Eigen::Isometry3d lifted = backOff(tool_.tipPose(ports_.joints()), config_.lift);
+  transit_from_ = lifted.translation();
+  placeHeld(held, place_geometry, yaw, r, &lifted);
 }
 
 void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw,
-                                  SequenceResult* r) {
+                                  SequenceResult* r, const Eigen::Isometry3d* lift) {
   const Eigen::Vector3d target = place_geometry.target;
   // The object's enclosing cube, for the planner's moves holding it.
   const double held_edge = held.size.maxCoeff();
-  ports_.feedback("place", "to the target");
+  ports_.feedback("place", lift ? "up off the table and on to the target" : "to the target");
   const Eigen::Isometry3d place =
       backOff(placeToolPose(held.pose, held.size, target, yaw), place_geometry.tool_offset);
   // The pre-place as joints on the IK branch whose straight line down reaches the place.
   const auto put_down = straightLineConfigs(tool_, backOff(place, place_geometry.above), place,
                                             put_down_seed_.value_or(config_.q_observe));
   if (!put_down.ok) throw TaskFailure("pre-place: no straight put-down reaches the place with this grasp");
-  ports_.moveJoints(put_down.from, held_edge, "pre-place");
-  if (!ports_.holding()) throw CubeDropped("pre-place: the cube slipped out of the gripper in transit");
-  // The last centimetres set the cube onto the surface: planned without it. A cube that
-  // slipped a little in the fingers meets the surface first and stops the arm short: then
-  // it is down.
+  // The last centimetres set the cube onto the surface: planned without it. The moves run
+  // on without a stop between them. A cube that slipped a little in the fingers meets the
+  // surface first and stops the arm short: then it is down.
+  std::vector<TaskPorts::Move> moves;
+  if (lift) moves.push_back({true, *lift, {}, 0, "lift"});
+  moves.push_back({false, Eigen::Isometry3d::Identity(), put_down.from, held_edge, "pre-place"});
+  moves.push_back({true, place, {}, 0, "put down"});
   try {
-    ports_.moveLine(place, "put down");
+    ports_.moveBlended(moves, lift ? "lift, pre-place and put down" : "pre-place and put down");
   } catch (const ArmFailure& f) {
     if (f.code != ArmFailure::kGoalToleranceViolated) throw;
     ports_.feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
   }
+  if (!ports_.holding()) throw CubeDropped("on the way to the place: the cube slipped out of the gripper");
   ports_.feedback("release", "open");
   // Only 5 mm clear of the cube each side: fully open (85 mm) fingers knocked the
   // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).

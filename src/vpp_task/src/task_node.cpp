@@ -14,6 +14,7 @@
 #include <vpp_msgs/DetectCubes.h>
 #include <vpp_msgs/PickPlaceAction.h>
 #include <vpp_msgs/PlanCartesian.h>
+#include <vpp_msgs/PlanSequence.h>
 #include <vpp_msgs/PlanToJoints.h>
 #include <vpp_msgs/PlanToPose.h>
 #include <vpp_msgs/ServoStatus.h>
@@ -814,6 +815,44 @@ class TaskNode : public vpp_task::TaskPorts {
     s.request.options.margin = 0.0;
     s.request.options.velocity_scale = line_speed_scale_;
     planAndRun("vpp_motion/plan_cartesian", s, kManipulation, what);
+  }
+
+  // One plan_sequence request from where the arm is, run as one trajectory. Its time is the
+  // execution phase's, the straight lines' share of it manipulation's.
+  void moveBlended(const std::vector<Move>& moves, const std::string& what) override {
+    const double t0 = now();
+    vpp_msgs::PlanSequence s;
+    const vpp_motion::ArmVector start = joints();
+    s.request.start.assign(start.begin(), start.end());
+    s.request.blend = true;
+    for (const Move& m : moves) {
+      vpp_msgs::PlanStep step;
+      fillScene(&step.options);
+      if (m.line) {
+        step.pose.header.frame_id = "world";
+        step.pose.pose = tf2::toMsg(m.pose);
+        step.options.margin = 0.0;
+        step.options.velocity_scale = line_speed_scale_;
+      } else {
+        step.joints.assign(m.goal.begin(), m.goal.end());
+        step.options.margin = -1;
+        step.options.held_cube_edge = m.held_edge;
+      }
+      s.request.steps.push_back(step);
+    }
+    callService("vpp_motion/plan_sequence", s, what);
+    checkPlan(s.response.plan, what, t0);
+    const auto& ends = s.response.step_ends;
+    double lines = 0;
+    for (size_t k = 0; k < moves.size() && k < ends.size(); ++k)
+      if (moves[k].line) lines += ends[k] - (k > 0 ? ends[k - 1] : 0.0);
+    const double duration = s.response.plan.duration, before = phase_[kExecution];
+    current_phase_ = kExecution;
+    run(s.response.plan.trajectory, what);
+    if (!(duration > 0)) return;
+    const double manipulation = (phase_[kExecution] - before) * std::clamp(lines / duration, 0.0, 1.0);
+    phase_[kExecution] -= manipulation;
+    phase_[kManipulation] += manipulation;
   }
 
   void sendGripper(const control_msgs::GripperCommandGoal& g) {

@@ -551,11 +551,11 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
   EXPECT_FALSE(r.success);
   // Each look accounted for: above where it slipped out, then 20 and 40 cm on (out of reach
   // past the shelf).
-  EXPECT_EQ(
-      r.message.rfind("pre-place: the cube slipped out of the gripper in transit; not seen again from q_ob, "
-                      "nor from above where it slipped out, ",
-                      0),
-      0u)
+  EXPECT_EQ(r.message.rfind(
+                "on the way to the place: the cube slipped out of the gripper; not seen again from q_ob, "
+                "nor from above where it slipped out, ",
+                0),
+            0u)
       << r.message;
   EXPECT_EQ(std::count(r.message.begin(), r.message.end(), ','), 3) << r.message;
   EXPECT_EQ(r.cubes_placed, 0);
@@ -574,14 +574,14 @@ TEST_F(Sequence, ACubeSlippingBackOntoTheTableIsPickedAgainAndPlacedButOnlyOnce)
   const auto r = run(goalAt("table_spot", 0.2));
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.drops, 1);
-  EXPECT_TRUE(world.said("slipped out of the gripper in transit; looking for it again from q_ob"));
+  EXPECT_TRUE(world.said("slipped out of the gripper; looking for it again from q_ob"));
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("table_spot")).norm(), 1e-5);
 
   world.slips_in_transit = 2;  // slips twice: reported, not tried a third time
   world.cubes[0].translation() = Eigen::Vector3d(0.50, 0.0, world.scene.spawn_regions.at("table").z);
   const auto twice = run(goalAt("table_spot", 0.2));
   EXPECT_FALSE(twice.success);
-  EXPECT_EQ(twice.message, "pre-place: the cube slipped out of the gripper in transit");
+  EXPECT_EQ(twice.message, "on the way to the place: the cube slipped out of the gripper");
   EXPECT_EQ(twice.drops, 1);
 }
 

@@ -43,5 +43,7 @@ TimingCheck checkTiming(const std::vector<TimedPoint>& traj, const TimingLimits&
 
 // Position on the spline at time t (clamped to the ends).
 ArmVector sampleTrajectory(const std::vector<TimedPoint>& traj, double t);
+// Position and velocity on the spline at time t (at rest beyond its ends).
+void evaluateTrajectory(const std::vector<TimedPoint>& traj, double t, ArmVector* q, ArmVector* qd);
 
 }  // namespace vpp_motion

@@ -83,6 +83,19 @@ class TaskPorts {
   virtual void moveTool(const Eigen::Isometry3d& tool_pose, double held_edge, const std::string& what) = 0;
   // A straight tool line near surfaces (margin 0, planned without a held cube).
   virtual void moveLine(const Eigen::Isometry3d& tool_pose, const std::string& what) = 0;
+  // Moves played as one motion, each next one starting while the one before still brakes
+  // where that stays clear (vpp_motion's plan_sequence); here, one after another.
+  struct Move {
+    bool line = false;  // moveLine to `pose`, else moveJoints to `goal` holding `held_edge`
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    vpp_motion::ArmVector goal{};
+    double held_edge = 0;
+    std::string what;
+  };
+  virtual void moveBlended(const std::vector<Move>& moves, const std::string& what) {
+    (void)what;
+    for (const Move& m : moves) m.line ? moveLine(m.pose, m.what) : moveJoints(m.goal, m.held_edge, m.what);
+  }
   // Fingers to `opening` (m); whether they hold something after (they stopped on it short
   // of `opening`: later, holding() while they stay within a slip of that gap).
   virtual bool grip(double opening, const std::string& what) = 0;
@@ -205,7 +218,9 @@ class PickPlaceSequence {
                   const Eigen::Vector3d* near);
   ObjectFace lookWhereDropped(const std::string& dropped, const std::vector<Eigen::Vector3d>& placed);
   // From the lift's end: the pre-place, the put-down, the release, the final look and home.
-  void placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw, SequenceResult* r);
+  // From a lift to `lift` (none: from where the arm is) to the place, and the release.
+  void placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw, SequenceResult* r,
+                 const Eigen::Isometry3d* lift = nullptr);
   // Returns the grasped face in the tool frame (its pose) with its extents.
   ObjectFace pickOnce(ObjectFace face, const PlaceGeometry& place, SequenceResult* r);
   // `last_centre`: where the cube was seen last (world); the look afterwards is of the cube
