@@ -73,6 +73,7 @@ Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
         geoms.push_back(CubeGeom{g, m->geom_contype[g], m->geom_conaffinity[g]});
     cube_geoms_.push_back(geoms);
     cube_bodies.push_back(body);
+    cube_body_.push_back(body);
   }
   std::vector<int> fingers;
   for (const char* name : {"gripper_finger_left", "gripper_finger_right"}) {
@@ -655,16 +656,25 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
   return v;
 }
 
+// The cube is moved down clear of the pads (which reach 20 mm below the tool point) and
+// falls on with the velocity it had in the fingers. Only where there is room below it: moved
+// into a surface, the physics would bury it there or fling it out.
 Verdict Simulator::dropHeldCube() {
   updatePositions();
   const Eigen::Vector3d tool(data_->xpos + 3 * tool_body_);
-  const double edge = scene_.cube.edge;
+  const double edge = scene_.cube.edge, drop = edge + 0.01;
   for (int i = 0; i < scene_.poolSize(); ++i) {
     if (!cube_active_[i]) continue;
     double* q = data_->qpos + cube_qpos_[i];
     if ((Eigen::Vector3d(q[0], q[1], q[2]) - tool).norm() > edge) continue;
-    q[2] -= edge + 0.01;  // clear of the pads, which reach 20 mm below the tool point
-    for (int k = 0; k < 6; ++k) data_->qvel[cube_dof_[i] + k] = 0;
+    const mjtNum down[3] = {0, 0, -1};
+    int hit = -1;
+    const double below = mj_ray(model_.get(), data_.get(), q, down, nullptr, 1, cube_body_[i], &hit);
+    if (below >= 0 && below - 0.5 * edge < drop + 0.002)
+      return refuse(TrajectoryError::kInvalidGoal, "no room below the held cube to slip out (" +
+                                                       std::to_string(int((below - 0.5 * edge) * 1e3)) +
+                                                       " mm above a surface)");
+    q[2] -= drop;
     updatePositions();
     return Verdict{};
   }

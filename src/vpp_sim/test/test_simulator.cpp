@@ -539,8 +539,19 @@ TEST(Simulator, AHeldCubeToldToSlipFallsToTheTableAndTheFingersCloseOnNothing) {
   EXPECT_FALSE(sim.dropHeldCube().ok()) << "nothing between the open fingers";
   const double z = sim.scene().scene.spawn_regions.at("table").z;
   const Eigen::Vector3d cube(0.55, 0.05, z);
-  graspAndLift(&sim, cube);
+  const ArmVector pre = graspAndLift(&sim, cube);
   ASSERT_FALSE(HasFailure());
+  // Lowered to 3 cm over the table it has no room to slip out of the pads: refused, held.
+  const ArmVector low =
+      toolDownIk(sim.model(), cube + Eigen::Vector3d(0, 0, 0.04), Eigen::Vector3d::UnitX(), pre);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(low, 1.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded);
+  const Verdict refused = sim.dropHeldCube();
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.message.find("no room below the held cube"), std::string::npos) << refused.message;
+  EXPECT_TRUE(sim.gripper().holding);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 1.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded);
   EXPECT_NEAR(sim.gripper().speed, 0.0, 0.002) << "fingers blocked by the cube are still";
   ASSERT_TRUE(sim.dropHeldCube().ok());
   runFor(&sim, 0.02);

@@ -165,7 +165,7 @@ class Simulator {
   int arm_qpos_[vpp_world::kArmJoints], arm_dof_[vpp_world::kArmJoints], arm_actuator_[vpp_world::kArmJoints];
   int finger_qpos_, finger_dof_, mimic_qpos_, mimic_dof_, wrist_camera_;
   int gripper_actuator_[2];
-  std::vector<int> cube_qpos_, cube_dof_;
+  std::vector<int> cube_qpos_, cube_dof_, cube_body_;
   struct CubeGeom {
     int id, contype, conaffinity;
   };
