@@ -667,12 +667,18 @@ Verdict Simulator::dropHeldCube() {
     if (!cube_active_[i]) continue;
     double* q = data_->qpos + cube_qpos_[i];
     if ((Eigen::Vector3d(q[0], q[1], q[2]) - tool).norm() > edge) continue;
+    // Down from its centre and from near its four lower corners (a bowl's rim, a board's edge).
     const mjtNum down[3] = {0, 0, -1};
-    int hit = -1;
-    const double below = mj_ray(model_.get(), data_.get(), q, down, nullptr, 1, cube_body_[i], &hit);
-    if (below >= 0 && below - 0.5 * edge < drop + 0.002)
+    double room = 1e9;
+    for (const auto& [dx, dy] : {std::pair{0.0, 0.0}, {1.0, 1.0}, {1.0, -1.0}, {-1.0, 1.0}, {-1.0, -1.0}}) {
+      const mjtNum from[3] = {q[0] + 0.45 * edge * dx, q[1] + 0.45 * edge * dy, q[2]};
+      int hit = -1;
+      const double below = mj_ray(model_.get(), data_.get(), from, down, nullptr, 1, cube_body_[i], &hit);
+      if (below >= 0) room = std::min(room, below - 0.5 * edge);
+    }
+    if (room < drop + 0.002)
       return refuse(TrajectoryError::kInvalidGoal, "no room below the held cube to slip out (" +
-                                                       std::to_string(int((below - 0.5 * edge) * 1e3)) +
+                                                       std::to_string(int(room * 1e3)) +
                                                        " mm above a surface)");
     q[2] -= drop;
     updatePositions();
