@@ -221,10 +221,10 @@ int main(int argc, char** argv) {
     const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
     const std::string kind = kinds[std::uniform_int_distribution<size_t>(0, kinds.size() - 1)(rng)];
     // The moment: simulated seconds into the goal (the knock: after the move to the place
-    // starts), within the 4.5 s most goals last (bench-task's median is 5 s); the length:
-    // wall seconds.
+    // starts), within the 3.4 s even the quickest goals last (bench-task's median is 4.6 s);
+    // the length: wall seconds.
     const double at = kind == "knock_cube" ? std::uniform_real_distribution<double>(0.05, 0.6)(rng)
-                                           : std::uniform_real_distribution<double>(0.2, 4.5)(rng);
+                                           : std::uniform_real_distribution<double>(0.2, 3.4)(rng);
     const double length = std::uniform_real_distribution<double>(2.0, 10.0)(rng);
     Fault fault(kind, length, rng());
     vpp_msgs::SpawnCubes spawn;
