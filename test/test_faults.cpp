@@ -203,11 +203,11 @@ TEST(Faults, AMotionNodeAnsweringLateFailsTheGoalWithTheCauseAndTheNextGoalSucce
   EXPECT_TRUE(again && again->success) << (again ? again->message : "");
 }
 
-// The cube slips out of the fingers on the way to the place (sim/drop_held_cube, with a
-// joint moving at 0.5 rad/s or more): the task brings the arm to rest within the acceleration
-// its motions are timed at (the simulator's limit is 10 rad/s^2), finds the cube where it
-// fell and places it. (Measured from 100 Hz joint states 20 ms apart: the braking's 8 rad/s^2
-// and the tracking's ripple; cancelling to a hold where the arm was measured 72 rad/s^2.)
+// The cube slips out of the fingers on the way to the place (sim/drop_held_cube, once a
+// joint moves at 0.5 rad/s and the cube has room to fall): the task brings the arm to rest within the
+// acceleration its motions are timed at (the simulator's limit is 10 rad/s^2), finds the cube where it fell
+// and places it. (Measured from 100 Hz joint states 20 ms apart: the braking's 8 rad/s^2 and the tracking's
+// ripple; cancelling to a hold where the arm was measured 72 rad/s^2.)
 TEST(Faults, ACubeSlippingOutInTransitIsBroughtToRestFoundAgainAndPlaced) {
   spawnRandom(1, 55);
   ArmWatch arm;
@@ -220,9 +220,16 @@ TEST(Faults, ACubeSlippingOutInTransitIsBroughtToRestFoundAgainAndPlaced) {
       dropper = std::thread([&arm] {
         const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(10);
         while (arm.speed() < 0.5 && ros::WallTime::now() < give_up) ros::WallDuration(0.001).sleep();
-        std::printf("dropped at %.2f rad/s\n", arm.speed());
+        // Lifting, the cube has no room below it to fall clear of the pads yet: the simulator
+        // refuses the slip until it has.
         std_srvs::Trigger t;
-        EXPECT_TRUE(ros::service::call("sim/drop_held_cube", t) && t.response.success) << t.response.message;
+        bool slipped = false;
+        while (!slipped && ros::WallTime::now() < give_up) {
+          slipped = ros::service::call("sim/drop_held_cube", t) && t.response.success;
+          if (!slipped) ros::WallDuration(0.002).sleep();
+        }
+        std::printf("dropped at %.2f rad/s\n", arm.speed());
+        EXPECT_TRUE(slipped) << t.response.message;
       });
     }
   });
