@@ -80,6 +80,7 @@ class Fault {
 
   // Injects it; false (why in `error`) when it could not be.
   bool start() {
+    error_.clear();
     const std::string prefix = kind_.substr(0, kind_.find('_'));
     end_ = ros::WallTime::now() + ros::WallDuration(duration_);
     if (prefix == "kill" || prefix == "stop") {
@@ -220,10 +221,10 @@ int main(int argc, char** argv) {
     const std::string region = regions[std::uniform_int_distribution<size_t>(0, regions.size() - 1)(rng)];
     const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
     const std::string kind = kinds[std::uniform_int_distribution<size_t>(0, kinds.size() - 1)(rng)];
-    // The moment: simulated seconds into the goal (the knock: after the move to the place
-    // starts), within the 3.4 s even the quickest goals last (bench-task's median is 4.6 s);
-    // the length: wall seconds.
-    const double at = kind == "knock_cube" ? std::uniform_real_distribution<double>(0.05, 0.6)(rng)
+    // The moment: simulated seconds into the goal (the knock: after the place motion, lift,
+    // transit and put-down, starts; it lasts 1.2 s or more), within the 3.4 s even the quickest
+    // goals last (bench-task's median is 4.6 s); the length: wall seconds.
+    const double at = kind == "knock_cube" ? std::uniform_real_distribution<double>(0.05, 1.2)(rng)
                                            : std::uniform_real_distribution<double>(0.2, 3.4)(rng);
     const double length = std::uniform_real_distribution<double>(2.0, 10.0)(rng);
     Fault fault(kind, length, rng());
@@ -252,7 +253,12 @@ int main(int argc, char** argv) {
     goal.region = region;
     goal.yaw = yaw;
     // Sends the goal and waits for its end (wall-bounded), injecting the fault on the way.
-    bool injected = false;
+    // The knock is tried from its moment on, every 20 ms, until the simulator grants it (it
+    // refuses while the cube has no room below it to fall clear of the fingers) or the place
+    // motion ends: a knock never granted is not counted as injected.
+    bool injected = false, tried = false;
+    double injected_at = at, place_s = -1;
+    ros::WallTime next_try;
     std::string state_at_fault;
     ros::WallTime fault_wall;
     const auto attempt = [&](bool with_fault) {
@@ -277,16 +283,30 @@ int main(int argc, char** argv) {
           state = last_state;
         }
         if (state == "place" && place_seen.isZero()) place_seen = ros::Time::now();
-        const bool due = kind == "knock_cube"
-                             ? !place_seen.isZero() && (ros::Time::now() - place_seen).toSec() >= at
-                             : (ros::Time::now() - t0).toSec() >= at;
-        if (with_fault && !injected && due) {
-          injected = true;
-          state_at_fault = state;
-          fault_wall = ros::WallTime::now();
-          if (!fault.start())
+        const bool knock = kind == "knock_cube";
+        const double since = (ros::Time::now() - (knock ? place_seen : t0)).toSec();
+        const bool due = knock ? !place_seen.isZero() && since >= at && state == "place" : since >= at;
+        const bool retry = knock && tried && ros::WallTime::now() >= next_try;
+        if (with_fault && !injected && due && (!tried || retry)) {
+          tried = true;
+          next_try = ros::WallTime::now() + ros::WallDuration(0.02);
+          if (fault.start()) {
+            injected = true;
+            injected_at = since;
+            state_at_fault = state;
+            fault_wall = ros::WallTime::now();
+            ROS_INFO("bench_chaos: run %d: %s at %s, %.2f s, for %.1f s", run, kind.c_str(), state.c_str(),
+                     since, length);
+          } else if (!knock) {
             ROS_WARN("bench_chaos: run %d: %s not injected: %s", run, kind.c_str(), fault.error().c_str());
-          ROS_INFO("bench_chaos: run %d: %s at %s for %.1f s", run, kind.c_str(), state.c_str(), length);
+          }
+        }
+        if (knock && !place_seen.isZero() && state != "place" && place_s < 0)
+          place_s = (ros::Time::now() - place_seen).toSec();
+        if (with_fault && knock && tried && !injected && state != "place" && state_at_fault.empty()) {
+          state_at_fault = state;  // the place motion ended with the knock refused throughout
+          ROS_WARN("bench_chaos: run %d: knock_cube not injected before the place motion ended: %s", run,
+                   fault.error().c_str());
         }
         fault.poll();
         ros::WallDuration(0.005).sleep();
@@ -368,11 +388,15 @@ int main(int argc, char** argv) {
     if (touched == 0) contact.clear();
     std::string limit_worst;
     const int beyond = limits.count(&limit_worst);
+    std::string not_injected;
+    if (!injected)
+      not_injected =
+          tried || kind != "knock_cube" ? fault.error() : "the place motion ended before the moment";
     const double recover = injected ? (ros::WallTime::now() - fault_wall).toSec() : 0.0;
-    csv << run << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ',' << kind << ',' << at
-        << ',' << length << ',' << int(injected) << ',' << state_at_fault << ','
-        << vpp_eval::csvQuoted(fault.error()) << ',' << first_try.state << ',' << int(first_try.success)
-        << ',' << vpp_eval::csvQuoted(first_try.message) << ',' << int(resent) << ',' << second.state << ','
+    csv << run << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ',' << kind << ','
+        << injected_at << ',' << length << ',' << int(injected) << ',' << state_at_fault << ','
+        << vpp_eval::csvQuoted(not_injected) << ',' << first_try.state << ',' << int(first_try.success) << ','
+        << vpp_eval::csvQuoted(first_try.message) << ',' << int(resent) << ',' << second.state << ','
         << int(second.success) << ',' << vpp_eval::csvQuoted(second.message) << ',' << int(placed) << ','
         << int(reported_success && !placed) << ',' << int(!lost_why.empty()) << ','
         << vpp_eval::csvQuoted(lost_why) << ',' << int(!off_why.empty()) << ','
@@ -380,6 +404,7 @@ int main(int argc, char** argv) {
         << beyond << ',' << vpp_eval::csvQuoted(limit_worst) << ',' << limits.maxSpeedRatio() << ','
         << recover << ',' << judged.err_m * 1e3 << ',' << judged.yaw_err * 180 / M_PI << '\n';
     csv.flush();
+    if (place_s >= 0) ROS_INFO("bench_chaos: run %d: the place motion lasted %.2f s", run, place_s);
     ROS_INFO("bench_chaos: run %d (%s, %s at %s): %s%s; %s", run, region.c_str(), kind.c_str(),
              injected ? state_at_fault.c_str() : "(not injected)", placed ? "placed" : "NOT placed",
              resent ? " after a second goal" : "", (resent ? second.message : first_try.message).c_str());
