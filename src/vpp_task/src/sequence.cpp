@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "format.h"
 #include "vpp_task/grasp.h"
 
 namespace vpp_task {
@@ -12,13 +13,9 @@ namespace {
 
 constexpr double kAtObserve = 0.002;  // rad: the controller's goal tolerance
 
-std::string format(const char* fmt, double a, double b = 0) {
-  char buf[200];
-  std::snprintf(buf, sizeof buf, fmt, a, b);
-  return buf;
-}
-
 }  // namespace
+
+using detail::format;
 
 std::vector<double> HeldObject::toNumbers() const {
   std::vector<double> v;
@@ -161,52 +158,6 @@ ObjectFace PickPlaceSequence::look(const std::string& what, const std::vector<Ei
   const ObjectFace face = ports_.detect(what, placed, near);
   last_seen_ = face.centre();
   return face;
-}
-
-// A cube that slipped out beside the table's view from q_ob (onto the shelf, into the bowl,
-// past the table's edge) is looked for from as high, above where the fingers lost it and
-// then further on the way the arm was going: a cube let go in transit flies on before it
-// lands. Where the arm cannot reach that high, it looks from 10 and then 20 cm lower.
-ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
-                                               const std::vector<Eigen::Vector3d>& placed) {
-  Eigen::Vector3d on = dropped_at_ - transit_from_;
-  on.z() = 0;
-  const bool moving = on.norm() > 0.05;
-  if (moving) on.normalize();
-  std::string why = "not seen again from q_ob";
-  for (const double ahead : {0.0, 0.2, 0.4}) {
-    if (ahead > 0 && !moving) break;
-    const std::string where =
-        ahead > 0 ? format("%.0f cm further on", ahead * 100) : "above where it slipped out";
-    std::string unreachable;
-    for (const double lower : {0.0, 0.1, 0.2}) {
-      Eigen::Isometry3d from = tool_.tipPose(config_.q_observe);
-      from.translation().head<2>() = (dropped_at_ + ahead * on).head<2>();
-      from.translation().z() -= lower;
-      ports_.feedback("detect", format("looking from (%.2f, ", from.translation().x()) +
-                                    format("%.2f, ", from.translation().y()) +
-                                    format("%.2f), ", from.translation().z()) + where);
-      try {
-        ports_.moveTool(from, 0, "to look where it slipped out");
-      } catch (const ArmFailure&) {
-        throw;
-      } catch (const TaskFailure& f) {
-        unreachable = f.what();
-        continue;
-      }
-      unreachable.clear();
-      try {
-        return look("look where it slipped out", placed, nullptr);
-      } catch (const NoCubeSeen&) {
-        why += ", nor from " + where + (lower > 0 ? format(" (%.0f cm lower)", lower * 100) : "");
-      } catch (const TaskFailure& f) {
-        why += std::string(", ") + f.what();
-      }
-      break;
-    }
-    if (!unreachable.empty()) why += ", " + unreachable;
-  }
-  throw TaskFailure(dropped + "; " + why);
 }
 
 // Fingers open, the arm at q_ob. A goal after another starts where that one ended, at q_ob:

@@ -136,6 +136,8 @@ class TaskNode : public vpp_task::TaskPorts {
     tool_kin_.linkPoses({}, vpp_world::kGripperStroke, &links);
     tool_to_camera_ =
         links[tool_kin_.linkIndex("tool")].inverse() * links[tool_kin_.linkIndex("camera_optical")];
+    sc.camera_in_tool = tool_to_camera_;
+    sc.scene = scene_;
     camera_info_sub_ = nh.subscribe("camera/camera_info", 1, &TaskNode::onCameraInfo, this);
     joints_sub_ = nh.subscribe("joint_states", 10, &TaskNode::onJoints, this);
     servo_status_pub_ = nh.advertise<vpp_msgs::ServoStatus>("vpp_task/servo_status", 20);

@@ -248,6 +248,8 @@ struct Sequence : ::testing::Test {
   Sequence() {
     config.q_observe = kObserve;
     config.edge = world.cube.edge;
+    config.camera_in_tool = world.tool.tipPose(kObserve).inverse() * world.camera.tipPose(kObserve);
+    config.scene = world.scene;
   }
 
   void addCube(double x, double y, double yaw) {
@@ -557,7 +559,11 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
                 0),
             0u)
       << r.message;
-  EXPECT_EQ(std::count(r.message.begin(), r.message.end(), ','), 3) << r.message;
+  // Then from the side, at most six views, each aim named once.
+  EXPECT_NE(r.message.find("nor from the side at (0.30, 0.62, 0.03)"), std::string::npos) << r.message;
+  const auto side_looks = std::count(world.moves.begin(), world.moves.end(), "to look from the side");
+  EXPECT_GE(side_looks, 1);
+  EXPECT_LE(side_looks, 6);
   EXPECT_EQ(r.cubes_placed, 0);
   EXPECT_EQ(r.drops, 1);
   ASSERT_EQ(r.cube_messages.size(), 1u);
@@ -565,6 +571,25 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
   // Where it was seen last is where it was picked, not where it went: no claim to know.
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((r.last_seen->head<2>() - Eigen::Vector2d(0.50, 0.0)).norm(), 1e-3);
+}
+
+// On the way to the shelf it lands on the floor far out, where no look straight down is
+// within the arm's reach nor sees it: a look from the side, aimed below where it slipped
+// out, finds it. No grasp from above reaches it there: the goal fails saying so, and the
+// result says where the cube is.
+TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.626, 0.665, 0.04);
+  const auto r = run(goalAt("shelf", 0));
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_TRUE(world.said("looking from the side at (0.30, 0.62, ")) << r.message;
+  EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 1);
+  EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look closer"), 1) << "from 30 cm";
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.message, "the place target is out of reach (no grasp of the cube reaches it)");
+  ASSERT_TRUE(r.last_seen);
+  EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
 
 TEST_F(Sequence, ACubeSlippingBackOntoTheTableIsPickedAgainAndPlacedButOnlyOnce) {

@@ -1,5 +1,6 @@
 #include "vpp_world/scene_spec.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "vpp_world/yaml_reader.h"
@@ -58,6 +59,31 @@ void expandBowl(const YamlReader& y, const std::string& name, const Eigen::Isome
 }
 
 }  // namespace
+
+std::vector<double> SceneSpec::restHeightsUnder(const Eigen::Vector2d& xy, double edge) const {
+  const auto inside = [](const Primitive& p, const Eigen::Vector3d& point) {
+    const Eigen::Vector3d in = p.pose.inverse() * point;
+    if (p.type == Primitive::Type::kBox) return (in.array().abs() <= p.box_size.array() / 2).all();
+    return in.head<2>().norm() <= p.radius && std::abs(in.z()) <= p.length / 2;
+  };
+  std::vector<double> z = {edge / 2};
+  for (const Primitive& p : obstacles) {
+    const bool box = p.type == Primitive::Type::kBox;
+    const double across = box ? p.box_size.head<2>().minCoeff() : 2 * p.radius;
+    const double top = p.pose.translation().z() + (box ? p.box_size.z() : p.length) / 2;
+    const Eigen::Vector3d on(xy.x(), xy.y(), top - 1e-4), above(xy.x(), xy.y(), top + 1e-3);
+    if (across < edge || !inside(p, on)) continue;
+    // A top another obstacle stands on (the table's base under its top) is no surface.
+    bool covered = false;
+    for (const Primitive& q : obstacles) covered = covered || (&q != &p && inside(q, above));
+    if (!covered) z.push_back(top + edge / 2);
+  }
+  std::sort(z.begin(), z.end());
+  std::vector<double> merged;
+  for (double h : z)
+    if (merged.empty() || h - merged.back() > 0.01) merged.push_back(h);
+  return merged;
+}
 
 SceneSpec loadSceneSpec(const std::string& yaml_path) {
   const YamlReader y(yaml_path);

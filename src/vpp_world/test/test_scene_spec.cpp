@@ -57,6 +57,24 @@ TEST(SceneSpec, CubesInitiallyRestOnTheTable) {
   EXPECT_NEAR(s.spawn_regions.at("table").z, top + 0.025, 1e-9);
 }
 
+// Over the table its top; over the shelf both boards; in the bowl its bottom (8 mm above the
+// floor: one height); between them the floor alone; never a wall's top.
+TEST(SceneSpec, RestHeightsUnderAPointAreTheFloorAndTheSurfacesAboveIt) {
+  const SceneSpec s = loadSceneSpec(VPP_CONFIG_DIR "/scene.yaml");
+  const auto under = [&](double x, double y) { return s.restHeightsUnder(Eigen::Vector2d(x, y), 0.05); };
+  const std::vector<double> table = under(0.6, 0.0), shelf = under(0.3, 0.62), bowl = under(0.42, -0.52);
+  ASSERT_EQ(table.size(), 2u);
+  EXPECT_NEAR(table[0], 0.025, 1e-12);
+  EXPECT_NEAR(table[1], s.spawn_regions.at("table").z, 1e-12);
+  ASSERT_EQ(shelf.size(), 3u);
+  EXPECT_NEAR(shelf[1], 0.185, 1e-12);
+  EXPECT_NEAR(shelf[2], s.places.at("shelf").z(), 1e-12);
+  ASSERT_EQ(bowl.size(), 1u);
+  EXPECT_NEAR(bowl[0], 0.025, 1e-12);
+  EXPECT_EQ(under(0.5, 0.38).size(), 1u) << "between the table and the shelf";
+  EXPECT_EQ(under(0.3, 0.83).size(), 1u) << "the shelf's side wall, 2 cm thick";
+}
+
 TEST(SceneSpec, BadInputNamesTheKey) {
   EXPECT_NE(errorOf("obstacles: 3\n").find("'obstacles' must be a list"), std::string::npos);
   EXPECT_NE(errorOf("obstacles:\n  - {name: a, type: cone, pos: [0,0,0], rgba: [1,1,1,1]}\n")

@@ -16,6 +16,7 @@
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp_choice.h"
 #include "vpp_world/gripper_rating.h"
+#include "vpp_world/scene_spec.h"
 
 namespace vpp_task {
 
@@ -157,6 +158,13 @@ struct SequenceConfig {
   // rad/s^2: the motion node's joint acceleration, with which grasps are ranked by their
   // moves' times (0: by the velocity limits alone).
   double move_acceleration = 0;
+  // The camera's optical frame in the tool frame (its axis along the tool's z): looks for a
+  // cube that slipped out put the camera, not the tool, over the point looked at.
+  Eigen::Isometry3d camera_in_tool = Eigen::Isometry3d::Identity();
+  // The scene's obstacles: a cube that slipped out and is not seen from above is looked for
+  // from the side, aimed at the floor and the surfaces below where it slipped out.
+  vpp_world::SceneSpec scene;
+  double side_look_distance = 0.5;  // m from the camera to the point a side look aims at
 };
 
 struct SequenceGoal {
@@ -217,6 +225,24 @@ class PickPlaceSequence {
   ObjectFace look(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
                   const Eigen::Vector3d* near);
   ObjectFace lookWhereDropped(const std::string& dropped, const std::vector<Eigen::Vector3d>& placed);
+  // look(), refusing a face that puts the cube below the floor (NoCubeSeen).
+  ObjectFace lookForDropped(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                            const Eigen::Vector3d* near);
+  // From the side, aimed at the surfaces below where it slipped out; throws NoCubeSeen with
+  // the looks taken appended to `why` when none sees it.
+  ObjectFace lookFromTheSide(const std::vector<Eigen::Vector3d>& points,
+                             const std::vector<Eigen::Vector3d>& placed, std::string* why);
+  // A look again at `seen` from closer (the first view within reach); `seen` itself when
+  // that view does not show it.
+  ObjectFace lookCloser(const ObjectFace& seen, const std::vector<Eigen::Vector3d>& placed);
+  struct LookView {
+    double down;  // deg below the horizontal
+    Eigen::Isometry3d tool;
+  };
+  std::vector<LookView> viewsOf(const Eigen::Vector3d& aim, double distance, bool from_above) const;
+  // The tool pose putting the camera at `camera` looking along `view` (unit), turned about
+  // it as q_ob's tool is as near as the view allows.
+  Eigen::Isometry3d toolLookingAlong(const Eigen::Vector3d& camera, const Eigen::Vector3d& view) const;
   // From the lift's end: the pre-place, the put-down, the release, the final look and home.
   // From a lift to `lift` (none: from where the arm is) to the place, and the release.
   void placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw, SequenceResult* r,

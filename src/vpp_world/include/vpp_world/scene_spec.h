@@ -57,6 +57,10 @@ struct SceneSpec {
 
   // Where pool cube i waits while unused.
   Eigen::Vector3d parkingPosition(int i) const { return parking_origin + i * parking_step; }
+  // The heights a cube of `edge` can rest at, its centre over `xy` (world): on the floor and
+  // on every obstacle under that point at least an edge across (a table, a shelf board; not a
+  // wall); ascending, those within 1 cm of another merged.
+  std::vector<double> restHeightsUnder(const Eigen::Vector2d& xy, double edge) const;
 };
 
 // Reads and validates config/scene.yaml; throws ConfigError naming the key at fault.
