@@ -30,6 +30,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   int detects = 0;           // detect calls
   int slips_in_transit = 0;  // the cube lands on the surface below it, or at slip_lands_at
   Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
+  int wrong_looks_after_slip = 0;  // after the slip, looks that see the cube 10 cm below where it is
   bool stall_put_down = false;
   std::string refuse_move;                    // the next planned move of this name fails
   std::vector<vpp_task::HeldObject> closing;  // closingOn's, in order
@@ -163,7 +164,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
       if (d < best_d) best_d = d, best = static_cast<int>(i);
     }
     if (best < 0) throw vpp_task::NoCubeSeen("no cube seen in three frames (no_cube)");
-    return topOf(best);
+    vpp_task::ObjectFace face = topOf(best);
+    if (wrong_looks > 0) --wrong_looks, face.pose.translation().z() -= 0.1;
+    return face;
   }
   vpp_task::ServoOutcome servo(const vpp_task::ObjectFace&, const Eigen::Isometry3d& pregrasp) override {
     if (losses > 0) {
@@ -217,6 +220,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
     if (held >= 0) cubes[held] = tool.tipPose(q) * held_in_tool;
     if (slips_in_transit > 0 && what == "pre-place" && held >= 0) {
       --slips_in_transit;
+      wrong_looks = wrong_looks_after_slip;
       if (slip_lands_at.allFinite()) cubes[held].translation() = slip_lands_at;
       land(&cubes[held]);
       held = -1;
@@ -237,7 +241,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   }
 
   std::vector<double> surfaces;  // heights a cube's centre rests at
-  int held = -1, looks = 0, releases = 0, first_released = -1;
+  int held = -1, looks = 0, releases = 0, first_released = -1, wrong_looks = 0;
   Eigen::Isometry3d held_in_tool = Eigen::Isometry3d::Identity();
 };
 
@@ -588,6 +592,19 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look closer"), 1) << "from 30 cm";
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.message, "the place target is out of reach (no grasp of the cube reaches it)");
+  ASSERT_TRUE(r.last_seen);
+  EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
+}
+
+// A look that puts the cube below the floor (a corner hidden, a mirrored pose of an oblique
+// face) is not taken for the cube: the next view is.
+TEST_F(Sequence, ALookPuttingTheSlippedCubeBelowTheFloorIsNotBelieved) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.626, 0.665, 0.04);
+  world.wrong_looks_after_slip = 1;
+  const auto r = run(goalAt("shelf", 0));
+  EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 2);
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
