@@ -46,23 +46,16 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
     const Eigen::Vector3d point = dropped_at_ + ahead * on;
     points.push_back(point);
     std::string unreachable;
+    const Eigen::Isometry3d ob = tool_.tipPose(config_.q_observe);
     for (const double lower : {0.0, 0.1, 0.2}) {
-      Eigen::Isometry3d from = tool_.tipPose(config_.q_observe);
-      from.translation().head<2>() =
-          point.head<2>() - (from.linear() * config_.camera_in_tool.translation()).head<2>();
-      from.translation().z() -= lower;
-      ports_.feedback("detect", format("looking from (%.2f, ", from.translation().x()) +
-                                    format("%.2f, ", from.translation().y()) +
-                                    format("%.2f), ", from.translation().z()) + where);
-      try {
-        ports_.moveTool(from, 0, "to look where it slipped out");
-      } catch (const ArmFailure&) {
-        throw;
-      } catch (const TaskFailure& f) {
-        unreachable = f.what();
-        continue;
-      }
-      unreachable.clear();
+      const Eigen::Vector3d camera(point.x(), point.y(),
+                                   (ob * config_.camera_in_tool).translation().z() - lower);
+      const LookView view = viewFrom(camera, -Eigen::Vector3d::UnitZ(), 90);
+      const Eigen::Vector3d& at = view.tools[0].translation();
+      ports_.feedback("detect", format("looking from (%.2f, ", at.x()) + format("%.2f, ", at.y()) +
+                                    format("%.2f), ", at.z()) + where);
+      unreachable = moveToView(view, "to look where it slipped out");
+      if (!unreachable.empty()) continue;
       try {
         return lookForDropped("look where it slipped out", placed, nullptr);
       } catch (const NoCubeSeen&) {
@@ -106,11 +99,7 @@ ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>
       ports_.feedback("detect", format("looking from the side at (%.2f, ", aim.x()) +
                                     format("%.2f, %.2f), ", aim.y(), aim.z()) +
                                     format("%.0f deg down", v.down));
-      try {
-        ports_.moveTool(v.tool, 0, "to look from the side");
-      } catch (const ArmFailure&) {
-        throw;
-      } catch (const TaskFailure&) {
+      if (!moveToView(v, "to look from the side").empty()) {
         ++out_of_reach;
         continue;
       }
@@ -137,13 +126,7 @@ ObjectFace PickPlaceSequence::lookCloser(const ObjectFace& seen, const std::vect
   for (const LookView& v : viewsOf(c, kCloser, true)) {
     ports_.feedback("detect", format("looking closer at (%.2f, ", c.x()) +
                                   format("%.2f, %.2f), ", c.y(), c.z()) + format("%.0f deg down", v.down));
-    try {
-      ports_.moveTool(v.tool, 0, "to look closer");
-    } catch (const ArmFailure&) {
-      throw;
-    } catch (const TaskFailure&) {
-      continue;
-    }
+    if (!moveToView(v, "to look closer").empty()) continue;
     try {
       const ObjectFace face = lookForDropped("look closer", placed, &c);
       if ((face.centre() - c).norm() < 2 * config_.edge) return face;
@@ -162,30 +145,50 @@ std::vector<PickPlaceSequence::LookView> PickPlaceSequence::viewsOf(const Eigen:
   std::vector<LookView> views;
   const double toward_base = std::atan2(-aim.y(), -aim.x());
   if (from_above)
-    views.push_back(
-        {90, toolLookingAlong(aim + distance * Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ())});
+    views.push_back(viewFrom(aim + distance * Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ(), 90));
   for (const double down : {60.0, 45.0}) {
     for (const double turn : {0.0, 35.0, -35.0}) {
       const double el = down * M_PI / 180, az = toward_base + turn * M_PI / 180;
       const Eigen::Vector3d back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
-      views.push_back({down, toolLookingAlong(aim + distance * back, -back)});
+      views.push_back(viewFrom(aim + distance * back, -back, down));
     }
   }
   return views;
 }
 
-Eigen::Isometry3d PickPlaceSequence::toolLookingAlong(const Eigen::Vector3d& camera,
-                                                      const Eigen::Vector3d& view) const {
+// The tool turned about the view as q_ob's is (as near as the view allows), then a quarter
+// turn either way and a half turn: where the wrist cannot take one, it may take another.
+PickPlaceSequence::LookView PickPlaceSequence::viewFrom(const Eigen::Vector3d& camera,
+                                                        const Eigen::Vector3d& view, double down) const {
   const Eigen::Matrix3d ob = tool_.tipPose(config_.q_observe).linear();
   Eigen::Vector3d x = ob.col(0) - view * view.dot(ob.col(0));
   if (x.norm() < 1e-3) x = ob.col(1) - view * view.dot(ob.col(1));
   x.normalize();
-  Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
-  tool.linear().col(0) = x;
-  tool.linear().col(1) = view.cross(x);
-  tool.linear().col(2) = view;
-  tool.translation() = camera - tool.linear() * config_.camera_in_tool.translation();
-  return tool;
+  LookView v{down, {}};
+  for (const double spin : {0.0, M_PI / 2, -M_PI / 2, M_PI}) {
+    Eigen::Isometry3d tool = Eigen::Isometry3d::Identity();
+    tool.linear().col(0) = Eigen::AngleAxisd(spin, view) * x;
+    tool.linear().col(1) = view.cross(tool.linear().col(0));
+    tool.linear().col(2) = view;
+    tool.translation() = camera - tool.linear() * config_.camera_in_tool.translation();
+    v.tools.push_back(tool);
+  }
+  return v;
+}
+
+std::string PickPlaceSequence::moveToView(const LookView& view, const std::string& what) {
+  std::string why;
+  for (const Eigen::Isometry3d& tool : view.tools) {
+    try {
+      ports_.moveTool(tool, 0, what);
+      return "";
+    } catch (const ArmFailure&) {
+      throw;
+    } catch (const TaskFailure& f) {
+      if (why.empty()) why = f.what();
+    }
+  }
+  return why;
 }
 
 }  // namespace vpp_task

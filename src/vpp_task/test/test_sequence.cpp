@@ -528,9 +528,9 @@ TEST_F(Sequence, ACubeSlippingOutOfViewInTransitIsLookedForWhereItSlippedOutAndP
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-5);
 }
 
-// Placing far out, the cube slips out above the place; the look from q_ob's height above it
-// is out of reach, one 10 cm lower is not: found there and placed.
-TEST_F(Sequence, ALookOutOfReachAtTheObserveHeightIsTakenLower) {
+// Placing far out, the cube slips out above the place. The look from q_ob's height puts the
+// camera, not the tool, over it (the tool over it is out of reach there).
+TEST_F(Sequence, ALookWhereItSlippedOutPutsTheCameraOverThePoint) {
   addCube(0.50, 0.0, 0.0);
   world.slips_in_transit = 1;
   auto goal = goalAt("table_spot", 0);
@@ -539,12 +539,38 @@ TEST_F(Sequence, ALookOutOfReachAtTheObserveHeightIsTakenLower) {
   const auto r = run(goal);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.drops, 1);
-  const double high = world.tool.tipPose(kObserve).translation().z();
-  char first[64], lower[64];
-  std::snprintf(first, sizeof first, "%.2f), above where it slipped out", high);
-  std::snprintf(lower, sizeof lower, "%.2f), above where it slipped out", high - 0.1);
-  EXPECT_TRUE(world.said(first)) << "tried first, out of reach";
-  EXPECT_TRUE(world.said(lower));
+  const auto at = std::find(world.moves.begin(), world.moves.end(), "to look where it slipped out");
+  ASSERT_NE(at, world.moves.end());
+  const Eigen::Isometry3d look = world.tool_after[at - world.moves.begin()];
+  const Eigen::Vector3d camera = look * config.camera_in_tool.translation();
+  EXPECT_LT((camera.head<2>() - goal.target.head<2>()).norm(), 0.005);
+  EXPECT_NEAR(camera.z(), world.camera.tipPose(kObserve).translation().z(), 1e-6) << "at q_ob's height";
+  EXPECT_LT((world.cubes[0].translation() - goal.target).norm(), 1e-5);
+}
+
+// Beside the table towards the bowl, the wrist turned as at q_ob cannot take the camera over
+// where the cube slipped out; turned, it can: found from q_ob's height and placed.
+TEST_F(Sequence, ALookOutOfReachWithTheWristAsAtTheObservePoseIsTakenTurned) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  auto goal = goalAt("table_spot", 0);
+  goal.target = Eigen::Vector3d(0.60, -0.40, world.scene.spawn_regions.at("table").z);
+  world.slip_lands_at = goal.target;
+  const auto r = run(goal);
+  ASSERT_TRUE(r.success) << r.message;
+  const auto at = std::find(world.moves.begin(), world.moves.end(), "to look where it slipped out");
+  ASSERT_NE(at, world.moves.end());
+  const Eigen::Isometry3d look = world.tool_after[at - world.moves.begin()];
+  const Eigen::Isometry3d ob = world.tool.tipPose(kObserve);
+  EXPECT_NEAR((look * config.camera_in_tool).translation().z(),
+              world.camera.tipPose(kObserve).translation().z(), 1e-6);
+  EXPECT_LT(std::abs(look.linear().col(0).dot(ob.linear().col(0))), 0.1) << "a quarter turn";
+  // The same camera place with the wrist as at q_ob: out of reach.
+  Eigen::Isometry3d unturned = ob;
+  unturned.translation() =
+      look * config.camera_in_tool.translation() - ob.linear() * config.camera_in_tool.translation();
+  std::mt19937 rng(1);
+  EXPECT_FALSE(world.tool.solveIk(unturned, kObserve, {}, &rng).ok);
   EXPECT_LT((world.cubes[0].translation() - goal.target).norm(), 1e-5);
 }
 

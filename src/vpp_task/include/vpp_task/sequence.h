@@ -235,14 +235,16 @@ class PickPlaceSequence {
   // A look again at `seen` from closer (the first view within reach); `seen` itself when
   // that view does not show it.
   ObjectFace lookCloser(const ObjectFace& seen, const std::vector<Eigen::Vector3d>& placed);
+  // A view: the camera's place and direction, as tool poses turned about it (tried in turn).
   struct LookView {
     double down;  // deg below the horizontal
-    Eigen::Isometry3d tool;
+    std::vector<Eigen::Isometry3d> tools;
   };
   std::vector<LookView> viewsOf(const Eigen::Vector3d& aim, double distance, bool from_above) const;
-  // The tool pose putting the camera at `camera` looking along `view` (unit), turned about
-  // it as q_ob's tool is as near as the view allows.
-  Eigen::Isometry3d toolLookingAlong(const Eigen::Vector3d& camera, const Eigen::Vector3d& view) const;
+  // The camera at `camera` looking along `view` (unit).
+  LookView viewFrom(const Eigen::Vector3d& camera, const Eigen::Vector3d& view, double down) const;
+  // Moves to the first of the view's tool poses within reach: "" then, else why the first was not.
+  std::string moveToView(const LookView& view, const std::string& what);
   // From the lift's end: the pre-place, the put-down, the release, the final look and home.
   // From a lift to `lift` (none: from where the arm is) to the place, and the release.
   void placeHeld(const ObjectFace& held, const PlaceGeometry& place_geometry, double yaw, SequenceResult* r,
