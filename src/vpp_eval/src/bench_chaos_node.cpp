@@ -80,7 +80,7 @@ class Fault {
 
   // Injects it; false (why in `error`) when it could not be.
   bool start() {
-    error_.clear();
+    error_.clear(), note_.clear();
     const std::string prefix = kind_.substr(0, kind_.find('_'));
     end_ = ros::WallTime::now() + ros::WallDuration(duration_);
     if (prefix == "kill" || prefix == "stop") {
@@ -100,6 +100,7 @@ class Fault {
       std_srvs::Trigger t;
       if (!ros::service::call("sim/drop_held_cube", t) || !t.response.success)
         return fail("sim/drop_held_cube: " + t.response.message);
+      note_ = t.response.message;
     }
     return error_.empty();
   }
@@ -116,6 +117,7 @@ class Fault {
   }
   bool running() const { return running_; }
   const std::string& error() const { return error_; }
+  const std::string& note() const { return note_; }  // the simulator's account of a knock
 
  private:
   bool fail(const std::string& why) {
@@ -128,7 +130,7 @@ class Fault {
   ros::WallTime end_;
   int pid_ = -1;
   bool running_ = false;
-  std::string error_;
+  std::string error_, note_;
 };
 
 // A goal's outcome as its client saw it.
@@ -209,7 +211,7 @@ int main(int argc, char** argv) {
   std::vector<double> rest_heights = {scene.spawn_regions.at("table").z};
   for (const auto& [name, p] : scene.places) rest_heights.push_back(p.z());
   std::ofstream csv(out_csv);
-  csv << "run,seed,region,yaw,fault,fault_at_s,fault_s,injected,state_at_fault,fault_error,first_state,"
+  csv << "run,seed,region,yaw,fault,fault_at_s,fault_s,injected,state_at_fault,fault_note,first_state,"
          "first_success,first_message,resent,second_state,second_success,second_message,placed,false_success,"
          "lost,lost_why,off_table,off_table_why,contacts,contact,limit_violations,limit_worst,max_speed_"
          "ratio,recover_s,place_err_mm,"
@@ -295,8 +297,8 @@ int main(int argc, char** argv) {
             injected_at = since;
             state_at_fault = state;
             fault_wall = ros::WallTime::now();
-            ROS_INFO("bench_chaos: run %d: %s at %s, %.2f s, for %.1f s", run, kind.c_str(), state.c_str(),
-                     since, length);
+            ROS_INFO("bench_chaos: run %d: %s at %s, %.2f s, for %.1f s %s", run, kind.c_str(), state.c_str(),
+                     since, length, fault.note().c_str());
           } else if (!knock) {
             ROS_WARN("bench_chaos: run %d: %s not injected: %s", run, kind.c_str(), fault.error().c_str());
           }
@@ -388,14 +390,15 @@ int main(int argc, char** argv) {
     if (touched == 0) contact.clear();
     std::string limit_worst;
     const int beyond = limits.count(&limit_worst);
-    std::string not_injected;
-    if (!injected)
-      not_injected =
-          tried || kind != "knock_cube" ? fault.error() : "the place motion ended before the moment";
+    // Why a fault was not injected, or the simulator's account of a knock that was.
+    const std::string fault_note = injected ? fault.note()
+                                   : tried || kind != "knock_cube"
+                                       ? fault.error()
+                                       : "the place motion ended before the moment";
     const double recover = injected ? (ros::WallTime::now() - fault_wall).toSec() : 0.0;
     csv << run << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ',' << kind << ','
         << injected_at << ',' << length << ',' << int(injected) << ',' << state_at_fault << ','
-        << vpp_eval::csvQuoted(not_injected) << ',' << first_try.state << ',' << int(first_try.success) << ','
+        << vpp_eval::csvQuoted(fault_note) << ',' << first_try.state << ',' << int(first_try.success) << ','
         << vpp_eval::csvQuoted(first_try.message) << ',' << int(resent) << ',' << second.state << ','
         << int(second.success) << ',' << vpp_eval::csvQuoted(second.message) << ',' << int(placed) << ','
         << int(reported_success && !placed) << ',' << int(!lost_why.empty()) << ','

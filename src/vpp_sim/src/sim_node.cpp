@@ -596,7 +596,7 @@ class SimNode {
     std::lock_guard<std::mutex> lock(mutex_);
     const vpp_sim::Verdict v = sim_.dropHeldCube();
     res.success = v.ok();
-    res.message = v.ok() ? "the held cube slipped out of the fingers" : "refused: " + v.message;
+    res.message = v.ok() ? "the held cube slipped out of the fingers, " + v.message : "refused: " + v.message;
     ROS_WARN("vpp_sim: sim/drop_held_cube: %s", res.message.c_str());
     return true;
   }

@@ -657,8 +657,9 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
 }
 
 // The cube is moved down clear of the pads (which reach 20 mm below the tool point) and
-// falls on with the velocity it had in the fingers. Only where there is room below it: moved
-// into a surface, the physics would bury it there or fling it out.
+// falls on with the velocity it had in the fingers. Only where there is room below its whole
+// footprint: the world touches a cube only at its corner spheres (mjcf_builder.h), so a cube
+// moved onto a thin edge (a bowl's rim, a board's front) would sink through it.
 Verdict Simulator::dropHeldCube() {
   updatePositions();
   const Eigen::Vector3d tool(data_->xpos + 3 * tool_body_);
@@ -667,22 +668,38 @@ Verdict Simulator::dropHeldCube() {
     if (!cube_active_[i]) continue;
     double* q = data_->qpos + cube_qpos_[i];
     if ((Eigen::Vector3d(q[0], q[1], q[2]) - tool).norm() > edge) continue;
-    // Down from its centre and from near its four lower corners (a bowl's rim, a board's edge).
+    const Eigen::Matrix3d r = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).toRotationMatrix();
+    const double below_centre = 0.5 * edge * r.row(2).cwiseAbs().sum();
+    // Rays down from a 7 x 7 grid over the footprint, 7.4 mm apart: no thinner than the bowl's wall.
     const mjtNum down[3] = {0, 0, -1};
     double room = 1e9;
-    for (const auto& [dx, dy] : {std::pair{0.0, 0.0}, {1.0, 1.0}, {1.0, -1.0}, {-1.0, 1.0}, {-1.0, -1.0}}) {
-      const mjtNum from[3] = {q[0] + 0.45 * edge * dx, q[1] + 0.45 * edge * dy, q[2]};
-      int hit = -1;
-      const double below = mj_ray(model_.get(), data_.get(), from, down, nullptr, 1, cube_body_[i], &hit);
-      if (below >= 0) room = std::min(room, below - 0.5 * edge);
+    int nearest = -1;
+    for (int a = 0; a < 7; ++a) {
+      for (int b = 0; b < 7; ++b) {
+        const Eigen::Vector3d from = Eigen::Vector3d(q[0], q[1], q[2]) +
+                                     0.49 * edge * ((a - 3) / 3.0 * r.col(0) + (b - 3) / 3.0 * r.col(1));
+        const mjtNum start[3] = {from.x(), from.y(), q[2]};
+        int hit = -1;
+        const double below = mj_ray(model_.get(), data_.get(), start, down, nullptr, 1, cube_body_[i], &hit);
+        if (below >= 0 && below - below_centre < room) room = below - below_centre, nearest = hit;
+      }
     }
-    if (room < drop + 0.002)
+    if (room < drop + 0.002) {
+      const char* what = nearest >= 0 ? mj_id2name(model_.get(), mjOBJ_GEOM, nearest) : nullptr;
       return refuse(TrajectoryError::kInvalidGoal, "no room below the held cube to slip out (" +
-                                                       std::to_string(int(room * 1e3)) +
-                                                       " mm above a surface)");
+                                                       std::to_string(int(room * 1e3)) + " mm above " +
+                                                       (what ? what : "a surface") + ")");
+    }
     q[2] -= drop;
     updatePositions();
-    return Verdict{};
+    const double* axis = data_->xmat + 9 * tool_body_;  // column 2: the tool's z axis
+    mjtNum velocity[6];
+    mj_objectVelocity(model_.get(), data_.get(), mjOBJ_BODY, tool_body_, velocity, 0);
+    char what[120];
+    std::snprintf(what, sizeof what, "the tool %.0f deg from straight down, moving at %.2f m/s",
+                  std::acos(std::clamp(-axis[8], -1.0, 1.0)) * 180 / M_PI,
+                  Eigen::Vector3d(velocity[3], velocity[4], velocity[5]).norm());
+    return Verdict{TrajectoryError::kOk, what};
   }
   return refuse(TrajectoryError::kInvalidGoal, "no cube is between the fingers");
 }

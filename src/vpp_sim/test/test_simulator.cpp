@@ -567,6 +567,51 @@ TEST(Simulator, AHeldCubeToldToSlipFallsToTheTableAndTheFingersCloseOnNothing) {
   EXPECT_FALSE(sim.dropHeldCube().ok()) << "nothing left to drop";
 }
 
+// An edge under the cube's last millimetre: the world touches a cube only at its corner
+// spheres, so put 2.5 cm down into it the cube would sink through the table.
+TEST(Simulator, AHeldCubeIsNotToldToSlipOntoAnEdgeItWouldSinkThrough) {
+  Simulator sim(projectScene(), kTestGl);
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  const ArmVector pre = graspAndLift(&sim, Eigen::Vector3d(0.55, 0.05, z));
+  ASSERT_FALSE(HasFailure());
+  // The table top ends at y = -0.35 and 15 cm up: its edge 1 mm inside the cube's side,
+  // the cube's bottom 3 cm above it, so 5.5 cm down it would be 2.5 cm inside the table.
+  const double edge = sim.scene().cube.edge;
+  const Eigen::Vector3d over(0.55, -0.35 - (0.5 * edge - 0.001), 0.15 + 0.5 * edge + 0.03);
+  // The cube sits a few millimetres off the tool point: moved twice, the second time by that.
+  ArmVector q = pre;
+  Eigen::Vector3d held = over - Eigen::Vector3d(0, 0, 0.01);
+  for (int pass = 0; pass < 2; ++pass) {
+    q = toolDownIk(sim.model(), over + (over - held) + Eigen::Vector3d(0, 0, 0.01), -Eigen::Vector3d::UnitY(),
+                   q);
+    const Verdict moved = sim.followTrajectory(moveTo(q, 2.0), nullptr);
+    ASSERT_TRUE(moved.ok()) << moved.message;
+    ASSERT_EQ(runTrajectory(&sim, 4.0), TrajectoryStatus::State::kSucceeded);
+    runFor(&sim, 0.3);
+    held =
+        sim.cubePoses().at(0).position + (pass == 0 ? Eigen::Vector3d(0, 0, -0.01) : Eigen::Vector3d::Zero());
+  }
+  ASSERT_LT((held - over).norm(), 0.0005);
+  const Verdict v = sim.dropHeldCube();
+  EXPECT_FALSE(v.ok());
+  EXPECT_NE(v.message.find("no room below the held cube to slip out (30 mm above table)"), std::string::npos)
+      << v.message;
+  EXPECT_LT((sim.cubePoses().at(0).position - held).norm(), 1e-9) << "put back where it was";
+  runFor(&sim, 0.3);
+  EXPECT_TRUE(sim.gripper().holding);
+  // 10 cm further out, over the floor, it slips out.
+  const ArmVector out =
+      toolDownIk(sim.model(), over + Eigen::Vector3d(0, -0.1, 0.01), -Eigen::Vector3d::UnitY(), q);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(out, 2.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 4.0), TrajectoryStatus::State::kSucceeded);
+  const Verdict slipped = sim.dropHeldCube();
+  EXPECT_TRUE(slipped.ok()) << slipped.message;
+  EXPECT_NE(slipped.message.find("the tool 0 deg from straight down, moving at 0.0"), std::string::npos)
+      << slipped.message;
+  runFor(&sim, 1.0);
+  EXPECT_LT(sim.cubePoses().at(0).position.z(), 0.03) << "on the floor";
+}
+
 TEST(Simulator, AMountErrorMovesOnlyTheRenderedCameraByItsTransform) {
   vpp_sim::SceneInputs scene = vpp_sim_test::projectScene();
   scene.sim.camera_mount_error = vpp_sim::parseCameraMountError("3 -3 2.65 1.2 -1.2 1");
