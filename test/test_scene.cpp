@@ -65,7 +65,7 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     }
     // Marks: per face a blue plate inside the red border and a red dot, visual only; a
     // tagged cube has a tag plate per face instead, its texture the tag of that face.
-    int plates = 0, dots = 0, corners = 0, tags = 0;
+    int plates = 0, dots = 0, corners = 0, edges = 0, tags = 0;
     for (int g = 0; g < m()->ngeom; ++g) {
       if (m()->geom_bodyid[g] != body || g == geom) continue;
       if (m()->geom_type[g] == mjGEOM_SPHERE) {
@@ -74,6 +74,25 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
         const double r = m()->geom_size[3 * g];
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::abs(m()->geom_pos[3 * g + k]) + r, size[k] / 2, 1e-12);
         EXPECT_EQ(m()->geom_contype[g], vpp_sim::kCornerContype);
+        continue;
+      }
+      if (m()->geom_type[g] == mjGEOM_CAPSULE) {
+        // Edge capsules: as thin as the corners, from one corner sphere's centre to the next.
+        ++edges;
+        const double r = m()->geom_size[3 * g];
+        EXPECT_NEAR(r, m()->geom_size[3 * (g - 1)], 1e-12) << "the corners' radius";
+        int along = 0;
+        for (int k = 0; k < 3; ++k) {
+          const double p = std::abs(m()->geom_pos[3 * g + k]);
+          if (p < 1e-12 && std::abs(m()->geom_size[3 * g + 1] + r - size[k] / 2) < 1e-12)
+            ++along;
+          else
+            EXPECT_NEAR(p + r, size[k] / 2, 1e-12);
+        }
+        EXPECT_EQ(along, 1) << "along one axis, its length the box's less a radius at each end";
+        EXPECT_EQ(m()->geom_contype[g], vpp_sim::kEdgeContype);
+        EXPECT_EQ(m()->geom_conaffinity[g], 0) << "other cubes' edges pass";
+        EXPECT_NE(vpp_sim::kWorldConaffinity & vpp_sim::kEdgeContype, 0) << "the world stops it";
         continue;
       }
       EXPECT_EQ(m()->geom_contype[g], 0);
@@ -108,6 +127,7 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     EXPECT_EQ(dots, tagged ? 0 : 6);
     EXPECT_EQ(tags, tagged ? 6 : 0);
     EXPECT_EQ(corners, 8);
+    EXPECT_EQ(edges, 12);
     // The box touches the robot, not the world (MuJoCo 2.2's box-box contact threw cubes).
     const int table = mj_name2id(m(), mjOBJ_GEOM, "table");
     ASSERT_GE(table, 0);

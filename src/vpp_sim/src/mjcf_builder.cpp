@@ -307,6 +307,22 @@ class Writer {
            << "\" condim=\"4\" friction=\"" << nums(c.friction[0], c.friction[1], c.friction[2])
            << "\" contype=\"" << kCornerContype << "\" conaffinity=\"" << kCornerConaffinity << "\"/>\n";
       }
+      // Its twelve edges, between the corner spheres' centres: a thin fixture (a table's or a
+      // board's edge, the bowl's rim) met by a face between the corners stops on them.
+      const Eigen::Vector3d a = half - Eigen::Vector3d::Constant(kCornerRadius);
+      for (int axis = 0; axis < 3; ++axis) {
+        for (int k = 0; k < 4; ++k) {
+          Eigen::Vector3d from = a, to = a;
+          from[(axis + 1) % 3] = to[(axis + 1) % 3] = k & 1 ? a[(axis + 1) % 3] : -a[(axis + 1) % 3];
+          from[(axis + 2) % 3] = to[(axis + 2) % 3] = k & 2 ? a[(axis + 2) % 3] : -a[(axis + 2) % 3];
+          from[axis] = -a[axis];
+          o_ << "      <geom name=\"" << cubeBodyName(i) << "_edge_" << 4 * axis + k
+             << "\" class=\"collision\" type=\"capsule\" size=\"" << num(kCornerRadius) << "\" fromto=\""
+             << vec(from) << " " << vec(to) << "\" condim=\"4\" friction=\""
+             << nums(c.friction[0], c.friction[1], c.friction[2]) << "\" contype=\"" << kEdgeContype
+             << "\" conaffinity=\"" << kEdgeConaffinity << "\"/>\n";
+        }
+      }
       const double plate = h - c.border_width;
       // The tags stand as proud as the blue plates: on the box's own faces they would
       // depth-fight with them.

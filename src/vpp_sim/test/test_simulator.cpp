@@ -612,6 +612,29 @@ TEST(Simulator, AHeldCubeIsNotToldToSlipOntoAnEdgeItWouldSinkThrough) {
   EXPECT_LT(sim.cubePoses().at(0).position.z(), 0.03) << "on the floor";
 }
 
+// A cube turned 45 deg about x falls with a face onto the table's edge, its corners beside
+// the edge: the edge capsules at its ends stop it there, where with the corner spheres alone
+// the table's edge went some 12 mm into it.
+TEST(Simulator, ACubeFallingFaceOnOntoTheTablesEdgeDoesNotSinkThroughIt) {
+  Simulator sim(projectScene(), kTestGl);
+  const double half = 0.5 * sim.scene().cube.edge;
+  const Eigen::Quaterniond turned(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitX()));
+  // Centre 15 mm beyond the edge (y = -0.35, top at z = 0.15); the lower face 2 mm above it.
+  const Eigen::Vector3d start(0.55, -0.365, 0.15 + (std::sqrt(2.0) * half - 0.015) + 0.002);
+  ASSERT_TRUE(sim.spawnCubes({CubePose{"", start, turned}}).ok());
+  double deepest = 0;  // how far the table's edge is inside the cube, at its worst
+  for (int k = 0; k < 1500; ++k) {
+    sim.step();
+    const CubePose c = sim.cubePoses().at(0);
+    for (double z : {0.13, 0.14, 0.15}) {
+      const Eigen::Vector3d p =
+          c.orientation.conjugate() * (Eigen::Vector3d(c.position.x(), -0.35, z) - c.position);
+      deepest = std::max(deepest, half - p.cwiseAbs().maxCoeff());
+    }
+  }
+  EXPECT_LT(deepest, 0.002) << "the table's edge went " << deepest * 1e3 << " mm into the cube";
+}
+
 TEST(Simulator, AMountErrorMovesOnlyTheRenderedCameraByItsTransform) {
   vpp_sim::SceneInputs scene = vpp_sim_test::projectScene();
   scene.sim.camera_mount_error = vpp_sim::parseCameraMountError("3 -3 2.65 1.2 -1.2 1");

@@ -12,7 +12,10 @@
 // spurious contact for a cube resting flat on a box (about one random spawn in five was
 // thrown off the table). So a cube's box touches only the robot; eight corner spheres
 // ("cube_<i>_corner_<k>", inside the box, tangent to its faces) carry its contacts with
-// the world and with other cubes (sphere-box and sphere-plane tests are exact).
+// the world and with other cubes (sphere-box and sphere-plane tests are exact), and twelve
+// capsules along its edges ("cube_<i>_edge_<k>", as thin) its contacts with the world
+// between the corners: without them a cube falling face-on onto a fixture's edge sank
+// through it.
 #pragma once
 
 #include <string>
@@ -67,8 +70,11 @@ constexpr const char* kFingerMimicJoint = "gripper_finger_right_joint";
 constexpr int kContactWorld = 1;    // obstacles and floor
 constexpr int kContactCubeBox = 2;  // a cube's box: the robot only
 constexpr int kContactCorner = 4;   // a cube's corner spheres: world, other cubes
+constexpr int kContactEdge = 8;     // a cube's edge capsules: world only
 constexpr int kRobotContype = kContactWorld | kContactCubeBox, kRobotConaffinity = kRobotContype;
-constexpr int kWorldContype = kContactWorld, kWorldConaffinity = kContactWorld | kContactCorner;
+constexpr int kWorldContype = kContactWorld,
+              kWorldConaffinity = kContactWorld | kContactCorner | kContactEdge;
+constexpr int kEdgeContype = kContactEdge, kEdgeConaffinity = 0;
 constexpr int kCubeBoxContype = kContactCubeBox, kCubeBoxConaffinity = kContactCorner;
 constexpr int kCornerContype = kContactCorner, kCornerConaffinity = kContactCorner;
 std::string cubeBodyName(int i);
