@@ -273,6 +273,16 @@ struct Sequence : ::testing::Test {
     return vpp_task::PickPlaceSequence(world.tool, config, world, &fingers).run(goal);
   }
 
+  // The cube picked at (0.50, 0) slips out on the way to the shelf and lands on the floor
+  // beside it, 0.9 m out; the first `wrong_looks` looks after the slip see it wrongly.
+  vpp_task::SequenceResult slipOntoTheFloorBesideTheShelf(int wrong_looks = 0) {
+    addCube(0.50, 0.0, 0.0);
+    world.slips_in_transit = 1;
+    world.slip_lands_at = Eigen::Vector3d(0.626, 0.665, 0.04);
+    world.wrong_looks_after_slip = wrong_looks;
+    return run(goalAt("shelf", 0));
+  }
+
   vpp_task::SequenceGoal goalAt(const std::string& region, double yaw) const {
     vpp_task::SequenceGoal g;
     g.target = world.scene.places.at(region);
@@ -608,10 +618,7 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
 // out, finds it. No grasp from above reaches it there: the goal fails saying so, and the
 // result says where the cube is.
 TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
-  addCube(0.50, 0.0, 0.0);
-  world.slips_in_transit = 1;
-  world.slip_lands_at = Eigen::Vector3d(0.626, 0.665, 0.04);
-  const auto r = run(goalAt("shelf", 0));
+  const auto r = slipOntoTheFloorBesideTheShelf();
   EXPECT_EQ(r.drops, 1);
   EXPECT_TRUE(world.said("looking from the side at (0.30, 0.62, ")) << r.message;
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 1);
@@ -625,11 +632,7 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
 // A look that puts the cube below the floor (a corner hidden, a mirrored pose of an oblique
 // face) is not taken for the cube: the next view is.
 TEST_F(Sequence, ALookPuttingTheSlippedCubeBelowTheFloorIsNotBelieved) {
-  addCube(0.50, 0.0, 0.0);
-  world.slips_in_transit = 1;
-  world.slip_lands_at = Eigen::Vector3d(0.626, 0.665, 0.04);
-  world.wrong_looks_after_slip = 1;
-  const auto r = run(goalAt("shelf", 0));
+  const auto r = slipOntoTheFloorBesideTheShelf(1);
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 2);
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
