@@ -10,6 +10,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
 #include <vpp_msgs/PlanCartesian.h>
+#include <vpp_msgs/PlanSequence.h>
 #include <vpp_msgs/PlanToJoints.h>
 #include <vpp_msgs/PlanToPose.h>
 
@@ -351,6 +352,62 @@ TEST_F(MotionNode, EveryBadRequestGetsItsCodeAndTheNodeKeepsPlanning) {
   ok.request.options.margin = -1;
   ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_pose", ok));
   EXPECT_EQ(ok.response.plan.error_code, 0) << ok.response.plan.message;
+}
+
+// plan_sequence: each bad request refused with its code and the step it names; the node
+// plans a good sequence after them.
+TEST_F(MotionNode, EveryBadSequenceIsRefusedNamingItsStepAndTheNodeKeepsPlanning) {
+  vpp_msgs::PlanToPose pre;
+  pre.request.start = kObserve;
+  pre.request.goal = toolDown(0.55, 0.05, 0.40, 0.4);
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_pose", pre));
+  ASSERT_EQ(pre.response.plan.error_code, 0) << pre.response.plan.message;
+  vpp_msgs::PlanStep to_pre, down;
+  to_pre.joints = pre.response.plan.trajectory.points.back().positions;
+  to_pre.options.margin = -1;
+  down.pose = toolDown(0.55, 0.05, 0.25, 0.4);
+  down.options.margin = 0.0;
+  auto sequence = [](std::vector<double> start, const std::vector<vpp_msgs::PlanStep>& steps) {
+    vpp_msgs::PlanSequence s;
+    s.request.start = start;
+    s.request.steps = steps;
+    s.request.blend = true;
+    EXPECT_TRUE(ros::service::call("vpp_motion/plan_sequence", s));
+    return s.response;
+  };
+  auto refused = [&](std::vector<double> start, const std::vector<vpp_msgs::PlanStep>& steps, int code,
+                     const std::string& says) {
+    const auto r = sequence(start, steps);
+    EXPECT_EQ(r.plan.error_code, code) << r.plan.message;
+    EXPECT_NE(r.plan.message.find(says), std::string::npos) << r.plan.message;
+    EXPECT_TRUE(r.plan.trajectory.points.empty());
+  };
+  refused(kObserve, {}, vpp_msgs::MotionPlan::INVALID_REQUEST, "1 to 8 steps, got 0");
+  refused(kObserve, std::vector<vpp_msgs::PlanStep>(9, to_pre), vpp_msgs::MotionPlan::INVALID_REQUEST,
+          "1 to 8 steps, got 9");
+  refused({0, 0, 0}, {to_pre, down}, vpp_msgs::MotionPlan::INVALID_REQUEST, "start");
+  vpp_msgs::PlanStep nan_joints = to_pre;
+  nan_joints.joints[3] = std::nan("");
+  refused(kObserve, {to_pre, nan_joints}, vpp_msgs::MotionPlan::INVALID_REQUEST, "step 2: ");
+  vpp_msgs::PlanStep bad_quat = down;
+  bad_quat.pose.pose.orientation.w = 3;
+  refused(kObserve, {to_pre, bad_quat}, vpp_msgs::MotionPlan::INVALID_REQUEST, "step 2: ");
+  vpp_msgs::PlanStep too_fast = down;
+  too_fast.options.velocity_scale = 2;
+  refused(kObserve, {to_pre, too_fast}, vpp_msgs::MotionPlan::INVALID_REQUEST,
+          "step 2: options out of range");
+  vpp_msgs::PlanStep through = down;
+  through.pose = toolDown(0.55, 0.05, 0.05, 0.4);  // down through the table top
+  refused(kObserve, {to_pre, through}, vpp_msgs::MotionPlan::CARTESIAN_BROKEN, "step 2: ");
+
+  // Still planning: to the pre-grasp and down, blended, each step's end given.
+  const auto good = sequence(kObserve, {to_pre, down});
+  ASSERT_EQ(good.plan.error_code, 0) << good.plan.message;
+  ASSERT_EQ(good.step_ends.size(), 2u);
+  EXPECT_GT(good.step_ends[1], good.step_ends[0]);
+  vpp_motion::ArmVector last;
+  for (int i = 0; i < 7; ++i) last[i] = good.plan.trajectory.points.back().positions[i];
+  EXPECT_LT((kin_->tipPose(last).translation() - Eigen::Vector3d(0.55, 0.05, 0.25)).norm(), 1e-4);
 }
 
 int main(int argc, char** argv) {
