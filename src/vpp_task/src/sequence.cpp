@@ -359,9 +359,24 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
 // One grasp attempt from the cube's top face seen last: pre-grasp, look from above, IBVS,
 // look again, straight approach, close.
 ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& place, SequenceResult* r) {
-  Eigen::Isometry3d pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
-  ports_.feedback("plan_pregrasp", "to 20 cm above the face");
-  ports_.moveTool(pregrasp, 0, "pre-grasp");
+  // Lower where the arm does not reach pregrasp_distance above the face (on the shelf's top
+  // board, 0.7 m out), 2 cm at a time: from 14 cm the camera, 65 mm off the tool's axis,
+  // still has a turned face whole in view.
+  constexpr double kLowestPregrasp = 0.14;
+  const Eigen::Isometry3d grasp_seen = chooseGrasp(face, place);
+  double above = config_.pregrasp_distance;
+  ports_.feedback("plan_pregrasp", format("to %.0f cm above the face", above * 100));
+  for (;; above -= 0.02) {
+    try {
+      ports_.moveTool(backOff(grasp_seen, above), 0, "pre-grasp");
+      break;
+    } catch (const ArmFailure&) {
+      throw;
+    } catch (const TaskFailure& f) {
+      if (above - 0.02 < kLowestPregrasp - 1e-9) throw;
+      ports_.feedback("plan_pregrasp", std::string(f.what()) + "; trying 2 cm lower");
+    }
+  }
   // From above, the top face with its dot: the servo's target is built on it. Every look of
   // one pick is of the cube nearest where the last one saw it: with neighbours in view,
   // perception's largest face may be another cube's.
@@ -373,7 +388,7 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   // another quarter turn of the wrist, turn by a planned move (IBVS is for small
   // corrections; a large turn about the optical axis makes it retreat).
   const double opened = opening_;
-  pregrasp = backOff(chooseGrasp(face, place), config_.pregrasp_distance);
+  const Eigen::Isometry3d pregrasp = backOff(chooseGrasp(face, place), above);
   if (opening_ > opened + 1e-6)
     ports_.grip(opening_, format("open to the grasp's width and %.0f mm", config_.narrow_open * 1e3));
   const Eigen::Isometry3d tool_now = tool_.tipPose(ports_.joints());

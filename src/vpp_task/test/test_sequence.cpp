@@ -638,6 +638,38 @@ TEST_F(Sequence, ALookPuttingTheSlippedCubeBelowTheFloorIsNotBelieved) {
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
 
+// Knocked out during the shelf's put-down, it lands on the top board 3 cm from the place:
+// 0.7 m out, the arm does not reach 20 cm above it, but lower down it does.
+TEST_F(Sequence, ACubeSlippingOntoTheShelfIsPickedFromALowerPreGraspWhereTheUsualIsOutOfReach) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  const Eigen::Vector3d on_board(0.28, 0.638, world.scene.places.at("shelf").z());
+  world.slip_lands_at = on_board;
+  Eigen::Isometry3d usual = Eigen::Isometry3d::Identity();
+  usual.translation() = on_board + Eigen::Vector3d(0, 0, 0.5 * world.cube.edge + config.pregrasp_distance);
+  usual.linear() = Eigen::Vector3d(1, -1, -1).asDiagonal();  // tool down
+  std::mt19937 rng(1);
+  for (int turn = 0; turn < 8; ++turn) {
+    Eigen::Isometry3d turned = usual;
+    turned.linear() = Eigen::AngleAxisd(turn * M_PI / 4, Eigen::Vector3d::UnitZ()) * usual.linear();
+    EXPECT_FALSE(world.tool.solveIk(turned, kObserve, {}, &rng).ok) << "reached " << turn * 45 << " deg";
+  }
+  const auto r = run(goalAt("shelf", 0));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("trying 2 cm lower"));
+  // The first pre-grasp (over the table) at the usual height, the last (over the board) lower.
+  const auto first = std::find(world.moves.begin(), world.moves.end(), "pre-grasp");
+  const auto last = std::find(world.moves.rbegin(), world.moves.rend(), "pre-grasp");
+  ASSERT_NE(last, world.moves.rend());
+  const double usual_above = world.tool_after[first - world.moves.begin()].translation().z() -
+                             world.scene.spawn_regions.at("table").z;
+  const double lower_above = world.tool_after[world.moves.rend() - last - 1].translation().z() - on_board.z();
+  EXPECT_LE(lower_above, usual_above - 0.02 + 1e-6);
+  EXPECT_GE(lower_above, usual_above - (config.pregrasp_distance - 0.14) - 1e-6) << "not below 14 cm";
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
+}
+
 TEST_F(Sequence, ACubeSlippingBackOntoTheTableIsPickedAgainAndPlacedButOnlyOnce) {
   addCube(0.50, 0.0, 0.0);
   world.slips_in_transit = 1;
