@@ -19,7 +19,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
                 "URDF's nominal mount)"),
            text("finger_joint", "gripper_finger_left_joint",
                 "joint_states name of the finger (half the gap, m)"),
-           number("pregrasp_distance", 0.20, 0.05, 0.5, "m", "height of the pre-grasp pose above the face"),
+           number("pregrasp_distance", 0.20, 0.05, 0.5, "m",
+                  "height of the pre-grasp pose above the face (lower, 2 cm at a time to 0.14 m, where the "
+                  "arm does not reach it)"),
            number("grasp_height_offset", 0.01, -0.02, 0.02, "m", "grasp point above the cube's centre"),
            number("servo_rms_px", 0.5, 0.05, 20, "px", "RMS corner error at which the second look ends"),
            number("servo_timeout", 15, 0.5, 300, "s", "longest second look (simulated time)"),
