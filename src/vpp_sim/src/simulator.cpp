@@ -658,8 +658,8 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
 
 // The cube is moved down clear of the pads (which reach 20 mm below the tool point) and
 // falls on with the velocity it had in the fingers. Only where there is room below its whole
-// footprint: the world touches a cube only at its corner spheres (mjcf_builder.h), so a cube
-// moved onto a thin edge (a bowl's rim, a board's front) would sink through it.
+// footprint: moved into a fixture (a thin edge too: a bowl's rim, a board's front), the
+// physics would bury the cube there or fling it out.
 Verdict Simulator::dropHeldCube() {
   updatePositions();
   const Eigen::Vector3d tool(data_->xpos + 3 * tool_body_);

@@ -567,9 +567,9 @@ TEST(Simulator, AHeldCubeToldToSlipFallsToTheTableAndTheFingersCloseOnNothing) {
   EXPECT_FALSE(sim.dropHeldCube().ok()) << "nothing left to drop";
 }
 
-// An edge under the cube's last millimetre: the world touches a cube only at its corner
-// spheres, so put 2.5 cm down into it the cube would sink through the table.
-TEST(Simulator, AHeldCubeIsNotToldToSlipOntoAnEdgeItWouldSinkThrough) {
+// An edge under the cube's last millimetre, which rays from its centre and near its corners
+// missed: put 2.5 cm down into the table, the cube would be buried or flung out.
+TEST(Simulator, AHeldCubeIsNotToldToSlipIntoAnEdgeUnderItsLastMillimetre) {
   Simulator sim(projectScene(), kTestGl);
   const double z = sim.scene().scene.spawn_regions.at("table").z;
   const ArmVector pre = graspAndLift(&sim, Eigen::Vector3d(0.55, 0.05, z));
