@@ -76,26 +76,45 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
 }
 
 // Aimed at the floor and each surface below the points (the highest first), from
-// side_look_distance: the first views within reach, at most two an aim and six in all. A
-// cube seen there, as far as 0.6 m off, is looked at again from 0.3 m (its pose is then within
-// a few millimetres, not centimetres).
+// side_look_distance: the first views within reach that the scene does not hide the aim
+// from, at most two an aim and six in all. Floor under a board or the table top is hidden
+// from every view; the aim is the open floor nearest it instead, where a cube that came off
+// that surface's edge lies. A cube seen there, as far as 0.6 m off, is looked at again from
+// 0.3 m (its pose is then within a few millimetres, not centimetres).
 ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>& points,
                                               const std::vector<Eigen::Vector3d>& placed, std::string* why) {
   constexpr int kLooks = 6;
   std::vector<Eigen::Vector3d> aims;
+  const auto aimAt = [&](const Eigen::Vector3d& aim) {
+    for (const Eigen::Vector3d& a : aims)
+      if ((a - aim).norm() < config_.edge) return;
+    aims.push_back(aim);
+  };
   for (const Eigen::Vector3d& point : points) {
     const std::vector<double> heights = config_.scene.restHeightsUnder(point.head<2>(), config_.edge);
-    for (auto h = heights.rbegin(); h != heights.rend(); ++h)
-      if (*h < point.z() - config_.edge) aims.emplace_back(point.x(), point.y(), *h);
+    for (auto h = heights.rbegin(); h != heights.rend(); ++h) {
+      if (*h >= point.z() - config_.edge) continue;
+      if (h + 1 != heights.rend()) {
+        aimAt(Eigen::Vector3d(point.x(), point.y(), *h));
+        continue;
+      }
+      const auto open = config_.scene.nearestOpenFloor(point.head<2>(), config_.edge);
+      if (open) aimAt(Eigen::Vector3d(open->x(), open->y(), *h));
+    }
   }
   // A cube leaning on a rim shows an unhidden face from some sides only: the fewer the aims,
   // the more views each.
   const int per_aim = std::max<int>(2, (kLooks + aims.size() - 1) / std::max<size_t>(aims.size(), 1));
-  int looks = 0, out_of_reach = 0;
+  int looks = 0, out_of_reach = 0, hidden = 0;
   for (const Eigen::Vector3d& aim : aims) {
     int here = 0;
     for (const LookView& v : viewsOf(aim, config_.side_look_distance, false)) {
       if (here >= per_aim || looks >= kLooks) break;
+      const Eigen::Vector3d top = aim + Eigen::Vector3d(0, 0, config_.edge / 2 + 0.001);  // of a cube there
+      if (!config_.scene.hiding((v.tools[0] * config_.camera_in_tool).translation(), top).empty()) {
+        ++hidden;
+        continue;
+      }
       ports_.feedback("detect", format("looking from the side at (%.2f, ", aim.x()) +
                                     format("%.2f, %.2f), ", aim.y(), aim.z()) +
                                     format("%.0f deg down", v.down));
@@ -117,6 +136,7 @@ ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>
               (here > 1 ? format(" (%.0f views)", here) : "");
   }
   if (out_of_reach > 0) *why += format(", %.0f side views out of reach", out_of_reach);
+  if (hidden > 0) *why += format(", %.0f hidden by the scene", hidden);
   throw NoCubeSeen(*why);
 }
 

@@ -1,7 +1,7 @@
 // The task's state machine on a kinematic world: the arm goes where IK puts it, the camera
-// sees the cubes inside its view cone, the fingers hold a cube whose centre is where a
-// grasp puts it, a released cube drops onto the surface below it. Faults are injected to
-// drive every recovery and failure path; the whole system is tested by rostest (task.test).
+// sees the cubes inside its view cone that the scene does not hide, the fingers hold a cube whose centre is
+// where a grasp puts it, a released cube drops onto the surface below it. Faults are injected to drive every
+// recovery and failure path; the whole system is tested by rostest (task.test).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -56,6 +56,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   KinematicWorld() {
     for (const auto& [name, p] : scene.places) surfaces.push_back(p.z());
     surfaces.push_back(scene.spawn_regions.at("table").z);
+    surfaces.push_back(cube.edge / 2);  // the floor
   }
 
   vpp_motion::ArmVector joints() override { return q; }
@@ -131,7 +132,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
     for (size_t i = 0; i < cubes.size(); ++i) {
       const Eigen::Vector3d in_cam = cam.inverse() * cubes[i].translation();
       if (static_cast<int>(i) == held || in_cam.z() < 0.05 ||
-          std::atan2(in_cam.head<2>().norm(), in_cam.z()) > 30 * M_PI / 180)
+          std::atan2(in_cam.head<2>().norm(), in_cam.z()) > 30 * M_PI / 180 || hidden(cam, i))
         continue;
       out.push_back(topOf(i));
     }
@@ -155,7 +156,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
     for (size_t i = 0; i < cubes.size(); ++i) {
       if (static_cast<int>(i) == held) continue;
       const Eigen::Vector3d c = cubes[i].translation(), in_cam = cam.inverse() * c;
-      if (in_cam.z() < 0.05 || std::atan2(in_cam.head<2>().norm(), in_cam.z()) > 30 * M_PI / 180) continue;
+      if (in_cam.z() < 0.05 || std::atan2(in_cam.head<2>().norm(), in_cam.z()) > 30 * M_PI / 180 ||
+          hidden(cam, i))
+        continue;
       bool was_placed = false;
       for (const auto& p : placed) was_placed = was_placed || (p - c).norm() < 0.03;
       if (was_placed) continue;
@@ -194,6 +197,13 @@ class KinematicWorld : public vpp_task::TaskPorts {
     return {cubes[i] * vpp_world::objectTagFrame(sizes[i], vpp_world::CubeFace::kPosZ) *
                 vpp_world::faceInTagFrame(e),
             e};
+  }
+
+  // The scene hides cube i's top face from the camera (its centre, 1 mm above it).
+  bool hidden(const Eigen::Isometry3d& cam, size_t i) const {
+    const vpp_task::ObjectFace face = topOf(i);  // its frame's z points into the cube
+    const Eigen::Vector3d top = face.pose * Eigen::Vector3d(face.size.x() / 2, face.size.y() / 2, -0.001);
+    return !scene.hiding(cam.translation(), top).empty();
   }
 
   bool said(const std::string& text) const {
@@ -599,8 +609,11 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
                 0),
             0u)
       << r.message;
-  // Then from the side, at most six views, each aim named once.
-  EXPECT_NE(r.message.find("nor from the side at (0.30, 0.62, 0.03)"), std::string::npos) << r.message;
+  // Then from the side, at most six views, each aim named once: the floor under the shelf is
+  // hidden from every view, the open floor in front of it is not.
+  EXPECT_NE(r.message.find("nor from the side at (0.49, 0.62, 0.03)"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("nor from the side at (0.30, 0.62, 0.03)"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("hidden by the scene"), std::string::npos) << r.message;
   const auto side_looks = std::count(world.moves.begin(), world.moves.end(), "to look from the side");
   EXPECT_GE(side_looks, 1);
   EXPECT_LE(side_looks, 6);
@@ -614,19 +627,34 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
 }
 
 // On the way to the shelf it lands on the floor far out, where no look straight down is
-// within the arm's reach nor sees it: a look from the side, aimed below where it slipped
-// out, finds it. No grasp from above reaches it there: the goal fails saying so, and the
-// result says where the cube is.
+// within the arm's reach nor sees it: a look from the side, aimed at the open floor nearest
+// below where it slipped out, finds it. No grasp from above reaches it there: the goal fails saying so, and
+// the result says where the cube is.
 TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   const auto r = slipOntoTheFloorBesideTheShelf();
   EXPECT_EQ(r.drops, 1);
-  EXPECT_TRUE(world.said("looking from the side at (0.30, 0.62, ")) << r.message;
+  EXPECT_TRUE(world.said("looking from the side at (0.49, 0.62, ")) << r.message;
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 1);
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look closer"), 1) << "from 30 cm";
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.message, "the place target is out of reach (no grasp of the cube reaches it)");
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
+}
+
+// Knocked out on the way to the shelf, it bounces off the boards onto the floor in front of
+// them, 13 cm from below where it slipped out, behind the shelf's side as seen from the robot:
+// the looks aimed under the boards see nothing there, the open floor in front of them is
+// looked at from where the side does not hide it.
+TEST_F(Sequence, ACubeBouncingOffTheShelfIsLookedForOnTheOpenFloorInFrontNotUnderTheBoards) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.476, 0.51, 0.025);
+  const auto r = run(goalAt("shelf", 0));
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_FALSE(world.said("looking from the side at (0.30, 0.62, 0.03)"));
+  ASSERT_TRUE(r.last_seen) << r.message;
+  EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6) << r.message;
 }
 
 // A look that puts the cube below the floor (a corner hidden, a mirrored pose of an oblique

@@ -58,24 +58,25 @@ void expandBowl(const YamlReader& y, const std::string& name, const Eigen::Isome
   }
 }
 
+bool contains(const Primitive& p, const Eigen::Vector3d& point) {
+  const Eigen::Vector3d in = p.pose.inverse() * point;
+  if (p.type == Primitive::Type::kBox) return (in.array().abs() <= p.box_size.array() / 2).all();
+  return in.head<2>().norm() <= p.radius && std::abs(in.z()) <= p.length / 2;
+}
+
 }  // namespace
 
 std::vector<double> SceneSpec::restHeightsUnder(const Eigen::Vector2d& xy, double edge) const {
-  const auto inside = [](const Primitive& p, const Eigen::Vector3d& point) {
-    const Eigen::Vector3d in = p.pose.inverse() * point;
-    if (p.type == Primitive::Type::kBox) return (in.array().abs() <= p.box_size.array() / 2).all();
-    return in.head<2>().norm() <= p.radius && std::abs(in.z()) <= p.length / 2;
-  };
   std::vector<double> z = {edge / 2};
   for (const Primitive& p : obstacles) {
     const bool box = p.type == Primitive::Type::kBox;
     const double across = box ? p.box_size.head<2>().minCoeff() : 2 * p.radius;
     const double top = p.pose.translation().z() + (box ? p.box_size.z() : p.length) / 2;
     const Eigen::Vector3d on(xy.x(), xy.y(), top - 1e-4), above(xy.x(), xy.y(), top + 1e-3);
-    if (across < edge || !inside(p, on)) continue;
+    if (across < edge || !contains(p, on)) continue;
     // A top another obstacle stands on (the table's base under its top) is no surface.
     bool covered = false;
-    for (const Primitive& q : obstacles) covered = covered || (&q != &p && inside(q, above));
+    for (const Primitive& q : obstacles) covered = covered || (&q != &p && contains(q, above));
     if (!covered) z.push_back(top + edge / 2);
   }
   std::sort(z.begin(), z.end());
@@ -83,6 +84,44 @@ std::vector<double> SceneSpec::restHeightsUnder(const Eigen::Vector2d& xy, doubl
   for (double h : z)
     if (merged.empty() || h - merged.back() > 0.01) merged.push_back(h);
   return merged;
+}
+
+std::string SceneSpec::hiding(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
+  constexpr double kStep = 0.002;  // m
+  const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / kStep)));
+  for (int i = 0; i <= n; ++i) {
+    const Eigen::Vector3d point = from + (to - from) * (static_cast<double>(i) / n);
+    for (const Primitive& p : obstacles)
+      if (contains(p, point)) return p.name;
+  }
+  return "";
+}
+
+std::optional<Eigen::Vector2d> SceneSpec::nearestOpenFloor(const Eigen::Vector2d& xy, double edge,
+                                                           double reach) const {
+  // Open: no obstacle reaching higher than the cube over its centre or its circumscribed
+  // circle (obstacles upright: their footprints are their sections at their centre's height).
+  const auto open = [&](const Eigen::Vector2d& c) {
+    for (int k = 0; k <= 8; ++k) {
+      const double a = k * M_PI / 4;
+      const Eigen::Vector2d e =
+          c + (k < 8 ? edge / std::sqrt(2.0) : 0.0) * Eigen::Vector2d(std::cos(a), std::sin(a));
+      for (const Primitive& p : obstacles) {
+        const double half = (p.type == Primitive::Type::kBox ? p.box_size.z() : p.length) / 2;
+        const Eigen::Vector3d level(e.x(), e.y(), p.pose.translation().z());
+        if (p.pose.translation().z() + half > edge && contains(p, level)) return false;
+      }
+    }
+    return true;
+  };
+  if (open(xy)) return xy;
+  for (double d = 0.01; d <= reach + 1e-9; d += 0.01)
+    for (int k = 0; k < 16; ++k) {
+      const double a = k * M_PI / 8;
+      const Eigen::Vector2d c = xy + d * Eigen::Vector2d(std::cos(a), std::sin(a));
+      if (open(c)) return c;
+    }
+  return std::nullopt;
 }
 
 SceneSpec loadSceneSpec(const std::string& yaml_path) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -73,6 +74,36 @@ TEST(SceneSpec, RestHeightsUnderAPointAreTheFloorAndTheSurfacesAboveIt) {
   EXPECT_NEAR(bowl[0], 0.025, 1e-12);
   EXPECT_EQ(under(0.5, 0.38).size(), 1u) << "between the table and the shelf";
   EXPECT_EQ(under(0.3, 0.83).size(), 1u) << "the shelf's side wall, 2 cm thick";
+}
+
+// The shelf's boards hide the floor under them; its side hides what is beyond it; nothing
+// hides the table's top from above it.
+TEST(SceneSpec, WhatHidesAPointIsTheFirstObstacleOnTheLineToIt) {
+  const SceneSpec s = loadSceneSpec(VPP_CONFIG_DIR "/scene.yaml");
+  EXPECT_EQ(s.hiding({0.6, 0.0, 0.6}, {0.6, 0.0, 0.175}), "");
+  EXPECT_EQ(s.hiding({0.3, 0.62, 0.8}, {0.3, 0.62, 0.025}), "shelf_board_top");
+  EXPECT_EQ(s.hiding({0.38, 0.34, 0.46}, {0.476, 0.51, 0.025}), "shelf_side_right");
+  EXPECT_EQ(s.hiding({0.45, 0.26, 0.46}, {0.476, 0.51, 0.025}), "") << "seen past the side's front";
+  // 2 mm steps find the bowl's 8 mm wall crossed at right angles.
+  EXPECT_EQ(s.hiding({0.42, -0.40, 0.04}, {0.42, -0.52, 0.04}).rfind("bowl/wall_", 0), 0u);
+}
+
+// Under the shelf the nearest open floor is just past its boards' front or back edge; in the
+// open, and in the bowl, the point itself; past the wall's reach, none.
+TEST(SceneSpec, TheNearestOpenFloorIsBesideWhatCoversIt) {
+  const SceneSpec s = loadSceneSpec(VPP_CONFIG_DIR "/scene.yaml");
+  const double e = 0.05, r = e / std::sqrt(2.0);
+  const auto open = [&](double x, double y) { return s.nearestOpenFloor(Eigen::Vector2d(x, y), e); };
+  ASSERT_TRUE(open(0.6, 0.5));
+  EXPECT_LT((*open(0.6, 0.5) - Eigen::Vector2d(0.6, 0.5)).norm(), 1e-12);
+  ASSERT_TRUE(open(0.42, -0.52));
+  EXPECT_LT((*open(0.42, -0.52) - Eigen::Vector2d(0.42, -0.52)).norm(), 1e-12) << "the bowl is not over it";
+  const auto under_shelf = open(0.36, 0.59);
+  ASSERT_TRUE(under_shelf);
+  EXPECT_NEAR(under_shelf->y(), 0.59, 1e-9);
+  EXPECT_GE(under_shelf->x(), 0.45 + r);
+  EXPECT_LT(under_shelf->x(), 0.45 + r + 0.01);
+  EXPECT_FALSE(s.nearestOpenFloor(Eigen::Vector2d(0.6, 0.0), e, 0.1)) << "the table is 0.5 m across";
 }
 
 TEST(SceneSpec, BadInputNamesTheKey) {

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,15 @@ struct SceneSpec {
   // on every obstacle under that point at least an edge across (a table, a shelf board; not a
   // wall); ascending, those within 1 cm of another merged.
   std::vector<double> restHeightsUnder(const Eigen::Vector2d& xy, double edge) const;
+  // The first obstacle (by name) the straight line from `from` to `to` passes through, or
+  // empty: what hides `to` from a camera at `from`. Sampled every 2 mm, so a corner clipped
+  // by less is missed.
+  std::string hiding(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const;
+  // The floor near `xy` where a cube of `edge` lies in the open: its footprint (at any yaw)
+  // under no obstacle, found on 16 rays out from `xy` in 1 cm steps up to `reach`; `xy` itself
+  // when its floor is open. Empty when none is.
+  std::optional<Eigen::Vector2d> nearestOpenFloor(const Eigen::Vector2d& xy, double edge,
+                                                  double reach = 0.4) const;
 };
 
 // Reads and validates config/scene.yaml; throws ConfigError naming the key at fault.
