@@ -162,13 +162,15 @@ bench-soak: build
 # seeded random moment of each (a node killed or stopped, the clock paused, frames dropped,
 # delayed or black, the held cube knocked out); a failed goal is sent once more; ground
 # truth judges. results/bench/chaos/summary.json, runs.csv, outcomes.png.
-# FAULTS=kind,kind: only those kinds (bench_chaos_node.cpp lists them).
+# FAULTS=kind,kind: only those kinds (bench_chaos_node.cpp lists them); REGIONS=bowl,shelf:
+# goals to those places only.
 RUNS ?= 20
 FAULTS ?=
+REGIONS ?=
 bench-chaos: build
 	@mkdir -p $(RESULTS)/bench/chaos$(TASK_SUFFIX)
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_chaos.py --runs $(RUNS) --seed $(SEED) --jobs $(JOBS) \
-	  --faults "$(FAULTS)" --out $(RESULTS)/bench/chaos$(TASK_SUFFIX)
+	  --faults "$(FAULTS)" --regions "$(REGIONS)" --out $(RESULTS)/bench/chaos$(TASK_SUFFIX)
 
 # Eye-in-hand calibration (launch/handeye.launch): the arm visits POSES views of the tag
 # board, results/handeye/camera_mount.yaml is written (launch with camera_mount:= it), and in

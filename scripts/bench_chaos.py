@@ -4,6 +4,7 @@ at a seeded random moment of each (launch/bench_chaos.launch, vpp_eval's bench_c
 independent stacks.
 
 Usage: bench_chaos.py --runs N --seed S --jobs K --out DIR [--faults kill_task,knock_cube,...]
+                      [--regions bowl,shelf,...]
 Faults: SIGKILL or SIGSTOP (2-10 s wall) of perception, motion or the task; /clock paused
 2-10 s wall (sim/pause); every frame dropped, frames delayed 0.3 s (a fifth dropped), or black
 frames (sim/cover_camera) for 2-10 s; the held cube knocked out (sim/drop_held_cube) on the way
@@ -32,7 +33,8 @@ BASE_PORT = 11811
 def stack_command(args, k, stride, port, count):
     return ["roslaunch", "-p", str(port), "vision_pick_place", "bench_chaos.launch",
             "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
-            "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count, "faults:=%s" % args.faults]
+            "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count, "faults:=%s" % args.faults] + \
+        (["regions:=%s" % args.regions] if args.regions else [])
 
 
 def first_failure_kind(r):
@@ -127,6 +129,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--faults", default="", help="comma-separated fault kinds (default: every kind)")
+    ap.add_argument("--regions", default="", help="comma-separated places the goals go to (default: every place)")
     ap.add_argument("--out", required=True)
     ap.add_argument("--summarise-only", action="store_true", help="no new run: summarise the stack CSVs in --out")
     args = ap.parse_args()
@@ -135,7 +138,7 @@ def main():
         return 2
     os.makedirs(args.out, exist_ok=True)
     stacks = argparse.Namespace(trials=args.runs, jobs=args.jobs, seed=args.seed, out=args.out, base_port=BASE_PORT,
-                                faults=args.faults)
+                                faults=args.faults, regions=args.regions)
     t0 = time.time()
     ran = True
     if not args.summarise_only:
