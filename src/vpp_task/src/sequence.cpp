@@ -12,6 +12,30 @@ namespace vpp_task {
 namespace {
 
 constexpr double kAtObserve = 0.002;  // rad: the controller's goal tolerance
+// m from an object's centre: the fixtures the grasps keep clear of, as far as the open
+// fingers' outer faces reach (a cube's half side, 5 mm, and a 10 mm finger) and a margin.
+constexpr double kFixtureReach = 0.07;
+
+// The scene's obstacles within `reach` of `centre`, each box cut to the box of half-size
+// `reach` about it (in the box's own axes): the fingers' surroundings at a pick, not the
+// whole table or shelf that a link far above the pick may pass near.
+void addFixturesNear(const vpp_world::SceneSpec& scene, const Eigen::Vector3d& centre, double reach,
+                     std::vector<vpp_motion::Solid>* solids, std::vector<std::string>* names) {
+  for (const vpp_world::Primitive& p : scene.obstacles) {
+    if (p.type == vpp_world::Primitive::Type::kBox) {
+      const Eigen::Vector3d c = p.pose.inverse() * centre, half = p.box_size / 2;
+      const Eigen::Vector3d r = Eigen::Vector3d::Constant(reach);
+      const Eigen::Vector3d lo = (-half).cwiseMax(c - r), hi = half.cwiseMin(c + r);
+      if ((hi - lo).minCoeff() <= 0) continue;
+      solids->push_back(vpp_motion::makeBox(p.pose * Eigen::Translation3d(0.5 * (lo + hi)), hi - lo));
+    } else {
+      const vpp_motion::Solid cylinder = vpp_motion::makeCylinder(p.pose, p.radius, p.length);
+      if (vpp_motion::pointSolidDistance(centre, cylinder) > reach) continue;
+      solids->push_back(cylinder);
+    }
+    names->push_back(p.name);
+  }
+}
 
 }  // namespace
 
@@ -461,8 +485,8 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     }
   }
   if (narrow.blocked > 0)
-    throw TaskFailure("no grasp of the cube clears its neighbours (" + std::to_string(narrow.blocked) +
-                      " reach the place; " + narrow.blocked_by + ")");
+    throw TaskFailure("no grasp of the cube clears its neighbours and fixtures (" +
+                      std::to_string(narrow.blocked) + " reach the place; " + narrow.blocked_by + ")");
   throw TaskFailure("the place target is out of reach (no grasp of the cube reaches it)");
 }
 
@@ -506,13 +530,17 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     ports_.setObstacles(others);
     const ObjectFace top = topFace(face);
     if (fingers_) {
-      std::vector<vpp_motion::Solid> boxes;
+      std::vector<vpp_motion::Solid> solids;
       for (const auto& o : others) {
         Eigen::Isometry3d box = o.pose;
         box.translation() = o.centre();
-        boxes.push_back(vpp_motion::makeBox(box, o.size));
+        solids.push_back(vpp_motion::makeBox(box, o.size));
       }
-      fingers_->setRequestObstacles(boxes, std::vector<std::string>(boxes.size(), "a neighbour"));
+      std::vector<std::string> names(solids.size(), "a neighbour");
+      // A wall beside the object (the bowl's, a shelf side) is kept clear as a neighbour is:
+      // the straight approach is planned at no margin.
+      addFixturesNear(config_.scene, centre, kFixtureReach, &solids, &names);
+      fingers_->setRequestObstacles(solids, names);
     }
     try {
       chooseGrasp(top, placeGeometry(target, yaw, top));
@@ -521,9 +549,10 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     } catch (const TaskFailure& f) {
       if (std::string(f.what()).rfind("no grasp of the cube clears", 0) != 0) throw;
       if (blocked.empty()) {
-        blocked = format("the object at (%.3f, %.3f) has a neighbour in the way of every grasp", centre.x(),
-                         centre.y());
         detail = f.what();
+        const bool neighbour = detail.find("a neighbour") != std::string::npos;
+        blocked = format("the object at (%.3f, %.3f) has a ", centre.x(), centre.y()) +
+                  (neighbour ? "neighbour" : "fixture") + " in the way of every grasp";
       }
     }
   }

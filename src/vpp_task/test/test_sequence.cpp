@@ -293,6 +293,22 @@ struct Sequence : ::testing::Test {
     return run(goalAt("shelf", 0));
   }
 
+  // The cube slips out over the bowl and lands in it, 2 mm from the wall on the `radial`
+  // side of its centre; picked again, it goes to the bowl's centre.
+  void graspAgainstTheBowlsWall(const Eigen::Vector3d& radial) {
+    const Eigen::Vector3d bowl = world.scene.places.at("bowl");
+    const double gap = 0.09 - 0.5 * world.cube.edge - 0.002;  // the bowl's inner radius: scene.yaml
+    addCube(0.50, 0.0, 0.0);
+    world.slips_in_transit = 1;
+    world.slip_lands_at = bowl + gap * radial + Eigen::Vector3d(0, 0, 0.01);
+    const auto r = runWithFingers(goalAt("bowl", 0));
+    ASSERT_TRUE(r.success) << r.message;
+    EXPECT_EQ(r.drops, 1);
+    EXPECT_LT(std::abs(world.grasped_with.linear().col(1).dot(radial)), 0.2)
+        << "the fingers close across the wall";
+    EXPECT_LT((world.cubes[0].translation() - bowl).norm(), 1e-5);
+  }
+
   vpp_task::SequenceGoal goalAt(const std::string& region, double yaw) const {
     vpp_task::SequenceGoal g;
     g.target = world.scene.places.at(region);
@@ -655,6 +671,17 @@ TEST_F(Sequence, ACubeBouncingOffTheShelfIsLookedForOnTheOpenFloorInFrontNotUnde
   EXPECT_FALSE(world.said("looking from the side at (0.30, 0.62, 0.03)"));
   ASSERT_TRUE(r.last_seen) << r.message;
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6) << r.message;
+}
+
+// Knocked into the bowl, it lands against the wall: the grasp picking it again closes along
+// the wall, not across it, where a finger would go down between the cube and the wall (the
+// approach is planned at no margin). At the +x wall and at the -y wall, so not by luck of
+// the grasp preferred.
+TEST_F(Sequence, ACubeAgainstTheBowlsWallIsGraspedWithTheFingersAlongTheWall) {
+  graspAgainstTheBowlsWall(Eigen::Vector3d(1, 0, 0));
+}
+TEST_F(Sequence, ACubeAgainstTheBowlsOtherWallIsGraspedWithTheFingersAlongThatWall) {
+  graspAgainstTheBowlsWall(Eigen::Vector3d(0, -1, 0));
 }
 
 // A look that puts the cube below the floor (a corner hidden, a mirrored pose of an oblique
