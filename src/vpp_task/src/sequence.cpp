@@ -318,26 +318,12 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
 void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw,
                                SequenceResult* r) {
   ports_.feedback("verify", "looking at the target");
-  bool up = false;
   const double above = above_place_, highest = std::max(config_.final_look_height, above);
-  for (double h = highest; h > above + 0.005 && !up; h -= 0.02) {
-    try {
-      ports_.moveLine(backOff(place, h), "retreat to the final look");
-      up = true;
-    } catch (const ArmFailure&) {
-      throw;
-    } catch (const TaskFailure& f) {
-      ports_.feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
-    }
-  }
-  if (!up) ports_.moveLine(backOff(place, above), "retreat");
-  for (double h = highest; h > above + 0.005 && !up; h -= 0.02) {
-    try {
-      ports_.moveTool(backOff(place, h), 0, "to the final look");
-      up = true;
-    } catch (const TaskFailure& f) {
-      ports_.feedback("verify", std::string(f.what()) + "; trying 2 cm lower");
-    }
+  const auto retreat = [&](double h) { ports_.moveLine(backOff(place, h), "retreat to the final look"); };
+  if (std::isnan(firstHeightReached(highest, above + 0.005, "verify", retreat))) {
+    ports_.moveLine(backOff(place, above), "retreat");
+    const auto planned = [&](double h) { ports_.moveTool(backOff(place, h), 0, "to the final look"); };
+    firstHeightReached(highest, above + 0.005, "verify", planned, true);
   }
   // The cube nearest the target: others put down before it may be in view too.
   const ObjectFace face = look("final look", {}, &target);
@@ -380,26 +366,35 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
   }
 }
 
+double PickPlaceSequence::firstHeightReached(double highest, double above, const std::string& state,
+                                             const std::function<void(double)>& move,
+                                             bool arm_failure_lowers) {
+  for (double h = highest; h > above; h -= 0.02) {
+    try {
+      move(h);
+      return h;
+    } catch (const ArmFailure& f) {
+      if (!arm_failure_lowers) throw;
+      ports_.feedback(state, std::string(f.what()) + "; trying 2 cm lower");
+    } catch (const TaskFailure& f) {
+      ports_.feedback(state, std::string(f.what()) + "; trying 2 cm lower");
+    }
+  }
+  return std::nan("");
+}
+
 // One grasp attempt from the cube's top face seen last: pre-grasp, look from above, IBVS,
 // look again, straight approach, close.
 ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& place, SequenceResult* r) {
-  // Lower where the arm does not reach pregrasp_distance above the face (on the shelf's top
-  // board, 0.7 m out), 2 cm at a time: from 14 cm the camera, 65 mm off the tool's axis,
-  // still has a turned face whole in view.
-  constexpr double kLowestPregrasp = 0.14;
   const Eigen::Isometry3d grasp_seen = chooseGrasp(face, place);
-  double above = config_.pregrasp_distance;
-  ports_.feedback("plan_pregrasp", format("to %.0f cm above the face", above * 100));
-  for (;; above -= 0.02) {
-    try {
-      ports_.moveTool(backOff(grasp_seen, above), 0, "pre-grasp");
-      break;
-    } catch (const ArmFailure&) {
-      throw;
-    } catch (const TaskFailure& f) {
-      if (above - 0.02 < kLowestPregrasp - 1e-9) throw;
-      ports_.feedback("plan_pregrasp", std::string(f.what()) + "; trying 2 cm lower");
-    }
+  ports_.feedback("plan_pregrasp", format("to %.0f cm above the face", config_.pregrasp_distance * 100));
+  const auto toPregrasp = [&](double h) { ports_.moveTool(backOff(grasp_seen, h), 0, "pre-grasp"); };
+  const double lowest = std::min(config_.lowest_pregrasp, config_.pregrasp_distance);
+  // The lowest is tried last on its own, so its refusal is the goal's.
+  double above = firstHeightReached(config_.pregrasp_distance, lowest + 0.01, "plan_pregrasp", toPregrasp);
+  if (std::isnan(above)) {
+    above = lowest;
+    toPregrasp(above);
   }
   // From above, the top face with its dot: the servo's target is built on it. Every look of
   // one pick is of the cube nearest where the last one saw it: with neighbours in view,
@@ -467,7 +462,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     const double opening = std::min(config_.open, width + config_.narrow_open);
     FingerCheck fingers;
     fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
-    fingers.clearance = config_.finger_clearance;
+    fingers.clearance = std::min(config_.fixture_clearance, config_.finger_clearance);
     fingers.pick_opening = opening;
     fingers.place_opening = releaseOpening(width);
     fingers.approach = top.size.z() + config_.narrow_open;
@@ -530,15 +525,18 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     ports_.setObstacles(others);
     const ObjectFace top = topFace(face);
     if (fingers_) {
+      // The check keeps fixture_clearance from everything; a neighbour is grown by the rest
+      // of finger_clearance.
+      const double grow = std::max(0.0, config_.finger_clearance - config_.fixture_clearance);
       std::vector<vpp_motion::Solid> solids;
       for (const auto& o : others) {
         Eigen::Isometry3d box = o.pose;
         box.translation() = o.centre();
-        solids.push_back(vpp_motion::makeBox(box, o.size));
+        solids.push_back(vpp_motion::makeBox(box, o.size + Eigen::Vector3d::Constant(2 * grow)));
       }
-      std::vector<std::string> names(solids.size(), "a neighbour");
-      // A wall beside the object (the bowl's, a shelf side) is kept clear as a neighbour is:
-      // the straight approach is planned at no margin.
+      std::vector<std::string> names(solids.size(), format("a neighbour grown %.0f mm", grow * 1e3));
+      // A wall beside the object (the bowl's, a shelf side) is kept clear too: the straight
+      // approach is planned at no margin.
       addFixturesNear(config_.scene, centre, kFixtureReach, &solids, &names);
       fingers_->setRequestObstacles(solids, names);
     }

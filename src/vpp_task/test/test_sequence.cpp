@@ -720,7 +720,8 @@ TEST_F(Sequence, ACubeSlippingOntoTheShelfIsPickedFromALowerPreGraspWhereTheUsua
                              world.scene.spawn_regions.at("table").z;
   const double lower_above = world.tool_after[world.moves.rend() - last - 1].translation().z() - on_board.z();
   EXPECT_LE(lower_above, usual_above - 0.02 + 1e-6);
-  EXPECT_GE(lower_above, usual_above - (config.pregrasp_distance - 0.14) - 1e-6) << "not below 14 cm";
+  EXPECT_GE(lower_above, usual_above - (config.pregrasp_distance - config.lowest_pregrasp) - 1e-6)
+      << "not below lowest_pregrasp";
   EXPECT_EQ(r.drops, 1);
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
 }

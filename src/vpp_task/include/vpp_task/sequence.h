@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -131,8 +132,12 @@ class TaskPorts {
 
 struct SequenceConfig {
   vpp_motion::ArmVector q_observe{};
-  double edge = 0.05;                      // m, the cube's
-  double pregrasp_distance = 0.20;         // m above the face
+  double edge = 0.05;               // m, the cube's
+  double pregrasp_distance = 0.20;  // m above the face
+  // m: where the arm does not reach pregrasp_distance above the face (on the shelf's top
+  // board, 0.7 m out), the pre-grasp comes lower, to this at the lowest: from 14 cm the
+  // camera, 65 mm off the tool's axis, still has a face turned 45 deg whole in view.
+  double lowest_pregrasp = 0.14;
   double grasp_offset = 0.01;              // m the tool stops above a cube's centre (graspOffset)
   double put_down_clearance = 0.002;       // m above the surface the put-down ends
   double lift = 0.10, above_place = 0.10;  // m
@@ -149,6 +154,10 @@ struct SequenceConfig {
   // fingers come closer than `finger_clearance` to a neighbour on the way down is not
   // chosen; the final look checks the cubes put down within `crowded` of the target.
   double crowded = 0.12, narrow_open = 0.01, finger_clearance = 0.003;  // m
+  // m: and than this to a fixture beside the object (a bowl's wall, a shelf side), whose pose
+  // is known exactly (a neighbour's is seen); from a cube in the bowl the gripper's body
+  // passes 2 to 3 mm over the wall's top.
+  double fixture_clearance = 0.001;
   // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
   // away is 20 mm from the cube's face.
   double release_open = 0.01;  // m
@@ -271,6 +280,11 @@ class PickPlaceSequence {
   }
   double releaseOpening(double width) const { return std::min(config_.open, width + config_.release_open); }
   void verify(const Eigen::Isometry3d& place, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
+  // Tries `move(h)` at h = `highest`, then 2 cm lower each time its plan is refused (said as
+  // `state`), while h > `above`: the first h that moved, or NaN when none did. An
+  // ArmFailure (the arm stopped, not a plan refused) is thrown unless `arm_failure_lowers`.
+  double firstHeightReached(double highest, double above, const std::string& state,
+                            const std::function<void(double)>& move, bool arm_failure_lowers = false);
   // The centre of the cube seen from q_ob nearest `point` in x and y, for onto_cube.
   Eigen::Vector3d cubeSeenNear(const Eigen::Vector3d& point);
 
