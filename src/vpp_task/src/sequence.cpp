@@ -289,12 +289,30 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   // The last centimetres set the cube onto the surface: planned without it. The moves run
   // on without a stop between them. A cube that slipped a little in the fingers meets the
   // surface first and stops the arm short: then it is down.
-  std::vector<TaskPorts::Move> moves;
-  if (lift) moves.push_back({true, *lift, {}, 0, "lift"});
-  moves.push_back({false, Eigen::Isometry3d::Identity(), put_down.from, held_edge, "pre-place"});
-  moves.push_back({true, place, {}, 0, "put down"});
+  const auto moveToPlace = [&](const Eigen::Isometry3d* up, const std::string& what) {
+    std::vector<TaskPorts::Move> moves;
+    if (up) moves.push_back({true, *up, {}, 0, "lift"});
+    moves.push_back({false, Eigen::Isometry3d::Identity(), put_down.from, held_edge, "pre-place"});
+    moves.push_back({true, place, {}, 0, "put down"});
+    ports_.moveBlended(moves, what);
+  };
   try {
-    ports_.moveBlended(moves, lift ? "lift, pre-place and put down" : "pre-place and put down");
+    const std::string what = lift ? "lift, pre-place and put down" : "pre-place and put down";
+    try {
+      moveToPlace(lift, what);
+    } catch (const ArmFailure&) {
+      throw;
+    } catch (const CubeDropped&) {
+      throw;
+    } catch (const TaskFailure& f) {
+      // Refused before the arm moved: where the lift ends (or the arm is) too near something
+      // for a planned move to start (a cube on the floor beside the table, under the edge of
+      // its top), the lift goes as far again, once.
+      const Eigen::Isometry3d higher = backOff(lift ? *lift : tool_.tipPose(ports_.joints()), config_.lift);
+      ports_.feedback("place",
+                      std::string(f.what()) + format("; lifting %.0f cm higher", config_.lift * 100));
+      moveToPlace(&higher, "lift higher, pre-place and put down");
+    }
   } catch (const ArmFailure& f) {
     if (f.code != ArmFailure::kGoalToleranceViolated) throw;
     ports_.feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");

@@ -32,7 +32,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
   Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
   int wrong_looks_after_slip = 0;  // after the slip, looks that see the cube 10 cm below where it is
   bool stall_put_down = false;
-  std::string refuse_move;                    // the next planned move of this name fails
+  std::string refuse_move;                    // the next planned moves of this name fail,
+  int refusals = 1;                           // this many times
   std::vector<vpp_task::HeldObject> closing;  // closingOn's, in order
   // Perception's largest face is this cube's in every look after the first while it is in
   // view (a neighbour seen larger than the cube being picked).
@@ -62,7 +63,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   vpp_motion::ArmVector joints() override { return q; }
   void moveJoints(const vpp_motion::ArmVector& goal, double, const std::string& what) override {
     if (what == refuse_move) {
-      refuse_move.clear();
+      if (--refusals <= 0) refuse_move.clear();
       throw vpp_task::TaskFailure(what + ": planning failed (-2): no plan in the time allowed");
     }
     q = goal;
@@ -976,7 +977,8 @@ TEST(HeldObject, RoundTripsThroughItsNumbersAndRefusesAnyOtherCountOrANaN) {
 TEST_F(Sequence, TheObjectClosedOnIsToldBeforeTheCloseAndPutBackWhereItWasPickedFromTheRecord) {
   addCube(0.57, -0.05, 0.4);
   const Eigen::Isometry3d was = world.cubes[0];
-  world.refuse_move = "pre-place";  // the goal fails in transit, the cube in the fingers
+  world.refuse_move = "pre-place";  // the goal fails in transit, the cube in the fingers:
+  world.refusals = 2;               // a lift higher does not help
   const auto failed = run(goalAt("shelf", 1.0));
   ASSERT_FALSE(failed.success);
   ASSERT_EQ(world.heldCube(), 0) << failed.message;
@@ -1002,6 +1004,24 @@ TEST_F(Sequence, TheObjectClosedOnIsToldBeforeTheCloseAndPutBackWhereItWasPicked
   ASSERT_FALSE(world.moves.empty());
   EXPECT_EQ(world.moves.front(), "lift");
   EXPECT_TRUE(world.said("putting down the object the fingers hold"));
+}
+
+// The pre-place is refused from the lift's end (a cube picked from the floor beside the
+// table: the lift ends under the edge of its top, too near it for a planned move to start):
+// the lift goes as far again, and the cube is placed; not left in the fingers.
+TEST_F(Sequence, APrePlaceRefusedFromTheLiftsEndIsPlannedFromALiftAsHighAgain) {
+  addCube(0.57, -0.05, 0.4);
+  world.refuse_move = "pre-place";
+  const auto r = run(goalAt("table_spot", 0.3));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("; lifting 10 cm higher"));
+  std::vector<double> lifts;
+  for (size_t i = 0; i < world.moves.size(); ++i)
+    if (world.moves[i] == "lift") lifts.push_back(world.tool_after[i].translation().z());
+  ASSERT_EQ(lifts.size(), 2u);
+  EXPECT_NEAR(lifts[1] - lifts[0], config.lift, 1e-6);
+  EXPECT_EQ(world.heldCube(), -1);
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("table_spot")).norm(), 1e-5);
 }
 
 TEST_F(Sequence, APutDownToANonFiniteTargetIsRefusedWithoutAMove) {
