@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
@@ -66,12 +67,14 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     // Marks: per face a blue plate inside the red border and a red dot, visual only; a
     // tagged cube has a tag plate per face instead, its texture the tag of that face.
     int plates = 0, dots = 0, corners = 0, edges = 0, tags = 0;
+    std::vector<double> corner_radii, edge_radii;
     for (int g = 0; g < m()->ngeom; ++g) {
       if (m()->geom_bodyid[g] != body || g == geom) continue;
       if (m()->geom_type[g] == mjGEOM_SPHERE) {
         // Corner spheres (mjcf_builder.h): inside the box, tangent to its three faces.
         ++corners;
         const double r = m()->geom_size[3 * g];
+        corner_radii.push_back(r);
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::abs(m()->geom_pos[3 * g + k]) + r, size[k] / 2, 1e-12);
         EXPECT_EQ(m()->geom_contype[g], vpp_sim::kCornerContype);
         continue;
@@ -80,7 +83,7 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
         // Edge capsules: as thin as the corners, from one corner sphere's centre to the next.
         ++edges;
         const double r = m()->geom_size[3 * g];
-        EXPECT_NEAR(r, m()->geom_size[3 * (g - 1)], 1e-12) << "the corners' radius";
+        edge_radii.push_back(r);
         int along = 0;
         for (int k = 0; k < 3; ++k) {
           const double p = std::abs(m()->geom_pos[3 * g + k]);
@@ -128,6 +131,8 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
     EXPECT_EQ(tags, tagged ? 6 : 0);
     EXPECT_EQ(corners, 8);
     EXPECT_EQ(edges, 12);
+    for (const double r : edge_radii)
+      for (const double c : corner_radii) EXPECT_NEAR(r, c, 1e-12) << "the edges as thin as the corners";
     // The box touches the robot, not the world (MuJoCo 2.2's box-box contact threw cubes).
     const int table = mj_name2id(m(), mjOBJ_GEOM, "table");
     ASSERT_GE(table, 0);

@@ -311,10 +311,12 @@ class Writer {
       // board's edge, the bowl's rim) met by a face between the corners stops on them.
       const Eigen::Vector3d a = half - Eigen::Vector3d::Constant(kCornerRadius);
       for (int axis = 0; axis < 3; ++axis) {
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;  // the other two axes
         for (int k = 0; k < 4; ++k) {
-          Eigen::Vector3d from = a, to = a;
-          from[(axis + 1) % 3] = to[(axis + 1) % 3] = k & 1 ? a[(axis + 1) % 3] : -a[(axis + 1) % 3];
-          from[(axis + 2) % 3] = to[(axis + 2) % 3] = k & 2 ? a[(axis + 2) % 3] : -a[(axis + 2) % 3];
+          Eigen::Vector3d to = a;  // k's bits: the edge's side along u and along v
+          to[u] = k & 1 ? a[u] : -a[u];
+          to[v] = k & 2 ? a[v] : -a[v];
+          Eigen::Vector3d from = to;
           from[axis] = -a[axis];
           o_ << "      <geom name=\"" << cubeBodyName(i) << "_edge_" << 4 * axis + k
              << "\" class=\"collision\" type=\"capsule\" size=\"" << num(kCornerRadius) << "\" fromto=\""

@@ -17,15 +17,18 @@ constexpr double kAtObserve = 0.002;  // rad: the controller's goal tolerance
 constexpr double kFixtureReach = 0.07;
 
 // The scene's obstacles within `reach` of `centre`, each box cut to the box of half-size
-// `reach` about it (in the box's own axes): the fingers' surroundings at a pick, not the
-// whole table or shelf that a link far above the pick may pass near.
+// `reach` about it (in the box's own axes) and, standing upright, to no higher than `top`:
+// what the fingers pass beside at a pick, not the whole table or shelf that a link far above
+// the pick may pass near, nor a wall's top the gripper's body passes over (from a cube in the
+// bowl, 2 to 3 mm above it).
 void addFixturesNear(const vpp_world::SceneSpec& scene, const Eigen::Vector3d& centre, double reach,
-                     std::vector<vpp_motion::Solid>* solids, std::vector<std::string>* names) {
+                     double top, std::vector<vpp_motion::Solid>* solids, std::vector<std::string>* names) {
   for (const vpp_world::Primitive& p : scene.obstacles) {
     if (p.type == vpp_world::Primitive::Type::kBox) {
       const Eigen::Vector3d c = p.pose.inverse() * centre, half = p.box_size / 2;
       const Eigen::Vector3d r = Eigen::Vector3d::Constant(reach);
-      const Eigen::Vector3d lo = (-half).cwiseMax(c - r), hi = half.cwiseMin(c + r);
+      Eigen::Vector3d lo = (-half).cwiseMax(c - r), hi = half.cwiseMin(c + r);
+      if (p.pose.linear()(2, 2) > 1 - 1e-9) hi.z() = std::min(hi.z(), top - p.pose.translation().z());
       if ((hi - lo).minCoeff() <= 0) continue;
       solids->push_back(vpp_motion::makeBox(p.pose * Eigen::Translation3d(0.5 * (lo + hi)), hi - lo));
     } else {
@@ -480,7 +483,7 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     const double opening = std::min(config_.open, width + config_.narrow_open);
     FingerCheck fingers;
     fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
-    fingers.clearance = std::min(config_.fixture_clearance, config_.finger_clearance);
+    fingers.clearance = config_.finger_clearance;
     fingers.pick_opening = opening;
     fingers.place_opening = releaseOpening(width);
     fingers.approach = top.size.z() + config_.narrow_open;
@@ -543,19 +546,17 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     ports_.setObstacles(others);
     const ObjectFace top = topFace(face);
     if (fingers_) {
-      // The check keeps fixture_clearance from everything; a neighbour is grown by the rest
-      // of finger_clearance.
-      const double grow = std::max(0.0, config_.finger_clearance - config_.fixture_clearance);
       std::vector<vpp_motion::Solid> solids;
       for (const auto& o : others) {
         Eigen::Isometry3d box = o.pose;
         box.translation() = o.centre();
-        solids.push_back(vpp_motion::makeBox(box, o.size + Eigen::Vector3d::Constant(2 * grow)));
+        solids.push_back(vpp_motion::makeBox(box, o.size));
       }
-      std::vector<std::string> names(solids.size(), format("a neighbour grown %.0f mm", grow * 1e3));
+      std::vector<std::string> names(solids.size(), "a neighbour");
       // A wall beside the object (the bowl's, a shelf side) is kept clear too: the straight
-      // approach is planned at no margin.
-      addFixturesNear(config_.scene, centre, kFixtureReach, &solids, &names);
+      // approach is planned at no margin, and lifting a cube that lies against it drags a
+      // finger along it.
+      addFixturesNear(config_.scene, centre, kFixtureReach, centre.z() + 0.5 * top.size.z(), &solids, &names);
       fingers_->setRequestObstacles(solids, names);
     }
     try {

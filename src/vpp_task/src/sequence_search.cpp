@@ -94,12 +94,10 @@ ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>
     const std::vector<double> heights = config_.scene.restHeightsUnder(point.head<2>(), config_.edge);
     for (auto h = heights.rbegin(); h != heights.rend(); ++h) {
       if (*h >= point.z() - config_.edge) continue;
-      if (h + 1 != heights.rend()) {
-        aimAt(Eigen::Vector3d(point.x(), point.y(), *h));
-        continue;
-      }
-      const auto open = config_.scene.nearestOpenFloor(point.head<2>(), config_.edge);
-      if (open) aimAt(Eigen::Vector3d(open->x(), open->y(), *h));
+      const bool floor = h + 1 == heights.rend();  // restHeightsUnder's lowest
+      const std::optional<Eigen::Vector2d> xy =
+          floor ? config_.scene.nearestOpenFloor(point.head<2>(), config_.edge) : point.head<2>().eval();
+      if (xy) aimAt(Eigen::Vector3d(xy->x(), xy->y(), *h));
     }
   }
   // A cube leaning on a rim shows an unhidden face from some sides only: the fewer the aims,
@@ -108,9 +106,9 @@ ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>
   int looks = 0, out_of_reach = 0, hidden = 0;
   for (const Eigen::Vector3d& aim : aims) {
     int here = 0;
+    const Eigen::Vector3d top = aim + Eigen::Vector3d(0, 0, config_.edge / 2 + 0.001);  // of a cube there
     for (const LookView& v : viewsOf(aim, config_.side_look_distance, false)) {
       if (here >= per_aim || looks >= kLooks) break;
-      const Eigen::Vector3d top = aim + Eigen::Vector3d(0, 0, config_.edge / 2 + 0.001);  // of a cube there
       if (!config_.scene.hiding((v.tools[0] * config_.camera_in_tool).translation(), top).empty()) {
         ++hidden;
         continue;
@@ -136,7 +134,7 @@ ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>
               (here > 1 ? format(" (%.0f views)", here) : "");
   }
   if (out_of_reach > 0) *why += format(", %.0f side views out of reach", out_of_reach);
-  if (hidden > 0) *why += format(", %.0f hidden by the scene", hidden);
+  if (hidden > 0) *why += format(", %.0f side views hidden by the scene", hidden);
   throw NoCubeSeen(*why);
 }
 

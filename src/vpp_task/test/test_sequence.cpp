@@ -30,6 +30,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   int detects = 0;           // detect calls
   int slips_in_transit = 0;  // the cube lands on the surface below it, or at slip_lands_at
   Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
+  double slip_lands_turned = NAN;  // and there, flat, turned so about z (rad)
   int wrong_looks_after_slip = 0;  // after the slip, looks that see the cube 10 cm below where it is
   bool stall_put_down = false;
   std::string refuse_move;                    // the next planned moves of this name fail,
@@ -233,6 +234,9 @@ class KinematicWorld : public vpp_task::TaskPorts {
       --slips_in_transit;
       wrong_looks = wrong_looks_after_slip;
       if (slip_lands_at.allFinite()) cubes[held].translation() = slip_lands_at;
+      if (std::isfinite(slip_lands_turned))
+        cubes[held].linear() =
+            Eigen::AngleAxisd(slip_lands_turned, Eigen::Vector3d::UnitZ()).toRotationMatrix();
       land(&cubes[held]);
       held = -1;
     }
@@ -683,6 +687,37 @@ TEST_F(Sequence, ACubeAgainstTheBowlsWallIsGraspedWithTheFingersAlongTheWall) {
 }
 TEST_F(Sequence, ACubeAgainstTheBowlsOtherWallIsGraspedWithTheFingersAlongThatWall) {
   graspAgainstTheBowlsWall(Eigen::Vector3d(0, -1, 0));
+}
+
+// Knocked into the bowl it lands against the wall where no grasp keeps 3 mm from it (chaos
+// seed 4's run 142: the fingers, 2 to 3 mm from the wall, touched it as the lift dragged the
+// cube up along it): it is left, and the goal fails saying what is in the way and where the
+// cube is.
+TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.404, -0.601, 0.04);
+  world.slip_lands_turned = 2.12;
+  const auto r = runWithFingers(goalAt("bowl", 2.38));
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("has a fixture in the way of every grasp"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("from bowl/wall_"), std::string::npos) << r.message;
+  EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "approach"), 1) << "the first pick's only";
+  ASSERT_TRUE(r.last_seen);
+  EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
+}
+
+// 33 mm off the bowl's centre its pick is clear of the wall: the gripper's body passes 2 to 3
+// mm over the wall's top, which is not in the way.
+TEST_F(Sequence, ACubeInTheBowlOffItsCentreIsPickedWithTheGrippersBodyOverTheWall) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.392, -0.538, 0.04);
+  world.slip_lands_turned = 0.7;
+  const auto r = runWithFingers(goalAt("bowl", 0.2));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
 }
 
 // A look that puts the cube below the floor (a corner hidden, a mirrored pose of an oblique

@@ -151,13 +151,9 @@ struct SequenceConfig {
   double open = vpp_world::kGripperStroke;       // m, the fingers open
   // The fingers open only `narrow_open` beyond the object for a pick (5 mm a side: the
   // poses are within 1 mm, a 5 deg turn adds 4 mm across); a grasp whose open
-  // fingers come closer than `finger_clearance` to a neighbour on the way down is not
+  // fingers come closer than `finger_clearance` to a neighbour (or a fixture) on the way down is not
   // chosen; the final look checks the cubes put down within `crowded` of the target.
   double crowded = 0.12, narrow_open = 0.01, finger_clearance = 0.003;  // m
-  // m: and than this to a fixture beside the object (a bowl's wall, a shelf side), whose pose
-  // is known exactly (a neighbour's is seen); from a cube in the bowl the gripper's body
-  // passes 2 to 3 mm over the wall's top.
-  double fixture_clearance = 0.001;
   // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
   // away is 20 mm from the cube's face.
   double release_open = 0.01;  // m
