@@ -298,15 +298,23 @@ struct Sequence : ::testing::Test {
     return run(goalAt("shelf", 0));
   }
 
-  // The cube slips out over the bowl and lands in it, 2 mm from the wall on the `radial`
-  // side of its centre; picked again, it goes to the bowl's centre.
+  // The cube picked at (0.50, 0) for the bowl slips out over it and lands in it at (x, y),
+  // turned `turned` about z (NaN: as it was held); the grasps are checked against the scene.
+  vpp_task::SequenceResult slipIntoTheBowl(double x, double y, double turned, double yaw) {
+    addCube(0.50, 0.0, 0.0);
+    world.slips_in_transit = 1;
+    world.slip_lands_at = Eigen::Vector3d(x, y, world.scene.places.at("bowl").z() + 0.01);
+    world.slip_lands_turned = turned;
+    return runWithFingers(goalAt("bowl", yaw));
+  }
+
+  // The cube lands 2 mm from the bowl's wall on the `radial` side of its centre; picked
+  // again, it goes to the bowl's centre.
   void graspAgainstTheBowlsWall(const Eigen::Vector3d& radial) {
     const Eigen::Vector3d bowl = world.scene.places.at("bowl");
     const double gap = 0.09 - 0.5 * world.cube.edge - 0.002;  // the bowl's inner radius: scene.yaml
-    addCube(0.50, 0.0, 0.0);
-    world.slips_in_transit = 1;
-    world.slip_lands_at = bowl + gap * radial + Eigen::Vector3d(0, 0, 0.01);
-    const auto r = runWithFingers(goalAt("bowl", 0));
+    const Eigen::Vector3d at = bowl + gap * radial;
+    const auto r = slipIntoTheBowl(at.x(), at.y(), NAN, 0);
     ASSERT_TRUE(r.success) << r.message;
     EXPECT_EQ(r.drops, 1);
     EXPECT_LT(std::abs(world.grasped_with.linear().col(1).dot(radial)), 0.2)
@@ -694,11 +702,7 @@ TEST_F(Sequence, ACubeAgainstTheBowlsOtherWallIsGraspedWithTheFingersAlongThatWa
 // cube up along it): it is left, and the goal fails saying what is in the way and where the
 // cube is.
 TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere) {
-  addCube(0.50, 0.0, 0.0);
-  world.slips_in_transit = 1;
-  world.slip_lands_at = Eigen::Vector3d(0.404, -0.601, 0.04);
-  world.slip_lands_turned = 2.12;
-  const auto r = runWithFingers(goalAt("bowl", 2.38));
+  const auto r = slipIntoTheBowl(0.404, -0.601, 2.12, 2.38);
   EXPECT_FALSE(r.success);
   EXPECT_NE(r.message.find("has a fixture in the way of every grasp"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("from bowl/wall_"), std::string::npos) << r.message;
@@ -710,11 +714,7 @@ TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere)
 // 33 mm off the bowl's centre its pick is clear of the wall: the gripper's body passes 2 to 3
 // mm over the wall's top, which is not in the way.
 TEST_F(Sequence, ACubeInTheBowlOffItsCentreIsPickedWithTheGrippersBodyOverTheWall) {
-  addCube(0.50, 0.0, 0.0);
-  world.slips_in_transit = 1;
-  world.slip_lands_at = Eigen::Vector3d(0.392, -0.538, 0.04);
-  world.slip_lands_turned = 0.7;
-  const auto r = runWithFingers(goalAt("bowl", 0.2));
+  const auto r = slipIntoTheBowl(0.392, -0.538, 0.7, 0.2);
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.drops, 1);
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
