@@ -69,21 +69,23 @@ double jointTravelTime(const vpp_motion::Kinematics& kin, const vpp_motion::ArmV
 namespace {
 
 // The configurations at `pick` (or the place) and every centimetre up to `approach` above
-// it keep the clearance. `why`, when one does not: the closest pair there.
+// it keep each set's clearance. `why`, when one does not: the closest pair there.
 bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
                   const vpp_motion::ArmVector& at_pick, double approach, const FingerCheck& f,
                   const char* where, std::string* why) {
   vpp_motion::IkOptions follow;
   follow.max_attempts = 1;
   std::mt19937 rng(1);
-  vpp_motion::ArmVector q = at_pick;
-  for (double up = 0; up <= approach + 1e-9; up += 0.01) {
-    if (up > 0) {
-      const auto r = tool.solveIk(backOff(pick, up), q, follow, &rng);
-      if (!r.ok) return true;  // the approach is planned and checked by the motion node
-      q = r.q;
-    }
-    if (!f.model->isFree(q, f.clearance)) {
+  std::vector<std::pair<double, vpp_motion::ArmVector>> line{{0.0, at_pick}};
+  for (double up = 0.01; up <= approach + 1e-9; up += 0.01) {
+    const auto r = tool.solveIk(backOff(pick, up), line.back().second, follow, &rng);
+    if (!r.ok) break;  // the approach is planned and checked by the motion node
+    line.emplace_back(up, r.q);
+  }
+  for (const ObstacleSet& set : f.sets) {
+    f.model->setRequestObstacles(set.solids, set.names);
+    for (const auto& [up, q] : line) {
+      if (f.model->isFree(q, set.clearance)) continue;
       vpp_motion::ClosestPair worst;
       f.model->clearance(q, 0.5, &worst);
       char buf[160];

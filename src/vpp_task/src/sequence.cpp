@@ -482,8 +482,8 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     if (wide && (width - top.graspWidth() < 1e-6 || width + config_.release_open > config_.open)) break;
     const double opening = std::min(config_.open, width + config_.narrow_open);
     FingerCheck fingers;
-    fingers.model = fingers_ && fingers_->requestObstacles() > 0 ? fingers_ : nullptr;
-    fingers.clearance = config_.finger_clearance;
+    fingers.model = fingers_ && !finger_sets_.empty() ? fingers_ : nullptr;
+    fingers.sets = finger_sets_;
     fingers.pick_opening = opening;
     fingers.place_opening = releaseOpening(width);
     fingers.approach = top.size.z() + config_.narrow_open;
@@ -546,18 +546,21 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     ports_.setObstacles(others);
     const ObjectFace top = topFace(face);
     if (fingers_) {
-      std::vector<vpp_motion::Solid> solids;
+      // The neighbours, and the fixtures beside the object up to its top, keep
+      // finger_clearance: the straight approach is planned at no margin, and lifting a cube
+      // that lies against a wall drags a finger along it. The fixtures whole keep
+      // fixture_clearance: the gripper's body passes over a wall's top.
+      ObstacleSet beside{{}, {}, config_.finger_clearance}, whole{{}, {}, config_.fixture_clearance};
       for (const auto& o : others) {
         Eigen::Isometry3d box = o.pose;
         box.translation() = o.centre();
-        solids.push_back(vpp_motion::makeBox(box, o.size));
+        beside.solids.push_back(vpp_motion::makeBox(box, o.size));
+        beside.names.push_back("a neighbour");
       }
-      std::vector<std::string> names(solids.size(), "a neighbour");
-      // A wall beside the object (the bowl's, a shelf side) is kept clear too: the straight
-      // approach is planned at no margin, and lifting a cube that lies against it drags a
-      // finger along it.
-      addFixturesNear(config_.scene, centre, kFixtureReach, centre.z() + 0.5 * top.size.z(), &solids, &names);
-      fingers_->setRequestObstacles(solids, names);
+      addFixturesNear(config_.scene, centre, kFixtureReach, centre.z() + 0.5 * top.size.z(), &beside.solids,
+                      &beside.names);
+      addFixturesNear(config_.scene, centre, kFixtureReach, INFINITY, &whole.solids, &whole.names);
+      finger_sets_ = {beside, whole};
     }
     try {
       chooseGrasp(top, placeGeometry(target, yaw, top));

@@ -230,9 +230,9 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
     return vpp_motion::makeBox(pose, Eigen::Vector3d::Constant(cube.edge));
   };
   const auto touching = box(centre + Eigen::Vector3d(0, cube.edge + 0.0005, 0), 0.0);
-  fingers.setRequestObstacles({touching}, {"touching neighbour"});
   vpp_task::FingerCheck check;
   check.model = &fingers;
+  check.sets = {{{touching}, {"touching neighbour"}, 0.003}};
   check.pick_opening = cube.edge + 0.02;
   check.place_opening = cube.edge + 0.02;
   check.approach = cube.edge + 0.02;
@@ -242,8 +242,9 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
   EXPECT_EQ(alone.blocked, 2) << "the two grasps with fingers along y";
   EXPECT_LT(std::abs(alone.grasp.linear().col(1).y()), 0.2) << "the fingers close along x";
   const Eigen::Vector3d finger_axis_at_place = tool.tipPose(alone.place.to).linear().col(1);
-  fingers.setRequestObstacles({touching, box(g.target + 0.069 * finger_axis_at_place, g.yaw)},
-                              {"touching neighbour", "cube put down"});
+  check.sets = {{{touching, box(g.target + 0.069 * finger_axis_at_place, g.yaw)},
+                 {"touching neighbour", "cube put down"},
+                 0.003}};
   const auto wide = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
                                           Eigen::Vector3d::UnitX(), kObserve, check);
   EXPECT_FALSE(wide.ok);

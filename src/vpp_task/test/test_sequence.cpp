@@ -298,12 +298,15 @@ struct Sequence : ::testing::Test {
     return run(goalAt("shelf", 0));
   }
 
-  // The cube picked at (0.50, 0) for the bowl slips out over it and lands in it at (x, y),
-  // turned `turned` about z (NaN: as it was held); the grasps are checked against the scene.
-  vpp_task::SequenceResult slipIntoTheBowl(double x, double y, double turned, double yaw) {
+  // The cube picked at (0.50, 0) for the bowl slips out over it and lands in it (or on the
+  // floor) at (x, y), turned `turned` about z (NaN: as it was held); the grasps are checked
+  // against the scene.
+  vpp_task::SequenceResult slipIntoTheBowl(double x, double y, double turned, double yaw,
+                                           bool floor = false) {
     addCube(0.50, 0.0, 0.0);
     world.slips_in_transit = 1;
-    world.slip_lands_at = Eigen::Vector3d(x, y, world.scene.places.at("bowl").z() + 0.01);
+    const double z = floor ? 0.5 * world.cube.edge : world.scene.places.at("bowl").z();
+    world.slip_lands_at = Eigen::Vector3d(x, y, z + 0.001);
     world.slip_lands_turned = turned;
     return runWithFingers(goalAt("bowl", yaw));
   }
@@ -718,6 +721,23 @@ TEST_F(Sequence, ACubeInTheBowlOffItsCentreIsPickedWithTheGrippersBodyOverTheWal
   ASSERT_TRUE(r.success) << r.message;
   EXPECT_EQ(r.drops, 1);
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
+}
+
+// Knocked out over the bowl it lands on the floor beside it, 25 mm from its outer wall, whose
+// top (60 mm) is above the cube's (50 mm): the gripper's 130 mm body must not lie across the
+// wall (the fingers, 10 mm from it, would clear it), so they close along it. On the +x side
+// and on the -y side, so not by luck of the grasp preferred.
+TEST_F(Sequence, ACubeOnTheFloorBesideTheBowlIsGraspedWithTheGrippersBodyAlongTheWall) {
+  const Eigen::Vector3d bowl = world.scene.places.at("bowl");
+  const double out = 0.098 + 0.025 + 0.5 * world.cube.edge;  // outer radius: scene.yaml
+  for (const Eigen::Vector3d& radial : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0)}) {
+    SCOPED_TRACE(radial.transpose());
+    world.cubes.clear();
+    const Eigen::Vector3d at = bowl + out * radial;
+    const auto r = slipIntoTheBowl(at.x(), at.y(), 0.0, 0.0, true);
+    ASSERT_TRUE(r.success) << r.message;
+    EXPECT_LT(std::abs(world.grasped_with.linear().col(1).dot(radial)), 0.2) << "the body across the wall";
+  }
 }
 
 // A look that puts the cube below the floor (a corner hidden, a mirrored pose of an oblique

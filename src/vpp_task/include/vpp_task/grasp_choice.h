@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 #include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
@@ -45,14 +46,23 @@ struct GraspChoice {
   std::string blocked_by;  // the closest pair of the last one left out
 };
 
-// The fingers against the cubes beside the one picked and those put down: `model` is the
-// robot alone with those cubes as its request obstacles; a grasp whose configurations at
-// the pick and on the straight approach `approach` above it (fingers at `pick_opening`), or
-// at the place and on the put-down above it (at `place_opening`, the release's), come
-// closer than `clearance` to anything is left out. The model's opening is changed.
+// Obstacles a grasp keeps `clearance` (m) from: the cubes beside the one picked and those
+// put down, the fixtures near the pick.
+struct ObstacleSet {
+  std::vector<vpp_motion::Solid> solids;
+  std::vector<std::string> names;
+  double clearance = 0.003;
+};
+
+// The fingers against what is near: `model` is the robot alone, each of `sets` in turn its
+// request obstacles; a grasp whose configurations at the pick and on the straight approach
+// `approach` above it (fingers at `pick_opening`), or at the place and on the put-down above
+// it (at `place_opening`, the release's), come closer than a set's clearance to one of its
+// obstacles is left out. The model's opening and request obstacles are changed.
 struct FingerCheck {
   vpp_motion::CollisionModel* model = nullptr;
-  double approach = 0.07, clearance = 0.003;           // m
+  std::vector<ObstacleSet> sets;
+  double approach = 0.07;                              // m
   double pick_opening = 0.085, place_opening = 0.085;  // m, pad to pad
 };
 

@@ -154,6 +154,9 @@ struct SequenceConfig {
   // fingers come closer than `finger_clearance` to a neighbour (or a fixture) on the way down is not
   // chosen; the final look checks the cubes put down within `crowded` of the target.
   double crowded = 0.12, narrow_open = 0.01, finger_clearance = 0.003;  // m
+  // m: and nothing of the robot nearer than this to a fixture near the pick (the gripper's
+  // body passes 2 to 3 mm over the bowl's wall from a cube in the bowl off its centre).
+  double fixture_clearance = 0.001;
   // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
   // away is 20 mm from the cube's face.
   double release_open = 0.01;  // m
@@ -288,6 +291,7 @@ class PickPlaceSequence {
   SequenceConfig config_;
   TaskPorts& ports_;
   vpp_motion::CollisionModel* fingers_;
+  std::vector<ObstacleSet> finger_sets_;                  // the grasps' finger checks: chooseCube's
   const std::vector<Eigen::Vector3d>* placed_ = nullptr;  // this goal's targets put down before
   double opening_ = 0;                                    // the fingers' opening for the next approach
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
