@@ -17,18 +17,17 @@ constexpr double kAtObserve = 0.002;  // rad: the controller's goal tolerance
 constexpr double kFixtureReach = 0.07;
 
 // The scene's obstacles within `reach` of `centre`, each box cut to the box of half-size
-// `reach` about it (in the box's own axes) and, standing upright, to no higher than `top`:
+// `reach` about it (in the box's own axes) and, standing upright, to no higher than `cut`:
 // what the fingers pass beside at a pick, not the whole table or shelf that a link far above
-// the pick may pass near, nor a wall's top the gripper's body passes over (from a cube in the
-// bowl, 2 to 3 mm above it).
+// the pick may pass near.
 void addFixturesNear(const vpp_world::SceneSpec& scene, const Eigen::Vector3d& centre, double reach,
-                     double top, std::vector<vpp_motion::Solid>* solids, std::vector<std::string>* names) {
+                     double cut, std::vector<vpp_motion::Solid>* solids, std::vector<std::string>* names) {
   for (const vpp_world::Primitive& p : scene.obstacles) {
     if (p.type == vpp_world::Primitive::Type::kBox) {
       const Eigen::Vector3d c = p.pose.inverse() * centre, half = p.box_size / 2;
       const Eigen::Vector3d r = Eigen::Vector3d::Constant(reach);
       Eigen::Vector3d lo = (-half).cwiseMax(c - r), hi = half.cwiseMin(c + r);
-      if (p.pose.linear()(2, 2) > 1 - 1e-9) hi.z() = std::min(hi.z(), top - p.pose.translation().z());
+      if (p.pose.linear()(2, 2) > 1 - 1e-9) hi.z() = std::min(hi.z(), cut - p.pose.translation().z());
       if ((hi - lo).minCoeff() <= 0) continue;
       solids->push_back(vpp_motion::makeBox(p.pose * Eigen::Translation3d(0.5 * (lo + hi)), hi - lo));
     } else {
@@ -546,10 +545,11 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     ports_.setObstacles(others);
     const ObjectFace top = topFace(face);
     if (fingers_) {
-      // The neighbours, and the fixtures beside the object up to its top, keep
+      // The neighbours, and the fixtures beside the object up to its centre, keep
       // finger_clearance: the straight approach is planned at no margin, and lifting a cube
-      // that lies against a wall drags a finger along it. The fixtures whole keep
-      // fixture_clearance: the gripper's body passes over a wall's top.
+      // that lies against a wall drags a finger along it; the pads reach 10 mm below the
+      // centre, the gripper's body is 25 mm above it. The fixtures whole keep
+      // fixture_clearance: the body passes over a wall's top.
       ObstacleSet beside{{}, {}, config_.finger_clearance}, whole{{}, {}, config_.fixture_clearance};
       for (const auto& o : others) {
         Eigen::Isometry3d box = o.pose;
@@ -557,8 +557,7 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
         beside.solids.push_back(vpp_motion::makeBox(box, o.size));
         beside.names.push_back("a neighbour");
       }
-      addFixturesNear(config_.scene, centre, kFixtureReach, centre.z() + 0.5 * top.size.z(), &beside.solids,
-                      &beside.names);
+      addFixturesNear(config_.scene, centre, kFixtureReach, centre.z(), &beside.solids, &beside.names);
       addFixturesNear(config_.scene, centre, kFixtureReach, INFINITY, &whole.solids, &whole.names);
       finger_sets_ = {beside, whole};
     }

@@ -714,13 +714,18 @@ TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere)
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
 
-// 33 mm off the bowl's centre its pick is clear of the wall: the gripper's body passes 2 to 3
-// mm over the wall's top, which is not in the way.
+// 33 and 51 mm off the bowl's centre (two landings of chaos seed 4) the picks are clear of
+// the wall: the gripper's body passes 2 to 3 mm over the wall's top, which is not in the way.
 TEST_F(Sequence, ACubeInTheBowlOffItsCentreIsPickedWithTheGrippersBodyOverTheWall) {
-  const auto r = slipIntoTheBowl(0.392, -0.538, 0.7, 0.2);
-  ASSERT_TRUE(r.success) << r.message;
-  EXPECT_EQ(r.drops, 1);
-  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
+  for (const Eigen::Vector3d& at :
+       {Eigen::Vector3d(0.392, -0.538, 0.7), Eigen::Vector3d(0.396, -0.565, 2.0)}) {
+    SCOPED_TRACE(at.transpose());
+    world.cubes.clear();
+    const auto r = slipIntoTheBowl(at.x(), at.y(), at.z(), 0.2);
+    ASSERT_TRUE(r.success) << r.message;
+    EXPECT_EQ(r.drops, 1);
+    EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("bowl")).norm(), 1e-5);
+  }
 }
 
 // Knocked out over the bowl it lands on the floor beside it, 25 mm from its outer wall, whose
