@@ -411,7 +411,7 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   const auto toPregrasp = [&](double h) { ports_.moveTool(backOff(grasp_seen, h), 0, "pre-grasp"); };
   const double lowest = std::min(config_.lowest_pregrasp, config_.pregrasp_distance);
   // The lowest is tried last on its own, so its refusal is the goal's.
-  double above = firstHeightReached(config_.pregrasp_distance, lowest + 0.01, "plan_pregrasp", toPregrasp);
+  double above = firstHeightReached(config_.pregrasp_distance, lowest + 1e-6, "plan_pregrasp", toPregrasp);
   if (std::isnan(above)) {
     above = lowest;
     toPregrasp(above);
