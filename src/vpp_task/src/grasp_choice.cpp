@@ -69,15 +69,16 @@ double jointTravelTime(const vpp_motion::Kinematics& kin, const vpp_motion::ArmV
 namespace {
 
 // The configurations at `pick` (or the place) and every centimetre up to `approach` above
-// it keep each set's clearance. `why`, when one does not: the closest pair there.
+// it keep each set's clearance, and up to `pregrasp` those of the sets checked to it. `why`,
+// when one does not: the closest pair there.
 bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
-                  const vpp_motion::ArmVector& at_pick, double approach, const FingerCheck& f,
-                  const char* where, std::string* why) {
+                  const vpp_motion::ArmVector& at_pick, double approach, double pregrasp,
+                  const FingerCheck& f, const char* where, std::string* why) {
   vpp_motion::IkOptions follow;
   follow.max_attempts = 1;
   std::mt19937 rng(1);
   std::vector<std::pair<double, vpp_motion::ArmVector>> line{{0.0, at_pick}};
-  for (double up = 0.01; up <= approach + 1e-9; up += 0.01) {
+  for (double up = 0.01; up <= std::max(approach, pregrasp) + 1e-9; up += 0.01) {
     const auto r = tool.solveIk(backOff(pick, up), line.back().second, follow, &rng);
     if (!r.ok) break;  // the approach is planned and checked by the motion node
     line.emplace_back(up, r.q);
@@ -85,6 +86,7 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
   for (const ObstacleSet& set : f.sets) {
     f.model->setRequestObstacles(set.solids, set.names);
     for (const auto& [up, q] : line) {
+      if (up > (set.to_pregrasp ? std::max(approach, pregrasp) : approach) + 1e-9) break;
       if (f.model->isFree(q, set.clearance)) continue;
       vpp_motion::ClosestPair worst;
       f.model->clearance(q, 0.5, &worst);
@@ -103,7 +105,7 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
                         const vpp_motion::ArmVector& seed, const FingerCheck& fingers, bool wide,
-                        double acceleration) {
+                        double acceleration, const std::vector<double>& tilts) {
   constexpr double kEnoughMargin = 0.3;  // rad: farther from every limit than this is as good
   // s: transits this close count as equal, so the look from the pre-grasp, a little off the
   // first, keeps the grasp the arm went there for.
@@ -116,13 +118,18 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
   std::vector<Option> options;
   int blocked = 0;  // grasps left out for a finger on a neighbour
   std::string blocked_by;
-  for (int k = 0; k < 4; ++k) {
-    // Quarter turns of the face frame about its normal give the grasps.
+  for (size_t i = 0; i < 4 * tilts.size(); ++i) {
+    // Quarter turns of the face frame about its normal give the grasps, each tilt in turn
+    // until one gives any.
+    const size_t t = i / 4;
+    const int k = static_cast<int>(i % 4);
+    if (k == 0 && !options.empty()) break;
     if (!closesAcross(face, k, wide)) continue;
     Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
     grasp.linear() =
         face.pose.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     grasp.translation() = face.centre();
+    grasp = tiltedGrasp(grasp, tilts[t], face);
     std::mt19937 rng(1);
     const auto at_pick = tool.solveIk(backOff(grasp, grasp_offset), seed, vpp_motion::IkOptions{}, &rng);
     if (!at_pick.ok) continue;
@@ -135,10 +142,11 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
       if (fingers.model && !fingers_checked) {
         fingers_checked = true;
         fingers.model->setFingerOpening(fingers.pick_opening);
-        bool clear = fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach, fingers,
-                                  "pick", &blocked_by);
+        bool clear = fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach,
+                                  fingers.pregrasp, fingers, "pick", &blocked_by);
         fingers.model->setFingerOpening(fingers.place_opening);
-        clear = clear && fingersClear(tool, put, line.to, place.above, fingers, "place", &blocked_by);
+        clear = clear &&
+                fingersClear(tool, put, line.to, place.above, place.above, fingers, "place", &blocked_by);
         if (!clear) {
           ++blocked;
           break;
@@ -147,6 +155,7 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
       Option o;
       o.choice.ok = true;
       o.choice.grasp = grasp;
+      o.choice.tilt = tilts[t];
       o.choice.place = line;
       o.choice.pick_margin = jointLimitMargin(tool, at_pick.q);
       // Both ends count (A4 near its limit at a close pick is the same for every grasp).

@@ -159,7 +159,7 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
     // Off whatever surface the object may be on or near; from high in transit the line may
     // leave the workspace, and the planned pre-place starts from where the arm is.
     try {
-      ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
+      ports_.moveLine(liftedOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
     } catch (const ArmFailure&) {
       throw;
     } catch (const TaskFailure& f) {
@@ -271,7 +271,7 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
   }
   // Straight up off the table (planned without the cube, whose enclosing sphere starts
   // inside the table top), and on to the place in the same motion.
-  const Eigen::Isometry3d lifted = backOff(tool_.tipPose(ports_.joints()), config_.lift);
+  const Eigen::Isometry3d lifted = liftedOff(tool_.tipPose(ports_.joints()), config_.lift);
   transit_from_ = lifted.translation();
   placeHeld(held, place_geometry, yaw, r, &lifted);
 }
@@ -310,7 +310,7 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
       // Refused before the arm moved: where the lift ends (or the arm is) too near something
       // for a planned move to start (a cube on the floor beside the table, under the edge of
       // its top), the lift goes as far again, once.
-      const Eigen::Isometry3d higher = backOff(lift ? *lift : tool_.tipPose(ports_.joints()), config_.lift);
+      const Eigen::Isometry3d higher = liftedOff(lift ? *lift : tool_.tipPose(ports_.joints()), config_.lift);
       ports_.feedback("place",
                       std::string(f.what()) + format("; lifting %.0f cm higher", config_.lift * 100));
       moveToPlace(&higher, "lift higher, pre-place and put down");
@@ -442,8 +442,8 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   // A servo that did not move the arm leaves the look from the pre-grasp as good as a new one.
   centre = face.centre();
   if (servoed.moved) face = look("second look", {}, &centre);
-  const Eigen::Isometry3d grasp =
-      graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0), wide_grasp_);
+  const Eigen::Isometry3d grasp = tiltedGrasp(
+      graspToolPose(face, tool_.tipPose(ports_.joints()).linear().col(0), wide_grasp_), grasp_tilt_, face);
   ports_.feedback("grasp", "approach and close");
   try {
     ports_.moveLine(backOff(grasp, graspOffset(face)), "approach");
@@ -486,13 +486,18 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     fingers.pick_opening = opening;
     fingers.place_opening = releaseOpening(width);
     fingers.approach = top.size.z() + config_.narrow_open;
+    fingers.pregrasp = std::min(config_.lowest_pregrasp, config_.pregrasp_distance);
     const auto c = vpp_task::chooseGrasp(tool_, top, graspOffset(top), place,
                                          tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe,
-                                         fingers, wide, config_.move_acceleration);
+                                         fingers, wide, config_.move_acceleration, config_.grasp_tilts);
     if (!wide) narrow = c;
     if (c.ok) {
       if (wide) ports_.feedback("detect", "no grasp across the narrower side will do: across the wider one");
+      if (std::abs(c.tilt) > 1e-9)
+        ports_.feedback("detect", format("no grasp from straight above will do: one tilted %.0f deg",
+                                         std::abs(c.tilt) * 180 / M_PI));
       wide_grasp_ = wide;
+      grasp_tilt_ = c.tilt;
       grasp_width_ = width;
       put_down_seed_ = c.place.to;
       opening_ = opening;
@@ -549,8 +554,11 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
       // finger_clearance: the straight approach is planned at no margin, and lifting a cube
       // that lies against a wall drags a finger along it; the pads reach 10 mm below the
       // centre, the gripper's body is 25 mm above it. The fixtures whole keep
-      // fixture_clearance: the body passes over a wall's top.
-      ObstacleSet beside{{}, {}, config_.finger_clearance}, whole{{}, {}, config_.fixture_clearance};
+      // fixture_clearance: the body passes over a wall's top. Nothing of the robot is in the
+      // scene on the approach from the lowest pre-grasp: a forearm that meets the shelf there
+      // leaves the motion node no pre-grasp to plan to.
+      ObstacleSet beside{{}, {}, config_.finger_clearance}, whole{{}, {}, config_.fixture_clearance},
+          scene{{}, {}, 0.0, true};
       for (const auto& o : others) {
         Eigen::Isometry3d box = o.pose;
         box.translation() = o.centre();
@@ -559,7 +567,8 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
       }
       addFixturesNear(config_.scene, centre, kFixtureReach, centre.z(), &beside.solids, &beside.names);
       addFixturesNear(config_.scene, centre, kFixtureReach, INFINITY, &whole.solids, &whole.names);
-      finger_sets_ = {beside, whole};
+      addFixturesNear(config_.scene, centre, INFINITY, INFINITY, &scene.solids, &scene.names);
+      finger_sets_ = {beside, whole, scene};
     }
     try {
       chooseGrasp(top, placeGeometry(target, yaw, top));

@@ -102,3 +102,44 @@ TEST(Grasp, ABoxSeenFromTheSideHasItsTopFaceSizesAndIsGraspedAcrossTheNarrowSide
   EXPECT_LT((placed.centre() - target).norm(), 1e-12);
   EXPECT_NEAR(std::remainder(vpp_task::faceYaw(placed.pose) - 1.1, 2 * M_PI), 0, 1e-12);
 }
+
+// Tilted about the closing axis, the pads stay on the same two faces (the closing axis is
+// unchanged) and the top edge nearest the palm is as far from it as untilted: the tool point
+// moves back along the approach by half the cube's depth along it, less half its height.
+TEST(Grasp, ATiltedGraspKeepsItsClosingAxisAndThePalmClearOfTheTopEdge) {
+  const double e = 0.05;
+  const Eigen::Isometry3d face = topFace({0.5, 0.45, 0.025}, 0.7, e);
+  const Eigen::Isometry3d g = vpp_task::graspToolPose(face, e, Eigen::Vector3d(1, 0, 0));
+  const vpp_task::ObjectFace object{face, Eigen::Vector3d::Constant(e)};
+  for (double tilt : {0.0, 0.3, -0.6}) {
+    const Eigen::Isometry3d t = vpp_task::tiltedGrasp(g, tilt, object);
+    EXPECT_LT((t.linear().col(1) - g.linear().col(1)).norm(), 1e-12) << "the closing axis";
+    EXPECT_NEAR(std::acos(t.linear().col(2).dot(g.linear().col(2))), std::abs(tilt), 1e-9);
+    // The cube's corners, deepest toward the palm along the approach: as deep as untilted.
+    double deepest = 1e9;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d corner = face * Eigen::Vector3d((c & 1) * e, (c >> 1 & 1) * e, (c >> 2 & 1) * e);
+      deepest = std::min(deepest, (t.inverse() * corner).z());
+    }
+    EXPECT_NEAR(deepest, -e / 2, 1e-9) << "tilt " << tilt;
+    // The pads' centre stays on the line through the cube's centre along the approach.
+    const Eigen::Vector3d centre = t.inverse() * vpp_task::cubeCentre(face, e);
+    EXPECT_LT(centre.head<2>().norm(), 1e-9);
+  }
+}
+
+// Off a surface: back along the approach when it points down, straight up when it is tilted.
+TEST(Grasp, LiftingOffGoesBackAlongAnApproachFromAboveAndStraightUpFromATiltedOne) {
+  const double e = 0.05;
+  const Eigen::Isometry3d face = topFace({0.5, 0.45, 0.025}, 0.7, e);
+  const Eigen::Isometry3d g = vpp_task::graspToolPose(face, e, Eigen::Vector3d(1, 0, 0));
+  const Eigen::Isometry3d nearly = g * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY());
+  EXPECT_LT(
+      (vpp_task::liftedOff(nearly, 0.1).translation() - vpp_task::backOff(nearly, 0.1).translation()).norm(),
+      1e-12);
+  const Eigen::Isometry3d tilted =
+      vpp_task::tiltedGrasp(g, 0.6, vpp_task::ObjectFace{face, Eigen::Vector3d::Constant(e)});
+  const Eigen::Isometry3d up = vpp_task::liftedOff(tilted, 0.1);
+  EXPECT_LT((up.translation() - tilted.translation() - Eigen::Vector3d(0, 0, 0.1)).norm(), 1e-12);
+  EXPECT_TRUE(up.linear().isApprox(tilted.linear()));
+}

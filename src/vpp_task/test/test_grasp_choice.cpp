@@ -254,3 +254,55 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
                                             g, Eigen::Vector3d::UnitX(), kObserve, check);
   EXPECT_TRUE(narrow.ok) << narrow.blocked_by;
 }
+
+// A cube on the floor in front of the shelf (chaos seed 4's landing): from straight above,
+// a link meets the shelf at every grasp that reaches the place; tilted 0.3 rad about its
+// closing axis, a grasp clears the scene on the whole approach from the lowest pre-grasp.
+TEST_F(GraspChoiceTest, ATiltedGraspReachesAFloorCubeTheShelfBlocksFromAbove) {
+  Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
+  body.translation() = Eigen::Vector3d(0.514, 0.448, 0.5 * cube.edge);
+  body.linear() = Eigen::AngleAxisd(2.87, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const vpp_task::ObjectFace face{body * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ),
+                                  Eigen::Vector3d::Constant(cube.edge)};
+  vpp_task::PlaceGeometry g;
+  g.target = scene.places.at("table_spot");
+  g.yaw = 0.3;
+  g.tool_offset = kGraspOffset + kClearance;
+  g.above = kAbove;
+  vpp_motion::CollisionModel robot(tool, VPP_URDF, vpp_world::SceneSpec{});
+  vpp_task::ObstacleSet fixtures{{}, {}, 0.0, true};
+  for (const auto& p : scene.obstacles) {
+    fixtures.solids.push_back(p.type == vpp_world::Primitive::Type::kBox
+                                  ? vpp_motion::makeBox(p.pose, p.box_size)
+                                  : vpp_motion::makeCylinder(p.pose, p.radius, p.length));
+    fixtures.names.push_back(p.name);
+  }
+  vpp_task::FingerCheck check;
+  check.model = &robot;
+  check.sets = {fixtures};
+  check.approach = cube.edge + 0.01;
+  check.pregrasp = 0.14;
+  check.pick_opening = check.place_opening = cube.edge + 0.01;
+  const auto from_above = vpp_task::chooseGrasp(tool, face, kGraspOffset, g, Eigen::Vector3d::UnitX(),
+                                                kObserve, check, false, kAcceleration, {0.0});
+  EXPECT_FALSE(from_above.ok);
+  EXPECT_GT(from_above.blocked, 0);
+  EXPECT_NE(from_above.blocked_by.find("shelf_"), std::string::npos) << from_above.blocked_by;
+  const auto tilted = vpp_task::chooseGrasp(tool, face, kGraspOffset, g, Eigen::Vector3d::UnitX(), kObserve,
+                                            check, false, kAcceleration, {0.0, 0.3, -0.3});
+  ASSERT_TRUE(tilted.ok) << tilted.blocked_by;
+  EXPECT_NEAR(std::abs(tilted.tilt), 0.3, 1e-12);
+  // Independently: the arm at the pick and 14 cm back along the approach is clear of the
+  // whole scene (the planner's model, the floor with it).
+  const vpp_motion::CollisionModel world(tool, VPP_URDF, scene);
+  std::mt19937 rng(1);
+  const auto at_pick = tool.solveIk(vpp_task::backOff(tilted.grasp, kGraspOffset), kObserve, {}, &rng);
+  ASSERT_TRUE(at_pick.ok);
+  EXPECT_GT(world.clearance(at_pick.q), 0);
+  vpp_motion::IkOptions follow;
+  follow.max_attempts = 1;
+  const auto at_pregrasp =
+      tool.solveIk(vpp_task::backOff(tilted.grasp, kGraspOffset + 0.14), at_pick.q, follow, &rng);
+  ASSERT_TRUE(at_pregrasp.ok);
+  EXPECT_GT(world.clearance(at_pregrasp.q), 0);
+}

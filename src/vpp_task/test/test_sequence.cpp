@@ -47,6 +47,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   std::vector<Eigen::Vector3d> sizes;        // along the body axes; cubes past its end are marked cubes
   std::vector<Eigen::Isometry3d> obstacles;  // the last setObstacles' centres
   Eigen::Isometry3d grasped_with = Eigen::Isometry3d::Identity();  // the tool at the last close
+  vpp_motion::ArmVector grasped_q{};                               // and the arm
   std::vector<double> openings;                                    // every grip's and startGrip's, in order
   std::vector<double> started;                                     // startGrip's
   double released_at = -1;  // the opening of the last grip that let go of a cube
@@ -95,7 +96,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
     const Eigen::Isometry3d t = tool.tipPose(q);
     openings.push_back(opening);
     // The sequence closes to 0; any wider command opens (a held object falls out).
-    if (opening < 0.005) grasped_with = t;
+    if (opening < 0.005) grasped_with = t, grasped_q = q;
     if (opening >= 0.005) {
       if (held >= 0) {
         released_at = opening;
@@ -289,26 +290,34 @@ struct Sequence : ::testing::Test {
   }
 
   // The cube picked at (0.50, 0) slips out on the way to the shelf and lands on the floor
-  // beside it, 0.9 m out; the first `wrong_looks` looks after the slip see it wrongly.
+  // beside it, 0.9 m out; the first `wrong_looks` looks after the slip see it wrongly. The
+  // grasps are checked against the scene.
   vpp_task::SequenceResult slipOntoTheFloorBesideTheShelf(int wrong_looks = 0) {
     addCube(0.50, 0.0, 0.0);
     world.slips_in_transit = 1;
     world.slip_lands_at = Eigen::Vector3d(0.626, 0.665, 0.04);
     world.wrong_looks_after_slip = wrong_looks;
-    return run(goalAt("shelf", 0));
+    return runWithFingers(goalAt("shelf", 0));
+  }
+
+  // The cube picked at (0.50, 0) for `place` slips out on the way and lands at `at` (on the
+  // surface below it), turned `turned` about z (NaN: as it was held); the grasps are checked
+  // against the scene.
+  vpp_task::SequenceResult slipOnTheWayTo(const std::string& place, const Eigen::Vector3d& at, double turned,
+                                          double yaw) {
+    addCube(0.50, 0.0, 0.0);
+    world.slips_in_transit = 1;
+    world.slip_lands_at = at;
+    world.slip_lands_turned = turned;
+    return runWithFingers(goalAt(place, yaw));
   }
 
   // The cube picked at (0.50, 0) for the bowl slips out over it and lands in it (or on the
-  // floor) at (x, y), turned `turned` about z (NaN: as it was held); the grasps are checked
-  // against the scene.
+  // floor) at (x, y), turned `turned` about z (NaN: as it was held).
   vpp_task::SequenceResult slipIntoTheBowl(double x, double y, double turned, double yaw,
                                            bool floor = false) {
-    addCube(0.50, 0.0, 0.0);
-    world.slips_in_transit = 1;
     const double z = floor ? 0.5 * world.cube.edge : world.scene.places.at("bowl").z();
-    world.slip_lands_at = Eigen::Vector3d(x, y, z + 0.001);
-    world.slip_lands_turned = turned;
-    return runWithFingers(goalAt("bowl", yaw));
+    return slipOnTheWayTo("bowl", Eigen::Vector3d(x, y, z + 0.001), turned, yaw);
   }
 
   // The cube lands 2 mm from the bowl's wall on the `radial` side of its centre; picked
@@ -660,8 +669,8 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
 
 // On the way to the shelf it lands on the floor far out, where no look straight down is
 // within the arm's reach nor sees it: a look from the side, aimed at the open floor nearest
-// below where it slipped out, finds it. No grasp from above reaches it there: the goal fails saying so, and
-// the result says where the cube is.
+// below where it slipped out, finds it. No grasp there, tilted or not, keeps the arm out of
+// the shelf: the goal fails saying so, and the result says where the cube is.
 TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   const auto r = slipOntoTheFloorBesideTheShelf();
   EXPECT_EQ(r.drops, 1);
@@ -669,9 +678,36 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 1);
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look closer"), 1) << "from 30 cm";
   EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.message, "the place target is out of reach (no grasp of the cube reaches it)");
+  EXPECT_EQ(r.message.rfind("the object at (0.626, 0.665) has a fixture in the way of every grasp", 0), 0u)
+      << r.message;
+  EXPECT_NE(r.message.find("from shelf_"), std::string::npos) << r.message;
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
+}
+
+// Knocked out on the way to the shelf onto the floor in front of it (chaos seed 4's landings,
+// 0.66 to 0.69 m out): from straight above, a link meets the shelf at every grasp. Tilted
+// about its closing axis, a grasp keeps the arm out of the shelf, and the cube is placed;
+// the arm at the close is clear of the scene.
+TEST_F(Sequence, ACubeOnTheFloorInFrontOfTheShelfIsPickedWithATiltedGrasp) {
+  const auto r = slipOnTheWayTo("shelf", Eigen::Vector3d(0.514, 0.448, 0.026), 0.5, 0);
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("no grasp from straight above will do: one tilted")) << r.message;
+  const Eigen::Vector3d approach = world.grasped_with.linear().col(2);
+  EXPECT_GT(std::acos(-approach.z()), 0.25) << "tilted";
+  const vpp_motion::CollisionModel scene(world.tool, VPP_URDF, world.scene);
+  vpp_motion::ClosestPair worst;
+  EXPECT_GT(scene.clearance(world.grasped_q, 0.5, &worst), 0) << worst.first << " in " << worst.second;
+  EXPECT_EQ(r.drops, 1);
+}
+
+// From straight above alone, the same landing is refused before a move, naming the shelf.
+TEST_F(Sequence, ACubeOnTheFloorInFrontOfTheShelfIsRefusedWithoutTiltedGrasps) {
+  config.grasp_tilts = {0.0};
+  const auto r = slipOnTheWayTo("shelf", Eigen::Vector3d(0.514, 0.448, 0.026), 0.5, 0);
+  EXPECT_FALSE(r.success);
+  EXPECT_NE(r.message.find("has a fixture in the way of every grasp"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("shelf_"), std::string::npos) << r.message;
 }
 
 // Knocked out on the way to the shelf, it bounces off the boards onto the floor in front of

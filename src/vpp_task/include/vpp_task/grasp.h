@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace vpp_task {
 
@@ -43,6 +44,18 @@ inline Eigen::Isometry3d graspToolPose(const Eigen::Isometry3d& face, double edg
 
 // The same tool pose moved back `distance` against its approach direction.
 Eigen::Isometry3d backOff(const Eigen::Isometry3d& tool, double distance);
+
+// A grasp of `face` (graspToolPose) with its approach tilted `tilt` (rad) about the
+// fingers' closing axis (tool y), so the pads stay on the same two faces, and moved back
+// along it as far as the object's top edge comes nearer the palm: a cube tilted 0.6 rad is
+// 35 mm deep from its centre toward the palm, not 25.
+Eigen::Isometry3d tiltedGrasp(const Eigen::Isometry3d& grasp, double tilt, const ObjectFace& face);
+
+// The tool `height` up off a surface: back along its approach when that points down within
+// kFromAbove of straight (a grasp from above), else straight up (a tilted grasp's approach
+// would carry the object sideways, into what is beside it).
+constexpr double kFromAbove = 10 * M_PI / 180;
+Eigen::Isometry3d liftedOff(const Eigen::Isometry3d& tool, double height);
 
 // The tool pose that puts an object held as `tool_to_face` (the face, of extents `size`,
 // in the tool frame) with its centre at `centre` (world), the grasped face up, the face's

@@ -42,16 +42,19 @@ struct GraspChoice {
   double pick_margin = 0;                                   // rad: least joint-limit distance at the pick
   double score = 0;        // pick and put-down margins, each capped at 0.3 rad, summed
   double transit_s = 0;    // jointTravelTime from the seed to the pick, to the pre-place, and back
-  int blocked = 0;         // grasps reaching pick and place left out: a finger would touch a neighbour
+  int blocked = 0;         // grasps reaching pick and place left out: too near a neighbour or fixture
   std::string blocked_by;  // the closest pair of the last one left out
+  double tilt = 0;         // rad: the approach tilted about the closing axis (tiltedGrasp)
 };
 
 // Obstacles a grasp keeps `clearance` (m) from: the cubes beside the one picked and those
-// put down, the fixtures near the pick.
+// put down, the fixtures near the pick, the whole scene. `to_pregrasp`: checked on the
+// approach from FingerCheck's pre-grasp, not only on its last `approach`.
 struct ObstacleSet {
   std::vector<vpp_motion::Solid> solids;
   std::vector<std::string> names;
   double clearance = 0.003;
+  bool to_pregrasp = false;
 };
 
 // The fingers against what is near: `model` is the robot alone, each of `sets` in turn its
@@ -63,6 +66,7 @@ struct FingerCheck {
   vpp_motion::CollisionModel* model = nullptr;
   std::vector<ObstacleSet> sets;
   double approach = 0.07;                              // m
+  double pregrasp = 0;                                 // m: the lowest pre-grasp above the pick
   double pick_opening = 0.085, place_opening = 0.085;  // m, pad to pad
 };
 
@@ -85,11 +89,13 @@ constexpr double kClearOfLimits = 0.2;
 // and from the place back to `seed`; among transits within 0.1 s of each other, the wrist
 // turning least from `preferred_x` at the pick. When none is clear of the limits, the one
 // farthest from them (margins at pick and put-down, each capped at 0.3 rad, summed), then
-// the quickest. `seed` seeds every IK (q_ob, say).
+// the quickest. `seed` seeds every IK (q_ob, say). Each of `tilts` (rad, tiltedGrasp) in
+// turn gives the grasps, until one of them will do: from straight above, the arm reaching a
+// cube far out on the floor beside a fixture may meet the fixture, and tilted it may not.
 GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& face, double grasp_offset,
                         const PlaceGeometry& place, const Eigen::Vector3d& preferred_x,
                         const vpp_motion::ArmVector& seed, const FingerCheck& fingers = {}, bool wide = false,
-                        double acceleration = 0);
+                        double acceleration = 0, const std::vector<double>& tilts = {0.0});
 
 // The least distance of any joint of `q` to its limits (rad).
 double jointLimitMargin(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& q);

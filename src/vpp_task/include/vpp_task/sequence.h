@@ -157,6 +157,10 @@ struct SequenceConfig {
   // m: and nothing of the robot nearer than this to a fixture near the pick (the gripper's
   // body passes 2 to 3 mm over the bowl's wall from a cube in the bowl off its centre).
   double fixture_clearance = 0.001;
+  // rad: the grasps' tilts about the closing axis (tiltedGrasp), tried in turn until one
+  // will do. Reaching from straight above for a cube on the floor in front of the shelf, the
+  // forearm meets the shelf's top board; tilted 17 or 34 deg, it may pass beside it.
+  std::vector<double> grasp_tilts = {0.0, 0.3, -0.3, 0.6, -0.6};
   // The release opens the fingers this far beyond the edge only: a row's neighbour 7 cm
   // away is 20 mm from the cube's face.
   double release_open = 0.01;  // m
@@ -295,6 +299,7 @@ class PickPlaceSequence {
   const std::vector<Eigen::Vector3d>* placed_ = nullptr;  // this goal's targets put down before
   double opening_ = 0;                                    // the fingers' opening for the next approach
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
+  double grasp_tilt_ = 0;    // rad, its tilt (tiltedGrasp)
   double grasp_width_ = 0;   // m, the span it closes on
   // Seeds the put-down's IK: the branch the chosen grasp was timed on (q_ob when none is).
   std::optional<vpp_motion::ArmVector> put_down_seed_;
