@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,24 +67,36 @@ double jointTravelTime(const vpp_motion::Kinematics& kin, const vpp_motion::ArmV
   return t;
 }
 
+std::vector<std::pair<double, vpp_motion::ArmVector>> backingOff(const vpp_motion::Kinematics& tool,
+                                                                 const Eigen::Isometry3d& pose,
+                                                                 const vpp_motion::ArmVector& at,
+                                                                 double distance) {
+  vpp_motion::IkOptions follow;
+  follow.max_attempts = 1;
+  std::mt19937 rng(1);
+  std::vector<std::pair<double, vpp_motion::ArmVector>> line{{0.0, at}};
+  for (int k = 1; line.back().first < distance - 1e-9; ++k) {
+    const double back = std::min(0.01 * k, distance);
+    const auto r = tool.solveIk(backOff(pose, back), line.back().second, follow, &rng);
+    if (!r.ok || vpp_motion::linfDistance(r.q, line.back().second) > 0.2) break;
+    line.emplace_back(back, r.q);
+  }
+  return line;
+}
+
 namespace {
 
 // The configurations at `pick` (or the place) and every centimetre up to `approach` above
 // it keep each set's clearance, and up to `pregrasp` those of the sets checked to it. `why`,
-// when one does not: the closest pair there.
-bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
-                  const vpp_motion::ArmVector& at_pick, double approach, double pregrasp,
-                  const FingerCheck& f, const char* where, std::string* why) {
-  vpp_motion::IkOptions follow;
-  follow.max_attempts = 1;
-  std::mt19937 rng(1);
-  std::vector<std::pair<double, vpp_motion::ArmVector>> line{{0.0, at_pick}};
-  for (double up = 0.01; up <= std::max(approach, pregrasp) + 1e-9; up += 0.01) {
-    const auto r = tool.solveIk(backOff(pick, up), line.back().second, follow, &rng);
-    if (!r.ok) break;  // the approach is planned and checked by the motion node
-    line.emplace_back(up, r.q);
-  }
-  for (const ObstacleSet& set : f.sets) {
+// when one does not: the closest pair there. Returns the index of the first set not kept,
+// -1 when every one is.
+int setNotKept(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
+               const vpp_motion::ArmVector& at_pick, double approach, double pregrasp, const FingerCheck& f,
+               const char* where, std::string* why) {
+  // Where the line leaves IK, the approach is planned and checked by the motion node.
+  const auto line = backingOff(tool, pick, at_pick, std::max(approach, pregrasp));
+  for (size_t i = 0; i < f.sets.size(); ++i) {
+    const ObstacleSet& set = f.sets[i];
     f.model->setRequestObstacles(set.solids, set.names);
     for (const auto& [up, q] : line) {
       if (up > (set.to_pregrasp ? std::max(approach, pregrasp) : approach) + 1e-9) break;
@@ -94,10 +107,39 @@ bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& p
       std::snprintf(buf, sizeof buf, "%s %.1f mm from %s, %.0f mm above the %s", worst.first.c_str(),
                     worst.distance * 1e3, worst.second.c_str(), up * 1e3, where);
       *why = buf;
-      return false;
+      return static_cast<int>(i);
     }
   }
-  return true;
+  return -1;
+}
+
+bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pose,
+                  const vpp_motion::ArmVector& at, double approach, double pregrasp, const FingerCheck& f,
+                  const char* where, std::string* why) {
+  return setNotKept(tool, pose, at, approach, pregrasp, f, where, why) < 0;
+}
+
+// The arm at `pick` whose approach keeps every set's clearance: `nearest` (the IK solution
+// nearest the seed), else, when a set checked to the pre-grasp (the arm against the scene,
+// not the fingers against what is beside them) is what it does not keep, another of up to
+// kPickBranches branches, nearest `seed` first.
+std::optional<vpp_motion::ArmVector> clearPickBranch(const vpp_motion::Kinematics& tool,
+                                                     const Eigen::Isometry3d& pick,
+                                                     const vpp_motion::ArmVector& nearest,
+                                                     const vpp_motion::ArmVector& seed, const FingerCheck& f,
+                                                     std::string* why) {
+  constexpr int kPickBranches = 8;
+  const int failed = setNotKept(tool, pick, nearest, f.approach, f.pregrasp, f, "pick", why);
+  if (failed < 0) return nearest;
+  if (!f.sets[failed].to_pregrasp) return std::nullopt;
+  std::mt19937 rng(2);
+  for (const auto& q : tool.solveIkMany(pick, seed, kPickBranches, vpp_motion::IkOptions{}, &rng)) {
+    std::string other;
+    if (vpp_motion::linfDistance(q, nearest) > 0.1 &&
+        fingersClear(tool, pick, q, f.approach, f.pregrasp, f, "pick", &other))
+      return q;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -136,14 +178,17 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
     const Eigen::Isometry3d put = backOff(
         placeToolPose(grasp.inverse() * face.pose, face.size, place.target, place.yaw), place.tool_offset);
     bool fingers_checked = false;
+    vpp_motion::ArmVector pick_q = at_pick.q;
     for (const vpp_motion::ArmVector& line_seed : {seed, at_pick.q}) {
       const LineConfigs line = straightLineConfigs(tool, backOff(put, place.above), put, line_seed);
       if (!line.ok) continue;
       if (fingers.model && !fingers_checked) {
         fingers_checked = true;
         fingers.model->setFingerOpening(fingers.pick_opening);
-        bool clear = fingersClear(tool, backOff(grasp, grasp_offset), at_pick.q, fingers.approach,
-                                  fingers.pregrasp, fingers, "pick", &blocked_by);
+        const auto branch =
+            clearPickBranch(tool, backOff(grasp, grasp_offset), at_pick.q, seed, fingers, &blocked_by);
+        bool clear = branch.has_value();
+        if (clear) pick_q = *branch;
         fingers.model->setFingerOpening(fingers.place_opening);
         clear = clear &&
                 fingersClear(tool, put, line.to, place.above, place.above, fingers, "place", &blocked_by);
@@ -157,12 +202,14 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
       o.choice.grasp = grasp;
       o.choice.tilt = tilts[t];
       o.choice.place = line;
-      o.choice.pick_margin = jointLimitMargin(tool, at_pick.q);
+      o.choice.pick_q = pick_q;
+      o.choice.other_branch = vpp_motion::linfDistance(pick_q, at_pick.q) > 0;
+      o.choice.pick_margin = jointLimitMargin(tool, pick_q);
       // Both ends count (A4 near its limit at a close pick is the same for every grasp).
       o.choice.score =
           std::min(o.choice.pick_margin, kEnoughMargin) + std::min(line.limit_margin, kEnoughMargin);
-      o.choice.transit_s = jointTravelTime(tool, seed, at_pick.q, acceleration) +
-                           jointTravelTime(tool, at_pick.q, line.from, acceleration) +
+      o.choice.transit_s = jointTravelTime(tool, seed, pick_q, acceleration) +
+                           jointTravelTime(tool, pick_q, line.from, acceleration) +
                            jointTravelTime(tool, line.to, seed, acceleration);
       o.clear = std::min(o.choice.pick_margin, line.limit_margin) >= kClearOfLimits;
       o.turn = grasp.linear().col(0).dot(preferred_x.normalized());

@@ -408,7 +408,18 @@ double PickPlaceSequence::firstHeightReached(double highest, double above, const
 ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& place, SequenceResult* r) {
   const Eigen::Isometry3d grasp_seen = chooseGrasp(face, place);
   ports_.feedback("plan_pregrasp", format("to %.0f cm above the face", config_.pregrasp_distance * 100));
-  const auto toPregrasp = [&](double h) { ports_.moveTool(backOff(grasp_seen, h), 0, "pre-grasp"); };
+  const auto toPregrasp = [&](double h) {
+    if (!approach_branch_) return ports_.moveTool(backOff(grasp_seen, h), 0, "pre-grasp");
+    // As joints, on the branch whose approach the grasp's choice found clear of the scene.
+    const double offset = graspOffset(face);
+    const auto line = backingOff(tool_, backOff(grasp_seen, offset), *approach_branch_, h - offset);
+    if (line.back().first < h - offset - 0.005)
+      throw TaskFailure(format("pre-grasp: the arm's branch clear of the scene leaves IK %.0f cm ",
+                               (line.back().first + offset) * 100) +
+                        "above the face");
+    ports_.moveJoints(line.back().second, 0, "pre-grasp");
+  };
+
   const double lowest = std::min(config_.lowest_pregrasp, config_.pregrasp_distance);
   // The lowest is tried last on its own, so its refusal is the goal's.
   double above = firstHeightReached(config_.pregrasp_distance, lowest + 1e-6, "plan_pregrasp", toPregrasp);
@@ -498,6 +509,10 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
                                          std::abs(c.tilt) * 180 / M_PI));
       wide_grasp_ = wide;
       grasp_tilt_ = c.tilt;
+      if (c.other_branch || std::abs(c.tilt) > 1e-9)
+        approach_branch_ = c.pick_q;
+      else
+        approach_branch_.reset();
       grasp_width_ = width;
       put_down_seed_ = c.place.to;
       opening_ = opening;

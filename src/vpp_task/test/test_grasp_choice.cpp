@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -17,6 +18,34 @@ namespace {
 const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
 constexpr double kGraspOffset = 0.01, kClearance = 0.002, kAbove = 0.10;
 constexpr double kAcceleration = 8.0;  // rad/s^2, the motion node's default
+
+// A cube on the floor in front of the shelf (chaos seed 4's landing, turned `yaw`), the
+// whole scene as a set checked to the lowest pre-grasp, and a place on the table.
+struct FloorCubeBesideTheShelf {
+  vpp_task::ObjectFace face;
+  vpp_task::PlaceGeometry place;
+  vpp_task::FingerCheck check;
+  std::unique_ptr<vpp_motion::CollisionModel> robot;
+};
+
+// The arm's least clearance (m) to the whole scene at `q` and backing off from there along the
+// approach to 14 cm, on its IK branch.
+double approachClearance(const vpp_motion::Kinematics& tool, const vpp_motion::CollisionModel& world,
+                         const vpp_motion::ArmVector& q) {
+  vpp_motion::IkOptions follow;
+  follow.max_attempts = 1;
+  std::mt19937 rng(1);
+  const Eigen::Isometry3d pick = tool.tipPose(q);
+  double least = world.clearance(q);
+  vpp_motion::ArmVector at = q;
+  for (double up = 0.01; up <= 0.14 + 1e-9; up += 0.01) {
+    const auto r = tool.solveIk(vpp_task::backOff(pick, up), at, follow, &rng);
+    if (!r.ok) break;
+    at = r.q;
+    least = std::min(least, world.clearance(at));
+  }
+  return least;
+}
 
 struct GraspChoiceTest : ::testing::Test {
   vpp_motion::Kinematics tool{VPP_URDF, "tool"};
@@ -45,6 +74,8 @@ struct GraspChoiceTest : ::testing::Test {
     g.above = scene.place_approach.count(place) ? scene.place_approach.at(place) : kAbove;
     return {face, g};
   }
+
+  FloorCubeBesideTheShelf floorCubeBesideTheShelf(double yaw) const;
 
   // The put-down pose of the tool for a grasp, as the task computes it.
   Eigen::Isometry3d putDown(const Eigen::Isometry3d& grasp, const Eigen::Isometry3d& face,
@@ -255,21 +286,18 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
   EXPECT_TRUE(narrow.ok) << narrow.blocked_by;
 }
 
-// A cube on the floor in front of the shelf (chaos seed 4's landing): from straight above,
-// a link meets the shelf at every grasp that reaches the place; tilted 0.3 rad about its
-// closing axis, a grasp clears the scene on the whole approach from the lowest pre-grasp.
-TEST_F(GraspChoiceTest, ATiltedGraspReachesAFloorCubeTheShelfBlocksFromAbove) {
+FloorCubeBesideTheShelf GraspChoiceTest::floorCubeBesideTheShelf(double yaw) const {
+  FloorCubeBesideTheShelf c;
   Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
   body.translation() = Eigen::Vector3d(0.514, 0.448, 0.5 * cube.edge);
-  body.linear() = Eigen::AngleAxisd(2.87, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const vpp_task::ObjectFace face{body * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ),
-                                  Eigen::Vector3d::Constant(cube.edge)};
-  vpp_task::PlaceGeometry g;
-  g.target = scene.places.at("table_spot");
-  g.yaw = 0.3;
-  g.tool_offset = kGraspOffset + kClearance;
-  g.above = kAbove;
-  vpp_motion::CollisionModel robot(tool, VPP_URDF, vpp_world::SceneSpec{});
+  body.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  c.face = {body * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ),
+            Eigen::Vector3d::Constant(cube.edge)};
+  c.place.target = scene.places.at("table_spot");
+  c.place.yaw = 0.3;
+  c.place.tool_offset = kGraspOffset + kClearance;
+  c.place.above = kAbove;
+  c.robot = std::make_unique<vpp_motion::CollisionModel>(tool, VPP_URDF, vpp_world::SceneSpec{});
   vpp_task::ObstacleSet fixtures{{}, {}, 0.0, true};
   for (const auto& p : scene.obstacles) {
     fixtures.solids.push_back(p.type == vpp_world::Primitive::Type::kBox
@@ -277,32 +305,76 @@ TEST_F(GraspChoiceTest, ATiltedGraspReachesAFloorCubeTheShelfBlocksFromAbove) {
                                   : vpp_motion::makeCylinder(p.pose, p.radius, p.length));
     fixtures.names.push_back(p.name);
   }
-  vpp_task::FingerCheck check;
-  check.model = &robot;
-  check.sets = {fixtures};
-  check.approach = cube.edge + 0.01;
-  check.pregrasp = 0.14;
-  check.pick_opening = check.place_opening = cube.edge + 0.01;
-  const auto from_above = vpp_task::chooseGrasp(tool, face, kGraspOffset, g, Eigen::Vector3d::UnitX(),
-                                                kObserve, check, false, kAcceleration, {0.0});
+  c.check.model = c.robot.get();
+  c.check.sets = {fixtures};
+  c.check.approach = cube.edge + 0.01;
+  c.check.pregrasp = 0.14;
+  c.check.pick_opening = c.check.place_opening = cube.edge + 0.01;
+  return c;
+}
+
+// A cube on the floor in front of the shelf (chaos seed 4's landing): from straight above,
+// a link meets the shelf at every grasp that reaches the place; tilted 0.3 rad about its
+// closing axis, a grasp clears the scene on the whole approach from the lowest pre-grasp.
+TEST_F(GraspChoiceTest, ATiltedGraspReachesAFloorCubeTheShelfBlocksFromAbove) {
+  const FloorCubeBesideTheShelf c = floorCubeBesideTheShelf(2.87);
+  const auto from_above = vpp_task::chooseGrasp(tool, c.face, kGraspOffset, c.place, Eigen::Vector3d::UnitX(),
+                                                kObserve, c.check, false, kAcceleration, {0.0});
   EXPECT_FALSE(from_above.ok);
   EXPECT_GT(from_above.blocked, 0);
   EXPECT_NE(from_above.blocked_by.find("shelf_"), std::string::npos) << from_above.blocked_by;
-  const auto tilted = vpp_task::chooseGrasp(tool, face, kGraspOffset, g, Eigen::Vector3d::UnitX(), kObserve,
-                                            check, false, kAcceleration, {0.0, 0.3, -0.3});
+  const auto tilted = vpp_task::chooseGrasp(tool, c.face, kGraspOffset, c.place, Eigen::Vector3d::UnitX(),
+                                            kObserve, c.check, false, kAcceleration, {0.0, 0.3, -0.3});
   ASSERT_TRUE(tilted.ok) << tilted.blocked_by;
   EXPECT_NEAR(std::abs(tilted.tilt), 0.3, 1e-12);
   // Independently: the arm at the pick and 14 cm back along the approach is clear of the
   // whole scene (the planner's model, the floor with it).
+  EXPECT_LT((tool.tipPose(tilted.pick_q).translation() -
+             vpp_task::backOff(tilted.grasp, kGraspOffset).translation())
+                .norm(),
+            1e-5);
+  EXPECT_GT(approachClearance(tool, vpp_motion::CollisionModel(tool, VPP_URDF, scene), tilted.pick_q), 0);
+}
+
+// Of the same cube's landings turned every 15 deg, the grasps chosen on another IK branch
+// than the one nearest q_ob: their approach clears the scene, the nearest branch's does not.
+TEST_F(GraspChoiceTest, AGraspOnAnotherBranchIsChosenOnlyWhereTheNearestMeetsTheScene) {
   const vpp_motion::CollisionModel world(tool, VPP_URDF, scene);
+  int other = 0;
+  for (int k = 0; k < 24; ++k) {
+    const FloorCubeBesideTheShelf c = floorCubeBesideTheShelf(k * M_PI / 12);
+    const auto g =
+        vpp_task::chooseGrasp(tool, c.face, kGraspOffset, c.place, Eigen::Vector3d::UnitX(), kObserve,
+                              c.check, false, kAcceleration, {0.0, 0.3, -0.3, 0.6, -0.6});
+    if (!g.ok) continue;
+    std::mt19937 rng(1);
+    const auto nearest = tool.solveIk(vpp_task::backOff(g.grasp, kGraspOffset), kObserve, {}, &rng);
+    ASSERT_TRUE(nearest.ok);
+    EXPECT_GT(approachClearance(tool, world, g.pick_q), 0) << "turned " << k * 15 << " deg";
+    if (!g.other_branch) continue;
+    ++other;
+    EXPECT_GT(vpp_motion::linfDistance(nearest.q, g.pick_q), 0.1);
+    EXPECT_LE(approachClearance(tool, world, nearest.q), 0) << "turned " << k * 15 << " deg";
+  }
+  EXPECT_GT(other, 0) << "no landing needed another branch";
+}
+
+// Backing off from a pick: every step on the line, 1 cm apart, the last at the distance asked.
+TEST_F(GraspChoiceTest, BackingOffFollowsTheApproachToTheDistanceAsked) {
+  const Eigen::Isometry3d grasp =
+      vpp_task::graspToolPose(topFace(0.55, 0.05, 0.4), cube.edge, Eigen::Vector3d::UnitX());
+  const Eigen::Isometry3d pick = vpp_task::backOff(grasp, kGraspOffset);
   std::mt19937 rng(1);
-  const auto at_pick = tool.solveIk(vpp_task::backOff(tilted.grasp, kGraspOffset), kObserve, {}, &rng);
-  ASSERT_TRUE(at_pick.ok);
-  EXPECT_GT(world.clearance(at_pick.q), 0);
-  vpp_motion::IkOptions follow;
-  follow.max_attempts = 1;
-  const auto at_pregrasp =
-      tool.solveIk(vpp_task::backOff(tilted.grasp, kGraspOffset + 0.14), at_pick.q, follow, &rng);
-  ASSERT_TRUE(at_pregrasp.ok);
-  EXPECT_GT(world.clearance(at_pregrasp.q), 0);
+  const auto at = tool.solveIk(pick, kObserve, {}, &rng);
+  ASSERT_TRUE(at.ok);
+  const auto line = vpp_task::backingOff(tool, pick, at.q, 0.145);
+  ASSERT_EQ(line.size(), 16u);
+  EXPECT_DOUBLE_EQ(line.back().first, 0.145);
+  for (size_t i = 1; i < line.size(); ++i) {
+    EXPECT_LT(
+        (tool.tipPose(line[i].second).translation() - vpp_task::backOff(pick, line[i].first).translation())
+            .norm(),
+        1e-5);
+    EXPECT_LE(vpp_motion::linfDistance(line[i].second, line[i - 1].second), 0.2);
+  }
 }

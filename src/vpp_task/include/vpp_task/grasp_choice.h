@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "vpp_motion/collision_model.h"
@@ -35,6 +36,14 @@ struct LineConfigs {
 LineConfigs straightLineConfigs(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& from_pose,
                                 const Eigen::Isometry3d& to_pose, const vpp_motion::ArmVector& seed);
 
+// The arm backing off from `pose` (where it is at `at`) along the approach, 1 cm at a time
+// and the rest to `distance`, each step's IK seeded from the last (one branch, no jumps > 0.2 rad):
+// (distance back, joints) from (0, at), as far as that goes.
+std::vector<std::pair<double, vpp_motion::ArmVector>> backingOff(const vpp_motion::Kinematics& tool,
+                                                                 const Eigen::Isometry3d& pose,
+                                                                 const vpp_motion::ArmVector& at,
+                                                                 double distance);
+
 struct GraspChoice {
   bool ok = false;                                          // some grasp reaches both the pick and the place
   Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();  // tool pose at the pick (world)
@@ -45,6 +54,11 @@ struct GraspChoice {
   int blocked = 0;         // grasps reaching pick and place left out: too near a neighbour or fixture
   std::string blocked_by;  // the closest pair of the last one left out
   double tilt = 0;         // rad: the approach tilted about the closing axis (tiltedGrasp)
+  // The arm at the pick (the grasp backed off grasp_offset); other_branch: not on the IK
+  // branch nearest the seed, whose approach a link of the arm would not keep clear of the
+  // scene. The approach is clear on this one: the pre-grasp is reached on it.
+  vpp_motion::ArmVector pick_q{};
+  bool other_branch = false;
 };
 
 // Obstacles a grasp keeps `clearance` (m) from: the cubes beside the one picked and those

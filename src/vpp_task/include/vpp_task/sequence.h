@@ -300,7 +300,10 @@ class PickPlaceSequence {
   double opening_ = 0;                                    // the fingers' opening for the next approach
   bool wide_grasp_ = false;  // the grasp chosen closes across the face's wider side
   double grasp_tilt_ = 0;    // rad, its tilt (tiltedGrasp)
-  double grasp_width_ = 0;   // m, the span it closes on
+  // The arm at its pick, when the pre-grasp is reached as joints on that branch (a tilted
+  // grasp, or one whose approach keeps the arm clear of the scene on another branch only).
+  std::optional<vpp_motion::ArmVector> approach_branch_;
+  double grasp_width_ = 0;  // m, the span it closes on
   // Seeds the put-down's IK: the branch the chosen grasp was timed on (q_ob when none is).
   std::optional<vpp_motion::ArmVector> put_down_seed_;
   ObjectFace picked_;  // the top face of the object being picked, where it was seen first
