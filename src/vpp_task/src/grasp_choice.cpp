@@ -7,9 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "format.h"
 #include "vpp_task/grasp.h"
 
 namespace vpp_task {
+
+using detail::format;
 
 double jointLimitMargin(const vpp_motion::Kinematics& kin, const vpp_motion::ArmVector& q) {
   double m = 1e9;
@@ -89,14 +92,19 @@ namespace {
 // The configurations at `pick` (or the place) and every centimetre up to `approach` above
 // it keep each set's clearance, and up to `pregrasp` those of the sets checked to it. `why`,
 // when one does not: the closest pair there. Returns the index of the first set not kept,
-// -1 when every one is.
+// -1 when every one is. A line that leaves IK on its branch short of the pre-grasp keeps no
+// set checked to it (the arm on that branch does not reach the pre-grasp); short of
+// `approach`, the rest is the motion node's to plan and check.
 int setNotKept(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
                const vpp_motion::ArmVector& at_pick, double approach, double pregrasp, const FingerCheck& f,
                const char* where, std::string* why) {
-  // Where the line leaves IK, the approach is planned and checked by the motion node.
   const auto line = backingOff(tool, pick, at_pick, std::max(approach, pregrasp));
   for (size_t i = 0; i < f.sets.size(); ++i) {
     const ObstacleSet& set = f.sets[i];
+    if (set.to_pregrasp && line.back().first < pregrasp - 1e-9) {
+      *why = format("the arm leaves IK %.0f mm above the ", line.back().first * 1e3) + where;
+      return static_cast<int>(i);
+    }
     f.model->setRequestObstacles(set.solids, set.names);
     for (const auto& [up, q] : line) {
       if (up > (set.to_pregrasp ? std::max(approach, pregrasp) : approach) + 1e-9) break;

@@ -220,6 +220,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     last_seen_ = face.centre();
     try {
       placed_ = placed;
+      cube_target_ = target;
       pickAndPlace(face, target, yaw, r);
       break;
     } catch (const CubeDropped& e) {
@@ -594,8 +595,11 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
       if (blocked.empty()) {
         detail = f.what();
         const bool neighbour = detail.find("a neighbour") != std::string::npos;
-        blocked = format("the object at (%.3f, %.3f) has a ", centre.x(), centre.y()) +
-                  (neighbour ? "neighbour" : "fixture") + " in the way of every grasp";
+        const bool beyond = detail.find("leaves IK") != std::string::npos;
+        blocked = format("the object at (%.3f, %.3f) has ", centre.x(), centre.y()) +
+                  (beyond      ? "no grasp whose pre-grasp the arm reaches"
+                   : neighbour ? "a neighbour in the way of every grasp"
+                               : "a fixture in the way of every grasp");
       }
     }
   }

@@ -10,6 +10,11 @@ namespace vpp_task {
 
 using detail::format;
 
+namespace {
+// m: a cube slipping out this near the place's target (in x and y) is looked for over it too.
+constexpr double kNearThePlace = 0.3;
+}  // namespace
+
 ObjectFace PickPlaceSequence::lookForDropped(const std::string& what,
                                              const std::vector<Eigen::Vector3d>& placed,
                                              const Eigen::Vector3d* near) {
@@ -66,6 +71,26 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
       break;
     }
     if (!unreachable.empty()) why += ", " + unreachable;
+  }
+  // Slipped out near the place (put down early, or bounced off it): from above the target,
+  // the camera as high as the arm reaches there (where the final look, 15 cm above, has only
+  // the target's 7 cm around it in view).
+  if ((dropped_at_ - cube_target_).head<2>().norm() < kNearThePlace) {
+    for (const double h : {0.30, 0.25, 0.20, 0.15}) {
+      ports_.feedback("detect", format("looking from %.0f cm above the place", h * 100));
+      if (!moveToView(viewFrom(cube_target_ + Eigen::Vector3d(0, 0, h), -Eigen::Vector3d::UnitZ(), 90),
+                      "to look at the place")
+               .empty())
+        continue;
+      try {
+        return lookForDropped("look at the place", placed, nullptr);
+      } catch (const NoCubeSeen&) {
+        why += format(", nor from %.0f cm above the place", h * 100);
+      } catch (const TaskFailure& f) {
+        why += std::string(", ") + f.what();
+      }
+      break;
+    }
   }
   points.resize(std::min<size_t>(points.size(), 2));  // a side look sees 25 cm around its aim
   try {

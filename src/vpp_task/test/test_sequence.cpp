@@ -32,6 +32,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   Eigen::Vector3d slip_lands_at = Eigen::Vector3d::Constant(NAN);
   double slip_lands_turned = NAN;  // and there, flat, turned so about z (rad)
   int wrong_looks_after_slip = 0;  // after the slip, looks that see the cube 10 cm below where it is
+  int blind_looks_after_slip = 0;  // and before those, looks that would see it see none (cut by the border)
   bool stall_put_down = false;
   std::string refuse_move;                    // the next planned moves of this name fail,
   int refusals = 1;                           // this many times
@@ -169,7 +170,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
       if (!near && later_look && static_cast<int>(i) == largest_in_later_looks) d = -1;
       if (d < best_d) best_d = d, best = static_cast<int>(i);
     }
-    if (best < 0) throw vpp_task::NoCubeSeen("no cube seen in three frames (no_cube)");
+    if (best < 0 || (blind_looks > 0 && later_look && --blind_looks >= 0))
+      throw vpp_task::NoCubeSeen("no cube seen in three frames (no_cube)");
     vpp_task::ObjectFace face = topOf(best);
     if (wrong_looks > 0) --wrong_looks, face.pose.translation().z() -= 0.1;
     return face;
@@ -234,6 +236,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
     if (slips_in_transit > 0 && what == "pre-place" && held >= 0) {
       --slips_in_transit;
       wrong_looks = wrong_looks_after_slip;
+      blind_looks = blind_looks_after_slip;
       if (slip_lands_at.allFinite()) cubes[held].translation() = slip_lands_at;
       if (std::isfinite(slip_lands_turned))
         cubes[held].linear() =
@@ -257,7 +260,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   }
 
   std::vector<double> surfaces;  // heights a cube's centre rests at
-  int held = -1, looks = 0, releases = 0, first_released = -1, wrong_looks = 0;
+  int held = -1, looks = 0, releases = 0, first_released = -1, wrong_looks = 0, blind_looks = 0;
   Eigen::Isometry3d held_in_tool = Eigen::Isometry3d::Identity();
 };
 
@@ -290,12 +293,12 @@ struct Sequence : ::testing::Test {
   }
 
   // The cube picked at (0.50, 0) slips out on the way to the shelf and lands on the floor
-  // beside it, 0.9 m out; the first `wrong_looks` looks after the slip see it wrongly. The
-  // grasps are checked against the scene.
+  // beside it, 0.99 m out (out of the view from above the place); the first `wrong_looks` looks after the
+  // slip see it wrongly. The grasps are checked against the scene.
   vpp_task::SequenceResult slipOntoTheFloorBesideTheShelf(int wrong_looks = 0) {
     addCube(0.50, 0.0, 0.0);
     world.slips_in_transit = 1;
-    world.slip_lands_at = Eigen::Vector3d(0.626, 0.665, 0.04);
+    world.slip_lands_at = Eigen::Vector3d(0.70, 0.70, 0.04);
     world.wrong_looks_after_slip = wrong_looks;
     return runWithFingers(goalAt("shelf", 0));
   }
@@ -669,8 +672,8 @@ TEST_F(Sequence, ACubeSlippingOutOfEveryViewInTransitIsNeverASuccess) {
 
 // On the way to the shelf it lands on the floor far out, where no look straight down is
 // within the arm's reach nor sees it: a look from the side, aimed at the open floor nearest
-// below where it slipped out, finds it. No grasp there, tilted or not, keeps the arm out of
-// the shelf: the goal fails saying so, and the result says where the cube is.
+// below where it slipped out, finds it. No grasp reaches it there: the goal fails saying so,
+// and the result says where the cube is.
 TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   const auto r = slipOntoTheFloorBesideTheShelf();
   EXPECT_EQ(r.drops, 1);
@@ -678,9 +681,7 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 1);
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look closer"), 1) << "from 30 cm";
   EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.message.rfind("the object at (0.626, 0.665) has a fixture in the way of every grasp", 0), 0u)
-      << r.message;
-  EXPECT_NE(r.message.find("from shelf_"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message, "the place target is out of reach (no grasp of the cube reaches it)");
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
@@ -788,6 +789,22 @@ TEST_F(Sequence, ALookPuttingTheSlippedCubeBelowTheFloorIsNotBelieved) {
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 2);
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
+}
+
+// Knocked out during the shelf's put-down (chaos, knocks on the way to the shelf, seed 41 run
+// 15), it lands on the top board 6 cm from the place: the look above where it slipped out
+// does not see it whole, the arm does not reach further on, and the side looks are aimed at
+// the floor. From above the place it is seen, and placed (with a tilted grasp: from straight
+// above, the arm does not reach the lowest pre-grasp 0.72 m out).
+TEST_F(Sequence, ACubeSlippingOutAtTheShelfIsLookedForFromAboveThePlace) {
+  const Eigen::Vector3d on_board(0.355, 0.626, world.scene.places.at("shelf").z());
+  world.blind_looks_after_slip = 1;  // from above where it slipped out
+  const auto r = slipOnTheWayTo("shelf", on_board, 0.4, 0);
+  EXPECT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_TRUE(world.said("looking from 30 cm above the place")) << r.message;
+  EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look at the place"), 1);
+  EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "to look from the side"), 0);
 }
 
 // Knocked out during the shelf's put-down, it lands on the top board 3 cm from the place:

@@ -308,6 +308,7 @@ class PickPlaceSequence {
   std::optional<vpp_motion::ArmVector> put_down_seed_;
   ObjectFace picked_;  // the top face of the object being picked, where it was seen first
   Eigen::Vector3d dropped_at_ = Eigen::Vector3d::Zero();    // the tool where a cube slipped out
+  Eigen::Vector3d cube_target_ = Eigen::Vector3d::Zero();   // where the cube in hand goes
   std::optional<Eigen::Vector3d> last_seen_;                // SequenceResult::last_seen
   Eigen::Vector3d transit_from_ = Eigen::Vector3d::Zero();  // and where its transit began
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();   // the last final look's cube centre
