@@ -51,13 +51,6 @@ Eigen::Isometry3d tiltedGrasp(const Eigen::Isometry3d& grasp, double tilt, const
   return backOff(tilted, 0.5 * (along * std::abs(std::sin(tilt)) + height * std::cos(tilt) - height));
 }
 
-Eigen::Isometry3d liftedOff(const Eigen::Isometry3d& tool, double height) {
-  if (-tool.linear().col(2).z() >= std::cos(kFromAbove)) return backOff(tool, height);
-  Eigen::Isometry3d t = tool;
-  t.translation().z() += height;
-  return t;
-}
-
 Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, const Eigen::Vector3d& size,
                                 const Eigen::Vector3d& centre, double yaw) {
   // The face at the target: z (into the object) pointing down, x at `yaw`.

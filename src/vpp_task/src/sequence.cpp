@@ -159,7 +159,7 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
     // Off whatever surface the object may be on or near; from high in transit the line may
     // leave the workspace, and the planned pre-place starts from where the arm is.
     try {
-      ports_.moveLine(liftedOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
+      ports_.moveLine(backOff(tool_.tipPose(ports_.joints()), config_.lift), "lift");
     } catch (const ArmFailure&) {
       throw;
     } catch (const TaskFailure& f) {
@@ -270,9 +270,10 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
       face = recover(f.what(), attempt, face.centre());
     }
   }
-  // Straight up off the table (planned without the cube, whose enclosing sphere starts
-  // inside the table top), and on to the place in the same motion.
-  const Eigen::Isometry3d lifted = liftedOff(tool_.tipPose(ports_.joints()), config_.lift);
+  // Straight back along the approach (planned without the cube, whose enclosing sphere starts
+  // inside the table top), and on to the place in the same motion. Off a tilted grasp, that
+  // is the way in, known clear: straight up, the gripper met the edge of the shelf's low board.
+  const Eigen::Isometry3d lifted = backOff(tool_.tipPose(ports_.joints()), config_.lift);
   transit_from_ = lifted.translation();
   placeHeld(held, place_geometry, yaw, r, &lifted);
 }
@@ -311,7 +312,7 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
       // Refused before the arm moved: where the lift ends (or the arm is) too near something
       // for a planned move to start (a cube on the floor beside the table, under the edge of
       // its top), the lift goes as far again, once.
-      const Eigen::Isometry3d higher = liftedOff(lift ? *lift : tool_.tipPose(ports_.joints()), config_.lift);
+      const Eigen::Isometry3d higher = backOff(lift ? *lift : tool_.tipPose(ports_.joints()), config_.lift);
       ports_.feedback("place",
                       std::string(f.what()) + format("; lifting %.0f cm higher", config_.lift * 100));
       moveToPlace(&higher, "lift higher, pre-place and put down");

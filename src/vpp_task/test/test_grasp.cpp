@@ -127,19 +127,3 @@ TEST(Grasp, ATiltedGraspKeepsItsClosingAxisAndThePalmClearOfTheTopEdge) {
     EXPECT_LT(centre.head<2>().norm(), 1e-9);
   }
 }
-
-// Off a surface: back along the approach when it points down, straight up when it is tilted.
-TEST(Grasp, LiftingOffGoesBackAlongAnApproachFromAboveAndStraightUpFromATiltedOne) {
-  const double e = 0.05;
-  const Eigen::Isometry3d face = topFace({0.5, 0.45, 0.025}, 0.7, e);
-  const Eigen::Isometry3d g = vpp_task::graspToolPose(face, e, Eigen::Vector3d(1, 0, 0));
-  const Eigen::Isometry3d nearly = g * Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY());
-  EXPECT_LT(
-      (vpp_task::liftedOff(nearly, 0.1).translation() - vpp_task::backOff(nearly, 0.1).translation()).norm(),
-      1e-12);
-  const Eigen::Isometry3d tilted =
-      vpp_task::tiltedGrasp(g, 0.6, vpp_task::ObjectFace{face, Eigen::Vector3d::Constant(e)});
-  const Eigen::Isometry3d up = vpp_task::liftedOff(tilted, 0.1);
-  EXPECT_LT((up.translation() - tilted.translation() - Eigen::Vector3d(0, 0, 0.1)).norm(), 1e-12);
-  EXPECT_TRUE(up.linear().isApprox(tilted.linear()));
-}

@@ -696,6 +696,12 @@ TEST_F(Sequence, ACubeOnTheFloorInFrontOfTheShelfIsPickedWithATiltedGrasp) {
   EXPECT_TRUE(world.said("no grasp from straight above will do: one tilted")) << r.message;
   const Eigen::Vector3d approach = world.grasped_with.linear().col(2);
   EXPECT_GT(std::acos(-approach.z()), 0.25) << "tilted";
+  // Off the floor back the way in (straight up, the gripper meets the low board's edge).
+  const auto lift = std::find(world.moves.rbegin(), world.moves.rend(), "lift");
+  ASSERT_NE(lift, world.moves.rend());
+  const Eigen::Isometry3d lifted = world.tool_after[world.moves.rend() - lift - 1];
+  EXPECT_LT((lifted.translation() - vpp_task::backOff(world.grasped_with, config.lift).translation()).norm(),
+            1e-4);
   const vpp_motion::CollisionModel scene(world.tool, VPP_URDF, world.scene);
   vpp_motion::ClosestPair worst;
   EXPECT_GT(scene.clearance(world.grasped_q, 0.5, &worst), 0) << worst.first << " in " << worst.second;

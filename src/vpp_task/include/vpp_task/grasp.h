@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-#include <cmath>
 
 namespace vpp_task {
 
@@ -50,12 +49,6 @@ Eigen::Isometry3d backOff(const Eigen::Isometry3d& tool, double distance);
 // along it as far as the object's top edge comes nearer the palm: a cube tilted 0.6 rad is
 // 35 mm deep from its centre toward the palm, not 25.
 Eigen::Isometry3d tiltedGrasp(const Eigen::Isometry3d& grasp, double tilt, const ObjectFace& face);
-
-// The tool `height` up off a surface: back along its approach when that points down within
-// kFromAbove of straight (a grasp from above), else straight up (a tilted grasp's approach
-// would carry the object sideways, into what is beside it).
-constexpr double kFromAbove = 10 * M_PI / 180;
-Eigen::Isometry3d liftedOff(const Eigen::Isometry3d& tool, double height);
 
 // The tool pose that puts an object held as `tool_to_face` (the face, of extents `size`,
 // in the tool frame) with its centre at `centre` (world), the grasped face up, the face's
