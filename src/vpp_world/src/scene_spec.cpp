@@ -88,6 +88,8 @@ std::vector<double> SceneSpec::restHeightsUnder(const Eigen::Vector2d& xy, doubl
 
 std::string SceneSpec::hiding(const Eigen::Vector3d& from, const Eigen::Vector3d& to) const {
   constexpr double kStep = 0.002;  // m
+  // A line with no finite length hides what it ends at (and its sample count is undefined).
+  if (!from.allFinite() || !to.allFinite()) return "a line that is not finite";
   const int n = std::max(1, static_cast<int>(std::ceil((to - from).norm() / kStep)));
   for (int i = 0; i <= n; ++i) {
     const Eigen::Vector3d point = from + (to - from) * (static_cast<double>(i) / n);

@@ -86,6 +86,9 @@ TEST(SceneSpec, WhatHidesAPointIsTheFirstObstacleOnTheLineToIt) {
   EXPECT_EQ(s.hiding({0.45, 0.26, 0.46}, {0.476, 0.51, 0.025}), "") << "seen past the side's front";
   // 2 mm steps find the bowl's 8 mm wall crossed at right angles.
   EXPECT_EQ(s.hiding({0.42, -0.40, 0.04}, {0.42, -0.52, 0.04}).rfind("bowl/wall_", 0), 0u);
+  // A line with a NaN or infinite end hides its end: never taken for a clear view.
+  EXPECT_EQ(s.hiding({NAN, 0.0, 0.6}, {0.6, 0.0, 0.175}), "a line that is not finite");
+  EXPECT_EQ(s.hiding({0.6, 0.0, 0.6}, {0.6, INFINITY, 0.175}), "a line that is not finite");
 }
 
 // Under the shelf the nearest open floor is just past its boards' front or back edge; in the
