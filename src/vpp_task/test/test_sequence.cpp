@@ -686,10 +686,10 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
 
-// Knocked out on the way to the shelf onto the floor in front of it (chaos seed 4's landings,
-// 0.66 to 0.69 m out): from straight above, a link meets the shelf at every grasp. Tilted
-// about its closing axis, a grasp keeps the arm out of the shelf, and the cube is placed;
-// the arm at the close is clear of the scene.
+// Knocked out on the way to the shelf onto the floor in front of it (one of chaos seed 4's
+// landings, 0.68 m from the base): from straight above, a link meets the shelf at every
+// grasp. Tilted about its closing axis, a grasp keeps the arm out of the shelf, and the cube
+// is placed; the arm at the close is clear of the scene.
 TEST_F(Sequence, ACubeOnTheFloorInFrontOfTheShelfIsPickedWithATiltedGrasp) {
   const auto r = slipOnTheWayTo("shelf", Eigen::Vector3d(0.514, 0.448, 0.026), 0.5, 0);
   EXPECT_TRUE(r.success) << r.message;
