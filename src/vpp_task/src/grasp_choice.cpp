@@ -166,7 +166,7 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
     double turn = 0;
   };
   std::vector<Option> options;
-  int blocked = 0;  // grasps left out for a finger on a neighbour
+  int blocked = 0;  // grasps left out: too near a neighbour or fixture, or the arm in the scene
   std::string blocked_by;
   for (size_t i = 0; i < 4 * tilts.size(); ++i) {
     // Quarter turns of the face frame about its normal give the grasps, each tilt in turn

@@ -271,8 +271,8 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
     }
   }
   // Straight back along the approach (planned without the cube, whose enclosing sphere starts
-  // inside the table top), and on to the place in the same motion. Off a tilted grasp, that
-  // is the way in, known clear: straight up, the gripper met the edge of the shelf's low board.
+  // inside the table top), and on to the place in the same motion. Off a tilted grasp that is
+  // the way in, which the approach found clear; straight up may meet what is beside the cube.
   const Eigen::Isometry3d lifted = backOff(tool_.tipPose(ports_.joints()), config_.lift);
   transit_from_ = lifted.translation();
   placeHeld(held, place_geometry, yaw, r, &lifted);
@@ -421,7 +421,6 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
                         "above the face");
     ports_.moveJoints(line.back().second, 0, "pre-grasp");
   };
-
   const double lowest = std::min(config_.lowest_pregrasp, config_.pregrasp_distance);
   // The lowest is tried last on its own, so its refusal is the goal's.
   double above = firstHeightReached(config_.pregrasp_distance, lowest + 1e-6, "plan_pregrasp", toPregrasp);
