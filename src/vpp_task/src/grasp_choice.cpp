@@ -117,6 +117,15 @@ int setNotKept(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick
       *why = buf;
       return static_cast<int>(i);
     }
+    const auto& top = line.back().second;
+    if (set.to_pregrasp && f.pregrasp_clearance > set.clearance &&
+        !f.model->isFree(top, f.pregrasp_clearance)) {
+      vpp_motion::ClosestPair worst;
+      f.model->clearance(top, 0.5, &worst);
+      *why = worst.first + format(" %.1f mm from ", worst.distance * 1e3) + worst.second +
+             format(" at the pre-grasp, where the planner keeps %.0f mm", f.pregrasp_clearance * 1e3);
+      return static_cast<int>(i);
+    }
   }
   return -1;
 }

@@ -498,7 +498,8 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     fingers.pick_opening = opening;
     fingers.place_opening = releaseOpening(width);
     fingers.approach = top.size.z() + config_.narrow_open;
-    fingers.pregrasp = std::min(config_.lowest_pregrasp, config_.pregrasp_distance);
+    fingers.pregrasp = std::min(config_.lowest_pregrasp, config_.pregrasp_distance) - graspOffset(top);
+    fingers.pregrasp_clearance = config_.planned_margin;
     const auto c = vpp_task::chooseGrasp(tool_, top, graspOffset(top), place,
                                          tool_.tipPose(ports_.joints()).linear().col(0), config_.q_observe,
                                          fingers, wide, config_.move_acceleration, config_.grasp_tilts);

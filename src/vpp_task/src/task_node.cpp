@@ -115,11 +115,13 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.lift = params.number("lift");
     sc.above_place = params.number("above_place");
     sc.final_look_height = params.number("final_look_height");
-    // The motion node's acceleration ranks the grasps by their moves' times: its own
-    // parameter, or its default.
+    // The motion node's acceleration ranks the grasps by their moves' times, and its margin
+    // is kept at the pre-grasp: its own parameters, or their defaults.
     ros::param::param<double>(
         "vpp_motion/acceleration", sc.move_acceleration,
         vpp_ros::findSpec(vpp_motion::motionNodeParams(), "acceleration").number_default);
+    ros::param::param<double>("vpp_motion/margin", sc.planned_margin,
+                              vpp_ros::findSpec(vpp_motion::motionNodeParams(), "margin").number_default);
     dependency_timeout_ = params.number("dependency_timeout");
     dark_frame_wait_ = params.number("dark_frame_wait");
     service_timeout_ = params.number("service_timeout");

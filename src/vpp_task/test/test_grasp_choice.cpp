@@ -75,7 +75,7 @@ struct GraspChoiceTest : ::testing::Test {
     return {face, g};
   }
 
-  FloorCubeBesideTheShelf floorCubeBesideTheShelf(double yaw) const;
+  FloorCubeBesideTheShelf floorCubeBesideTheShelf(double yaw, double x = 0.514, double y = 0.448) const;
 
   // The put-down pose of the tool for a grasp, as the task computes it.
   Eigen::Isometry3d putDown(const Eigen::Isometry3d& grasp, const Eigen::Isometry3d& face,
@@ -286,10 +286,10 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
   EXPECT_TRUE(narrow.ok) << narrow.blocked_by;
 }
 
-FloorCubeBesideTheShelf GraspChoiceTest::floorCubeBesideTheShelf(double yaw) const {
+FloorCubeBesideTheShelf GraspChoiceTest::floorCubeBesideTheShelf(double yaw, double x, double y) const {
   FloorCubeBesideTheShelf c;
   Eigen::Isometry3d body = Eigen::Isometry3d::Identity();
-  body.translation() = Eigen::Vector3d(0.514, 0.448, 0.5 * cube.edge);
+  body.translation() = Eigen::Vector3d(x, y, 0.5 * cube.edge);
   body.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   c.face = {body * vpp_world::faceFrame(cube, vpp_world::CubeFace::kPosZ),
             Eigen::Vector3d::Constant(cube.edge)};
@@ -377,4 +377,43 @@ TEST_F(GraspChoiceTest, BackingOffFollowsTheApproachToTheDistanceAsked) {
         1e-5);
     EXPECT_LE(vpp_motion::linfDistance(line[i].second, line[i - 1].second), 0.2);
   }
+}
+
+// The same landing turned 12.5 deg: from the nearest grasp's lowest pre-grasp, where the
+// planned move to it ends, the arm is nearer the shelf than the motion node's 2 cm margin,
+// and the node would refuse it. Kept at the pre-grasp, the margin picks another grasp, whose
+// pre-grasp keeps it on the whole scene.
+TEST_F(GraspChoiceTest, TheLowestPreGraspKeepsThePlannersMargin) {
+  const vpp_motion::CollisionModel world(tool, VPP_URDF, scene);
+  const auto preGraspClearance = [&](const vpp_task::GraspChoice& g, double pregrasp) {
+    const auto up = vpp_task::backingOff(tool, vpp_task::backOff(g.grasp, kGraspOffset), g.pick_q, pregrasp);
+    EXPECT_NEAR(up.back().first, pregrasp, 1e-9);
+    return world.clearance(up.back().second);
+  };
+  FloorCubeBesideTheShelf c = floorCubeBesideTheShelf(12.5 * M_PI / 180);
+  const std::vector<double> tilts{0.0, 0.3, -0.3, 0.6, -0.6};
+  const auto at_no_margin =
+      vpp_task::chooseGrasp(tool, c.face, kGraspOffset, c.place, Eigen::Vector3d::UnitX(), kObserve, c.check,
+                            false, kAcceleration, tilts);
+  ASSERT_TRUE(at_no_margin.ok) << at_no_margin.blocked_by;
+  EXPECT_LT(preGraspClearance(at_no_margin, c.check.pregrasp), 0.02);
+  c.check.pregrasp_clearance = 0.02;
+  const auto kept = vpp_task::chooseGrasp(tool, c.face, kGraspOffset, c.place, Eigen::Vector3d::UnitX(),
+                                          kObserve, c.check, false, kAcceleration, tilts);
+  ASSERT_TRUE(kept.ok) << kept.blocked_by;
+  EXPECT_GE(preGraspClearance(kept, c.check.pregrasp), 0.02);
+  EXPECT_GT(approachClearance(tool, world, kept.pick_q), 0);
+  EXPECT_GT(Eigen::AngleAxisd(kept.grasp.linear().transpose() * at_no_margin.grasp.linear()).angle(), 0.1);
+  // Nearer the shelf's side, where chaos seed 4's run 123 left a cube, and turned 32.5 deg:
+  // a grasp is chosen only when its pre-grasp may be nearer than the margin.
+  FloorCubeBesideTheShelf d = floorCubeBesideTheShelf(32.5 * M_PI / 180, 0.503, 0.466);
+  d.check.pregrasp_clearance = 0.02;
+  EXPECT_FALSE(vpp_task::chooseGrasp(tool, d.face, kGraspOffset, d.place, Eigen::Vector3d::UnitX(), kObserve,
+                                     d.check, false, kAcceleration, tilts)
+                   .ok);
+  d.check.pregrasp_clearance = 0;
+  const auto near = vpp_task::chooseGrasp(tool, d.face, kGraspOffset, d.place, Eigen::Vector3d::UnitX(),
+                                          kObserve, d.check, false, kAcceleration, tilts);
+  ASSERT_TRUE(near.ok) << near.blocked_by;
+  EXPECT_LT(preGraspClearance(near, d.check.pregrasp), 0.02);
 }

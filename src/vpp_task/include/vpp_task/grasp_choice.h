@@ -79,8 +79,11 @@ struct ObstacleSet {
 struct FingerCheck {
   vpp_motion::CollisionModel* model = nullptr;
   std::vector<ObstacleSet> sets;
-  double approach = 0.07;                              // m
-  double pregrasp = 0;                                 // m: the lowest pre-grasp above the pick
+  double approach = 0.07;  // m
+  double pregrasp = 0;     // m: the lowest pre-grasp above the pick
+  // m: what the sets checked to the pre-grasp keep there at least: the planned move to it
+  // ends there, and the motion node refuses a goal nearer than its margin to the scene.
+  double pregrasp_clearance = 0;
   double pick_opening = 0.085, place_opening = 0.085;  // m, pad to pad
 };
 

@@ -170,6 +170,9 @@ struct SequenceConfig {
   // rad/s^2: the motion node's joint acceleration, with which grasps are ranked by their
   // moves' times (0: by the velocity limits alone).
   double move_acceleration = 0;
+  // m: the motion node's margin, which the planned moves keep from the scene (and so the
+  // pre-grasp a grasp is chosen for).
+  double planned_margin = 0;
   // The camera's optical frame in the tool frame (its axis along the tool's z): looks for a
   // cube that slipped out put the camera, not the tool, over the point looked at.
   Eigen::Isometry3d camera_in_tool = Eigen::Isometry3d::Identity();
