@@ -487,6 +487,10 @@ PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, do
 // across its wider one only when no narrower grasp will do and that side, with the
 // release's opening beyond it, fits the stroke. Sets the fingers' opening for the approach.
 Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const PlaceGeometry& place) {
+  // The open fingers pass 1 mm a side at the least (the poses are within 1 mm).
+  if (top.graspWidth() + 0.002 > config_.open)
+    throw TaskFailure(format("the object is %.0f mm across its narrower side: ", top.graspWidth() * 1e3) +
+                      format("wider than the gripper opens (%.0f mm)", config_.open * 1e3));
   GraspChoice narrow;
   for (const bool wide : {false, true}) {
     const double width = wide ? top.size.head<2>().maxCoeff() : top.graspWidth();
@@ -543,7 +547,9 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
   };
   for (const auto& f : seen)
     if (!named_cube && !same(f, chosen) && !putDown(f.centre())) candidates.push_back(f);
-  std::string blocked, detail;  // the first object left, and why
+  std::string blocked, detail;     // the first object left with a neighbour or fixture in the way, and why
+  std::string unreachable;         // the first failure of an object whose grasps do not reach
+  bool unreachable_first = false;  // that object is perception's choice
   for (const auto& face : candidates) {
     const Eigen::Vector3d centre = face.centre();
     // The cubes put down are obstacles where this goal put them (its yaw), the others where
@@ -589,10 +595,19 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
     }
     try {
       chooseGrasp(top, placeGeometry(target, yaw, top));
-      if (!blocked.empty()) ports_.feedback("detect", blocked + "; picking another first (" + detail + ")");
+      if (!blocked.empty())
+        ports_.feedback("detect", blocked + "; picking another first (" + detail + ")");
+      else if (!unreachable.empty())
+        ports_.feedback("detect", unreachable + "; picking another first");
       return face;
     } catch (const TaskFailure& f) {
-      if (std::string(f.what()).rfind("no grasp of the cube clears", 0) != 0) throw;
+      // Out of reach, or too wide for the gripper: the others seen are tried (this face may
+      // be a second, spurious one of a cube that is not), and the goal's failure is this
+      // one's when none will do either.
+      if (std::string(f.what()).rfind("no grasp of the cube clears", 0) != 0) {
+        if (unreachable.empty()) unreachable = f.what(), unreachable_first = &face == &candidates.front();
+        continue;
+      }
       if (blocked.empty()) {
         detail = f.what();
         const bool neighbour = detail.find("a neighbour") != std::string::npos;
@@ -604,6 +619,10 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
       }
     }
   }
+  if (!unreachable.empty() && (blocked.empty() || unreachable_first))
+    throw TaskFailure(candidates.size() > 1
+                          ? unreachable + ", and no other object in view has a grasp that will do"
+                          : unreachable);
   if (named_cube) throw TaskFailure(blocked + " (" + detail + ")");
   throw TaskFailure(blocked + ", and so has every other object in view (" + detail + ")");
 }

@@ -491,6 +491,31 @@ TEST_F(Sequence, ACubeBlockedOnEveryAxisIsLeftAndAnotherPickedFirst) {
   EXPECT_LT(nearest, 1e-5) << "another cube is on the shelf";
 }
 
+// Perception's choice is a box wider than the gripper opens: it is left, said so, and the
+// cube beside it placed. Alone, it is the goal's failure, and nothing is moved.
+TEST_F(Sequence, AnObjectWiderThanTheGripperOpensIsLeftAndAnotherPicked) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  addCube(under.x(), under.y(), 0.0);  // under the camera: perception's choice
+  addCube(under.x() - 0.12, under.y(), 0.3);
+  world.sizes = {Eigen::Vector3d(0.10, 0.09, 0.05)};
+  const Eigen::Isometry3d box = world.cubes[0];
+  const auto r = runWithFingers(goalAt("shelf", 0.5));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(
+      world.said("the object is 90 mm across its narrower side: wider than the gripper opens (85 mm); "
+                 "picking another first"));
+  EXPECT_LT((world.cubes[0].translation() - box.translation()).norm(), 1e-9) << "left where it was";
+  EXPECT_LT((world.cubes[1].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
+  world.cubes.resize(1);
+  world.cubes[0] = box;
+  world.moves.clear();
+  const auto alone = runWithFingers(goalAt("shelf", 0.5));
+  EXPECT_FALSE(alone.success);
+  EXPECT_EQ(alone.message,
+            "the object is 90 mm across its narrower side: wider than the gripper opens (85 mm)");
+  EXPECT_TRUE(world.moves.empty());
+}
+
 // A goal naming its cube (a tag id) with that cube blocked: a failure saying so, and no
 // other cube taken in its place.
 TEST_F(Sequence, ANamedCubeBlockedOnEveryAxisFailsAndNoOtherIsTaken) {
