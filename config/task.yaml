@@ -11,4 +11,4 @@ back_off: 0.05                # m: retreat along the tool axis after a failed ap
 detection_attempts: 3         # detection calls per look before "no cube"
 detection_timeout: 5          # s, wall: at most this per detection call (and half ~service_timeout)
 servo_lost_frames: 10         # frames in a row without the face before the servo fails
-top_face_min_cos: 0.9         # the servoed face's normal within 25 deg of straight down
+top_face_min_cos: 0.9         # the servoed face's normal within 25 deg of straight down (servo_to_cube), of the face approached (a pick)

@@ -431,10 +431,17 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   // From above, the top face with its dot: the servo's target is built on it. Every look of
   // one pick is of the cube nearest where the last one saw it: with neighbours in view,
   // perception's largest face may be another cube's.
+  // The face seen is the one approached, whose normal the tool's axis follows (a cube
+  // leaning on a wall has its top face tilted): not a side face.
   Eigen::Vector3d centre = face.centre();
+  const Eigen::Vector3d approached = face.pose.linear().col(2);
   face = look("look from the pre-grasp", {}, &centre);
-  if (-face.pose.linear().col(2).z() < 0.9)
-    throw RetryableFailure("from the pre-grasp, the face seen is not the top one");
+  const double cos_seen = face.pose.linear().col(2).dot(approached);
+  if (cos_seen < config_.top_face_min_cos)
+    throw RetryableFailure(
+        format("from the pre-grasp, the face seen is not the top one (its normal %.0f deg ",
+               std::acos(std::clamp(cos_seen, -1.0, 1.0)) * 180 / M_PI) +
+        "from the one approached)");
   // The dot fixes the face's x axis, and with it which grasp suits the place: when that is
   // another quarter turn of the wrist, turn by a planned move (IBVS is for small
   // corrections; a large turn about the optical axis makes it retreat).

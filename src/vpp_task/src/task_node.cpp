@@ -105,6 +105,7 @@ class TaskNode : public vpp_task::TaskPorts {
     vpp_task::SequenceConfig& sc = sequence_config_;
     sc.q_observe = q_observe_;
     sc.edge = cube_.edge;
+    sc.top_face_min_cos = config_.top_face_min_cos;
     sc.open = vpp_world::kGripperStroke;
     pregrasp_distance_ = params.number("pregrasp_distance");
     sc.pregrasp_distance = pregrasp_distance_;

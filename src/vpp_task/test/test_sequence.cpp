@@ -405,6 +405,22 @@ TEST_F(Sequence, ACubeGoesWhereAskedTurnedAsAskedAndTheArmEndsAtTheObservePose) 
   }
 }
 
+// A cube leaning 30 deg (on a wall, say) is approached along its top face's normal: the look
+// from the pre-grasp sees that face 30 deg from straight down, which is the face approached.
+// It is put down flat where asked.
+TEST_F(Sequence, ACubeLeaningIsApproachedAlongItsTopFaceAndPutDownFlat) {
+  addCube(0.55, 0.02, 0.4);
+  world.cubes[0].rotate(Eigen::AngleAxisd(30 * M_PI / 180, Eigen::Vector3d::UnitX()));
+  world.cubes[0].translation().z() += 0.01;
+  const auto r = run(goalAt("table_spot", -0.2));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.pick_attempts, 1);
+  EXPECT_NEAR(world.grasped_with.linear().col(2).z(), -std::cos(30 * M_PI / 180), 1e-3);
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("table_spot")).norm(), 1e-5);
+  EXPECT_GT(world.cubes[0].linear().col(2).z(), 1 - 1e-9) << "flat";
+  EXPECT_LT(yawError(0, -0.2), 1e-5);
+}
+
 // A servo that ended at its first frame (the pre-grasp look's) did not move the arm: that
 // look is the second one, no other is taken, and the cube is placed as well.
 TEST_F(Sequence, AServoThatDidNotMoveTheArmTakesNoSecondLook) {

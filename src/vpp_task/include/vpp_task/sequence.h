@@ -145,6 +145,9 @@ struct SequenceConfig {
   // whole top face is in view at every place; lower, the camera's offset from the tool cuts it.
   double final_look_height = 0.15;
   int max_pick_attempts = 3;
+  // The face seen from the pre-grasp is the one approached when their normals are within
+  // ~25 deg (task.yaml's top_face_min_cos): a side face is 90 deg off.
+  double top_face_min_cos = 0.9;
   double verify_tolerance = 0.01;                // m: the final look's distance of the cube from its target
   double verify_yaw_tolerance = 5 * M_PI / 180;  // rad: and its top face's turn from the yaw asked
   int max_cubes = 10;                            // with all_cubes
