@@ -199,16 +199,24 @@ void PickPlaceSequence::toObserve() {
 // in a later round of all_cubes, no cube is left in view.
 void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double yaw,
                                  std::vector<Eigen::Vector3d>* placed, SequenceResult* r, bool* none_left) {
-  std::string dropped;  // why the cube was lost in transit, once it was
+  std::string dropped;   // why the cube was lost in transit, once it was
+  bool staged = false;   // put down on the table once to be grasped anew
+  bool staging = false;  // in this round
   for (;;) {
+    const bool after_staging = staging;
+    staging = false;
     ports_.feedback("observe", "to q_ob");
     toObserve();
-    ports_.feedback("detect", dropped.empty() ? "first look" : "looking for the cube that slipped out");
+    ports_.feedback("detect", after_staging     ? "looking at the cube put down"
+                              : dropped.empty() ? "first look"
+                                                : "looking for the cube that slipped out");
     ObjectFace face;
+    std::vector<Eigen::Vector3d> taken = *placed;  // what the table has on it, seen from q_ob
     try {
       face = look("first look", *placed, nullptr);
+      for (const auto& f : ports_.facesSeen()) taken.push_back(f.centre());
     } catch (const NoCubeSeen& e) {
-      if (dropped.empty() && k == 0) throw;
+      if (after_staging || (dropped.empty() && k == 0)) throw;
       if (dropped.empty()) {
         ports_.feedback("detect", "no cube left in view");
         *none_left = true;
@@ -216,15 +224,41 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
       }
       face = lookWhereDropped(dropped, *placed);
     }
-    face = chooseCube(face, *placed, target, yaw, named_cube_);
+    Eigen::Vector3d goes_to = target;
+    double turned_to = yaw;
+    try {
+      face = chooseCube(face, *placed, target, yaw, named_cube_);
+    } catch (const TaskFailure& f) {
+      // No grasp of it reaches the target (a cube knocked onto the floor in front of the
+      // shelf, whose grasps that clear the shelf put the wrist where the shelf's place is
+      // out of reach): one that reaches a spot on the table may, and from there a grasp
+      // from straight above reaches the target.
+      const ObjectFace top = topFace(face);
+      const double as_lying = faceYaw(top.pose);
+      const auto spot = stagingSpot(taken, face.centre());
+      if (staged || !spot || !reachesFrom(top, *spot, as_lying, target, yaw)) throw;
+      try {
+        face = chooseCube(face, *placed, *spot, as_lying, true);
+      } catch (const TaskFailure&) {
+        throw f;
+      }
+      ports_.feedback("detect", std::string(f.what()) +
+                                    format("; putting it down on the table at (%.3f, ", spot->x()) +
+                                    format("%.3f) to grasp it anew", spot->y()));
+      staged = staging = true;
+      goes_to = *spot;
+      turned_to = as_lying;
+    }
     last_seen_ = face.centre();
     try {
       placed_ = placed;
-      cube_target_ = target;
-      pickAndPlace(face, target, yaw, r);
+      cube_target_ = goes_to;
+      pickAndPlace(face, goes_to, turned_to, r);
+      if (staging) continue;
       break;
     } catch (const CubeDropped& e) {
       if (!dropped.empty()) throw;
+      staging = false;
       dropped = e.what();
       ++r->drops;
       ports_.stop();
@@ -477,6 +511,43 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   ports_.closingOn(HeldObject{held, picked_, grasp_width_});
   if (!ports_.grip(0.0, "close")) throw RetryableFailure("grasp: the gripper closed on nothing");
   return held;
+}
+
+std::optional<Eigen::Vector3d> PickPlaceSequence::stagingSpot(const std::vector<Eigen::Vector3d>& taken,
+                                                              const Eigen::Vector3d& from) const {
+  const auto region = config_.scene.spawn_regions.find("table");
+  if (region == config_.scene.spawn_regions.end()) return std::nullopt;
+  const auto& r = region->second;
+  constexpr int kSteps = 4;  // spots along x and along y
+  std::optional<Eigen::Vector3d> best;
+  for (int i = 0; i < kSteps; ++i)
+    for (int j = 0; j < kSteps; ++j) {
+      const Eigen::Vector3d spot(r.x_min + (r.x_max - r.x_min) * (i + 0.5) / kSteps,
+                                 r.y_min + (r.y_max - r.y_min) * (j + 0.5) / kSteps, r.z);
+      bool free = true;
+      for (const auto& t : taken) free = free && (t - spot).head<2>().norm() >= kStagingClearance;
+      if (free && (!best || (spot - from).head<2>().norm() < (*best - from).head<2>().norm())) best = spot;
+    }
+  return best;
+}
+
+bool PickPlaceSequence::reachesFrom(const ObjectFace& top, const Eigen::Vector3d& spot, double lying_yaw,
+                                    const Eigen::Vector3d& target, double yaw) {
+  Eigen::Isometry3d body{
+      Eigen::Translation3d(spot + Eigen::Vector3d(0, 0, 0.5 * (top.size.z() - config_.edge)))};
+  body.rotate(Eigen::AngleAxisd(lying_yaw, Eigen::Vector3d::UnitZ()));
+  const ObjectFace there = topFace(objectAt(body, top.size));
+  // The place's reach alone: the grasp checks' sets are the object's where it lies now.
+  const std::vector<ObstacleSet> sets = std::move(finger_sets_);
+  finger_sets_.clear();
+  bool reaches = true;
+  try {
+    chooseGrasp(there, placeGeometry(target, yaw, there));
+  } catch (const TaskFailure&) {
+    reaches = false;
+  }
+  finger_sets_ = sets;
+  return reaches;
 }
 
 PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, double yaw,

@@ -117,7 +117,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
       if (span.dot(sizeOf(i)) > 0.085) continue;
       // The pads (20 mm either side of the tool point along the approach) overlap the object
       // by 10 mm or more, and the palm (20 mm back) stays 3 mm clear of its top.
-      const double h = std::abs((cubes[i].linear().transpose() * t.linear().col(2)).dot(sizeOf(i)));
+      const double h = (cubes[i].linear().transpose() * t.linear().col(2)).cwiseAbs().dot(sizeOf(i));
       const double overlap = std::min(0.02, p.z() + h / 2) - std::max(-0.02, p.z() - h / 2);
       if (std::hypot(p.x(), p.y()) < 0.003 && overlap >= 0.01 && p.z() - h / 2 >= -0.02 + 0.003) {
         held = static_cast<int>(i);
@@ -725,6 +725,37 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   EXPECT_EQ(r.message, "the place target is out of reach (no grasp of the cube reaches it)");
   ASSERT_TRUE(r.last_seen);
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
+}
+
+// Knocked onto the floor in front of the shelf (where chaos seed 4's run 106 left a cube at
+// 064bcd7): every grasp that keeps the arm out of the shelf leaves the shelf's place out of
+// reach. One reaches a spot on the table: the cube is put down there, grasped anew from
+// straight above, and placed on the shelf.
+TEST_F(Sequence, ACubeNoGraspTakesToTheTargetIsPutDownOnTheTableAndGraspedAnew) {
+  addCube(0.50, 0.0, 0.0);
+  world.slips_in_transit = 1;
+  world.slip_lands_at = Eigen::Vector3d(0.557, 0.542, 0.026);
+  world.slip_lands_turned = 0.1;
+  const auto r = runWithFingers(goalAt("shelf", -0.7));
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(world.said("has a fixture in the way of every grasp")) << r.message;
+  EXPECT_TRUE(world.said("; putting it down on the table at (")) << r.message;
+  EXPECT_EQ(r.drops, 1);
+  EXPECT_EQ(r.cubes_placed, 1);
+  EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
+  EXPECT_LT(yawError(0, -0.7), 1e-5);
+  // Three closes: at the first pick, on the floor (tilted), and on the table from straight above.
+  ASSERT_EQ(world.closing.size(), 3u);
+  EXPECT_LT(world.grasped_with.linear().col(2).z(), -0.999) << "from straight above";
+  // The spot: in the table's spawn region.
+  const Eigen::Vector3d spot = world.closing[2].picked.centre();
+  const auto& region = world.scene.spawn_regions.at("table");
+  EXPECT_NEAR(spot.z(), region.z, 1e-5);
+  EXPECT_GE(spot.x(), region.x_min);
+  EXPECT_LE(spot.x(), region.x_max);
+  EXPECT_GE(spot.y(), region.y_min);
+  EXPECT_LE(spot.y(), region.y_max);
+  EXPECT_NEAR(world.closing[1].picked.centre().z(), 0.5 * world.cube.edge, 2e-3) << "the second on the floor";
 }
 
 // Knocked out on the way to the shelf onto the floor in front of it (one of chaos seed 4's

@@ -278,6 +278,16 @@ class PickPlaceSequence {
   // the others not put down become the obstacles of its pick.
   ObjectFace chooseCube(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
                         const Eigen::Vector3d& target, double yaw, bool named_cube);
+  // Where an object no grasp takes to its target is put down to be grasped anew: of a grid
+  // over the table's spawn region (in view from q_ob, reached from above), the spot nearest
+  // `from` at least kStagingClearance in x and y from every point of `taken`.
+  std::optional<Eigen::Vector3d> stagingSpot(const std::vector<Eigen::Vector3d>& taken,
+                                             const Eigen::Vector3d& from) const;
+  static constexpr double kStagingClearance = 0.09;  // m: a cube's diagonal and 2 cm
+  // Some grasp of the object whose top face is `top`, lying at `spot` turned `lying_yaw`,
+  // reaches `target` (the arm alone: neighbours and fixtures not checked).
+  bool reachesFrom(const ObjectFace& top, const Eigen::Vector3d& spot, double lying_yaw,
+                   const Eigen::Vector3d& target, double yaw);
   // The place for the object whose top face is `top`: `target` raised for its height.
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw, const ObjectFace& top) const;
   // How far above the object's centre the tool stops: as high over its bottom as over a
