@@ -532,22 +532,17 @@ std::optional<Eigen::Vector3d> PickPlaceSequence::stagingSpot(const std::vector<
 }
 
 bool PickPlaceSequence::reachesFrom(const ObjectFace& top, const Eigen::Vector3d& spot, double lying_yaw,
-                                    const Eigen::Vector3d& target, double yaw) {
+                                    const Eigen::Vector3d& target, double yaw) const {
   Eigen::Isometry3d body{
       Eigen::Translation3d(spot + Eigen::Vector3d(0, 0, 0.5 * (top.size.z() - config_.edge)))};
   body.rotate(Eigen::AngleAxisd(lying_yaw, Eigen::Vector3d::UnitZ()));
   const ObjectFace there = topFace(objectAt(body, top.size));
-  // The place's reach alone: the grasp checks' sets are the object's where it lies now.
-  const std::vector<ObstacleSet> sets = std::move(finger_sets_);
-  finger_sets_.clear();
-  bool reaches = true;
-  try {
-    chooseGrasp(there, placeGeometry(target, yaw, there));
-  } catch (const TaskFailure&) {
-    reaches = false;
-  }
-  finger_sets_ = sets;
-  return reaches;
+  // The grasp choice itself, with no finger check and none of this sequence's state or
+  // feedback: the object is not there yet.
+  return vpp_task::chooseGrasp(tool_, there, graspOffset(there), placeGeometry(target, yaw, there),
+                               Eigen::Vector3d::UnitX(), config_.q_observe, FingerCheck{}, false,
+                               config_.move_acceleration, config_.grasp_tilts)
+      .ok;
 }
 
 PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, double yaw,

@@ -287,7 +287,7 @@ class PickPlaceSequence {
   // Some grasp of the object whose top face is `top`, lying at `spot` turned `lying_yaw`,
   // reaches `target` (the arm alone: neighbours and fixtures not checked).
   bool reachesFrom(const ObjectFace& top, const Eigen::Vector3d& spot, double lying_yaw,
-                   const Eigen::Vector3d& target, double yaw);
+                   const Eigen::Vector3d& target, double yaw) const;
   // The place for the object whose top face is `top`: `target` raised for its height.
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw, const ObjectFace& top) const;
   // How far above the object's centre the tool stops: as high over its bottom as over a
