@@ -34,7 +34,7 @@ test: build
 	  || { cat $(WS)/build_tests.log; echo "make test: building the tests failed"; echo "0 passed, 1 failed"; exit 1; }
 	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j1 run_tests > $(WS)/run_tests.log 2>&1 \
 	  || echo "make test: run_tests reported failures (details in catkin_ws/run_tests.log)"
-	@$(MAKE) --no-print-directory install > $(WS)/install.log 2>&1 || echo "make test: catkin_make install failed (catkin_ws/install.log)"
+	@$(MAKE) --no-print-directory install > $(WS)/build/install.log 2>&1 || echo "make test: catkin_make install failed (catkin_ws/build/install.log)"
 	@scripts/check_install.py || echo "make test: the workspace checks failed (above)"
 	@scripts/run_fuzz.py --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED) --jobs $(JOBS) || echo "make test: fuzzing failed (details above)"
 	@scripts/test_summary.py $(WS)/build/test_results

@@ -2,6 +2,8 @@
 """make test's workspace checks, as JUnit cases under catkin_ws/build/test_results/workspace:
 
 - lint: Debian's `catkin_lint -W1` on the workspace reports no problem;
+- clean: what make test wrote into the checkout is ignored by git (no untracked file under
+  catkin_ws/ or results/), so `git status` after a run shows only the developer's changes;
 - install: from catkin_ws/install alone (install/setup.bash, not devel/), rospack finds the
   packages there and `roslaunch vision_pick_place bench_task.launch count:=1` (the full
   system of pick_place.launch plus the benchmark's judge) places a cube on its own master.
@@ -27,6 +29,15 @@ def lint():
     out = p.stdout + p.stderr
     ok = p.returncode == 0 and "found 0 problems" in out
     return ok, "" if ok else out
+
+
+def untracked_outputs():
+    """Files under catkin_ws/ and results/ that git neither tracks nor ignores."""
+    p = subprocess.run(["git", "-C", ROOT, "ls-files", "--others", "--exclude-standard", "--", "catkin_ws", "results"],
+                       capture_output=True, text=True)
+    if p.returncode != 0:
+        return None
+    return [line for line in p.stdout.splitlines() if line.strip()]
 
 
 def install_env():
@@ -90,6 +101,13 @@ def main():
     ok, text = lint()
     print("lint: catkin_lint -W1 %s" % ("clean" if ok else "reports problems:\n" + text))
     cases.append(("catkin_lint_W1_reports_no_problem", ok, text))
+    left = untracked_outputs()
+    if left is None:
+        print("clean: not a git checkout, nothing to compare against")
+    else:
+        text = "" if not left else "untracked after make test (write them under an ignored folder): " + ", ".join(left)
+        print("clean: " + (text or "make test left no untracked file under catkin_ws/ or results/"))
+        cases.append(("make_test_leaves_no_untracked_file_in_the_checkout", not left, text))
     if not a.skip_install:
         ok, text = install()
         if not ok:

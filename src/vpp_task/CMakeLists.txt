@@ -22,7 +22,7 @@ catkin_package(
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # ROS-free core: the servo law (ViSP stays out of the headers).
-add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp src/grasp_choice.cpp src/face_tracking.cpp
+add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp src/grasp_choice.cpp src/face_tracking.cpp src/outcome.cpp
   src/sequence.cpp
   src/sequence_search.cpp
   src/servo_loop.cpp)
@@ -51,7 +51,7 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   catkin_add_gtest(test_vpp_task test/test_ibvs.cpp test/test_grasp.cpp test/test_grasp_choice.cpp test/test_sequence.cpp
-    test/test_face_tracking.cpp test/test_goal_queue.cpp)
+    test/test_face_tracking.cpp test/test_goal_queue.cpp test/test_outcome.cpp)
   target_link_libraries(test_vpp_task vpp_task_core gtest_main)
   target_compile_definitions(test_vpp_task PRIVATE VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf"
     VPP_CONFIG_DIR="${VPP_ROOT}/config")

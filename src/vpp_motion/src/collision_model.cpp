@@ -324,6 +324,8 @@ done:
     worst->distance = best;
     worst->first = bi >= 0 ? shapes_[bi].name : "";
     worst->second = bj < 0 ? "" : (self ? shapes_[bj].name : obstacle_names_[bj]);
+    worst->request_obstacle =
+        !self && bj >= static_cast<int>(scene_obstacles_) ? bj - static_cast<int>(scene_obstacles_) : -1;
   }
   return best;
 }

@@ -92,17 +92,23 @@ namespace {
 // The configurations at `pick` (or the place) and every centimetre up to `approach` above
 // it keep each set's clearance, and up to `pregrasp` those of the sets checked to it. `why`,
 // when one does not: the closest pair there. Returns the index of the first set not kept,
-// -1 when every one is. A line that leaves IK on its branch short of the pre-grasp keeps no
-// set checked to it (the arm on that branch does not reach the pre-grasp); short of
-// `approach`, the rest is the motion node's to plan and check.
+// -1 when every one is; `kind`, what it was too near. A line that leaves IK on its branch
+// short of the pre-grasp keeps no set checked to it (the arm on that branch does not reach
+// the pre-grasp); short of `approach`, the rest is the motion node's to plan and check.
 int setNotKept(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick,
                const vpp_motion::ArmVector& at_pick, double approach, double pregrasp, const FingerCheck& f,
-               const char* where, std::string* why) {
+               const char* where, std::string* why, Blocker* kind) {
   const auto line = backingOff(tool, pick, at_pick, std::max(approach, pregrasp));
+  const auto blockerOf = [](const ObstacleSet& set, const vpp_motion::ClosestPair& worst) {
+    return worst.request_obstacle >= 0 && static_cast<size_t>(worst.request_obstacle) < set.neighbours
+               ? Blocker::kNeighbour
+               : Blocker::kFixture;
+  };
   for (size_t i = 0; i < f.sets.size(); ++i) {
     const ObstacleSet& set = f.sets[i];
     if (set.to_pregrasp && line.back().first < pregrasp - 1e-9) {
       *why = format("the arm leaves IK %.0f mm above the ", line.back().first * 1e3) + where;
+      *kind = Blocker::kPregraspUnreachable;
       return static_cast<int>(i);
     }
     f.model->setRequestObstacles(set.solids, set.names);
@@ -115,6 +121,7 @@ int setNotKept(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick
       std::snprintf(buf, sizeof buf, "%s %.1f mm from %s, %.0f mm above the %s", worst.first.c_str(),
                     worst.distance * 1e3, worst.second.c_str(), up * 1e3, where);
       *why = buf;
+      *kind = blockerOf(set, worst);
       return static_cast<int>(i);
     }
     const auto& top = line.back().second;
@@ -124,6 +131,7 @@ int setNotKept(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick
       f.model->clearance(top, 0.5, &worst);
       *why = worst.first + format(" %.1f mm from ", worst.distance * 1e3) + worst.second +
              format(" at the pre-grasp, where the planner keeps %.0f mm", f.pregrasp_clearance * 1e3);
+      *kind = blockerOf(set, worst);
       return static_cast<int>(i);
     }
   }
@@ -132,8 +140,8 @@ int setNotKept(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pick
 
 bool fingersClear(const vpp_motion::Kinematics& tool, const Eigen::Isometry3d& pose,
                   const vpp_motion::ArmVector& at, double approach, double pregrasp, const FingerCheck& f,
-                  const char* where, std::string* why) {
-  return setNotKept(tool, pose, at, approach, pregrasp, f, where, why) < 0;
+                  const char* where, std::string* why, Blocker* kind) {
+  return setNotKept(tool, pose, at, approach, pregrasp, f, where, why, kind) < 0;
 }
 
 // The arm at `pick` whose approach keeps every set's clearance: `nearest` (the IK solution
@@ -144,16 +152,17 @@ std::optional<vpp_motion::ArmVector> clearPickBranch(const vpp_motion::Kinematic
                                                      const Eigen::Isometry3d& pick,
                                                      const vpp_motion::ArmVector& nearest,
                                                      const vpp_motion::ArmVector& seed, const FingerCheck& f,
-                                                     std::string* why) {
+                                                     std::string* why, Blocker* kind) {
   constexpr int kPickBranches = 8;
-  const int failed = setNotKept(tool, pick, nearest, f.approach, f.pregrasp, f, "pick", why);
+  const int failed = setNotKept(tool, pick, nearest, f.approach, f.pregrasp, f, "pick", why, kind);
   if (failed < 0) return nearest;
   if (!f.sets[failed].to_pregrasp) return std::nullopt;
   std::mt19937 rng(2);
   for (const auto& q : tool.solveIkMany(pick, seed, kPickBranches, vpp_motion::IkOptions{}, &rng)) {
     std::string other;
+    Blocker other_kind = Blocker::kNone;
     if (vpp_motion::linfDistance(q, nearest) > 0.1 &&
-        fingersClear(tool, pick, q, f.approach, f.pregrasp, f, "pick", &other))
+        fingersClear(tool, pick, q, f.approach, f.pregrasp, f, "pick", &other, &other_kind))
       return q;
   }
   return std::nullopt;
@@ -177,6 +186,7 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
   std::vector<Option> options;
   int blocked = 0;  // grasps left out: too near a neighbour or fixture, or the arm in the scene
   std::string blocked_by;
+  Blocker blocked_kind = Blocker::kNone;
   for (size_t i = 0; i < 4 * tilts.size(); ++i) {
     // Quarter turns of the face frame about its normal give the grasps, each tilt in turn
     // until one gives any.
@@ -202,13 +212,13 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
       if (fingers.model && !fingers_checked) {
         fingers_checked = true;
         fingers.model->setFingerOpening(fingers.pick_opening);
-        const auto branch =
-            clearPickBranch(tool, backOff(grasp, grasp_offset), at_pick.q, seed, fingers, &blocked_by);
+        const auto branch = clearPickBranch(tool, backOff(grasp, grasp_offset), at_pick.q, seed, fingers,
+                                            &blocked_by, &blocked_kind);
         bool clear = branch.has_value();
         if (clear) pick_q = *branch;
         fingers.model->setFingerOpening(fingers.place_opening);
-        clear = clear &&
-                fingersClear(tool, put, line.to, place.above, place.above, fingers, "place", &blocked_by);
+        clear = clear && fingersClear(tool, put, line.to, place.above, place.above, fingers, "place",
+                                      &blocked_by, &blocked_kind);
         if (!clear) {
           ++blocked;
           break;
@@ -250,6 +260,7 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
   GraspChoice out = best ? best->choice : GraspChoice{};
   out.blocked = blocked;
   out.blocked_by = blocked_by;
+  out.blocked_kind = blocked_kind;
   return out;
 }
 

@@ -43,6 +43,21 @@ void addFixturesNear(const vpp_world::SceneSpec& scene, const Eigen::Vector3d& c
 
 using detail::format;
 
+namespace {
+
+// A grasp refusal that another object in view, or the same one later, may not meet.
+bool isBlocked(Outcome o) {
+  return o == Outcome::kBlockedByNeighbour || o == Outcome::kBlockedByFixture ||
+         o == Outcome::kPregraspUnreachable;
+}
+
+Outcome outcomeOfException(const std::exception& e) {
+  const auto* f = dynamic_cast<const TaskFailure*>(&e);
+  return f ? f->outcome : Outcome::kInternal;
+}
+
+}  // namespace
+
 std::vector<double> HeldObject::toNumbers() const {
   std::vector<double> v;
   for (const ObjectFace* f : {&in_tool, &picked}) {
@@ -88,10 +103,12 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
   SequenceResult r;
   std::string cube_label;  // the cube in hand, for cube_messages
   try {
-    if (!goal.target.allFinite()) throw TaskFailure("the target holds NaN or infinity");
-    if (!std::isfinite(goal.yaw)) throw TaskFailure("the target yaw is not a number");
+    if (!goal.target.allFinite())
+      throw TaskFailure(Outcome::kInvalidGoal, "the target holds NaN or infinity");
+    if (!std::isfinite(goal.yaw)) throw TaskFailure(Outcome::kInvalidGoal, "the target yaw is not a number");
     if (goal.all_cubes && !(goal.row_step.allFinite() && goal.row_step.norm() >= 1.2 * config_.edge))
       throw TaskFailure(
+          Outcome::kInvalidGoal,
           "all_cubes needs a row_step of at least 1.2 cube edges: the cubes would land on each other");
     if (goal.all_cubes) {
       // A cube turned from the row is longer along it: at 45 deg, 70.7 mm for a 50 mm edge.
@@ -99,19 +116,23 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
       const double along = config_.edge * (std::abs(std::cos(turn)) + std::abs(std::sin(turn)));
       if (goal.row_step.norm() < along + 0.002)
         throw TaskFailure(
+            Outcome::kInvalidGoal,
             format("all_cubes: turned %.0f deg from the row, the cubes are ", turn * 180 / M_PI) +
-            format("%.1f mm long along it; a row_step of %.1f mm would have them touch", along * 1e3,
-                   goal.row_step.norm() * 1e3));
+                format("%.1f mm long along it; a row_step of %.1f mm would have them touch", along * 1e3,
+                       goal.row_step.norm() * 1e3));
     }
-    if (goal.stack && goal.all_cubes) throw TaskFailure("stack and all_cubes exclude each other");
-    if (goal.onto_cube && goal.all_cubes) throw TaskFailure("onto_cube and all_cubes exclude each other");
+    if (goal.stack && goal.all_cubes)
+      throw TaskFailure(Outcome::kInvalidGoal, "stack and all_cubes exclude each other");
+    if (goal.onto_cube && goal.all_cubes)
+      throw TaskFailure(Outcome::kInvalidGoal, "onto_cube and all_cubes exclude each other");
     std::vector<Eigen::Vector3d> placed;  // not to be picked again when still in view
     Eigen::Vector3d target = goal.target;
     if (goal.named_cube && (goal.all_cubes || goal.stack))
-      throw TaskFailure("a goal naming its cube moves that one cube: not with all_cubes or stack");
+      throw TaskFailure(Outcome::kInvalidGoal,
+                        "a goal naming its cube moves that one cube: not with all_cubes or stack");
     named_cube_ = goal.named_cube;
     if (!(goal.above_place >= 0) || !std::isfinite(goal.above_place))
-      throw TaskFailure("above_place must be zero (the task's) or a positive height");
+      throw TaskFailure(Outcome::kInvalidGoal, "above_place must be zero (the task's) or a positive height");
     above_place_ = goal.above_place > 0 ? goal.above_place : config_.above_place;
     found_below_ = 0;
     if (goal.onto_cube) {
@@ -137,9 +158,11 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
     if (goal.all_cubes) r.message = std::to_string(r.cubes_placed) + " cubes placed";
     if (goal.stack) r.message = "a tower of " + std::to_string(r.cubes_placed) + " cubes built";
     r.success = true;
+    r.outcome = Outcome::kSucceeded;
   } catch (const std::exception& e) {
     ports_.stop();
     r.success = false;
+    r.outcome = outcomeOfException(e);
     r.message = e.what();
     if (!cube_label.empty()) r.cube_messages.push_back(cube_label + ": " + e.what());
   }
@@ -150,7 +173,8 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
 SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::Vector3d& target, double yaw) {
   SequenceResult r;
   try {
-    if (!target.allFinite() || !std::isfinite(yaw)) throw TaskFailure("put-down: the target is not finite");
+    if (!target.allFinite() || !std::isfinite(yaw))
+      throw TaskFailure(Outcome::kInvalidGoal, "put-down: the target is not finite");
     above_place_ = config_.above_place;
     placed_ = nullptr;
     grasp_width_ = held.grasp_width;
@@ -168,11 +192,13 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
     if (!ports_.holding()) throw CubeDropped("put-down: the object slipped out of the gripper");
     placeHeld(held.in_tool, placeGeometry(target, yaw, held.picked), yaw, &r);
     r.success = true;
+    r.outcome = Outcome::kSucceeded;
     r.cubes_placed = 1;
     r.message = format("put down (seen %.1f mm from the target)", r.verified_err * 1e3);
   } catch (const std::exception& e) {
     ports_.stop();
     r.success = false;
+    r.outcome = outcomeOfException(e);
     r.message = e.what();
   }
   r.last_seen = last_seen_;
@@ -300,7 +326,8 @@ void PickPlaceSequence::pickAndPlace(ObjectFace face, const Eigen::Vector3d& cub
       break;
     } catch (const RetryableFailure& f) {
       if (attempt >= config_.max_pick_attempts)
-        throw TaskFailure(std::string(f.what()) + " (after " + std::to_string(attempt) + " attempts)");
+        throw TaskFailure(f.outcome,
+                          std::string(f.what()) + " (after " + std::to_string(attempt) + " attempts)");
       face = recover(f.what(), attempt, face.centre());
     }
   }
@@ -323,7 +350,9 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   // The pre-place as joints on the IK branch whose straight line down reaches the place.
   const auto put_down = straightLineConfigs(tool_, backOff(place, place_geometry.above), place,
                                             put_down_seed_.value_or(config_.q_observe));
-  if (!put_down.ok) throw TaskFailure("pre-place: no straight put-down reaches the place with this grasp");
+  if (!put_down.ok)
+    throw TaskFailure(Outcome::kOutOfReach,
+                      "pre-place: no straight put-down reaches the place with this grasp");
   // The last centimetres set the cube onto the surface: planned without it. The moves run
   // on without a stop between them. A cube that slipped a little in the fingers meets the
   // surface first and stops the arm short: then it is down.
@@ -386,12 +415,14 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
   seen_placed_ = face.centre();
   r->verified_err = (seen_placed_ - target).norm();
   if (r->verified_err > config_.verify_tolerance)
-    throw TaskFailure(format("final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
+    throw TaskFailure(Outcome::kPlacedOffTarget,
+                      format("final look: the cube is %.1f mm from the target (tolerance %.1f mm)",
                              r->verified_err * 1e3, config_.verify_tolerance * 1e3));
   // The top face seen from above is the grasped one, its dot fixing its x axis.
   const double turned = std::abs(std::remainder(faceYaw(face.pose) - yaw, 2 * M_PI));
   if (turned > config_.verify_yaw_tolerance)
     throw TaskFailure(
+        Outcome::kPlacedOffTarget,
         format("final look: the cube is turned %.1f deg from the yaw asked (tolerance %.1f deg)",
                turned * 180 / M_PI, config_.verify_yaw_tolerance * 180 / M_PI));
   // The cubes this goal put down beside it, where the frame shows one near its target (a
@@ -410,14 +441,17 @@ void PickPlaceSequence::verify(const Eigen::Isometry3d& place, const Eigen::Vect
     if (!nearest || d > 3 * config_.verify_tolerance) continue;
     const double off = (p - target).norm() * 1e3;
     if (d > config_.verify_tolerance)
-      throw TaskFailure(format(
-          "final look: the cube put down %.0f mm from this one is %.1f mm off its target", off, d * 1e3));
+      throw TaskFailure(
+          Outcome::kPlacedOffTarget,
+          format("final look: the cube put down %.0f mm from this one is %.1f mm off its target", off,
+                 d * 1e3));
     // Cubes of one goal share its yaw (the cube under an onto_cube goal has its own); a face
     // seen from above is the one that was grasped.
     if (i < found_below_) continue;
     const double turn = std::abs(std::remainder(faceYaw(nearest->pose) - yaw, 2 * M_PI));
     if (-nearest->pose.linear().col(2).z() > 0.9 && turn > config_.verify_yaw_tolerance)
-      throw TaskFailure(format("final look: the cube put down %.0f mm from this one is turned %.1f deg", off,
+      throw TaskFailure(Outcome::kPlacedOffTarget,
+                        format("final look: the cube put down %.0f mm from this one is turned %.1f deg", off,
                                turn * 180 / M_PI));
   }
 }
@@ -450,9 +484,10 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
     const double offset = graspOffset(face);
     const auto line = backingOff(tool_, backOff(grasp_seen, offset), *approach_branch_, h - offset);
     if (line.back().first < h - offset - 0.005)
-      throw TaskFailure(format("pre-grasp: the arm's branch clear of the scene leaves IK %.0f cm ",
+      throw TaskFailure(Outcome::kPregraspUnreachable,
+                        format("pre-grasp: the arm's branch clear of the scene leaves IK %.0f cm ",
                                (line.back().first + offset) * 100) +
-                        "above the face");
+                            "above the face");
     ports_.moveJoints(line.back().second, 0, "pre-grasp");
   };
   const double lowest = std::min(config_.lowest_pregrasp, config_.pregrasp_distance);
@@ -505,7 +540,7 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
   } catch (const TaskFailure& f) {
     // A refused plan (the line out of IK from where the servo left the arm, seen in the
     // all_cubes rostest): from above the cube again, the pre-grasp is planned afresh.
-    throw RetryableFailure(f.what());
+    throw RetryableFailure(f.what(), f.outcome);
   }
   const ObjectFace held{grasp.inverse() * face.pose, face.size};
   ports_.closingOn(HeldObject{held, picked_, grasp_width_});
@@ -562,8 +597,9 @@ PlaceGeometry PickPlaceSequence::placeGeometry(const Eigen::Vector3d& target, do
 Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const PlaceGeometry& place) {
   // The open fingers pass 1 mm a side at the least (the poses are within 1 mm).
   if (top.graspWidth() + 0.002 > config_.open)
-    throw TaskFailure(format("the object is %.0f mm across its narrower side: ", top.graspWidth() * 1e3) +
-                      format("wider than the gripper opens (%.0f mm)", config_.open * 1e3));
+    throw TaskFailure(Outcome::kTooWide,
+                      format("the object is %.0f mm across its narrower side: ", top.graspWidth() * 1e3) +
+                          format("wider than the gripper opens (%.0f mm)", config_.open * 1e3));
   GraspChoice narrow;
   for (const bool wide : {false, true}) {
     const double width = wide ? top.size.head<2>().maxCoeff() : top.graspWidth();
@@ -599,9 +635,11 @@ Eigen::Isometry3d PickPlaceSequence::chooseGrasp(const ObjectFace& top, const Pl
     }
   }
   if (narrow.blocked > 0)
-    throw TaskFailure("no grasp of the cube clears its neighbours and fixtures (" +
-                      std::to_string(narrow.blocked) + " reach the place; " + narrow.blocked_by + ")");
-  throw TaskFailure("the place target is out of reach (no grasp of the cube reaches it)");
+    throw TaskFailure(outcomeOf(narrow.blocked_kind),
+                      "no grasp of the cube clears its neighbours and fixtures (" +
+                          std::to_string(narrow.blocked) + " reach the place; " + narrow.blocked_by + ")");
+  throw TaskFailure(Outcome::kOutOfReach,
+                    "the place target is out of reach (no grasp of the cube reaches it)");
 }
 
 ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
@@ -620,8 +658,10 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
   };
   for (const auto& f : seen)
     if (!named_cube && !same(f, chosen) && !putDown(f.centre())) candidates.push_back(f);
-  std::string blocked, detail;     // the first object left with a neighbour or fixture in the way, and why
-  std::string unreachable;         // the first failure of an object whose grasps do not reach
+  std::string blocked, detail;  // the first object left with a neighbour or fixture in the way, and why
+  Outcome blocked_outcome = Outcome::kBlockedByNeighbour;
+  std::string unreachable;  // the first failure of an object whose grasps do not reach
+  Outcome unreachable_outcome = Outcome::kOutOfReach;
   bool unreachable_first = false;  // that object is perception's choice
   for (const auto& face : candidates) {
     const Eigen::Vector3d centre = face.centre();
@@ -661,6 +701,7 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
         beside.solids.push_back(vpp_motion::makeBox(box, o.size));
         beside.names.push_back("a neighbour");
       }
+      beside.neighbours = others.size();
       addFixturesNear(config_.scene, centre, kFixtureReach, centre.z(), &beside.solids, &beside.names);
       addFixturesNear(config_.scene, centre, kFixtureReach, INFINITY, &whole.solids, &whole.names);
       addFixturesNear(config_.scene, centre, INFINITY, INFINITY, &scene.solids, &scene.names);
@@ -677,27 +718,30 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
       // Out of reach, or too wide for the gripper: the others seen are tried (this face may
       // be a second, spurious one of a cube that is not), and the goal's failure is this
       // one's when none will do either.
-      if (std::string(f.what()).rfind("no grasp of the cube clears", 0) != 0) {
-        if (unreachable.empty()) unreachable = f.what(), unreachable_first = &face == &candidates.front();
+      if (!isBlocked(f.outcome)) {
+        if (unreachable.empty()) {
+          unreachable = f.what(), unreachable_outcome = f.outcome;
+          unreachable_first = &face == &candidates.front();
+        }
         continue;
       }
       if (blocked.empty()) {
         detail = f.what();
-        const bool neighbour = detail.find("a neighbour") != std::string::npos;
-        const bool beyond = detail.find("leaves IK") != std::string::npos;
+        blocked_outcome = f.outcome;
         blocked = format("the object at (%.3f, %.3f) has ", centre.x(), centre.y()) +
-                  (beyond      ? "no grasp whose pre-grasp the arm reaches"
-                   : neighbour ? "a neighbour in the way of every grasp"
-                               : "a fixture in the way of every grasp");
+                  (f.outcome == Outcome::kPregraspUnreachable  ? "no grasp whose pre-grasp the arm reaches"
+                   : f.outcome == Outcome::kBlockedByNeighbour ? "a neighbour in the way of every grasp"
+                                                               : "a fixture in the way of every grasp");
       }
     }
   }
   if (!unreachable.empty() && (blocked.empty() || unreachable_first))
-    throw TaskFailure(candidates.size() > 1
+    throw TaskFailure(unreachable_outcome,
+                      candidates.size() > 1
                           ? unreachable + ", and no other object in view has a grasp that will do"
                           : unreachable);
-  if (named_cube) throw TaskFailure(blocked + " (" + detail + ")");
-  throw TaskFailure(blocked + ", and so has every other object in view (" + detail + ")");
+  if (named_cube) throw TaskFailure(blocked_outcome, blocked + " (" + detail + ")");
+  throw TaskFailure(blocked_outcome, blocked + ", and so has every other object in view (" + detail + ")");
 }
 
 Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {
@@ -713,9 +757,9 @@ Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {
     if (d < best) best = d, below = c;
   }
   if (best > SequenceGoal::kOntoCubeRadius)
-    throw TaskFailure(format("onto_cube: no cube seen within %.0f mm of (%.3f, ",
-                             SequenceGoal::kOntoCubeRadius * 1e3, point.x()) +
-                      format("%.3f) in x and y", point.y()));
+    throw TaskFailure(Outcome::kNoObjectSeen, format("onto_cube: no cube seen within %.0f mm of (%.3f, ",
+                                                     SequenceGoal::kOntoCubeRadius * 1e3, point.x()) +
+                                                  format("%.3f) in x and y", point.y()));
   ports_.feedback("detect", format("putting it on the cube at (%.3f, %.3f, ", below.x(), below.y()) +
                                 format("%.3f)", below.z()));
   return below;

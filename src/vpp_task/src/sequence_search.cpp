@@ -96,7 +96,7 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
   try {
     return lookFromTheSide(points, placed, &why);
   } catch (const NoCubeSeen&) {
-    throw TaskFailure(dropped + "; " + why);
+    throw TaskFailure(Outcome::kObjectDropped, dropped + "; " + why);
   }
 }
 

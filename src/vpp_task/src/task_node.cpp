@@ -75,6 +75,10 @@ static_assert(ArmFailure::kGoalToleranceViolated ==
 using vpp_task::NoCubeSeen;
 using Failure = vpp_task::TaskFailure;
 using Retryable = vpp_task::RetryableFailure;
+constexpr vpp_task::Outcome kNotReady = vpp_task::Outcome::kNotReady,
+                            kInvalidGoal = vpp_task::Outcome::kInvalidGoal,
+                            kGripperFailed = vpp_task::Outcome::kGripperFailed,
+                            kPerceptionFailed = vpp_task::Outcome::kPerceptionFailed;
 struct GoalCanceled : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -272,9 +276,11 @@ class TaskNode : public vpp_task::TaskPorts {
       }
       const vpp_msgs::PickPlaceResult result = execute(goal.getGoal());
       std::lock_guard<std::mutex> l(goals_mutex_);
-      if (cancel_requested_ && !result.success)
-        goal.setCanceled(result, result.message);
-      else if (result.success)
+      if (cancel_requested_ && !result.success) {
+        vpp_msgs::PickPlaceResult canceled = result;
+        canceled.error_code = vpp_msgs::PickPlaceResult::CANCELED;
+        goal.setCanceled(canceled, result.message);
+      } else if (result.success)
         goal.setSucceeded(result);
       else
         goal.setAborted(result, result.message);
@@ -321,6 +327,7 @@ class TaskNode : public vpp_task::TaskPorts {
       m.status.status = actionlib_msgs::GoalStatus::ABORTED;
       m.status.text = text;
       m.result.success = false;
+      m.result.error_code = vpp_msgs::PickPlaceResult::INTERRUPTED;
       m.result.message = text;
       m.result.verified_err = -1;
       orphan_pub_.publish(m);
@@ -472,7 +479,7 @@ class TaskNode : public vpp_task::TaskPorts {
   double fingerGap() {
     std::lock_guard<std::mutex> l(mutex_);
     if (!fingerReadingFresh())
-      throw Failure("no recent joint state of the finger joint '" + finger_joint_ + "'");
+      throw Failure(kNotReady, "no recent joint state of the finger joint '" + finger_joint_ + "'");
     return finger_gap_;
   }
 
@@ -515,7 +522,7 @@ class TaskNode : public vpp_task::TaskPorts {
 
   vpp_motion::ArmVector joints() override {
     std::lock_guard<std::mutex> l(mutex_);
-    if (!have_joints_) throw Failure("no joint states");
+    if (!have_joints_) throw Failure(kNotReady, "no joint states");
     return joints_;
   }
 
@@ -575,7 +582,7 @@ class TaskNode : public vpp_task::TaskPorts {
     } else if (callOnce(name, s, &why)) {
       return;
     }
-    throw Failure(what + ": the call to " + name + " failed twice (" + why + ")");
+    throw Failure(kNotReady, what + ": the call to " + name + " failed twice (" + why + ")");
   }
 
   // One call on its own thread, so that a server that never answers cannot hold the task:
@@ -715,7 +722,7 @@ class TaskNode : public vpp_task::TaskPorts {
     });
     if (!done) {
       arm_.cancelGoal();
-      throw Failure(what + ": the arm did not finish");
+      throw Failure(vpp_task::Outcome::kArmFailed, what + ": the arm did not finish");
     }
     const auto r = arm_.getResult();
     const actionlib::SimpleClientGoalState state = arm_.getState();
@@ -766,7 +773,8 @@ class TaskNode : public vpp_task::TaskPorts {
   void checkPlan(const vpp_msgs::MotionPlan& p, const std::string& what, double t0) {
     phase_[kPlanning] += now() - t0;
     if (p.error_code != 0)
-      throw Failure(what + ": planning failed (" + std::to_string(p.error_code) + "): " + p.message);
+      throw vpp_task::PlanFailure(
+          what + ": planning failed (" + std::to_string(p.error_code) + "): " + p.message, p.error_code);
   }
 
   // Asks `service` for a plan from where the arm is (the task's joint states, fresh after
@@ -892,9 +900,10 @@ class TaskNode : public vpp_task::TaskPorts {
     };
     const bool ended = waitUntil([&] { return clear() || gripper_.getState().isDone(); },
                                  config_.gripper_result_timeout, config_.gripper_result_timeout);
-    if (!ended) throw Failure(what + ": the fingers did not open clear of the object");
+    if (!ended) throw Failure(kGripperFailed, what + ": the fingers did not open clear of the object");
     if (!clear() && gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
-      throw Failure(what + ": the gripper refused or failed: " + gripper_.getState().getText());
+      throw Failure(kGripperFailed,
+                    what + ": the gripper refused or failed: " + gripper_.getState().getText());
     phase_[kManipulation] += now() - t0;
   }
 
@@ -905,9 +914,10 @@ class TaskNode : public vpp_task::TaskPorts {
     g.command.max_effort = grip_force_;
     sendGripper(g);
     if (!waitDone(gripper_, config_.gripper_result_timeout, config_.gripper_result_timeout))
-      throw Failure(what + ": the gripper did not finish");
+      throw Failure(kGripperFailed, what + ": the gripper did not finish");
     if (gripper_.getState() != actionlib::SimpleClientGoalState::SUCCEEDED)
-      throw Failure(what + ": the gripper refused or failed: " + gripper_.getState().getText());
+      throw Failure(kGripperFailed,
+                    what + ": the gripper refused or failed: " + gripper_.getState().getText());
     phase_[kManipulation] += now() - t0;
     // Stalled short of the commanded gap while closing: something is between the fingers,
     // and the fingers hold it as long as they stay near the gap they stalled at.
@@ -992,11 +1002,12 @@ class TaskNode : public vpp_task::TaskPorts {
     }
     // Still dark: not "no cube", which would end an all_cubes goal as done.
     if (dark)
-      throw Failure(what + ": no cube seen: the frames stayed dark for " +
-                    std::to_string(int(std::round(dark_frame_wait_))) + " s (" + why + ")");
+      throw Failure(kPerceptionFailed, what + ": no cube seen: the frames stayed dark for " +
+                                           std::to_string(int(std::round(dark_frame_wait_))) + " s (" + why +
+                                           ")");
     const std::string message = what + ": no cube seen in three frames (" + why + ")";
     if (answered) throw NoCubeSeen(message);
-    throw Failure(message);
+    throw Failure(kPerceptionFailed, message);
   }
 
   static vpp_task::ObjectFace objectFace(const vpp_msgs::CubeFace& f, const Eigen::Isometry3d& camera) {
@@ -1032,7 +1043,7 @@ class TaskNode : public vpp_task::TaskPorts {
     try {
       return tf2::transformToEigen(tf_buffer_.lookupTransform("world", h.frame_id, h.stamp));
     } catch (const tf2::TransformException& e) {
-      throw Failure(std::string("no transform world <- ") + h.frame_id + ": " + e.what());
+      throw Failure(kNotReady, std::string("no transform world <- ") + h.frame_id + ": " + e.what());
     }
   }
 
@@ -1072,7 +1083,7 @@ class TaskNode : public vpp_task::TaskPorts {
 
   vpp_world::PinholeIntrinsics intrinsics() {
     std::lock_guard<std::mutex> l(mutex_);
-    if (intrinsics_.fx <= 0) throw Failure("no camera_info has arrived");
+    if (intrinsics_.fx <= 0) throw Failure(kNotReady, "no camera_info has arrived");
     return intrinsics_;
   }
 
@@ -1301,7 +1312,7 @@ class TaskNode : public vpp_task::TaskPorts {
     try {
       const vpp_task::ObjectFace face_world = detect("servo: look", {}, nullptr);
       if (-face_world.pose.linear().col(2).z() < config_.top_face_min_cos)
-        throw Failure("servo: the face seen is not the top one");
+        throw Failure(vpp_task::Outcome::kGraspFailed, "servo: the face seen is not the top one");
       const Eigen::Isometry3d pregrasp =
           vpp_task::backOff(vpp_task::graspToolPose(face_world, tool_kin_.tipPose(joints()).linear().col(0)),
                             pregrasp_distance_);
@@ -1327,15 +1338,15 @@ class TaskNode : public vpp_task::TaskPorts {
     const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(dependency_timeout_);
     while (!(arm_.isServerConnected() && gripper_.isServerConnected())) {
       if (!ros::ok() || ros::WallTime::now() > give_up)
-        throw Failure("the arm's or the gripper's action server is not up after " +
-                      std::to_string(dependency_timeout_) + " s");
+        throw Failure(kNotReady, "the arm's or the gripper's action server is not up after " +
+                                     std::to_string(dependency_timeout_) + " s");
       ros::WallDuration(0.05).sleep();
     }
     for (const char* service : {"perception/detect", "vpp_motion/plan_to_joints", "vpp_motion/plan_to_pose",
                                 "vpp_motion/plan_cartesian"})
       if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
-        throw Failure(std::string("service ") + service + " is not up after " +
-                      std::to_string(dependency_timeout_) + " s");
+        throw Failure(kNotReady, std::string("service ") + service + " is not up after " +
+                                     std::to_string(dependency_timeout_) + " s");
     // A goal sent as the stack starts may come before the first joint state.
     for (;;) {
       {
@@ -1343,8 +1354,8 @@ class TaskNode : public vpp_task::TaskPorts {
         if (have_joints_ && fingerReadingFresh()) break;
       }
       if (!ros::ok() || ros::WallTime::now() > give_up)
-        throw Failure("no joint state with the arm's joints and " + finger_joint_ +
-                      " on joint_states after " + std::to_string(dependency_timeout_) + " s");
+        throw Failure(kNotReady, "no joint state with the arm's joints and " + finger_joint_ +
+                                     " on joint_states after " + std::to_string(dependency_timeout_) + " s");
       ros::WallDuration(0.02).sleep();
     }
   }
@@ -1371,18 +1382,20 @@ class TaskNode : public vpp_task::TaskPorts {
       if (goal->use_tag) {
         target_cube_ = tagCube(goal->tag_id);
         if (target_cube_ < 0)
-          throw Failure(
-              "tag id " + std::to_string(goal->tag_id) + " is on no tagged cube or box (config/tags.yaml: " +
-              std::to_string(tags_.cube_count) + " tagged cubes and " + std::to_string(tags_.box_count) +
-              " boxes, object k's ids those of the first of its kind + 6 k)");
+          throw Failure(kInvalidGoal, "tag id " + std::to_string(goal->tag_id) +
+                                          " is on no tagged cube or box (config/tags.yaml: " +
+                                          std::to_string(tags_.cube_count) + " tagged cubes and " +
+                                          std::to_string(tags_.box_count) +
+                                          " boxes, object k's ids those of the first of its kind + 6 k)");
       }
       if (goal->onto_cube && !goal->use_target)
-        throw Failure("onto_cube needs use_target: the target's x and y choose the cube below");
+        throw Failure(kInvalidGoal, "onto_cube needs use_target: the target's x and y choose the cube below");
       if (goal->use_target) {
         tf2::fromMsg(goal->target, g.target);
       } else {
         const auto place_it = scene_.places.find(region);
-        if (place_it == scene_.places.end()) throw Failure("unknown target region '" + region + "'");
+        if (place_it == scene_.places.end())
+          throw Failure(kInvalidGoal, "unknown target region '" + region + "'");
         g.target = place_it->second;
         const auto approach = scene_.place_approach.find(region);
         if (approach != scene_.place_approach.end()) g.above_place = approach->second;
@@ -1392,7 +1405,8 @@ class TaskNode : public vpp_task::TaskPorts {
       std::string why;
       if (held_ && !putDownHeld(&why)) {
         put_down_failed = true;
-        throw Failure("the fingers still hold an object from before: " + why);
+        throw Failure(vpp_task::Outcome::kStillHolding,
+                      "the fingers still hold an object from before: " + why);
       }
       phase_.fill(0);  // the cycle starts once everything it needs is up
       start = now();
@@ -1409,6 +1423,8 @@ class TaskNode : public vpp_task::TaskPorts {
       cancellable_ = false;
       stop();
       r.success = false;
+      const auto* f = dynamic_cast<const Failure*>(&ex);
+      r.outcome = f ? f->outcome : vpp_task::Outcome::kInternal;
       r.message = ex.what();
     }
     target_cube_ = kAnyCube;
@@ -1427,6 +1443,7 @@ class TaskNode : public vpp_task::TaskPorts {
     record().deleteParam("goal_active");
     if (!r.success) ROS_WARN("task: failed: %s", r.message.c_str());
     result.success = r.success;
+    result.error_code = static_cast<uint8_t>(r.outcome);
     result.message = r.message;
     result.cubes_placed = r.cubes_placed;
     result.cube_messages = r.cube_messages;

@@ -263,7 +263,7 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
   const auto touching = box(centre + Eigen::Vector3d(0, cube.edge + 0.0005, 0), 0.0);
   vpp_task::FingerCheck check;
   check.model = &fingers;
-  check.sets = {{{touching}, {"touching neighbour"}, 0.003}};
+  check.sets = {{{touching}, {"touching neighbour"}, 0.003, false, 1}};
   check.pick_opening = cube.edge + 0.02;
   check.place_opening = cube.edge + 0.02;
   check.approach = cube.edge + 0.02;
@@ -275,11 +275,21 @@ TEST_F(GraspChoiceTest, ThePlaceIsCheckedAtTheReleasesOpeningAgainstTheCubesPutD
   const Eigen::Vector3d finger_axis_at_place = tool.tipPose(alone.place.to).linear().col(1);
   check.sets = {{{touching, box(g.target + 0.069 * finger_axis_at_place, g.yaw)},
                  {"touching neighbour", "cube put down"},
-                 0.003}};
+                 0.003,
+                 false,
+                 2}};
   const auto wide = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
                                           Eigen::Vector3d::UnitX(), kObserve, check);
   EXPECT_FALSE(wide.ok);
   EXPECT_EQ(wide.blocked, 4);
+  EXPECT_EQ(wide.blocked_kind, vpp_task::Blocker::kNeighbour) << wide.blocked_by;
+  // The same solids counted as fixtures: what blocks is said by the set, not by a name.
+  check.sets[0].neighbours = 0;
+  EXPECT_EQ(vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset, g,
+                                  Eigen::Vector3d::UnitX(), kObserve, check)
+                .blocked_kind,
+            vpp_task::Blocker::kFixture);
+  check.sets[0].neighbours = 2;
   check.place_opening = cube.edge + 0.01;
   const auto narrow = vpp_task::chooseGrasp(tool, {face, Eigen::Vector3d::Constant(cube.edge)}, kGraspOffset,
                                             g, Eigen::Vector3d::UnitX(), kObserve, check);
@@ -323,6 +333,7 @@ TEST_F(GraspChoiceTest, ATiltedGraspReachesAFloorCubeTheShelfBlocksFromAbove) {
   EXPECT_FALSE(from_above.ok);
   EXPECT_GT(from_above.blocked, 0);
   EXPECT_NE(from_above.blocked_by.find("shelf_"), std::string::npos) << from_above.blocked_by;
+  EXPECT_EQ(from_above.blocked_kind, vpp_task::Blocker::kFixture) << from_above.blocked_by;
   const auto tilted = vpp_task::chooseGrasp(tool, c.face, kGraspOffset, c.place, Eigen::Vector3d::UnitX(),
                                             kObserve, c.check, false, kAcceleration, {0.0, 0.3, -0.3});
   ASSERT_TRUE(tilted.ok) << tilted.blocked_by;

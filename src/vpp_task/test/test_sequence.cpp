@@ -67,7 +67,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   void moveJoints(const vpp_motion::ArmVector& goal, double, const std::string& what) override {
     if (what == refuse_move) {
       if (--refusals <= 0) refuse_move.clear();
-      throw vpp_task::TaskFailure(what + ": planning failed (-2): no plan in the time allowed");
+      throw vpp_task::PlanFailure(what + ": planning failed (-5): no plan in the time allowed", -5);
     }
     q = goal;
     moved(what);
@@ -78,8 +78,8 @@ class KinematicWorld : public vpp_task::TaskPorts {
   void moveLine(const Eigen::Isometry3d& pose, const std::string& what) override {
     if (what == "approach" && refused_approaches > 0) {
       --refused_approaches;
-      throw vpp_task::TaskFailure(what +
-                                  ": planning failed (-6): no IK within the limits at 55% of the line");
+      throw vpp_task::PlanFailure(what + ": planning failed (-6): no IK within the limits at 55% of the line",
+                                  -6);
     }
     if (stall_put_down && what == "put down") {
       reach(vpp_task::backOff(pose, 0.001), what);
@@ -225,7 +225,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
   void reach(const Eigen::Isometry3d& pose, const std::string& what) {
     std::mt19937 rng(1);
     const auto r = tool.solveIk(pose, q, {}, &rng);
-    if (!r.ok) throw vpp_task::TaskFailure(what + ": planning failed (-4): no IK solution");
+    if (!r.ok) throw vpp_task::PlanFailure(what + ": planning failed (-4): no IK solution", -4);
     q = r.q;
     moved(what);
   }
@@ -449,6 +449,7 @@ TEST_F(Sequence, EveryLookOfOnePickIsOfTheCubeTheFirstLookChose) {
   world.largest_in_later_looks = 1;
   const auto r = run(goalAt("shelf", 0.5));
   ASSERT_TRUE(r.success) << r.message;
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kSucceeded);
   EXPECT_EQ(r.pick_attempts, 1);
   EXPECT_LT((world.cubes[0].translation() - world.scene.places.at("shelf")).norm(), 1e-5);
   EXPECT_LT((world.cubes[1].translation() - neighbour.translation()).norm(), 1e-9) << "the neighbour moved";
@@ -527,6 +528,7 @@ TEST_F(Sequence, AnObjectWiderThanTheGripperOpensIsLeftAndAnotherPicked) {
   world.moves.clear();
   const auto alone = runWithFingers(goalAt("shelf", 0.5));
   EXPECT_FALSE(alone.success);
+  EXPECT_EQ(alone.outcome, vpp_task::Outcome::kTooWide);
   EXPECT_EQ(alone.message,
             "the object is 90 mm across its narrower side: wider than the gripper opens (85 mm)");
   EXPECT_TRUE(world.moves.empty());
@@ -544,13 +546,16 @@ TEST_F(Sequence, ANamedCubeBlockedOnEveryAxisFailsAndNoOtherIsTaken) {
   goal.named_cube = true;
   const auto r = runWithFingers(goal);
   EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kBlockedByNeighbour) << r.message;
   EXPECT_NE(r.message.find("has a neighbour in the way of every grasp"), std::string::npos) << r.message;
   EXPECT_EQ(r.message.find("every other cube"), std::string::npos) << r.message;
   for (size_t i = 0; i < before.size(); ++i)
     EXPECT_LT((world.cubes[i].translation() - before[i].translation()).norm(), 1e-9) << "cube " << i;
   goal.all_cubes = true;
   goal.row_step = Eigen::Vector3d(0, 0.07, 0);
-  EXPECT_NE(runWithFingers(goal).message.find("not with all_cubes"), std::string::npos);
+  const auto refused = runWithFingers(goal);
+  EXPECT_EQ(refused.outcome, vpp_task::Outcome::kInvalidGoal);
+  EXPECT_NE(refused.message.find("not with all_cubes"), std::string::npos);
 }
 
 // A missed grasp, a refused straight approach, a cube lost while servoing: each is retried
@@ -588,6 +593,7 @@ TEST_F(Sequence, TheThirdMissedGraspEndsTheGoalWithTheCubeLeftWhereItWas) {
   world.misses = 5;
   const auto r = run(goalAt("bowl", 0));
   EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kGraspFailed);
   EXPECT_EQ(r.message, "grasp: the gripper closed on nothing (after 3 attempts)");
   EXPECT_EQ(r.cube_messages.size(), 1u);
   EXPECT_EQ(world.stops, 1);
@@ -602,6 +608,7 @@ TEST_F(Sequence, ANonsenseApproachHeightIsRefusedBeforeAnyMove) {
     g.above_place = above;
     const auto r = run(g);
     EXPECT_FALSE(r.success);
+    EXPECT_EQ(r.outcome, vpp_task::Outcome::kInvalidGoal);
     EXPECT_EQ(r.message, "above_place must be zero (the task's) or a positive height");
     EXPECT_TRUE(world.moves.empty());
     EXPECT_LT((world.cubes[0].translation() - Eigen::Vector3d(0.55, 0.0, 0.175)).norm(), 1e-9);
@@ -611,6 +618,7 @@ TEST_F(Sequence, ANonsenseApproachHeightIsRefusedBeforeAnyMove) {
 TEST_F(Sequence, NoCubeInViewEndsTheGoalAtTheObservePoseWithoutAMove) {
   const auto r = run(goalAt("bowl", 0));
   EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kNoObjectSeen);
   EXPECT_NE(r.message.find("no cube seen"), std::string::npos) << r.message;
   EXPECT_TRUE(world.moves.empty()) << "the arm starts at q_ob";
   EXPECT_EQ(world.stops, 1);
@@ -785,6 +793,7 @@ TEST_F(Sequence, ACubeOnTheFloorInFrontOfTheShelfIsRefusedWithoutTiltedGrasps) {
   config.grasp_tilts = {0.0};
   const auto r = slipOnTheWayTo("shelf", Eigen::Vector3d(0.514, 0.448, 0.026), 0.5, 0);
   EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kBlockedByFixture) << r.message;
   EXPECT_NE(r.message.find("has a fixture in the way of every grasp"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("shelf_"), std::string::npos) << r.message;
 }
@@ -822,6 +831,7 @@ TEST_F(Sequence, ACubeAgainstTheBowlsOtherWallIsGraspedWithTheFingersAlongThatWa
 TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere) {
   const auto r = slipIntoTheBowl(0.404, -0.601, 2.12, 2.38);
   EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kBlockedByFixture) << r.message;
   EXPECT_NE(r.message.find("has a fixture in the way of every grasp"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("from bowl/wall_"), std::string::npos) << r.message;
   EXPECT_EQ(std::count(world.moves.begin(), world.moves.end(), "approach"), 1) << "the first pick's only";
@@ -950,6 +960,7 @@ TEST_F(Sequence, ACubeLandingOffItsSpotFailsTheFinalLook) {
   world.nudge_on_release = Eigen::Vector3d(0.02, 0, 0);
   const auto r = run(goalAt("table_spot", 0));
   EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kPlacedOffTarget);
   EXPECT_EQ(r.message, "final look: the cube is 20.0 mm from the target (tolerance 10.0 mm)");
   EXPECT_NEAR(r.verified_err, 0.02, 1e-5);
   ASSERT_TRUE(r.last_seen) << "the result says where the cube is";

@@ -39,6 +39,7 @@ struct WorldShape {
 struct ClosestPair {
   double distance = 0;
   std::string first, second;  // shape and obstacle (or shape) names
+  int request_obstacle = -1;  // `second`'s index among the request obstacles, when it is one
 };
 
 class CollisionModel {

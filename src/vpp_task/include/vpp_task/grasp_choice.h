@@ -12,6 +12,7 @@
 #include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp.h"
+#include "vpp_task/outcome.h"
 
 namespace vpp_task {
 
@@ -53,7 +54,8 @@ struct GraspChoice {
   double transit_s = 0;    // jointTravelTime from the seed to the pick, to the pre-place, and back
   int blocked = 0;         // grasps reaching pick and place left out: too near a neighbour or fixture
   std::string blocked_by;  // the closest pair of the last one left out
-  double tilt = 0;         // rad: the approach tilted about the closing axis (tiltedGrasp)
+  Blocker blocked_kind = Blocker::kNone;  // and what it was too near
+  double tilt = 0;                        // rad: the approach tilted about the closing axis (tiltedGrasp)
   // The arm at the pick (the grasp backed off grasp_offset); other_branch: not on the IK
   // branch nearest the seed, whose approach a link of the arm would not keep clear of the
   // scene. The approach is clear on this one: the pre-grasp is reached on it.
@@ -69,6 +71,7 @@ struct ObstacleSet {
   std::vector<std::string> names;
   double clearance = 0.003;
   bool to_pregrasp = false;
+  size_t neighbours = 0;  // the first this many solids are objects, the rest fixtures
 };
 
 // The fingers against what is near: `model` is the robot alone, each of `sets` in turn its

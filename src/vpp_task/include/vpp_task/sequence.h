@@ -16,37 +16,47 @@
 #include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp_choice.h"
+#include "vpp_task/outcome.h"
 #include "vpp_world/gripper_rating.h"
 #include "vpp_world/scene_spec.h"
 
 namespace vpp_task {
 
-// Why a step failed; the message names the step and its cause.
+// Why a step failed: `outcome` says what happened (the goal's error_code), the message
+// names the step and its cause for people.
 struct TaskFailure : std::runtime_error {
-  explicit TaskFailure(const std::string& what) : std::runtime_error(what) {}
+  TaskFailure(Outcome outcome, const std::string& what) : std::runtime_error(what), outcome(outcome) {}
+  Outcome outcome;
 };
 
 // A failure worth another grasp attempt from above the cube (a missed grasp, the cube
 // lost from view while servoing, a face from the pre-grasp that is not the top one).
 struct RetryableFailure : TaskFailure {
-  explicit RetryableFailure(const std::string& what) : TaskFailure(what) {}
+  explicit RetryableFailure(const std::string& what, Outcome outcome = Outcome::kGraspFailed)
+      : TaskFailure(outcome, what) {}
 };
 
 // Perception answered and saw no cube (none not yet placed).
 struct NoCubeSeen : TaskFailure {
-  explicit NoCubeSeen(const std::string& what) : TaskFailure(what) {}
+  explicit NoCubeSeen(const std::string& what) : TaskFailure(Outcome::kNoObjectSeen, what) {}
 };
 
 // The cube slipped out of the fingers after the grasp (the arm stopped where it noticed):
 // it is looked for again from q_ob, once.
 struct CubeDropped : TaskFailure {
-  explicit CubeDropped(const std::string& what) : TaskFailure(what) {}
+  explicit CubeDropped(const std::string& what) : TaskFailure(Outcome::kObjectDropped, what) {}
 };
 
 // The arm's controller failed a trajectory; code as vpp_msgs/FollowJointTrajectory's.
 struct ArmFailure : TaskFailure {
   static constexpr int kGoalToleranceViolated = -5;
-  ArmFailure(const std::string& what, int code) : TaskFailure(what), code(code) {}
+  ArmFailure(const std::string& what, int code) : TaskFailure(Outcome::kArmFailed, what), code(code) {}
+  int code;
+};
+
+// A planned move the motion node refused or failed; `code` is vpp_msgs/MotionPlan's error_code.
+struct PlanFailure : TaskFailure {
+  PlanFailure(const std::string& what, int code) : TaskFailure(Outcome::kPlanningFailed, what), code(code) {}
   int code;
 };
 
@@ -208,6 +218,7 @@ struct SequenceGoal {
 
 struct SequenceResult {
   bool success = false;
+  Outcome outcome = Outcome::kInternal;  // kSucceeded with success
   std::string message;
   int cubes_placed = 0;
   std::vector<std::string> cube_messages;  // a line per cube tried
