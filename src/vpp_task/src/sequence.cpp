@@ -140,6 +140,8 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
       found_below_ = 1;
       target = placed.back() + Eigen::Vector3d(0, 0, config_.edge);
     }
+    // A target given by a point may stand on an object: found in the first look.
+    support_check_ = !goal.all_cubes && !goal.stack && !goal.onto_cube;
     const int cubes = goal.all_cubes || goal.stack ? config_.max_cubes : 1;
     for (int k = 0; k < cubes; ++k) {
       cube_label = "cube " + std::to_string(k + 1);
@@ -223,7 +225,7 @@ void PickPlaceSequence::toObserve() {
 // Cube k from the first look at q_ob to its target. A cube that slips out in transit is
 // looked for again from q_ob (then from above where it slipped out) and picked anew, once; *none_left when,
 // in a later round of all_cubes, no cube is left in view.
-void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double yaw,
+void PickPlaceSequence::placeOne(int k, Eigen::Vector3d target, double yaw,
                                  std::vector<Eigen::Vector3d>* placed, SequenceResult* r, bool* none_left) {
   std::string dropped;   // why the cube was lost in transit, once it was
   bool staged = false;   // put down on the table once to be grasped anew
@@ -241,6 +243,7 @@ void PickPlaceSequence::placeOne(int k, const Eigen::Vector3d& target, double ya
     try {
       face = look("first look", *placed, nullptr);
       for (const auto& f : ports_.facesSeen()) taken.push_back(f.centre());
+      if (support_check_ && k == 0 && dropped.empty() && !after_staging) onSupport(&target, placed, &face);
     } catch (const NoCubeSeen& e) {
       if (after_staging || (dropped.empty() && k == 0)) throw;
       if (dropped.empty()) {
@@ -742,6 +745,38 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
                           : unreachable);
   if (named_cube) throw TaskFailure(blocked_outcome, blocked + " (" + detail + ")");
   throw TaskFailure(blocked_outcome, blocked + ", and so has every other object in view (" + detail + ")");
+}
+
+void PickPlaceSequence::onSupport(Eigen::Vector3d* target, std::vector<Eigen::Vector3d>* placed,
+                                  ObjectFace* chosen) {
+  const double e = config_.edge;
+  const std::vector<ObjectFace> seen = ports_.facesSeen();
+  const ObjectFace* under = nullptr;
+  for (const auto& f : seen) {
+    // Its top where the bottom of a cube at the target would be (within half an edge), and
+    // under it (their centres less than an edge apart in x and y).
+    const Eigen::Vector3d c = f.centre();
+    const double top = c.z() + 0.5 * topFace(f).size.z(), bottom = target->z() - 0.5 * e;
+    if ((c - *target).head<2>().norm() < e && std::abs(top - bottom) < 0.5 * e) under = &f;
+  }
+  if (!under) return;
+  const Eigen::Vector3d below = under->centre();
+  const auto isUnder = [&](const ObjectFace& f) { return (f.centre() - below).norm() < 0.03; };
+  const ObjectFace* other = nullptr;
+  if (!isUnder(*chosen)) other = chosen;
+  for (const auto& f : seen)
+    if (!other && !isUnder(f)) other = &f;
+  if (!other)
+    throw TaskFailure(
+        Outcome::kInvalidGoal,
+        format("the target stands on the object at (%.3f, %.3f, ", below.x(), below.y()) +
+            format("%.3f), the only one in view: it is not picked to be put on itself", below.z()));
+  ports_.feedback("detect", format("the target stands on the object at (%.3f, %.3f, ", below.x(), below.y()) +
+                                format("%.3f): putting another on it", below.z()));
+  *chosen = *other;
+  placed->push_back(below);
+  found_below_ = placed->size();
+  *target = below + Eigen::Vector3d(0, 0, 0.5 * topFace(*under).size.z() + 0.5 * e);
 }
 
 Eigen::Vector3d PickPlaceSequence::cubeSeenNear(const Eigen::Vector3d& point) {

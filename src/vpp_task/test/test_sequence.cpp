@@ -1060,6 +1060,34 @@ TEST_F(Sequence, OntoCubePutsTheOtherCubeOnTheOneSeenNearTheTarget) {
     EXPECT_LT((world.cubes[i].translation() - before[i].translation()).norm(), 1e-9);
 }
 
+// A target given as a point one edge above a cube (onto_cube not asked): the cube under it
+// is never the one picked; another seen goes on top of it, and alone it is refused.
+TEST_F(Sequence, ATargetStandingOnACubeHasAnotherPutOnItAndAloneIsRefusedBeforeAnyMove) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  addCube(under.x(), under.y(), 0.2);  // under the camera: perception's choice
+  addCube(under.x() - 0.12, under.y() + 0.05, -1.0);
+  const Eigen::Vector3d below = world.cubes[0].translation();
+  vpp_task::SequenceGoal g;
+  g.target = below + Eigen::Vector3d(0.004, -0.003, world.cube.edge);
+  g.yaw = 0.2;
+  const auto r = run(g);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_LT((world.cubes[0].translation() - below).norm(), 1e-9) << "the cube below moved";
+  EXPECT_LT((world.cubes[1].translation() - (below + Eigen::Vector3d(0, 0, world.cube.edge))).norm(), 1e-5)
+      << "the other cube is on it, as onto_cube puts it";
+  EXPECT_TRUE(world.said("): putting another on it"));
+  world.cubes.resize(1);
+  world.moves.clear();
+  const auto alone = run(g);
+  EXPECT_FALSE(alone.success);
+  EXPECT_EQ(alone.outcome, vpp_task::Outcome::kInvalidGoal) << alone.message;
+  EXPECT_NE(alone.message.find("the only one in view: it is not picked to be put on itself"),
+            std::string::npos)
+      << alone.message;
+  EXPECT_TRUE(world.moves.empty()) << "the arm starts at q_ob";
+  EXPECT_LT((world.cubes[0].translation() - below).norm(), 1e-9);
+}
+
 TEST_F(Sequence, BadGoalsAndAnUnreachableTargetAreRefusedBeforeTheCubeIsTouched) {
   addCube(0.55, 0.0, 0.0);
   vpp_task::SequenceGoal nan_target = goalAt("bowl", 0);

@@ -247,8 +247,13 @@ class PickPlaceSequence {
 
  private:
   void toObserve();
-  void placeOne(int k, const Eigen::Vector3d& target, double yaw, std::vector<Eigen::Vector3d>* placed,
+  void placeOne(int k, Eigen::Vector3d target, double yaw, std::vector<Eigen::Vector3d>* placed,
                 SequenceResult* r, bool* none_left);
+  // A target standing on an object seen in the first look (its bottom on that object's top):
+  // that object is never the one picked. Another seen becomes `chosen`, `target` its place on
+  // top (as onto_cube's) and the object below joins `placed`; with no other in view, the goal
+  // is refused (kInvalidGoal) before anything moves.
+  void onSupport(Eigen::Vector3d* target, std::vector<Eigen::Vector3d>* placed, ObjectFace* chosen);
   void pickAndPlace(ObjectFace face, const Eigen::Vector3d& target, double yaw, SequenceResult* r);
   // ports_.detect of the object handled, keeping where it was seen.
   ObjectFace look(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
@@ -341,7 +346,8 @@ class PickPlaceSequence {
   Eigen::Vector3d seen_placed_ = Eigen::Vector3d::Zero();   // the last final look's cube centre
   bool named_cube_ = false;                                 // the goal's SequenceGoal::named_cube
   double above_place_ = 0;                                  // m: this goal's pre-place height
-  size_t found_below_ = 0;  // leading entries of *placed_ not put down by this goal (onto_cube's)
+  size_t found_below_ = 0;      // leading entries of *placed_ not put down by this goal (onto_cube's)
+  bool support_check_ = false;  // the goal's one target may stand on an object (onSupport)
 };
 
 }  // namespace vpp_task
