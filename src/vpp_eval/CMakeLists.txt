@@ -38,8 +38,12 @@ add_executable(handeye_error src/handeye_error_main.cpp)
 target_link_libraries(handeye_error ${vpp_perception_LIBRARIES} ${vpp_sim_LIBRARIES})
 add_executable(calibrate_camera src/calibrate_camera_main.cpp)
 target_link_libraries(calibrate_camera ${catkin_LIBRARIES} ${OpenCV_LIBS})
+# bench_plan's independent check of planned paths (MuJoCo's contacts).
+add_library(vpp_eval_path_check src/mujoco_path_check.cpp)
+target_link_libraries(vpp_eval_path_check ${vpp_motion_LIBRARIES} ${vpp_sim_LIBRARIES})
 add_executable(bench_plan src/bench_plan_main.cpp)
-target_link_libraries(bench_plan ${vpp_motion_LIBRARIES} ${vpp_sim_LIBRARIES} ${vpp_ros_LIBRARIES} ${OMPL_LIBRARIES})
+target_link_libraries(bench_plan vpp_eval_path_check ${vpp_motion_LIBRARIES} ${vpp_sim_LIBRARIES} ${vpp_ros_LIBRARIES}
+  ${OMPL_LIBRARIES})
 
 # Nodes: the demo's drivers and one stack's share of the task benchmark.
 add_executable(observe_demo src/observe_demo_node.cpp)
@@ -58,8 +62,10 @@ add_executable(bench_chaos src/bench_chaos_node.cpp)
 add_dependencies(bench_chaos ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_chaos ${catkin_LIBRARIES})
 
-install(TARGETS bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter bench_chaos
+install(TARGETS vpp_eval_path_check bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter bench_chaos
   bench_handeye handeye_error
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
@@ -71,6 +77,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_perception_rendered ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
   target_include_directories(test_perception_rendered PRIVATE src)
   target_compile_definitions(test_perception_rendered PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
+    VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
+  # bench_plan's MuJoCo check: free configurations have no contact, held or not; one in the table has.
+  catkin_add_gtest(test_mujoco_path_check test/test_mujoco_path_check.cpp)
+  target_link_libraries(test_mujoco_path_check vpp_eval_path_check ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_mujoco_path_check PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
     VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
   # AprilTags painted in the renderer: detection, statuses and pose against ground truth.
   catkin_add_gtest(test_tags_rendered test/test_tags_rendered.cpp)

@@ -19,6 +19,7 @@
 #include <set>
 #include <sstream>
 
+#include "vpp_eval/mujoco_path_check.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/plan_queries.h"
@@ -48,72 +49,6 @@ std::string fileText(const std::string& path) {
   s << f.rdbuf();
   return s.str();
 }
-
-// MuJoCo's contacts of the robot (and a held cube) with anything but the cubes on the
-// table, the fingers open: the independent check.
-class MujocoCheck {
- public:
-  // `excluded`: link pairs the planner's model leaves out by design (CollisionModel::
-  // excludedPairs); their URDF primitives may touch without the real links doing so.
-  MujocoCheck(const std::string& urdf, const std::string& config,
-              const std::vector<std::pair<std::string, std::string>>& excluded)
-      : m_(vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(vpp_sim::loadSceneInputs(urdf, config)))),
-        d_(vpp_sim::makeData(m_.get())) {
-    for (int g = 0; g < m_->ngeom; ++g) {
-      const char* body = mj_id2name(m_.get(), mjOBJ_BODY, m_->geom_bodyid[g]);
-      const std::string name = body ? body : "";
-      cube_geom_.push_back(name.rfind("cube_", 0) == 0 ? (name == "cube_0" ? 2 : 1) : 0);
-      // The held cube's box, not only its corner spheres, against the world.
-      if (name == "cube_0" && m_->geom_contype[g] == vpp_sim::kCubeBoxContype)
-        m_->geom_conaffinity[g] |= vpp_sim::kContactWorld;
-    }
-    auto link = [](const std::string& capsule) { return capsule.substr(0, capsule.find('/')); };
-    for (const auto& [a, b] : excluded) {
-      const int ba = mj_name2id(m_.get(), mjOBJ_BODY, link(a).c_str());
-      const int bb = mj_name2id(m_.get(), mjOBJ_BODY, link(b).c_str());
-      if (ba >= 0 && bb >= 0) excluded_.emplace(std::min(ba, bb), std::max(ba, bb));
-    }
-    for (const char* j : {"gripper_finger_left_joint", "gripper_finger_right_joint"})
-      d_->qpos[m_->jnt_qposadr[vpp_sim::jointId(m_.get(), j)]] = 0.0425;
-  }
-  // Contacts at q; `held` puts cube 0 at the tool pose.
-  int contacts(const vpp_motion::ArmVector& q, const Eigen::Isometry3d* held) {
-    vpp_sim::setArmPositions(m_.get(), d_.get(), std::vector<double>(q.begin(), q.end()));
-    if (held) {
-      vpp_sim::setCubePose(m_.get(), d_.get(), 0, held->translation(), Eigen::Quaterniond(held->linear()));
-    } else {
-      vpp_sim::setCubePose(m_.get(), d_.get(), 0, Eigen::Vector3d(-0.8, -0.5, 0.025),
-                           Eigen::Quaterniond::Identity());
-    }
-    mj_fwdPosition(m_.get(), d_.get());
-    int n = 0;
-    for (int c = 0; c < d_->ncon; ++c) {
-      const int a = cube_geom_[d_->contact[c].geom1], b = cube_geom_[d_->contact[c].geom2];
-      if (a == 1 || b == 1) continue;  // the table's cubes are not obstacles of this benchmark
-      if (d_->contact[c].dist >= 0) continue;
-      const int b1 = m_->geom_bodyid[d_->contact[c].geom1], b2 = m_->geom_bodyid[d_->contact[c].geom2];
-      if (excluded_.count({std::min(b1, b2), std::max(b1, b2)})) continue;
-      const bool robot_a = m_->geom_bodyid[d_->contact[c].geom1] != 0 && a == 0;
-      const bool robot_b = m_->geom_bodyid[d_->contact[c].geom2] != 0 && b == 0;
-      if (a == 2 || b == 2) {
-        if (robot_a || robot_b) continue;  // the held cube touching the fingers is holding
-      }
-      ++n;
-      if (std::getenv("VPP_BENCH_DEBUG")) {
-        const char* g1 = mj_id2name(m_.get(), mjOBJ_GEOM, d_->contact[c].geom1);
-        const char* g2 = mj_id2name(m_.get(), mjOBJ_GEOM, d_->contact[c].geom2);
-        std::fprintf(stderr, "contact %s %s dist %.4f\n", g1 ? g1 : "?", g2 ? g2 : "?", d_->contact[c].dist);
-      }
-    }
-    return n;
-  }
-
- private:
-  vpp_sim::ModelPtr m_;
-  vpp_sim::DataPtr d_;
-  std::vector<int> cube_geom_;  // 0 not a cube, 1 a table cube, 2 the held cube
-  std::set<std::pair<int, int>> excluded_;
-};
 
 struct Row {
   std::string planner, kind;
@@ -154,7 +89,7 @@ int main(int argc, char** argv) {
     const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
     const double cube_edge = vpp_world::loadCubeSpec(config + "/cube.yaml").edge;
     vpp_motion::CollisionModel model(kin, urdf, scene);
-    MujocoCheck mujoco(urdf, config, model.excludedPairs());
+    vpp_eval::MujocoPathCheck mujoco(urdf, config, model.excludedPairs());
     std::map<std::string, std::string> summary;  // key -> JSON value
 
     // --- IK on random reachable poses, seeded from q_ob.
