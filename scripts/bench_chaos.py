@@ -89,6 +89,8 @@ def summarise(rows, wall_s, seed):
         sub = [r for r in rows if r["fault"] == kind]
         t = tally(sub)
         t["first_failure_causes"] = causes([r for r in sub if r["first_success"] != "1"], "first_message")
+        t["first_failure_codes"] = bench_task.count_codes([r for r in sub if r["first_success"] != "1"],
+                                                          "first_error_code")
         t["unplaced_causes"] = causes([r for r in sub if r["placed"] != "1"],
                                       "second_message" if any(r["resent"] == "1" for r in sub) else "first_message")
         s["by_fault"][kind] = t

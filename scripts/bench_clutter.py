@@ -68,6 +68,7 @@ def summarise_rows(rows):
         "placed_rate": placed / cubes if cubes else 0.0,
         "placed_ci95": bench_task.wilson_interval(placed, cubes),
         "false_successes": sum(int(r["false_successes"]) for r in rows),
+        "failures_by_code": bench_task.count_codes([r for r in rows if int(r["placed"]) < int(r["cubes"])]),
         "neighbours_disturbed": sum(int(r["disturbed"]) for r in rows),
         "scenes_cleared": sum(int(r["placed"]) == int(r["cubes"]) for r in rows),
         "median_cycle_per_cube_s": bench_task.median(per_cube) if per_cube else None,

@@ -130,6 +130,23 @@ def wilson_interval(successes, n, z=1.959964):
     return [max(0.0, centre - half), min(1.0, centre + half)]
 
 
+def error_code_name(code):
+    """The PickPlace result constant of an error_code column ('no_result': the benchmark got none)."""
+    from vpp_msgs.msg import PickPlaceResult
+    names = {v: k.lower() for k, v in vars(PickPlaceResult).items() if k.isupper() and isinstance(v, int)}
+    c = int(code) if str(code).lstrip("-").isdigit() else -1
+    return names.get(c, "no_result" if c < 0 else "unknown_%d" % c)
+
+
+def count_codes(rows, key="error_code"):
+    """How many rows ended with each error code, by its name."""
+    counts = {}
+    for r in rows:
+        name = error_code_name(r.get(key, -1))
+        counts[name] = counts.get(name, 0) + 1
+    return dict(sorted(counts.items(), key=lambda kv: -kv[1]))
+
+
 def summarise(rows, wall_s, args):
     ok = [r for r in rows if r["success"] == "1"]
     failures = {}
@@ -187,6 +204,7 @@ def summarise(rows, wall_s, args):
                                                                               if r.get("object") == kind]))}
                       for kind in sorted({r.get("object", "marked") for r in rows})},
         "failures": failures,
+        "failures_by_code": count_codes([r for r in rows if r["success"] != "1"]),
         "by_region": {reg: {"trials": sum(r["region"] == reg for r in rows),
                             "successes": sum(r["region"] == reg for r in ok),
                             "median_cycle_s": median(f("cycle_s", [r for r in ok if r["region"] == reg]))}

@@ -76,7 +76,7 @@ class VizMarkers:
 
     def on_detections(self, d):
         ms = [self.cube("detected", i, d.header, f.cube_pose, [0.15, 0.35, 1.0, 0.85], 1.0)
-              for i, f in enumerate(d.faces) if f.status == "ok"]
+              for i, f in enumerate(d.faces) if f.status == f.OK]
         if ms:
             self.pub.publish(MarkerArray(markers=ms))
 

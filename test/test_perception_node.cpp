@@ -56,7 +56,7 @@ TEST_F(PerceptionNode, DetectsASpawnedCubeWithin2mmOfGroundTruth) {
     ASSERT_TRUE(detect.response.success) << detect.response.message;
     const auto& d = detect.response.detections;
     ASSERT_GE(d.chosen, 0);
-    EXPECT_EQ(d.faces[d.chosen].status, "ok");
+    EXPECT_EQ(d.faces[d.chosen].status, vpp_msgs::CubeFace::OK);
     const Eigen::Isometry3d world_T_camera = tf2::transformToEigen(
         tf_buffer_->lookupTransform("world", d.header.frame_id, d.header.stamp, ros::Duration(5)));
     Eigen::Isometry3d camera_T_cube;
@@ -134,15 +134,15 @@ TEST_F(PerceptionNode, BadFramesGetAClearStatusAndTheNodeKeepsRunning) {
     return vpp_msgs::CubeDetections();
   };
   const auto mono = send("mono8", 1024, 1024, 1024, 1024, 0);
-  EXPECT_EQ(mono.status, "bad_image");
+  EXPECT_EQ(mono.status, vpp_msgs::CubeDetections::BAD_IMAGE);
   EXPECT_NE(mono.message.find("encoding"), std::string::npos) << mono.message;
   const auto size = send("rgb8", 640, 480, 1024, 1024, 0);
-  EXPECT_EQ(size.status, "bad_image");
+  EXPECT_EQ(size.status, vpp_msgs::CubeDetections::BAD_IMAGE);
   EXPECT_NE(size.message.find("camera_info"), std::string::npos) << size.message;
   const auto empty = send("rgb8", 0, 0, 0, 0, 0);
-  EXPECT_EQ(empty.status, "bad_image");
+  EXPECT_EQ(empty.status, vpp_msgs::CubeDetections::BAD_IMAGE);
   const auto black = send("rgb8", 1024, 1024, 1024, 1024, 0);
-  EXPECT_EQ(black.status, "dark_frame") << black.message;
+  EXPECT_EQ(black.status, vpp_msgs::CubeDetections::DARK_FRAME) << black.message;
   EXPECT_EQ(black.chosen, -1);
   EXPECT_TRUE(black.faces.empty()) << "no pose published as valid";
   // Still alive: its detect service answers.

@@ -27,7 +27,7 @@ TEST(PerceptionTags, EveryBoardTagIsFoundWhereTheBoardLies) {
   ros::Subscriber sub = nh.subscribe<vpp_msgs::TagDetections>(
       "perception/tags", 5, [&](const vpp_msgs::TagDetectionsConstPtr& d) {
         std::lock_guard<std::mutex> l(m);
-        if (d->status == "ok" && d->header.stamp >= settled) last = d;
+        if (d->status == vpp_msgs::TagDetections::OK && d->header.stamp >= settled) last = d;
       });
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(120);
   while (ros::ok() && ros::WallTime::now() < end) {
@@ -46,7 +46,7 @@ TEST(PerceptionTags, EveryBoardTagIsFoundWhereTheBoardLies) {
       buffer.lookupTransform("world", last->header.frame_id, last->header.stamp, ros::Duration(5)));
   int seen = 0;
   for (const auto& t : last->tags) {
-    ASSERT_EQ(t.status, "ok") << "tag " << t.id;
+    ASSERT_EQ(t.status, vpp_msgs::TagDetection::OK) << "tag " << t.id;
     const int index = t.id - tags.board.first_id;
     ASSERT_TRUE(index >= 0 && index < tags.board.count()) << "tag " << t.id << " is not the board's";
     EXPECT_DOUBLE_EQ(t.size, tags.board.tag_size);

@@ -137,6 +137,7 @@ class Fault {
 struct Attempt {
   bool done = false, success = false;
   std::string state, message;
+  int error_code = -1;                  // the result's (PickPlaceResult's constants); -1: none came
   std::optional<Eigen::Vector3d> seen;  // the result's last_seen
 };
 
@@ -215,7 +216,7 @@ int main(int argc, char** argv) {
          "first_success,first_message,resent,second_state,second_success,second_message,placed,false_success,"
          "lost,lost_why,off_table,off_table_why,contacts,contact,limit_violations,limit_worst,max_speed_"
          "ratio,recover_s,place_err_mm,"
-         "yaw_err_deg\n";
+         "yaw_err_deg,first_error_code,second_error_code\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int run = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(run), 0xc4a05u};
@@ -321,6 +322,7 @@ int main(int argc, char** argv) {
         const auto r = task.getResult();
         a.success = r && r->success;
         a.message = r ? r->message : "";
+        a.error_code = r ? r->error_code : -1;
         if (r && !r->last_seen.empty()) {
           Eigen::Vector3d p;
           tf2::fromMsg(r->last_seen[0], p);
@@ -405,7 +407,8 @@ int main(int argc, char** argv) {
         << vpp_eval::csvQuoted(lost_why) << ',' << int(!off_why.empty()) << ','
         << vpp_eval::csvQuoted(off_why) << ',' << touched << ',' << vpp_eval::csvQuoted(contact) << ','
         << beyond << ',' << vpp_eval::csvQuoted(limit_worst) << ',' << limits.maxSpeedRatio() << ','
-        << recover << ',' << judged.err_m * 1e3 << ',' << judged.yaw_err * 180 / M_PI << '\n';
+        << recover << ',' << judged.err_m * 1e3 << ',' << judged.yaw_err * 180 / M_PI << ','
+        << first_try.error_code << ',' << second.error_code << '\n';
     csv.flush();
     if (place_s >= 0) ROS_INFO("bench_chaos: run %d: the place motion lasted %.2f s", run, place_s);
     ROS_INFO("bench_chaos: run %d (%s, %s at %s): %s%s; %s", run, region.c_str(), kind.c_str(),

@@ -181,7 +181,7 @@ int main(int argc, char** argv) {
   };
   std::ofstream csv(out_csv);
   csv << "scene,seed,cubes,region,task_success,claimed,placed,false_successes,disturbed,cycle_s,wall_s,"
-         "max_level_offset_mm,touching,message\n";
+         "max_level_offset_mm,touching,message,error_code\n";
   for (int s = 0; s < scenes + touching + towers && ros::ok(); ++s) {
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(s)};
     std::mt19937 rng(seq);
@@ -240,8 +240,10 @@ int main(int argc, char** argv) {
       rounds.push_back(now);
     });
     vpp_msgs::PickPlaceResult r;
+    int error_code = -1;  // the result's; -1: none came
     if (task.waitForResult(ros::Duration(900))) {
       r = *task.getResult();
+      error_code = r.error_code;
     } else {
       task.cancelGoal();
       r.message = "no result in 900 s";
@@ -276,7 +278,7 @@ int main(int argc, char** argv) {
     csv << s << ',' << spawn.request.rng_seed << ',' << n << ',' << region << ',' << int(r.success) << ','
         << r.cubes_placed << ',' << placed << ',' << false_successes << ',' << disturbed_total << ','
         << r.total_time << ',' << wall << ',' << max_offset * 1e3 << ',' << int(touch) << ','
-        << vpp_eval::csvQuoted(r.message) << '\n';
+        << vpp_eval::csvQuoted(r.message) << ',' << error_code << '\n';
     csv.flush();
     ROS_INFO(
         "bench_clutter: scene %d: %d cubes to the %s: %d placed (the task said %d), %d disturbed, %.1f s "

@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
          "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
          "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,redraws,object,"
-         "bound_s,bound_arm_s,bound_gripper_s,bound_camera_s,contacts,contact,message\n";
+         "bound_s,bound_arm_s,bound_gripper_s,bound_camera_s,contacts,contact,message,error_code\n";
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -249,8 +249,10 @@ int main(int argc, char** argv) {
     }
     task.sendGoal(goal);
     vpp_msgs::PickPlaceResult r;
+    int error_code = -1;  // the result's; -1: none came
     if (task.waitForResult(ros::Duration(300))) {
       r = *task.getResult();
+      error_code = r.error_code;
     } else {
       task.cancelGoal();
       r.message = "no result in 300 s";
@@ -290,7 +292,7 @@ int main(int argc, char** argv) {
             : tags.isBox(named) ? "box"
                                 : "tagged_cube")
         << ',' << b.total() << ',' << b.arm << ',' << b.gripper << ',' << b.camera << ',' << touched << ','
-        << vpp_eval::csvQuoted(contact) << ',' << vpp_eval::csvQuoted(r.message) << '\n';
+        << vpp_eval::csvQuoted(contact) << ',' << vpp_eval::csvQuoted(r.message) << ',' << error_code << '\n';
     csv.flush();
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,

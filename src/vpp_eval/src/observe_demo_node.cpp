@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
       double worst_mm = 0;
       int ok = 0;
       for (const auto& f : d.faces) {
-        if (f.status != "ok") continue;
+        if (f.status != vpp_msgs::CubeFace::OK) continue;
         ++ok;
         Eigen::Isometry3d camera_T_cube;
         tf2::fromMsg(f.cube_pose, camera_T_cube);

@@ -1,5 +1,8 @@
 # The AprilTags (tag36h11) of one frame; published by perception only while subscribed.
 Header header                      # the image's
-string status                      # ok (at least one tag with a pose), no_tag, bad_image
-string message
+uint8 status
+uint8 OK = 0                       # at least one tag with a pose
+uint8 NO_TAG = 1
+uint8 BAD_IMAGE = 2                # the detector refused the frame
+string message                     # why, in words, when status is not OK
 vpp_msgs/TagDetection[] tags

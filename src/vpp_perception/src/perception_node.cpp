@@ -28,8 +28,65 @@ namespace {
 
 namespace enc = sensor_msgs::image_encodings;
 using vpp_perception::FaceStatus;
+using vpp_perception::TagStatus;
 
 geometry_msgs::Pose toPose(const Eigen::Isometry3d& t) { return tf2::toMsg(t); }
+
+// The core's statuses as the messages' constants.
+uint8_t faceCode(FaceStatus s) {
+  using F = vpp_msgs::CubeFace;
+  switch (s) {
+    case FaceStatus::kOk:
+      return F::OK;
+    case FaceStatus::kCutByBorder:
+      return F::CUT_BY_BORDER;
+    case FaceStatus::kNoDot:
+      return F::NO_DOT;
+    case FaceStatus::kAmbiguousDot:
+      return F::AMBIGUOUS_DOT;
+    case FaceStatus::kNotQuad:
+      return F::NOT_QUAD;
+    case FaceStatus::kEdgeOn:
+      return F::EDGE_ON;
+    case FaceStatus::kPoseFailed:
+      return F::POSE_FAILED;
+  }
+  return F::POSE_FAILED;
+}
+
+uint8_t tagCode(TagStatus s) {
+  using T = vpp_msgs::TagDetection;
+  switch (s) {
+    case TagStatus::kOk:
+      return T::OK;
+    case TagStatus::kUnknownId:
+      return T::UNKNOWN_ID;
+    case TagStatus::kCutByBorder:
+      return T::CUT_BY_BORDER;
+    case TagStatus::kTooSmall:
+      return T::TOO_SMALL;
+    case TagStatus::kPoseFailed:
+      return T::POSE_FAILED;
+  }
+  return T::POSE_FAILED;
+}
+
+// A tagged object's face (taggedCubeFaces keeps only tags of known ids).
+uint8_t tagFaceCode(TagStatus s) {
+  using F = vpp_msgs::CubeFace;
+  switch (s) {
+    case TagStatus::kOk:
+      return F::OK;
+    case TagStatus::kCutByBorder:
+      return F::CUT_BY_BORDER;
+    case TagStatus::kTooSmall:
+      return F::TOO_SMALL;
+    case TagStatus::kUnknownId:
+    case TagStatus::kPoseFailed:
+      break;
+  }
+  return F::POSE_FAILED;
+}
 
 class PerceptionNode {
  public:
@@ -75,7 +132,7 @@ class PerceptionNode {
     cv::Mat rgb;
     std::string why;
     if (!vpp_perception::rgbFromMessage(*img, *info, &rgb, &why)) {
-      out.status = "bad_image";
+      out.status = vpp_msgs::CubeDetections::BAD_IMAGE;
       out.message = why;
       ROS_WARN_THROTTLE(2, "vpp_perception: frame refused: %s", why.c_str());
       deliver(out);
@@ -100,30 +157,35 @@ class PerceptionNode {
     try {
       d = vpp_perception::detectCubes(rgb, k, cube_, options_);
     } catch (const std::exception& e) {
-      out.status = "bad_image";
+      out.status = vpp_msgs::CubeDetections::BAD_IMAGE;
       out.message = e.what();
       deliver(out);
       return;
     }
+    std::string largest;  // the largest face's status, in words
+    double largest_area = -1;
     for (const auto& f : d.faces) {
-      vpp_msgs::CubeFace m =
-          faceMessage(-1, statusName(f.status), f.status == FaceStatus::kOk, f.camera_T_face, f.camera_T_cube,
-                      f.corners, f.reprojection_rms_px, f.area_px);
+      vpp_msgs::CubeFace m = faceMessage(-1, faceCode(f.status), f.camera_T_face, f.camera_T_cube, f.corners,
+                                         f.reprojection_rms_px, f.area_px);
+      if (f.area_px > largest_area) largest_area = f.area_px, largest = statusName(f.status);
       m.size.x = m.size.y = m.size.z = cube_.edge;
       out.faces.push_back(m);
     }
+    for (const auto& t : tagged)
+      if (t.area_px > largest_area)
+        largest_area = t.area_px, largest = vpp_perception::tagStatusName(t.status);
     addTaggedFaces(tagged, &out);
     if (out.chosen < 0 && d.dark) {
-      out.status = "dark_frame";
+      out.status = vpp_msgs::CubeDetections::DARK_FRAME;
       out.message = "the frame is dark (mean byte below " +
                     std::to_string(int(vpp_perception::kDarkFrameMean)) +
                     " of 255): the lens covered or no light";
     } else if (out.chosen < 0) {
-      out.status = "no_cube";
+      out.status = vpp_msgs::CubeDetections::NO_CUBE;
       out.message = out.faces.empty() ? "no blue face or cube tag in view"
-                                      : "no usable face: the largest is " + out.faces[0].status;
+                                      : "no usable face: the largest is " + largest;
     } else {
-      out.status = "ok";
+      out.status = vpp_msgs::CubeDetections::OK;
       if (d.chosen >= 0 && out.faces[out.chosen].tag_id < 0) broadcast(out.header, d.faces[d.chosen]);
     }
     if (publish_debug_ && debug_pub_.getNumSubscribers() > 0 &&
@@ -143,14 +205,13 @@ class PerceptionNode {
   }
 
   // A face of a marked cube (tag_id -1) or of a tagged one; poses only when `ok`.
-  static vpp_msgs::CubeFace faceMessage(int tag_id, const std::string& status, bool ok,
-                                        const Eigen::Isometry3d& camera_T_face,
+  static vpp_msgs::CubeFace faceMessage(int tag_id, uint8_t status, const Eigen::Isometry3d& camera_T_face,
                                         const Eigen::Isometry3d& camera_T_cube,
                                         const vpp_perception::Quad& corners, double rms_px, double area_px) {
     vpp_msgs::CubeFace m;
     m.tag_id = tag_id;
     m.status = status;
-    if (ok) {
+    if (status == vpp_msgs::CubeFace::OK) {
       m.face_pose = toPose(camera_T_face);
       m.cube_pose = toPose(camera_T_cube);
     } else {
@@ -169,9 +230,8 @@ class PerceptionNode {
   static void addTaggedFaces(const std::vector<vpp_perception::TaggedCubeFace>& tagged,
                              vpp_msgs::CubeDetections* out) {
     for (const auto& t : tagged) {
-      vpp_msgs::CubeFace m = faceMessage(t.tag_id, vpp_perception::tagStatusName(t.status),
-                                         t.status == vpp_perception::TagStatus::kOk, t.camera_T_face,
-                                         t.camera_T_cube, t.corners, t.reprojection_rms_px, t.area_px);
+      vpp_msgs::CubeFace m = faceMessage(t.tag_id, tagFaceCode(t.status), t.camera_T_face, t.camera_T_cube,
+                                         t.corners, t.reprojection_rms_px, t.area_px);
       m.size.x = t.size.x(), m.size.y = t.size.y(), m.size.z = t.size.z();
       out->faces.push_back(m);
     }
@@ -180,7 +240,7 @@ class PerceptionNode {
         [](const vpp_msgs::CubeFace& a, const vpp_msgs::CubeFace& b) { return a.area_px > b.area_px; });
     out->chosen = -1;
     for (size_t i = 0; i < out->faces.size() && out->chosen < 0; ++i)
-      if (out->faces[i].status == "ok") out->chosen = static_cast<int>(i);
+      if (out->faces[i].status == vpp_msgs::CubeFace::OK) out->chosen = static_cast<int>(i);
   }
 
   // Every tag of the frame, and tf `tag_<id>` for each with a pose.
@@ -188,8 +248,9 @@ class PerceptionNode {
                    const std::string& error) {
     vpp_msgs::TagDetections out;
     out.header = header;
+    out.status = vpp_msgs::TagDetections::NO_TAG;
     if (!error.empty()) {
-      out.status = "bad_image";
+      out.status = vpp_msgs::TagDetections::BAD_IMAGE;
       out.message = error;
       tags_pub_.publish(out);
       return;
@@ -197,7 +258,7 @@ class PerceptionNode {
     for (const auto& t : found) {
       vpp_msgs::TagDetection m;
       m.id = t.id;
-      m.status = vpp_perception::tagStatusName(t.status);
+      m.status = tagCode(t.status);
       m.size = t.tag_size;
       m.pose.orientation.w = 1;
       if (t.status == vpp_perception::TagStatus::kOk) {
@@ -207,7 +268,7 @@ class PerceptionNode {
         if (!camera_frame_override_.empty()) tf.header.frame_id = camera_frame_override_;
         tf.child_frame_id = "tag_" + std::to_string(t.id);
         tf_.sendTransform(tf);
-        out.status = "ok";
+        out.status = vpp_msgs::TagDetections::OK;
       }
       for (int i = 0; i < 4; ++i) {
         m.corners[2 * i] = t.corners[i].x();
@@ -216,10 +277,10 @@ class PerceptionNode {
       m.reprojection_rms_px = t.reprojection_rms_px;
       out.tags.push_back(m);
     }
-    if (out.status.empty()) {
-      out.status = "no_tag";
+    if (out.status == vpp_msgs::TagDetections::NO_TAG) {
       out.message = found.empty() ? "no tag36h11 tag in view"
-                                  : "no tag with a pose: the first is " + std::string(out.tags[0].status);
+                                  : "no tag with a pose: the first is " +
+                                        std::string(vpp_perception::tagStatusName(found[0].status));
     }
     tags_pub_.publish(out);
   }
@@ -300,8 +361,8 @@ class PerceptionNode {
       return true;
     }
     res.detections = last;
-    res.success = last.status == "ok";
-    res.message = last.status == "ok" ? "ok" : last.status + ": " + last.message;
+    res.success = last.status == vpp_msgs::CubeDetections::OK;
+    res.message = res.success ? "ok" : last.message;
     return true;
   }
 

@@ -960,7 +960,7 @@ class TaskNode : public vpp_task::TaskPorts {
         continue;
       }
       // Dark frames (a covered lens) are waited out, up to ~dark_frame_wait, not counted.
-      dark = d.status == "dark_frame";
+      dark = d.status == vpp_msgs::CubeDetections::DARK_FRAME;
       if (dark) {
         const ros::WallTime t = ros::WallTime::now();
         if (dark_since.isZero()) {
@@ -968,7 +968,7 @@ class TaskNode : public vpp_task::TaskPorts {
           ROS_WARN("task: %s: the camera's frames are dark; waiting up to %.0f s for light", what.c_str(),
                    dark_frame_wait_);
         }
-        why = d.status + ": " + d.message;
+        why = d.message;
         if ((t - dark_since).toSec() < dark_frame_wait_) {
           --attempt;
           ros::WallDuration(0.1).sleep();
@@ -976,7 +976,7 @@ class TaskNode : public vpp_task::TaskPorts {
         continue;
       }
       if (!s.response.success || d.chosen < 0) {
-        why = d.status + (d.message.empty() ? "" : ": " + d.message);
+        why = d.message.empty() ? "no face to grasp" : d.message;
         answered = true;
         continue;
       }
@@ -1019,7 +1019,7 @@ class TaskNode : public vpp_task::TaskPorts {
     faces_seen_.clear();
     std::vector<Eigen::Vector3d> centres;
     for (const auto& f : d.faces) {
-      if (f.status != "ok") continue;
+      if (f.status != vpp_msgs::CubeFace::OK) continue;
       Eigen::Vector3d c;
       tf2::fromMsg(f.cube_pose.position, c);
       c = camera * c;
@@ -1062,7 +1062,7 @@ class TaskNode : public vpp_task::TaskPorts {
       vpp_task::FaceSighting s;
       const bool counts = only_cube == kAnyCube || (only_cube == kMarkedOnly && f.tag_id < 0) ||
                           (only_cube >= 0 && f.tag_id >= 0 && tagCube(f.tag_id) == only_cube);
-      s.ok = f.status == "ok" && counts;
+      s.ok = f.status == vpp_msgs::CubeFace::OK && counts;
       tf2::fromMsg(f.cube_pose.position, s.cube_centre);
       s.face_z = toEigen(f.face_pose).linear().col(2);
       out.push_back(s);
@@ -1228,7 +1228,7 @@ class TaskNode : public vpp_task::TaskPorts {
         frame->corners.push_back(corners(f.corners));
         frame->poses.push_back(toEigen(f.face_pose));
       }
-      frame->status = d->status + ": " + d->message;
+      frame->status = d->message;
       return true;
     }
     // The tagged object's faces, each from its tag (vpp_world::faceInTagFrame).
@@ -1241,17 +1241,16 @@ class TaskNode : public vpp_task::TaskPorts {
         const Eigen::Vector3d size = node_.tags_.faceSizeOfTag(t.id);
         const Eigen::Isometry3d face = toEigen(t.pose) * vpp_world::faceInTagFrame(size);
         vpp_task::FaceSighting s;
-        s.ok = t.status == "ok";
+        s.ok = t.status == vpp_msgs::TagDetection::OK;
         s.cube_centre = face * (0.5 * size);
         s.face_z = face.linear().col(2);
         frame->faces.push_back(s);
         frame->corners.push_back(corners(t.corners));
         frame->poses.push_back(face);
       }
-      frame->status = frame->faces.empty()
-                          ? "no tag of " + node_.tags_.objectName(tag_cube_) + " (" + d->status +
-                                (d->message.empty() ? "" : ": " + d->message) + ")"
-                          : d->status;
+      frame->status = frame->faces.empty() ? "no tag of " + node_.tags_.objectName(tag_cube_) +
+                                                 (d->message.empty() ? "" : " (" + d->message + ")")
+                                           : d->message;
       return true;
     }
     vpp_motion::ArmVector joints() override { return node_.joints(); }
