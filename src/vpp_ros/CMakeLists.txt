@@ -17,7 +17,7 @@ catkin_package(
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
-add_library(vpp_ros src/param_spec.cpp src/param_reader.cpp src/node_main.cpp)
+add_library(vpp_ros src/param_spec.cpp src/param_reader.cpp src/node_main.cpp src/bounded_calls.cpp)
 target_link_libraries(vpp_ros ${catkin_LIBRARIES})
 
 # Install space: the library, its headers and the nodes (catkin_make install).

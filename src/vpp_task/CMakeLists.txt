@@ -29,7 +29,11 @@ add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp src/grasp_choice.cpp src/fa
 target_include_directories(vpp_task_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
 
-add_executable(task_node src/task_node.cpp)
+# The node: one adapter per interface (src/task_node/), composed in src/task_node.cpp.
+add_executable(task_node src/task_node.cpp src/task_node/joint_monitor.cpp src/task_node/goal_record.cpp
+  src/task_node/goal_server.cpp src/task_node/arm_client.cpp src/task_node/gripper_client.cpp
+  src/task_node/perception_client.cpp src/task_node/motion_client.cpp src/task_node/servo_runner.cpp)
+target_include_directories(task_node PRIVATE src)
 add_dependencies(task_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(task_node vpp_task_core ${catkin_LIBRARIES})
 

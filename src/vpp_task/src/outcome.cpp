@@ -44,6 +44,8 @@ const char* outcomeName(Outcome outcome) {
       return "still_holding";
     case Outcome::kInterrupted:
       return "interrupted";
+    case Outcome::kQueueFull:
+      return "queue_full";
   }
   return "unknown";
 }

@@ -34,6 +34,7 @@ TEST(Outcome, EveryOutcomeIsTheActionsErrorCodeOfTheSameNameAndNumber) {
       {Outcome::kInternal, PickPlaceResult::INTERNAL},
       {Outcome::kStillHolding, PickPlaceResult::STILL_HOLDING},
       {Outcome::kInterrupted, PickPlaceResult::INTERRUPTED},
+      {Outcome::kQueueFull, PickPlaceResult::QUEUE_FULL},
   };
   std::set<std::string> names;
   int expected = 0;

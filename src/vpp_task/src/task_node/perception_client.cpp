@@ -1,0 +1,192 @@
+#include "task_node/perception_client.h"
+
+#include <tf2_eigen/tf2_eigen.h>
+#include <vpp_msgs/DetectCubes.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "task_node/service_call.h"
+#include "vpp_task/sequence.h"
+
+namespace vpp_task_node {
+
+using vpp_task::Outcome;
+using vpp_task::TaskFailure;
+
+namespace {
+
+// s of wall time a look waits for the camera's transform at the frame's stamp: after the
+// node was stopped a while (SIGSTOP) its listener works through seconds of queued tf first,
+// and a wait in simulated time would be a fraction of that.
+const ros::WallDuration kTfWait{5.0};
+
+}  // namespace
+
+Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
+  Eigen::Isometry3d t;
+  tf2::fromMsg(p, t);
+  return t;
+}
+
+vpp_task::ObjectFace objectFace(const vpp_msgs::CubeFace& f, const Eigen::Isometry3d& camera) {
+  return {camera * toEigen(f.face_pose), Eigen::Vector3d(f.size.x, f.size.y, f.size.z)};
+}
+
+PerceptionClient::PerceptionClient(ros::NodeHandle& nh, const vpp_world::TaskConfig& config,
+                                   const vpp_world::TagSpec& tags, double dark_frame_wait,
+                                   vpp_ros::BoundedCalls& calls, PhaseTimes& phases, const ArmClient& arm,
+                                   tf2_ros::Buffer& tf)
+    : config_(config),
+      tags_(tags),
+      dark_frame_wait_(dark_frame_wait),
+      calls_(calls),
+      phases_(phases),
+      arm_(arm),
+      tf_(tf) {
+  camera_info_sub_ = nh.subscribe("camera/camera_info", 1, &PerceptionClient::onCameraInfo, this);
+}
+
+vpp_task::ObjectFace PerceptionClient::detect(const std::string& what,
+                                              const std::vector<Eigen::Vector3d>& placed,
+                                              const Eigen::Vector3d* near) {
+  const ros::Time asked = ros::Time::now();
+  std::string why;
+  bool answered = false, dark = false;
+  ros::WallTime dark_since;
+  for (int attempt = 0; attempt < config_.detection_attempts; ++attempt) {
+    const double t0 = now();
+    vpp_msgs::DetectCubes s;
+    s.request.timeout = std::min(config_.detection_timeout, 0.5 * calls_.timeout());
+    s.request.not_before = asked;  // s, wall, within the call's
+    callService(calls_, "perception/detect", s, what);
+    phases_.s[kPerception] += now() - t0;
+    const auto& d = s.response.detections;
+    if (d.header.stamp < asked) {
+      why = "only frames from before the request";
+      continue;
+    }
+    // Dark frames (a covered lens) are waited out, up to dark_frame_wait, not counted.
+    dark = d.status == vpp_msgs::CubeDetections::DARK_FRAME;
+    if (dark) {
+      const ros::WallTime t = ros::WallTime::now();
+      if (dark_since.isZero()) {
+        dark_since = t;
+        ROS_WARN("task: %s: the camera's frames are dark; waiting up to %.0f s for light", what.c_str(),
+                 dark_frame_wait_);
+      }
+      why = d.message;
+      if ((t - dark_since).toSec() < dark_frame_wait_) {
+        --attempt;
+        ros::WallDuration(0.1).sleep();
+      }
+      continue;
+    }
+    if (!s.response.success || d.chosen < 0) {
+      why = d.message.empty() ? "no face to grasp" : d.message;
+      answered = true;
+      continue;
+    }
+    const Eigen::Isometry3d camera = cameraInWorld(d.header);
+    rememberFaces(d, camera);
+    const std::vector<vpp_task::FaceSighting> seen = sightings(d, target_);
+    const int k = near ? vpp_task::trackFace(seen, camera.inverse() * *near, 1.0)
+                       : vpp_task::firstFaceAwayFrom(seen, camera, placed, 0.03);
+    if (k < 0) {
+      why = target_ >= 0 && std::none_of(seen.begin(), seen.end(), [](const auto& f) { return f.ok; })
+                ? "no tag of " + tags_.objectName(target_) + " in view"
+            : near ? "no face seen from the front"
+                   : "only cubes already placed";
+      answered = true;
+      continue;
+    }
+    // The servo follows the kind of object this face is on: a tagged one by its tag.
+    servo_object_ = d.faces[k].tag_id < 0 ? -1 : tagObject(d.faces[k].tag_id);
+    servo_tag_ = d.faces[k].tag_id;
+    last_look_ = boost::make_shared<const vpp_msgs::CubeDetections>(d);
+    last_look_arm_goals_ = arm_.goalsSent();
+    return objectFace(d.faces[k], camera);
+  }
+  // Still dark: not "no cube", which would end an all_cubes goal as done.
+  if (dark)
+    throw TaskFailure(Outcome::kPerceptionFailed, what + ": no cube seen: the frames stayed dark for " +
+                                                      std::to_string(int(std::round(dark_frame_wait_))) +
+                                                      " s (" + why + ")");
+  const std::string message =
+      what + ": no cube seen in " + std::to_string(config_.detection_attempts) + " frames (" + why + ")";
+  if (answered) throw vpp_task::NoCubeSeen(message);
+  throw TaskFailure(Outcome::kPerceptionFailed, message);
+}
+
+std::vector<vpp_task::ObjectFace> PerceptionClient::facesSeen() const { return faces_seen_; }
+
+vpp_msgs::CubeDetections::ConstPtr PerceptionClient::currentLook() const {
+  return last_look_ && last_look_arm_goals_ == arm_.goalsSent() ? last_look_ : nullptr;
+}
+
+void PerceptionClient::rememberFaces(const vpp_msgs::CubeDetections& d, const Eigen::Isometry3d& camera) {
+  faces_seen_.clear();
+  std::vector<Eigen::Vector3d> centres;
+  for (const auto& f : d.faces) {
+    if (f.status != vpp_msgs::CubeFace::OK) continue;
+    Eigen::Vector3d c;
+    tf2::fromMsg(f.cube_pose.position, c);
+    c = camera * c;
+    bool again = false;
+    const double least_side = std::min({f.size.x, f.size.y, f.size.z});
+    for (const auto& seen : centres) again = again || (seen - c).norm() < 0.5 * least_side;
+    if (again) continue;
+    centres.push_back(c);
+    faces_seen_.push_back(objectFace(f, camera));
+  }
+}
+
+Eigen::Isometry3d PerceptionClient::cameraInWorld(const std_msgs::Header& h) {
+  const ros::WallTime give_up = ros::WallTime::now() + kTfWait;
+  while (ros::ok() && ros::WallTime::now() < give_up && !tf_.canTransform("world", h.frame_id, h.stamp))
+    ros::WallDuration(0.01).sleep();
+  try {
+    return tf2::transformToEigen(tf_.lookupTransform("world", h.frame_id, h.stamp));
+  } catch (const tf2::TransformException& e) {
+    throw TaskFailure(Outcome::kNotReady,
+                      std::string("no transform world <- ") + h.frame_id + ": " + e.what());
+  }
+}
+
+int PerceptionClient::tagObject(int id) const {
+  int object = -1;
+  return tags_.findTag(id, &object, nullptr) ? object : -1;
+}
+
+std::vector<vpp_task::FaceSighting> PerceptionClient::sightings(const vpp_msgs::CubeDetections& d,
+                                                                int only) const {
+  std::vector<vpp_task::FaceSighting> out;
+  for (const auto& f : d.faces) {
+    vpp_task::FaceSighting s;
+    const bool counts = only == kAnyObject || (only == kMarkedOnly && f.tag_id < 0) ||
+                        (only >= 0 && f.tag_id >= 0 && tagObject(f.tag_id) == only);
+    s.ok = f.status == vpp_msgs::CubeFace::OK && counts;
+    tf2::fromMsg(f.cube_pose.position, s.cube_centre);
+    s.face_z = toEigen(f.face_pose).linear().col(2);
+    out.push_back(s);
+  }
+  return out;
+}
+
+void PerceptionClient::onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& m) {
+  if (m->K[0] <= 0 || m->K[4] <= 0 || m->width == 0 || m->height == 0) {
+    ROS_WARN_THROTTLE(10, "task: camera_info without a focal length or size; ignored");
+    return;
+  }
+  std::lock_guard<std::mutex> l(mutex_);
+  intrinsics_.fx = m->K[0], intrinsics_.fy = m->K[4], intrinsics_.cx = m->K[2], intrinsics_.cy = m->K[5];
+  intrinsics_.width = static_cast<int>(m->width), intrinsics_.height = static_cast<int>(m->height);
+}
+
+vpp_world::PinholeIntrinsics PerceptionClient::intrinsics() {
+  std::lock_guard<std::mutex> l(mutex_);
+  if (intrinsics_.fx <= 0) throw TaskFailure(Outcome::kNotReady, "no camera_info has arrived");
+  return intrinsics_;
+}
+
+}  // namespace vpp_task_node
