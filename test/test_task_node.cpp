@@ -130,7 +130,7 @@ TEST(Task, ThreeCubesAreAllPlaced) {
 // observe pose sees none; then success with the count (the task's own verdict, checked
 // here against ground truth: each slot holds a cube, upright, turned as asked).
 TEST(Task, EveryCubeInViewIsPlacedInARowUntilNoneIsLeft) {
-  // Seed 34; seed 33's scene (the pick's later looks once took a neighbour) is clutter.test's.
+  // Seed 34 (seed 33's scene, where a pick's later looks may take a neighbour, is clutter.test's).
   const auto r = vpp_test::clearIntoShelfRow(3, 34);
   ASSERT_TRUE(r);
   EXPECT_EQ(r->cube_messages.size(), 3u);

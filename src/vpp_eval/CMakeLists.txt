@@ -18,6 +18,7 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
+  LIBRARIES vpp_eval_path_check
   CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_msgs control_msgs roscpp actionlib sensor_msgs
     std_srvs tf2_ros tf2_eigen camera_calibration_parsers
 )

@@ -30,12 +30,15 @@ target_include_directories(vpp_task_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
 
 # The node: one adapter per interface (src/task_node/), composed in src/task_node.cpp.
-add_executable(task_node src/task_node.cpp src/task_node/joint_monitor.cpp src/task_node/goal_record.cpp
+add_library(vpp_task_node_adapters STATIC src/task_node/joint_monitor.cpp src/task_node/goal_record.cpp
   src/task_node/goal_server.cpp src/task_node/arm_client.cpp src/task_node/gripper_client.cpp
   src/task_node/perception_client.cpp src/task_node/motion_client.cpp src/task_node/servo_runner.cpp)
-target_include_directories(task_node PRIVATE src)
+add_dependencies(vpp_task_node_adapters ${catkin_EXPORTED_TARGETS})
+target_include_directories(vpp_task_node_adapters PUBLIC src)
+target_link_libraries(vpp_task_node_adapters vpp_task_core ${catkin_LIBRARIES})
+add_executable(task_node src/task_node.cpp)
 add_dependencies(task_node ${catkin_EXPORTED_TARGETS})
-target_link_libraries(task_node vpp_task_core ${catkin_LIBRARIES})
+target_link_libraries(task_node vpp_task_node_adapters vpp_task_core ${catkin_LIBRARIES})
 
 # Eye-in-hand calibration of the wrist camera on the running robot (make handeye).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
@@ -59,4 +62,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_vpp_task vpp_task_core gtest_main)
   target_compile_definitions(test_vpp_task PRIVATE VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf"
     VPP_CONFIG_DIR="${VPP_ROOT}/config")
+  # The node's adapters that need no robot, over a real master (rostest).
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_task_adapters test/adapters.test test/test_adapters.cpp)
+  target_link_libraries(test_task_adapters vpp_task_node_adapters ${catkin_LIBRARIES})
 endif()

@@ -23,4 +23,5 @@
   <depend>sensor_msgs</depend>
   <build_depend>libvisp-dev</build_depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
 </package>

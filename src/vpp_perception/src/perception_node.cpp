@@ -320,7 +320,7 @@ class PerceptionNode {
   // Publishes the frames this node needs now, when that changed. Deciding and publishing
   // are one step (demand_mutex_): a subscriber leaving and a detect call arriving at once
   // must not publish their demands in the other order, or the camera stops for a detect
-  // that then waits its whole timeout (seen in make bench-task: 1 trial of 60 at 5 s).
+  // that then waits its whole timeout.
   void updateDemand() {
     std::lock_guard<std::mutex> one_at_a_time(demand_mutex_);
     vpp_msgs::FrameDemand d;

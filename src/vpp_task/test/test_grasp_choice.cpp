@@ -19,7 +19,7 @@ const vpp_motion::ArmVector kObserve = vpp_world::loadTaskConfig(VPP_CONFIG_DIR 
 constexpr double kGraspOffset = 0.01, kClearance = 0.002, kAbove = 0.10;
 constexpr double kAcceleration = 8.0;  // rad/s^2, the motion node's default
 
-// A cube on the floor in front of the shelf (chaos seed 4's landing, turned `yaw`), the
+// A cube on the floor in front of the shelf (where a knocked cube lands, turned `yaw`), the
 // whole scene as a set checked to the lowest pre-grasp, and a place on the table.
 struct FloorCubeBesideTheShelf {
   vpp_task::ObjectFace face;
@@ -323,7 +323,7 @@ FloorCubeBesideTheShelf GraspChoiceTest::floorCubeBesideTheShelf(double yaw, dou
   return c;
 }
 
-// A cube on the floor in front of the shelf (chaos seed 4's landing): from straight above,
+// A cube on the floor in front of the shelf: from straight above,
 // a link meets the shelf at every grasp that reaches the place; tilted 0.3 rad about its
 // closing axis, a grasp clears the scene on the whole approach from the lowest pre-grasp.
 TEST_F(GraspChoiceTest, ATiltedGraspReachesAFloorCubeTheShelfBlocksFromAbove) {
@@ -415,7 +415,7 @@ TEST_F(GraspChoiceTest, TheLowestPreGraspKeepsThePlannersMargin) {
   EXPECT_GE(preGraspClearance(kept, c.check.pregrasp), 0.02);
   EXPECT_GT(approachClearance(tool, world, kept.pick_q), 0);
   EXPECT_GT(Eigen::AngleAxisd(kept.grasp.linear().transpose() * at_no_margin.grasp.linear()).angle(), 0.1);
-  // Nearer the shelf's side, where chaos seed 4's run 123 left a cube, and turned 32.5 deg:
+  // Nearer the shelf's side, and turned 32.5 deg:
   // a grasp is chosen only when its pre-grasp may be nearer than the margin.
   FloorCubeBesideTheShelf d = floorCubeBesideTheShelf(32.5 * M_PI / 180, 0.503, 0.466);
   d.check.pregrasp_clearance = 0.02;

@@ -735,8 +735,7 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
 
-// Knocked onto the floor in front of the shelf (where chaos seed 4's run 106 left a cube at
-// 064bcd7): every grasp that keeps the arm out of the shelf leaves the shelf's place out of
+// Knocked onto the floor in front of the shelf: every grasp that keeps the arm out of the shelf leaves the shelf's place out of
 // reach. One reaches a spot on the table: the cube is put down there, grasped anew from
 // straight above, and placed on the shelf.
 TEST_F(Sequence, ACubeNoGraspTakesToTheTargetIsPutDownOnTheTableAndGraspedAnew) {
@@ -766,8 +765,8 @@ TEST_F(Sequence, ACubeNoGraspTakesToTheTargetIsPutDownOnTheTableAndGraspedAnew) 
   EXPECT_NEAR(world.closing[1].picked.centre().z(), 0.5 * world.cube.edge, 2e-3) << "the second on the floor";
 }
 
-// Knocked out on the way to the shelf onto the floor in front of it (one of chaos seed 4's
-// landings, 0.68 m from the base): from straight above, a link meets the shelf at every
+// Knocked out on the way to the shelf onto the floor in front of it, 0.68 m from the base:
+// from straight above, a link meets the shelf at every
 // grasp. Tilted about its closing axis, a grasp keeps the arm out of the shelf, and the cube
 // is placed; the arm at the close is clear of the scene.
 TEST_F(Sequence, ACubeOnTheFloorInFrontOfTheShelfIsPickedWithATiltedGrasp) {
@@ -824,9 +823,8 @@ TEST_F(Sequence, ACubeAgainstTheBowlsOtherWallIsGraspedWithTheFingersAlongThatWa
   graspAgainstTheBowlsWall(Eigen::Vector3d(0, -1, 0));
 }
 
-// Knocked into the bowl it lands against the wall where no grasp keeps 3 mm from it (chaos
-// seed 4's run 142: the fingers, 2 to 3 mm from the wall, touched it as the lift dragged the
-// cube up along it): it is left, and the goal fails saying what is in the way and where the
+// Knocked into the bowl it lands against the wall where no grasp keeps 3 mm from it (fingers
+// 2 to 3 mm from the wall touch it as the lift drags the cube up along it): it is left, and the goal fails saying what is in the way and where the
 // cube is.
 TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere) {
   const auto r = slipIntoTheBowl(0.404, -0.601, 2.12, 2.38);
@@ -839,7 +837,7 @@ TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere)
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
 
-// 33 and 51 mm off the bowl's centre (two landings of chaos seed 4) the picks are clear of
+// 33 and 51 mm off the bowl's centre the picks are clear of
 // the wall: the gripper's body passes 2 to 3 mm over the wall's top, which is not in the way.
 TEST_F(Sequence, ACubeInTheBowlOffItsCentreIsPickedWithTheGrippersBodyOverTheWall) {
   for (const Eigen::Vector3d& at :

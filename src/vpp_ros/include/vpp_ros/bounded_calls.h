@@ -97,7 +97,7 @@ bool BoundedCalls::callOnce(const std::string& name, Service& s, std::string* wh
       ++*abandoned;
       forget(name);  // the next call on a connection of its own, not queued behind this one
       char buf[64];
-      std::snprintf(buf, sizeof buf, "no answer within %.0f s", timeout_s_);
+      std::snprintf(buf, sizeof buf, "no answer within %g s", timeout_s_);
       *why = buf;
       ROS_ERROR("%s: %s: %s", log_name_.c_str(), name.c_str(), buf);
       return false;

@@ -1,7 +1,7 @@
 // Which of a face's four grasps to use, chosen for the place as much as for the pick: the
 // cube looks the same under quarter turns about the grasped face's normal, but the wrist
 // does not, and a grasp that leaves A7 near its limit at the place can break the straight
-// put-down (seen in bench-task: "no IK within the limits at 95% of the line").
+// put-down ("no IK within the limits at 95% of the line").
 #pragma once
 
 #include <Eigen/Geometry>
