@@ -9,6 +9,7 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
+#include <vpp_msgs/MotionLimits.h>
 #include <vpp_msgs/PlanCartesian.h>
 #include <vpp_msgs/PlanSequence.h>
 #include <vpp_msgs/PlanToJoints.h>
@@ -158,6 +159,21 @@ vpp_world::SceneSpec* MotionNode::scene_ = nullptr;
 vpp_motion::CollisionModel* MotionNode::model_ = nullptr;
 
 }  // namespace
+
+// What the node plans with is told by the node: its parameters, else its declared defaults.
+TEST_F(MotionNode, TheLimitsServiceAnswersTheMarginAndAccelerationItPlansWith) {
+  const auto declared = [](const char* name) {
+    double v = vpp_ros::findSpec(vpp_motion::motionNodeParams(), name).number_default;
+    ros::param::get(std::string("vpp_motion/") + name, v);
+    return v;
+  };
+  vpp_msgs::MotionLimits s;
+  ASSERT_TRUE(ros::service::call("vpp_motion/limits", s));
+  EXPECT_DOUBLE_EQ(s.response.margin, declared("margin"));
+  EXPECT_DOUBLE_EQ(s.response.acceleration, declared("acceleration"));
+  EXPECT_DOUBLE_EQ(s.response.velocity_margin, declared("velocity_margin"));
+  EXPECT_GT(s.response.margin, 0);
+}
 
 TEST_F(MotionNode, PlansToQobThenToAPoseAndDownAndTheSimulatorRunsThem) {
   std_srvs::Trigger reset;

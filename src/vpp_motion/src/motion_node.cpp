@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <vpp_msgs/MotionLimits.h>
 #include <vpp_msgs/PlanCartesian.h>
 #include <vpp_msgs/PlanSequence.h>
 #include <vpp_msgs/PlanToJoints.h>
@@ -65,6 +66,13 @@ class MotionNode {
     pose_srv_ = pnh.advertiseService("plan_to_pose", &MotionNode::onPlanToPose, this);
     cartesian_srv_ = pnh.advertiseService("plan_cartesian", &MotionNode::onPlanCartesian, this);
     sequence_srv_ = pnh.advertiseService("plan_sequence", &MotionNode::onPlanSequence, this);
+    limits_srv_ = pnh.advertiseService<vpp_msgs::MotionLimits::Request, vpp_msgs::MotionLimits::Response>(
+        "limits", [this](auto&, auto& res) {
+          res.margin = default_margin_;
+          res.acceleration = acceleration_;
+          res.velocity_margin = velocity_margin_;
+          return true;
+        });
     ROS_INFO(
         "motion_node: ready (planner %s, timeout %.2f s, margin %.3f m, acceleration %.2f rad/s^2, "
         "velocities %.0f "
@@ -498,7 +506,7 @@ class MotionNode {
   ros::Subscriber joints_sub_;
   ros::Publisher path_pub_;
   std::vector<vpp_msgs::Box> request_boxes_;  // the last request's obstacles, for rviz
-  ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_, sequence_srv_;
+  ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_, sequence_srv_, limits_srv_;
   std::mutex mutex_, plan_mutex_;
   static constexpr size_t kMaxRequestObstacles = 64;
   static constexpr size_t kMaxSequenceSteps = 8;

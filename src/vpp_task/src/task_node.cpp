@@ -5,6 +5,7 @@
 // vpp_task/README.md.
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_ros/transform_listener.h>
+#include <vpp_msgs/MotionLimits.h>
 #include <vpp_msgs/ServoToCube.h>
 
 #include <atomic>
@@ -24,9 +25,9 @@
 #include "task_node/motion_client.h"
 #include "task_node/perception_client.h"
 #include "task_node/phases.h"
+#include "task_node/service_call.h"
 #include "task_node/servo_runner.h"
 #include "vpp_motion/collision_model.h"
-#include "vpp_motion/motion_node_params.h"
 #include "vpp_ros/node_main.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/sequence.h"
@@ -84,13 +85,6 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.lift = params.number("lift");
     sc.above_place = params.number("above_place");
     sc.final_look_height = params.number("final_look_height");
-    // The motion node's acceleration ranks the grasps by their moves' times, and its margin
-    // is kept at the pre-grasp: its own parameters, or their defaults.
-    ros::param::param<double>(
-        "vpp_motion/acceleration", sc.move_acceleration,
-        vpp_ros::findSpec(vpp_motion::motionNodeParams(), "acceleration").number_default);
-    ros::param::param<double>("vpp_motion/margin", sc.planned_margin,
-                              vpp_ros::findSpec(vpp_motion::motionNodeParams(), "margin").number_default);
     sc.max_pick_attempts = params.integer("max_pick_attempts");
     sc.verify_tolerance = params.number("verify_tolerance");
     sc.verify_yaw_tolerance = params.number("verify_yaw_tolerance") * M_PI / 180;
@@ -324,9 +318,15 @@ class TaskNode : public vpp_task::TaskPorts {
       ros::WallDuration(0.05).sleep();
     }
     for (const char* service : {"perception/detect", "vpp_motion/plan_to_joints", "vpp_motion/plan_to_pose",
-                                "vpp_motion/plan_cartesian"})
+                                "vpp_motion/plan_cartesian", "vpp_motion/limits"})
       if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
         throw Failure(Outcome::kNotReady, std::string("service ") + service + after);
+    // The motion node's acceleration ranks the grasps by their moves' times, and its margin
+    // is kept at the pre-grasp.
+    vpp_msgs::MotionLimits limits;
+    callService(calls_, "vpp_motion/limits", limits, "the motion node's limits");
+    sequence_config_.move_acceleration = limits.response.acceleration;
+    sequence_config_.planned_margin = limits.response.margin;
     // A goal sent as the stack starts may come before the first joint state.
     while (!joints_.ready()) {
       if (!ros::ok() || ros::WallTime::now() > give_up)
