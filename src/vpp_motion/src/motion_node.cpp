@@ -21,6 +21,7 @@
 #include "vpp_motion/cartesian.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/path_check.h"
+#include "vpp_motion/plan_policy.h"
 #include "vpp_motion/planner.h"
 #include "vpp_motion/time_parameterization.h"
 #include "vpp_ros/node_main.h"
@@ -45,9 +46,9 @@ class MotionNode {
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         workspace_(vpp_world::loadWorkspaceBox(config_dir + "/sim.yaml")),
         model_(kin_, urdf, scene_, &workspace_) {
-    default_planner_ = params.choice("planner");
-    default_timeout_ = params.number("timeout");
-    default_margin_ = params.number("margin");
+    defaults_.planner = params.choice("planner");
+    defaults_.timeout_s = params.number("timeout");
+    defaults_.margin = params.number("margin");
     acceleration_ = params.number("acceleration");
     velocity_margin_ = params.number("velocity_margin");
     const int nodes = params.integer("baseline_prm_nodes");
@@ -56,7 +57,7 @@ class MotionNode {
     vpp_motion::BaselinePrmParams sp;
     sp.nodes = nodes;
     sp.neighbours = neighbours;
-    sp.margin = default_margin_;
+    sp.margin = defaults_.margin;
     sp.cache_dir = roadmap_dir;
     sp.scene_key = fileText(urdf) + fileText(config_dir + "/scene.yaml") + fileText(config_dir + "/sim.yaml");
     planner_ = std::make_unique<vpp_motion::MotionPlanner>(kin_, model_, sp);
@@ -68,7 +69,7 @@ class MotionNode {
     sequence_srv_ = pnh.advertiseService("plan_sequence", &MotionNode::onPlanSequence, this);
     limits_srv_ = pnh.advertiseService<vpp_msgs::MotionLimits::Request, vpp_msgs::MotionLimits::Response>(
         "limits", [this](auto&, auto& res) {
-          res.margin = default_margin_;
+          res.margin = defaults_.margin;
           res.acceleration = acceleration_;
           res.velocity_margin = velocity_margin_;
           return true;
@@ -77,7 +78,8 @@ class MotionNode {
         "motion_node: ready (planner %s, timeout %.2f s, margin %.3f m, acceleration %.2f rad/s^2, "
         "velocities %.0f "
         "%% of the URDF's)",
-        default_planner_.c_str(), default_timeout_, default_margin_, acceleration_, 100 * velocity_margin_);
+        defaults_.planner.c_str(), defaults_.timeout_s, defaults_.margin, acceleration_,
+        100 * velocity_margin_);
   }
 
  private:
@@ -190,58 +192,37 @@ class MotionNode {
     return true;
   }
 
-  // Options with the node's defaults filled in; false with a message when nonsense.
-  bool optionsOf(const vpp_msgs::PlanOptions& in, vpp_motion::PlanOptions* o, double* velocity_scale,
-                 std::string* why) {
-    o->planner = in.planner.empty() ? default_planner_ : in.planner;
-    o->timeout_s = in.timeout == 0 ? default_timeout_ : in.timeout;
-    o->margin = in.margin < 0 ? default_margin_ : in.margin;
-    *velocity_scale = in.velocity_scale == 0 ? 1.0 : in.velocity_scale;
-    if (!vpp_motion::isKnownPlanner(o->planner)) {
-      *why = "unknown planner '" + o->planner + "'";
-      return false;
-    }
-    if (!(o->timeout_s > 0) || !std::isfinite(o->timeout_s) || !std::isfinite(o->margin) ||
-        !(*velocity_scale > 0 && *velocity_scale <= 1) ||
-        !(in.held_cube_edge >= 0 && in.held_cube_edge < 0.3)) {
-      *why =
-          "options out of range: timeout > 0, margin finite, velocity_scale in (0, 1], held_cube_edge in [0, "
-          "0.3)";
-      return false;
-    }
-    if (!(in.finger_opening >= 0 && in.finger_opening <= vpp_world::kGripperStroke)) {
-      *why = "finger_opening must be in [0, " + std::to_string(vpp_world::kGripperStroke) +
-             "] m (0: fully open)";
-      return false;
-    }
-    std::vector<vpp_motion::Solid> solids;
-    std::vector<std::string> names;
-    if (!obstaclesOf(in.obstacles, &solids, &names, why)) return false;
-    if (!solids.empty() && o->planner == "baseline_prm") {
-      *why = "baseline_prm plans on its fixed roadmap: obstacles of a request need another planner";
-      return false;
-    }
-    model_.setHeldCube(in.held_cube_edge);
-    model_.setFingerOpening(in.finger_opening > 0 ? in.finger_opening : vpp_world::kGripperStroke);
-    model_.setRequestObstacles(solids, names);
+  // A request's options in the core's terms, the node's defaults filled in; false with a
+  // message when nonsense. The model is not touched: use() sets it.
+  bool optionsOf(const vpp_msgs::PlanOptions& in, vpp_motion::ResolvedOptions* o, std::string* why) {
+    vpp_motion::RequestOptions r;
+    r.planner = in.planner;
+    r.timeout_s = in.timeout;
+    r.margin = in.margin;
+    r.velocity_scale = in.velocity_scale;
+    r.held_cube_edge = in.held_cube_edge;
+    r.finger_opening = in.finger_opening;
+    return obstaclesOf(in.obstacles, &r.obstacles, &r.names, why) &&
+           vpp_motion::resolveOptions(r, defaults_, o, why);
+  }
+
+  // The model as the request's plans and checks see it; its boxes for rviz.
+  void use(const vpp_msgs::PlanOptions& in, const vpp_motion::ResolvedOptions& o) {
+    vpp_motion::applyOptions(o, &model_);
     request_boxes_ = in.obstacles;
-    return true;
   }
 
   // Times the path, checks the result and fills the answer.
-  void answer(const std::vector<ArmVector>& path, double velocity_scale, double margin,
+  void answer(const std::vector<ArmVector>& path, const vpp_motion::ResolvedOptions& o,
               vpp_msgs::MotionPlan* out) {
-    const auto limits = vpp_motion::timingLimits(kin_, acceleration_, velocity_scale * velocity_margin_);
-    const auto traj = vpp_motion::timeParameterize(path, limits);
-    // The spline between the knots bends a little off the checked path: sampled again.
-    for (double t = 0; t <= traj.back().t; t += 0.005) {
-      if (!model_.isFree(vpp_motion::sampleTrajectory(traj, t), 0.25 * margin - 1e-9)) {
-        out->error_code = static_cast<int>(MotionError::kNoPath);
-        out->message = "the timed trajectory leaves the checked path by more than margin / 4";
-        return;
-      }
+    const auto limits = vpp_motion::timingLimits(kin_, acceleration_, o.velocity_scale * velocity_margin_);
+    const vpp_motion::TimedPath timed = vpp_motion::timeAndCheck(path, limits, o.plan.margin, model_);
+    if (timed.code != MotionError::kOk) {
+      out->error_code = static_cast<int>(timed.code);
+      out->message = timed.message;
+      return;
     }
-    fillTrajectory(traj, vpp_motion::pathJointMotion(path), out);
+    fillTrajectory(timed.trajectory, vpp_motion::pathJointMotion(path), out);
   }
 
   void fillTrajectory(const std::vector<vpp_motion::TimedPoint>& traj, double path_length,
@@ -311,7 +292,7 @@ class MotionNode {
     plan->message = why;
   }
 
-  void fill(const vpp_motion::PlanOutcome& r, double velocity_scale, double margin,
+  void fill(const vpp_motion::PlanOutcome& r, const vpp_motion::ResolvedOptions& o,
             vpp_msgs::MotionPlan* plan) {
     plan->planning_time = r.plan_s + r.smooth_s;
     if (r.code != MotionError::kOk) {
@@ -319,18 +300,19 @@ class MotionNode {
       plan->message = r.message;
       return;
     }
-    answer(r.path, velocity_scale, margin, plan);
+    answer(r.path, o, plan);
   }
 
   // What every request carries: the start and the options.
   struct Common {
     ArmVector start{};
-    vpp_motion::PlanOptions options;
-    double scale = 1;
+    vpp_motion::ResolvedOptions options;
   };
   bool common(const std::vector<double>& start, const vpp_msgs::PlanOptions& options, Common* c,
               std::string* why) {
-    return startOf(start, &c->start, why) && optionsOf(options, &c->options, &c->scale, why);
+    if (!startOf(start, &c->start, why) || !optionsOf(options, &c->options, why)) return false;
+    use(options, c->options);
+    return true;
   }
 
   // Plans when the request parsed, refuses it otherwise; logs the outcome.
@@ -350,9 +332,8 @@ class MotionNode {
     ArmVector goal;
     std::string why;
     const bool ok = common(req.start, req.options, &c, &why) && toArm(req.goal, &goal, "goal", &why);
-    serve("plan_to_joints", ok, why, &res.plan, [&] {
-      fill(planner_->planToJoints(c.start, goal, c.options), c.scale, c.options.margin, &res.plan);
-    });
+    serve("plan_to_joints", ok, why, &res.plan,
+          [&] { fill(planner_->planToJoints(c.start, goal, c.options.plan), c.options, &res.plan); });
     return true;
   }
 
@@ -362,9 +343,8 @@ class MotionNode {
     Eigen::Isometry3d goal;
     std::string why;
     const bool ok = common(req.start, req.options, &c, &why) && toPose(req.goal, &goal, &why);
-    serve("plan_to_pose", ok, why, &res.plan, [&] {
-      fill(planner_->planToPose(c.start, goal, c.options), c.scale, c.options.margin, &res.plan);
-    });
+    serve("plan_to_pose", ok, why, &res.plan,
+          [&] { fill(planner_->planToPose(c.start, goal, c.options.plan), c.options, &res.plan); });
     return true;
   }
 
@@ -380,7 +360,7 @@ class MotionNode {
     }
     serve("plan_cartesian", ok, why, &res.plan, [&] {
       vpp_motion::CartesianOptions co;
-      co.margin = c.options.margin;
+      co.margin = c.options.plan.margin;
       if (req.step > 0) co.step = req.step;
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = vpp_motion::planCartesian(kin_, model_, c.start, goal, co);
@@ -390,7 +370,7 @@ class MotionNode {
         res.plan.error_code = static_cast<int>(r.code);
         res.plan.message = r.message;
       } else {
-        answer(r.path, c.scale, c.options.margin, &res.plan);
+        answer(r.path, c.options, &res.plan);
       }
     });
     return true;
@@ -399,19 +379,19 @@ class MotionNode {
   // One step's path from `from`, planned as its own service plans it; false with the refusal
   // in `out` (naming the step) otherwise.
   bool planStep(size_t k, const vpp_msgs::PlanStep& step, const ArmVector& from, std::vector<ArmVector>* path,
-                double* scale, double* margin, vpp_msgs::MotionPlan* out) {
+                vpp_motion::ResolvedOptions* resolved, vpp_msgs::MotionPlan* out) {
     const std::string which = "step " + std::to_string(k + 1) + ": ";
-    vpp_motion::PlanOptions o;
     std::string why;
     ArmVector goal;
     Eigen::Isometry3d pose;
     const bool line = step.joints.empty();
-    if (!optionsOf(step.options, &o, scale, &why) ||
+    if (!optionsOf(step.options, resolved, &why) ||
         (line ? !toPose(step.pose, &pose, &why) : !toArm(step.joints, &goal, "joints", &why))) {
       refuse(which + why, out);
       return false;
     }
-    *margin = o.margin;
+    use(step.options, *resolved);
+    const vpp_motion::PlanOptions& o = resolved->plan;
     MotionError code;
     std::string message;
     if (line) {
@@ -444,37 +424,25 @@ class MotionNode {
     serve("plan_sequence", ok, why, &res.plan, [&] {
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<vpp_motion::ChainMove> moves;
-      std::vector<double> margins;
+      std::vector<vpp_motion::ResolvedOptions> steps(req.steps.size());
       double length = 0;
       for (size_t k = 0; k < req.steps.size(); ++k) {
         std::vector<ArmVector> path;
-        double scale = 1, margin = 0;
-        if (!planStep(k, req.steps[k], q, &path, &scale, &margin, &res.plan)) return;
-        moves.push_back({path, vpp_motion::timingLimits(kin_, acceleration_, scale * velocity_margin_)});
-        margins.push_back(margin);
+        if (!planStep(k, req.steps[k], q, &path, &steps[k], &res.plan)) return;
+        moves.push_back({path, vpp_motion::timingLimits(kin_, acceleration_,
+                                                        steps[k].velocity_scale * velocity_margin_)});
         length += vpp_motion::pathJointMotion(path);
         q = path.back();
       }
-      // A step alone is checked as its own service checks its spline (a quarter of its
-      // margin); an overlap by the larger margin of its two steps, holding the larger cube.
       int applied = -1;
       double required = 0;
       const vpp_motion::RegionCheck free = [&](int region, const ArmVector& at) {
         if (region != applied) {
-          const size_t k = region / 2;
-          vpp_msgs::PlanOptions o = req.steps[k].options;
-          required = 0.25 * margins[k];
-          if (region % 2 == 1) {
-            const size_t wider = margins[k + 1] > margins[k] ? k + 1 : k;
-            o = req.steps[wider].options;
-            o.held_cube_edge =
-                std::max(req.steps[k].options.held_cube_edge, req.steps[k + 1].options.held_cube_edge);
-            required = margins[wider];
-          }
-          vpp_motion::PlanOptions unused;
-          double scale;
-          std::string ignored;
-          optionsOf(o, &unused, &scale, &ignored);  // parsed once already
+          const vpp_motion::RegionRequirement need = vpp_motion::regionRequirement(region, steps);
+          vpp_motion::ResolvedOptions o = steps[need.options_of];
+          o.held_cube_edge = need.held_cube_edge;
+          use(req.steps[need.options_of].options, o);
+          required = need.clearance;
           applied = region;
         }
         return model_.isFree(at, required - 1e-9);
@@ -500,8 +468,8 @@ class MotionNode {
   vpp_world::WorkspaceBox workspace_;  // its walls are obstacles: the simulator refuses leaving it
   vpp_motion::CollisionModel model_;
   std::unique_ptr<vpp_motion::MotionPlanner> planner_;
-  std::string default_planner_;
-  double default_timeout_ = 1, default_margin_ = 0.02, acceleration_ = 2;
+  vpp_motion::PlanDefaults defaults_;
+  double acceleration_ = 2;
   double velocity_margin_ = 1;  // of the URDF's velocity limits, every trajectory
   ros::Subscriber joints_sub_;
   ros::Publisher path_pub_;
