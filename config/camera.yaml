@@ -1,4 +1,4 @@
-# The wrist camera model (seed 3.1.3): an ideal pinhole, no skew, no distortion.
+# The wrist camera model (report 3.1.3): an ideal pinhole, no skew, no distortion.
 # The scene builder writes these into the MuJoCo camera; CameraInfo is derived from the
 # compiled MuJoCo model (vpp_world/camera_model.h), never typed in anywhere else.
 fovy_deg: 60.0   # vertical angle of view, degrees

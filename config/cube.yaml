@@ -1,9 +1,9 @@
 # The cube: the one home of its geometry and colours. Read by the MuJoCo scene builder
 # (vpp_sim), by perception (model points) and by evaluation (ground-truth face frames).
 # Units: metres, kilograms; colours are linear RGBA in 0..1.
-edge: 0.050            # edge length (seed 1.2)
-mass: 0.125            # kg (seed 1.2)
-border_width: 0.002    # red band along every edge of every face (seed 1.2)
+edge: 0.050            # edge length (report 1.2)
+mass: 0.125            # kg (report 1.2)
+border_width: 0.002    # red band along every edge of every face (report 1.2)
 dot_radius: 0.004      # red dot near one corner of each face
 dot_inset: 0.009       # distance of the dot's centre from both edges at its corner
 face_rgba: [0.08, 0.16, 0.90, 1.0]   # blue

@@ -1,6 +1,6 @@
 # The task's configuration (vpp_world::loadTaskConfig): q_ob and the task node's fixed waits
 # and margins. The task node's tunable parameters are ROS parameters (vpp_task/README.md).
-# Observe configuration q_ob = [0, pi/6, 0, -pi/3, 0, pi/2, 0] (the seed's section 2.5): the
+# Observe configuration q_ob = [0, pi/6, 0, -pi/3, 0, pi/2, 0] (the report's section 2.5): the
 # wrist camera looks straight down at the table from 0.52 m above the floor.
 q_observe: [0.0, 0.5235987755982988, 0.0, -1.0471975511965976, 0.0, 1.5707963267948966, 0.0]
 joint_state_max_age: 0.5      # s: a finger reading this old in simulated and in wall time is no reading

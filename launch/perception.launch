@@ -4,8 +4,8 @@
   <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
   <arg name="pose_method" default="" doc="visp, posit, posit_baseline or ippe (empty: the node's default)"/>
-  <arg name="segmentation" default="" doc="chromaticity, or blue_channel (the seed's) (empty: the node's default)"/>
-  <arg name="corners" default="" doc="subpixel, or harris (the seed's) (empty: the node's default)"/>
+  <arg name="segmentation" default="" doc="chromaticity, or blue_channel (the report's) (empty: the node's default)"/>
+  <arg name="corners" default="" doc="subpixel, or harris (the report's) (empty: the node's default)"/>
   <arg name="rviz" default="false"/>
   <arg name="sim" default="true" doc="start the simulated cell too"/>
   <arg name="camera" default="camera" doc="namespace of the camera's image_raw and camera_info"/>

@@ -239,7 +239,7 @@ def plot(rows, out):
         ax.bar(regions, vals, bottom=bottom, label=p[:-2])
         bottom = [b + v for b, v in zip(bottom, vals)]
     ax.set_ylabel("median time (s, simulated)")
-    ax.set_title("Cycle phases by target (seed Table 4's phases)")
+    ax.set_title("Cycle phases by target (the report's Table 4 phases)")
     ax.legend()
     fig.tight_layout()
     fig.savefig(os.path.join(out, "phases.png"), dpi=120)

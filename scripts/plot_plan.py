@@ -57,7 +57,7 @@ def main():
     a1.set_ylabel("roadmap build time (s, log)")
     a2.bar([i - 0.2 for i in x], [float(r["seed_path_rad"]) for r in table], 0.4, label="seed")
     a2.bar([i + 0.2 for i in x], [float(r["path_rad"]) for r in table], 0.4, label="replica")
-    a2.set_ylabel("total joint motion on the seed's query (rad)")
+    a2.set_ylabel("total joint motion on the report's query (rad)")
     for a in (a1, a2):
         a.set_xticks(list(x))
         a.set_xticklabels(labels, fontsize=8)

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots of bench_pose's CSV (seed Figs. 9 and 10, then the tilted case).
+"""Plots of bench_pose's CSV (the report's Figs. 9 and 10, then the tilted case).
 
 Usage: plot_pose.py RESULTS_DIR   (reads pose.csv, writes quiver_observe.png,
 yaw_error.png and position_error.png there)

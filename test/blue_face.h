@@ -1,5 +1,5 @@
 // The system tests' independent check of a rendered cube: the centroid of the largest blue
-// region of an RGB frame with its holes (the dot) filled, as the seed's section 2.2 finds it.
+// region of an RGB frame with its holes (the dot) filled, as the report's section 2.2 finds it.
 #pragma once
 
 #include <Eigen/Core>

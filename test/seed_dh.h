@@ -1,4 +1,4 @@
-// The seed's Denavit-Hartenberg model of the iiwa (seed 2.1.1, Table 1), as corrected to
+// The report's Denavit-Hartenberg model of the iiwa (report 2.1.1, Table 1), as corrected to
 // match the real robot's joint frames (see test/README.md). Test-only reference model.
 #pragma once
 

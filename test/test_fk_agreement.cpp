@@ -1,5 +1,5 @@
 // Forward kinematics from three independent sources agree: KDL on the URDF, MuJoCo on
-// the compiled scene, and the seed's DH table (corrected, see test/README.md).
+// the compiled scene, and the report's DH table (corrected, see test/README.md).
 #include <gtest/gtest.h>
 
 #include <kdl/chainfksolverpos_recursive.hpp>

@@ -3,7 +3,7 @@
   <name>vpp_motion</name>
   <version>0.1.0</version>
   <description>Motion for the vision pick-and-place arm: KDL kinematics and IK from the URDF, a
-    capsule collision model of the robot against the scene, OMPL planning (with the seed's PRM as
+    capsule collision model of the robot against the scene, OMPL planning (with the report's PRM as
     a baseline), time parameterisation and Cartesian moves; a ROS-free core and motion_node.</description>
   <maintainer email="vpp@example.invalid">vision_pick_place developers</maintainer>
   <license>BSD-3-Clause</license>

@@ -3,7 +3,7 @@
   <name>vpp_perception</name>
   <version>0.1.0</version>
   <description>Cube perception: blue faces, sub-pixel corners ordered by the red dot, and the
-    face's 6-DoF pose by ViSP, by coplanar POSIT (in full and as the seed's variant) and by
+    face's 6-DoF pose by ViSP, by coplanar POSIT (in full and as the report's variant) and by
     OpenCV's IPPE; a ROS-free core and perception_node over it.</description>
   <maintainer email="vpp@example.invalid">vision_pick_place developers</maintainer>
   <license>BSD-3-Clause</license>

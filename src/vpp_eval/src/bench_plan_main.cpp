@@ -1,4 +1,4 @@
-// bench_plan: IK accuracy and speed, the seed's PRM table (seed Table 3) and every planner
+// bench_plan: IK accuracy and speed, the report's PRM table (its Table 3) and every planner
 // on seeded pick / place / home queries, each result re-checked densely by MuJoCo's own
 // collision detection on the exact URDF primitives (independent of the capsule model).
 //   bench_plan --urdf URDF --config DIR --out DIR [--queries N] [--seed S] [--budget S]
@@ -128,7 +128,7 @@ int main(int argc, char** argv) {
       summary["ik"] = j.str();
     }
 
-    // --- The seed's Table 3: build time and joint motion on q_ob -> IK(shelf place).
+    // --- The report's Table 3: build time and joint motion on q_ob -> IK(shelf place).
     std::mt19937 query_rng(seed);
     vpp_motion::ArmVector seed_goal;
     if (!vpp_motion::freeToolDown(kin, model, scene.places.at("shelf") + Eigen::Vector3d(0, 0, 0.10), 0.0,
@@ -183,11 +183,11 @@ int main(int argc, char** argv) {
     vpp_motion::MotionPlanner planner(kin, model, sp, seed);
     // Benchmark reads every planner parameter, and BIT* warns about its retired ones.
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-    // Every planner on the seed's query: is the best path shorter than the replica's?
+    // Every planner on the report's query: is the best path shorter than the replica's?
     {
       std::ostringstream j;
       j << "{";
-      std::printf("\nEvery planner on the seed's query (smoothed, except the replica's raw path)\n");
+      std::printf("\nEvery planner on the report's query (smoothed, except the replica's raw path)\n");
       for (const auto& name : vpp_motion::plannerNames()) {
         vpp_motion::PlanOptions o;
         o.planner = name;

@@ -1,4 +1,4 @@
-// bench_pose: the seed's section 3.2 redone, then the general case it never tried.
+// bench_pose: the report's section 3.2 redone, then the general case it never tried.
 //   bench_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] [--mode pose|timing]
 // pose:   camera fixed at q_observe, N cubes at random positions over the visible table and
 //         random yaw; then N cubes on random faces with the camera tilted up to 30 deg; then
@@ -228,7 +228,7 @@ int main(int argc, char** argv) {
       return 0;
     }
 
-    // The seed's own listed limitations (seed 4.1), each a row at q_observe: pixel noise,
+    // The report's own listed limitations (report 4.1), each a row at q_observe: pixel noise,
     // illumination, radial distortion carried in the intrinsics and undone by perception.
     struct Scenario {
       std::string name;

@@ -71,8 +71,8 @@ TEST_F(RenderedFrames, EveryPoseMethodIsWithin1mmAndHalfADegreeLookingStraightDo
           Eigen::AngleAxisd(f.camera_T_face.linear().transpose() * r.camera_T_face.linear()).angle() * 180 /
           M_PI;
       std::printf("%-10s at (%.3f, %.3f): %.3f mm, %.3f deg\n", poseMethodName(m), s.x, s.y, pos_mm, rot_deg);
-      // The seed's variant assumes the face square to the optical axis, which holds only
-      // at the image centre (seed 4.1): it gets looser bounds.
+      // The report's variant assumes the face square to the optical axis, which holds only
+      // at the image centre (report 4.1): it gets looser bounds.
       const bool seed = m == PoseMethod::kPositBaseline;
       EXPECT_LT(pos_mm, seed ? 3.0 : 1.0) << poseMethodName(m) << " at " << s.x << ", " << s.y;
       EXPECT_LT(rot_deg, seed ? 2.0 : 0.5) << poseMethodName(m) << " at " << s.x << ", " << s.y;
@@ -160,7 +160,7 @@ TEST_F(RenderedFrames, RadialDistortionInTheIntrinsicsIsUndone) {
 }
 
 // The calibration tool's core on simulated checkerboard views recovers the compiled
-// camera model within 0.1 % (in place of the seed's MATLAB calibration).
+// camera model within 0.1 % (in place of the report's MATLAB calibration).
 TEST(Calibration, RecoversTheWristCameraWithinATenthOfAPercent) {
   const Checkerboard board;
   vpp_world::PinholeIntrinsics truth;

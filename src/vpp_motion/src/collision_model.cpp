@@ -193,13 +193,13 @@ void CollisionModel::setHeldCube(double edge) {
                                      return p.second >= static_cast<int>(robot_shapes_);
                                    }),
                     self_pairs_.end());
-  held_cube_edge_ = edge > 0 ? edge : 0;
-  if (held_cube_edge_ > 0) {
+  held_object_edge_ = edge > 0 ? edge : 0;
+  if (held_object_edge_ > 0) {
     LinkShape c;
     c.link = tool_link_;
     c.body = held_body_;
     c.is_box = true;
-    c.box_size = Eigen::Vector3d::Constant(held_cube_edge_ + 2 * kHeldCubeSlack);
+    c.box_size = Eigen::Vector3d::Constant(held_object_edge_ + 2 * kHeldCubeSlack);
     encloseBox(&c);
     c.name = "held_cube";
     shapes_.push_back(c);

@@ -200,7 +200,7 @@ class MotionNode {
     r.timeout_s = in.timeout;
     r.margin = in.margin;
     r.velocity_scale = in.velocity_scale;
-    r.held_cube_edge = in.held_cube_edge;
+    r.held_object_edge = in.held_object_edge;
     r.finger_opening = in.finger_opening;
     return obstaclesOf(in.obstacles, &r.obstacles, &r.names, why) &&
            vpp_motion::resolveOptions(r, defaults_, o, why);
@@ -440,7 +440,7 @@ class MotionNode {
         if (region != applied) {
           const vpp_motion::RegionRequirement need = vpp_motion::regionRequirement(region, steps);
           vpp_motion::ResolvedOptions o = steps[need.options_of];
-          o.held_cube_edge = need.held_cube_edge;
+          o.held_object_edge = need.held_object_edge;
           use(req.steps[need.options_of].options, o);
           required = need.clearance;
           applied = region;

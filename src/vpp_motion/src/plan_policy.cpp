@@ -21,9 +21,9 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
   }
   if (!(o.plan.timeout_s > 0) || !std::isfinite(o.plan.timeout_s) || !std::isfinite(o.plan.margin) ||
       !(o.velocity_scale > 0 && o.velocity_scale <= 1) ||
-      !(in.held_cube_edge >= 0 && in.held_cube_edge < 0.3)) {
+      !(in.held_object_edge >= 0 && in.held_object_edge < 0.3)) {
     *why =
-        "options out of range: timeout > 0, margin finite, velocity_scale in (0, 1], held_cube_edge in [0, "
+        "options out of range: timeout > 0, margin finite, velocity_scale in (0, 1], held_object_edge in [0, "
         "0.3)";
     return false;
   }
@@ -36,7 +36,7 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
     *why = "baseline_prm plans on its fixed roadmap: obstacles of a request need another planner";
     return false;
   }
-  o.held_cube_edge = in.held_cube_edge;
+  o.held_object_edge = in.held_object_edge;
   o.finger_opening = in.finger_opening > 0 ? in.finger_opening : vpp_world::kGripperStroke;
   o.obstacles = in.obstacles;
   o.names = in.names;
@@ -45,7 +45,7 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
 }
 
 void applyOptions(const ResolvedOptions& o, CollisionModel* model) {
-  model->setHeldCube(o.held_cube_edge);
+  model->setHeldCube(o.held_object_edge);
   model->setFingerOpening(o.finger_opening);
   model->setRequestObstacles(o.obstacles, o.names);
 }
@@ -69,11 +69,11 @@ RegionRequirement regionRequirement(int region, const std::vector<ResolvedOption
   RegionRequirement r;
   const size_t k = static_cast<size_t>(region / 2);
   r.options_of = k;
-  r.held_cube_edge = steps[k].held_cube_edge;
+  r.held_object_edge = steps[k].held_object_edge;
   r.clearance = kSplineMarginFraction * steps[k].plan.margin;
   if (region % 2 == 1 && k + 1 < steps.size()) {
     r.options_of = steps[k + 1].plan.margin > steps[k].plan.margin ? k + 1 : k;
-    r.held_cube_edge = std::max(steps[k].held_cube_edge, steps[k + 1].held_cube_edge);
+    r.held_object_edge = std::max(steps[k].held_object_edge, steps[k + 1].held_object_edge);
     r.clearance = steps[r.options_of].plan.margin;
   }
   return r;

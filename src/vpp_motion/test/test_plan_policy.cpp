@@ -30,13 +30,13 @@ TEST(PlanPolicy, AnEmptyRequestTakesTheDefaultsAndAFullOneKeepsItsOwn) {
   r.timeout_s = 0.5;
   r.margin = 0.0;  // a straight line near a surface
   r.velocity_scale = 0.5;
-  r.held_cube_edge = 0.05;
+  r.held_object_edge = 0.05;
   r.finger_opening = 0.06;
   ASSERT_TRUE(vpp_motion::resolveOptions(r, defaults(), &o, &why)) << why;
   EXPECT_EQ(o.plan.planner, "rrtconnect");
   EXPECT_DOUBLE_EQ(o.plan.margin, 0.0);
   EXPECT_DOUBLE_EQ(o.velocity_scale, 0.5);
-  EXPECT_DOUBLE_EQ(o.held_cube_edge, 0.05);
+  EXPECT_DOUBLE_EQ(o.held_object_edge, 0.05);
   EXPECT_DOUBLE_EQ(o.finger_opening, 0.06);
 }
 
@@ -59,8 +59,8 @@ TEST(PlanPolicy, NonsenseOptionsAreRefusedSayingWhy) {
   r.velocity_scale = 1.5;
   EXPECT_NE(refused(r).find("velocity_scale in (0, 1]"), std::string::npos);
   r = {};
-  r.held_cube_edge = 0.3;
-  EXPECT_NE(refused(r).find("held_cube_edge"), std::string::npos);
+  r.held_object_edge = 0.3;
+  EXPECT_NE(refused(r).find("held_object_edge"), std::string::npos);
   r = {};
   r.finger_opening = 0.1;
   EXPECT_NE(refused(r).find("finger_opening"), std::string::npos);
@@ -74,20 +74,20 @@ TEST(PlanPolicy, NonsenseOptionsAreRefusedSayingWhy) {
 
 TEST(PlanPolicy, AStepAloneKeepsAQuarterOfItsMarginAndAnOverlapTheLargerMarginAndCube) {
   std::vector<vpp_motion::ResolvedOptions> steps(3);
-  steps[0].plan.margin = 0.0, steps[0].held_cube_edge = 0.0;    // a line up off the table
-  steps[1].plan.margin = 0.02, steps[1].held_cube_edge = 0.05;  // the planned move holding the cube
-  steps[2].plan.margin = 0.0, steps[2].held_cube_edge = 0.0;    // the line down
+  steps[0].plan.margin = 0.0, steps[0].held_object_edge = 0.0;    // a line up off the table
+  steps[1].plan.margin = 0.02, steps[1].held_object_edge = 0.05;  // the planned move holding the cube
+  steps[2].plan.margin = 0.0, steps[2].held_object_edge = 0.0;    // the line down
   const auto alone = vpp_motion::regionRequirement(2, steps);
   EXPECT_EQ(alone.options_of, 1u);
   EXPECT_DOUBLE_EQ(alone.clearance, 0.005);
-  EXPECT_DOUBLE_EQ(alone.held_cube_edge, 0.05);
+  EXPECT_DOUBLE_EQ(alone.held_object_edge, 0.05);
   const auto first_overlap = vpp_motion::regionRequirement(1, steps);
   EXPECT_EQ(first_overlap.options_of, 1u) << "the step of the larger margin";
   EXPECT_DOUBLE_EQ(first_overlap.clearance, 0.02);
-  EXPECT_DOUBLE_EQ(first_overlap.held_cube_edge, 0.05);
+  EXPECT_DOUBLE_EQ(first_overlap.held_object_edge, 0.05);
   const auto second_overlap = vpp_motion::regionRequirement(3, steps);
   EXPECT_EQ(second_overlap.options_of, 1u);
-  EXPECT_DOUBLE_EQ(second_overlap.held_cube_edge, 0.05) << "the larger cube of the two";
+  EXPECT_DOUBLE_EQ(second_overlap.held_object_edge, 0.05) << "the larger cube of the two";
   EXPECT_DOUBLE_EQ(vpp_motion::regionRequirement(0, steps).clearance, 0.0);
 }
 

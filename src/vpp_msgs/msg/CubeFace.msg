@@ -11,7 +11,7 @@ uint8 NOT_QUAD = 4                 # the outline is not a quadrilateral
 uint8 EDGE_ON = 5                  # seen nearly edge-on: too thin to trust
 uint8 POSE_FAILED = 6              # no valid pose, or one reprojecting too far from the corners
 uint8 TOO_SMALL = 7                # a tag's black square too small in the image
-geometry_msgs/Pose face_pose       # the seed's object frame: origin M1, x to M2, y to M4, z into the cube
+geometry_msgs/Pose face_pose       # the report's object frame: origin M1, x to M2, y to M4, z into the cube
 geometry_msgs/Pose cube_pose       # the object's centre, same axes (valid when status is ok)
 geometry_msgs/Vector3 size         # m: the face's sides along face_pose's x and y, the object's depth along z
 float64[8] corners                 # M1..M4 as u, v pixels (ordered when status is ok); a tag's

@@ -113,7 +113,7 @@ bool refineSubpixel(const cv::Mat& rgb, const SegmentationOptions& seg, const Qu
 }
 
 bool harrisCorners(const FaceRegion& region, Quad* out) {
-  // The region filled (holes closed, as the seed's flood fill), in a window around it.
+  // The region filled (holes closed, as the report's flood fill), in a window around it.
   const cv::Rect box(region.bbox.x - 8, region.bbox.y - 8, region.bbox.width + 16, region.bbox.height + 16);
   cv::Mat filled = cv::Mat::zeros(box.size(), CV_8U);
   std::vector<std::vector<cv::Point>> contour = {region.contour};

@@ -105,7 +105,7 @@ PoseResult posit(const std::array<Eigen::Vector3d, 4>& model, const Quad& image,
     r.camera_T_face = r.camera_T_face * Eigen::Translation3d(-model[0]);
     // Full POSIT ends with a few Gauss-Newton steps on each branch: its iteration is
     // unstable right at a fronto-parallel view (see posit.cpp), where a branch can stop
-    // short of the fixed point. The seed's variant is left as the seed had it.
+    // short of the fixed point. The report's variant is left as the seed had it.
     if (!seed) polishPose(m, x, &r.camera_T_face);
     const double rms = reprojectionRms(r.camera_T_face, model, image, k);
     if (rms < best_rms) {

@@ -1,7 +1,7 @@
 // Coplanar POSIT (Oberkampf, DeMenthon and Davis, "Iterative pose estimation using
 // coplanar feature points", CVIU 63(3), 1996), written from the paper: both solutions of
 // each iteration are kept as two branches, each iterated to convergence, and the branch
-// with the smaller reprojection error wins. Also the seed's constrained variant.
+// with the smaller reprojection error wins. Also the report's constrained variant.
 #include <Eigen/Dense>
 #include <cmath>
 

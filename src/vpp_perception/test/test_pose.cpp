@@ -65,7 +65,7 @@ TEST(Pose, ExactOnNoiseFreeProjectionsForTheGeneralMethods) {
   }
 }
 
-// The seed's variant takes sqrt(|I0 . J0|), which turns round-off into 1e-8 rad: it is
+// The report's variant takes sqrt(|I0 . J0|), which turns round-off into 1e-8 rad: it is
 // held to 1e-7 where it is valid and shown wrong where it is not.
 TEST(Pose, TheSeedVariantIsRightOnlyWhenLookingStraightAtTheFace) {
   const Intrinsics k = camera();
@@ -77,7 +77,7 @@ TEST(Pose, TheSeedVariantIsRightOnlyWhenLookingStraightAtTheFace) {
     EXPECT_LT((r.camera_T_face.translation() - truth.translation()).norm(), 1e-7);
     EXPECT_LT(rotationError(r.camera_T_face, truth), 1e-7);
   }
-  // Tilted 30 degrees it is wrong (the seed's own limitation, seed 4.1).
+  // Tilted 30 degrees it is wrong (the report's own limitation, report 4.1).
   Eigen::Isometry3d tilted = Eigen::Isometry3d::Identity();
   tilted.translation() = Eigen::Vector3d(0, 0, 0.3);
   tilted.linear() = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitX()).toRotationMatrix();

@@ -191,7 +191,7 @@ SequenceResult PickPlaceSequence::putDown(const HeldObject& held, const Eigen::V
     } catch (const TaskFailure& f) {
       ports_.feedback("recover", std::string(f.what()) + "; to the pre-place from here");
     }
-    if (!ports_.holding()) throw CubeDropped("put-down: the object slipped out of the gripper");
+    if (!ports_.holding()) throw ObjectDropped("put-down: the object slipped out of the gripper");
     placeHeld(held.in_tool, placeGeometry(target, yaw, held.picked), yaw, &r);
     r.success = true;
     r.outcome = Outcome::kSucceeded;
@@ -244,7 +244,7 @@ void PickPlaceSequence::placeOne(int k, Eigen::Vector3d target, double yaw,
       face = look("first look", *placed, nullptr);
       for (const auto& f : ports_.facesSeen()) taken.push_back(f.centre());
       if (support_check_ && k == 0 && dropped.empty() && !after_staging) onSupport(&target, placed, &face);
-    } catch (const NoCubeSeen& e) {
+    } catch (const NoObjectSeen& e) {
       if (after_staging || (dropped.empty() && k == 0)) throw;
       if (dropped.empty()) {
         ports_.feedback("detect", "no cube left in view");
@@ -285,7 +285,7 @@ void PickPlaceSequence::placeOne(int k, Eigen::Vector3d target, double yaw,
       pickAndPlace(face, goes_to, turned_to, r);
       if (staging) continue;
       break;
-    } catch (const CubeDropped& e) {
+    } catch (const ObjectDropped& e) {
       if (!dropped.empty()) throw;
       staging = false;
       dropped = e.what();
@@ -372,7 +372,7 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
       moveToPlace(lift, what);
     } catch (const ArmFailure&) {
       throw;
-    } catch (const CubeDropped&) {
+    } catch (const ObjectDropped&) {
       throw;
     } catch (const TaskFailure& f) {
       // Refused before the arm moved: where the lift ends (or the arm is) too near something
@@ -387,7 +387,7 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
     if (f.code != ArmFailure::kGoalToleranceViolated) throw;
     ports_.feedback("place", std::string(f.what()) + ": the cube met the surface; releasing there");
   }
-  if (!ports_.holding()) throw CubeDropped("on the way to the place: the cube slipped out of the gripper");
+  if (!ports_.holding()) throw ObjectDropped("on the way to the place: the cube slipped out of the gripper");
   ports_.feedback("release", "open");
   // Only 5 mm clear of the cube each side: fully open (85 mm) fingers knocked the
   // neighbours of a cube placed in a row 7 cm apart (rostest all_cubes, seed 34: 9 deg).

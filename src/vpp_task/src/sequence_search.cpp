@@ -24,8 +24,8 @@ ObjectFace PickPlaceSequence::lookForDropped(const std::string& what,
   // solution of an oblique face), not a cube.
   if (face.centre().z() < config_.edge / 2 - 0.01) {
     last_seen_ = before;
-    throw NoCubeSeen(what + format(": a face seen puts the cube %.0f mm below the floor",
-                                   (config_.edge / 2 - face.centre().z()) * 1e3));
+    throw NoObjectSeen(what + format(": a face seen puts the cube %.0f mm below the floor",
+                                     (config_.edge / 2 - face.centre().z()) * 1e3));
   }
   return face;
 }
@@ -63,7 +63,7 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
       if (!unreachable.empty()) continue;
       try {
         return lookForDropped("look where it slipped out", placed, nullptr);
-      } catch (const NoCubeSeen&) {
+      } catch (const NoObjectSeen&) {
         why += ", nor from " + where + (lower > 0 ? format(" (%.0f cm lower)", lower * 100) : "");
       } catch (const TaskFailure& f) {
         why += std::string(", ") + f.what();
@@ -84,7 +84,7 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
         continue;
       try {
         return lookForDropped("look at the place", placed, nullptr);
-      } catch (const NoCubeSeen&) {
+      } catch (const NoObjectSeen&) {
         why += format(", nor from %.0f cm above the place", h * 100);
       } catch (const TaskFailure& f) {
         why += std::string(", ") + f.what();
@@ -95,7 +95,7 @@ ObjectFace PickPlaceSequence::lookWhereDropped(const std::string& dropped,
   points.resize(std::min<size_t>(points.size(), 2));  // a side look sees 25 cm around its aim
   try {
     return lookFromTheSide(points, placed, &why);
-  } catch (const NoCubeSeen&) {
+  } catch (const NoObjectSeen&) {
     throw TaskFailure(Outcome::kObjectDropped, dropped + "; " + why);
   }
 }
@@ -149,7 +149,7 @@ ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>
       ObjectFace face;
       try {
         face = lookForDropped("look from the side", placed, nullptr);
-      } catch (const NoCubeSeen&) {
+      } catch (const NoObjectSeen&) {
         continue;
       }
       return lookCloser(face, placed);
@@ -160,7 +160,7 @@ ObjectFace PickPlaceSequence::lookFromTheSide(const std::vector<Eigen::Vector3d>
   }
   if (out_of_reach > 0) *why += format(", %.0f side views out of reach", out_of_reach);
   if (hidden > 0) *why += format(", %.0f side views hidden by the scene", hidden);
-  throw NoCubeSeen(*why);
+  throw NoObjectSeen(*why);
 }
 
 ObjectFace PickPlaceSequence::lookCloser(const ObjectFace& seen, const std::vector<Eigen::Vector3d>& placed) {
@@ -173,7 +173,7 @@ ObjectFace PickPlaceSequence::lookCloser(const ObjectFace& seen, const std::vect
     try {
       const ObjectFace face = lookForDropped("look closer", placed, &c);
       if ((face.centre() - c).norm() < 2 * config_.edge) return face;
-    } catch (const NoCubeSeen&) {
+    } catch (const NoObjectSeen&) {
     }
     break;  // the far look stands
   }

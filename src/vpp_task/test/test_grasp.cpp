@@ -4,7 +4,7 @@
 
 namespace {
 
-// A cube's top face (the seed's object frame) for a cube resting on its bottom at yaw.
+// A cube's top face (the report's object frame) for a cube resting on its bottom at yaw.
 Eigen::Isometry3d topFace(const Eigen::Vector3d& centre, double yaw, double e) {
   Eigen::Isometry3d f = Eigen::Isometry3d::Identity();
   f.linear() =

@@ -171,7 +171,7 @@ class KinematicWorld : public vpp_task::TaskPorts {
       if (d < best_d) best_d = d, best = static_cast<int>(i);
     }
     if (best < 0 || (blind_looks > 0 && later_look && --blind_looks >= 0))
-      throw vpp_task::NoCubeSeen("no cube seen in three frames (no_cube)");
+      throw vpp_task::NoObjectSeen("no cube seen in three frames (no_cube)");
     vpp_task::ObjectFace face = topOf(best);
     if (wrong_looks > 0) --wrong_looks, face.pose.translation().z() -= 0.1;
     return face;
@@ -735,8 +735,8 @@ TEST_F(Sequence, ACubeSlippingOutBeyondEveryLookFromAboveIsFoundFromTheSide) {
   EXPECT_LT((*r.last_seen - world.cubes[0].translation()).norm(), 1e-6);
 }
 
-// Knocked onto the floor in front of the shelf: every grasp that keeps the arm out of the shelf leaves the shelf's place out of
-// reach. One reaches a spot on the table: the cube is put down there, grasped anew from
+// Knocked onto the floor in front of the shelf: every grasp that keeps the arm out of the shelf leaves the
+// shelf's place out of reach. One reaches a spot on the table: the cube is put down there, grasped anew from
 // straight above, and placed on the shelf.
 TEST_F(Sequence, ACubeNoGraspTakesToTheTargetIsPutDownOnTheTableAndGraspedAnew) {
   addCube(0.50, 0.0, 0.0);
@@ -824,8 +824,8 @@ TEST_F(Sequence, ACubeAgainstTheBowlsOtherWallIsGraspedWithTheFingersAlongThatWa
 }
 
 // Knocked into the bowl it lands against the wall where no grasp keeps 3 mm from it (fingers
-// 2 to 3 mm from the wall touch it as the lift drags the cube up along it): it is left, and the goal fails saying what is in the way and where the
-// cube is.
+// 2 to 3 mm from the wall touch it as the lift drags the cube up along it): it is left, and the goal fails
+// saying what is in the way and where the cube is.
 TEST_F(Sequence, ACubeAgainstTheBowlsWallWithNoGraspClearOfItIsLeftAndSaidWhere) {
   const auto r = slipIntoTheBowl(0.404, -0.601, 2.12, 2.38);
   EXPECT_FALSE(r.success);

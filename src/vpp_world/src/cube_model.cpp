@@ -24,7 +24,7 @@ CubeSpec loadCubeSpec(const std::string& yaml_path) {
   c.friction = y.fixed<3>("friction");
   if (2 * c.border_width >= c.edge) y.fail("border_width", "must be less than half the edge");
   // The dot must sit inside the blue region, apart from the border, so that it shows
-  // as a hole in the blue face (seed 2.2).
+  // as a hole in the blue face (report 2.2).
   if (c.dot_inset - c.dot_radius <= c.border_width) {
     y.fail("dot_inset", "must keep the dot clear of the border (dot_inset - dot_radius > border_width)");
   }

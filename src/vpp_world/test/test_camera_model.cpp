@@ -9,7 +9,7 @@ using namespace vpp_world;
 TEST(CameraModel, SeedCameraHasTheIdealFocalLength) {
   const CameraSpec spec = loadCameraSpec(VPP_CONFIG_DIR "/camera.yaml");
   const PinholeIntrinsics k = intrinsicsFromFovy(spec.fovy_deg, spec.width, spec.height);
-  EXPECT_NEAR(k.fy, 512.0 / std::tan(M_PI / 6), 1e-9);  // 886.81 px, seed 3.1.3
+  EXPECT_NEAR(k.fy, 512.0 / std::tan(M_PI / 6), 1e-9);  // 886.81 px, report 3.1.3
   EXPECT_NEAR(k.fx, k.fy, 1e-12);
   EXPECT_NEAR(k.cx, 511.5, 1e-12);
   EXPECT_NEAR(k.cy, 511.5, 1e-12);

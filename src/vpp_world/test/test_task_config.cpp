@@ -10,7 +10,7 @@
 
 TEST(TaskConfig, TheProjectsTaskYamlGivesQObAndTheTasksWaits) {
   const vpp_world::TaskConfig c = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml");
-  EXPECT_NEAR(c.q_observe[1], M_PI / 6, 1e-12);  // the seed's q_ob
+  EXPECT_NEAR(c.q_observe[1], M_PI / 6, 1e-12);  // the report's q_ob
   EXPECT_NEAR(c.q_observe[3], -M_PI / 3, 1e-12);
   EXPECT_NEAR(c.q_observe[5], M_PI / 2, 1e-12);
   EXPECT_GT(c.joint_state_max_age, 0);

@@ -47,7 +47,7 @@ inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes,
   return p;
 }
 
-// Marked cubes (their faces' seed 1.2 frames).
+// Marked cubes (their faces' report 1.2 frames).
 inline Placement judgePlacement(const std::vector<Eigen::Isometry3d>& cubes, const vpp_world::CubeSpec& spec,
                                 const Eigen::Vector3d& target, double yaw) {
   return judgePlacement(

@@ -1,4 +1,4 @@
-// The seed's PRM (seed 2.4), kept as a reproducible baseline and usable as an OMPL
+// The report's PRM (report 2.4), kept as a reproducible baseline and usable as an OMPL
 // planner: N collision-free configurations drawn uniformly within the joint limits, each
 // joined to its K nearest neighbours under the L-infinity metric when the straight segment
 // is free, Dijkstra over L-infinity edge weights, the path joined linearly to the start and

@@ -56,7 +56,7 @@ class CollisionModel {
   // axes (the pads square it), kHeldCubeSlack larger on every side for how it sits.
   void setFingerOpening(double opening);
   void setHeldCube(double edge);
-  double heldCubeEdge() const { return held_cube_edge_; }
+  double heldCubeEdge() const { return held_object_edge_; }
   static constexpr double kHeldCubeSlack = 0.002;
   // Obstacles of one planning request (objects seen, such as cubes beside the one picked),
   // checked beside the scene's until the next call replaces them; empty removes them.
@@ -115,7 +115,7 @@ class CollisionModel {
   std::vector<ArmVector> shape_reach_;  // per shape: r_i of the joints it follows
   std::vector<int> shape_joint_;        // per shape: the last arm joint before it (-1: base)
   double finger_opening_ = vpp_world::kGripperStroke;
-  double held_cube_edge_ = 0;
+  double held_object_edge_ = 0;
   int tool_link_ = -1, held_body_ = -1;
   size_t robot_shapes_ = 0;
 };

@@ -25,7 +25,7 @@ SegmentCheck checkSegment(const CollisionModel& model, const ArmVector& a, const
 bool pathIsFree(const CollisionModel& model, const std::vector<ArmVector>& path, double required,
                 int* checks = nullptr);
 
-// Path lengths: total joint motion sum_k sum_i |dq_i| (the seed's "total joint angle
+// Path lengths: total joint motion sum_k sum_i |dq_i| (the report's "total joint angle
 // turned") and the sum over segments of the largest joint motion (L-infinity).
 double pathJointMotion(const std::vector<ArmVector>& path);
 double pathLinfLength(const std::vector<ArmVector>& path);

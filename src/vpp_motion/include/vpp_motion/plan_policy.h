@@ -17,10 +17,10 @@ namespace vpp_motion {
 struct RequestOptions {
   std::string planner;
   double timeout_s = 0;
-  double margin = -1;         // m
-  double velocity_scale = 0;  // of the node's velocity limits, (0, 1]
-  double held_cube_edge = 0;  // m: the held object's enclosing cube; 0 none
-  double finger_opening = 0;  // m, pad to pad; 0 fully open
+  double margin = -1;           // m
+  double velocity_scale = 0;    // of the node's velocity limits, (0, 1]
+  double held_object_edge = 0;  // m: the held object's enclosing cube; 0 none
+  double finger_opening = 0;    // m, pad to pad; 0 fully open
   std::vector<Solid> obstacles;
   std::vector<std::string> names;
 };
@@ -35,7 +35,7 @@ struct PlanDefaults {
 struct ResolvedOptions {
   PlanOptions plan;
   double velocity_scale = 1;
-  double held_cube_edge = 0;
+  double held_object_edge = 0;
   double finger_opening = 0;  // m, never 0: the stroke when fully open
   std::vector<Solid> obstacles;
   std::vector<std::string> names;
@@ -72,7 +72,7 @@ TimedPath timeAndCheck(const std::vector<ArmVector>& path, const TimingLimits& l
 // step's options, holding the larger of their held cubes.
 struct RegionRequirement {
   size_t options_of = 0;  // the step whose options (obstacles, fingers) apply
-  double held_cube_edge = 0;
+  double held_object_edge = 0;
   double clearance = 0;  // m
 };
 RegionRequirement regionRequirement(int region, const std::vector<ResolvedOptions>& steps);

@@ -1,5 +1,5 @@
-// Camera calibration from views of a checkerboard (replacing the seed's MATLAB step,
-// seed 3.1.3): OpenCV's corner finder and calibrateCamera.
+// Camera calibration from views of a checkerboard (replacing the report's MATLAB step,
+// report 3.1.3): OpenCV's corner finder and calibrateCamera.
 #pragma once
 
 #include <opencv2/core.hpp>

@@ -1,4 +1,4 @@
-// The four corners of a blue face region (seed 2.2).
+// The four corners of a blue face region (report 2.2).
 #pragma once
 
 #include <functional>
@@ -11,7 +11,7 @@ namespace vpp_perception {
 
 struct CornerOptions {
   enum class Method {
-    kHarris,        // the seed's: the 4 strongest Harris responses of the filled region (whole pixels)
+    kHarris,        // the report's: the 4 strongest Harris responses of the filled region (whole pixels)
     kSubpixelEdges  // default: each side's edge found to sub-pixel along its normal, lines fitted,
                     // intersected
   };

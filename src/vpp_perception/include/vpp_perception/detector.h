@@ -26,7 +26,7 @@ struct FaceDetection {
   Quad corners{};  // M1..M4 when ordered, else as found
   Point2 dot{0, 0};
   double area_px = 0;
-  Eigen::Isometry3d camera_T_face = Eigen::Isometry3d::Identity();  // seed 1.2 object frame
+  Eigen::Isometry3d camera_T_face = Eigen::Isometry3d::Identity();  // report 1.2 object frame
   Eigen::Isometry3d camera_T_cube = Eigen::Isometry3d::Identity();  // cube centre, face axes
   double reprojection_rms_px = 0;
 };

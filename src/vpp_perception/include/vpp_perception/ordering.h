@@ -1,4 +1,4 @@
-// Ordering a face's corners M1..M4 from its red dot (seed 2.2, object frame of seed 1.2).
+// Ordering a face's corners M1..M4 from its red dot (report 2.2, object frame of report 1.2).
 //
 // M1 is the corner nearest the dot p_f; M3 the corner opposite it, on the same diagonal as
 // the dot; M2 and M4 follow M1 clockwise as seen from outside the face, which is

@@ -16,12 +16,12 @@ inline std::vector<vpp_ros::ParamSpec> perceptionNodeParams() {
            "config/tags.yaml: AprilTags are detected, on perception/tags, while someone subscribes, and for "
            "detect requests (empty: no tags)"),
       choice("pose_method", "visp", {"visp", "posit", "posit_baseline", "ippe"},
-             "face pose from its four corners: ViSP's planar pose, coplanar POSIT, the seed's POSIT, "
+             "face pose from its four corners: ViSP's planar pose, coplanar POSIT, the report's POSIT, "
              "OpenCV's IPPE"),
       choice("segmentation", "chromaticity", {"chromaticity", "blue_channel"},
-             "blue-face mask: chromaticity b/(r+g+b), or the seed's blue-channel threshold"),
+             "blue-face mask: chromaticity b/(r+g+b), or the report's blue-channel threshold"),
       choice("corners", "subpixel", {"subpixel", "harris"},
-             "corner method: sub-pixel line fits, or the seed's Harris"),
+             "corner method: sub-pixel line fits, or the report's Harris"),
       number("chroma_threshold", SegmentationOptions{}.chroma_threshold, 0.34, 0.99, "",
              "chromaticity a blue pixel exceeds (above grey's 1/3, below pure blue)"),
       text("camera_frame", "", "frame of the detections (empty: the image's frame_id)"),

@@ -1,4 +1,4 @@
-// Pose of a planar face from its four ordered corners (seed 2.3), by several methods so
+// Pose of a planar face from its four ordered corners (report 2.3), by several methods so
 // the benchmark can set them side by side. Model points are in the face frame (z = 0);
 // image points are pixels; the result is the face frame in the camera optical frame.
 #pragma once
@@ -15,7 +15,7 @@ enum class PoseMethod {
   kVisp,           // ViSP vpPose: Lagrange's linear solution refined by virtual visual servoing
   kPosit,          // coplanar POSIT, Oberkampf, DeMenthon and Davis 1996: both branches, iterated,
                    // then a few Gauss-Newton steps (the iteration is unstable at fronto-parallel views)
-  kPositBaseline,  // the seed's variant (its Eq. 6): valid only when the camera looks straight at the face
+  kPositBaseline,  // the report's variant (its Eq. 6): valid only when the camera looks straight at the face
   kIppe,           // OpenCV solvePnP, SOLVEPNP_IPPE_SQUARE (an independent cross-check)
 };
 const char* poseMethodName(PoseMethod m);  // "visp", "posit", "posit_baseline", "ippe"

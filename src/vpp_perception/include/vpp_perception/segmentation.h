@@ -1,4 +1,4 @@
-// Blue-face segmentation (seed 2.2): a blue mask, its connected regions, and the red
+// Blue-face segmentation (report 2.2): a blue mask, its connected regions, and the red
 // dot's hole centroid p_f.
 #pragma once
 
@@ -12,7 +12,7 @@ namespace vpp_perception {
 
 struct SegmentationOptions {
   enum class Method {
-    kBlueChannel,   // the seed's: B / 255 > blue_threshold (fails under dim light)
+    kBlueChannel,   // the report's: B / 255 > blue_threshold (fails under dim light)
     kChromaticity,  // default: b / (r + g + b) > chroma_threshold and B > min_blue
   };
   Method method = Method::kChromaticity;

@@ -1,5 +1,5 @@
 // Where the tool goes to grasp an object (a cube or a box) by a face, and to put it down
-// where asked. Frames: the face frame is the seed's object frame (perception's
+// where asked. Frames: the face frame is the report's object frame (perception's
 // CubeFace.face_pose): origin M1, x toward M2, y toward M4, z into the object. The tool
 // frame (URDF `tool`): the pads' centre, z the approach direction, fingers closing along y.
 #pragma once
@@ -66,7 +66,7 @@ double faceYaw(const Eigen::Isometry3d& face);
 // The cube's centre from a face frame.
 Eigen::Vector3d cubeCentre(const Eigen::Isometry3d& face, double edge);
 
-// A face frame (seed convention) on the object's upward face, with that face's extents,
+// A face frame (the report's convention) on the object's upward face, with that face's extents,
 // from any face of the same object: the object axis nearest world +z is the top normal, an
 // edge of the given face the x axis. Which corner is M1 is not known from another face
 // (the dot or tag is on the top face): the second look, from above, finds it.

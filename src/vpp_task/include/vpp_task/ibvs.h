@@ -1,4 +1,4 @@
-// The second look as image-based visual servoing (seed 2.5, done here with ViSP): four
+// The second look as image-based visual servoing (report 2.5, done here with ViSP): four
 // point features, the ordered corners M1..M4 of the face's blue region, driven to where
 // they appear from the desired camera-to-face pose; the camera twist that does it, and
 // that twist as joint velocities of the arm through the motion library's Jacobian.

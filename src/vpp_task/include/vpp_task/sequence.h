@@ -1,4 +1,4 @@
-// The pick-and-place sequence of seed 2.5 with an IBVS second look, as a ROS-free state
+// The pick-and-place sequence of report 2.5 with an IBVS second look, as a ROS-free state
 // machine over `TaskPorts`: what it drives (motion, gripper, perception, the servo loop)
 // and whom it tells. task_node implements the ports over ROS; test_sequence over a
 // kinematic world. Steps and their failures: vpp_task/README.md.
@@ -37,14 +37,14 @@ struct RetryableFailure : TaskFailure {
 };
 
 // Perception answered and saw no cube (none not yet placed).
-struct NoCubeSeen : TaskFailure {
-  explicit NoCubeSeen(const std::string& what) : TaskFailure(Outcome::kNoObjectSeen, what) {}
+struct NoObjectSeen : TaskFailure {
+  explicit NoObjectSeen(const std::string& what) : TaskFailure(Outcome::kNoObjectSeen, what) {}
 };
 
 // The cube slipped out of the fingers after the grasp (the arm stopped where it noticed):
 // it is looked for again from q_ob, once.
-struct CubeDropped : TaskFailure {
-  explicit CubeDropped(const std::string& what) : TaskFailure(Outcome::kObjectDropped, what) {}
+struct ObjectDropped : TaskFailure {
+  explicit ObjectDropped(const std::string& what) : TaskFailure(Outcome::kObjectDropped, what) {}
 };
 
 // The arm's controller failed a trajectory; code as vpp_msgs/FollowJointTrajectory's.
@@ -89,7 +89,7 @@ class TaskPorts {
   virtual ~TaskPorts() = default;
   virtual vpp_motion::ArmVector joints() = 0;
   // Planned moves (collision-free at the planner's margin), holding an object inside a cube
-  // of `held_edge` (0: none); holding one, a move stops and throws CubeDropped when the
+  // of `held_edge` (0: none); holding one, a move stops and throws ObjectDropped when the
   // fingers lose it.
   virtual void moveJoints(const vpp_motion::ArmVector& goal, double held_edge, const std::string& what) = 0;
   virtual void moveTool(const Eigen::Isometry3d& tool_pose, double held_edge, const std::string& what) = 0;
@@ -124,7 +124,7 @@ class TaskPorts {
   virtual bool holding() = 0;
   // A face of an object (a cube, or a tagged box) in world from a fresh frame: the largest
   // not within 3 cm of `placed`, or with `near` the one nearest that point. Throws
-  // NoCubeSeen when there is none.
+  // NoObjectSeen when there is none.
   virtual ObjectFace detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
                             const Eigen::Vector3d* near) = 0;
   // Every object of the last detect's frame, one face each (world), the largest first.
@@ -259,10 +259,10 @@ class PickPlaceSequence {
   ObjectFace look(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
                   const Eigen::Vector3d* near);
   ObjectFace lookWhereDropped(const std::string& dropped, const std::vector<Eigen::Vector3d>& placed);
-  // look(), refusing a face that puts the cube below the floor (NoCubeSeen).
+  // look(), refusing a face that puts the cube below the floor (NoObjectSeen).
   ObjectFace lookForDropped(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
                             const Eigen::Vector3d* near);
-  // From the side, aimed at the surfaces below where it slipped out; throws NoCubeSeen with
+  // From the side, aimed at the surfaces below where it slipped out; throws NoObjectSeen with
   // the looks taken appended to `why` when none sees it.
   ObjectFace lookFromTheSide(const std::vector<Eigen::Vector3d>& points,
                              const std::vector<Eigen::Vector3d>& placed, std::string* why);

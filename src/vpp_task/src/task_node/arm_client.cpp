@@ -39,8 +39,8 @@ void ArmClient::run(const trajectory_msgs::JointTrajectory& t, const std::string
   const bool done = waitDone(0, config_.result_timeout, [&] {
     if (lost_hold && lost_hold()) {
       brake();
-      throw vpp_task::CubeDropped(what +
-                                  ": the cube slipped out of the gripper; the arm was brought to rest");
+      throw vpp_task::ObjectDropped(what +
+                                    ": the cube slipped out of the gripper; the arm was brought to rest");
     }
   });
   if (!done) {

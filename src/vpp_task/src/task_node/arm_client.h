@@ -34,7 +34,7 @@ class ArmClient {
 
   // Runs `t` to its end, its time added to the current phase. With `lost_hold`, it is
   // asked at every round: when it says the object is gone the arm is braked and
-  // CubeDropped thrown. Throws ArmFailure with the controller's code when it refuses or fails.
+  // ObjectDropped thrown. Throws ArmFailure with the controller's code when it refuses or fails.
   void run(const trajectory_msgs::JointTrajectory& t, const std::string& what,
            const std::function<bool()>& lost_hold = {});
 

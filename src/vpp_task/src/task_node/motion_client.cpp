@@ -89,7 +89,7 @@ void MotionClient::moveJoints(const vpp_motion::ArmVector& goal, double held_edg
   vpp_msgs::PlanToJoints s;
   s.request.goal.assign(goal.begin(), goal.end());
   s.request.options.margin = -1;
-  s.request.options.held_cube_edge = held_edge;
+  s.request.options.held_object_edge = held_edge;
   planAndRun("vpp_motion/plan_to_joints", s, kExecution, what);
 }
 
@@ -98,7 +98,7 @@ void MotionClient::moveTool(const Eigen::Isometry3d& pose, double held_edge, con
   s.request.goal.header.frame_id = "world";
   s.request.goal.pose = tf2::toMsg(pose);
   s.request.options.margin = -1;
-  s.request.options.held_cube_edge = held_edge;
+  s.request.options.held_object_edge = held_edge;
   planAndRun("vpp_motion/plan_to_pose", s, kExecution, what);
 }
 
@@ -128,7 +128,7 @@ void MotionClient::moveBlended(const std::vector<vpp_task::TaskPorts::Move>& mov
     } else {
       step.joints.assign(m.goal.begin(), m.goal.end());
       step.options.margin = -1;
-      step.options.held_cube_edge = m.held_edge;
+      step.options.held_object_edge = m.held_edge;
     }
     s.request.steps.push_back(step);
   }

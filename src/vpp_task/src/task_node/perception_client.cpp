@@ -114,7 +114,7 @@ vpp_task::ObjectFace PerceptionClient::detect(const std::string& what,
                                                       " s (" + why + ")");
   const std::string message =
       what + ": no cube seen in " + std::to_string(config_.detection_attempts) + " frames (" + why + ")";
-  if (answered) throw vpp_task::NoCubeSeen(message);
+  if (answered) throw vpp_task::NoObjectSeen(message);
   throw TaskFailure(Outcome::kPerceptionFailed, message);
 }
 

@@ -39,7 +39,7 @@ class PerceptionClient {
   // before giving up (dark frames waited out up to dark_frame_wait). Objects within 3 cm
   // of a point of `placed` are passed over (perception's choice is the largest face, which
   // may be a cube already put down in view); with `near`, the face seen from the front
-  // nearest that point (world) is taken instead. Throws NoCubeSeen when perception
+  // nearest that point (world) is taken instead. Throws NoObjectSeen when perception
   // answered and saw none, TaskFailure when it did not answer or its frames stayed dark.
   vpp_task::ObjectFace detect(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
                               const Eigen::Vector3d* near);

@@ -1,4 +1,4 @@
-// The wrist camera's pinhole model (config/camera.yaml, seed 3.1.3).
+// The wrist camera's pinhole model (config/camera.yaml, report 3.1.3).
 //
 // Pixel convention (that of ROS CameraInfo and OpenCV): pixel (u, v) has its centre at
 // integer coordinates, u to the right, v down, (0, 0) the centre of the top-left pixel.

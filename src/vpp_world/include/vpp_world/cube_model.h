@@ -1,4 +1,4 @@
-// The cube of seed 1.2: geometry, colours and the object frame of each face, from
+// The cube of report 1.2: geometry, colours and the object frame of each face, from
 // config/cube.yaml. Everything that needs the cube (scene builder, perception,
 // evaluation) asks this header, so the cube is described in one place.
 #pragma once
@@ -40,7 +40,7 @@ struct FaceGeometry {
 };
 FaceGeometry faceGeometry(const CubeSpec& cube, CubeFace face);
 
-// The object frame of seed 1.2 for a face, in the cube's body frame: origin at M1, the
+// The object frame of report 1.2 for a face, in the cube's body frame: origin at M1, the
 // corner nearest the face's dot; x toward M2 and y toward M4 (M1..M4 clockwise from
 // outside); z = x cross y points into the cube, so a camera looking straight at the
 // face sees the frame rotated only about its optical axis.

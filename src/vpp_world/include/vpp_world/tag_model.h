@@ -2,7 +2,7 @@
 // one tag per face) and the calibration board. The scene builder paints them and perception looks for them
 // from this one description.
 //
-// A tag's frame (as the cube faces' seed 1.2 frame): origin at the centre of the black
+// A tag's frame (as the cube faces' report 1.2 frame): origin at the centre of the black
 // square, x toward the tag image's right, y toward its bottom, z = x cross y into the
 // object, so a camera looking straight at an upright tag sees the frame unrotated.
 #pragma once
@@ -83,7 +83,7 @@ inline Eigen::Isometry3d cubeTagFrame(double cube_edge, CubeFace face) {
 // object's depth under it.
 Eigen::Vector3d faceExtents(const Eigen::Vector3d& size, CubeFace face);
 
-// A tagged face's frame (the marked cubes' seed 1.2 frame: origin at a corner of the face,
+// A tagged face's frame (the marked cubes' report 1.2 frame: origin at a corner of the face,
 // x and y along its edges, z into the object) in the frame of the tag on that face: the
 // face's corner up and left of the tag image, its axes the tag's.
 Eigen::Isometry3d faceInTagFrame(const Eigen::Vector3d& extents);
