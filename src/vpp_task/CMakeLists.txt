@@ -25,6 +25,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp src/grasp_choice.cpp src/face_tracking.cpp src/outcome.cpp
   src/sequence.cpp
   src/sequence_search.cpp
+  src/sequence_choice.cpp
   src/servo_loop.cpp)
 target_include_directories(vpp_task_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
