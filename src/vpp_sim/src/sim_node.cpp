@@ -1,7 +1,6 @@
 // vpp_sim node: the MuJoCo cell on ROS. A thin adapter over vpp_sim::Simulator; the
 // interface (topics, actions, services, parameters) is documented in vpp_sim/README.md.
 #include <actionlib/server/action_server.h>
-#include <camera_calibration_parsers/parse.h>
 #include <control_msgs/FollowJointTrajectoryAction.h>
 #include <control_msgs/GripperCommandAction.h>
 #include <image_transport/image_transport.h>
@@ -30,6 +29,8 @@
 #include <random>
 #include <thread>
 
+#include "camera_info_file.h"
+#include "simulator_from_params.h"
 #include "vpp_ros/node_main.h"
 #include "vpp_sim/camera_schedule.h"
 #include "vpp_sim/lens_distortion.h"
@@ -162,39 +163,19 @@ class SimNode {
   // frames, so the stream is what a camera with that calibration would send. Refused (the
   // model's is kept) when its size is not the render's or its model is another.
   void loadCameraInfo(const std::string& url) {
-    const std::string path = url.rfind("file://", 0) == 0 ? url.substr(7) : url;
-    std::string name;
-    sensor_msgs::CameraInfo info;
-    if (!camera_calibration_parsers::readCalibration(path, name, info)) {
-      ROS_ERROR("vpp_sim: ~camera_info_url: cannot read a calibration from %s; using the model's",
-                path.c_str());
-      return;
-    }
-    const bool distorted = std::any_of(info.D.begin(), info.D.end(), [](double d) { return d != 0; });
+    vpp_sim::CalibratedLens c;
     std::string why;
-    if (static_cast<int>(info.width) != intrinsics_.width ||
-        static_cast<int>(info.height) != intrinsics_.height)
-      why = "its size " + std::to_string(info.width) + "x" + std::to_string(info.height) +
-            " is not the render's " + std::to_string(intrinsics_.width) + "x" +
-            std::to_string(intrinsics_.height);
-    else if (!(info.K[0] > 0 && info.K[4] > 0))
-      why = "its focal lengths are not above 0";
-    else if (distorted && (info.distortion_model != "plumb_bob" || info.D.size() > 5))
-      why = "its distortion model is " + info.distortion_model + " with " + std::to_string(info.D.size()) +
-            " coefficients (plumb_bob, at most 5, is supported)";
-    if (!why.empty()) {
-      ROS_ERROR("vpp_sim: ~camera_info_url: %s: %s; using the model's", path.c_str(), why.c_str());
+    if (!vpp_sim::readCalibratedLens(url, intrinsics_, &c, &why)) {
+      ROS_ERROR("vpp_sim: ~camera_info_url: %s; using the model's", why.c_str());
       return;
     }
-    vpp_world::PinholeIntrinsics lens = intrinsics_;
-    lens.fx = info.K[0], lens.fy = info.K[4], lens.cx = info.K[2], lens.cy = info.K[5];
-    std::array<double, 5> d{};
-    std::copy(info.D.begin(), info.D.end(), d.begin());
-    if (distorted) lens_.emplace(intrinsics_, lens, d);
-    intrinsics_ = lens;
-    distortion_ = d;
+    if (c.distorted) lens_.emplace(intrinsics_, c.intrinsics, c.distortion);
+    intrinsics_ = c.intrinsics;
+    distortion_ = c.distortion;
+    const auto& k = c.intrinsics;
+    const auto& d = c.distortion;
     ROS_INFO("vpp_sim: camera_info from %s (%s): fx %.3f fy %.3f cx %.3f cy %.3f, D [%g %g %g %g %g]",
-             path.c_str(), name.c_str(), lens.fx, lens.fy, lens.cx, lens.cy, d[0], d[1], d[2], d[3], d[4]);
+             c.path.c_str(), c.camera_name.c_str(), k.fx, k.fy, k.cx, k.cy, d[0], d[1], d[2], d[3], d[4]);
   }
 
   void run() {
@@ -687,42 +668,13 @@ struct SimAndNode {
   std::unique_ptr<SimNode> node;
 };
 
-std::unique_ptr<vpp_sim::Simulator> makeSimulator(vpp_ros::ParamReader& params) {
-  const std::string urdf = params.required("urdf"), config_dir = params.required("config_dir");
-  vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(urdf, config_dir);
-  // A calibration board on the table, centred in the spawn region (for camera_calibration's
-  // tools; it has no collision).
-  if (params.flag("checkerboard")) {
-    vpp_world::Checkerboard b;
-    b.square = params.number("checkerboard_square");
-    const vpp_world::SpawnRegion& r = scene.scene.spawn_regions.at("table");
-    scene.extra_worldbody = vpp_sim::checkerboardMjcf(
-        b, (r.x_min + r.x_max - (b.inner_cols + 1) * b.square) / 2,
-        (r.y_min + r.y_max - (b.inner_rows + 1) * b.square) / 2, r.z - scene.cube.edge / 2);
-  }
-  if (params.flag("tag_board")) {
-    const vpp_sim::TagMjcf board = vpp_sim::tagBoardMjcf(vpp_world::loadTagSpec(config_dir + "/tags.yaml"),
-                                                         vpp_sim::tagBoardCentre(scene));
-    scene.extra_assets += board.assets;
-    scene.extra_worldbody += board.worldbody;
-  }
-  const std::string mount_error = params.text("camera_mount_error");
-  if (!mount_error.empty()) scene.sim.camera_mount_error = vpp_sim::parseCameraMountError(mount_error);
-  if (!scene.sim.camera_mount_error.zero())
-    ROS_INFO("sim: the camera is off its nominal mount (the truth a hand-eye calibration should find)");
-  auto sim =
-      std::make_unique<vpp_sim::Simulator>(scene, vpp_sim::parseGlBackend(params.choice("gl_backend")));
-  if (params.flag("empty_table")) sim->spawnCubes({});
-  return sim;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   return vpp_ros::runNode(argc, argv, {"vpp_sim", vpp_sim::simNodeParams(), 2},
                           [](ros::NodeHandle& nh, ros::NodeHandle&, vpp_ros::ParamReader& params) {
                             auto both = std::make_shared<SimAndNode>();
-                            both->sim = makeSimulator(params);
+                            both->sim = vpp_sim::makeSimulator(params);
                             both->node = std::make_unique<SimNode>(nh, params, both->sim.get());
                             SimNode* node = both->node.get();
                             return vpp_ros::StartedNode{both, [node] { node->run(); }};
