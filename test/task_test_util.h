@@ -35,6 +35,24 @@ using vpp_eval::nodePid;
 
 inline std::vector<Eigen::Isometry3d> truth() { return vpp_eval::groundTruthCubes(); }
 
+// The configs the system runs on (config/), read once.
+inline const vpp_world::SceneSpec& scene() {
+  static const auto s = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
+  return s;
+}
+inline const vpp_world::CubeSpec& cube() {
+  static const auto c = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
+  return c;
+}
+
+// A goal to a place of scene.yaml, the placed cube's top face turned `yaw`.
+inline vpp_msgs::PickPlaceGoal goalAt(const std::string& region, double yaw) {
+  vpp_msgs::PickPlaceGoal g;
+  g.region = region;
+  g.yaw = yaw;
+  return g;
+}
+
 // The arm's joint positions, from the simulator's joint states.
 inline std::vector<double> armJoints() {
   const auto m = ros::topic::waitForMessage<sensor_msgs::JointState>("joint_states", ros::Duration(300));

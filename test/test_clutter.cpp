@@ -20,16 +20,6 @@ using namespace vpp_test;
 
 namespace {
 
-const vpp_world::SceneSpec& scene() {
-  static const auto s = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
-  return s;
-}
-
-const vpp_world::CubeSpec& cube() {
-  static const auto c = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
-  return c;
-}
-
 // Shelf slot k of a row along -y, 7 cm apart, from the shelf's place (the all_cubes row).
 Eigen::Vector3d shelfSlot(int k) { return scene().places.at("shelf") + Eigen::Vector3d(0, -0.07 * k, 0); }
 

@@ -25,18 +25,12 @@ using namespace vpp_test;
 
 namespace {
 
-const vpp_world::SceneSpec& scene() {
-  static const auto s = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
-  return s;
-}
-
 // The goal's verdict against ground truth: a success has the cube placed at `target`;
 // a failure names its cause. Returns whether the cube is there.
 bool judge(const vpp_msgs::PickPlaceResultConstPtr& r, const Eigen::Vector3d& target, double yaw) {
   EXPECT_TRUE(r);
   if (!r) return false;
-  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
-  const auto placed = vpp_eval::judgePlacement(truth(), cube, target, yaw);
+  const auto placed = vpp_eval::judgePlacement(truth(), cube(), target, yaw);
   const bool there = vpp_eval::placed(placed);
   std::printf("result: %s: %s; the nearest cube is %.1f mm from the target\n",
               r->success ? "success" : "failure", r->message.c_str(), placed.err_m * 1e3);
@@ -56,13 +50,6 @@ void setCameraFaults(double drop_fraction, double delay) {
   f.request.rng_seed = 7;
   ASSERT_TRUE(ros::service::call("sim/set_camera_faults", f));
   ASSERT_TRUE(f.response.success) << f.response.message;
-}
-
-vpp_msgs::PickPlaceGoal goalAt(const std::string& region, double yaw) {
-  vpp_msgs::PickPlaceGoal g;
-  g.region = region;
-  g.yaw = yaw;
-  return g;
 }
 
 // The arm's joint speeds (rad/s, largest) from one joint state.

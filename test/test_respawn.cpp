@@ -18,11 +18,6 @@ using namespace vpp_test;
 
 namespace {
 
-const vpp_world::SceneSpec& scene() {
-  static const auto s = vpp_world::loadSceneSpec(std::string(VPP_CONFIG_DIR) + "/scene.yaml");
-  return s;
-}
-
 // Spawns one cube (seed), returns where it rests.
 Eigen::Vector3d spawnOne(unsigned seed) {
   spawnRandom(1, seed);
@@ -75,17 +70,9 @@ void expectPlaced(const vpp_msgs::PickPlaceGoal& goal) {
   const auto r = sendAndWait(goal);
   ASSERT_TRUE(r);
   EXPECT_TRUE(r->success) << r->message;
-  const auto cube = vpp_world::loadCubeSpec(std::string(VPP_CONFIG_DIR) + "/cube.yaml");
-  const auto judged = vpp_eval::judgePlacement(truth(), cube, scene().places.at(goal.region), goal.yaw);
+  const auto judged = vpp_eval::judgePlacement(truth(), cube(), scene().places.at(goal.region), goal.yaw);
   EXPECT_TRUE(vpp_eval::placed(judged))
       << judged.err_m * 1e3 << " mm, " << judged.yaw_err * 180 / M_PI << " deg";
-}
-
-vpp_msgs::PickPlaceGoal goalAt(const std::string& region, double yaw) {
-  vpp_msgs::PickPlaceGoal g;
-  g.region = region;
-  g.yaw = yaw;
-  return g;
 }
 
 }  // namespace
