@@ -17,8 +17,6 @@ DIR/outcomes.png. Prints a table. Exits non-zero if a stack failed to run.
 """
 import argparse
 import collections
-import csv
-import json
 import os
 import statistics
 import sys
@@ -26,6 +24,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import bench_task  # noqa: E402
+from bench_common import count_codes, merge_stacks, percentile, wilson_interval, write_summary  # noqa: E402
 
 BASE_PORT = 11811
 
@@ -45,13 +44,6 @@ def first_failure_kind(r):
     if r["first_state"] == "LOST":
         return "lost"
     return "silent"
-
-
-def percentile(xs, q):
-    if not xs:
-        return None
-    xs = sorted(xs)
-    return xs[min(len(xs) - 1, int(round(q * (len(xs) - 1))))]
 
 
 def tally(rows):
@@ -83,13 +75,13 @@ def causes(rows, key):
 
 def summarise(rows, wall_s, seed):
     s = tally(rows)
-    s["placed_ci95"] = [round(x, 4) for x in bench_task.wilson_interval(s["placed"], s["runs"])]
+    s["placed_ci95"] = [round(x, 4) for x in wilson_interval(s["placed"], s["runs"])]
     s["by_fault"] = {}
     for kind in sorted({r["fault"] for r in rows}):
         sub = [r for r in rows if r["fault"] == kind]
         t = tally(sub)
         t["first_failure_causes"] = causes([r for r in sub if r["first_success"] != "1"], "first_message")
-        t["first_failure_codes"] = bench_task.count_codes([r for r in sub if r["first_success"] != "1"],
+        t["first_failure_codes"] = count_codes([r for r in sub if r["first_success"] != "1"],
                                                           "first_error_code")
         t["unplaced_causes"] = causes([r for r in sub if r["placed"] != "1"],
                                       "second_message" if any(r["resent"] == "1" for r in sub) else "first_message")
@@ -146,21 +138,12 @@ def main():
     if not args.summarise_only:
         ran, _ = bench_task.run_stacks(stacks, stack_command)
     wall = time.time() - t0
-    rows = []
-    for k in range(args.jobs):
-        path = os.path.join(args.out, "stack%d.csv" % k)
-        if os.path.exists(path):
-            rows += list(csv.DictReader(open(path)))
-    rows.sort(key=lambda r: int(r["run"]))
+    rows = merge_stacks(args.out, range(args.jobs), "run", "runs.csv")
     if not rows:
         print("bench_chaos: no run finished (see %s/stack*.log)" % args.out, file=sys.stderr)
         return 1
-    with open(os.path.join(args.out, "runs.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-        w.writeheader()
-        w.writerows(rows)
     s = summarise(rows, wall, args.seed)
-    json.dump(s, open(os.path.join(args.out, "summary.json"), "w"), indent=2)
+    write_summary(args.out, s)
     plot(s, args.out)
     print("%-16s %5s %5s %6s %6s %5s %5s %5s %5s %5s %9s %8s" % (
         "fault", "runs", "inj", "placed", "first", "false", "lost", "off", "coll", "limit", "recover_s", "silent"))

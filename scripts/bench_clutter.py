@@ -23,6 +23,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import bench_task  # noqa: E402
+from bench_common import count_codes, median, wilson_interval  # noqa: E402
 
 
 def summarise(all_rows, wall_s, args):
@@ -36,7 +37,7 @@ def summarise(all_rows, wall_s, args):
         "towers": len(towers),
         "towers_built": sum(int(r["placed"]) == int(r["cubes"]) and float(r["max_level_offset_mm"]) <= 2.0
                             for r in towers),
-        "tower_levels_median": bench_task.median([int(r["placed"]) for r in towers]) if towers else None,
+        "tower_levels_median": median([int(r["placed"]) for r in towers]) if towers else None,
         "tower_max_level_offset_mm": max([float(r["max_level_offset_mm"]) for r in towers], default=None),
         "tower_false_successes": sum(int(r["false_successes"]) for r in towers),
         "tower_failures": failures(towers),
@@ -66,12 +67,12 @@ def summarise_rows(rows):
         "cubes": cubes,
         "cubes_placed": placed,
         "placed_rate": placed / cubes if cubes else 0.0,
-        "placed_ci95": bench_task.wilson_interval(placed, cubes),
+        "placed_ci95": wilson_interval(placed, cubes),
         "false_successes": sum(int(r["false_successes"]) for r in rows),
-        "failures_by_code": bench_task.count_codes([r for r in rows if int(r["placed"]) < int(r["cubes"])]),
+        "failures_by_code": count_codes([r for r in rows if int(r["placed"]) < int(r["cubes"])]),
         "neighbours_disturbed": sum(int(r["disturbed"]) for r in rows),
         "scenes_cleared": sum(int(r["placed"]) == int(r["cubes"]) for r in rows),
-        "median_cycle_per_cube_s": bench_task.median(per_cube) if per_cube else None,
+        "median_cycle_per_cube_s": median(per_cube) if per_cube else None,
         "failures": failures(rows),
     }
 

@@ -12,7 +12,6 @@ non-zero when the stack failed, a false success occurred or a node grew beyond t
 """
 import argparse
 import csv
-import json
 import os
 import statistics
 import sys
@@ -22,6 +21,7 @@ import xmlrpc.client
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import bench_task  # noqa: E402
+from bench_common import merge_stacks, write_summary  # noqa: E402
 
 PORT = 11711
 CALLER = "/bench_soak"
@@ -162,15 +162,9 @@ def main():
         sampler.join()
         wall = time.time() - t0
         rss_rows = sampler.rows
-    path = os.path.join(args.out, "stack0.csv")
-    rows = list(csv.DictReader(open(path))) if os.path.exists(path) else []
+    rows = merge_stacks(args.out, [0], "trial", "trials.csv")
     if args.summarise_only:
         wall = sum(float(r["wall_s"]) for r in rows)
-    if rows:
-        with open(os.path.join(args.out, "trials.csv"), "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
     s = bench_task.summarise(rows, wall, stack)
     # Warm once a tenth of the cubes are done: the allocators' pools fill over the first
     # minutes (run 1: perception 99.6 MB after one cube, 108.7 MB after 15, then flat).
@@ -187,7 +181,7 @@ def main():
         "cycle_drift": drift(ok), "median_cycle_s": s["median_cycle_s"],
         "median_place_err_mm": s["median_place_err_mm"], "wall_s": round(wall), "seed": args.seed,
     }
-    json.dump(summary, open(os.path.join(args.out, "summary.json"), "w"), indent=2)
+    write_summary(args.out, summary)
     if rss_rows:
         plot(rss_rows, ok, args.out, args.bound_mb)
     print("%-28s %d / %d" % ("cubes run / asked", summary["cubes"], args.cubes))

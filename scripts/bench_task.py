@@ -13,16 +13,16 @@ a table. Exits non-zero if a stack or shard failed to run.
 """
 import argparse
 import csv
-import json
-import math
 import os
 import shlex
 import shutil
 import socket
-import statistics
 import subprocess
 import sys
 import time
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+from bench_common import count_codes, median, merge_stacks, percentile, wilson_interval, write_summary  # noqa: E402
 
 PHASES = ["perception_s", "planning_s", "execution_s", "manipulation_s", "servoing_s"]
 BOUND_PARTS = ["bound_arm_s", "bound_gripper_s", "bound_camera_s"]
@@ -116,37 +116,6 @@ def run_slurm(args):
     return ok, shards
 
 
-def median(xs):
-    return statistics.median(xs) if xs else None
-
-
-def wilson_interval(successes, n, z=1.959964):
-    """Wilson score 95 % interval of a success rate (sound near 0 and 1, unlike p +- z se)."""
-    if n == 0:
-        return [0.0, 1.0]
-    p = successes / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return [max(0.0, centre - half), min(1.0, centre + half)]
-
-
-def error_code_name(code):
-    """The PickPlace result constant of an error_code column ('no_result': the benchmark got none)."""
-    from vpp_msgs.msg import PickPlaceResult
-    names = {v: k.lower() for k, v in vars(PickPlaceResult).items() if k.isupper() and isinstance(v, int)}
-    c = int(code) if str(code).lstrip("-").isdigit() else -1
-    return names.get(c, "no_result" if c < 0 else "unknown_%d" % c)
-
-
-def count_codes(rows, key="error_code"):
-    """How many rows ended with each error code, by its name."""
-    counts = {}
-    for r in rows:
-        name = error_code_name(r.get(key, -1))
-        counts[name] = counts.get(name, 0) + 1
-    return dict(sorted(counts.items(), key=lambda kv: -kv[1]))
-
-
 def summarise(rows, wall_s, args):
     ok = [r for r in rows if r["success"] == "1"]
     failures = {}
@@ -172,7 +141,7 @@ def summarise(rows, wall_s, args):
         "contacts": sum(int(r.get("contacts") or 0) for r in rows),
         "trials_with_contacts": sum(int(r.get("contacts") or 0) > 0 for r in rows),
         "median_cycle_s": median(f("cycle_s", ok)),
-        "p95_cycle_s": sorted(f("cycle_s", ok))[int(0.95 * (len(ok) - 1))] if ok else None,
+        "p95_cycle_s": percentile(f("cycle_s", ok), 0.95),
         "median_place_err_mm": median(f("place_err_mm", ok)),
         "max_place_err_mm": max(f("place_err_mm", ok)) if ok else None,
         "median_yaw_err_deg": median(f("yaw_err_deg", ok)),
@@ -182,7 +151,7 @@ def summarise(rows, wall_s, args):
         "median_bound_s": median(f("bound_s", bounded)),
         "bound_s": {k[6:-2]: median(f(k, bounded)) for k in BOUND_PARTS},
         "median_ratio_to_bound": median(ratios),
-        "p95_ratio_to_bound": sorted(ratios)[int(0.95 * (len(ratios) - 1))] if ratios else None,
+        "p95_ratio_to_bound": percentile(ratios, 0.95),
         "median_ibvs_iterations": median(f("ibvs_iterations", ok)),
         "median_ibvs_final_rms_px": median(f("ibvs_final_rms_px", ok)),
         "median_trial_wall_s": median(f("wall_s", rows)),
@@ -224,7 +193,7 @@ def plot(rows, out):
     ax.hist([[float(r["cycle_s"]) for r in ok if r["region"] == g] for g in regions], bins=20, stacked=True,
             label=regions)
     ax.axvline(5, color="k", ls="--", label="goal 5 s (median)")
-    ax.axvline(23.75, color="r", ls=":", label="seed 23.75 s")
+    ax.axvline(23.75, color="r", ls=":", label="the report: 23.75 s")
     ax.set_xlabel("cycle time (s, simulated)")
     ax.set_ylabel("trials")
     ax.legend()
@@ -313,21 +282,11 @@ def main():
     else:
         ran, stacks = run_stacks(args)
     wall = time.time() - t0
-    rows = []
-    for k in stacks:
-        path = os.path.join(args.out, "stack%d.csv" % k)
-        if os.path.isfile(path):
-            rows += list(csv.DictReader(open(path)))
-    rows.sort(key=lambda r: int(r["trial"]))
+    rows = merge_stacks(args.out, stacks, "trial", "trials.csv")
     if args.summarise_only:
         wall = sum(float(r["wall_s"]) for r in rows) / args.jobs
-    if rows:
-        with open(os.path.join(args.out, "trials.csv"), "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
     s = summarise(rows, wall, args)
-    json.dump(s, open(os.path.join(args.out, "summary.json"), "w"), indent=2)
+    write_summary(args.out, s)
     plot(rows, args.out)
     fmt = lambda v, spec: ("%" + spec) % v if v is not None else "-"
     print("%-22s %s" % ("trials run / asked", "%d / %d" % (s["trials"], args.trials)))
@@ -336,7 +295,7 @@ def main():
         s["successes"], 100 * s["success_rate"], 100 * lo, 100 * hi)))
     print("%-22s %d" % ("false successes", s["false_successes"]))
     print("%-22s %d in %d trials (goal 0)" % ("contacts with scene", s["contacts"], s["trials_with_contacts"]))
-    print("%-22s %s s (p95 %s s; goal 5, p95 7; seed 23.75)" % ("median cycle", fmt(s["median_cycle_s"], ".2f"),
+    print("%-22s %s s (p95 %s s; goal 5, p95 7; the report 23.75)" % ("median cycle", fmt(s["median_cycle_s"], ".2f"),
                                                          fmt(s["p95_cycle_s"], ".2f")))
     print("%-22s %s mm (max %s)" % ("median place error", fmt(s["median_place_err_mm"], ".2f"),
                                     fmt(s["max_place_err_mm"], ".2f")))
