@@ -30,6 +30,7 @@
 #include <random>
 #include <sstream>
 
+#include "vpp_eval/bench_shard.h"
 #include "vpp_eval/csv.h"
 #include "vpp_eval/ground_truth.h"
 #include "vpp_eval/node_pid.h"
@@ -159,20 +160,16 @@ bool awaitTask(TaskClient& task, double wall_s) {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "bench_chaos");
   ros::NodeHandle nh, pnh("~");
-  std::string config_dir, out_csv, regions_param;
-  int seed = 1, first = 0, stride = 1, count = 0;
   std::string faults_param;
-  pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
   pnh.param<std::string>("faults", faults_param, "");
-  if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
-      !pnh.getParam("seed", seed) || !pnh.getParam("first", first) || !pnh.getParam("stride", stride) ||
-      !pnh.getParam("count", count) || stride < 1 || count < 0 || first < 0) {
-    ROS_FATAL("bench_chaos: set ~config_dir, ~out_csv, ~seed, ~first >= 0, ~stride >= 1, ~count >= 0");
-    return 1;
-  }
+  vpp_eval::ShardParams shard;
+  if (!vpp_eval::readShardParams(pnh, "bench_chaos", &shard)) return 1;
+  const std::string& config_dir = shard.config_dir;
+  const int seed = shard.seed, first = shard.first, stride = shard.stride, count = shard.count;
   const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
   const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
-  const std::vector<std::string> regions = vpp_eval::splitCommas(regions_param);
+  std::vector<std::string> regions;
+  if (!vpp_eval::readRegions(pnh, scene, "bench_chaos", &regions)) return 1;
   const std::vector<std::string> kinds =
       faults_param.empty() ? faultKinds() : vpp_eval::splitCommas(faults_param);
   for (const auto& k : kinds)
@@ -182,26 +179,13 @@ int main(int argc, char** argv) {
           k.c_str());
       return 1;
     }
-  for (const auto& r : regions)
-    if (!scene.places.count(r)) {
-      ROS_FATAL("bench_chaos: no place '%s' in scene.yaml", r.c_str());
-      return 1;
-    }
-  if (regions.empty()) {
-    ROS_FATAL("bench_chaos: ~regions is empty");
-    return 1;
-  }
   std::string urdf;
   if (!ros::param::get("robot_description", urdf)) {
     ROS_FATAL("bench_chaos: no robot_description (the joint limits come from the URDF)");
     return 1;
   }
   TaskClient task("pick_place", true);
-  if (!ros::service::waitForService("sim/spawn_cubes", ros::Duration(120)) ||
-      !task.waitForServer(ros::Duration(120))) {
-    ROS_FATAL("bench_chaos: the simulator or the task is not up");
-    return 1;
-  }
+  if (!vpp_eval::awaitCell(task, "bench_chaos")) return 1;
   vpp_eval::SceneContacts contacts(nh);
   vpp_eval::JointLimitWatch limits(nh, vpp_world::loadJointLimits(urdf, vpp_world::armJointNames()));
   std::mutex feedback_mutex;
@@ -211,12 +195,39 @@ int main(int argc, char** argv) {
   // Heights a resting cube's centre can have: the table's and each place's.
   std::vector<double> rest_heights = {scene.spawn_regions.at("table").z};
   for (const auto& [name, p] : scene.places) rest_heights.push_back(p.z());
-  std::ofstream csv(out_csv);
-  csv << "run,seed,region,yaw,fault,fault_at_s,fault_s,injected,state_at_fault,fault_note,first_state,"
-         "first_success,first_message,resent,second_state,second_success,second_message,placed,false_success,"
-         "lost,lost_why,off_table,off_table_why,contacts,contact,limit_violations,limit_worst,max_speed_"
-         "ratio,recover_s,place_err_mm,"
-         "yaw_err_deg,first_error_code,second_error_code\n";
+  vpp_eval::CsvTable csv(shard.out_csv, {"run",
+                                         "seed",
+                                         "region",
+                                         "yaw",
+                                         "fault",
+                                         "fault_at_s",
+                                         "fault_s",
+                                         "injected",
+                                         "state_at_fault",
+                                         "fault_note",
+                                         "first_state",
+                                         "first_success",
+                                         "first_message",
+                                         "resent",
+                                         "second_state",
+                                         "second_success",
+                                         "second_message",
+                                         "placed",
+                                         "false_success",
+                                         "lost",
+                                         "lost_why",
+                                         "off_table",
+                                         "off_table_why",
+                                         "contacts",
+                                         "contact",
+                                         "limit_violations",
+                                         "limit_worst",
+                                         "max_speed_ratio",
+                                         "recover_s",
+                                         "place_err_mm",
+                                         "yaw_err_deg",
+                                         "first_error_code",
+                                         "second_error_code"});
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int run = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(run), 0xc4a05u};
@@ -398,18 +409,16 @@ int main(int argc, char** argv) {
                                        ? fault.error()
                                        : "the place motion ended before the moment";
     const double recover = injected ? (ros::WallTime::now() - fault_wall).toSec() : 0.0;
-    csv << run << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ',' << kind << ','
-        << injected_at << ',' << length << ',' << int(injected) << ',' << state_at_fault << ','
-        << vpp_eval::csvQuoted(fault_note) << ',' << first_try.state << ',' << int(first_try.success) << ','
-        << vpp_eval::csvQuoted(first_try.message) << ',' << int(resent) << ',' << second.state << ','
-        << int(second.success) << ',' << vpp_eval::csvQuoted(second.message) << ',' << int(placed) << ','
-        << int(reported_success && !placed) << ',' << int(!lost_why.empty()) << ','
-        << vpp_eval::csvQuoted(lost_why) << ',' << int(!off_why.empty()) << ','
-        << vpp_eval::csvQuoted(off_why) << ',' << touched << ',' << vpp_eval::csvQuoted(contact) << ','
-        << beyond << ',' << vpp_eval::csvQuoted(limit_worst) << ',' << limits.maxSpeedRatio() << ','
-        << recover << ',' << judged.err_m * 1e3 << ',' << judged.yaw_err * 180 / M_PI << ','
-        << first_try.error_code << ',' << second.error_code << '\n';
-    csv.flush();
+    vpp_eval::CsvTable::Row row;
+    row << run << spawn.request.rng_seed << region << yaw << kind << injected_at << length << int(injected)
+        << state_at_fault << vpp_eval::csvQuoted(fault_note) << first_try.state << int(first_try.success)
+        << vpp_eval::csvQuoted(first_try.message) << int(resent) << second.state << int(second.success)
+        << vpp_eval::csvQuoted(second.message) << int(placed) << int(reported_success && !placed)
+        << int(!lost_why.empty()) << vpp_eval::csvQuoted(lost_why) << int(!off_why.empty())
+        << vpp_eval::csvQuoted(off_why) << touched << vpp_eval::csvQuoted(contact) << beyond
+        << vpp_eval::csvQuoted(limit_worst) << limits.maxSpeedRatio() << recover << judged.err_m * 1e3
+        << judged.yaw_err * 180 / M_PI << first_try.error_code << second.error_code;
+    csv.write(row);
     if (place_s >= 0) ROS_INFO("bench_chaos: run %d: the place motion lasted %.2f s", run, place_s);
     ROS_INFO("bench_chaos: run %d (%s, %s at %s): %s%s; %s", run, region.c_str(), kind.c_str(),
              injected ? state_at_fault.c_str() : "(not injected)", placed ? "placed" : "NOT placed",

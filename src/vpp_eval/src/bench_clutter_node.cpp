@@ -24,6 +24,7 @@
 #include <mutex>
 #include <random>
 
+#include "vpp_eval/bench_shard.h"
 #include "vpp_eval/csv.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_world/scene_spec.h"
@@ -170,18 +171,14 @@ int main(int argc, char** argv) {
   ros::AsyncSpinner spinner(2);
   spinner.start();
   actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", false);
-  if (!ros::service::waitForService("sim/spawn_cubes", ros::Duration(120)) ||
-      !task.waitForServer(ros::Duration(120))) {
-    ROS_FATAL("bench_clutter: the simulator or the task is not up");
-    return 1;
-  }
+  if (!vpp_eval::awaitCell(task, "bench_clutter")) return 1;
   auto latestTruth = [&]() {
     std::lock_guard<std::mutex> l(mutex);
     return truth ? posesOf(*truth) : std::vector<Eigen::Isometry3d>{};
   };
-  std::ofstream csv(out_csv);
-  csv << "scene,seed,cubes,region,task_success,claimed,placed,false_successes,disturbed,cycle_s,wall_s,"
-         "max_level_offset_mm,touching,message,error_code\n";
+  vpp_eval::CsvTable csv(out_csv, {"scene", "seed", "cubes", "region", "task_success", "claimed", "placed",
+                                   "false_successes", "disturbed", "cycle_s", "wall_s", "max_level_offset_mm",
+                                   "touching", "message", "error_code"});
   for (int s = 0; s < scenes + touching + towers && ros::ok(); ++s) {
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(s)};
     std::mt19937 rng(seq);
@@ -275,11 +272,11 @@ int main(int argc, char** argv) {
     const double max_offset = offsets.empty() ? 0 : *std::max_element(offsets.begin(), offsets.end());
     const char* region = tower ? "tower" : shelf ? "shelf" : "table_row";
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    csv << s << ',' << spawn.request.rng_seed << ',' << n << ',' << region << ',' << int(r.success) << ','
-        << r.cubes_placed << ',' << placed << ',' << false_successes << ',' << disturbed_total << ','
-        << r.total_time << ',' << wall << ',' << max_offset * 1e3 << ',' << int(touch) << ','
-        << vpp_eval::csvQuoted(r.message) << ',' << error_code << '\n';
-    csv.flush();
+    vpp_eval::CsvTable::Row row;
+    row << s << spawn.request.rng_seed << n << region << int(r.success) << r.cubes_placed << placed
+        << false_successes << disturbed_total << r.total_time << wall << max_offset * 1e3 << int(touch)
+        << vpp_eval::csvQuoted(r.message) << error_code;
+    csv.write(row);
     ROS_INFO(
         "bench_clutter: scene %d: %d cubes to the %s: %d placed (the task said %d), %d disturbed, %.1f s "
         "(%s)",

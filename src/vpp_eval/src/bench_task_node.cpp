@@ -24,6 +24,7 @@
 #include <random>
 #include <sstream>
 
+#include "vpp_eval/bench_shard.h"
 #include "vpp_eval/csv.h"
 #include "vpp_eval/ground_truth.h"
 #include "vpp_eval/placement_judge.h"
@@ -124,19 +125,15 @@ double motionAcceleration() {
 int main(int argc, char** argv) {
   ros::init(argc, argv, "bench_task");
   ros::NodeHandle nh, pnh("~");
-  std::string config_dir, out_csv, regions_param;
-  int seed = 1, first = 0, stride = 1, count = 0, tagged = 0, boxes = 0;
-  pnh.param<std::string>("regions", regions_param, "table_spot,bowl,shelf");
+  int tagged = 0, boxes = 0;
   pnh.param("tagged", tagged, 0);
   pnh.param("boxes", boxes, 0);
   bool free_place = true;
   pnh.param("free_place", free_place, true);
-  if (!pnh.getParam("config_dir", config_dir) || !pnh.getParam("out_csv", out_csv) ||
-      !pnh.getParam("seed", seed) || !pnh.getParam("first", first) || !pnh.getParam("stride", stride) ||
-      !pnh.getParam("count", count) || stride < 1 || count < 0 || first < 0) {
-    ROS_FATAL("bench_task: set ~config_dir, ~out_csv, ~seed, ~first >= 0, ~stride >= 1, ~count >= 0");
-    return 1;
-  }
+  vpp_eval::ShardParams shard;
+  if (!vpp_eval::readShardParams(pnh, "bench_task", &shard)) return 1;
+  const std::string& config_dir = shard.config_dir;
+  const int seed = shard.seed, first = shard.first, stride = shard.stride, count = shard.count;
   const auto scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
   const auto cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
   const auto tags = vpp_world::loadTagSpec(config_dir + "/tags.yaml");
@@ -148,22 +145,10 @@ int main(int argc, char** argv) {
     ROS_FATAL("bench_task: ~boxes must be within 0..%d (config/tags.yaml's tagged boxes)", tags.box_count);
     return 1;
   }
-  const std::vector<std::string> regions = vpp_eval::splitCommas(regions_param);
-  for (const auto& r : regions)
-    if (!scene.places.count(r)) {
-      ROS_FATAL("bench_task: no place '%s' in scene.yaml", r.c_str());
-      return 1;
-    }
-  if (regions.empty()) {
-    ROS_FATAL("bench_task: ~regions is empty");
-    return 1;
-  }
+  std::vector<std::string> regions;
+  if (!vpp_eval::readRegions(pnh, scene, "bench_task", &regions)) return 1;
   actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", true);
-  if (!ros::service::waitForService("sim/spawn_cubes", ros::Duration(120)) ||
-      !task.waitForServer(ros::Duration(120))) {
-    ROS_FATAL("bench_task: the simulator or the task is not up");
-    return 1;
-  }
+  if (!vpp_eval::awaitCell(task, "bench_task")) return 1;
   std::string urdf;
   if (!ros::param::get("robot_description", urdf)) {
     ROS_FATAL("bench_task: no robot_description (the cycle's bound needs the URDF's velocity limits)");
@@ -175,11 +160,41 @@ int main(int argc, char** argv) {
   vpp_eval::SceneContacts contacts(nh);
   ros::AsyncSpinner spinner(1);
   spinner.start();
-  std::ofstream csv(out_csv);
-  csv << "trial,seed,region,yaw,cube_x,cube_y,cube_yaw,top_face,task_success,success,false_success,"
-         "place_err_mm,yaw_err_deg,cycle_s,perception_s,planning_s,execution_s,manipulation_s,servoing_s,"
-         "ibvs_iterations,ibvs_final_rms_px,pick_attempts,verified_err_mm,wall_s,tag_id,redraws,object,"
-         "bound_s,bound_arm_s,bound_gripper_s,bound_camera_s,contacts,contact,message,error_code\n";
+  vpp_eval::CsvTable csv(shard.out_csv, {"trial",
+                                         "seed",
+                                         "region",
+                                         "yaw",
+                                         "cube_x",
+                                         "cube_y",
+                                         "cube_yaw",
+                                         "top_face",
+                                         "task_success",
+                                         "success",
+                                         "false_success",
+                                         "place_err_mm",
+                                         "yaw_err_deg",
+                                         "cycle_s",
+                                         "perception_s",
+                                         "planning_s",
+                                         "execution_s",
+                                         "manipulation_s",
+                                         "servoing_s",
+                                         "ibvs_iterations",
+                                         "ibvs_final_rms_px",
+                                         "pick_attempts",
+                                         "verified_err_mm",
+                                         "wall_s",
+                                         "tag_id",
+                                         "redraws",
+                                         "object",
+                                         "bound_s",
+                                         "bound_arm_s",
+                                         "bound_gripper_s",
+                                         "bound_camera_s",
+                                         "contacts",
+                                         "contact",
+                                         "message",
+                                         "error_code"});
   for (int j = 0; j < count && ros::ok(); ++j) {
     const int trial = first + j * stride;
     std::seed_seq seq{static_cast<uint32_t>(seed), static_cast<uint32_t>(trial)};
@@ -279,21 +294,20 @@ int main(int argc, char** argv) {
     const bool placed = vpp_eval::placed(judged) && touched == 0;
     const CycleBound::Parts b = bound.finish(r.pick_attempts, r.ibvs_iterations);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    csv << trial << ',' << spawn.request.rng_seed << ',' << region << ',' << yaw << ','
-        << spawned.translation().x() << ',' << spawned.translation().y() << ',' << std::atan2(sx.y(), sx.x())
-        << ',' << vpp_world::faceName(static_cast<vpp_world::CubeFace>(top)) << ',' << int(r.success) << ','
-        << int(r.success && placed) << ',' << int(r.success && !placed) << ',' << judged.err_m * 1e3 << ','
-        << judged.yaw_err * 180 / M_PI << ',' << r.total_time;
-    for (size_t p = 0; p < 5; ++p) csv << ',' << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
-    csv << ',' << r.ibvs_iterations << ',' << r.ibvs_final_rms_px << ',' << r.pick_attempts << ','
-        << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << ',' << wall << ',' << tag_id << ','
-        << redraws << ','
+    vpp_eval::CsvTable::Row row;
+    row << trial << spawn.request.rng_seed << region << yaw << spawned.translation().x()
+        << spawned.translation().y() << std::atan2(sx.y(), sx.x())
+        << vpp_world::faceName(static_cast<vpp_world::CubeFace>(top)) << r.success << (r.success && placed)
+        << (r.success && !placed) << judged.err_m * 1e3 << judged.yaw_err * 180 / M_PI << r.total_time;
+    for (size_t p = 0; p < 5; ++p) row << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
+    row << r.ibvs_iterations << r.ibvs_final_rms_px << r.pick_attempts
+        << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << wall << tag_id << redraws
         << (named < 0           ? "marked"
             : tags.isBox(named) ? "box"
                                 : "tagged_cube")
-        << ',' << b.total() << ',' << b.arm << ',' << b.gripper << ',' << b.camera << ',' << touched << ','
-        << vpp_eval::csvQuoted(contact) << ',' << vpp_eval::csvQuoted(r.message) << ',' << error_code << '\n';
-    csv.flush();
+        << b.total() << b.arm << b.gripper << b.camera << touched << vpp_eval::csvQuoted(contact)
+        << vpp_eval::csvQuoted(r.message) << error_code;
+    csv.write(row);
     ROS_INFO("bench_task: trial %d (%s, yaw %.2f): %s, %.1f mm, %.2f deg, %.1f s (%s)", trial, region.c_str(),
              yaw, r.success && placed ? "placed" : "FAILED", judged.err_m * 1e3, judged.yaw_err * 180 / M_PI,
              r.total_time, r.message.c_str());
