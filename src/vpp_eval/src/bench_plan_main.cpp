@@ -28,6 +28,7 @@
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
 #include "vpp_world/cube_model.h"
+#include "vpp_world/json.h"
 #include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
 
@@ -90,7 +91,7 @@ int main(int argc, char** argv) {
     const double cube_edge = vpp_world::loadCubeSpec(config + "/cube.yaml").edge;
     vpp_motion::CollisionModel model(kin, urdf, scene);
     vpp_eval::MujocoPathCheck mujoco(urdf, config, model.excludedPairs());
-    std::map<std::string, std::string> summary;  // key -> JSON value
+    vpp_world::Json ik_summary, seed_table = vpp_world::Json::array(), seed_query = vpp_world::Json::object();
 
     // --- IK on random reachable poses, seeded from q_ob.
     {
@@ -121,11 +122,13 @@ int main(int argc, char** argv) {
           "median %.1f us, p95 %.1f us\n",
           ik_poses, 100.0 * ok / ik_poses, max_p, max_r * 180 / M_PI, percentile(us, 0.5),
           percentile(us, 0.95));
-      std::ostringstream j;
-      j << "{\"poses\": " << ik_poses << ", \"success_rate\": " << static_cast<double>(ok) / ik_poses
-        << ", \"max_position_err_m\": " << max_p << ", \"max_orientation_err_deg\": " << max_r * 180 / M_PI
-        << ", \"median_us\": " << percentile(us, 0.5) << ", \"p95_us\": " << percentile(us, 0.95) << "}";
-      summary["ik"] = j.str();
+      ik_summary = vpp_world::Json::object()
+                       .set("poses", ik_poses)
+                       .set("success_rate", static_cast<double>(ok) / ik_poses)
+                       .set("max_position_err_m", max_p)
+                       .set("max_orientation_err_deg", max_r * 180 / M_PI)
+                       .set("median_us", percentile(us, 0.5))
+                       .set("p95_us", percentile(us, 0.95));
     }
 
     // --- The report's Table 3: build time and joint motion on q_ob -> IK(shelf place).
@@ -140,10 +143,9 @@ int main(int argc, char** argv) {
       const double seed_build[] = {2475.74, 652.85, 161.00, 30.36},
                    seed_path[] = {15.22, 25.37, 27.40, 15.73};
       const std::pair<int, int> nk[] = {{2000, 50}, {500, 50}, {500, 10}, {100, 10}};
-      std::ostringstream j;
-      j << "[";
-      std::printf("\nSeed Table 3 replica (q_ob -> IK of the shelf place)\n%6s %4s %9s %8s %9s %10s %11s\n",
-                  "N", "K", "build_s", "edges", "path_rad", "seed_build", "seed_path");
+      std::printf(
+          "\nThe report's Table 3 replica (q_ob -> IK of the shelf place)\n%6s %4s %9s %8s %9s %10s %11s\n",
+          "N", "K", "build_s", "edges", "path_rad", "seed_build", "seed_path");
       for (int t = 0; t < 4; ++t) {
         vpp_motion::BaselinePrmParams p;
         p.nodes = nk[t].first;
@@ -165,13 +167,17 @@ int main(int argc, char** argv) {
                     map.edgeCount(), rad, seed_build[t], seed_path[t], path.empty() ? "  (no path)" : "");
         csv << p.nodes << ',' << p.neighbours << ',' << map.build_s << ',' << map.edgeCount() << ',' << rad
             << ',' << !path.empty() << ',' << contacts << ',' << seed_build[t] << ',' << seed_path[t] << '\n';
-        j << (t ? ", " : "") << "{\"N\": " << p.nodes << ", \"K\": " << p.neighbours
-          << ", \"build_s\": " << map.build_s << ", \"edges\": " << map.edgeCount()
-          << ", \"path_rad\": " << rad << ", \"solved\": " << (path.empty() ? "false" : "true")
-          << ", \"contacts\": " << contacts << ", \"seed_build_s\": " << seed_build[t]
-          << ", \"seed_path_rad\": " << seed_path[t] << "}";
+        seed_table.push(vpp_world::Json::object()
+                            .set("N", p.nodes)
+                            .set("K", p.neighbours)
+                            .set("build_s", map.build_s)
+                            .set("edges", map.edgeCount())
+                            .set("path_rad", rad)
+                            .set("solved", !path.empty())
+                            .set("contacts", contacts)
+                            .set("seed_build_s", seed_build[t])
+                            .set("seed_path_rad", seed_path[t]));
       }
-      summary["seed_table"] = j.str() + "]";
     }
 
     // --- Every planner on the seeded queries, through OMPL's Benchmark.
@@ -185,8 +191,6 @@ int main(int argc, char** argv) {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
     // Every planner on the report's query: is the best path shorter than the replica's?
     {
-      std::ostringstream j;
-      j << "{";
       std::printf("\nEvery planner on the report's query (smoothed, except the replica's raw path)\n");
       for (const auto& name : vpp_motion::plannerNames()) {
         vpp_motion::PlanOptions o;
@@ -198,9 +202,8 @@ int main(int argc, char** argv) {
         const double rad = r.code == vpp_motion::MotionError::kOk ? vpp_motion::pathJointMotion(r.path) : -1;
         std::printf("  %-12s %s path %.2f rad, %.1f ms\n", name.c_str(), vpp_motion::motionErrorName(r.code),
                     rad, r.plan_s * 1e3);
-        j << (name == "baseline_prm" ? "" : ", ") << "\"" << name << "\": " << rad;
+        seed_query.set(name, rad);
       }
-      summary["seed_query"] = j.str() + "}";
     }
     const auto qs =
         vpp_motion::makePlanQueries(kin, model, scene, kObserve, queries, seed + 7, margin, cube_edge);
@@ -293,7 +296,7 @@ int main(int argc, char** argv) {
         qs.size(), margin * 1e3, budget, timeout);
     std::printf("%-12s %8s %8s %9s %9s %10s %8s %9s %10s %10s\n", "planner", "success", "valid", "median_ms",
                 "p95_ms", "smooth_ms", "raw_rad", "path_rad", "linf_rad", "duration_s");
-    std::ostringstream pj;
+    vpp_world::Json summary = vpp_world::Json::object();
     for (const auto& name : vpp_motion::plannerNames()) {
       std::vector<double> t, sm, len, linf, dur, raw;
       int solved = 0, valid = 0, n = 0;
@@ -314,20 +317,29 @@ int main(int argc, char** argv) {
       std::printf("%-12s %7.1f%% %7.1f%% %9.2f %9.2f %10.2f %8.2f %9.2f %10.2f %10.2f\n", name.c_str(),
                   100 * sr, 100 * vr, percentile(t, 0.5), percentile(t, 0.95), percentile(sm, 0.5),
                   percentile(raw, 0.5), percentile(len, 0.5), percentile(linf, 0.5), percentile(dur, 0.5));
-      pj << "\"" << name << "\": {\"runs\": " << n << ", \"success_rate\": " << sr
-         << ", \"valid_rate\": " << vr << ", \"median_ms\": " << percentile(t, 0.5)
-         << ", \"p95_ms\": " << percentile(t, 0.95) << ", \"median_smooth_ms\": " << percentile(sm, 0.5)
-         << ", \"median_raw_path_rad\": " << percentile(raw, 0.5)
-         << ", \"median_path_rad\": " << percentile(len, 0.5)
-         << ", \"median_linf_rad\": " << percentile(linf, 0.5)
-         << ", \"median_duration_s\": " << percentile(dur, 0.5) << "},\n  ";
+      summary.set(name, vpp_world::Json::object()
+                            .set("runs", n)
+                            .set("success_rate", sr)
+                            .set("valid_rate", vr)
+                            .set("median_ms", percentile(t, 0.5))
+                            .set("p95_ms", percentile(t, 0.95))
+                            .set("median_smooth_ms", percentile(sm, 0.5))
+                            .set("median_raw_path_rad", percentile(raw, 0.5))
+                            .set("median_path_rad", percentile(len, 0.5))
+                            .set("median_linf_rad", percentile(linf, 0.5))
+                            .set("median_duration_s", percentile(dur, 0.5)));
     }
-    std::ofstream json(out + "/summary.json");
-    json << "{\n  " << pj.str() << "\"seed_table\": " << summary["seed_table"]
-         << ",\n  \"seed_query_path_rad\": " << summary["seed_query"] << ",\n  \"ik\": " << summary["ik"]
-         << ",\n  \"queries\": " << qs.size() << ", \"seed\": " << seed << ", \"margin_m\": " << margin
-         << ", \"budget_s\": " << budget << ", \"timeout_s\": " << timeout << ", \"acceleration\": " << accel
-         << ", \"wall_s\": " << wall << "\n}\n";
+    summary.set("seed_table", seed_table)
+        .set("seed_query_path_rad", seed_query)
+        .set("ik", ik_summary)
+        .set("queries", qs.size())
+        .set("seed", seed)
+        .set("margin_m", margin)
+        .set("budget_s", budget)
+        .set("timeout_s", timeout)
+        .set("acceleration", accel)
+        .set("wall_s", wall);
+    std::ofstream(out + "/summary.json") << summary.dump();
     std::printf("\nwrote %s/{plan.csv, ik.csv, seed_table.csv, summary.json, ompl/*.log} (%.0f s)\n",
                 out.c_str(), wall);
   } catch (const std::exception& e) {

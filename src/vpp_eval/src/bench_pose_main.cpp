@@ -24,6 +24,7 @@
 #include "vpp_sim/harness_ik.h"
 #include "vpp_sim/simulator.h"
 #include "vpp_sim/tag_textures.h"
+#include "vpp_world/json.h"
 #include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
 
@@ -129,9 +130,8 @@ Eigen::Isometry3d tiltedCamera(const Eigen::Vector3d& target, double distance, d
   return t;
 }
 
-void summarise(const std::vector<Row>& rows, const std::string& scenario, std::ostream& json, bool first) {
-  json << (first ? "" : ",\n") << "  \"" << scenario << "\": {";
-  bool first_method = true;
+// The scenario's table, printed, and its figures by method set in the object `json`.
+void summarise(const std::vector<Row>& rows, const std::string& scenario, vpp_world::Json* json) {
   std::printf(
       "\n%s\n| method | detected | max pos mm | median pos mm | p95 pos mm | max xy mm | max yaw deg | "
       "median yaw deg |\n"
@@ -157,14 +157,16 @@ void summarise(const std::vector<Row>& rows, const std::string& scenario, std::o
     std::printf("| %s | %.1f%% | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f |\n", m.c_str(), 100 * rate,
                 percentile(pos, 1), percentile(pos, 0.5), percentile(pos, 0.95), percentile(xy, 1),
                 percentile(yaw, 1), percentile(yaw, 0.5));
-    json << (first_method ? "" : ",") << "\n    \"" << m << "\": {\"trials\": " << n
-         << ", \"detection_rate\": " << rate << ", \"max_pos_mm\": " << percentile(pos, 1)
-         << ", \"median_pos_mm\": " << percentile(pos, 0.5) << ", \"p95_pos_mm\": " << percentile(pos, 0.95)
-         << ", \"max_xy_mm\": " << percentile(xy, 1) << ", \"max_yaw_deg\": " << percentile(yaw, 1)
-         << ", \"median_yaw_deg\": " << percentile(yaw, 0.5) << "}";
-    first_method = false;
+    json->set(m, vpp_world::Json::object()
+                     .set("trials", n)
+                     .set("detection_rate", rate)
+                     .set("max_pos_mm", percentile(pos, 1))
+                     .set("median_pos_mm", percentile(pos, 0.5))
+                     .set("p95_pos_mm", percentile(pos, 0.95))
+                     .set("max_xy_mm", percentile(xy, 1))
+                     .set("max_yaw_deg", percentile(yaw, 1))
+                     .set("median_yaw_deg", percentile(yaw, 0.5)));
   }
-  json << "\n  }";
 }
 
 }  // namespace
@@ -222,9 +224,12 @@ int main(int argc, char** argv) {
           "\nperception, default pipeline (chromaticity, sub-pixel corners, ViSP), 1024x1024, 1 thread\n"
           "| frames | median ms | p99 ms | max ms |\n|---|---|---|---|\n| %d | %.2f | %.2f | %.2f |\n",
           trials, percentile(ms, 0.5), percentile(ms, 0.99), percentile(ms, 1));
-      std::ofstream(out + "/summary.json")
-          << "{\"frames\": " << trials << ", \"median_ms\": " << percentile(ms, 0.5)
-          << ", \"p99_ms\": " << percentile(ms, 0.99) << ", \"max_ms\": " << percentile(ms, 1) << "}\n";
+      std::ofstream(out + "/summary.json") << vpp_world::Json::object()
+                                                  .set("frames", trials)
+                                                  .set("median_ms", percentile(ms, 0.5))
+                                                  .set("p99_ms", percentile(ms, 0.99))
+                                                  .set("max_ms", percentile(ms, 1))
+                                                  .dump();
       return 0;
     }
 
@@ -359,16 +364,19 @@ int main(int argc, char** argv) {
     }
     // summary.json: keyed by method for the observe case, the same under "tilted", and
     // each robustness level under "robustness".
-    std::ostringstream observe, tilted, robust;
-    summarise(rows, "observe", observe, true);
-    summarise(rows, "tilted", tilted, true);
-    for (size_t i = 2; i < scenarios.size(); ++i) summarise(rows, scenarios[i].name, robust, i == 2);
-    std::string o = observe.str(), tl = tilted.str();
-    o = o.substr(o.find('{') + 1, o.rfind('}') - o.find('{') - 1);
-    tl = tl.substr(tl.find('{'));
-    std::ofstream(out + "/summary.json") << "{\"trials\": " << trials << ", \"seed\": " << seed << "," << o
-                                         << ",\n  \"tilted\": " << tl << ",\n  \"robustness\": {\n"
-                                         << robust.str() << "\n  }\n}\n";
+    vpp_world::Json summary = vpp_world::Json::object(), tilted = vpp_world::Json::object(),
+                    robust = vpp_world::Json::object();
+    summary.set("trials", trials).set("seed", seed);
+    summarise(rows, "observe", &summary);
+    summarise(rows, "tilted", &tilted);
+    summary.set("tilted", tilted);
+    for (size_t i = 2; i < scenarios.size(); ++i) {
+      vpp_world::Json level = vpp_world::Json::object();
+      summarise(rows, scenarios[i].name, &level);
+      robust.set(scenarios[i].name, level);
+    }
+    summary.set("robustness", robust);
+    std::ofstream(out + "/summary.json") << summary.dump();
     std::printf("wrote %s/{pose.csv,summary.json}\n", out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_pose: %s\n", e.what());

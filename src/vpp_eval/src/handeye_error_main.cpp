@@ -10,6 +10,7 @@
 #include "vpp_perception/handeye.h"
 #include "vpp_sim/sim_options.h"
 #include "vpp_world/camera_mount.h"
+#include "vpp_world/json.h"
 #include "vpp_world/tool_args.h"
 
 int main(int argc, char** argv) {
@@ -41,11 +42,17 @@ int main(int argc, char** argv) {
       std::string json = text.str();
       const size_t end = json.rfind('}');
       if (end == std::string::npos) throw std::runtime_error(summary + ": not a JSON object");
-      std::ostringstream add;
-      add << ", \"err_mm\": " << err_mm << ", \"err_deg\": " << err_deg << ", \"nominal_off_mm\": " << off_mm
-          << ", \"nominal_off_deg\": " << off_deg << ", \"mount_error\": \"" << e.translation_mm.transpose()
-          << " " << e.rotation_deg.transpose() << "\"";
-      json.insert(end, add.str());
+      std::ostringstream mount_error;
+      mount_error << e.translation_mm.transpose() << " " << e.rotation_deg.transpose();
+      // The node's summary object gains these members, written by the one JSON writer.
+      const std::string added = vpp_world::Json::object()
+                                    .set("err_mm", err_mm)
+                                    .set("err_deg", err_deg)
+                                    .set("nominal_off_mm", off_mm)
+                                    .set("nominal_off_deg", off_deg)
+                                    .set("mount_error", mount_error.str())
+                                    .dump(0);
+      json.insert(end, ", " + added.substr(1, added.size() - 2));
       std::ofstream(summary) << json;
     }
   } catch (const std::exception& ex) {

@@ -20,3 +20,18 @@ TEST(Json, NumbersThatAreNotFiniteAreNull) {
   EXPECT_EQ(jsonNumber(std::nan("")), "null");
   EXPECT_EQ(jsonNumber(std::numeric_limits<double>::infinity()), "null");
 }
+
+TEST(Json, AValueIsWrittenOnceWithItsKeysInOrderAndNonFiniteNumbersAsNull) {
+  vpp_world::Json planner = vpp_world::Json::object();
+  planner.set("runs", 20).set("valid_rate", 1.0).set("median_ms", NAN).set("name", "rrt \"connect\"");
+  vpp_world::Json summary = vpp_world::Json::object();
+  summary.set("rrtconnect", planner)
+      .set("seed_table", vpp_world::Json::arrayOf(std::vector<double>{13.03, 8.19}))
+      .set("empty", vpp_world::Json::array())
+      .set("ok", true);
+  EXPECT_EQ(summary.dump(0),
+            "{\"rrtconnect\": {\"runs\": 20, \"valid_rate\": 1, \"median_ms\": null, \"name\": \"rrt "
+            "\\\"connect\\\"\"}, "
+            "\"seed_table\": [13.03, 8.19], \"empty\": [], \"ok\": true}");
+  EXPECT_EQ(vpp_world::Json::arrayOf(std::vector<int>{1, 2}).dump(2), "[\n  1,\n  2\n]\n");
+}
