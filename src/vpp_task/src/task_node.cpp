@@ -310,29 +310,28 @@ class TaskNode : public vpp_task::TaskPorts {
   // The actions and services a goal needs, each waited for in wall time (a loaded machine
   // starts nodes seconds apart; a stalled clock must not make the wait endless).
   void waitForDependencies() {
-    const std::string after = " is not up after " + std::to_string(dependency_timeout_) + " s";
+    const std::string after = " after " + std::to_string(dependency_timeout_) + " s";
     const ros::WallTime give_up = ros::WallTime::now() + ros::WallDuration(dependency_timeout_);
     while (!(arm_.connected() && gripper_.connected())) {
       if (!ros::ok() || ros::WallTime::now() > give_up)
-        throw Failure(Outcome::kNotReady, "the arm's or the gripper's action server" + after);
+        throw Failure(Outcome::kNotReady, "the arm's or the gripper's action server is not up" + after);
       ros::WallDuration(0.05).sleep();
     }
     for (const char* service : {"perception/detect", "vpp_motion/plan_to_joints", "vpp_motion/plan_to_pose",
                                 "vpp_motion/plan_cartesian", "vpp_motion/limits"})
       if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
-        throw Failure(Outcome::kNotReady, std::string("service ") + service + after);
+        throw Failure(Outcome::kNotReady, std::string("service ") + service + " is not up" + after);
     // The motion node's acceleration ranks the grasps by their moves' times, and its margin
     // is kept at the pre-grasp.
     vpp_msgs::MotionLimits limits;
     callService(calls_, "vpp_motion/limits", limits, "the motion node's limits");
     sequence_config_.move_acceleration = limits.response.acceleration;
     sequence_config_.planned_margin = limits.response.margin;
-    // A goal sent as the stack starts may come before the first joint state.
+    // A goal sent as the system starts may come before the first joint state.
     while (!joints_.ready()) {
       if (!ros::ok() || ros::WallTime::now() > give_up)
         throw Failure(Outcome::kNotReady, "no joint state with the arm's joints and " +
-                                              joints_.fingerJoint() + " on joint_states" +
-                                              after.substr(after.find(" after")));
+                                              joints_.fingerJoint() + " on joint_states" + after);
       ros::WallDuration(0.02).sleep();
     }
   }
