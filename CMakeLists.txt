@@ -90,14 +90,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_task_node ${catkin_LIBRARIES})
   target_compile_definitions(test_task_node PRIVATE ${VPP_DEFS})
   add_rostest(test/release.test DEPENDENCIES test_task_node)
-  # The task node's robot-facing adapters, each driven alone (their sources built here: the
-  # adapters are the node's, not an exported library).
-  get_filename_component(VPP_CMAKE_REAL "${CMAKE_CURRENT_LIST_FILE}" REALPATH)
-  get_filename_component(VPP_REPO "${VPP_CMAKE_REAL}" DIRECTORY)
-  file(GLOB TASK_NODE_ADAPTERS ${VPP_REPO}/src/vpp_task/src/task_node/*.cpp)
-  add_rostest_gtest(test_robot_adapters test/robot_adapters.test test/test_robot_adapters.cpp ${TASK_NODE_ADAPTERS})
+  # The task node's robot-facing adapters (vpp_task's vpp_task_node_adapters), each driven alone.
+  add_rostest_gtest(test_robot_adapters test/robot_adapters.test test/test_robot_adapters.cpp)
   add_dependencies(test_robot_adapters ${catkin_EXPORTED_TARGETS})
-  target_include_directories(test_robot_adapters PRIVATE ${VPP_REPO}/src/vpp_task/src)
   target_link_libraries(test_robot_adapters ${catkin_LIBRARIES})
   target_compile_definitions(test_robot_adapters PRIVATE ${VPP_DEFS})
   # The stack with robot:=hardware on the simulator alone under a real robot's names.

@@ -6,15 +6,15 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_listener.h>
 
-#include "task_node/arm_client.h"
-#include "task_node/gripper_client.h"
-#include "task_node/joint_monitor.h"
-#include "task_node/motion_client.h"
-#include "task_node/perception_client.h"
-#include "task_node/servo_runner.h"
 #include "task_test_util.h"
 #include "vpp_ros/waits.h"
 #include "vpp_task/grasp.h"
+#include "vpp_task/node/arm_client.h"
+#include "vpp_task/node/gripper_client.h"
+#include "vpp_task/node/joint_monitor.h"
+#include "vpp_task/node/motion_client.h"
+#include "vpp_task/node/perception_client.h"
+#include "vpp_task/node/servo_runner.h"
 #include "vpp_world/tag_model.h"
 
 namespace {

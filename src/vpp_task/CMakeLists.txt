@@ -14,7 +14,7 @@ find_package(VISP REQUIRED COMPONENTS visp_core visp_vs visp_visual_features)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES vpp_task_core
+  LIBRARIES vpp_task_core vpp_task_node_adapters
   CATKIN_DEPENDS vpp_world vpp_ros vpp_motion vpp_perception vpp_msgs control_msgs trajectory_msgs roscpp actionlib
     tf2_ros tf2_eigen sensor_msgs image_transport
 )
@@ -30,12 +30,11 @@ add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp src/grasp_choice.cpp src/fa
 target_include_directories(vpp_task_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
 
-# The node: one adapter per interface (src/task_node/), composed in src/task_node.cpp.
-add_library(vpp_task_node_adapters STATIC src/task_node/joint_monitor.cpp src/task_node/goal_record.cpp
+# The node: one adapter per interface (include/vpp_task/node/), composed in src/task_node.cpp.
+add_library(vpp_task_node_adapters src/task_node/joint_monitor.cpp src/task_node/goal_record.cpp
   src/task_node/goal_server.cpp src/task_node/arm_client.cpp src/task_node/gripper_client.cpp
   src/task_node/perception_client.cpp src/task_node/motion_client.cpp src/task_node/servo_runner.cpp)
 add_dependencies(vpp_task_node_adapters ${catkin_EXPORTED_TARGETS})
-target_include_directories(vpp_task_node_adapters PUBLIC src)
 target_link_libraries(vpp_task_node_adapters vpp_task_core ${catkin_LIBRARIES})
 add_executable(task_node src/task_node.cpp)
 add_dependencies(task_node ${catkin_EXPORTED_TARGETS})
@@ -49,7 +48,7 @@ target_include_directories(handeye_node SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(handeye_node ${catkin_LIBRARIES} ${OpenCV_LIBS})
 
 # Install space: the library, its headers and the nodes (catkin_make install).
-install(TARGETS vpp_task_core task_node handeye_node
+install(TARGETS vpp_task_core vpp_task_node_adapters task_node handeye_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

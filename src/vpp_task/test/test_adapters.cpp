@@ -11,10 +11,10 @@
 #include <stdexcept>
 #include <thread>
 
-#include "task_node/goal_record.h"
-#include "task_node/joint_monitor.h"
 #include "vpp_ros/bounded_calls.h"
 #include "vpp_ros/waits.h"
+#include "vpp_task/node/goal_record.h"
+#include "vpp_task/node/joint_monitor.h"
 #include "vpp_world/robot_limits.h"
 
 namespace {

@@ -1,4 +1,4 @@
-#include "task_node/arm_client.h"
+#include "vpp_task/node/arm_client.h"
 
 #include <algorithm>
 

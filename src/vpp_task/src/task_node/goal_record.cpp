@@ -1,4 +1,4 @@
-#include "task_node/goal_record.h"
+#include "vpp_task/node/goal_record.h"
 
 #include <ros/ros.h>
 

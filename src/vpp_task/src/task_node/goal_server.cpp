@@ -1,4 +1,4 @@
-#include "task_node/goal_server.h"
+#include "vpp_task/node/goal_server.h"
 
 #include <memory>
 #include <set>

@@ -1,4 +1,4 @@
-#include "task_node/gripper_client.h"
+#include "vpp_task/node/gripper_client.h"
 
 #include <algorithm>
 

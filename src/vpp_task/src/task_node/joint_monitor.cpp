@@ -1,4 +1,4 @@
-#include "task_node/joint_monitor.h"
+#include "vpp_task/node/joint_monitor.h"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "task_node/motion_client.h"
+#include "vpp_task/node/motion_client.h"
 
 #include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/PlanCartesian.h>
@@ -9,8 +9,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "task_node/service_call.h"
 #include "vpp_task/grasp.h"
+#include "vpp_task/node/service_call.h"
 
 namespace vpp_task_node {
 

@@ -1,4 +1,4 @@
-#include "task_node/perception_client.h"
+#include "vpp_task/node/perception_client.h"
 
 #include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/DetectCubes.h>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "task_node/service_call.h"
+#include "vpp_task/node/service_call.h"
 #include "vpp_task/sequence.h"
 
 namespace vpp_task_node {

@@ -1,4 +1,4 @@
-#include "task_node/servo_runner.h"
+#include "vpp_task/node/servo_runner.h"
 
 #include <vpp_msgs/ServoStatus.h>
 #include <vpp_msgs/TagDetections.h>

@@ -7,11 +7,11 @@
 
 #include <ros/ros.h>
 
-#include "task_node/arm_client.h"
-#include "task_node/perception_client.h"
-#include "task_node/phases.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp.h"
+#include "vpp_task/node/arm_client.h"
+#include "vpp_task/node/perception_client.h"
+#include "vpp_task/node/phases.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/tag_model.h"
 

@@ -12,12 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "task_node/arm_client.h"
-#include "task_node/gripper_client.h"
-#include "task_node/joint_monitor.h"
-#include "task_node/phases.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_ros/bounded_calls.h"
+#include "vpp_task/node/arm_client.h"
+#include "vpp_task/node/gripper_client.h"
+#include "vpp_task/node/joint_monitor.h"
+#include "vpp_task/node/phases.h"
 #include "vpp_task/sequence.h"
 
 namespace vpp_task_node {

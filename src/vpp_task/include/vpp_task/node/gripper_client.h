@@ -10,8 +10,8 @@
 #include <mutex>
 #include <string>
 
-#include "task_node/joint_monitor.h"
-#include "task_node/phases.h"
+#include "vpp_task/node/joint_monitor.h"
+#include "vpp_task/node/phases.h"
 
 namespace vpp_task_node {
 

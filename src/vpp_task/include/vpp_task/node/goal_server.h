@@ -14,8 +14,8 @@
 #include <mutex>
 #include <string>
 
-#include "task_node/goal_record.h"
 #include "vpp_task/goal_queue.h"
+#include "vpp_task/node/goal_record.h"
 
 namespace vpp_task_node {
 

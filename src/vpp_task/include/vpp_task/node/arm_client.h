@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "task_node/joint_monitor.h"
-#include "task_node/phases.h"
+#include "vpp_task/node/joint_monitor.h"
+#include "vpp_task/node/phases.h"
 #include "vpp_task/servo_loop.h"
 
 namespace vpp_task_node {

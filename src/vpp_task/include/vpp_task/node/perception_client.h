@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "task_node/arm_client.h"
-#include "task_node/phases.h"
 #include "vpp_ros/bounded_calls.h"
 #include "vpp_task/face_tracking.h"
 #include "vpp_task/grasp.h"
+#include "vpp_task/node/arm_client.h"
+#include "vpp_task/node/phases.h"
 #include "vpp_world/camera_model.h"
 #include "vpp_world/tag_model.h"
 #include "vpp_world/task_config.h"
