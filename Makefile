@@ -118,12 +118,12 @@ bench-perception: build
 	  --config $(ROOT)/config --out $(RESULTS)/bench/perception --trials 200 --seed $(SEED) --mode timing
 
 # Task benchmark: randomised trials (cube pose and resting face, target region and yaw)
-# on JOBS (default 2) independent stacks, each its own ROS master on loopback; ground
+# on JOBS (default 2) independent cells, each its own ROS master on loopback; ground
 # truth judges.
 # TRIALS defaults to 50 here (bench-pose's default is 1000).
 # BACKEND=slurm: the trials as a Slurm job array of SHARDS tasks (README, "On a cluster").
 # MOUNT_ERROR="tx ty tz roll pitch yaw" (mm, deg) puts the simulated camera off its mount;
-# CAMERA_MOUNT=file runs the stacks on a hand-eye calibration (make handeye writes one).
+# CAMERA_MOUNT=file runs the cells on a hand-eye calibration (make handeye writes one).
 BACKEND ?= local
 MOUNT_ERROR ?=
 CAMERA_MOUNT ?=
@@ -151,14 +151,14 @@ bench-clutter: build
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_clutter.py --scenes $(SCENES) --seed $(SEED) \
 	  --touching $(TOUCHING) --towers $(TOWERS) --out $(RESULTS)/bench/clutter
 
-# Soak: one stack places SOAK_CUBES cubes in succession (a fresh one spawned each time)
+# Soak: one cell places SOAK_CUBES cubes in succession (a fresh one spawned each time)
 # while every node's memory is sampled; results/bench/soak/summary.json.
 SOAK_CUBES ?= 100
 bench-soak: build
 	@mkdir -p $(RESULTS)/bench/soak
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_soak.py --cubes $(SOAK_CUBES) --seed $(SEED) --out $(RESULTS)/bench/soak
 
-# Chaos: RUNS pick-and-place goals on JOBS stacks, a seeded random fault injected at a
+# Chaos: RUNS pick-and-place goals on JOBS cells, a seeded random fault injected at a
 # seeded random moment of each (a node killed or stopped, the clock paused, frames dropped,
 # delayed or black, the held cube knocked out); a failed goal is sent once more; ground
 # truth judges. results/bench/chaos/summary.json, runs.csv, outcomes.png.

@@ -1,11 +1,11 @@
-<!-- make bench-chaos, one stack: the whole system headless (perception, motion and the task
+<!-- make bench-chaos, one cell: the whole system headless (perception, motion and the task
      respawned when killed, as pick_place.launch has them) and bench_chaos, which runs runs
      first, first + stride, ... (count of them), a fault injected in each, and writes out_csv.
      Ends when bench_chaos does. scripts/bench_chaos.py starts several on their own masters. -->
 <launch>
   <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
-  <arg name="out_csv" doc="CSV this stack writes (a row per run)"/>
+  <arg name="out_csv" doc="CSV this cell writes (a row per run)"/>
   <arg name="seed" default="1"/>
   <arg name="first" default="0"/>
   <arg name="stride" default="1"/>

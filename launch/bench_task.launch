@@ -1,10 +1,10 @@
-<!-- make bench-task, one stack: the whole system headless and bench_task, which runs
+<!-- make bench-task, one cell: the whole system headless and bench_task, which runs
      trials first, first + stride, ... (count of them) and writes out_csv. Ends when
      bench_task does. scripts/bench_task.py starts several on their own masters. -->
 <launch>
   <!-- Loopback unless ROS_IP (or ROS_HOSTNAME) says otherwise: README, "Network". -->
   <env name="ROS_IP" value="$(optenv ROS_IP 127.0.0.1)"/>
-  <arg name="out_csv" doc="CSV this stack writes (a row per trial)"/>
+  <arg name="out_csv" doc="CSV this cell writes (a row per trial)"/>
   <arg name="seed" default="1"/>
   <arg name="first" default="0"/>
   <arg name="stride" default="1"/>

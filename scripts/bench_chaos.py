@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """make bench-chaos: pick-and-place goals on the full system, one seeded random fault injected
 at a seeded random moment of each (launch/bench_chaos.launch, vpp_eval's bench_chaos), on K
-independent stacks.
+independent cells.
 
 Usage: bench_chaos.py --runs N --seed S --jobs K --out DIR [--faults kill_task,knock_cube,...]
                       [--regions bowl,shelf,...]
@@ -13,7 +13,7 @@ Writes DIR/runs.csv, DIR/summary.json (runs, injected, placed, placed_ci95, plac
 false_successes, cubes_lost (neither placed nor within 2 cm of where the task's last result
 says it is), cubes_off_table (neither placed nor resting within the table's reach), collisions, limit_violations, first_failures (reported with a
 cause, lost with a killed task, silent), median and p95 recover_s, by_fault) and
-DIR/outcomes.png. Prints a table. Exits non-zero if a stack failed to run.
+DIR/outcomes.png. Prints a table. Exits non-zero if a cell failed to run.
 """
 import argparse
 import collections
@@ -24,14 +24,14 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import bench_task  # noqa: E402
-from bench_common import count_codes, merge_stacks, percentile, wilson_interval, write_summary  # noqa: E402
+from bench_common import count_codes, merge_cells, percentile, wilson_interval, write_summary  # noqa: E402
 
 BASE_PORT = 11811
 
 
-def stack_command(args, k, stride, port, count):
+def cell_command(args, k, stride, port, count):
     return ["roslaunch", "-p", str(port), "vision_pick_place", "bench_chaos.launch",
-            "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
+            "out_csv:=%s" % os.path.join(args.out, "cell%d.csv" % k), "seed:=%d" % args.seed,
             "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count, "faults:=%s" % args.faults] + \
         (["regions:=%s" % args.regions] if args.regions else [])
 
@@ -125,22 +125,22 @@ def main():
     ap.add_argument("--faults", default="", help="comma-separated fault kinds (default: every kind)")
     ap.add_argument("--regions", default="", help="comma-separated places the goals go to (default: every place)")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--summarise-only", action="store_true", help="no new run: summarise the stack CSVs in --out")
+    ap.add_argument("--summarise-only", action="store_true", help="no new run: summarise the cell CSVs in --out")
     args = ap.parse_args()
     if args.runs < 1 or args.jobs < 1:
         print("bench_chaos: --runs and --jobs must be >= 1", file=sys.stderr)
         return 2
     os.makedirs(args.out, exist_ok=True)
-    stacks = argparse.Namespace(trials=args.runs, jobs=args.jobs, seed=args.seed, out=args.out, base_port=BASE_PORT,
+    cells = argparse.Namespace(trials=args.runs, jobs=args.jobs, seed=args.seed, out=args.out, base_port=BASE_PORT,
                                 faults=args.faults, regions=args.regions)
     t0 = time.time()
     ran = True
     if not args.summarise_only:
-        ran, _ = bench_task.run_stacks(stacks, stack_command)
+        ran, _ = bench_task.run_cells(cells, cell_command)
     wall = time.time() - t0
-    rows = merge_stacks(args.out, range(args.jobs), "run", "runs.csv")
+    rows = merge_cells(args.out, range(args.jobs), "run", "runs.csv")
     if not rows:
-        print("bench_chaos: no run finished (see %s/stack*.log)" % args.out, file=sys.stderr)
+        print("bench_chaos: no run finished (see %s/cell*.log)" % args.out, file=sys.stderr)
         return 1
     s = summarise(rows, wall, args.seed)
     write_summary(args.out, s)

@@ -140,12 +140,12 @@ def main():
            "max_cubes:=%d" % args.max_cubes, "min_separation:=%g" % args.min_separation,
            "touching:=%d" % args.touching, "towers:=%d" % args.towers, "tower_cubes:=%d" % args.tower_cubes]
     t0 = time.time()
-    with open(os.path.join(args.out, "stack.log"), "w") as log:
-        rc = subprocess.call(cmd, env=bench_task.stack_env(port), stdout=log, stderr=subprocess.STDOUT)
+    with open(os.path.join(args.out, "cell.log"), "w") as log:
+        rc = subprocess.call(cmd, env=bench_task.cell_env(port), stdout=log, stderr=subprocess.STDOUT)
     wall = time.time() - t0
     rows = list(csv.DictReader(open(path))) if os.path.isfile(path) else []
     if rc != 0 or not rows:
-        print("bench_clutter: the run failed (exit %d, %d scenes; see %s/stack.log)" % (rc, len(rows), args.out),
+        print("bench_clutter: the run failed (exit %d, %d scenes; see %s/cell.log)" % (rc, len(rows), args.out),
               file=sys.stderr)
         return 1
     s = summarise(rows, wall, args)

@@ -1,8 +1,8 @@
 """What the benchmark scripts share: statistics (median, percentile, Wilson interval), the
-PickPlace error codes by name, the stacks' CSVs merged, and the summary written.
+PickPlace error codes by name, the cells' CSVs merged, and the summary written.
 
-Each benchmark runs K stacks (one ROS master each on loopback; bench_task.run_stacks), each
-writing <out>/stack<k>.csv; the merged rows go to one CSV and the summary to summary.json.
+Each benchmark runs K cells (one ROS master each on loopback; bench_task.run_cells), each
+writing <out>/cell<k>.csv; the merged rows go to one CSV and the summary to summary.json.
 """
 import csv
 import json
@@ -51,12 +51,12 @@ def count_codes(rows, key="error_code"):
     return dict(sorted(counts.items(), key=lambda kv: -kv[1]))
 
 
-def merge_stacks(out, stacks, key, merged_name):
-    """The rows of <out>/stack<k>.csv for k in `stacks`, sorted by the integer column `key`,
+def merge_cells(out, cells, key, merged_name):
+    """The rows of <out>/cell<k>.csv for k in `cells`, sorted by the integer column `key`,
     written to <out>/<merged_name> when there are any."""
     rows = []
-    for k in stacks:
-        path = os.path.join(out, "stack%d.csv" % k)
+    for k in cells:
+        path = os.path.join(out, "cell%d.csv" % k)
         if os.path.isfile(path):
             with open(path) as f:
                 rows += list(csv.DictReader(f))

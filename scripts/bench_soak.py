@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""make bench-soak: one stack places N cubes in succession without a restart (each trial
+"""make bench-soak: one cell places N cubes in succession without a restart (each trial
 spawns a fresh cube at a seeded random pose: bench_task's trials, on one master), while the
 resident memory of every node is sampled from /proc every few seconds.
 
@@ -8,7 +8,7 @@ Writes DIR/trials.csv, DIR/rss.csv (wall_s, node, pid, rss_mb), DIR/summary.json
 successes, false_successes, failures by cause, rss_growth_mb: the largest growth of any
 node once warm, rss_growth_mb_by_node, restarts_by_node,
 the stated bound, cycle-time drift), and rss.png, cycle_drift.png. Prints a table. Exits
-non-zero when the stack failed, a false success occurred or a node grew beyond the bound.
+non-zero when the cell failed, a false success occurred or a node grew beyond the bound.
 """
 import argparse
 import csv
@@ -21,7 +21,7 @@ import xmlrpc.client
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import bench_task  # noqa: E402
-from bench_common import merge_stacks, write_summary  # noqa: E402
+from bench_common import merge_cells, write_summary  # noqa: E402
 
 PORT = 11711
 CALLER = "/bench_soak"
@@ -140,13 +140,13 @@ def main():
     ap.add_argument("--sample-s", type=float, default=5.0)
     ap.add_argument("--bound-mb", type=float, default=50.0, help="largest RSS growth of a node that passes")
     ap.add_argument("--summarise-only", action="store_true",
-                    help="no new run: summarise the stack0.csv and rss.csv already in --out")
+                    help="no new run: summarise the cell0.csv and rss.csv already in --out")
     args = ap.parse_args()
     if args.cubes < 1 or not args.sample_s > 0:
         print("bench_soak: --cubes must be >= 1 and --sample-s > 0", file=sys.stderr)
         return 2
     os.makedirs(args.out, exist_ok=True)
-    stack = argparse.Namespace(trials=args.cubes, jobs=1, seed=args.seed, out=args.out, base_port=PORT,
+    cell = argparse.Namespace(trials=args.cubes, jobs=1, seed=args.seed, out=args.out, base_port=PORT,
                                camera_mount="", camera_mount_error="", tagged=0, boxes=0, backend="local", shards=1)
     rss_path = os.path.join(args.out, "rss.csv")
     if args.summarise_only:
@@ -157,15 +157,15 @@ def main():
         sampler = Sampler("http://127.0.0.1:%d" % PORT, args.sample_s, rss_path)
         t0 = time.time()
         sampler.start()
-        ran, _ = bench_task.run_stacks(stack)
+        ran, _ = bench_task.run_cells(cell)
         sampler.stop.set()
         sampler.join()
         wall = time.time() - t0
         rss_rows = sampler.rows
-    rows = merge_stacks(args.out, [0], "trial", "trials.csv")
+    rows = merge_cells(args.out, [0], "trial", "trials.csv")
     if args.summarise_only:
         wall = sum(float(r["wall_s"]) for r in rows)
-    s = bench_task.summarise(rows, wall, stack)
+    s = bench_task.summarise(rows, wall, cell)
     # Warm once a tenth of the cubes are done: the allocators' pools fill over the first
     # minutes (run 1: perception 99.6 MB after one cube, 108.7 MB after 15, then flat).
     warm_s = sum(float(r["wall_s"]) for r in rows[:max(1, len(rows) // 10)])

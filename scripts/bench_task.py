@@ -1,15 +1,15 @@
 #!/usr/bin/python3
-"""make bench-task: randomised pick-and-place trials on K independent stacks.
+"""make bench-task: randomised pick-and-place trials on K independent cells.
 
 Usage: bench_task.py --trials N --seed S --jobs K --out DIR
        bench_task.py --backend slurm --shards K --trials N --seed S --out SHARED_DIR
-Each stack is launch/bench_task.launch on its own ROS master (loopback, ports 11611+k
+Each cell is launch/bench_task.launch on its own ROS master (loopback, ports 11611+k
 locally; a free port on its node under Slurm) running trials k, k+K, ...; their CSVs are
 merged into DIR/trials.csv, summarised into DIR/summary.json (trials, successes,
 success_ci95 (Wilson), median_cycle_s, median_place_err_mm, median_yaw_err_deg, phase_s,
 wall_s, trials_per_hour, median_bound_s, median_ratio_to_bound, ...) and plotted
 (cycle_time.png, phases.png, errors.png, bound.png). Prints
-a table. Exits non-zero if a stack or shard failed to run.
+a table. Exits non-zero if a cell or shard failed to run.
 """
 import argparse
 import csv
@@ -22,48 +22,48 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-from bench_common import count_codes, median, merge_stacks, percentile, wilson_interval, write_summary  # noqa: E402
+from bench_common import count_codes, median, merge_cells, percentile, wilson_interval, write_summary  # noqa: E402
 
 PHASES = ["perception_s", "planning_s", "execution_s", "manipulation_s", "servoing_s"]
 BOUND_PARTS = ["bound_arm_s", "bound_gripper_s", "bound_camera_s"]
 BASE_PORT = 11611
 
 
-def stack_command(args, k, stride, port, count):
-    """roslaunch of one stack: trials k, k + stride, ... (count of them) on its own master."""
+def cell_command(args, k, stride, port, count):
+    """roslaunch of one cell: trials k, k + stride, ... (count of them) on its own master."""
     return ["roslaunch", "-p", str(port), "vision_pick_place", "bench_task.launch",
-            "out_csv:=%s" % os.path.join(args.out, "stack%d.csv" % k), "seed:=%d" % args.seed,
+            "out_csv:=%s" % os.path.join(args.out, "cell%d.csv" % k), "seed:=%d" % args.seed,
             "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count,
             "camera_mount:=%s" % (os.path.abspath(args.camera_mount) if args.camera_mount else ""),
             "camera_mount_error:=%s" % args.camera_mount_error, "tagged:=%d" % args.tagged,
             "boxes:=%d" % args.boxes]
 
 
-def stack_env(port):
+def cell_env(port):
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_IP="127.0.0.1")
     env.pop("ROS_HOSTNAME", None)
     return env
 
 
-def run_stacks(args, command=None):
-    """BACKEND=local: K stacks on this machine, ports 11611 + k (args.base_port + k); each
-    `command(args, k, stride, port, count)` (default stack_command)."""
+def run_cells(args, command=None):
+    """BACKEND=local: K cells on this machine, ports 11611 + k (args.base_port + k); each
+    `command(args, k, stride, port, count)` (default cell_command)."""
     procs = []
     for k in range(args.jobs):
         count = len(range(k, args.trials, args.jobs))
         if count == 0:
             continue
         port = getattr(args, "base_port", BASE_PORT) + k
-        log = open(os.path.join(args.out, "stack%d.log" % k), "w")
-        procs.append((k, subprocess.Popen((command or stack_command)(args, k, args.jobs, port, count),
-                                          env=stack_env(port),
+        log = open(os.path.join(args.out, "cell%d.log" % k), "w")
+        procs.append((k, subprocess.Popen((command or cell_command)(args, k, args.jobs, port, count),
+                                          env=cell_env(port),
                                           stdout=log, stderr=subprocess.STDOUT), log))
     ok = True
     for k, p, log in procs:
         rc = p.wait()
         log.close()
         if rc != 0:
-            print("stack %d exited with %d (see %s/stack%d.log)" % (k, rc, args.out, k), file=sys.stderr)
+            print("cell %d exited with %d (see %s/cell%d.log)" % (k, rc, args.out, k), file=sys.stderr)
             ok = False
     return ok, [k for k, _, _ in procs]
 
@@ -83,8 +83,8 @@ def run_shard(args):
     port = free_port()
     print("shard %d of %d: %d trials on %s, master port %d" % (k, args.shards, count, socket.gethostname(), port),
           flush=True)
-    with open(os.path.join(args.out, "stack%d.log" % k), "w") as log:
-        return subprocess.call(stack_command(args, k, args.shards, port, count), env=stack_env(port),
+    with open(os.path.join(args.out, "cell%d.log" % k), "w") as log:
+        return subprocess.call(cell_command(args, k, args.shards, port, count), env=cell_env(port),
                                stdout=log, stderr=subprocess.STDOUT)
 
 
@@ -104,11 +104,11 @@ def run_slurm(args):
     rc = subprocess.call(cmd, stdout=subprocess.DEVNULL)
     ok = rc == 0
     for k in shards:
-        path = os.path.join(args.out, "stack%d.csv" % k)
+        path = os.path.join(args.out, "cell%d.csv" % k)
         want = len(range(k, args.trials, args.shards))
         got = len(list(csv.DictReader(open(path)))) if os.path.isfile(path) else 0
         if got != want:
-            print("shard %d ran %d of its %d trials (see %s/shard%d.slurm.log and stack%d.log)" %
+            print("shard %d ran %d of its %d trials (see %s/shard%d.slurm.log and cell%d.log)" %
                   (k, got, want, args.out, k, k), file=sys.stderr)
             ok = False
     if rc != 0:
@@ -247,9 +247,9 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", required=True)
     ap.add_argument("--backend", choices=["local", "slurm"], default="local",
-                    help="local: --jobs stacks here; slurm: --shards array tasks through sbatch")
-    ap.add_argument("--shards", type=int, default=4, help="slurm: array tasks (each one stack)")
-    ap.add_argument("--camera-mount", default="", help="hand-eye calibration file the stacks use (empty: the URDF's)")
+                    help="local: --jobs cells here; slurm: --shards array tasks through sbatch")
+    ap.add_argument("--shards", type=int, default=4, help="slurm: array tasks (each one cell)")
+    ap.add_argument("--camera-mount", default="", help="hand-eye calibration file the cells use (empty: the URDF's)")
     ap.add_argument("--camera-mount-error", default="",
                     help="'tx ty tz roll pitch yaw' (mm, deg): the simulated camera off its mount (empty: sim.yaml's)")
     ap.add_argument("--tagged", type=int, default=0,
@@ -261,7 +261,7 @@ def main():
     ap.add_argument("--slurm-cpus", type=int, default=1, help="slurm: --cpus-per-task of each shard")
     ap.add_argument("--run-shard", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--summarise-only", action="store_true",
-                    help="no new trials: merge and summarise the stack CSVs already in --out (an interrupted run; "
+                    help="no new trials: merge and summarise the cell CSVs already in --out (an interrupted run; "
                          "wall time then estimated as the trials' wall time / jobs)")
     args = ap.parse_args()
     if args.trials < 1 or args.jobs < 1 or args.shards < 1 or args.slurm_cpus < 1:
@@ -273,16 +273,16 @@ def main():
         return run_shard(args)
     t0 = time.time()
     if args.summarise_only:
-        ran, stacks = True, list(range(args.shards if args.backend == "slurm" else args.jobs))
+        ran, cells = True, list(range(args.shards if args.backend == "slurm" else args.jobs))
     elif args.backend == "slurm":
         if not shutil.which("sbatch"):
             print("bench_task: BACKEND=slurm needs sbatch (Debian: slurm-client) and a cluster", file=sys.stderr)
             return 2
-        ran, stacks = run_slurm(args)
+        ran, cells = run_slurm(args)
     else:
-        ran, stacks = run_stacks(args)
+        ran, cells = run_cells(args)
     wall = time.time() - t0
-    rows = merge_stacks(args.out, stacks, "trial", "trials.csv")
+    rows = merge_cells(args.out, cells, "trial", "trials.csv")
     if args.summarise_only:
         wall = sum(float(r["wall_s"]) for r in rows) / args.jobs
     s = summarise(rows, wall, args)
@@ -312,8 +312,8 @@ def main():
                                                     fmt(v["median_cycle_s"], ".2f")))
     for cause, n in sorted(s["failures"].items(), key=lambda kv: -kv[1]):
         print("  failure x%d: %s" % (n, cause))
-    stacks_used = "%d Slurm shards" % args.shards if args.backend == "slurm" else "%d stacks" % args.jobs
-    print("%-22s %.0f s on %s (%s trials an hour)" % ("wall", wall, stacks_used, fmt(s["trials_per_hour"], ".0f")))
+    cells_used = "%d Slurm shards" % args.shards if args.backend == "slurm" else "%d cells" % args.jobs
+    print("%-22s %.0f s on %s (%s trials an hour)" % ("wall", wall, cells_used, fmt(s["trials_per_hour"], ".0f")))
     return 0 if ran and (args.summarise_only or s["trials"] == args.trials) else 1
 
 

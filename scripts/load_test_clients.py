@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """Issue 20's load test: on one running pick_place.launch (its own master), one short-lived
 Python actionlib client after another (each: spawn a cube, send one PickPlace goal, wait for
-its end, exit), with BUSY busy-loop processes beside the stack. Counts the goals that ended
+its end, exit), with BUSY busy-loop processes beside the cell. Counts the goals that ended
 without the task's own account of them (RECALLED, PREEMPTED, LOST, no result, or a result
 with no message).
 
 Usage: load_test_clients.py --clients N --busy B --seed S --out DIR [--wait-clock]
 Writes DIR/clients.csv and DIR/summary.json; prints a line per client. Exits non-zero when a
-goal ended without the task's account or the stack did not come up.
+goal ended without the task's account or the cell did not come up.
 """
 import argparse
 import csv
@@ -56,7 +56,7 @@ def busy():
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--clients", type=int, default=20)
-    ap.add_argument("--busy", type=int, default=2, help="busy-loop processes beside the stack")
+    ap.add_argument("--busy", type=int, default=2, help="busy-loop processes beside the cell")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--out", required=True)
     ap.add_argument("--wait-clock", action="store_true",
@@ -64,8 +64,8 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % PORT, ROS_IP="127.0.0.1")
-    log = open(os.path.join(args.out, "stack.log"), "w")
-    stack = subprocess.Popen(["roslaunch", "-p", str(PORT), "vision_pick_place", "pick_place.launch"], env=env,
+    log = open(os.path.join(args.out, "cell.log"), "w")
+    cell = subprocess.Popen(["roslaunch", "-p", str(PORT), "vision_pick_place", "pick_place.launch"], env=env,
                              stdout=log, stderr=subprocess.STDOUT)
     hogs = [multiprocessing.Process(target=busy, daemon=True) for _ in range(args.busy)]
     for h in hogs:
@@ -91,11 +91,11 @@ def main():
     finally:
         for h in hogs:
             h.terminate()
-        stack.terminate()
+        cell.terminate()
         try:
-            stack.wait(60)
+            cell.wait(60)
         except subprocess.TimeoutExpired:
-            stack.kill()
+            cell.kill()
         log.close()
     with open(os.path.join(args.out, "clients.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))

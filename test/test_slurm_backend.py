@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """rostest (slurm.test): make bench-task's cluster backend through a real Slurm. A private
 single-node cluster (scripts/slurm_local.sh: munged, slurmctld, slurmd on localhost) runs
-4 shards of 3 trials as a job array; each shard is a full stack on its own ROS master. The
+4 shards of 3 trials as a job array; each shard is a full cell on its own ROS master. The
 merged summary holds all 12 trials from 4 shards, and a shard that fails is reported."""
 import csv
 import json
@@ -55,8 +55,8 @@ class SlurmBackend(unittest.TestCase):
     def test_a_failed_shard_is_reported(self):
         out = os.path.join(self.dir, "broken")
         os.makedirs(out)
-        # A shard's CSV path that cannot be written: that shard's stack fails, the rest run.
-        os.makedirs(os.path.join(out, "stack1.csv"))
+        # A shard's CSV path that cannot be written: that shard's cell fails, the rest run.
+        os.makedirs(os.path.join(out, "cell1.csv"))
         r = self.bench(out, "--trials", "2", "--shards", "2")
         self.assertNotEqual(r.returncode, 0, r.stdout + r.stderr)
         self.assertIn("shard 1 ran 0 of its 1 trials", r.stderr)

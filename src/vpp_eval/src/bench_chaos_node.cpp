@@ -1,4 +1,4 @@
-// bench_chaos: one stack's share of `make bench-chaos` (evaluation code: it reads ground
+// bench_chaos: one cell's share of `make bench-chaos` (evaluation code: it reads ground
 // truth and injects faults; the task never does). Each run spawns one cube at a seeded
 // random pose, sends a pick-and-place goal to a seeded random place and, at a seeded random
 // moment of it, injects one seeded random fault (faultKinds()). A goal reported failed, or
@@ -7,7 +7,7 @@
 // the task's latest result with a last_seen says it is), the cube off the table (neither
 // placed nor resting within the table's reach), contacts with the scene, joints beyond
 // their limits, and the wall time from the fault to the last report. A CSV row per run;
-// scripts/bench_chaos.py runs several stacks and summarises.
+// scripts/bench_chaos.py runs several cells and summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (runs first, first +
 //   stride, ...), ~regions (default table_spot,bowl,shelf), ~faults (comma separated kinds;
 //   default every kind)

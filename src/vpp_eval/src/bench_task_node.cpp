@@ -1,8 +1,8 @@
-// bench_task: one stack's share of `make bench-task` (evaluation code: it reads ground
+// bench_task: one cell's share of `make bench-task` (evaluation code: it reads ground
 // truth, the task never does). For each of its trials it spawns one cube at a seeded
 // random pose (position over the table's spawn region, yaw, resting face), asks the task
 // to place it at a seeded random target (region and yaw), judges the result from ground
-// truth and appends a CSV row. scripts/bench_task.py runs several stacks and merges.
+// truth and appends a CSV row. scripts/bench_task.py runs several cells and merges.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (trials first,
 //   first + stride, ...), ~regions (comma separated; default table_spot,bowl,shelf),
 //   ~tagged (0: one marked cube a trial; N > 0: a marked cube and N tagged cubes, the goal
