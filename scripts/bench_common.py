@@ -5,6 +5,7 @@ Each benchmark runs K cells (one ROS master each on loopback; bench_task.run_cel
 writing <out>/cell<k>.csv; the merged rows go to one CSV and the summary to summary.json.
 """
 import csv
+import functools
 import json
 import math
 import os
@@ -34,10 +35,16 @@ def wilson_interval(successes, n, z=1.959964):
     return [max(0.0, centre - half), min(1.0, centre + half)]
 
 
+@functools.lru_cache(maxsize=1)
+def _error_code_names():
+    """PickPlaceResult's constants by value, read once from the generated message."""
+    from vpp_msgs.msg import PickPlaceResult
+    return {v: k.lower() for k, v in vars(PickPlaceResult).items() if k.isupper() and isinstance(v, int)}
+
+
 def error_code_name(code):
     """The PickPlace result constant of an error_code column ('no_result': the benchmark got none)."""
-    from vpp_msgs.msg import PickPlaceResult
-    names = {v: k.lower() for k, v in vars(PickPlaceResult).items() if k.isupper() and isinstance(v, int)}
+    names = _error_code_names()
     c = int(code) if str(code).lstrip("-").isdigit() else -1
     return names.get(c, "no_result" if c < 0 else "unknown_%d" % c)
 
