@@ -46,6 +46,7 @@ add_library(vpp_sim_core
   src/harness_ik.cpp
   src/gl_context.cpp
   src/offscreen_renderer.cpp
+  src/depth_sensor.cpp
   src/tag_textures.cpp)
 target_link_libraries(vpp_sim_core ${vpp_world_LIBRARIES} ${URDFDOM_LIBRARIES} ${CMAKE_DL_LIBS}
   ${MUJOCO_LIBRARY} ${APRILTAG_LIBRARY} ${APRILTAG_UTILS_LIBRARY})
@@ -80,6 +81,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_trajectory vpp_sim_core gtest_main)
   catkin_add_gtest(test_lens_distortion test/test_lens_distortion.cpp)
   target_link_libraries(test_lens_distortion vpp_sim_lens ${OpenCV_LIBS} gtest_main)
+  catkin_add_gtest(test_depth_sensor test/test_depth_sensor.cpp)
+  target_link_libraries(test_depth_sensor vpp_sim_core gtest_main)
   catkin_add_gtest(test_simulator test/test_simulator.cpp)
   target_link_libraries(test_simulator vpp_sim_core gtest_main)
   target_compile_definitions(test_simulator PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"

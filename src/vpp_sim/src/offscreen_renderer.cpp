@@ -13,6 +13,7 @@ struct OffscreenRenderer::Impl {
   mjvOption option;
   mjvPerturb perturb;
   std::vector<uint8_t> flipped;
+  std::vector<float> flipped_depth;
 };
 
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, GlBackend backend) : impl_(new Impl) {
@@ -42,7 +43,7 @@ OffscreenRenderer::~OffscreenRenderer() {
 std::string OffscreenRenderer::backend() const { return impl_->gl->description(); }
 
 void OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id, int width, int height,
-                               RgbImage* out) {
+                               RgbImage* out, DepthImage* depth) {
   Impl& s = *impl_;
   if (camera_id < 0 || camera_id >= model->ncam) {
     throw std::invalid_argument("render: camera id " + std::to_string(camera_id) + " is not in the model");
@@ -61,7 +62,8 @@ void OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id
   const mjrRect viewport = {0, 0, width, height};
   mjr_render(viewport, &s.scene, &s.context);
   s.flipped.resize(static_cast<size_t>(3) * width * height);
-  mjr_readPixels(s.flipped.data(), nullptr, viewport, &s.context);
+  if (depth) s.flipped_depth.resize(static_cast<size_t>(width) * height);
+  mjr_readPixels(s.flipped.data(), depth ? s.flipped_depth.data() : nullptr, viewport, &s.context);
   // OpenGL rows run bottom-up; images run top-down.
   out->width = width;
   out->height = height;
@@ -69,6 +71,22 @@ void OffscreenRenderer::render(const mjModel* model, mjData* data, int camera_id
   const size_t row = static_cast<size_t>(3) * width;
   for (int v = 0; v < height; ++v) {
     std::memcpy(&out->data[v * row], &s.flipped[(height - 1 - v) * row], row);
+  }
+  if (!depth) return;
+  // The depth buffer's value b in [0, 1] is the perspective projection's; the planes are
+  // relative to the model's extent (MuJoCo's <visual><map znear zfar>).
+  const double near = model->vis.map.znear * model->stat.extent;
+  const double far = model->vis.map.zfar * model->stat.extent;
+  depth->width = width;
+  depth->height = height;
+  depth->metres.resize(s.flipped_depth.size());
+  for (int v = 0; v < height; ++v) {
+    const float* src = &s.flipped_depth[static_cast<size_t>(height - 1 - v) * width];
+    float* dst = &depth->metres[static_cast<size_t>(v) * width];
+    for (int u = 0; u < width; ++u) {
+      const double b = src[u];
+      dst[u] = b >= 1.0 ? 0.0f : static_cast<float>(near / (1.0 - b * (1.0 - near / far)));
+    }
   }
 }
 

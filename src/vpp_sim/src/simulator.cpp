@@ -549,10 +549,11 @@ Eigen::Isometry3d Simulator::wristCameraPose() {
   return cameraOpticalPose(model_.get(), data_.get(), wrist_camera_);
 }
 
-void Simulator::renderWrist(RgbImage* out) {
+void Simulator::renderWrist(RgbImage* out, DepthImage* depth) {
   if (!renderer_) renderer_ = std::make_unique<OffscreenRenderer>(model_.get(), gl_backend_);
   updatePositions();
-  renderer_->render(model_.get(), data_.get(), wrist_camera_, scene_.camera.width, scene_.camera.height, out);
+  renderer_->render(model_.get(), data_.get(), wrist_camera_, scene_.camera.width, scene_.camera.height, out,
+                    depth);
 }
 
 std::string Simulator::rendererName() {

@@ -457,6 +457,36 @@ TEST(Simulator, TheCameraModelProjectsAKnownPointWithinHalfAPixel) {
   }
 }
 
+TEST(Simulator, TheRenderedDepthIsTheOpticalZOfTheTableAndOfACubesTopWithinAMillimetre) {
+  SceneInputs scene = projectScene();
+  scene.sim.controller.initial_arm = kObserve;
+  Simulator sim(scene, kTestGl);
+  const vpp_world::PinholeIntrinsics k = sim.wristIntrinsics();
+  const double z = sim.scene().scene.spawn_regions.at("table").z;
+  const double half = 0.5 * sim.scene().cube.edge;
+  const Eigen::Vector3d centre(0.60, -0.08, z);
+  ASSERT_TRUE(sim.spawnCubes({CubePose{"", centre,
+                                       Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()))}})
+                  .ok());
+  runFor(&sim, 0.05);
+  const Eigen::Isometry3d camera_T_world = sim.wristCameraPose().inverse();
+  RgbImage img;
+  DepthImage depth;
+  sim.renderWrist(&img, &depth);
+  ASSERT_EQ(depth.width, k.width);
+  ASSERT_EQ(depth.height, k.height);
+  // Points of the cube's top and of the table top (the cube's bottom face's plane), each at
+  // the pixel it projects to.
+  const Eigen::Vector3d top = sim.cubePoses().at(0).position + Eigen::Vector3d(0, 0, half);
+  const Eigen::Vector3d table(0.50, 0.10, z - half);
+  for (const Eigen::Vector3d& p : {top, table}) {
+    const Eigen::Vector3d c = camera_T_world * p;
+    const Eigen::Vector2d uv = vpp_world::project(k, c);
+    const float d = depth.at(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
+    EXPECT_NEAR(d, c.z(), 1e-3) << "at " << p.transpose();
+  }
+}
+
 // MuJoCo 2.2's box-box collision returned deep spurious contacts that threw 19 of 100
 // spawned cubes off the table (mjcf_builder.h): every spawned cube must rest where put.
 TEST(Simulator, RandomlySpawnedCubesRestWhereTheyWerePut) {

@@ -14,6 +14,23 @@ CameraSpec loadCameraSpec(const std::string& yaml_path) {
   c.width = y.integer("width", 16, 8192);
   c.height = y.integer("height", 16, 8192);
   c.rate_hz = y.positive("rate_hz");
+  if (y.has("depth")) {
+    const YamlReader d = y.child("depth");
+    DepthSensorSpec& s = c.depth;
+    s.min_range = d.positive("min_range");
+    s.max_range = d.positive("max_range");
+    if (s.max_range <= s.min_range) d.fail("max_range", "must be beyond min_range");
+    s.baseline = d.positive("baseline");
+    s.focal_px = d.positive("focal_px");
+    s.subpixel_rms = d.number("subpixel_rms");
+    if (!(s.subpixel_rms >= 0)) d.fail("subpixel_rms", "must be 0 or more");
+    s.grazing_deg = d.positive("grazing_deg");
+    if (s.grazing_deg > 90) d.fail("grazing_deg", "must be at most 90");
+    s.dark_luminance = d.number("dark_luminance");
+    s.dark_hole_fraction = d.number("dark_hole_fraction");
+    for (const char* k : {"dark_luminance", "dark_hole_fraction"})
+      if (!(d.number(k) >= 0 && d.number(k) <= 1)) d.fail(k, "must be within 0..1");
+  }
   return c;
 }
 

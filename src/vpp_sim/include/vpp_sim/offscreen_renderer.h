@@ -23,6 +23,16 @@ struct RgbImage {
   const uint8_t* pixel(int u, int v) const { return &data[3 * (static_cast<size_t>(v) * width + u)]; }
 };
 
+// A depth image registered to an RgbImage of the same camera: each pixel's distance along
+// the optical axis (z of the REP-103 optical frame, m), rows from the top; 0 where there is
+// no reading (nothing within the clipping planes, or a hole a sensor model made).
+struct DepthImage {
+  int width = 0;
+  int height = 0;
+  std::vector<float> metres;
+  float at(int u, int v) const { return metres[static_cast<size_t>(v) * width + u]; }
+};
+
 class OffscreenRenderer {
  public:
   // The model's <visual><global offwidth/offheight> bound the largest frame. Throws
@@ -34,7 +44,9 @@ class OffscreenRenderer {
 
   // Renders MuJoCo camera `camera_id` at width x height (at most offwidth x offheight)
   // from the state in `data` (positions must be current: mj_kinematics or mj_forward).
-  void render(const mjModel* model, mjData* data, int camera_id, int width, int height, RgbImage* out);
+  // With `depth`, also the frame's depth, exact to the depth buffer's resolution.
+  void render(const mjModel* model, mjData* data, int camera_id, int width, int height, RgbImage* out,
+              DepthImage* depth = nullptr);
 
   // Which context it got, e.g. "egl (surfaceless) (llvmpipe ...)".
   std::string backend() const;

@@ -131,7 +131,7 @@ class Simulator {
   // world, and a rendered frame of the current state.
   vpp_world::PinholeIntrinsics wristIntrinsics() const;
   Eigen::Isometry3d wristCameraPose();
-  void renderWrist(RgbImage* out);
+  void renderWrist(RgbImage* out, DepthImage* depth = nullptr);  // depth: registered, ideal
   std::string rendererName();
 
   const mjModel* model() const { return model_.get(); }

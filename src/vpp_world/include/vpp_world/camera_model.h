@@ -12,11 +12,27 @@
 
 namespace vpp_world {
 
+// The registered depth stream's sensor: a stereo pair whose left imager is the colour
+// camera (as a RealSense D405's), its right one `baseline` along the optical x.
+struct DepthSensorSpec {
+  double min_range = 0.07;          // m: nearer reads no depth
+  double max_range = 1.0;           // m: farther reads no depth
+  double baseline = 0.018;          // m
+  double focal_px = 650.0;          // px: the depth imager's focal length, the noise's scale
+  double subpixel_rms = 0.08;       // px: the disparity's RMS error
+  double grazing_deg = 78.0;        // surfaces seen this obliquely or more read no depth
+  double dark_luminance = 0.04;     // 0..1: colour pixels this dark ...
+  double dark_hole_fraction = 0.5;  // ... read no depth with this probability
+  // The depth's standard deviation at range z (m): a disparity error of subpixel_rms px.
+  double sigma(double z) const { return z * z * subpixel_rms / (focal_px * baseline); }
+};
+
 struct CameraSpec {
   double fovy_deg = 60.0;
   int width = 1024;
   int height = 1024;
   double rate_hz = 30.0;
+  DepthSensorSpec depth;
 };
 
 // Reads and validates config/camera.yaml; throws ConfigError naming the key at fault.
