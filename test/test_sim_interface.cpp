@@ -20,6 +20,7 @@
 
 #include <Eigen/Geometry>
 #include <atomic>
+#include <map>
 #include <mutex>
 #include <opencv2/imgproc.hpp>
 
@@ -131,6 +132,76 @@ TEST_F(SimInterface, CameraInfoIsDerivedFromTheCameraModel) {
   EXPECT_DOUBLE_EQ(info->K[2], 511.5);
   EXPECT_DOUBLE_EQ(info->K[5], 511.5);
   EXPECT_EQ(info->header.frame_id, "camera_optical");
+}
+
+// The depth stream: registered to the colour frames (the same stamps, frame and K), reading
+// a cube's top and the table where tf and ground truth put them, within its noise.
+TEST_F(SimInterface, TheDepthStreamIsRegisteredToTheColourFramesAndReadsACubesTopAndTheTable) {
+  moveToObserve();
+  vpp_msgs::SpawnCubes spawn;
+  geometry_msgs::Pose pose;
+  pose.position.x = 0.56;
+  pose.position.y = -0.05;
+  pose.position.z = 0.175;
+  pose.orientation.w = 1;
+  spawn.request.poses.push_back(pose);
+  ASSERT_TRUE(ros::service::call("sim/spawn_cubes", spawn));
+  ASSERT_TRUE(spawn.response.success) << spawn.response.message;
+  ros::Duration(0.3).sleep();
+  std::mutex m;
+  std::map<double, sensor_msgs::ImageConstPtr> colour;
+  sensor_msgs::ImageConstPtr depth;
+  auto cs =
+      nh_->subscribe<sensor_msgs::Image>("camera/image_raw", 10, [&](const sensor_msgs::ImageConstPtr& i) {
+        std::lock_guard<std::mutex> l(m);
+        colour[i->header.stamp.toSec()] = i;
+      });
+  auto ds = nh_->subscribe<sensor_msgs::Image>("camera/depth/image_rect_raw", 10,
+                                               [&](const sensor_msgs::ImageConstPtr& i) {
+                                                 std::lock_guard<std::mutex> l(m);
+                                                 if (!depth) depth = i;
+                                               });
+  const auto info =
+      ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/camera_info", ros::Duration(30));
+  const auto depth_info =
+      ros::topic::waitForMessage<sensor_msgs::CameraInfo>("camera/depth/camera_info", ros::Duration(30));
+  ASSERT_TRUE(info && depth_info);
+  for (int k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(depth_info->K[k], info->K[k]) << "K[" << k << "]";
+  EXPECT_EQ(depth_info->header.frame_id, "camera_optical");
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(30);
+  auto registered = [&] {
+    std::lock_guard<std::mutex> l(m);
+    return depth && colour.count(depth->header.stamp.toSec());
+  };
+  while (!registered() && ros::WallTime::now() < until) ros::WallDuration(0.01).sleep();
+  ASSERT_TRUE(registered()) << "no depth frame with a colour frame of the same stamp";
+  ASSERT_EQ(depth->encoding, "16UC1");
+  ASSERT_EQ(depth->header.frame_id, "camera_optical");
+  ASSERT_EQ(depth->width, info->width);
+  ASSERT_EQ(depth->height, info->height);
+  ASSERT_EQ(depth->step, 2 * depth->width);
+  const cv::Mat mm(depth->height, depth->width, CV_16UC1, const_cast<uint8_t*>(depth->data.data()),
+                   depth->step);
+  EXPECT_GT(cv::countNonZero(mm), 0.9 * mm.total()) << "at most a tenth of the frame without a reading";
+  const Eigen::Isometry3d world_to_camera = tf2::transformToEigen(
+      tf_buffer_->lookupTransform("camera_optical", "world", depth->header.stamp, ros::Duration(5)));
+  const auto truth =
+      ros::topic::waitForMessage<vpp_msgs::ObjectPoses>("ground_truth/cubes", ros::Duration(30));
+  ASSERT_TRUE(truth && truth->poses.size() == 1u);
+  const auto& c = truth->poses[0].position;
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(c.x, c.y, c.z + 0.025), Eigen::Vector3d(0.45, 0.10, 0.15)}) {
+    const Eigen::Vector3d q = world_to_camera * p;
+    const int u = static_cast<int>(std::lround(info->K[0] * q.x() / q.z() + info->K[2]));
+    const int v = static_cast<int>(std::lround(info->K[4] * q.y() / q.z() + info->K[5]));
+    std::vector<double> readings;  // a 7 x 7 patch's readings: their median
+    for (int dv = -3; dv <= 3; ++dv)
+      for (int du = -3; du <= 3; ++du)
+        if (mm.at<uint16_t>(v + dv, u + du) > 0) readings.push_back(mm.at<uint16_t>(v + dv, u + du));
+    ASSERT_GT(readings.size(), 40u) << "at " << p.transpose();
+    std::nth_element(readings.begin(), readings.begin() + readings.size() / 2, readings.end());
+    EXPECT_NEAR(readings[readings.size() / 2], 1000 * q.z(), 1.5) << "mm at " << p.transpose();
+  }
 }
 
 TEST_F(SimInterface, FollowsATrajectoryToTheObservePoseWithin1mrad) {

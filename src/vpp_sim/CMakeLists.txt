@@ -57,7 +57,7 @@ target_include_directories(vpp_sim_lens SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(vpp_sim_lens ${OpenCV_LIBS})
 
 # The node: a thin ROS adapter over the core.
-add_executable(sim_node src/sim_node.cpp src/camera_info_file.cpp src/simulator_from_params.cpp)
+add_executable(sim_node src/sim_node.cpp src/camera_info_file.cpp src/depth_stream.cpp src/simulator_from_params.cpp)
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(sim_node vpp_sim_core vpp_sim_lens ${catkin_LIBRARIES})
 

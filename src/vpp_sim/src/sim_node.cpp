@@ -30,6 +30,7 @@
 #include <thread>
 
 #include "camera_info_file.h"
+#include "depth_stream.h"
 #include "simulator_from_params.h"
 #include "vpp_ros/node_main.h"
 #include "vpp_sim/camera_schedule.h"
@@ -125,6 +126,10 @@ class SimNode {
     const std::string camera_ns = ros::names::parentNamespace(image_pub_.getTopic());
     info_pub_ = nh.advertise<sensor_msgs::CameraInfo>(camera_ns + "/camera_info", 2);
     demand_sub_ = nh.subscribe(camera_ns + "/frame_demand", 10, &SimNode::onFrameDemand, this);
+    depth_.emplace(it_, nh, camera_ns, params.choice("depth_encoding"),
+                   vpp_sim::DepthSensor(sim_.scene().camera.depth, sim_.wristIntrinsics(),
+                                        static_cast<uint32_t>(params.integer("depth_seed"))),
+                   [this](const std::string& node, bool connected) { onImageSubscriber(node, connected); });
     velocity_sub_ = nh.subscribe("joint_velocity_command", 10, &SimNode::onVelocity, this);
     reset_srv_ = nh.advertiseService("sim/reset", &SimNode::onReset, this);
     spawn_srv_ = nh.advertiseService("sim/spawn_cubes", &SimNode::onSpawn, this);
@@ -265,8 +270,10 @@ class SimNode {
   // Renders a frame showing time t and queues it; sim/set_camera_faults may drop it or
   // hold it back (the stamp stays t).
   void renderImage(double t) {
+    bool with_depth = false;
     try {
-      sim_.renderWrist(lens_ ? &ideal_frame_ : &frame_);
+      with_depth = depth_->wanted();
+      sim_.renderWrist(lens_ ? &ideal_frame_ : &frame_, with_depth ? &ideal_depth_ : nullptr);
       if (lens_) lens_->apply(ideal_frame_, &frame_);
       // Fault injection (sim/cover_camera): a covered lens sees black.
       if (camera_covered_) std::fill(frame_.data.begin(), frame_.data.end(), 0);
@@ -277,6 +284,7 @@ class SimNode {
     if (frame_drop_fraction_ > 0 &&
         std::uniform_real_distribution<double>(0, 1)(fault_rng_) < frame_drop_fraction_)
       return;
+    if (with_depth) depth_->add(ideal_depth_, lens_ ? ideal_frame_ : frame_, camera_covered_, stamp(t));
     sensor_msgs::ImagePtr img(new sensor_msgs::Image);
     img->header.stamp = stamp(t);
     img->header.frame_id = "camera_optical";
@@ -290,7 +298,8 @@ class SimNode {
 
   // At a due frame time: a frame (and its camera_info) when someone needs it.
   void cameraTick(double t) {
-    const bool render = camera_on_demand_ ? schedule_.wants(t) : image_pub_.getNumSubscribers() > 0;
+    const bool render =
+        camera_on_demand_ ? schedule_.wants(t) : image_pub_.getNumSubscribers() > 0 || depth_->wanted();
     if (render) renderImage(t);
   }
 
@@ -363,6 +372,7 @@ class SimNode {
       image_pub_.publish(img);
       info_pub_.publish(cameraInfo(img->header.stamp));
     }
+    depth_->publishDue(t, frame_delay_);
   }
 
   // --- trajectory action: joint_trajectory_controller's semantics ---
@@ -660,6 +670,8 @@ class SimNode {
   std::array<double, 5> distortion_{};           // published in CameraInfo.D
   std::optional<vpp_sim::LensDistortion> lens_;  // set when that distortion is not zero
   vpp_sim::RgbImage frame_, ideal_frame_;
+  vpp_sim::DepthImage ideal_depth_;
+  std::optional<vpp_sim_node::DepthStream> depth_;
 };
 
 // The simulator and its node, the node destroyed first.

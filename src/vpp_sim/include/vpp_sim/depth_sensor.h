@@ -29,6 +29,7 @@ class DepthSensor {
   void apply(const DepthImage& ideal, const RgbImage& colour, DepthImage* out);
   const Holes& lastHoles() const { return holes_; }
   const vpp_world::DepthSensorSpec& spec() const { return spec_; }
+  const vpp_world::PinholeIntrinsics& intrinsics() const { return k_; }
 
  private:
   vpp_world::DepthSensorSpec spec_;

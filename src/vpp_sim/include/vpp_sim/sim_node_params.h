@@ -47,6 +47,10 @@ inline std::vector<vpp_ros::ParamSpec> simNodeParams() {
                   "the nodes' thinking takes its real time (0: as fast as possible then too)"),
            number("camera_rate", 0, 0, 120, "Hz",
                   "wrist frames per simulated second (0: config/camera.yaml's rate)"),
+           choice("depth_encoding", "16UC1", {"16UC1", "32FC1"},
+                  "camera/depth/image_rect_raw's: mm with 0 for no reading, or m with NaN"),
+           integer("depth_seed", 1, 0, 1000000, "",
+                   "the depth sensor model's noise and holes are drawn from it"),
        }});
 }
 
