@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -207,6 +207,11 @@ calibrate: build
 param-docs: build
 	@cd $(WS) && catkin_make $(CATKIN_ARGS) -j$(JOBS) test_param_docs > /dev/null
 	@VPP_WRITE_PARAM_DOCS=1 $(WS)/devel/lib/vision_pick_place/test_param_docs --gtest_filter='*ReadmeTable*'
+
+# The parts' ViSP .cao models and reference .obj meshes, rewritten from config/parts.yaml
+# (test_vpp_world fails when they differ).
+part-models: build
+	@$(WS)/devel/lib/vpp_world/part_models $(ROOT)/config/parts.yaml $(ROOT)/config/parts
 
 format:
 	@find src test -name '*.cpp' -o -name '*.h' | xargs clang-format -i

@@ -123,6 +123,28 @@ std::vector<double> YamlReader::numbers(const std::string& key, size_t n) const 
   return out;
 }
 
+std::vector<std::vector<double>> YamlReader::lists(const std::string& key, size_t n) const {
+  YAML::Node node = get(key);
+  if (!node.IsSequence() || node.size() == 0) fail(key, "must be a non-empty list of lists");
+  std::vector<std::vector<double>> out;
+  for (size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsSequence() || node[i].size() != n)
+      fail(key, "item " + std::to_string(i) + " must be a list of " + std::to_string(n) + " numbers");
+    out.emplace_back();
+    for (size_t k = 0; k < n; ++k) {
+      double v = 0;
+      try {
+        v = node[i][k].as<double>();
+      } catch (const YAML::Exception&) {
+        fail(key, "item " + std::to_string(i) + " must hold numbers");
+      }
+      if (!std::isfinite(v)) fail(key, "must hold finite numbers");
+      out.back().push_back(v);
+    }
+  }
+  return out;
+}
+
 std::array<double, 4> YamlReader::rgba(const std::string& key) const {
   std::array<double, 4> c = fixed<4>(key);
   for (double x : c) {

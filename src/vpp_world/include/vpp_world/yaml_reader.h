@@ -30,6 +30,8 @@ class YamlReader {
   std::string text(const std::string& key) const;
   std::vector<double> numbers(const std::string& key, size_t n) const;
   std::vector<double> numbers(const std::string& key) const;  // any non-empty length
+  // A non-empty list of lists of n numbers each ([[x, y], ...]).
+  std::vector<std::vector<double>> lists(const std::string& key, size_t n) const;
   template <size_t N>
   std::array<double, N> fixed(const std::string& key) const {
     std::array<double, N> out{};

@@ -1,0 +1,68 @@
+# Parts without markers: the one home of their geometry, mass, colour and grasps. Read by
+# the MuJoCo scene builder (vpp_sim) and by `make part-models`, which writes the tracker's
+# ViSP .cao models and reference meshes (config/parts/<name>.cao, .obj) from here.
+# Units: metres, kilograms; colours linear RGBA 0..1 (matte: no specular).
+#
+# Shapes, each in the part's own frame:
+#   prism:    a simple polygon `profile` ([x, y] corners counter-clockwise seen from +z; not
+#             necessarily convex) extruded along z over `height`, z from -height/2 to height/2
+#   cylinder: `radius`, `length` along z, centred on the origin
+#   tee:      a pipe (`radius`, `length`) along x centred on the origin and a branch
+#             (`branch_radius`) along +z from the pipe's axis to `branch_top`
+# Grasps: where the fingers may close (`centre`, in the part's frame) and along which axis
+# (`close_along`); the fingers come from any direction square to it that clears the part
+# and its neighbours; the width there is the part's own (computed, never typed).
+parts:
+  - name: cylinder              # a turned nylon bar end
+    shape: cylinder
+    radius: 0.020
+    length: 0.070
+    mass: 0.100
+    rgba: [0.80, 0.80, 0.76, 1]
+    grasps:
+      - {centre: [0, 0, 0], close_along: [1, 0, 0]}      # across the diameter: any x-y axis
+      - {centre: [0, 0, 0.015], close_along: [1, 0, 0]}
+      - {centre: [0, 0, -0.015], close_along: [1, 0, 0]}
+  - name: l_bracket             # a folded aluminium angle, 30 mm wide
+    shape: prism
+    profile: [[-0.025, -0.020], [0.025, -0.020], [0.025, -0.010], [-0.015, -0.010],
+              [-0.015, 0.020], [-0.025, 0.020]]
+    height: 0.030
+    mass: 0.065
+    rgba: [0.62, 0.51, 0.37, 1]  # close to the table's top
+    grasps:
+      - {centre: [0.005, -0.015, 0], close_along: [0, 0, 1]}   # across its width, on the long leg
+      - {centre: [-0.020, 0.005, 0], close_along: [0, 0, 1]}   # on the short leg
+      - {centre: [0.005, -0.015, 0], close_along: [0, 1, 0]}   # across the long leg's thickness
+  - name: t_fitting             # a solid pipe tee
+    shape: tee
+    radius: 0.013
+    length: 0.080
+    branch_radius: 0.011
+    branch_top: 0.035
+    mass: 0.090
+    rgba: [0.25, 0.27, 0.30, 1]  # dark grey
+    grasps:
+      - {centre: [0.027, 0, 0], close_along: [0, 1, 0]}   # on the pipe beside the branch
+      - {centre: [-0.027, 0, 0], close_along: [0, 1, 0]}
+      - {centre: [0, 0, 0.026], close_along: [1, 0, 0]}   # on the branch
+  - name: hex_prism             # a 36 mm across-flats hexagon bar piece
+    shape: prism
+    profile: [[0.020785, 0], [0.010392, 0.018], [-0.010392, 0.018], [-0.020785, 0],
+              [-0.010392, -0.018], [0.010392, -0.018]]
+    height: 0.030
+    mass: 0.120
+    rgba: [0.70, 0.70, 0.66, 1]  # as the shelf's posts
+    grasps:
+      - {centre: [0, 0, 0], close_along: [0, 1, 0]}     # across two flats
+      - {centre: [0, 0, 0], close_along: [0, 0, 1]}     # across the ends
+  - name: plain_box             # the tagged boxes' size, with no tag
+    shape: prism
+    profile: [[-0.020, -0.030], [0.020, -0.030], [0.020, 0.030], [-0.020, 0.030]]
+    height: 0.030
+    mass: 0.072
+    rgba: [0.72, 0.72, 0.68, 1]  # alike the hex prism
+    grasps:
+      - {centre: [0, 0, 0], close_along: [1, 0, 0]}
+      - {centre: [0, 0, 0], close_along: [0, 0, 1]}
+      - {centre: [0, 0, 0], close_along: [0, 1, 0]}
