@@ -12,6 +12,7 @@
 # Grasps: where the fingers may close (`centre`, in the part's frame) and along which axis
 # (`close_along`); the fingers come from any direction square to it that clears the part
 # and its neighbours; the width there is the part's own (computed, never typed).
+pool_copies: 2                  # of each part in the simulator's pool, after the tagged boxes
 parts:
   - name: cylinder              # a turned nylon bar end
     shape: cylinder

@@ -27,7 +27,7 @@ TEST(Render, BlueFaceAppearsWhereTheCameraModelProjectsTheCube) {
   vpp_sim::DataPtr data = vpp_sim::makeData(m);
   const auto q_ob = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
   vpp_sim::setArmPositions(m, data.get(), std::vector<double>(q_ob.begin(), q_ob.end()));
-  for (int i = 0; i < in.poolSize(); ++i) {
+  for (int i = 0; i < in.firstPartSlot(); ++i) {  // the parts start parked
     vpp_sim::setCubePose(m, data.get(), i, in.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
   }
   const int cam = vpp_sim::cameraId(m, vpp_sim::kWristCamera);

@@ -2,6 +2,8 @@
 // colours, the pool, actuator limits, and where the wrist camera looks at q_ob.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -46,7 +48,7 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
   ASSERT_GT(in_.tags.cube_count, 0);
   ASSERT_GT(in_.tags.box_count, 0);
   int boxes = 0;
-  for (int i = 0; i < in_.poolSize(); ++i) {  // the tagged cubes' and boxes' bodies too
+  for (int i = 0; i < in_.firstPartSlot(); ++i) {  // the tagged cubes' and boxes' bodies too
     const int object = in_.taggedObject(i);
     const bool tagged = object >= 0;
     // A tagged box has its own size and the cube's density.
@@ -140,6 +142,71 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
                  (m()->geom_contype[table] & m()->geom_conaffinity[geom]));
   }
   EXPECT_EQ(boxes, in_.tags.box_count);
+}
+
+// A part's bodies in the compiled scene and its .cao model come from one definition: the
+// corners of its mesh geoms are the .cao's points, its cylinder geoms the .cao's cylinders,
+// and its mass and inertia the definition's.
+TEST_F(Scene, EachPartsGeomsAgreeWithItsCaoModelAndMass) {
+  ASSERT_GT(in_.parts.pool_copies, 0);
+  for (int i = in_.firstPartSlot(); i < in_.poolSize(); ++i) {
+    const vpp_world::PartSpec& part = in_.parts.parts[in_.partOf(i)];
+    const int body = vpp_sim::bodyId(m(), in_.bodyName(i));
+    EXPECT_NEAR(m()->body_mass[body], part.mass, 1e-12) << part.name;
+    const Eigen::Vector3d principal(m()->body_inertia[3 * body], m()->body_inertia[3 * body + 1],
+                                    m()->body_inertia[3 * body + 2]);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> e(part.inertia);
+    Eigen::Vector3d sorted = principal;
+    std::sort(sorted.data(), sorted.data() + 3);
+    EXPECT_LT((sorted - e.eigenvalues()).norm(), 1e-9) << part.name << ": principal inertia";
+    const auto& cao = part.surface;
+    auto onCao = [&](const Eigen::Vector3d& q) {
+      for (const auto& p : cao.points)
+        if ((p - q).norm() < 1e-7) return true;
+      return false;
+    };
+    std::vector<bool> cao_point_met(cao.points.size(), false);
+    int cylinders = 0, geoms = 0;
+    for (int g = 0; g < m()->ngeom; ++g) {
+      if (m()->geom_bodyid[g] != body) continue;
+      ++geoms;
+      Eigen::Isometry3d body_T_geom = Eigen::Isometry3d::Identity();
+      body_T_geom.translation() = Eigen::Map<const Eigen::Vector3d>(m()->geom_pos + 3 * g);
+      const mjtNum* q = m()->geom_quat + 4 * g;
+      body_T_geom.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+      if (m()->geom_type[g] == mjGEOM_MESH) {
+        const int mesh = m()->geom_dataid[g];
+        for (int v = 0; v < m()->mesh_vertnum[mesh]; ++v) {
+          const float* x = m()->mesh_vert + 3 * (m()->mesh_vertadr[mesh] + v);
+          const Eigen::Vector3d corner = body_T_geom * Eigen::Vector3d(x[0], x[1], x[2]);
+          EXPECT_TRUE(onCao(corner)) << part.name << ": mesh corner " << corner.transpose()
+                                     << " not in the .cao";
+          for (size_t k = 0; k < cao.points.size(); ++k)
+            if ((cao.points[k] - corner).norm() < 1e-6) cao_point_met[k] = true;
+        }
+      } else {
+        ASSERT_EQ(m()->geom_type[g], mjGEOM_CYLINDER) << part.name;
+        const double r = m()->geom_size[3 * g], half = m()->geom_size[3 * g + 1];
+        const Eigen::Vector3d a = body_T_geom * Eigen::Vector3d(0, 0, -half),
+                              b = body_T_geom * Eigen::Vector3d(0, 0, half);
+        bool found = false;
+        for (const auto& c : cao.cylinders) {
+          const Eigen::Vector3d f = cao.points[c.from], t = cao.points[c.to];
+          found |= std::abs(c.radius - r) < 1e-9 && (((f - a).norm() < 1e-6 && (t - b).norm() < 1e-6) ||
+                                                     ((f - b).norm() < 1e-6 && (t - a).norm() < 1e-6));
+        }
+        EXPECT_TRUE(found) << part.name << ": cylinder " << a.transpose() << " to " << b.transpose();
+        ++cylinders;
+      }
+    }
+    EXPECT_EQ(geoms, static_cast<int>(part.solids.size())) << part.name;
+    EXPECT_EQ(cylinders, static_cast<int>(cao.cylinders.size())) << part.name;
+    if (part.shape == "prism") {
+      for (size_t k = 0; k < cao.points.size(); ++k) {
+        EXPECT_TRUE(cao_point_met[k]) << part.name << ": .cao point " << k;
+      }
+    }
+  }
 }
 
 TEST_F(Scene, CubesStartWhereTheSceneConfigPutsThem) {

@@ -143,6 +143,7 @@ class Writer {
        << "    <material name=\"cube_tagged\" rgba=\"" << kTaggedCubeRgba
        << "\" specular=\"0\" shininess=\"0\"/>\n";
     for (int k = 0; k < in_.tags.objectCount(); ++k) o_ << taggedCubeFaces(in_.tags, k, 0).assets;
+    partAssets();
     o_ << in_.extra_assets << "  </asset>\n"
        << "  <default>\n"
        << "    <geom solref=\"0.005 1\" solimp=\"0.95 0.99 0.001\" contype=\"" << kRobotContype
@@ -268,10 +269,52 @@ class Writer {
   // proud so they render without depth fighting (13 geoms a cube keeps the physics fast).
   // The tagged objects (the pool's last slots) have a white box and a tag on each face;
   // a tagged box has its own size, and the cube's density and friction.
+  // Each part's matte material and the meshes of its convex prisms, shared by its copies.
+  void partAssets() {
+    for (const auto& p : in_.parts.parts) {
+      o_ << "    <material name=\"part_" << p.name << "\" rgba=\"" << rgba(p.rgba)
+         << "\" specular=\"0.02\" shininess=\"0.05\"/>\n";
+      for (size_t s = 0; s < p.solids.size(); ++s) {
+        if (p.solids[s].kind != vpp_world::PartSolid::Kind::kConvexPrism) continue;
+        o_ << "    <mesh name=\"part_" << p.name << "_" << s << "\" vertex=\"";
+        for (const auto& v : p.solids[s].vertices) o_ << vec(v) << " ";
+        o_ << "\"/>\n";
+      }
+    }
+  }
+
+  void part(int i) {
+    const vpp_world::PartSpec& p = in_.parts.parts[in_.partOf(i)];
+    const auto& c = in_.cube;
+    const std::string body = in_.bodyName(i);
+    const Eigen::Matrix3d& I = p.inertia;
+    o_ << "    <body name=\"" << body << "\" pos=\"" << vec(in_.scene.parkingPosition(i)) << "\">\n"
+       << "      <freejoint name=\"" << body << "_joint\"/>\n"
+       << "      <inertial pos=\"" << vec(p.com) << "\" mass=\"" << num(p.mass) << "\" fullinertia=\""
+       << nums(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)) << "\"/>\n";
+    for (size_t s = 0; s < p.solids.size(); ++s) {
+      const vpp_world::PartSolid& solid = p.solids[s];
+      o_ << "      <geom name=\"" << body << "_solid_" << s << "\" ";
+      if (solid.kind == vpp_world::PartSolid::Kind::kConvexPrism)
+        o_ << "type=\"mesh\" mesh=\"part_" << p.name << "_" << s << "\"";
+      else
+        o_ << "type=\"cylinder\" fromto=\"" << vec(solid.from) << " " << vec(solid.to) << "\" size=\""
+           << num(solid.radius) << "\"";
+      o_ << " material=\"part_" << p.name << "\" condim=\"4\" friction=\""
+         << nums(c.friction[0], c.friction[1], c.friction[2]) << "\" contype=\"" << kPartContype
+         << "\" conaffinity=\"" << kPartConaffinity << "\"/>\n";
+    }
+    o_ << "    </body>\n";
+  }
+
   void cubes() {
     const auto& c = in_.cube;
     const double t = 0.000025;  // half thickness of plates and dots
     for (int i = 0; i < in_.poolSize(); ++i) {
+      if (in_.partOf(i) >= 0) {
+        part(i);
+        continue;
+      }
       const int object = in_.taggedObject(i);
       const bool tagged = object >= 0;
       const Eigen::Vector3d size = tagged ? in_.tags.objectSize(object) : Eigen::Vector3d::Constant(c.edge);
@@ -403,7 +446,14 @@ SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& con
   in.camera = vpp_world::loadCameraSpec(config_dir + "/camera.yaml");
   in.sim = loadSimOptions(config_dir + "/sim.yaml");
   in.tags = vpp_world::loadTagSpec(config_dir + "/tags.yaml");
+  in.parts = vpp_world::loadPartCatalogue(config_dir + "/parts.yaml");
   return in;
+}
+
+std::string SceneInputs::bodyName(int i) const {
+  const int p = partOf(i);
+  if (p < 0) return cubeBodyName(i);
+  return parts.parts[p].name + "_" + std::to_string((i - firstPartSlot()) % parts.pool_copies);
 }
 
 std::string buildSceneMjcf(const SceneInputs& in) { return Writer(in).build(); }

@@ -152,10 +152,11 @@ class SimNode {
     intrinsics_ = sim_.wristIntrinsics();
     if (!camera_info_url.empty()) loadCameraInfo(camera_info_url);
     ROS_INFO(
-        "vpp_sim: %d marked cubes, %d tagged cubes and %d tagged boxes in the pool, step %.4f s, %s, camera "
-        "%dx%d at %.1f Hz (%s)",
+        "vpp_sim: %d marked cubes, %d tagged cubes, %d tagged boxes and %d parts in the pool, step %.4f s, "
+        "%s, "
+        "camera %dx%d at %.1f Hz (%s)",
         sim_.scene().scene.cube_pool, sim_.scene().tags.cube_count, sim_.scene().tags.box_count,
-        sim_.timestep(),
+        sim_.scene().poolSize() - sim_.scene().firstPartSlot(), sim_.timestep(),
         realtime_factor_ > 0 ? ("real-time factor " + std::to_string(realtime_factor_)).c_str()
                              : "as fast as possible",
         intrinsics_.width, intrinsics_.height, 1.0 / camera_.period,
@@ -616,13 +617,10 @@ class SimNode {
             "", Eigen::Vector3d(p.position.x, p.position.y, p.position.z),
             Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)});
       }
-      v = sim_.spawnCubes(poses, req.tagged, req.boxes);
-    } else if (req.tagged < 0 || req.boxes < 0 || req.tagged + req.boxes > req.count) {
-      v = vpp_sim::Verdict{vpp_sim::TrajectoryError::kInvalidGoal,
-                           "tagged and boxes must be at least 0 and together at most count"};
+      v = sim_.spawnCubes(poses, req.tagged, req.boxes, req.parts);
     } else {
       v = sim_.spawnRandomCubes(req.region, req.count, req.rng_seed, req.random_face, req.min_separation,
-                                nullptr, req.tagged, req.boxes);
+                                nullptr, req.tagged, req.boxes, req.parts);
     }
     res.success = v.ok();
     res.message = v.ok() ? "spawned" : v.message;

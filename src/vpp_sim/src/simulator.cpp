@@ -63,10 +63,12 @@ Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
     throw std::runtime_error("the scene has no iiwa_link_ee or tool body");
   std::vector<int> cube_bodies;
   for (int i = 0; i < scene_.poolSize(); ++i) {
-    cube_qpos_.push_back(m->jnt_qposadr[jointId(m, cubeJointName(i))]);
-    cube_dof_.push_back(m->jnt_dofadr[jointId(m, cubeJointName(i))]);
-    // Every colliding geom of the cube (its box and corner spheres) with its contact bits.
-    const int body = mj_name2id(m, mjOBJ_BODY, cubeBodyName(i).c_str());
+    const std::string name = scene_.bodyName(i);
+    cube_qpos_.push_back(m->jnt_qposadr[jointId(m, name + "_joint")]);
+    cube_dof_.push_back(m->jnt_dofadr[jointId(m, name + "_joint")]);
+    // Every colliding geom of the object (a cube's box, corner spheres and edges; a part's
+    // solids) with its contact bits.
+    const int body = mj_name2id(m, mjOBJ_BODY, name.c_str());
     std::vector<CubeGeom> geoms;
     for (int g = 0; g < m->ngeom; ++g)
       if (m->geom_bodyid[g] == body && (m->geom_contype[g] || m->geom_conaffinity[g]))
@@ -100,7 +102,7 @@ void Simulator::setInitialState() {
     const bool initial = i < static_cast<int>(scene_.scene.initial_cubes.size());
     const Eigen::Vector3d p = initial ? scene_.scene.initial_cubes[i].pos : scene_.scene.parkingPosition(i);
     const double yaw = initial ? scene_.scene.initial_cubes[i].yaw : 0.0;
-    setCubePose(m, d, i, p, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
+    placeObject(i, p, Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())));
     setCubeActive(i, initial);
   }
   q_des_ = scene_.sim.controller.initial_arm;
@@ -146,6 +148,13 @@ void Simulator::setCubeActive(int i, bool active) {
     model_->geom_contype[g.id] = active ? g.contype : 0;
     model_->geom_conaffinity[g.id] = active ? g.conaffinity : 0;
   }
+}
+
+void Simulator::placeObject(int i, const Eigen::Vector3d& pos, const Eigen::Quaterniond& q) {
+  double* qp = data_->qpos + cube_qpos_[i];
+  qp[0] = pos.x(), qp[1] = pos.y(), qp[2] = pos.z();
+  qp[3] = q.w(), qp[4] = q.x(), qp[5] = q.y(), qp[6] = q.z();
+  for (int k = 0; k < 6; ++k) data_->qvel[cube_dof_[i] + k] = 0;
 }
 
 void Simulator::holdParkedCubes() {

@@ -28,13 +28,15 @@ Verdict Simulator::placeFixture(const std::string& body, const Eigen::Isometry3d
   return {};
 }
 
-Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged, int boxes) {
+Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged, int boxes,
+                              const std::vector<std::string>& parts) {
   const int marked_pool = scene_.scene.cube_pool, tagged_pool = scene_.tags.cube_count,
             box_pool = scene_.tags.box_count;
-  if (tagged < 0 || boxes < 0 || tagged + boxes > static_cast<int>(poses.size()))
+  const int n = static_cast<int>(poses.size()), n_parts = static_cast<int>(parts.size());
+  if (tagged < 0 || boxes < 0 || tagged + boxes + n_parts > n)
     return refuse(TrajectoryError::kInvalidGoal,
-                  "tagged and boxes must be at least 0 and together at most the number of poses");
-  const int marked = static_cast<int>(poses.size()) - tagged - boxes;
+                  "tagged, boxes and parts must be at least 0 and together at most the number of poses");
+  const int marked = n - tagged - boxes - n_parts;
   if (marked > marked_pool || tagged > tagged_pool || boxes > box_pool) {
     return refuse(TrajectoryError::kInvalidGoal,
                   std::to_string(marked) + " marked cubes, " + std::to_string(tagged) + " tagged cubes and " +
@@ -45,26 +47,43 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged, in
   for (const CubePose& p : poses) {
     const Eigen::Vector4d q = p.orientation.coeffs();
     if (!p.position.allFinite() || !q.allFinite())
-      return refuse(TrajectoryError::kInvalidGoal, "cube pose holds NaN");
+      return refuse(TrajectoryError::kInvalidGoal, "object pose holds NaN");
     if (q.norm() < 1e-6)
-      return refuse(TrajectoryError::kInvalidGoal, "cube orientation is a zero quaternion");
+      return refuse(TrajectoryError::kInvalidGoal, "object orientation is a zero quaternion");
+  }
+  // Which pose each slot holds (-1: parked). Marked cubes fill the first slots, tagged
+  // cubes and boxes theirs, and each part the first free copy of its kind.
+  std::vector<int> pose_of(scene_.poolSize(), -1);
+  for (int i = 0; i < scene_.firstPartSlot(); ++i) {
+    const int t = scene_.taggedObject(i);
+    const int b = t - tagged_pool;  // which box, for t >= tagged_pool
+    pose_of[i] = t < 0             ? (i < marked ? i : -1)
+                 : t < tagged_pool ? (t < tagged ? marked + t : -1)
+                                   : (b < boxes ? marked + tagged + b : -1);
+  }
+  for (int k = 0; k < n_parts; ++k) {
+    int slot = -1;
+    for (int i = scene_.firstPartSlot(); i < scene_.poolSize() && slot < 0; ++i)
+      if (scene_.parts.parts[scene_.partOf(i)].name == parts[k] && pose_of[i] < 0) slot = i;
+    if (slot < 0)
+      return refuse(TrajectoryError::kInvalidGoal,
+                    scene_.parts.find(parts[k]) ? "more " + parts[k] + " parts asked for than the pool's " +
+                                                      std::to_string(scene_.parts.pool_copies)
+                                                : "no part '" + parts[k] + "' in config/parts.yaml");
+    pose_of[slot] = n - n_parts + k;
   }
   const mjModel* m = model_.get();
   mjData* d = data_.get();
   for (int i = 0; i < scene_.poolSize(); ++i) {
-    // Slot i holds pose k: the marked cubes fill the first slots, the tagged ones theirs.
-    const int t = scene_.taggedObject(i);
-    const int b = t - tagged_pool;  // which box, for t >= tagged_pool
-    const int k = t < 0             ? (i < marked ? i : -1)
-                  : t < tagged_pool ? (t < tagged ? marked + t : -1)
-                                    : (b < boxes ? marked + tagged + b : -1);
+    const int k = pose_of[i];
     setCubeActive(i, k >= 0);
     if (k >= 0) {
-      setCubePose(m, d, i, poses[k].position, poses[k].orientation.normalized());
+      placeObject(i, poses[k].position, poses[k].orientation.normalized());
     } else {
-      setCubePose(m, d, i, scene_.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
+      placeObject(i, scene_.scene.parkingPosition(i), Eigen::Quaterniond::Identity());
     }
   }
+  pose_of_slot_ = pose_of;
   // The solver's warm start holds the accelerations of the old contacts: from it, the
   // first step after a teleport threw a spawned cube off the table.
   mju_zero(d->qacc_warmstart, m->nv);
@@ -78,7 +97,7 @@ constexpr double kSpawnDrop = 0.0005;  // m
 
 Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, uint32_t seed,
                                     bool random_face, double min_separation, std::vector<CubePose>* placed,
-                                    int tagged, int boxes) {
+                                    int tagged, int boxes, const std::vector<std::string>& parts) {
   const auto it = scene_.scene.spawn_regions.find(region_name);
   if (it == scene_.scene.spawn_regions.end()) {
     return refuse(TrajectoryError::kInvalidGoal, "no spawn region '" + region_name + "' in the scene config");
@@ -90,11 +109,28 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
   if (!(min_separation >= 0) || !std::isfinite(min_separation)) {
     return refuse(TrajectoryError::kInvalidGoal, "min_separation must be a non-negative number");
   }
+  const int n_parts = static_cast<int>(parts.size());
+  if (tagged < 0 || boxes < 0 || tagged + boxes + n_parts > count)
+    return refuse(TrajectoryError::kInvalidGoal,
+                  "tagged, boxes and parts must be at least 0 and together at most count");
+  std::vector<const vpp_world::PartSpec*> specs;
+  for (const auto& name : parts) {
+    specs.push_back(scene_.parts.find(name));
+    if (!specs.back())
+      return refuse(TrajectoryError::kInvalidGoal, "no part '" + name + "' in config/parts.yaml");
+  }
   if (min_separation == 0) min_separation = 0.08;
   const vpp_world::SpawnRegion& r = it->second;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> ux(r.x_min, r.x_max), uy(r.y_min, r.y_max), uyaw(-M_PI, M_PI);
   std::uniform_int_distribution<int> uface(0, vpp_world::kNumFaces - 1);
+  // Apart by their reach about the centre (a part) or min_separation (two cubes); the
+  // cubes' draws are as they were before parts.
+  const double cube_reach = 0.5 * std::sqrt(2.0) * scene_.cube.edge;
+  auto reach = [&](int k) {
+    const int p = k - (count - n_parts);
+    return p >= 0 ? specs[p]->half_extents.norm() : cube_reach;
+  };
   std::vector<CubePose> out;
   for (int attempt = 0; attempt < 10000 && static_cast<int>(out.size()) < count; ++attempt) {
     // 0.5 mm above the surface, so no contact starts in penetration (0 of 300 seeds
@@ -102,36 +138,54 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
     const Eigen::Vector3d p(ux(rng), uy(rng), r.z + kSpawnDrop);
     const double yaw = uyaw(rng);
     const int face = random_face ? uface(rng) : static_cast<int>(vpp_world::CubeFace::kPosZ);
+    const int k = static_cast<int>(out.size());
     bool clear = true;
-    for (const CubePose& o : out) clear = clear && (o.position - p).head<2>().norm() >= min_separation;
+    for (int o = 0; o < k; ++o) {
+      const double apart = (out[o].position - p).head<2>().norm();
+      const bool part = reach(k) != cube_reach || reach(o) != cube_reach;
+      clear =
+          clear && apart >= (part ? std::max(min_separation, reach(k) + reach(o) + 0.005) : min_separation);
+    }
     if (!clear) continue;
     const Eigen::Vector3d up =
         vpp_world::faceGeometry(scene_.cube, static_cast<vpp_world::CubeFace>(face)).normal;
     const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                                  Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitZ());
-    out.push_back(CubePose{cubeBodyName(static_cast<int>(out.size())), p, q});
+    out.push_back(CubePose{"", p, q});
   }
   if (static_cast<int>(out.size()) < count) {
-    return refuse(TrajectoryError::kInvalidGoal, "could not fit " + std::to_string(count) + " cubes " +
+    return refuse(TrajectoryError::kInvalidGoal, "could not fit " + std::to_string(count) + " objects " +
                                                      std::to_string(min_separation) + " m apart in '" +
                                                      region_name + "'");
   }
   // A box rests on the drawn face: its centre as high over the surface as half its extent
   // along that face's normal.
-  const int marked = count - tagged - boxes;
-  for (int k = std::max(0, count - boxes); k < count; ++k) {
+  for (int k = std::max(0, count - n_parts - boxes); k < count - n_parts; ++k) {
     const Eigen::Vector3d up = out[k].orientation.conjugate() * Eigen::Vector3d::UnitZ();
     out[k].position.z() += 0.5 * (std::abs(up.dot(scene_.tags.box_size)) - scene_.cube.edge);
   }
-  const Verdict v = spawnCubes(out, tagged, boxes);
-  // The names of the slots they went to: marked cubes first, then tagged cubes, then boxes.
-  for (int k = 0; k < count; ++k) {
-    const int slot = k < marked ? k
-                     : k < marked + tagged
-                         ? scene_.scene.cube_pool + k - marked
-                         : scene_.scene.cube_pool + scene_.tags.cube_count + k - marked - tagged;
-    out[k].name = cubeBodyName(slot);
+  // A part rests on one of its resting faces, a kind drawn first (a cylinder's 32 side
+  // facets are one kind against its two ends), then a face of that kind, from its own stream.
+  std::mt19937 part_rng(seed ^ 0x9e3779b9u);
+  const double surface = r.z - 0.5 * scene_.cube.edge;
+  for (int p = 0; p < n_parts; ++p) {
+    const vpp_world::PartSpec& spec = *specs[p];
+    int kinds = 0;
+    for (const auto& f : spec.resting_faces) kinds = std::max(kinds, f.kind + 1);
+    const int kind = std::uniform_int_distribution<int>(0, random_face ? kinds - 1 : 0)(part_rng);
+    std::vector<const vpp_world::RestingFace*> faces;
+    for (const auto& f : spec.resting_faces)
+      if (f.kind == kind) faces.push_back(&f);
+    const auto& f = *faces[std::uniform_int_distribution<size_t>(0, faces.size() - 1)(part_rng)];
+    CubePose& o = out[count - n_parts + p];
+    const double yaw = uyaw(part_rng);
+    o.orientation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * f.orientation();
+    o.position.z() = surface + f.origin_height + kSpawnDrop;
   }
+  const Verdict v = spawnCubes(out, tagged, boxes, parts);
+  for (int k = 0; k < count; ++k)
+    for (int i = 0; i < scene_.poolSize(); ++i)
+      if (pose_of_slot_[i] == k) out[k].name = scene_.bodyName(i);
   if (v.ok() && placed) *placed = out;
   return v;
 }
@@ -189,7 +243,7 @@ std::vector<CubePose> Simulator::cubePoses() const {
   for (int i = 0; i < scene_.poolSize(); ++i) {
     if (!cube_active_[i]) continue;
     const double* q = data_->qpos + cube_qpos_[i];
-    out.push_back(CubePose{cubeBodyName(i), Eigen::Vector3d(q[0], q[1], q[2]),
+    out.push_back(CubePose{scene_.bodyName(i), Eigen::Vector3d(q[0], q[1], q[2]),
                            Eigen::Quaterniond(q[3], q[4], q[5], q[6])});
   }
   return out;

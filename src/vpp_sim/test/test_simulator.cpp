@@ -2,6 +2,7 @@
 // velocity watchdog, grasping by friction, determinism, and the camera model.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -485,6 +486,61 @@ TEST(Simulator, TheRenderedDepthIsTheOpticalZOfTheTableAndOfACubesTopWithinAMill
     const float d = depth.at(static_cast<int>(std::lround(uv.x())), static_cast<int>(std::lround(uv.y())));
     EXPECT_NEAR(d, c.z(), 1e-3) << "at " << p.transpose();
   }
+}
+
+// Every part on every kind of its resting faces, at three yaws, stays where it was put:
+// within 1 mm and 1 deg after a second (a cylinder on its side may roll: only its axis'
+// direction and height are held to that).
+TEST(Simulator, EveryPartRestsOnEachKindOfItsRestingFacesWhereItWasPut) {
+  SceneInputs scene = projectScene();
+  Simulator sim(scene, kTestGl);
+  const double surface = scene.scene.spawn_regions.at("table").z - 0.5 * scene.cube.edge;
+  ASSERT_FALSE(scene.parts.parts.empty());
+  for (const auto& part : scene.parts.parts) {
+    std::vector<int> seen_kind;
+    for (const auto& face : part.resting_faces) {
+      if (std::find(seen_kind.begin(), seen_kind.end(), face.kind) != seen_kind.end()) continue;
+      seen_kind.push_back(face.kind);
+      for (const double yaw : {0.0, 1.1, -2.3}) {
+        const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * face.orientation();
+        const Eigen::Vector3d p(0.55, 0.0, surface + face.origin_height + 0.0005);
+        ASSERT_TRUE(sim.spawnCubes({CubePose{"", p, q}}, 0, 0, {part.name}).ok());
+        runFor(&sim, 1.0);
+        const auto poses = sim.cubePoses();
+        ASSERT_EQ(poses.size(), 1u);
+        EXPECT_EQ(poses[0].name, part.name + "_0");
+        const std::string where =
+            part.name + " on face " + std::to_string(face.kind) + " yaw " + std::to_string(yaw);
+        EXPECT_NEAR(poses[0].position.z(), surface + face.origin_height, 1e-3) << where;
+        // A cylinder on its side may roll: its axis stays level, wherever it rolled to.
+        const bool rolls = part.shape == "cylinder" && std::abs(face.normal.z()) < 0.9;
+        if (rolls) {
+          const Eigen::Vector3d axis = poses[0].orientation * Eigen::Vector3d::UnitZ();
+          EXPECT_LT(std::abs(std::asin(axis.z())), 1.0 * M_PI / 180) << where << ": its axis level";
+        } else {
+          const Eigen::Vector3d down = poses[0].orientation * face.normal;
+          EXPECT_LT(std::acos(std::min(1.0, -down.z())), 1.0 * M_PI / 180)
+              << where << ": the face still down";
+          EXPECT_LT((poses[0].position - p).head<2>().norm(), 1e-3) << where;
+        }
+      }
+    }
+  }
+}
+
+TEST(Simulator, PartsBeyondThePoolOrOfNoKindAreRefused) {
+  Simulator sim(projectScene(), kTestGl);
+  const CubePose at{"", Eigen::Vector3d(0.5, 0, 0.2), Eigen::Quaterniond::Identity()};
+  EXPECT_FALSE(sim.spawnCubes({at, at, at}, 0, 0, {"cylinder", "cylinder", "cylinder"}).ok());
+  const Verdict v = sim.spawnCubes({at}, 0, 0, {"sphere"});
+  EXPECT_FALSE(v.ok());
+  EXPECT_NE(v.message.find("no part 'sphere'"), std::string::npos) << v.message;
+  std::vector<CubePose> placed;
+  ASSERT_TRUE(sim.spawnRandomCubes("table", 4, 3, true, 0, &placed, 0, 0, {"t_fitting", "l_bracket"}).ok());
+  ASSERT_EQ(placed.size(), 4u);
+  EXPECT_EQ(placed[2].name, "t_fitting_0");
+  EXPECT_EQ(placed[3].name, "l_bracket_0");
+  EXPECT_EQ(placed[0].name, cubeBodyName(0));
 }
 
 // MuJoCo 2.2's box-box collision returned deep spurious contacts that threw 19 of 100

@@ -294,6 +294,7 @@ std::vector<std::vector<Eigen::Vector2d>> convexPieces(const std::vector<Eigen::
 PartCatalogue loadPartCatalogue(const std::string& yaml_path) {
   const YamlReader y(yaml_path);
   PartCatalogue cat;
+  cat.pool_copies = y.integer("pool_copies", 0, 20);
   for (const YamlReader& p : y.sequence("parts")) {
     PartSpec part;
     part.name = p.text("name");

@@ -164,19 +164,23 @@ TEST(PartModel, NonsenseIsRefusedNamingTheKey) {
     }
   };
   const std::string box =
-      "parts:\n  - name: b\n    shape: prism\n    profile: [[0,0],[0.04,0],[0.04,0.04],[0,0.04]]\n    "
+      "pool_copies: 1\nparts:\n  - name: b\n    shape: prism\n    profile: "
+      "[[0,0],[0.04,0],[0.04,0.04],[0,0.04]]\n    "
       "height: 0.03\n"
       "    mass: 0.1\n    rgba: [1,1,1,1]\n";
   refused(box + "    grasps:\n      - {centre: [0.1, 0, 0], close_along: [1, 0, 0]}\n", "centre");
   refused(box + "    grasps:\n      - {centre: [0.02, 0.02, 0], close_along: [0, 0, 0]}\n", "close_along");
   refused(box + "    grasps: []\n", "grasps");
   refused(
-      "parts:\n  - name: b\n    shape: prism\n    profile: [[0,0],[0,0.04],[0.04,0.04],[0.04,0]]\n    "
+      "pool_copies: 1\nparts:\n  - name: b\n    shape: prism\n    profile: "
+      "[[0,0],[0,0.04],[0.04,0.04],[0.04,0]]\n    "
       "height: 0.03\n"
       "    mass: 0.1\n    rgba: [1,1,1,1]\n    grasps:\n      - {centre: [0.02, 0.02, 0], close_along: [1, "
       "0, 0]}\n",
       "counter-clockwise");
-  refused("parts:\n  - name: b\n    shape: sphere\n    mass: 0.1\n    rgba: [1,1,1,1]\n", "shape");
+  refused("pool_copies: 1\nparts:\n  - name: b\n    shape: sphere\n    mass: 0.1\n    rgba: [1,1,1,1]\n",
+          "shape");
+  refused("pool_copies: -1\nparts: []\n", "pool_copies");
   std::remove(path.c_str());
 }
 

@@ -6,7 +6,10 @@
 // overview camera "overview"; pool cube i is body "cube_<i>" with free joint
 // "cube_<i>_joint" and collision geom "cube_<i>_box"; obstacle primitives keep their
 // scene names. Visual geoms are in group 1 and never collide; URDF collision geoms are in
-// group 3 (hidden in pictures); obstacles and cubes are in group 0.
+// group 3 (hidden in pictures); obstacles and cubes are in group 0. Pool part k of a part
+// (config/parts.yaml) is body "<part>_<k>" with free joint "<part>_<k>_joint" and a geom per
+// convex solid ("<part>_<k>_solid_<s>": a mesh of its corners, or a cylinder), which render
+// in the part's matte colour.
 //
 // Contact filtering (kContact* bits): MuJoCo 2.2's box-box test sometimes returns a deep
 // spurious contact for a cube resting flat on a box (about one random spawn in five was
@@ -24,6 +27,7 @@
 #include "vpp_world/camera_model.h"
 #include "vpp_world/checkerboard.h"
 #include "vpp_world/cube_model.h"
+#include "vpp_world/part_model.h"
 #include "vpp_world/scene_spec.h"
 #include "vpp_world/tag_model.h"
 
@@ -35,11 +39,23 @@ struct SceneInputs {
   vpp_world::SceneSpec scene;
   vpp_world::CameraSpec camera;
   SimOptions sim;
-  vpp_world::TagSpec tags;  // the tagged cubes and boxes of the pool (config/tags.yaml)
-  // The pool: scene.cube_pool marked cubes, then the tagged objects (cubes, then boxes).
-  int poolSize() const { return scene.cube_pool + tags.objectCount(); }
-  // Which tagged object pool slot `i` holds (vpp_world::TagSpec's numbering); -1 for a marked cube.
-  int taggedObject(int i) const { return i >= scene.cube_pool && i < poolSize() ? i - scene.cube_pool : -1; }
+  vpp_world::TagSpec tags;         // the tagged cubes and boxes of the pool (config/tags.yaml)
+  vpp_world::PartCatalogue parts;  // the parts without markers (config/parts.yaml), pool_copies of each
+  // The pool: scene.cube_pool marked cubes, then the tagged objects (cubes, then boxes), then
+  // the parts (each part's copies together, in the catalogue's order).
+  int firstPartSlot() const { return scene.cube_pool + tags.objectCount(); }
+  int poolSize() const { return firstPartSlot() + static_cast<int>(parts.parts.size()) * parts.pool_copies; }
+  // Which tagged object pool slot `i` holds (vpp_world::TagSpec's numbering); -1 for another.
+  int taggedObject(int i) const {
+    return i >= scene.cube_pool && i < firstPartSlot() ? i - scene.cube_pool : -1;
+  }
+  // Which part (index into parts.parts) pool slot `i` holds; -1 for a cube or a tagged object.
+  int partOf(int i) const {
+    return i >= firstPartSlot() && i < poolSize() ? (i - firstPartSlot()) / parts.pool_copies : -1;
+  }
+  // Pool slot i's body: cube_<i> for a cube or a tagged object, <part>_<copy> for a part;
+  // its free joint is the body's name + "_joint".
+  std::string bodyName(int i) const;
   // MJCF written into <worldbody> as it is: fixtures of harnesses (a calibration board),
   // never part of the product's scene.
   std::string extra_worldbody;
@@ -77,6 +93,10 @@ constexpr int kWorldContype = kContactWorld,
 constexpr int kEdgeContype = kContactEdge, kEdgeConaffinity = 0;
 constexpr int kCubeBoxContype = kContactCubeBox, kCubeBoxConaffinity = kContactCorner;
 constexpr int kCornerContype = kContactCorner, kCornerConaffinity = kContactCorner;
+// A part's solids (meshes and cylinders: no box-box test) touch the world, the robot, cubes'
+// corner spheres and other parts.
+constexpr int kContactPart = 16;
+constexpr int kPartContype = kContactPart, kPartConaffinity = kContactWorld | kContactCorner | kContactPart;
 std::string cubeBodyName(int i);
 std::string cubeJointName(int i);
 std::string armJointName(int i);  // i = 0..6 -> "iiwa_joint_1".."iiwa_joint_7"

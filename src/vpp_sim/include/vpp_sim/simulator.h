@@ -113,17 +113,20 @@ class Simulator {
   // product (which moves the arm through trajectories). Refuses positions beyond limits.
   Verdict teleportArm(const ArmVector& q);
 
-  // Cubes at given centre poses (world), the rest parked: the last `boxes` of them are
-  // tagged boxes, the `tagged` before those tagged cubes (SceneInputs::taggedObject), the
-  // others marked cubes.
-  Verdict spawnCubes(const std::vector<CubePose>& poses, int tagged = 0, int boxes = 0);
+  // Objects at given poses (world; a cube's centre, a part's own frame), the rest parked:
+  // the last parts.size() of them are parts of those kinds (config/parts.yaml), the
+  // `boxes` before those tagged boxes, the `tagged` before those tagged cubes
+  // (SceneInputs::taggedObject), the others marked cubes.
+  Verdict spawnCubes(const std::vector<CubePose>& poses, int tagged = 0, int boxes = 0,
+                     const std::vector<std::string>& parts = {});
   // Moves a harness fixture (a mocap body of SceneInputs::extra_worldbody) to a world pose.
   Verdict placeFixture(const std::string& body, const Eigen::Isometry3d& world_T_body);
-  // `count` random cubes in a spawn region, drawn from `seed` (the draws do not depend on
-  // `tagged` and `boxes`, as spawnCubes's; a box rests on the drawn face at its height).
+  // `count` random objects in a spawn region, drawn from `seed` (the cubes' draws do not
+  // depend on `tagged`, `boxes` and `parts`, as spawnCubes's; a box rests on the drawn face at
+  // its height, a part on a resting face drawn by kind, apart from the others by its reach).
   Verdict spawnRandomCubes(const std::string& region, int count, uint32_t seed, bool random_face,
                            double min_separation, std::vector<CubePose>* placed, int tagged = 0,
-                           int boxes = 0);
+                           int boxes = 0, const std::vector<std::string>& parts = {});
   // Ground truth: the cubes in the scene (not parked). For evaluation and tests only.
   std::vector<CubePose> cubePoses() const;
 
@@ -151,6 +154,7 @@ class Simulator {
   void finishTrajectory(TrajectoryStatus::State state, TrajectoryError code, const std::string& message);
   void holdHere();
   void setCubeActive(int i, bool active);
+  void placeObject(int i, const Eigen::Vector3d& pos, const Eigen::Quaterniond& q);  // at rest
   void holdParkedCubes();
   void setGripperForceLimit(double newtons);
   void updatePositions();
@@ -171,6 +175,7 @@ class Simulator {
   };
   std::vector<std::vector<CubeGeom>> cube_geoms_;
   std::vector<bool> cube_active_;
+  std::vector<int> pose_of_slot_;  // the last spawn's: which of its poses each slot holds (-1: parked)
 
   int64_t steps_ = 0;
   enum class Mode { kHold, kTrajectory, kVelocity } mode_ = Mode::kHold;

@@ -80,6 +80,7 @@ struct PartSpec {
 
 struct PartCatalogue {
   std::vector<PartSpec> parts;
+  int pool_copies = 0;  // of each part in the simulator's pool
   const PartSpec* find(const std::string& name) const;
 };
 
