@@ -33,6 +33,8 @@ add_executable(render_scene src/render_scene_main.cpp)
 target_link_libraries(render_scene ${vpp_sim_LIBRARIES} ${OpenCV_LIBS})
 add_executable(bench_pose src/bench_pose_main.cpp)
 target_link_libraries(bench_pose ${vpp_perception_LIBRARIES} ${vpp_sim_LIBRARIES} ${OpenCV_LIBS})
+add_executable(bench_part_pose src/bench_part_pose_main.cpp)
+target_link_libraries(bench_part_pose vpp_eval_part_error ${vpp_perception_LIBRARIES} ${vpp_sim_LIBRARIES} ${OpenCV_LIBS})
 add_executable(bench_handeye src/bench_handeye_main.cpp)
 target_link_libraries(bench_handeye ${vpp_perception_LIBRARIES} ${vpp_sim_LIBRARIES} ${OpenCV_LIBS})
 add_executable(handeye_error src/handeye_error_main.cpp)
@@ -40,6 +42,8 @@ target_link_libraries(handeye_error ${vpp_perception_LIBRARIES} ${vpp_sim_LIBRAR
 add_executable(calibrate_camera src/calibrate_camera_main.cpp)
 target_link_libraries(calibrate_camera ${catkin_LIBRARIES} ${OpenCV_LIBS})
 # bench_plan's independent check of planned paths (MuJoCo's contacts).
+add_library(vpp_eval_part_error src/part_pose_error.cpp)
+target_link_libraries(vpp_eval_part_error ${vpp_world_LIBRARIES})
 add_library(vpp_eval_path_check src/mujoco_path_check.cpp)
 target_link_libraries(vpp_eval_path_check ${vpp_motion_LIBRARIES} ${vpp_sim_LIBRARIES})
 add_executable(bench_plan src/bench_plan_main.cpp)
@@ -64,7 +68,7 @@ add_dependencies(bench_chaos ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_chaos ${catkin_LIBRARIES})
 
 install(TARGETS vpp_eval_path_check bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter bench_chaos
-  bench_handeye handeye_error
+  bench_handeye handeye_error bench_part_pose vpp_eval_part_error
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

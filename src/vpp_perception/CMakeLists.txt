@@ -12,7 +12,7 @@ find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs roscpp image_
   tf2_eigen camera_calibration_parsers)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
-find_package(VISP REQUIRED COMPONENTS visp_core visp_vision visp_detection)
+find_package(VISP REQUIRED COMPONENTS visp_core visp_vision visp_detection visp_mbt visp_me visp_klt)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -23,9 +23,10 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 
-# ROS-free core: ViSP only inside pose.cpp, tags.cpp and handeye.cpp.
+# ROS-free core: ViSP only inside pose.cpp, tags.cpp, handeye.cpp and part_tracker.cpp.
 add_library(vpp_perception_core src/segmentation.cpp src/corners.cpp src/ordering.cpp src/posit.cpp src/pose.cpp
-  src/detector.cpp src/calibration.cpp src/debug_overlay.cpp src/tags.cpp src/handeye.cpp)
+  src/detector.cpp src/calibration.cpp src/debug_overlay.cpp src/tags.cpp src/handeye.cpp
+  src/depth_objects.cpp src/part_tracker.cpp src/part_pose.cpp)
 target_include_directories(vpp_perception_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_perception_core ${vpp_world_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES})
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -118,6 +119,21 @@ std::vector<Eigen::Vector3d> ring(const Eigen::Vector3d& centre, const Eigen::Ve
 
 void addCylinderSurface(PartSurface* s, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double r,
                         bool circle_from, bool circle_to) {
+  // Its facets (counter-clockwise seen from outside), for the dense depth only.
+  const auto a = ring(from, to - from, r), b = ring(to, to - from, r);
+  const int base = static_cast<int>(s->points.size());
+  s->points.insert(s->points.end(), a.begin(), a.end());
+  s->points.insert(s->points.end(), b.begin(), b.end());
+  const int n = kRingSegments;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    s->polygons.push_back({base + i, base + j, base + n + j, base + n + i});
+    s->polygon_names.push_back(kDepthOnly);
+  }
+  std::vector<int> top, bottom;
+  for (int i = 0; i < n; ++i) top.push_back(base + n + i), bottom.push_back(base + n - 1 - i);
+  if (circle_to) s->polygons.push_back(top), s->polygon_names.push_back(kDepthOnly);
+  if (circle_from) s->polygons.push_back(bottom), s->polygon_names.push_back(kDepthOnly);
   const int f = static_cast<int>(s->points.size());
   s->points.push_back(from);
   s->points.push_back(to);
@@ -148,6 +164,7 @@ void buildPrism(PartSpec* part, const std::vector<Eigen::Vector2d>& profile, dou
   for (int i = 0; i < n; ++i) top.push_back(n + i), bottom.push_back(n - 1 - i);
   surf.polygons = {top, bottom};
   for (int i = 0; i < n; ++i) surf.polygons.push_back({i, (i + 1) % n, n + (i + 1) % n, n + i});
+  surf.polygon_names.assign(surf.polygons.size(), "");
 }
 
 void addCylinderSolid(PartSpec* part, const Eigen::Vector3d& from, const Eigen::Vector3d& to, double r) {
@@ -276,6 +293,30 @@ bool PartSpec::contains(const Eigen::Vector3d& p) const {
   return false;
 }
 
+double PartSpec::distance(const Eigen::Vector3d& p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& s : solids) {
+    double d;
+    if (s.kind == PartSolid::Kind::kConvexPrism) {
+      const size_t n = s.vertices.size() / 2;
+      d = std::max(p.z() - s.vertices[n].z(), s.vertices[0].z() - p.z());
+      for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d e = s.vertices[(i + 1) % n] - s.vertices[i];
+        const Eigen::Vector3d out = Eigen::Vector3d(e.y(), -e.x(), 0).normalized();
+        d = std::max(d, out.dot(p - s.vertices[i]));
+      }
+    } else {
+      const double length = (s.to - s.from).norm();
+      const Eigen::Vector3d u = (s.to - s.from) / length, c = (s.from + s.to) / 2;
+      const double along = std::abs(u.dot(p - c)) - length / 2;
+      const double radial = ((p - c) - u.dot(p - c) * u).norm() - s.radius;
+      d = along > 0 && radial > 0 ? std::hypot(along, radial) : std::max(along, radial);
+    }
+    best = std::min(best, d);
+  }
+  return best;
+}
+
 const PartSpec* PartCatalogue::find(const std::string& name) const {
   for (const auto& p : parts)
     if (p.name == name) return &p;
@@ -379,9 +420,10 @@ std::string caoModel(const PartSpec& part) {
   o << "# 3D Points\n" << s.points.size() << "\n";
   for (const auto& p : s.points) o << p.x() << " " << p.y() << " " << p.z() << "\n";
   o << "# 3D Lines\n0\n# Faces from 3D lines\n0\n# Faces from 3D points\n" << s.polygons.size() << "\n";
-  for (const auto& f : s.polygons) {
-    o << f.size();
-    for (const int i : f) o << " " << i;
+  for (size_t k = 0; k < s.polygons.size(); ++k) {
+    o << s.polygons[k].size();
+    for (const int i : s.polygons[k]) o << " " << i;
+    if (!s.polygon_names[k].empty()) o << " name=" << s.polygon_names[k];
     o << "\n";
   }
   o << "# 3D cylinders\n" << s.cylinders.size() << "\n";

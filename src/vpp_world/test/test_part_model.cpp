@@ -138,9 +138,27 @@ TEST(PartModel, EveryFaceOfTheModelLooksOutward) {
       // A point of the face (its first three corners' centre: inside a concave one too).
       const Eigen::Vector3d on = (pts[f[0]] + pts[f[1]] + pts[f[2]]) / 3;
       EXPECT_TRUE(p.contains(on - 1e-4 * n)) << p.name << ": behind its face";
-      EXPECT_FALSE(p.contains(on + 1e-4 * n)) << p.name << ": in front of its face";
+      // (A cylinder's facets lie inside it, a tee's branch facets partly in its pipe.)
+      if (p.surface.polygon_names[&f - &p.surface.polygons[0]].empty()) {
+        EXPECT_FALSE(p.contains(on + 1e-4 * n)) << p.name << ": in front of its face";
+      }
     }
   }
+}
+
+TEST(PartModel, TheSignedDistanceIsExactOffFacesAndSides) {
+  const PartSpec& box = part("plain_box");
+  EXPECT_NEAR(box.distance({0, 0, 0.025}), 0.010, 1e-12);
+  EXPECT_NEAR(box.distance({0, 0, 0}), -0.015, 1e-12) << "inside: to the nearest face";
+  const double beyond = box.distance({0.03, 0.04, 0});  // beyond an edge: a lower bound
+  EXPECT_GE(beyond, 0.010);
+  EXPECT_LE(beyond, std::hypot(0.01, 0.01));
+  const PartSpec& cyl = part("cylinder");
+  EXPECT_NEAR(cyl.distance({0.03, 0, 0}), 0.010, 1e-12);
+  EXPECT_NEAR(cyl.distance({0, 0, 0.045}), 0.010, 1e-12);
+  EXPECT_NEAR(cyl.distance({0.03, 0, 0.045}), std::hypot(0.01, 0.01), 1e-12);
+  const PartSpec& l = part("l_bracket");
+  EXPECT_NEAR(l.distance({0, 0, 0}), 0.010, 1e-12) << "in the bracket's inner corner, 10 mm off both legs";
 }
 
 TEST(PartModel, TheCommittedModelsAreWhatTheDefinitionWrites) {

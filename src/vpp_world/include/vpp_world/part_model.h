@@ -24,6 +24,9 @@ struct PartSolid {
 struct PartSurface {
   std::vector<Eigen::Vector3d> points;
   std::vector<std::vector<int>> polygons;  // indices into points
+  // Beside each polygon: empty, or kDepthOnly for a facet of a cylinder (its side and ends as
+  // polygons, which ViSP's dense depth needs and its moving edges must not follow).
+  std::vector<std::string> polygon_names;
   struct Cylinder {
     int from, to;  // points on the axis
     double radius;
@@ -76,6 +79,9 @@ struct PartSpec {
   std::vector<Eigen::Vector3d> hullPoints(std::vector<Eigen::Vector3d>* axes = nullptr) const;
   // Whether a point (part frame) is inside one of its solids.
   bool contains(const Eigen::Vector3d& p) const;
+  // The signed distance of a point (part frame) to the union of its solids: negative inside;
+  // exact outside a solid's faces and sides, a lower bound of the distance beyond its edges.
+  double distance(const Eigen::Vector3d& p) const;
 };
 
 struct PartCatalogue {
@@ -84,7 +90,8 @@ struct PartCatalogue {
   const PartSpec* find(const std::string& name) const;
 };
 
-constexpr int kRingSegments = 32;      // a cylinder's facets wherever it is made polygons
+constexpr int kRingSegments = 32;
+constexpr const char* kDepthOnly = "depth_only";      // a cylinder's facets wherever it is made polygons
 constexpr double kMinTipAngle = 0.17;  // rad (about 10 deg): a face tipped over by less is not a resting face
 
 // Reads and validates config/parts.yaml; throws ConfigError naming the key at fault.

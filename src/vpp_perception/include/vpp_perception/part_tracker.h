@@ -1,0 +1,55 @@
+// A part refined and tracked by ViSP's model-based tracker (vpMbGenericTracker) on its .cao
+// model (config/parts/<name>.cao): moving edges, optionally KLT points and the registered
+// depth's dense points, from an initial pose (the depth hypothesis); ROS-free, ViSP kept out of
+// this header.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "vpp_perception/depth_objects.h"
+#include "vpp_world/camera_model.h"
+
+namespace vpp_perception {
+
+enum class PartFeatures { kEdges, kEdgesKlt, kEdgesDepth, kEdgesKltDepth };
+const char* featuresName(PartFeatures f);  // "edges", "edges+klt", "edges+depth", "edges+klt+depth"
+
+struct PartTrackerOptions {
+  PartFeatures features = PartFeatures::kEdgesDepth;
+  int passes = 3;       // tracker iterations on one frame when refining a still view
+  int edge_range = 10;  // px: how far the moving edges search along their normals
+  int edge_step = 3;    // px between moving-edge sites
+  int depth_step = 3;   // px between the dense depth points used
+};
+
+struct PartTrackResult {
+  bool ok = false;
+  std::string why;  // when not ok
+  Eigen::Isometry3d camera_T_part = Eigen::Isometry3d::Identity();
+  double projection_error_deg = 0;  // ViSP's: the mean angle between model edges and image gradients
+  int edge_features = 0, klt_features = 0, depth_features = 0;
+};
+
+class PartTracker {
+ public:
+  PartTracker(const std::string& cao_path, const vpp_world::PinholeIntrinsics& k,
+              const PartTrackerOptions& options);
+  ~PartTracker();
+  PartTracker(const PartTracker&) = delete;
+  PartTracker& operator=(const PartTracker&) = delete;
+
+  // A still view: the pose refined from `camera_T_part` on this frame (`depth` registered to
+  // `grey`, may be null when the features use none).
+  PartTrackResult refine(const cv::Mat& grey, const DepthView* depth, const Eigen::Isometry3d& camera_T_part);
+  // The next frame of a sequence, from the last pose.
+  PartTrackResult track(const cv::Mat& grey, const DepthView* depth);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace vpp_perception

@@ -1,0 +1,211 @@
+#include "vpp_perception/part_tracker.h"
+
+#include <visp3/core/vpImageConvert.h>
+#include <visp3/mbt/vpMbGenericTracker.h>
+
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+#include "vpp_world/part_model.h"
+
+namespace vpp_perception {
+
+namespace {
+
+constexpr const char* kColour = "Camera1";
+constexpr const char* kDepth = "Camera2";
+
+bool usesDepth(PartFeatures f) { return f == PartFeatures::kEdgesDepth || f == PartFeatures::kEdgesKltDepth; }
+bool usesKlt(PartFeatures f) { return f == PartFeatures::kEdgesKlt || f == PartFeatures::kEdgesKltDepth; }
+
+vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t) {
+  vpHomogeneousMatrix m;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) m[r][c] = t.linear()(r, c);
+    m[r][3] = t.translation()[r];
+  }
+  return m;
+}
+
+Eigen::Isometry3d fromVisp(const vpHomogeneousMatrix& m) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) t.linear()(r, c) = m[r][c];
+    t.translation()[r] = m[r][3];
+  }
+  return t;
+}
+
+}  // namespace
+
+const char* featuresName(PartFeatures f) {
+  switch (f) {
+    case PartFeatures::kEdges:
+      return "edges";
+    case PartFeatures::kEdgesKlt:
+      return "edges+klt";
+    case PartFeatures::kEdgesDepth:
+      return "edges+depth";
+    case PartFeatures::kEdgesKltDepth:
+      return "edges+klt+depth";
+  }
+  return "?";
+}
+
+struct PartTracker::Impl {
+  PartTrackerOptions options;
+  std::unique_ptr<vpMbGenericTracker> tracker;
+  vpImage<unsigned char> image;
+  std::vector<vpColVector> cloud;
+  bool initialised = false;
+
+  void setImage(const cv::Mat& grey) {
+    if (grey.type() != CV_8UC1) throw std::invalid_argument("PartTracker: the image must be 8-bit grey");
+    vpImageConvert::convert(grey, image);
+  }
+
+  void setCloud(const DepthView& d) {
+    cloud.assign(static_cast<size_t>(d.width) * d.height, vpColVector(3, 0.0));
+    for (int v = 0; v < d.height; ++v)
+      for (int u = 0; u < d.width; ++u) {
+        const float z = d.at(u, v);
+        if (!(z > 0)) continue;
+        vpColVector& p = cloud[static_cast<size_t>(v) * d.width + u];
+        p[0] = z * (u - d.k.cx) / d.k.fx;
+        p[1] = z * (v - d.k.cy) / d.k.fy;
+        p[2] = z;
+      }
+  }
+
+  PartTrackResult run(const DepthView* depth, int passes) {
+    PartTrackResult r;
+    if (usesDepth(options.features) && !depth) {
+      r.why = "the features use depth and the frame has none";
+      return r;
+    }
+    try {
+      for (int k = 0; k < passes; ++k) {
+        if (usesDepth(options.features)) {
+          setCloud(*depth);
+          std::map<std::string, const vpImage<unsigned char>*> images = {{kColour, &image},
+                                                                         {kDepth, nullptr}};
+          std::map<std::string, const std::vector<vpColVector>*> clouds = {{kDepth, &cloud}};
+          std::map<std::string, unsigned int> widths = {{kDepth, static_cast<unsigned>(depth->width)}};
+          std::map<std::string, unsigned int> heights = {{kDepth, static_cast<unsigned>(depth->height)}};
+          tracker->track(images, clouds, widths, heights);
+        } else {
+          tracker->track(image);
+        }
+      }
+      vpHomogeneousMatrix cMo;
+      tracker->getPose(cMo);
+      r.camera_T_part = fromVisp(cMo);
+      vpCameraParameters cam;
+      tracker->getCameraParameters(cam);
+      r.projection_error_deg = tracker->computeCurrentProjectionError(image, cMo, cam);
+      r.edge_features = static_cast<int>(tracker->getNbFeaturesEdge());
+      r.klt_features = static_cast<int>(tracker->getNbFeaturesKlt());
+      r.depth_features = static_cast<int>(tracker->getNbFeaturesDepthDense());
+      r.ok = true;
+    } catch (const vpException& e) {
+      r.why = std::string("the tracker failed: ") + e.getStringMessage();
+    }
+    return r;
+  }
+};
+
+PartTracker::PartTracker(const std::string& cao_path, const vpp_world::PinholeIntrinsics& k,
+                         const PartTrackerOptions& options)
+    : impl_(new Impl) {
+  impl_->options = options;
+  const int colour =
+      vpMbGenericTracker::EDGE_TRACKER | (usesKlt(options.features) ? vpMbGenericTracker::KLT_TRACKER : 0);
+  const vpCameraParameters cam(k.fx, k.fy, k.cx, k.cy);
+  vpMe me;
+  me.setMaskSize(5);
+  me.setMaskNumber(180);
+  me.setRange(options.edge_range);
+  me.setSampleStep(options.edge_step);
+  me.setMu1(0.5);
+  me.setMu2(0.5);
+  if (usesDepth(options.features)) {
+    impl_->tracker = std::make_unique<vpMbGenericTracker>(
+        std::vector<std::string>{kColour, kDepth},
+        std::vector<int>{colour, vpMbGenericTracker::DEPTH_DENSE_TRACKER});
+    impl_->tracker->loadModel(cao_path, cao_path);
+    impl_->tracker->setCameraParameters(cam, cam);
+    // The depth is registered to the colour frame: one camera pose for both.
+    impl_->tracker->setCameraTransformationMatrix(std::map<std::string, vpHomogeneousMatrix>{
+        {kColour, vpHomogeneousMatrix()}, {kDepth, vpHomogeneousMatrix()}});
+    impl_->tracker->setDepthDenseSamplingStep(options.depth_step, options.depth_step);
+    std::map<std::string, vpMe> mes = {{kColour, me}};
+    impl_->tracker->setMovingEdge(mes);
+  } else {
+    impl_->tracker = std::make_unique<vpMbGenericTracker>(std::vector<int>{colour});
+    impl_->tracker->loadModel(cao_path);
+    impl_->tracker->setCameraParameters(cam);
+    impl_->tracker->setMovingEdge(me);
+  }
+  if (usesKlt(options.features)) {
+    vpKltOpencv klt;
+    klt.setMaxFeatures(300);
+    klt.setWindowSize(5);
+    klt.setQuality(0.01);
+    klt.setMinDistance(5);
+    klt.setHarrisFreeParameter(0.01);
+    klt.setBlockSize(3);
+    klt.setPyramidLevels(3);
+    if (usesDepth(options.features)) {
+      std::map<std::string, vpKltOpencv> klts = {{kColour, klt}};
+      impl_->tracker->setKltOpencv(klts);
+    } else {
+      impl_->tracker->setKltOpencv(klt);
+    }
+  }
+  impl_->tracker->setNearClippingDistance(0.05);
+  impl_->tracker->setFarClippingDistance(1.5);
+  impl_->tracker->setClipping(vpPolygon3D::NEAR_CLIPPING | vpPolygon3D::FAR_CLIPPING);
+  impl_->tracker->setAngleAppear(vpMath::rad(85));
+  impl_->tracker->setAngleDisappear(vpMath::rad(89));
+  impl_->tracker->setScanLineVisibilityTest(true);
+  impl_->tracker->setProjectionErrorComputation(true);
+  // A cylinder's facets are no edges in the image: its limbs and end circles are.
+  impl_->tracker->setUseEdgeTracking(vpp_world::kDepthOnly, false);
+}
+
+PartTracker::~PartTracker() = default;
+
+PartTrackResult PartTracker::refine(const cv::Mat& grey, const DepthView* depth,
+                                    const Eigen::Isometry3d& camera_T_part) {
+  impl_->setImage(grey);
+  try {
+    if (usesDepth(impl_->options.features)) {
+      std::map<std::string, const vpImage<unsigned char>*> images = {{kColour, &impl_->image},
+                                                                     {kDepth, &impl_->image}};
+      std::map<std::string, vpHomogeneousMatrix> poses = {{kColour, toVisp(camera_T_part)},
+                                                          {kDepth, toVisp(camera_T_part)}};
+      impl_->tracker->initFromPose(images, poses);
+    } else {
+      impl_->tracker->initFromPose(impl_->image, toVisp(camera_T_part));
+    }
+  } catch (const vpException& e) {
+    PartTrackResult r;
+    r.why = std::string("the tracker did not start: ") + e.getStringMessage();
+    return r;
+  }
+  impl_->initialised = true;
+  return impl_->run(depth, impl_->options.passes);
+}
+
+PartTrackResult PartTracker::track(const cv::Mat& grey, const DepthView* depth) {
+  if (!impl_->initialised) {
+    PartTrackResult r;
+    r.why = "track() before refine(): the tracker has no pose to start from";
+    return r;
+  }
+  impl_->setImage(grey);
+  return impl_->run(depth, 1);
+}
+
+}  // namespace vpp_perception
