@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -112,6 +112,14 @@ bench-pose: build
 	  --config $(ROOT)/config --out $(RESULTS)/bench/pose --trials $(TRIALS) --seed $(SEED)
 	@/usr/bin/python3 scripts/plot_pose.py $(RESULTS)/bench/pose
 
+# Parts without markers: their pose at q_observe from the depth and ViSP's tracker, per
+# part and feature set (TRIALS per part, default 20 here).
+bench-part-pose: build
+	@mkdir -p $(RESULTS)/bench/part_pose
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_part_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/bench/part_pose --trials $(TRIALS_PARTS) --seed $(SEED)
+	@/usr/bin/python3 scripts/plot_part_pose.py $(RESULTS)/bench/part_pose
+
 bench-perception: build
 	@mkdir -p $(RESULTS)/bench/perception
 	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
@@ -134,6 +142,7 @@ TAGGED ?= 0
 # BOXES=N: and N tagged boxes (40 x 60 x 30 mm), the goal naming one of the tagged objects.
 BOXES ?= 0
 SHARDS ?= 4
+TRIALS_PARTS = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),20)
 TRIALS_TASK = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),50)
 bench-task: build
 	@mkdir -p $(RESULTS)/bench/task

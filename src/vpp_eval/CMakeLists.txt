@@ -89,6 +89,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_mujoco_path_check PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
     VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
   # AprilTags painted in the renderer: detection, statuses and pose against ground truth.
+  catkin_add_gtest(test_parts_rendered test/test_parts_rendered.cpp)
+  target_link_libraries(test_parts_rendered vpp_eval_part_error ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
+  target_compile_definitions(test_parts_rendered PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
+    VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
   catkin_add_gtest(test_tags_rendered test/test_tags_rendered.cpp)
   target_link_libraries(test_tags_rendered ${catkin_LIBRARIES} ${OpenCV_LIBS} gtest_main)
   target_compile_definitions(test_tags_rendered PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"

@@ -1,11 +1,17 @@
 #include "vpp_perception/part_pose.h"
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace vpp_perception {
 
 namespace {
-constexpr double kInlier = 0.003;  // m
+constexpr double kInlier = 0.003;      // m
+constexpr double kFitSlack = 0.00005;  // m: fits this near the best one are alike to the depth
+// Hypotheses nearer each other than these are one.
+constexpr double kDistinctMetres = 0.001;
+constexpr double kDistinctRadians = 0.5 * M_PI / 180;
 }  // namespace
 
 DepthFit depthFit(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
@@ -28,26 +34,61 @@ PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogu
                         PartTracker* tracker, const cv::Mat& grey, const DepthView& depth) {
   PartPose out;
   if (!object.known()) return out;
-  const PartHypothesis& h = object.hypotheses.front();
-  const vpp_world::PartSpec& part = parts.parts[h.part];
-  out.part = h.part;
-  out.world_T_part = h.world_T_part;
-  out.fit = depthFit(part, h.world_T_part, object.cluster.points);
-  if (tracker) {
-    out.track = tracker->refine(grey, &depth, depth.world_T_camera.inverse() * h.world_T_part);
-    if (out.track.ok) {
-      const Eigen::Isometry3d tracked = depth.world_T_camera * out.track.camera_T_part;
-      const DepthFit fit = depthFit(part, tracked, object.cluster.points);
-      // No slack: the edges can slide it along a cylinder's axis, or turn a prism, while the
-      // depth's fit worsens only a little.
-      if (fit.mean_distance <= out.fit.mean_distance) {
-        out.world_T_part = tracked;
-        out.fit = fit;
-        out.tracked = true;
-      }
-    }
+  const int part = object.hypotheses.front().part;
+  const vpp_world::PartSpec& spec = parts.parts[part];
+  const Eigen::Isometry3d camera_T_world = depth.world_T_camera.inverse();
+  struct Candidate {
+    int hypothesis;
+    Eigen::Isometry3d world_T_part;
+    DepthFit fit;
+    double projection;
+    bool tracked;
+    PartTrackResult track;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<Eigen::Isometry3d> tried;
+  for (size_t i = 0; i < object.hypotheses.size() && static_cast<int>(tried.size()) < kRefinedHypotheses;
+       ++i) {
+    const PartHypothesis& h = object.hypotheses[i];
+    if (h.part != part) continue;
+    bool distinct = true;
+    for (const auto& t : tried)
+      distinct &=
+          (t.translation() - h.world_T_part.translation()).norm() > kDistinctMetres ||
+          Eigen::AngleAxisd(t.linear().transpose() * h.world_T_part.linear()).angle() > kDistinctRadians;
+    if (!distinct) continue;
+    tried.push_back(h.world_T_part);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    candidates.push_back({static_cast<int>(i),
+                          h.world_T_part,
+                          depthFit(spec, h.world_T_part, object.cluster.points),
+                          tracker ? tracker->projectionError(grey, camera_T_world * h.world_T_part) : nan,
+                          false,
+                          {}});
+    if (!tracker) continue;
+    const PartTrackResult r = tracker->refine(grey, &depth, camera_T_world * h.world_T_part);
+    if (!r.ok) continue;
+    const Eigen::Isometry3d tracked = depth.world_T_camera * r.camera_T_part;
+    candidates.push_back({static_cast<int>(i), tracked, depthFit(spec, tracked, object.cluster.points),
+                          r.projection_error_deg, true, r});
   }
-  out.camera_T_part = depth.world_T_camera.inverse() * out.world_T_part;
+  double best_fit = std::numeric_limits<double>::infinity();
+  for (const auto& c : candidates) best_fit = std::min(best_fit, c.fit.mean_distance);
+  const Candidate* kept = nullptr;
+  for (const auto& c : candidates) {
+    if (c.fit.mean_distance > best_fit + kFitSlack) continue;
+    const bool better = !kept || (std::isfinite(c.projection) &&
+                                  (!std::isfinite(kept->projection) || c.projection < kept->projection));
+    if (better) kept = &c;
+  }
+  out.part = part;
+  out.hypothesis = kept->hypothesis;
+  out.world_T_part = kept->world_T_part;
+  out.camera_T_part = camera_T_world * kept->world_T_part;
+  out.fit = kept->fit;
+  out.tracked = kept->tracked;
+  out.projection_error_deg = kept->projection;
+  out.track = kept->track;
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/mbt/vpMbGenericTracker.h>
 
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -196,6 +197,17 @@ PartTrackResult PartTracker::refine(const cv::Mat& grey, const DepthView* depth,
   }
   impl_->initialised = true;
   return impl_->run(depth, impl_->options.passes);
+}
+
+double PartTracker::projectionError(const cv::Mat& grey, const Eigen::Isometry3d& camera_T_part) {
+  impl_->setImage(grey);
+  try {
+    vpCameraParameters cam;
+    impl_->tracker->getCameraParameters(cam);
+    return impl_->tracker->computeCurrentProjectionError(impl_->image, toVisp(camera_T_part), cam);
+  } catch (const vpException&) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 PartTrackResult PartTracker::track(const cv::Mat& grey, const DepthView* depth) {

@@ -46,6 +46,9 @@ class PartTracker {
   PartTrackResult refine(const cv::Mat& grey, const DepthView* depth, const Eigen::Isometry3d& camera_T_part);
   // The next frame of a sequence, from the last pose.
   PartTrackResult track(const cv::Mat& grey, const DepthView* depth);
+  // ViSP's projection error of the model at `camera_T_part` on `grey` (deg; NaN when no edge
+  // of it is in view), without tracking.
+  double projectionError(const cv::Mat& grey, const Eigen::Isometry3d& camera_T_part);
 
  private:
   struct Impl;

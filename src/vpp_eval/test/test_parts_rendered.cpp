@@ -1,0 +1,128 @@
+// Parts without markers found and posed on frames of the product's renderer and depth sensor
+// model, against the simulator's ground truth: the camera at q_observe.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "vpp_eval/part_pose_error.h"
+#include "vpp_perception/part_pose.h"
+#include "vpp_sim/depth_sensor.h"
+#include "vpp_sim/simulator.h"
+#include "vpp_world/task_config.h"
+
+namespace {
+
+class RenderedParts : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene_ = new vpp_sim::SceneInputs(vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR));
+    scene_->sim.controller.initial_arm = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml").q_observe;
+    sim_ = new vpp_sim::Simulator(*scene_, vpp_sim::GlBackend::kOsmesa);
+  }
+  static void TearDownTestSuite() {
+    delete sim_;
+    delete scene_;
+  }
+
+  // A settled frame, its depth through the sensor model, and what the depth shows.
+  struct Frame {
+    vpp_sim::RgbImage rgb;
+    vpp_sim::DepthImage depth;
+    cv::Mat grey;
+    vpp_perception::DepthView view;
+    vpp_perception::DepthScene found;
+  };
+  static void look(uint32_t seed, Frame* f) {
+    for (int i = 0; i < 500; ++i) sim_->step();
+    vpp_sim::DepthImage ideal;
+    sim_->renderWrist(&f->rgb, &ideal);
+    vpp_sim::DepthSensor(scene_->camera.depth, sim_->wristIntrinsics(), seed).apply(ideal, f->rgb, &f->depth);
+    cv::cvtColor(cv::Mat(f->rgb.height, f->rgb.width, CV_8UC3, f->rgb.data.data()), f->grey,
+                 cv::COLOR_RGB2GRAY);
+    f->view.width = f->depth.width, f->view.height = f->depth.height, f->view.metres = f->depth.metres.data();
+    f->view.k = sim_->wristIntrinsics();
+    f->view.world_T_camera = sim_->wristCameraPose();
+    f->found = vpp_perception::findDepthObjects(f->view, scene_->parts, {}, seed);
+  }
+  static Eigen::Isometry3d truth(const std::string& body) {
+    for (const auto& c : sim_->cubePoses())
+      if (c.name == body) {
+        Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+        t.translation() = c.position;
+        t.linear() = c.orientation.toRotationMatrix();
+        return t;
+      }
+    ADD_FAILURE() << "no " << body << " in the scene";
+    return Eigen::Isometry3d::Identity();
+  }
+  // The object seen nearest a world point on the table.
+  static const vpp_perception::DepthObject* near(const Frame& f, const Eigen::Vector3d& p) {
+    const vpp_perception::DepthObject* best = nullptr;
+    for (const auto& o : f.found.objects)
+      if (!best || (o.cluster.centre - p.head<2>()).norm() < (best->cluster.centre - p.head<2>()).norm())
+        best = &o;
+    return best;
+  }
+
+  static vpp_sim::SceneInputs* scene_;
+  static vpp_sim::Simulator* sim_;
+};
+vpp_sim::SceneInputs* RenderedParts::scene_ = nullptr;
+vpp_sim::Simulator* RenderedParts::sim_ = nullptr;
+
+TEST_F(RenderedParts, EachPartOnRandomFacesIsFoundAndPosedWithin1point5mmAnd1Deg) {
+  for (const auto& part : scene_->parts.parts) {
+    const auto symmetries = vpp_eval::partSymmetries(part);
+    vpp_perception::PartTracker tracker(VPP_CONFIG_DIR "/parts/" + part.name + ".cao",
+                                        sim_->wristIntrinsics(), {});
+    for (const uint32_t seed : {11u, 12u, 13u}) {
+      std::vector<vpp_sim::CubePose> placed;
+      ASSERT_TRUE(sim_->spawnRandomCubes("table", 1, seed, true, 0, &placed, 0, 0, {part.name}).ok());
+      Frame f;
+      look(seed, &f);
+      ASSERT_TRUE(f.found.plane_found);
+      const std::string where = part.name + " seed " + std::to_string(seed);
+      ASSERT_EQ(f.found.objects.size(), 1u) << where;
+      const auto& object = f.found.objects[0];
+      ASSERT_TRUE(object.known()) << where << ": no part fits its cluster";
+      EXPECT_EQ(scene_->parts.parts[object.hypotheses[0].part].name, part.name) << where;
+      const vpp_perception::PartPose pose =
+          vpp_perception::refinePartPose(object, scene_->parts, &tracker, f.grey, f.view);
+      const auto err = vpp_eval::partPoseError(part, symmetries, pose.world_T_part, truth(placed[0].name));
+      EXPECT_LT(err.position, 1.5e-3) << where;
+      EXPECT_LT(err.angle, 1.0 * M_PI / 180) << where;
+      EXPECT_GT(pose.fit.inlier_fraction, 0.9) << where << ": its confidence";
+    }
+  }
+}
+
+TEST_F(RenderedParts, ACubeIsNoPartAndIsReportedUnknownBesideTwoPartsFoundWhereTheyAre) {
+  std::vector<vpp_sim::CubePose> placed;
+  ASSERT_TRUE(sim_->spawnRandomCubes("table", 3, 7, true, 0, &placed, 0, 0, {"cylinder", "l_bracket"}).ok());
+  Frame f;
+  look(7, &f);
+  ASSERT_EQ(f.found.objects.size(), 3u);
+  const auto* cube = near(f, placed[0].position);
+  ASSERT_TRUE(cube);
+  EXPECT_FALSE(cube->known()) << "a 50 mm cube fits no part";
+  for (int k = 1; k <= 2; ++k) {
+    const auto* o = near(f, placed[k].position);
+    ASSERT_TRUE(o && o->known()) << placed[k].name;
+    EXPECT_EQ(scene_->parts.parts[o->hypotheses[0].part].name + "_0", placed[k].name);
+    EXPECT_LT((o->hypotheses[0].world_T_part.translation() - truth(placed[k].name).translation()).norm(),
+              2e-3)
+        << placed[k].name;
+  }
+}
+
+TEST_F(RenderedParts, AnEmptyTableShowsThePlaneAndNoObject) {
+  ASSERT_TRUE(sim_->spawnCubes({}).ok());
+  Frame f;
+  look(3, &f);
+  ASSERT_TRUE(f.found.plane_found);
+  EXPECT_NEAR(f.found.plane.offset, scene_->scene.spawn_regions.at("table").z - 0.025, 1e-3)
+      << "the table's top";
+  EXPECT_TRUE(f.found.objects.empty());
+}
+
+}  // namespace
