@@ -12,7 +12,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-METHODS = ["depth", "edges", "edges+klt", "edges+depth", "edges+klt+depth", "kept"]
+METHODS = ["depth", "edges", "edges+klt", "edges+depth", "edges+klt+depth", "kept", "kept_by_edges"]
 
 
 def main():

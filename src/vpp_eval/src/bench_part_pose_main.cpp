@@ -5,9 +5,10 @@
 // place and yaw, on a resting face drawn by kind; a frame and its depth (the sensor model of
 // config/camera.yaml, drawn per trial). Rows per trial (<out>/part_pose.csv): the depth
 // hypothesis alone ("depth"), the tracker from it with each feature set, and the pose kept
-// ("kept": edges+depth, scored against the depth). <out>/summary.json: per part and method,
-// the median and max position and angle errors (up to the part's symmetries), the right-part
-// rate, and the per-frame times.
+// by each of refinePartPose's selections ("kept": the default, the best depth fit;
+// "kept_by_edges": the least projection error among fits alike).
+// <out>/summary.json: per part and method, the median and max position and angle errors (up to the part's
+// symmetries), the right-part rate, and the per-frame times.
 #include <chrono>
 #include <cstdio>
 #include <map>
@@ -145,11 +146,16 @@ int main(int argc, char** argv) {
             r.depth_features);
       }
       vpp_perception::PartTracker tracker(seen_cao, k, {});
-      t0 = std::chrono::steady_clock::now();
-      const vpp_perception::PartPose kept =
-          vpp_perception::refinePartPose(*object, parts, &tracker, grey, view);
-      row("kept", &kept.world_T_part, detect_ms.back() + ms(t0), kept.track.edge_features, 0,
-          kept.track.depth_features);
+      for (const auto& [name, selection] :
+           {std::pair<const char*, vpp_perception::PoseSelection>{"kept",
+                                                                  vpp_perception::PoseSelection::kBestFit},
+            {"kept_by_edges", vpp_perception::PoseSelection::kEdgesAmongFits}}) {
+        t0 = std::chrono::steady_clock::now();
+        const vpp_perception::PartPose kept =
+            vpp_perception::refinePartPose(*object, parts, &tracker, grey, view, selection);
+        row(name, &kept.world_T_part, detect_ms.back() + ms(t0), kept.track.edge_features, 0,
+            kept.track.depth_features);
+      }
     }
     std::printf("%s: %d trials\n", part.name.c_str(), trials);
     std::fflush(stdout);

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "vpp_sim/depth_sensor.h"
 #include "vpp_sim/simulator.h"
+#include "vpp_world/json.h"
 #include "vpp_world/task_config.h"
 #include "vpp_world/tool_args.h"
 
@@ -95,6 +97,23 @@ int main(int argc, char** argv) {
     std::sort(sorted.begin(), sorted.end());
     const double median = sorted[sorted.size() / 2];
     const double p95 = sorted[std::min(sorted.size() - 1, sorted.size() * 95 / 100)];
+    // The registered depth beside each frame (config/camera.yaml's sensor model), 30 frames.
+    vpp_sim::DepthImage ideal, depth;
+    vpp_sim::DepthSensor sensor(sim.scene().camera.depth, sim.wristIntrinsics(), 1);
+    std::vector<double> depth_frame_ms, sensor_ms;
+    for (int i = 0; i < 30; ++i) {
+      for (int k = 0; k < 33; ++k) sim.step();
+      const auto f0 = Clock::now();
+      sim.renderWrist(&frame, &ideal);
+      const auto f1 = Clock::now();
+      sensor.apply(ideal, frame, &depth);
+      depth_frame_ms.push_back(std::chrono::duration<double, std::milli>(f1 - f0).count());
+      sensor_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - f1).count());
+    }
+    std::sort(depth_frame_ms.begin(), depth_frame_ms.end());
+    std::sort(sensor_ms.begin(), sensor_ms.end());
+    const double depth_median = depth_frame_ms[depth_frame_ms.size() / 2];
+    const double sensor_median = sensor_ms[sensor_ms.size() / 2];
     const double rss = rssMb();
     const std::string renderer = sim.rendererName();
 
@@ -105,6 +124,8 @@ int main(int argc, char** argv) {
                 1 / period, rtf_camera);
     std::printf("| frame_ms median (%zu frames, 1024x1024) | %.1f | ms |\n", frame_ms.size(), median);
     std::printf("| frame_ms p95 | %.1f | ms |\n", p95);
+    std::printf("| frame_ms with depth, median (30 frames) | %.1f | ms |\n", depth_median);
+    std::printf("| depth sensor model, median | %.1f | ms |\n", sensor_median);
     std::printf("| step_us (physics) | %.1f | us |\n", physics_wall / n * 1e6);
     std::printf("| rss_mb | %.0f | MiB |\n", rss);
 
@@ -114,15 +135,25 @@ int main(int argc, char** argv) {
         << "rtf_camera," << rtf_camera << ",x\n"
         << "frame_ms_median," << median << ",ms\n"
         << "frame_ms_p95," << p95 << ",ms\n"
+        << "depth_frame_ms_median," << depth_median << ",ms\n"
+        << "depth_sensor_ms_median," << sensor_median << ",ms\n"
         << "step_us," << physics_wall / n * 1e6 << ",us\n"
         << "rss_mb," << rss << ",MiB\n";
     std::ofstream frames(out + "/frames.csv");
     frames << "frame,ms\n";
     for (size_t i = 0; i < frame_ms.size(); ++i) frames << i << "," << frame_ms[i] << "\n";
     std::ofstream json(out + "/summary.json");
-    json << "{\n  \"rtf_physics\": " << rtf_physics << ",\n  \"rtf_camera\": " << rtf_camera
-         << ",\n  \"frame_ms\": " << median << ",\n  \"frame_ms_p95\": " << p95 << ",\n  \"rss_mb\": " << rss
-         << ",\n  \"simulated_s\": " << seconds << ",\n  \"renderer\": \"" << renderer << "\"\n}\n";
+    json << vpp_world::Json::object()
+                .set("rtf_physics", rtf_physics)
+                .set("rtf_camera", rtf_camera)
+                .set("frame_ms", median)
+                .set("frame_ms_p95", p95)
+                .set("depth_frame_ms", depth_median)
+                .set("depth_sensor_ms", sensor_median)
+                .set("rss_mb", rss)
+                .set("simulated_s", seconds)
+                .set("renderer", renderer)
+                .dump();
     std::printf("wrote %s/{sim.csv,frames.csv,summary.json}\n", out.c_str());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_sim: %s\n", e.what());

@@ -31,7 +31,8 @@ DepthFit depthFit(const vpp_world::PartSpec& part, const Eigen::Isometry3d& worl
 }
 
 PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogue& parts,
-                        PartTracker* tracker, const cv::Mat& grey, const DepthView& depth) {
+                        PartTracker* tracker, const cv::Mat& grey, const DepthView& depth,
+                        PoseSelection selection) {
   PartPose out;
   if (!object.known()) return out;
   const int part = object.hypotheses.front().part;
@@ -76,6 +77,10 @@ PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogu
   for (const auto& c : candidates) best_fit = std::min(best_fit, c.fit.mean_distance);
   const Candidate* kept = nullptr;
   for (const auto& c : candidates) {
+    if (selection == PoseSelection::kBestFit) {
+      if (!kept || c.fit.mean_distance < kept->fit.mean_distance) kept = &c;
+      continue;
+    }
     if (c.fit.mean_distance > best_fit + kFitSlack) continue;
     const bool better = !kept || (std::isfinite(c.projection) &&
                                   (!std::isfinite(kept->projection) || c.projection < kept->projection));

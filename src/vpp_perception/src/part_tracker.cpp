@@ -3,8 +3,10 @@
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/mbt/vpMbGenericTracker.h>
 
+#include <iostream>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -37,6 +39,22 @@ Eigen::Isometry3d fromVisp(const vpHomogeneousMatrix& m) {
   }
   return t;
 }
+
+// ViSP prints the model's counts on loading and "roiPts.size() <= 2" for a face clipped to a
+// sliver while tracking, to the standard streams; its failures come as exceptions.
+class QuietStreams {
+ public:
+  QuietStreams() : out_(std::cout.rdbuf(sink_.rdbuf())), err_(std::cerr.rdbuf(sink_.rdbuf())) {}
+  ~QuietStreams() {
+    std::cout.rdbuf(out_);
+    std::cerr.rdbuf(err_);
+  }
+
+ private:
+  std::ostringstream sink_;
+  std::streambuf* out_;
+  std::streambuf* err_;
+};
 
 }  // namespace
 
@@ -80,6 +98,7 @@ struct PartTracker::Impl {
   }
 
   PartTrackResult run(const DepthView* depth, int passes) {
+    const QuietStreams quiet;
     PartTrackResult r;
     if (usesDepth(options.features) && !depth) {
       r.why = "the features use depth and the frame has none";
@@ -119,6 +138,7 @@ struct PartTracker::Impl {
 PartTracker::PartTracker(const std::string& cao_path, const vpp_world::PinholeIntrinsics& k,
                          const PartTrackerOptions& options)
     : impl_(new Impl) {
+  const QuietStreams quiet;
   impl_->options = options;
   const int colour =
       vpMbGenericTracker::EDGE_TRACKER | (usesKlt(options.features) ? vpMbGenericTracker::KLT_TRACKER : 0);
@@ -180,6 +200,7 @@ PartTracker::~PartTracker() = default;
 PartTrackResult PartTracker::refine(const cv::Mat& grey, const DepthView* depth,
                                     const Eigen::Isometry3d& camera_T_part) {
   impl_->setImage(grey);
+  const QuietStreams quiet;
   try {
     if (usesDepth(impl_->options.features)) {
       std::map<std::string, const vpImage<unsigned char>*> images = {{kColour, &impl_->image},

@@ -30,12 +30,16 @@ struct PartPose {
 };
 
 // The object's pose: its best few distinct hypotheses (up to kRefinedHypotheses), each as it
-// is and refined by `tracker` (built for that part) on `grey` and `depth`; of those whose fit
-// to the cluster's points is within 0.05 mm of the best fit, the one whose edges best match
-// the image (least projection error) is kept. Depth alone cannot tell a standing prism's turn
-// (its top is flat) where its edges can; edges alone slide along a cylinder where depth cannot.
+// is and refined by `tracker` (built for that part) on `grey` and `depth`, and of those:
+// - kBestFit (the default): the one the cluster's points fit best (least mean distance);
+// - kEdgesAmongFits: of those whose fit is within 0.05 mm of the best, the one whose edges
+//   best match the image (least ViSP projection error).
+// bench_part_pose measures both: neither keeps every angle error under 1 deg (results.md).
 constexpr int kRefinedHypotheses = 3;
+enum class PoseSelection { kBestFit, kEdgesAmongFits };
+
 PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogue& parts,
-                        PartTracker* tracker, const cv::Mat& grey, const DepthView& depth);
+                        PartTracker* tracker, const cv::Mat& grey, const DepthView& depth,
+                        PoseSelection selection = PoseSelection::kBestFit);
 
 }  // namespace vpp_perception
