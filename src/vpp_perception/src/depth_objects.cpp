@@ -15,7 +15,9 @@ namespace {
 constexpr double kInlier = 0.003;   // m: a point this near the surface fits it
 constexpr int kRefinePoints = 600;  // points a hypothesis is refined and scored on
 constexpr int kRefineIterations = 10;
-constexpr int kManyFacesOfAKind = 4;  // more faces of one kind: a solid of revolution's facets, one tried
+constexpr int kManyFacesOfAKind = 4;
+constexpr double kSeeThroughMinCos =
+    0.4;  // cos 66 deg  // more faces of one kind: a solid of revolution's facets, one tried
 
 // The plane through three points, normal upward; false when degenerate or too tilted.
 bool planeOf(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c, double min_cos,
@@ -229,6 +231,99 @@ void mergeNearClusters(std::vector<DepthObject>* objects, const SupportPlane& pl
   *objects = merged;
 }
 
+// Points on a part's surface (part frame) with their outward normals, about 2 mm apart: each
+// solid's faces, without what lies inside another solid (an L's inner joint, a tee's branch in
+// its pipe).
+struct SurfaceSample {
+  Eigen::Vector3d point, normal;
+};
+
+std::vector<SurfaceSample> surfaceSamples(const vpp_world::PartSpec& p) {
+  constexpr double kStep = 0.002;
+  std::vector<SurfaceSample> raw;
+  auto quad = [&](const Eigen::Vector3d& o, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                  const Eigen::Vector3d& n) {  // the parallelogram o + s a + t b
+    const int na = std::max(1, static_cast<int>(a.norm() / kStep)),
+              nb = std::max(1, static_cast<int>(b.norm() / kStep));
+    for (int i = 0; i < na; ++i)
+      for (int j = 0; j < nb; ++j) raw.push_back({o + (i + 0.5) / na * a + (j + 0.5) / nb * b, n});
+  };
+  for (const auto& s : p.solids) {
+    if (s.kind == vpp_world::PartSolid::Kind::kConvexPrism) {
+      const size_t n = s.vertices.size() / 2;
+      const double z0 = s.vertices[0].z(), z1 = s.vertices[n].z();
+      for (size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d e = s.vertices[(i + 1) % n] - s.vertices[i];
+        quad(s.vertices[i], e, Eigen::Vector3d(0, 0, z1 - z0),
+             Eigen::Vector3d(e.y(), -e.x(), 0).normalized());
+      }
+      // The caps: a fan of triangles from the first corner, sampled as their bounding grid.
+      double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+      for (size_t i = 0; i < n; ++i)
+        for (int a = 0; a < 2; ++a)
+          lo[a] = std::min(lo[a], s.vertices[i][a]), hi[a] = std::max(hi[a], s.vertices[i][a]);
+      for (double x = lo[0] + kStep / 2; x < hi[0]; x += kStep)
+        for (double y = lo[1] + kStep / 2; y < hi[1]; y += kStep) {
+          bool inside = true;
+          for (size_t i = 0; i < n && inside; ++i) {
+            const Eigen::Vector3d e = s.vertices[(i + 1) % n] - s.vertices[i];
+            inside = e.x() * (y - s.vertices[i].y()) - e.y() * (x - s.vertices[i].x()) >= 0;
+          }
+          if (!inside) continue;
+          raw.push_back({Eigen::Vector3d(x, y, z1), Eigen::Vector3d::UnitZ()});
+          raw.push_back({Eigen::Vector3d(x, y, z0), -Eigen::Vector3d::UnitZ()});
+        }
+      continue;
+    }
+    const double length = (s.to - s.from).norm();
+    const Eigen::Vector3d u = (s.to - s.from) / length;
+    const Eigen::Vector3d a =
+        (std::abs(u.z()) < 0.9 ? u.cross(Eigen::Vector3d::UnitZ()) : u.cross(Eigen::Vector3d::UnitX()))
+            .normalized();
+    const Eigen::Vector3d b = u.cross(a);
+    const int around = static_cast<int>(2 * M_PI * s.radius / kStep),
+              along = std::max(1, static_cast<int>(length / kStep));
+    for (int i = 0; i < around; ++i) {
+      const double t = 2 * M_PI * (i + 0.5) / around;
+      const Eigen::Vector3d r = std::cos(t) * a + std::sin(t) * b;
+      for (int j = 0; j < along; ++j)
+        raw.push_back({s.from + (j + 0.5) / along * length * u + s.radius * r, r});
+    }
+    for (double x = -s.radius; x <= s.radius; x += kStep)
+      for (double y = -s.radius; y <= s.radius; y += kStep) {
+        if (x * x + y * y > s.radius * s.radius) continue;
+        raw.push_back({s.from + x * a + y * b, -u});
+        raw.push_back({s.to + x * a + y * b, u});
+      }
+  }
+  std::vector<SurfaceSample> out;
+  for (const auto& r : raw)
+    if (!p.contains(r.point + 0.0005 * r.normal)) out.push_back(r);
+  return out;
+}
+
+// The fraction of the part's camera-facing surface, at `world_T_part`, where the depth reads
+// `margin` or more beyond it.
+double seeThrough(const std::vector<SurfaceSample>& samples, const Eigen::Isometry3d& world_T_part,
+                  const DepthView& view, double margin) {
+  const Eigen::Isometry3d camera_T_part = view.world_T_camera.inverse() * world_T_part;
+  int facing = 0, through = 0;
+  for (const auto& s : samples) {
+    const Eigen::Vector3d c = camera_T_part * s.point, n = camera_T_part.linear() * s.normal;
+    // Behind the camera, facing away, or seen within 24 deg of edge-on (there a fraction of a
+    // millimetre of pose error moves the surface centimetres along the ray).
+    if (c.z() <= 0 || -n.dot(c) < kSeeThroughMinCos * c.norm()) continue;
+    const int u = static_cast<int>(std::lround(view.k.fx * c.x() / c.z() + view.k.cx));
+    const int v = static_cast<int>(std::lround(view.k.fy * c.y() / c.z() + view.k.cy));
+    if (u < 0 || v < 0 || u >= view.width || v >= view.height) continue;
+    const float z = view.at(u, v);
+    if (!(z > 0)) continue;
+    ++facing;
+    through += z > c.z() + margin;
+  }
+  return facing ? static_cast<double>(through) / facing : 0;
+}
+
 }  // namespace
 
 void restingFootprint(const vpp_world::PartSpec& p, const vpp_world::RestingFace& f, double* length,
@@ -318,6 +413,9 @@ DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogu
   mergeNearClusters(&scene.objects, best, view.world_T_camera.translation(), o.merge_distance);
   for (DepthObject& object : scene.objects) measure(&object.cluster, best);
 
+  std::vector<std::vector<SurfaceSample>> samples;
+  for (const auto& p : parts.parts) samples.push_back(surfaceSamples(p));
+
   // Hypotheses: every resting face whose footprint and height fit, at each turn of the
   // footprint rectangle onto the cluster's, refined and kept when its points fit.
   for (DepthObject& object : scene.objects) {
@@ -362,7 +460,10 @@ DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogu
               const Eigen::Vector2d offset = Eigen::Rotation2Dd(yaw) * fp.centre;
               const PartHypothesis h = refine(parts, static_cast<int>(pi), static_cast<int>(fi), best,
                                               centre.x() - offset.x(), centre.y() - offset.y(), yaw, pts);
-              if (h.mean_distance <= o.max_mean_distance) object.hypotheses.push_back(h);
+              if (h.mean_distance > o.max_mean_distance) continue;
+              PartHypothesis kept = h;
+              kept.see_through = seeThrough(samples[pi], h.world_T_part, view, o.see_through_margin);
+              if (kept.see_through <= o.max_see_through) object.hypotheses.push_back(kept);
             }
         }
       }

@@ -2,8 +2,9 @@
 // above it (clusters of pixels, split where the depth jumps), each cluster's footprint and
 // height, and its match against the known parts (config/parts.yaml) as pose hypotheses, one per
 // resting face and footprint turn that fits, each refined on the plane (x, y, yaw) to the
-// cluster's points and scored by their distance to the part's surface. A cluster that fits no
-// part is an unknown object.
+// cluster's points and scored by their distance to the part's surface; a hypothesis the camera
+// sees through (the depth reads beyond its surface over a tenth of what faces the camera) is
+// dropped. A cluster that fits no part is an unknown object.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -45,6 +46,8 @@ struct DepthObjectOptions {
                                       // obliquely reads no depth)
   double merge_distance = 0.004;      // m: clusters whose footprints come this near are one object
   double max_mean_distance = 0.0025;  // m: a hypothesis's points' mean distance to the surface, at most
+  double max_see_through = 0.1;       // a hypothesis's see-through fraction, at most
+  double see_through_margin = 0.005;  // m: depth read this far beyond its surface sees through it
 };
 
 struct DepthCluster {
@@ -63,6 +66,9 @@ struct PartHypothesis {
   Eigen::Isometry3d world_T_part = Eigen::Isometry3d::Identity();
   double mean_distance = 0;    // m: of the cluster's points to its surface
   double inlier_fraction = 0;  // of the points within 3 mm of it
+  // Of its surface facing the camera, the fraction where the depth reads beyond it (the camera
+  // sees through where it would be: a box hypothesis over an L's notch).
+  double see_through = 0;
 };
 
 struct DepthObject {
