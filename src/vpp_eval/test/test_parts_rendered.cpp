@@ -115,6 +115,36 @@ TEST_F(RenderedParts, ACubeIsNoPartAndIsReportedUnknownBesideTwoPartsFoundWhereT
   }
 }
 
+// Lying on its end, an L-bracket's footprint and height are a plain box's on its 40 x 60 face;
+// only the table seen through its notch tells them apart (and it from its mirror image).
+TEST_F(RenderedParts, AnLBracketOnItsEndIsNotTakenForABoxTheCameraSeesThrough) {
+  const vpp_world::PartSpec& l = *scene_->parts.find("l_bracket");
+  const vpp_world::RestingFace* end = nullptr;
+  for (const auto& f : l.resting_faces)
+    if (f.normal.z() < -0.99) end = &f;
+  ASSERT_TRUE(end);
+  const double surface = scene_->scene.spawn_regions.at("table").z - 0.5 * scene_->cube.edge;
+  for (const double yaw : {0.3, 2.0}) {
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * end->orientation();
+    ASSERT_TRUE(
+        sim_->spawnCubes(
+                {vpp_sim::CubePose{"", Eigen::Vector3d(0.56, -0.02, surface + end->origin_height + 5e-4), q}},
+                0, 0, {"l_bracket"})
+            .ok());
+    Frame f;
+    look(21, &f);
+    ASSERT_EQ(f.found.objects.size(), 1u);
+    const auto& o = f.found.objects[0];
+    ASSERT_TRUE(o.known());
+    for (const auto& h : o.hypotheses) {
+      EXPECT_EQ(scene_->parts.parts[h.part].name, "l_bracket") << "yaw " << yaw;
+      EXPECT_LE(h.see_through, 0.1);
+    }
+    EXPECT_LT((o.hypotheses[0].world_T_part.translation() - truth("l_bracket_0").translation()).norm(),
+              1.5e-3);
+  }
+}
+
 TEST_F(RenderedParts, AnEmptyTableShowsThePlaneAndNoObject) {
   ASSERT_TRUE(sim_->spawnCubes({}).ok());
   Frame f;
