@@ -7,28 +7,10 @@
 #include <iostream>
 #include <sstream>
 
+#include "visp_pose.h"
+
 namespace vpp_perception {
-namespace {
-
-vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t) {
-  vpHomogeneousMatrix m;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m[r][c] = t.linear()(r, c);
-    m[r][3] = t.translation()[r];
-  }
-  return m;
-}
-
-Eigen::Isometry3d fromVisp(const vpHomogeneousMatrix& m) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) t.linear()(r, c) = m[r][c];
-    t.translation()[r] = m[r][3];
-  }
-  return t;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 double translationErrorMm(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   return 1e3 * (a.translation() - b.translation()).norm();

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "visp_pose.h"
 #include "vpp_world/part_model.h"
 
 namespace vpp_perception {
@@ -21,24 +22,6 @@ constexpr const char* kDepth = "Camera2";
 
 bool usesDepth(PartFeatures f) { return f == PartFeatures::kEdgesDepth || f == PartFeatures::kEdgesKltDepth; }
 bool usesKlt(PartFeatures f) { return f == PartFeatures::kEdgesKlt || f == PartFeatures::kEdgesKltDepth; }
-
-vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t) {
-  vpHomogeneousMatrix m;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m[r][c] = t.linear()(r, c);
-    m[r][3] = t.translation()[r];
-  }
-  return m;
-}
-
-Eigen::Isometry3d fromVisp(const vpHomogeneousMatrix& m) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) t.linear()(r, c) = m[r][c];
-    t.translation()[r] = m[r][3];
-  }
-  return t;
-}
 
 // ViSP prints the model's counts on loading and "roiPts.size() <= 2" for a face clipped to a
 // sliver while tracking, to the standard streams; its failures come as exceptions.

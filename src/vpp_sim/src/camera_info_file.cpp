@@ -38,4 +38,20 @@ bool readCalibratedLens(const std::string& url, const vpp_world::PinholeIntrinsi
   return true;
 }
 
+sensor_msgs::CameraInfoPtr cameraInfoMessage(const vpp_world::PinholeIntrinsics& k,
+                                             const std::array<double, 5>& distortion,
+                                             const ros::Time& stamp) {
+  sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
+  info->header.stamp = stamp;
+  info->header.frame_id = "camera_optical";
+  info->width = k.width;
+  info->height = k.height;
+  info->distortion_model = "plumb_bob";
+  info->D.assign(distortion.begin(), distortion.end());
+  info->K = {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
+  info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  info->P = {k.fx, 0, k.cx, 0, 0, k.fy, k.cy, 0, 0, 0, 1, 0};
+  return info;
+}
+
 }  // namespace vpp_sim

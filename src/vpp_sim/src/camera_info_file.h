@@ -2,6 +2,8 @@
 // reads it, checked against the simulator's render: the lens the camera's stream then has.
 #pragma once
 
+#include <sensor_msgs/CameraInfo.h>
+
 #include <array>
 #include <string>
 
@@ -21,5 +23,9 @@ struct CalibratedLens {
 // plumb_bob with at most 5 coefficients.
 bool readCalibratedLens(const std::string& url, const vpp_world::PinholeIntrinsics& render,
                         CalibratedLens* out, std::string* why);
+
+// A rectified camera's CameraInfo (R identity, P = [K | 0]) in frame camera_optical.
+sensor_msgs::CameraInfoPtr cameraInfoMessage(const vpp_world::PinholeIntrinsics& k,
+                                             const std::array<double, 5>& distortion, const ros::Time& stamp);
 
 }  // namespace vpp_sim

@@ -6,6 +6,8 @@
 #include <cstring>
 #include <limits>
 
+#include "camera_info_file.h"
+
 namespace vpp_sim_node {
 
 DepthStream::DepthStream(image_transport::ImageTransport& it, ros::NodeHandle& nh,
@@ -66,18 +68,7 @@ void DepthStream::publishDue(double t, double delay) {
 }
 
 sensor_msgs::CameraInfoPtr DepthStream::info(const ros::Time& stamp) const {
-  const vpp_world::PinholeIntrinsics& k = sensor_.intrinsics();
-  sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
-  info->header.stamp = stamp;
-  info->header.frame_id = "camera_optical";
-  info->width = k.width;
-  info->height = k.height;
-  info->distortion_model = "plumb_bob";
-  info->D.assign(5, 0.0);
-  info->K = {k.fx, 0, k.cx, 0, k.fy, k.cy, 0, 0, 1};
-  info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-  info->P = {k.fx, 0, k.cx, 0, 0, k.fy, k.cy, 0, 0, 0, 1, 0};
-  return info;
+  return vpp_sim::cameraInfoMessage(sensor_.intrinsics(), {}, stamp);
 }
 
 }  // namespace vpp_sim_node

@@ -352,17 +352,7 @@ class SimNode {
   }
 
   sensor_msgs::CameraInfoPtr cameraInfo(const ros::Time& stamp) const {
-    sensor_msgs::CameraInfoPtr info(new sensor_msgs::CameraInfo);
-    info->header.stamp = stamp;
-    info->header.frame_id = "camera_optical";
-    info->width = intrinsics_.width;
-    info->height = intrinsics_.height;
-    info->distortion_model = "plumb_bob";
-    info->D.assign(distortion_.begin(), distortion_.end());
-    info->K = {intrinsics_.fx, 0, intrinsics_.cx, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 1};
-    info->R = {1, 0, 0, 0, 1, 0, 0, 0, 1};
-    info->P = {intrinsics_.fx, 0, intrinsics_.cx, 0, 0, intrinsics_.fy, intrinsics_.cy, 0, 0, 0, 1, 0};
-    return info;
+    return vpp_sim::cameraInfoMessage(intrinsics_, distortion_, stamp);
   }
 
   void publishDueImages(double t) {
