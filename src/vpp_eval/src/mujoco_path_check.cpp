@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "vpp_sim/mjcf_builder.h"
 
@@ -18,12 +19,17 @@ const Eigen::Vector3d kParked(-0.8, -0.5, 3.0);
 
 MujocoPathCheck::MujocoPathCheck(const std::string& urdf, const std::string& config,
                                  const std::vector<std::pair<std::string, std::string>>& excluded)
-    : m_(vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(vpp_sim::loadSceneInputs(urdf, config)))),
+    : scene_(vpp_sim::loadSceneInputs(urdf, config)),
+      m_(vpp_sim::loadModelFromXml(vpp_sim::buildSceneMjcf(scene_))),
       d_(vpp_sim::makeData(m_.get())) {
+  // Every pool object (cubes, tagged objects, parts, parked where the scene leaves them) is
+  // left out of the check, but cube 0, which stands for the held cube.
+  std::set<std::string> pool;
+  for (int i = 0; i < scene_.poolSize(); ++i) pool.insert(scene_.bodyName(i));
   for (int g = 0; g < m_->ngeom; ++g) {
     const char* body = mj_id2name(m_.get(), mjOBJ_BODY, m_->geom_bodyid[g]);
     const std::string name = body ? body : "";
-    cube_geom_.push_back(name.rfind("cube_", 0) == 0 ? (name == "cube_0" ? 2 : 1) : 0);
+    cube_geom_.push_back(pool.count(name) ? (name == vpp_sim::cubeBodyName(0) ? 2 : 1) : 0);
     // The held cube's box, not only its corner spheres, against the world.
     if (name == "cube_0" && m_->geom_contype[g] == vpp_sim::kCubeBoxContype)
       m_->geom_conaffinity[g] |= vpp_sim::kContactWorld;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "vpp_motion/kinematics.h"
+#include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
 
 namespace vpp_eval {
@@ -27,9 +28,10 @@ class MujocoPathCheck {
   int contacts(const vpp_motion::ArmVector& q, const Eigen::Isometry3d* held);
 
  private:
+  vpp_sim::SceneInputs scene_;
   vpp_sim::ModelPtr m_;
   vpp_sim::DataPtr d_;
-  std::vector<int> cube_geom_;  // 0 not a cube, 1 a table cube, 2 the held cube
+  std::vector<int> cube_geom_;  // 0 not a pool object, 1 another pool object, 2 the held cube
   std::set<std::pair<int, int>> excluded_;
 };
 
