@@ -326,6 +326,11 @@ double seeThrough(const std::vector<SurfaceSample>& samples, const Eigen::Isomet
 
 }  // namespace
 
+double seeThroughFraction(const vpp_world::PartSpec& p, const Eigen::Isometry3d& world_T_part,
+                          const DepthView& view, double margin) {
+  return seeThrough(surfaceSamples(p), world_T_part, view, margin);
+}
+
 void restingFootprint(const vpp_world::PartSpec& p, const vpp_world::RestingFace& f, double* length,
                       double* width, double* height) {
   const FaceFootprint fp = faceFootprint(p, f);

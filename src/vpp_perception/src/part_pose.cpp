@@ -7,8 +7,10 @@
 namespace vpp_perception {
 
 namespace {
-constexpr double kInlier = 0.003;      // m
-constexpr double kFitSlack = 0.00005;  // m: fits this near the best one are alike to the depth
+constexpr double kInlier = 0.003;            // m
+constexpr double kFitSlack = 0.00005;        // m: fits this near the best one are alike to the depth
+constexpr double kSeeThroughMargin = 0.005;  // m, as findDepthObjects's
+constexpr double kSeeThroughCost = 0.005;    // m of mean distance for a part wholly seen through
 // Hypotheses nearer each other than these are one.
 constexpr double kDistinctMetres = 0.001;
 constexpr double kDistinctRadians = 0.5 * M_PI / 180;
@@ -73,12 +75,20 @@ PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogu
     candidates.push_back({static_cast<int>(i), tracked, depthFit(spec, tracked, object.cluster.points),
                           r.projection_error_deg, true, r});
   }
+  // The depth's fit, and what the camera sees through (a turn that swings the part over the
+  // table it sees costs kSeeThroughCost a whole part seen through).
+  std::vector<double> through(candidates.size());
+  for (size_t k = 0; k < candidates.size(); ++k)
+    through[k] = seeThroughFraction(spec, candidates[k].world_T_part, depth, kSeeThroughMargin);
+  auto score = [&](const Candidate& c) {
+    return c.fit.mean_distance + kSeeThroughCost * through[&c - &candidates[0]];
+  };
   double best_fit = std::numeric_limits<double>::infinity();
   for (const auto& c : candidates) best_fit = std::min(best_fit, c.fit.mean_distance);
   const Candidate* kept = nullptr;
   for (const auto& c : candidates) {
     if (selection == PoseSelection::kBestFit) {
-      if (!kept || c.fit.mean_distance < kept->fit.mean_distance) kept = &c;
+      if (!kept || score(c) < score(*kept)) kept = &c;
       continue;
     }
     if (c.fit.mean_distance > best_fit + kFitSlack) continue;

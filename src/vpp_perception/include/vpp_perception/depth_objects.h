@@ -87,6 +87,11 @@ struct DepthScene {
 DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogue& parts,
                             const DepthObjectOptions& options, uint32_t seed = 1);
 
+// The fraction of part `p`'s surface facing the camera, at `world_T_part`, where `view` reads
+// `margin` or more beyond it (seen within 24 deg of edge-on: not counted).
+double seeThroughFraction(const vpp_world::PartSpec& p, const Eigen::Isometry3d& world_T_part,
+                          const DepthView& view, double margin);
+
 // The footprint (rectangle sides, length >= width) and top height of part `p` resting on face `f`.
 void restingFootprint(const vpp_world::PartSpec& p, const vpp_world::RestingFace& f, double* length,
                       double* width, double* height);
