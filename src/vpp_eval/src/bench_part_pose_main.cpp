@@ -16,6 +16,7 @@
 
 #include "vpp_eval/csv.h"
 #include "vpp_eval/part_pose_error.h"
+#include "vpp_eval/percentile.h"
 #include "vpp_perception/part_pose.h"
 #include "vpp_sim/depth_sensor.h"
 #include "vpp_sim/simulator.h"
@@ -25,18 +26,14 @@
 
 namespace {
 
+using vpp_eval::percentile;
+
 using vpp_perception::PartFeatures;
 const PartFeatures kFeatures[] = {PartFeatures::kEdges, PartFeatures::kEdgesKlt, PartFeatures::kEdgesDepth,
                                   PartFeatures::kEdgesKltDepth};
 
 double ms(std::chrono::steady_clock::time_point t0) {
   return 1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
 }
 
 struct Cell {

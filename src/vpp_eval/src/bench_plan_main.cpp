@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "vpp_eval/mujoco_path_check.h"
+#include "vpp_eval/percentile.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/plan_queries.h"
@@ -34,15 +35,11 @@
 
 namespace {
 
+using vpp_eval::percentile;
+
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
-}
 
 std::string fileText(const std::string& path) {
   std::ifstream f(path);

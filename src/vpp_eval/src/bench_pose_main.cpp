@@ -19,6 +19,7 @@
 #include <random>
 #include <sstream>
 
+#include "vpp_eval/percentile.h"
 #include "vpp_perception/detector.h"
 #include "vpp_perception/tags.h"
 #include "vpp_sim/harness_ik.h"
@@ -29,6 +30,8 @@
 #include "vpp_world/tool_args.h"
 
 namespace {
+
+using vpp_eval::percentile;
 
 using vpp_perception::PoseMethod;
 const PoseMethod kMethods[] = {PoseMethod::kVisp, PoseMethod::kPosit, PoseMethod::kPositBaseline,
@@ -53,12 +56,6 @@ struct Row {
   double pos_mm = 0, xy_mm = 0, yaw_deg = 0, rot_deg = 0;
   Eigen::Vector3d true_t{0, 0, 0}, est_t{0, 0, 0};
 };
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(p * (v.size() - 1) + 0.5))];
-}
 
 cv::Mat frame(vpp_sim::Simulator* sim) {
   vpp_sim::RgbImage img;
