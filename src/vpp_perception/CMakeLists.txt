@@ -26,12 +26,12 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OpenC
 # ROS-free core: ViSP only inside pose.cpp, tags.cpp, handeye.cpp and part_tracker.cpp.
 add_library(vpp_perception_core src/segmentation.cpp src/corners.cpp src/ordering.cpp src/posit.cpp src/pose.cpp
   src/detector.cpp src/calibration.cpp src/debug_overlay.cpp src/tags.cpp src/handeye.cpp
-  src/depth_objects.cpp src/part_tracker.cpp src/part_pose.cpp)
+  src/depth_objects.cpp src/part_tracker.cpp src/part_pose.cpp src/part_detector.cpp)
 target_include_directories(vpp_perception_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_perception_core ${vpp_world_LIBRARIES} ${OpenCV_LIBS} ${VISP_LIBRARIES})
 
 # The node: a thin ROS adapter over the core.
-add_executable(perception_node src/perception_node.cpp)
+add_executable(perception_node src/perception_node.cpp src/part_service.cpp)
 add_dependencies(perception_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(perception_node vpp_perception_core ${catkin_LIBRARIES})
 

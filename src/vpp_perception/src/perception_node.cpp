@@ -17,6 +17,7 @@
 #include <opencv2/imgproc.hpp>
 #include <set>
 
+#include "part_service.h"
 #include "vpp_perception/debug_overlay.h"
 #include "vpp_perception/detector.h"
 #include "vpp_perception/image_message.h"
@@ -119,12 +120,21 @@ class PerceptionNode {
         nh.createWallTimer(ros::WallDuration(0.2), [this](const ros::WallTimerEvent&) { updateDemand(); });
     updateDemand();
     detect_srv_ = nh.advertiseService("perception/detect", &PerceptionNode::onDetect, this);
+    const std::string parts_config = params.text("parts_config");
+    if (!parts_config.empty()) {
+      std::string models = params.text("part_models");
+      if (models.empty()) models = parts_config.substr(0, parts_config.find_last_of('/') + 1) + "parts";
+      parts_ = std::make_unique<vpp_perception_node::PartService>(
+          nh, it_, vpp_world::loadPartCatalogue(parts_config), models, params.text("world_frame"),
+          camera_frame_override_, [this](const ros::Time& not_before, bool on) { partWait(not_before, on); });
+    }
     ROS_INFO("vpp_perception: pose method %s, listening on %s",
              vpp_perception::poseMethodName(options_.pose_method), camera_sub_.getTopic().c_str());
   }
 
  private:
   void onFrame(const sensor_msgs::ImageConstPtr& img, const sensor_msgs::CameraInfoConstPtr& info) {
+    if (parts_) parts_->addColour(img);
     vpp_msgs::CubeDetections out;
     out.header = img->header;
     out.pose_method = vpp_perception::poseMethodName(options_.pose_method);
@@ -195,6 +205,18 @@ class PerceptionNode {
       publishDebug(*img, rgb, d);
     }
     deliver(out);
+  }
+
+  void partWait(const ros::Time& not_before, bool on) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (on) {
+        part_waits_.insert(not_before);
+      } else if (part_waits_.count(not_before)) {
+        part_waits_.erase(part_waits_.find(not_before));
+      }
+    }
+    updateDemand();
   }
 
   bool tagsWatched() const { return tags_ && tags_pub_.getNumSubscribers() > 0; }
@@ -328,8 +350,12 @@ class PerceptionNode {
       std::lock_guard<std::mutex> lock(mutex_);
       const bool watched = detections_pub_.getNumSubscribers() > 0 ||
                            (publish_debug_ && debug_pub_.getNumSubscribers() > 0) || tagsWatched();
-      d.active = watched || !waiting_.empty();
-      if (!watched && !waiting_.empty()) d.not_before = *waiting_.begin();
+      d.active = watched || !waiting_.empty() || !part_waits_.empty();
+      if (!watched && d.active) {
+        d.not_before = ros::TIME_MAX;
+        if (!waiting_.empty()) d.not_before = *waiting_.begin();
+        if (!part_waits_.empty()) d.not_before = std::min(d.not_before, *part_waits_.begin());
+      }
       if (demand_sent_ && d.active == demand_.active && d.not_before == demand_.not_before) return;
       demand_ = d;
       demand_sent_ = true;
@@ -376,7 +402,9 @@ class PerceptionNode {
   vpp_perception::TagDetector tag_detector_;
   ros::WallTimer demand_timer_;
   ros::ServiceServer detect_srv_;
-  std::multiset<ros::Time> waiting_;  // not_before of the detect requests waiting for a frame
+  std::multiset<ros::Time> waiting_;     // not_before of the detect requests waiting for a frame
+  std::multiset<ros::Time> part_waits_;  // and of the detect_parts requests
+  std::unique_ptr<vpp_perception_node::PartService> parts_;  // null: no ~parts_config
   std::mutex demand_mutex_;
   vpp_msgs::FrameDemand demand_;  // the last one sent
   bool demand_sent_ = false;
@@ -407,7 +435,7 @@ vpp_perception::DetectorOptions detectorOptions(vpp_ros::ParamReader& params) {
 
 int main(int argc, char** argv) {
   return vpp_ros::runNode(
-      argc, argv, {"vpp_perception", vpp_perception::perceptionNodeParams(), 2},
+      argc, argv, {"vpp_perception", vpp_perception::perceptionNodeParams(), 3},
       [](ros::NodeHandle& nh, ros::NodeHandle&, vpp_ros::ParamReader& params) {
         const vpp_world::CubeSpec cube = vpp_world::loadCubeSpec(params.required("cube_config"));
         return vpp_ros::StartedNode{

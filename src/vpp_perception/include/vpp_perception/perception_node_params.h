@@ -24,6 +24,12 @@ inline std::vector<vpp_ros::ParamSpec> perceptionNodeParams() {
              "corner method: sub-pixel line fits, or the report's Harris"),
       number("chroma_threshold", SegmentationOptions{}.chroma_threshold, 0.34, 0.99, "",
              "chromaticity a blue pixel exceeds (above grey's 1/3, below pure blue)"),
+      text("parts_config", "",
+           "config/parts.yaml: parts without markers are served on perception/detect_parts from the "
+           "registered "
+           "depth (empty: no parts)"),
+      text("part_models", "", "folder of the parts' ViSP .cao models (empty: parts/ beside ~parts_config)"),
+      text("world_frame", "world", "frame the support plane and the parts' world poses are in (tf)"),
       text("camera_frame", "", "frame of the detections (empty: the image's frame_id)"),
       flag("publish_debug_image", true,
            "publish the overlay on perception/debug_image (only while subscribed)"),

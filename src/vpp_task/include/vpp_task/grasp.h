@@ -13,6 +13,9 @@ namespace vpp_task {
 struct ObjectFace {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // m
+  // m above the object's bottom where the pads' centre closes on it (a part's grasp); < 0: the
+  // sequence's rule for a box (graspOffset)
+  double grip_height = -1;
   Eigen::Vector3d centre() const { return pose * (0.5 * size); }
   // The fingers' span across the face's narrower side: what a grasp closes on.
   double graspWidth() const { return size.head<2>().minCoeff(); }

@@ -309,7 +309,9 @@ class PickPlaceSequence {
   // How far above the object's centre the tool stops: as high over its bottom as over a
   // cube's, so the palm clears cube-high neighbours as beside a cube, and at least as far
   // below its top as on a cube, so the palm clears the object itself.
+  // A part's grasp closes at its own height (ObjectFace::grip_height).
   double graspOffset(const ObjectFace& top) const {
+    if (top.grip_height >= 0) return top.grip_height - 0.5 * top.size.z();
     const double h = top.size.z(), e = config_.edge, o = config_.grasp_offset;
     return std::max(e / 2 + o - h / 2, h / 2 - (e / 2 - o));
   }

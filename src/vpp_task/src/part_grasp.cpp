@@ -1,0 +1,103 @@
+#include "vpp_task/part_grasp.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vpp_task {
+
+namespace {
+
+// The box of `size` whose top face is centred at `top_centre`, x along `x` (level), z down.
+ObjectFace levelBox(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x,
+                    const Eigen::Vector3d& size) {
+  ObjectFace f;
+  f.size = size;
+  const Eigen::Vector3d z(0, 0, -1), y = z.cross(x);
+  f.pose.linear().col(0) = x;
+  f.pose.linear().col(1) = y;
+  f.pose.linear().col(2) = z;
+  f.pose.translation() = top_centre - 0.5 * size.x() * x - 0.5 * size.y() * y;
+  return f;
+}
+
+}  // namespace
+
+PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
+                          double surface_z, const PartGraspLimits& limits) {
+  PartGraspBox out;
+  const std::vector<Eigen::Vector3d> hull = part.hullPoints();
+  double top = -1e9;
+  for (const auto& p : hull) top = std::max(top, (world_T_part * p).z() - surface_z);
+  const Eigen::Matrix3d r = world_T_part.linear();
+  const Eigen::Vector3d part_axis = r.col(2);  // a cylinder's
+  double best_height = -1e9;
+  std::string why = "no grasp of " + part.name + " in its definition";
+  for (size_t i = 0; i < part.grasps.size(); ++i) {
+    const vpp_world::PartGrasp& g = part.grasps[i];
+    Eigen::Vector3d across = r * g.close_along;
+    if (part.shape == "cylinder" && std::abs(part_axis.z()) < limits.max_axis_tilt) {
+      across = part_axis.cross(Eigen::Vector3d::UnitZ()).normalized();  // lying: across its diameter
+    } else if (part.shape == "cylinder" && std::abs(part_axis.z()) > 1 - 1e-3) {
+      across.z() = 0;  // upright: any level axis is across it
+      if (across.norm() < 1e-6) across = Eigen::Vector3d::UnitX();
+      across.normalize();
+    }
+    if (std::abs(across.z()) > limits.max_axis_tilt) {
+      why = "no grasp closes level as " + part.name + " lies";
+      continue;
+    }
+    if (g.width > limits.max_width) {
+      why = "every level grasp is wider than the fingers open";
+      continue;
+    }
+    const Eigen::Vector3d centre = world_T_part * g.centre;
+    const double height = centre.z() - surface_z, grip = std::max(height, limits.min_grip_height);
+    if (top - grip > limits.palm_clearance) {
+      why = "every level grasp is too low for the palm to clear the part's top";
+      continue;
+    }
+    if (height <= best_height) continue;
+    across.z() = 0;
+    across.normalize();
+    const Eigen::Vector3d x = across.cross(Eigen::Vector3d(0, 0, -1));
+    double reach = 0;
+    for (const auto& p : hull) reach = std::max(reach, std::abs(x.dot(world_T_part * p - centre)));
+    const Eigen::Vector3d size(std::max(2 * reach, g.width + 0.001), g.width, top);
+    best_height = height;
+    out.ok = true;
+    out.grasp = static_cast<int>(i);
+    out.face = levelBox(Eigen::Vector3d(centre.x(), centre.y(), surface_z + top), x, size);
+    out.face.grip_height = grip;
+  }
+  if (!out.ok) out.why = why;
+  return out;
+}
+
+ObjectFace partBounds(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
+                      double surface_z) {
+  const Eigen::Matrix3d r = world_T_part.linear();
+  int level = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::abs(r.col(k).z()) < std::abs(r.col(level).z())) level = k;
+  Eigen::Vector3d x = r.col(level);
+  x.z() = 0;
+  x.normalize();
+  const Eigen::Vector3d y = Eigen::Vector3d::UnitZ().cross(x);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (const auto& p : part.hullPoints()) {
+    const Eigen::Vector3d w = world_T_part * p;
+    const Eigen::Vector3d local(x.dot(w), y.dot(w), w.z());
+    lo = lo.cwiseMin(local), hi = hi.cwiseMax(local);
+  }
+  lo.z() = surface_z;
+  const Eigen::Vector3d mid = 0.5 * (lo + hi);
+  return levelBox(mid.x() * x + mid.y() * y + Eigen::Vector3d(0, 0, hi.z()), x, hi - lo);
+}
+
+ObjectFace footprintBox(const Eigen::Vector3d& centre, double yaw, double length, double width,
+                        double height) {
+  return levelBox(centre + Eigen::Vector3d(0, 0, height), Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0),
+                  Eigen::Vector3d(length, width, height));
+}
+
+}  // namespace vpp_task

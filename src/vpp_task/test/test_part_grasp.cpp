@@ -1,0 +1,94 @@
+// The grasp chosen for a part as it lies, and the box the sequence picks it by.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vpp_task/part_grasp.h"
+
+namespace {
+
+const vpp_world::PartCatalogue& catalogue() {
+  static const vpp_world::PartCatalogue c = vpp_world::loadPartCatalogue(VPP_CONFIG_DIR "/parts.yaml");
+  return c;
+}
+
+// The part resting on its face whose outward normal is `normal` (part frame), at `xy`, turned `yaw`,
+// on a surface at `surface_z`.
+Eigen::Isometry3d resting(const vpp_world::PartSpec& p, const Eigen::Vector3d& normal, double yaw,
+                          double surface_z = 0.8) {
+  for (const auto& f : p.resting_faces) {
+    if (f.normal.dot(normal) < std::cos(M_PI / vpp_world::kRingSegments) - 1e-9) continue;  // a side facet's
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.linear() = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * f.orientation()).toRotationMatrix();
+    t.translation() = Eigen::Vector3d(0.5, 0.1, surface_z + f.origin_height);
+    return t;
+  }
+  ADD_FAILURE() << p.name << " has no resting face with normal " << normal.transpose();
+  return Eigen::Isometry3d::Identity();
+}
+
+void expectLevelBox(const vpp_task::ObjectFace& f) {
+  EXPECT_NEAR(f.pose.linear().col(2).z(), -1, 1e-9);  // z down
+  EXPECT_NEAR(f.pose.linear().col(1).z(), 0, 1e-9);   // closing level
+  EXPECT_GE(f.size.x(), f.size.y());                  // the fingers close across y
+}
+
+TEST(PartGrasp, LBracketOnItsSideIsTakenByItsUprightLeg) {
+  const auto& p = *catalogue().find("l_bracket");
+  const Eigen::Isometry3d pose = resting(p, {0, -1, 0}, 0.4);
+  const auto g = vpp_task::partGraspBox(p, pose, 0.8);
+  ASSERT_TRUE(g.ok) << g.why;
+  EXPECT_EQ(g.grasp, 1);  // the short leg: 25 mm up; the long leg's is 5 mm up
+  expectLevelBox(g.face);
+  EXPECT_NEAR(g.face.grip_height, 0.025, 1e-6);
+  EXPECT_NEAR(g.face.size.y(), 0.030, 1e-6);  // across the extrusion
+  EXPECT_NEAR(g.face.size.z(), 0.040, 1e-6);  // the upright leg's top
+  // Centred over the grasp point, the top at the part's top.
+  const Eigen::Vector3d c = pose * p.grasps[1].centre;
+  EXPECT_NEAR((g.face.centre().head<2>() - c.head<2>()).norm(), 0, 1e-9);
+  EXPECT_NEAR(g.face.pose.translation().z(), 0.84, 1e-9);
+}
+
+TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
+  const auto& p = *catalogue().find("cylinder");
+  const auto g = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, 1.0), 0.8);
+  ASSERT_TRUE(g.ok) << g.why;
+  expectLevelBox(g.face);
+  EXPECT_NEAR(g.face.size.y(), 0.040, 1e-6);
+  EXPECT_NEAR(g.face.size.z(), 0.070, 1e-6);
+  EXPECT_NEAR(g.face.grip_height, 0.050, 1e-6);  // the highest grasp; the palm clears the top by 20 mm
+}
+
+TEST(PartGrasp, LyingCylinderClosesSquareToItsAxis) {
+  const auto& p = *catalogue().find("cylinder");
+  const Eigen::Isometry3d pose = resting(p, {1, 0, 0}, -0.7);
+  const auto g = vpp_task::partGraspBox(p, pose, 0.8);
+  ASSERT_TRUE(g.ok) << g.why;
+  expectLevelBox(g.face);
+  EXPECT_NEAR(g.face.pose.linear().col(1).dot(pose.linear().col(2)), 0, 1e-9);
+  EXPECT_NEAR(g.face.size.y(), 0.040, 1e-6);
+  EXPECT_NEAR(g.face.grip_height, 0.024, 1e-6);  // its axis is 20 mm up: the pads stay 4 mm above the table
+}
+
+TEST(PartGrasp, PartTippedOffEveryLevelGraspIsRefused) {
+  const auto& p = *catalogue().find("l_bracket");
+  Eigen::Isometry3d pose = resting(p, {0, -1, 0}, 0);
+  pose.linear() = pose.linear() * Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const auto g = vpp_task::partGraspBox(p, pose, 0.8);
+  EXPECT_FALSE(g.ok);
+  EXPECT_NE(g.why.find("level"), std::string::npos) << g.why;
+}
+
+TEST(PartGrasp, BoundsAndFootprintBoxesStandOnTheSurface) {
+  const auto& p = *catalogue().find("plain_box");
+  const auto b = vpp_task::partBounds(p, resting(p, {0, 0, -1}, 0.3), 0.8);
+  EXPECT_NEAR(b.pose.linear().col(2).z(), -1, 1e-9);
+  EXPECT_NEAR(b.size.z(), 0.030, 1e-6);
+  EXPECT_NEAR(b.size.head<2>().maxCoeff(), 0.060, 1e-6);
+  EXPECT_NEAR(b.centre().z(), 0.815, 1e-9);
+  const auto f = vpp_task::footprintBox({0.4, 0.2, 0.8}, 0.5, 0.06, 0.04, 0.03);
+  EXPECT_NEAR((f.centre() - Eigen::Vector3d(0.4, 0.2, 0.815)).norm(), 0, 1e-9);
+  EXPECT_NEAR(vpp_task::faceYaw(f.pose), 0.5, 1e-9);
+}
+
+}  // namespace
