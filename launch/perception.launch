@@ -9,6 +9,7 @@
   <arg name="rviz" default="false"/>
   <arg name="sim" default="true" doc="start the simulated cell too"/>
   <arg name="camera" default="camera" doc="namespace of the camera's image_raw and camera_info"/>
+  <arg name="depth" default="$(arg camera)/depth/image_rect_raw" doc="registered depth image (16UC1 mm or 32FC1 m) with its camera_info beside it; a RealSense: $(arg camera)/aligned_depth_to_color/image_raw"/>
   <arg name="realtime_factor" default=""/>
   <arg name="debug_image_rate" default="" doc="Hz of simulated time the overlay is published at (0: every frame) (empty: the node's default)"/>
   <arg name="debug_image_scale" default="" doc="size of the overlay, of the camera's (0.05, 1] (empty: the node's default)"/>
@@ -20,8 +21,10 @@
   <node pkg="vpp_perception" type="perception_node" name="vpp_perception" output="screen"
         respawn="true" respawn_delay="1">
     <remap from="camera/image_raw" to="$(arg camera)/image_raw"/>
+    <remap from="camera/depth/image_rect_raw" to="$(arg depth)"/>
     <param name="cube_config" value="$(find vision_pick_place)/config/cube.yaml"/>
     <param name="tag_config" value="$(find vision_pick_place)/config/tags.yaml"/>
+    <param name="parts_config" value="$(find vision_pick_place)/config/parts.yaml"/>
     <param if="$(eval arg('pose_method') != '')" name="pose_method" value="$(arg pose_method)"/>
     <param if="$(eval arg('segmentation') != '')" name="segmentation" value="$(arg segmentation)"/>
     <param if="$(eval arg('corners') != '')" name="corners" value="$(arg corners)"/>

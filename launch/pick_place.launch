@@ -13,6 +13,7 @@
        doc="control_msgs/GripperCommand of the gripper (the Robotiq action server's action_server_name)"/>
   <arg name="joint_states" default="joint_states" doc="sensor_msgs/JointState of the arm and the finger (iiwa_stack: /iiwa/joint_states)"/>
   <arg name="camera" default="camera" doc="namespace of the wrist camera's image_raw and camera_info"/>
+  <arg name="depth" default="$(arg camera)/depth/image_rect_raw" doc="the wrist camera's depth registered to its colour (16UC1 mm or 32FC1 m), camera_info beside it (a RealSense D405: $(arg camera)/aligned_depth_to_color/image_raw)"/>
   <arg name="rviz" default="false" doc="open rviz on the cell"/>
   <arg name="camera_mount" default="" doc="hand-eye calibration file (make handeye writes one): its camera mount replaces the URDF's in the task and in robot_description (empty: the URDF's)"/>
   <arg name="camera_mount_error" default="" doc="robot:=sim: 'tx ty tz roll pitch yaw' (mm, deg), the simulated camera off its URDF mount (empty: sim.yaml's)"/>
@@ -49,6 +50,7 @@
   <include file="$(find vision_pick_place)/launch/perception.launch">
     <arg name="sim" value="false"/>
     <arg name="camera" value="$(arg camera)"/>
+    <arg name="depth" value="$(arg depth)"/>
     <arg name="pose_method" value="$(arg pose_method)"/>
     <arg name="debug_image_rate" value="$(eval arg('image_rate') if arg('record_images') else '')"/>
     <arg name="debug_image_scale" value="$(eval arg('image_scale') if arg('record_images') else '')"/>

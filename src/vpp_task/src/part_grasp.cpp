@@ -23,7 +23,7 @@ ObjectFace levelBox(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x,
 }  // namespace
 
 PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
-                          double surface_z, const PartGraspLimits& limits) {
+                          double surface_z, double yaw, const PartGraspLimits& limits) {
   PartGraspBox out;
   const std::vector<Eigen::Vector3d> hull = part.hullPoints();
   double top = -1e9;
@@ -39,6 +39,7 @@ PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry
       across = part_axis.cross(Eigen::Vector3d::UnitZ()).normalized();  // lying: across its diameter
     } else if (part.shape == "cylinder" && std::abs(part_axis.z()) > 1 - 1e-3) {
       across.z() = 0;  // upright: any level axis is across it
+      if (std::isfinite(yaw)) across = Eigen::Vector3d(std::sin(yaw), -std::cos(yaw), 0);  // x at yaw
       if (across.norm() < 1e-6) across = Eigen::Vector3d::UnitX();
       across.normalize();
     }

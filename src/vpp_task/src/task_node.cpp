@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "format.h"
 #include "vpp_motion/collision_model.h"
 #include "vpp_ros/node_main.h"
 #include "vpp_task/grasp.h"
@@ -35,6 +36,7 @@
 #include "vpp_world/camera_mount.h"
 #include "vpp_world/cube_model.h"
 #include "vpp_world/gripper_rating.h"
+#include "vpp_world/part_model.h"
 #include "vpp_world/scene_spec.h"
 #include "vpp_world/tag_model.h"
 #include "vpp_world/task_config.h"
@@ -61,6 +63,7 @@ class TaskNode : public vpp_task::TaskPorts {
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         config_(vpp_world::loadTaskConfig(config_dir + "/task.yaml")),
         tags_(vpp_world::loadTagSpec(config_dir + "/tags.yaml")),
+        parts_(vpp_world::loadPartCatalogue(config_dir + "/parts.yaml")),
         tf_listener_(tf_buffer_),
         calls_(params.number("service_timeout"), kMaxAbandonedCalls, "task"),
         joints_(nh, params.text("finger_joint"), config_.joint_state_max_age),
@@ -69,7 +72,8 @@ class TaskNode : public vpp_task::TaskPorts {
             nh, params.text("gripper_action"),
             {params.number("grip_force"), config_.gripper_result_timeout, config_.hold_slip}, joints_,
             phases_, [this] { poll(); }, [this](double gap) { onHold(gap); }),
-        perception_(nh, config_, tags_, params.number("dark_frame_wait"), calls_, phases_, arm_, tf_buffer_),
+        perception_(nh, config_, tags_, parts_, params.number("dark_frame_wait"), calls_, phases_, arm_,
+                    tf_buffer_),
         motion_({params.number("line_speed_scale"), config_.back_off}, tool_kin_, calls_, joints_, arm_,
                 gripper_, phases_, [this](const std::string& s, const std::string& m) { feedback(s, m); }),
         servo_(nh, {params.number("servo_rms_px"), params.number("servo_timeout"), config_.servo_lost_frames},
@@ -259,9 +263,26 @@ class TaskNode : public vpp_task::TaskPorts {
     motion_.setObstacles(objects);
   }
   vpp_task::ServoOutcome servo(const vpp_task::ObjectFace& face, const Eigen::Isometry3d& pregrasp) override {
+    if (perception_.part()) return servoOnModel(pregrasp);
     const ServoRun r = servo_.run(face, pregrasp);
     return {r.final_rms_px, r.iterations, r.moved};
   }
+  // A part's second look is position-based, on its tracked model: the look from the pre-grasp
+  // put the pre-grasp at `pregrasp`; the arm moves there unless already within 1.5 mm and 1 deg,
+  // and the sequence's second look then gives the pose the approach uses.
+  vpp_task::ServoOutcome servoOnModel(const Eigen::Isometry3d& pregrasp) {
+    const Eigen::Isometry3d tool = tool_kin_.tipPose(joints());
+    const double off = (tool.translation() - pregrasp.translation()).norm();
+    const double turn = Eigen::AngleAxisd(tool.linear().transpose() * pregrasp.linear()).angle();
+    if (off < kModelServoMetres && turn < kModelServoRadians) return {0, 0, false};
+    feedback("servo",
+             vpp_task::detail::format("PBVS on the tracked model: %.1f mm, %.1f deg to the pre-grasp",
+                                      off * 1e3, turn * 180 / M_PI));
+    moveTool(pregrasp, 0, "PBVS to the pre-grasp");
+    return {0, 1, true};
+  }
+  static constexpr double kModelServoMetres = 0.0015, kModelServoRadians = M_PI / 180;
+
   void stop() override { arm_.stop(); }
   void closingOn(const vpp_task::HeldObject& object) override { record_.setHeld(object); }
   void feedback(const std::string& state, const std::string& msg) override {
@@ -321,6 +342,10 @@ class TaskNode : public vpp_task::TaskPorts {
                                 "vpp_motion/plan_cartesian", "vpp_motion/limits"})
       if (!ros::service::waitForService(service, ros::Duration(dependency_timeout_)))
         throw Failure(Outcome::kNotReady, std::string("service ") + service + " is not up" + after);
+    if (perception_.part() &&
+        !ros::service::waitForService("perception/detect_parts", ros::Duration(dependency_timeout_)))
+      throw Failure(Outcome::kNotReady, "service perception/detect_parts is not up" + after +
+                                            " (perception_node serves it with ~parts_config)");
     // The motion node's acceleration ranks the grasps by their moves' times, and its margin
     // is kept at the pre-grasp.
     vpp_msgs::MotionLimits limits;
@@ -355,6 +380,20 @@ class TaskNode : public vpp_task::TaskPorts {
     bool put_down_failed = false;
     int target = PerceptionClient::kAnyObject;
     try {
+      if (!goal->object.empty()) {
+        const vpp_world::PartSpec* part = parts_.find(goal->object);
+        if (!part) {
+          std::string kinds;
+          for (const auto& p : parts_.parts) kinds += (kinds.empty() ? "" : ", ") + p.name;
+          throw Failure(Outcome::kInvalidGoal,
+                        "object '" + goal->object + "' is no part of config/parts.yaml (" + kinds + ")");
+        }
+        if (goal->use_tag || goal->onto_cube)
+          throw Failure(Outcome::kInvalidGoal,
+                        "a goal naming a part (object) is not one with use_tag or onto_cube");
+        perception_.setPart(part, goal->yaw);
+        g.named_cube = true;
+      }
       if (goal->use_tag) {
         target = perception_.tagObject(goal->tag_id);
         if (target < 0)
@@ -393,6 +432,7 @@ class TaskNode : public vpp_task::TaskPorts {
       cancellable_ = false;
       motion_.setObstacles({});
       if (r.success) r.message += " in " + region;
+      if (r.success && !goal->object.empty()) r.message = goal->object + ": " + r.message;
       if (r.success && goal->use_tag)
         r.message = tags_.objectName(target) + " (tag " + std::to_string(goal->tag_id) + ") " + r.message;
     } catch (const std::exception& ex) {
@@ -404,6 +444,7 @@ class TaskNode : public vpp_task::TaskPorts {
       r.message = ex.what();
     }
     perception_.setTarget(PerceptionClient::kAnyObject);
+    perception_.setPart(nullptr);
     // Nothing is left in the fingers at a goal's end: a failure while holding puts it down.
     if (!r.success && record_.held() && !put_down_failed) {
       std::string why;
@@ -442,6 +483,7 @@ class TaskNode : public vpp_task::TaskPorts {
   vpp_world::SceneSpec scene_;
   vpp_world::TaskConfig config_;
   vpp_world::TagSpec tags_;
+  vpp_world::PartCatalogue parts_;
   vpp_task::SequenceConfig sequence_config_;
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;

@@ -57,6 +57,9 @@ TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
   EXPECT_NEAR(g.face.size.y(), 0.040, 1e-6);
   EXPECT_NEAR(g.face.size.z(), 0.070, 1e-6);
   EXPECT_NEAR(g.face.grip_height, 0.050, 1e-6);  // the highest grasp; the palm clears the top by 20 mm
+  // Standing, it has every yaw: the one asked.
+  const auto turned = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, 1.0), 0.8, -0.6);
+  EXPECT_NEAR(vpp_task::faceYaw(turned.face.pose), -0.6, 1e-9);
 }
 
 TEST(PartGrasp, LyingCylinderClosesSquareToItsAxis) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <string>
 
 #include "vpp_task/grasp.h"
@@ -28,12 +29,13 @@ struct PartGraspBox {
 
 // The grasp whose centre is highest above the surface (at `surface_z`, world) among those
 // closing level, no wider than the stroke allows and low enough for the palm to clear the part's
-// top. A cylinder closes across its diameter along whichever level axis is square to its own.
+// top. A cylinder closes across its diameter along whichever level axis is square to its own;
+// standing, it has every yaw: its box's x is at `yaw` (rad) when that is given.
 // The box: x = y x z, y the closing axis (level), z down; size: along x the part's reach from
 // the grasp (twice, and wider than y), the grasp's width, the part's top above the surface;
 // its centre over the grasp's, its grip height where the pads close.
 PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
-                          double surface_z, const PartGraspLimits& limits = {});
+                          double surface_z, double yaw = std::nan(""), const PartGraspLimits& limits = {});
 
 // The box bounding the part in world, level, axes along its footprint's (the part frame's axis
 // nearest level), bottom on the surface: what neighbours keep clear of.

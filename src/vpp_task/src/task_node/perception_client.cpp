@@ -2,11 +2,13 @@
 
 #include <tf2_eigen/tf2_eigen.h>
 #include <vpp_msgs/DetectCubes.h>
+#include <vpp_msgs/DetectParts.h>
 
 #include <algorithm>
 #include <cmath>
 
 #include "vpp_task/node/service_call.h"
+#include "vpp_task/part_grasp.h"
 #include "vpp_task/sequence.h"
 
 namespace vpp_task_node {
@@ -34,11 +36,12 @@ vpp_task::ObjectFace objectFace(const vpp_msgs::CubeFace& f, const Eigen::Isomet
 }
 
 PerceptionClient::PerceptionClient(ros::NodeHandle& nh, const vpp_world::TaskConfig& config,
-                                   const vpp_world::TagSpec& tags, double dark_frame_wait,
-                                   vpp_ros::BoundedCalls& calls, PhaseTimes& phases, const ArmClient& arm,
-                                   tf2_ros::Buffer& tf)
+                                   const vpp_world::TagSpec& tags, const vpp_world::PartCatalogue& parts,
+                                   double dark_frame_wait, vpp_ros::BoundedCalls& calls, PhaseTimes& phases,
+                                   const ArmClient& arm, tf2_ros::Buffer& tf)
     : config_(config),
       tags_(tags),
+      parts_(parts),
       dark_frame_wait_(dark_frame_wait),
       calls_(calls),
       phases_(phases),
@@ -50,6 +53,7 @@ PerceptionClient::PerceptionClient(ros::NodeHandle& nh, const vpp_world::TaskCon
 vpp_task::ObjectFace PerceptionClient::detect(const std::string& what,
                                               const std::vector<Eigen::Vector3d>& placed,
                                               const Eigen::Vector3d* near) {
+  if (part_) return detectPart(what, placed, near);
   const ros::Time asked = ros::Time::now();
   std::string why;
   bool answered = false, dark = false;
@@ -114,6 +118,87 @@ vpp_task::ObjectFace PerceptionClient::detect(const std::string& what,
                                                       " s (" + why + ")");
   const std::string message =
       what + ": no cube seen in " + std::to_string(config_.detection_attempts) + " frames (" + why + ")";
+  if (answered) throw vpp_task::NoObjectSeen(message);
+  throw TaskFailure(Outcome::kPerceptionFailed, message);
+}
+
+vpp_task::ObjectFace PerceptionClient::detectPart(const std::string& what,
+                                                  const std::vector<Eigen::Vector3d>& placed,
+                                                  const Eigen::Vector3d* near) {
+  const ros::Time asked = ros::Time::now();
+  std::string why;
+  bool answered = false;
+  for (int attempt = 0; attempt < config_.detection_attempts; ++attempt) {
+    const double t0 = now();
+    vpp_msgs::DetectParts s;
+    s.request.timeout = std::min(config_.detection_timeout, 0.5 * calls_.timeout());
+    s.request.not_before = asked;
+    s.request.refine = {part_->name};
+    callService(calls_, "perception/detect_parts", s, what);
+    phases_.s[kPerception] += now() - t0;
+    const auto& d = s.response.detections;
+    if (!s.response.success) {
+      why = s.response.message;
+      answered = answered || d.status == vpp_msgs::PartDetections::NO_OBJECT;
+      continue;
+    }
+    if (d.header.stamp < asked) {
+      why = "only frames from before the request";
+      continue;
+    }
+    // Where each object stands: on the support plane found, under its footprint's centre.
+    const auto surfaceAt = [&](double x, double y) {
+      return (d.plane[3] - d.plane[0] * x - d.plane[1] * y) / d.plane[2];
+    };
+    faces_seen_.clear();
+    int chosen = -1;
+    double chosen_d = 1e9;
+    std::string not_taken =
+        "no " + part_->name + " among the " + std::to_string(d.objects.size()) + " objects seen";
+    for (const auto& o : d.objects) {
+      const double surface = surfaceAt(o.footprint_centre.x, o.footprint_centre.y);
+      const vpp_world::PartSpec* kind = o.kind.empty() ? nullptr : parts_.find(o.kind);
+      if (!kind) {
+        faces_seen_.push_back(vpp_task::footprintBox({o.footprint_centre.x, o.footprint_centre.y, surface},
+                                                     o.footprint_yaw, o.footprint.x, o.footprint.y,
+                                                     o.footprint.z));
+        continue;
+      }
+      const Eigen::Isometry3d pose = toEigen(o.world_pose);
+      if (o.kind != part_->name || !o.refined) {
+        faces_seen_.push_back(vpp_task::partBounds(*kind, pose, surface));
+        continue;
+      }
+      const vpp_task::PartGraspBox g = vpp_task::partGraspBox(*kind, pose, surface, part_yaw_);
+      if (!g.ok) {
+        faces_seen_.push_back(vpp_task::partBounds(*kind, pose, surface));
+        not_taken = part_->name + " seen, but " + g.why;
+        continue;
+      }
+      faces_seen_.push_back(g.face);
+      const Eigen::Vector3d c = g.face.centre();
+      if (std::any_of(placed.begin(), placed.end(),
+                      [&](const Eigen::Vector3d& p) { return (p - c).norm() < 0.03; })) {
+        not_taken = "only " + part_->name + "s already placed";
+        continue;
+      }
+      const double dist = near ? (c - *near).norm() : 0;
+      if (chosen < 0 || dist < chosen_d) chosen = static_cast<int>(faces_seen_.size()) - 1, chosen_d = dist;
+    }
+    if (chosen < 0) {
+      why = not_taken;
+      answered = true;
+      continue;
+    }
+    servo_object_ = servo_tag_ = -1;
+    last_look_.reset();  // no cube faces to servo on
+    ROS_INFO("task: %s: %s at %.3f %.3f %.3f (%zu objects in view, tracker %.2f s)", what.c_str(),
+             part_->name.c_str(), faces_seen_[chosen].centre().x(), faces_seen_[chosen].centre().y(),
+             faces_seen_[chosen].centre().z(), d.objects.size(), d.refine_time);
+    return faces_seen_[chosen];
+  }
+  const std::string message = what + ": no " + part_->name + " seen in " +
+                              std::to_string(config_.detection_attempts) + " frames (" + why + ")";
   if (answered) throw vpp_task::NoObjectSeen(message);
   throw TaskFailure(Outcome::kPerceptionFailed, message);
 }

@@ -19,6 +19,7 @@
 #include "vpp_task/node/arm_client.h"
 #include "vpp_task/node/phases.h"
 #include "vpp_world/camera_model.h"
+#include "vpp_world/part_model.h"
 #include "vpp_world/tag_model.h"
 #include "vpp_world/task_config.h"
 
@@ -29,11 +30,18 @@ class PerceptionClient {
   static constexpr int kAnyObject = -1, kMarkedOnly = -2;
 
   PerceptionClient(ros::NodeHandle& nh, const vpp_world::TaskConfig& config, const vpp_world::TagSpec& tags,
-                   double dark_frame_wait, vpp_ros::BoundedCalls& calls, PhaseTimes& phases,
-                   const ArmClient& arm, tf2_ros::Buffer& tf);
+                   const vpp_world::PartCatalogue& parts, double dark_frame_wait,
+                   vpp_ros::BoundedCalls& calls, PhaseTimes& phases, const ArmClient& arm,
+                   tf2_ros::Buffer& tf);
 
   // The goal's tagged object (use_tag), or kAnyObject: the only one detect sees.
   void setTarget(int tagged_object) { target_ = tagged_object; }
+  // The goal's part (PickPlace's `object`), or null: detect then asks perception/detect_parts
+  // and returns that part's grasp as a box (vpp_task::partGraspBox); every object seen in
+  // depth, parts and unknown ones, is in facesSeen as its box.
+  // `yaw`: the goal's, which a part with every yaw (a standing cylinder) is seen at.
+  void setPart(const vpp_world::PartSpec* part, double yaw = 0) { part_ = part, part_yaw_ = yaw; }
+  const vpp_world::PartSpec* part() const { return part_; }
   // The chosen face in world from a fresh frame (rendered after the call: an image
   // already on its way may predate the last change); up to detection_attempts frames
   // before giving up (dark frames waited out up to dark_frame_wait). Objects within 3 cm
@@ -62,11 +70,14 @@ class PerceptionClient {
 
  private:
   void onCameraInfo(const sensor_msgs::CameraInfo::ConstPtr& m);
+  vpp_task::ObjectFace detectPart(const std::string& what, const std::vector<Eigen::Vector3d>& placed,
+                                  const Eigen::Vector3d* near);
   void rememberFaces(const vpp_msgs::CubeDetections& d, const Eigen::Isometry3d& camera);
   Eigen::Isometry3d cameraInWorld(const std_msgs::Header& h);
 
   const vpp_world::TaskConfig& config_;
   const vpp_world::TagSpec& tags_;
+  const vpp_world::PartCatalogue& parts_;
   const double dark_frame_wait_;
   vpp_ros::BoundedCalls& calls_;
   PhaseTimes& phases_;
@@ -76,6 +87,8 @@ class PerceptionClient {
   std::mutex mutex_;  // intrinsics_
   vpp_world::PinholeIntrinsics intrinsics_;
   int target_ = kAnyObject;
+  const vpp_world::PartSpec* part_ = nullptr;
+  double part_yaw_ = 0;
   int servo_object_ = -1, servo_tag_ = -1;
   std::vector<vpp_task::ObjectFace> faces_seen_;
   vpp_msgs::CubeDetections::ConstPtr last_look_;  // the last detect's frame that gave a face
