@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-parts bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -141,6 +141,8 @@ TASK_SUFFIX ?=
 TAGGED ?= 0
 # BOXES=N: and N tagged boxes (40 x 60 x 30 mm), the goal naming one of the tagged objects.
 BOXES ?= 0
+# PARTS=all (or kinds, comma separated): one part without markers a trial, named by the goal.
+PARTS ?=
 SHARDS ?= 4
 TRIALS_PARTS = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),20)
 TRIALS_TASK = $(if $(filter command line environment,$(origin TRIALS)),$(TRIALS),50)
@@ -148,7 +150,14 @@ bench-task: build
 	@mkdir -p $(RESULTS)/bench/task
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
 	  --jobs $(JOBS) --backend $(BACKEND) --shards $(SHARDS) --out $(RESULTS)/bench/task$(TASK_SUFFIX) \
-	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)" --tagged $(TAGGED) --boxes $(BOXES)
+	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)" --tagged $(TAGGED) --boxes $(BOXES) \
+	  --parts "$(PARTS)"
+
+# Parts without markers: bench-task with every part kind in turn, one part a trial.
+bench-parts: build
+	@mkdir -p $(RESULTS)/bench/parts
+	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
+	  --jobs $(JOBS) --out $(RESULTS)/bench/parts --parts all
 
 # Clutter: SCENES scenes of 3 to 6 cubes (centres >= 6.5 cm apart), each cleared by one
 # all_cubes goal into a row; ground truth judges placements and disturbed neighbours.

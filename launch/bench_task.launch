@@ -12,6 +12,7 @@
   <arg name="regions" default="table_spot,bowl,shelf"/>
   <arg name="tagged" default="0" doc="0: one marked cube a trial; N: a marked cube and N tagged cubes, the goal naming a tagged one by tag id"/>
   <arg name="boxes" default="0" doc="N tagged boxes a trial beside them; the goal names one of the tagged cubes and boxes"/>
+  <arg name="parts" default="" doc="part kinds (comma separated, or all): one part a trial, named by the goal's object (empty: cubes)"/>
   <arg name="camera_mount" default="" doc="hand-eye calibration file (empty: the URDF's mount)"/>
   <arg name="camera_mount_error" default="" doc="the simulated camera off its mount (empty: sim.yaml's)"/>
   <include file="$(find vision_pick_place)/launch/pick_place.launch">
@@ -28,5 +29,6 @@
     <param name="regions" value="$(arg regions)"/>
     <param name="tagged" value="$(arg tagged)"/>
     <param name="boxes" value="$(arg boxes)"/>
+    <param name="parts" value="$(arg parts)"/>
   </node>
 </launch>

@@ -36,7 +36,7 @@ def cell_command(args, k, stride, port, count):
             "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count,
             "camera_mount:=%s" % (os.path.abspath(args.camera_mount) if args.camera_mount else ""),
             "camera_mount_error:=%s" % args.camera_mount_error, "tagged:=%d" % args.tagged,
-            "boxes:=%d" % args.boxes]
+            "boxes:=%d" % args.boxes, "parts:=%s" % args.parts]
 
 
 def cell_env(port):
@@ -99,7 +99,8 @@ def run_slurm(args):
                                                       "--shards", str(args.shards), "--out", args.out,
                                                       "--camera-mount", args.camera_mount,
                                                       "--camera-mount-error", args.camera_mount_error,
-                                                      "--tagged", str(args.tagged), "--boxes", str(args.boxes)])]
+                                                      "--tagged", str(args.tagged), "--boxes", str(args.boxes),
+                                                      "--parts", args.parts])]
     print("bench_task: submitting %d shards: %s" % (len(shards), " ".join(cmd[:7])), flush=True)
     rc = subprocess.call(cmd, stdout=subprocess.DEVNULL)
     ok = rc == 0
@@ -172,6 +173,7 @@ def summarise(rows, wall_s, args):
                              "median_place_err_mm": median(f("place_err_mm", [r for r in ok
                                                                               if r.get("object") == kind]))}
                       for kind in sorted({r.get("object", "marked") for r in rows})},
+        "parts": parts_summary(rows, ok) if args.parts else None,
         "failures": failures,
         "failures_by_code": count_codes([r for r in rows if r["success"] != "1"]),
         "by_region": {reg: {"trials": sum(r["region"] == reg for r in rows),
@@ -179,6 +181,21 @@ def summarise(rows, wall_s, args):
                             "median_cycle_s": median(f("cycle_s", [r for r in ok if r["region"] == reg]))}
                       for reg in sorted({r["region"] for r in rows})},
     }
+
+
+def parts_summary(rows, ok):
+    """Per part kind (the `object` column): trials, placed with Wilson's 95 % interval, false
+    successes and the placement's medians (ground truth; the pose at q_ob is bench-part-pose's)."""
+    out = {}
+    for kind in sorted({r["object"] for r in rows}):
+        rs, placed = [r for r in rows if r["object"] == kind], [r for r in ok if r["object"] == kind]
+        out[kind] = {"trials": len(rs), "placed": len(placed), "success_ci95": wilson_interval(len(placed), len(rs)),
+                     "false_successes": sum(r["false_success"] == "1" for r in rs),
+                     "place_err_mm_median": median([float(r["place_err_mm"]) for r in placed]),
+                     "yaw_err_deg_median": median([float(r["yaw_err_deg"]) for r in placed]),
+                     "median_cycle_s": median([float(r["cycle_s"]) for r in placed]),
+                     "faces": sorted({r["top_face"] for r in rs})}
+    return out
 
 
 def plot(rows, out):
@@ -258,6 +275,9 @@ def main():
     ap.add_argument("--boxes", type=int, default=0,
                     help="N tagged boxes (40 x 60 x 30 mm) a trial beside them, the goal naming one of the tagged "
                          "cubes and boxes")
+    ap.add_argument("--parts", default="",
+                    help="part kinds (config/parts.yaml, comma separated, or all): a trial is one part alone, "
+                         "named by the goal's object, kind trial mod their number; empty: cubes")
     ap.add_argument("--slurm-cpus", type=int, default=1, help="slurm: --cpus-per-task of each shard")
     ap.add_argument("--run-shard", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--summarise-only", action="store_true",
@@ -310,6 +330,11 @@ def main():
     for reg, v in s["by_region"].items():
         print("%-22s %d / %d placed, median %s s" % ("  " + reg, v["successes"], v["trials"],
                                                     fmt(v["median_cycle_s"], ".2f")))
+    for kind, v in (s["parts"] or {}).items():
+        lo, hi = v["success_ci95"]
+        print("%-22s %d / %d placed (Wilson %.1f to %.1f %%), median %s mm, %s deg, %s s" % (
+            "  " + kind, v["placed"], v["trials"], 100 * lo, 100 * hi, fmt(v["place_err_mm_median"], ".2f"),
+            fmt(v["yaw_err_deg_median"], ".2f"), fmt(v["median_cycle_s"], ".2f")))
     for cause, n in sorted(s["failures"].items(), key=lambda kv: -kv[1]):
         print("  failure x%d: %s" % (n, cause))
     cells_used = "%d Slurm shards" % args.shards if args.backend == "slurm" else "%d cells" % args.jobs

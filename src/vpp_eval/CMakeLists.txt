@@ -9,7 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 # Evaluation code: it may read the simulator's ground truth; the product never links it.
-find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_msgs control_msgs roscpp
+find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_task vpp_msgs control_msgs roscpp
   actionlib sensor_msgs std_srvs tf2_ros tf2_eigen camera_calibration_parsers)
 find_package(Eigen3 REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
@@ -19,7 +19,7 @@ find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES vpp_eval_path_check
-  CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_msgs control_msgs roscpp actionlib sensor_msgs
+  CATKIN_DEPENDS vpp_world vpp_ros vpp_sim vpp_perception vpp_motion vpp_task vpp_msgs control_msgs roscpp actionlib sensor_msgs
     std_srvs tf2_ros tf2_eigen camera_calibration_parsers
 )
 

@@ -14,6 +14,7 @@
   <depend>vpp_sim</depend>
   <depend>vpp_perception</depend>
   <depend>vpp_motion</depend>
+  <depend>vpp_task</depend>
   <depend>vpp_msgs</depend>
   <depend>control_msgs</depend>
   <depend>roscpp</depend>

@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
   std::vector<double> detect_ms;
   for (size_t pi = 0; pi < parts.parts.size(); ++pi) {
     const vpp_world::PartSpec& part = parts.parts[pi];
-    const auto symmetries = vpp_eval::partSymmetries(part);
+    const auto symmetries = part.symmetries;
     const std::string cao = config + "/parts/" + part.name + ".cao";
     for (int t = 0; t < trials; ++t) {
       const uint32_t s = seed * 100003u + static_cast<uint32_t>(pi * 10007 + t);

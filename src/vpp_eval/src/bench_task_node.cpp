@@ -7,7 +7,10 @@
 //   first + stride, ...), ~regions (comma separated; default table_spot,bowl,shelf),
 //   ~tagged (0: one marked cube a trial; N > 0: a marked cube and N tagged cubes, the goal
 //   naming one tagged cube by a random one of its tags, judged on that cube), ~free_place
-//   (with tagged cubes: redraw a scene with a cube within 8 cm of the target; default true)
+//   (with tagged cubes: redraw a scene with a cube within 8 cm of the target; default true),
+//   ~parts (comma separated kinds of config/parts.yaml, or "all": a trial is one part alone, of
+//   kind trial mod their number, on a random resting face, named by the goal's `object` and
+//   judged by vpp_eval::judgePartPlacement; empty: cubes)
 #include <actionlib/client/simple_action_client.h>
 #include <control_msgs/FollowJointTrajectoryActionGoal.h>
 #include <control_msgs/GripperCommandActionResult.h>
@@ -27,12 +30,14 @@
 #include "vpp_eval/bench_shard.h"
 #include "vpp_eval/csv.h"
 #include "vpp_eval/ground_truth.h"
+#include "vpp_eval/part_placement.h"
 #include "vpp_eval/placement_judge.h"
 #include "vpp_eval/scene_watch.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/time_parameterization.h"
 #include "vpp_world/camera_model.h"
 #include "vpp_world/gripper_rating.h"
+#include "vpp_world/part_model.h"
 #include "vpp_world/scene_spec.h"
 #include "vpp_world/tag_model.h"
 
@@ -147,6 +152,23 @@ int main(int argc, char** argv) {
   }
   std::vector<std::string> regions;
   if (!vpp_eval::readRegions(pnh, scene, "bench_task", &regions)) return 1;
+  const auto part_catalogue = vpp_world::loadPartCatalogue(config_dir + "/parts.yaml");
+  std::string part_list;
+  pnh.param<std::string>("parts", part_list, "");
+  std::vector<std::string> kinds = vpp_eval::splitCommas(part_list);
+  if (part_list == "all") {
+    kinds.clear();
+    for (const auto& p : part_catalogue.parts) kinds.push_back(p.name);
+  }
+  for (const auto& k : kinds)
+    if (!part_catalogue.find(k)) {
+      ROS_FATAL("bench_task: ~parts: no part '%s' in config/parts.yaml", k.c_str());
+      return 1;
+    }
+  if (!kinds.empty() && tagged + boxes > 0) {
+    ROS_FATAL("bench_task: ~parts is not with ~tagged or ~boxes");
+    return 1;
+  }
   actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", true);
   if (!vpp_eval::awaitCell(task, "bench_task")) return 1;
   std::string urdf;
@@ -201,8 +223,11 @@ int main(int argc, char** argv) {
     std::mt19937 rng(seq);
     const std::string region = regions[std::uniform_int_distribution<size_t>(0, regions.size() - 1)(rng)];
     const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    const vpp_world::PartSpec* part =
+        kinds.empty() ? nullptr : part_catalogue.find(kinds[trial % kinds.size()]);
     vpp_msgs::SpawnCubes spawn;
     spawn.request.count = 1 + tagged + boxes;
+    if (part) spawn.request.parts = {part->name};
     spawn.request.tagged = tagged;
     spawn.request.boxes = boxes;
     spawn.request.region = "table";
@@ -216,7 +241,8 @@ int main(int argc, char** argv) {
         named >= 0 ? tags.tagId(named, static_cast<vpp_world::CubeFace>(std::uniform_int_distribution<int>(
                                            0, vpp_world::kNumFaces - 1)(rng)))
                    : -1;
-    const std::string body = "cube_" + std::to_string(named >= 0 ? scene.cube_pool + named : 0);
+    const std::string body =
+        part ? part->name + "_0" : "cube_" + std::to_string(named >= 0 ? scene.cube_pool + named : 0);
     const auto wall0 = std::chrono::steady_clock::now();
     // With neighbours, the place is kept free: a scene with another cube within the spawn's
     // 8 cm separation of the target (table_spot is 3.5 cm past the spawn region's edge) is
@@ -246,8 +272,9 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < spawn.response.names.size(); ++i)
       if (spawn.response.names[i] == body) tf2::fromMsg(spawn.response.poses[i], spawned);
     const int top =
-        (named >= 0 ? vpp_eval::judgeTaggedPlacement({spawned}, tags, spawned.translation(), 0, named)
-                    : vpp_eval::judgePlacement({spawned}, cube, spawned.translation(), 0))
+        (part ? vpp_eval::judgePartPlacement(*part, spawned, spawned, spawned.translation(), 0, cube.edge)
+         : named >= 0 ? vpp_eval::judgeTaggedPlacement({spawned}, tags, spawned.translation(), 0, named)
+                      : vpp_eval::judgePlacement({spawned}, cube, spawned.translation(), 0))
             .top_face;
     const Eigen::Vector3d sx = spawned.linear().col(0);
     vpp_msgs::PickPlaceGoal goal;
@@ -255,6 +282,7 @@ int main(int argc, char** argv) {
     goal.yaw = yaw;
     goal.use_tag = named >= 0;
     goal.tag_id = tag_id;
+    if (part) goal.object = part->name;
     bound.start();
     uint64_t contacts_before = 0, contacts_after = 0;
     std::string contact;
@@ -275,15 +303,17 @@ int main(int argc, char** argv) {
     // With a named cube only it counts: another cube at the target is a failure.
     std::vector<std::string> names;
     std::vector<Eigen::Isometry3d> truth = vpp_eval::groundTruthCubes(300, &names);
-    if (named >= 0) {
+    if (named >= 0 || part) {
       std::vector<Eigen::Isometry3d> only;
       for (size_t i = 0; i < truth.size(); ++i)
         if (names[i] == body) only.push_back(truth[i]);
       truth = only;
     }
-    const auto judged = named >= 0
-                            ? vpp_eval::judgeTaggedPlacement(truth, tags, scene.places.at(region), yaw, named)
-                            : vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
+    const auto judged =
+        part         ? vpp_eval::judgePartPlacement(*part, spawned, truth.empty() ? spawned : truth[0],
+                                                    scene.places.at(region), yaw, cube.edge)
+        : named >= 0 ? vpp_eval::judgeTaggedPlacement(truth, tags, scene.places.at(region), yaw, named)
+                     : vpp_eval::judgePlacement(truth, cube, scene.places.at(region), yaw);
     if (!contacts.read(ros::Time::now(), &contacts_after, &contact)) {
       ROS_FATAL("bench_task: no ground_truth/scene_contacts from the simulator");
       return 1;
@@ -297,14 +327,16 @@ int main(int argc, char** argv) {
     vpp_eval::CsvTable::Row row;
     row << trial << spawn.request.rng_seed << region << yaw << spawned.translation().x()
         << spawned.translation().y() << std::atan2(sx.y(), sx.x())
-        << vpp_world::faceName(static_cast<vpp_world::CubeFace>(top)) << r.success << (r.success && placed)
-        << (r.success && !placed) << judged.err_m * 1e3 << judged.yaw_err * 180 / M_PI << r.total_time;
+        << (part ? "face" + std::to_string(top) : vpp_world::faceName(static_cast<vpp_world::CubeFace>(top)))
+        << r.success << (r.success && placed) << (r.success && !placed) << judged.err_m * 1e3
+        << judged.yaw_err * 180 / M_PI << r.total_time;
     for (size_t p = 0; p < 5; ++p) row << (p < r.phase_time.size() ? r.phase_time[p] : 0.0);
     row << r.ibvs_iterations << r.ibvs_final_rms_px << r.pick_attempts
         << (r.verified_err >= 0 ? r.verified_err * 1e3 : -1.0) << wall << tag_id << redraws
-        << (named < 0           ? "marked"
-            : tags.isBox(named) ? "box"
-                                : "tagged_cube")
+        << (part                ? part->name
+            : named < 0         ? std::string("marked")
+            : tags.isBox(named) ? std::string("box")
+                                : std::string("tagged_cube"))
         << b.total() << b.arm << b.gripper << b.camera << touched << vpp_eval::csvQuoted(contact)
         << vpp_eval::csvQuoted(r.message) << error_code;
     csv.write(row);

@@ -72,7 +72,7 @@ vpp_sim::Simulator* RenderedParts::sim_ = nullptr;
 
 TEST_F(RenderedParts, EachPartOnRandomFacesIsFoundAndPosedWithin1point5mmAnd1Deg) {
   for (const auto& part : scene_->parts.parts) {
-    const auto symmetries = vpp_eval::partSymmetries(part);
+    const auto symmetries = part.symmetries;
     vpp_perception::PartTracker tracker(VPP_CONFIG_DIR "/parts/" + part.name + ".cao",
                                         sim_->wristIntrinsics(), {});
     for (const uint32_t seed : {11u, 12u, 13u}) {

@@ -20,10 +20,8 @@ ObjectFace levelBox(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x,
   return f;
 }
 
-}  // namespace
-
-PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
-                          double surface_z, double yaw, const PartGraspLimits& limits) {
+PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
+                        double surface_z, double yaw, const PartGraspLimits& limits, double* grasp_height) {
   PartGraspBox out;
   const std::vector<Eigen::Vector3d> hull = part.hullPoints();
   double top = -1e9;
@@ -71,7 +69,31 @@ PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry
     out.face.grip_height = grip;
   }
   if (!out.ok) out.why = why;
+  *grasp_height = best_height;
   return out;
+}
+
+}  // namespace
+
+PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
+                          double surface_z, double yaw, const PartGraspLimits& limits) {
+  double height = 0;
+  PartGraspBox best = graspBoxAt(part, world_T_part, surface_z, yaw, limits, &height);
+  if (!std::isfinite(yaw)) return best;
+  // A pose seen is known up to the part's symmetries: of the grasps as high, the one whose box
+  // is turned nearest `yaw`.
+  const auto turn = [&](const PartGraspBox& g) {
+    return std::abs(std::remainder(faceYaw(g.face.pose) - yaw, 2 * M_PI));
+  };
+  for (size_t k = 1; k < part.symmetries.size(); ++k) {
+    Eigen::Isometry3d pose = world_T_part;
+    pose.linear() = world_T_part.linear() * part.symmetries[k];
+    double h = 0;
+    const PartGraspBox g = graspBoxAt(part, pose, surface_z, yaw, limits, &h);
+    if (!g.ok) continue;
+    if (!best.ok || h > height + 0.001 || (h > height - 0.001 && turn(g) < turn(best))) best = g, height = h;
+  }
+  return best;
 }
 
 ObjectFace partBounds(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,

@@ -73,6 +73,24 @@ TEST(PartGrasp, LyingCylinderClosesSquareToItsAxis) {
   EXPECT_NEAR(g.face.grip_height, 0.024, 1e-6);  // its axis is 20 mm up: the pads stay 4 mm above the table
 }
 
+// The hexagon's pose seen is as good turned 60 deg: with a yaw, the box nearest it.
+TEST(PartGrasp, SymmetricPartsBoxIsTheOneNearestTheYawAsked) {
+  const auto& p = *catalogue().find("hex_prism");
+  const Eigen::Isometry3d pose = resting(p, {0, 0, -1}, 0.2);
+  const auto any = vpp_task::partGraspBox(p, pose, 0.8);
+  ASSERT_TRUE(any.ok) << any.why;
+  const double seen = vpp_task::faceYaw(any.face.pose);
+  const auto near = vpp_task::partGraspBox(p, pose, 0.8, seen + M_PI / 3 + 0.05);
+  ASSERT_TRUE(near.ok) << near.why;
+  EXPECT_NEAR(std::remainder(vpp_task::faceYaw(near.face.pose) - seen - M_PI / 3, 2 * M_PI), 0, 1e-6);
+  EXPECT_NEAR((near.face.centre() - any.face.centre()).norm(), 0, 1e-6);
+  // The L-bracket has no symmetry: its box does not turn.
+  const auto& l = *catalogue().find("l_bracket");
+  const Eigen::Isometry3d lp = resting(l, {0, -1, 0}, 0.4);
+  const double l_yaw = vpp_task::faceYaw(vpp_task::partGraspBox(l, lp, 0.8).face.pose);
+  EXPECT_NEAR(vpp_task::faceYaw(vpp_task::partGraspBox(l, lp, 0.8, l_yaw + 2.0).face.pose), l_yaw, 1e-9);
+}
+
 TEST(PartGrasp, PartTippedOffEveryLevelGraspIsRefused) {
   const auto& p = *catalogue().find("l_bracket");
   Eigen::Isometry3d pose = resting(p, {0, -1, 0}, 0);

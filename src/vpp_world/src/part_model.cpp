@@ -332,6 +332,37 @@ std::vector<std::vector<Eigen::Vector2d>> convexPieces(const std::vector<Eigen::
   return out;
 }
 
+namespace {
+
+std::vector<Eigen::Matrix3d> symmetriesOf(const PartSpec& part) {
+  const std::vector<Eigen::Vector3d> pts = part.hullPoints();
+  auto maps = [&](const Eigen::Matrix3d& r) {
+    for (const auto& p : pts) {
+      const Eigen::Vector3d q = r * p;
+      bool found = false;
+      for (const auto& o : pts) found |= (o - q).norm() < 1e-6;
+      if (!found) return false;
+    }
+    return true;
+  };
+  std::vector<Eigen::Matrix3d> out;
+  const Eigen::Matrix3d flips[3] = {Eigen::Matrix3d::Identity(),
+                                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix(),
+                                    Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix()};
+  for (const auto& flip : flips)
+    for (int n = 1; n <= 12; ++n)
+      for (int k = 0; k < n; ++k) {
+        const Eigen::Matrix3d r =
+            Eigen::AngleAxisd(2 * M_PI * k / n, Eigen::Vector3d::UnitZ()).toRotationMatrix() * flip;
+        bool known = false;
+        for (const auto& o : out) known |= (o - r).norm() < 1e-9;
+        if (!known && maps(r)) out.push_back(r);
+      }
+  return out;
+}
+
+}  // namespace
+
 PartCatalogue loadPartCatalogue(const std::string& yaml_path) {
   const YamlReader y(yaml_path);
   PartCatalogue cat;
@@ -405,6 +436,7 @@ PartCatalogue loadPartCatalogue(const std::string& yaml_path) {
     if (part.grasps.empty()) p.fail("grasps", "needs at least one grasp");
     for (const auto& q : part.hullPoints()) part.half_extents = part.half_extents.cwiseMax(q.cwiseAbs());
     restingFaces(&part);
+    part.symmetries = symmetriesOf(part);
     if (part.resting_faces.empty()) p.fail("shape", "gives " + part.name + " no stable resting face");
     cat.parts.push_back(part);
   }

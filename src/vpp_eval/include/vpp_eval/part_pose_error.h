@@ -11,10 +11,6 @@
 
 namespace vpp_eval {
 
-// The rotations (part frame) that map the part's hull points onto themselves: turns about
-// z by 2 pi k / n (n up to 12) and those after a half turn about x or y.
-std::vector<Eigen::Matrix3d> partSymmetries(const vpp_world::PartSpec& part);
-
 struct PartPoseError {
   double position = 0;  // m
   double angle = 0;     // rad

@@ -30,7 +30,9 @@ struct PartGraspBox {
 // The grasp whose centre is highest above the surface (at `surface_z`, world) among those
 // closing level, no wider than the stroke allows and low enough for the palm to clear the part's
 // top. A cylinder closes across its diameter along whichever level axis is square to its own;
-// standing, it has every yaw: its box's x is at `yaw` (rad) when that is given.
+// standing, it has every yaw: its box's x is at `yaw` (rad) when that is given. With `yaw`, the
+// pose is taken up to the part's symmetries: of the grasps as high, the one turned nearest it
+// (a symmetric part's yaw is known only up to them).
 // The box: x = y x z, y the closing axis (level), z down; size: along x the part's reach from
 // the grasp (twice, and wider than y), the grasp's width, the part's top above the surface;
 // its centre over the grasp's, its grip height where the pads close.

@@ -74,6 +74,10 @@ struct PartSpec {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // kg m^2, about the centre of mass
   std::vector<RestingFace> resting_faces;             // stable only, by kind
   Eigen::Vector3d half_extents{0, 0, 0};              // of its axis-aligned bounding box, about the origin
+  // The rotations (part frame) that map its hull points onto themselves, the identity first: turns
+  // about z by 2 pi k / n (n up to 12) and those after a half turn about x or y. A pose is known
+  // only up to these.
+  std::vector<Eigen::Matrix3d> symmetries;
   // Points sampled on the surface (cylinders as rings of kRingSegments): the hull's input.
   // `axes`: beside each point, the axis of the cylinder whose ring it is on (zero for a corner).
   std::vector<Eigen::Vector3d> hullPoints(std::vector<Eigen::Vector3d>* axes = nullptr) const;
@@ -91,7 +95,7 @@ struct PartCatalogue {
 };
 
 constexpr int kRingSegments = 32;
-constexpr const char* kDepthOnly = "depth_only";      // a cylinder's facets wherever it is made polygons
+constexpr const char* kDepthOnly = "depth_only";  // a cylinder's facets wherever it is made polygons
 constexpr double kMinTipAngle = 0.17;  // rad (about 10 deg): a face tipped over by less is not a resting face
 
 // Reads and validates config/parts.yaml; throws ConfigError naming the key at fault.
