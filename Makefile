@@ -153,11 +153,13 @@ bench-task: build
 	  --camera-mount "$(CAMERA_MOUNT)" --camera-mount-error "$(MOUNT_ERROR)" --tagged $(TAGGED) --boxes $(BOXES) \
 	  --parts "$(PARTS)"
 
-# Parts without markers: bench-task with every part kind in turn, one part a trial.
+# Parts without markers: bench-task with every part kind in turn (or PARTS=kinds), one part a
+# trial. Not into the bowl by default: its final look merges the part with the bowl's wall.
+PART_REGIONS ?= table_spot,shelf
 bench-parts: build
 	@mkdir -p $(RESULTS)/bench/parts
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
-	  --jobs $(JOBS) --out $(RESULTS)/bench/parts --parts all
+	  --jobs $(JOBS) --out $(RESULTS)/bench/parts --parts $(or $(PARTS),all) --regions $(PART_REGIONS)
 
 # Clutter: SCENES scenes of 3 to 6 cubes (centres >= 6.5 cm apart), each cleared by one
 # all_cubes goal into a row; ground truth judges placements and disturbed neighbours.

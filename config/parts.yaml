@@ -35,6 +35,7 @@ parts:
       - {centre: [0.005, -0.015, 0], close_along: [0, 0, 1]}   # across its width, on the long leg
       - {centre: [-0.020, 0.005, 0], close_along: [0, 0, 1]}   # on the short leg
       - {centre: [0.005, -0.015, 0], close_along: [0, 1, 0]}   # across the long leg's thickness
+      - {centre: [0, -0.015, 0], close_along: [1, 0, 0]}       # across the long leg's length (lying flat)
   - name: t_fitting             # a solid pipe tee
     shape: tee
     radius: 0.013

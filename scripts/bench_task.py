@@ -36,7 +36,8 @@ def cell_command(args, k, stride, port, count):
             "first:=%d" % k, "stride:=%d" % stride, "count:=%d" % count,
             "camera_mount:=%s" % (os.path.abspath(args.camera_mount) if args.camera_mount else ""),
             "camera_mount_error:=%s" % args.camera_mount_error, "tagged:=%d" % args.tagged,
-            "boxes:=%d" % args.boxes, "parts:=%s" % args.parts]
+            "boxes:=%d" % args.boxes, "parts:=%s" % args.parts] + (
+                ["regions:=%s" % args.regions] if args.regions else [])
 
 
 def cell_env(port):
@@ -100,7 +101,7 @@ def run_slurm(args):
                                                       "--camera-mount", args.camera_mount,
                                                       "--camera-mount-error", args.camera_mount_error,
                                                       "--tagged", str(args.tagged), "--boxes", str(args.boxes),
-                                                      "--parts", args.parts])]
+                                                      "--parts", args.parts, "--regions", args.regions])]
     print("bench_task: submitting %d shards: %s" % (len(shards), " ".join(cmd[:7])), flush=True)
     rc = subprocess.call(cmd, stdout=subprocess.DEVNULL)
     ok = rc == 0
@@ -166,6 +167,7 @@ def summarise(rows, wall_s, args):
         "camera_mount_error": args.camera_mount_error,
         "tagged": args.tagged,
         "boxes": args.boxes,
+        "regions": args.regions or "table_spot,bowl,shelf",
         "by_object": {kind: {"trials": sum(r.get("object") == kind for r in rows),
                              "successes": sum(r.get("object") == kind for r in ok),
                              "false_successes": sum(r.get("object") == kind and r["false_success"] == "1"
@@ -278,6 +280,7 @@ def main():
     ap.add_argument("--parts", default="",
                     help="part kinds (config/parts.yaml, comma separated, or all): a trial is one part alone, "
                          "named by the goal's object, kind trial mod their number; empty: cubes")
+    ap.add_argument("--regions", default="", help="places of scene.yaml, comma separated (empty: table_spot,bowl,shelf)")
     ap.add_argument("--slurm-cpus", type=int, default=1, help="slurm: --cpus-per-task of each shard")
     ap.add_argument("--run-shard", action="store_true", help=argparse.SUPPRESS)
     ap.add_argument("--summarise-only", action="store_true",

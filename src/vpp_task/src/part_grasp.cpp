@@ -7,6 +7,8 @@ namespace vpp_task {
 
 namespace {
 
+constexpr double kAsHigh = 0.001;  // m: grasps this near in height are alike
+
 // The box of `size` whose top face is centred at `top_centre`, x along `x` (level), z down.
 ObjectFace levelBox(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x,
                     const Eigen::Vector3d& size) {
@@ -55,7 +57,9 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const Eigen::Isometry3d
       why = "every level grasp is too low for the palm to clear the part's top";
       continue;
     }
-    if (height <= best_height) continue;
+    // The highest; of those as high, the widest (a thin leg leaves the fingers little to close on).
+    if (height < best_height - kAsHigh || (height < best_height + kAsHigh && g.width <= out.face.size.y()))
+      continue;
     across.z() = 0;
     across.normalize();
     const Eigen::Vector3d x = across.cross(Eigen::Vector3d(0, 0, -1));
@@ -91,7 +95,8 @@ PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry
     double h = 0;
     const PartGraspBox g = graspBoxAt(part, pose, surface_z, yaw, limits, &h);
     if (!g.ok) continue;
-    if (!best.ok || h > height + 0.001 || (h > height - 0.001 && turn(g) < turn(best))) best = g, height = h;
+    if (!best.ok || h > height + kAsHigh || (h > height - kAsHigh && turn(g) < turn(best)))
+      best = g, height = h;
   }
   return best;
 }

@@ -49,6 +49,16 @@ TEST(PartGrasp, LBracketOnItsSideIsTakenByItsUprightLeg) {
   EXPECT_NEAR(g.face.pose.translation().z(), 0.84, 1e-9);
 }
 
+// Lying flat, the L's legs are 10 mm thick: it is taken across its long leg's 50 mm.
+TEST(PartGrasp, FlatLBracketIsTakenAcrossItsLength) {
+  const auto& p = *catalogue().find("l_bracket");
+  const auto g = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, -0.3), 0.8);
+  ASSERT_TRUE(g.ok) << g.why;
+  EXPECT_EQ(g.grasp, 3);
+  EXPECT_NEAR(g.face.size.y(), 0.050, 1e-6);
+  EXPECT_NEAR(g.face.grip_height, 0.024, 1e-6);
+}
+
 TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
   const auto& p = *catalogue().find("cylinder");
   const auto g = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, 1.0), 0.8);
@@ -94,7 +104,7 @@ TEST(PartGrasp, SymmetricPartsBoxIsTheOneNearestTheYawAsked) {
 TEST(PartGrasp, PartTippedOffEveryLevelGraspIsRefused) {
   const auto& p = *catalogue().find("l_bracket");
   Eigen::Isometry3d pose = resting(p, {0, -1, 0}, 0);
-  pose.linear() = pose.linear() * Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  pose.linear() = pose.linear() * Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
   const auto g = vpp_task::partGraspBox(p, pose, 0.8);
   EXPECT_FALSE(g.ok);
   EXPECT_NE(g.why.find("level"), std::string::npos) << g.why;

@@ -27,7 +27,8 @@ struct PartGraspBox {
   ObjectFace face;  // the grasp as a box: top face down on it, fingers across its y
 };
 
-// The grasp whose centre is highest above the surface (at `surface_z`, world) among those
+// The grasp whose centre is highest above the surface (at `surface_z`, world; of those within
+// 1 mm of it, the widest) among those
 // closing level, no wider than the stroke allows and low enough for the palm to clear the part's
 // top. A cylinder closes across its diameter along whichever level axis is square to its own;
 // standing, it has every yaw: its box's x is at `yaw` (rad) when that is given. With `yaw`, the
