@@ -32,6 +32,10 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const Eigen::Isometry3d
   const Eigen::Vector3d part_axis = r.col(2);  // a cylinder's
   double best_height = -1e9;
   std::string why = "no grasp of " + part.name + " in its definition";
+  int stage = 0;  // how far the best refused grasp got: its reason is the one told
+  const auto refuse = [&](int at, const std::string& reason) {
+    if (at >= stage) stage = at, why = reason;
+  };
   for (size_t i = 0; i < part.grasps.size(); ++i) {
     const vpp_world::PartGrasp& g = part.grasps[i];
     Eigen::Vector3d across = r * g.close_along;
@@ -44,17 +48,18 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const Eigen::Isometry3d
       across.normalize();
     }
     if (std::abs(across.z()) > limits.max_axis_tilt) {
-      why = "no grasp closes level as " + part.name + " lies";
+      refuse(1, "no grasp closes level as " + part.name + " lies");
       continue;
     }
     if (g.width > limits.max_width) {
-      why = "every level grasp is wider than the fingers open";
+      refuse(2, "every level grasp is wider than the fingers open");
       continue;
     }
     const Eigen::Vector3d centre = world_T_part * g.centre;
-    const double height = centre.z() - surface_z, grip = std::max(height, limits.min_grip_height);
-    if (top - grip > limits.palm_clearance) {
-      why = "every level grasp is too low for the palm to clear the part's top";
+    const double height = centre.z() - surface_z;
+    const double grip = std::max({height, limits.min_grip_height, top - limits.palm_clearance});
+    if (grip - std::max(height, limits.min_grip_height) > limits.max_raise + 1e-9) {
+      refuse(3, "every level grasp is too low for the palm to clear the part's top");
       continue;
     }
     // The highest; of those as high, the widest (a thin leg leaves the fingers little to close on).

@@ -66,10 +66,26 @@ TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
   expectLevelBox(g.face);
   EXPECT_NEAR(g.face.size.y(), 0.040, 1e-6);
   EXPECT_NEAR(g.face.size.z(), 0.070, 1e-6);
-  EXPECT_NEAR(g.face.grip_height, 0.050, 1e-6);  // the highest grasp; the palm clears the top by 20 mm
+  EXPECT_NEAR(g.face.grip_height, 0.055,
+              1e-6);  // the highest grasp, 5 mm up: the palm clears the top by 5 mm
   // Standing, it has every yaw: the one asked.
   const auto turned = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, 1.0), 0.8, -0.6);
   EXPECT_NEAR(vpp_task::faceYaw(turned.face.pose), -0.6, 1e-9);
+}
+
+// Standing on an end, the box is 60 mm tall: the pads close 15 mm above its middle, the palm
+// 5 mm over its top.
+TEST(PartGrasp, TallPartIsTakenHighEnoughForThePalm) {
+  const auto& p = *catalogue().find("plain_box");
+  const auto g = vpp_task::partGraspBox(p, resting(p, {0, -1, 0}, 0.2), 0.8);
+  ASSERT_TRUE(g.ok) << g.why;
+  EXPECT_NEAR(g.face.size.z(), 0.060, 1e-6);
+  EXPECT_NEAR(g.face.grip_height, 0.045, 1e-6);
+  vpp_task::PartGraspLimits low_palm;
+  low_palm.max_raise = 0.01;
+  const auto refused = vpp_task::partGraspBox(p, resting(p, {0, -1, 0}, 0.2), 0.8, std::nan(""), low_palm);
+  EXPECT_FALSE(refused.ok);
+  EXPECT_NE(refused.why.find("palm"), std::string::npos) << refused.why;
 }
 
 TEST(PartGrasp, LyingCylinderClosesSquareToItsAxis) {
@@ -80,7 +96,7 @@ TEST(PartGrasp, LyingCylinderClosesSquareToItsAxis) {
   expectLevelBox(g.face);
   EXPECT_NEAR(g.face.pose.linear().col(1).dot(pose.linear().col(2)), 0, 1e-9);
   EXPECT_NEAR(g.face.size.y(), 0.040, 1e-6);
-  EXPECT_NEAR(g.face.grip_height, 0.024, 1e-6);  // its axis is 20 mm up: the pads stay 4 mm above the table
+  EXPECT_NEAR(g.face.grip_height, 0.025, 5e-4);  // its axis 20 mm up: raised for the palm over its 40 mm (a facet)
 }
 
 // The hexagon's pose seen is as good turned 60 deg: with a yaw, the box nearest it.
@@ -104,7 +120,8 @@ TEST(PartGrasp, SymmetricPartsBoxIsTheOneNearestTheYawAsked) {
 TEST(PartGrasp, PartTippedOffEveryLevelGraspIsRefused) {
   const auto& p = *catalogue().find("l_bracket");
   Eigen::Isometry3d pose = resting(p, {0, -1, 0}, 0);
-  pose.linear() = pose.linear() * Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
+  pose.linear() =
+      pose.linear() * Eigen::AngleAxisd(0.8, Eigen::Vector3d(1, 1, 1).normalized()).toRotationMatrix();
   const auto g = vpp_task::partGraspBox(p, pose, 0.8);
   EXPECT_FALSE(g.ok);
   EXPECT_NE(g.why.find("level"), std::string::npos) << g.why;

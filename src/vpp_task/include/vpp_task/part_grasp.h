@@ -16,8 +16,11 @@ namespace vpp_task {
 struct PartGraspLimits {
   double max_width = 0.075;        // m: the stroke less the fingers' 5 mm a side (narrow_open)
   double min_grip_height = 0.024;  // m: the pads' centre above the surface (their 40 mm, 4 mm clear of it)
-  double palm_clearance = 0.035;   // m: the part's top at most this above the pads' centre (the palm)
-  double max_axis_tilt = 0.17;     // the closing axis' z component at most (about 10 deg from level)
+  // m: the part's top at most this above the pads' centre: the palm is 20 mm above it (the URDF's
+  // gripper_base), 5 mm kept, as the sequence's rule for a box (graspOffset) keeps on a cube.
+  double palm_clearance = 0.015;
+  double max_raise = 0.015;     // m: the pads' centre at most this above the grasp's, for the palm
+  double max_axis_tilt = 0.17;  // the closing axis' z component at most (about 10 deg from level)
 };
 
 struct PartGraspBox {
@@ -30,13 +33,13 @@ struct PartGraspBox {
 // The grasp whose centre is highest above the surface (at `surface_z`, world; of those within
 // 1 mm of it, the widest) among those
 // closing level, no wider than the stroke allows and low enough for the palm to clear the part's
-// top. A cylinder closes across its diameter along whichever level axis is square to its own;
-// standing, it has every yaw: its box's x is at `yaw` (rad) when that is given. With `yaw`, the
-// pose is taken up to the part's symmetries: of the grasps as high, the one turned nearest it
-// (a symmetric part's yaw is known only up to them).
-// The box: x = y x z, y the closing axis (level), z down; size: along x the part's reach from
-// the grasp (twice, and wider than y), the grasp's width, the part's top above the surface;
-// its centre over the grasp's, its grip height where the pads close.
+// top (the pads' centre raised above the grasp's by up to `max_raise` for that). A cylinder closes across its
+// diameter along whichever level axis is square to its own; standing, it has every yaw: its box's x is at
+// `yaw` (rad) when that is given. With `yaw`, the pose is taken up to the part's symmetries: of the grasps as
+// high, the one turned nearest it (a symmetric part's yaw is known only up to them). The box: x = y x z, y
+// the closing axis (level), z down; size: along x the part's reach from the grasp (twice, and wider than y),
+// the grasp's width, the part's top above the surface; its centre over the grasp's, its grip height where the
+// pads close.
 PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
                           double surface_z, double yaw = std::nan(""), const PartGraspLimits& limits = {});
 
