@@ -82,7 +82,7 @@ TEST(PartGrasp, TallPartIsTakenHighEnoughForThePalm) {
   EXPECT_NEAR(g.face.size.z(), 0.060, 1e-6);
   EXPECT_NEAR(g.face.grip_height, 0.045, 1e-6);
   vpp_task::PartGraspLimits low_palm;
-  low_palm.max_raise = 0.01;
+  low_palm.max_raise = 0.01;  // the 60 mm box needs 15
   const auto refused = vpp_task::partGraspBox(p, resting(p, {0, -1, 0}, 0.2), 0.8, std::nan(""), low_palm);
   EXPECT_FALSE(refused.ok);
   EXPECT_NE(refused.why.find("palm"), std::string::npos) << refused.why;
@@ -96,7 +96,8 @@ TEST(PartGrasp, LyingCylinderClosesSquareToItsAxis) {
   expectLevelBox(g.face);
   EXPECT_NEAR(g.face.pose.linear().col(1).dot(pose.linear().col(2)), 0, 1e-9);
   EXPECT_NEAR(g.face.size.y(), 0.040, 1e-6);
-  EXPECT_NEAR(g.face.grip_height, 0.025, 5e-4);  // its axis 20 mm up: raised for the palm over its 40 mm (a facet)
+  EXPECT_NEAR(g.face.grip_height, 0.025,
+              5e-4);  // its axis 20 mm up: raised for the palm over its 40 mm (a facet)
 }
 
 // The hexagon's pose seen is as good turned 60 deg: with a yaw, the box nearest it.

@@ -19,7 +19,7 @@ struct PartGraspLimits {
   // m: the part's top at most this above the pads' centre: the palm is 20 mm above it (the URDF's
   // gripper_base), 5 mm kept, as the sequence's rule for a box (graspOffset) keeps on a cube.
   double palm_clearance = 0.015;
-  double max_raise = 0.015;     // m: the pads' centre at most this above the grasp's, for the palm
+  double max_raise = 0.02;  // m: the pads' centre at most this above the grasp's (their 40 mm still reach it)
   double max_axis_tilt = 0.17;  // the closing axis' z component at most (about 10 deg from level)
 };
 
