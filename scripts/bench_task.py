@@ -238,6 +238,22 @@ def plot(rows, out):
                    [float(r["cycle_s"]) for r in bounded], "physical bound (s)", "cycle (s, simulated)",
                    "Cycle against its physical bound (median ratio %.2f)" %
                    median([float(r["cycle_s"]) / float(r["bound_s"]) for r in bounded]))
+    kinds = sorted({r["object"] for r in rows if r.get("object") not in ("marked", "box", "tagged_cube")})
+    if kinds:  # parts without markers: placed and placement error by kind
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+        a1.bar(kinds, [100 * sum(r["object"] == k for r in ok) / max(1, sum(r["object"] == k for r in rows))
+                       for k in kinds])
+        a1.axhline(99, color="k", ls="--", label="goal 99 %")
+        a1.set_ylabel("placed (% of trials)")
+        a1.legend()
+        a2.boxplot([[float(r["place_err_mm"]) for r in ok if r["object"] == k] or [0] for k in kinds], labels=kinds)
+        a2.set_ylabel("placement error (mm, ground truth)")
+        for a in (a1, a2):
+            a.tick_params(axis="x", rotation=30)
+        fig.suptitle("Parts without markers, %d trials" % len(rows))
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "parts.png"), dpi=120)
+        plt.close(fig)
     point_plot(os.path.join(out, "errors.png"), [float(r["place_err_mm"]) for r in ok],
                [float(r["yaw_err_deg"]) for r in ok], "placement error (mm, ground truth)", "yaw error (deg)",
                "Placement accuracy", size=(6, 4))

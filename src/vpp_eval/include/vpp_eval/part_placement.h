@@ -14,8 +14,9 @@
 namespace vpp_eval {
 
 // `spawned`, `now`: the part's poses before and after (world); `cube_target`: the goal's target
-// (a cube's centre, the cube of `edge`); Placement's upright: on the face it rested on before,
-// within 10 deg; top_face: that face's index.
+// (a cube's centre, the cube of `edge`); Placement's upright: on a face of the kind it rested on
+// before (a cylinder's side facets are one kind: it may roll), within 10 deg; top_face: the index
+// of the face it rested on before.
 inline Placement judgePartPlacement(const vpp_world::PartSpec& part, const Eigen::Isometry3d& spawned,
                                     const Eigen::Isometry3d& now, const Eigen::Vector3d& cube_target,
                                     double yaw, double edge) {
@@ -26,8 +27,9 @@ inline Placement judgePartPlacement(const vpp_world::PartSpec& part, const Eigen
     if (z < down) down = z, p.top_face = static_cast<int>(f);
   }
   if (p.top_face < 0) return p;
-  const Eigen::Vector3d n = now.linear() * part.resting_faces[p.top_face].normal;
-  p.upright = n.z() < -std::cos(10 * M_PI / 180);
+  for (const auto& f : part.resting_faces)
+    if (f.kind == part.resting_faces[p.top_face].kind)
+      p.upright = p.upright || (now.linear() * f.normal).z() < -std::cos(10 * M_PI / 180);
   const double surface = cube_target.z() - 0.5 * edge;
   const vpp_task::PartGraspBox g = vpp_task::partGraspBox(part, now, surface, yaw);
   if (!g.ok) return p;
