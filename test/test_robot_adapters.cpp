@@ -32,6 +32,7 @@ struct RobotAdapters : ::testing::Test {
   ros::NodeHandle nh;
   vpp_world::TaskConfig config = vpp_world::loadTaskConfig(VPP_CONFIG_DIR "/task.yaml");
   vpp_world::TagSpec tags = vpp_world::loadTagSpec(VPP_CONFIG_DIR "/tags.yaml");
+  vpp_world::PartCatalogue parts = vpp_world::loadPartCatalogue(VPP_CONFIG_DIR "/parts.yaml");
   vpp_motion::Kinematics tool{VPP_URDF, "tool"}, camera{VPP_URDF, "camera_optical"};
   tf2_ros::Buffer tf;
   tf2_ros::TransformListener listener{tf};
@@ -43,7 +44,7 @@ struct RobotAdapters : ::testing::Test {
   GripperClient gripper{nh, "gripper_controller/gripper_cmd",      GripperClientConfig{}, joints, phases,
                         {}, [this](double gap) {
         held_gap = gap; }};
-  PerceptionClient perception{nh, config, tags, 5.0, calls, phases, arm, tf};
+  PerceptionClient perception{nh, config, tags, parts, 5.0, calls, phases, arm, tf};
   MotionClient motion{MotionClientConfig{},
                       tool,
                       calls,
