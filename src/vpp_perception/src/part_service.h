@@ -58,9 +58,4 @@ class PartService {
   ros::WallTime last_request_;
 };
 
-// Metres from a 16UC1 (mm) or 32FC1 (m) depth image of CameraInfo's size with a focal length;
-// false with `why` for anything else.
-bool depthFromMessage(const sensor_msgs::Image& img, const sensor_msgs::CameraInfo& info,
-                      std::vector<float>* metres, std::string* why);
-
 }  // namespace vpp_perception_node

@@ -5,8 +5,11 @@
 #include <sensor_msgs/Image.h>
 #include <sensor_msgs/image_encodings.h>
 
+#include <cstring>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <string>
+#include <vector>
 
 #include "vpp_perception/types.h"
 
@@ -65,6 +68,52 @@ inline Intrinsics intrinsicsFromMessage(const sensor_msgs::CameraInfo& info) {
   k.height = static_cast<int>(info.height);
   for (size_t i = 0; i < info.D.size() && i < 5; ++i) k.distortion[i] = info.D[i];
   return k;
+}
+
+// Metres from a registered depth image: 16UC1 (mm, 0: no reading) or 32FC1 (m, NaN: none), of
+// CameraInfo's size, with a focal length; no reading becomes NaN. Anything else refused.
+inline bool depthFromMessage(const sensor_msgs::Image& img, const sensor_msgs::CameraInfo& info,
+                             std::vector<float>* metres, std::string* why) {
+  const bool mm = img.encoding == sensor_msgs::image_encodings::TYPE_16UC1 ||
+                  img.encoding == sensor_msgs::image_encodings::MONO16;
+  if (!mm && img.encoding != sensor_msgs::image_encodings::TYPE_32FC1) {
+    *why = "depth encoding " + img.encoding + " is not supported (16UC1 in mm or 32FC1 in m)";
+    return false;
+  }
+  if (img.width == 0 || img.height == 0 || img.width != info.width || img.height != info.height) {
+    *why = "depth image is " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+           " but its camera_info says " + std::to_string(info.width) + "x" + std::to_string(info.height);
+    return false;
+  }
+  const size_t bytes = mm ? 2 : 4;
+  if (img.step < bytes * img.width || img.data.size() < static_cast<size_t>(img.step) * img.height) {
+    *why = "depth data is shorter than step x height";
+    return false;
+  }
+  if (!(info.K[0] > 0) || !(info.K[4] > 0)) {
+    *why = "depth camera_info has no focal length";
+    return false;
+  }
+  if (img.is_bigendian) {
+    *why = "big-endian depth is not supported";
+    return false;
+  }
+  metres->assign(static_cast<size_t>(img.width) * img.height, std::numeric_limits<float>::quiet_NaN());
+  for (uint32_t v = 0; v < img.height; ++v) {
+    const uint8_t* row = img.data.data() + static_cast<size_t>(v) * img.step;
+    for (uint32_t u = 0; u < img.width; ++u) {
+      float m;
+      if (mm) {
+        uint16_t d;
+        std::memcpy(&d, row + 2 * u, 2);
+        m = d == 0 ? std::numeric_limits<float>::quiet_NaN() : 0.001f * d;
+      } else {
+        std::memcpy(&m, row + 4 * u, 4);
+      }
+      (*metres)[static_cast<size_t>(v) * img.width + u] = m;
+    }
+  }
+  return true;
 }
 
 }  // namespace vpp_perception
