@@ -22,10 +22,11 @@ ObjectFace levelBox(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x,
   return f;
 }
 
-PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
-                        double surface_z, double yaw, const PartGraspLimits& limits, double* grasp_height) {
+// The grasp of the part at `world_T_part` (`hull`: its hullPoints, sampled once for every pose tried).
+PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const std::vector<Eigen::Vector3d>& hull,
+                        const Eigen::Isometry3d& world_T_part, double surface_z, double yaw,
+                        const PartGraspLimits& limits, double* grasp_height) {
   PartGraspBox out;
-  const std::vector<Eigen::Vector3d> hull = part.hullPoints();
   double top = -1e9;
   for (const auto& p : hull) top = std::max(top, (world_T_part * p).z() - surface_z);
   const Eigen::Matrix3d r = world_T_part.linear();
@@ -86,8 +87,9 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const Eigen::Isometry3d
 
 PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
                           double surface_z, double yaw, const PartGraspLimits& limits) {
+  const std::vector<Eigen::Vector3d> hull = part.hullPoints();
   double height = 0;
-  PartGraspBox best = graspBoxAt(part, world_T_part, surface_z, yaw, limits, &height);
+  PartGraspBox best = graspBoxAt(part, hull, world_T_part, surface_z, yaw, limits, &height);
   if (!std::isfinite(yaw)) return best;
   // A pose seen is known up to the part's symmetries: of the grasps as high, the one whose box
   // is turned nearest `yaw`.
@@ -98,7 +100,7 @@ PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry
     Eigen::Isometry3d pose = world_T_part;
     pose.linear() = world_T_part.linear() * part.symmetries[k];
     double h = 0;
-    const PartGraspBox g = graspBoxAt(part, pose, surface_z, yaw, limits, &h);
+    const PartGraspBox g = graspBoxAt(part, hull, pose, surface_z, yaw, limits, &h);
     if (!g.ok) continue;
     if (!best.ok || h > height + kAsHigh || (h > height - kAsHigh && turn(g) < turn(best)))
       best = g, height = h;
