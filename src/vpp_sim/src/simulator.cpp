@@ -17,7 +17,7 @@ constexpr double kMaxOpening = vpp_world::kGripperStroke;
 constexpr double kMinEffort = vpp_world::kGripperMinForce, kMaxEffort = vpp_world::kGripperMaxForce;
 
 constexpr double kStallMargin = 0.002;    // m short of the target that counts as holding
-constexpr double kStillSpeed = 0.001;     // m/s of opening change that counts as still
+constexpr double kStillBand = 1e-4;       // m the opening may wander and still count as still
 constexpr int kWorkspaceCheckSteps = 10;  // steps between workspace checks of velocity commands
 constexpr double kStillTime = 0.03;       // s still before the fingers count as stopped
 
@@ -113,6 +113,7 @@ void Simulator::setInitialState() {
   gripper_target_ = gripper_setpoint_ = scene_.sim.controller.initial_gripper_width;
   gripper_effort_ = scene_.sim.gripper_force;
   gripper_still_steps_ = 0;
+  gripper_still_width_ = gripper_setpoint_;
   setGripperForceLimit(gripper_effort_);
   mj_forward(m, d);
 }
@@ -314,8 +315,14 @@ void Simulator::updateGripper() {
   const double delta = gripper_target_ - gripper_setpoint_;
   gripper_setpoint_ += std::clamp(delta, -step, step);
   for (int a : gripper_actuator_) data_->ctrl[a] = gripper_setpoint_ / 2;
-  const bool still = std::abs(data_->qvel[finger_dof_]) + std::abs(data_->qvel[mimic_dof_]) <= kStillSpeed;
-  gripper_still_steps_ = still ? gripper_still_steps_ + 1 : 0;
+  // Still is judged on the opening, not its rate, as the 2F-85's object detection does:
+  // fingers pressing on a part that chatters in them hold their gap while their speed flickers.
+  if (std::abs(width - gripper_still_width_) > kStillBand) {
+    gripper_still_width_ = width;
+    gripper_still_steps_ = 0;
+  } else {
+    ++gripper_still_steps_;
+  }
 }
 
 void Simulator::checkTrajectory() {

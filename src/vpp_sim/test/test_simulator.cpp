@@ -256,6 +256,32 @@ TEST(Simulator, FingersClosedOnACubeOpenFromWhereTheyStopped) {
   EXPECT_FALSE(sim.gripper().holding);
 }
 
+// An L-bracket leaning on its legs' ends (its tilted rest), closed on across its 30 mm
+// width as a bench trial did: it chatters between the fingers, whose gap holds all the
+// same, and the gripper reports it held.
+TEST(Simulator, FingersClosedOnALeaningBracketSettleHoldingIt) {
+  SceneInputs scene = projectScene();
+  Simulator sim(scene, kTestGl);
+  const double surface = scene.scene.spawn_regions.at("table").z - 0.5 * scene.cube.edge;
+  const Eigen::Quaterniond q = Eigen::Quaterniond(0.4280, -0.0046, 0.7070, -0.5630).normalized();
+  const Eigen::Vector3d p(0.4340, -0.0784, surface + 0.0074);
+  ASSERT_TRUE(sim.spawnCubes({CubePose{"", p, q}}, 0, 0, {"l_bracket"}).ok());
+  const Eigen::Vector3d grasp(0.4238, -0.0863, surface + 0.0241), tool_x(-0.793, -0.610, 0);
+  const ArmVector pre = toolDownIk(sim.model(), grasp + Eigen::Vector3d(0, 0, 0.15), tool_x, kObserve);
+  const ArmVector down = toolDownIk(sim.model(), grasp, tool_x, pre);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 3.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  ASSERT_TRUE(sim.followTrajectory(moveTo(down, 1.5), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  ASSERT_TRUE(sim.commandGripper(0.0, 100).ok());
+  double t = 0;
+  for (sim.step(); !sim.gripper().settled && t < 2; sim.step()) t += sim.timestep();
+  const GripperStatus g = sim.gripper();
+  EXPECT_TRUE(g.settled) << "the fingers still moving after 2 s, " << g.width * 1e3 << " mm apart";
+  EXPECT_TRUE(g.holding);
+  EXPECT_NEAR(g.width, 0.030, 0.002);
+}
+
 TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
   Simulator sim(projectScene(), kTestGl);
   const double z = sim.scene().scene.spawn_regions.at("table").z;

@@ -200,6 +200,7 @@ class Simulator {
 
   double gripper_target_ = 0, gripper_setpoint_ = 0, gripper_effort_ = 0;
   int64_t gripper_still_steps_ = 0;
+  double gripper_still_width_ = 0;  // the opening stillness is measured from
 };
 
 }  // namespace vpp_sim
