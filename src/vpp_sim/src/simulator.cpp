@@ -17,7 +17,7 @@ constexpr double kMaxOpening = vpp_world::kGripperStroke;
 constexpr double kMinEffort = vpp_world::kGripperMinForce, kMaxEffort = vpp_world::kGripperMaxForce;
 
 constexpr double kStallMargin = 0.002;    // m short of the target that counts as holding
-constexpr double kStillBand = 1e-4;       // m the opening may wander and still count as still
+constexpr double kStillBand = 1e-4;       // m the opening may span over kStillTime and count as still
 constexpr int kWorkspaceCheckSteps = 10;  // steps between workspace checks of velocity commands
 constexpr double kStillTime = 0.03;       // s still before the fingers count as stopped
 
@@ -112,8 +112,7 @@ void Simulator::setInitialState() {
   mode_ = Mode::kHold;
   gripper_target_ = gripper_setpoint_ = scene_.sim.controller.initial_gripper_width;
   gripper_effort_ = scene_.sim.gripper_force;
-  gripper_still_steps_ = 0;
-  gripper_still_width_ = gripper_setpoint_;
+  recent_openings_.clear();
   setGripperForceLimit(gripper_effort_);
   mj_forward(m, d);
 }
@@ -315,14 +314,12 @@ void Simulator::updateGripper() {
   const double delta = gripper_target_ - gripper_setpoint_;
   gripper_setpoint_ += std::clamp(delta, -step, step);
   for (int a : gripper_actuator_) data_->ctrl[a] = gripper_setpoint_ / 2;
-  // Still is judged on the opening, not its rate, as the 2F-85's object detection does:
-  // fingers pressing on a part that chatters in them hold their gap while their speed flickers.
-  if (std::abs(width - gripper_still_width_) > kStillBand) {
-    gripper_still_width_ = width;
-    gripper_still_steps_ = 0;
-  } else {
-    ++gripper_still_steps_;
-  }
+  // Still is judged on the opening over the last kStillTime, not on its rate, as the 2F-85's
+  // object detection does: fingers pressing on a part that chatters in them hold their gap
+  // while their speed flickers.
+  recent_openings_.push_back(width);
+  const size_t window = static_cast<size_t>(std::ceil(kStillTime / timestep() - 1e-9)) + 1;
+  while (recent_openings_.size() > window) recent_openings_.pop_front();
 }
 
 void Simulator::checkTrajectory() {
@@ -540,7 +537,12 @@ GripperStatus Simulator::gripper() const {
                     std::abs(data_->actuator_force[gripper_actuator_[1]]));
   // Like the 2F-85's object detection: the fingers stopped (30 ms still) short of where
   // they are driven while closing means something is between them.
-  const bool still = gripper_still_steps_ * timestep() >= kStillTime;
+  const size_t window = static_cast<size_t>(std::ceil(kStillTime / timestep() - 1e-9)) + 1;
+  bool still = recent_openings_.size() >= window;
+  if (still) {
+    const auto [lo, hi] = std::minmax_element(recent_openings_.begin(), recent_openings_.end());
+    still = *hi - *lo <= kStillBand;
+  }
   g.moving = !still;
   const bool blocked =
       still && gripper_setpoint_ < g.width - kStallMargin && g.target_width < g.width - kStallMargin;

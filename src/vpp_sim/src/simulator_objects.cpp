@@ -1,5 +1,6 @@
 // The simulator's objects: the pool of cubes and tagged objects spawned, parked and
 // dropped, and the fixtures that move (mocap bodies).
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -84,6 +85,12 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged, in
     }
   }
   pose_of_slot_ = pose_of;
+  // A part's cylinder meets a flat pad at a single contact point, through which MuJoCo's soft
+  // friction lets it creep out of the fingers (7 mm in a lift); the no-slip passes stop that,
+  // at about 40 % more physics time, paid only while parts are out.
+  model_->opt.noslip_iterations =
+      n_parts > 0 ? std::max(scene_.sim.noslip_iterations, scene_.sim.part_noslip_iterations)
+                  : scene_.sim.noslip_iterations;
   // The solver's warm start holds the accelerations of the old contacts: from it, the
   // first step after a teleport threw a spawned cube off the table.
   mju_zero(d->qacc_warmstart, m->nv);

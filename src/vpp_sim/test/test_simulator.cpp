@@ -267,7 +267,7 @@ TEST(Simulator, FingersClosedOnALeaningBracketSettleHoldingIt) {
   const Eigen::Vector3d p(0.4340, -0.0784, surface + 0.0074);
   ASSERT_TRUE(sim.spawnCubes({CubePose{"", p, q}}, 0, 0, {"l_bracket"}).ok());
   const Eigen::Vector3d grasp(0.4238, -0.0863, surface + 0.0241), tool_x(-0.793, -0.610, 0);
-  const ArmVector pre = toolDownIk(sim.model(), grasp + Eigen::Vector3d(0, 0, 0.15), tool_x, kObserve);
+  const ArmVector pre = toolDownIk(sim.model(), grasp + Eigen::Vector3d(0, 0, 0.25), tool_x, kObserve);
   const ArmVector down = toolDownIk(sim.model(), grasp, tool_x, pre);
   ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 3.0), nullptr).ok());
   ASSERT_EQ(runTrajectory(&sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
@@ -327,6 +327,62 @@ TEST(Simulator, AGraspedCubeStaysWithin2mmOfTheFingersThroughAFullSpeedMove) {
   RecordProperty("cube_slip_mm", std::to_string(worst * 1e3));
   EXPECT_LT(worst, 0.002) << "the cube moved " << worst * 1e3 << " mm relative to the fingers";
   EXPECT_EQ(not_holding, 0) << "the gripper said it held nothing in " << not_holding << " steps of the move";
+  EXPECT_TRUE(sim.gripper().holding);
+}
+
+// A tee standing on its pipe's end, held by the pipe 13 mm below its top: a cylinder meets
+// each flat pad at one point, and the part must not creep through the lift and a full-speed move.
+TEST(Simulator, AHeldTeeStaysWithin1mmOfTheFingersThroughALiftAndAFullSpeedMove) {
+  SceneInputs scene = projectScene();
+  Simulator sim(scene, kTestGl);
+  const double surface = scene.scene.spawn_regions.at("table").z - 0.5 * scene.cube.edge;
+  const vpp_world::PartSpec* tee = scene.parts.find("t_fitting");
+  ASSERT_NE(tee, nullptr);
+  const auto standing = std::find_if(tee->resting_faces.begin(), tee->resting_faces.end(),
+                                     [](const auto& f) { return f.normal.x() > 0.99; });
+  ASSERT_NE(standing, tee->resting_faces.end());
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()) * standing->orientation();
+  const Eigen::Vector3d p(0.55, 0.0, surface + standing->origin_height + 0.0005);
+  ASSERT_TRUE(sim.spawnCubes({CubePose{"", p, q}}, 0, 0, {"t_fitting"}).ok());
+  runFor(&sim, 0.5);
+  const Eigen::Vector3d grasp = p + q * Eigen::Vector3d(-0.027, 0, 0);
+  const Eigen::Vector3d across = q * Eigen::Vector3d::UnitY(), tool_x(-across.y(), across.x(), 0);
+  const ArmVector pre = toolDownIk(sim.model(), grasp + Eigen::Vector3d(0, 0, 0.25), tool_x, kObserve);
+  const ArmVector down = toolDownIk(sim.model(), grasp, tool_x, pre);
+  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 3.0), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  ASSERT_TRUE(sim.followTrajectory(moveTo(down, 1.5), nullptr).ok());
+  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  ASSERT_TRUE(sim.commandGripper(0.0, 100).ok());
+  runFor(&sim, 0.5);
+  ASSERT_TRUE(sim.gripper().holding) << "the fingers " << sim.gripper().width * 1e3 << " mm apart";
+  const int tool = bodyId(sim.model(), "tool");
+  const int body = bodyId(sim.model(), "t_fitting_0");
+  auto partInTool = [&]() {
+    return Eigen::Vector3d(bodyPose(sim.model(), sim.data(), tool).inverse() *
+                           bodyPose(sim.model(), sim.data(), body).translation());
+  };
+  const Eigen::Vector3d start = partInTool();
+  double worst = 0;
+  // Up 25 cm in 0.6 s (clear of the shelf), then A1 at its velocity limit for 0.6 s and to rest.
+  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 0.6), nullptr).ok());
+  for (int i = 0; i < 800; ++i) sim.step(), worst = std::max(worst, (partInTool() - start).norm());
+  JointTrajectory fast;
+  fast.joint_names = vpp_world::armJointNames();
+  const double v1 = sim.armLimits()[0].velocity;
+  const double fractions[] = {0.1, 0.7, 0.8}, times[] = {0.2, 0.8, 1.0};
+  for (int k = 0; k < 3; ++k) {
+    std::vector<double> qk(pre.begin(), pre.end()), qd(7, 0.0);
+    qk[0] += fractions[k] * v1;
+    if (k < 2) qd[0] = v1;
+    fast.points.push_back(TrajectoryPoint{qk, qd, times[k]});
+  }
+  ASSERT_TRUE(sim.followTrajectory(fast, nullptr).ok());
+  for (int i = 0; i < 1500; ++i) sim.step(), worst = std::max(worst, (partInTool() - start).norm());
+  EXPECT_EQ(sim.trajectoryStatus().state, TrajectoryStatus::State::kSucceeded)
+      << sim.trajectoryStatus().message;
+  RecordProperty("tee_slip_mm", std::to_string(worst * 1e3));
+  EXPECT_LT(worst, 0.001) << "the tee moved " << worst * 1e3 << " mm relative to the fingers";
   EXPECT_TRUE(sim.gripper().holding);
 }
 

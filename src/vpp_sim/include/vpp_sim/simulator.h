@@ -8,6 +8,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <random>
 #include <string>
@@ -199,8 +200,7 @@ class Simulator {
   std::unique_ptr<SceneContactMonitor> contacts_;
 
   double gripper_target_ = 0, gripper_setpoint_ = 0, gripper_effort_ = 0;
-  int64_t gripper_still_steps_ = 0;
-  double gripper_still_width_ = 0;  // the opening stillness is measured from
+  std::deque<double> recent_openings_;  // m: the fingers' over the last kStillTime
 };
 
 }  // namespace vpp_sim
