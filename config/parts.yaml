@@ -48,6 +48,7 @@ parts:
       - {centre: [0.027, 0, 0], close_along: [0, 1, 0]}   # on the pipe beside the branch
       - {centre: [-0.027, 0, 0], close_along: [0, 1, 0]}
       - {centre: [0, 0, 0.026], close_along: [1, 0, 0]}   # on the branch
+      - {centre: [0, 0, 0], close_along: [0, 1, 0]}       # on the pipe over the branch (standing on it)
   - name: hex_prism             # a 36 mm across-flats hexagon bar piece
     shape: prism
     profile: [[0.020785, 0], [0.010392, 0.018], [-0.010392, 0.018], [-0.020785, 0],

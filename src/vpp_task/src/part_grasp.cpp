@@ -8,6 +8,7 @@ namespace vpp_task {
 namespace {
 
 constexpr double kAsHigh = 0.001;  // m: grasps this near in height are alike
+constexpr double kAsWide = 0.001;  // m: and this near in width
 
 // The box of `size` whose top face is centred at `top_centre`, x along `x` (level), z down.
 ObjectFace levelBox(const Eigen::Vector3d& top_centre, const Eigen::Vector3d& x,
@@ -31,7 +32,8 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const std::vector<Eigen
   for (const auto& p : hull) top = std::max(top, (world_T_part * p).z() - surface_z);
   const Eigen::Matrix3d r = world_T_part.linear();
   const Eigen::Vector3d part_axis = r.col(2);  // a cylinder's
-  double best_height = -1e9;
+  double best_height = -1e9, best_lever = 1e9;
+  const Eigen::Vector3d com = world_T_part * part.com;
   std::string why = "no grasp of " + part.name + " in its definition";
   int stage = 0;  // how far the best refused grasp got: its reason is the one told
   const auto refuse = [&](int at, const std::string& reason) {
@@ -63,16 +65,22 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const std::vector<Eigen
       refuse(3, "every level grasp is too low for the palm to clear the part's top");
       continue;
     }
-    // The highest; of those as high, the widest (a thin leg leaves the fingers little to close on).
-    if (height < best_height - kAsHigh || (height < best_height + kAsHigh && g.width <= out.face.size.y()))
-      continue;
     across.z() = 0;
     across.normalize();
     const Eigen::Vector3d x = across.cross(Eigen::Vector3d(0, 0, -1));
+    // The highest; of those as high, the widest (a thin leg leaves the fingers little to close
+    // on); of those as wide, the one nearest over the centre of mass, which the part would
+    // otherwise swing about between the pads.
+    const double lever = std::abs(x.dot(com - centre));
+    if (out.ok && height < best_height + kAsHigh) {
+      if (height < best_height - kAsHigh || g.width < out.face.size.y() - kAsWide) continue;
+      if (g.width < out.face.size.y() + kAsWide && lever >= best_lever - 1e-4) continue;
+    }
     double reach = 0;
     for (const auto& p : hull) reach = std::max(reach, std::abs(x.dot(world_T_part * p - centre)));
     const Eigen::Vector3d size(std::max(2 * reach, g.width + 0.001), g.width, top);
     best_height = height;
+    best_lever = lever;
     out.ok = true;
     out.grasp = static_cast<int>(i);
     out.face = levelBox(Eigen::Vector3d(centre.x(), centre.y(), surface_z + top), x, size);

@@ -59,6 +59,20 @@ TEST(PartGrasp, FlatLBracketIsTakenAcrossItsLength) {
   EXPECT_NEAR(g.face.grip_height, 0.024, 1e-6);
 }
 
+// Standing on its branch's end, the tee is taken by its pipe over the branch, not beside it,
+// where the part would swing about the pads under its 27 mm lever.
+TEST(PartGrasp, TeeStandingOnItsBranchIsTakenOverItsCentreOfMass) {
+  const auto& p = *catalogue().find("t_fitting");
+  const Eigen::Isometry3d pose = resting(p, {0, 0, 1}, 0.7);
+  const auto g = vpp_task::partGraspBox(p, pose, 0.8);
+  ASSERT_TRUE(g.ok) << g.why;
+  EXPECT_EQ(g.grasp, 3);
+  expectLevelBox(g.face);
+  EXPECT_NEAR(g.face.size.y(), 0.026, 1e-6);  // across the pipe
+  const Eigen::Vector3d off = pose * p.com - g.face.centre();
+  EXPECT_LT(std::abs(g.face.pose.linear().col(0).dot(off)), 1e-3);
+}
+
 TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
   const auto& p = *catalogue().find("cylinder");
   const auto g = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, 1.0), 0.8);
