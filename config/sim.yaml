@@ -7,7 +7,7 @@ timestep: 0.001          # s: 1 kHz physics (contacts of a 125 g cube stay stabl
 integrator: euler        # MuJoCo 2.2: euler, rk4 or implicit (the controller runs between mj_step1 and mj_step2)
 impratio: 1              # MuJoCo frictional-to-normal impedance ratio (10 cost 40% more time, no better grasp)
 noslip_iterations: 0     # MuJoCo no-slip solver passes; stiff pads (vpp_sim) already hold a cube within 1 mm
-part_noslip_iterations: 5  # the same while parts are out: a cylinder meets a pad at one point and creeps without
+part_multiccd: enable    # while parts are out (enable, disable): MuJoCo's multi-point convex collisions
 arm_kp: [3000, 3000, 2000, 2000, 800, 400, 200]   # N m / rad, PD position gain
 arm_kv: [120, 120, 80, 80, 30, 12, 6]              # N m s / rad, PD velocity gain
 arm_armature: [0.4, 0.4, 0.3, 0.3, 0.15, 0.1, 0.05] # kg m^2 reflected rotor inertia

@@ -46,7 +46,10 @@ SimOptions loadSimOptions(const std::string& yaml_path) {
   }
   o.impratio = y.positive("impratio");
   o.noslip_iterations = y.integer("noslip_iterations", 0, 100);
-  o.part_noslip_iterations = y.integer("part_noslip_iterations", 0, 100);
+  const std::string multiccd = y.text("part_multiccd");
+  if (multiccd != "enable" && multiccd != "disable")
+    y.fail("part_multiccd", "must be enable or disable (got '" + multiccd + "')");
+  o.part_multiccd = multiccd == "enable";
   o.arm_kp = y.fixed<7>("arm_kp");
   o.arm_kv = y.fixed<7>("arm_kv");
   o.arm_armature = y.fixed<7>("arm_armature");

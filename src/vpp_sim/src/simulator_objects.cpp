@@ -85,12 +85,14 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged, in
     }
   }
   pose_of_slot_ = pose_of;
-  // A part's cylinder meets a flat pad at a single contact point, through which MuJoCo's soft
-  // friction lets it creep out of the fingers (7 mm in a lift); the no-slip passes stop that,
-  // at about 40 % more physics time, paid only while parts are out.
-  model_->opt.noslip_iterations =
-      n_parts > 0 ? std::max(scene_.sim.noslip_iterations, scene_.sim.part_noslip_iterations)
-                  : scene_.sim.noslip_iterations;
+  // Without MuJoCo's multi-point convex collisions a part's mesh or cylinder touches the table
+  // or a pad at one point a step: a plain box resting on the table spun at 4 deg/s, a tee held
+  // by its pipe crept 7 mm up the pads in a lift. Cube scenes (box on box, which has its own
+  // multi-point collider) are left as they were measured.
+  if (n_parts > 0 && scene_.sim.part_multiccd)
+    model_->opt.enableflags |= mjENBL_MULTICCD;
+  else
+    model_->opt.enableflags &= ~mjENBL_MULTICCD;
   // The solver's warm start holds the accelerations of the old contacts: from it, the
   // first step after a teleport threw a spawned cube off the table.
   mju_zero(d->qacc_warmstart, m->nv);

@@ -604,6 +604,8 @@ TEST(Simulator, EveryPartRestsOnEachKindOfItsRestingFacesWhereItWasPut) {
           EXPECT_LT(std::acos(std::min(1.0, -down.z())), 1.0 * M_PI / 180)
               << where << ": the face still down";
           EXPECT_LT((poses[0].position - p).head<2>().norm(), 1e-3) << where;
+          // Nor does it turn where it rests (a part touching the table at one point a step spun).
+          EXPECT_LT(Eigen::AngleAxisd(poses[0].orientation * q.inverse()).angle(), 0.2 * M_PI / 180) << where;
         }
       }
     }

@@ -50,11 +50,12 @@ CameraMountError parseCameraMountError(const std::string& six_numbers);
 struct SimOptions {
   double timestep = 0.001;  // s
   std::string integrator = "euler";
-  double impratio = 1;             // MuJoCo's frictional-to-normal impedance ratio
-  int noslip_iterations = 0;       // MuJoCo's no-slip solver passes (holds grasps without creep)
-  int part_noslip_iterations = 0;  // the same while parts are in the scene (their cylinders touch at a point)
-  std::array<double, 7> arm_kp{};  // N m / rad
-  std::array<double, 7> arm_kv{};  // N m s / rad
+  double impratio = 1;        // MuJoCo's frictional-to-normal impedance ratio
+  int noslip_iterations = 0;  // MuJoCo's no-slip solver passes (holds grasps without creep)
+  bool part_multiccd =
+      true;  // multi-point convex collisions while parts are out (their meshes and cylinders)
+  std::array<double, 7> arm_kp{};        // N m / rad
+  std::array<double, 7> arm_kv{};        // N m s / rad
   std::array<double, 7> arm_armature{};  // kg m^2
   double gripper_kp = 10000;             // N / m
   double gripper_kv = 40;                // N s / m (explicit: keep kv * dt / finger mass below 1)
