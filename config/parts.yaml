@@ -13,6 +13,8 @@
 # (`close_along`); the fingers come from any direction square to it that clears the part
 # and its neighbours; the width there is the part's own (computed, never typed).
 pool_copies: 2                  # of each part in the simulator's pool, after the tagged boxes
+rolling_friction: 0.001         # m: MuJoCo's rolling friction of the parts (their slide and spin are the cube's);
+                                # at the cube's 0.0001 a lying cylinder crept across the table at 5 mm/s
 parts:
   - name: cylinder              # a turned nylon bar end
     shape: cylinder

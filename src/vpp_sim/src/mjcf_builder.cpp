@@ -300,8 +300,9 @@ class Writer {
       else
         o_ << "type=\"cylinder\" fromto=\"" << vec(solid.from) << " " << vec(solid.to) << "\" size=\""
            << num(solid.radius) << "\"";
-      o_ << " material=\"part_" << p.name << "\" condim=\"4\" friction=\""
-         << nums(c.friction[0], c.friction[1], c.friction[2]) << "\" contype=\"" << kPartContype
+      // Rolling friction too (condim 6): a round part otherwise creeps on MuJoCo's soft contacts.
+      o_ << " material=\"part_" << p.name << "\" condim=\"6\" friction=\""
+         << nums(c.friction[0], c.friction[1], in_.parts.rolling_friction) << "\" contype=\"" << kPartContype
          << "\" conaffinity=\"" << kPartConaffinity << "\"/>\n";
     }
     o_ << "    </body>\n";

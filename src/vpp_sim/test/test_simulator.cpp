@@ -594,19 +594,12 @@ TEST(Simulator, EveryPartRestsOnEachKindOfItsRestingFacesWhereItWasPut) {
         const std::string where =
             part.name + " on face " + std::to_string(face.kind) + " yaw " + std::to_string(yaw);
         EXPECT_NEAR(poses[0].position.z(), surface + face.origin_height, 1e-3) << where;
-        // A cylinder on its side may roll: its axis stays level, wherever it rolled to.
-        const bool rolls = part.shape == "cylinder" && std::abs(face.normal.z()) < 0.9;
-        if (rolls) {
-          const Eigen::Vector3d axis = poses[0].orientation * Eigen::Vector3d::UnitZ();
-          EXPECT_LT(std::abs(std::asin(axis.z())), 1.0 * M_PI / 180) << where << ": its axis level";
-        } else {
-          const Eigen::Vector3d down = poses[0].orientation * face.normal;
-          EXPECT_LT(std::acos(std::min(1.0, -down.z())), 1.0 * M_PI / 180)
-              << where << ": the face still down";
-          EXPECT_LT((poses[0].position - p).head<2>().norm(), 1e-3) << where;
-          // Nor does it turn where it rests (a part touching the table at one point a step spun).
-          EXPECT_LT(Eigen::AngleAxisd(poses[0].orientation * q.inverse()).angle(), 0.2 * M_PI / 180) << where;
-        }
+        const Eigen::Vector3d down = poses[0].orientation * face.normal;
+        EXPECT_LT(std::acos(std::min(1.0, -down.z())), 1.0 * M_PI / 180) << where << ": the face still down";
+        EXPECT_LT((poses[0].position - p).head<2>().norm(), 1e-3) << where;
+        // Nor does it turn or roll where it rests (a part touching the table at one point a step
+        // spun; a cylinder on its side with no rolling friction rolled away).
+        EXPECT_LT(Eigen::AngleAxisd(poses[0].orientation * q.inverse()).angle(), 1.0 * M_PI / 180) << where;
       }
     }
   }

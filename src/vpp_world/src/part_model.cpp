@@ -367,6 +367,9 @@ PartCatalogue loadPartCatalogue(const std::string& yaml_path) {
   const YamlReader y(yaml_path);
   PartCatalogue cat;
   cat.pool_copies = y.integer("pool_copies", 0, 20);
+  cat.rolling_friction = y.number("rolling_friction");
+  if (!(cat.rolling_friction >= 0 && cat.rolling_friction <= 0.01))
+    y.fail("rolling_friction", "must be within 0 to 0.01 m");
   for (const YamlReader& p : y.sequence("parts")) {
     PartSpec part;
     part.name = p.text("name");

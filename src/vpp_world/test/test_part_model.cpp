@@ -182,7 +182,7 @@ TEST(PartModel, NonsenseIsRefusedNamingTheKey) {
     }
   };
   const std::string box =
-      "pool_copies: 1\nparts:\n  - name: b\n    shape: prism\n    profile: "
+      "pool_copies: 1\nrolling_friction: 0.001\nparts:\n  - name: b\n    shape: prism\n    profile: "
       "[[0,0],[0.04,0],[0.04,0.04],[0,0.04]]\n    "
       "height: 0.03\n"
       "    mass: 0.1\n    rgba: [1,1,1,1]\n";
@@ -190,15 +190,18 @@ TEST(PartModel, NonsenseIsRefusedNamingTheKey) {
   refused(box + "    grasps:\n      - {centre: [0.02, 0.02, 0], close_along: [0, 0, 0]}\n", "close_along");
   refused(box + "    grasps: []\n", "grasps");
   refused(
-      "pool_copies: 1\nparts:\n  - name: b\n    shape: prism\n    profile: "
+      "pool_copies: 1\nrolling_friction: 0.001\nparts:\n  - name: b\n    shape: prism\n    profile: "
       "[[0,0],[0,0.04],[0.04,0.04],[0.04,0]]\n    "
       "height: 0.03\n"
       "    mass: 0.1\n    rgba: [1,1,1,1]\n    grasps:\n      - {centre: [0.02, 0.02, 0], close_along: [1, "
       "0, 0]}\n",
       "counter-clockwise");
-  refused("pool_copies: 1\nparts:\n  - name: b\n    shape: sphere\n    mass: 0.1\n    rgba: [1,1,1,1]\n",
-          "shape");
+  refused(
+      "pool_copies: 1\nrolling_friction: 0.001\nparts:\n  - name: b\n    shape: sphere\n    mass: 0.1\n    "
+      "rgba: [1,1,1,1]\n",
+      "shape");
   refused("pool_copies: -1\nparts: []\n", "pool_copies");
+  refused("pool_copies: 1\nrolling_friction: -0.001\nparts: []\n", "rolling_friction");
   std::remove(path.c_str());
 }
 

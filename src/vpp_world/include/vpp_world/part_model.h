@@ -90,7 +90,8 @@ struct PartSpec {
 
 struct PartCatalogue {
   std::vector<PartSpec> parts;
-  int pool_copies = 0;  // of each part in the simulator's pool
+  int pool_copies = 0;              // of each part in the simulator's pool
+  double rolling_friction = 0.001;  // m: MuJoCo's, of a part on what it touches
   const PartSpec* find(const std::string& name) const;
 };
 
