@@ -145,6 +145,38 @@ TEST_F(RenderedParts, AnLBracketOnItsEndIsNotTakenForABoxTheCameraSeesThrough) {
   }
 }
 
+// Leaning on its legs' ends near a corner of the table, an L-bracket shows q_observe's camera one
+// leg's outer face near grazing, which reads no depth: its footprint reads 41 mm of 64.
+TEST_F(RenderedParts, AnLBracketLeaningWithOneFaceUnreadIsStillFound) {
+  const vpp_world::PartSpec& l = *scene_->parts.find("l_bracket");
+  const vpp_world::RestingFace* leaning = nullptr;
+  for (const auto& f : l.resting_faces)
+    if (std::abs(f.normal.x()) > 0.3 && std::abs(f.normal.y()) > 0.3) leaning = &f;
+  ASSERT_TRUE(leaning);
+  const double surface = scene_->scene.spawn_regions.at("table").z - 0.5 * scene_->cube.edge;
+  const double where[][3] = {
+      {0.43, -0.14, M_PI / 2}, {0.43, 0.14, 0}, {0.68, -0.14, M_PI}, {0.68, 0.14, -M_PI / 2}};
+  for (const auto& w : where) {
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(w[2], Eigen::Vector3d::UnitZ()) * leaning->orientation();
+    ASSERT_TRUE(
+        sim_->spawnCubes({vpp_sim::CubePose{
+                             "", Eigen::Vector3d(w[0], w[1], surface + leaning->origin_height + 5e-4), q}},
+                         0, 0, {"l_bracket"})
+            .ok());
+    Frame f;
+    look(5, &f);
+    const std::string at =
+        "at " + std::to_string(w[0]) + ", " + std::to_string(w[1]) + " yaw " + std::to_string(w[2]);
+    ASSERT_EQ(f.found.objects.size(), 1u) << at;
+    const auto& o = f.found.objects[0];
+    ASSERT_TRUE(o.known()) << at << ": a cluster " << o.cluster.length * 1e3 << " x " << o.cluster.width * 1e3
+                           << " x " << o.cluster.height * 1e3 << " mm";
+    EXPECT_EQ(scene_->parts.parts[o.hypotheses[0].part].name, "l_bracket") << at;
+    EXPECT_LT((o.hypotheses[0].world_T_part.translation() - truth("l_bracket_0").translation()).norm(), 3e-3)
+        << at;
+  }
+}
+
 TEST_F(RenderedParts, AnEmptyTableShowsThePlaneAndNoObject) {
   ASSERT_TRUE(sim_->spawnCubes({}).ok());
   Frame f;

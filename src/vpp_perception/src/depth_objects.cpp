@@ -61,12 +61,23 @@ void sides(const cv::RotatedRect& r, double* length, double* width, double* yaw)
   *length = l, *width = w, *yaw = a;
 }
 
+struct SurfaceSample {
+  Eigen::Vector3d point, normal;
+};
+
 struct FaceFootprint {
   double length, width, height, yaw;
   Eigen::Vector2d centre;  // of the rectangle, in the resting part's x, y (origin over 0, 0)
+  // m: how much shorter each side may read because only steep surfaces cover that much of it
+  // (seen from aside, a surface tilted toward grazing reads no depth).
+  double hideable_length = 0, hideable_width = 0;
 };
 
-FaceFootprint faceFootprint(const vpp_world::PartSpec& p, const vpp_world::RestingFace& f) {
+constexpr double kReadableCos = 0.7071;  // surfaces tilted up to 45 deg read from any view of them
+
+// The part resting on `f`; with `samples`, the sides its steep surfaces alone cover.
+FaceFootprint faceFootprint(const vpp_world::PartSpec& p, const vpp_world::RestingFace& f,
+                            const std::vector<SurfaceSample>* samples = nullptr) {
   const Eigen::Quaterniond q = f.orientation();
   std::vector<Eigen::Vector2d> xy;
   double top = -1e9, bottom = 1e9;
@@ -80,6 +91,18 @@ FaceFootprint faceFootprint(const vpp_world::PartSpec& p, const vpp_world::Resti
   sides(rect, &out.length, &out.width, &out.yaw);
   out.height = top - bottom;
   out.centre = Eigen::Vector2d(rect.center.x, rect.center.y);
+  if (!samples) return out;
+  const Eigen::Vector2d l(std::cos(out.yaw), std::sin(out.yaw)), w(-l.y(), l.x());
+  double lo[2] = {1e9, 1e9}, hi[2] = {-1e9, -1e9};
+  for (const auto& s : *samples) {
+    if ((q * s.normal).z() < kReadableCos) continue;
+    const Eigen::Vector3d r = q * s.point;
+    const double a[2] = {l.dot(r.head<2>()), w.dot(r.head<2>())};
+    for (int k = 0; k < 2; ++k) lo[k] = std::min(lo[k], a[k]), hi[k] = std::max(hi[k], a[k]);
+  }
+  if (hi[0] < lo[0]) return out;
+  out.hideable_length = std::max(0.0, out.length - (hi[0] - lo[0]));
+  out.hideable_width = std::max(0.0, out.width - (hi[1] - lo[1]));
   return out;
 }
 
@@ -234,10 +257,6 @@ void mergeNearClusters(std::vector<DepthObject>* objects, const SupportPlane& pl
 // Points on a part's surface (part frame) with their outward normals, about 2 mm apart: each
 // solid's faces, without what lies inside another solid (an L's inner joint, a tee's branch in
 // its pipe).
-struct SurfaceSample {
-  Eigen::Vector3d point, normal;
-};
-
 std::vector<SurfaceSample> surfaceSamples(const vpp_world::PartSpec& p) {
   constexpr double kStep = 0.002;
   std::vector<SurfaceSample> raw;
@@ -419,7 +438,12 @@ DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogu
   for (DepthObject& object : scene.objects) measure(&object.cluster, best);
 
   std::vector<std::vector<SurfaceSample>> samples;
-  for (const auto& p : parts.parts) samples.push_back(surfaceSamples(p));
+  std::vector<std::vector<FaceFootprint>> footprints(parts.parts.size());
+  for (size_t pi = 0; pi < parts.parts.size(); ++pi) {
+    samples.push_back(surfaceSamples(parts.parts[pi]));
+    for (const auto& f : parts.parts[pi].resting_faces)
+      footprints[pi].push_back(faceFootprint(parts.parts[pi], f, &samples[pi]));
+  }
 
   // Hypotheses: every resting face whose footprint and height fit, at each turn of the
   // footprint rectangle onto the cluster's, refined and kept when its points fit.
@@ -438,11 +462,12 @@ DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogu
           before += k < fi && p.resting_faces[k].kind == f.kind;
         }
         if (of_kind > kManyFacesOfAKind && before > 0) continue;
-        const FaceFootprint fp = faceFootprint(p, f);
-        auto fits = [&](double want, double seen) {
-          return seen <= want + o.size_tolerance && seen >= want - o.size_tolerance - o.hidden_allowance;
+        const FaceFootprint& fp = footprints[pi][fi];
+        auto fits = [&](double want, double seen, double hideable) {
+          return seen <= want + o.size_tolerance &&
+                 seen >= want - o.size_tolerance - std::max(o.hidden_allowance, hideable);
         };
-        if (!fits(fp.length, c.length) || !fits(fp.width, c.width) ||
+        if (!fits(fp.length, c.length, fp.hideable_length) || !fits(fp.width, c.width, fp.hideable_width) ||
             std::abs(fp.height - c.height) > o.size_tolerance)
           continue;
         std::vector<double> turns = {0, M_PI};
