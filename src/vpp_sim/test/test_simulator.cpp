@@ -256,6 +256,22 @@ TEST(Simulator, FingersClosedOnACubeOpenFromWhereTheyStopped) {
   EXPECT_FALSE(sim.gripper().holding);
 }
 
+namespace {
+
+// The tool straight down at `grasp`, its x along `tool_x`, by way of 25 cm above it; returns
+// the joints there above.
+ArmVector toolDownTo(Simulator* sim, const Eigen::Vector3d& grasp, const Eigen::Vector3d& tool_x) {
+  const ArmVector pre = toolDownIk(sim->model(), grasp + Eigen::Vector3d(0, 0, 0.25), tool_x, kObserve);
+  const ArmVector down = toolDownIk(sim->model(), grasp, tool_x, pre);
+  EXPECT_TRUE(sim->followTrajectory(moveTo(pre, 3.0), nullptr).ok());
+  EXPECT_EQ(runTrajectory(sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim->trajectoryStatus().message;
+  EXPECT_TRUE(sim->followTrajectory(moveTo(down, 1.5), nullptr).ok());
+  EXPECT_EQ(runTrajectory(sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim->trajectoryStatus().message;
+  return pre;
+}
+
+}  // namespace
+
 // An L-bracket leaning on its legs' ends (its tilted rest), closed on across its 30 mm
 // width as a bench trial did: it chatters between the fingers, whose gap holds all the
 // same, and the gripper reports it held.
@@ -267,12 +283,8 @@ TEST(Simulator, FingersClosedOnALeaningBracketSettleHoldingIt) {
   const Eigen::Vector3d p(0.4340, -0.0784, surface + 0.0074);
   ASSERT_TRUE(sim.spawnCubes({CubePose{"", p, q}}, 0, 0, {"l_bracket"}).ok());
   const Eigen::Vector3d grasp(0.4238, -0.0863, surface + 0.0241), tool_x(-0.793, -0.610, 0);
-  const ArmVector pre = toolDownIk(sim.model(), grasp + Eigen::Vector3d(0, 0, 0.25), tool_x, kObserve);
-  const ArmVector down = toolDownIk(sim.model(), grasp, tool_x, pre);
-  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 3.0), nullptr).ok());
-  ASSERT_EQ(runTrajectory(&sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
-  ASSERT_TRUE(sim.followTrajectory(moveTo(down, 1.5), nullptr).ok());
-  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  toolDownTo(&sim, grasp, tool_x);
+  ASSERT_FALSE(HasFailure());
   ASSERT_TRUE(sim.commandGripper(0.0, 100).ok());
   double t = 0;
   for (sim.step(); !sim.gripper().settled && t < 2; sim.step()) t += sim.timestep();
@@ -347,12 +359,8 @@ TEST(Simulator, AHeldTeeStaysWithin1mmOfTheFingersThroughALiftAndAFullSpeedMove)
   runFor(&sim, 0.5);
   const Eigen::Vector3d grasp = p + q * Eigen::Vector3d(-0.027, 0, 0);
   const Eigen::Vector3d across = q * Eigen::Vector3d::UnitY(), tool_x(-across.y(), across.x(), 0);
-  const ArmVector pre = toolDownIk(sim.model(), grasp + Eigen::Vector3d(0, 0, 0.25), tool_x, kObserve);
-  const ArmVector down = toolDownIk(sim.model(), grasp, tool_x, pre);
-  ASSERT_TRUE(sim.followTrajectory(moveTo(pre, 3.0), nullptr).ok());
-  ASSERT_EQ(runTrajectory(&sim, 5.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
-  ASSERT_TRUE(sim.followTrajectory(moveTo(down, 1.5), nullptr).ok());
-  ASSERT_EQ(runTrajectory(&sim, 3.0), TrajectoryStatus::State::kSucceeded) << sim.trajectoryStatus().message;
+  const ArmVector pre = toolDownTo(&sim, grasp, tool_x);
+  ASSERT_FALSE(HasFailure());
   ASSERT_TRUE(sim.commandGripper(0.0, 100).ok());
   runFor(&sim, 0.5);
   ASSERT_TRUE(sim.gripper().holding) << "the fingers " << sim.gripper().width * 1e3 << " mm apart";
