@@ -23,6 +23,11 @@ constexpr double kStillTime = 0.03;       // s still before the fingers count as
 
 Verdict refuse(TrajectoryError code, const std::string& m) { return Verdict{code, m}; }
 
+// Steps of openings the fingers' stillness is judged over: kStillTime and the one before it.
+size_t stillWindow(double timestep) {
+  return static_cast<size_t>(std::ceil(kStillTime / timestep - 1e-9)) + 1;
+}
+
 }  // namespace
 
 Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
@@ -318,8 +323,7 @@ void Simulator::updateGripper() {
   // object detection does: fingers pressing on a part that chatters in them hold their gap
   // while their speed flickers.
   recent_openings_.push_back(width);
-  const size_t window = static_cast<size_t>(std::ceil(kStillTime / timestep() - 1e-9)) + 1;
-  while (recent_openings_.size() > window) recent_openings_.pop_front();
+  while (recent_openings_.size() > stillWindow(timestep())) recent_openings_.pop_front();
 }
 
 void Simulator::checkTrajectory() {
@@ -537,8 +541,7 @@ GripperStatus Simulator::gripper() const {
                     std::abs(data_->actuator_force[gripper_actuator_[1]]));
   // Like the 2F-85's object detection: the fingers stopped (30 ms still) short of where
   // they are driven while closing means something is between them.
-  const size_t window = static_cast<size_t>(std::ceil(kStillTime / timestep() - 1e-9)) + 1;
-  bool still = recent_openings_.size() >= window;
+  bool still = recent_openings_.size() >= stillWindow(timestep());
   if (still) {
     const auto [lo, hi] = std::minmax_element(recent_openings_.begin(), recent_openings_.end());
     still = *hi - *lo <= kStillBand;

@@ -41,6 +41,12 @@ TEST(SimOptions, RefusesAGripperSpeedOutsideThe2F85Rating) {
   EXPECT_NE(why.find("0.02..0.15 m/s"), std::string::npos) << "refusal: '" << why << "'";
 }
 
+TEST(SimOptions, RefusesAMulticcdSettingOtherThanEnableOrDisable) {
+  const std::string why = refusal("part_multiccd", "yes");
+  EXPECT_NE(why.find("must be enable or disable"), std::string::npos) << "refusal: '" << why << "'";
+  EXPECT_EQ(refusal("part_multiccd", "disable"), "");
+}
+
 TEST(SimOptions, RefusesAGripForceOutsideThe2F85Range) {
   const std::string why = refusal("gripper_force", "300");
   EXPECT_NE(why.find("20 to 235 N"), std::string::npos) << "refusal: '" << why << "'";
