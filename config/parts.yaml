@@ -71,3 +71,14 @@ parts:
       - {centre: [0, 0, 0], close_along: [1, 0, 0]}
       - {centre: [0, 0, 0], close_along: [0, 0, 1]}
       - {centre: [0, 0, 0], close_along: [0, 1, 0]}
+# Objects of no kind the cell is told of: the simulator's pool holds pool_copies of each and
+# spawns them as it does parts (sim/spawn_cubes' `parts` names them); perception and the task
+# never read this list, so each is to them an unknown object: reported, never picked, and an
+# obstacle. Same keys as a part's; grasps optional.
+unknown_objects:
+  - name: wedge                 # a rubber door wedge, 70 x 50 x 40 mm
+    shape: prism
+    profile: [[-0.035, -0.020], [0.035, -0.020], [0, 0.030]]
+    height: 0.040
+    mass: 0.080
+    rgba: [0.35, 0.42, 0.33, 1]

@@ -271,7 +271,8 @@ class Writer {
   // a tagged box has its own size, and the cube's density and friction.
   // Each part's matte material and the meshes of its convex prisms, shared by its copies.
   void partAssets() {
-    for (const auto& p : in_.parts.parts) {
+    for (int k = 0; k < in_.parts.pooledKinds(); ++k) {
+      const vpp_world::PartSpec& p = in_.parts.pooled(k);
       o_ << "    <material name=\"part_" << p.name << "\" rgba=\"" << rgba(p.rgba)
          << "\" specular=\"0.02\" shininess=\"0.05\"/>\n";
       for (size_t s = 0; s < p.solids.size(); ++s) {
@@ -284,7 +285,7 @@ class Writer {
   }
 
   void part(int i) {
-    const vpp_world::PartSpec& p = in_.parts.parts[in_.partOf(i)];
+    const vpp_world::PartSpec& p = in_.parts.pooled(in_.partOf(i));
     const auto& c = in_.cube;
     const std::string body = in_.bodyName(i);
     const Eigen::Matrix3d& I = p.inertia;
@@ -454,7 +455,7 @@ SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& con
 std::string SceneInputs::bodyName(int i) const {
   const int p = partOf(i);
   if (p < 0) return cubeBodyName(i);
-  return parts.parts[p].name + "_" + std::to_string((i - firstPartSlot()) % parts.pool_copies);
+  return parts.pooled(p).name + "_" + std::to_string((i - firstPartSlot()) % parts.pool_copies);
 }
 
 std::string buildSceneMjcf(const SceneInputs& in) { return Writer(in).build(); }

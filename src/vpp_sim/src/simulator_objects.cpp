@@ -65,12 +65,13 @@ Verdict Simulator::spawnCubes(const std::vector<CubePose>& poses, int tagged, in
   for (int k = 0; k < n_parts; ++k) {
     int slot = -1;
     for (int i = scene_.firstPartSlot(); i < scene_.poolSize() && slot < 0; ++i)
-      if (scene_.parts.parts[scene_.partOf(i)].name == parts[k] && pose_of[i] < 0) slot = i;
+      if (scene_.parts.pooled(scene_.partOf(i)).name == parts[k] && pose_of[i] < 0) slot = i;
     if (slot < 0)
       return refuse(TrajectoryError::kInvalidGoal,
-                    scene_.parts.find(parts[k]) ? "more " + parts[k] + " parts asked for than the pool's " +
-                                                      std::to_string(scene_.parts.pool_copies)
-                                                : "no part '" + parts[k] + "' in config/parts.yaml");
+                    scene_.parts.findPooled(parts[k])
+                        ? "more " + parts[k] + " parts asked for than the pool's " +
+                              std::to_string(scene_.parts.pool_copies)
+                        : "no part or unknown object '" + parts[k] + "' in config/parts.yaml");
     pose_of[slot] = n - n_parts + k;
   }
   const mjModel* m = model_.get();
@@ -124,9 +125,10 @@ Verdict Simulator::spawnRandomCubes(const std::string& region_name, int count, u
                   "tagged, boxes and parts must be at least 0 and together at most count");
   std::vector<const vpp_world::PartSpec*> specs;
   for (const auto& name : parts) {
-    specs.push_back(scene_.parts.find(name));
+    specs.push_back(scene_.parts.findPooled(name));
     if (!specs.back())
-      return refuse(TrajectoryError::kInvalidGoal, "no part '" + name + "' in config/parts.yaml");
+      return refuse(TrajectoryError::kInvalidGoal,
+                    "no part or unknown object '" + name + "' in config/parts.yaml");
   }
   if (min_separation == 0) min_separation = 0.08;
   const vpp_world::SpawnRegion& r = it->second;

@@ -578,15 +578,17 @@ TEST(Simulator, TheRenderedDepthIsTheOpticalZOfTheTableAndOfACubesTopWithinAMill
   }
 }
 
-// Every part on every kind of its resting faces, at three yaws, stays where it was put:
-// within 1 mm and 1 deg after a second (a cylinder on its side may roll: only its axis'
-// direction and height are held to that).
+// Every part and unknown object on every kind of its resting faces, at three yaws, stays
+// where it was put: within 1 mm and 1 deg after a second (a cylinder on its side may roll:
+// only its axis' direction and height are held to that).
 TEST(Simulator, EveryPartRestsOnEachKindOfItsRestingFacesWhereItWasPut) {
   SceneInputs scene = projectScene();
   Simulator sim(scene, kTestGl);
   const double surface = scene.scene.spawn_regions.at("table").z - 0.5 * scene.cube.edge;
   ASSERT_FALSE(scene.parts.parts.empty());
-  for (const auto& part : scene.parts.parts) {
+  ASSERT_FALSE(scene.parts.unknown_objects.empty());
+  for (int kind = 0; kind < scene.parts.pooledKinds(); ++kind) {
+    const vpp_world::PartSpec& part = scene.parts.pooled(kind);
     std::vector<int> seen_kind;
     for (const auto& face : part.resting_faces) {
       if (std::find(seen_kind.begin(), seen_kind.end(), face.kind) != seen_kind.end()) continue;
@@ -613,18 +615,20 @@ TEST(Simulator, EveryPartRestsOnEachKindOfItsRestingFacesWhereItWasPut) {
   }
 }
 
-TEST(Simulator, PartsBeyondThePoolOrOfNoKindAreRefused) {
+TEST(Simulator, PartsBeyondThePoolOrOfNoKindAreRefusedAndUnknownObjectsSpawned) {
   Simulator sim(projectScene(), kTestGl);
   const CubePose at{"", Eigen::Vector3d(0.5, 0, 0.2), Eigen::Quaterniond::Identity()};
   EXPECT_FALSE(sim.spawnCubes({at, at, at}, 0, 0, {"cylinder", "cylinder", "cylinder"}).ok());
   const Verdict v = sim.spawnCubes({at}, 0, 0, {"sphere"});
   EXPECT_FALSE(v.ok());
-  EXPECT_NE(v.message.find("no part 'sphere'"), std::string::npos) << v.message;
+  EXPECT_NE(v.message.find("no part or unknown object 'sphere'"), std::string::npos) << v.message;
   std::vector<CubePose> placed;
-  ASSERT_TRUE(sim.spawnRandomCubes("table", 4, 3, true, 0, &placed, 0, 0, {"t_fitting", "l_bracket"}).ok());
-  ASSERT_EQ(placed.size(), 4u);
+  ASSERT_TRUE(
+      sim.spawnRandomCubes("table", 5, 3, true, 0, &placed, 0, 0, {"t_fitting", "l_bracket", "wedge"}).ok());
+  ASSERT_EQ(placed.size(), 5u);
   EXPECT_EQ(placed[2].name, "t_fitting_0");
   EXPECT_EQ(placed[3].name, "l_bracket_0");
+  EXPECT_EQ(placed[4].name, "wedge_0");  // an unknown object, pooled as a part
   EXPECT_EQ(placed[0].name, cubeBodyName(0));
 }
 

@@ -323,6 +323,12 @@ const PartSpec* PartCatalogue::find(const std::string& name) const {
   return nullptr;
 }
 
+const PartSpec* PartCatalogue::findPooled(const std::string& name) const {
+  for (const auto& p : unknown_objects)
+    if (p.name == name) return &p;
+  return find(name);
+}
+
 std::vector<std::vector<Eigen::Vector2d>> convexPieces(const std::vector<Eigen::Vector2d>& polygon) {
   std::vector<std::vector<Eigen::Vector2d>> out;
   for (const auto& piece : pg::convexPieceIndices(polygon)) {
@@ -363,6 +369,84 @@ std::vector<Eigen::Matrix3d> symmetriesOf(const PartSpec& part) {
 
 }  // namespace
 
+namespace {
+
+PartSpec readPart(const YamlReader& p, bool needs_grasps) {
+  PartSpec part;
+  part.name = p.text("name");
+  part.shape = p.text("shape");
+  part.mass = p.positive("mass");
+  part.rgba = p.rgba("rgba");
+  std::vector<Eigen::Vector2d> profile;
+  double height = 0;
+  if (part.shape == "prism") {
+    for (const auto& xy : p.lists("profile", 2)) profile.emplace_back(xy[0], xy[1]);
+    if (profile.size() < 3) p.fail("profile", "needs 3 or more [x, y] corners");
+    if (pg::signedArea(profile) <= 0) p.fail("profile", "must run counter-clockwise seen from +z");
+    if (!pg::simplePolygon(profile)) p.fail("profile", "crosses itself");
+    height = p.positive("height");
+    buildPrism(&part, profile, height);
+  } else if (part.shape == "cylinder") {
+    const double r = p.positive("radius"), l = p.positive("length");
+    addCylinderSolid(&part, Eigen::Vector3d(0, 0, -l / 2), Eigen::Vector3d(0, 0, l / 2), r);
+    addCylinderSurface(&part.surface, Eigen::Vector3d(0, 0, -l / 2), Eigen::Vector3d(0, 0, l / 2), r, true,
+                       true);
+  } else if (part.shape == "tee") {
+    const double r = p.positive("radius"), l = p.positive("length"), rb = p.positive("branch_radius"),
+                 top = p.positive("branch_top");
+    if (rb >= r) p.fail("branch_radius", "must be below radius");
+    if (top <= r) p.fail("branch_top", "must stand above the pipe (beyond radius)");
+    // The branch starts where its side meets the pipe's: the two overlap by under 1 % of the volume.
+    const double bottom = std::sqrt(r * r - rb * rb);
+    addCylinderSolid(&part, Eigen::Vector3d(-l / 2, 0, 0), Eigen::Vector3d(l / 2, 0, 0), r);
+    addCylinderSolid(&part, Eigen::Vector3d(0, 0, bottom), Eigen::Vector3d(0, 0, top), rb);
+    addCylinderSurface(&part.surface, Eigen::Vector3d(-l / 2, 0, 0), Eigen::Vector3d(l / 2, 0, 0), r, true,
+                       true);
+    addCylinderSurface(&part.surface, Eigen::Vector3d(0, 0, bottom), Eigen::Vector3d(0, 0, top), rb, false,
+                       true);
+  } else {
+    p.fail("shape", "'" + part.shape + "' is none of prism, cylinder, tee");
+  }
+  massProperties(&part, profile, height);
+  for (const YamlReader& g :
+       p.has("grasps") || needs_grasps ? p.sequence("grasps") : std::vector<YamlReader>{}) {
+    PartGrasp grasp;
+    const auto c = g.fixed<3>("centre"), a = g.fixed<3>("close_along");
+    grasp.centre = Eigen::Vector3d(c[0], c[1], c[2]);
+    grasp.close_along = Eigen::Vector3d(a[0], a[1], a[2]);
+    if (grasp.close_along.norm() < 1e-9) g.fail("close_along", "must not be zero");
+    grasp.close_along.normalize();
+    // The union of the solids' chords through the centre, grown from the one holding it.
+    std::vector<std::pair<double, double>> chords;
+    for (const auto& s : part.solids) {
+      const auto ch = chord(s, grasp.centre, grasp.close_along);
+      if (ch.first <= ch.second) chords.push_back(ch);
+    }
+    double lo = 0, hi = 0;
+    bool inside = false;
+    for (const auto& ch : chords) inside |= ch.first <= 0 && ch.second >= 0;
+    if (!inside) g.fail("centre", "is not inside " + part.name);
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (const auto& ch : chords)
+        if (ch.first <= hi + 1e-12 && ch.second >= lo - 1e-12 && (ch.first < lo || ch.second > hi)) {
+          lo = std::min(lo, ch.first), hi = std::max(hi, ch.second);
+          grew = true;
+        }
+    }
+    grasp.width = hi - lo;
+    part.grasps.push_back(grasp);
+  }
+  if (needs_grasps && part.grasps.empty()) p.fail("grasps", "needs at least one grasp");
+  for (const auto& q : part.hullPoints()) part.half_extents = part.half_extents.cwiseMax(q.cwiseAbs());
+  restingFaces(&part);
+  part.symmetries = symmetriesOf(part);
+  if (part.resting_faces.empty()) p.fail("shape", "gives " + part.name + " no stable resting face");
+  return part;
+}
+
+}  // namespace
+
 PartCatalogue loadPartCatalogue(const std::string& yaml_path) {
   const YamlReader y(yaml_path);
   PartCatalogue cat;
@@ -370,79 +454,16 @@ PartCatalogue loadPartCatalogue(const std::string& yaml_path) {
   cat.rolling_friction = y.number("rolling_friction");
   if (!(cat.rolling_friction >= 0 && cat.rolling_friction <= 0.01))
     y.fail("rolling_friction", "must be within 0 to 0.01 m");
+  const auto named = [&cat](const std::string& name) { return cat.findPooled(name) != nullptr; };
   for (const YamlReader& p : y.sequence("parts")) {
-    PartSpec part;
-    part.name = p.text("name");
-    if (cat.find(part.name)) p.fail("name", "'" + part.name + "' is named twice");
-    part.shape = p.text("shape");
-    part.mass = p.positive("mass");
-    part.rgba = p.rgba("rgba");
-    std::vector<Eigen::Vector2d> profile;
-    double height = 0;
-    if (part.shape == "prism") {
-      for (const auto& xy : p.lists("profile", 2)) profile.emplace_back(xy[0], xy[1]);
-      if (profile.size() < 3) p.fail("profile", "needs 3 or more [x, y] corners");
-      if (pg::signedArea(profile) <= 0) p.fail("profile", "must run counter-clockwise seen from +z");
-      if (!pg::simplePolygon(profile)) p.fail("profile", "crosses itself");
-      height = p.positive("height");
-      buildPrism(&part, profile, height);
-    } else if (part.shape == "cylinder") {
-      const double r = p.positive("radius"), l = p.positive("length");
-      addCylinderSolid(&part, Eigen::Vector3d(0, 0, -l / 2), Eigen::Vector3d(0, 0, l / 2), r);
-      addCylinderSurface(&part.surface, Eigen::Vector3d(0, 0, -l / 2), Eigen::Vector3d(0, 0, l / 2), r, true,
-                         true);
-    } else if (part.shape == "tee") {
-      const double r = p.positive("radius"), l = p.positive("length"), rb = p.positive("branch_radius"),
-                   top = p.positive("branch_top");
-      if (rb >= r) p.fail("branch_radius", "must be below radius");
-      if (top <= r) p.fail("branch_top", "must stand above the pipe (beyond radius)");
-      // The branch starts where its side meets the pipe's: the two overlap by under 1 % of the volume.
-      const double bottom = std::sqrt(r * r - rb * rb);
-      addCylinderSolid(&part, Eigen::Vector3d(-l / 2, 0, 0), Eigen::Vector3d(l / 2, 0, 0), r);
-      addCylinderSolid(&part, Eigen::Vector3d(0, 0, bottom), Eigen::Vector3d(0, 0, top), rb);
-      addCylinderSurface(&part.surface, Eigen::Vector3d(-l / 2, 0, 0), Eigen::Vector3d(l / 2, 0, 0), r, true,
-                         true);
-      addCylinderSurface(&part.surface, Eigen::Vector3d(0, 0, bottom), Eigen::Vector3d(0, 0, top), rb, false,
-                         true);
-    } else {
-      p.fail("shape", "'" + part.shape + "' is none of prism, cylinder, tee");
-    }
-    massProperties(&part, profile, height);
-    for (const YamlReader& g : p.sequence("grasps")) {
-      PartGrasp grasp;
-      const auto c = g.fixed<3>("centre"), a = g.fixed<3>("close_along");
-      grasp.centre = Eigen::Vector3d(c[0], c[1], c[2]);
-      grasp.close_along = Eigen::Vector3d(a[0], a[1], a[2]);
-      if (grasp.close_along.norm() < 1e-9) g.fail("close_along", "must not be zero");
-      grasp.close_along.normalize();
-      // The union of the solids' chords through the centre, grown from the one holding it.
-      std::vector<std::pair<double, double>> chords;
-      for (const auto& s : part.solids) {
-        const auto ch = chord(s, grasp.centre, grasp.close_along);
-        if (ch.first <= ch.second) chords.push_back(ch);
-      }
-      double lo = 0, hi = 0;
-      bool inside = false;
-      for (const auto& ch : chords) inside |= ch.first <= 0 && ch.second >= 0;
-      if (!inside) g.fail("centre", "is not inside " + part.name);
-      for (bool grew = true; grew;) {
-        grew = false;
-        for (const auto& ch : chords)
-          if (ch.first <= hi + 1e-12 && ch.second >= lo - 1e-12 && (ch.first < lo || ch.second > hi)) {
-            lo = std::min(lo, ch.first), hi = std::max(hi, ch.second);
-            grew = true;
-          }
-      }
-      grasp.width = hi - lo;
-      part.grasps.push_back(grasp);
-    }
-    if (part.grasps.empty()) p.fail("grasps", "needs at least one grasp");
-    for (const auto& q : part.hullPoints()) part.half_extents = part.half_extents.cwiseMax(q.cwiseAbs());
-    restingFaces(&part);
-    part.symmetries = symmetriesOf(part);
-    if (part.resting_faces.empty()) p.fail("shape", "gives " + part.name + " no stable resting face");
-    cat.parts.push_back(part);
+    if (named(p.text("name"))) p.fail("name", "'" + p.text("name") + "' is named twice");
+    cat.parts.push_back(readPart(p, true));
   }
+  if (y.has("unknown_objects"))
+    for (const YamlReader& p : y.sequence("unknown_objects")) {
+      if (named(p.text("name"))) p.fail("name", "'" + p.text("name") + "' is named twice");
+      cat.unknown_objects.push_back(readPart(p, false));
+    }
   return cat;
 }
 

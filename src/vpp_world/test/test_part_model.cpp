@@ -45,6 +45,24 @@ TEST(PartModel, TheCatalogueHoldsTheFiveParts) {
     EXPECT_TRUE(catalogue().find(n)) << n;
 }
 
+// The wedge is pooled for the simulator but is no part: find() never returns it, so
+// perception and the task, which look parts up by find(), cannot know it.
+TEST(PartModel, AnUnknownObjectIsPooledButNoPart) {
+  const auto& c = catalogue();
+  ASSERT_EQ(c.unknown_objects.size(), 1u);
+  EXPECT_EQ(c.find("wedge"), nullptr);
+  ASSERT_NE(c.findPooled("wedge"), nullptr);
+  EXPECT_EQ(c.findPooled("cylinder"), c.find("cylinder"));
+  ASSERT_EQ(c.pooledKinds(), 6);
+  EXPECT_EQ(c.pooled(5).name, "wedge");
+  EXPECT_EQ(&c.pooled(0), &c.parts[0]);
+  const PartSpec& w = *c.findPooled("wedge");
+  EXPECT_TRUE(w.grasps.empty());
+  EXPECT_NEAR(w.volume, 0.5 * 0.070 * 0.050 * 0.040, 1e-9);
+  // Its two triangular ends, its base and its two slanted sides.
+  EXPECT_EQ(w.resting_faces.size(), 5u);
+}
+
 TEST(PartModel, MassPropertiesMatchClosedForms) {
   const PartSpec& box = part("plain_box");
   EXPECT_NEAR(box.volume, 0.04 * 0.06 * 0.03, 1e-12);
@@ -202,6 +220,17 @@ TEST(PartModel, NonsenseIsRefusedNamingTheKey) {
       "shape");
   refused("pool_copies: -1\nparts: []\n", "pool_copies");
   refused("pool_copies: 1\nrolling_friction: -0.001\nparts: []\n", "rolling_friction");
+  // An unknown object of a part's name is refused; of its own name it loads, with no grasp.
+  const std::string with_grasp =
+      box + "    grasps:\n      - {centre: [0.02, 0.02, 0], close_along: [1, 0, 0]}\n";
+  const auto unknown = [](const std::string& name) {
+    return "unknown_objects:\n  - name: " + name +
+           "\n    shape: prism\n    profile: [[0,0],[0.04,0],[0.04,0.04],[0,0.04]]\n"
+           "    height: 0.03\n    mass: 0.1\n    rgba: [1,1,1,1]\n";
+  };
+  refused(with_grasp + unknown("b"), "named twice");
+  std::ofstream(path) << with_grasp + unknown("u");
+  EXPECT_EQ(vpp_world::loadPartCatalogue(path).unknown_objects.at(0).name, "u");
   std::remove(path.c_str());
 }
 

@@ -39,17 +39,19 @@ struct SceneInputs {
   vpp_world::SceneSpec scene;
   vpp_world::CameraSpec camera;
   SimOptions sim;
-  vpp_world::TagSpec tags;         // the tagged cubes and boxes of the pool (config/tags.yaml)
-  vpp_world::PartCatalogue parts;  // the parts without markers (config/parts.yaml), pool_copies of each
+  vpp_world::TagSpec tags;  // the tagged cubes and boxes of the pool (config/tags.yaml)
+  // The parts without markers and the unknown objects (config/parts.yaml), pool_copies of each.
+  vpp_world::PartCatalogue parts;
   // The pool: scene.cube_pool marked cubes, then the tagged objects (cubes, then boxes), then
-  // the parts (each part's copies together, in the catalogue's order).
+  // the parts and the unknown objects (each kind's copies together, parts.pooled's order).
   int firstPartSlot() const { return scene.cube_pool + tags.objectCount(); }
-  int poolSize() const { return firstPartSlot() + static_cast<int>(parts.parts.size()) * parts.pool_copies; }
+  int poolSize() const { return firstPartSlot() + parts.pooledKinds() * parts.pool_copies; }
   // Which tagged object pool slot `i` holds (vpp_world::TagSpec's numbering); -1 for another.
   int taggedObject(int i) const {
     return i >= scene.cube_pool && i < firstPartSlot() ? i - scene.cube_pool : -1;
   }
-  // Which part (index into parts.parts) pool slot `i` holds; -1 for a cube or a tagged object.
+  // Which part or unknown object (parts.pooled's index) pool slot `i` holds; -1 for a cube or a
+  // tagged object.
   int partOf(int i) const {
     return i >= firstPartSlot() && i < poolSize() ? (i - firstPartSlot()) / parts.pool_copies : -1;
   }

@@ -90,9 +90,18 @@ struct PartSpec {
 
 struct PartCatalogue {
   std::vector<PartSpec> parts;
-  int pool_copies = 0;              // of each part in the simulator's pool
+  // Objects of no kind the cell is told of (parts.yaml's unknown_objects; grasps optional):
+  // the simulator spawns them as parts, perception and the task never read them.
+  std::vector<PartSpec> unknown_objects;
+  int pool_copies = 0;              // of each part and unknown object in the simulator's pool
   double rolling_friction = 0.001;  // m: MuJoCo's, of a part on what it touches
-  const PartSpec* find(const std::string& name) const;
+  const PartSpec* find(const std::string& name) const;  // a part (never an unknown object)
+  // The simulator's pooled kinds: the parts, then the unknown objects.
+  int pooledKinds() const { return static_cast<int>(parts.size() + unknown_objects.size()); }
+  const PartSpec& pooled(int k) const {
+    return k < static_cast<int>(parts.size()) ? parts[k] : unknown_objects[k - parts.size()];
+  }
+  const PartSpec* findPooled(const std::string& name) const;
 };
 
 constexpr int kRingSegments = 32;
