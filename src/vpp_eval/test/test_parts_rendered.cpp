@@ -2,6 +2,7 @@
 // model, against the simulator's ground truth: the camera at q_observe.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 #include "vpp_eval/part_pose_error.h"
@@ -113,6 +114,31 @@ TEST_F(RenderedParts, ACubeIsNoPartAndIsReportedUnknownBesideTwoPartsFoundWhereT
               2e-3)
         << placed[k].name;
   }
+}
+
+// The wedge (parts.yaml's unknown object) on each kind of its resting faces, at two yaws: seen,
+// where it is, and fitted by no part.
+TEST_F(RenderedParts, TheUnknownWedgeOnEachOfItsFacesIsSeenAndMatchesNoPart) {
+  const vpp_world::PartSpec& wedge = *scene_->parts.findPooled("wedge");
+  const double surface = scene_->scene.spawn_regions.at("table").z - 0.5 * scene_->cube.edge;
+  std::vector<int> seen_kind;
+  for (const auto& face : wedge.resting_faces) {
+    if (std::find(seen_kind.begin(), seen_kind.end(), face.kind) != seen_kind.end()) continue;
+    seen_kind.push_back(face.kind);
+    for (const double yaw : {0.4, 2.2}) {
+      const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * face.orientation();
+      const Eigen::Vector3d at(0.55, -0.02, surface + face.origin_height + 0.0005);
+      ASSERT_TRUE(sim_->spawnCubes({vpp_sim::CubePose{"", at, q}}, 0, 0, {"wedge"}).ok());
+      Frame f;
+      look(5, &f);
+      const std::string where = "face kind " + std::to_string(face.kind) + " yaw " + std::to_string(yaw);
+      ASSERT_EQ(f.found.objects.size(), 1u) << where;
+      EXPECT_LT((f.found.objects[0].cluster.centre - at.head<2>()).norm(), 0.02) << where;
+      EXPECT_FALSE(f.found.objects[0].known())
+          << where << ": taken for a " << scene_->parts.parts[f.found.objects[0].hypotheses[0].part].name;
+    }
+  }
+  EXPECT_GE(seen_kind.size(), 3u);  // its ends, its base, its sides
 }
 
 // Lying on its end, an L-bracket's footprint and height are a plain box's on its 40 x 60 face;
