@@ -3,6 +3,9 @@
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/mbt/vpMbGenericTracker.h>
 
+#include <algorithm>
+#include <cmath>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -39,6 +42,29 @@ class QuietStreams {
   std::streambuf* err_;
 };
 
+// The largest distance of a .cao model's 3D points from its origin (m): the part within a
+// sphere of it, whatever its pose.
+double caoRadius(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  auto next = [&]() {
+    while (std::getline(in, line))
+      if (!line.empty() && line[0] != '#' && line.find_first_not_of(" \t\r") != std::string::npos)
+        return true;
+    return false;
+  };
+  if (!next() || !next()) throw std::invalid_argument("PartTracker: no 3D points in " + path);
+  const int n = std::stoi(line);
+  double r = 0;
+  for (int i = 0; i < n && next(); ++i) {
+    std::istringstream xyz(line);
+    double x = 0, y = 0, z = 0;
+    xyz >> x >> y >> z;
+    r = std::max(r, std::sqrt(x * x + y * y + z * z));
+  }
+  return r;
+}
+
 }  // namespace
 
 const char* featuresName(PartFeatures f) {
@@ -55,27 +81,69 @@ const char* featuresName(PartFeatures f) {
   return "?";
 }
 
+// The tracker sees a window of the frame about the part (the model's sphere at the pose it
+// starts from, and a margin for the pose's error and the edges' search), a camera of the same
+// pose with its principal point shifted: ViSP's scan-line visibility renders a polygon map
+// the size of its image several times a pass, which over the whole frame was most of the
+// time of a refine.
 struct PartTracker::Impl {
   PartTrackerOptions options;
+  vpp_world::PinholeIntrinsics k;  // the whole frame's
+  double radius = 0;               // m: the model's sphere about its origin
   std::unique_ptr<vpMbGenericTracker> tracker;
   vpImage<unsigned char> image;
   std::vector<vpColVector> cloud;
+  cv::Rect window;         // of the frame, the image the tracker has
+  cv::Rect refine_window;  // the last refine's
   bool initialised = false;
 
-  void setImage(const cv::Mat& grey) {
+  // The window about the model at `camera_T_part`; the whole frame when its centre is not in
+  // front of the camera.
+  cv::Rect windowAt(const Eigen::Isometry3d& camera_T_part) const {
+    const cv::Rect frame(0, 0, k.width, k.height);
+    const Eigen::Vector3d c = camera_T_part.translation();
+    if (!(c.z() > radius + 0.01)) return frame;
+    const double margin = 2.0 * options.edge_range + 20;  // px
+    const double half = k.fx * radius / (c.z() - radius) + margin;
+    const double u = k.fx * c.x() / c.z() + k.cx, v = k.fy * c.y() / c.z() + k.cy;
+    const cv::Rect w(static_cast<int>(std::floor(u - half)), static_cast<int>(std::floor(v - half)),
+                     static_cast<int>(std::ceil(2 * half)), static_cast<int>(std::ceil(2 * half)));
+    const cv::Rect in = w & frame;
+    return in.area() > 0 ? in : frame;
+  }
+
+  // The image and the camera of `w`.
+  void setWindow(const cv::Mat& grey, const cv::Rect& w) {
     if (grey.type() != CV_8UC1) throw std::invalid_argument("PartTracker: the image must be 8-bit grey");
-    vpImageConvert::convert(grey, image);
+    if (grey.cols != k.width || grey.rows != k.height)
+      throw std::invalid_argument("PartTracker: the image is not of the camera's size");
+    window = w;
+    // A continuous copy: ViSP 3.5 copies a strided cv::Mat row by its step, past a window's width.
+    vpImageConvert::convert(grey(w).clone(), image);
+    const vpCameraParameters cam = camera();
+    if (usesDepth(options.features))
+      tracker->setCameraParameters(cam, cam);
+    else
+      tracker->setCameraParameters(cam);
+  }
+
+  vpCameraParameters camera() const {
+    return vpCameraParameters(k.fx, k.fy, k.cx - window.x, k.cy - window.y);
   }
 
   void setCloud(const DepthView& d) {
-    cloud.assign(static_cast<size_t>(d.width) * d.height, vpColVector(3, 0.0));
-    for (int v = 0; v < d.height; ++v)
-      for (int u = 0; u < d.width; ++u) {
-        const float z = d.at(u, v);
-        if (!(z > 0)) continue;
-        vpColVector& p = cloud[static_cast<size_t>(v) * d.width + u];
-        p[0] = z * (u - d.k.cx) / d.k.fx;
-        p[1] = z * (v - d.k.cy) / d.k.fy;
+    const size_t n = static_cast<size_t>(window.width) * window.height;
+    if (cloud.size() != n) cloud.assign(n, vpColVector(3, 0.0));
+    for (int v = 0; v < window.height; ++v)
+      for (int u = 0; u < window.width; ++u) {
+        const float z = d.at(window.x + u, window.y + v);
+        vpColVector& p = cloud[static_cast<size_t>(v) * window.width + u];
+        if (!(z > 0)) {
+          p[0] = p[1] = p[2] = 0;
+          continue;
+        }
+        p[0] = z * (window.x + u - d.k.cx) / d.k.fx;
+        p[1] = z * (window.y + v - d.k.cy) / d.k.fy;
         p[2] = z;
       }
   }
@@ -88,14 +156,18 @@ struct PartTracker::Impl {
       return r;
     }
     try {
-      for (int k = 0; k < passes; ++k) {
+      if (usesDepth(options.features)) {
+        if (depth->width != k.width || depth->height != k.height)
+          throw vpException(vpException::dimensionError, "the depth is not of the camera's size");
+        setCloud(*depth);  // one frame: the same points every pass
+      }
+      for (int pass = 0; pass < passes; ++pass) {
         if (usesDepth(options.features)) {
-          setCloud(*depth);
           std::map<std::string, const vpImage<unsigned char>*> images = {{kColour, &image},
                                                                          {kDepth, nullptr}};
           std::map<std::string, const std::vector<vpColVector>*> clouds = {{kDepth, &cloud}};
-          std::map<std::string, unsigned int> widths = {{kDepth, static_cast<unsigned>(depth->width)}};
-          std::map<std::string, unsigned int> heights = {{kDepth, static_cast<unsigned>(depth->height)}};
+          std::map<std::string, unsigned int> widths = {{kDepth, static_cast<unsigned>(window.width)}};
+          std::map<std::string, unsigned int> heights = {{kDepth, static_cast<unsigned>(window.height)}};
           tracker->track(images, clouds, widths, heights);
         } else {
           tracker->track(image);
@@ -104,9 +176,7 @@ struct PartTracker::Impl {
       vpHomogeneousMatrix cMo;
       tracker->getPose(cMo);
       r.camera_T_part = fromVisp(cMo);
-      vpCameraParameters cam;
-      tracker->getCameraParameters(cam);
-      r.projection_error_deg = tracker->computeCurrentProjectionError(image, cMo, cam);
+      r.projection_error_deg = tracker->computeCurrentProjectionError(image, cMo, camera());
       r.edge_features = static_cast<int>(tracker->getNbFeaturesEdge());
       r.klt_features = static_cast<int>(tracker->getNbFeaturesKlt());
       r.depth_features = static_cast<int>(tracker->getNbFeaturesDepthDense());
@@ -123,6 +193,8 @@ PartTracker::PartTracker(const std::string& cao_path, const vpp_world::PinholeIn
     : impl_(new Impl) {
   const QuietStreams quiet;
   impl_->options = options;
+  impl_->k = k;
+  impl_->radius = caoRadius(cao_path);
   const int colour =
       vpMbGenericTracker::EDGE_TRACKER | (usesKlt(options.features) ? vpMbGenericTracker::KLT_TRACKER : 0);
   const vpCameraParameters cam(k.fx, k.fy, k.cx, k.cy);
@@ -182,7 +254,8 @@ PartTracker::~PartTracker() = default;
 
 PartTrackResult PartTracker::refine(const cv::Mat& grey, const DepthView* depth,
                                     const Eigen::Isometry3d& camera_T_part) {
-  impl_->setImage(grey);
+  impl_->refine_window = impl_->windowAt(camera_T_part);
+  impl_->setWindow(grey, impl_->refine_window);
   const QuietStreams quiet;
   try {
     if (usesDepth(impl_->options.features)) {
@@ -204,11 +277,10 @@ PartTrackResult PartTracker::refine(const cv::Mat& grey, const DepthView* depth,
 }
 
 double PartTracker::projectionError(const cv::Mat& grey, const Eigen::Isometry3d& camera_T_part) {
-  impl_->setImage(grey);
+  impl_->setWindow(grey, impl_->windowAt(camera_T_part));
   try {
-    vpCameraParameters cam;
-    impl_->tracker->getCameraParameters(cam);
-    return impl_->tracker->computeCurrentProjectionError(impl_->image, toVisp(camera_T_part), cam);
+    return impl_->tracker->computeCurrentProjectionError(impl_->image, toVisp(camera_T_part),
+                                                         impl_->camera());
   } catch (const vpException&) {
     return std::numeric_limits<double>::quiet_NaN();
   }
@@ -220,7 +292,7 @@ PartTrackResult PartTracker::track(const cv::Mat& grey, const DepthView* depth) 
     r.why = "track() before refine(): the tracker has no pose to start from";
     return r;
   }
-  impl_->setImage(grey);
+  impl_->setWindow(grey, impl_->refine_window);  // KLT's points are of its image
   return impl_->run(depth, 1);
 }
 

@@ -1,7 +1,8 @@
 // A part refined and tracked by ViSP's model-based tracker (vpMbGenericTracker) on its .cao
 // model (config/parts/<name>.cao): moving edges, optionally KLT points and the registered
 // depth's dense points, from an initial pose (the depth hypothesis); ROS-free, ViSP kept out of
-// this header.
+// this header. It works on a window of the frame about the part: the model's bounding sphere at
+// the pose it starts from, with a margin of twice the edges' search range and 20 px.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -42,9 +43,9 @@ class PartTracker {
   PartTracker& operator=(const PartTracker&) = delete;
 
   // A still view: the pose refined from `camera_T_part` on this frame (`depth` registered to
-  // `grey`, may be null when the features use none).
+  // `grey`, may be null when the features use none; both of the camera's size).
   PartTrackResult refine(const cv::Mat& grey, const DepthView* depth, const Eigen::Isometry3d& camera_T_part);
-  // The next frame of a sequence, from the last pose.
+  // The next frame of a sequence, from the last pose, in the window of the last refine.
   PartTrackResult track(const cv::Mat& grey, const DepthView* depth);
   // ViSP's projection error of the model at `camera_T_part` on `grey` (deg; NaN when no edge
   // of it is in view), without tracking.
