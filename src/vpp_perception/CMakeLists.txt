@@ -46,7 +46,7 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   catkin_add_gtest(test_perception_core test/test_pose.cpp test/test_ordering.cpp test/test_detector.cpp
-    test/test_debug_overlay.cpp test/test_handeye.cpp test/test_image_message.cpp)
+    test/test_debug_overlay.cpp test/test_handeye.cpp test/test_image_message.cpp test/test_part_detector.cpp)
   target_link_libraries(test_perception_core vpp_perception_core ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_perception_core PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config")
 endif()

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace vpp_perception {
 
@@ -60,6 +61,34 @@ PartScene PartDetector::detect(const cv::Mat& grey, const DepthView& view,
                    });
   for (auto& u : unknown) out.objects.push_back(std::move(u));
   return out;
+}
+
+int unmatchTaggedObjects(const std::vector<Eigen::Vector3d>& tag_centres, PartScene* scene) {
+  constexpr double kMargin = 0.005;  // m
+  int unmatched = 0;
+  std::vector<PartObservation> known, unknown;
+  for (PartObservation& o : scene->objects) {
+    bool tagged = false;
+    for (const Eigen::Vector3d& t : tag_centres) {
+      const Eigen::Vector2d d = t.head<2>() - o.cluster.centre;
+      const double along = std::cos(o.cluster.yaw) * d.x() + std::sin(o.cluster.yaw) * d.y();
+      const double across = -std::sin(o.cluster.yaw) * d.x() + std::cos(o.cluster.yaw) * d.y();
+      tagged |= std::abs(along) <= 0.5 * o.cluster.length + kMargin &&
+                std::abs(across) <= 0.5 * o.cluster.width + kMargin &&
+                scene->plane.height(t) <= o.cluster.height + kMargin;
+    }
+    if (o.part >= 0 && tagged) {
+      PartObservation u;
+      u.cluster = std::move(o.cluster);
+      unknown.push_back(std::move(u));
+      ++unmatched;
+    } else {
+      (o.part >= 0 ? known : unknown).push_back(std::move(o));
+    }
+  }
+  scene->objects = std::move(known);
+  for (auto& u : unknown) scene->objects.push_back(std::move(u));
+  return unmatched;
 }
 
 }  // namespace vpp_perception

@@ -20,11 +20,12 @@ constexpr double kDefaultTimeout = 3;
 PartService::PartService(ros::NodeHandle& nh, image_transport::ImageTransport& it,
                          vpp_world::PartCatalogue parts, const std::string& model_dir,
                          const std::string& world_frame, const std::string& camera_frame,
-                         std::function<void(const ros::Time&, bool)> wait)
+                         const vpp_world::TagSpec* tags, std::function<void(const ros::Time&, bool)> wait)
     : nh_(nh),
       it_(it),
       tf_listener_(tf_buffer_),
       detector_(std::move(parts), model_dir),
+      tags_(tags && tags->objectCount() > 0 ? std::make_unique<vpp_world::TagSpec>(*tags) : nullptr),
       world_frame_(world_frame),
       camera_frame_(camera_frame),
       wait_(std::move(wait)) {
@@ -142,8 +143,22 @@ void PartService::detect(const sensor_msgs::Image& depth, const sensor_msgs::Cam
     out->message = std::string("the camera's pose in ") + world_frame_ + " at the frame's stamp: " + e.what();
     return;
   }
-  const vpp_perception::PartScene scene =
+  vpp_perception::PartScene scene =
       detector_.detect(grey, view, refine, static_cast<uint32_t>(depth.header.stamp.toNSec() & 0xffffffffu));
+  if (tags_ && scene.plane_found) {
+    std::vector<Eigen::Vector3d> tag_centres;
+    try {
+      for (const auto& t :
+           tag_detector_.detect(rgb, vpp_perception::intrinsicsFromMessage(info),
+                                vpp_perception::tagSizes(*tags_), vpp_perception::TagOptions{}))
+        if (t.status == vpp_perception::TagStatus::kOk)
+          tag_centres.push_back(view.world_T_camera * t.camera_T_tag.translation());
+    } catch (const std::exception& e) {
+      ROS_WARN_THROTTLE(2, "vpp_perception: detect_parts: no tag detection on the frame: %s", e.what());
+    }
+    const int tagged = vpp_perception::unmatchTaggedObjects(tag_centres, &scene);
+    if (tagged > 0) ROS_DEBUG("vpp_perception: detect_parts: %d objects carry a tag: not parts", tagged);
+  }
   out->refine_time = scene.refine_seconds;
   out->plane = {scene.plane.normal.x(), scene.plane.normal.y(), scene.plane.normal.z(), scene.plane.offset};
   if (!scene.plane_found) {

@@ -1,7 +1,8 @@
 // perception_node's `perception/detect_parts`: the registered depth stream, subscribed only
 // while a request waits (and 5 s after), paired by stamp with the colour frames the node
 // receives, the camera's pose in world from tf at the frame's stamp, and PartDetector over
-// them. A thin adapter: the detection is the core's.
+// them; with the tagged objects' configuration, an object carrying a decoded tag is reported
+// unknown (unmatchTaggedObjects). A thin adapter: the detection is the core's.
 #pragma once
 
 #include <image_transport/image_transport.h>
@@ -15,18 +16,21 @@
 #include <condition_variable>
 #include <deque>
 #include <functional>
+#include <memory>
 #include <mutex>
 
 #include "vpp_perception/part_detector.h"
+#include "vpp_perception/tags.h"
 
 namespace vpp_perception_node {
 
 class PartService {
  public:
-  // `wait(not_before, on)`: the node's frame demand for a request waiting (on) or done.
+  // `wait(not_before, on)`: the node's frame demand for a request waiting (on) or done;
+  // `tags`: the tagged objects (null: none looked for).
   PartService(ros::NodeHandle& nh, image_transport::ImageTransport& it, vpp_world::PartCatalogue parts,
               const std::string& model_dir, const std::string& world_frame, const std::string& camera_frame,
-              std::function<void(const ros::Time&, bool)> wait);
+              const vpp_world::TagSpec* tags, std::function<void(const ros::Time&, bool)> wait);
   // Every colour frame the node receives.
   void addColour(const sensor_msgs::ImageConstPtr& img);
 
@@ -48,6 +52,8 @@ class PartService {
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
   vpp_perception::PartDetector detector_;
+  std::unique_ptr<vpp_world::TagSpec> tags_;  // null: no tag looked for
+  vpp_perception::TagDetector tag_detector_;  // its own: the node's runs on the colour frames' thread
   std::string world_frame_, camera_frame_;
   std::function<void(const ros::Time&, bool)> wait_;
   std::mutex mutex_, detect_mutex_;

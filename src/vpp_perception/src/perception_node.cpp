@@ -126,7 +126,8 @@ class PerceptionNode {
       if (models.empty()) models = parts_config.substr(0, parts_config.find_last_of('/') + 1) + "parts";
       parts_ = std::make_unique<vpp_perception_node::PartService>(
           nh, it_, vpp_world::loadPartCatalogue(parts_config), models, params.text("world_frame"),
-          camera_frame_override_, [this](const ros::Time& not_before, bool on) { partWait(not_before, on); });
+          camera_frame_override_, tags_.get(),
+          [this](const ros::Time& not_before, bool on) { partWait(not_before, on); });
     }
     ROS_INFO("vpp_perception: pose method %s, listening on %s",
              vpp_perception::poseMethodName(options_.pose_method), camera_sub_.getTopic().c_str());

@@ -29,6 +29,12 @@ struct PartScene {
   double refine_seconds = 0;             // wall time in the tracker
 };
 
+// Objects carrying a tag are tagged objects, not parts without markers (a tagged box has a
+// plain box's shape): each known object whose footprint, grown by 5 mm, and height (plus 5 mm)
+// hold a decoded tag's centre (`tag_centres`, world) becomes an unknown one, moved after the
+// known ones. Returns how many did.
+int unmatchTaggedObjects(const std::vector<Eigen::Vector3d>& tag_centres, PartScene* scene);
+
 class PartDetector {
  public:
   // `model_dir` holds <name>.cao for every part of `parts`.
