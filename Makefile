@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-parts bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-parts bench-mixed bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -160,6 +160,14 @@ bench-parts: build
 	@mkdir -p $(RESULTS)/bench/parts
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
 	  --jobs $(JOBS) --out $(RESULTS)/bench/parts --parts $(or $(PARTS),all) --regions $(PART_REGIONS)
+
+# Mixed scenes: SCENES scenes of 3 to 6 objects (parts, marked cubes, tagged boxes and one
+# unknown object, config/parts.yaml's unknown_objects), a goal per named object, to a row on
+# the table and the shelf; ground truth judges each and what else moved.
+bench-mixed: build
+	@mkdir -p $(RESULTS)/bench/mixed
+	@$(DEVEL) && /usr/bin/python3 scripts/bench_mixed.py --scenes $(SCENES) --seed $(SEED) --jobs $(JOBS) \
+	  --out $(RESULTS)/bench/mixed
 
 # Clutter: SCENES scenes of 3 to 6 cubes (centres >= 6.5 cm apart), each cleared by one
 # all_cubes goal into a row; ground truth judges placements and disturbed neighbours.

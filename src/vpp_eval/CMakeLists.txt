@@ -63,11 +63,14 @@ target_link_libraries(bench_task ${catkin_LIBRARIES} ${OMPL_LIBRARIES})
 add_executable(bench_clutter src/bench_clutter_node.cpp)
 add_dependencies(bench_clutter ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_clutter ${catkin_LIBRARIES})
+add_executable(bench_mixed src/bench_mixed_node.cpp)
+add_dependencies(bench_mixed ${catkin_EXPORTED_TARGETS})
+target_link_libraries(bench_mixed ${catkin_LIBRARIES})
 add_executable(bench_chaos src/bench_chaos_node.cpp)
 add_dependencies(bench_chaos ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_chaos ${catkin_LIBRARIES})
 
-install(TARGETS vpp_eval_path_check bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter bench_chaos
+install(TARGETS vpp_eval_path_check bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter bench_mixed bench_chaos
   bench_handeye handeye_error bench_part_pose vpp_eval_part_error
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
