@@ -95,11 +95,11 @@ int main(int argc, char** argv) {
   spinner.start();
   vpp_eval::CsvTable csv(
       shard.out_csv,
-      {"goal",       "scene",         "seed",       "objects",      "step",        "kind",
-       "object",     "body",          "target_x",   "target_y",     "yaw",         "task_success",
-       "carried",    "right_object",  "placed",     "place_err_mm", "yaw_err_deg", "false_success",
-       "wrong_pick", "unknown_moved", "disturbed",  "contacts",     "contact",     "cycle_s",
-       "wall_s",     "message",       "error_code", "still_placed"});
+      {"goal",       "scene",         "seed",      "objects",          "step",        "kind",
+       "object",     "body",          "target_x",  "target_y",         "yaw",         "task_success",
+       "carried",    "right_object",  "placed",    "place_err_mm",     "yaw_err_deg", "false_success",
+       "wrong_pick", "unknown_moved", "disturbed", "disturbed_bodies", "contacts",    "contact",
+       "cycle_s",    "wall_s",        "message",   "error_code",       "still_placed"});
   for (int j = 0; j < shard.count && ros::ok(); ++j) {
     const int s = shard.first + j * shard.stride;
     std::seed_seq seq{static_cast<uint32_t>(shard.seed), static_cast<uint32_t>(s)};
@@ -242,10 +242,12 @@ int main(int argc, char** argv) {
       const bool placed = right && vpp_eval::placed(judged) && touched == 0;
       int disturbed = 0;
       bool unknown_moved = false;
+      std::string disturbed_bodies;
       for (const auto& [body, now] : after) {
         const auto was = before.find(body);
         if (body == carried || was == before.end() || !moved(was->second, now)) continue;
         ++disturbed;
+        disturbed_bodies += (disturbed_bodies.empty() ? "" : ";") + body;
         unknown_moved |= body == unknown_body;
       }
       unknown_moved |= carried == unknown_body;
@@ -258,7 +260,7 @@ int main(int argc, char** argv) {
           << o.body << target.x() << target.y() << yaw << int(r.success) << carried << int(right)
           << int(placed) << (judged.err_m >= 0 ? judged.err_m * 1e3 : -1.0)
           << (judged.yaw_err >= 0 ? judged.yaw_err * 180 / M_PI : -1.0) << int(r.success && !placed)
-          << int(!carried.empty() && !right) << int(unknown_moved) << disturbed << touched
+          << int(!carried.empty() && !right) << int(unknown_moved) << disturbed << disturbed_bodies << touched
           << vpp_eval::csvQuoted(contact) << r.total_time << wall << vpp_eval::csvQuoted(r.message)
           << error_code;
       goals.push_back({o, carried, target, yaw, placed, row});

@@ -6,6 +6,24 @@
 
 namespace vpp_perception {
 
+namespace {
+
+// A tag's centre within the footprint, grown by 5 mm, and no higher than its top plus 5 mm.
+bool carriesTag(const DepthCluster& c, const SupportPlane& plane, const std::vector<Eigen::Vector3d>& tags) {
+  constexpr double kMargin = 0.005;  // m
+  for (const Eigen::Vector3d& t : tags) {
+    const Eigen::Vector2d d = t.head<2>() - c.centre;
+    const double along = std::cos(c.yaw) * d.x() + std::sin(c.yaw) * d.y();
+    const double across = -std::sin(c.yaw) * d.x() + std::cos(c.yaw) * d.y();
+    if (std::abs(along) <= 0.5 * c.length + kMargin && std::abs(across) <= 0.5 * c.width + kMargin &&
+        plane.height(t) <= c.height + kMargin)
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 PartDetector::PartDetector(vpp_world::PartCatalogue parts, std::string model_dir, DepthObjectOptions options)
     : parts_(std::move(parts)), model_dir_(std::move(model_dir)), options_(options) {}
 
@@ -24,7 +42,8 @@ PartTracker& PartDetector::trackerFor(int part, const vpp_world::PinholeIntrinsi
 }
 
 PartScene PartDetector::detect(const cv::Mat& grey, const DepthView& view,
-                               const std::vector<std::string>& refine, uint32_t seed) {
+                               const std::vector<std::string>& refine, uint32_t seed,
+                               const std::vector<Eigen::Vector3d>& tag_centres) {
   PartScene out;
   const DepthScene found = findDepthObjects(view, parts_, options_, seed);
   out.plane_found = found.plane_found;
@@ -34,7 +53,7 @@ PartScene PartDetector::detect(const cv::Mat& grey, const DepthView& view,
   for (const DepthObject& o : found.objects) {
     PartObservation p;
     p.cluster = o.cluster;
-    if (!o.known()) {
+    if (!o.known() || carriesTag(o.cluster, found.plane, tag_centres)) {
       unknown.push_back(std::move(p));
       continue;
     }
@@ -64,20 +83,10 @@ PartScene PartDetector::detect(const cv::Mat& grey, const DepthView& view,
 }
 
 int unmatchTaggedObjects(const std::vector<Eigen::Vector3d>& tag_centres, PartScene* scene) {
-  constexpr double kMargin = 0.005;  // m
   int unmatched = 0;
   std::vector<PartObservation> known, unknown;
   for (PartObservation& o : scene->objects) {
-    bool tagged = false;
-    for (const Eigen::Vector3d& t : tag_centres) {
-      const Eigen::Vector2d d = t.head<2>() - o.cluster.centre;
-      const double along = std::cos(o.cluster.yaw) * d.x() + std::sin(o.cluster.yaw) * d.y();
-      const double across = -std::sin(o.cluster.yaw) * d.x() + std::cos(o.cluster.yaw) * d.y();
-      tagged |= std::abs(along) <= 0.5 * o.cluster.length + kMargin &&
-                std::abs(across) <= 0.5 * o.cluster.width + kMargin &&
-                scene->plane.height(t) <= o.cluster.height + kMargin;
-    }
-    if (o.part >= 0 && tagged) {
+    if (o.part >= 0 && carriesTag(o.cluster, scene->plane, tag_centres)) {
       PartObservation u;
       u.cluster = std::move(o.cluster);
       unknown.push_back(std::move(u));

@@ -143,10 +143,8 @@ void PartService::detect(const sensor_msgs::Image& depth, const sensor_msgs::Cam
     out->message = std::string("the camera's pose in ") + world_frame_ + " at the frame's stamp: " + e.what();
     return;
   }
-  vpp_perception::PartScene scene =
-      detector_.detect(grey, view, refine, static_cast<uint32_t>(depth.header.stamp.toNSec() & 0xffffffffu));
-  if (tags_ && scene.plane_found) {
-    std::vector<Eigen::Vector3d> tag_centres;
+  std::vector<Eigen::Vector3d> tag_centres;
+  if (tags_) {
     try {
       for (const auto& t :
            tag_detector_.detect(rgb, vpp_perception::intrinsicsFromMessage(info),
@@ -156,9 +154,9 @@ void PartService::detect(const sensor_msgs::Image& depth, const sensor_msgs::Cam
     } catch (const std::exception& e) {
       ROS_WARN_THROTTLE(2, "vpp_perception: detect_parts: no tag detection on the frame: %s", e.what());
     }
-    const int tagged = vpp_perception::unmatchTaggedObjects(tag_centres, &scene);
-    if (tagged > 0) ROS_DEBUG("vpp_perception: detect_parts: %d objects carry a tag: not parts", tagged);
   }
+  const vpp_perception::PartScene scene = detector_.detect(
+      grey, view, refine, static_cast<uint32_t>(depth.header.stamp.toNSec() & 0xffffffffu), tag_centres);
   out->refine_time = scene.refine_seconds;
   out->plane = {scene.plane.normal.x(), scene.plane.normal.y(), scene.plane.normal.z(), scene.plane.offset};
   if (!scene.plane_found) {

@@ -41,8 +41,10 @@ class PartDetector {
   PartDetector(vpp_world::PartCatalogue parts, std::string model_dir, DepthObjectOptions options = {});
   ~PartDetector();
   // `refine`: the kinds refined (empty: all). `grey` is the colour frame registered to `view`.
+  // `tag_centres` (world): the decoded tags in the frame; objects carrying one are unknown
+  // (unmatchTaggedObjects), and not refined.
   PartScene detect(const cv::Mat& grey, const DepthView& view, const std::vector<std::string>& refine,
-                   uint32_t seed = 1);
+                   uint32_t seed = 1, const std::vector<Eigen::Vector3d>& tag_centres = {});
   const vpp_world::PartCatalogue& parts() const { return parts_; }
 
  private:
