@@ -3,14 +3,14 @@
 // (config/parts.yaml's unknown_objects, which perception and the task never read) and, for
 // the rest, parts without markers, marked cubes and tagged boxes drawn at random (at least one
 // part). Then one goal per object but the unknown one, in a random order, each to the next
-// slot: a row along the table's left edge 10 cm apart, then the shelf. After each goal ground
+// slot: a row of three along the table's left edge 15 cm apart, then the shelf. After each goal ground
 // truth tells what it moved: the object that moved most was carried (placed if of the kind
 // the goal named and where it asked), any other that moved more than 5 mm or 3 deg was
 // disturbed, and the unknown object moving at all (over those) is an unknown object picked or
 // pushed; at the scene's end each object placed is judged again where it is (a later goal may
 // have taken it again). A CSV row per goal; scripts/bench_mixed.py runs cells and summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (scenes first,
-//   first + stride, ...), ~min_objects (3), ~max_objects (6)
+//   first + stride, ...), ~min_objects (3), ~max_objects (5)
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -74,9 +74,9 @@ int main(int argc, char** argv) {
   const auto cube = vpp_world::loadCubeSpec(shard.config_dir + "/cube.yaml");
   const auto tags = vpp_world::loadTagSpec(shard.config_dir + "/tags.yaml");
   const auto catalogue = vpp_world::loadPartCatalogue(shard.config_dir + "/parts.yaml");
-  // Up to four row slots and the shelf: one object is the unknown one.
-  if (min_objects < 2 || max_objects < min_objects || max_objects > 6) {
-    ROS_FATAL("bench_mixed: need 2 <= ~min_objects <= ~max_objects <= 6");
+  // Three row slots and the shelf: one object is the unknown one.
+  if (min_objects < 2 || max_objects < min_objects || max_objects > 5) {
+    ROS_FATAL("bench_mixed: need 2 <= ~min_objects <= ~max_objects <= 5");
     return 1;
   }
   if (catalogue.unknown_objects.empty() || catalogue.parts.empty() || catalogue.pool_copies < 1) {
@@ -84,8 +84,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::vector<Eigen::Vector3d> slots;
-  // x from 0.43: a part 8 cm long put down nearer the table's edge (x 0.35) would overhang it.
-  for (int k = 0; k < 4; ++k) slots.emplace_back(0.43 + 0.10 * k, 0.225, 0.175);
+  // x from 0.43: a part 8 cm long put down nearer the table's edge (x 0.35) would overhang it;
+  // 15 cm apart: at 10 cm the gripper's body met a tee put down in the slot before (seed 11).
+  for (int k = 0; k < 3; ++k) slots.emplace_back(0.43 + 0.15 * k, 0.225, 0.175);
   slots.push_back(scene.places.at("shelf"));
 
   actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", true);
@@ -139,22 +140,27 @@ int main(int argc, char** argv) {
       ROS_ERROR("bench_mixed: scene %d: spawn failed: %s", s, spawn.response.message.c_str());
       continue;
     }
-    // The spawn's order: marked cubes, boxes, parts, the unknown object last.
+    // The spawn's order: marked cubes, boxes, then the parts and the unknown object, each
+    // kind's bodies <kind>_<copy>, taken here in turn.
     std::vector<SceneObject> named;
+    std::map<std::string, int> taken;
+    const auto bodyOf = [&](const std::string& kind) { return kind + "_" + std::to_string(taken[kind]++); };
     for (int k = 0; k < n - 1; ++k) {
       SceneObject o;
-      o.body = spawn.response.names[k];
       if (k < marked) {
         o.kind = Kind::kMarked;
+        o.body = spawn.response.names[k];
       } else if (k < marked + boxes) {
         o.kind = Kind::kBox;
         o.tagged_object = tags.cube_count + (k - marked);
+        o.body = spawn.response.names[k];
       } else {
         o.part = parts[k - marked - boxes];
+        o.body = bodyOf(o.part->name);
       }
       named.push_back(o);
     }
-    const std::string unknown_body = spawn.response.names[n - 1];
+    const std::string unknown_body = bodyOf(unknown.name);
     std::shuffle(named.begin(), named.end(), rng);
     ros::Duration(0.5).sleep();  // settled
     Poses spawned = truthByBody();
