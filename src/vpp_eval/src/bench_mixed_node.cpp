@@ -209,16 +209,8 @@ int main(int argc, char** argv) {
         return 1;
       }
       const auto wall0 = std::chrono::steady_clock::now();
-      task.sendGoal(goal);
-      vpp_msgs::PickPlaceResult r;
       int error_code = -1;  // the result's; -1: none came
-      if (task.waitForResult(ros::Duration(300))) {
-        r = *task.getResult();
-        error_code = r.error_code;
-      } else {
-        task.cancelGoal();
-        r.message = "no result in 300 s";
-      }
+      const vpp_msgs::PickPlaceResult r = vpp_eval::resultOf(task, goal, 300, &error_code);
       ros::Duration(0.3).sleep();
       const Poses after = truthByBody();
       if (!contacts.read(ros::Time::now(), &contacts_after, &contact)) {

@@ -290,16 +290,8 @@ int main(int argc, char** argv) {
       ROS_FATAL("bench_task: no ground_truth/scene_contacts from the simulator");
       return 1;
     }
-    task.sendGoal(goal);
-    vpp_msgs::PickPlaceResult r;
     int error_code = -1;  // the result's; -1: none came
-    if (task.waitForResult(ros::Duration(300))) {
-      r = *task.getResult();
-      error_code = r.error_code;
-    } else {
-      task.cancelGoal();
-      r.message = "no result in 300 s";
-    }
+    const vpp_msgs::PickPlaceResult r = vpp_eval::resultOf(task, goal, 300, &error_code);
     // With a named cube only it counts: another cube at the target is a failure.
     std::vector<std::string> names;
     std::vector<Eigen::Isometry3d> truth = vpp_eval::groundTruthCubes(300, &names);

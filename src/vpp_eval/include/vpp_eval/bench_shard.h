@@ -2,7 +2,9 @@
 // a benchmark: its parameters, its goal regions, the wait for the cell it runs on.
 #pragma once
 
+#include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
+#include <vpp_msgs/PickPlaceAction.h>
 
 #include <string>
 #include <vector>
@@ -60,6 +62,24 @@ bool awaitCell(TaskClient& task, const std::string& node) {
     return false;
   }
   return true;
+}
+
+// The result of `goal`, sent to `task` and waited for up to `timeout_s` (wall); when none comes
+// the goal is canceled and the result's message says so. `error_code`: the result's, -1 then.
+inline vpp_msgs::PickPlaceResult resultOf(actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction>& task,
+                                          const vpp_msgs::PickPlaceGoal& goal, double timeout_s,
+                                          int* error_code) {
+  task.sendGoal(goal);
+  vpp_msgs::PickPlaceResult r;
+  *error_code = -1;
+  if (task.waitForResult(ros::Duration(timeout_s))) {
+    r = *task.getResult();
+    *error_code = r.error_code;
+  } else {
+    task.cancelGoal();
+    r.message = "no result in " + std::to_string(static_cast<int>(timeout_s)) + " s";
+  }
+  return r;
 }
 
 }  // namespace vpp_eval
