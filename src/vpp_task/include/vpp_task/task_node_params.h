@@ -39,7 +39,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
                   "overrides it)"),
            number("dependency_timeout", 60, 0.1, 3600, "s",
                   "how long a goal waits for the services and actions to come up"),
-           number("service_timeout", 10, 0.5, 600, "s", "longest planning or detection call (wall time)"),
+           number("service_timeout", 20, 0.5, 600, "s",
+                  "longest planning or detection call (wall time; a look at parts takes seconds on a loaded "
+                  "machine)"),
            number("dark_frame_wait", 10, 0, 600, "s",
                   "how long (wall time) a look waits for light while perception calls the frames dark (a "
                   "covered lens) before the goal fails"),
