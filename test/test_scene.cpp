@@ -150,7 +150,7 @@ TEST_F(Scene, CubesMatchTheCubeConfig) {
 TEST_F(Scene, EachPartsGeomsAgreeWithItsCaoModelAndMass) {
   ASSERT_GT(in_.parts.pool_copies, 0);
   for (int i = in_.firstPartSlot(); i < in_.poolSize(); ++i) {
-    const vpp_world::PartSpec& part = in_.parts.parts[in_.partOf(i)];
+    const vpp_world::PartSpec& part = in_.parts.pooled(in_.partOf(i));  // the unknown objects too
     const int body = vpp_sim::bodyId(m(), in_.bodyName(i));
     EXPECT_NEAR(m()->body_mass[body], part.mass, 1e-12) << part.name;
     const Eigen::Vector3d principal(m()->body_inertia[3 * body], m()->body_inertia[3 * body + 1],
