@@ -84,8 +84,8 @@ const char* featuresName(PartFeatures f) {
 // The tracker sees a window of the frame about the part (the model's sphere at the pose it
 // starts from, and a margin for the pose's error and the edges' search), a camera of the same
 // pose with its principal point shifted: ViSP's scan-line visibility renders a polygon map
-// the size of its image several times a pass, which over the whole frame was most of the
-// time of a refine.
+// the size of its image several times a pass: over the whole frame, two thirds of a prism's
+// pass and a third of a tee's.
 struct PartTracker::Impl {
   PartTrackerOptions options;
   vpp_world::PinholeIntrinsics k;  // the whole frame's
