@@ -162,7 +162,7 @@ TEST(Faults, WithFramesDelayed200msTheCubeIsStillPlaced) {
   EXPECT_TRUE(r && r->success) << (r ? r->message : "");
 }
 
-// The planner answers 30 s late from the first look on (the task gives it 8 s here, twice):
+// The planner answers 6 s late from the first look on (the task gives it 4 s here, twice):
 // the pre-grasp fails naming the call, the arm waits at q_ob, the cube untouched; with the
 // planner prompt again the next goal places the cube. (Set at the first look, well before
 // the pre-grasp's call: set on its own feedback, the call raced the parameter in CI.)
@@ -171,7 +171,7 @@ TEST(Faults, AMotionNodeAnsweringLateFailsTheGoalWithTheCauseAndTheNextGoalSucce
   const auto before = truth();
   ros::param::set("/delayed_motion/delay", 0.0);
   const auto r = sendAndWait(goalAt("table_spot", 0.0), [](const vpp_msgs::PickPlaceFeedback& f) {
-    if (f.state == "detect" && f.message == "first look") ros::param::set("/delayed_motion/delay", 30.0);
+    if (f.state == "detect" && f.message == "first look") ros::param::set("/delayed_motion/delay", 6.0);
   });
   ros::param::set("/delayed_motion/delay", 0.0);
   judge(r, scene().places.at("table_spot"), 0.0);
