@@ -4,6 +4,7 @@ bounded time, writing one JUnit result per target where make test's summary read
 
 Usage: run_fuzz.py [--seconds S] [--build DIR] [--results DIR] [--jobs K]
   --seconds  fuzzing time per target (default 30)
+  --jobs     build jobs, and targets fuzzed at once (default 2)
   --build    build directory (default catkin_ws/build_fuzz); each target's corpus grows in
              DIR/corpus/<target> and is reused by the next run on this machine
   --results  where fuzz.xml goes (default catkin_ws/build/test_results/fuzz)
@@ -16,6 +17,7 @@ timeout of one input (10 s) or when it ran no input; the crashing input is kept 
 DIR/artifacts/ and named in the failure with the first lines of the report.
 """
 import argparse
+import concurrent.futures
 import os
 import re
 import subprocess
@@ -100,8 +102,11 @@ def main():
         print("run_fuzz: build failed")
         return 1
     cases = []
-    for t in TARGETS:
-        stats, failure, wall, out = run_target(t, a.build, a.seconds, a.seed)
+    # One target a core: each libFuzzer run is a single process.
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        runs = [pool.submit(run_target, t, a.build, a.seconds, a.seed) for t in TARGETS]
+    for t, run in zip(TARGETS, runs):
+        stats, failure, wall, out = run.result()
         print("run_fuzz: %s: %s%s" % (t, stats, "; FAILED: " + failure if failure else ""))
         if failure:
             print("\n".join(out.splitlines()[-30:]))
