@@ -13,8 +13,9 @@
 # (`close_along`); the fingers come from any direction square to it that clears the part
 # and its neighbours; the width there is the part's own (computed, never typed).
 pool_copies: 2                  # of each part in the simulator's pool, after the tagged boxes
-rolling_friction: 0.001         # m: MuJoCo's rolling friction of the parts (their slide and spin are the cube's);
-                                # at the cube's 0.0001 a lying cylinder crept across the table at 5 mm/s
+rolling_friction: 0.005         # m: MuJoCo's rolling friction of the parts (their slide and spin are the cube's);
+                                # let go on its side, a cylinder crept on MuJoCo's soft contacts: 5 mm/s at
+                                # 0.0001, 0.1-0.2 mm/s at 0.001 (a neighbour "disturbed" over a scene), 0.01 mm/s at 0.005
 parts:
   - name: cylinder              # a turned nylon bar end
     shape: cylinder

@@ -615,6 +615,39 @@ TEST(Simulator, EveryPartRestsOnEachKindOfItsRestingFacesWhereItWasPut) {
   }
 }
 
+// A cylinder on its side rests, as a real one would: MuJoCo's soft contacts let it creep at
+// a little rolling friction, and over a scene's minute that reads as a neighbour disturbed.
+TEST(Simulator, ACylinderOnItsSideStaysWithinAMillimetreOverTwentySeconds) {
+  SceneInputs scene = projectScene();
+  Simulator sim(scene, kTestGl);
+  const double surface = scene.scene.spawn_regions.at("table").z - 0.5 * scene.cube.edge;
+  const vpp_world::PartSpec* cylinder = scene.parts.find("cylinder");
+  ASSERT_NE(cylinder, nullptr);
+  const auto side =
+      std::find_if(cylinder->resting_faces.begin(), cylinder->resting_faces.end(),
+                   [](const vpp_world::RestingFace& f) { return std::abs(f.normal.z()) < 1e-6; });
+  ASSERT_NE(side, cylinder->resting_faces.end());
+  std::vector<CubePose> at;
+  for (const double yaw : {0.3, 1.9}) {
+    const Eigen::Quaterniond q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * side->orientation();
+    // Let go half a millimetre up, as a put-down does.
+    const Eigen::Vector3d p(0.45 + 0.15 * at.size(), at.empty() ? -0.1 : 0.1,
+                            surface + side->origin_height + 5e-4);
+    at.push_back(CubePose{"", p, q});
+  }
+  ASSERT_TRUE(sim.spawnCubes(at, 0, 0, {"cylinder", "cylinder"}).ok());
+  runFor(&sim, 1.0);
+  const auto settled = sim.cubePoses();
+  runFor(&sim, 20.0);
+  const auto later = sim.cubePoses();
+  ASSERT_EQ(later.size(), 2u);
+  for (size_t k = 0; k < later.size(); ++k) {
+    const double crept = (later[k].position - settled[k].position).norm();
+    std::printf("%s crept %.2f mm\n", later[k].name.c_str(), crept * 1e3);
+    EXPECT_LT(crept, 1e-3) << later[k].name;
+  }
+}
+
 TEST(Simulator, PartsBeyondThePoolOrOfNoKindAreRefusedAndUnknownObjectsSpawned) {
   Simulator sim(projectScene(), kTestGl);
   const CubePose at{"", Eigen::Vector3d(0.5, 0, 0.2), Eigen::Quaterniond::Identity()};
