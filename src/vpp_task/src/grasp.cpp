@@ -87,6 +87,37 @@ ObjectFace topFace(const ObjectFace& any_face) {
   return f;
 }
 
+namespace {
+struct Footprint {
+  Eigen::Vector2d centre, axis[2];
+  double half[2];
+};
+Footprint footprintOf(const ObjectFace& any_face) {
+  const ObjectFace top = topFace(any_face);
+  Footprint f;
+  f.centre = top.centre().head<2>();
+  for (int k = 0; k < 2; ++k) {
+    const Eigen::Vector2d a = top.pose.linear().col(k).head<2>();
+    f.axis[k] = a.norm() > 1e-9 ? a.normalized() : Eigen::Vector2d::Unit(k);
+    f.half[k] = 0.5 * top.size[k];
+  }
+  return f;
+}
+double extentAlong(const Footprint& f, const Eigen::Vector2d& u) {
+  return f.half[0] * std::abs(f.axis[0].dot(u)) + f.half[1] * std::abs(f.axis[1].dot(u));
+}
+}  // namespace
+
+bool footprintsCloserThan(const ObjectFace& a, const ObjectFace& b, double margin) {
+  // Separating axes: the rectangles are apart when on one of their four edge directions
+  // their projections are.
+  const Footprint fa = footprintOf(a), fb = footprintOf(b);
+  const Eigen::Vector2d d = fb.centre - fa.centre;
+  for (const Eigen::Vector2d& u : {fa.axis[0], fa.axis[1], fb.axis[0], fb.axis[1]})
+    if (std::abs(d.dot(u)) > extentAlong(fa, u) + extentAlong(fb, u) + margin) return false;
+  return true;
+}
+
 double faceYaw(const Eigen::Isometry3d& face) {
   const Eigen::Vector3d x = face.linear().col(0);
   return std::atan2(x.y(), x.x());

@@ -46,6 +46,8 @@ const char* outcomeName(Outcome outcome) {
       return "interrupted";
     case Outcome::kQueueFull:
       return "queue_full";
+    case Outcome::kPlaceOccupied:
+      return "place_occupied";
   }
   return "unknown";
 }

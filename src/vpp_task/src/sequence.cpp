@@ -220,6 +220,7 @@ void PickPlaceSequence::placeOne(int k, Eigen::Vector3d target, double yaw,
     }
     Eigen::Vector3d goes_to = target;
     double turned_to = yaw;
+    checkPlaceClear(face, *placed, target, yaw);
     try {
       face = chooseCube(face, *placed, target, yaw, named_cube_);
     } catch (const TaskFailure& f) {

@@ -12,6 +12,17 @@ namespace vpp_task {
 
 namespace {
 
+// Two faces of one object: centres closer than half the smaller's least side.
+bool sameObject(const ObjectFace& a, const ObjectFace& b) {
+  return (a.centre() - b.centre()).norm() <= 0.5 * std::min(a.size.minCoeff(), b.size.minCoeff());
+}
+
+// Within 3 cm of where a cube of this goal was put down.
+bool putDownAt(const std::vector<Eigen::Vector3d>& placed, const Eigen::Vector3d& c) {
+  return std::any_of(placed.begin(), placed.end(),
+                     [&](const Eigen::Vector3d& p) { return (c - p).norm() < 0.03; });
+}
+
 // m from an object's centre: the fixtures the grasps keep clear of, as far as the open
 // fingers' outer faces reach (a cube's half side, 5 mm, and a 10 mm finger) and a margin.
 constexpr double kFixtureReach = 0.07;
@@ -148,15 +159,8 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
   const double e = config_.edge;
   // Perception's choice first, then the other objects not put down, largest first.
   std::vector<ObjectFace> candidates{chosen}, seen = ports_.facesSeen();
-  auto putDown = [&](const Eigen::Vector3d& c) {
-    for (const auto& p : placed)
-      if ((c - p).norm() < 0.03) return true;
-    return false;
-  };
-  // Two faces of one object: centres closer than half the smaller's least side.
-  auto same = [](const ObjectFace& a, const ObjectFace& b) {
-    return (a.centre() - b.centre()).norm() <= 0.5 * std::min(a.size.minCoeff(), b.size.minCoeff());
-  };
+  const auto putDown = [&](const Eigen::Vector3d& c) { return putDownAt(placed, c); };
+  const auto same = sameObject;
   for (const auto& f : seen)
     if (!named_cube && !same(f, chosen) && !putDown(f.centre())) candidates.push_back(f);
   std::string blocked, detail;  // the first object left with a neighbour or fixture in the way, and why
@@ -243,6 +247,25 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
                           : unreachable);
   if (named_cube) throw TaskFailure(blocked_outcome, blocked + " (" + detail + ")");
   throw TaskFailure(blocked_outcome, blocked + ", and so has every other object in view (" + detail + ")");
+}
+
+void PickPlaceSequence::checkPlaceClear(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
+                                        const Eigen::Vector3d& target, double yaw) const {
+  const ObjectFace held = topFace(chosen);
+  const ObjectFace there =
+      objectAt(Eigen::Translation3d(target) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()), held.size);
+  const double bottom = target.z() - 0.5 * config_.edge;  // the surface under the target
+  for (const auto& f : ports_.facesSeen()) {
+    const Eigen::Vector3d c = f.centre();
+    if (sameObject(f, chosen) || putDownAt(placed, c)) continue;
+    if (c.z() + 0.5 * topFace(f).size.z() < bottom + config_.place_clearance) continue;
+    if (footprintsCloserThan(there, f, config_.place_clearance))
+      throw TaskFailure(
+          Outcome::kPlaceOccupied,
+          format("the place is not clear: the object seen at (%.3f, %.3f) stands within ", c.x(), c.y()) +
+              format("%.0f mm of where the object would be put down at ", config_.place_clearance * 1e3) +
+              format("(%.3f, %.3f)", target.x(), target.y()));
+  }
 }
 
 void PickPlaceSequence::onSupport(Eigen::Vector3d* target, std::vector<Eigen::Vector3d>* placed,

@@ -127,3 +127,22 @@ TEST(Grasp, ATiltedGraspKeepsItsClosingAxisAndThePalmClearOfTheTopEdge) {
     EXPECT_LT(centre.head<2>().norm(), 1e-9);
   }
 }
+
+// Two 50 mm squares with centres 60 mm apart are 10 mm apart; one turned 45 deg reaches 35 mm
+// toward the other; a rod 160 mm long overlaps a square its centre is 100 mm from.
+TEST(Grasp, FootprintsAreApartByTheGapBetweenTheirRectangles) {
+  using vpp_task::ObjectFace;
+  const auto box = [](double x, double y, double yaw, double sx, double sy) {
+    return vpp_task::objectAt(
+        Eigen::Translation3d(x, y, 0.175) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()),
+        Eigen::Vector3d(sx, sy, 0.05));
+  };
+  const ObjectFace a = box(0.5, 0.0, 0.0, 0.05, 0.05);
+  EXPECT_TRUE(vpp_task::footprintsCloserThan(a, box(0.56, 0.0, 0.0, 0.05, 0.05), 0.012));
+  EXPECT_FALSE(vpp_task::footprintsCloserThan(a, box(0.56, 0.0, 0.0, 0.05, 0.05), 0.008));
+  EXPECT_TRUE(vpp_task::footprintsCloserThan(a, box(0.56, 0.0, M_PI / 4, 0.05, 0.05), 0.001));
+  EXPECT_FALSE(vpp_task::footprintsCloserThan(a, box(0.5, 0.07, M_PI / 4, 0.05, 0.05), 0.005));
+  const ObjectFace rod = box(0.5, 0.1, M_PI / 2, 0.16, 0.02);  // 160 mm along y, about y 0.1
+  EXPECT_TRUE(vpp_task::footprintsCloserThan(a, rod, 0.001));
+  EXPECT_FALSE(vpp_task::footprintsCloserThan(box(0.54, 0.0, 0.0, 0.05, 0.05), rod, 0.001));
+}

@@ -35,6 +35,7 @@ TEST(Outcome, EveryOutcomeIsTheActionsErrorCodeOfTheSameNameAndNumber) {
       {Outcome::kStillHolding, PickPlaceResult::STILL_HOLDING},
       {Outcome::kInterrupted, PickPlaceResult::INTERRUPTED},
       {Outcome::kQueueFull, PickPlaceResult::QUEUE_FULL},
+      {Outcome::kPlaceOccupied, PickPlaceResult::PLACE_OCCUPIED},
   };
   std::set<std::string> names;
   int expected = 0;

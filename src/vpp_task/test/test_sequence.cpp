@@ -558,6 +558,29 @@ TEST_F(Sequence, ANamedCubeBlockedOnEveryAxisFailsAndNoOtherIsTaken) {
   EXPECT_NE(refused.message.find("not with all_cubes"), std::string::npos);
 }
 
+// Another object standing where the cube would be put down: the goal is refused before the
+// pick, nothing moved; 6.5 cm from the target (15 mm between the faces), the cube goes there.
+TEST_F(Sequence, ATargetAnotherObjectStandsOnIsRefusedBeforeThePickAndOneBesideItIsNot) {
+  const Eigen::Vector3d under = world.camera.tipPose(kObserve).translation();
+  const Eigen::Vector3d spot = world.scene.places.at("table_spot");
+  addCube(under.x(), under.y(), 0.3);
+  addCube(spot.x(), spot.y() - 0.04, 0.7);
+  const std::vector<Eigen::Isometry3d> before = world.cubes;
+  const auto r = run(goalAt("table_spot", 0.0));
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.outcome, vpp_task::Outcome::kPlaceOccupied) << r.message;
+  EXPECT_NE(r.message.find("the place is not clear"), std::string::npos) << r.message;
+  for (size_t i = 0; i < before.size(); ++i)
+    EXPECT_LT((world.cubes[i].translation() - before[i].translation()).norm(), 1e-9) << "cube " << i;
+  EXPECT_LT(fromObserve(), 1e-9);
+  world.cubes = before;
+  world.cubes[1].translation() = spot - Eigen::Vector3d(0, 0.065, 0);
+  world.cubes[1].linear().setIdentity();
+  const auto placed = run(goalAt("table_spot", 0.0));
+  EXPECT_TRUE(placed.success) << placed.message;
+  EXPECT_LT((world.cubes[0].translation() - spot).norm(), 1e-5);
+}
+
 // A missed grasp, a refused straight approach, a cube lost while servoing: each is retried
 // once, from above or from q_ob, and its cause reported.
 struct RetryCase {

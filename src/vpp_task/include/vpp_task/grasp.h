@@ -63,6 +63,10 @@ inline Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, do
   return placeToolPose(tool_to_face, Eigen::Vector3d::Constant(edge), centre, yaw);
 }
 
+// Whether the footprints on the table (x-y) of two objects' top faces (topFace), the first's
+// grown by `margin` (m) on every side, overlap: rectangles, each along its own face's edges.
+bool footprintsCloserThan(const ObjectFace& a, const ObjectFace& b, double margin);
+
 // The face frame's x axis as a yaw about world z (rad).
 double faceYaw(const Eigen::Isometry3d& face);
 

@@ -29,6 +29,7 @@ enum class Outcome : uint8_t {
   kStillHolding = 18,        // the fingers hold an object from before that could not be put down
   kInterrupted = 19,         // the task node was restarted during the goal, or before it started
   kQueueFull = 20,           // refused: as many goals as the task keeps already run or wait
+  kPlaceOccupied = 21,       // something seen stands where the object would be put down
 };
 
 // A stable lower-case name for logs and CSV columns ("blocked_by_neighbour").

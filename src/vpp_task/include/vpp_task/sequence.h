@@ -170,6 +170,9 @@ struct SequenceConfig {
   // m: and nothing of the robot nearer than this to a fixture near the pick (the gripper's
   // body passes 2 to 3 mm over the bowl's wall from a cube in the bowl off its centre).
   double fixture_clearance = 0.001;
+  // m: nothing seen may stand nearer than this to the footprint of the object put down at
+  // the target (a goal whose place is not clear is refused before the pick).
+  double place_clearance = 0.005;
   // rad: the grasps' tilts about the closing axis (tiltedGrasp), tried in turn until one
   // will do. Reaching from straight above for a cube on the floor in front of the shelf, the
   // forearm meets the shelf's top board; tilted 17 or 34 deg, it may pass beside it.
@@ -306,6 +309,11 @@ class PickPlaceSequence {
                    const Eigen::Vector3d& target, double yaw) const;
   // The place for the object whose top face is `top`: `target` raised for its height.
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw, const ObjectFace& top) const;
+  // Throws kPlaceOccupied when an object seen (not `chosen`, not one put down, nothing lower
+  // than the put-down's bottom: a support) stands within place_clearance of where `chosen`
+  // would be put down at `target`, turned to `yaw`.
+  void checkPlaceClear(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
+                       const Eigen::Vector3d& target, double yaw) const;
   // How far above the object's centre the tool stops: as high over its bottom as over a
   // cube's, so the palm clears cube-high neighbours as beside a cube, and at least as far
   // below its top as on a cube, so the palm clears the object itself.
