@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "vpp_eval/part_pose_error.h"
+#include "vpp_perception/part_detector.h"
 #include "vpp_perception/part_pose.h"
 #include "vpp_sim/depth_sensor.h"
 #include "vpp_sim/simulator.h"
@@ -113,6 +114,43 @@ TEST_F(RenderedParts, ACubeIsNoPartAndIsReportedUnknownBesideTwoPartsFoundWhereT
     EXPECT_LT((o->hypotheses[0].world_T_part.translation() - truth(placed[k].name).translation()).norm(),
               2e-3)
         << placed[k].name;
+  }
+}
+
+// A tagged box has the plain box's shape: with its decoded tag's centre given, PartDetector
+// reports it unknown and refines only the plain box beside it; with no tag, both are boxes.
+TEST_F(RenderedParts, ATaggedBoxIsNoPlainBoxWhenItsTagIsDecoded) {
+  const double surface = scene_->scene.spawn_regions.at("table").z - 0.5 * scene_->cube.edge;
+  const Eigen::Vector3d tagged(0.50, 0.06, surface + 0.015), plain(0.60, -0.06, surface + 0.015);
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  ASSERT_TRUE(sim_->spawnCubes({{"", tagged, level}, {"", plain, level}}, 0, 1, {"plain_box"}).ok());
+  Frame f;
+  look(3, &f);
+  vpp_perception::PartDetector detector(scene_->parts, VPP_CONFIG_DIR "/parts");
+  const Eigen::Vector3d tag = tagged + Eigen::Vector3d(0, 0, 0.015);  // its top face's centre
+  const auto nearest = [](const vpp_perception::PartScene& s, const Eigen::Vector3d& p) {
+    const vpp_perception::PartObservation* best = nullptr;
+    for (const auto& o : s.objects)
+      if (!best || (o.cluster.centre - p.head<2>()).norm() < (best->cluster.centre - p.head<2>()).norm())
+        best = &o;
+    return best;
+  };
+  const vpp_perception::PartScene with_tag = detector.detect(f.grey, f.view, {"plain_box"}, 3, {tag});
+  ASSERT_EQ(with_tag.objects.size(), 2u);
+  const auto* box = nearest(with_tag, tagged);
+  const auto* part = nearest(with_tag, plain);
+  ASSERT_NE(box, part);
+  EXPECT_LT(box->part, 0) << "the tagged box is unknown";
+  EXPECT_FALSE(box->refined);
+  ASSERT_GE(part->part, 0);
+  EXPECT_EQ(scene_->parts.parts[part->part].name, "plain_box");
+  EXPECT_TRUE(part->refined);
+  EXPECT_LT((part->world_T_part.translation() - plain).norm(), 2e-3);
+  const vpp_perception::PartScene no_tag = detector.detect(f.grey, f.view, {}, 3, {});
+  ASSERT_EQ(no_tag.objects.size(), 2u);
+  for (const auto& o : no_tag.objects) {
+    ASSERT_GE(o.part, 0);
+    EXPECT_EQ(scene_->parts.parts[o.part].name, "plain_box");
   }
 }
 

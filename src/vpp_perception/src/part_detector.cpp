@@ -6,9 +6,6 @@
 
 namespace vpp_perception {
 
-namespace {
-
-// A tag's centre within the footprint, grown by 5 mm, and no higher than its top plus 5 mm.
 bool carriesTag(const DepthCluster& c, const SupportPlane& plane, const std::vector<Eigen::Vector3d>& tags) {
   constexpr double kMargin = 0.005;  // m
   for (const Eigen::Vector3d& t : tags) {
@@ -21,8 +18,6 @@ bool carriesTag(const DepthCluster& c, const SupportPlane& plane, const std::vec
   }
   return false;
 }
-
-}  // namespace
 
 PartDetector::PartDetector(vpp_world::PartCatalogue parts, std::string model_dir, DepthObjectOptions options)
     : parts_(std::move(parts)), model_dir_(std::move(model_dir)), options_(options) {}
@@ -80,24 +75,6 @@ PartScene PartDetector::detect(const cv::Mat& grey, const DepthView& view,
                    });
   for (auto& u : unknown) out.objects.push_back(std::move(u));
   return out;
-}
-
-int unmatchTaggedObjects(const std::vector<Eigen::Vector3d>& tag_centres, PartScene* scene) {
-  int unmatched = 0;
-  std::vector<PartObservation> known, unknown;
-  for (PartObservation& o : scene->objects) {
-    if (o.part >= 0 && carriesTag(o.cluster, scene->plane, tag_centres)) {
-      PartObservation u;
-      u.cluster = std::move(o.cluster);
-      unknown.push_back(std::move(u));
-      ++unmatched;
-    } else {
-      (o.part >= 0 ? known : unknown).push_back(std::move(o));
-    }
-  }
-  scene->objects = std::move(known);
-  for (auto& u : unknown) scene->objects.push_back(std::move(u));
-  return unmatched;
 }
 
 }  // namespace vpp_perception

@@ -2,7 +2,7 @@
 // while a request waits (and 5 s after), paired by stamp with the colour frames the node
 // receives, the camera's pose in world from tf at the frame's stamp, and PartDetector over
 // them; with the tagged objects' configuration, an object carrying a decoded tag is reported
-// unknown (unmatchTaggedObjects). A thin adapter: the detection is the core's.
+// unknown (carriesTag). A thin adapter: the detection is the core's.
 #pragma once
 
 #include <image_transport/image_transport.h>

@@ -30,10 +30,10 @@ struct PartScene {
 };
 
 // Objects carrying a tag are tagged objects, not parts without markers (a tagged box has a
-// plain box's shape): each known object whose footprint, grown by 5 mm, and height (plus 5 mm)
-// hold a decoded tag's centre (`tag_centres`, world) becomes an unknown one, moved after the
-// known ones. Returns how many did.
-int unmatchTaggedObjects(const std::vector<Eigen::Vector3d>& tag_centres, PartScene* scene);
+// plain box's shape): whether the cluster's footprint, grown by 5 mm, and its height above
+// `plane` (plus 5 mm) hold one of the decoded tags' centres (`tags`, world).
+bool carriesTag(const DepthCluster& cluster, const SupportPlane& plane,
+                const std::vector<Eigen::Vector3d>& tags);
 
 class PartDetector {
  public:
@@ -41,8 +41,8 @@ class PartDetector {
   PartDetector(vpp_world::PartCatalogue parts, std::string model_dir, DepthObjectOptions options = {});
   ~PartDetector();
   // `refine`: the kinds refined (empty: all). `grey` is the colour frame registered to `view`.
-  // `tag_centres` (world): the decoded tags in the frame; objects carrying one are unknown
-  // (unmatchTaggedObjects), and not refined.
+  // `tag_centres` (world): the decoded tags in the frame; objects carrying one (carriesTag) are
+  // unknown, and not refined.
   PartScene detect(const cv::Mat& grey, const DepthView& view, const std::vector<std::string>& refine,
                    uint32_t seed = 1, const std::vector<Eigen::Vector3d>& tag_centres = {});
   const vpp_world::PartCatalogue& parts() const { return parts_; }
