@@ -118,6 +118,14 @@ bool footprintsCloserThan(const ObjectFace& a, const ObjectFace& b, double margi
   return true;
 }
 
+bool discCloserThan(const Eigen::Vector2d& centre, double radius, const ObjectFace& b, double margin) {
+  const Footprint f = footprintOf(b);
+  const Eigen::Vector2d d = centre - f.centre;
+  Eigen::Vector2d outside;  // of the rectangle, along its axes
+  for (int k = 0; k < 2; ++k) outside[k] = std::max(0.0, std::abs(d.dot(f.axis[k])) - f.half[k]);
+  return outside.norm() <= radius + margin;
+}
+
 double faceYaw(const Eigen::Isometry3d& face) {
   const Eigen::Vector3d x = face.linear().col(0);
   return std::atan2(x.y(), x.x());

@@ -76,8 +76,12 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const std::vector<Eigen
       if (height < best_height - kAsHigh || g.width < out.face.size.y() - kAsWide) continue;
       if (g.width < out.face.size.y() + kAsWide && lever >= best_lever - 1e-4) continue;
     }
-    double reach = 0;
-    for (const auto& p : hull) reach = std::max(reach, std::abs(x.dot(world_T_part * p - centre)));
+    double reach = 0, radius = 0;
+    for (const auto& p : hull) {
+      const Eigen::Vector3d d = world_T_part * p - centre;
+      reach = std::max(reach, std::abs(x.dot(d)));
+      radius = std::max(radius, d.head<2>().norm());
+    }
     const Eigen::Vector3d size(std::max(2 * reach, g.width + 0.001), g.width, top);
     best_height = height;
     best_lever = lever;
@@ -85,6 +89,7 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const std::vector<Eigen
     out.grasp = static_cast<int>(i);
     out.face = levelBox(Eigen::Vector3d(centre.x(), centre.y(), surface_z + top), x, size);
     out.face.grip_height = grip;
+    out.face.reach = radius;
   }
   if (!out.ok) out.why = why;
   *grasp_height = best_height;

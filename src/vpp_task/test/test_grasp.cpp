@@ -146,3 +146,19 @@ TEST(Grasp, FootprintsAreApartByTheGapBetweenTheirRectangles) {
   EXPECT_TRUE(vpp_task::footprintsCloserThan(a, rod, 0.001));
   EXPECT_FALSE(vpp_task::footprintsCloserThan(box(0.54, 0.0, 0.0, 0.05, 0.05), rod, 0.001));
 }
+
+// A disc of 56 mm radius 90 mm from a 50 mm square's centre is 9 mm from it; the square turned
+// 45 deg reaches 35 mm toward it, into the disc.
+TEST(Grasp, ADiscIsApartFromAFootprintByTheGapToItsNearestPoint) {
+  const auto box = [](double x, double y, double yaw) {
+    return vpp_task::objectAt(
+        Eigen::Translation3d(x, y, 0.175) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()),
+        Eigen::Vector3d::Constant(0.05));
+  };
+  const Eigen::Vector2d c(0.5, 0.0);
+  EXPECT_TRUE(vpp_task::discCloserThan(c, 0.056, box(0.5, 0.09, 0.0), 0.010));
+  EXPECT_FALSE(vpp_task::discCloserThan(c, 0.056, box(0.5, 0.09, 0.0), 0.008));
+  EXPECT_TRUE(vpp_task::discCloserThan(c, 0.056, box(0.59, 0.0, M_PI / 4), 0.0));
+  EXPECT_FALSE(vpp_task::discCloserThan(c, 0.056, box(0.59, 0.0, 0.0), 0.005)) << "square on: 9 mm";
+  EXPECT_TRUE(vpp_task::discCloserThan(c, 0.01, box(0.5, 0.0, 0.3), 0.0)) << "inside it";
+}

@@ -73,6 +73,19 @@ TEST(PartGrasp, TeeStandingOnItsBranchIsTakenOverItsCentreOfMass) {
   EXPECT_LT(std::abs(g.face.pose.linear().col(0).dot(off)), 1e-3);
 }
 
+// Lying with its branch level, the tee is taken by the branch; its pipe, 80 mm across the
+// fingers, reaches beyond the grasp's box: its reach holds the pipe's ends.
+TEST(PartGrasp, TeeLyingIsTakenByItsBranchAndReachesToItsPipesEnds) {
+  const auto& p = *catalogue().find("t_fitting");
+  const Eigen::Isometry3d pose = resting(p, {0, -1, 0}, 0.3);
+  const auto g = vpp_task::partGraspBox(p, pose, 0.8);
+  ASSERT_TRUE(g.ok) << g.why;
+  EXPECT_EQ(g.grasp, 2) << "on the branch";
+  EXPECT_LT(0.5 * g.face.size.head<2>().norm(), 0.045) << "the box is the branch's";
+  // From the branch's grasp, 26 mm up it, to the pipe's far side and ends: 39 mm and 40 mm.
+  EXPECT_NEAR(g.face.reach, std::hypot(0.039, 0.040), 1e-3);
+}
+
 TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
   const auto& p = *catalogue().find("cylinder");
   const auto g = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, 1.0), 0.8);

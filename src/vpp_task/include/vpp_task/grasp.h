@@ -16,6 +16,9 @@ struct ObjectFace {
   // m above the object's bottom where the pads' centre closes on it (a part's grasp); < 0: the
   // sequence's rule for a box (graspOffset)
   double grip_height = -1;
+  // m: a part's farthest point from the box's centre, level (its footprint may reach beyond the
+  // box, which is the grasp's); < 0: the object is its box
+  double reach = -1;
   Eigen::Vector3d centre() const { return pose * (0.5 * size); }
   // The fingers' span across the face's narrower side: what a grasp closes on.
   double graspWidth() const { return size.head<2>().minCoeff(); }
@@ -66,6 +69,10 @@ inline Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, do
 // Whether the footprints on the table (x-y) of two objects' top faces (topFace), the first's
 // grown by `margin` (m) on every side, overlap: rectangles, each along its own face's edges.
 bool footprintsCloserThan(const ObjectFace& a, const ObjectFace& b, double margin);
+
+// Whether a disc on the table (`centre`, `radius`; m), grown by `margin`, overlaps the footprint
+// of an object's top face (topFace).
+bool discCloserThan(const Eigen::Vector2d& centre, double radius, const ObjectFace& b, double margin);
 
 // The face frame's x axis as a yaw about world z (rad).
 double faceYaw(const Eigen::Isometry3d& face);

@@ -311,7 +311,7 @@ class PickPlaceSequence {
   PlaceGeometry placeGeometry(const Eigen::Vector3d& target, double yaw, const ObjectFace& top) const;
   // Throws kPlaceOccupied when an object seen (not `chosen`, not one put down, nothing lower
   // than the put-down's bottom: a support) stands within place_clearance of where `chosen`
-  // would be put down at `target`, turned to `yaw`.
+  // would be put down at `target`, turned to `yaw` (a part: anywhere within its reach).
   void checkPlaceClear(const ObjectFace& chosen, const std::vector<Eigen::Vector3d>& placed,
                        const Eigen::Vector3d& target, double yaw) const;
   // How far above the object's centre the tool stops: as high over its bottom as over a
