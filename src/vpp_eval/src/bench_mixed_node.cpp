@@ -3,12 +3,12 @@
 // (config/parts.yaml's unknown_objects, which perception and the task never read) and, for
 // the rest, parts without markers, marked cubes and tagged boxes drawn at random (at least one
 // part). Then one goal per object but the unknown one, in a random order, each to the next
-// slot: a row of three along the table's left edge 15 cm apart, then the shelf. After each goal ground
-// truth tells what it moved: the object that moved most was carried (placed if of the kind
-// the goal named and where it asked), any other that moved more than 5 mm or 3 deg was
-// disturbed, and the unknown object moving at all (over those) is an unknown object picked or
-// pushed; at the scene's end each object placed is judged again where it is (a later goal may
-// have taken it again). A CSV row per goal; scripts/bench_mixed.py runs cells and summarises.
+// slot: a row of three along the table's left edge 15 cm apart (y 0.26), then the shelf. After each goal
+// ground truth tells what it moved: the object that moved most was carried (placed if of the kind the goal
+// named and where it asked), any other that moved more than 5 mm or 3 deg was disturbed, and the unknown
+// object moving at all (over those) is an unknown object picked or pushed; at the scene's end each object
+// placed is judged again where it is (a later goal may have taken it again). A CSV row per goal;
+// scripts/bench_mixed.py runs cells and summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (scenes first,
 //   first + stride, ...), ~min_objects (3), ~max_objects (5)
 #include <actionlib/client/simple_action_client.h>
@@ -86,7 +86,11 @@ int main(int argc, char** argv) {
   std::vector<Eigen::Vector3d> slots;
   // x from 0.43: a part 8 cm long put down nearer the table's edge (x 0.35) would overhang it;
   // 15 cm apart: at 10 cm the gripper's body met a tee put down in the slot before (seed 11).
-  for (int k = 0; k < 3; ++k) slots.emplace_back(0.43 + 0.15 * k, 0.225, 0.175);
+  // y 0.26: a drop zone clear of the spawn region (|y| <= 0.145), as a cell keeps its own: the
+  // farthest reach of a part from its grasp (56 mm, the tee's) and 5 mm stay clear of an object
+  // spawned at its edge (the wedge reaches 43 mm). Nearer, the task refuses goals as
+  // PLACE_OCCUPIED when the scene puts an object in the way.
+  for (int k = 0; k < 3; ++k) slots.emplace_back(0.43 + 0.15 * k, 0.26, 0.175);
   slots.push_back(scene.places.at("shelf"));
 
   actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", true);
