@@ -123,6 +123,7 @@ TEST_F(JointMonitorTest, JointsAndFingersArriveInPartsAndAStaleFingerReadingIsNo
   EXPECT_FALSE(joints.ready());
   const std::vector<std::string>& arm = vpp_world::armJointNames();
   publish(arm, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}, std::vector<double>(7, 0.0));
+  publish(arm, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}, std::vector<double>(7, 0.0));  // two at rest in a row
   ASSERT_TRUE(vpp_ros::waitUntil([&] { return joints.atRest(); }, 0, 5));
   EXPECT_DOUBLE_EQ(joints.joints()[6], 0.7);
   EXPECT_FALSE(joints.ready()) << "no finger reading yet";
@@ -133,6 +134,12 @@ TEST_F(JointMonitorTest, JointsAndFingersArriveInPartsAndAStaleFingerReadingIsNo
   // An arm joint moving: not at rest.
   publish(arm, {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7}, {0, 0, 0, 0.3, 0, 0, 0});
   EXPECT_TRUE(vpp_ros::waitUntil([&] { return !joints.atRest(); }, 0, 5));
+  // One still state after it is not yet rest (a stopping arm's swing turning back); two are.
+  publish(arm, {0.1, 0.2, 0.3, 0.41, 0.5, 0.6, 0.7}, std::vector<double>(7, 0.0));
+  ASSERT_TRUE(vpp_ros::waitUntil([&] { return joints.joints()[3] == 0.41; }, 0, 5));
+  EXPECT_FALSE(joints.atRest());
+  publish(arm, {0.1, 0.2, 0.3, 0.41, 0.5, 0.6, 0.7}, std::vector<double>(7, 0.0));
+  EXPECT_TRUE(vpp_ros::waitUntil([&] { return joints.atRest(); }, 0, 5));
   // A message whose names and positions differ in count is ignored.
   publish({"gripper_finger_left_joint"}, {0.01, 0.02});
   ros::WallDuration(0.7).sleep();

@@ -40,7 +40,9 @@ void JointMonitor::onJoints(const sensor_msgs::JointState::ConstPtr& m) {
     joints_ = q;
     joints_stamp_ = m->header.stamp;
     have_joints_ = true;
-    arm_at_rest_ = at_rest;
+    // Two states in a row: one alone may be a stopping arm's swing turning back.
+    arm_at_rest_ = at_rest && last_state_at_rest_;
+    last_state_at_rest_ = at_rest;
     ++joint_messages_;
   }
   cv_.notify_all();

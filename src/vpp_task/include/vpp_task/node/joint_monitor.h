@@ -31,7 +31,7 @@ class JointMonitor {
   std::optional<double> freshGap();
   // Arm joints and a fresh finger reading have arrived.
   bool ready();
-  // The latest joint state has every arm joint slower than kRestSpeed.
+  // The latest two joint states have every arm joint slower than kRestSpeed.
   bool atRest();
   // Waits (up to kRestWait of wall time) for a joint state that arrives from now on and
   // shows the arm at rest (when the driver sends velocities): an action's result may
@@ -48,7 +48,9 @@ class JointMonitor {
 
   static constexpr double kRestSpeed = 0.05;         // rad/s: every arm joint slower is at rest
   static constexpr double kFingerRestSpeed = 0.002;  // m/s of gap change: the fingers are still
-  static constexpr std::chrono::milliseconds kRestWait{500};
+  // Wall time: a braking arm comes to rest in about 0.2 s of simulated time, which on a loaded
+  // machine's slower simulation can take more than 0.5 s of wall time.
+  static constexpr std::chrono::milliseconds kRestWait{3000};
 
   const std::string finger_joint_;
   const double max_age_;
@@ -56,7 +58,7 @@ class JointMonitor {
   std::mutex mutex_;
   std::condition_variable cv_;
   vpp_motion::ArmVector joints_{};
-  bool have_joints_ = false, arm_at_rest_ = false, fingers_at_rest_ = false;
+  bool have_joints_ = false, arm_at_rest_ = false, fingers_at_rest_ = false, last_state_at_rest_ = false;
   ros::Time joints_stamp_;  // the latest arm joint state's
   uint64_t joint_messages_ = 0, finger_messages_ = 0;
   double finger_gap_ = 0;
