@@ -76,6 +76,7 @@ ObjectFace topFace(const ObjectFace& any_face) {
   const int along_x = (up + 1) % 3, along_y = (up + 2) % 3;
   ObjectFace f;
   if (up == 2 && any_face.pose.linear().col(2).z() < 0) f.grip_height = any_face.grip_height;  // the same top
+  f.reach = any_face.reach;  // the object's, whichever face is up
   f.size = Eigen::Vector3d(any_face.size[along_x], any_face.size[along_y], any_face.size[up]);
   f.pose.linear().col(0) = axes.col(along_x);
   f.pose.linear().col(2) = -n_up;

@@ -259,8 +259,8 @@ void PickPlaceSequence::checkPlaceClear(const ObjectFace& chosen, const std::vec
     const Eigen::Vector3d c = f.centre();
     if (sameObject(f, chosen) || putDownAt(placed, c)) continue;
     if (c.z() + 0.5 * topFace(f).size.z() < bottom + config_.place_clearance) continue;
-    const bool in_way = chosen.reach > 0
-                            ? discCloserThan(target.head<2>(), chosen.reach, f, config_.place_clearance)
+    const bool in_way = held.reach > 0
+                            ? discCloserThan(target.head<2>(), held.reach, f, config_.place_clearance)
                             : footprintsCloserThan(there, f, config_.place_clearance);
     if (in_way)
       throw TaskFailure(

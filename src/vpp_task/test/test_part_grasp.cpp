@@ -84,6 +84,7 @@ TEST(PartGrasp, TeeLyingIsTakenByItsBranchAndReachesToItsPipesEnds) {
   EXPECT_LT(0.5 * g.face.size.head<2>().norm(), 0.045) << "the box is the branch's";
   // From the branch's grasp, 26 mm up it, to the pipe's far side and ends: 39 mm and 40 mm.
   EXPECT_NEAR(g.face.reach, std::hypot(0.039, 0.040), 1e-3);
+  EXPECT_EQ(vpp_task::topFace(g.face).reach, g.face.reach) << "kept by topFace";
 }
 
 TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
