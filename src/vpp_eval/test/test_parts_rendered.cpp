@@ -251,4 +251,27 @@ TEST_F(RenderedParts, AnEmptyTableShowsThePlaneAndNoObject) {
   EXPECT_TRUE(f.found.objects.empty());
 }
 
+// A tee standing on its branch, seen from above as a pipe: the tracker's passes slide the pose
+// along the pipe until faces leave its window (ViSP then throws std::length_error): PartDetector
+// keeps the object, posed by the depth.
+TEST_F(RenderedParts, ATeeOnItsBranchIsPosedWhenTheTrackerSlidesAlongItsPipe) {
+  std::vector<vpp_sim::CubePose> placed;
+  ASSERT_TRUE(sim_->spawnRandomCubes("table", 1, 2492220736u, true, 0, &placed, 0, 0, {"t_fitting"}).ok());
+  vpp_perception::PartDetector detector(scene_->parts, VPP_CONFIG_DIR "/parts");
+  for (const uint32_t seed : {1u, 2u}) {
+    Frame f;
+    look(seed, &f);
+    vpp_perception::PartScene scene;
+    ASSERT_NO_THROW(scene = detector.detect(f.grey, f.view, {}, seed)) << "seed " << seed;
+    ASSERT_EQ(scene.objects.size(), 1u) << "seed " << seed;
+    const auto& o = scene.objects[0];
+    ASSERT_GE(o.part, 0) << "seed " << seed;
+    const auto& spec = scene_->parts.parts[o.part];
+    EXPECT_EQ(spec.name, "t_fitting") << "seed " << seed;
+    const auto err = vpp_eval::partPoseError(spec, spec.symmetries, o.world_T_part, truth(placed[0].name));
+    EXPECT_LT(err.position, 3e-3) << "seed " << seed;
+    EXPECT_LT(err.angle, 1.0 * M_PI / 180) << "seed " << seed;
+  }
+}
+
 }  // namespace

@@ -7,6 +7,7 @@ uint8 NO_OBJECT = 1               #   the plane, and nothing on it
 uint8 NO_PLANE = 2                #   no support plane within the view
 uint8 BAD_IMAGE = 3               #   the depth or colour image or its camera_info refused
 uint8 NO_TRANSFORM = 4            #   the camera's pose in world at the frame's stamp unknown
+uint8 FAILED = 5                  #   the detector failed on the frame (an internal error)
 string message                    # why, in words, when status is not OK
 float64[4] plane                  # world: normal x y z and offset (n . p = offset on it)
 vpp_msgs/PartDetection[] objects  # known parts first (best fit first), then unknown objects

@@ -42,9 +42,9 @@ class QuietStreams {
   std::streambuf* err_;
 };
 
-// The largest distance of a .cao model's 3D points from its origin (m): the part within a
-// sphere of it, whatever its pose.
-double caoRadius(const std::string& path) {
+// A .cao model's 3D points (m, the part's frame): its polygons' corners, the part within
+// their hull.
+std::vector<Eigen::Vector3d> caoPoints(const std::string& path) {
   std::ifstream in(path);
   std::string line;
   auto next = [&]() {
@@ -55,14 +55,15 @@ double caoRadius(const std::string& path) {
   };
   if (!next() || !next()) throw std::invalid_argument("PartTracker: no 3D points in " + path);
   const int n = std::stoi(line);
-  double r = 0;
+  std::vector<Eigen::Vector3d> points;
   for (int i = 0; i < n && next(); ++i) {
     std::istringstream xyz(line);
     double x = 0, y = 0, z = 0;
     xyz >> x >> y >> z;
-    r = std::max(r, std::sqrt(x * x + y * y + z * z));
+    points.emplace_back(x, y, z);
   }
-  return r;
+  if (points.empty()) throw std::invalid_argument("PartTracker: no 3D points in " + path);
+  return points;
 }
 
 }  // namespace
@@ -81,15 +82,15 @@ const char* featuresName(PartFeatures f) {
   return "?";
 }
 
-// The tracker sees a window of the frame about the part (the model's sphere at the pose it
-// starts from, and a margin for the pose's error and the edges' search), a camera of the same
+// The tracker sees a window of the frame about the part (the box of the model's projection at
+// the pose it starts from, and a margin for the pose's error and the edges' search), a camera of the same
 // pose with its principal point shifted: ViSP's scan-line visibility renders a polygon map
 // the size of its image several times a pass: over the whole frame, two thirds of a prism's
 // pass and a third of a tee's.
 struct PartTracker::Impl {
   PartTrackerOptions options;
-  vpp_world::PinholeIntrinsics k;  // the whole frame's
-  double radius = 0;               // m: the model's sphere about its origin
+  vpp_world::PinholeIntrinsics k;       // the whole frame's
+  std::vector<Eigen::Vector3d> points;  // the model's (m, the part's frame)
   std::unique_ptr<vpMbGenericTracker> tracker;
   vpImage<unsigned char> image;
   std::vector<vpColVector> cloud;
@@ -97,17 +98,22 @@ struct PartTracker::Impl {
   cv::Rect refine_window;  // the last refine's
   bool initialised = false;
 
-  // The window about the model at `camera_T_part`; the whole frame when its centre is not in
-  // front of the camera.
+  // The window about the model at `camera_T_part`; the whole frame when a point of it is not
+  // in front of the camera.
   cv::Rect windowAt(const Eigen::Isometry3d& camera_T_part) const {
     const cv::Rect frame(0, 0, k.width, k.height);
-    const Eigen::Vector3d c = camera_T_part.translation();
-    if (!(c.z() > radius + 0.01)) return frame;
+    double u0 = 1e9, v0 = 1e9, u1 = -1e9, v1 = -1e9;
+    for (const auto& p : points) {
+      const Eigen::Vector3d c = camera_T_part * p;
+      if (!(c.z() > 0.01)) return frame;
+      const double u = k.fx * c.x() / c.z() + k.cx, v = k.fy * c.y() / c.z() + k.cy;
+      u0 = std::min(u0, u), u1 = std::max(u1, u), v0 = std::min(v0, v), v1 = std::max(v1, v);
+    }
     const double margin = 2.0 * options.edge_range + 20;  // px
-    const double half = k.fx * radius / (c.z() - radius) + margin;
-    const double u = k.fx * c.x() / c.z() + k.cx, v = k.fy * c.y() / c.z() + k.cy;
-    const cv::Rect w(static_cast<int>(std::floor(u - half)), static_cast<int>(std::floor(v - half)),
-                     static_cast<int>(std::ceil(2 * half)), static_cast<int>(std::ceil(2 * half)));
+    if (!(u1 - u0 < 4 * k.width && v1 - v0 < 4 * k.height)) return frame;
+    const cv::Rect w(static_cast<int>(std::floor(u0 - margin)), static_cast<int>(std::floor(v0 - margin)),
+                     static_cast<int>(std::ceil(u1 - u0 + 2 * margin)),
+                     static_cast<int>(std::ceil(v1 - v0 + 2 * margin)));
     const cv::Rect in = w & frame;
     return in.area() > 0 ? in : frame;
   }
@@ -183,6 +189,10 @@ struct PartTracker::Impl {
       r.ok = true;
     } catch (const vpException& e) {
       r.why = std::string("the tracker failed: ") + e.getStringMessage();
+    } catch (const std::exception& e) {
+      // ViSP 3.5's dense depth features size a face's points from its box cut to the image,
+      // negative for a face wholly past the window's right or bottom edge: a std::length_error.
+      r.why = std::string("the tracker failed: ") + e.what();
     }
     return r;
   }
@@ -194,7 +204,7 @@ PartTracker::PartTracker(const std::string& cao_path, const vpp_world::PinholeIn
   const QuietStreams quiet;
   impl_->options = options;
   impl_->k = k;
-  impl_->radius = caoRadius(cao_path);
+  impl_->points = caoPoints(cao_path);
   const int colour =
       vpMbGenericTracker::EDGE_TRACKER | (usesKlt(options.features) ? vpMbGenericTracker::KLT_TRACKER : 0);
   const vpCameraParameters cam(k.fx, k.fy, k.cx, k.cy);
@@ -271,6 +281,10 @@ PartTrackResult PartTracker::refine(const cv::Mat& grey, const DepthView* depth,
     PartTrackResult r;
     r.why = std::string("the tracker did not start: ") + e.getStringMessage();
     return r;
+  } catch (const std::exception& e) {
+    PartTrackResult r;
+    r.why = std::string("the tracker did not start: ") + e.what();
+    return r;
   }
   impl_->initialised = true;
   return impl_->run(depth, impl_->options.passes);
@@ -281,7 +295,7 @@ double PartTracker::projectionError(const cv::Mat& grey, const Eigen::Isometry3d
   try {
     return impl_->tracker->computeCurrentProjectionError(impl_->image, toVisp(camera_T_part),
                                                          impl_->camera());
-  } catch (const vpException&) {
+  } catch (const std::exception&) {  // vpException is one
     return std::numeric_limits<double>::quiet_NaN();
   }
 }

@@ -1,8 +1,8 @@
 // A part refined and tracked by ViSP's model-based tracker (vpMbGenericTracker) on its .cao
 // model (config/parts/<name>.cao): moving edges, optionally KLT points and the registered
 // depth's dense points, from an initial pose (the depth hypothesis); ROS-free, ViSP kept out of
-// this header. It works on a window of the frame about the part: the model's bounding sphere at
-// the pose it starts from, with a margin of twice the edges' search range and 20 px.
+// this header. It works on a window of the frame about the part: the box of the model's
+// projection at the pose it starts from, with a margin of twice the edges' search range and 20 px.
 #pragma once
 
 #include <Eigen/Geometry>

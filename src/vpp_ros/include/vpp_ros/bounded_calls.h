@@ -106,7 +106,7 @@ bool BoundedCalls::callOnce(const std::string& name, Service& s, std::string* wh
   if (!done.get()) {
     forget(name);
     if (reused) return callOnce(name, s, why);
-    *why = "the call failed (no server, or the connection dropped)";
+    *why = "the call failed (no server, the connection dropped, or the server's callback threw: see its log)";
     return false;
   }
   s.response = call->service.response;
