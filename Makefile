@@ -161,9 +161,9 @@ bench-parts: build
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_task.py --trials $(TRIALS_TASK) --seed $(SEED) \
 	  --jobs $(JOBS) --out $(RESULTS)/bench/parts --parts $(or $(PARTS),all) --regions $(PART_REGIONS)
 
-# Mixed scenes: SCENES scenes of 3 to 5 objects (parts, marked cubes, tagged boxes and one
+# Mixed scenes: SCENES scenes of 3 to 6 objects (parts, marked cubes, tagged boxes and one
 # unknown object, config/parts.yaml's unknown_objects), a goal per named object, to a row of
-# three on the table and the shelf; ground truth judges each and what else moved.
+# three on the table, the shelf and a slot on the right; ground truth judges each and what else moved.
 bench-mixed: build
 	@mkdir -p $(RESULTS)/bench/mixed
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_mixed.py --scenes $(SCENES) --seed $(SEED) --jobs $(JOBS) \

@@ -11,7 +11,7 @@
   <arg name="stride" default="1"/>
   <arg name="count" default="10" doc="scenes"/>
   <arg name="min_objects" default="3" doc="objects of a scene, the unknown one among them"/>
-  <arg name="max_objects" default="5" doc="at most 5: three row slots and the shelf"/>
+  <arg name="max_objects" default="6" doc="at most 6: three row slots, the shelf and a slot on the right"/>
   <include file="$(find vision_pick_place)/launch/pick_place.launch"/>
   <node pkg="vpp_eval" type="bench_mixed" name="bench_mixed" output="screen" required="true">
     <param name="config_dir" value="$(find vision_pick_place)/config"/>

@@ -2,7 +2,7 @@
 """make bench-mixed: scenes of parts without markers, marked cubes, tagged boxes and one
 unknown object, a goal per named object.
 
-Usage: bench_mixed.py --scenes N --seed S --jobs K --out DIR [--min-objects 3 --max-objects 5]
+Usage: bench_mixed.py --scenes N --seed S --jobs K --out DIR [--min-objects 3 --max-objects 6]
 Each cell is launch/bench_mixed.launch on its own ROS master (loopback, ports 11631+k)
 running scenes k, k+K, ...; their CSVs (a row per goal) are merged into DIR/goals.csv and
 summarised into DIR/summary.json: goals, placed, placed_rate, placed_ci95 (Wilson),
@@ -102,13 +102,13 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--min-objects", type=int, default=3)
-    ap.add_argument("--max-objects", type=int, default=5)
+    ap.add_argument("--max-objects", type=int, default=6)
     ap.add_argument("--out", required=True)
     ap.add_argument("--summarise-only", action="store_true",
                     help="no new scenes: merge and summarise the cell CSVs already in --out")
     args = ap.parse_args()
-    if args.scenes < 1 or args.jobs < 1 or not 2 <= args.min_objects <= args.max_objects <= 5:
-        ap.error("need --scenes >= 1, --jobs >= 1, 2 <= --min-objects <= --max-objects <= 5")
+    if args.scenes < 1 or args.jobs < 1 or not 2 <= args.min_objects <= args.max_objects <= 6:
+        ap.error("need --scenes >= 1, --jobs >= 1, 2 <= --min-objects <= --max-objects <= 6")
     args.out = os.path.abspath(args.out)
     os.makedirs(args.out, exist_ok=True)
     args.trials, args.base_port = args.scenes, BASE_PORT  # run_cells shards `trials`

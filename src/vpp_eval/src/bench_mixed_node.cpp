@@ -3,14 +3,15 @@
 // (config/parts.yaml's unknown_objects, which perception and the task never read) and, for
 // the rest, parts without markers, marked cubes and tagged boxes drawn at random (at least one
 // part). Then one goal per object but the unknown one, in a random order, each to the next
-// slot: a row of three along the table's left edge 15 cm apart (y 0.26), then the shelf. After each goal
+// slot: a row of three along the table's left edge 15 cm apart (y 0.26), the shelf, then a slot on
+// the right (y -0.26). After each goal
 // ground truth tells what it moved: the object that moved most was carried (placed if of the kind the goal
 // named and where it asked), any other that moved more than 5 mm or 3 deg was disturbed, and the unknown
 // object moving at all (over those) is an unknown object picked or pushed; at the scene's end each object
 // placed is judged again where it is (a later goal may have taken it again). A CSV row per goal;
 // scripts/bench_mixed.py runs cells and summarises.
 //   params: ~config_dir, ~out_csv, ~seed, ~first, ~stride, ~count (scenes first,
-//   first + stride, ...), ~min_objects (3), ~max_objects (5)
+//   first + stride, ...), ~min_objects (3), ~max_objects (6)
 #include <actionlib/client/simple_action_client.h>
 #include <ros/ros.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -74,24 +75,29 @@ int main(int argc, char** argv) {
   const auto cube = vpp_world::loadCubeSpec(shard.config_dir + "/cube.yaml");
   const auto tags = vpp_world::loadTagSpec(shard.config_dir + "/tags.yaml");
   const auto catalogue = vpp_world::loadPartCatalogue(shard.config_dir + "/parts.yaml");
-  // Three row slots and the shelf: one object is the unknown one.
-  if (min_objects < 2 || max_objects < min_objects || max_objects > 5) {
-    ROS_FATAL("bench_mixed: need 2 <= ~min_objects <= ~max_objects <= 5");
+  // Five slots: one object is the unknown one.
+  if (min_objects < 2 || max_objects < min_objects || max_objects > 6) {
+    ROS_FATAL("bench_mixed: need 2 <= ~min_objects <= ~max_objects <= 6");
     return 1;
   }
   if (catalogue.unknown_objects.empty() || catalogue.parts.empty() || catalogue.pool_copies < 1) {
     ROS_FATAL("bench_mixed: config/parts.yaml needs parts, unknown_objects and pool_copies >= 1");
     return 1;
   }
-  std::vector<Eigen::Vector3d> slots;
+  struct Slot {
+    Eigen::Vector3d target;
+    bool shelf;
+  };
+  std::vector<Slot> slots;
   // x from 0.43: a part 8 cm long put down nearer the table's edge (x 0.35) would overhang it;
   // 15 cm apart: at 10 cm the gripper's body met a tee put down in the slot before (seed 11).
   // y 0.26: a drop zone clear of the spawn region (|y| <= 0.145), as a cell keeps its own: the
   // farthest reach of a part from its grasp (56 mm, the tee's) and 5 mm stay clear of an object
   // spawned at its edge (the wedge reaches 43 mm). Nearer, the task refuses goals as
   // PLACE_OCCUPIED when the scene puts an object in the way.
-  for (int k = 0; k < 3; ++k) slots.emplace_back(0.43 + 0.15 * k, 0.26, 0.175);
-  slots.push_back(scene.places.at("shelf"));
+  for (int k = 0; k < 3; ++k) slots.push_back({Eigen::Vector3d(0.43 + 0.15 * k, 0.26, 0.175), false});
+  slots.push_back({scene.places.at("shelf"), true});
+  slots.push_back({Eigen::Vector3d(0.50, -0.26, 0.175), false});  // the same drop zone, mirrored
 
   actionlib::SimpleActionClient<vpp_msgs::PickPlaceAction> task("pick_place", true);
   if (!vpp_eval::awaitCell(task, "bench_mixed")) return 1;
@@ -191,11 +197,11 @@ int main(int argc, char** argv) {
     std::vector<Goal> goals;
     for (size_t step = 0; step < named.size() && ros::ok(); ++step) {
       const SceneObject& o = named[step];
-      const Eigen::Vector3d target = slots[step];
+      const Eigen::Vector3d target = slots[step].target;
       const double yaw = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
       vpp_msgs::PickPlaceGoal goal;
       // The shelf by its region: the task comes to it through the region's approach.
-      const bool shelf = step + 1 == slots.size();
+      const bool shelf = slots[step].shelf;
       goal.region = shelf ? "shelf" : "";
       goal.use_target = !shelf;
       goal.target = tf2::toMsg(target);
