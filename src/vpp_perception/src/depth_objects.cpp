@@ -16,6 +16,8 @@ constexpr double kInlier = 0.003;   // m: a point this near the surface fits it
 constexpr int kRefinePoints = 600;  // points a hypothesis is refined and scored on
 constexpr int kRefineIterations = 10;
 constexpr int kManyFacesOfAKind = 4;
+constexpr double kHigherPlaneGap = 0.02;  // m
+constexpr double kHigherPlaneShare = 0.4;
 constexpr double kSeeThroughMinCos =
     0.4;  // cos 66 deg  // more faces of one kind: a solid of revolution's facets, one tried
 
@@ -383,17 +385,31 @@ DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogu
   std::vector<Eigen::Vector3d> sample;
   for (int k = 0; k < 3000; ++k) sample.push_back(all[pick(rng)]);
   const double min_cos = std::cos(o.max_tilt_deg * M_PI / 180);
-  SupportPlane best;
-  for (int it = 0; it < o.ransac_iterations; ++it) {
-    SupportPlane p;
-    if (!planeOf(sample[pick(rng) % sample.size()], sample[pick(rng) % sample.size()],
-                 sample[pick(rng) % sample.size()], min_cos, &p))
-      continue;
-    for (const auto& q : sample) p.inliers += std::abs(p.height(q)) <= o.plane_tolerance;
-    // The lowest of planes alike in support would be the floor; the table holds the most.
-    if (p.inliers > best.inliers) best = p;
-  }
+  auto bestPlane = [&](const std::vector<Eigen::Vector3d>& points) {
+    SupportPlane best;
+    if (points.size() < 3) return best;
+    std::uniform_int_distribution<size_t> any(0, points.size() - 1);
+    for (int it = 0; it < o.ransac_iterations; ++it) {
+      SupportPlane p;
+      if (!planeOf(points[any(rng)], points[any(rng)], points[any(rng)], min_cos, &p)) continue;
+      for (const auto& q : points) p.inliers += std::abs(p.height(q)) <= o.plane_tolerance;
+      if (p.inliers > best.inliers) best = p;
+    }
+    return best;
+  };
+  SupportPlane best = bestPlane(sample);
   if (best.inliers < 100) return scene;
+  // Near the table's edge the floor beyond it may hold more of the view than the table: a plane
+  // above the best, holding at least kHigherPlaneShare of its support, is the one objects stand
+  // on (a part's top face holds a few percent of a view).
+  for (;;) {
+    std::vector<Eigen::Vector3d> higher;
+    for (const auto& q : sample)
+      if (best.height(q) > kHigherPlaneGap) higher.push_back(q);
+    const SupportPlane up = bestPlane(higher);
+    if (up.inliers < 100 || up.inliers < kHigherPlaneShare * best.inliers) break;
+    best = up;
+  }
   std::vector<Eigen::Vector3d> on;
   for (const auto& q : all)
     if (std::abs(best.height(q)) <= o.plane_tolerance) on.push_back(q);

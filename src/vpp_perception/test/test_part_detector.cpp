@@ -1,6 +1,9 @@
 // carriesTag: a cluster with a decoded tag on it is a tagged object (PartDetector::detect
-// reports it unknown); a tag beside it, or above it, is not on it.
+// reports it unknown); a tag beside it, or above it, is not on it. findDepthObjects' support
+// plane on a synthetic depth view.
 #include <gtest/gtest.h>
+
+#include <vector>
 
 #include "vpp_perception/part_detector.h"
 
@@ -40,6 +43,46 @@ TEST(PartDetector, ATagBesideOrAboveAClusterIsNotOnIt) {
   EXPECT_FALSE(vpp_perception::carriesTag(cluster(0.60, 0.10, 0.0), table(), {{0.60, 0.10, 0.19}}))
       << "40 mm above its top";
   EXPECT_FALSE(vpp_perception::carriesTag(cluster(0.60, 0.10, 0.0), table(), {})) << "no tag";
+}
+
+// A camera looking straight down 20 cm above a table's top (z 0.15, its edge at x 0.35) just
+// past its edge: more than half the view is the floor (z 0) beyond it; a 40 x 60 x 30 mm box
+// stands on the table. The table is the support plane, the box an object on it.
+TEST(DepthObjects, NearTheTablesEdgeTheTableIsTheSupportPlaneNotTheLargerFloor) {
+  constexpr int kSize = 200;
+  constexpr double kTable = 0.15, kEdge = 0.35, kBoxTop = kTable + 0.03;
+  const Eigen::Vector2d box(0.40, -0.13);
+  vpp_perception::DepthView view;
+  view.width = view.height = kSize;
+  view.k = {200, 200, 100, 100, kSize, kSize};
+  view.world_T_camera.translation() = Eigen::Vector3d(0.345, -0.13, kTable + 0.20);
+  view.world_T_camera.linear() << 0, -1, 0, -1, 0, 0, 0, 0, -1;  // optical z down, v toward -x
+  std::vector<float> metres(kSize * kSize);
+  int floor_pixels = 0;
+  for (int v = 0; v < kSize; ++v)
+    for (int u = 0; u < kSize; ++u) {
+      const Eigen::Vector3d ray =
+          view.world_T_camera.linear() * Eigen::Vector3d((u - 100) / 200.0, (v - 100) / 200.0, 1);
+      const Eigen::Vector3d c = view.world_T_camera.translation();
+      auto at = [&](double z) { return c + ray * ((c.z() - z) / -ray.z()); };
+      double z = 0;
+      const Eigen::Vector3d top = at(kBoxTop), table = at(kTable);
+      if (std::abs(top.x() - box.x()) <= 0.02 && std::abs(top.y() - box.y()) <= 0.03)
+        z = kBoxTop;
+      else if (table.x() >= kEdge)
+        z = kTable;
+      else
+        ++floor_pixels;
+      metres[static_cast<size_t>(v) * kSize + u] = static_cast<float>(c.z() - z);  // depth along optical z
+    }
+  ASSERT_GT(floor_pixels, kSize * kSize / 2) << "the floor holds most of the view";
+  view.metres = metres.data();
+  const vpp_perception::DepthScene scene = vpp_perception::findDepthObjects(view, {}, {}, 3);
+  ASSERT_TRUE(scene.plane_found);
+  EXPECT_NEAR(scene.plane.offset / scene.plane.normal.z(), kTable, 0.002) << "the table's top";
+  ASSERT_EQ(scene.objects.size(), 1u);
+  EXPECT_LT((scene.objects[0].cluster.centre - box).norm(), 0.003);
+  EXPECT_NEAR(scene.objects[0].cluster.height, 0.03, 0.003);
 }
 
 }  // namespace
