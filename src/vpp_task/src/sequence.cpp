@@ -28,8 +28,8 @@ std::vector<double> HeldObject::toNumbers() const {
   for (const ObjectFace* f : {&in_tool, &picked}) {
     const Eigen::Quaterniond q(f->pose.linear());
     const Eigen::Vector3d& t = f->pose.translation();
-    v.insert(v.end(),
-             {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w(), f->size.x(), f->size.y(), f->size.z()});
+    v.insert(v.end(), {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w(), f->size.x(), f->size.y(), f->size.z(),
+                       f->grip_height, f->reach});
   }
   v.push_back(grasp_width);
   v.push_back(gap);
@@ -37,7 +37,7 @@ std::vector<double> HeldObject::toNumbers() const {
 }
 
 bool HeldObject::fromNumbers(const std::vector<double>& v, HeldObject* out) {
-  if (v.size() != 22 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
+  if (v.size() != 26 || !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); }))
     return false;
   HeldObject h;
   size_t i = 0;
@@ -48,10 +48,11 @@ bool HeldObject::fromNumbers(const std::vector<double>& v, HeldObject* out) {
     f->pose.linear() = q.normalized().toRotationMatrix();
     f->pose.translation() = Eigen::Vector3d(v[i], v[i + 1], v[i + 2]);
     f->size = Eigen::Vector3d(v[i + 7], v[i + 8], v[i + 9]);
-    i += 10;
+    f->grip_height = v[i + 10], f->reach = v[i + 11];
+    i += 12;
   }
-  h.grasp_width = v[20];
-  h.gap = v[21];
+  h.grasp_width = v[24];
+  h.gap = v[25];
   *out = h;
   return true;
 }
@@ -492,7 +493,8 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
     ports_.feedback("plan_pregrasp", "turning the wrist to the grasp that suits the place");
     ports_.moveTool(pregrasp, 0, "pre-grasp turn");
   }
-  ports_.feedback("servo", "IBVS second look");
+  ports_.feedback(
+      "servo", face.grip_height >= 0 ? "second look: PBVS on the part's tracked model" : "IBVS second look");
   const ServoOutcome servoed = ports_.servo(face, pregrasp);
   r->ibvs_final_rms_px = servoed.final_rms_px;
   r->ibvs_iterations = servoed.iterations;

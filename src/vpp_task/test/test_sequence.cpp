@@ -1202,10 +1202,12 @@ TEST(HeldObject, RoundTripsThroughItsNumbersAndRefusesAnyOtherCountOrANaN) {
   h.in_tool.size = Eigen::Vector3d(0.05, 0.05, 0.05);
   h.picked.pose = Eigen::Translation3d(0.55, 0.1, 0.05) * Eigen::AngleAxisd(-2.1, Eigen::Vector3d::UnitZ());
   h.picked.size = Eigen::Vector3d(0.04, 0.06, 0.03);
+  h.in_tool.grip_height = h.picked.grip_height = 0.012;  // a part's grasp
+  h.in_tool.reach = h.picked.reach = 0.056;
   h.grasp_width = 0.04;
   h.gap = 0.0395;
   const std::vector<double> v = h.toNumbers();
-  ASSERT_EQ(v.size(), 22u);
+  ASSERT_EQ(v.size(), 26u);
   vpp_task::HeldObject back;
   ASSERT_TRUE(vpp_task::HeldObject::fromNumbers(v, &back));
   EXPECT_TRUE(back.in_tool.pose.isApprox(h.in_tool.pose, 1e-12));
@@ -1213,6 +1215,10 @@ TEST(HeldObject, RoundTripsThroughItsNumbersAndRefusesAnyOtherCountOrANaN) {
   EXPECT_EQ(back.picked.size, h.picked.size);
   EXPECT_EQ(back.grasp_width, h.grasp_width);
   EXPECT_EQ(back.gap, h.gap);
+  for (const auto* f : {&back.in_tool, &back.picked}) {
+    EXPECT_EQ(f->grip_height, 0.012);
+    EXPECT_EQ(f->reach, 0.056);
+  }
   EXPECT_FALSE(vpp_task::HeldObject::fromNumbers(std::vector<double>(v.begin(), v.end() - 1), &back));
   std::vector<double> bad = v;
   bad[4] = std::nan("");

@@ -68,7 +68,8 @@ struct HeldObject {
   ObjectFace picked;       // its top face where it was picked (world): where it came from
   double grasp_width = 0;  // m, the span the fingers close on
   double gap = -1;         // m, where they stopped on it; -1 while they close
-  // As 22 numbers (poses as x y z qx qy qz qw) and back; fromNumbers is false on any other
+  // As 26 numbers (each face: x y z qx qy qz qw, size, grip_height, reach; then grasp_width, gap)
+  // and back; fromNumbers is false on any other
   // count or a non-finite number.
   std::vector<double> toNumbers() const;
   static bool fromNumbers(const std::vector<double>& v, HeldObject* out);

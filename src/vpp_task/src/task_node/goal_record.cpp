@@ -22,7 +22,7 @@ GoalRecord::GoalRecord() {
     if (vpp_task::HeldObject::fromNumbers(numbers, &h))
       held_ = h;
     else
-      ROS_WARN("task_node: %s is not 22 finite numbers; ignored", pnh.resolveName("held").c_str());
+      ROS_WARN("task_node: %s is not 26 finite numbers; ignored", pnh.resolveName("held").c_str());
   }
   interrupted_ = active || held_.has_value();
 }
