@@ -103,9 +103,7 @@ bool PartService::onDetect(vpp_msgs::DetectParts::Request& req, vpp_msgs::Detect
   try {
     detect(*depth, *info, *colour, req.refine, &res.detections);
   } catch (const std::exception& e) {
-    res.detections = vpp_msgs::PartDetections();
-    res.detections.header = depth->header;
-    if (!camera_frame_.empty()) res.detections.header.frame_id = camera_frame_;
+    res.detections.objects.clear();  // the header, set first by detect(), stays
     res.detections.status = vpp_msgs::PartDetections::FAILED;
     res.detections.message = std::string("the detector failed on the frame: ") + e.what();
     ROS_ERROR("vpp_perception: detect_parts: %s", res.detections.message.c_str());
