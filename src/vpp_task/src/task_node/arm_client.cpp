@@ -109,7 +109,15 @@ void ArmClient::stop() {
 }
 
 void ArmClient::brake() {
-  if (sent_) client_.cancelGoal();
+  if (!sent_) {
+    joints_.awaitRestingJoints();
+    return;
+  }
+  client_.cancelGoal();
+  // The controller brakes from where it is when it takes the cancel: until it says the goal
+  // is done, a state at rest may be one from before a trajectory it has yet to start.
+  if (!vpp_ros::waitUntil([&] { return client_.getState().isDone(); }, 0, kCancelWait))
+    ROS_WARN("task: the arm's controller did not end the canceled trajectory within %.1f s", kCancelWait);
   joints_.awaitRestingJoints();
 }
 

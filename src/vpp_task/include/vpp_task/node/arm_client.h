@@ -61,6 +61,7 @@ class ArmClient {
   // s: a joint state this long before a trajectory's end, at rest, is taken as its end (at
   // the 8 rad/s^2 the trajectories brake at, 0.005 s out is 0.04 rad/s and 0.1 mrad away).
   static constexpr double kEndSlack = 0.005;
+  static constexpr double kCancelWait = 5.0;  // s, wall: for the controller to end a canceled goal
 
   const ArmClientConfig config_;
   JointMonitor& joints_;
