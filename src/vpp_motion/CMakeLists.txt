@@ -13,6 +13,7 @@ find_package(catkin REQUIRED COMPONENTS vpp_world vpp_ros vpp_msgs kdl_parser ro
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(orocos_kdl REQUIRED)
+find_package(fcl REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)
 
@@ -37,10 +38,11 @@ add_library(vpp_motion_core
   src/time_parameterization.cpp
   src/blend.cpp
   src/cartesian.cpp
-  src/plan_policy.cpp)
+  src/plan_policy.cpp
+  src/fcl_world.cpp)
 find_package(Threads REQUIRED)
 target_link_libraries(vpp_motion_core Threads::Threads ${vpp_world_LIBRARIES} ${kdl_parser_LIBRARIES} ${orocos_kdl_LIBRARIES}
-  ${OMPL_LIBRARIES} ${URDFDOM_LIBRARIES})
+  ${OMPL_LIBRARIES} ${URDFDOM_LIBRARIES} fcl)
 
 # The node: services over the core.
 add_executable(motion_node src/motion_node.cpp)
@@ -59,7 +61,7 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   set(VPP_DEFS VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf" VPP_CONFIG_DIR="${VPP_ROOT}/config")
   catkin_add_gtest(test_vpp_motion test/test_geometry.cpp test/test_kinematics.cpp test/test_collision_model.cpp
-    test/test_planner.cpp test/test_blend.cpp test/test_plan_policy.cpp)
+    test/test_planner.cpp test/test_blend.cpp test/test_plan_policy.cpp test/test_fcl_world.cpp)
   target_link_libraries(test_vpp_motion vpp_motion_core gtest_main)
   target_compile_definitions(test_vpp_motion PRIVATE ${VPP_DEFS})
 endif()

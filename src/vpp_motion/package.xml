@@ -20,5 +20,6 @@
   <build_depend>liburdfdom-dev</build_depend>
   <build_depend>ompl</build_depend>
   <build_depend>liborocos-kdl-dev</build_depend>
+  <depend>libfcl-dev</depend>
   <test_depend>rosunit</test_depend>
 </package>

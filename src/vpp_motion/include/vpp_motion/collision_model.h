@@ -89,6 +89,11 @@ class CollisionModel {
   // Self pairs left out because they are within 3 cm at q = 0 (by design, as in an SRDF).
   const std::vector<std::pair<std::string, std::string>>& excludedPairs() const { return excluded_names_; }
   std::vector<WorldShape> worldShapes(const ArmVector& q) const;
+  // What a mirror of this model in another library (fcl_world.h) needs to check the same pairs.
+  const std::vector<std::pair<int, int>>& selfPairs() const { return self_pairs_; }
+  bool isStaticShape(size_t i) const { return static_shape_[i]; }
+  size_t sceneObstacleCount() const { return scene_obstacles_; }
+  double fingerOpening() const { return finger_opening_; }
 
  private:
   void computeWorld(const ArmVector& q, std::vector<WorldShape>* out) const;
