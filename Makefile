@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-parts bench-mixed bench-perception bench-plan bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-parts bench-mixed bench-perception bench-plan bench-collision bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -101,6 +101,15 @@ bench-plan: build
 	@mkdir -p $(RESULTS)/bench/plan
 	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_plan --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/plan --queries $(QUERIES) --seed $(SEED)
+
+# The planner's collision model against FCL (libfcl 0.7) on bench-plan's queries, parts lying
+# on the table and parts held: time per query and the verdict at the planning margin.
+COLLISION_TRIALS ?= 500
+bench-collision: build
+	@mkdir -p $(RESULTS)/bench/collision
+	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_collision --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
+	  --config $(ROOT)/config --out $(RESULTS)/bench/collision --queries $(QUERIES) \
+	  --trials $(COLLISION_TRIALS) --seed $(SEED)
 	@/usr/bin/python3 scripts/plot_plan.py $(RESULTS)/bench/plan
 
 # Pose benchmark (seed 3.2 and the tilted general case) and perception timing.

@@ -49,6 +49,10 @@ target_link_libraries(vpp_eval_path_check ${vpp_motion_LIBRARIES} ${vpp_sim_LIBR
 add_executable(bench_plan src/bench_plan_main.cpp)
 target_link_libraries(bench_plan vpp_eval_path_check ${vpp_motion_LIBRARIES} ${vpp_sim_LIBRARIES} ${vpp_ros_LIBRARIES}
   ${OMPL_LIBRARIES})
+# The box-and-capsule collision model against FCL on the same configurations.
+add_executable(bench_collision src/bench_collision_main.cpp)
+target_link_libraries(bench_collision ${vpp_motion_LIBRARIES} ${vpp_task_LIBRARIES} ${vpp_world_LIBRARIES}
+  ${vpp_ros_LIBRARIES})
 
 # Nodes: the demo's drivers and one stack's share of the task benchmark.
 add_executable(observe_demo src/observe_demo_node.cpp)
@@ -71,7 +75,7 @@ add_dependencies(bench_chaos ${catkin_EXPORTED_TARGETS})
 target_link_libraries(bench_chaos ${catkin_LIBRARIES})
 
 install(TARGETS vpp_eval_path_check bench_sim render_scene bench_pose calibrate_camera bench_plan observe_demo pick_place_demo bench_task bench_clutter bench_mixed bench_chaos
-  bench_handeye handeye_error bench_part_pose vpp_eval_part_error
+  bench_handeye handeye_error bench_part_pose vpp_eval_part_error bench_collision
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
