@@ -15,6 +15,7 @@
 #include <chrono>
 #include <cstdio>
 #include <random>
+#include <stdexcept>
 
 #include "vpp_eval/csv.h"
 #include "vpp_eval/percentile.h"
@@ -145,9 +146,22 @@ int main(int argc, char** argv) {
   if (!args.require({"--urdf", "--config", "--out"}, usage)) return 2;
   try {
     const std::string urdf = args.get("--urdf"), config = args.get("--config"), out = args.get("--out");
-    const int queries = std::stoi(args.get("--queries", "100")),
-              trials = std::stoi(args.get("--trials", "100"));
-    const unsigned seed = std::stoul(args.get("--seed", "1"));
+    // A count or seed as a whole number >= 0, or an error naming the option.
+    const auto count = [&](const std::string& name, const std::string& fallback) {
+      const std::string text = args.get(name, fallback);
+      size_t used = 0;
+      long v = -1;
+      try {
+        v = std::stol(text, &used);
+      } catch (const std::exception&) {
+      }
+      if (used != text.size() || v < 0)
+        throw std::invalid_argument(name + " must be a whole number >= 0, not '" + text + "'");
+      return v;
+    };
+    const int queries = static_cast<int>(count("--queries", "100"));
+    const int trials = static_cast<int>(count("--trials", "100"));
+    const unsigned seed = static_cast<unsigned>(count("--seed", "1"));
     const double margin = vpp_ros::findSpec(vpp_motion::motionNodeParams(), "margin").number_default;
     vpp_motion::Kinematics kin(urdf);
     const vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(config + "/scene.yaml");
@@ -158,6 +172,7 @@ int main(int argc, char** argv) {
     vpp_eval::CsvTable csv(out + "/collision.csv",
                            {"set", "trial", "objects", "model_clearance_m", "fcl_clearance_m", "model_us",
                             "fcl_us", "model_free", "fcl_free", "fcl_closest"});
+    if (!csv.good()) throw std::runtime_error("cannot write " + out + "/collision.csv");
     Bench bench{kin, margin, csv};
     std::mt19937 rng(seed);
     std::printf("bench_collision: margin %.3f m, %d queries, %d trials a set, seed %u\n", margin, queries,
