@@ -34,7 +34,8 @@ class FclWorld {
   void setHeldPart(const vpp_world::PartSpec* part, const Eigen::Isometry3d& tool_T_part = {});
 
   // As CollisionModel::clearance: the smallest signed distance over the checked pairs, capped
-  // at `cap`; `worst` names the closest pair.
+  // at `cap`; `worst` names the closest pair. It moves the FCL objects to `q`: one FclWorld
+  // answers one thread at a time.
   double clearance(const ArmVector& q, double cap = 0.5, ClosestPair* worst = nullptr) const;
   bool isFree(const ArmVector& q, double margin) const { return clearance(q, margin) >= margin; }
   size_t obstacleCount() const;
