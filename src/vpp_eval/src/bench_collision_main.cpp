@@ -8,8 +8,8 @@
 //          one of them; the model has each part as the box the task sends (partBounds), FCL
 //          its convex solids (the exact shape);
 //   held:  a part in the fingers by a grasp of its definition, states on the place queries'
-//          lines and near the shelf, bowl and table places; the model holds the cube of the
-//          grasp box's largest side the task plans with, FCL the part's solids.
+//          lines and near the shelf, bowl and table places; the model holds the cube the
+//          task plans with (vpp_task::heldCube), FCL the part's solids.
 //   bench_collision --urdf URDF --config DIR --out DIR [--queries N] [--trials N] [--seed S]
 // Writes <out>/collision.csv and summary.json.
 #include <chrono>
@@ -238,10 +238,15 @@ int main(int argc, char** argv) {
       const Eigen::Isometry3d tool =
           vpp_task::backOff(vpp_task::graspToolPose(g.face, Eigen::Vector3d::UnitX()),
                             g.face.grip_height - 0.5 * g.face.size.z());
-      model.setHeldCube(g.face.size.maxCoeff());
-      char what[96];
-      std::snprintf(what, sizeof what, "%s, gripped %.0f mm up, held as a %.0f mm cube", part.name.c_str(),
-                    g.face.grip_height * 1e3, g.face.size.maxCoeff() * 1e3);
+      // As the task holds it: the cube about its grasp box in the tool frame (vpp_task::heldCube).
+      vpp_task::ObjectFace in_tool = g.face;
+      in_tool.pose = tool.inverse() * g.face.pose;
+      const vpp_task::HeldCube held = vpp_task::heldCube(in_tool);
+      model.setHeldCube(held.edge, held.centre);
+      char what[112];
+      std::snprintf(what, sizeof what,
+                    "%s, gripped %.0f mm up, held as a %.0f mm cube %.0f mm below the pads",
+                    part.name.c_str(), g.face.grip_height * 1e3, held.edge * 1e3, held.centre.z() * 1e3);
       vpp_motion::FclWorld fcl(model, kin);
       fcl.setHeldPart(&part, tool.inverse() * pose);
       const Eigen::Vector3d place = places[trial % places.size()];

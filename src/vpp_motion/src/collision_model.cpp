@@ -185,7 +185,7 @@ CollisionModel::CollisionModel(const Kinematics& kinematics, const std::string& 
   updateReach();
 }
 
-void CollisionModel::setHeldCube(double edge) {
+void CollisionModel::setHeldCube(double edge, const Eigen::Vector3d& centre) {
   shapes_.resize(robot_shapes_);
   static_shape_.resize(robot_shapes_);
   self_pairs_.erase(std::remove_if(self_pairs_.begin(), self_pairs_.end(),
@@ -194,12 +194,14 @@ void CollisionModel::setHeldCube(double edge) {
                                    }),
                     self_pairs_.end());
   held_object_edge_ = edge > 0 ? edge : 0;
+  held_object_centre_ = held_object_edge_ > 0 ? centre : Eigen::Vector3d::Zero();
   if (held_object_edge_ > 0) {
     LinkShape c;
     c.link = tool_link_;
     c.body = held_body_;
     c.is_box = true;
     c.box_size = Eigen::Vector3d::Constant(held_object_edge_ + 2 * kHeldCubeSlack);
+    c.box_origin = Eigen::Translation3d(held_object_centre_) * Eigen::Isometry3d::Identity();
     encloseBox(&c);
     c.name = "held_cube";
     shapes_.push_back(c);

@@ -201,6 +201,8 @@ class MotionNode {
     r.margin = in.margin;
     r.velocity_scale = in.velocity_scale;
     r.held_object_edge = in.held_object_edge;
+    r.held_object_centre =
+        Eigen::Vector3d(in.held_object_centre.x, in.held_object_centre.y, in.held_object_centre.z);
     r.finger_opening = in.finger_opening;
     return obstaclesOf(in.obstacles, &r.obstacles, &r.names, why) &&
            vpp_motion::resolveOptions(r, defaults_, o, why);
@@ -441,6 +443,7 @@ class MotionNode {
           const vpp_motion::RegionRequirement need = vpp_motion::regionRequirement(region, steps);
           vpp_motion::ResolvedOptions o = steps[need.options_of];
           o.held_object_edge = need.held_object_edge;
+          o.held_object_centre = need.held_object_centre;
           use(req.steps[need.options_of].options, o);
           required = need.clearance;
           applied = region;

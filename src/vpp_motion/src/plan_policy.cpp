@@ -21,10 +21,11 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
   }
   if (!(o.plan.timeout_s > 0) || !std::isfinite(o.plan.timeout_s) || !std::isfinite(o.plan.margin) ||
       !(o.velocity_scale > 0 && o.velocity_scale <= 1) ||
-      !(in.held_object_edge >= 0 && in.held_object_edge < 0.3)) {
+      !(in.held_object_edge >= 0 && in.held_object_edge < 0.3) ||
+      !(in.held_object_centre.allFinite() && in.held_object_centre.lpNorm<Eigen::Infinity>() <= 0.3)) {
     *why =
         "options out of range: timeout > 0, margin finite, velocity_scale in (0, 1], held_object_edge in [0, "
-        "0.3)";
+        "0.3), held_object_centre within 0.3 m of the tool frame";
     return false;
   }
   if (!(in.finger_opening >= 0 && in.finger_opening <= vpp_world::kGripperStroke)) {
@@ -37,6 +38,7 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
     return false;
   }
   o.held_object_edge = in.held_object_edge;
+  o.held_object_centre = in.held_object_centre;
   o.finger_opening = in.finger_opening > 0 ? in.finger_opening : vpp_world::kGripperStroke;
   o.obstacles = in.obstacles;
   o.names = in.names;
@@ -45,7 +47,7 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
 }
 
 void applyOptions(const ResolvedOptions& o, CollisionModel* model) {
-  model->setHeldCube(o.held_object_edge);
+  model->setHeldCube(o.held_object_edge, o.held_object_centre);
   model->setFingerOpening(o.finger_opening);
   model->setRequestObstacles(o.obstacles, o.names);
 }
@@ -70,10 +72,23 @@ RegionRequirement regionRequirement(int region, const std::vector<ResolvedOption
   const size_t k = static_cast<size_t>(region / 2);
   r.options_of = k;
   r.held_object_edge = steps[k].held_object_edge;
+  r.held_object_centre = steps[k].held_object_centre;
   r.clearance = kSplineMarginFraction * steps[k].plan.margin;
   if (region % 2 == 1 && k + 1 < steps.size()) {
     r.options_of = steps[k + 1].plan.margin > steps[k].plan.margin ? k + 1 : k;
-    r.held_object_edge = std::max(steps[k].held_object_edge, steps[k + 1].held_object_edge);
+    const ResolvedOptions &a = steps[k], &b = steps[k + 1];
+    if (a.held_object_edge > 0 && b.held_object_edge > 0) {
+      // The cube about the box that holds both cubes.
+      const Eigen::Vector3d lo = (a.held_object_centre.array() - 0.5 * a.held_object_edge)
+                                     .min(b.held_object_centre.array() - 0.5 * b.held_object_edge);
+      const Eigen::Vector3d hi = (a.held_object_centre.array() + 0.5 * a.held_object_edge)
+                                     .max(b.held_object_centre.array() + 0.5 * b.held_object_edge);
+      r.held_object_edge = (hi - lo).maxCoeff();
+      r.held_object_centre = 0.5 * (lo + hi);
+    } else if (b.held_object_edge > 0) {
+      r.held_object_edge = b.held_object_edge;
+      r.held_object_centre = b.held_object_centre;
+    }
     r.clearance = steps[r.options_of].plan.margin;
   }
   return r;

@@ -77,6 +77,28 @@ TEST_F(Fixture, HeldCubeAddsItsBox) {
   EXPECT_DOUBLE_EQ(model.clearance(q), without);
 }
 
+// The tool 6 cm above the table: a 5 cm cube held about the pads is more than 3 cm clear of
+// it; the same cube centred 4 cm below the pads (an object gripped above its middle) is in it.
+TEST_F(Fixture, AHeldCubeOffThePadsIsWhereItsCentreSays) {
+  std::mt19937 rng(2);
+  const double table_top = scene.spawn_regions.at("table").z - 0.025;
+  Eigen::Isometry3d down = Eigen::Isometry3d::Identity();
+  down.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  down.translation() = Eigen::Vector3d(0.55, 0.0, table_top + 0.06);
+  const auto ik = kin.solveIk(down, q_ob, {}, &rng);
+  ASSERT_TRUE(ik.ok);
+  model.setHeldCube(0.05);
+  EXPECT_GT(model.clearance(ik.q), 0.03);
+  model.setHeldCube(0.05, Eigen::Vector3d(0, 0, 0.04));
+  EXPECT_NEAR(model.heldCubeCentre().z(), 0.04, 1e-12);
+  vpp_motion::ClosestPair worst;
+  EXPECT_LT(model.clearance(ik.q, 0.5, &worst), 0);
+  EXPECT_EQ(worst.first, "held_cube");
+  EXPECT_EQ(worst.second.rfind("table", 0), 0u) << worst.second;
+  model.setHeldCube(0);
+  EXPECT_NEAR(model.heldCubeCentre().norm(), 0, 1e-12);
+}
+
 TEST_F(Fixture, ARequestsObstacleIsCheckedUntilReplaced) {
   // A cube under the tool at q_ob, 5 cm below it: found, named, and gone when replaced.
   const Eigen::Vector3d tool = kin.tipPose(q_ob).translation();

@@ -211,4 +211,8 @@ TEST_F(FclFixture, AHeldTeeIsItsSolidsNotTheCubeAboutThePads) {
   EXPECT_NEAR(fcl.clearance(up.q), 0.005, 1e-3);
   fcl.setHeldPart(nullptr);
   EXPECT_GT(fcl.clearance(ik.q), 0.01);
+  // The cube centred where the tee is (27 mm below the pads, as vpp_task::heldCube gives it)
+  // reaches its foot: the model sees it too.
+  model.setHeldCube(0.080, Eigen::Vector3d(0, 0, 0.027));
+  EXPECT_LT(model.clearance(ik.q), 0);
 }

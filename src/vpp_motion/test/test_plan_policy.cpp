@@ -62,6 +62,11 @@ TEST(PlanPolicy, NonsenseOptionsAreRefusedSayingWhy) {
   r.held_object_edge = 0.3;
   EXPECT_NE(refused(r).find("held_object_edge"), std::string::npos);
   r = {};
+  r.held_object_edge = 0.05, r.held_object_centre = Eigen::Vector3d(0, 0, 0.5);
+  EXPECT_NE(refused(r).find("held_object_centre"), std::string::npos);
+  r.held_object_centre.z() = NAN;
+  EXPECT_NE(refused(r).find("held_object_centre"), std::string::npos);
+  r = {};
   r.finger_opening = 0.1;
   EXPECT_NE(refused(r).find("finger_opening"), std::string::npos);
   r = {};
@@ -89,6 +94,21 @@ TEST(PlanPolicy, AStepAloneKeepsAQuarterOfItsMarginAndAnOverlapTheLargerMarginAn
   EXPECT_EQ(second_overlap.options_of, 1u);
   EXPECT_DOUBLE_EQ(second_overlap.held_object_edge, 0.05) << "the larger cube of the two";
   EXPECT_DOUBLE_EQ(vpp_motion::regionRequirement(0, steps).clearance, 0.0);
+}
+
+// A cube gripped 1 cm above its centre, then a part gripped 27 mm above its box's centre:
+// where the two moves overlap, the cube about the box that holds both.
+TEST(PlanPolicy, AnOverlapOfTwoHeldCubesOffThePadsHoldsTheCubeAboutBoth) {
+  std::vector<vpp_motion::ResolvedOptions> steps(2);
+  steps[0].held_object_edge = 0.05, steps[0].held_object_centre = Eigen::Vector3d(0, 0, 0.01);
+  steps[1].held_object_edge = 0.08, steps[1].held_object_centre = Eigen::Vector3d(0, 0, 0.027);
+  const auto both = vpp_motion::regionRequirement(1, steps);
+  EXPECT_NEAR(both.held_object_edge, 0.082, 1e-12);  // z from -0.015 to 0.067
+  EXPECT_NEAR(both.held_object_centre.z(), 0.026, 1e-12);
+  EXPECT_NEAR(both.held_object_centre.head<2>().norm(), 0, 1e-12);
+  const auto alone = vpp_motion::regionRequirement(0, steps);
+  EXPECT_DOUBLE_EQ(alone.held_object_edge, 0.05);
+  EXPECT_DOUBLE_EQ(alone.held_object_centre.z(), 0.01);
 }
 
 TEST(PlanPolicy, ATimedPathThroughFreeSpaceIsKeptAndOneIntoTheTableRefused) {

@@ -37,6 +37,28 @@ Eigen::Isometry3d graspToolPose(const ObjectFace& face, const Eigen::Vector3d& p
   return best;
 }
 
+HeldCube heldCube(const ObjectFace& in_tool) {
+  HeldCube c;
+  c.centre = in_tool.centre();
+  if (in_tool.reach <= 0) {
+    c.edge = in_tool.size.maxCoeff();
+    return c;
+  }
+  // The face box, its x and y widened about its centre to +-reach (face frame: [0, size]).
+  const Eigen::Vector3d half(in_tool.reach, in_tool.reach, 0.5 * in_tool.size.z());
+  const Eigen::Vector3d mid = 0.5 * in_tool.size;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Vector3d corner(k & 1 ? half.x() : -half.x(), k & 2 ? half.y() : -half.y(),
+                                 k & 4 ? half.z() : -half.z());
+    const Eigen::Vector3d p = in_tool.pose * (mid + corner);
+    lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  }
+  c.edge = (hi - lo).maxCoeff();
+  c.centre = 0.5 * (lo + hi);
+  return c;
+}
+
 Eigen::Isometry3d backOff(const Eigen::Isometry3d& tool, double distance) {
   Eigen::Isometry3d t = tool;
   t.translation() -= distance * tool.linear().col(2);

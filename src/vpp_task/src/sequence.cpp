@@ -313,7 +313,7 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
                                   SequenceResult* r, const Eigen::Isometry3d* lift) {
   const Eigen::Vector3d target = place_geometry.target;
   // The object's enclosing cube, for the planner's moves holding it.
-  const double held_edge = held.size.maxCoeff();
+  const HeldCube held_cube = heldCube(held);
   ports_.feedback("place", lift ? "up off the table and on to the target" : "to the target");
   const Eigen::Isometry3d place =
       backOff(placeToolPose(held.pose, held.size, target, yaw), place_geometry.tool_offset);
@@ -329,7 +329,8 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   const auto moveToPlace = [&](const Eigen::Isometry3d* up, const std::string& what) {
     std::vector<TaskPorts::Move> moves;
     if (up) moves.push_back({true, *up, {}, 0, "lift"});
-    moves.push_back({false, Eigen::Isometry3d::Identity(), put_down.from, held_edge, "pre-place"});
+    moves.push_back(
+        {false, Eigen::Isometry3d::Identity(), put_down.from, held_cube.edge, "pre-place", held_cube.centre});
     moves.push_back({true, place, {}, 0, "put down"});
     ports_.moveBlended(moves, what);
   };

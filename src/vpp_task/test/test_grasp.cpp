@@ -27,6 +27,27 @@ TEST(Grasp, ToolAtTheCubesCentrePointingIntoTheFaceWristTurnedLeast) {
   EXPECT_NEAR(pre.translation().z(), 0.375, 1e-12);
 }
 
+// A cube gripped 1 cm above its centre is held as itself, centred 1 cm below the pads; a tee
+// standing on its pipe end, gripped 67 mm up (its box 80 mm high, its reach 35 mm), as the
+// 80 mm cube reaching from 13 mm above the pads to 67 mm below them.
+TEST(Grasp, TheHeldCubeIsCentredOnTheObjectNotThePads) {
+  const double e = 0.05;
+  vpp_task::ObjectFace cube{topFace({0, 0, 0.01}, 0, e), Eigen::Vector3d::Constant(e)};
+  const vpp_task::HeldCube c = vpp_task::heldCube(cube);
+  EXPECT_NEAR(c.edge, e, 1e-12);
+  EXPECT_LT((c.centre - Eigen::Vector3d(0, 0, 0.01)).norm(), 1e-12);
+  // The tee's grasp box in the tool frame: face z along the tool's z (into the object, down),
+  // its top 13 mm above the pads.
+  vpp_task::ObjectFace tee;
+  tee.size = Eigen::Vector3d(0.070, 0.026, 0.080);
+  tee.pose.translation() = Eigen::Vector3d(-0.035, -0.013, -0.013);
+  tee.grip_height = 0.067;
+  tee.reach = 0.035;
+  const vpp_task::HeldCube t = vpp_task::heldCube(tee);
+  EXPECT_NEAR(t.edge, 0.080, 1e-12);
+  EXPECT_LT((t.centre - Eigen::Vector3d(0, 0, 0.027)).norm(), 1e-12);
+}
+
 TEST(Grasp, PlacingPutsTheCubeWhereAskedWithTheYawAsked) {
   const double e = 0.05;
   for (double yaw_from : {-2.0, 0.4, 1.7}) {

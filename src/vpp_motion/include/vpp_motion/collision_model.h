@@ -55,8 +55,11 @@ class CollisionModel {
   // held cube of this edge (0: none): a box at the tool frame, its faces along the tool's
   // axes (the pads square it), kHeldCubeSlack larger on every side for how it sits.
   void setFingerOpening(double opening);
-  void setHeldCube(double edge);
+  // The held cube centred at `centre` in the tool frame (its edges along the tool's axes):
+  // an object gripped off its middle reaches further to one side of the pads.
+  void setHeldCube(double edge, const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
   double heldCubeEdge() const { return held_object_edge_; }
+  const Eigen::Vector3d& heldCubeCentre() const { return held_object_centre_; }
   static constexpr double kHeldCubeSlack = 0.002;
   // Obstacles of one planning request (objects seen, such as cubes beside the one picked),
   // checked beside the scene's until the next call replaces them; empty removes them.
@@ -121,6 +124,7 @@ class CollisionModel {
   std::vector<int> shape_joint_;        // per shape: the last arm joint before it (-1: base)
   double finger_opening_ = vpp_world::kGripperStroke;
   double held_object_edge_ = 0;
+  Eigen::Vector3d held_object_centre_ = Eigen::Vector3d::Zero();  // tool frame
   int tool_link_ = -1, held_body_ = -1;
   size_t robot_shapes_ = 0;
 };

@@ -20,7 +20,8 @@ struct RequestOptions {
   double margin = -1;           // m
   double velocity_scale = 0;    // of the node's velocity limits, (0, 1]
   double held_object_edge = 0;  // m: the held object's enclosing cube; 0 none
-  double finger_opening = 0;    // m, pad to pad; 0 fully open
+  Eigen::Vector3d held_object_centre = Eigen::Vector3d::Zero();  // m: that cube's centre, tool frame
+  double finger_opening = 0;                                     // m, pad to pad; 0 fully open
   std::vector<Solid> obstacles;
   std::vector<std::string> names;
 };
@@ -36,13 +37,15 @@ struct ResolvedOptions {
   PlanOptions plan;
   double velocity_scale = 1;
   double held_object_edge = 0;
+  Eigen::Vector3d held_object_centre = Eigen::Vector3d::Zero();
   double finger_opening = 0;  // m, never 0: the stroke when fully open
   std::vector<Solid> obstacles;
   std::vector<std::string> names;
 };
 
 // False, saying why, for an unknown planner, a timeout not > 0, a margin not finite, a
-// velocity scale outside (0, 1], a held cube outside [0, 0.3) m, a finger opening outside
+// velocity scale outside (0, 1], a held cube outside [0, 0.3) m or centred farther than
+// 0.3 m from the tool frame (or not finite), a finger opening outside
 // [0, stroke], or obstacles with baseline_prm (it plans on its fixed roadmap).
 bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, ResolvedOptions* out,
                     std::string* why);
@@ -69,10 +72,11 @@ TimedPath timeAndCheck(const std::vector<ArmVector>& path, const TimingLimits& l
 // What region `region` of a blended chain of steps (even: step region/2 alone; odd: the
 // overlap of steps region/2 and region/2 + 1) keeps: a step alone a quarter of its margin, as
 // its own service checks its spline; an overlap the larger margin of its two steps, with that
-// step's options, holding the larger of their held cubes.
+// step's options, holding the cube that holds both their held cubes.
 struct RegionRequirement {
   size_t options_of = 0;  // the step whose options (obstacles, fingers) apply
   double held_object_edge = 0;
+  Eigen::Vector3d held_object_centre = Eigen::Vector3d::Zero();
   double clearance = 0;  // m
 };
 RegionRequirement regionRequirement(int region, const std::vector<ResolvedOptions>& steps);

@@ -47,6 +47,16 @@ inline Eigen::Isometry3d graspToolPose(const Eigen::Isometry3d& face, double edg
   return graspToolPose(ObjectFace{face, Eigen::Vector3d::Constant(edge)}, preferred_x);
 }
 
+// The cube the planner holds for the object held as `in_tool` (its grasped face in the tool
+// frame, with its extents), with its centre in the tool frame: a box about its own centre,
+// which is off the pads when the grasp is (a cube's 1 cm, a part's gripped high by more);
+// a part as the tool-frame box of its face's box widened to the square its reach spans.
+struct HeldCube {
+  double edge = 0;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+};
+HeldCube heldCube(const ObjectFace& in_tool);
+
 // The same tool pose moved back `distance` against its approach direction.
 Eigen::Isometry3d backOff(const Eigen::Isometry3d& tool, double distance);
 

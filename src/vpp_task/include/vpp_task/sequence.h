@@ -104,6 +104,7 @@ class TaskPorts {
     vpp_motion::ArmVector goal{};
     double held_edge = 0;
     std::string what;
+    Eigen::Vector3d held_centre = Eigen::Vector3d::Zero();  // the held cube's centre, tool frame
   };
   virtual void moveBlended(const std::vector<Move>& moves, const std::string& what) {
     (void)what;

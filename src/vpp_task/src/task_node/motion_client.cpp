@@ -129,6 +129,9 @@ void MotionClient::moveBlended(const std::vector<vpp_task::TaskPorts::Move>& mov
       step.joints.assign(m.goal.begin(), m.goal.end());
       step.options.margin = -1;
       step.options.held_object_edge = m.held_edge;
+      step.options.held_object_centre.x = m.held_centre.x();
+      step.options.held_object_centre.y = m.held_centre.y();
+      step.options.held_object_centre.z = m.held_centre.z();
     }
     s.request.steps.push_back(step);
   }
