@@ -46,7 +46,7 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   catkin_add_gtest(test_vpp_world test/test_cube_model.cpp test/test_scene_spec.cpp test/test_camera_model.cpp test/test_task_config.cpp
-    test/test_json.cpp test/test_camera_mount.cpp test/test_tag_model.cpp test/test_part_model.cpp)
+    test/test_json.cpp test/test_camera_mount.cpp test/test_tag_model.cpp test/test_part_model.cpp test/test_tool_args.cpp)
   target_link_libraries(test_vpp_world vpp_world gtest_main)
   target_compile_definitions(test_vpp_world PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
     VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")

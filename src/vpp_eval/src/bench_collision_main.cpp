@@ -146,22 +146,9 @@ int main(int argc, char** argv) {
   if (!args.require({"--urdf", "--config", "--out"}, usage)) return 2;
   try {
     const std::string urdf = args.get("--urdf"), config = args.get("--config"), out = args.get("--out");
-    // A count or seed as a whole number >= 0, or an error naming the option.
-    const auto count = [&](const std::string& name, const std::string& fallback) {
-      const std::string text = args.get(name, fallback);
-      size_t used = 0;
-      long v = -1;
-      try {
-        v = std::stol(text, &used);
-      } catch (const std::exception&) {
-      }
-      if (used != text.size() || v < 0)
-        throw std::invalid_argument(name + " must be a whole number >= 0, not '" + text + "'");
-      return v;
-    };
-    const int queries = static_cast<int>(count("--queries", "100"));
-    const int trials = static_cast<int>(count("--trials", "100"));
-    const unsigned seed = static_cast<unsigned>(count("--seed", "1"));
+    const int queries = static_cast<int>(args.count("--queries", "100"));
+    const int trials = static_cast<int>(args.count("--trials", "100"));
+    const unsigned seed = static_cast<unsigned>(args.count("--seed", "1"));
     const double margin = vpp_ros::findSpec(vpp_motion::motionNodeParams(), "margin").number_default;
     vpp_motion::Kinematics kin(urdf);
     const vpp_world::SceneSpec scene = vpp_world::loadSceneSpec(config + "/scene.yaml");

@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
     const std::string config = args.get("--config"), out = args.get("--out");
     const std::vector<double> pose_counts = list(args.get("--poses", "6,8,12,20"));
     const std::vector<double> noises = list(args.get("--noise", "0,2"));
-    const int repeats = std::stoi(args.get("--repeats", "5"));
-    const unsigned seed = static_cast<unsigned>(std::stoul(args.get("--seed", "1")));
+    const int repeats = static_cast<int>(args.count("--repeats", "5"));
+    const unsigned seed = static_cast<unsigned>(args.count("--seed", "1"));
     if (repeats < 1) throw std::invalid_argument("--repeats must be positive");
     vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(args.get("--urdf"), config);
     scene.sim.camera_mount_error =

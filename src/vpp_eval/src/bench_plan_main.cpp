@@ -67,16 +67,16 @@ int main(int argc, char** argv) {
   if (!args.require({"--urdf", "--config", "--out"}, usage)) return 2;
   try {
     const std::string urdf = args.get("--urdf"), config = args.get("--config"), out = args.get("--out");
-    const int queries = std::stoi(args.get("--queries", "100"));
-    const unsigned seed = std::stoul(args.get("--seed", "1"));
-    const double budget = std::stod(args.get("--budget", "0.5"));
-    const double timeout = std::stod(args.get("--timeout", "5.0"));
+    const int queries = static_cast<int>(args.count("--queries", "100"));
+    const unsigned seed = static_cast<unsigned>(args.count("--seed", "1"));
+    const double budget = args.number("--budget", "0.5");
+    const double timeout = args.number("--timeout", "5.0");
     // By default the motion node's own limit, so the trajectories timed are the node's.
-    const double accel = std::stod(
-        args.get("--acceleration",
-                 vpp_ros::formatNumber(
-                     vpp_ros::findSpec(vpp_motion::motionNodeParams(), "acceleration").number_default)));
-    const int ik_poses = std::stoi(args.get("--ik-poses", "10000"));
+    const double accel =
+        args.number("--acceleration",
+                    vpp_ros::formatNumber(
+                        vpp_ros::findSpec(vpp_motion::motionNodeParams(), "acceleration").number_default));
+    const int ik_poses = static_cast<int>(args.count("--ik-poses", "10000"));
     const double margin = vpp_ros::findSpec(vpp_motion::motionNodeParams(), "margin").number_default;
     if (queries < 1 || !(budget > 0) || !(timeout > 0) || !(accel > 0) || ik_poses < 1)
       throw std::invalid_argument("counts and times must be positive");

@@ -175,8 +175,8 @@ int main(int argc, char** argv) {
           "bench_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] [--mode pose|timing]"))
     return 2;
   try {
-    const int trials = std::stoi(args.get("--trials", "1000"));
-    const unsigned seed = static_cast<unsigned>(std::stoul(args.get("--seed", "1")));
+    const int trials = static_cast<int>(args.count("--trials", "1000"));
+    const unsigned seed = static_cast<unsigned>(args.count("--seed", "1"));
     const std::string mode = args.get("--mode", "pose");
     if (trials <= 0) throw std::invalid_argument("--trials must be positive");
     if (mode != "pose" && mode != "timing") throw std::invalid_argument("--mode must be pose or timing");

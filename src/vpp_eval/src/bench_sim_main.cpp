@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
                     "bench_sim --urdf URDF --config DIR --out DIR [--seconds S] [--gl auto|egl|osmesa]"))
     return 2;
   try {
-    const double seconds = std::stod(args.get("--seconds", "20.0"));
+    const double seconds = args.number("--seconds", "20.0");
     if (!(seconds > 0)) throw std::invalid_argument("--seconds must be positive");
     const std::string config = args.get("--config"), out = args.get("--out");
     const vpp_sim::ArmVector observe = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
