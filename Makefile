@@ -122,11 +122,14 @@ bench-pose: build
 	@/usr/bin/python3 scripts/plot_pose.py $(RESULTS)/bench/pose
 
 # Parts without markers: their pose at q_observe from the depth and ViSP's tracker, per
-# part and feature set (TRIALS per part, default 20 here).
+# part and feature set (TRIALS per part, default 20 here); VISIBILITY: the tracker's hidden-face
+# test, auto, scanline or facing (PartTrackerOptions::Visibility).
+VISIBILITY ?= auto
 bench-part-pose: build
 	@mkdir -p $(RESULTS)/bench/part_pose
 	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_part_pose --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
-	  --config $(ROOT)/config --out $(RESULTS)/bench/part_pose --trials $(TRIALS_PARTS) --seed $(SEED)
+	  --config $(ROOT)/config --out $(RESULTS)/bench/part_pose --trials $(TRIALS_PARTS) --seed $(SEED) \
+	  --visibility $(VISIBILITY)
 	@/usr/bin/python3 scripts/plot_part_pose.py $(RESULTS)/bench/part_pose
 
 bench-perception: build

@@ -7,12 +7,14 @@
 // hypothesis alone ("depth"), the tracker from it with each feature set, and the pose kept
 // by each of refinePartPose's selections ("kept": the default, the best depth fit;
 // "kept_by_edges": the least projection error among fits alike).
+// --visibility: the tracker's hidden-face test (PartTrackerOptions::Visibility), auto by default.
 // <out>/summary.json: per part and method, the median and max position and angle errors (up to the part's
 // symmetries), the right-part rate, and the per-frame times.
 #include <chrono>
 #include <cstdio>
 #include <map>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
 
 #include "vpp_eval/csv.h"
 #include "vpp_eval/part_pose_error.h"
@@ -46,11 +48,27 @@ struct Cell {
 int main(int argc, char** argv) {
   const vpp_world::ToolArgs args(argc, argv);
   if (!args.require({"--urdf", "--config", "--out"},
-                    "bench_part_pose --urdf U --config DIR --out DIR [--trials N] [--seed S]"))
+                    "bench_part_pose --urdf U --config DIR --out DIR [--trials N] [--seed S] "
+                    "[--visibility auto|scanline|facing]"))
     return 2;
   const std::string config = args.get("--config"), out = args.get("--out");
-  const int trials = std::stoi(args.get("--trials", "20"));
-  const uint32_t seed = static_cast<uint32_t>(std::stoul(args.get("--seed", "1")));
+  int trials = 0;
+  uint32_t seed = 0;
+  using Visibility = vpp_perception::PartTrackerOptions::Visibility;
+  const std::map<std::string, Visibility> visibilities = {
+      {"auto", Visibility::kAuto}, {"scanline", Visibility::kScanLine}, {"facing", Visibility::kFacing}};
+  const std::string visibility_name = args.get("--visibility", "auto");
+  try {
+    trials = static_cast<int>(args.count("--trials", "20"));
+    seed = static_cast<uint32_t>(args.count("--seed", "1"));
+    if (!visibilities.count(visibility_name))
+      throw std::invalid_argument("--visibility must be auto, scanline or facing, not '" + visibility_name +
+                                  "'");
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "bench_part_pose: %s\n", e.what());
+    return 2;
+  }
+  const Visibility visibility = visibilities.at(visibility_name);
   vpp_sim::SceneInputs scene = vpp_sim::loadSceneInputs(args.get("--urdf"), config);
   scene.sim.controller.initial_arm = vpp_world::loadTaskConfig(config + "/task.yaml").q_observe;
   vpp_sim::Simulator sim(scene, vpp_sim::GlBackend::kOsmesa);
@@ -134,6 +152,7 @@ int main(int argc, char** argv) {
       for (const PartFeatures f : kFeatures) {
         vpp_perception::PartTrackerOptions opt;
         opt.features = f;
+        opt.visibility = visibility;
         vpp_perception::PartTracker tracker(seen_cao, k, opt);
         t0 = std::chrono::steady_clock::now();
         const auto r = tracker.refine(grey, &view, view.world_T_camera.inverse() * hyp);
@@ -142,7 +161,9 @@ int main(int argc, char** argv) {
         row(vpp_perception::featuresName(f), r.ok ? &est : nullptr, time, r.edge_features, r.klt_features,
             r.depth_features);
       }
-      vpp_perception::PartTracker tracker(seen_cao, k, {});
+      vpp_perception::PartTrackerOptions kept_options;
+      kept_options.visibility = visibility;
+      vpp_perception::PartTracker tracker(seen_cao, k, kept_options);
       for (const auto& [name, selection] :
            {std::pair<const char*, vpp_perception::PoseSelection>{"kept",
                                                                   vpp_perception::PoseSelection::kBestFit},
@@ -159,7 +180,9 @@ int main(int argc, char** argv) {
   }
 
   vpp_world::Json summary = vpp_world::Json::object();
-  summary.set("trials_per_part", trials).set("seed", static_cast<int>(seed));
+  summary.set("trials_per_part", trials)
+      .set("seed", static_cast<int>(seed))
+      .set("visibility", visibility_name);
   summary.set("detect_ms_median", percentile(detect_ms, 0.5));
   vpp_world::Json by_part = vpp_world::Json::object();
   std::printf("\n%-10s %-16s %7s %9s %9s %9s %9s %9s\n", "part", "method", "right", "pos_med", "pos_max",

@@ -98,6 +98,38 @@ TEST_F(RenderedParts, EachPartOnRandomFacesIsFoundAndPosedWithin1point5mmAnd1Deg
   }
 }
 
+// The parts one limb of which can hide another: the pose kept with faces seen when they turn
+// to the camera (the default) is the pose kept with ViSP's scan-line hidden-face test.
+TEST_F(RenderedParts, AConcavePartIsPosedAsWellWithoutTheScanLineHiddenFaceTest) {
+  using Visibility = vpp_perception::PartTrackerOptions::Visibility;
+  for (const auto& part : scene_->parts.parts) {
+    if (part.name != "t_fitting" && part.name != "l_bracket") continue;
+    const std::string cao = VPP_CONFIG_DIR "/parts/" + part.name + ".cao";
+    vpp_perception::PartTrackerOptions facing, scan_line;
+    facing.visibility = Visibility::kFacing, scan_line.visibility = Visibility::kScanLine;
+    vpp_perception::PartTracker fast(cao, sim_->wristIntrinsics(), facing);
+    vpp_perception::PartTracker exact(cao, sim_->wristIntrinsics(), scan_line);
+    for (const uint32_t seed : {21u, 22u}) {
+      std::vector<vpp_sim::CubePose> placed;
+      ASSERT_TRUE(sim_->spawnRandomCubes("table", 1, seed, true, 0, &placed, 0, 0, {part.name}).ok());
+      Frame f;
+      look(seed, &f);
+      const std::string where = part.name + " seed " + std::to_string(seed);
+      ASSERT_EQ(f.found.objects.size(), 1u) << where;
+      ASSERT_TRUE(f.found.objects[0].known()) << where;
+      const auto a = vpp_perception::refinePartPose(f.found.objects[0], scene_->parts, &fast, f.grey, f.view);
+      const auto b =
+          vpp_perception::refinePartPose(f.found.objects[0], scene_->parts, &exact, f.grey, f.view);
+      const Eigen::Isometry3d real = truth(placed[0].name);
+      for (const auto* pose : {&a, &b}) {
+        const auto err = vpp_eval::partPoseError(part, part.symmetries, pose->world_T_part, real);
+        EXPECT_LT(err.position, 1.5e-3) << where << (pose == &a ? " facing" : " scan line");
+        EXPECT_LT(err.angle, 1.0 * M_PI / 180) << where << (pose == &a ? " facing" : " scan line");
+      }
+    }
+  }
+}
+
 TEST_F(RenderedParts, ACubeIsNoPartAndIsReportedUnknownBesideTwoPartsFoundWhereTheyAre) {
   std::vector<vpp_sim::CubePose> placed;
   ASSERT_TRUE(sim_->spawnRandomCubes("table", 3, 7, true, 0, &placed, 0, 0, {"cylinder", "l_bracket"}).ok());

@@ -254,7 +254,10 @@ PartTracker::PartTracker(const std::string& cao_path, const vpp_world::PinholeIn
   impl_->tracker->setClipping(vpPolygon3D::NEAR_CLIPPING | vpPolygon3D::FAR_CLIPPING);
   impl_->tracker->setAngleAppear(vpMath::rad(85));
   impl_->tracker->setAngleDisappear(vpMath::rad(89));
-  impl_->tracker->setScanLineVisibilityTest(true);
+  const bool scan_line =
+      options.visibility == PartTrackerOptions::Visibility::kScanLine ||
+      (options.visibility == PartTrackerOptions::Visibility::kAuto && usesKlt(options.features));
+  impl_->tracker->setScanLineVisibilityTest(scan_line);
   impl_->tracker->setProjectionErrorComputation(true);
   // A cylinder's facets are no edges in the image: its limbs and end circles are.
   impl_->tracker->setUseEdgeTracking(vpp_world::kDepthOnly, false);
