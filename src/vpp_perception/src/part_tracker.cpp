@@ -84,9 +84,8 @@ const char* featuresName(PartFeatures f) {
 
 // The tracker sees a window of the frame about the part (the box of the model's projection at
 // the pose it starts from, and a margin for the pose's error and the edges' search), a camera of the same
-// pose with its principal point shifted: ViSP's scan-line visibility renders a polygon map
-// the size of its image several times a pass: over the whole frame, two thirds of a prism's
-// pass and a third of a tee's.
+// pose with its principal point shifted: fewer depth points and moving-edge sites to visit, and
+// with the scan-line test (KLT) a polygon map the window's size, not the frame's.
 struct PartTracker::Impl {
   PartTrackerOptions options;
   vpp_world::PinholeIntrinsics k;       // the whole frame's

@@ -24,7 +24,7 @@ struct PartTrackerOptions {
   int edge_range = 10;  // px: how far the moving edges search along their normals
   int edge_step = 3;    // px between moving-edge sites
   int depth_step = 3;   // px between the dense depth points used
-  // ViSP's scan-line hidden-face test rasterises the model several times a pass: 4 to 40
+  // ViSP's scan-line hidden-face test rasterises the model several times a pass: 4 to 30
   // times the pass's cost without it (bench_part_pose). Without it a face is seen when it
   // turns to the camera; what one limb of a part hides of another, the M-estimator's weights
   // and the depth fit that picks the pose kept answer for. ViSP 3.5's KLT needs it: without,
