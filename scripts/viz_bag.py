@@ -151,6 +151,11 @@ class Session:
         _, subscribers, _ = master.getSystemState()
         return any(topic == "/vpp_viz/markers" and any("rviz" in n for n in nodes) for topic, nodes in subscribers)
 
+    def subscribed_topics(self):
+        import rosgraph
+        _, subscribers, _ = rosgraph.Master("/viz_bag", master_uri=self.env["ROS_MASTER_URI"]).getSystemState()
+        return {topic for topic, nodes in subscribers if nodes}
+
     def start(self, cmd, **kw):
         p = subprocess.Popen(cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT, start_new_session=True, **kw)
         self.procs.append(p)
@@ -216,9 +221,15 @@ def main():
                           "-video_size", "%dx%d" % (WIDTH, HEIGHT), "-i", ":%d" % s.display, "-t", "%.2f" % duration,
                           "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt", "yuv420p", "-r", str(a.fps),
                           "-fps_mode", "cfr", video])
-        play_topics = [t for t in topics if t != "/clock"]  # rosbag play publishes its own
-        player = s.start(["rosbag", "play", "--clock", "-q", "-r", str(a.rate), "-u", "%.3f" % (end - start), bag,
-                          "--topics"] + play_topics)
+        # What rviz and the markers node draw from (rosbag play publishes its own /clock); the
+        # player holds its first message until each has its subscriber connected, so that rviz
+        # has the bag's tf from its start (on a loaded machine connections take seconds).
+        subscribed = s.subscribed_topics()
+        play_topics = [t for t in topics if t != "/clock" and t in subscribed]
+        if not play_topics:
+            fail("rviz subscribes to none of the bag's topics (%s)" % ", ".join(topics))
+        player = s.start(["rosbag", "play", "--clock", "-q", "--wait-for-subscribers", "-r", str(a.rate), "-u",
+                          "%.3f" % (end - start), bag, "--topics"] + play_topics)
         # Keyframes: a screenshot when the played clock passes each one's time.
         pending = sorted((t, name) for name, t in keys.items())
         clock = ClockWatcher(s.env["ROS_MASTER_URI"])
