@@ -170,7 +170,7 @@ int main(int argc, char** argv) {
             {"kept_by_edges", vpp_perception::PoseSelection::kEdgesAmongFits}}) {
         t0 = std::chrono::steady_clock::now();
         const vpp_perception::PartPose kept =
-            vpp_perception::refinePartPose(*object, parts, &tracker, grey, view, selection);
+            vpp_perception::refinePartPose(*object, found.plane, parts, &tracker, grey, view, selection);
         row(name, &kept.world_T_part, detect_ms.back() + ms(t0), kept.track.edge_features, 0,
             kept.track.depth_features);
       }

@@ -89,7 +89,7 @@ TEST_F(RenderedParts, EachPartOnRandomFacesIsFoundAndPosedWithin1point5mmAnd1Deg
       ASSERT_TRUE(object.known()) << where << ": no part fits its cluster";
       EXPECT_EQ(scene_->parts.parts[object.hypotheses[0].part].name, part.name) << where;
       const vpp_perception::PartPose pose =
-          vpp_perception::refinePartPose(object, scene_->parts, &tracker, f.grey, f.view);
+          vpp_perception::refinePartPose(object, f.found.plane, scene_->parts, &tracker, f.grey, f.view);
       const auto err = vpp_eval::partPoseError(part, symmetries, pose.world_T_part, truth(placed[0].name));
       EXPECT_LT(err.position, 1.5e-3) << where;
       EXPECT_LT(err.angle, 1.0 * M_PI / 180) << where;
@@ -117,9 +117,10 @@ TEST_F(RenderedParts, AConcavePartIsPosedAsWellWithoutTheScanLineHiddenFaceTest)
       const std::string where = part.name + " seed " + std::to_string(seed);
       ASSERT_EQ(f.found.objects.size(), 1u) << where;
       ASSERT_TRUE(f.found.objects[0].known()) << where;
-      const auto a = vpp_perception::refinePartPose(f.found.objects[0], scene_->parts, &fast, f.grey, f.view);
-      const auto b =
-          vpp_perception::refinePartPose(f.found.objects[0], scene_->parts, &exact, f.grey, f.view);
+      const auto a = vpp_perception::refinePartPose(f.found.objects[0], f.found.plane, scene_->parts, &fast,
+                                                    f.grey, f.view);
+      const auto b = vpp_perception::refinePartPose(f.found.objects[0], f.found.plane, scene_->parts, &exact,
+                                                    f.grey, f.view);
       const Eigen::Isometry3d real = truth(placed[0].name);
       for (const auto* pose : {&a, &b}) {
         const auto err = vpp_eval::partPoseError(part, part.symmetries, pose->world_T_part, real);

@@ -113,17 +113,6 @@ double huber(double d) {
   return a <= k ? 0.5 * d * d : k * (a - 0.5 * k);
 }
 
-Eigen::Isometry3d restingPose(const vpp_world::RestingFace& f, const SupportPlane& plane, double x, double y,
-                              double yaw) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), plane.normal);
-  t.linear() = (tilt * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * f.orientation()).toRotationMatrix();
-  // On the plane under (x, y): its height there, plus the face's origin height along the normal.
-  const double z = (plane.offset - plane.normal.x() * x - plane.normal.y() * y) / plane.normal.z();
-  t.translation() = Eigen::Vector3d(x, y, z) + f.origin_height * plane.normal;
-  return t;
-}
-
 double cost(const vpp_world::PartSpec& p, const Eigen::Isometry3d& world_T_part,
             const std::vector<Eigen::Vector3d>& pts) {
   const Eigen::Isometry3d part_T_world = world_T_part.inverse();
@@ -346,6 +335,29 @@ double seeThrough(const std::vector<SurfaceSample>& samples, const Eigen::Isomet
 }
 
 }  // namespace
+
+Eigen::Isometry3d restingPose(const vpp_world::RestingFace& f, const SupportPlane& plane, double x, double y,
+                              double yaw) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), plane.normal);
+  t.linear() = (tilt * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * f.orientation()).toRotationMatrix();
+  // On the plane under (x, y): its height there, plus the face's origin height along the normal.
+  const double z = (plane.offset - plane.normal.x() * x - plane.normal.y() * y) / plane.normal.z();
+  t.translation() = Eigen::Vector3d(x, y, z) + f.origin_height * plane.normal;
+  return t;
+}
+
+bool restOnPlane(const vpp_world::RestingFace& f, const SupportPlane& plane,
+                 const Eigen::Isometry3d& world_T_part, double max_tilt, Eigen::Isometry3d* rested) {
+  const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), plane.normal);
+  // About the plane's normal, this is a turn about z alone when the part rests on `f`.
+  const Eigen::Matrix3d turn = tilt.inverse() * world_T_part.linear() * f.orientation().inverse();
+  if (std::acos(std::clamp(turn(2, 2), -1.0, 1.0)) > max_tilt) return false;
+  const Eigen::Vector3d origin = world_T_part.translation() - f.origin_height * plane.normal;
+  const Eigen::Quaterniond q(turn);  // its twist about z: the yaw, whatever the lean's axis
+  *rested = restingPose(f, plane, origin.x(), origin.y(), 2 * std::atan2(q.z(), q.w()));
+  return true;
+}
 
 double seeThroughFraction(const vpp_world::PartSpec& p, const Eigen::Isometry3d& world_T_part,
                           const DepthView& view, double margin) {

@@ -59,7 +59,7 @@ PartScene PartDetector::detect(const cv::Mat& grey, const DepthView& view,
     p.fit = {h.mean_distance, h.inlier_fraction};
     const std::string& name = parts_.parts[h.part].name;
     if (refine.empty() || std::find(refine.begin(), refine.end(), name) != refine.end()) {
-      const PartPose kept = refinePartPose(o, parts_, &trackerFor(h.part, view.k), grey, view);
+      const PartPose kept = refinePartPose(o, found.plane, parts_, &trackerFor(h.part, view.k), grey, view);
       p.face = o.hypotheses[kept.hypothesis].face;
       p.world_T_part = kept.world_T_part;
       p.fit = kept.fit;

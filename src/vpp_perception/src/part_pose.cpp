@@ -1,5 +1,6 @@
 #include "vpp_perception/part_pose.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -22,19 +23,23 @@ DepthFit depthFit(const vpp_world::PartSpec& part, const Eigen::Isometry3d& worl
   if (points.empty()) return f;
   const Eigen::Isometry3d part_T_world = world_T_part.inverse();
   int in = 0;
+  double squares = 0;
   for (const auto& p : points) {
     const double d = std::abs(part.distance(part_T_world * p));
     f.mean_distance += d;
+    squares += d * d;
     in += d <= kInlier;
   }
-  f.mean_distance /= points.size();
+  const double n = points.size();
+  f.mean_distance /= n;
+  f.standard_error = std::sqrt(std::max(0.0, squares / n - f.mean_distance * f.mean_distance) / n);
   f.inlier_fraction = static_cast<double>(in) / points.size();
   return f;
 }
 
-PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogue& parts,
-                        PartTracker* tracker, const cv::Mat& grey, const DepthView& depth,
-                        PoseSelection selection) {
+PartPose refinePartPose(const DepthObject& object, const SupportPlane& plane,
+                        const vpp_world::PartCatalogue& parts, PartTracker* tracker, const cv::Mat& grey,
+                        const DepthView& depth, PoseSelection selection) {
   PartPose out;
   if (!object.known()) return out;
   const int part = object.hypotheses.front().part;
@@ -47,6 +52,7 @@ PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogu
     double projection;
     bool tracked;
     PartTrackResult track;
+    bool rested = false;
   };
   std::vector<Candidate> candidates;
   std::vector<Eigen::Isometry3d> tried;
@@ -74,6 +80,10 @@ PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogu
     const Eigen::Isometry3d tracked = depth.world_T_camera * r.camera_T_part;
     candidates.push_back({static_cast<int>(i), tracked, depthFit(spec, tracked, object.cluster.points),
                           r.projection_error_deg, true, r});
+    Eigen::Isometry3d rested;
+    if (!restOnPlane(spec.resting_faces[h.face], plane, tracked, kMaxRestTilt, &rested)) continue;
+    candidates.push_back({static_cast<int>(i), rested, depthFit(spec, rested, object.cluster.points),
+                          tracker->projectionError(grey, camera_T_world * rested), true, r, true});
   }
   // The depth's fit, and what the camera sees through (a turn that swings the part over the
   // table it sees costs kSeeThroughCost a whole part seen through).
@@ -85,10 +95,18 @@ PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogu
   };
   double best_fit = std::numeric_limits<double>::infinity();
   for (const auto& c : candidates) best_fit = std::min(best_fit, c.fit.mean_distance);
+  const Candidate* best = &candidates.front();  // the least score
+  for (const auto& c : candidates)
+    if (score(c) < score(*best)) best = &c;
+  // Fits within the best's standard error are alike to the depth: a rested pose among them wins.
+  auto rests = [&](const Candidate& c) {
+    return c.rested && score(c) <= score(*best) + best->fit.standard_error;
+  };
   const Candidate* kept = nullptr;
   for (const auto& c : candidates) {
     if (selection == PoseSelection::kBestFit) {
-      if (!kept || score(c) < score(*kept)) kept = &c;
+      if (!kept || rests(c) > rests(*kept) || (rests(c) == rests(*kept) && score(c) < score(*kept)))
+        kept = &c;
       continue;
     }
     if (c.fit.mean_distance > best_fit + kFitSlack) continue;
@@ -102,6 +120,7 @@ PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogu
   out.camera_T_part = camera_T_world * kept->world_T_part;
   out.fit = kept->fit;
   out.tracked = kept->tracked;
+  out.rested = kept->rested;
   out.projection_error_deg = kept->projection;
   out.track = kept->track;
   return out;

@@ -85,4 +85,28 @@ TEST(DepthObjects, NearTheTablesEdgeTheTableIsTheSupportPlaneNotTheLargerFloor) 
   EXPECT_NEAR(scene.objects[0].cluster.height, 0.03, 0.003);
 }
 
+// A part lying on its +x side, leaning 4 deg off it about a horizontal axis and 2 mm high (as
+// the tracker may leave it): rested, it lies on that side again, its turn on the table and its
+// origin's x, y kept; leaning 10 deg, it is not rested.
+TEST(DepthObjects, APoseLeaningOffItsRestingFaceIsRestedOnThePlaneWithItsTurnKept) {
+  vpp_world::RestingFace side;
+  side.normal = {1, 0, 0};
+  side.origin_height = 0.02;
+  const vpp_perception::SupportPlane plane = table();
+  const Eigen::Isometry3d resting = vpp_perception::restingPose(side, plane, 0.50, -0.10, 0.7);
+  EXPECT_NEAR(resting.translation().z(), 0.17, 1e-12);
+  EXPECT_NEAR((resting.linear() * side.normal).z(), -1, 1e-12) << "face down";
+  auto leaning = [&](double degrees) {
+    Eigen::Isometry3d p = resting;
+    p.linear() = Eigen::AngleAxisd(degrees * M_PI / 180, Eigen::Vector3d(0.6, 0.8, 0)) * resting.linear();
+    p.translation().z() += 0.002;
+    return p;
+  };
+  Eigen::Isometry3d rested;
+  ASSERT_TRUE(vpp_perception::restOnPlane(side, plane, leaning(4), 6 * M_PI / 180, &rested));
+  EXPECT_LT(Eigen::AngleAxisd(rested.linear().transpose() * resting.linear()).angle(), 1e-9);
+  EXPECT_LT((rested.translation() - resting.translation()).norm(), 1e-9);
+  EXPECT_FALSE(vpp_perception::restOnPlane(side, plane, leaning(10), 6 * M_PI / 180, &rested));
+}
+
 }  // namespace

@@ -92,6 +92,17 @@ DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogu
 double seeThroughFraction(const vpp_world::PartSpec& p, const Eigen::Isometry3d& world_T_part,
                           const DepthView& view, double margin);
 
+// Part resting on face `f` on `plane`, its origin over world (x, y), turned `yaw` about the
+// plane's normal from the face's own orientation.
+Eigen::Isometry3d restingPose(const vpp_world::RestingFace& f, const SupportPlane& plane, double x, double y,
+                              double yaw);
+
+// The pose resting on face `f` on `plane` nearest `world_T_part`: its origin's x, y and its yaw
+// kept, its tilt off the face and its height dropped. False when it leans more than `max_tilt`
+// (rad) off the face.
+bool restOnPlane(const vpp_world::RestingFace& f, const SupportPlane& plane,
+                 const Eigen::Isometry3d& world_T_part, double max_tilt, Eigen::Isometry3d* rested);
+
 // The footprint (rectangle sides, length >= width) and top height of part `p` resting on face `f`.
 void restingFootprint(const vpp_world::PartSpec& p, const vpp_world::RestingFace& f, double* length,
                       double* width, double* height);

@@ -2,6 +2,7 @@
 // tracker, scored against the depth, the better kept. ROS-free.
 #pragma once
 
+#include <cmath>
 #include <string>
 
 #include "vpp_perception/depth_objects.h"
@@ -9,10 +10,12 @@
 
 namespace vpp_perception {
 
-// How well a pose explains a cluster's points: their mean distance to the part's surface (m)
-// and the fraction of them within 3 mm of it (the pose's confidence, 0..1).
+// How well a pose explains a cluster's points: their mean distance to the part's surface (m),
+// that mean's standard error (m) and the fraction of them within 3 mm of it (the pose's
+// confidence, 0..1).
 struct DepthFit {
   double mean_distance = 0;
+  double standard_error = 0;
   double inlier_fraction = 0;
 };
 DepthFit depthFit(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
@@ -25,21 +28,27 @@ struct PartPose {
   Eigen::Isometry3d camera_T_part = Eigen::Isometry3d::Identity();
   DepthFit fit;
   bool tracked = false;             // the tracker's pose was kept (else the depth hypothesis)
+  bool rested = false;              // ... with its lean off the resting face dropped (restOnPlane)
   double projection_error_deg = 0;  // ViSP's, of the pose kept
   PartTrackResult track;            // the tracker's run from the hypothesis kept
 };
 
 // The object's pose: its best few distinct hypotheses (up to kRefinedHypotheses), each as it
-// is and refined by `tracker` (built for that part) on `grey` and `depth`, and of those:
-// - kBestFit (the default): the one the cluster's points fit best (least mean distance);
+// is, refined by `tracker` (built for that part) on `grey` and `depth`, and that refined pose
+// rested on its face on `plane` (a part at rest lies on a face; the tracker can lean it a few
+// degrees at no cost to any score, a tee rolled about its pipe), and of those:
+// - kBestFit (the default): a rested one whose score (mean distance, with see-through) is within
+//   the best's standard error of the best, the best of those; else the one the cluster's points
+//   fit best;
 // - kEdgesAmongFits: of those whose fit is within 0.05 mm of the best, the one whose edges
 //   best match the image (least ViSP projection error).
 // bench_part_pose measures both: neither keeps every angle error under 1 deg (results.md).
 constexpr int kRefinedHypotheses = 3;
+constexpr double kMaxRestTilt = 6 * M_PI / 180;  // a refined pose leaning more is not rested
 enum class PoseSelection { kBestFit, kEdgesAmongFits };
 
-PartPose refinePartPose(const DepthObject& object, const vpp_world::PartCatalogue& parts,
-                        PartTracker* tracker, const cv::Mat& grey, const DepthView& depth,
-                        PoseSelection selection = PoseSelection::kBestFit);
+PartPose refinePartPose(const DepthObject& object, const SupportPlane& plane,
+                        const vpp_world::PartCatalogue& parts, PartTracker* tracker, const cv::Mat& grey,
+                        const DepthView& depth, PoseSelection selection = PoseSelection::kBestFit);
 
 }  // namespace vpp_perception
