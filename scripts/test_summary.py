@@ -2,7 +2,8 @@
 """Sums catkin's test result XML (gtest and rostest) into one closing line.
 
 Usage: test_summary.py RESULTS_DIR
-Prints every failing test case, then exactly one line 'N passed, N failed' and exits
+Prints every failing test case, the slowest result files (seconds, from their XML), then
+exactly one line 'N passed, N failed' and exits
 non-zero on any failure or error, or when no test ran at all.
 """
 import glob
@@ -14,6 +15,7 @@ import xml.etree.ElementTree as ET
 def main():
     root = sys.argv[1] if len(sys.argv) > 1 else "catkin_ws/build/test_results"
     passed = failed = skipped = 0
+    seconds = {}
     files = sorted(glob.glob(os.path.join(root, "**", "*.xml"), recursive=True))
     for path in files:
         try:
@@ -22,6 +24,7 @@ def main():
             print("unreadable result file %s: %s" % (path, e))
             failed += 1
             continue
+        seconds[os.path.relpath(path, root)] = sum(float(c.get("time") or 0) for c in tree.iter("testcase"))
         for case in tree.iter("testcase"):
             name = "%s.%s" % (case.get("classname", "?"), case.get("name", "?"))
             if case.find("failure") is not None or case.find("error") is not None:
@@ -36,6 +39,10 @@ def main():
                 print("SKIPPED %s" % name)
             else:
                 passed += 1
+    slowest = sorted(seconds.items(), key=lambda kv: -kv[1])[:8]
+    if slowest:
+        print("slowest: " + ", ".join("%s %.0f s" % (os.path.basename(k), v) for k, v in slowest) +
+              " (all %.0f s)" % sum(seconds.values()))
     line = "%d passed, %d failed" % (passed, failed)
     if skipped:
         line += ", %d skipped" % skipped
