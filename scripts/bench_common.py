@@ -32,7 +32,8 @@ def wilson_interval(successes, n, z=1.959964):
     p = successes / n
     centre = (p + z * z / (2 * n)) / (1 + z * z / n)
     half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
-    return [max(0.0, centre - half), min(1.0, centre + half)]
+    # The interval holds p, which rounding can leave just outside (4 of 4: an upper 1 - 1e-16).
+    return [min(p, max(0.0, centre - half)), max(p, min(1.0, centre + half))]
 
 
 @functools.lru_cache(maxsize=1)

@@ -68,6 +68,9 @@ SchedulerType=sched/backfill
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 ReturnToService=2
+# sbatch --wait sleeps 2 s between polls, four times longer each time (up to 32 s) while that
+# is under MinJobAge / 2: finished jobs kept 4 s keep it at 2 s, so a short array is seen done.
+MinJobAge=4
 MpiDefault=none
 NodeName=localhost NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=$mem State=UNKNOWN
 PartitionName=vpp Nodes=localhost Default=YES MaxTime=INFINITE State=UP

@@ -39,6 +39,8 @@ def main():
                 print("SKIPPED %s" % name)
             else:
                 passed += 1
+    # A rostest's rosunit-*.xml repeats the cases of its rostest-*.xml: timed once.
+    seconds = {k: v for k, v in seconds.items() if not os.path.basename(k).startswith("rosunit-")}
     slowest = sorted(seconds.items(), key=lambda kv: -kv[1])[:8]
     if slowest:
         print("slowest: " + ", ".join("%s %.0f s" % (os.path.basename(k), v) for k, v in slowest) +

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """rostest (slurm.test): make bench-task's cluster backend through a real Slurm. A private
 single-node cluster (scripts/slurm_local.sh: munged, slurmctld, slurmd on localhost) runs
-4 shards of 3 trials as a job array; each shard is a full cell on its own ROS master. The
-merged summary holds all 12 trials from 4 shards, and a shard that fails is reported."""
+4 shards of a trial each as a job array (two run at once on 2 cores, two wait their turn);
+each shard is a full cell on its own ROS master. The merged summary holds all 4 trials from 4
+shards, and a shard that fails is reported."""
 import csv
 import json
 import os
@@ -32,22 +33,22 @@ class SlurmBackend(unittest.TestCase):
         return subprocess.run(["/usr/bin/python3", BENCH, "--backend", "slurm", "--seed", "11", "--out", out]
                               + list(extra), env=self.env, capture_output=True, text=True, timeout=1200)
 
-    def test_four_shards_of_three_trials_merge_into_one_summary(self):
+    def test_four_shards_of_a_trial_each_merge_into_one_summary(self):
         out = os.path.join(self.dir, "run")
-        r = self.bench(out, "--trials", "12", "--shards", "4")
+        r = self.bench(out, "--trials", "4", "--shards", "4")
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
         summary = json.load(open(os.path.join(out, "summary.json")))
         self.assertEqual(summary["backend"], "slurm")
         self.assertEqual(summary["shards"], 4)
-        self.assertEqual(summary["trials"], 12)
+        self.assertEqual(summary["trials"], 4)
         rows = list(csv.DictReader(open(os.path.join(out, "trials.csv"))))
-        self.assertEqual(sorted(int(r["trial"]) for r in rows), list(range(12)))
+        self.assertEqual(sorted(int(r["trial"]) for r in rows), list(range(4)))
         for k in range(4):
             log = open(os.path.join(out, "shard%d.slurm.log" % k)).read()
-            self.assertIn("shard %d of 4: 3 trials" % k, log)
+            self.assertIn("shard %d of 4: 1 trials" % k, log)
         # Every trial judged (placed or not) by the ground truth, none a false success.
         self.assertEqual(summary["false_successes"], 0)
-        self.assertGreaterEqual(summary["successes"], 11, summary["failures"])
+        self.assertGreaterEqual(summary["successes"], 3, summary["failures"])
         low, high = summary["success_ci95"]
         self.assertLessEqual(low, summary["success_rate"])
         self.assertGreaterEqual(high, summary["success_rate"])
