@@ -44,7 +44,7 @@ struct PartPose {
 //   best match the image (least ViSP projection error).
 // bench_part_pose measures both: neither keeps every angle error under 1 deg (results.md).
 constexpr int kRefinedHypotheses = 3;
-constexpr double kMaxRestTilt = 6 * M_PI / 180;  // a refined pose leaning more is not rested
+constexpr double kMaxRestTilt = 15 * M_PI / 180;  // a refined pose leaning more is not rested
 enum class PoseSelection { kBestFit, kEdgesAmongFits };
 
 PartPose refinePartPose(const DepthObject& object, const SupportPlane& plane,
