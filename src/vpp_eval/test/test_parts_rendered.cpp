@@ -185,6 +185,13 @@ TEST_F(RenderedParts, ATaggedBoxIsNoPlainBoxWhenItsTagIsDecoded) {
     ASSERT_GE(o.part, 0);
     EXPECT_EQ(scene_->parts.parts[o.part].name, "plain_box");
   }
+  // Not a kind asked to refine: each keeps its depth hypothesis's pose and confidence.
+  const vpp_perception::PartScene unrefined = detector.detect(f.grey, f.view, {"l_bracket"}, 3, {});
+  ASSERT_EQ(unrefined.objects.size(), 2u);
+  for (const auto& o : unrefined.objects) {
+    EXPECT_FALSE(o.refined);
+    EXPECT_GT(o.fit.inlier_fraction, 0.9) << "its confidence";
+  }
 }
 
 // The wedge (parts.yaml's unknown object) on each kind of its resting faces, at two yaws: seen,

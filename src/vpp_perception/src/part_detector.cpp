@@ -56,7 +56,8 @@ PartScene PartDetector::detect(const cv::Mat& grey, const DepthView& view,
     p.part = h.part;
     p.face = h.face;
     p.world_T_part = h.world_T_part;
-    p.fit = {h.mean_distance, h.inlier_fraction};
+    p.fit.mean_distance = h.mean_distance;
+    p.fit.inlier_fraction = h.inlier_fraction;
     const std::string& name = parts_.parts[h.part].name;
     if (refine.empty() || std::find(refine.begin(), refine.end(), name) != refine.end()) {
       const PartPose kept = refinePartPose(o, found.plane, parts_, &trackerFor(h.part, view.k), grey, view);

@@ -11,12 +11,12 @@
 namespace vpp_perception {
 
 // How well a pose explains a cluster's points: their mean distance to the part's surface (m),
-// that mean's standard error (m) and the fraction of them within 3 mm of it (the pose's
-// confidence, 0..1).
+// the fraction of them within 3 mm of it (the pose's confidence, 0..1) and the mean's standard
+// error (m).
 struct DepthFit {
   double mean_distance = 0;
-  double standard_error = 0;
   double inlier_fraction = 0;
+  double standard_error = 0;
 };
 DepthFit depthFit(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
                   const std::vector<Eigen::Vector3d>& points);
