@@ -349,6 +349,7 @@ Eigen::Isometry3d restingPose(const vpp_world::RestingFace& f, const SupportPlan
 
 bool restOnPlane(const vpp_world::RestingFace& f, const SupportPlane& plane,
                  const Eigen::Isometry3d& world_T_part, double max_tilt, Eigen::Isometry3d* rested) {
+  if (!world_T_part.matrix().allFinite()) return false;
   const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), plane.normal);
   // About the plane's normal, this is a turn about z alone when the part rests on `f`.
   const Eigen::Matrix3d turn = tilt.inverse() * world_T_part.linear() * f.orientation().inverse();

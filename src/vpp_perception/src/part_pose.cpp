@@ -83,7 +83,10 @@ PartPose refinePartPose(const DepthObject& object, const SupportPlane& plane,
     Eigen::Isometry3d rested;
     if (!restOnPlane(spec.resting_faces[h.face], plane, tracked, kMaxRestTilt, &rested)) continue;
     candidates.push_back({static_cast<int>(i), rested, depthFit(spec, rested, object.cluster.points),
-                          tracker->projectionError(grey, camera_T_world * rested), true, r, true});
+                          selection == PoseSelection::kEdgesAmongFits
+                              ? tracker->projectionError(grey, camera_T_world * rested)
+                              : nan,
+                          true, r, true});
   }
   // The depth's fit, and what the camera sees through (a turn that swings the part over the
   // table it sees costs kSeeThroughCost a whole part seen through).

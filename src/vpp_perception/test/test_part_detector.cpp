@@ -3,6 +3,7 @@
 // plane on a synthetic depth view.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 #include "vpp_perception/part_detector.h"
@@ -107,6 +108,9 @@ TEST(DepthObjects, APoseLeaningOffItsRestingFaceIsRestedOnThePlaneWithItsTurnKep
   EXPECT_LT(Eigen::AngleAxisd(rested.linear().transpose() * resting.linear()).angle(), 1e-9);
   EXPECT_LT((rested.translation() - resting.translation()).norm(), 1e-9);
   EXPECT_FALSE(vpp_perception::restOnPlane(side, plane, leaning(10), 6 * M_PI / 180, &rested));
+  Eigen::Isometry3d lost = resting;
+  lost.translation().x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(vpp_perception::restOnPlane(side, plane, lost, 6 * M_PI / 180, &rested)) << "not finite";
 }
 
 }  // namespace

@@ -99,7 +99,7 @@ Eigen::Isometry3d restingPose(const vpp_world::RestingFace& f, const SupportPlan
 
 // The pose resting on face `f` on `plane` nearest `world_T_part`: its origin's x, y and its yaw
 // kept, its tilt off the face and its height dropped. False when it leans more than `max_tilt`
-// (rad) off the face.
+// (rad) off the face or is not finite.
 bool restOnPlane(const vpp_world::RestingFace& f, const SupportPlane& plane,
                  const Eigen::Isometry3d& world_T_part, double max_tilt, Eigen::Isometry3d* rested);
 
