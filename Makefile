@@ -101,6 +101,7 @@ bench-plan: build
 	@mkdir -p $(RESULTS)/bench/plan
 	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_plan --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/plan --queries $(QUERIES) --seed $(SEED)
+	@/usr/bin/python3 scripts/plot_plan.py $(RESULTS)/bench/plan
 
 # The planner's collision model against FCL (libfcl 0.7) on bench-plan's queries, parts lying
 # on the table and parts held: time per query and the verdict at the planning margin.
@@ -110,7 +111,6 @@ bench-collision: build
 	@$(DEVEL) && $(WS)/devel/lib/vpp_eval/bench_collision --urdf $(ROOT)/urdf/iiwa14_2f85.urdf \
 	  --config $(ROOT)/config --out $(RESULTS)/bench/collision --queries $(QUERIES) \
 	  --trials $(COLLISION_TRIALS) --seed $(SEED)
-	@/usr/bin/python3 scripts/plot_plan.py $(RESULTS)/bench/plan
 
 # Pose benchmark (seed 3.2 and the tilted general case) and perception timing.
 TRIALS ?= 1000

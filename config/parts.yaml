@@ -16,6 +16,9 @@ pool_copies: 2                  # of each part in the simulator's pool, after th
 rolling_friction: 0.005         # m: MuJoCo's rolling friction of the parts (their slide and spin are the cube's);
                                 # let go on its side, a cylinder crept on MuJoCo's soft contacts: 5 mm/s at
                                 # 0.0001, 0.1-0.2 mm/s at 0.001 (a neighbour "disturbed" over a scene), 0.01 mm/s at 0.005
+pose_allowance: 0.003           # m: a part seen is kept this much further from its solids than from a box
+                                # (the planner and the fingers check a seen part's solids where its box is near;
+                                # the issue's bound on a pose's error; bench_part_pose's worst is 2.0 mm)
 parts:
   - name: cylinder              # a turned nylon bar end
     shape: cylinder

@@ -20,6 +20,7 @@
 
 #include "ros_fixture.h"
 #include "vpp_motion/collision_model.h"
+#include "vpp_motion/fcl_world.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/time_parameterization.h"
 
@@ -297,6 +298,44 @@ TEST_F(MotionNode, APlanGoesAroundACubeOfTheRequestAndAStraightLineThroughOneIsR
   bad.request.options.finger_opening = 0.2;
   ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", bad));
   EXPECT_EQ(bad.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST);
+  // A box naming a part: no part of parts.yaml, a part_pose of NaN, a part reaching out of
+  // its box (the tee is 80 mm long, the box 40 mm) are refused, saying why.
+  const auto refused = [&](const std::string& part, double qx, const std::string& why) {
+    auto request = around;
+    request.request.options.obstacles[0].part = part;
+    request.request.options.obstacles[0].part_pose = request.request.options.obstacles[0].pose;
+    request.request.options.obstacles[0].part_pose.orientation.x = qx;
+    ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", request));
+    EXPECT_EQ(request.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST) << part;
+    EXPECT_NE(request.response.plan.message.find(why), std::string::npos) << request.response.plan.message;
+  };
+  refused("teapot", 0, "no part of parts.yaml");
+  refused("t_fitting", std::nan(""), "part_pose with NaN");
+  refused("t_fitting", 0, "reaches outside its box");
+  // A tee lying with its branch up in a box that bounds it, where the straight path's tool
+  // passes: planned around its solids, kept the margin and parts.yaml's allowance from them.
+  const vpp_world::PartCatalogue parts = vpp_world::loadPartCatalogue(VPP_CONFIG_DIR "/parts.yaml");
+  const vpp_world::PartSpec* tee = parts.find("t_fitting");
+  ASSERT_TRUE(tee);
+  const Eigen::Isometry3d tee_pose(Eigen::Translation3d(in_the_way - Eigen::Vector3d(0, 0, 0.011)));
+  const Eigen::Isometry3d tee_box{Eigen::Translation3d(in_the_way)};
+  const Eigen::Vector3d tee_size(0.082, 0.028, 0.050);
+  auto with_tee = around;
+  with_tee.request.options.obstacles[0].name = "a tee";
+  with_tee.request.options.obstacles[0].pose = tf2::toMsg(tee_box);
+  with_tee.request.options.obstacles[0].size.x = tee_size.x();
+  with_tee.request.options.obstacles[0].size.y = tee_size.y();
+  with_tee.request.options.obstacles[0].size.z = tee_size.z();
+  with_tee.request.options.obstacles[0].part = "t_fitting";
+  with_tee.request.options.obstacles[0].part_pose = tf2::toMsg(tee_pose);
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", with_tee));
+  ASSERT_EQ(with_tee.response.plan.error_code, 0) << with_tee.response.plan.message;
+  vpp_motion::Solid solids = vpp_motion::makeBox(tee_box, tee_size);
+  solids.exact = vpp_motion::partShape(*tee, tee_pose, parts.pose_allowance);
+  model_->setRequestObstacles({solids}, {"a tee"});
+  ASSERT_LT(model_->clearance(mid), 0.0) << "the straight joint path goes through the tee";
+  checkTrajectory(with_tee.response.plan, kObserve);  // against the model with the tee's solids
+  model_->setRequestObstacles({}, {});
   down.request.options.obstacles.clear();
   ASSERT_TRUE(ros::service::call("vpp_motion/plan_cartesian", down));
   EXPECT_EQ(down.response.plan.error_code, 0) << down.response.plan.message;

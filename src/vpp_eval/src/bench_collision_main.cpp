@@ -7,6 +7,9 @@
 //   lying: 3 parts on the table at random resting faces and yaws, states with the tool near
 //          one of them; the model has each part as the box the task sends (partBounds), FCL
 //          its convex solids (the exact shape);
+//   solids: the lying set's states again, the model's boxes carrying the parts' solids as the
+//          planner and the task now check them (Solid::exact, with parts.yaml's pose_allowance):
+//          FCL only where a box is near;
 //   held:  a part in the fingers by a grasp of its definition, states on the place queries'
 //          lines and near the shelf, bowl and table places; the model holds the cube the
 //          task plans with (vpp_task::heldCube), FCL the part's solids.
@@ -178,7 +181,8 @@ int main(int argc, char** argv) {
     model.setHeldCube(0);
 
     // lying: parts as their boxes in the model, as their solids in FCL.
-    Tally lying_tally;
+    Tally lying_tally, solids_tally;
+    vpp_motion::CollisionModel with_solids(kin, urdf, scene);
     const auto& region = scene.spawn_regions.at("table");
     const double surface = region.z - 0.5 * cube_edge;
     std::uniform_real_distribution<double> u(0, 1);
@@ -199,14 +203,19 @@ int main(int argc, char** argv) {
         names.push_back(part.name);
       }
       model.setRequestObstacles(boxes, names);
+      for (size_t k = 0; k < boxes.size(); ++k)
+        boxes[k].exact = vpp_motion::partShape(*placed[k].first, placed[k].second, parts.pose_allowance);
+      with_solids.setRequestObstacles(boxes, names);
       const std::string what = names[0] + " " + names[1] + " " + names[2];
       vpp_motion::FclWorld fcl(model, kin);
       fcl.dropRequestObstacles();
       for (const auto& [part, pose] : placed) fcl.addPart(*part, pose, part->name);
       const Eigen::Vector3d near = placed[trial % 3].second.translation();
       for (const auto& q : toolNear(kin, Eigen::Vector3d(near.x(), near.y(), surface), 0.06, 0.0, 0.15, 10,
-                                    task.q_observe, &rng))
+                                    task.q_observe, &rng)) {
         bench.state("lying", trial, what, q, model, fcl, &lying_tally);
+        bench.state("solids", trial, what, q, with_solids, fcl, &solids_tally);
+      }
     }
     model.setRequestObstacles({}, {});
 
@@ -255,6 +264,8 @@ int main(int argc, char** argv) {
         .set("seed", static_cast<int>(seed));
     summary.set("scene", summaryOf("scene", scene_tally));
     summary.set("lying", summaryOf("lying", lying_tally));
+    summary.set("solids", summaryOf("solids", solids_tally));
+    summary.set("pose_allowance_m", parts.pose_allowance);
     summary.set("held", summaryOf("held", held_tally));
     std::FILE* f = std::fopen((out + "/summary.json").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + out + "/summary.json");

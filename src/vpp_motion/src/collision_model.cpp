@@ -305,7 +305,7 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
       if (prune(aabbGap(lo, hi, g.min, g.max))) continue;
       for (int o : g.members) {
         if (prune(aabbGap(lo, hi, obstacles_[o].aabb_min, obstacles_[o].aabb_max))) continue;
-        const double d = shapeSolidDistance(world[i], obstacles_[o], best);
+        const double d = obstacleDistance(world[i], o, best);
         if (d < best) {
           best = d, bi = static_cast<int>(i), bj = o, self = false;
           if (best < stop_below) goto done;
@@ -330,6 +330,12 @@ done:
         !self && bj >= static_cast<int>(scene_obstacles_) ? bj - static_cast<int>(scene_obstacles_) : -1;
   }
   return best;
+}
+
+double CollisionModel::obstacleDistance(const WorldShape& shape, int obstacle, double enough) const {
+  const Solid& s = obstacles_[obstacle];
+  const double d = shapeSolidDistance(shape, s, enough);
+  return d < enough && s.exact ? s.exact->distance(shape, d) : d;
 }
 
 double CollisionModel::clearance(const ArmVector& q, double cap, ClosestPair* worst) const {
@@ -368,7 +374,7 @@ double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double 
             required + step * travel[i] + min_progress)
           continue;
         const double enough = required + step * travel[i] + min_progress;
-        if (!consider(shapeSolidDistance(world[i], obstacles_[o], enough), travel[i])) return -1;
+        if (!consider(obstacleDistance(world[i], o, enough), travel[i])) return -1;
       }
     }
   }

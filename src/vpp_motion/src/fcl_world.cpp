@@ -9,6 +9,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace vpp_motion {
@@ -63,7 +64,63 @@ void partSolids(const vpp_world::PartSpec& part, std::vector<Geometry>* geometry
   }
 }
 
+fcl::DistanceRequestd signedDistanceRequest() {
+  fcl::DistanceRequestd request;
+  request.enable_signed_distance = true;
+  request.gjk_solver_type = fcl::GST_LIBCCD;
+  return request;
+}
+
+// A robot shape as the model places it: its box, or its capsule (a sphere when it has no length).
+std::unique_ptr<Object> placedShape(const WorldShape& w) {
+  if (w.is_box) return std::make_unique<Object>(std::make_shared<fcl::Boxd>(2 * w.box.half), w.box.pose);
+  const Eigen::Vector3d axis = w.capsule.b - w.capsule.a;
+  if (axis.norm() < 1e-9)
+    return std::make_unique<Object>(std::make_shared<fcl::Sphered>(w.capsule.radius),
+                                    Eigen::Isometry3d(Eigen::Translation3d(w.capsule.a)));
+  return std::make_unique<Object>(std::make_shared<fcl::Capsuled>(w.capsule.radius, axis.norm()),
+                                  frameAlong(0.5 * (w.capsule.a + w.capsule.b), axis.normalized()));
+}
+
+class PartShape : public ExactShape {
+ public:
+  PartShape(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part, double allowance)
+      : allowance_(allowance), request_(signedDistanceRequest()) {
+    std::vector<Geometry> geometry;
+    std::vector<Eigen::Isometry3d> in_part;
+    partSolids(part, &geometry, &in_part);
+    for (size_t k = 0; k < geometry.size(); ++k) {
+      solids_.push_back(std::make_unique<Object>(geometry[k], world_T_part * in_part[k]));
+      solids_.back()->computeAABB();
+    }
+  }
+
+  double distance(const WorldShape& shape, double box_distance) const override {
+    const std::unique_ptr<Object> robot = placedShape(shape);
+    robot->computeAABB();
+    const fcl::AABBd& r = robot->getAABB();
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& solid : solids_) {
+      const fcl::AABBd& a = solid->getAABB();
+      if (aabbGap(r.min_, r.max_, a.min_, a.max_) >= best) continue;
+      fcl::DistanceResultd result;
+      best = std::min(best, fcl::distance(robot.get(), solid.get(), request_, result));
+    }
+    return std::max(box_distance, best - allowance_);
+  }
+
+ private:
+  double allowance_;
+  fcl::DistanceRequestd request_;
+  std::vector<std::unique_ptr<Object>> solids_;
+};
+
 }  // namespace
+
+std::shared_ptr<const ExactShape> partShape(const vpp_world::PartSpec& part,
+                                            const Eigen::Isometry3d& world_T_part, double allowance) {
+  return std::make_shared<PartShape>(part, world_T_part, allowance);
+}
 
 struct FclWorld::Impl {
   const CollisionModel& model;
@@ -80,11 +137,9 @@ struct FclWorld::Impl {
   std::vector<int> held_pairs;
   int held_cube = -1;  // the model's held cube shape (skipped while a part is held)
   int tool_link = -1;
-  fcl::DistanceRequestd request;
+  fcl::DistanceRequestd request = signedDistanceRequest();
 
   Impl(const CollisionModel& m, const Kinematics& k) : model(m), kin(k) {
-    request.enable_signed_distance = true;
-    request.gjk_solver_type = fcl::GST_LIBCCD;
     tool_link = kin.linkIndex("tool");
     for (const LinkShape& s : model.shapes()) {
       if (s.is_box) {

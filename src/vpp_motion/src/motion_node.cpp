@@ -19,6 +19,7 @@
 
 #include "vpp_motion/blend.h"
 #include "vpp_motion/cartesian.h"
+#include "vpp_motion/fcl_world.h"
 #include "vpp_motion/motion_node_params.h"
 #include "vpp_motion/path_check.h"
 #include "vpp_motion/plan_policy.h"
@@ -45,6 +46,7 @@ class MotionNode {
       : kin_(urdf),
         scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
         workspace_(vpp_world::loadWorkspaceBox(config_dir + "/sim.yaml")),
+        parts_(vpp_world::loadPartCatalogue(config_dir + "/parts.yaml")),
         model_(kin_, urdf, scene_, &workspace_) {
     defaults_.planner = params.choice("planner");
     defaults_.timeout_s = params.number("timeout");
@@ -166,9 +168,10 @@ class MotionNode {
     return true;
   }
 
-  // The request's own obstacles as boxes; false with a message when one is nonsense.
-  static bool obstaclesOf(const std::vector<vpp_msgs::Box>& in, std::vector<vpp_motion::Solid>* solids,
-                          std::vector<std::string>* names, std::string* why) {
+  // The request's own obstacles as boxes, a part's solids inside its box; false with a message
+  // when one is nonsense.
+  bool obstaclesOf(const std::vector<vpp_msgs::Box>& in, std::vector<vpp_motion::Solid>* solids,
+                   std::vector<std::string>* names, std::string* why) const {
     if (in.size() > kMaxRequestObstacles) {
       *why = std::to_string(in.size()) + " obstacles in one request, at most " +
              std::to_string(kMaxRequestObstacles);
@@ -186,7 +189,27 @@ class MotionNode {
                "size outside (0, 2] m";
         return false;
       }
-      solids->push_back(vpp_motion::makeBox(pose, size));
+      vpp_motion::Solid box = vpp_motion::makeBox(pose, size);
+      if (!b.part.empty()) {
+        const vpp_world::PartSpec* part = parts_.find(b.part);
+        Eigen::Isometry3d part_pose;
+        if (!part) {
+          *why = "obstacle '" + name + "': '" + b.part + "' is no part of parts.yaml";
+          return false;
+        }
+        if (!poseOf(b.part_pose, &part_pose)) {
+          *why =
+              "obstacle '" + name + "': a part_pose with NaN values or a quaternion that is not unit length";
+          return false;
+        }
+        for (const Eigen::Vector3d& p : part->hullPoints())
+          if (vpp_motion::pointSolidDistance(part_pose * p, box) > kPartOutsideBox) {
+            *why = "obstacle '" + name + "': the " + b.part + " at part_pose reaches outside its box";
+            return false;
+          }
+        box.exact = vpp_motion::partShape(*part, part_pose, parts_.pose_allowance);
+      }
+      solids->push_back(box);
       names->push_back(name);
     }
     return true;
@@ -469,6 +492,7 @@ class MotionNode {
   vpp_motion::Kinematics kin_;
   vpp_world::SceneSpec scene_;
   vpp_world::WorkspaceBox workspace_;  // its walls are obstacles: the simulator refuses leaving it
+  vpp_world::PartCatalogue parts_;     // the parts a request's boxes may stand for
   vpp_motion::CollisionModel model_;
   std::unique_ptr<vpp_motion::MotionPlanner> planner_;
   vpp_motion::PlanDefaults defaults_;
@@ -480,6 +504,7 @@ class MotionNode {
   ros::ServiceServer joints_srv_, pose_srv_, cartesian_srv_, sequence_srv_, limits_srv_;
   std::mutex mutex_, plan_mutex_;
   static constexpr size_t kMaxRequestObstacles = 64;
+  static constexpr double kPartOutsideBox = 0.001;  // m: a part's box is bounded to its hull's points
   static constexpr size_t kMaxSequenceSteps = 8;
   ArmVector current_{};
   bool have_current_ = false;

@@ -216,3 +216,49 @@ TEST_F(FclFixture, AHeldTeeIsItsSolidsNotTheCubeAboutThePads) {
   model.setHeldCube(0.080, Eigen::Vector3d(0, 0, 0.027));
   EXPECT_LT(model.clearance(ik.q), 0);
 }
+
+// A part's box with its solids as its exact shape (partShape): the model measures the solids
+// where the box is near. With no allowance it gives FCL's own distances; with one it keeps
+// that much more from the solids; never less than the box. Beside a tee's branch the box
+// blocks air that the solids leave free.
+TEST_F(FclFixture, APartsBoxIsMeasuredAsItsSolidsWhereNear) {
+  const vpp_world::PartSpec* tee = parts.find("t_fitting");
+  ASSERT_TRUE(tee);
+  const Eigen::Isometry3d pose = lyingAt(*tee, table_top, 0.4);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (const auto& p : tee->hullPoints()) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  Eigen::Isometry3d centre = pose;
+  centre.translation() = pose * (0.5 * (lo + hi));
+  const vpp_motion::Solid box = vpp_motion::makeBox(centre, hi - lo);
+  vpp_motion::Solid solids = box, allowed = box;
+  solids.exact = vpp_motion::partShape(*tee, pose, 0.0);
+  allowed.exact = vpp_motion::partShape(*tee, pose, 0.003);
+  vpp_motion::CollisionModel as_box(kin, VPP_URDF, scene), as_solids(kin, VPP_URDF, scene),
+      with_allowance(kin, VPP_URDF, scene);
+  as_box.setRequestObstacles({box}, {"tee"});
+  as_solids.setRequestObstacles({solids}, {"tee"});
+  with_allowance.setRequestObstacles({allowed}, {"tee"});
+  vpp_motion::FclWorld fcl(model, kin);
+  fcl.addPart(*tee, pose, "tee");
+  int compared = 0, freed = 0;
+  const Eigen::Vector3d at = pose.translation();
+  for (const auto& q : nearTheTable(200, 17, &at)) {
+    const double d_box = as_box.clearance(q, 0.3), d = as_solids.clearance(q, 0.3),
+                 d_allowed = with_allowance.clearance(q, 0.3);
+    EXPECT_GE(d, d_box - 1e-9);
+    EXPECT_GE(d_allowed, d_box - 1e-9);
+    EXPECT_LE(d_allowed, d + 1e-9);
+    if (d >= 0 && d < 0.3) {
+      EXPECT_NEAR(d, fcl.clearance(q, 0.3), 1e-3);
+      ++compared;
+    }
+    freed += d_box < 0.02 && d_allowed >= 0.02;
+    // Stepping along a move sees the same solids: no step from a state the box blocks and the
+    // solids leave free is refused for the box.
+    if (d_box < 0.005 && d_allowed >= 0.02) {
+      EXPECT_GE(with_allowance.safeStep(q, vpp_motion::ArmVector{}, 0.01, 0.001, 1.0), 0.0);
+    }
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(freed, 0);
+}

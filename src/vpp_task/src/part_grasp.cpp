@@ -137,9 +137,12 @@ ObjectFace partBounds(const vpp_world::PartSpec& part, const Eigen::Isometry3d& 
     const Eigen::Vector3d local(x.dot(w), y.dot(w), w.z());
     lo = lo.cwiseMin(local), hi = hi.cwiseMax(local);
   }
-  lo.z() = surface_z;
+  lo.z() = std::min(lo.z(), surface_z);  // a pose seen a little low still lies inside
   const Eigen::Vector3d mid = 0.5 * (lo + hi);
-  return levelBox(mid.x() * x + mid.y() * y + Eigen::Vector3d(0, 0, hi.z()), x, hi - lo);
+  ObjectFace box = levelBox(mid.x() * x + mid.y() * y + Eigen::Vector3d(0, 0, hi.z()), x, hi - lo);
+  box.part = part.name;
+  box.part_pose = world_T_part;
+  return box;
 }
 
 ObjectFace footprintBox(const Eigen::Vector3d& centre, double yaw, double length, double width,

@@ -204,6 +204,7 @@ ObjectFace PickPlaceSequence::chooseCube(const ObjectFace& chosen, const std::ve
         Eigen::Isometry3d box = o.pose;
         box.translation() = o.centre();
         beside.solids.push_back(vpp_motion::makeBox(box, o.size));
+        beside.solids.back().exact = o.exact;
         beside.names.push_back("a neighbour");
       }
       beside.neighbours = others.size();

@@ -454,6 +454,9 @@ PartCatalogue loadPartCatalogue(const std::string& yaml_path) {
   cat.rolling_friction = y.number("rolling_friction");
   if (!(cat.rolling_friction >= 0 && cat.rolling_friction <= 0.01))
     y.fail("rolling_friction", "must be within 0 to 0.01 m");
+  if (y.has("pose_allowance")) cat.pose_allowance = y.number("pose_allowance");
+  if (!(cat.pose_allowance >= 0 && cat.pose_allowance <= 0.02))
+    y.fail("pose_allowance", "must be within 0 to 0.02 m");
   const auto named = [&cat](const std::string& name) { return cat.findPooled(name) != nullptr; };
   for (const YamlReader& p : y.sequence("parts")) {
     if (named(p.text("name"))) p.fail("name", "'" + p.text("name") + "' is named twice");

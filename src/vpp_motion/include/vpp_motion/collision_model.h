@@ -36,6 +36,14 @@ struct WorldShape {
   Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(), aabb_max = Eigen::Vector3d::Zero();
 };
 
+// A request obstacle's true shape inside its box (Solid::exact): signed distance from a
+// robot shape as placed, and never less than the box's (`box_distance`), which encloses it.
+class ExactShape {
+ public:
+  virtual ~ExactShape() = default;
+  virtual double distance(const WorldShape& shape, double box_distance) const = 0;
+};
+
 struct ClosestPair {
   double distance = 0;
   std::string first, second;  // shape and obstacle (or shape) names
@@ -62,7 +70,8 @@ class CollisionModel {
   const Eigen::Vector3d& heldCubeCentre() const { return held_object_centre_; }
   static constexpr double kHeldCubeSlack = 0.002;
   // Obstacles of one planning request (objects seen, such as cubes beside the one picked),
-  // checked beside the scene's until the next call replaces them; empty removes them.
+  // checked beside the scene's until the next call replaces them; empty removes them. A box
+  // with an exact shape (Solid::exact) is measured against that shape where the box is near.
   void setRequestObstacles(const std::vector<Solid>& solids, const std::vector<std::string>& names);
   size_t requestObstacles() const { return obstacles_.size() - scene_obstacles_; }
 
@@ -101,6 +110,7 @@ class CollisionModel {
  private:
   void computeWorld(const ArmVector& q, std::vector<WorldShape>* out) const;
   double evaluate(const ArmVector& q, double cap, double stop_below, ClosestPair* worst) const;
+  double obstacleDistance(const WorldShape& shape, int obstacle, double enough) const;
   void updateReach();
   // A link's body: the nearest link at or above it whose joint is an arm joint (or the root).
   int bodyOf(int link) const;

@@ -14,6 +14,12 @@
 
 namespace vpp_motion {
 
+// A part lying at `world_T_part` as the exact shape of the box that bounds it (Solid::exact):
+// its convex solids measured by FCL, less `allowance` (m) for the error of the pose it was
+// seen at, and never nearer than the box itself.
+std::shared_ptr<const ExactShape> partShape(const vpp_world::PartSpec& part,
+                                            const Eigen::Isometry3d& world_T_part, double allowance);
+
 class FclWorld {
  public:
   // The model's robot shapes, pairs and obstacles (its scene's and its request's, as set

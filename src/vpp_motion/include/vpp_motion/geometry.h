@@ -5,8 +5,11 @@
 
 #include <Eigen/Geometry>
 #include <array>
+#include <memory>
 
 namespace vpp_motion {
+
+class ExactShape;  // collision_model.h
 
 struct Capsule {
   Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  // segment ends
@@ -20,6 +23,9 @@ struct Solid {
   Eigen::Isometry3d inverse = Eigen::Isometry3d::Identity();
   Eigen::Vector3d half = Eigen::Vector3d::Zero();  // box half extents; cylinder (r, r, half length)
   Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(), aabb_max = Eigen::Vector3d::Zero();
+  // What the box stands for when that is not a box (a part lying in the scene): the box
+  // encloses it, and a pair nearer the box than a query needs is measured against it.
+  std::shared_ptr<const ExactShape> exact{};
 };
 
 Solid makeBox(const Eigen::Isometry3d& pose, const Eigen::Vector3d& size);

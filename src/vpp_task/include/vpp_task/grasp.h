@@ -5,6 +5,12 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <memory>
+#include <string>
+
+namespace vpp_motion {
+class ExactShape;  // vpp_motion/collision_model.h
+}
 
 namespace vpp_task {
 
@@ -19,6 +25,11 @@ struct ObjectFace {
   // m: a part's farthest point from the box's centre, level (its footprint may reach beyond the
   // box, which is the grasp's); < 0: the object is its box
   double reach = -1;
+  // A part seen, bounded by this box (partBounds): its kind, its pose in world and its solids
+  // as the planner's exact shape of the box. Empty: the object is its box.
+  std::string part{};
+  Eigen::Isometry3d part_pose = Eigen::Isometry3d::Identity();
+  std::shared_ptr<const vpp_motion::ExactShape> exact{};
   Eigen::Vector3d centre() const { return pose * (0.5 * size); }
   // The fingers' span across the face's narrower side: what a grasp closes on.
   double graspWidth() const { return size.head<2>().minCoeff(); }

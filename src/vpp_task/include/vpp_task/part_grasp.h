@@ -44,7 +44,8 @@ PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry
                           double surface_z, double yaw = std::nan(""), const PartGraspLimits& limits = {});
 
 // The box bounding the part in world, level, axes along its footprint's (the part frame's axis
-// nearest level), bottom on the surface: what neighbours keep clear of.
+// nearest level), bottom on the surface: what neighbours keep clear of. It names the part and
+// its pose (ObjectFace::part, part_pose); its exact shape is the caller's to add.
 ObjectFace partBounds(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
                       double surface_z);
 

@@ -39,6 +39,8 @@ void MotionClient::setObstacles(const std::vector<vpp_task::ObjectFace>& objects
     b.name = name;
     b.pose = tf2::toMsg(centre);
     b.size.x = o.size.x(), b.size.y = o.size.y(), b.size.z = o.size.z();
+    b.part = o.part;
+    if (!o.part.empty()) b.part_pose = tf2::toMsg(o.part_pose);
     obstacles_.push_back(b);
   }
 }

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "vpp_motion/fcl_world.h"
 #include "vpp_task/node/service_call.h"
 #include "vpp_task/part_grasp.h"
 #include "vpp_task/sequence.h"
@@ -150,6 +151,12 @@ vpp_task::ObjectFace PerceptionClient::detectPart(const std::string& what,
     const auto surfaceAt = [&](double x, double y) {
       return (d.plane[3] - d.plane[0] * x - d.plane[1] * y) / d.plane[2];
     };
+    // A part not picked: its box, checked against its solids where near.
+    const auto bounds = [&](const vpp_world::PartSpec& kind, const Eigen::Isometry3d& pose, double surface) {
+      vpp_task::ObjectFace f = vpp_task::partBounds(kind, pose, surface);
+      f.exact = vpp_motion::partShape(kind, pose, parts_.pose_allowance);
+      return f;
+    };
     faces_seen_.clear();
     int chosen = -1;
     double chosen_d = 1e9;
@@ -166,12 +173,12 @@ vpp_task::ObjectFace PerceptionClient::detectPart(const std::string& what,
       }
       const Eigen::Isometry3d pose = toEigen(o.world_pose);
       if (o.kind != part_->name || !o.refined) {
-        faces_seen_.push_back(vpp_task::partBounds(*kind, pose, surface));
+        faces_seen_.push_back(bounds(*kind, pose, surface));
         continue;
       }
       const vpp_task::PartGraspBox g = vpp_task::partGraspBox(*kind, pose, surface, part_yaw_);
       if (!g.ok) {
-        faces_seen_.push_back(vpp_task::partBounds(*kind, pose, surface));
+        faces_seen_.push_back(bounds(*kind, pose, surface));
         not_taken = part_->name + " seen, but " + g.why;
         continue;
       }

@@ -95,6 +95,8 @@ struct PartCatalogue {
   std::vector<PartSpec> unknown_objects;
   int pool_copies = 0;              // of each part and unknown object in the simulator's pool
   double rolling_friction = 0.001;  // m: MuJoCo's, of a part on what it touches
+  // m: kept from a seen part's solids beyond the clearance asked, for the error of its pose
+  double pose_allowance = 0.003;
   const PartSpec* find(const std::string& name) const;  // a part (never an unknown object)
   // The simulator's pooled kinds: the parts, then the unknown objects.
   int pooledKinds() const { return static_cast<int>(parts.size() + unknown_objects.size()); }
