@@ -67,6 +67,15 @@ TEST(Urdf, HasA2F85GripperWithAn85mmStroke) {
     gripper_mass += m->getLink(name)->inertial->mass;
   }
   EXPECT_NEAR(gripper_mass, 0.9, 1e-9);
+  // Each finger's collision box is its pad: kPadWidth along x, kPadHeight along z.
+  for (const char* name : {"gripper_finger_left", "gripper_finger_right"}) {
+    const auto link = m->getLink(name);
+    ASSERT_EQ(link->collision_array.size(), 1u) << name;
+    const auto box = std::dynamic_pointer_cast<urdf::Box>(link->collision_array[0]->geometry);
+    ASSERT_TRUE(box) << name;
+    EXPECT_NEAR(box->dim.x, vpp_world::kPadWidth, 1e-9) << name;
+    EXPECT_NEAR(box->dim.z, vpp_world::kPadHeight, 1e-9) << name;
+  }
 }
 
 TEST(Urdf, HasToolAndRep103CameraFrames) {

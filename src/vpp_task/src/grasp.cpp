@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "vpp_world/gripper_rating.h"
+
 namespace vpp_task {
 
 Eigen::Vector3d cubeCentre(const Eigen::Isometry3d& face, double edge) {
@@ -73,6 +75,16 @@ Eigen::Isometry3d tiltedGrasp(const Eigen::Isometry3d& grasp, double tilt, const
   return backOff(tilted, 0.5 * (along * std::abs(std::sin(tilt)) + height * std::cos(tilt) - height));
 }
 
+bool tiltedGraspHolds(const ObjectFace& face, const Eigen::Isometry3d& tilted_pick) {
+  constexpr double kPadHold = 0.005;  // m inside the pads' edges
+  if (face.grasp_height < 0) return true;
+  const Eigen::Vector3d centre = face.pose * Eigen::Vector3d(0.5 * face.size.x(), 0.5 * face.size.y(),
+                                                             face.size.z() - face.grasp_height);
+  const Eigen::Vector3d in_tool = tilted_pick.inverse() * centre;
+  return std::abs(in_tool.z()) <= 0.5 * vpp_world::kPadHeight - kPadHold &&
+         std::abs(in_tool.x()) <= 0.5 * vpp_world::kPadWidth - kPadHold;
+}
+
 Eigen::Isometry3d placeToolPose(const Eigen::Isometry3d& tool_to_face, const Eigen::Vector3d& size,
                                 const Eigen::Vector3d& centre, double yaw) {
   // The face at the target: z (into the object) pointing down, x at `yaw`.
@@ -97,7 +109,8 @@ ObjectFace topFace(const ObjectFace& any_face) {
   }
   const int along_x = (up + 1) % 3, along_y = (up + 2) % 3;
   ObjectFace f;
-  if (up == 2 && any_face.pose.linear().col(2).z() < 0) f.grip_height = any_face.grip_height;  // the same top
+  if (up == 2 && any_face.pose.linear().col(2).z() < 0)  // the same top
+    f.grip_height = any_face.grip_height, f.grasp_height = any_face.grasp_height;
   f.reach = any_face.reach;  // the object's, whichever face is up
   f.size = Eigen::Vector3d(any_face.size[along_x], any_face.size[along_y], any_face.size[up]);
   f.pose.linear().col(0) = axes.col(along_x);

@@ -199,6 +199,7 @@ GraspChoice chooseGrasp(const vpp_motion::Kinematics& tool, const ObjectFace& fa
         face.pose.linear() * Eigen::AngleAxisd(k * M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     grasp.translation() = face.centre();
     grasp = tiltedGrasp(grasp, tilts[t], face);
+    if (tilts[t] != 0 && !tiltedGraspHolds(face, backOff(grasp, grasp_offset))) continue;
     std::mt19937 rng(1);
     const auto at_pick = tool.solveIk(backOff(grasp, grasp_offset), seed, vpp_motion::IkOptions{}, &rng);
     if (!at_pick.ok) continue;

@@ -89,6 +89,7 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const std::vector<Eigen
     out.grasp = static_cast<int>(i);
     out.face = levelBox(Eigen::Vector3d(centre.x(), centre.y(), surface_z + top), x, size);
     out.face.grip_height = grip;
+    out.face.grasp_height = height;
     out.face.reach = radius;
   }
   if (!out.ok) out.why = why;

@@ -87,6 +87,36 @@ TEST(PartGrasp, TeeLyingIsTakenByItsBranchAndReachesToItsPipesEnds) {
   EXPECT_EQ(vpp_task::topFace(g.face).reach, g.face.reach) << "kept by topFace";
 }
 
+// The lying tee's branch is squeezed at its axis, 11.5 mm up, the pads' centre at 24 mm: tilted
+// 17 deg about the closing axis the grasp moves back 11 mm and the pads would hold the branch
+// by their corners, so no tilt holds it; an upright cylinder, gripped at its grasp's height,
+// and a box (no grasp height) hold tilted.
+TEST(PartGrasp, ATiltedGraspHoldsOnlyWhereThePadsStillCoverTheGraspCentre) {
+  const auto pick = [](const vpp_task::ObjectFace& top, double tilt) {
+    Eigen::Isometry3d grasp = Eigen::Isometry3d::Identity();
+    grasp.linear() = top.pose.linear();
+    grasp.translation() = top.centre();
+    return vpp_task::backOff(vpp_task::tiltedGrasp(grasp, tilt, top), top.grip_height - 0.5 * top.size.z());
+  };
+  const auto& tee = *catalogue().find("t_fitting");
+  const auto lying = vpp_task::partGraspBox(tee, resting(tee, {0, -1, 0}, 0.3), 0.8);
+  ASSERT_TRUE(lying.ok) << lying.why;
+  const vpp_task::ObjectFace branch = vpp_task::topFace(lying.face);
+  // Its axis 11.5 mm up (the tee leans onto the branch's end, 2 mm narrower than the pipe).
+  EXPECT_NEAR(branch.grasp_height, 0.0115, 5e-4) << "kept by topFace";
+  EXPECT_TRUE(vpp_task::tiltedGraspHolds(branch, pick(branch, 0.0)));
+  for (double tilt : {0.3, -0.3, 0.6, -0.6})
+    EXPECT_FALSE(vpp_task::tiltedGraspHolds(branch, pick(branch, tilt))) << tilt;
+  const auto& cylinder = *catalogue().find("cylinder");
+  const auto upright = vpp_task::partGraspBox(cylinder, resting(cylinder, {0, 0, -1}, 0.0), 0.8);
+  ASSERT_TRUE(upright.ok) << upright.why;
+  const vpp_task::ObjectFace top = vpp_task::topFace(upright.face);
+  for (double tilt : {0.3, -0.3}) EXPECT_TRUE(vpp_task::tiltedGraspHolds(top, pick(top, tilt))) << tilt;
+  vpp_task::ObjectFace box = top;
+  box.grasp_height = -1;
+  EXPECT_TRUE(vpp_task::tiltedGraspHolds(box, pick(box, 0.6)));
+}
+
 TEST(PartGrasp, UprightCylinderIsTakenHighAcrossItsDiameter) {
   const auto& p = *catalogue().find("cylinder");
   const auto g = vpp_task::partGraspBox(p, resting(p, {0, 0, -1}, 1.0), 0.8);

@@ -22,6 +22,9 @@ struct ObjectFace {
   // m above the object's bottom where the pads' centre closes on it (a part's grasp); < 0: the
   // sequence's rule for a box (graspOffset)
   double grip_height = -1;
+  // m above the object's bottom: a part grasp's centre, where the pads squeeze it (at or below
+  // grip_height); < 0: a box, whose flat sides fill the pads
+  double grasp_height = -1;
   // m: a part's farthest point from the box's centre, level (its footprint may reach beyond the
   // box, which is the grasp's); < 0: the object is its box
   double reach = -1;
@@ -76,6 +79,12 @@ Eigen::Isometry3d backOff(const Eigen::Isometry3d& tool, double distance);
 // along it as far as the object's top edge comes nearer the palm: a cube tilted 0.6 rad is
 // 35 mm deep from its centre toward the palm, not 25.
 Eigen::Isometry3d tiltedGrasp(const Eigen::Isometry3d& grasp, double tilt, const ObjectFace& face);
+
+// Whether the pads at `tilted_pick` (a tiltedGrasp of `face`, backed off to where the pads'
+// centre closes) still cover the part's grasp centre (ObjectFace::grasp_height), 5 mm inside
+// their edges: moved back, a tilted grasp of a round branch closes on it with the pads' corners
+// only, and it squirts out. True for a box (grasp_height < 0).
+bool tiltedGraspHolds(const ObjectFace& face, const Eigen::Isometry3d& tilted_pick);
 
 // The tool pose that puts an object held as `tool_to_face` (the face, of extents `size`,
 // in the tool frame) with its centre at `centre` (world), the grasped face up, the face's

@@ -13,6 +13,9 @@ constexpr double kGripperMinForce = 20;    // N
 constexpr double kGripperMaxForce = 235;   // N
 constexpr double kGripperMinSpeed = 0.02;  // m/s
 constexpr double kGripperMaxSpeed = 0.15;  // m/s
+// The finger pads' contact faces (the URDF's finger collision boxes; test_urdf checks they agree).
+constexpr double kPadHeight = 0.040;  // m, along the tool's z
+constexpr double kPadWidth = 0.022;   // m, along the tool's x
 
 // A rating as refusals print it ("0.085", "235").
 inline std::string ratingText(double v) {
