@@ -312,6 +312,19 @@ TEST_F(MotionNode, APlanGoesAroundACubeOfTheRequestAndAStraightLineThroughOneIsR
   refused("teapot", 0, "no part of parts.yaml");
   refused("t_fitting", std::nan(""), "part_pose with NaN");
   refused("t_fitting", 0, "reaches outside its box");
+  // A height map whose grid is not whole (3 values in rows of 2) is refused too.
+  auto uneven = around;
+  uneven.request.options.obstacles[0].cell_size = 0.02;
+  uneven.request.options.obstacles[0].cells_x = 2;
+  uneven.request.options.obstacles[0].heights = {0.01f, 0.02f, 0.03f};
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", uneven));
+  EXPECT_EQ(uneven.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST);
+  EXPECT_NE(uneven.response.plan.message.find("heights need"), std::string::npos)
+      << uneven.response.plan.message;
+  uneven.request.options.obstacles[0].heights.push_back(
+      0.04f);  // whole: 2 x 2 cells of 2 cm in the 4 cm cube
+  ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", uneven));
+  EXPECT_EQ(uneven.response.plan.error_code, 0) << uneven.response.plan.message;
   // A tee lying with its branch up in a box that bounds it, where the straight path's tool
   // passes: planned around its solids, kept the margin and parts.yaml's allowance from them.
   const vpp_world::PartCatalogue parts = vpp_world::loadPartCatalogue(VPP_CONFIG_DIR "/parts.yaml");

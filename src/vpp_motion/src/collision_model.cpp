@@ -86,6 +86,24 @@ double shapeShapeDistance(const WorldShape& w1, const WorldShape& w2, double eno
   return w1.is_box ? capsuleSolidDistance(w2.capsule, w1.box) : capsuleSolidDistance(w1.capsule, w2.box);
 }
 
+class ColumnsShape : public ExactShape {
+ public:
+  ColumnsShape(std::vector<Solid> columns, double allowance)
+      : columns_(std::move(columns)), allowance_(allowance) {}
+  double distance(const WorldShape& shape, double box_distance) const override {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Solid& c : columns_) {
+      if (aabbGap(shape.aabb_min, shape.aabb_max, c.aabb_min, c.aabb_max) >= best) continue;
+      best = std::min(best, shapeSolidDistance(shape, c, best));
+    }
+    return std::max(box_distance, best - allowance_);
+  }
+
+ private:
+  std::vector<Solid> columns_;
+  double allowance_;
+};
+
 // The farthest any point of the shape is from p.
 double farthestFrom(const WorldShape& w, const Eigen::Vector3d& p) {
   if (!w.is_box) return std::max((w.capsule.a - p).norm(), (w.capsule.b - p).norm()) + w.capsule.radius;
@@ -330,6 +348,28 @@ done:
         !self && bj >= static_cast<int>(scene_obstacles_) ? bj - static_cast<int>(scene_obstacles_) : -1;
   }
   return best;
+}
+
+std::shared_ptr<const ExactShape> columnsShape(const Solid& box, double cell, int cells_x, int cells_y,
+                                               const std::vector<float>& heights, double allowance) {
+  const Eigen::Vector3d size = 2 * box.half;
+  if (box.type != Solid::Type::kBox || !(cell > 0) || cells_x < 1 || cells_y < 1 ||
+      heights.size() != static_cast<size_t>(cells_x) * cells_y || (cells_x - 1) * cell > size.x() + 1e-9 ||
+      (cells_y - 1) * cell > size.y() + 1e-9)
+    return nullptr;
+  std::vector<Solid> columns;
+  for (int j = 0; j < cells_y; ++j)
+    for (int i = 0; i < cells_x; ++i) {
+      const double h = heights[static_cast<size_t>(j) * cells_x + i];
+      if (!std::isfinite(h)) return nullptr;
+      const double top = std::min(h, size.z());
+      const double x0 = i * cell, y0 = j * cell;
+      const double x1 = std::min(x0 + cell, size.x()), y1 = std::min(y0 + cell, size.y());
+      if (top <= 0 || x1 <= x0 || y1 <= y0) continue;
+      const Eigen::Vector3d centre(0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.5 * top);
+      columns.push_back(makeBox(box.pose * Eigen::Translation3d(centre - box.half), {x1 - x0, y1 - y0, top}));
+    }
+  return std::make_shared<ColumnsShape>(std::move(columns), allowance);
 }
 
 double CollisionModel::obstacleDistance(const WorldShape& shape, int obstacle, double enough) const {

@@ -209,6 +209,18 @@ class MotionNode {
           }
         box.exact = vpp_motion::partShape(*part, part_pose, parts_.pose_allowance);
       }
+      if (!b.heights.empty()) {
+        const int cells_y = b.cells_x > 0 ? static_cast<int>(b.heights.size() / b.cells_x) : 0;
+        if (!b.part.empty() || pose.linear().col(2).z() < kUpright ||
+            static_cast<size_t>(cells_y) * b.cells_x != b.heights.size() ||
+            !(box.exact = vpp_motion::columnsShape(box, b.cell_size, static_cast<int>(b.cells_x), cells_y,
+                                                   b.heights, parts_.pose_allowance))) {
+          *why = "obstacle '" + name +
+                 "': heights need no part, the box's z up, cells_x a divisor of their count, a cell_size > 0 "
+                 "whose grid fits the box, and finite values";
+          return false;
+        }
+      }
       solids->push_back(box);
       names->push_back(name);
     }
@@ -505,6 +517,7 @@ class MotionNode {
   std::mutex mutex_, plan_mutex_;
   static constexpr size_t kMaxRequestObstacles = 64;
   static constexpr double kPartOutsideBox = 0.001;  // m: a part's box is bounded to its hull's points
+  static constexpr double kUpright = 0.999;         // a height map's box: its z within 2.6 deg of world z
   static constexpr size_t kMaxSequenceSteps = 8;
   ArmVector current_{};
   bool have_current_ = false;

@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "vpp_motion/collision_model.h"
+#include "vpp_motion/plan_queries.h"
 #include "vpp_world/task_config.h"
 
 namespace {
@@ -211,4 +212,59 @@ TEST_F(Fixture, TheWorkspaceBoxWallsAreObstaclesWhenGiven) {
   std::printf("straight up: %.3f m to %s\n", c, top.second.c_str());
   EXPECT_NEAR(c, 0.02, 1e-3);
   EXPECT_EQ(top.second, "workspace/z_max");
+}
+
+// An object seen only as points stands as the columns of its height map inside its box: a
+// triangular wedge, 70 x 50 mm and 40 mm tall, leaves half its box empty. The model measures
+// the columns where the box is near: as if they were the obstacles (in contact, each its own
+// estimate of the depth), and never nearer than the box; a grid that does not fit the box, or a height that
+// is not finite, gives no shape.
+TEST_F(Fixture, AnObjectSeenAsPointsIsTheColumnsOfItsHeightMap) {
+  const double table_top = scene.spawn_regions.at("table").z - 0.025, cell = 0.01;
+  const Eigen::Isometry3d centre(Eigen::Translation3d(0.55, 0.0, table_top + 0.02) *
+                                 Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  const vpp_motion::Solid box = vpp_motion::makeBox(centre, Eigen::Vector3d(0.07, 0.05, 0.04));
+  const int nx = 7, ny = 5;
+  std::vector<float> heights(nx * ny, 0.0f);
+  std::vector<vpp_motion::Solid> columns;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      // The triangle's apex at the middle of the far side (+y), its base along -y.
+      const double x = (i + 0.5) * cell - 0.035, y = (j + 0.5) * cell;
+      if (std::abs(x) > 0.035 * (1 - y / 0.05) + 0.5 * cell) continue;
+      heights[j * nx + i] = 0.04f;
+      columns.push_back(vpp_motion::makeBox(centre * Eigen::Translation3d(x, y - 0.025, 0),
+                                            Eigen::Vector3d(cell, cell, 0.04)));
+    }
+  ASSERT_GT(columns.size(), 10u);
+  ASSERT_LT(columns.size(), 30u);
+  vpp_motion::Solid seen = box;
+  seen.exact = vpp_motion::columnsShape(box, cell, nx, ny, heights, 0.0);
+  ASSERT_TRUE(seen.exact);
+  vpp_motion::CollisionModel as_box(kin, VPP_URDF, scene), as_columns(kin, VPP_URDF, scene);
+  as_box.setRequestObstacles({box}, {"wedge"});
+  as_columns.setRequestObstacles(columns, {});
+  model.setRequestObstacles({seen}, {"wedge"});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int compared = 0, freed = 0;
+  for (int n = 0; n < 300; ++n) {
+    const Eigen::Vector3d p = centre * Eigen::Vector3d(0.06 * u(rng), 0.06 * u(rng), 0.08 + 0.06 * u(rng));
+    const auto ik = kin.solveIk(vpp_motion::toolDownPose(p, M_PI * u(rng)), q_ob, {}, &rng);
+    if (!ik.ok) continue;
+    const double d_box = as_box.clearance(ik.q, 0.3), d = model.clearance(ik.q, 0.3),
+                 d_columns = as_columns.clearance(ik.q, 0.3);
+    EXPECT_GE(d, d_box - 1e-9);
+    if (d >= 0 && d < 0.3) {
+      EXPECT_NEAR(d, d_columns, 1e-6);  // the segment searches stop within their tolerance
+      ++compared;
+    }
+    EXPECT_EQ(d < 0, d_columns < 0) << "in contact in both or neither";  // depths are estimates
+    freed += d_box < 0.02 && d >= 0.02;
+  }
+  EXPECT_GT(compared, 100);
+  EXPECT_GT(freed, 0);
+  EXPECT_FALSE(vpp_motion::columnsShape(box, cell, 9, 5, std::vector<float>(45, 0.04f), 0.0));
+  heights[3] = std::nanf("");
+  EXPECT_FALSE(vpp_motion::columnsShape(box, cell, nx, ny, heights, 0.0));
 }

@@ -8,3 +8,10 @@ geometry_msgs/Vector3 size  # m: full extents along its own axes
 # parts.yaml's pose_allowance beyond its margin from them. The part must lie inside the box.
 string part
 geometry_msgs/Pose part_pose
+# An object seen only as points (no part): its heights on a grid of cell_size squares over the
+# box's x-y from its (-x, -y) corner, cells_x along x, row-major, x fastest, each a column that
+# tall (m) from the box's bottom face; the box's z must point up. The planner checks those
+# columns where the box is near, with parts.yaml's pose_allowance. Empty: the box is the object.
+float64 cell_size
+uint32 cells_x
+float32[] heights

@@ -12,3 +12,10 @@ geometry_msgs/Point footprint_centre # m, world: the cluster's footprint rectang
 float64 footprint_yaw                # rad about world z, of its length side
 geometry_msgs/Vector3 footprint      # m: its length, width and height above the plane
 bool touches_border                  # the cluster reaches the image's edge: maybe cut
+# An unknown object's heights above the plane (clusterHeights), empty for a known part: a grid
+# of cell_size squares over the footprint rectangle from its corner at -length/2, -width/2 in
+# the rectangle's frame (x along the length side), cells_x along it, row-major, x fastest; m.
+float64 cell_size
+uint32 cells_x
+uint32 cells_y
+float32[] heights

@@ -336,6 +336,41 @@ double seeThrough(const std::vector<SurfaceSample>& samples, const Eigen::Isomet
 
 }  // namespace
 
+HeightMap clusterHeights(const DepthCluster& cluster, const SupportPlane& plane, double cell) {
+  HeightMap m;
+  if (!(cell > 0)) return m;
+  m.cell = cell;
+  m.cells_x = std::max(1, static_cast<int>(std::ceil(cluster.length / cell - 1e-9)));
+  m.cells_y = std::max(1, static_cast<int>(std::ceil(cluster.width / cell - 1e-9)));
+  std::vector<float> seen(static_cast<size_t>(m.cells_x) * m.cells_y, -1.0f);
+  const Eigen::Vector2d x(std::cos(cluster.yaw), std::sin(cluster.yaw)), y(-x.y(), x.x());
+  for (const auto& p : cluster.points) {
+    const double h = plane.height(p);
+    const Eigen::Vector3d on_plane = p - h * plane.normal;
+    const Eigen::Vector2d d = on_plane.head<2>() - cluster.centre;
+    const int i =
+        std::clamp(static_cast<int>(std::floor((x.dot(d) + 0.5 * cluster.length) / cell)), 0, m.cells_x - 1);
+    const int j =
+        std::clamp(static_cast<int>(std::floor((y.dot(d) + 0.5 * cluster.width) / cell)), 0, m.cells_y - 1);
+    float& c = seen[static_cast<size_t>(j) * m.cells_x + i];
+    c = std::max(c, static_cast<float>(h));
+  }
+  m.heights.assign(seen.size(), 0.0f);
+  for (int j = 0; j < m.cells_y; ++j)
+    for (int i = 0; i < m.cells_x; ++i) {
+      float h = seen[static_cast<size_t>(j) * m.cells_x + i];
+      if (h < 0)
+        for (int dj = -1; dj <= 1; ++dj)
+          for (int di = -1; di <= 1; ++di) {
+            const int a = i + di, b = j + dj;
+            if (a >= 0 && b >= 0 && a < m.cells_x && b < m.cells_y)
+              h = std::max(h, seen[static_cast<size_t>(b) * m.cells_x + a]);
+          }
+      m.heights[static_cast<size_t>(j) * m.cells_x + i] = std::max(h, 0.0f);
+    }
+  return m;
+}
+
 Eigen::Isometry3d restingPose(const vpp_world::RestingFace& f, const SupportPlane& plane, double x, double y,
                               double yaw) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();

@@ -193,6 +193,13 @@ void PartService::detect(const sensor_msgs::Image& depth, const sensor_msgs::Cam
     m.footprint_yaw = o.cluster.yaw;
     m.footprint.x = o.cluster.length, m.footprint.y = o.cluster.width, m.footprint.z = o.cluster.height;
     m.touches_border = o.cluster.touches_border;
+    if (o.part < 0) {
+      const vpp_perception::HeightMap h =
+          vpp_perception::clusterHeights(o.cluster, scene.plane, detector_.options().height_cell);
+      m.cell_size = h.cell;
+      m.cells_x = static_cast<uint32_t>(h.cells_x), m.cells_y = static_cast<uint32_t>(h.cells_y);
+      m.heights = h.heights;
+    }
     out->objects.push_back(m);
   }
   out->status = out->objects.empty() ? D::NO_OBJECT : D::OK;

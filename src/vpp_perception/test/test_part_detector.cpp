@@ -113,4 +113,33 @@ TEST(DepthObjects, APoseLeaningOffItsRestingFaceIsRestedOnThePlaneWithItsTurnKep
   EXPECT_FALSE(vpp_perception::restOnPlane(side, plane, lost, 6 * M_PI / 180, &rested)) << "not finite";
 }
 
+// An unknown object's height map: a wedge's triangle, 70 x 50 mm and 40 mm tall, seen from
+// above, turned 0.5 rad: cells under the triangle are 40 mm, the rectangle's far corners air;
+// a cell the depth left empty inside it takes its neighbours' height.
+TEST(DepthObjects, AClustersHeightMapIsItsShapeAndFillsItsHoles) {
+  vpp_perception::SupportPlane plane;
+  plane.offset = 0.15;
+  vpp_perception::DepthCluster c;
+  c.centre = Eigen::Vector2d(0.5, 0.1), c.yaw = 0.5, c.length = 0.07, c.width = 0.05;
+  const Eigen::Vector2d x(std::cos(c.yaw), std::sin(c.yaw)), y(-x.y(), x.x());
+  for (double a = -0.035; a <= 0.035; a += 0.001)
+    for (double b = 0; b <= 0.05; b += 0.001) {
+      if (std::abs(a) > 0.035 * (1 - b / 0.05)) continue;
+      if (std::abs(a - 0.010) < 0.0055 && std::abs(b - 0.015) < 0.0055) continue;  // cell (4, 1) unseen
+      const Eigen::Vector2d p = c.centre + a * x + (b - 0.025) * y;
+      c.points.emplace_back(p.x(), p.y(), 0.19);
+    }
+  const vpp_perception::HeightMap m = vpp_perception::clusterHeights(c, plane, 0.01);
+  ASSERT_EQ(m.cells_x, 7);
+  ASSERT_EQ(m.cells_y, 5);
+  ASSERT_EQ(m.heights.size(), 35u);
+  const auto at = [&](int i, int j) { return m.heights[j * m.cells_x + i]; };
+  EXPECT_NEAR(at(3, 0), 0.04, 1e-6);  // the base's middle
+  EXPECT_NEAR(at(4, 1), 0.04, 1e-6);  // the hole, filled
+  EXPECT_NEAR(at(3, 4), 0.04, 1e-6);  // the apex
+  EXPECT_EQ(at(0, 4), 0.0f);          // the far corners: air
+  EXPECT_EQ(at(6, 4), 0.0f);
+  EXPECT_TRUE(vpp_perception::clusterHeights(c, plane, 0).heights.empty());
+}
+
 }  // namespace

@@ -146,6 +146,18 @@ ObjectFace partBounds(const vpp_world::PartSpec& part, const Eigen::Isometry3d& 
   return box;
 }
 
+Eigen::Isometry3d levelCentreFrame(const ObjectFace& f) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d x = f.pose.linear().col(0);
+  x.z() = 0;
+  x.normalize();
+  t.linear().col(0) = x;
+  t.linear().col(1) = Eigen::Vector3d::UnitZ().cross(x);
+  t.linear().col(2) = Eigen::Vector3d::UnitZ();
+  t.translation() = f.centre();
+  return t;
+}
+
 ObjectFace footprintBox(const Eigen::Vector3d& centre, double yaw, double length, double width,
                         double height) {
   return levelBox(centre + Eigen::Vector3d(0, 0, height), Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0),

@@ -4,6 +4,7 @@
 // them, with self-collision between links that are not rigidly attached or adjacent.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,13 @@ class ExactShape {
   virtual ~ExactShape() = default;
   virtual double distance(const WorldShape& shape, double box_distance) const = 0;
 };
+
+// An object seen only as points (no part) as columns in its box `box`: a grid of `cell` (m)
+// squares over the box's x-y from its -x, -y corner, `cells_x` along x, row-major, x fastest,
+// each `heights[k]` (m, clipped to the box) tall from the box's bottom; `allowance` (m) kept
+// beyond the clearance asked. Null when the grid does not fit the box or a height is not finite.
+std::shared_ptr<const ExactShape> columnsShape(const Solid& box, double cell, int cells_x, int cells_y,
+                                               const std::vector<float>& heights, double allowance);
 
 struct ClosestPair {
   double distance = 0;

@@ -48,6 +48,7 @@ struct DepthObjectOptions {
   double max_mean_distance = 0.0025;  // m: a hypothesis's points' mean distance to the surface, at most
   double max_see_through = 0.1;       // a hypothesis's see-through fraction, at most
   double see_through_margin = 0.005;  // m: depth read this far beyond its surface sees through it
+  double height_cell = 0.01;          // m: the cells of an unknown object's height map (clusterHeights)
 };
 
 struct DepthCluster {
@@ -82,6 +83,17 @@ struct DepthScene {
   std::vector<DepthObject> objects;
   bool plane_found = false;
 };
+
+// A cluster's heights above the plane on a grid of `cell` (m) squares over its footprint
+// rectangle, from the corner at -length/2, -width/2 in its frame (x along the length side),
+// row-major, x fastest: each cell the highest point in it; a cell with none the highest of its
+// eight neighbours (a hole in the depth, or the outline's edge), else 0 (air).
+struct HeightMap {
+  double cell = 0;
+  int cells_x = 0, cells_y = 0;
+  std::vector<float> heights;  // m
+};
+HeightMap clusterHeights(const DepthCluster& cluster, const SupportPlane& plane, double cell);
 
 // The plane, the clusters above it and their hypotheses; `seed` draws RANSAC's samples.
 DepthScene findDepthObjects(const DepthView& view, const vpp_world::PartCatalogue& parts,

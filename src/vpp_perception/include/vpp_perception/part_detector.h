@@ -46,6 +46,7 @@ class PartDetector {
   PartScene detect(const cv::Mat& grey, const DepthView& view, const std::vector<std::string>& refine,
                    uint32_t seed = 1, const std::vector<Eigen::Vector3d>& tag_centres = {});
   const vpp_world::PartCatalogue& parts() const { return parts_; }
+  const DepthObjectOptions& options() const { return options_; }
 
  private:
   PartTracker& trackerFor(int part, const vpp_world::PinholeIntrinsics& k);

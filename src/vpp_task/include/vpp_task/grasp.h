@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace vpp_motion {
 class ExactShape;  // vpp_motion/collision_model.h
@@ -33,6 +34,12 @@ struct ObjectFace {
   std::string part{};
   Eigen::Isometry3d part_pose = Eigen::Isometry3d::Identity();
   std::shared_ptr<const vpp_motion::ExactShape> exact{};
+  // An object seen only as points: its height map (perception's), the columns it stands as: a
+  // grid of height_cell squares over the footprint from its corner at -x, -y in the level frame
+  // of the face's x, y to its left and z up; row-major, x fastest; m above the bottom.
+  double height_cell = 0;
+  int height_cells_x = 0;
+  std::vector<float> heights{};
   Eigen::Vector3d centre() const { return pose * (0.5 * size); }
   // The fingers' span across the face's narrower side: what a grasp closes on.
   double graspWidth() const { return size.head<2>().minCoeff(); }

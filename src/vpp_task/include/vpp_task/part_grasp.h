@@ -49,6 +49,10 @@ PartGraspBox partGraspBox(const vpp_world::PartSpec& part, const Eigen::Isometry
 ObjectFace partBounds(const vpp_world::PartSpec& part, const Eigen::Isometry3d& world_T_part,
                       double surface_z);
 
+// The centre of `f`'s box, in the frame of its face's x (level), y to the left of it, z up: the
+// frame an object's height map is given in (ObjectFace::heights).
+Eigen::Isometry3d levelCentreFrame(const ObjectFace& f);
+
 // A footprint rectangle (centre on the surface, yaw of its `length` side, its `width`) standing
 // `height` high, as a box: an unknown object's.
 ObjectFace footprintBox(const Eigen::Vector3d& centre, double yaw, double length, double width,

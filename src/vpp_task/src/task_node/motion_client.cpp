@@ -11,6 +11,7 @@
 
 #include "vpp_task/grasp.h"
 #include "vpp_task/node/service_call.h"
+#include "vpp_task/part_grasp.h"
 
 namespace vpp_task_node {
 
@@ -41,6 +42,12 @@ void MotionClient::setObstacles(const std::vector<vpp_task::ObjectFace>& objects
     b.size.x = o.size.x(), b.size.y = o.size.y(), b.size.z = o.size.z();
     b.part = o.part;
     if (!o.part.empty()) b.part_pose = tf2::toMsg(o.part_pose);
+    if (!o.heights.empty()) {
+      b.pose = tf2::toMsg(vpp_task::levelCentreFrame(o));  // the heights' frame: z up
+      b.cell_size = o.height_cell;
+      b.cells_x = static_cast<uint32_t>(o.height_cells_x);
+      b.heights = o.heights;
+    }
     obstacles_.push_back(b);
   }
 }

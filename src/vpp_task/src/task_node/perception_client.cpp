@@ -166,9 +166,18 @@ vpp_task::ObjectFace PerceptionClient::detectPart(const std::string& what,
       const double surface = surfaceAt(o.footprint_centre.x, o.footprint_centre.y);
       const vpp_world::PartSpec* kind = o.kind.empty() ? nullptr : parts_.find(o.kind);
       if (!kind) {
-        faces_seen_.push_back(vpp_task::footprintBox({o.footprint_centre.x, o.footprint_centre.y, surface},
-                                                     o.footprint_yaw, o.footprint.x, o.footprint.y,
-                                                     o.footprint.z));
+        vpp_task::ObjectFace f =
+            vpp_task::footprintBox({o.footprint_centre.x, o.footprint_centre.y, surface}, o.footprint_yaw,
+                                   o.footprint.x, o.footprint.y, o.footprint.z);
+        f.exact = vpp_motion::columnsShape(vpp_motion::makeBox(vpp_task::levelCentreFrame(f), f.size),
+                                           o.cell_size, static_cast<int>(o.cells_x),
+                                           static_cast<int>(o.cells_y), o.heights, parts_.pose_allowance);
+        if (f.exact) {
+          f.height_cell = o.cell_size;
+          f.height_cells_x = static_cast<int>(o.cells_x);
+          f.heights = o.heights;
+        }
+        faces_seen_.push_back(f);
         continue;
       }
       const Eigen::Isometry3d pose = toEigen(o.world_pose);
