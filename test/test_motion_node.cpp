@@ -312,6 +312,16 @@ TEST_F(MotionNode, APlanGoesAroundACubeOfTheRequestAndAStraightLineThroughOneIsR
   refused("teapot", 0, "no part of parts.yaml");
   refused("t_fitting", std::nan(""), "part_pose with NaN");
   refused("t_fitting", 0, "reaches outside its box");
+  // A held part that is no part, or reaches out of its held cube, is refused.
+  for (const double edge : {0.04, 0.0}) {
+    auto held = around;
+    held.request.options.held_object_edge = edge;
+    held.request.options.held_part = edge > 0 ? "t_fitting" : "cylinder";
+    held.request.options.held_part_pose.orientation.w = 1;
+    ASSERT_TRUE(ros::service::call("vpp_motion/plan_to_joints", held));
+    EXPECT_EQ(held.response.plan.error_code, vpp_msgs::MotionPlan::INVALID_REQUEST);
+    EXPECT_NE(held.response.plan.message.find("held_part"), std::string::npos) << held.response.plan.message;
+  }
   // A height map whose grid is not whole (3 values in rows of 2) is refused too.
   auto uneven = around;
   uneven.request.options.obstacles[0].cell_size = 0.02;

@@ -12,7 +12,9 @@
 //          FCL only where a box is near;
 //   held:  a part in the fingers by a grasp of its definition, states on the place queries'
 //          lines and near the shelf, bowl and table places; the model holds the cube the
-//          task plans with (vpp_task::heldCube), FCL the part's solids.
+//          task plans with (vpp_task::heldCube), FCL the part's solids;
+//   held_solids: the held set's states again, the model's cube carrying the part's solids
+//          (CollisionModel::setHeldShape, with parts.yaml's pose_allowance).
 //   bench_collision --urdf URDF --config DIR --out DIR [--queries N] [--trials N] [--seed S]
 // Writes <out>/collision.csv and summary.json.
 #include <chrono>
@@ -220,7 +222,8 @@ int main(int argc, char** argv) {
     model.setRequestObstacles({}, {});
 
     // held: a part in the fingers by a grasp of its definition.
-    Tally held_tally;
+    Tally held_tally, held_solids_tally;
+    vpp_motion::CollisionModel held_solids(kin, urdf, scene);
     std::vector<vpp_motion::PlanQuery> holding;
     for (const auto& pq : plan_queries)
       if (pq.holding) holding.push_back(pq);
@@ -239,6 +242,8 @@ int main(int argc, char** argv) {
       in_tool.pose = tool.inverse() * g.face.pose;
       const vpp_task::HeldCube held = vpp_task::heldCube(in_tool);
       model.setHeldCube(held.edge, held.centre);
+      held_solids.setHeldCube(held.edge, held.centre);
+      held_solids.setHeldShape(vpp_motion::heldPartShape(part, tool.inverse() * pose, parts.pose_allowance));
       char what[112];
       std::snprintf(what, sizeof what,
                     "%s, gripped %.0f mm up, held as a %.0f mm cube %.0f mm below the pads",
@@ -248,11 +253,15 @@ int main(int argc, char** argv) {
       const Eigen::Vector3d place = places[trial % places.size()];
       const double bottom = place.z() - 0.5 * cube_edge;
       for (const auto& q : toolNear(kin, Eigen::Vector3d(place.x(), place.y(), bottom + g.face.grip_height),
-                                    0.05, 0.0, 0.20, 8, task.q_observe, &rng))
+                                    0.05, 0.0, 0.20, 8, task.q_observe, &rng)) {
         bench.state("held", trial, what, q, model, fcl, &held_tally);
+        bench.state("held_solids", trial, what, q, held_solids, fcl, &held_solids_tally);
+      }
       if (!holding.empty())
-        for (const auto& q : line(holding[trial % holding.size()], 10))
+        for (const auto& q : line(holding[trial % holding.size()], 10)) {
           bench.state("held", trial, what, q, model, fcl, &held_tally);
+          bench.state("held_solids", trial, what, q, held_solids, fcl, &held_solids_tally);
+        }
     }
 
     std::printf("\n%-6s %6s %9s %9s %9s %9s %9s  %6s %6s %6s %8s\n", "set", "states", "model_us", "p95",
@@ -267,6 +276,7 @@ int main(int argc, char** argv) {
     summary.set("solids", summaryOf("solids", solids_tally));
     summary.set("pose_allowance_m", parts.pose_allowance);
     summary.set("held", summaryOf("held", held_tally));
+    summary.set("held_solids", summaryOf("hsolid", held_solids_tally));
     std::FILE* f = std::fopen((out + "/summary.json").c_str(), "w");
     if (!f) throw std::runtime_error("cannot write " + out + "/summary.json");
     std::fputs(summary.dump().c_str(), f);

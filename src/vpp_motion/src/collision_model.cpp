@@ -213,6 +213,7 @@ void CollisionModel::setHeldCube(double edge, const Eigen::Vector3d& centre) {
                     self_pairs_.end());
   held_object_edge_ = edge > 0 ? edge : 0;
   held_object_centre_ = held_object_edge_ > 0 ? centre : Eigen::Vector3d::Zero();
+  held_index_ = -1;
   if (held_object_edge_ > 0) {
     LinkShape c;
     c.link = tool_link_;
@@ -226,6 +227,7 @@ void CollisionModel::setHeldCube(double edge, const Eigen::Vector3d& centre) {
     static_shape_.push_back(false);
     // Against every link except those of the holding body and the one before it.
     const int idx = static_cast<int>(shapes_.size()) - 1;
+    held_index_ = idx;
     const int holder_parent = bodyOf(kin_.parentLink(held_body_));
     for (size_t i = 0; i < robot_shapes_; ++i) {
       const int b = shapes_[i].body;
@@ -323,7 +325,7 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
       if (prune(aabbGap(lo, hi, g.min, g.max))) continue;
       for (int o : g.members) {
         if (prune(aabbGap(lo, hi, obstacles_[o].aabb_min, obstacles_[o].aabb_max))) continue;
-        const double d = obstacleDistance(world[i], o, best);
+        const double d = obstacleDistance(world, static_cast<int>(i), o, best);
         if (d < best) {
           best = d, bi = static_cast<int>(i), bj = o, self = false;
           if (best < stop_below) goto done;
@@ -333,7 +335,7 @@ double CollisionModel::evaluate(const ArmVector& q, double cap, double stop_belo
   }
   for (const auto& [i, j] : self_pairs_) {
     if (prune(aabbGap(world[i].aabb_min, world[i].aabb_max, world[j].aabb_min, world[j].aabb_max))) continue;
-    const double d = shapeShapeDistance(world[i], world[j], best);
+    const double d = selfDistance(world, i, j, best);
     if (d < best) {
       best = d, bi = i, bj = j, self = true;
       if (best < stop_below) goto done;
@@ -372,10 +374,23 @@ std::shared_ptr<const ExactShape> columnsShape(const Solid& box, double cell, in
   return std::make_shared<ColumnsShape>(std::move(columns), allowance);
 }
 
-double CollisionModel::obstacleDistance(const WorldShape& shape, int obstacle, double enough) const {
+double CollisionModel::obstacleDistance(const std::vector<WorldShape>& world, int shape, int obstacle,
+                                        double enough) const {
   const Solid& s = obstacles_[obstacle];
-  const double d = shapeSolidDistance(shape, s, enough);
-  return d < enough && s.exact ? s.exact->distance(shape, d) : d;
+  const WorldShape& w = world[shape];
+  const double d = shapeSolidDistance(w, s, enough);
+  if (d >= enough) return d;
+  if (isHeldShape(shape))  // the held object against the obstacle's box
+    return held_shape_->distance(w.box.pose * Eigen::Translation3d(-held_object_centre_), s, d);
+  return s.exact ? s.exact->distance(w, d) : d;
+}
+
+double CollisionModel::selfDistance(const std::vector<WorldShape>& world, int i, int j, double enough) const {
+  const double d = shapeShapeDistance(world[i], world[j], enough);
+  if (d >= enough || !(isHeldShape(i) || isHeldShape(j))) return d;
+  const int held = isHeldShape(i) ? i : j, other = held == i ? j : i;
+  return held_shape_->distance(world[held].box.pose * Eigen::Translation3d(-held_object_centre_),
+                               world[other], d);
 }
 
 double CollisionModel::clearance(const ArmVector& q, double cap, ClosestPair* worst) const {
@@ -414,7 +429,7 @@ double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double 
             required + step * travel[i] + min_progress)
           continue;
         const double enough = required + step * travel[i] + min_progress;
-        if (!consider(obstacleDistance(world[i], o, enough), travel[i])) return -1;
+        if (!consider(obstacleDistance(world, static_cast<int>(i), o, enough), travel[i])) return -1;
       }
     }
   }
@@ -428,7 +443,7 @@ double CollisionModel::safeStep(const ArmVector& q, const ArmVector& dq, double 
     if (aabbGap(world[i].aabb_min, world[i].aabb_max, world[j].aabb_min, world[j].aabb_max) >=
         required + step * t + min_progress)
       continue;
-    if (!consider(shapeShapeDistance(world[i], world[j], required + step * t + min_progress), t)) return -1;
+    if (!consider(selfDistance(world, i, j, required + step * t + min_progress), t)) return -1;
   }
   return step;
 }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 namespace vpp_motion {
@@ -115,7 +116,64 @@ class PartShape : public ExactShape {
   std::vector<std::unique_ptr<Object>> solids_;
 };
 
+// An obstacle of the model (a box, a z-aligned cylinder, the floor as FclWorld has it).
+std::unique_ptr<Object> obstacleObject(const Solid& s) {
+  if (s.type == Solid::Type::kBox)
+    return std::make_unique<Object>(std::make_shared<fcl::Boxd>(2 * s.half), s.pose);
+  if (s.type == Solid::Type::kCylinder)
+    return std::make_unique<Object>(std::make_shared<fcl::Cylinderd>(s.half.x(), 2 * s.half.z()), s.pose);
+  return std::make_unique<Object>(std::make_shared<fcl::Boxd>(20, 20, 1),
+                                  Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.5)));
+}
+
+class HeldPartShape : public HeldShape {
+ public:
+  HeldPartShape(const vpp_world::PartSpec& part, const Eigen::Isometry3d& tool_T_part, double allowance)
+      : allowance_(allowance), request_(signedDistanceRequest()) {
+    partSolids(part, &geometry_, &in_tool_);
+    for (auto& t : in_tool_) t = tool_T_part * t;
+  }
+
+  double distance(const Eigen::Isometry3d& world_T_tool, const Solid& obstacle,
+                  double cube_distance) const override {
+    return closest(world_T_tool, *obstacleObject(obstacle), cube_distance);
+  }
+  double distance(const Eigen::Isometry3d& world_T_tool, const WorldShape& shape,
+                  double cube_distance) const override {
+    return closest(world_T_tool, *placedShape(shape), cube_distance);
+  }
+
+ private:
+  // The solids' objects are made per call from the shared geometry, whose local box FCL
+  // recomputes as it makes them: one call at a time.
+  double closest(const Eigen::Isometry3d& world_T_tool, Object& other, double cube_distance) const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    other.computeAABB();
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < geometry_.size(); ++k) {
+      Object solid(geometry_[k], world_T_tool * in_tool_[k]);
+      solid.computeAABB();
+      const fcl::AABBd &a = solid.getAABB(), &b = other.getAABB();
+      if (aabbGap(a.min_, a.max_, b.min_, b.max_) >= best) continue;
+      fcl::DistanceResultd result;
+      best = std::min(best, fcl::distance(&solid, &other, request_, result));
+    }
+    return std::max(cube_distance, best - allowance_);
+  }
+
+  double allowance_;
+  fcl::DistanceRequestd request_;
+  mutable std::mutex mutex_;
+  std::vector<Geometry> geometry_;
+  std::vector<Eigen::Isometry3d> in_tool_;
+};
+
 }  // namespace
+
+std::shared_ptr<const HeldShape> heldPartShape(const vpp_world::PartSpec& part,
+                                               const Eigen::Isometry3d& tool_T_part, double allowance) {
+  return std::make_shared<HeldPartShape>(part, tool_T_part, allowance);
+}
 
 std::shared_ptr<const ExactShape> partShape(const vpp_world::PartSpec& part,
                                             const Eigen::Isometry3d& world_T_part, double allowance) {

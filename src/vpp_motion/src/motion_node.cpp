@@ -239,8 +239,33 @@ class MotionNode {
     r.held_object_centre =
         Eigen::Vector3d(in.held_object_centre.x, in.held_object_centre.y, in.held_object_centre.z);
     r.finger_opening = in.finger_opening;
-    return obstaclesOf(in.obstacles, &r.obstacles, &r.names, why) &&
+    return obstaclesOf(in.obstacles, &r.obstacles, &r.names, why) && heldPartOf(in, &r, why) &&
            vpp_motion::resolveOptions(r, defaults_, o, why);
+  }
+
+  // The held part's solids inside its cube; false with a message when it is no part, its pose
+  // is nonsense or it reaches out of the cube.
+  bool heldPartOf(const vpp_msgs::PlanOptions& in, vpp_motion::RequestOptions* r, std::string* why) const {
+    if (in.held_part.empty()) return true;
+    const vpp_world::PartSpec* part = parts_.find(in.held_part);
+    Eigen::Isometry3d pose;
+    if (!part || !poseOf(in.held_part_pose, &pose) || !(in.held_object_edge > 0)) {
+      *why = "held_part '" + in.held_part +
+             "': needs a part of parts.yaml, a held_part_pose without NaN and with a unit quaternion, and a "
+             "held_object_edge > 0";
+      return false;
+    }
+    const double half =
+        0.5 * in.held_object_edge + vpp_motion::CollisionModel::kHeldCubeSlack + kPartOutsideBox;
+    for (const Eigen::Vector3d& p : part->hullPoints())
+      if (((pose * p) - r->held_object_centre).lpNorm<Eigen::Infinity>() > half) {
+        *why = "held_part '" + in.held_part + "' at held_part_pose reaches outside the held cube";
+        return false;
+      }
+    r->held_shape = vpp_motion::heldPartShape(*part, pose, parts_.pose_allowance);
+    r->held_part = in.held_part;
+    r->held_part_pose = pose;
+    return true;
   }
 
   // The model as the request's plans and checks see it; its boxes for rviz.
@@ -479,6 +504,7 @@ class MotionNode {
           vpp_motion::ResolvedOptions o = steps[need.options_of];
           o.held_object_edge = need.held_object_edge;
           o.held_object_centre = need.held_object_centre;
+          o.held_shape = need.held_shape;
           use(req.steps[need.options_of].options, o);
           required = need.clearance;
           applied = region;

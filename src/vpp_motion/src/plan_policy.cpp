@@ -39,6 +39,11 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
   }
   o.held_object_edge = in.held_object_edge;
   o.held_object_centre = in.held_object_centre;
+  if (in.held_object_edge > 0) {
+    o.held_shape = in.held_shape;
+    o.held_part = in.held_part;
+    o.held_part_pose = in.held_part_pose;
+  }
   o.finger_opening = in.finger_opening > 0 ? in.finger_opening : vpp_world::kGripperStroke;
   o.obstacles = in.obstacles;
   o.names = in.names;
@@ -48,6 +53,7 @@ bool resolveOptions(const RequestOptions& in, const PlanDefaults& defaults, Reso
 
 void applyOptions(const ResolvedOptions& o, CollisionModel* model) {
   model->setHeldCube(o.held_object_edge, o.held_object_centre);
+  model->setHeldShape(o.held_shape);
   model->setFingerOpening(o.finger_opening);
   model->setRequestObstacles(o.obstacles, o.names);
 }
@@ -73,6 +79,7 @@ RegionRequirement regionRequirement(int region, const std::vector<ResolvedOption
   r.options_of = k;
   r.held_object_edge = steps[k].held_object_edge;
   r.held_object_centre = steps[k].held_object_centre;
+  r.held_shape = steps[k].held_shape;
   r.clearance = kSplineMarginFraction * steps[k].plan.margin;
   if (region % 2 == 1 && k + 1 < steps.size()) {
     r.options_of = steps[k + 1].plan.margin > steps[k].plan.margin ? k + 1 : k;
@@ -85,9 +92,13 @@ RegionRequirement regionRequirement(int region, const std::vector<ResolvedOption
                                      .max(b.held_object_centre.array() + 0.5 * b.held_object_edge);
       r.held_object_edge = (hi - lo).maxCoeff();
       r.held_object_centre = 0.5 * (lo + hi);
+      const bool same_part = !a.held_part.empty() && a.held_part == b.held_part &&
+                             a.held_part_pose.isApprox(b.held_part_pose, 1e-9);
+      r.held_shape = same_part ? a.held_shape : nullptr;
     } else if (b.held_object_edge > 0) {
       r.held_object_edge = b.held_object_edge;
       r.held_object_centre = b.held_object_centre;
+      r.held_shape = b.held_shape;
     }
     r.clearance = steps[r.options_of].plan.margin;
   }

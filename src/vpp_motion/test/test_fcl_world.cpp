@@ -262,3 +262,41 @@ TEST_F(FclFixture, APartsBoxIsMeasuredAsItsSolidsWhereNear) {
   EXPECT_GT(compared, 50);
   EXPECT_GT(freed, 0);
 }
+
+// A tee held by its pipe as the held cube's own shape (heldPartShape): the model measures the
+// tee's solids where the cube is near the scene or the arm. With no allowance it gives FCL's
+// own distances for the held tee; it is never nearer than the cube; the air the cube covers
+// beside the branch is free.
+TEST_F(FclFixture, AHeldPartIsItsSolidsInsideItsCube) {
+  const vpp_world::PartSpec* tee = parts.find("t_fitting");
+  ASSERT_TRUE(tee);
+  Eigen::Isometry3d tool_T_part = Eigen::Isometry3d::Identity();
+  tool_T_part.linear().col(0) = Eigen::Vector3d::UnitZ();
+  tool_T_part.linear().col(1) = Eigen::Vector3d::UnitY();
+  tool_T_part.linear().col(2) = -Eigen::Vector3d::UnitX();
+  tool_T_part.translation() = Eigen::Vector3d(0, 0, 0.027);
+  model.setHeldCube(0.080, Eigen::Vector3d(0, 0, 0.027));
+  vpp_motion::CollisionModel with_shape(kin, VPP_URDF, scene);
+  with_shape.setHeldCube(0.080, Eigen::Vector3d(0, 0, 0.027));
+  with_shape.setHeldShape(vpp_motion::heldPartShape(*tee, tool_T_part, 0.0));
+  vpp_motion::FclWorld fcl(model, kin);
+  fcl.setHeldPart(tee, tool_T_part);
+  int compared = 0, freed = 0;
+  for (const auto& q : nearTheTable(200, 19)) {
+    const double d_cube = model.clearance(q, 0.3), d = with_shape.clearance(q, 0.3);
+    EXPECT_GE(d, d_cube - 1e-9);
+    if (d >= 0 && d < 0.3) {
+      EXPECT_NEAR(d, fcl.clearance(q, 0.3), 1e-3);
+      ++compared;
+    }
+    freed += d_cube < 0.02 && d >= 0.02;
+    if (d_cube < 0.005 && d >= 0.02) {
+      EXPECT_GE(with_shape.safeStep(q, vpp_motion::ArmVector{}, 0.01, 0.001, 1.0), 0.0);
+    }
+  }
+  EXPECT_GT(compared, 50);
+  EXPECT_GT(freed, 0);
+  with_shape.setHeldCube(0);  // no cube: the shape is not used
+  EXPECT_NEAR(with_shape.clearance(q_ob, 0.3),
+              vpp_motion::CollisionModel(kin, VPP_URDF, scene).clearance(q_ob, 0.3), 1e-12);
+}

@@ -8,3 +8,5 @@ geometry_msgs/Point held_object_centre  # m: that cube's centre in the tool fram
 float64 velocity_scale  # (0, 1] of the URDF's velocity limits; 0: 1
 float64 finger_opening  # m, pad to pad, held through the motion; 0: fully open (the safe default)
 vpp_msgs/Box[] obstacles  # for this request only: objects seen (a detected cube not being picked)
+string held_part                 # the part held (config/parts.yaml), inside the held cube: its solids are checked where the cube is near something; empty: the cube is the object
+geometry_msgs/Pose held_part_pose  # the held part's frame in the tool frame

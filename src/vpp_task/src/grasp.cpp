@@ -112,6 +112,9 @@ ObjectFace topFace(const ObjectFace& any_face) {
   if (up == 2 && any_face.pose.linear().col(2).z() < 0)  // the same top
     f.grip_height = any_face.grip_height, f.grasp_height = any_face.grasp_height;
   f.reach = any_face.reach;  // the object's, whichever face is up
+  f.part = any_face.part, f.part_pose = any_face.part_pose, f.exact = any_face.exact;
+  f.height_cell = any_face.height_cell, f.height_cells_x = any_face.height_cells_x,
+  f.heights = any_face.heights;
   f.size = Eigen::Vector3d(any_face.size[along_x], any_face.size[along_y], any_face.size[up]);
   f.pose.linear().col(0) = axes.col(along_x);
   f.pose.linear().col(2) = -n_up;

@@ -90,6 +90,8 @@ PartGraspBox graspBoxAt(const vpp_world::PartSpec& part, const std::vector<Eigen
     out.face = levelBox(Eigen::Vector3d(centre.x(), centre.y(), surface_z + top), x, size);
     out.face.grip_height = grip;
     out.face.grasp_height = height;
+    out.face.part = part.name;
+    out.face.part_pose = world_T_part;
     out.face.reach = radius;
   }
   if (!out.ok) out.why = why;

@@ -329,8 +329,8 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   const auto moveToPlace = [&](const Eigen::Isometry3d* up, const std::string& what) {
     std::vector<TaskPorts::Move> moves;
     if (up) moves.push_back({true, *up, {}, 0, "lift"});
-    moves.push_back(
-        {false, Eigen::Isometry3d::Identity(), put_down.from, held_cube.edge, "pre-place", held_cube.centre});
+    moves.push_back({false, Eigen::Isometry3d::Identity(), put_down.from, held_cube.edge, "pre-place",
+                     held_cube.centre, held.part, held.part_pose});
     moves.push_back({true, place, {}, 0, "put down"});
     ports_.moveBlended(moves, what);
   };
@@ -514,7 +514,13 @@ ObjectFace PickPlaceSequence::pickOnce(ObjectFace face, const PlaceGeometry& pla
     // all_cubes rostest): from above the cube again, the pre-grasp is planned afresh.
     throw RetryableFailure(f.what(), f.outcome);
   }
-  const ObjectFace held{grasp.inverse() * face.pose, face.size};
+  // The face in the tool frame, with what it knows of the object (a part's reach, its kind
+  // and pose); its world-frame shapes do not move with the tool.
+  ObjectFace held = face;
+  held.pose = grasp.inverse() * face.pose;
+  held.part_pose = grasp.inverse() * face.part_pose;
+  held.exact.reset();
+  held.heights.clear();
   ports_.closingOn(HeldObject{held, picked_, grasp_width_});
   if (!ports_.grip(0.0, "close")) throw RetryableFailure("grasp: the gripper closed on nothing");
   return held;

@@ -45,6 +45,18 @@ class ExactShape {
   virtual double distance(const WorldShape& shape, double box_distance) const = 0;
 };
 
+// The held object's true shape inside the held cube (CollisionModel::setHeldShape), fixed in
+// the tool frame: signed distances, the tool at `world_T_tool`, from an obstacle and from a
+// robot shape as placed, never less than the cube's (`cube_distance`), which encloses it.
+class HeldShape {
+ public:
+  virtual ~HeldShape() = default;
+  virtual double distance(const Eigen::Isometry3d& world_T_tool, const Solid& obstacle,
+                          double cube_distance) const = 0;
+  virtual double distance(const Eigen::Isometry3d& world_T_tool, const WorldShape& shape,
+                          double cube_distance) const = 0;
+};
+
 // An object seen only as points (no part) as columns in its box `box`: a grid of `cell` (m)
 // squares over the box's x-y from its -x, -y corner, `cells_x` along x, row-major, x fastest,
 // each `heights[k]` (m, clipped to the box) tall from the box's bottom; `allowance` (m) kept
@@ -74,6 +86,9 @@ class CollisionModel {
   // The held cube centred at `centre` in the tool frame (its edges along the tool's axes):
   // an object gripped off its middle reaches further to one side of the pads.
   void setHeldCube(double edge, const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
+  // The held object's own shape inside that cube, checked where the cube is near something
+  // (nullptr: the cube is the object). Kept until replaced; unused while no cube is held.
+  void setHeldShape(std::shared_ptr<const HeldShape> shape) { held_shape_ = std::move(shape); }
   double heldCubeEdge() const { return held_object_edge_; }
   const Eigen::Vector3d& heldCubeCentre() const { return held_object_centre_; }
   static constexpr double kHeldCubeSlack = 0.002;
@@ -118,7 +133,9 @@ class CollisionModel {
  private:
   void computeWorld(const ArmVector& q, std::vector<WorldShape>* out) const;
   double evaluate(const ArmVector& q, double cap, double stop_below, ClosestPair* worst) const;
-  double obstacleDistance(const WorldShape& shape, int obstacle, double enough) const;
+  double obstacleDistance(const std::vector<WorldShape>& world, int shape, int obstacle, double enough) const;
+  double selfDistance(const std::vector<WorldShape>& world, int i, int j, double enough) const;
+  bool isHeldShape(int shape) const { return held_shape_ && held_object_edge_ > 0 && shape == held_index_; }
   void updateReach();
   // A link's body: the nearest link at or above it whose joint is an arm joint (or the root).
   int bodyOf(int link) const;
@@ -144,6 +161,8 @@ class CollisionModel {
   double held_object_edge_ = 0;
   Eigen::Vector3d held_object_centre_ = Eigen::Vector3d::Zero();  // tool frame
   int tool_link_ = -1, held_body_ = -1;
+  int held_index_ = -1;  // the held cube's shape, when one is held
+  std::shared_ptr<const HeldShape> held_shape_;
   size_t robot_shapes_ = 0;
 };
 

@@ -20,6 +20,12 @@ namespace vpp_motion {
 std::shared_ptr<const ExactShape> partShape(const vpp_world::PartSpec& part,
                                             const Eigen::Isometry3d& world_T_part, double allowance);
 
+// A part held at `tool_T_part` in the tool frame as the held cube's own shape
+// (CollisionModel::setHeldShape): its convex solids by FCL, less `allowance` (m), never nearer
+// than the cube.
+std::shared_ptr<const HeldShape> heldPartShape(const vpp_world::PartSpec& part,
+                                               const Eigen::Isometry3d& tool_T_part, double allowance);
+
 class FclWorld {
  public:
   // The model's robot shapes, pairs and obstacles (its scene's and its request's, as set

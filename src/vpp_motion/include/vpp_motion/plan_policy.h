@@ -4,6 +4,7 @@
 // knots, and what each region of a blended sequence must keep.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct RequestOptions {
   double finger_opening = 0;                                     // m, pad to pad; 0 fully open
   std::vector<Solid> obstacles;
   std::vector<std::string> names;
+  // The held object's own shape in its cube, and the part it is and its pose in the tool frame.
+  std::shared_ptr<const HeldShape> held_shape;
+  std::string held_part;
+  Eigen::Isometry3d held_part_pose = Eigen::Isometry3d::Identity();
 };
 
 struct PlanDefaults {
@@ -41,6 +46,9 @@ struct ResolvedOptions {
   double finger_opening = 0;  // m, never 0: the stroke when fully open
   std::vector<Solid> obstacles;
   std::vector<std::string> names;
+  std::shared_ptr<const HeldShape> held_shape;  // none while no cube is held
+  std::string held_part;
+  Eigen::Isometry3d held_part_pose = Eigen::Isometry3d::Identity();
 };
 
 // False, saying why, for an unknown planner, a timeout not > 0, a margin not finite, a
@@ -72,11 +80,13 @@ TimedPath timeAndCheck(const std::vector<ArmVector>& path, const TimingLimits& l
 // What region `region` of a blended chain of steps (even: step region/2 alone; odd: the
 // overlap of steps region/2 and region/2 + 1) keeps: a step alone a quarter of its margin, as
 // its own service checks its spline; an overlap the larger margin of its two steps, with that
-// step's options, holding the cube that holds both their held cubes.
+// step's options, holding the cube that holds both their held cubes, and the held object's shape
+// only when both hold the same part at the same pose (else the cube is the object).
 struct RegionRequirement {
   size_t options_of = 0;  // the step whose options (obstacles, fingers) apply
   double held_object_edge = 0;
   Eigen::Vector3d held_object_centre = Eigen::Vector3d::Zero();
+  std::shared_ptr<const HeldShape> held_shape;
   double clearance = 0;  // m
 };
 RegionRequirement regionRequirement(int region, const std::vector<ResolvedOptions>& steps);

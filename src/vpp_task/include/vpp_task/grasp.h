@@ -29,8 +29,9 @@ struct ObjectFace {
   // m: a part's farthest point from the box's centre, level (its footprint may reach beyond the
   // box, which is the grasp's); < 0: the object is its box
   double reach = -1;
-  // A part seen, bounded by this box (partBounds): its kind, its pose in world and its solids
-  // as the planner's exact shape of the box. Empty: the object is its box.
+  // A part: its kind and its pose (world; in the tool frame once held). A part's bounds
+  // (partBounds) also carry its solids as the planner's exact shape of the box; a grasp box
+  // (partGraspBox) does not, and need not hold the whole part. Empty: the object is its box.
   std::string part{};
   Eigen::Isometry3d part_pose = Eigen::Isometry3d::Identity();
   std::shared_ptr<const vpp_motion::ExactShape> exact{};

@@ -105,6 +105,10 @@ class TaskPorts {
     double held_edge = 0;
     std::string what;
     Eigen::Vector3d held_centre = Eigen::Vector3d::Zero();  // the held cube's centre, tool frame
+    // The part held in that cube (config/parts.yaml; empty: the cube is the object) and its pose
+    // in the tool frame: the planner checks its solids where the cube is near something.
+    std::string held_part{};
+    Eigen::Isometry3d held_part_pose = Eigen::Isometry3d::Identity();
   };
   virtual void moveBlended(const std::vector<Move>& moves, const std::string& what) {
     (void)what;

@@ -40,8 +40,10 @@ void MotionClient::setObstacles(const std::vector<vpp_task::ObjectFace>& objects
     b.name = name;
     b.pose = tf2::toMsg(centre);
     b.size.x = o.size.x(), b.size.y = o.size.y(), b.size.z = o.size.z();
-    b.part = o.part;
-    if (!o.part.empty()) b.part_pose = tf2::toMsg(o.part_pose);
+    if (o.exact && !o.part.empty()) {  // a part's bounds (a grasp box need not hold the part)
+      b.part = o.part;
+      b.part_pose = tf2::toMsg(o.part_pose);
+    }
     if (!o.heights.empty()) {
       b.pose = tf2::toMsg(vpp_task::levelCentreFrame(o));  // the heights' frame: z up
       b.cell_size = o.height_cell;
@@ -141,6 +143,10 @@ void MotionClient::moveBlended(const std::vector<vpp_task::TaskPorts::Move>& mov
       step.options.held_object_centre.x = m.held_centre.x();
       step.options.held_object_centre.y = m.held_centre.y();
       step.options.held_object_centre.z = m.held_centre.z();
+      if (m.held_edge > 0 && !m.held_part.empty()) {
+        step.options.held_part = m.held_part;
+        step.options.held_part_pose = tf2::toMsg(m.held_part_pose);
+      }
     }
     s.request.steps.push_back(step);
   }
