@@ -116,7 +116,8 @@ class PartShape : public ExactShape {
   std::vector<std::unique_ptr<Object>> solids_;
 };
 
-// An obstacle of the model (a box, a z-aligned cylinder, the floor as FclWorld has it).
+// An obstacle of the model: a box, a z-aligned cylinder, or the floor as a slab 20 m square and
+// 1 m deep, its top at z = 0.
 std::unique_ptr<Object> obstacleObject(const Solid& s) {
   if (s.type == Solid::Type::kBox)
     return std::make_unique<Object>(std::make_shared<fcl::Boxd>(2 * s.half), s.pose);
@@ -215,24 +216,14 @@ struct FclWorld::Impl {
     }
     const size_t scene = model.sceneObstacleCount();
     for (size_t o = 0; o < model.obstacles().size(); ++o) {
-      const Solid& s = model.obstacles()[o];
-      Geometry g;
-      Eigen::Isometry3d pose = s.pose;
-      if (s.type == Solid::Type::kBox) {
-        g = std::make_shared<fcl::Boxd>(2 * s.half);
-      } else if (s.type == Solid::Type::kCylinder) {
-        g = std::make_shared<fcl::Cylinderd>(s.half.x(), 2 * s.half.z());
-      } else {  // the floor: a slab 20 m square, 1 m deep, its top at z = 0
-        g = std::make_shared<fcl::Boxd>(20, 20, 1);
-        pose = Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.5));
-      }
-      addObstacle(g, pose, model.obstacleNames()[o], o >= scene ? static_cast<int>(o - scene) : -1);
+      addObstacle(obstacleObject(model.obstacles()[o]), model.obstacleNames()[o],
+                  o >= scene ? static_cast<int>(o - scene) : -1);
     }
   }
 
-  void addObstacle(const Geometry& g, const Eigen::Isometry3d& pose, const std::string& name, int request_k) {
-    obstacles.push_back(std::make_unique<Object>(g, pose));
-    obstacles.back()->computeAABB();
+  void addObstacle(std::unique_ptr<Object> object, const std::string& name, int request_k) {
+    object->computeAABB();
+    obstacles.push_back(std::move(object));
     obstacle_names.push_back(name);
     request_index.push_back(request_k);
   }
@@ -261,7 +252,8 @@ void FclWorld::addPart(const vpp_world::PartSpec& part, const Eigen::Isometry3d&
   std::vector<Eigen::Isometry3d> in_part;
   partSolids(part, &geometry, &in_part);
   for (size_t k = 0; k < geometry.size(); ++k)
-    impl_->addObstacle(geometry[k], world_T_part * in_part[k], name + "/" + std::to_string(k), -1);
+    impl_->addObstacle(std::make_unique<Object>(geometry[k], world_T_part * in_part[k]),
+                       name + "/" + std::to_string(k), -1);
 }
 
 void FclWorld::setHeldPart(const vpp_world::PartSpec* part, const Eigen::Isometry3d& tool_T_part) {
