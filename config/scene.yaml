@@ -94,3 +94,31 @@ overview_camera:
   height: 960
 
 floor_rgba: [0.45, 0.47, 0.50, 1]
+
+# The conveyor, in the scene only with conveyor:=true (then the table starts empty and the
+# pool holds cube_pool marked cubes). The belt crosses the table in front of the robot and
+# carries what lies on it along its x (pos: the centre of its top; yaw: its travel, +y here,
+# from the robot's right to its left). Its upstream end, where the feeder drops objects, is
+# out of the arm's reach; its downstream end empties into a tray on the floor.
+conveyor:
+  pos: [0.62, -0.10, 0.17]
+  yaw: 1.5707963
+  length: 1.30
+  width: 0.14
+  thickness: 0.02
+  speed: 0.10             # m/s: the drive's set speed (sim_node's ~conveyor_speed overrides)
+  acceleration: 0.5       # m/s^2: start and stop ramps
+  ripple: 0.02            # of the speed, a sine
+  ripple_period: 0.7      # s
+  encoder_rate: 83.3      # Hz: conveyor/joint_states (KUKA ConveyorTech samples every 12 ms)
+  feeder:
+    at: 0.06              # m from the upstream end
+    gap: 0.25             # m of belt travel between drops (sim_node's ~feed_gap overrides)
+    gap_jitter: 0.0       # m: each gap uniform within gap +- this
+    lateral_jitter: 0.02  # m: across the belt, uniform
+    drop_height: 0.005    # m above the belt
+    weights: {marked: 1, tagged: 0, boxes: 0}
+  cube_pool: 20
+  tray: {size: [0.20, 0.20, 0.08], wall: 0.01}
+  rgba: [0.15, 0.15, 0.17, 1]
+  frame_rgba: [0.45, 0.45, 0.48, 1]

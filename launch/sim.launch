@@ -14,6 +14,13 @@
   <arg name="tag_board" default="" doc="config/tags.yaml's AprilTag board on the table, the hand-eye calibration's target (empty: the node's default)"/>
   <arg name="empty_table" default="" doc="start with no cube on the table (empty: the node's default, scene.yaml's cubes)"/>
   <arg name="camera_mount_error" default="" doc="'tx ty tz roll pitch yaw' (mm, deg): the simulated camera off its URDF mount, the truth make handeye must find (empty: sim.yaml's)"/>
+  <arg name="conveyor" default="false" doc="scene.yaml's conveyor in the cell, running, its feeder dropping cubes (the table starts empty)"/>
+  <arg name="conveyor_speed" default="" doc="the belt's set speed, m/s (empty: scene.yaml's)"/>
+  <arg name="conveyor_running" default="" doc="false: the belt waits for conveyor/run (empty: the node's default, running)"/>
+  <arg name="feeder" default="" doc="false: no drops, objects put on the belt by sim/spawn_cubes only (empty: the node's default, on)"/>
+  <arg name="feed_gap" default="" doc="m of belt travel between drops (empty: scene.yaml's)"/>
+  <arg name="feed_gap_jitter" default="" doc="m: each gap uniform within +- this (empty: scene.yaml's)"/>
+  <arg name="feed_seed" default="" doc="the feeder's draws (empty: the node's default)"/>
   <arg name="camera_mount" default="" doc="hand-eye calibration file: robot_description (and so tf) carries its camera mount (empty: the URDF's)"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
@@ -34,6 +41,13 @@
     <param if="$(eval arg('tag_board') != '')" name="tag_board" value="$(arg tag_board)"/>
     <param if="$(eval arg('empty_table') != '')" name="empty_table" value="$(arg empty_table)"/>
     <param if="$(eval arg('camera_mount_error') != '')" name="camera_mount_error" value="$(arg camera_mount_error)"/>
+    <param name="conveyor" value="$(arg conveyor)"/>
+    <param if="$(eval arg('conveyor_speed') != '')" name="conveyor_speed" value="$(arg conveyor_speed)"/>
+    <param if="$(eval arg('conveyor_running') != '')" name="conveyor_running" value="$(arg conveyor_running)"/>
+    <param if="$(eval arg('feeder') != '')" name="feeder" value="$(arg feeder)"/>
+    <param if="$(eval arg('feed_gap') != '')" name="feed_gap" value="$(arg feed_gap)"/>
+    <param if="$(eval arg('feed_gap_jitter') != '')" name="feed_gap_jitter" value="$(arg feed_gap_jitter)"/>
+    <param if="$(eval arg('feed_seed') != '')" name="feed_seed" value="$(arg feed_seed)"/>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

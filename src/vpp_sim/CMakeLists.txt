@@ -42,6 +42,8 @@ add_library(vpp_sim_core
   src/trajectory.cpp
   src/simulator.cpp
   src/simulator_objects.cpp
+  src/simulator_conveyor.cpp
+  src/conveyor_drive.cpp
   src/contact_monitor.cpp
   src/harness_ik.cpp
   src/gl_context.cpp
@@ -57,7 +59,7 @@ target_include_directories(vpp_sim_lens SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(vpp_sim_lens ${OpenCV_LIBS})
 
 # The node: a thin ROS adapter over the core.
-add_executable(sim_node src/sim_node.cpp src/camera_info_file.cpp src/depth_stream.cpp src/simulator_from_params.cpp)
+add_executable(sim_node src/sim_node.cpp src/camera_info_file.cpp src/depth_stream.cpp src/conveyor_adapter.cpp src/simulator_from_params.cpp)
 add_dependencies(sim_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(sim_node vpp_sim_core vpp_sim_lens ${catkin_LIBRARIES})
 
@@ -86,5 +88,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_simulator test/test_simulator.cpp)
   target_link_libraries(test_simulator vpp_sim_core gtest_main)
   target_compile_definitions(test_simulator PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
+    VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
+  catkin_add_gtest(test_conveyor test/test_conveyor.cpp)
+  target_link_libraries(test_conveyor vpp_sim_core gtest_main)
+  target_compile_definitions(test_conveyor PRIVATE VPP_CONFIG_DIR="${VPP_ROOT}/config"
     VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf")
 endif()

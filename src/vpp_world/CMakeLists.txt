@@ -21,7 +21,7 @@ catkin_package(
 
 include_directories(include ${EIGEN3_INCLUDE_DIR} ${YAML_CPP_INCLUDE_DIR} ${URDFDOM_INCLUDE_DIRS})
 
-add_library(vpp_world src/yaml_reader.cpp src/cube_model.cpp src/scene_spec.cpp src/camera_model.cpp
+add_library(vpp_world src/yaml_reader.cpp src/cube_model.cpp src/scene_spec.cpp src/conveyor_spec.cpp src/camera_model.cpp
   src/robot_limits.cpp src/workspace_box.cpp src/task_config.cpp src/tag_model.cpp src/camera_mount.cpp
   src/part_model.cpp src/part_geometry.cpp)
 target_link_libraries(vpp_world ${YAML_CPP_LIBRARIES} ${URDFDOM_LIBRARIES})

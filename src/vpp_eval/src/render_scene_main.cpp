@@ -1,6 +1,6 @@
 // render_scene: builds the scene from the URDF and config/, puts the arm at the observe
 // configuration and writes what the wrist camera and the overview camera see.
-//   render_scene --urdf URDF --config DIR --out DIR [--gl auto|egl|osmesa]
+//   render_scene --urdf URDF --config DIR --out DIR [--gl auto|egl|osmesa] [--conveyor 1]
 // Writes <out>/wrist_observe.png, <out>/overview.png and <out>/scene.xml.
 #include <chrono>
 #include <cstdio>
@@ -30,12 +30,14 @@ void writePng(const std::string& path, const vpp_sim::RgbImage& img) {
 
 int main(int argc, char** argv) {
   const vpp_world::ToolArgs args(argc, argv);
-  if (!args.require({"--urdf", "--config", "--out"},
-                    "render_scene --urdf URDF --config CONFIG_DIR --out OUT_DIR [--gl auto|egl|osmesa]"))
+  if (!args.require(
+          {"--urdf", "--config", "--out"},
+          "render_scene --urdf URDF --config CONFIG_DIR --out OUT_DIR [--gl auto|egl|osmesa] [--conveyor 1]"))
     return 2;
   try {
     const std::string config = args.get("--config"), out = args.get("--out");
-    const vpp_sim::SceneInputs in = vpp_sim::loadSceneInputs(args.get("--urdf"), config);
+    const vpp_sim::SceneInputs in =
+        vpp_sim::loadSceneInputs(args.get("--urdf"), config, args.get("--conveyor", "0") == "1");
     const std::string xml = vpp_sim::buildSceneMjcf(in);
     std::ofstream(out + "/scene.xml") << xml;
     vpp_sim::ModelPtr model = vpp_sim::loadModelFromXml(xml);

@@ -82,6 +82,7 @@ class Writer {
     const urdf::LinkConstSharedPtr root = urdf_->getRoot();
     for (const auto& child : root->child_links) link(child, 2);
     cubes();
+    if (in_.scene.conveyor.enabled) conveyor();
     o_ << in_.extra_worldbody;
     o_ << "  </worldbody>\n";
     equalityAndActuators();
@@ -164,8 +165,10 @@ class Writer {
        << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.05\" material=\"floor\" " << worldContact()
        << "/>\n";
     for (const auto& p : in_.scene.obstacles) {
+      // The belt's bed is seen; what touches is the moving surface over it (conveyor()).
+      const bool belt = p.name == vpp_world::kConveyorBelt;
       o_ << "    <geom name=\"" << p.name << "\" " << poseAttrs(p.pose) << " rgba=\"" << rgba(p.rgba) << "\" "
-         << worldContact() << " ";
+         << (belt ? std::string("contype=\"0\" conaffinity=\"0\"") : worldContact()) << " ";
       if (p.type == vpp_world::Primitive::Type::kBox) {
         o_ << "type=\"box\" size=\"" << vec(p.box_size / 2) << "\"/>\n";
       } else {
@@ -180,6 +183,24 @@ class Writer {
     const Eigen::Vector3d u = r.cross(f);
     o_ << "    <camera name=\"" << kOverviewCamera << "\" pos=\"" << vec(ov.pos) << "\" xyaxes=\"" << vec(r)
        << " " << vec(u) << "\" fovy=\"" << num(ov.fovy_deg) << "\"/>\n";
+  }
+
+  // The belt's moving surface: a box on a slide joint along the travel, driven by the
+  // simulator (it sets the joint's position and velocity every step, so what lies on it is
+  // carried by friction) and wrapped back by kConveyorWrap, which its length exceeds the belt's
+  // by. It touches the objects and the robot, never the fixtures it slides over.
+  void conveyor() {
+    const auto& c = in_.scene.conveyor;
+    const Eigen::Isometry3d centre =
+        Eigen::Translation3d(c.surfacePoint(c.length / 2)) * Eigen::Quaterniond(c.pose.linear());
+    o_ << "    <body name=\"conveyor_surface\" " << poseAttrs(centre) << ">\n"
+       << "      <joint name=\"" << kConveyorJoint << "\" type=\"slide\" axis=\"1 0 0\"/>\n"
+       << "      <inertial pos=\"0 0 0\" mass=\"100\" diaginertia=\"1 1 1\"/>\n"
+       << "      <geom name=\"conveyor_surface\" type=\"box\" group=\"3\" rgba=\"0 0 0 0\" pos=\""
+       << nums(-kConveyorWrap / 2, 0, -c.thickness / 2) << "\" size=\""
+       << nums((c.length + kConveyorWrap) / 2, c.width / 2, c.thickness / 2) << "\" contype=\""
+       << kConveyorContype << "\" conaffinity=\"" << kConveyorConaffinity << "\"/>\n"
+       << "    </body>\n";
   }
 
   void link(const urdf::LinkConstSharedPtr& l, int depth) {
@@ -440,11 +461,11 @@ std::string cubeBodyName(int i) { return "cube_" + std::to_string(i); }
 std::string cubeJointName(int i) { return "cube_" + std::to_string(i) + "_joint"; }
 std::string armJointName(int i) { return vpp_world::armJointNames().at(i); }
 
-SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& config_dir) {
+SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& config_dir, bool with_conveyor) {
   SceneInputs in;
   in.urdf_path = urdf_path;
   in.cube = vpp_world::loadCubeSpec(config_dir + "/cube.yaml");
-  in.scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml");
+  in.scene = vpp_world::loadSceneSpec(config_dir + "/scene.yaml", with_conveyor);
   in.camera = vpp_world::loadCameraSpec(config_dir + "/camera.yaml");
   in.sim = loadSimOptions(config_dir + "/sim.yaml");
   in.tags = vpp_world::loadTagSpec(config_dir + "/tags.yaml");

@@ -30,6 +30,7 @@
 #include <thread>
 
 #include "camera_info_file.h"
+#include "conveyor_adapter.h"
 #include "depth_stream.h"
 #include "simulator_from_params.h"
 #include "vpp_ros/node_main.h"
@@ -130,6 +131,9 @@ class SimNode {
                    vpp_sim::DepthSensor(sim_.scene().camera.depth, sim_.wristIntrinsics(),
                                         static_cast<uint32_t>(params.integer("depth_seed"))),
                    [this](const std::string& node, bool connected) { onImageSubscriber(node, connected); });
+    if (sim_.hasConveyor())
+      conveyor_.emplace(nh, &sim_, &mutex_, params.flag("conveyor_running"),
+                        params.number("ground_truth_rate"));
     velocity_sub_ = nh.subscribe("joint_velocity_command", 10, &SimNode::onVelocity, this);
     reset_srv_ = nh.advertiseService("sim/reset", &SimNode::onReset, this);
     spawn_srv_ = nh.advertiseService("sim/spawn_cubes", &SimNode::onSpawn, this);
@@ -204,6 +208,7 @@ class SimNode {
         if (joints_.due(t)) publishJoints(t);
         if (gripper_tick_.due(t)) publishGripper(t);
         if (truth_.due(t)) publishTruth(t);
+        if (conveyor_) conveyor_->tick(t);
         if (camera_.due(t)) cameraTick(t);
         publishDueImages(t);
         updateTrajectoryGoal(t);
@@ -586,6 +591,7 @@ class SimNode {
   bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
     std::lock_guard<std::mutex> lock(mutex_);
     sim_.reset();
+    if (conveyor_) conveyor_->afterReset();
     cancelActiveTrajectory("the simulator was reset");
     if (active_gripper_) {
       active_gripper_->setAborted(gripperResult(), "the simulator was reset");
@@ -660,6 +666,7 @@ class SimNode {
   vpp_sim::RgbImage frame_, ideal_frame_;
   vpp_sim::DepthImage ideal_depth_;
   std::optional<vpp_sim_node::DepthStream> depth_;
+  std::optional<vpp_sim_node::ConveyorAdapter> conveyor_;  // with ~conveyor
 };
 
 // The simulator and its node, the node destroyed first.

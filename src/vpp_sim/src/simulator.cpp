@@ -88,6 +88,7 @@ Simulator::Simulator(const SceneInputs& scene, GlBackend gl_backend)
     if (fingers.back() < 0) throw std::runtime_error(std::string("the scene has no ") + name + " body");
   }
   contacts_ = std::make_unique<SceneContactMonitor>(m, tool_body_, fingers, cube_bodies);
+  initConveyor();
   setInitialState();
 }
 
@@ -119,6 +120,7 @@ void Simulator::setInitialState() {
   gripper_effort_ = scene_.sim.gripper_force;
   recent_openings_.clear();
   setGripperForceLimit(gripper_effort_);
+  resetConveyor();
   mj_forward(m, d);
 }
 
@@ -133,6 +135,7 @@ void Simulator::reset() {
 void Simulator::step() {
   const mjModel* m = model_.get();
   mjData* d = data_.get();
+  driveConveyor();
   mj_step1(m, d);  // positions and velocities known, bias forces computed
   updateArmCommand();
   guardSetpoint();
@@ -141,6 +144,7 @@ void Simulator::step() {
   mj_step2(m, d);
   contacts_->update(m, d);
   holdParkedCubes();
+  collectTray();
   ++steps_;
   if (mode_ == Mode::kTrajectory) checkTrajectory();
 }

@@ -7,13 +7,14 @@
 #include "vpp_sim/sim_options.h"
 #include "vpp_sim/tag_textures.h"
 #include "vpp_world/checkerboard.h"
+#include "vpp_world/config_error.h"
 #include "vpp_world/tag_model.h"
 
 namespace vpp_sim {
 
 std::unique_ptr<Simulator> makeSimulator(vpp_ros::ParamReader& params) {
   const std::string urdf = params.required("urdf"), config_dir = params.required("config_dir");
-  SceneInputs scene = loadSceneInputs(urdf, config_dir);
+  SceneInputs scene = loadSceneInputs(urdf, config_dir, params.flag("conveyor"));
   // A calibration board on the table, centred in the spawn region (for camera_calibration's
   // tools; it has no collision).
   if (params.flag("checkerboard")) {
@@ -36,6 +37,18 @@ std::unique_ptr<Simulator> makeSimulator(vpp_ros::ParamReader& params) {
     ROS_INFO("sim: the camera is off its nominal mount (the truth a hand-eye calibration should find)");
   auto sim = std::make_unique<Simulator>(scene, parseGlBackend(params.choice("gl_backend")));
   if (params.flag("empty_table")) sim->spawnCubes({});
+  if (sim->hasConveyor()) {
+    const auto& c = scene.scene.conveyor;
+    const double speed = params.number("conveyor_speed"), gap = params.number("feed_gap"),
+                 jitter = params.number("feed_gap_jitter");
+    sim->setConveyorSpeed(speed >= 0 ? speed : c.speed);
+    const double g = gap > 0 ? gap : c.gap, j = jitter >= 0 ? jitter : c.gap_jitter;
+    if (j >= g) throw vpp_world::ConfigError("~feed_gap_jitter must be less than the gap");
+    sim->setFeeder(params.flag("feeder"), static_cast<uint32_t>(params.integer("feed_seed")), g, j);
+    ROS_INFO("sim: a conveyor at %.3f m/s, %s", sim->conveyor().setSpeed(),
+             sim->feeding() ? ("fed every " + std::to_string(g) + " m +- " + std::to_string(j)).c_str()
+                            : "no feeder");
+  }
   return sim;
 }
 

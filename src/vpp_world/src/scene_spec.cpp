@@ -64,6 +64,48 @@ bool contains(const Primitive& p, const Eigen::Vector3d& point) {
   return in.head<2>().norm() <= p.radius && std::abs(in.z()) <= p.length / 2;
 }
 
+ConveyorSpec readConveyor(const YamlReader& y) {
+  ConveyorSpec c;
+  c.pose =
+      Eigen::Translation3d(vec3(y, "pos")) * Eigen::AngleAxisd(y.number("yaw"), Eigen::Vector3d::UnitZ());
+  c.length = y.positive("length");
+  c.width = y.positive("width");
+  c.thickness = y.positive("thickness");
+  c.speed = y.number("speed");
+  if (!(c.speed >= 0 && c.speed <= 1)) y.fail("speed", "must be within 0..1 m/s");
+  c.acceleration = y.positive("acceleration");
+  c.ripple = y.number("ripple");
+  if (!(c.ripple >= 0 && c.ripple < 0.5)) y.fail("ripple", "must be within 0..0.5 of the speed");
+  c.ripple_period = y.positive("ripple_period");
+  c.encoder_rate = y.positive("encoder_rate");
+  const YamlReader f = y.child("feeder");
+  c.feed_at = f.positive("at");
+  c.gap = f.positive("gap");
+  c.gap_jitter = f.number("gap_jitter");
+  if (!(c.gap_jitter >= 0 && c.gap_jitter < c.gap)) f.fail("gap_jitter", "must be within 0..gap");
+  c.lateral_jitter = f.number("lateral_jitter");
+  if (!(c.lateral_jitter >= 0 && c.lateral_jitter < c.width / 2))
+    f.fail("lateral_jitter", "must be within 0..width/2");
+  c.drop_height = f.number("drop_height");
+  if (!(c.drop_height >= 0 && c.drop_height < 0.2)) f.fail("drop_height", "must be within 0..0.2 m");
+  const YamlReader w = f.child("weights");
+  c.marked_weight = w.number("marked");
+  c.tagged_weight = w.number("tagged");
+  c.box_weight = w.number("boxes");
+  if (!(c.marked_weight >= 0 && c.tagged_weight >= 0 && c.box_weight >= 0) ||
+      c.marked_weight + c.tagged_weight + c.box_weight <= 0)
+    f.fail("weights", "must be at least 0, and not all 0");
+  if (c.feed_at >= c.length) f.fail("at", "must be on the belt");
+  c.cube_pool = y.integer("cube_pool", 1, 64);
+  const YamlReader t = y.child("tray");
+  c.tray_size = vec3(t, "size");
+  if ((c.tray_size.array() <= 0).any()) t.fail("size", "must be positive in x, y and z");
+  c.tray_wall = t.positive("wall");
+  c.rgba = y.rgba("rgba");
+  c.frame_rgba = y.rgba("frame_rgba");
+  return c;
+}
+
 }  // namespace
 
 std::vector<double> SceneSpec::restHeightsUnder(const Eigen::Vector2d& xy, double edge) const {
@@ -126,7 +168,7 @@ std::optional<Eigen::Vector2d> SceneSpec::nearestOpenFloor(const Eigen::Vector2d
   return std::nullopt;
 }
 
-SceneSpec loadSceneSpec(const std::string& yaml_path) {
+SceneSpec loadSceneSpec(const std::string& yaml_path, bool with_conveyor) {
   const YamlReader y(yaml_path);
   SceneSpec s;
   for (const YamlReader& o : y.sequence("obstacles")) {
@@ -193,6 +235,13 @@ SceneSpec loadSceneSpec(const std::string& yaml_path) {
   if ((s.overview.pos - s.overview.lookat).norm() < 1e-6) cam.fail("lookat", "must differ from pos");
 
   s.floor_rgba = y.rgba("floor_rgba");
+  s.conveyor = readConveyor(y.child("conveyor"));
+  if (with_conveyor) {
+    s.conveyor.enabled = true;
+    for (const Primitive& p : s.conveyor.obstacles()) s.obstacles.push_back(p);
+    s.cube_pool = s.conveyor.cube_pool;
+    s.initial_cubes.clear();
+  }
   return s;
 }
 

@@ -109,6 +109,40 @@ TEST(SceneSpec, TheNearestOpenFloorIsBesideWhatCoversIt) {
   EXPECT_FALSE(s.nearestOpenFloor(Eigen::Vector2d(0.6, 0.0), e, 0.1)) << "the table is 0.5 m across";
 }
 
+TEST(SceneSpec, TheConveyorIsInTheSceneOnDemand) {
+  const SceneSpec plain = loadSceneSpec(VPP_CONFIG_DIR "/scene.yaml");
+  const SceneSpec with = loadSceneSpec(VPP_CONFIG_DIR "/scene.yaml", true);
+  EXPECT_FALSE(plain.conveyor.enabled);
+  ASSERT_TRUE(with.conveyor.enabled);
+  EXPECT_TRUE(with.initial_cubes.empty()) << "the belt crosses the table";
+  EXPECT_EQ(with.cube_pool, with.conveyor.cube_pool);
+  // The belt's top is where a cube on it rests, and the belt is a surface under its line.
+  const ConveyorSpec& c = with.conveyor;
+  const Eigen::Vector3d mid = c.surfacePoint(c.length / 2);
+  const std::vector<double> rest = with.restHeightsUnder(mid.head<2>(), 0.05);
+  EXPECT_NEAR(rest.back(), mid.z() + 0.025, 1e-9);
+  EXPECT_NEAR(c.direction().y(), 1.0, 1e-6) << "scene.yaml: the travel is along +y";
+  EXPECT_EQ(with.hiding(mid + Eigen::Vector3d(0, 0, 0.3), mid + Eigen::Vector3d(0, 0, 0.01)), "");
+  EXPECT_EQ(with.hiding(mid + Eigen::Vector3d(0, 0, 0.3), mid - Eigen::Vector3d(0, 0, 0.01)), kConveyorBelt);
+}
+
+TEST(SceneSpec, ABadConveyorNamesItsKey) {
+  std::ifstream in(VPP_CONFIG_DIR "/scene.yaml");
+  const std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string y = yaml;
+    const size_t at = y.find(from, y.find("conveyor:"));
+    EXPECT_NE(at, std::string::npos) << from;
+    return errorOf(y.replace(at, from.size(), to));
+  };
+  EXPECT_EQ(with("gap: 0.25", "gap: 0.25"), "") << "the project's conveyor loads";
+  EXPECT_NE(with("gap_jitter: 0.0", "gap_jitter: 0.3").find("'conveyor.feeder.gap_jitter' must be within"),
+            std::string::npos);
+  EXPECT_NE(with("speed: 0.10", "speed: 3").find("'conveyor.speed' must be within 0..1"), std::string::npos);
+  EXPECT_NE(with("marked: 1", "marked: 0").find("'conveyor.feeder.weights'"), std::string::npos);
+  EXPECT_NE(with("at: 0.06", "at: 2.0").find("'conveyor.feeder.at' must be on the belt"), std::string::npos);
+}
+
 TEST(SceneSpec, BadInputNamesTheKey) {
   EXPECT_NE(errorOf("obstacles: 3\n").find("'obstacles' must be a list"), std::string::npos);
   EXPECT_NE(errorOf("obstacles:\n  - {name: a, type: cone, pos: [0,0,0], rgba: [1,1,1,1]}\n")

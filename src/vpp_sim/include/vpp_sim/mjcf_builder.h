@@ -65,8 +65,10 @@ struct SceneInputs {
 };
 
 // Reads the URDF and {cube,scene,camera,sim,tags}.yaml from `config_dir`; throws
-// vpp_world::ConfigError naming the file and key at fault.
-SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& config_dir);
+// vpp_world::ConfigError naming the file and key at fault. With `with_conveyor`, scene.yaml's
+// conveyor is in the scene (vpp_world::loadSceneSpec).
+SceneInputs loadSceneInputs(const std::string& urdf_path, const std::string& config_dir,
+                            bool with_conveyor = false);
 
 // The MJCF text of the whole scene; throws std::runtime_error if the URDF cannot be
 // parsed or lacks what the scene needs (the 7 arm joints, the fingers, camera_optical).
@@ -99,6 +101,12 @@ constexpr int kCornerContype = kContactCorner, kCornerConaffinity = kContactCorn
 // corner spheres and other parts.
 constexpr int kContactPart = 16;
 constexpr int kPartContype = kContactPart, kPartConaffinity = kContactWorld | kContactCorner | kContactPart;
+// The conveyor's moving surface touches the robot (whose conaffinity has kContactCubeBox),
+// cubes' corners and edges, and parts; never the fixtures under it, nor cubes' boxes.
+constexpr int kConveyorContype = kContactCubeBox,
+              kConveyorConaffinity = kContactCorner | kContactEdge | kContactPart;
+constexpr const char* kConveyorJoint = "conveyor_belt_joint";  // also the encoder's joint name
+constexpr double kConveyorWrap = 0.01;                         // m
 std::string cubeBodyName(int i);
 std::string cubeJointName(int i);
 std::string armJointName(int i);  // i = 0..6 -> "iiwa_joint_1".."iiwa_joint_7"

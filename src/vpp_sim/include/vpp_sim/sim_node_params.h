@@ -28,6 +28,16 @@ inline std::vector<vpp_ros::ParamSpec> simNodeParams() {
                 "config/tags.yaml's AprilTag board on the table, centred in the spawn region, visual only "
                 "(the hand-eye calibration's target)"),
            flag("empty_table", false, "start with every cube parked (scene.yaml's initial cubes left out)"),
+           flag("conveyor", false,
+                "scene.yaml's conveyor in the cell (the table then starts empty): conveyor/joint_states, "
+                "conveyor/run, ground_truth/conveyor"),
+           number("conveyor_speed", -1, -1, 1, "m/s", "the belt's set speed (-1: scene.yaml's)"),
+           flag("conveyor_running", true,
+                "the belt runs from the start and after a reset (else: conveyor/run)"),
+           flag("feeder", true, "the feeder drops objects on the running belt"),
+           number("feed_gap", -1, -1, 5, "m", "belt travel between drops (-1: scene.yaml's)"),
+           number("feed_gap_jitter", -1, -1, 5, "m", "each gap uniform within +- this (-1: scene.yaml's)"),
+           integer("feed_seed", 1, 0, 1000000, "", "the feeder's kinds, places and yaws are drawn from it"),
            text("camera_mount_error", "",
                 "'tx ty tz roll pitch yaw' (mm, deg): the simulated camera this far from the URDF's mount, "
                 "in its optical frame, seen by no other node (empty: sim.yaml's camera_mount_error)"),

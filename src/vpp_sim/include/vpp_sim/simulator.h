@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "vpp_sim/contact_monitor.h"
+#include "vpp_sim/conveyor_drive.h"
 #include "vpp_sim/gl_context.h"
 #include "vpp_sim/mjcf_builder.h"
 #include "vpp_sim/mujoco_model.h"
@@ -47,6 +48,14 @@ struct GripperStatus {
 struct ArmState {
   ArmVector q{}, qd{}, effort{};
   ArmVector q_desired{}, qd_desired{};
+};
+
+// What the conveyor has done since the last reset (ground truth, for evaluation).
+struct ConveyorCounts {
+  int64_t fed = 0;           // objects the feeder dropped
+  int64_t in_tray = 0;       // objects that fell off the downstream end into the tray (then parked)
+  int64_t feed_skipped = 0;  // drops left out: no parked object of the kind drawn
+  std::string last_in_tray;  // the body of the last one
 };
 
 struct CubePose {
@@ -138,6 +147,18 @@ class Simulator {
   void renderWrist(RgbImage* out, DepthImage* depth = nullptr);  // depth: registered, ideal
   std::string rendererName();
 
+  // The conveyor (only when scene().scene.conveyor.enabled; else these do nothing): its
+  // drive, started and stopped, and its set speed (m/s), the feeder on or off with its seed
+  // and gap (m of travel between drops, uniform within +-jitter), and what it has done. A
+  // reset stops the belt and clears the counts; the feeder keeps its setting.
+  bool hasConveyor() const { return belt_qpos_ >= 0; }
+  void runConveyor(bool on) { belt_.run(on); }
+  void setConveyorSpeed(double speed) { belt_.setSpeed(speed); }
+  const ConveyorDrive& conveyor() const { return belt_; }
+  void setFeeder(bool on, uint32_t seed, double gap, double gap_jitter);
+  bool feeding() const { return feeding_; }
+  const ConveyorCounts& conveyorCounts() const { return conveyor_counts_; }
+
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
   const SceneInputs& scene() const { return scene_; }
@@ -159,6 +180,18 @@ class Simulator {
   void holdParkedCubes();
   void setGripperForceLimit(double newtons);
   void updatePositions();
+  void initConveyor();
+  void resetConveyor();
+  void driveConveyor();  // before a step: the belt's surface, the feeder's drop
+  void feed(const FeedDrop& drop);
+  void collectTray();  // after a step
+
+  ConveyorDrive belt_;
+  ConveyorFeeder feeder_;
+  bool feeding_ = false;
+  uint32_t feed_seed_ = 1;
+  int belt_qpos_ = -1, belt_dof_ = -1;
+  ConveyorCounts conveyor_counts_;
 
   SceneInputs scene_;
   GlBackend gl_backend_;

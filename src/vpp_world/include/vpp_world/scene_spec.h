@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "vpp_world/conveyor_spec.h"
+
 namespace vpp_world {
 
 // A solid primitive in the world frame. Composite obstacles (a bowl) are expanded into
@@ -55,6 +57,7 @@ struct SceneSpec {
   std::vector<CubePlacement> initial_cubes;
   OverviewCamera overview;
   std::array<double, 4> floor_rgba{{0.5, 0.5, 0.5, 1.0}};
+  ConveyorSpec conveyor;  // read always; in the scene (enabled, its obstacles added) only on demand
 
   // Where pool cube i waits while unused.
   Eigen::Vector3d parkingPosition(int i) const { return parking_origin + i * parking_step; }
@@ -73,7 +76,9 @@ struct SceneSpec {
                                                   double reach = 0.4) const;
 };
 
-// Reads and validates config/scene.yaml; throws ConfigError naming the key at fault.
-SceneSpec loadSceneSpec(const std::string& yaml_path);
+// Reads and validates config/scene.yaml; throws ConfigError naming the key at fault. With
+// `with_conveyor` the conveyor is in the scene: its belt, legs and tray are obstacles, the pool
+// holds conveyor.cube_pool marked cubes, and the table starts empty (the belt crosses it).
+SceneSpec loadSceneSpec(const std::string& yaml_path, bool with_conveyor = false);
 
 }  // namespace vpp_world
