@@ -27,6 +27,7 @@ add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp src/grasp_choice.cpp src/fa
   src/sequence_search.cpp
   src/sequence_choice.cpp
   src/servo_loop.cpp
+  src/moving_grasp.cpp
   src/part_grasp.cpp)
 target_include_directories(vpp_task_core PRIVATE ${VISP_INCLUDE_DIRS})
 target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
@@ -59,7 +60,8 @@ if(CATKIN_ENABLE_TESTING)
   get_filename_component(VPP_PKG_REAL "${CMAKE_CURRENT_SOURCE_DIR}" REALPATH)
   get_filename_component(VPP_ROOT "${VPP_PKG_REAL}/../.." ABSOLUTE)
   catkin_add_gtest(test_vpp_task test/test_ibvs.cpp test/test_grasp.cpp test/test_grasp_choice.cpp test/test_sequence.cpp
-    test/test_face_tracking.cpp test/test_goal_queue.cpp test/test_outcome.cpp test/test_part_grasp.cpp)
+    test/test_face_tracking.cpp test/test_goal_queue.cpp test/test_outcome.cpp test/test_part_grasp.cpp
+    test/test_target_motion.cpp test/test_moving_grasp.cpp)
   target_link_libraries(test_vpp_task vpp_task_core gtest_main)
   target_compile_definitions(test_vpp_task PRIVATE VPP_URDF="${VPP_ROOT}/urdf/iiwa14_2f85.urdf"
     VPP_CONFIG_DIR="${VPP_ROOT}/config")

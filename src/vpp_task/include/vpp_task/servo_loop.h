@@ -19,6 +19,7 @@ struct ServoFrame {
   std::vector<Corners> corners;          // px, M1..M4, per face
   std::vector<Eigen::Isometry3d> poses;  // camera -> face, per face
   std::string status;                    // perception's account when no face is usable
+  double stamp = 0;                      // s (ServoPorts::now()'s clock): when the frame was taken
 };
 
 // One IBVS step as the loop reports it.
