@@ -11,6 +11,7 @@
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
   <arg name="joint_states" default="joint_states" doc="the arm's joint states"/>
+  <arg name="conveyor" default="false" doc="scene.yaml's conveyor is in the scene"/>
 
   <node pkg="vpp_motion" type="motion_node" name="vpp_motion" output="screen" respawn="true" respawn_delay="1">
     <remap from="joint_states" to="$(arg joint_states)"/>
@@ -21,5 +22,6 @@
     <param if="$(eval arg('margin') != '')" name="margin" value="$(arg margin)"/>
     <param if="$(eval arg('acceleration') != '')" name="acceleration" value="$(arg acceleration)"/>
     <param name="roadmap_dir" value="$(arg roadmap_dir)"/>
+    <param name="conveyor" value="$(arg conveyor)"/>
   </node>
 </launch>

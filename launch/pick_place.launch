@@ -18,8 +18,13 @@
   <arg name="camera_mount" default="" doc="hand-eye calibration file (make handeye writes one): its camera mount replaces the URDF's in the task and in robot_description (empty: the URDF's)"/>
   <arg name="camera_mount_error" default="" doc="robot:=sim: 'tx ty tz roll pitch yaw' (mm, deg), the simulated camera off its URDF mount (empty: sim.yaml's)"/>
   <arg name="tag_board" default="" doc="robot:=sim: the AprilTag calibration board on the table (empty: none)"/>
-  <arg name="realtime_factor" default="" doc="robot:=sim: 0 as fast as possible (the simulator's default), 1 lockstep with wall time"/>
+  <arg name="realtime_factor" default="" doc="robot:=sim: 0 as fast as possible (the simulator's default; with conveyor:=true, 1: the belt does not wait for the nodes), 1 lockstep with wall time"/>
   <arg name="planner" default="" doc="(empty: motion's default, rrtconnect)"/>
+  <arg name="conveyor" default="false" doc="scene.yaml's conveyor in the cell (robot:=sim: running, fed; the table starts empty): from_conveyor goals take cubes off it"/>
+  <arg name="conveyor_speed" default="" doc="robot:=sim: the belt's speed, m/s (empty: scene.yaml's)"/>
+  <arg name="feed_gap" default="" doc="robot:=sim: m of belt travel between the feeder's drops (empty: scene.yaml's)"/>
+  <arg name="feeder" default="" doc="robot:=sim: false, no drops (empty: on)"/>
+  <arg name="belt_encoder" default="conveyor/joint_states" doc="the belt's encoder, sensor_msgs/JointState (empty: the motion from the frames alone)"/>
   <arg name="pose_method" default="" doc="visp, posit, posit_baseline or ippe (empty: perception's default)"/>
   <arg name="record" default="false" doc="record a bag of the run"/>
   <arg name="bag" default="$(env HOME)/.ros/pick_place.bag" doc="where record:=true writes"/>
@@ -34,10 +39,14 @@
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
   <include if="$(arg sim)" file="$(find vision_pick_place)/launch/sim.launch">
     <arg name="rviz" value="$(arg rviz)"/>
-    <arg name="realtime_factor" value="$(arg realtime_factor)"/>
+    <arg name="realtime_factor" value="$(eval arg('realtime_factor') if arg('realtime_factor') != '' else ('1' if arg('conveyor') else ''))"/>
     <arg name="camera_mount" value="$(arg camera_mount)"/>
     <arg name="camera_mount_error" value="$(arg camera_mount_error)"/>
     <arg name="tag_board" value="$(arg tag_board)"/>
+    <arg name="conveyor" value="$(arg conveyor)"/>
+    <arg name="conveyor_speed" value="$(arg conveyor_speed)"/>
+    <arg name="feed_gap" value="$(arg feed_gap)"/>
+    <arg name="feeder" value="$(arg feeder)"/>
   </include>
   <group unless="$(arg sim)">
     <param name="robot_description" command="rosrun vpp_world camera_mount_urdf $(arg urdf) $(arg camera_mount)"/>
@@ -58,6 +67,7 @@
   <include file="$(find vision_pick_place)/launch/motion.launch">
     <arg name="planner" value="$(arg planner)"/>
     <arg name="joint_states" value="$(arg joint_states)"/>
+    <arg name="conveyor" value="$(arg conveyor)"/>
   </include>
   <node pkg="vpp_task" type="task_node" name="vpp_task" output="screen" respawn="true" respawn_delay="1">
     <param name="urdf" value="$(arg urdf)"/>
@@ -65,11 +75,13 @@
     <param name="arm_action" value="$(arg arm_action)"/>
     <param name="gripper_action" value="$(arg gripper_action)"/>
     <param name="camera_mount" value="$(arg camera_mount)"/>
+    <param name="conveyor" value="$(arg conveyor)"/>
+    <param name="belt_encoder" value="$(arg belt_encoder)"/>
     <remap from="joint_states" to="$(arg joint_states)"/>
     <remap from="camera/camera_info" to="$(arg camera)/camera_info"/>
   </node>
   <arg name="topics" value="/clock /tf /tf_static $(arg joint_states) /gripper/state /perception/detections
-        /ground_truth/cubes /vpp_motion/planned_path /vpp_task/servo_status /pick_place/feedback /pick_place/result /pick_place/goal"/>
+        /ground_truth/cubes /vpp_motion/planned_path /vpp_task/servo_status /vpp_task/moving_grasp /conveyor/joint_states /ground_truth/conveyor /pick_place/feedback /pick_place/result /pick_place/goal"/>
   <node if="$(eval arg('record') and not arg('record_images'))" pkg="rosbag" type="record" name="record"
         args="-O $(arg bag) $(arg topics)"/>
   <node if="$(eval arg('record') and arg('record_images'))" pkg="rosbag" type="record" name="record"

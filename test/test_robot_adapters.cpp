@@ -53,9 +53,17 @@ struct RobotAdapters : ::testing::Test {
                       gripper,
                       phases,
                       [](const std::string&, const std::string&) {}};
-  ServoRunner servo{
-      nh,    ServoRunnerConfig{}, camera, toolToCamera(tool), vpp_test::cube(), tags, perception, joints, arm,
-      phases};
+  ServoRunner servo{nh,
+                    ServoRunnerConfig{},
+                    camera,
+                    tool,
+                    toolToCamera(tool),
+                    vpp_test::cube(),
+                    tags,
+                    perception,
+                    joints,
+                    arm,
+                    phases};
 
   void SetUp() override {
     ASSERT_TRUE(

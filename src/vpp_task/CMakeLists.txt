@@ -26,6 +26,7 @@ add_library(vpp_task_core src/ibvs.cpp src/grasp.cpp src/grasp_choice.cpp src/fa
   src/sequence.cpp
   src/sequence_search.cpp
   src/sequence_choice.cpp
+  src/sequence_conveyor.cpp
   src/servo_loop.cpp
   src/moving_grasp.cpp
   src/part_grasp.cpp)
@@ -35,7 +36,8 @@ target_link_libraries(vpp_task_core ${catkin_LIBRARIES} ${VISP_LIBRARIES})
 # The node: one adapter per interface (include/vpp_task/node/), composed in src/task_node.cpp.
 add_library(vpp_task_node_adapters src/task_node/joint_monitor.cpp src/task_node/goal_record.cpp
   src/task_node/goal_server.cpp src/task_node/arm_client.cpp src/task_node/gripper_client.cpp
-  src/task_node/perception_client.cpp src/task_node/motion_client.cpp src/task_node/servo_runner.cpp)
+  src/task_node/perception_client.cpp src/task_node/motion_client.cpp src/task_node/servo_runner.cpp
+  src/task_node/belt_monitor.cpp)
 add_dependencies(vpp_task_node_adapters ${catkin_EXPORTED_TARGETS})
 target_link_libraries(vpp_task_node_adapters vpp_task_core ${catkin_LIBRARIES})
 add_executable(task_node src/task_node.cpp)

@@ -44,7 +44,7 @@ class MotionNode {
   MotionNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, vpp_ros::ParamReader& params, const std::string& urdf,
              const std::string& config_dir)
       : kin_(urdf),
-        scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
+        scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml", params.flag("conveyor"))),
         workspace_(vpp_world::loadWorkspaceBox(config_dir + "/sim.yaml")),
         parts_(vpp_world::loadPartCatalogue(config_dir + "/parts.yaml")),
         model_(kin_, urdf, scene_, &workspace_) {

@@ -18,6 +18,25 @@ MovingTargetEstimate::MovingTargetEstimate(const Eigen::Vector3d& belt_direction
 void MovingTargetEstimate::addBelt(const BeltReading& r) {
   if (use_encoder_ && (belt_.measurements() == 0 || r.stamp > belt_.lastTime()))
     belt_.update(r.stamp, Eigen::Matrix<double, 1, 1>(r.travel));
+  if (pending_seed_ && belt_.measurements() > 0) {
+    const auto [t, centre] = *pending_seed_;
+    pending_seed_.reset();
+    addSighting(t, centre);
+  }
+}
+
+void MovingTargetEstimate::seed(double t, const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity) {
+  if (!centre.allFinite() || !velocity.allFinite() || !std::isfinite(t)) return;
+  if (!use_encoder_) {
+    target_.start(t, centre, velocity, 0.02);
+    last_sighting_ = t;
+    seeded_ = true;
+    return;
+  }
+  if (belt_.measurements() > 0)
+    addSighting(t, centre);
+  else
+    pending_seed_ = std::make_pair(t, centre);
 }
 
 bool MovingTargetEstimate::addSighting(double t, const Eigen::Vector3d& centre) {
@@ -31,7 +50,7 @@ bool MovingTargetEstimate::addSighting(double t, const Eigen::Vector3d& centre) 
 }
 
 bool MovingTargetEstimate::ready() const {
-  return use_encoder_ ? anchors_ > 0 && belt_.measurements() > 1 : target_.measurements() > 1;
+  return use_encoder_ ? anchors_ > 0 && belt_.measurements() > 1 : target_.measurements() > 1 || seeded_;
 }
 
 Eigen::Vector3d MovingTargetEstimate::position(double t) const {
@@ -66,7 +85,9 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
                                  const vpp_motion::Kinematics& tool_kin,
                                  const vpp_world::PinholeIntrinsics& camera,
                                  const std::array<Eigen::Vector3d, 4>& face_points,
-                                 const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& tool_in_face,
+                                 const Eigen::Isometry3d& face_world, const Eigen::Vector3d& centre_world,
+                                 double seen_at, const Eigen::Vector3d& seen_velocity,
+                                 const Eigen::Isometry3d& tool_in_face,
                                  const Eigen::Isometry3d& camera_in_tool, const MovingGraspConfig& c) {
   using Status = MovingGraspResult::Status;
   MovingGraspResult r;
@@ -74,8 +95,8 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
   const Eigen::Vector3d dir = c.belt_direction.normalized();
   // The face last seen and its object's centre then (world): the face now is it moved with the estimate.
   Eigen::Isometry3d face_seen = face_world;
-  Eigen::Vector3d centre_seen = face_world.translation();
-  bool have_centre = false;
+  Eigen::Vector3d centre_seen = centre_world;
+  bool seen_here = false;  // a sighting in this run's frames
   enum class Phase { kTrack, kDescend, kBlind, kClose, kLift } phase = Phase::kTrack;
   const double t0 = ports.now();
   double descent_start = 0, lift_start = 0;
@@ -88,34 +109,35 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
     return r;
   };
   if (const auto b = ports.belt()) estimate.addBelt(*b);
+  estimate.seed(seen_at, centre_world, seen_velocity);
   ServoFrame frame;
   double frame_period = 1.0 / 30, last_now = -1;  // s: between frames, measured
   while (ports.nextFrame(t0 + c.timeout, &frame)) {
     ++r.frames;
     const double arrived = ports.now();
     if (last_now >= 0) frame_period = 0.8 * frame_period + 0.2 * (arrived - last_now);
+    if (frame.stamp > 0) r.frame_age += (arrived - frame.stamp - r.frame_age) / r.frames;
+    if (last_now >= 0) r.frame_period += (arrived - last_now - r.frame_period) / std::max(1, r.frames - 1);
     last_now = arrived;
     if (const auto b = ports.belt()) estimate.addBelt(*b);
     const double tf = frame.stamp > 0 ? frame.stamp : ports.now();
     const Eigen::Isometry3d camera_then = camera_kin.tipPose(ports.jointsAt(tf));
-    const Eigen::Vector3d predicted = estimate.ready()
-                                          ? estimate.position(tf)
-                                          : (have_centre ? centre_seen : Eigen::Vector3d::Constant(NAN));
-    const Eigen::Vector3d look_for = predicted.allFinite()
-                                         ? Eigen::Vector3d(camera_then.inverse() * predicted)
-                                         : Eigen::Vector3d(camera_then.inverse() * face_world.translation());
-    // Until the first sighting the face may be anywhere near the look's (it moved since).
-    const double jump = have_centre ? c.max_jump : c.max_jump + 0.5 * estimate.velocity().norm() + 0.1;
+    const Eigen::Vector3d predicted = estimate.ready() ? estimate.position(tf) : centre_seen;
+    const Eigen::Vector3d look_for = camera_then.inverse() * predicted;
+    const double jump = seen_here ? c.max_jump : c.first_jump;
     const int k = trackFace(frame.faces, look_for, jump);
     if (k >= 0) {
       centre_seen = camera_then * frame.faces[k].cube_centre;
       face_seen = camera_then * frame.poses[k];
-      have_centre = true;
+      seen_here = true;
       estimate.addSighting(tf, centre_seen);
       ++r.sightings;
       lost = 0;
-    } else if (++lost > c.max_lost_frames && phase == Phase::kTrack) {
-      return finish(Status::kLost, "the object was lost from view (" + frame.status + ")");
+    } else if (++lost > c.max_lost_frames && phase == Phase::kTrack &&
+               (seen_here || ports.now() - t0 > c.first_sighting_wait)) {
+      return finish(Status::kLost, std::string(seen_here ? "the object was lost from view ("
+                                                         : "the object did not come into view (") +
+                                       frame.status + ")");
     }
     if (!estimate.ready()) continue;
 

@@ -48,6 +48,8 @@ const char* outcomeName(Outcome outcome) {
       return "queue_full";
     case Outcome::kPlaceOccupied:
       return "place_occupied";
+    case Outcome::kLetGo:
+      return "let_go";
   }
   return "unknown";
 }

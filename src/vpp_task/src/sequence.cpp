@@ -106,6 +106,18 @@ SequenceResult PickPlaceSequence::run(const SequenceGoal& goal) {
       found_below_ = 1;
       target = placed.back() + Eigen::Vector3d(0, 0, config_.edge);
     }
+    if (goal.from_conveyor) {
+      if (goal.all_cubes || goal.stack || goal.onto_cube || goal.named_cube)
+        throw TaskFailure(
+            Outcome::kInvalidGoal,
+            "from_conveyor takes the objects as they come: not with all_cubes, stack, onto_cube, "
+            "a tag or a part");
+      conveyorObjects(goal, &r);
+      r.success = true;
+      r.outcome = Outcome::kSucceeded;
+      r.last_seen = last_seen_;
+      return r;
+    }
     // A target given by a point may stand on an object: found in the first look.
     support_check_ = !goal.all_cubes && !goal.stack && !goal.onto_cube;
     const int cubes = goal.all_cubes || goal.stack ? config_.max_cubes : 1;
@@ -365,7 +377,10 @@ void PickPlaceSequence::placeHeld(const ObjectFace& held, const PlaceGeometry& p
   // Above the cubes (at the final look, at least the retreat's 10 cm), the fingers open
   // fully for the next first look on the way.
   ports_.startGrip(config_.open, "open for the next pick");
-  ports_.moveJoints(config_.q_observe, 0, "home");
+  if (home_tool_)
+    ports_.moveTool(*home_tool_, 0, "home");
+  else
+    ports_.moveJoints(config_.q_observe, 0, "home");
 }
 
 // The final look, from final_look_height above the target where the arm reaches that (2 cm

@@ -21,6 +21,7 @@
 #include "vpp_ros/node_main.h"
 #include "vpp_task/grasp.h"
 #include "vpp_task/node/arm_client.h"
+#include "vpp_task/node/belt_monitor.h"
 #include "vpp_task/node/clock_watch.h"
 #include "vpp_task/node/goal_record.h"
 #include "vpp_task/node/goal_server.h"
@@ -60,7 +61,7 @@ class TaskNode : public vpp_task::TaskPorts {
         tool_kin_(urdf, "tool"),
         finger_model_(tool_kin_, urdf, vpp_world::SceneSpec{}),
         cube_(vpp_world::loadCubeSpec(config_dir + "/cube.yaml")),
-        scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml")),
+        scene_(vpp_world::loadSceneSpec(config_dir + "/scene.yaml", params.flag("conveyor"))),
         config_(vpp_world::loadTaskConfig(config_dir + "/task.yaml")),
         tags_(vpp_world::loadTagSpec(config_dir + "/tags.yaml")),
         parts_(vpp_world::loadPartCatalogue(config_dir + "/parts.yaml")),
@@ -77,7 +78,8 @@ class TaskNode : public vpp_task::TaskPorts {
         motion_({params.number("line_speed_scale"), config_.back_off}, tool_kin_, calls_, joints_, arm_,
                 gripper_, phases_, [this](const std::string& s, const std::string& m) { feedback(s, m); }),
         servo_(nh, {params.number("servo_rms_px"), params.number("servo_timeout"), config_.servo_lost_frames},
-               camera_kin_, toolToCamera(), cube_, tags_, perception_, joints_, arm_, phases_),
+               camera_kin_, tool_kin_, toolToCamera(), cube_, tags_, perception_, joints_, arm_, phases_),
+        belt_(nh, scene_.conveyor.enabled ? params.text("belt_encoder") : "", params.text("belt_joint")),
         goals_(nh, params.integer("max_waiting_goals"), record_) {
     vpp_task::SequenceConfig& sc = sequence_config_;
     sc.q_observe = config_.q_observe;
@@ -95,6 +97,14 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.max_cubes = params.integer("max_cubes");
     sc.camera_in_tool = toolToCamera();
     sc.scene = scene_;
+    sc.conveyor.use_encoder = belt_.enabled();
+    sc.conveyor.meet_lead = params.number("conveyor_meet_lead");
+    sc.conveyor.window_end = params.number("conveyor_window_end");
+    sc.conveyor.grasp.descent_speed = params.number("conveyor_descent_speed");
+    if (scene_.conveyor.enabled)
+      ROS_INFO(
+          "task: a conveyor in the cell; a cube's motion from %s",
+          belt_.enabled() ? ("the encoder on " + params.text("belt_encoder")).c_str() : "the frames alone");
     dependency_timeout_ = params.number("dependency_timeout");
     servo_srv_ = nh.advertiseService("vpp_task/servo_to_cube", &TaskNode::onServo, this);
     put_down_ = params.text("put_down");
@@ -283,6 +293,18 @@ class TaskNode : public vpp_task::TaskPorts {
   }
   static constexpr double kModelServoMetres = 0.0015, kModelServoRadians = M_PI / 180;
 
+  vpp_task::MovingGraspResult graspMoving(const vpp_task::ObjectFace& face, double seen_at,
+                                          const Eigen::Vector3d& velocity,
+                                          const Eigen::Isometry3d& tool_in_face,
+                                          const vpp_task::MovingGraspConfig& config) override {
+    return servo_.runMoving(face, seen_at, velocity, tool_in_face, config, gripper_, belt_);
+  }
+  std::optional<vpp_task::BeltReading> belt() override { return belt_.latest(); }
+  double now() override { return vpp_task_node::now(); }
+  double lastLookStamp() override {
+    const auto look = perception_.currentLook();
+    return look ? look->header.stamp.toSec() : now();
+  }
   void stop() override { arm_.stop(); }
   void closingOn(const vpp_task::HeldObject& object) override { record_.setHeld(object); }
   void feedback(const std::string& state, const std::string& msg) override {
@@ -376,6 +398,8 @@ class TaskNode : public vpp_task::TaskPorts {
     g.onto_cube = goal->onto_cube;
     g.named_cube = goal->use_tag;
     tf2::fromMsg(goal->row_step, g.row_step);
+    g.from_conveyor = goal->from_conveyor;
+    g.count = goal->count;
     vpp_task::SequenceResult r;
     bool put_down_failed = false;
     int target = PerceptionClient::kAnyObject;
@@ -463,6 +487,7 @@ class TaskNode : public vpp_task::TaskPorts {
     result.message = r.message;
     result.cubes_placed = r.cubes_placed;
     result.cube_messages = r.cube_messages;
+    for (const auto o : r.cube_outcomes) result.cube_outcomes.push_back(static_cast<uint8_t>(o));
     if (put_down_seen_) r.last_seen = put_down_seen_;
     put_down_seen_.reset();
     if (r.last_seen) result.last_seen.push_back(tf2::toMsg(*r.last_seen));
@@ -497,6 +522,7 @@ class TaskNode : public vpp_task::TaskPorts {
   PerceptionClient perception_;
   MotionClient motion_;
   ServoRunner servo_;
+  BeltMonitor belt_;
   GoalServer goals_;
   ros::ServiceServer servo_srv_;
   std::mutex busy_;                               // one goal or servo request at a time

@@ -118,7 +118,10 @@ struct MovingWorld : vpp_task::MovingGraspPorts {
   }
   vpp_task::MovingGraspResult run(const vpp_task::MovingGraspConfig& c) {
     const Eigen::Isometry3d camera_in_tool = tool_kin.tipPose(q).inverse() * camera_kin.tipPose(q);
-    return vpp_task::runMovingGrasp(*this, camera_kin, tool_kin, camera, points, face0, toolInFace(),
+    // The look: the face at t = 0; from the images alone its speed is known to 10 %.
+    const Eigen::Vector3d seen_velocity = encoder ? belt_velocity : Eigen::Vector3d(1.1 * belt_velocity);
+    return vpp_task::runMovingGrasp(*this, camera_kin, tool_kin, camera, points, face0,
+                                    vpp_task::cubeCentre(face0, cube.edge), 0.0, seen_velocity, toolInFace(),
                                     camera_in_tool, c);
   }
 };

@@ -36,6 +36,7 @@ TEST(Outcome, EveryOutcomeIsTheActionsErrorCodeOfTheSameNameAndNumber) {
       {Outcome::kInterrupted, PickPlaceResult::INTERRUPTED},
       {Outcome::kQueueFull, PickPlaceResult::QUEUE_FULL},
       {Outcome::kPlaceOccupied, PickPlaceResult::PLACE_OCCUPIED},
+      {Outcome::kLetGo, PickPlaceResult::LET_GO},
   };
   std::set<std::string> names;
   int expected = 0;

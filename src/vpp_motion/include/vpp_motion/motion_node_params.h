@@ -14,6 +14,7 @@ inline std::vector<vpp_ros::ParamSpec> motionNodeParams() {
       {robotFiles("joint limits, links, collision shapes", "scene.yaml, sim.yaml's workspace box"),
        {
            choice("planner", "rrtconnect", plannerNames(), "planner of requests that name none"),
+           flag("conveyor", false, "scene.yaml's conveyor (its belt, legs and tray) is in the scene"),
            number("timeout", 1.0, 0.001, 60, "s", "planning time limit of requests that give none"),
            number("margin", 0.02, 0, 0.2, "m",
                   "clearance of every planned configuration from obstacles and the robot"),

@@ -32,6 +32,10 @@ class MovingTargetEstimate {
                        const MotionFilterParams& params = {});
   void addBelt(const BeltReading& r);
   bool addSighting(double t, const Eigen::Vector3d& centre);  // world
+  // A sighting from before (the look that chose the object) with the velocity it was seen at
+  // (m/s, world; from the images alone it starts the filter, with the encoder it waits for a
+  // belt reading).
+  void seed(double t, const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity);
   // Enough to predict: two sightings, or one and the encoder.
   bool ready() const;
   bool usesEncoder() const { return use_encoder_; }
@@ -47,6 +51,8 @@ class MovingTargetEstimate {
   Eigen::Vector3d anchor_sum_ = Eigen::Vector3d::Zero();  // sightings less the belt's travel
   int anchors_ = 0;
   double last_sighting_ = -1;
+  std::optional<std::pair<double, Eigen::Vector3d>> pending_seed_;
+  bool seeded_ = false;
 };
 
 class MovingGraspPorts : public ServoPorts {
@@ -79,7 +85,9 @@ struct MovingGraspConfig {
   double window_end = 1e9;
   double timeout = 12;  // s
   int max_lost_frames = 15;
-  double max_jump = 0.03;  // m: the tracked centre between a prediction and a sighting
+  double first_sighting_wait = 2.5;  // s: the object may come into view this long after the start
+  double max_jump = 0.03;            // m: the tracked centre between a prediction and a sighting
+  double first_jump = 0.06;          // m: the same for the first sighting after the look
   MotionFilterParams filter;
   IbvsParams ibvs = trackingIbvs();
   JointGuard guard;
@@ -97,6 +105,8 @@ struct MovingGraspResult {
   std::string message;
   int frames = 0, sightings = 0;
   double align_rms_px = -1;  // the last IBVS error before the descent went blind
+  double frame_age = 0;      // s: mean of now - a frame's stamp when it arrived
+  double frame_period = 0;   // s: mean between frames
   double descent_at = -1;    // s: when the descent began
   double closed_at = -1;     // s: when the fingers were told to close
   // World, at the close: the estimated centre of the object and the tool (evaluation compares
@@ -105,15 +115,17 @@ struct MovingGraspResult {
   Eigen::Vector3d velocity_at_close = Eigen::Vector3d::Zero();
 };
 
-// `face_world`: the object's top face as last seen (world), where the first frame's sighting is
-// looked for near; `tool_in_face`: the
+// `face_world`, `centre_world`: the object's top face and its centre (world) as the look that
+// chose it saw them at `seen_at`, moving at `seen_velocity`; `tool_in_face`: the
 // tool at the close in the face's frame; `camera_in_tool`: the camera's mount; `face_points`:
 // the four IBVS features in the face's frame.
 MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kinematics& camera_kin,
                                  const vpp_motion::Kinematics& tool_kin,
                                  const vpp_world::PinholeIntrinsics& camera,
                                  const std::array<Eigen::Vector3d, 4>& face_points,
-                                 const Eigen::Isometry3d& face_world, const Eigen::Isometry3d& tool_in_face,
+                                 const Eigen::Isometry3d& face_world, const Eigen::Vector3d& centre_world,
+                                 double seen_at, const Eigen::Vector3d& seen_velocity,
+                                 const Eigen::Isometry3d& tool_in_face,
                                  const Eigen::Isometry3d& camera_in_tool, const MovingGraspConfig& config);
 
 }  // namespace vpp_task

@@ -30,6 +30,7 @@ enum class Outcome : uint8_t {
   kInterrupted = 19,         // the task node was restarted during the goal, or before it started
   kQueueFull = 20,           // refused: as many goals as the task keeps already run or wait
   kPlaceOccupied = 21,       // something seen stands where the object would be put down
+  kLetGo = 22,               // a moving object left the reachable window before it was taken
 };
 
 // A stable lower-case name for logs and CSV columns ("blocked_by_neighbour").

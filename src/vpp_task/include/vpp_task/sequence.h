@@ -16,6 +16,7 @@
 #include "vpp_motion/collision_model.h"
 #include "vpp_motion/kinematics.h"
 #include "vpp_task/grasp_choice.h"
+#include "vpp_task/moving_grasp.h"
 #include "vpp_task/outcome.h"
 #include "vpp_world/gripper_rating.h"
 #include "vpp_world/scene_spec.h"
@@ -144,6 +145,39 @@ class TaskPorts {
   // Called just before the fingers close on `object`; the ports forget it when a grip
   // leaves nothing held (an opening, a close on nothing) or holding() finds it gone.
   virtual void closingOn(const HeldObject& /*object*/) {}
+  // The conveyor. Grasps the object whose top face is `face` (world, as the look at `seen_at`
+  // saw it, moving at `velocity`) on the move (runMovingGrasp), the tool closing at
+  // `tool_in_face` (in the face's frame).
+  virtual MovingGraspResult graspMoving(const ObjectFace& /*face*/, double /*seen_at*/,
+                                        const Eigen::Vector3d& /*velocity*/,
+                                        const Eigen::Isometry3d& /*tool_in_face*/,
+                                        const MovingGraspConfig& /*config*/) {
+    throw TaskFailure(Outcome::kInvalidGoal, "this task has no conveyor");
+  }
+  virtual std::optional<BeltReading> belt() { return std::nullopt; }  // the encoder's latest
+  virtual double now() { return 0; }                                  // s, the clock of the stamps
+  virtual double lastLookStamp() { return now(); }  // when the last detect's frame was taken
+};
+
+// A moving object the task did not take: let go before or during its grasp, with why.
+struct LetGo : TaskFailure {
+  LetGo(const std::string& what, Outcome outcome = Outcome::kLetGo) : TaskFailure(outcome, what) {}
+};
+
+// Where the arm watches the belt (scene.conveyor), the window it takes objects in, and how
+// it meets one (belt coordinates: m from the belt's upstream end along its travel).
+struct ConveyorConfig {
+  // m: the tool above this point of the belt's centre line looks down on it from watch_height
+  // above the belt (higher or farther out, the iiwa 14 does not reach it pointing down).
+  double watch_at = 0.50, watch_height = 0.25;
+  double window_end = 1.05;  // m: an object the fingers have not closed on by then is let go
+  // s from a look to the arm above the object (the planning and the move), and m it arrives
+  // ahead (downstream) of it.
+  double meet_lead = 1.6, meet_ahead = 0.03;
+  double wait = 20;         // s: the longest wait for an object to come into view
+  int max_misses = 5;       // objects let go in a row before the goal gives up (kLetGo)
+  bool use_encoder = true;  // the motion from the belt's encoder (else from the frames alone)
+  MovingGraspConfig grasp;
 };
 
 struct SequenceConfig {
@@ -202,6 +236,7 @@ struct SequenceConfig {
   // from the side, aimed at the floor and the surfaces below where it slipped out.
   vpp_world::SceneSpec scene;
   double side_look_distance = 0.5;  // m from the camera to the point a side look aims at
+  ConveyorConfig conveyor;          // with scene.conveyor.enabled
 };
 
 struct SequenceGoal {
@@ -223,6 +258,9 @@ struct SequenceGoal {
   bool named_cube = false;
   // m above the place its pre-place and the put-down's start are (0: SequenceConfig's).
   double above_place = 0;
+  // The next `count` objects from the moving belt, object k to target + k * row_step.
+  bool from_conveyor = false;
+  int count = 1;
 };
 
 struct SequenceResult {
@@ -231,6 +269,7 @@ struct SequenceResult {
   std::string message;
   int cubes_placed = 0;
   std::vector<std::string> cube_messages;  // a line per cube tried
+  std::vector<Outcome> cube_outcomes;      // per cube tried from the belt
   int pick_attempts = 0, ibvs_iterations = 0;
   int drops = 0;  // cubes that slipped out in transit and were looked for again
   double ibvs_final_rms_px = 0;
@@ -256,6 +295,15 @@ class PickPlaceSequence {
 
  private:
   void toObserve();
+  // from_conveyor (sequence_conveyor.cpp): objects taken off the belt until goal.count are placed.
+  void conveyorObjects(const SequenceGoal& goal, SequenceResult* r);
+  // The next object coming along the belt that can still be met before `window_end` (world,
+  // along the travel), its velocity and when it was seen; false when none came in time.
+  bool nextOnBelt(double window_end, ObjectFace* face, Eigen::Vector3d* velocity, double* seen_at);
+  // The object lies on the belt (its centre over it, its bottom on it, within 1 cm).
+  bool onBelt(const ObjectFace& face) const;
+  void takeFromBelt(ObjectFace face, const Eigen::Vector3d& velocity, double seen_at,
+                    const Eigen::Vector3d& target, double yaw, double window_end, SequenceResult* r);
   void placeOne(int k, Eigen::Vector3d target, double yaw, std::vector<Eigen::Vector3d>* placed,
                 SequenceResult* r, bool* none_left);
   // A target standing on an object seen in the first look (its bottom on that object's top):
@@ -364,6 +412,7 @@ class PickPlaceSequence {
   double above_place_ = 0;                                  // m: this goal's pre-place height
   size_t found_below_ = 0;      // leading entries of *placed_ not put down by this goal (onto_cube's)
   bool support_check_ = false;  // the goal's one target may stand on an object (onSupport)
+  std::optional<Eigen::Isometry3d> home_tool_;  // where a place ends instead of q_ob (the belt's watch)
 };
 
 }  // namespace vpp_task

@@ -26,6 +26,12 @@ class ConstantVelocityFilter {
   explicit ConstantVelocityFilter(const MotionFilterParams& p = {}) : p_(p) {}
 
   void reset() { measurements_ = 0; }
+  // A first measurement `z` at `t` with a known velocity `v` (its standard deviation `v_sigma`).
+  void start(double t, const Vector& z, const Vector& v, double v_sigma) {
+    x_ = z, v_ = v, t_ = t;
+    for (auto& c : cov_) c = {p_.measurement_noise * p_.measurement_noise, 0, v_sigma * v_sigma};
+    measurements_ = 1;
+  }
   int measurements() const { return measurements_; }
   double lastTime() const { return t_; }
 

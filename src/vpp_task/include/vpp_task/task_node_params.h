@@ -56,6 +56,21 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
            integer("max_waiting_goals", 8, 1, 1000, "",
                    "goals taken to wait, in arrival order, while one runs (more are refused); at least 1, "
                    "the place every goal passes through"),
+           flag("conveyor", false,
+                "scene.yaml's conveyor is in the cell: its belt is an obstacle, and from_conveyor goals take "
+                "cubes off it"),
+           text("belt_encoder", "conveyor/joint_states",
+                "sensor_msgs/JointState of the belt's encoder (empty: no encoder, the motion from the frames "
+                "alone)"),
+           text("belt_joint", "conveyor_belt_joint",
+                "the belt's joint on belt_encoder (position m, velocity m/s)"),
+           number("conveyor_meet_lead", 1.6, 0.2, 10, "s",
+                  "from the look at a cube on the belt to the arm above it (the planning and the move)"),
+           number(
+               "conveyor_window_end", 1.05, 0.1, 5, "m",
+               "along the belt from its upstream end: a cube the fingers have not closed on by then is let "
+               "go"),
+           number("conveyor_descent_speed", 0.25, 0.02, 1, "m/s", "the descent onto a cube on the move"),
            text("put_down", "origin",
                 "where an object still in the fingers after a failed goal or a restart goes: origin "
                 "(back where it was picked) or a scene.yaml place"),

@@ -80,6 +80,27 @@ bool GripperClient::grip(double opening, const std::string& what) {
   return stalled_;
 }
 
+void GripperClient::startClose(double opening, const std::string& what) {
+  stalled_ = false;
+  on_hold_(-1);
+  send(opening);
+  closing_to_ = opening;
+  ROS_DEBUG("task: %s: closing to %.1f mm, polled", what.c_str(), opening * 1e3);
+}
+
+bool GripperClient::closeDone(bool* holding) {
+  if (closing_to_ < 0 || !client_.getState().isDone()) return false;
+  const double opening = closing_to_;
+  closing_to_ = -1;
+  const auto result = client_.getResult();
+  stalled_ = client_.getState() == actionlib::SimpleClientGoalState::SUCCEEDED && result && result->stalled &&
+             result->position > opening;
+  if (stalled_) held_gap_ = result->position;
+  on_hold_(stalled_ ? held_gap_ : -1);
+  *holding = stalled_;
+  return true;
+}
+
 bool GripperClient::holding() {
   if (!stalled_) return false;
   joints_.awaitRestingFingers();

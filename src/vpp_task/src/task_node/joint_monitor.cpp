@@ -39,6 +39,10 @@ void JointMonitor::onJoints(const sensor_msgs::JointState::ConstPtr& m) {
   if (found == 7) {  // else a gripper driver's own joint state
     joints_ = q;
     joints_stamp_ = m->header.stamp;
+    if (!history_.empty() && m->header.stamp < history_.back().first) history_.clear();  // a clock rewound
+    history_.emplace_back(m->header.stamp, q);
+    while (!history_.empty() && (m->header.stamp - history_.front().first).toSec() > kHistory)
+      history_.pop_front();
     have_joints_ = true;
     // Two states in a row: one alone may be a stopping arm's swing turning back.
     arm_at_rest_ = at_rest && last_state_at_rest_;
@@ -46,6 +50,22 @@ void JointMonitor::onJoints(const sensor_msgs::JointState::ConstPtr& m) {
     ++joint_messages_;
   }
   cv_.notify_all();
+}
+
+vpp_motion::ArmVector JointMonitor::jointsAt(const ros::Time& stamp) {
+  std::lock_guard<std::mutex> l(mutex_);
+  if (history_.empty()) return joints_;
+  if (stamp <= history_.front().first) return history_.front().second;
+  for (size_t k = 1; k < history_.size(); ++k) {
+    const auto& [t1, q1] = history_[k];
+    if (stamp > t1) continue;
+    const auto& [t0, q0] = history_[k - 1];
+    const double span = (t1 - t0).toSec(), a = span > 0 ? (stamp - t0).toSec() / span : 1.0;
+    vpp_motion::ArmVector q;
+    for (int j = 0; j < 7; ++j) q[j] = q0[j] + a * (q1[j] - q0[j]);
+    return q;
+  }
+  return history_.back().second;
 }
 
 bool JointMonitor::fresh() const {

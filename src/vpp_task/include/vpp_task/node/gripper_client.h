@@ -37,6 +37,10 @@ class GripperClient {
   // Opens to `opening`, returning once the fingers are measured `clear_by` wider than where
   // they stalled on the object (or the goal ended); the goal runs on.
   void release(double opening, double clear_by, const std::string& what);
+  // A close that is polled for rather than waited for (a grasp on the move), and whether it
+  // has ended: then `holding`, whether the fingers stalled on something short of `opening`.
+  void startClose(double opening, const std::string& what);
+  bool closeDone(bool* holding);
   // The last close stalled and the fingers, at rest, are still near that gap.
   bool holding();
   // The last close stalled (an object is watched for in transit).
@@ -60,8 +64,9 @@ class GripperClient {
   std::mutex mutex_;  // goal_
   double goal_ = 0;   // m: the last goal's opening
   bool sent_ = false;
-  bool stalled_ = false;  // the last close stalled on something
-  double held_gap_ = 0;   // m, where
+  bool stalled_ = false;    // the last close stalled on something
+  double held_gap_ = 0;     // m, where
+  double closing_to_ = -1;  // m: the polled close's opening (-1: none running)
 };
 
 }  // namespace vpp_task_node

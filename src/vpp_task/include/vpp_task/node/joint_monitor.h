@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <deque>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -25,6 +26,9 @@ class JointMonitor {
 
   // The latest arm joints; throws TaskFailure (kNotReady) before the first.
   vpp_motion::ArmVector joints();
+  // The arm at `stamp` (a camera frame's), interpolated between the joint states around it
+  // over the last kHistory; the oldest or the latest kept outside them.
+  vpp_motion::ArmVector jointsAt(const ros::Time& stamp);
   // The finger gap (m) from a fresh reading; throws TaskFailure (kNotReady) without one.
   double fingerGap();
   // The gap when the reading is fresh.
@@ -59,7 +63,9 @@ class JointMonitor {
   std::condition_variable cv_;
   vpp_motion::ArmVector joints_{};
   bool have_joints_ = false, arm_at_rest_ = false, fingers_at_rest_ = false, last_state_at_rest_ = false;
-  ros::Time joints_stamp_;  // the latest arm joint state's
+  ros::Time joints_stamp_;                 // the latest arm joint state's
+  static constexpr double kHistory = 1.0;  // s of joint states kept for jointsAt
+  std::deque<std::pair<ros::Time, vpp_motion::ArmVector>> history_;
   uint64_t joint_messages_ = 0, finger_messages_ = 0;
   double finger_gap_ = 0;
   ros::WallTime finger_received_;
