@@ -170,6 +170,31 @@ TEST_F(ConveyorCell, TheFeederDropsCubesThatFallIntoTheTray) {
   EXPECT_TRUE(sim_->cubePoses().empty());
 }
 
+// Eighteen cubes 7 cm apart on the belt (more contacts than MuJoCo's default list holds):
+// every one carried to the tray, none through the belt.
+TEST_F(ConveyorCell, AFullBeltOfCubesStaysOnIt) {
+  const auto& c = sim_->scene().scene.conveyor;
+  sim_->setFeeder(true, 5, 0.07, 0.0);
+  sim_->setConveyorSpeed(0.3);
+  sim_->runConveyor(true);
+  double lowest = 1;
+  size_t most = 0;
+  for (int k = 0; k < 60; ++k) {
+    vpp_sim_test::runFor(sim_, 0.1);
+    const auto poses = sim_->cubePoses();
+    most = std::max(most, poses.size());
+    for (const auto& p : poses) {
+      const Eigen::Vector3d in = c.pose.inverse() * p.position;
+      if (std::abs(in.x()) < c.length / 2 - 0.03) lowest = std::min(lowest, in.z());
+    }
+  }
+  EXPECT_GE(most, 17u);
+  EXPECT_EQ(sim_->conveyorCounts().feed_skipped, 0);
+  EXPECT_NEAR(lowest, sim_->scene().cube.edge / 2, 0.002) << "a cube sank into the belt";
+  EXPECT_EQ(sim_->data()->warning[mjWARN_CONTACTFULL].number, 0);
+  EXPECT_EQ(sim_->data()->warning[mjWARN_CNSTRFULL].number, 0);
+}
+
 TEST(ConveyorScene, IsInTheSceneOnlyWhenAskedFor) {
   const auto plain = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR);
   const auto with = vpp_sim::loadSceneInputs(VPP_URDF, VPP_CONFIG_DIR, true);

@@ -18,7 +18,8 @@ MovingTargetEstimate::MovingTargetEstimate(const Eigen::Vector3d& belt_direction
 void MovingTargetEstimate::addBelt(const BeltReading& r) {
   if (use_encoder_ && (belt_.measurements() == 0 || r.stamp > belt_.lastTime()))
     belt_.update(r.stamp, Eigen::Matrix<double, 1, 1>(r.travel));
-  if (pending_seed_ && belt_.measurements() > 0) {
+  // The seed's travel is the belt's then: known once the encoder's velocity is (two readings).
+  if (pending_seed_ && belt_.measurements() > 1) {
     const auto [t, centre] = *pending_seed_;
     pending_seed_.reset();
     addSighting(t, centre);
@@ -33,7 +34,7 @@ void MovingTargetEstimate::seed(double t, const Eigen::Vector3d& centre, const E
     seeded_ = true;
     return;
   }
-  if (belt_.measurements() > 0)
+  if (belt_.measurements() > 1)
     addSighting(t, centre);
   else
     pending_seed_ = std::make_pair(t, centre);
@@ -160,13 +161,19 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
     // Below the blind height, or once the face has left the view on the way down, the estimate guides.
     if (phase == Phase::kDescend && (h < c.blind_height || k < 0)) phase = Phase::kBlind;
 
+    // On the estimate: the tool to where it closes (raised by h), moving with the object.
+    const Eigen::Isometry3d want = face_now * raised(tool_in_face, h);
+    Eigen::Vector3d vt =
+        v + Eigen::Vector3d(0, 0, rate) + c.position_gain * (want.translation() - tool_now.translation());
+    const Eigen::AngleAxisd turn(want.linear() * tool_now.linear().transpose());
+    Eigen::Vector3d w = c.rotation_gain * turn.angle() * turn.axis();
+
     Twist twist = Twist::Zero();
     ServoReport report;
     report.iteration = r.frames - 1;
     if (phase == Phase::kTrack || phase == Phase::kDescend) {
-      if (k < 0) {  // no frame to servo on: move with the object
-        twist = cameraTwistForTool(camera_now, tool_now, v + Eigen::Vector3d(0, 0, rate),
-                                   Eigen::Vector3d::Zero());
+      if (k < 0) {  // no face to servo on in this frame (not yet, or cut by the border): the estimate's
+        twist = cameraTwistForTool(camera_now, tool_now, vt, w);
       } else {
         IbvsController ibvs(camera, face_points, (raised(tool_in_face, h) * camera_in_tool).inverse(),
                             c.ibvs);
@@ -188,12 +195,6 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
         }
       }
     } else {
-      // On the estimate: the tool to where it closes (raised by h), moving with the object.
-      const Eigen::Isometry3d want = face_now * raised(tool_in_face, h);
-      Eigen::Vector3d vt =
-          v + Eigen::Vector3d(0, 0, rate) + c.position_gain * (want.translation() - tool_now.translation());
-      const Eigen::AngleAxisd turn(want.linear() * tool_now.linear().transpose());
-      Eigen::Vector3d w = c.rotation_gain * turn.angle() * turn.axis();
       if (phase == Phase::kBlind && h <= 0) {
         phase = Phase::kClose;
         ports.startClose(c.close_opening);

@@ -107,6 +107,9 @@ constexpr int kConveyorContype = kContactCubeBox,
               kConveyorConaffinity = kContactCorner | kContactEdge | kContactPart;
 constexpr const char* kConveyorJoint = "conveyor_belt_joint";  // also the encoder's joint name
 constexpr double kConveyorWrap = 0.01;                         // m
+// The scene's contact list and constraint rows (a cube on a surface: 4 to 8 contacts of 4 rows);
+// MuJoCo sizes its stack from the rows, about 5.4 njmax^2 numbers (1500: 97 MB a mjData).
+constexpr int kMaxContacts = 400, kMaxConstraintRows = 1500;
 std::string cubeBodyName(int i);
 std::string cubeJointName(int i);
 std::string armJointName(int i);  // i = 0..6 -> "iiwa_joint_1".."iiwa_joint_7"

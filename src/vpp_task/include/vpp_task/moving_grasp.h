@@ -73,7 +73,9 @@ struct MovingGraspConfig {
   double descent_speed = 0.25;  // m/s
   // m above the close: lower, the images are not used (the face nears the image's border).
   double blind_height = 0.12;
-  double align_px = 4.0;      // IBVS error below which the descent starts (px RMS)
+  // IBVS error below which the descent starts (px RMS; 12 px is 2 to 3 mm from 20 cm): the
+  // descent's last part is on the estimate, whose error is a fraction of that.
+  double align_px = 12.0;
   int align_frames = 2;       // frames in a row within it
   double close_opening = 0;   // m: the fingers' target
   double lift_height = 0.05;  // m, at lift_speed (m/s) while moving with the belt
