@@ -75,6 +75,36 @@ Twist cameraTwistForTool(const Eigen::Isometry3d& camera, const Eigen::Isometry3
   return t;
 }
 
+// The face seen (world) turned by `quarter_turns` * 90 deg about the world's z through its
+// centre (`centre_in_face`, in the face frame).
+Eigen::Isometry3d turned(const Eigen::Isometry3d& face, const Eigen::Vector3d& centre_in_face,
+                         int quarter_turns) {
+  const Eigen::Vector3d c = face * centre_in_face;
+  return Eigen::Translation3d(c) * Eigen::AngleAxisd(quarter_turns * M_PI / 2, Eigen::Vector3d::UnitZ()) *
+         Eigen::Translation3d(-c) * face;
+}
+
+// The quarter turns that bring `seen`'s x axis nearest `expected`'s (both level).
+int quarterTurnsTo(const Eigen::Isometry3d& seen, const Eigen::Isometry3d& expected) {
+  const Eigen::Vector3d a = seen.linear().col(0), b = expected.linear().col(0);
+  const double d = std::remainder(std::atan2(b.y(), b.x()) - std::atan2(a.y(), a.x()), 2 * M_PI);
+  return static_cast<int>(std::lround(d / (M_PI / 2)));
+}
+
+// `corners` reordered to follow `points` as `camera_to_face` projects them.
+Corners matchedCorners(const Corners& corners, const std::array<Eigen::Vector3d, 4>& points,
+                       const Eigen::Isometry3d& camera_to_face, const vpp_world::PinholeIntrinsics& camera) {
+  Corners out = corners;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Vector2d want = vpp_world::project(camera, camera_to_face * points[i]);
+    int best = 0;
+    for (int j = 1; j < 4; ++j)
+      if ((corners[j] - want).norm() < (corners[best] - want).norm()) best = j;
+    out[i] = corners[best];
+  }
+  return out;
+}
+
 Eigen::Isometry3d raised(const Eigen::Isometry3d& tool_in_face, double h) {
   // The face's z points into the object: up is its -z.
   return Eigen::Translation3d(0, 0, -h) * tool_in_face;
@@ -96,6 +126,12 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
   const Eigen::Vector3d dir = c.belt_direction.normalized();
   // The face last seen and its object's centre then (world): the face now is it moved with the estimate.
   Eigen::Isometry3d face_seen = face_world;
+  // The face's centre in its frame (the features are symmetric about it): a sighting whose dot
+  // is read a quarter turn from the look's is turned back, so the wrist does not turn.
+  Eigen::Vector3d face_centre = Eigen::Vector3d::Zero();
+  for (const auto& pt : face_points) face_centre += pt / 4;
+  face_centre.z() = 0;
+  bool turns_known = false;
   Eigen::Vector3d centre_seen = centre_world;
   bool seen_here = false;  // a sighting in this run's frames
   enum class Phase { kTrack, kDescend, kBlind, kClose, kLift } phase = Phase::kTrack;
@@ -130,6 +166,15 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
     if (k >= 0) {
       centre_seen = camera_then * frame.faces[k].cube_centre;
       face_seen = camera_then * frame.poses[k];
+      if (!turns_known) {
+        r.face_quarter_turns = quarterTurnsTo(face_seen, face_world);
+        turns_known = true;
+      }
+      if (r.face_quarter_turns != 0) {
+        face_seen = turned(face_seen, face_centre, r.face_quarter_turns);
+        frame.poses[k] = camera_then.inverse() * face_seen;
+        frame.corners[k] = matchedCorners(frame.corners[k], face_points, frame.poses[k], camera);
+      }
       seen_here = true;
       estimate.addSighting(tf, centre_seen);
       ++r.sightings;
@@ -163,8 +208,9 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
 
     // On the estimate: the tool to where it closes (raised by h), moving with the object.
     const Eigen::Isometry3d want = face_now * raised(tool_in_face, h);
-    Eigen::Vector3d vt =
-        v + Eigen::Vector3d(0, 0, rate) + c.position_gain * (want.translation() - tool_now.translation());
+    Eigen::Vector3d correction = c.position_gain * (want.translation() - tool_now.translation());
+    if (correction.norm() > c.max_correction) correction *= c.max_correction / correction.norm();
+    Eigen::Vector3d vt = v + Eigen::Vector3d(0, 0, rate) + correction;
     const Eigen::AngleAxisd turn(want.linear() * tool_now.linear().transpose());
     Eigen::Vector3d w = c.rotation_gain * turn.angle() * turn.axis();
 

@@ -59,6 +59,7 @@ void PickPlaceSequence::conveyorObjects(const SequenceGoal& goal, SequenceResult
   const Eigen::Vector3d dir = belt.direction();
   const double window_end = belt.surfacePoint(cc.window_end).dot(dir);
   home_tool_ = toolDownAt(belt.surfacePoint(cc.watch_at, 0, cc.watch_height), dir);
+  meet_lead_ = cc.meet_lead;
   struct Reset {
     std::optional<Eigen::Isometry3d>& home;
     ~Reset() { home.reset(); }
@@ -182,7 +183,9 @@ void PickPlaceSequence::takeFromBelt(ObjectFace face, const Eigen::Vector3d& vel
   last_seen_ = face.centre();
   const PlaceGeometry place_geometry = placeGeometry(target, yaw, face);
   // Where the arm meets it: where it will be after the lead, and a little beyond.
-  const double lead = cc.meet_lead + (ports_.now() - seen_at);
+  // The lead: the configured one until a meet has been timed, then the last ones'.
+  if (!(meet_lead_ > 0)) meet_lead_ = cc.meet_lead;
+  const double lead = meet_lead_ + (ports_.now() - seen_at);
   ObjectFace meet = face;
   meet.pose = Eigen::Translation3d(velocity * lead + cc.meet_ahead * dir) * face.pose;
   if (meet.centre().dot(dir) > window_end)
@@ -199,8 +202,10 @@ void PickPlaceSequence::takeFromBelt(ObjectFace face, const Eigen::Vector3d& vel
   ports_.feedback("plan_pregrasp",
                   format("ahead of the cube, %.0f cm above where it closes", cc.grasp.track_height * 100));
   if (opening_ < config_.open - 1e-6) ports_.startGrip(opening_, "open to the cube's width");
+  const double move_from = ports_.now();
   try {
     ports_.moveTool(backOff(close, cc.grasp.track_height), 0, "meet the cube");
+    meet_lead_ = 0.5 * meet_lead_ + 0.5 * (ports_.now() - move_from);
   } catch (const ArmFailure&) {
     throw;
   } catch (const TaskFailure& f) {
@@ -225,6 +230,18 @@ void PickPlaceSequence::takeFromBelt(ObjectFace face, const Eigen::Vector3d& vel
     const Outcome o =
         g.status == MovingGraspResult::Status::kLeftWindow ? Outcome::kLetGo : Outcome::kGraspFailed;
     throw LetGo(std::string(statusName(g.status)) + ": " + g.message, o);
+  }
+  if (g.face_quarter_turns != 0) {
+    // The frames read the dot a quarter turn from the look: the object lies so in the fingers.
+    const Eigen::Vector3d c = meet.centre();
+    const Eigen::Isometry3d as_seen =
+        Eigen::Translation3d(c) *
+        Eigen::AngleAxisd(-g.face_quarter_turns * M_PI / 2, Eigen::Vector3d::UnitZ()) *
+        Eigen::Translation3d(-c) * meet.pose;
+    held.pose = close.inverse() * as_seen;
+    ports_.closingOn(HeldObject{held, picked_, grasp_width_});
+    ports_.feedback("grasp", format("the close look read the dot %.0f quarter turns from the first",
+                                    g.face_quarter_turns));
   }
   last_seen_ = g.estimate_at_close;
   transit_from_ = tool_.tipPose(ports_.joints()).translation();

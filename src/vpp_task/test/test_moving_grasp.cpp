@@ -174,8 +174,10 @@ TEST(MovingGrasp, TheBeltStoppingMidDescentStillEndsInAGrasp) {
     w.startAbove(0.20, Eigen::Vector3d::Zero());
     vpp_task::MovingGraspConfig c;
     c.use_encoder = encoder;
-    // The descent starts 0.8 s in (the run above); from the images the belt stops while tracking.
-    w.stop_at = encoder ? 1.0 : 0.3;
+    // With the encoder the belt stops after the descent began; from the images it stops while
+    // the arm tracks, which holds the descent off (a strict alignment) until the filter follows.
+    w.stop_at = 0.3;
+    if (!encoder) c.align_px = 4;
     const auto r = w.run(c);
     const Eigen::Vector3d off = r.tool_at_close - w.graspPoint(r.closed_at);
     std::printf("%s: descent at %.2f s, closed at %.2f s, %.2f mm off\n", encoder ? "encoder" : "images",

@@ -80,8 +80,9 @@ struct MovingGraspConfig {
   double close_opening = 0;   // m: the fingers' target
   double lift_height = 0.05;  // m, at lift_speed (m/s) while moving with the belt
   double lift_speed = 0.2;
-  double position_gain = 8.0;  // 1/s: the blind part's correction of the tool's place
-  double rotation_gain = 3.0;  // 1/s
+  double position_gain = 8.0;   // 1/s: the blind part's correction of the tool's place
+  double rotation_gain = 3.0;   // 1/s
+  double max_correction = 0.3;  // m/s: the estimate's correction of the tool's place, at most
   // The object is let go when its predicted centre's coordinate along belt_direction passes
   // window_end (world, m) before the fingers close.
   double window_end = 1e9;
@@ -109,8 +110,11 @@ struct MovingGraspResult {
   double align_rms_px = -1;  // the last IBVS error before the descent went blind
   double frame_age = 0;      // s: mean of now - a frame's stamp when it arrived
   double frame_period = 0;   // s: mean between frames
-  double descent_at = -1;    // s: when the descent began
-  double closed_at = -1;     // s: when the fingers were told to close
+  // The frames read the face's dot this many quarter turns (about the world's z) from the
+  // look's: the object lies turned so from where the look said (the tool_in_face grasp kept).
+  int face_quarter_turns = 0;
+  double descent_at = -1;  // s: when the descent began
+  double closed_at = -1;   // s: when the fingers were told to close
   // World, at the close: the estimated centre of the object and the tool (evaluation compares
   // them with ground truth).
   Eigen::Vector3d estimate_at_close = Eigen::Vector3d::Zero(), tool_at_close = Eigen::Vector3d::Zero();

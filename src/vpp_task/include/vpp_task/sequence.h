@@ -171,8 +171,9 @@ struct ConveyorConfig {
   // above the belt (higher or farther out, the iiwa 14 does not reach it pointing down).
   double watch_at = 0.50, watch_height = 0.25;
   double window_end = 1.05;  // m: an object the fingers have not closed on by then is let go
-  // s from a look to the arm above the object (the planning and the move), and m it arrives
-  // ahead (downstream) of it.
+  // s from a look to the arm above the object (the planning and the move: the first meet's; each
+  // next one takes the mean of this and the last measured), and m it arrives ahead
+  // (downstream) of it.
   double meet_lead = 1.6, meet_ahead = 0.03;
   double wait = 20;         // s: the longest wait for an object to come into view
   int max_misses = 5;       // objects let go in a row before the goal gives up (kLetGo)
@@ -413,6 +414,7 @@ class PickPlaceSequence {
   size_t found_below_ = 0;      // leading entries of *placed_ not put down by this goal (onto_cube's)
   bool support_check_ = false;  // the goal's one target may stand on an object (onSupport)
   std::optional<Eigen::Isometry3d> home_tool_;  // where a place ends instead of q_ob (the belt's watch)
+  double meet_lead_ = 0;  // s: from a look to the arm above the object, as the last meets took
 };
 
 }  // namespace vpp_task
