@@ -24,6 +24,9 @@
   <arg name="conveyor_speed" default="" doc="robot:=sim: the belt's speed, m/s (empty: scene.yaml's)"/>
   <arg name="feed_gap" default="" doc="robot:=sim: m of belt travel between the feeder's drops (empty: scene.yaml's)"/>
   <arg name="feeder" default="" doc="robot:=sim: false, no drops (empty: on)"/>
+  <arg name="feed_seed" default="" doc="robot:=sim: the feeder's draws (empty: the node's default)"/>
+  <arg name="feed_count" default="" doc="robot:=sim: the feeder's drops after each reset, at most (empty: no limit)"/>
+  <arg name="conveyor_wait" default="" doc="s a from_conveyor goal waits for a cube to come into view (empty: the task's default)"/>
   <arg name="belt_encoder" default="conveyor/joint_states" doc="the belt's encoder, sensor_msgs/JointState (empty: the motion from the frames alone)"/>
   <arg name="pose_method" default="" doc="visp, posit, posit_baseline or ippe (empty: perception's default)"/>
   <arg name="record" default="false" doc="record a bag of the run"/>
@@ -47,6 +50,8 @@
     <arg name="conveyor_speed" value="$(arg conveyor_speed)"/>
     <arg name="feed_gap" value="$(arg feed_gap)"/>
     <arg name="feeder" value="$(arg feeder)"/>
+    <arg name="feed_seed" value="$(arg feed_seed)"/>
+    <arg name="feed_count" value="$(arg feed_count)"/>
   </include>
   <group unless="$(arg sim)">
     <param name="robot_description" command="rosrun vpp_world camera_mount_urdf $(arg urdf) $(arg camera_mount)"/>
@@ -77,6 +82,7 @@
     <param name="camera_mount" value="$(arg camera_mount)"/>
     <param name="conveyor" value="$(arg conveyor)"/>
     <param name="belt_encoder" value="$(arg belt_encoder)"/>
+    <param if="$(eval arg('conveyor_wait') != '')" name="conveyor_wait" value="$(arg conveyor_wait)"/>
     <remap from="joint_states" to="$(arg joint_states)"/>
     <remap from="camera/camera_info" to="$(arg camera)/camera_info"/>
   </node>

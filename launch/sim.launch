@@ -21,6 +21,7 @@
   <arg name="feed_gap" default="" doc="m of belt travel between drops (empty: scene.yaml's)"/>
   <arg name="feed_gap_jitter" default="" doc="m: each gap uniform within +- this (empty: scene.yaml's)"/>
   <arg name="feed_seed" default="" doc="the feeder's draws (empty: the node's default)"/>
+  <arg name="feed_count" default="" doc="drops after each reset, at most (empty: no limit)"/>
   <arg name="camera_mount" default="" doc="hand-eye calibration file: robot_description (and so tf) carries its camera mount (empty: the URDF's)"/>
   <arg name="urdf" default="$(find vision_pick_place)/urdf/iiwa14_2f85.urdf"/>
   <arg name="config_dir" default="$(find vision_pick_place)/config"/>
@@ -48,6 +49,7 @@
     <param if="$(eval arg('feed_gap') != '')" name="feed_gap" value="$(arg feed_gap)"/>
     <param if="$(eval arg('feed_gap_jitter') != '')" name="feed_gap_jitter" value="$(arg feed_gap_jitter)"/>
     <param if="$(eval arg('feed_seed') != '')" name="feed_seed" value="$(arg feed_seed)"/>
+    <param if="$(eval arg('feed_count') != '')" name="feed_count" value="$(arg feed_count)"/>
   </node>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">

@@ -21,7 +21,8 @@ void ConveyorDrive::advance(double dt) {
 
 void ConveyorFeeder::reset(uint32_t seed) {
   rng_.seed(seed);
-  next_ = 0;  // the first drop as soon as the belt runs
+  next_ = 0;
+  drops_ = 0;  // the first drop as soon as the belt runs
 }
 
 double ConveyorFeeder::drawGap() {
@@ -30,7 +31,8 @@ double ConveyorFeeder::drawGap() {
 }
 
 std::optional<FeedDrop> ConveyorFeeder::due(double position) {
-  if (position < next_) return std::nullopt;
+  if (position < next_ || (max_drops_ > 0 && drops_ >= max_drops_)) return std::nullopt;
+  ++drops_;
   FeedDrop d;
   std::uniform_real_distribution<double> u(0, 1);
   const double total = spec_.marked_weight + spec_.tagged_weight + spec_.box_weight;

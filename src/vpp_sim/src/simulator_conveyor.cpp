@@ -23,11 +23,12 @@ void Simulator::resetConveyor() {
   conveyor_counts_ = ConveyorCounts{};
 }
 
-void Simulator::setFeeder(bool on, uint32_t seed, double gap, double gap_jitter) {
+void Simulator::setFeeder(bool on, uint32_t seed, double gap, double gap_jitter, int64_t max_drops) {
   feeding_ = on;
   feed_seed_ = seed;
   feeder_.reset(seed);
   feeder_.setGap(gap, gap_jitter);
+  feeder_.setMaxDrops(max_drops);
 }
 
 void Simulator::driveConveyor() {

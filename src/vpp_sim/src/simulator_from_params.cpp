@@ -44,7 +44,8 @@ std::unique_ptr<Simulator> makeSimulator(vpp_ros::ParamReader& params) {
     sim->setConveyorSpeed(speed >= 0 ? speed : c.speed);
     const double g = gap > 0 ? gap : c.gap, j = jitter >= 0 ? jitter : c.gap_jitter;
     if (j >= g) throw vpp_world::ConfigError("~feed_gap_jitter must be less than the gap");
-    sim->setFeeder(params.flag("feeder"), static_cast<uint32_t>(params.integer("feed_seed")), g, j);
+    sim->setFeeder(params.flag("feeder"), static_cast<uint32_t>(params.integer("feed_seed")), g, j,
+                   params.integer("feed_count"));
     ROS_INFO("sim: a conveyor at %.3f m/s, %s", sim->conveyor().setSpeed(),
              sim->feeding() ? ("fed every " + std::to_string(g) + " m +- " + std::to_string(j)).c_str()
                             : "no feeder");

@@ -197,9 +197,19 @@ MovingGraspResult runMovingGrasp(MovingGraspPorts& ports, const vpp_motion::Kine
 
     double h = c.track_height, rate = 0;  // the tool's height above its close, and its rate (m/s)
     if (phase == Phase::kDescend || phase == Phase::kBlind) {
-      h = std::max(0.0, c.track_height - c.descent_speed * (now - descent_start));
+      // At descent_speed, then braking evenly over the last slow_zone to rest at the close.
+      const double v0 = c.descent_speed, z = std::min(c.slow_zone, c.track_height);
+      const double brake = v0 * v0 / (2 * z), t_slow = (c.track_height - z) / v0, t = now - descent_start;
+      if (t < t_slow) {
+        h = c.track_height - v0 * t;
+        rate = -v0;
+      } else {
+        const double u = std::min(t - t_slow, v0 / brake);
+        h = std::max(0.0, z - v0 * u + 0.5 * brake * u * u);
+        rate = -(v0 - brake * u);
+      }
       // Held until the next frame: no further down than the close by then.
-      rate = -std::min(c.descent_speed, h / std::max(frame_period, 1e-3));
+      rate = -std::min(-rate, h / std::max(frame_period, 1e-3));
     } else if (phase != Phase::kTrack) {
       h = 0;
     }

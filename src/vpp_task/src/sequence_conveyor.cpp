@@ -60,6 +60,7 @@ void PickPlaceSequence::conveyorObjects(const SequenceGoal& goal, SequenceResult
   const double window_end = belt.surfacePoint(cc.window_end).dot(dir);
   home_tool_ = toolDownAt(belt.surfacePoint(cc.watch_at, 0, cc.watch_height), dir);
   meet_lead_ = cc.meet_lead;
+  too_late_.clear();
   struct Reset {
     std::optional<Eigen::Isometry3d>& home;
     ~Reset() { home.reset(); }
@@ -77,7 +78,7 @@ void PickPlaceSequence::conveyorObjects(const SequenceGoal& goal, SequenceResult
     Eigen::Vector3d velocity;
     double seen_at = 0;
     ports_.feedback("detect", label + ": waiting for a cube on the belt");
-    if (!nextOnBelt(window_end, &face, &velocity, &seen_at))
+    if (!nextOnBelt(window_end, &face, &velocity, &seen_at, r))
       throw NoObjectSeen(format("from_conveyor: no cube came along the belt in %.0f s", cc.wait) +
                          format(" (%.0f placed)", placed));
     ++tried;
@@ -117,7 +118,7 @@ void PickPlaceSequence::conveyorObjects(const SequenceGoal& goal, SequenceResult
 }
 
 bool PickPlaceSequence::nextOnBelt(double window_end, ObjectFace* face, Eigen::Vector3d* velocity,
-                                   double* seen_at) {
+                                   double* seen_at, SequenceResult* r) {
   const ConveyorConfig& cc = config_.conveyor;
   const MovingGraspConfig& g = cc.grasp;
   const Eigen::Vector3d dir = config_.scene.conveyor.direction();
@@ -162,7 +163,20 @@ bool PickPlaceSequence::nextOnBelt(double window_end, ObjectFace* face, Eigen::V
       const ObjectFace top = topFace(f);
       if (-top.pose.linear().col(2).z() < config_.top_face_min_cos || !onBelt(f)) continue;
       const double s = f.centre().dot(dir) + v.norm() * (ports_.now() - t);
-      if (s < late && (!best || f.centre().dot(dir) > best->centre().dot(dir))) best = &f;
+      if (s < late) {
+        if (!best || f.centre().dot(dir) > best->centre().dot(dir)) best = &f;
+        continue;
+      }
+      // Too late to meet: let go, and said once.
+      bool said = false;
+      for (const auto& [at, p] : too_late_) said = said || (p + v * (t - at) - f.centre()).norm() < 0.03;
+      if (said) continue;
+      too_late_.emplace_back(t, f.centre());
+      const std::string why = format("a cube %.0f cm before the window's end, too late to meet: let go",
+                                     (window_end - f.centre().dot(dir)) * 100);
+      r->cube_outcomes.push_back(Outcome::kLetGo);
+      r->cube_messages.push_back("cube seen late: " + why);
+      ports_.feedback("conveyor", why);
     }
     if (!best) continue;
     *face = *best;

@@ -101,6 +101,7 @@ class TaskNode : public vpp_task::TaskPorts {
     sc.conveyor.meet_lead = params.number("conveyor_meet_lead");
     sc.conveyor.window_end = params.number("conveyor_window_end");
     sc.conveyor.grasp.descent_speed = params.number("conveyor_descent_speed");
+    sc.conveyor.wait = params.number("conveyor_wait");
     if (scene_.conveyor.enabled)
       ROS_INFO(
           "task: a conveyor in the cell; a cube's motion from %s",

@@ -51,6 +51,7 @@ class ConveyorFeeder {
   // The draws from `seed`, the first drop due at once; the gap kept.
   void reset(uint32_t seed);
   void setGap(double gap, double jitter) { gap_ = gap, jitter_ = jitter; }
+  void setMaxDrops(int64_t drops) { max_drops_ = drops; }  // after a reset (0: no limit)
   // The drop due at belt travel `position` (at most one a call), if any.
   std::optional<FeedDrop> due(double position);
   double nextDropAt() const { return next_; }  // m of belt travel
@@ -60,6 +61,7 @@ class ConveyorFeeder {
   vpp_world::ConveyorSpec spec_;
   std::mt19937 rng_;
   double gap_ = 0, jitter_ = 0, next_ = 0;
+  int64_t max_drops_ = 0, drops_ = 0;
 };
 
 }  // namespace vpp_sim

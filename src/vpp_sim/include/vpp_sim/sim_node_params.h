@@ -38,6 +38,7 @@ inline std::vector<vpp_ros::ParamSpec> simNodeParams() {
            number("feed_gap", -1, -1, 5, "m", "belt travel between drops (-1: scene.yaml's)"),
            number("feed_gap_jitter", -1, -1, 5, "m", "each gap uniform within +- this (-1: scene.yaml's)"),
            integer("feed_seed", 1, 0, 1000000, "", "the feeder's kinds, places and yaws are drawn from it"),
+           integer("feed_count", 0, 0, 1000000, "", "drops after each reset, at most (0: no limit)"),
            text("camera_mount_error", "",
                 "'tx ty tz roll pitch yaw' (mm, deg): the simulated camera this far from the URDF's mount, "
                 "in its optical frame, seen by no other node (empty: sim.yaml's camera_mount_error)"),

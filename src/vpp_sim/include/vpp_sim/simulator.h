@@ -155,7 +155,7 @@ class Simulator {
   void runConveyor(bool on) { belt_.run(on); }
   void setConveyorSpeed(double speed) { belt_.setSpeed(speed); }
   const ConveyorDrive& conveyor() const { return belt_; }
-  void setFeeder(bool on, uint32_t seed, double gap, double gap_jitter);
+  void setFeeder(bool on, uint32_t seed, double gap, double gap_jitter, int64_t max_drops = 0);
   bool feeding() const { return feeding_; }
   const ConveyorCounts& conveyorCounts() const { return conveyor_counts_; }
 

@@ -71,6 +71,7 @@ struct MovingGraspConfig {
   // tool's axis: from 12 cm the face is at the image's border, from 20 cm well inside.
   double track_height = 0.20;
   double descent_speed = 0.25;  // m/s
+  double slow_zone = 0.03;      // m above the close where the descent brakes evenly to rest
   // m above the close: lower, the images are not used (the face nears the image's border).
   double blind_height = 0.12;
   // IBVS error below which the descent starts (px RMS; 12 px is 2 to 3 mm from 20 cm): the

@@ -300,7 +300,8 @@ class PickPlaceSequence {
   void conveyorObjects(const SequenceGoal& goal, SequenceResult* r);
   // The next object coming along the belt that can still be met before `window_end` (world,
   // along the travel), its velocity and when it was seen; false when none came in time.
-  bool nextOnBelt(double window_end, ObjectFace* face, Eigen::Vector3d* velocity, double* seen_at);
+  bool nextOnBelt(double window_end, ObjectFace* face, Eigen::Vector3d* velocity, double* seen_at,
+                  SequenceResult* r);
   // The object lies on the belt (its centre over it, its bottom on it, within 1 cm).
   bool onBelt(const ObjectFace& face) const;
   void takeFromBelt(ObjectFace face, const Eigen::Vector3d& velocity, double seen_at,
@@ -415,6 +416,7 @@ class PickPlaceSequence {
   bool support_check_ = false;  // the goal's one target may stand on an object (onSupport)
   std::optional<Eigen::Isometry3d> home_tool_;  // where a place ends instead of q_ob (the belt's watch)
   double meet_lead_ = 0;  // s: from a look to the arm above the object, as the last meets took
+  std::vector<std::pair<double, Eigen::Vector3d>> too_late_;  // objects let go unmet: when, where seen
 };
 
 }  // namespace vpp_task

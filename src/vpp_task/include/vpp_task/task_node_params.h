@@ -71,6 +71,9 @@ inline std::vector<vpp_ros::ParamSpec> taskNodeParams() {
                "along the belt from its upstream end: a cube the fingers have not closed on by then is let "
                "go"),
            number("conveyor_descent_speed", 0.25, 0.02, 1, "m/s", "the descent onto a cube on the move"),
+           number("conveyor_wait", 20, 0.5, 3600, "s",
+                  "a from_conveyor goal ends (NO_OBJECT_SEEN) when no cube it can meet comes into view this "
+                  "long"),
            text("put_down", "origin",
                 "where an object still in the fingers after a failed goal or a restart goes: origin "
                 "(back where it was picked) or a scene.yaml place"),
