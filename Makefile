@@ -10,7 +10,7 @@ CATKIN_ARGS := -DCMAKE_BUILD_TYPE=Release -DPYTHON_EXECUTABLE=/usr/bin/python3 -
 DEVEL := source $(WS)/devel/setup.bash
 RESULTS := $(ROOT)/results
 
-.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-parts bench-mixed bench-perception bench-plan bench-collision bench-task bench-clutter bench-soak bench-chaos bench-handeye handeye calibrate format clean
+.PHONY: all deps build install lint test fuzz demo viz readme-figures param-docs part-models bench-sim bench-pose bench-part-pose bench-parts bench-mixed bench-perception bench-plan bench-collision bench-task bench-clutter bench-conveyor bench-soak bench-chaos bench-handeye handeye calibrate format clean
 
 all: build
 
@@ -190,6 +190,16 @@ bench-clutter: build
 	@mkdir -p $(RESULTS)/bench/clutter
 	@$(DEVEL) && /usr/bin/python3 scripts/bench_clutter.py --scenes $(SCENES) --seed $(SEED) \
 	  --touching $(TOUCHING) --towers $(TOWERS) --out $(RESULTS)/bench/clutter
+
+# Conveyor: per belt speed, CUBES cubes fed GAP m apart and taken off the moving belt into a row
+# on the table (each speed a cell of its own, JOBS at a time); results/bench/conveyor.
+SPEEDS ?= 0.05,0.1,0.2,0.3
+CUBES ?= 8
+GAP ?= 0.8
+bench-conveyor: build
+	@mkdir -p $(RESULTS)/bench/conveyor
+	@$(DEVEL) && /usr/bin/python3 scripts/bench_conveyor.py --speeds $(SPEEDS) --cubes $(CUBES) --gap $(GAP) \
+	  --seed $(SEED) --jobs $(JOBS) --out $(RESULTS)/bench/conveyor
 
 # Soak: one cell places SOAK_CUBES cubes in succession (a fresh one spawned each time)
 # while every node's memory is sampled; results/bench/soak/summary.json.

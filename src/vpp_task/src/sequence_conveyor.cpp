@@ -80,7 +80,8 @@ void PickPlaceSequence::conveyorObjects(const SequenceGoal& goal, SequenceResult
     ports_.feedback("detect", label + ": waiting for a cube on the belt");
     if (!nextOnBelt(window_end, &face, &velocity, &seen_at, r))
       throw NoObjectSeen(format("from_conveyor: no cube came along the belt in %.0f s", cc.wait) +
-                         format(" (%.0f placed)", placed));
+                         format(" (%.0f placed)", placed) +
+                         (cc.use_encoder && !ports_.belt() ? "; the belt's encoder is silent" : ""));
     ++tried;
     const Eigen::Vector3d target = goal.target + placed * goal.row_step;
     Outcome outcome = Outcome::kSucceeded;
