@@ -61,13 +61,14 @@ void PickPlaceSequence::conveyorObjects(const SequenceGoal& goal, SequenceResult
   home_tool_ = toolDownAt(belt.surfacePoint(cc.watch_at, 0, cc.watch_height), dir);
   meet_lead_ = cc.meet_lead;
   too_late_.clear();
+  std::vector<Eigen::Vector3d> put;  // the targets filled: verify's neighbours
   struct Reset {
     std::optional<Eigen::Isometry3d>& home;
-    ~Reset() { home.reset(); }
-  } reset{home_tool_};
+    const std::vector<Eigen::Vector3d>*& placed;
+    ~Reset() { home.reset(), placed = nullptr; }
+  } reset{home_tool_, placed_};
   ports_.setObstacles({});  // what lies on the belt moves: no obstacle stays where it was seen
   int placed = 0, in_a_row = 0, tried = 0;
-  std::vector<Eigen::Vector3d> put;
   placed_ = &put;
   while (placed < count) {
     const std::string label = "cube " + std::to_string(tried + 1);
