@@ -63,6 +63,22 @@ Eigen::Vector3d MovingTargetEstimate::velocity() const {
   return use_encoder_ ? Eigen::Vector3d(belt_.velocity()[0] * direction_) : target_.velocity();
 }
 
+const char* movingGraspStatusName(MovingGraspResult::Status status) {
+  switch (status) {
+    case MovingGraspResult::Status::kHeld:
+      return "held";
+    case MovingGraspResult::Status::kClosedOnNothing:
+      return "closed_on_nothing";
+    case MovingGraspResult::Status::kLeftWindow:
+      return "left_window";
+    case MovingGraspResult::Status::kLost:
+      return "lost";
+    case MovingGraspResult::Status::kTimedOut:
+      break;
+  }
+  return "timed_out";
+}
+
 namespace {
 
 // The camera's twist (its frame) that moves the tool point at `v` (world) while turning at

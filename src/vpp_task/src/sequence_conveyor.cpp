@@ -21,22 +21,6 @@ Eigen::Isometry3d toolDownAt(const Eigen::Vector3d& point, const Eigen::Vector3d
   return t;
 }
 
-const char* statusName(MovingGraspResult::Status s) {
-  switch (s) {
-    case MovingGraspResult::Status::kHeld:
-      return "held";
-    case MovingGraspResult::Status::kClosedOnNothing:
-      return "closed_on_nothing";
-    case MovingGraspResult::Status::kLeftWindow:
-      return "left_window";
-    case MovingGraspResult::Status::kLost:
-      return "lost";
-    case MovingGraspResult::Status::kTimedOut:
-      break;
-  }
-  return "timed_out";
-}
-
 }  // namespace
 
 bool PickPlaceSequence::onBelt(const ObjectFace& face) const {
@@ -245,7 +229,7 @@ void PickPlaceSequence::takeFromBelt(ObjectFace face, const Eigen::Vector3d& vel
     ports_.startGrip(config_.open, "open");
     const Outcome o =
         g.status == MovingGraspResult::Status::kLeftWindow ? Outcome::kLetGo : Outcome::kGraspFailed;
-    throw LetGo(std::string(statusName(g.status)) + ": " + g.message, o);
+    throw LetGo(std::string(movingGraspStatusName(g.status)) + ": " + g.message, o);
   }
   if (g.face_quarter_turns != 0) {
     // The frames read the dot a quarter turn from the look: the object lies so in the fingers.

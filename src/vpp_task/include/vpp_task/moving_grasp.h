@@ -122,6 +122,9 @@ struct MovingGraspResult {
   Eigen::Vector3d velocity_at_close = Eigen::Vector3d::Zero();
 };
 
+// A stable lower-case name for logs and vpp_msgs/MovingGraspStatus ("left_window").
+const char* movingGraspStatusName(MovingGraspResult::Status status);
+
 // `face_world`, `centre_world`: the object's top face and its centre (world) as the look that
 // chose it saw them at `seen_at`, moving at `seen_velocity`; `tool_in_face`: the
 // tool at the close in the face's frame; `camera_in_tool`: the camera's mount; `face_points`:

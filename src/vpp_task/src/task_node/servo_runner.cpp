@@ -247,11 +247,10 @@ vpp_task::MovingGraspResult ServoRunner::runMoving(const vpp_task::ObjectFace& f
       ports, camera_kin_, tool_kin_, perception_.intrinsics(), vpp_world::blueCornersInFaceFrame(cube_),
       face_world.pose, face_world.centre(), seen_at, velocity, tool_in_face, tool_to_camera_, c);
   phases_.s[kServoing] += now() - t0;
-  static const char* const kStatus[] = {"held", "closed_on_nothing", "left_window", "lost", "timed_out"};
   vpp_msgs::MovingGraspStatus m;
   m.header.stamp = r.closed_at > 0 ? ros::Time(r.closed_at) : ros::Time();
   m.header.frame_id = "world";
-  m.status = kStatus[static_cast<int>(r.status)];
+  m.status = vpp_task::movingGraspStatusName(r.status);
   m.message = r.message;
   m.encoder = c.use_encoder;
   m.frames = r.frames;
